@@ -1,0 +1,71 @@
+//! `marchlab check`: compile presets or shader files, print diagnostics compiler-style.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Result;
+use marchlab::engine::Engine;
+use marchlab::gpu::HeadlessContext;
+use marchlab::scene::{Project, SceneConfig};
+
+pub fn run(project: &Project, items: &[String]) -> Result<ExitCode> {
+    let targets: Vec<(String, PathBuf)> = if items.is_empty() {
+        project.preset_files()
+    } else {
+        items
+            .iter()
+            .map(|i| {
+                (
+                    i.clone(),
+                    if i.ends_with(".glsl") {
+                        PathBuf::from(i)
+                    } else {
+                        project.preset_path(i)
+                    },
+                )
+            })
+            .collect()
+    };
+    let ctx = HeadlessContext::new()?;
+    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut failed = 0;
+    for (name, path) in &targets {
+        let config = if path.extension().is_some_and(|x| x == "glsl") {
+            if path.is_file() {
+                Ok(SceneConfig::from_shader(path))
+            } else {
+                Err(format!(
+                    "{}: error: shader file not found; check the path",
+                    path.display()
+                ))
+            }
+        } else {
+            SceneConfig::from_preset(path).map_err(|e| e.to_string())
+        };
+        let result = config.and_then(|c| {
+            engine
+                .load(project, &c)
+                .map(|l| (l.compile_ms, l.program.warnings.clone()))
+                .map_err(|e| e.to_string())
+        });
+        match result {
+            Ok((ms, warnings)) => {
+                for w in warnings {
+                    println!("{w}");
+                }
+                println!("ok {name} ({ms:.0} ms)");
+            }
+            Err(e) => {
+                failed += 1;
+                println!("{e}");
+                println!("FAILED {name}");
+            }
+        }
+    }
+    println!("{} checked, {failed} failed", targets.len());
+    Ok(if failed == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}

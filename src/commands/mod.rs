@@ -1,0 +1,109 @@
+//! The CLI's commands: thin edges over the library, errors with context here.
+
+mod check;
+mod render;
+
+use std::process::ExitCode;
+
+use anyhow::{bail, Context, Result};
+use marchlab::engine::Engine;
+use marchlab::gpu::HeadlessContext;
+use marchlab::scene::{Project, SceneConfig};
+
+use crate::cli::{Cli, Command, SceneArgs};
+
+/// Run the parsed command line.
+pub fn dispatch(cli: Cli) -> Result<ExitCode> {
+    let project = Project::discover(&cli.shaders);
+    match cli.command {
+        None => {
+            eprintln!("marchlab: the interactive window is not built yet; use the headless commands: render, check, assemble, presets (see --help)");
+            Ok(ExitCode::from(2))
+        }
+        Some(Command::Run(_)) => {
+            eprintln!("marchlab run: the interactive window is not built yet; use the headless commands: render, check, assemble, presets (see --help)");
+            Ok(ExitCode::from(2))
+        }
+        Some(Command::Render(args)) => render::run(&project, &args),
+        Some(Command::Check { items }) => check::run(&project, &items),
+        Some(Command::Assemble { preset, shader }) => {
+            let config = scene_config(
+                &project,
+                &SceneArgs {
+                    preset,
+                    shader,
+                    set: vec![],
+                    time: None,
+                },
+            )?;
+            let asm = config
+                .assemble(&project)
+                .map_err(|e| anyhow::anyhow!("{e}"))?;
+            print!("{}", asm.assembled.source);
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Presets) => {
+            for (name, file) in project.preset_files() {
+                match marchlab::preset::Preset::load(&file) {
+                    Ok(p) => println!(
+                        "{name:<18} {}{}",
+                        p.title,
+                        p.figure.map(|f| format!("  [{f}]")).unwrap_or_default()
+                    ),
+                    Err(e) => println!("{name:<18} (broken: {e})"),
+                }
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+/// The scene the arguments name (default preset when none).
+pub fn scene_config(project: &Project, args: &SceneArgs) -> Result<SceneConfig> {
+    let mut config = match (&args.preset, &args.shader) {
+        (_, Some(shader)) => {
+            if !shader.is_file() {
+                bail!(
+                    "{}: error: shader file not found; check the path",
+                    shader.display()
+                );
+            }
+            SceneConfig::from_shader(shader)
+        }
+        (Some(p), None) => {
+            SceneConfig::from_preset(&project.preset_path(p)).map_err(|e| anyhow::anyhow!("{e}"))?
+        }
+        (None, None) => SceneConfig::from_preset(&project.preset_path(DEFAULT_PRESET))
+            .map_err(|e| anyhow::anyhow!("{e}"))?,
+    };
+    if let Some(t) = args.time {
+        config.time = t;
+    }
+    Ok(config)
+}
+
+/// The preset `marchlab` opens with.
+pub const DEFAULT_PRESET: &str = "demo1";
+
+/// A headless engine with `config` compiled and `--set` values applied.
+pub fn headless_engine(
+    project: &Project,
+    config: &mut SceneConfig,
+    sets: &[String],
+) -> Result<(HeadlessContext, Engine)> {
+    let ctx = HeadlessContext::new()?;
+    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let loaded = engine
+        .load(project, config)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let specs = loaded.assembly.specs.clone();
+    for s in sets {
+        let (name, value) = s
+            .split_once('=')
+            .with_context(|| format!("--set {s}: write NAME=VALUE"))?;
+        config
+            .set_value(&specs, name.trim(), value)
+            .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
+    }
+    Ok((ctx, engine))
+}

@@ -1,0 +1,222 @@
+//! The rendering core every front end shares: compile a [`SceneConfig`] into a program
+//! (keeping the last good one on failure), draw frames into a [`Target`], and render whole
+//! images (optionally tile by tile) for the headless commands.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use crate::gpu::target::{Readback, Target, TargetError};
+use crate::gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
+use crate::scene::{resolve_values, Assembly, BuildError, Project, SceneConfig};
+use crate::shader::uniforms::{UniformType, UniformValue};
+
+/// A compiled scene.
+pub struct Loaded {
+    /// The linked program.
+    pub program: Program,
+    /// What it was built from.
+    pub assembly: Assembly,
+    /// Sampler name → texture.
+    pub textures: Vec<(String, glow::Texture)>,
+    /// Assemble + compile + link time.
+    pub compile_ms: f64,
+}
+
+/// The one renderer's state on one GL context.
+pub struct Engine {
+    /// GL functions.
+    pub gl: Arc<glow::Context>,
+    /// Driver strings.
+    pub info: GlInfo,
+    renderer: Renderer,
+    loaded: Option<Loaded>,
+}
+
+/// Frame timing inputs beyond the scene config.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FrameClock {
+    /// Frame index.
+    pub frame: i32,
+    /// Seconds since the previous frame.
+    pub delta: f32,
+    /// Shadertoy `iMouse`.
+    pub mouse: [f32; 4],
+}
+
+impl Engine {
+    /// Wrap a current context.
+    pub fn new(gl: Arc<glow::Context>) -> Result<Self, BuildError> {
+        let renderer = Renderer::new(&gl).map_err(BuildError::Other)?;
+        let info = GlInfo::query(&gl);
+        Ok(Self {
+            gl,
+            info,
+            renderer,
+            loaded: None,
+        })
+    }
+
+    /// The program in use, if any built.
+    pub fn loaded(&self) -> Option<&Loaded> {
+        self.loaded.as_ref()
+    }
+
+    /// Assemble and compile `config`; on failure the previous program stays in use.
+    pub fn load(&mut self, project: &Project, config: &SceneConfig) -> Result<&Loaded, BuildError> {
+        let start = Instant::now();
+        let assembly = config.assemble(project)?;
+        let program = Program::build(&self.gl, &assembly.assembled, &assembly.entry)?;
+        let compile_ms = start.elapsed().as_secs_f64() * 1e3;
+        self.install(program, assembly, compile_ms)
+    }
+
+    /// Swap in a program built elsewhere (a worker context sharing this one).
+    pub fn install(
+        &mut self,
+        program: Program,
+        assembly: Assembly,
+        compile_ms: f64,
+    ) -> Result<&Loaded, BuildError> {
+        let mut textures = Vec::new();
+        for (name, path) in &assembly.textures {
+            match texture::load(&self.gl, path) {
+                Ok(t) => textures.push((name.clone(), t)),
+                Err(e) => {
+                    program.delete(&self.gl);
+                    self.free_textures(textures);
+                    return Err(BuildError::Other(e));
+                }
+            }
+        }
+        if let Some(old) = self.loaded.take() {
+            old.program.delete(&self.gl);
+            self.free_textures(old.textures);
+        }
+        Ok(self.loaded.insert(Loaded {
+            program,
+            assembly,
+            textures,
+            compile_ms,
+        }))
+    }
+
+    fn free_textures(&self, textures: Vec<(String, glow::Texture)>) {
+        use glow::HasContext;
+        for (_, t) in textures {
+            // SAFETY: our textures, no longer bound.
+            unsafe { self.gl.delete_texture(t) };
+        }
+    }
+
+    /// The uniform values in force for `config` with the loaded program.
+    pub fn values(&self, config: &SceneConfig) -> Vec<(String, UniformType, UniformValue)> {
+        self.loaded
+            .as_ref()
+            .map(|l| resolve_values(&l.assembly.specs, &config.values))
+            .unwrap_or_default()
+    }
+
+    /// Draw one frame (or one tile of a `resolution`-sized image) into `target`.
+    pub fn draw(
+        &mut self,
+        target: &Target,
+        config: &SceneConfig,
+        clock: FrameClock,
+        resolution: [u32; 2],
+        tile_offset: [u32; 2],
+    ) -> bool {
+        let values = self.values(config);
+        let Some(loaded) = self.loaded.as_mut() else {
+            return false;
+        };
+        let inputs = FrameInputs {
+            resolution,
+            tile_offset,
+            time: config.time as f32,
+            time_delta: clock.delta,
+            frame: clock.frame,
+            mouse: clock.mouse,
+            camera: &config.camera,
+            uniforms: &values,
+            textures: &loaded.textures,
+        };
+        self.renderer
+            .draw(&self.gl, &mut loaded.program, target, &inputs);
+        true
+    }
+
+    /// Render a whole `width`x`height` image, in `tiles` (columns, rows) separate draws.
+    pub fn render(
+        &mut self,
+        config: &SceneConfig,
+        width: u32,
+        height: u32,
+        tiles: (u32, u32),
+    ) -> Result<Readback, BuildError> {
+        let (cols, rows) = (tiles.0.max(1), tiles.1.max(1));
+        let (tw, th) = (width.div_ceil(cols), height.div_ceil(rows));
+        let target = Target::new(&self.gl, tw, th).map_err(|e| match e {
+            TargetError::TooLarge { .. } if cols * rows == 1 => BuildError::Other(
+                TargetError::TooLarge {
+                    width,
+                    height,
+                    max: crate::gpu::target::max_size(&self.gl),
+                }
+                .to_string(),
+            ),
+            other => BuildError::Other(other.to_string()),
+        })?;
+        let mut out = Readback {
+            width,
+            height,
+            color: vec![0; (width * height * 4) as usize],
+            stats: vec![0.0; (width * height * 4) as usize],
+        };
+        for row in 0..rows {
+            for col in 0..cols {
+                // Tile (col, row) counted from the image's bottom-left, as gl_FragCoord is.
+                let offset = [col * tw, row * th];
+                if offset[0] >= width || offset[1] >= height {
+                    continue;
+                }
+                self.draw(
+                    &target,
+                    config,
+                    FrameClock::default(),
+                    [width, height],
+                    offset,
+                );
+                let tile = target.read(&self.gl);
+                paste(&mut out, &tile, offset);
+            }
+        }
+        target.delete(&self.gl);
+        Ok(out)
+    }
+
+    /// Block until the GPU has finished (for wall-clock timing).
+    pub fn finish(&self) {
+        use glow::HasContext;
+        // SAFETY: glFinish on the current context.
+        unsafe { self.gl.finish() };
+    }
+}
+
+/// Copy a tile (top row first) into the full image at a bottom-left based offset.
+fn paste(out: &mut Readback, tile: &Readback, offset: [u32; 2]) {
+    let (w, h) = (out.width as usize, out.height as usize);
+    for ty in 0..tile.height as usize {
+        // Tile row ty (from its top) sits at image row counted from the bottom:
+        let from_bottom = offset[1] as usize + (tile.height as usize - 1 - ty);
+        if from_bottom >= h {
+            continue;
+        }
+        let y = h - 1 - from_bottom;
+        let x0 = offset[0] as usize;
+        let n = (tile.width as usize).min(w - x0);
+        let src = ty * tile.width as usize * 4;
+        let dst = (y * w + x0) * 4;
+        out.color[dst..dst + n * 4].copy_from_slice(&tile.color[src..src + n * 4]);
+        out.stats[dst..dst + n * 4].copy_from_slice(&tile.stats[src..src + n * 4]);
+    }
+}

@@ -1,0 +1,52 @@
+//! The one renderer: glow only. The window and every headless command draw through
+//! [`Renderer`] into a [`Target`]; only how the GL context is made differs
+//! ([`headless`] here, the window's surface in `app`).
+
+pub mod headless;
+pub mod program;
+pub mod renderer;
+pub mod target;
+pub mod texture;
+
+pub use headless::HeadlessContext;
+pub use program::{CompileError, Program};
+pub use renderer::{FrameInputs, Renderer};
+pub use target::{Readback, Target};
+
+/// GL vendor, renderer and version strings, for reports.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct GlInfo {
+    /// `GL_VENDOR`
+    pub vendor: String,
+    /// `GL_RENDERER`
+    pub renderer: String,
+    /// `GL_VERSION`
+    pub version: String,
+}
+
+impl GlInfo {
+    /// Query the current context.
+    pub fn query(gl: &glow::Context) -> Self {
+        use glow::HasContext;
+        // SAFETY: plain string queries on a current context.
+        unsafe {
+            Self {
+                vendor: gl.get_parameter_string(glow::VENDOR),
+                renderer: gl.get_parameter_string(glow::RENDERER),
+                version: gl.get_parameter_string(glow::VERSION),
+            }
+        }
+    }
+
+    /// Whether GL timer queries measure real GPU time here (not on software rasterisers).
+    pub fn timer_queries_real(&self) -> bool {
+        let r = self.renderer.to_ascii_lowercase();
+        !(r.contains("llvmpipe") || r.contains("softpipe") || r.contains("swiftshader"))
+    }
+}
+
+impl std::fmt::Display for GlInfo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} / {} / {}", self.vendor, self.renderer, self.version)
+    }
+}

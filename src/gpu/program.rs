@@ -1,0 +1,130 @@
+//! Compile and link an assembled fragment program with the full-screen-triangle vertex
+//! shader; driver logs come back as mapped [`Diagnostic`]s.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use glow::HasContext;
+
+use crate::shader::diagnostics::{parse_log, Diagnostic, Severity};
+use crate::shader::Assembled;
+
+/// The vertex stage: one triangle covering the viewport, no buffers.
+const VERTEX: &str = "#version 330 core
+void main() {
+    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+";
+
+/// A build that failed, with every diagnostic mapped to its original file:line.
+#[derive(Debug, thiserror::Error)]
+#[error("{}", .diagnostics.iter().filter(|d| d.severity == Severity::Error).map(|d| d.to_string()).collect::<Vec<_>>().join("\n"))]
+pub struct CompileError {
+    /// All messages (errors first as the driver gave them).
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// A linked program and its uniform locations.
+pub struct Program {
+    /// The GL program.
+    pub raw: glow::Program,
+    /// Warnings the driver gave.
+    pub warnings: Vec<Diagnostic>,
+    locations: HashMap<String, Option<glow::UniformLocation>>,
+}
+
+impl Program {
+    /// Compile `assembled`; `entry` names the file for messages without a location.
+    pub fn build(
+        gl: &glow::Context,
+        assembled: &Assembled,
+        entry: &Path,
+    ) -> Result<Self, CompileError> {
+        let fail = |message: String| CompileError {
+            diagnostics: vec![Diagnostic {
+                file: PathBuf::from(entry),
+                line: 0,
+                column: None,
+                severity: Severity::Error,
+                message,
+            }],
+        };
+        // SAFETY: all objects are created and used on the current context.
+        unsafe {
+            let vs = compile(gl, glow::VERTEX_SHADER, VERTEX)
+                .map_err(|log| fail(format!("internal vertex shader: {log}")))?;
+            let fs = match compile(gl, glow::FRAGMENT_SHADER, &assembled.source) {
+                Ok(fs) => fs,
+                Err(log) => {
+                    gl.delete_shader(vs);
+                    let mut diagnostics = parse_log(&log, &assembled.source_map, entry);
+                    if diagnostics.is_empty() {
+                        diagnostics = fail(log).diagnostics;
+                    }
+                    return Err(CompileError { diagnostics });
+                }
+            };
+            let fs_log = gl.get_shader_info_log(fs);
+            let program = gl.create_program().map_err(fail)?;
+            gl.attach_shader(program, vs);
+            gl.attach_shader(program, fs);
+            gl.link_program(program);
+            gl.detach_shader(program, vs);
+            gl.detach_shader(program, fs);
+            gl.delete_shader(vs);
+            gl.delete_shader(fs);
+            if !gl.get_program_link_status(program) {
+                let log = gl.get_program_info_log(program);
+                gl.delete_program(program);
+                let mut diagnostics = parse_log(&log, &assembled.source_map, entry);
+                if diagnostics.is_empty() {
+                    diagnostics = fail(format!("link failed: {log}")).diagnostics;
+                }
+                return Err(CompileError { diagnostics });
+            }
+            let warnings = parse_log(&fs_log, &assembled.source_map, entry)
+                .into_iter()
+                .filter(|d| d.severity == Severity::Warning)
+                .collect();
+            Ok(Self {
+                raw: program,
+                warnings,
+                locations: HashMap::new(),
+            })
+        }
+    }
+
+    /// Cached uniform location (None when the driver optimised it out).
+    pub fn location(&mut self, gl: &glow::Context, name: &str) -> Option<glow::UniformLocation> {
+        if let Some(l) = self.locations.get(name) {
+            return l.clone();
+        }
+        // SAFETY: program belongs to the current context.
+        let l = unsafe { gl.get_uniform_location(self.raw, name) };
+        self.locations.insert(name.to_string(), l.clone());
+        l
+    }
+
+    /// Free the GL program.
+    pub fn delete(self, gl: &glow::Context) {
+        // SAFETY: the program is ours and no longer used.
+        unsafe { gl.delete_program(self.raw) };
+    }
+}
+
+unsafe fn compile(gl: &glow::Context, kind: u32, source: &str) -> Result<glow::Shader, String> {
+    // SAFETY: caller holds a current context.
+    unsafe {
+        let shader = gl.create_shader(kind)?;
+        gl.shader_source(shader, source);
+        gl.compile_shader(shader);
+        if gl.get_shader_compile_status(shader) {
+            Ok(shader)
+        } else {
+            let log = gl.get_shader_info_log(shader);
+            gl.delete_shader(shader);
+            Err(log)
+        }
+    }
+}

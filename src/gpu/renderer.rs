@@ -1,0 +1,133 @@
+//! Draw one frame of a [`Program`] into a [`Target`]: standard Shadertoy uniforms, the
+//! camera, slider values and textures, then a full-screen triangle.
+
+use glow::HasContext;
+
+use super::program::Program;
+use super::target::Target;
+use crate::camera::Camera;
+use crate::shader::uniforms::{UniformType, UniformValue};
+
+/// Everything a frame depends on besides the program.
+pub struct FrameInputs<'a> {
+    /// Full image size in pixels (a tile renders a part of it).
+    pub resolution: [u32; 2],
+    /// Pixel offset of the target within the full image (tiles).
+    pub tile_offset: [u32; 2],
+    /// Seconds since start.
+    pub time: f32,
+    /// Seconds since the last frame.
+    pub time_delta: f32,
+    /// Frame counter.
+    pub frame: i32,
+    /// Shadertoy `iMouse`.
+    pub mouse: [f32; 4],
+    /// The camera.
+    pub camera: &'a Camera,
+    /// Slider values by name.
+    pub uniforms: &'a [(String, UniformType, UniformValue)],
+    /// Sampler name → texture.
+    pub textures: &'a [(String, glow::Texture)],
+}
+
+/// Owns the empty vertex array the full-screen triangle needs; stateless otherwise.
+pub struct Renderer {
+    vao: glow::VertexArray,
+}
+
+impl Renderer {
+    /// Create on the current context.
+    pub fn new(gl: &glow::Context) -> Result<Self, String> {
+        // SAFETY: a vertex array on the current context.
+        let vao = unsafe { gl.create_vertex_array()? };
+        Ok(Self { vao })
+    }
+
+    /// Draw one frame into `target` (does not wait for the GPU).
+    pub fn draw(
+        &self,
+        gl: &glow::Context,
+        program: &mut Program,
+        target: &Target,
+        f: &FrameInputs,
+    ) {
+        target.bind(gl);
+        // SAFETY: program, VAO and target belong to the current context.
+        unsafe {
+            // Reset state another pass (egui) may have left on.
+            gl.disable(glow::SCISSOR_TEST);
+            gl.disable(glow::BLEND);
+            gl.disable(glow::DEPTH_TEST);
+            gl.disable(glow::CULL_FACE);
+            gl.disable(glow::FRAMEBUFFER_SRGB);
+            gl.color_mask(true, true, true, true);
+            gl.use_program(Some(program.raw));
+            let set_f = |p: &mut Program, name: &str, v: &[f32]| {
+                if let Some(loc) = p.location(gl, name) {
+                    match v.len() {
+                        1 => gl.uniform_1_f32(Some(&loc), v[0]),
+                        2 => gl.uniform_2_f32(Some(&loc), v[0], v[1]),
+                        3 => gl.uniform_3_f32(Some(&loc), v[0], v[1], v[2]),
+                        4 => gl.uniform_4_f32(Some(&loc), v[0], v[1], v[2], v[3]),
+                        9 => gl.uniform_matrix_3_f32_slice(Some(&loc), false, v),
+                        _ => {}
+                    }
+                }
+            };
+            let [w, h] = f.resolution.map(|v| v as f32);
+            set_f(program, "iResolution", &[w, h, 1.0]);
+            set_f(program, "iTime", &[f.time]);
+            set_f(program, "iTimeDelta", &[f.time_delta]);
+            set_f(program, "iMouse", &f.mouse);
+            set_f(program, "uTileOffset", &f.tile_offset.map(|v| v as f32));
+            if let Some(loc) = program.location(gl, "iFrame") {
+                gl.uniform_1_i32(Some(&loc), f.frame);
+            }
+            let cam = f.camera;
+            set_f(program, "uCamPos", &cam.position.as_vec3().to_array());
+            set_f(
+                program,
+                "uCamRot",
+                &cam.world_from_view().as_mat3().to_cols_array(),
+            );
+            set_f(
+                program,
+                "uCamTanHalfFov",
+                &[(cam.fov.to_radians() * 0.5).tan() as f32],
+            );
+            for (name, ty, value) in f.uniforms {
+                let Some(loc) = program.location(gl, name) else {
+                    continue;
+                };
+                match (ty, value) {
+                    (UniformType::Int, v) => {
+                        gl.uniform_1_i32(Some(&loc), v.as_f32s()[0].round() as i32)
+                    }
+                    (UniformType::Bool, v) => {
+                        gl.uniform_1_i32(Some(&loc), i32::from(v.as_f32s()[0] != 0.0))
+                    }
+                    (_, v) => set_f(program, name, &v.as_f32s()),
+                }
+            }
+            for (unit, (name, tex)) in f.textures.iter().enumerate() {
+                gl.active_texture(glow::TEXTURE0 + unit as u32);
+                gl.bind_texture(glow::TEXTURE_2D, Some(*tex));
+                if let Some(loc) = program.location(gl, name) {
+                    gl.uniform_1_i32(Some(&loc), unit as i32);
+                }
+            }
+            gl.clear_buffer_f32_slice(glow::COLOR, 0, &[0.0, 0.0, 0.0, 1.0]);
+            gl.clear_buffer_f32_slice(glow::COLOR, 1, &[0.0; 4]);
+            gl.bind_vertex_array(Some(self.vao));
+            gl.draw_arrays(glow::TRIANGLES, 0, 3);
+            gl.bind_vertex_array(None);
+            gl.active_texture(glow::TEXTURE0);
+        }
+    }
+
+    /// Free the vertex array.
+    pub fn delete(self, gl: &glow::Context) {
+        // SAFETY: ours, unbound.
+        unsafe { gl.delete_vertex_array(self.vao) };
+    }
+}

@@ -1,0 +1,210 @@
+//! Offscreen render target: colour (RGBA8) at location 0 and per-pixel statistics
+//! (RGBA32F: SDF evaluations, steps, distance travelled, NaN/Inf flag) at location 1.
+//! Readback flips rows so row 0 is the top of the image.
+
+use glow::HasContext;
+
+/// Why a target could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum TargetError {
+    /// Larger than the driver allows in one piece.
+    #[error("size {width}x{height} exceeds this driver's limit of {max}x{max} pixels (GL_MAX_VIEWPORT_DIMS / GL_MAX_RENDERBUFFER_SIZE); render it in tiles with --tiles CxR")]
+    TooLarge {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// Driver limit per side.
+        max: u32,
+    },
+    /// A GL failure.
+    #[error("cannot create a {0} render target: {1}")]
+    Gl(String, String),
+}
+
+/// A framebuffer with colour and stats attachments.
+pub struct Target {
+    fbo: glow::Framebuffer,
+    color: glow::Renderbuffer,
+    stats: glow::Renderbuffer,
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+}
+
+/// Pixels read back from a [`Target`], top row first.
+pub struct Readback {
+    /// Width.
+    pub width: u32,
+    /// Height.
+    pub height: u32,
+    /// RGBA8, top row first.
+    pub color: Vec<u8>,
+    /// RGBA32F stats, top row first: x evaluations, y steps, z distance, w NaN/Inf flag.
+    pub stats: Vec<f32>,
+}
+
+/// Largest side length a single target may have on this driver.
+pub fn max_size(gl: &glow::Context) -> u32 {
+    // SAFETY: integer queries on the current context.
+    unsafe {
+        let mut dims = [0i32; 2];
+        gl.get_parameter_i32_slice(glow::MAX_VIEWPORT_DIMS, &mut dims);
+        let rb = gl.get_parameter_i32(glow::MAX_RENDERBUFFER_SIZE);
+        dims[0].min(dims[1]).min(rb).max(1) as u32
+    }
+}
+
+impl Target {
+    /// Create a `width`x`height` target.
+    pub fn new(gl: &glow::Context, width: u32, height: u32) -> Result<Self, TargetError> {
+        let max = max_size(gl);
+        if width > max || height > max {
+            return Err(TargetError::TooLarge { width, height, max });
+        }
+        let size = format!("{width}x{height}");
+        let (w, h) = (width.max(1) as i32, height.max(1) as i32);
+        // SAFETY: objects created and bound on the current context.
+        unsafe {
+            let fbo = gl
+                .create_framebuffer()
+                .map_err(|e| TargetError::Gl(size.clone(), e))?;
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(fbo));
+            let rb = |format: u32, attachment: u32| -> Result<glow::Renderbuffer, TargetError> {
+                let r = gl
+                    .create_renderbuffer()
+                    .map_err(|e| TargetError::Gl(size.clone(), e))?;
+                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(r));
+                gl.renderbuffer_storage(glow::RENDERBUFFER, format, w, h);
+                gl.framebuffer_renderbuffer(
+                    glow::FRAMEBUFFER,
+                    attachment,
+                    glow::RENDERBUFFER,
+                    Some(r),
+                );
+                Ok(r)
+            };
+            let color = rb(glow::RGBA8, glow::COLOR_ATTACHMENT0)?;
+            let stats = rb(glow::RGBA32F, glow::COLOR_ATTACHMENT1)?;
+            gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::COLOR_ATTACHMENT1]);
+            let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+            if status != glow::FRAMEBUFFER_COMPLETE {
+                return Err(TargetError::Gl(
+                    size,
+                    format!("framebuffer incomplete (status 0x{status:x})"),
+                ));
+            }
+            Ok(Self {
+                fbo,
+                color,
+                stats,
+                width,
+                height,
+            })
+        }
+    }
+
+    /// Bind for drawing, viewport set to the whole target.
+    pub fn bind(&self, gl: &glow::Context) {
+        // SAFETY: our FBO on the current context.
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.fbo));
+            gl.viewport(0, 0, self.width as i32, self.height as i32);
+        }
+    }
+
+    /// The framebuffer, for blits.
+    pub fn framebuffer(&self) -> glow::Framebuffer {
+        self.fbo
+    }
+
+    /// Read colour and stats back (waits for the GPU).
+    pub fn read(&self, gl: &glow::Context) -> Readback {
+        let (w, h) = (self.width as usize, self.height as usize);
+        let mut color = vec![0u8; w * h * 4];
+        let mut stats_bytes = vec![0u8; w * h * 16];
+        // SAFETY: buffers sized for w*h RGBA8 / RGBA32F; pack alignment 1.
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbo));
+            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+            gl.read_buffer(glow::COLOR_ATTACHMENT0);
+            gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelPackData::Slice(Some(&mut color)),
+            );
+            gl.read_buffer(glow::COLOR_ATTACHMENT1);
+            gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::RGBA,
+                glow::FLOAT,
+                glow::PixelPackData::Slice(Some(&mut stats_bytes)),
+            );
+            gl.read_buffer(glow::COLOR_ATTACHMENT0);
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+        }
+        let stats_bottom_up: Vec<f32> = stats_bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        Readback {
+            width: self.width,
+            height: self.height,
+            color: flip_rows(&color, w * 4),
+            stats: flip_rows(&stats_bottom_up, w * 4),
+        }
+    }
+
+    /// Free GL objects.
+    pub fn delete(self, gl: &glow::Context) {
+        // SAFETY: our objects, no longer bound.
+        unsafe {
+            gl.delete_framebuffer(self.fbo);
+            gl.delete_renderbuffer(self.color);
+            gl.delete_renderbuffer(self.stats);
+        }
+    }
+}
+
+fn flip_rows<T: Copy>(data: &[T], row: usize) -> Vec<T> {
+    data.chunks_exact(row.max(1))
+        .rev()
+        .flatten()
+        .copied()
+        .collect()
+}
+
+impl Readback {
+    /// Colour as an RGBA image (top row first).
+    pub fn image(&self) -> image::RgbaImage {
+        image::RgbaImage::from_raw(self.width, self.height, self.color.clone())
+            .unwrap_or_else(|| image::RgbaImage::new(self.width, self.height))
+    }
+
+    /// Mean of a stats channel (0 evals, 1 steps, 2 distance, 3 NaN flag) over all pixels.
+    pub fn stat_mean(&self, channel: usize) -> f64 {
+        let n = (self.width as usize * self.height as usize).max(1);
+        self.stats
+            .chunks_exact(4)
+            .map(|p| f64::from(p[channel]))
+            .sum::<f64>()
+            / n as f64
+    }
+
+    /// Pixels whose NaN/Inf flag is set.
+    pub fn nan_pixels(&self) -> usize {
+        self.stats
+            .chunks_exact(4)
+            .filter(|p| p[3] > 0.5 || p.iter().any(|v| !v.is_finite()))
+            .count()
+    }
+}

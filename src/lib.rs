@@ -1,0 +1,13 @@
+//! marchlab: a live-coding playground for ray-marched GLSL scenes.
+//!
+//! Data flow: preset/shader → [`shader::assemble`] → [`engine::Engine`] (compile, draw into a
+//! [`gpu::Target`]) → readback / window. The window and every headless command share the
+//! engine; the CLI never re-implements it.
+
+pub mod camera;
+pub mod capture;
+pub mod engine;
+pub mod gpu;
+pub mod preset;
+pub mod scene;
+pub mod shader;

@@ -1,0 +1,319 @@
+//! Presets: one TOML file per scene setup (scene entry, effects, marcher features, camera,
+//! uniform values, textures, the thesis figure it reproduces).
+//!
+//! Parsing is strict (unknown keys are errors) and every error names the preset file, the
+//! line and the key. Saving is atomic: a temp file in the same folder, then a rename.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::shader::uniforms::{UniformSpec, UniformValue};
+
+/// Effects the library can compile in (`#define FX_<NAME>`).
+pub const KNOWN_EFFECTS: &[&str] = &[
+    "shadows",
+    "soft_shadows",
+    "ao",
+    "reflection",
+    "refraction",
+    "fresnel",
+    "textures",
+    "fog",
+];
+
+/// Marcher features (`#define MARCH_<NAME>`); none is the thesis's plain sphere tracer.
+pub const KNOWN_MARCHER: &[&str] = &["relative_eps", "overrelax", "bounding", "analytic_planes"];
+
+/// The camera a preset opens with.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraSpec {
+    /// World position.
+    pub position: [f64; 3],
+    /// Degrees; 0 looks down -Z, positive turns right.
+    #[serde(default)]
+    pub yaw: f64,
+    /// Degrees; positive looks up.
+    #[serde(default)]
+    pub pitch: f64,
+    /// Vertical field of view in degrees.
+    #[serde(default = "default_fov")]
+    pub fov: f64,
+}
+
+fn default_fov() -> f64 {
+    60.0
+}
+
+impl Default for CameraSpec {
+    fn default() -> Self {
+        Self {
+            position: [0.0, 1.0, 5.0],
+            yaw: 0.0,
+            pitch: 0.0,
+            fov: default_fov(),
+        }
+    }
+}
+
+/// A preset as written in its TOML file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Preset {
+    /// Short title.
+    pub title: String,
+    /// What the scene shows.
+    pub description: String,
+    /// The thesis figure or scene it reproduces, e.g. "Obr. 15".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub figure: Option<String>,
+    /// Scene entry file, relative to the shader root.
+    pub scene: PathBuf,
+    /// Effects compiled in.
+    #[serde(default)]
+    pub effects: Vec<String>,
+    /// Marcher features compiled in.
+    #[serde(default)]
+    pub marcher: Vec<String>,
+    /// Opening camera.
+    #[serde(default)]
+    pub camera: CameraSpec,
+    /// Scene time in seconds for headless renders.
+    #[serde(default)]
+    pub time: f64,
+    /// Uniform values overriding the shader defaults.
+    #[serde(default)]
+    pub uniforms: BTreeMap<String, UniformValue>,
+    /// Sampler uniform → image file, relative to the preset's folder.
+    #[serde(default)]
+    pub textures: BTreeMap<String, PathBuf>,
+}
+
+/// Why a preset is unusable.
+#[derive(Debug, thiserror::Error)]
+pub enum PresetError {
+    /// Unreadable file.
+    #[error("{}: error: cannot read preset: {source}; check the name (`marchlab presets` lists them)", file.display())]
+    Io {
+        /// The preset file.
+        file: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// TOML syntax, unknown key or wrong type.
+    #[error("{}:{line}:{column}: error: {message}", file.display())]
+    Syntax {
+        /// The preset file.
+        file: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// toml's message (names the key).
+        message: String,
+    },
+    /// A key has a value that parses but makes no sense.
+    #[error("{}:{line}: error: `{key}`: {message}", file.display())]
+    Invalid {
+        /// The preset file.
+        file: PathBuf,
+        /// Line of the key (0 when unknown).
+        line: usize,
+        /// Dotted key.
+        key: String,
+        /// What is wrong and what to do.
+        message: String,
+    },
+    /// Could not write.
+    #[error("{}: error: cannot save preset: {source}", file.display())]
+    Save {
+        /// The target file.
+        file: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+}
+
+impl Preset {
+    /// Parse preset text; `file` is used in errors.
+    pub fn parse(text: &str, file: &Path) -> Result<Self, PresetError> {
+        let preset: Preset = toml::from_str(text).map_err(|e| {
+            let (line, column) = e.span().map(|s| line_col(text, s.start)).unwrap_or((1, 1));
+            PresetError::Syntax {
+                file: file.to_path_buf(),
+                line,
+                column,
+                message: e.message().trim().to_string(),
+            }
+        })?;
+        let invalid = |key: &str, message: String| PresetError::Invalid {
+            file: file.to_path_buf(),
+            line: key_line(text, key.rsplit('.').next().unwrap_or(key)),
+            key: key.to_string(),
+            message,
+        };
+        for fx in &preset.effects {
+            if !KNOWN_EFFECTS.contains(&fx.as_str()) {
+                return Err(invalid(
+                    "effects",
+                    format!("unknown effect `{fx}`; known: {}", KNOWN_EFFECTS.join(", ")),
+                ));
+            }
+        }
+        for m in &preset.marcher {
+            if !KNOWN_MARCHER.contains(&m.as_str()) {
+                return Err(invalid(
+                    "marcher",
+                    format!(
+                        "unknown marcher feature `{m}`; known: {}",
+                        KNOWN_MARCHER.join(", ")
+                    ),
+                ));
+            }
+        }
+        if !(1.0..=179.0).contains(&preset.camera.fov) {
+            return Err(invalid(
+                "camera.fov",
+                format!(
+                    "{} is not a field of view; use 1..179 degrees",
+                    preset.camera.fov
+                ),
+            ));
+        }
+        Ok(preset)
+    }
+
+    /// Read and parse a preset file.
+    pub fn load(file: &Path) -> Result<Self, PresetError> {
+        let text = std::fs::read_to_string(file).map_err(|source| PresetError::Io {
+            file: file.to_path_buf(),
+            source,
+        })?;
+        Self::parse(&text, file)
+    }
+
+    /// Check the files it names exist: the scene under one of `roots`, textures next to
+    /// the preset. Returns the scene path.
+    pub fn resolve_files(&self, file: &Path, roots: &[PathBuf]) -> Result<PathBuf, PresetError> {
+        let text = std::fs::read_to_string(file).unwrap_or_default();
+        let scene = roots
+            .iter()
+            .map(|r| r.join(&self.scene))
+            .find(|p| p.is_file())
+            .ok_or_else(|| PresetError::Invalid {
+                file: file.to_path_buf(),
+                line: key_line(&text, "scene"),
+                key: "scene".into(),
+                message: format!(
+                    "scene file {} not found in the shader roots ({}); fix the path",
+                    self.scene.display(),
+                    roots
+                        .iter()
+                        .map(|r| r.display().to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            })?;
+        for (name, tex) in &self.textures {
+            let p = self.texture_path(file, tex);
+            if !p.is_file() {
+                return Err(PresetError::Invalid {
+                    file: file.to_path_buf(),
+                    line: key_line(&text, name),
+                    key: format!("textures.{name}"),
+                    message: format!(
+                        "texture {} not found; fix the path (relative to the preset's folder)",
+                        p.display()
+                    ),
+                });
+            }
+        }
+        Ok(scene)
+    }
+
+    /// A texture's path on disk.
+    pub fn texture_path(&self, preset_file: &Path, tex: &Path) -> PathBuf {
+        preset_file.parent().unwrap_or(Path::new(".")).join(tex)
+    }
+
+    /// Check uniform values against the shader's declarations.
+    pub fn check_uniforms(&self, file: &Path, specs: &[UniformSpec]) -> Result<(), PresetError> {
+        let text = std::fs::read_to_string(file).unwrap_or_default();
+        for (name, value) in &self.uniforms {
+            let invalid = |message: String| PresetError::Invalid {
+                file: file.to_path_buf(),
+                line: key_line(&text, name),
+                key: format!("uniforms.{name}"),
+                message,
+            };
+            let Some(spec) = specs.iter().find(|s| &s.name == name) else {
+                let known: Vec<&str> = specs.iter().map(|s| s.name.as_str()).collect();
+                return Err(invalid(format!(
+                    "the shader declares no annotated uniform `{name}`; known: {}",
+                    known.join(", ")
+                )));
+            };
+            if !value.fits(spec.ty) {
+                return Err(invalid(format!(
+                    "value {value} does not fit `{} {name}`",
+                    spec.ty.glsl()
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Write atomically: temp file in the same folder, then rename over `file`.
+    pub fn save(&self, file: &Path) -> Result<(), PresetError> {
+        let err = |source| PresetError::Save {
+            file: file.to_path_buf(),
+            source,
+        };
+        let text = toml::to_string_pretty(self).map_err(|e| err(std::io::Error::other(e)))?;
+        let dir = file
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        let name = file
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+        let write = || -> std::io::Result<()> {
+            use std::io::Write;
+            let mut f = std::fs::File::create(&tmp)?;
+            f.write_all(text.as_bytes())?;
+            f.sync_all()?;
+            std::fs::rename(&tmp, file)
+        };
+        write().map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            err(e)
+        })
+    }
+}
+
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rfind('\n').map(|p| offset - p).unwrap_or(offset + 1);
+    (line, col)
+}
+
+/// Line of the first `key =` in the text (0 when absent).
+fn key_line(text: &str, key: &str) -> usize {
+    text.lines()
+        .position(|l| {
+            let l = l.trim_start();
+            l.strip_prefix(key)
+                .is_some_and(|r| r.trim_start().starts_with('='))
+        })
+        .map(|i| i + 1)
+        .unwrap_or(0)
+}
+
+#[cfg(test)]
+#[path = "preset_tests.rs"]
+mod tests;

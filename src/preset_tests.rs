@@ -1,0 +1,164 @@
+use super::*;
+use crate::shader::uniforms::{UniformType, Widget};
+
+const GOOD: &str = r#"title = "T"
+description = "D"
+figure = "Obr. 3"
+scene = "scenes/a.glsl"
+effects = ["ao", "soft_shadows"]
+marcher = ["relative_eps"]
+[camera]
+position = [0.0, 1.0, 4.0]
+yaw = 10.0
+[uniforms]
+uMaxSteps = 128
+uSky = [0.1, 0.2, 0.3]
+"#;
+
+fn spec(name: &str, ty: UniformType) -> UniformSpec {
+    UniformSpec {
+        name: name.into(),
+        ty,
+        default: UniformValue::Int(0),
+        widget: Widget::Field,
+        file: "x".into(),
+        line: 1,
+    }
+}
+
+#[test]
+fn good_preset_parses() {
+    let p = Preset::parse(GOOD, Path::new("p.toml")).expect("parse");
+    assert_eq!(p.effects, vec!["ao", "soft_shadows"]);
+    assert_eq!(p.camera.fov, 60.0);
+    assert_eq!(p.uniforms["uMaxSteps"], UniformValue::Int(128));
+    assert_eq!(p.uniforms["uSky"], UniformValue::Vec(vec![0.1, 0.2, 0.3]));
+    let specs = [
+        spec("uMaxSteps", UniformType::Int),
+        spec("uSky", UniformType::Vec3),
+    ];
+    p.check_uniforms(Path::new("p.toml"), &specs)
+        .expect("uniforms fit");
+}
+
+#[test]
+fn each_error_names_file_line_and_key() {
+    let cases: &[(&str, &str, &str)] = &[
+        (
+            r#"title = "T""#,
+            "title = \"T\"\nbogus = 1",
+            "unknown field `bogus`",
+        ),
+        (
+            "effects",
+            r#"effects = ["ao", "soft_shadows"]"#,
+            "unknown effect `warp`",
+        ),
+        (
+            "effects type",
+            r#"effects = ["ao", "soft_shadows"]"#,
+            "invalid type",
+        ),
+        (
+            "marcher",
+            r#"marcher = ["relative_eps"]"#,
+            "unknown marcher feature `fast`",
+        ),
+        ("camera", "yaw = 10.0", "unknown field `roll`"),
+        ("fov", "yaw = 10.0", "not a field of view"),
+        ("syntax", "[uniforms]", "expected"),
+    ];
+    for (what, find, want) in cases {
+        let replace = match *what {
+            "effects" => r#"effects = ["ao", "warp"]"#.to_string(),
+            "effects type" => r#"effects = "ao""#.to_string(),
+            "marcher" => r#"marcher = ["fast"]"#.to_string(),
+            "camera" => "yaw = 10.0\nroll = 3.0".to_string(),
+            "fov" => "yaw = 10.0\nfov = 500.0".to_string(),
+            "syntax" => "[uniforms\n".to_string(),
+            _ => find.replace("\nbogus = 1", "").to_string() + "\nbogus = 1",
+        };
+        let text = GOOD.replacen(find, &replace, 1);
+        let err = Preset::parse(&text, Path::new("presets/x.toml")).expect_err(what);
+        let msg = err.to_string();
+        assert!(msg.starts_with("presets/x.toml:"), "{what}: {msg}");
+        assert!(msg.contains(want), "{what}: {msg}");
+        let line: usize = msg
+            .split(':')
+            .nth(1)
+            .and_then(|l| l.parse().ok())
+            .unwrap_or(0);
+        assert!(line > 0, "{what}: no line in {msg}");
+    }
+}
+
+#[test]
+fn missing_key_is_an_error() {
+    let text = GOOD.replace("scene = \"scenes/a.glsl\"\n", "");
+    let msg = Preset::parse(&text, Path::new("p.toml"))
+        .expect_err("no scene")
+        .to_string();
+    assert!(msg.contains("missing field `scene`"), "{msg}");
+}
+
+#[test]
+fn uniform_errors_name_the_key() {
+    let p = Preset::parse(GOOD, Path::new("p.toml")).expect("parse");
+    let dir = tempfile::tempdir().expect("dir");
+    let f = dir.path().join("p.toml");
+    std::fs::write(&f, GOOD).expect("write");
+    let wrong = [
+        spec("uMaxSteps", UniformType::Int),
+        spec("uSky", UniformType::Vec2),
+    ];
+    let msg = p.check_uniforms(&f, &wrong).expect_err("type").to_string();
+    assert!(
+        msg.contains("`uniforms.uSky`") && msg.contains(":12:"),
+        "{msg}"
+    );
+    let unknown = [spec("uMaxSteps", UniformType::Int)];
+    let msg = p
+        .check_uniforms(&f, &unknown)
+        .expect_err("unknown")
+        .to_string();
+    assert!(
+        msg.contains("declares no annotated uniform `uSky`"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn missing_files_are_errors() {
+    let dir = tempfile::tempdir().expect("dir");
+    let f = dir.path().join("p.toml");
+    std::fs::write(&f, GOOD).expect("write");
+    let p = Preset::load(&f).expect("load");
+    let msg = p
+        .resolve_files(&f, &[dir.path().to_path_buf()])
+        .expect_err("scene")
+        .to_string();
+    assert!(msg.contains(":4: error: `scene`"), "{msg}");
+    let msg = Preset::load(&dir.path().join("none.toml"))
+        .expect_err("io")
+        .to_string();
+    assert!(
+        msg.contains("none.toml: error: cannot read preset"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn save_is_atomic_and_round_trips() {
+    let dir = tempfile::tempdir().expect("dir");
+    let f = dir.path().join("p.toml");
+    let p = Preset::parse(GOOD, &f).expect("parse");
+    p.save(&f).expect("save");
+    let back = Preset::load(&f).expect("load");
+    assert_eq!(p, back);
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .expect("ls")
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty());
+}

@@ -1,0 +1,272 @@
+//! What to render, GL-free: a preset or a bare shader, with the effects, marcher features,
+//! extra defines and uniform values in force, and where shaders and presets live.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use crate::camera::Camera;
+use crate::preset::{Preset, PresetError};
+use crate::shader::diagnostics::Diagnostic;
+use crate::shader::uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue};
+use crate::shader::{assemble, AssembleError, AssembleOptions, Assembled};
+
+/// Where shaders and presets are found.
+#[derive(Clone, Debug)]
+pub struct Project {
+    /// Shader roots, searched in order (the first is the library's).
+    pub shader_roots: Vec<PathBuf>,
+    /// Folder of the shipped presets.
+    pub presets_dir: PathBuf,
+}
+
+impl Project {
+    /// `./shaders` and `./presets` when present, else the ones next to the sources this
+    /// binary was built from; `extra` roots go first.
+    pub fn discover(extra: &[PathBuf]) -> Self {
+        let base = |name: &str| {
+            let here = PathBuf::from(name);
+            if here.is_dir() {
+                here
+            } else {
+                Path::new(env!("CARGO_MANIFEST_DIR")).join(name)
+            }
+        };
+        let mut shader_roots: Vec<PathBuf> = extra.to_vec();
+        shader_roots.push(base("shaders"));
+        Self {
+            shader_roots: shader_roots
+                .into_iter()
+                .map(|p| p.canonicalize().unwrap_or(p))
+                .collect(),
+            presets_dir: base("presets"),
+        }
+    }
+
+    /// A preset by name (`fractal`) or path (`presets/fractal.toml`).
+    pub fn preset_path(&self, name_or_path: &str) -> PathBuf {
+        let p = PathBuf::from(name_or_path);
+        if p.extension().is_some() || p.components().count() > 1 {
+            p
+        } else {
+            self.presets_dir.join(format!("{name_or_path}.toml"))
+        }
+    }
+
+    /// All shipped presets: (name, file), sorted by name.
+    pub fn preset_files(&self) -> Vec<(String, PathBuf)> {
+        let mut out: Vec<(String, PathBuf)> = std::fs::read_dir(&self.presets_dir)
+            .into_iter()
+            .flatten()
+            .filter_map(|e| e.ok())
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+            .filter_map(|p| Some((p.file_stem()?.to_string_lossy().into_owned(), p)))
+            .collect();
+        out.sort();
+        out
+    }
+}
+
+/// Where the program comes from.
+#[derive(Clone, Debug)]
+pub enum Source {
+    /// A preset file.
+    Preset {
+        /// The TOML file.
+        file: PathBuf,
+        /// Its parsed contents.
+        preset: Box<Preset>,
+    },
+    /// A user's fragment program (complete `main` or Shadertoy `mainImage`).
+    Shader {
+        /// The GLSL file.
+        file: PathBuf,
+    },
+}
+
+/// Any reason a scene did not build; each names the file and line.
+#[derive(Debug, thiserror::Error)]
+pub enum BuildError {
+    /// Preset file problem.
+    #[error(transparent)]
+    Preset(#[from] PresetError),
+    /// Include/assembly problem.
+    #[error(transparent)]
+    Assemble(#[from] AssembleError),
+    /// Malformed slider annotations.
+    #[error("{}", .0.iter().map(|d| d.to_string()).collect::<Vec<_>>().join("\n"))]
+    Annotations(Vec<Diagnostic>),
+    /// Driver compile/link errors.
+    #[error(transparent)]
+    Compile(#[from] crate::gpu::CompileError),
+    /// Other (textures, targets).
+    #[error("{0}")]
+    Other(String),
+}
+
+impl BuildError {
+    /// The diagnostics, one per message, for panels and `reload failed:` lines.
+    pub fn diagnostics(&self) -> Vec<String> {
+        match self {
+            Self::Annotations(d) => d.iter().map(|d| d.to_string()).collect(),
+            Self::Compile(c) => c.diagnostics.iter().map(|d| d.to_string()).collect(),
+            other => other.to_string().lines().map(str::to_string).collect(),
+        }
+    }
+}
+
+/// The scene as the user has it now: source plus everything that changes the program or
+/// the frame.
+#[derive(Clone, Debug)]
+pub struct SceneConfig {
+    /// Preset or shader.
+    pub source: Source,
+    /// Effects compiled in.
+    pub effects: Vec<String>,
+    /// Marcher features compiled in.
+    pub marcher: Vec<String>,
+    /// Extra defines (debug view, probes).
+    pub defines: Vec<(String, String)>,
+    /// Uniform overrides by name (preset values, then `--set`/console/sliders).
+    pub values: BTreeMap<String, UniformValue>,
+    /// Camera.
+    pub camera: Camera,
+    /// Scene time.
+    pub time: f64,
+}
+
+/// An assembled scene, ready to compile.
+#[derive(Clone, Debug)]
+pub struct Assembly {
+    /// The source and its map.
+    pub assembled: Assembled,
+    /// Entry file.
+    pub entry: PathBuf,
+    /// Annotated uniforms.
+    pub specs: Vec<UniformSpec>,
+    /// Sampler → texture file.
+    pub textures: Vec<(String, PathBuf)>,
+}
+
+impl SceneConfig {
+    /// From a preset file.
+    pub fn from_preset(file: &Path) -> Result<Self, BuildError> {
+        let preset = Preset::load(file)?;
+        Ok(Self {
+            effects: preset.effects.clone(),
+            marcher: preset.marcher.clone(),
+            defines: Vec::new(),
+            values: preset.uniforms.clone(),
+            camera: Camera::from(&preset.camera),
+            time: preset.time,
+            source: Source::Preset {
+                file: file.to_path_buf(),
+                preset: Box::new(preset),
+            },
+        })
+    }
+
+    /// From a bare shader file.
+    pub fn from_shader(file: &Path) -> Self {
+        Self {
+            source: Source::Shader {
+                file: file.to_path_buf(),
+            },
+            effects: Vec::new(),
+            marcher: Vec::new(),
+            defines: Vec::new(),
+            values: BTreeMap::new(),
+            camera: Camera::from(&crate::preset::CameraSpec::default()),
+            time: 0.0,
+        }
+    }
+
+    /// The preset, when the source is one.
+    pub fn preset(&self) -> Option<(&Path, &Preset)> {
+        match &self.source {
+            Source::Preset { file, preset } => Some((file, preset)),
+            Source::Shader { .. } => None,
+        }
+    }
+
+    /// Assemble and check annotations and preset values (GL-free).
+    pub fn assemble(&self, project: &Project) -> Result<Assembly, BuildError> {
+        let (entry, textures) = match &self.source {
+            Source::Preset { file, preset } => {
+                let entry = preset.resolve_files(file, &project.shader_roots)?;
+                let tex = preset
+                    .textures
+                    .iter()
+                    .map(|(k, v)| (k.clone(), preset.texture_path(file, v)))
+                    .collect();
+                (entry, tex)
+            }
+            Source::Shader { file } => (file.clone(), Vec::new()),
+        };
+        let mut defines: Vec<(String, String)> = self
+            .marcher
+            .iter()
+            .map(|m| (format!("MARCH_{}", m.to_ascii_uppercase()), "1".into()))
+            .collect();
+        defines.extend(self.defines.iter().cloned());
+        let opts = AssembleOptions {
+            roots: project.shader_roots.clone(),
+            effects: self.effects.clone(),
+            defines,
+        };
+        let assembled = assemble(&entry, &opts)?;
+        let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
+        if !diags.is_empty() {
+            return Err(BuildError::Annotations(diags));
+        }
+        if let Some((file, preset)) = self.preset() {
+            preset.check_uniforms(file, &specs)?;
+        }
+        Ok(Assembly {
+            assembled,
+            entry,
+            specs,
+            textures,
+        })
+    }
+
+    /// Set a uniform from text (`--set`, console); checked against the specs.
+    pub fn set_value(
+        &mut self,
+        specs: &[UniformSpec],
+        name: &str,
+        text: &str,
+    ) -> Result<(), String> {
+        let spec = specs.iter().find(|s| s.name == name).ok_or_else(|| {
+            format!(
+                "no annotated uniform `{name}`; known: {}",
+                specs
+                    .iter()
+                    .map(|s| s.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        })?;
+        let v = UniformValue::parse_as(spec.ty, text).map_err(|e| format!("{name}: {e}"))?;
+        self.values.insert(name.to_string(), v);
+        Ok(())
+    }
+}
+
+/// Values in force: each spec's default, overridden where `values` holds a fitting value.
+pub fn resolve_values(
+    specs: &[UniformSpec],
+    values: &BTreeMap<String, UniformValue>,
+) -> Vec<(String, UniformType, UniformValue)> {
+    specs
+        .iter()
+        .map(|s| {
+            let v = values
+                .get(&s.name)
+                .filter(|v| v.fits(s.ty))
+                .cloned()
+                .unwrap_or_else(|| s.default.clone());
+            (s.name.clone(), s.ty, v)
+        })
+        .collect()
+}

@@ -1,0 +1,359 @@
+//! `#include` resolution, effect defines, `#line` directives and Shadertoy wrapping.
+//!
+//! Includes resolve relative to the including file, then each shader root, and are included
+//! once. The include stack is checked before the once-set, so a cycle is an error naming the
+//! chain rather than a silent skip. Every resolved file must lie inside a shader root.
+
+use std::collections::BTreeSet;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use super::source_map::{Loc, SourceMap};
+
+/// What to assemble with.
+#[derive(Clone, Debug, Default)]
+pub struct AssembleOptions {
+    /// Shader roots: include search path and the boundary no include may leave.
+    pub roots: Vec<PathBuf>,
+    /// Effects to compile in; each becomes `#define FX_<NAME>` (upper-case).
+    pub effects: Vec<String>,
+    /// Extra `#define NAME VALUE` lines (marcher variants, debug views).
+    pub defines: Vec<(String, String)>,
+}
+
+/// One fragment program, ready for the driver.
+#[derive(Clone, Debug)]
+pub struct Assembled {
+    /// The full source, `#version` first.
+    pub source: String,
+    /// Output line / source string → original file and line.
+    pub source_map: SourceMap,
+    /// Every file read (canonical paths): what the watcher filters on.
+    pub deps: BTreeSet<PathBuf>,
+    /// The entry defined `mainImage` and no `main`, and was wrapped.
+    pub shadertoy: bool,
+}
+
+/// Why a set of files could not be assembled.
+#[derive(Debug, thiserror::Error)]
+pub enum AssembleError {
+    /// A file could not be read.
+    #[error("{}: error: cannot read: {source}; check the path", file.display())]
+    Io {
+        /// The file.
+        file: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// An include names a file that exists nowhere on the search path.
+    #[error("{}:{line}: error: include \"{name}\" not found (searched next to the file and in: {searched}); fix the name or add a shader root with --shaders", file.display())]
+    MissingInclude {
+        /// Including file.
+        file: PathBuf,
+        /// Line of the directive.
+        line: u32,
+        /// The name as written.
+        name: String,
+        /// Roots searched, joined.
+        searched: String,
+    },
+    /// Files include each other in a loop.
+    #[error("{}:{line}: error: include cycle: {chain}; remove one of these includes", file.display())]
+    Cycle {
+        /// Including file.
+        file: PathBuf,
+        /// Line of the directive that closes the loop.
+        line: u32,
+        /// The chain, `a.glsl -> b.glsl -> a.glsl`.
+        chain: String,
+    },
+    /// An include resolves to a file outside every shader root.
+    #[error("{}:{line}: error: include \"{name}\" resolves to {} outside the shader roots; move the file into a root or add its folder with --shaders", file.display(), resolved.display())]
+    OutsideRoots {
+        /// Including file.
+        file: PathBuf,
+        /// Line of the directive.
+        line: u32,
+        /// The name as written.
+        name: String,
+        /// Where it resolved.
+        resolved: PathBuf,
+    },
+    /// An `#include` line that is not `#include "name"`.
+    #[error("{}:{line}: error: malformed include `{text}`; write #include \"file.glsl\"", file.display())]
+    Malformed {
+        /// Including file.
+        file: PathBuf,
+        /// Line of the directive.
+        line: u32,
+        /// The directive as written.
+        text: String,
+    },
+}
+
+impl AssembleError {
+    /// The file and line the error points at.
+    pub fn location(&self) -> (&Path, u32) {
+        match self {
+            Self::Io { file, .. } => (file, 0),
+            Self::MissingInclude { file, line, .. }
+            | Self::Cycle { file, line, .. }
+            | Self::OutsideRoots { file, line, .. }
+            | Self::Malformed { file, line, .. } => (file, *line),
+        }
+    }
+}
+
+const SHADERTOY_PREAMBLE: &str = "uniform vec3 iResolution;
+uniform float iTime;
+uniform float iTimeDelta;
+uniform int iFrame;
+uniform vec4 iMouse;
+uniform vec2 uTileOffset;
+out vec4 marchlab_FragColor;";
+
+const SHADERTOY_MAIN: &str = "void main() {
+    vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
+    mainImage(color, gl_FragCoord.xy + uTileOffset);
+    marchlab_FragColor = vec4(color.rgb, 1.0);
+}";
+
+struct Walker {
+    roots: Vec<PathBuf>,
+    body: String,
+    map: SourceMap,
+    stack: Vec<PathBuf>,
+    done: BTreeSet<PathBuf>,
+    version: Option<String>,
+}
+
+/// Assemble `entry` and everything it includes into one fragment program.
+pub fn assemble(entry: &Path, opts: &AssembleOptions) -> Result<Assembled, AssembleError> {
+    let entry = canonical(entry)?;
+    let mut roots: Vec<PathBuf> = opts
+        .roots
+        .iter()
+        .filter_map(|r| r.canonicalize().ok())
+        .collect();
+    if let Some(dir) = entry.parent() {
+        if !roots.iter().any(|r| entry.starts_with(r)) {
+            roots.push(dir.to_path_buf());
+        }
+    }
+    let mut w = Walker {
+        roots,
+        body: String::new(),
+        map: SourceMap::new(),
+        stack: Vec::new(),
+        done: BTreeSet::new(),
+        version: None,
+    };
+    w.walk(&entry)?;
+    let shadertoy = defines_fn(&w.body, "mainImage") && !defines_fn(&w.body, "main");
+
+    let mut header = String::new();
+    let version = w
+        .version
+        .clone()
+        .unwrap_or_else(|| "#version 330 core".into());
+    header.push_str(&version);
+    header.push('\n');
+    for fx in &opts.effects {
+        let _ = writeln!(header, "#define FX_{}", fx.to_ascii_uppercase());
+    }
+    for (name, value) in &opts.defines {
+        let _ = writeln!(header, "#define {name} {value}");
+    }
+    if shadertoy {
+        header.push_str(SHADERTOY_PREAMBLE);
+        header.push('\n');
+    }
+    let header_lines = header.lines().count() as u32;
+    let mut lines: Vec<Loc> = (1..=header_lines)
+        .map(|line| Loc { file: 0, line })
+        .collect();
+    lines.extend(w.map.lines.drain(..));
+    let mut source = header;
+    source.push_str(&w.body);
+    if shadertoy {
+        let start = lines.len() as u32 + 2;
+        let _ = writeln!(source, "#line {start} 0");
+        lines.push(Loc {
+            file: 0,
+            line: start - 1,
+        });
+        for (i, l) in SHADERTOY_MAIN.lines().enumerate() {
+            source.push_str(l);
+            source.push('\n');
+            lines.push(Loc {
+                file: 0,
+                line: start + i as u32,
+            });
+        }
+    }
+    w.map.lines = lines;
+    Ok(Assembled {
+        source,
+        source_map: w.map,
+        deps: w.done,
+        shadertoy,
+    })
+}
+
+impl Walker {
+    fn walk(&mut self, file: &Path) -> Result<(), AssembleError> {
+        let text = std::fs::read_to_string(file).map_err(|source| AssembleError::Io {
+            file: file.to_path_buf(),
+            source,
+        })?;
+        self.stack.push(file.to_path_buf());
+        self.done.insert(file.to_path_buf());
+        let idx = self.map.file_index(file);
+        self.directive_line(1, idx);
+        for (i, raw) in text.lines().enumerate() {
+            let line = i as u32 + 1;
+            let trimmed = raw.trim_start();
+            if let Some(rest) = trimmed.strip_prefix("#include") {
+                let name = parse_include(rest).ok_or_else(|| AssembleError::Malformed {
+                    file: file.to_path_buf(),
+                    line,
+                    text: raw.trim().to_string(),
+                })?;
+                let target = self.resolve(file, line, &name)?;
+                if self.stack.contains(&target) {
+                    let mut chain: Vec<String> = self
+                        .stack
+                        .iter()
+                        .skip_while(|f| **f != target)
+                        .map(|f| short(f))
+                        .collect();
+                    chain.push(short(&target));
+                    return Err(AssembleError::Cycle {
+                        file: file.to_path_buf(),
+                        line,
+                        chain: chain.join(" -> "),
+                    });
+                }
+                if self.done.contains(&target) {
+                    self.push_line("", idx, line);
+                    continue;
+                }
+                self.walk(&target)?;
+                self.directive_line(line + 1, idx);
+            } else if trimmed.starts_with("#version") {
+                if self.stack.len() == 1 && self.version.is_none() {
+                    self.version = Some(trimmed.trim_end().to_string());
+                }
+                self.push_line("", idx, line);
+            } else {
+                self.push_line(raw, idx, line);
+            }
+        }
+        self.stack.pop();
+        Ok(())
+    }
+
+    fn push_line(&mut self, text: &str, file: u32, line: u32) {
+        self.body.push_str(text);
+        self.body.push('\n');
+        self.map.lines.push(Loc { file, line });
+    }
+
+    /// `#line N S`: the next line is line N of string S (GLSL 4.20 / C semantics; see
+    /// diagnostics for how drivers count it). The directive line itself maps to the line
+    /// before.
+    fn directive_line(&mut self, next_line: u32, file: u32) {
+        let _ = writeln!(self.body, "#line {next_line} {file}");
+        self.map.lines.push(Loc {
+            file,
+            line: next_line.saturating_sub(1),
+        });
+    }
+
+    fn resolve(&self, from: &Path, line: u32, name: &str) -> Result<PathBuf, AssembleError> {
+        let here = from.parent().map(|d| d.join(name));
+        let candidates = here
+            .into_iter()
+            .chain(self.roots.iter().map(|r| r.join(name)));
+        for cand in candidates {
+            if let Ok(real) = cand.canonicalize() {
+                if !real.is_file() {
+                    continue;
+                }
+                if !self.roots.iter().any(|r| real.starts_with(r)) {
+                    return Err(AssembleError::OutsideRoots {
+                        file: from.to_path_buf(),
+                        line,
+                        name: name.to_string(),
+                        resolved: real,
+                    });
+                }
+                return Ok(real);
+            }
+        }
+        Err(AssembleError::MissingInclude {
+            file: from.to_path_buf(),
+            line,
+            name: name.to_string(),
+            searched: self
+                .roots
+                .iter()
+                .map(|r| r.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+        })
+    }
+}
+
+fn canonical(p: &Path) -> Result<PathBuf, AssembleError> {
+    p.canonicalize().map_err(|source| AssembleError::Io {
+        file: p.to_path_buf(),
+        source,
+    })
+}
+
+fn short(p: &Path) -> String {
+    p.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| p.display().to_string())
+}
+
+/// `  "name.glsl"  // comment` → `name.glsl`.
+fn parse_include(rest: &str) -> Option<String> {
+    let rest = rest.trim_start();
+    let rest = rest.strip_prefix('"')?;
+    let end = rest.find('"')?;
+    let name = &rest[..end];
+    let tail = rest[end + 1..].trim();
+    if name.is_empty() || !(tail.is_empty() || tail.starts_with("//")) {
+        return None;
+    }
+    Some(name.to_string())
+}
+
+/// Whether `src` defines a function `void NAME(` (comments stripped, roughly).
+pub fn defines_fn(src: &str, name: &str) -> bool {
+    let code = super::uniforms::strip_comments(src);
+    let mut rest = code.as_str();
+    while let Some(pos) = rest.find("void") {
+        let after = rest[pos + 4..].trim_start();
+        let boundary = pos == 0 || !is_ident(rest.as_bytes()[pos - 1]);
+        if boundary {
+            if let Some(tail) = after.strip_prefix(name) {
+                if tail.trim_start().starts_with('(') {
+                    return true;
+                }
+            }
+        }
+        rest = &rest[pos + 4..];
+    }
+    false
+}
+
+fn is_ident(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || b == b'_'
+}
+
+#[cfg(test)]
+#[path = "assemble_tests.rs"]
+mod tests;

@@ -1,0 +1,14 @@
+//! GL-free shader front end: assembling modular GLSL files into one program,
+//! parsing slider annotations and mapping driver logs back to file:line.
+//!
+//! Nothing here touches OpenGL, so all of it is unit-tested on strings and temp dirs.
+
+pub mod assemble;
+pub mod diagnostics;
+pub mod source_map;
+pub mod uniforms;
+
+pub use assemble::{assemble, AssembleError, AssembleOptions, Assembled};
+pub use diagnostics::{Diagnostic, Severity};
+pub use source_map::SourceMap;
+pub use uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue, Widget};
