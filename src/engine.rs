@@ -126,6 +126,7 @@ impl Engine {
         tile_offset: [u32; 2],
     ) -> bool {
         let values = self.values(config);
+        let camera = config.render_camera();
         let Some(loaded) = self.loaded.as_mut() else {
             return false;
         };
@@ -136,7 +137,7 @@ impl Engine {
             time_delta: clock.delta,
             frame: clock.frame,
             mouse: clock.mouse,
-            camera: &config.camera,
+            camera: &camera,
             uniforms: &values,
             textures: &loaded.textures,
         };

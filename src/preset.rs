@@ -77,6 +77,13 @@ pub struct Preset {
     /// Marcher features compiled in.
     #[serde(default)]
     pub marcher: Vec<String>,
+    /// Debug view the preset opens in (`color` when absent); see [`crate::scene::VIEWS`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub view: Option<String>,
+    /// Period of a scene repeated infinitely in all directions: the host re-centres the
+    /// camera by whole periods (in f64) so far-away cameras keep float32 precision.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub period: Option<f64>,
     /// Opening camera.
     #[serde(default)]
     pub camera: CameraSpec,
@@ -141,11 +148,22 @@ impl Preset {
     pub fn parse(text: &str, file: &Path) -> Result<Self, PresetError> {
         let preset: Preset = toml::from_str(text).map_err(|e| {
             let (line, column) = e.span().map(|s| line_col(text, s.start)).unwrap_or((1, 1));
+            let mut message = e.message().trim().to_string();
+            if let Some(key) = text
+                .lines()
+                .nth(line - 1)
+                .and_then(|l| l.split_once('='))
+                .map(|(k, _)| k.trim())
+            {
+                if !message.contains(key) {
+                    message = format!("key `{key}`: {message}");
+                }
+            }
             PresetError::Syntax {
                 file: file.to_path_buf(),
                 line,
                 column,
-                message: e.message().trim().to_string(),
+                message,
             }
         })?;
         let invalid = |key: &str, message: String| PresetError::Invalid {
@@ -172,6 +190,23 @@ impl Preset {
                     ),
                 ));
             }
+        }
+        if let Some(v) = &preset.view {
+            if !crate::scene::VIEWS.contains(&v.as_str()) {
+                return Err(invalid(
+                    "view",
+                    format!(
+                        "unknown view `{v}`; known: {}",
+                        crate::scene::VIEWS.join(", ")
+                    ),
+                ));
+            }
+        }
+        if preset.period.is_some_and(|p| !(p > 0.0 && p.is_finite())) {
+            return Err(invalid(
+                "period",
+                "must be a positive number of world units".into(),
+            ));
         }
         if !(1.0..=179.0).contains(&preset.camera.fov) {
             return Err(invalid(

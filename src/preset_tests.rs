@@ -43,42 +43,54 @@ fn good_preset_parses() {
 
 #[test]
 fn each_error_names_file_line_and_key() {
-    let cases: &[(&str, &str, &str)] = &[
+    let cases: &[(&str, &str, &str, &str)] = &[
         (
-            r#"title = "T""#,
+            "unknown key",
+            "title = \"T\"",
             "title = \"T\"\nbogus = 1",
             "unknown field `bogus`",
         ),
         (
-            "effects",
+            "unknown effect",
             r#"effects = ["ao", "soft_shadows"]"#,
+            r#"effects = ["ao", "warp"]"#,
             "unknown effect `warp`",
         ),
         (
-            "effects type",
+            "wrong type",
             r#"effects = ["ao", "soft_shadows"]"#,
+            r#"effects = "ao""#,
             "invalid type",
         ),
         (
-            "marcher",
+            "unknown marcher",
             r#"marcher = ["relative_eps"]"#,
+            r#"marcher = ["fast"]"#,
             "unknown marcher feature `fast`",
         ),
-        ("camera", "yaw = 10.0", "unknown field `roll`"),
-        ("fov", "yaw = 10.0", "not a field of view"),
-        ("syntax", "[uniforms]", "expected"),
+        (
+            "camera key",
+            "yaw = 10.0",
+            "yaw = 10.0\nroll = 3.0",
+            "unknown field `roll`",
+        ),
+        (
+            "fov range",
+            "yaw = 10.0",
+            "yaw = 10.0\nfov = 500.0",
+            "not a field of view",
+        ),
+        ("syntax", "[uniforms]", "[uniforms", "expected"),
+        (
+            "uniform type",
+            "uMaxSteps = 128",
+            "uMaxSteps = \"many\"",
+            "uMaxSteps",
+        ),
     ];
-    for (what, find, want) in cases {
-        let replace = match *what {
-            "effects" => r#"effects = ["ao", "warp"]"#.to_string(),
-            "effects type" => r#"effects = "ao""#.to_string(),
-            "marcher" => r#"marcher = ["fast"]"#.to_string(),
-            "camera" => "yaw = 10.0\nroll = 3.0".to_string(),
-            "fov" => "yaw = 10.0\nfov = 500.0".to_string(),
-            "syntax" => "[uniforms\n".to_string(),
-            _ => find.replace("\nbogus = 1", "").to_string() + "\nbogus = 1",
-        };
-        let text = GOOD.replacen(find, &replace, 1);
+    for (what, find, replace, want) in cases {
+        let text = GOOD.replacen(find, replace, 1);
+        assert_ne!(text, GOOD, "{what}: pattern not found");
         let err = Preset::parse(&text, Path::new("presets/x.toml")).expect_err(what);
         let msg = err.to_string();
         assert!(msg.starts_with("presets/x.toml:"), "{what}: {msg}");

@@ -10,6 +10,9 @@ use crate::shader::diagnostics::Diagnostic;
 use crate::shader::uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue};
 use crate::shader::{assemble, AssembleError, AssembleOptions, Assembled};
 
+/// Debug views (`--view`, preset `view`), in `VIEW_MODE` order.
+pub const VIEWS: &[&str] = &["color", "steps", "evals", "distance", "normals", "nan"];
+
 /// Where shaders and presets are found.
 #[derive(Clone, Debug)]
 pub struct Project {
@@ -133,6 +136,10 @@ pub struct SceneConfig {
     pub camera: Camera,
     /// Scene time.
     pub time: f64,
+    /// Debug view, one of [`VIEWS`].
+    pub view: String,
+    /// Repetition period for host-side camera re-centring (see [`Preset::period`]).
+    pub period: Option<f64>,
 }
 
 /// An assembled scene, ready to compile.
@@ -159,6 +166,8 @@ impl SceneConfig {
             values: preset.uniforms.clone(),
             camera: Camera::from(&preset.camera),
             time: preset.time,
+            view: preset.view.clone().unwrap_or_else(|| "color".into()),
+            period: preset.period,
             source: Source::Preset {
                 file: file.to_path_buf(),
                 preset: Box::new(preset),
@@ -178,7 +187,19 @@ impl SceneConfig {
             values: BTreeMap::new(),
             camera: Camera::from(&crate::preset::CameraSpec::default()),
             time: 0.0,
+            view: "color".into(),
+            period: None,
         }
+    }
+
+    /// The camera as sent to the GPU: re-centred by whole periods in f64 when the scene
+    /// repeats, so float32 sees a camera near the origin however far it flew.
+    pub fn render_camera(&self) -> Camera {
+        let mut cam = self.camera;
+        if let Some(p) = self.period {
+            cam.position -= (cam.position / p).round() * p;
+        }
+        cam
     }
 
     /// The preset, when the source is one.
@@ -208,6 +229,17 @@ impl SceneConfig {
             .iter()
             .map(|m| (format!("MARCH_{}", m.to_ascii_uppercase()), "1".into()))
             .collect();
+        match VIEWS.iter().position(|v| *v == self.view) {
+            Some(0) => {}
+            Some(i) => defines.push(("VIEW_MODE".into(), i.to_string())),
+            None => {
+                return Err(BuildError::Other(format!(
+                    "unknown view `{}`; known: {}",
+                    self.view,
+                    VIEWS.join(", ")
+                )))
+            }
+        }
         defines.extend(self.defines.iter().cloned());
         let opts = AssembleOptions {
             roots: project.shader_roots.clone(),

@@ -1,7 +1,6 @@
 // fractal.glsl — the Menger sponge (thesis 4.5, after Inigo Quilez): a unit box minus an
 // infinite cross, repeated for each sub-cube with mod. Exact enough to march (a bound).
 
-uniform int uMengerIterations = 4; // @slider(0, 8)
 
 float sdMenger(vec3 p, int iterations) {
     float d = sdBox(p, vec3(1.0));

@@ -20,28 +20,6 @@ uniform float uAoStep = 0.08;       // @slider(0.005, 1, log)
 uniform float uAoIntensity = 1.0;   // @slider(0, 4)
 #endif
 
-// What a pixel shows; scenes may change it per pixel (split-screen figures).
-struct ShadeOptions {
-    bool ambient;
-    bool diffuse;
-    bool specular;
-    bool ao;
-    int shadows;   // 0 none, 1 hard, 2 soft
-};
-
-ShadeOptions defaultOptions() {
-    ShadeOptions o = ShadeOptions(true, true, true, false, 0);
-#ifdef FX_AO
-    o.ao = true;
-#endif
-#if defined(FX_SOFT_SHADOWS)
-    o.shadows = 2;
-#elif defined(FX_SHADOWS)
-    o.shadows = 1;
-#endif
-    return o;
-}
-
 float normalEps(float t) {
     return uNormalEps * max(1.0, t);
 }

@@ -21,3 +21,25 @@ Light dirLight(vec3 dir, vec3 color, float intensity) {
 Light spotLight(vec3 pos, vec3 dir, vec3 color, float intensity, float innerDeg, float outerDeg) {
     return Light(2, pos, normalize(dir), color, intensity, cos(radians(innerDeg)), cos(radians(outerDeg)));
 }
+
+// What a pixel shows; scenes may change it per pixel (split-screen figures).
+struct ShadeOptions {
+    bool ambient;
+    bool diffuse;
+    bool specular;
+    bool ao;
+    int shadows;   // 0 none, 1 hard, 2 soft
+};
+
+ShadeOptions defaultOptions() {
+    ShadeOptions o = ShadeOptions(true, true, true, false, 0);
+#ifdef FX_AO
+    o.ao = true;
+#endif
+#if defined(FX_SOFT_SHADOWS)
+    o.shadows = 2;
+#elif defined(FX_SHADOWS)
+    o.shadows = 1;
+#endif
+    return o;
+}

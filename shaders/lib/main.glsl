@@ -6,7 +6,8 @@
 // and may define SCENE_PLANE_Y + Material scenePlaneMaterial(vec3 p) (ground plane),
 // SCENE_BOUND (vec4 bounding sphere), SCENE_BACKGROUND + vec3 sceneBackground(vec3 rd),
 // SCENE_TEXTURES + vec3 sceneTexture(int id, vec3 p, vec3 n, vec3 base),
-// SCENE_OPTIONS + void sceneOptions(vec2 uv, inout ShadeOptions o).
+// SCENE_OPTIONS + void sceneOptions(vec2 uv, inout ShadeOptions o), and SCENE_GRID (vec2:
+// the view repeated in cols x rows cells; sceneOptions then gets each cell's centre).
 
 #ifndef VIEW_MODE
 #define VIEW_MODE 0   // 0 color, 1 steps, 2 evals, 3 distance, 4 normals, 5 nan
@@ -160,12 +161,23 @@ vec3 heat(float x) {
 
 void main() {
     vec2 fragCoord = gl_FragCoord.xy + uTileOffset;
-    vec2 uv = (2.0 * fragCoord - iResolution.xy) / iResolution.y;
+    vec2 res = iResolution.xy;
+    vec2 fc = fragCoord;
+    vec2 optionsUv = fragCoord / iResolution.xy;
+#ifdef SCENE_GRID
+    // Side-by-side figures: the whole view repeated in a grid of cells, options per cell.
+    vec2 cellSize = iResolution.xy / SCENE_GRID;
+    vec2 cellIndex = min(floor(fc / cellSize), SCENE_GRID - 1.0);
+    fc -= cellIndex * cellSize;
+    res = cellSize;
+    optionsUv = (cellIndex + 0.5) / SCENE_GRID;
+#endif
+    vec2 uv = (2.0 * fc - res) / res.y;
     vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
     vec3 ro = uCamPos;
     ShadeOptions o = defaultOptions();
 #ifdef SCENE_OPTIONS
-    sceneOptions(fragCoord / iResolution.xy, o);
+    sceneOptions(optionsUv, o);
 #endif
     March first;
     vec3 n;

@@ -58,6 +58,9 @@ impl Program {
                 Ok(fs) => fs,
                 Err(log) => {
                     gl.delete_shader(vs);
+                    if std::env::var_os("MARCHLAB_DRIVER_LOG").is_some() {
+                        eprintln!("driver log:\n{log}");
+                    }
                     let mut diagnostics = parse_log(&log, &assembled.source_map, entry);
                     if diagnostics.is_empty() {
                         diagnostics = fail(log).diagnostics;
@@ -98,11 +101,11 @@ impl Program {
     /// Cached uniform location (None when the driver optimised it out).
     pub fn location(&mut self, gl: &glow::Context, name: &str) -> Option<glow::UniformLocation> {
         if let Some(l) = self.locations.get(name) {
-            return l.clone();
+            return *l;
         }
         // SAFETY: program belongs to the current context.
         let l = unsafe { gl.get_uniform_location(self.raw, name) };
-        self.locations.insert(name.to_string(), l.clone());
+        self.locations.insert(name.to_string(), l);
         l
     }
 

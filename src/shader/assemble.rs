@@ -8,7 +8,7 @@ use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use super::source_map::{Loc, SourceMap};
+use super::source_map::{Loc, SourceMap, LINE_STRIDE};
 
 /// What to assemble with.
 #[derive(Clone, Debug, Default)]
@@ -172,7 +172,7 @@ pub fn assemble(entry: &Path, opts: &AssembleOptions) -> Result<Assembled, Assem
     let mut lines: Vec<Loc> = (1..=header_lines)
         .map(|line| Loc { file: 0, line })
         .collect();
-    lines.extend(w.map.lines.drain(..));
+    lines.append(&mut w.map.lines);
     let mut source = header;
     source.push_str(&w.body);
     if shadertoy {
@@ -259,11 +259,11 @@ impl Walker {
         self.map.lines.push(Loc { file, line });
     }
 
-    /// `#line N S`: the next line is line N of string S (GLSL 4.20 / C semantics; see
-    /// diagnostics for how drivers count it). The directive line itself maps to the line
-    /// before.
+    /// `#line S*LINE_STRIDE+N S`: the next line is line N of file S. The file is encoded in
+    /// the line number too, because Mesa reports some errors with source string 0.
+    /// The directive line itself maps to the line before.
     fn directive_line(&mut self, next_line: u32, file: u32) {
-        let _ = writeln!(self.body, "#line {next_line} {file}");
+        let _ = writeln!(self.body, "#line {} {file}", file * LINE_STRIDE + next_line);
         self.map.lines.push(Loc {
             file,
             line: next_line.saturating_sub(1),

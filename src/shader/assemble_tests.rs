@@ -67,9 +67,12 @@ fn source_map_points_at_original_lines() {
         .iter()
         .position(|f| f.ends_with("b.glsl"))
         .expect("b");
-    assert_eq!(lines[y1 - 1], format!("#line 1 {b_idx}"));
+    assert_eq!(
+        lines[y1 - 1],
+        format!("#line {} {b_idx}", b_idx * 100_000 + 1)
+    );
     let x3 = lines.iter().position(|l| *l == "x3").expect("x3");
-    assert_eq!(lines[x3 - 1], "#line 3 1");
+    assert_eq!(lines[x3 - 1], "#line 100003 1");
 }
 
 #[test]

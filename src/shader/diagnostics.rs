@@ -5,7 +5,8 @@
 //! - NVIDIA: `0(13) : error C1008: message`
 //! - AMD / Intel / glslang: `ERROR: 0:13: message`
 //!
-//! The assembler's `#line N S` makes S the file index and N the line of the next line.
+//! The assembler's `#line S*STRIDE+N S` makes S the file index and N the line of the next
+//! line; the file is read from the line number first (Mesa loses S for some errors).
 //! [`LINE_BIAS`] is what a driver adds on top; it is calibrated on llvmpipe by
 //! `tests/diagnostics_gl.rs` (an error three includes deep at a known line).
 
@@ -101,10 +102,10 @@ pub fn parse_log(log: &str, map: &SourceMap, fallback: &Path) -> Vec<Diagnostic>
             ))
         } else if let Some(c) = p.nvidia.captures(line) {
             Some((num(&c[1]), num(&c[2]), None, sev(&c[3]), c[4].to_string()))
-        } else if let Some(c) = p.khronos.captures(line) {
-            Some((num(&c[2]), num(&c[3]), None, sev(&c[1]), c[4].to_string()))
         } else {
-            None
+            p.khronos
+                .captures(line)
+                .map(|c| (num(&c[2]), num(&c[3]), None, sev(&c[1]), c[4].to_string()))
         };
         match parsed {
             Some((string, line_no, column, severity, message)) => {
@@ -137,6 +138,12 @@ pub fn parse_log(log: &str, map: &SourceMap, fallback: &Path) -> Vec<Diagnostic>
 /// (source string, reported line) → (original file, line).
 pub fn map_location(map: &SourceMap, string: u32, reported: u32) -> (PathBuf, u32) {
     let line = (i64::from(reported) - LINE_BIAS).max(0) as u32;
+    let stride = super::source_map::LINE_STRIDE;
+    if line >= stride {
+        if let Some(f) = map.string_file(line / stride) {
+            return (f.to_path_buf(), line % stride);
+        }
+    }
     match map.string_file(string) {
         Some(f) if string != 0 => (f.to_path_buf(), line),
         // String 0 is generated code: its line numbers are output lines.
@@ -183,7 +190,7 @@ mod tests {
         let cases = [
             // Mesa llvmpipe 22.3
             (
-                "0:13(2): error: `foo' undeclared",
+                "1:100013(2): error: `foo' undeclared",
                 "/s/scene.glsl",
                 13,
                 Some(2),
@@ -197,6 +204,15 @@ mod tests {
                 Some(10),
                 Severity::Warning,
                 "`x' used uninitialized",
+            ),
+            // Mesa reporting string 0 for an undeclared identifier: the line still says file 2.
+            (
+                "0:200003(9): error: `undefinedThing' undeclared",
+                "/s/lib/sdf.glsl",
+                3,
+                Some(9),
+                Severity::Error,
+                "`undefinedThing' undeclared",
             ),
             // NVIDIA
             (
@@ -252,7 +268,7 @@ mod tests {
 
     #[test]
     fn summaries_skip_and_link_errors_keep_fallback() {
-        let log = "ERROR: 1:2: 'x' : bad\nERROR: 1 compilation errors.  No code generated.\nerror: fragment shader does not write to an output\n";
+        let log = "ERROR: 1:100002: 'x' : bad\nERROR: 1 compilation errors.  No code generated.\nerror: fragment shader does not write to an output\n";
         let d = parse_log(log, &map(), Path::new("/s/scene.glsl"));
         assert_eq!(d.len(), 2);
         assert_eq!(d[1].line, 0);

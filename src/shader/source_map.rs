@@ -1,11 +1,15 @@
 //! Where each line of an assembled shader came from.
 //!
-//! The assembler emits numeric `#line LINE STRING` directives, where STRING is the index of the
-//! file in [`SourceMap::files`] (index 0 is the assembler's own generated code). Drivers report
+//! The assembler emits numeric `#line S*LINE_STRIDE+LINE S` directives, where S is the index
+//! of the file in [`SourceMap::files`] (index 0 is the assembler's own generated code). Drivers report
 //! errors as (string, line); we also keep a per-output-line table for drivers that ignore
 //! `#line` and report plain output line numbers.
 
 use std::path::{Path, PathBuf};
+
+/// `#line` numbers are `file * LINE_STRIDE + line`, so a driver that loses the source-string
+/// number (Mesa does for undeclared identifiers) still tells us the file.
+pub const LINE_STRIDE: u32 = 100_000;
 
 /// Name used for lines the assembler generated itself (version, defines, wrappers).
 pub const GENERATED: &str = "<marchlab generated>";

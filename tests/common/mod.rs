@@ -1,0 +1,71 @@
+//! Shared helpers for the GL integration tests: a real headless context, the shipped
+//! project, small renders.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use marchlab::engine::Engine;
+use marchlab::gpu::{HeadlessContext, Readback};
+use marchlab::scene::{Project, SceneConfig};
+
+/// Test image size: small, llvmpipe is slow.
+pub const W: u32 = 160;
+/// Test image height.
+pub const H: u32 = 120;
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+pub fn project() -> Project {
+    Project {
+        shader_roots: vec![root().join("shaders").canonicalize().expect("shaders dir")],
+        presets_dir: root().join("presets"),
+    }
+}
+
+pub fn engine() -> (HeadlessContext, Engine) {
+    let ctx = HeadlessContext::new().expect("headless GL context (Mesa EGL)");
+    let engine = Engine::new(ctx.gl.clone()).expect("engine");
+    (ctx, engine)
+}
+
+pub fn render(engine: &mut Engine, config: &SceneConfig, w: u32, h: u32) -> Readback {
+    engine
+        .load(&project(), config)
+        .unwrap_or_else(|e| panic!("build failed:\n{e}"));
+    engine
+        .render(config, w, h, (1, 1))
+        .unwrap_or_else(|e| panic!("render failed: {e}"))
+}
+
+pub fn preset(name: &str) -> SceneConfig {
+    SceneConfig::from_preset(&root().join("presets").join(format!("{name}.toml")))
+        .expect("preset loads")
+}
+
+pub fn preset_names() -> Vec<String> {
+    project()
+        .preset_files()
+        .into_iter()
+        .map(|(n, _)| n)
+        .collect()
+}
+
+/// Standard deviation of the luminance: 0 for a constant image.
+pub fn luminance_spread(rb: &Readback) -> f64 {
+    let lum: Vec<f64> = rb
+        .color
+        .chunks_exact(4)
+        .map(|p| 0.299 * f64::from(p[0]) + 0.587 * f64::from(p[1]) + 0.114 * f64::from(p[2]))
+        .collect();
+    let mean = lum.iter().sum::<f64>() / lum.len() as f64;
+    (lum.iter().map(|l| (l - mean).powi(2)).sum::<f64>() / lum.len() as f64).sqrt()
+}
+
+pub fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::create_dir_all(p.parent().expect("parent")).expect("mkdir");
+    std::fs::write(&p, text).expect("write");
+    p
+}
