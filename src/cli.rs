@@ -39,6 +39,12 @@ pub enum Command {
     },
     /// List presets: name, title, thesis figure.
     Presets,
+    /// Compare every preset with its golden image (tests/golden), or rewrite them.
+    Golden {
+        /// Rewrite the references from the current renders.
+        #[arg(long)]
+        update: bool,
+    },
 }
 
 /// Which scene to load.

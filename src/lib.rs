@@ -7,7 +7,9 @@
 pub mod camera;
 pub mod capture;
 pub mod engine;
+pub mod golden;
 pub mod gpu;
+pub mod image_diff;
 pub mod preset;
 pub mod scene;
 pub mod shader;

@@ -1,6 +1,7 @@
 //! The CLI's commands: thin edges over the library, errors with context here.
 
 mod check;
+mod golden;
 mod render;
 
 use std::process::ExitCode;
@@ -42,6 +43,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             print!("{}", asm.assembled.source);
             Ok(ExitCode::SUCCESS)
         }
+        Some(Command::Golden { update }) => golden::run(&project, update),
         Some(Command::Presets) => {
             for (name, file) in project.preset_files() {
                 match marchlab::preset::Preset::load(&file) {
