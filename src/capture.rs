@@ -55,3 +55,95 @@ pub fn read_png_text(path: &Path) -> anyhow::Result<Vec<(String, String)>> {
     }
     Ok(out)
 }
+
+/// Everything a render depended on, stored in its PNG (`marchlab:params`, JSON) so
+/// `render --from-png` can reproduce it.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RenderParams {
+    /// Preset file, when rendered from one.
+    pub preset: Option<std::path::PathBuf>,
+    /// Shader file, when rendered from one.
+    pub shader: Option<std::path::PathBuf>,
+    /// Camera.
+    pub camera: crate::preset::CameraSpec,
+    /// Scene time.
+    pub time: f64,
+    /// Every uniform value in force.
+    pub uniforms: std::collections::BTreeMap<String, crate::shader::UniformValue>,
+    /// Effects compiled in.
+    pub effects: Vec<String>,
+    /// Marcher features compiled in.
+    pub marcher: Vec<String>,
+    /// Debug view.
+    pub view: String,
+    /// Image size.
+    pub size: (u32, u32),
+    /// GL vendor / renderer / version it was made with.
+    pub renderer: String,
+}
+
+/// Key of the JSON chunk.
+pub const PARAMS_KEY: &str = "marchlab:params";
+
+impl RenderParams {
+    /// Capture `config` as rendered with `values` on `renderer`.
+    pub fn from_config(config: &crate::scene::SceneConfig, values: &[(String, crate::shader::UniformType, crate::shader::UniformValue)], size: (u32, u32), renderer: String) -> Self {
+        let (preset, shader) = match &config.source {
+            crate::scene::Source::Preset { file, .. } => (Some(file.canonicalize().unwrap_or(file.clone())), None),
+            crate::scene::Source::Shader { file } => (None, Some(file.canonicalize().unwrap_or(file.clone()))),
+        };
+        Self {
+            preset,
+            shader,
+            camera: config.camera.spec(),
+            time: config.time,
+            uniforms: values.iter().map(|(n, _, v)| (n.clone(), v.clone())).collect(),
+            effects: config.effects.clone(),
+            marcher: config.marcher.clone(),
+            view: config.view.clone(),
+            size,
+            renderer,
+        }
+    }
+
+    /// The PNG text chunks: the JSON plus readable per-field entries.
+    pub fn text_chunks(&self) -> Vec<(String, String)> {
+        let mut out = vec![(PARAMS_KEY.to_string(), serde_json::to_string(self).unwrap_or_default())];
+        let src = self.preset.as_ref().or(self.shader.as_ref()).map(|p| p.display().to_string()).unwrap_or_default();
+        out.push(("marchlab:preset".into(), src));
+        out.push(("marchlab:camera".into(), serde_json::to_string(&self.camera).unwrap_or_default()));
+        out.push(("marchlab:time".into(), self.time.to_string()));
+        out.push(("marchlab:uniforms".into(), self.uniforms.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" ")));
+        out.push(("marchlab:effects".into(), self.effects.join(",")));
+        out.push(("marchlab:renderer".into(), self.renderer.clone()));
+        out
+    }
+
+    /// Read back from a PNG written with [`Self::text_chunks`].
+    pub fn from_png(path: &Path) -> anyhow::Result<Self> {
+        use anyhow::Context;
+        let chunks = read_png_text(path)?;
+        let json = chunks
+            .iter()
+            .find(|(k, _)| k == PARAMS_KEY)
+            .map(|(_, v)| v.clone())
+            .with_context(|| format!("{}: no {PARAMS_KEY} text chunk; only PNGs written by marchlab carry their parameters", path.display()))?;
+        serde_json::from_str(&json).with_context(|| format!("{}: {PARAMS_KEY} is not valid", path.display()))
+    }
+
+    /// Rebuild the scene it describes.
+    pub fn to_config(&self) -> anyhow::Result<crate::scene::SceneConfig> {
+        let mut config = match (&self.preset, &self.shader) {
+            (Some(p), _) => crate::scene::SceneConfig::from_preset(p).map_err(|e| anyhow::anyhow!("{e}"))?,
+            (None, Some(s)) => crate::scene::SceneConfig::from_shader(s),
+            (None, None) => anyhow::bail!("the PNG names neither a preset nor a shader"),
+        };
+        config.camera = crate::camera::Camera::from(&self.camera);
+        config.time = self.time;
+        config.values = self.uniforms.clone();
+        config.effects = self.effects.clone();
+        config.marcher = self.marcher.clone();
+        config.view = self.view.clone();
+        Ok(config)
+    }
+}

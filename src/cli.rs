@@ -39,6 +39,12 @@ pub enum Command {
     },
     /// List presets: name, title, thesis figure.
     Presets,
+    /// Frame time, FPS and SDF evaluations per preset and size (the thesis's Tables 2 and 3).
+    Bench(BenchArgs),
+    /// Accuracy against time: sweep uniforms, compare each image with a high-accuracy reference.
+    Sweep(SweepArgs),
+    /// What each effect and each marcher variant costs.
+    Cost(CostArgs),
     /// Compare every preset with its golden image (tests/golden), or rewrite them.
     Golden {
         /// Rewrite the references from the current renders.
@@ -81,12 +87,33 @@ pub struct RenderArgs {
     /// The scene.
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// Output PNG.
+    /// Output PNG; with --frames a pattern like out/frame_%04d.png.
     #[arg(long)]
     pub out: PathBuf,
-    /// Image size WxH.
-    #[arg(long, default_value = "600x400", value_parser = parse_size)]
-    pub size: (u32, u32),
+    /// Image size WxH (default 600x400, or the size stored in --from-png).
+    #[arg(long, value_parser = parse_size)]
+    pub size: Option<(u32, u32)>,
+    /// Debug view: color, steps, evals, distance, normals, nan.
+    #[arg(long)]
+    pub view: Option<String>,
+    /// Render in CxR tiles, each a separate draw (huge images, driver watchdogs).
+    #[arg(long, value_parser = parse_size)]
+    pub tiles: Option<(u32, u32)>,
+    /// Render a sequence of N frames (time advances by 1/--fps).
+    #[arg(long)]
+    pub frames: Option<u32>,
+    /// Frames per second of a sequence.
+    #[arg(long, default_value_t = 30.0)]
+    pub fps: f64,
+    /// Re-render from the parameters stored in a marchlab PNG.
+    #[arg(long, value_name = "FILE")]
+    pub from_png: Option<PathBuf>,
+    /// Override a marcher feature list: comma list of relative_eps, overrelax, bounding, analytic_planes (empty = plain).
+    #[arg(long)]
+    pub marcher: Option<String>,
+    /// Override the effects: comma list.
+    #[arg(long)]
+    pub effects: Option<String>,
 }
 
 /// Parse `WxH`.
@@ -106,4 +133,64 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
         return Err(format!("`{s}`: width and height must be at least 1"));
     }
     Ok((w, h))
+}
+
+/// `marchlab bench`.
+#[derive(Args, Debug, Clone)]
+pub struct BenchArgs {
+    /// Comma list of presets (default: the thesis's fractal, demo1, demo2).
+    #[arg(long, value_delimiter = ',')]
+    pub presets: Vec<String>,
+    /// Comma list of sizes WxH.
+    #[arg(long, value_delimiter = ',', value_parser = parse_size, default_value = "600x400,1680x1050")]
+    pub sizes: Vec<(u32, u32)>,
+    /// Timed frames per row (after 3 warm-up frames).
+    #[arg(long, default_value_t = 30)]
+    pub frames: usize,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "md")]
+    pub format: marchlab::report::Format,
+    /// Write the report to a file instead of stdout.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `marchlab sweep`.
+#[derive(Args, Debug, Clone)]
+pub struct SweepArgs {
+    /// Preset name or path.
+    #[arg(long)]
+    pub preset: String,
+    /// NAME=FROM..TO[:log][:COUNT]; repeatable (each swept on its own).
+    #[arg(long = "param", required = true)]
+    pub params: Vec<marchlab::accuracy::SweepParam>,
+    /// Reference settings NAME=VALUE beyond the built-in most-accurate values; repeatable.
+    #[arg(long = "reference")]
+    pub reference: Vec<String>,
+    /// Image size.
+    #[arg(long, default_value = "320x240", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Timed frames per value.
+    #[arg(long, default_value_t = 5)]
+    pub frames: usize,
+    /// Output folder (default sweep-out/PRESET).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `marchlab cost`.
+#[derive(Args, Debug, Clone)]
+pub struct CostArgs {
+    /// Preset name or path.
+    #[arg(long)]
+    pub preset: String,
+    /// Image size.
+    #[arg(long, default_value = "320x240", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Timed frames per row.
+    #[arg(long, default_value_t = 5)]
+    pub frames: usize,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "md")]
+    pub format: marchlab::report::Format,
 }

@@ -4,12 +4,17 @@
 //! [`gpu::Target`]) → readback / window. The window and every headless command share the
 //! engine; the CLI never re-implements it.
 
+pub mod accuracy;
 pub mod camera;
 pub mod capture;
 pub mod engine;
 pub mod golden;
 pub mod gpu;
 pub mod image_diff;
+pub mod plot;
 pub mod preset;
+pub mod report;
 pub mod scene;
+pub mod measure;
 pub mod shader;
+pub mod stats;

@@ -16,7 +16,7 @@ uniform bool uShadowImproved = true;
 #endif
 #ifdef FX_AO
 uniform int uAoSamples = 5;         // @slider(1, 32)
-uniform float uAoStep = 0.08;       // @slider(0.005, 1, log)
+uniform float uAoRadius = 0.4;      // @slider(0.01, 4, log)
 uniform float uAoIntensity = 1.0;   // @slider(0, 4)
 #endif
 
@@ -88,11 +88,13 @@ float softShadow(vec3 ro, vec3 rd, float mint, float maxt, float k) {
 #endif
 
 #ifdef FX_AO
-// Thesis Výpis 16, normalised by the sample count and clamped to [0, 1].
+// Thesis Výpis 16, normalised by the sample count and clamped to [0, 1]. The samples split
+// a fixed radius (step = uAoRadius / uAoSamples), so more samples converge instead of
+// probing farther.
 float ambientOcclusion(vec3 p, vec3 n) {
     float ao = 0.0;
     for (int i = 1; i <= uAoSamples; i++) {
-        float dist = uAoStep * float(i);
+        float dist = uAoRadius * float(i) / float(max(uAoSamples, 1));
         ao += max(0.0, (dist - map(p + n * dist)) / dist);
     }
     return clamp(1.0 - ao * uAoIntensity / float(max(uAoSamples, 1)), 0.0, 1.0);

@@ -48,11 +48,13 @@ March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
 #if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
     if (sgn > 0.0) {
         float tp = (SCENE_PLANE_Y - ro.y) / rd.y;
-        if (tp > tmin && rd.y != 0.0) planeT = tp;
+        if (tp > tmin && tp <= tmax && rd.y != 0.0) planeT = tp;
         tmax = min(tmax, planeT);
     }
 #endif
-#if defined(MARCH_BOUNDING) && defined(SCENE_BOUND)
+#if defined(MARCH_BOUNDING) && defined(SCENE_BOUND) && (!defined(SCENE_PLANE_Y) || defined(MARCH_ANALYTIC_PLANES))
+    // The bound encloses the objects, not an infinite ground plane: only usable when the
+    // plane is intersected analytically (or there is none).
     if (sgn > 0.0) {
         vec2 span = sphereSpan(ro, rd, SCENE_BOUND);
         if (span.y < tmin || span.x > tmax) {

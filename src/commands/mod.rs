@@ -1,6 +1,9 @@
 //! The CLI's commands: thin edges over the library, errors with context here.
 
+mod bench;
 mod check;
+mod cost;
+mod sweep;
 mod golden;
 mod render;
 
@@ -43,6 +46,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             print!("{}", asm.assembled.source);
             Ok(ExitCode::SUCCESS)
         }
+        Some(Command::Bench(args)) => bench::run(&project, &args),
+        Some(Command::Sweep(args)) => sweep::run(&project, &args),
+        Some(Command::Cost(args)) => cost::run(&project, &args),
         Some(Command::Golden { update }) => golden::run(&project, update),
         Some(Command::Presets) => {
             for (name, file) in project.preset_files() {
@@ -108,4 +114,26 @@ pub fn headless_engine(
             .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
     }
     Ok((ctx, engine))
+}
+
+/// A progress bar on stderr (hidden when stderr is not a terminal).
+pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len);
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed}") {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// Apply `NAME=VALUE` settings that the program declares; returns those applied.
+pub fn apply_settings(config: &mut SceneConfig, specs: &[marchlab::shader::UniformSpec], settings: &[(String, String)]) -> Result<Vec<String>> {
+    let mut applied = Vec::new();
+    for (name, value) in settings {
+        if specs.iter().any(|s| &s.name == name) {
+            config.set_value(specs, name, value).map_err(|e| anyhow::anyhow!("{e}"))?;
+            applied.push(format!("{name}={value}"));
+        }
+    }
+    Ok(applied)
 }

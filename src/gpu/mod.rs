@@ -7,6 +7,7 @@ pub mod program;
 pub mod renderer;
 pub mod target;
 pub mod texture;
+pub mod timing;
 
 pub use headless::HeadlessContext;
 pub use program::{CompileError, Program};

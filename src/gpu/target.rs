@@ -34,6 +34,7 @@ pub struct Target {
 }
 
 /// Pixels read back from a [`Target`], top row first.
+#[derive(Clone)]
 pub struct Readback {
     /// Width.
     pub width: u32,
@@ -181,6 +182,12 @@ fn flip_rows<T: Copy>(data: &[T], row: usize) -> Vec<T> {
         .flatten()
         .copied()
         .collect()
+}
+
+impl std::fmt::Debug for Readback {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Readback({}x{})", self.width, self.height)
+    }
 }
 
 impl Readback {

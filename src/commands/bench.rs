@@ -1,0 +1,67 @@
+//! `marchlab bench`: the thesis's Tables 2 and 3 from one command.
+
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use marchlab::measure::measure;
+use marchlab::report::{gl_header, num, Format, Table};
+use marchlab::scene::{Project, SceneConfig};
+use serde_json::{Map, Value};
+
+use crate::cli::BenchArgs;
+
+const WARMUP: usize = 3;
+
+pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
+    let presets = if args.presets.is_empty() { vec!["fractal".to_string(), "demo1".into(), "demo2".into()] } else { args.presets.clone() };
+    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let mut engine = marchlab::engine::Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let sizes: Vec<String> = args.sizes.iter().map(|(w, h)| format!("{w}x{h}")).collect();
+    let mut table = Table {
+        header: vec![
+            gl_header(&engine.info),
+            format!("sizes: {}; {} timed frames after {WARMUP} warm-up frames; CPU wall clock around glFinish", sizes.join(", "), args.frames),
+            "fps_low: FPS at the 95th-percentile frame time, the thesis's lowest FPS excluding anomalies (slowest 5 % excluded)".into(),
+        ],
+        rows: Vec::new(),
+    };
+    if args.format != Format::Json {
+        eprintln!("{}", table.header[0]);
+    }
+    let bar = super::progress((presets.len() * args.sizes.len() * args.frames) as u64, "bench");
+    for name in &presets {
+        let config = SceneConfig::from_preset(&project.preset_path(name)).map_err(|e| anyhow::anyhow!("{e}"))?;
+        engine.load(project, &config).map_err(|e| anyhow::anyhow!("{e}"))?;
+        for &(w, h) in &args.sizes {
+            bar.set_message(format!("{name} {w}x{h}"));
+            let m = measure(&mut engine, &config, w, h, WARMUP, args.frames, || bar.inc(1)).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let s = m.summary;
+            let mut row = Map::new();
+            row.insert("preset".into(), Value::String(name.clone()));
+            row.insert("width".into(), w.into());
+            row.insert("height".into(), h.into());
+            row.insert("frames".into(), args.frames.into());
+            row.insert("min_ms".into(), num(s.min_ms, 2));
+            row.insert("median_ms".into(), num(s.median_ms, 2));
+            row.insert("mean_ms".into(), num(s.mean_ms, 2));
+            row.insert("p95_ms".into(), num(s.p95_ms, 2));
+            row.insert("fps_median".into(), num(s.fps_median(), 2));
+            row.insert("fps_low".into(), num(s.fps_low(), 2));
+            row.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
+            row.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
+            row.insert("gpu_median_ms".into(), m.gpu_median_ms.map(|g| num(g, 3)).unwrap_or(Value::Null));
+            row.insert("renderer".into(), Value::String(engine.info.renderer.clone()));
+            table.rows.push(row);
+        }
+    }
+    bar.finish_and_clear();
+    let text = table.render(args.format);
+    match &args.out {
+        Some(path) => {
+            std::fs::write(path, &text).with_context(|| format!("{}: cannot write the report", path.display()))?;
+            eprintln!("wrote {}", path.display());
+        }
+        None => print!("{text}"),
+    }
+    Ok(ExitCode::SUCCESS)
+}

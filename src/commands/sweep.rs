@@ -1,0 +1,113 @@
+//! `marchlab sweep`: accuracy against time. A reference at the highest accuracy, then each
+//! swept value's median frame time, SDF evaluations and steps per pixel and image error.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{bail, Context, Result};
+use marchlab::accuracy::REFERENCE;
+use marchlab::capture::write_png;
+use marchlab::engine::Engine;
+use marchlab::image_diff::compare;
+use marchlab::measure::{measure, Measurement};
+use marchlab::plot::{write_svg, Point};
+use marchlab::report::{gl_header, num, Format, Table};
+use marchlab::scene::{Project, SceneConfig};
+use marchlab::shader::UniformType;
+use serde_json::{Map, Value};
+
+use crate::cli::SweepArgs;
+
+const WARMUP: usize = 2;
+
+pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
+    let base = SceneConfig::from_preset(&project.preset_path(&args.preset)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let specs = engine.load(project, &base).map_err(|e| anyhow::anyhow!("{e}"))?.assembly.specs.clone();
+    for p in &args.params {
+        if !specs.iter().any(|s| s.name == p.name) {
+            let knobs: Vec<&str> = specs.iter().map(|s| s.name.as_str()).collect();
+            bail!("--param {}: preset {} has no such uniform; it has: {}", p.name, args.preset, knobs.join(", "));
+        }
+    }
+    let mut settings: Vec<(String, String)> = REFERENCE.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+    for r in &args.reference {
+        let (k, v) = r.split_once('=').with_context(|| format!("--reference {r}: write NAME=VALUE"))?;
+        settings.retain(|(name, _)| name != k.trim());
+        settings.push((k.trim().to_string(), v.trim().to_string()));
+    }
+    let mut reference = base.clone();
+    reference.marcher = marchlab::accuracy::reference_marcher(&base.marcher);
+    let mut applied = super::apply_settings(&mut reference, &specs, &settings)?;
+    applied.push(format!("marcher=[{}]", reference.marcher.join(",")));
+    eprintln!("reference: {}", applied.join(" "));
+    let out_dir = args.out.clone().unwrap_or_else(|| PathBuf::from("sweep-out").join(&args.preset));
+    std::fs::create_dir_all(&out_dir).with_context(|| format!("{}: cannot create the output folder", out_dir.display()))?;
+    let (w, h) = args.size;
+    let total = args.params.iter().map(|p| p.count).sum::<usize>() + 2;
+    let bar = super::progress(total as u64, "sweep");
+    let run_one = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
+        let m = measure(engine, config, w, h, WARMUP, args.frames, || {}).map_err(|e| anyhow::anyhow!("{e}"))?;
+        bar.inc(1);
+        Ok(m)
+    };
+    let ref_m = run_one(&mut engine, &reference)?;
+    let ref_img = ref_m.image.clone().context("reference image")?;
+    write_png(&out_dir.join("reference.png"), w, h, &ref_img.color, &[])?;
+    let ref_json = serde_json::json!({ "preset": args.preset, "size": [w, h], "renderer": engine.info.to_string(), "settings": applied });
+    std::fs::write(out_dir.join("reference.json"), serde_json::to_string_pretty(&ref_json)?)?;
+
+    let mut table = Table {
+        header: vec![
+            gl_header(&engine.info),
+            format!("preset {}, size {w}x{h}, median of {} frames after {WARMUP} warm-up", args.preset, args.frames),
+            format!("reference: {}", applied.join(" ")),
+        ],
+        rows: Vec::new(),
+    };
+    let mut points = Vec::new();
+    let mut push = |table: &mut Table, param: &str, value: String, m: &Measurement| {
+        let e = compare(m.image.as_ref().unwrap_or(&ref_img), &ref_img);
+        let mut row = Map::new();
+        row.insert("param".into(), Value::String(param.into()));
+        row.insert("value".into(), Value::String(value.clone()));
+        row.insert("median_ms".into(), num(m.summary.median_ms, 2));
+        row.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
+        row.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
+        row.insert("psnr_db".into(), num(e.psnr_db, 2));
+        row.insert("rmse".into(), num(e.rmse, 5));
+        row.insert("frac_off".into(), num(e.frac_off, 4));
+        row.insert("hit_miss_pixels".into(), e.hit_miss.into());
+        table.rows.push(row);
+        if param != "reference" {
+            points.push(Point { series: param.into(), time_ms: m.summary.median_ms, psnr_db: e.psnr_db, label: value });
+        }
+    };
+    // The reference row: the reference settings rendered again (deterministic: infinite PSNR).
+    let again = run_one(&mut engine, &reference)?;
+    push(&mut table, "reference", "-".into(), &again);
+    for p in &args.params {
+        let integer = specs.iter().any(|s| s.name == p.name && matches!(s.ty, UniformType::Int));
+        for v in p.values(integer) {
+            let text = if integer { format!("{}", v as i64) } else { format!("{v:.3e}") };
+            bar.set_message(format!("{}={text}", p.name));
+            let mut config = base.clone();
+            config.set_value(&specs, &p.name, &v.to_string()).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let m = run_one(&mut engine, &config)?;
+            if let Some(img) = &m.image {
+                write_png(&out_dir.join(format!("{}_{text}.png", p.name)), w, h, &img.color, &[])?;
+            }
+            push(&mut table, &p.name, text, &m);
+        }
+    }
+    bar.finish_and_clear();
+    std::fs::write(out_dir.join("sweep.csv"), table.render(Format::Csv))?;
+    let md = table.render(Format::Md);
+    std::fs::write(out_dir.join("sweep.md"), &md)?;
+    let names: Vec<&str> = args.params.iter().map(|p| p.name.as_str()).collect();
+    write_svg(&out_dir.join("sweep.svg"), &format!("{}: {} — error against time", args.preset, names.join(", ")), &points)?;
+    print!("{md}");
+    eprintln!("wrote {}/{{sweep.csv, sweep.md, sweep.svg, reference.png, reference.json, images}}", out_dir.display());
+    Ok(ExitCode::SUCCESS)
+}

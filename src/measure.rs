@@ -1,0 +1,62 @@
+//! Measuring a scene the way every benchmark here does: warm-up frames, then N frames each
+//! timed on the CPU wall clock around a `glFinish` (llvmpipe's timer queries are not the
+//! frame's cost), GL timer queries beside them only where real, and the mean SDF
+//! evaluations and steps per pixel from the stats target.
+
+use std::time::Instant;
+
+use crate::engine::{Engine, FrameClock};
+use crate::gpu::{timing, Readback, Target};
+use crate::scene::{BuildError, SceneConfig};
+use crate::stats::Summary;
+
+/// One scene at one size.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Measurement {
+    /// CPU wall time per frame, ms.
+    pub frames_ms: Vec<f64>,
+    /// Summary of `frames_ms`.
+    pub summary: Summary,
+    /// GL timer-query medians, where the driver's are real.
+    pub gpu_median_ms: Option<f64>,
+    /// Mean SDF evaluations per pixel.
+    pub evals_per_pixel: f64,
+    /// Mean marching steps per pixel.
+    pub steps_per_pixel: f64,
+    /// The last frame, read back.
+    #[serde(skip)]
+    pub image: Option<Readback>,
+}
+
+/// Draw `warmup` untimed then `frames` timed frames of the loaded program.
+pub fn measure(engine: &mut Engine, config: &SceneConfig, width: u32, height: u32, warmup: usize, frames: usize, mut tick: impl FnMut()) -> Result<Measurement, BuildError> {
+    let target = Target::new(&engine.gl, width, height).map_err(|e| BuildError::Other(e.to_string()))?;
+    let real_gpu = engine.info.timer_queries_real();
+    let mut frames_ms = Vec::with_capacity(frames);
+    let mut gpu_ms = Vec::new();
+    for i in 0..warmup + frames {
+        let clock = FrameClock { frame: i as i32, ..Default::default() };
+        let start = Instant::now();
+        let query = if real_gpu { timing::begin(&engine.gl) } else { None };
+        engine.draw(&target, config, clock, [width, height], [0, 0]);
+        let gpu = query.map(|q| timing::end(&engine.gl, q));
+        engine.finish();
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        if i >= warmup {
+            frames_ms.push(ms);
+            gpu_ms.extend(gpu);
+            tick();
+        }
+    }
+    let image = target.read(&engine.gl);
+    target.delete(&engine.gl);
+    let gpu_median_ms = (!gpu_ms.is_empty()).then(|| Summary::of(&gpu_ms).median_ms);
+    Ok(Measurement {
+        summary: Summary::of(&frames_ms),
+        frames_ms,
+        gpu_median_ms,
+        evals_per_pixel: image.stat_mean(0),
+        steps_per_pixel: image.stat_mean(1),
+        image: Some(image),
+    })
+}
