@@ -2,7 +2,11 @@
 //! image: what `sweep` and `cost` render their reference with.
 
 /// The marcher's own knobs at their most accurate: what `cost` compares the variants with.
-pub const MARCHER_REFERENCE: &[(&str, &str)] = &[("uMaxSteps", "4096"), ("uHitEps", "1e-6"), ("uRelEps", "1e-6")];
+pub const MARCHER_REFERENCE: &[(&str, &str)] = &[
+    ("uMaxSteps", "4096"),
+    ("uHitEps", "1e-6"),
+    ("uRelEps", "1e-6"),
+];
 
 /// Marcher features of every reference: a ground plane intersected exactly. Without it even
 /// 4096 steps at epsilon 1e-6 run out on grazing rays (steps grow like ln(h/eps)/sin(angle))
@@ -51,10 +55,15 @@ pub struct SweepParam {
 impl std::str::FromStr for SweepParam {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        let usage = || format!("--param {s}: write NAME=FROM..TO[:log][:COUNT], e.g. uHitEps=1e-5..1e-1:log:9");
+        let usage = || {
+            format!("--param {s}: write NAME=FROM..TO[:log][:COUNT], e.g. uHitEps=1e-5..1e-1:log:9")
+        };
         let (name, range) = s.split_once('=').ok_or_else(usage)?;
         let mut parts = range.split(':');
-        let (from, to) = parts.next().and_then(|r| r.split_once("..")).ok_or_else(usage)?;
+        let (from, to) = parts
+            .next()
+            .and_then(|r| r.split_once(".."))
+            .ok_or_else(usage)?;
         let from: f64 = from.trim().parse().map_err(|_| usage())?;
         let to: f64 = to.trim().parse().map_err(|_| usage())?;
         let mut log = false;
@@ -71,7 +80,13 @@ impl std::str::FromStr for SweepParam {
         if log && (from <= 0.0 || to <= 0.0) {
             return Err(format!("--param {s}: a log sweep needs positive ends"));
         }
-        Ok(Self { name: name.trim().to_string(), from, to, log, count })
+        Ok(Self {
+            name: name.trim().to_string(),
+            from,
+            to,
+            log,
+            count,
+        })
     }
 }
 

@@ -87,17 +87,33 @@ pub const PARAMS_KEY: &str = "marchlab:params";
 
 impl RenderParams {
     /// Capture `config` as rendered with `values` on `renderer`.
-    pub fn from_config(config: &crate::scene::SceneConfig, values: &[(String, crate::shader::UniformType, crate::shader::UniformValue)], size: (u32, u32), renderer: String) -> Self {
+    pub fn from_config(
+        config: &crate::scene::SceneConfig,
+        values: &[(
+            String,
+            crate::shader::UniformType,
+            crate::shader::UniformValue,
+        )],
+        size: (u32, u32),
+        renderer: String,
+    ) -> Self {
         let (preset, shader) = match &config.source {
-            crate::scene::Source::Preset { file, .. } => (Some(file.canonicalize().unwrap_or(file.clone())), None),
-            crate::scene::Source::Shader { file } => (None, Some(file.canonicalize().unwrap_or(file.clone()))),
+            crate::scene::Source::Preset { file, .. } => {
+                (Some(file.canonicalize().unwrap_or(file.clone())), None)
+            }
+            crate::scene::Source::Shader { file } => {
+                (None, Some(file.canonicalize().unwrap_or(file.clone())))
+            }
         };
         Self {
             preset,
             shader,
             camera: config.camera.spec(),
             time: config.time,
-            uniforms: values.iter().map(|(n, _, v)| (n.clone(), v.clone())).collect(),
+            uniforms: values
+                .iter()
+                .map(|(n, _, v)| (n.clone(), v.clone()))
+                .collect(),
             effects: config.effects.clone(),
             marcher: config.marcher.clone(),
             view: config.view.clone(),
@@ -108,12 +124,30 @@ impl RenderParams {
 
     /// The PNG text chunks: the JSON plus readable per-field entries.
     pub fn text_chunks(&self) -> Vec<(String, String)> {
-        let mut out = vec![(PARAMS_KEY.to_string(), serde_json::to_string(self).unwrap_or_default())];
-        let src = self.preset.as_ref().or(self.shader.as_ref()).map(|p| p.display().to_string()).unwrap_or_default();
+        let mut out = vec![(
+            PARAMS_KEY.to_string(),
+            serde_json::to_string(self).unwrap_or_default(),
+        )];
+        let src = self
+            .preset
+            .as_ref()
+            .or(self.shader.as_ref())
+            .map(|p| p.display().to_string())
+            .unwrap_or_default();
         out.push(("marchlab:preset".into(), src));
-        out.push(("marchlab:camera".into(), serde_json::to_string(&self.camera).unwrap_or_default()));
+        out.push((
+            "marchlab:camera".into(),
+            serde_json::to_string(&self.camera).unwrap_or_default(),
+        ));
         out.push(("marchlab:time".into(), self.time.to_string()));
-        out.push(("marchlab:uniforms".into(), self.uniforms.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" ")));
+        out.push((
+            "marchlab:uniforms".into(),
+            self.uniforms
+                .iter()
+                .map(|(k, v)| format!("{k}={v}"))
+                .collect::<Vec<_>>()
+                .join(" "),
+        ));
         out.push(("marchlab:effects".into(), self.effects.join(",")));
         out.push(("marchlab:renderer".into(), self.renderer.clone()));
         out
@@ -128,13 +162,16 @@ impl RenderParams {
             .find(|(k, _)| k == PARAMS_KEY)
             .map(|(_, v)| v.clone())
             .with_context(|| format!("{}: no {PARAMS_KEY} text chunk; only PNGs written by marchlab carry their parameters", path.display()))?;
-        serde_json::from_str(&json).with_context(|| format!("{}: {PARAMS_KEY} is not valid", path.display()))
+        serde_json::from_str(&json)
+            .with_context(|| format!("{}: {PARAMS_KEY} is not valid", path.display()))
     }
 
     /// Rebuild the scene it describes.
     pub fn to_config(&self) -> anyhow::Result<crate::scene::SceneConfig> {
         let mut config = match (&self.preset, &self.shader) {
-            (Some(p), _) => crate::scene::SceneConfig::from_preset(p).map_err(|e| anyhow::anyhow!("{e}"))?,
+            (Some(p), _) => {
+                crate::scene::SceneConfig::from_preset(p).map_err(|e| anyhow::anyhow!("{e}"))?
+            }
             (None, Some(s)) => crate::scene::SceneConfig::from_shader(s),
             (None, None) => anyhow::bail!("the PNG names neither a preset nor a shader"),
         };

@@ -45,6 +45,16 @@ pub enum Command {
     Sweep(SweepArgs),
     /// What each effect and each marcher variant costs.
     Cost(CostArgs),
+    /// Compare two PNGs: RMSE, PSNR, share of pixels off; optionally write a difference image.
+    Diff {
+        /// The image.
+        a: PathBuf,
+        /// The reference.
+        b: PathBuf,
+        /// Write |a - b| (x8) as a PNG.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Compare every preset with its golden image (tests/golden), or rewrite them.
     Golden {
         /// Rewrite the references from the current renders.

@@ -108,6 +108,14 @@ impl Engine {
         }
     }
 
+    /// Whether the loaded program uses uniform `name` (the driver drops unused ones).
+    pub fn uniform_active(&mut self, name: &str) -> bool {
+        let gl = self.gl.clone();
+        self.loaded
+            .as_mut()
+            .is_some_and(|l| l.program.location(&gl, name).is_some())
+    }
+
     /// The uniform values in force for `config` with the loaded program.
     pub fn values(&self, config: &SceneConfig) -> Vec<(String, UniformType, UniformValue)> {
         self.loaded

@@ -29,15 +29,31 @@ pub struct Measurement {
 }
 
 /// Draw `warmup` untimed then `frames` timed frames of the loaded program.
-pub fn measure(engine: &mut Engine, config: &SceneConfig, width: u32, height: u32, warmup: usize, frames: usize, mut tick: impl FnMut()) -> Result<Measurement, BuildError> {
-    let target = Target::new(&engine.gl, width, height).map_err(|e| BuildError::Other(e.to_string()))?;
+pub fn measure(
+    engine: &mut Engine,
+    config: &SceneConfig,
+    width: u32,
+    height: u32,
+    warmup: usize,
+    frames: usize,
+    mut tick: impl FnMut(),
+) -> Result<Measurement, BuildError> {
+    let target =
+        Target::new(&engine.gl, width, height).map_err(|e| BuildError::Other(e.to_string()))?;
     let real_gpu = engine.info.timer_queries_real();
     let mut frames_ms = Vec::with_capacity(frames);
     let mut gpu_ms = Vec::new();
     for i in 0..warmup + frames {
-        let clock = FrameClock { frame: i as i32, ..Default::default() };
+        let clock = FrameClock {
+            frame: i as i32,
+            ..Default::default()
+        };
         let start = Instant::now();
-        let query = if real_gpu { timing::begin(&engine.gl) } else { None };
+        let query = if real_gpu {
+            timing::begin(&engine.gl)
+        } else {
+            None
+        };
         engine.draw(&target, config, clock, [width, height], [0, 0]);
         let gpu = query.map(|q| timing::end(&engine.gl, q));
         engine.finish();

@@ -35,11 +35,20 @@ pub fn pareto(points: &[Point]) -> Vec<usize> {
 
 /// Write the SVG plot.
 pub fn write_svg(path: &Path, title: &str, points: &[Point]) -> anyhow::Result<()> {
-    let finite_max = points.iter().map(|p| p.psnr_db).filter(|v| v.is_finite()).fold(20.0f64, f64::max);
+    let finite_max = points
+        .iter()
+        .map(|p| p.psnr_db)
+        .filter(|v| v.is_finite())
+        .fold(20.0f64, f64::max);
     let top = finite_max + 10.0;
     let y = |v: f64| if v.is_finite() { v } else { top - 2.0 };
     let tmax = points.iter().map(|p| p.time_ms).fold(1.0f64, f64::max) * 1.1;
-    let ymin = points.iter().map(|p| y(p.psnr_db)).fold(top, f64::min).min(10.0) - 2.0;
+    let ymin = points
+        .iter()
+        .map(|p| y(p.psnr_db))
+        .fold(top, f64::min)
+        .min(10.0)
+        - 2.0;
     let root = SVGBackend::new(path, (900, 560)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
@@ -51,29 +60,53 @@ pub fn write_svg(path: &Path, title: &str, points: &[Point]) -> anyhow::Result<(
     chart
         .configure_mesh()
         .x_desc("median frame time (ms)")
-        .y_desc(format!("PSNR vs reference (dB; top line = identical)"))
+        .y_desc("PSNR vs reference (dB; top line = identical)")
         .draw()?;
     let mut names: Vec<String> = points.iter().map(|p| p.series.clone()).collect();
     names.dedup();
     for (i, name) in names.iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();
-        let pts: Vec<(f64, f64)> = points.iter().filter(|p| &p.series == name).map(|p| (p.time_ms, y(p.psnr_db))).collect();
+        let pts: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| &p.series == name)
+            .map(|p| (p.time_ms, y(p.psnr_db)))
+            .collect();
         chart
             .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))?
             .label(name.clone())
-            .legend(move |(x, yy)| PathElement::new(vec![(x, yy), (x + 16, yy)], color.stroke_width(2)));
-        chart.draw_series(pts.iter().map(|&(x, yy)| Circle::new((x, yy), 4, color.filled())))?;
+            .legend(move |(x, yy)| {
+                PathElement::new(vec![(x, yy), (x + 16, yy)], color.stroke_width(2))
+            });
+        chart.draw_series(
+            pts.iter()
+                .map(|&(x, yy)| Circle::new((x, yy), 4, color.filled())),
+        )?;
         for p in points.iter().filter(|p| &p.series == name) {
-            chart.draw_series(std::iter::once(Text::new(p.label.clone(), (p.time_ms, y(p.psnr_db)), ("sans-serif", 11).into_font().color(&BLACK))))?;
+            chart.draw_series(std::iter::once(Text::new(
+                p.label.clone(),
+                (p.time_ms, y(p.psnr_db)),
+                ("sans-serif", 11).into_font().color(&BLACK),
+            )))?;
         }
     }
-    let front: Vec<(f64, f64)> = pareto(points).into_iter().map(|i| (points[i].time_ms, y(points[i].psnr_db))).collect();
+    let front: Vec<(f64, f64)> = pareto(points)
+        .into_iter()
+        .map(|i| (points[i].time_ms, y(points[i].psnr_db)))
+        .collect();
     chart
         .draw_series(LineSeries::new(front.clone(), BLACK.stroke_width(1)))?
         .label("Pareto front")
         .legend(|(x, yy)| PathElement::new(vec![(x, yy), (x + 16, yy)], BLACK.stroke_width(1)));
-    chart.draw_series(front.iter().map(|&(x, yy)| Circle::new((x, yy), 7, BLACK.stroke_width(1))))?;
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.8)).draw()?;
+    chart.draw_series(
+        front
+            .iter()
+            .map(|&(x, yy)| Circle::new((x, yy), 7, BLACK.stroke_width(1))),
+    )?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE.mix(0.8))
+        .draw()?;
     root.present()?;
     Ok(())
 }
@@ -84,8 +117,19 @@ mod tests {
 
     #[test]
     fn pareto_keeps_only_undominated_points() {
-        let p = |t: f64, q: f64| Point { series: "s".into(), time_ms: t, psnr_db: q, label: String::new() };
-        let pts = vec![p(1.0, 20.0), p(2.0, 18.0), p(3.0, 30.0), p(4.0, f64::INFINITY), p(5.0, 25.0)];
+        let p = |t: f64, q: f64| Point {
+            series: "s".into(),
+            time_ms: t,
+            psnr_db: q,
+            label: String::new(),
+        };
+        let pts = vec![
+            p(1.0, 20.0),
+            p(2.0, 18.0),
+            p(3.0, 30.0),
+            p(4.0, f64::INFINITY),
+            p(5.0, 25.0),
+        ];
         assert_eq!(pareto(&pts), vec![0, 2, 3]);
     }
 }

@@ -27,7 +27,9 @@ pub struct Table {
 pub fn num(v: f64, digits: i32) -> Value {
     if v.is_finite() {
         let p = 10f64.powi(digits);
-        serde_json::Number::from_f64((v * p).round() / p).map(Value::Number).unwrap_or(Value::Null)
+        serde_json::Number::from_f64((v * p).round() / p)
+            .map(Value::Number)
+            .unwrap_or(Value::Null)
     } else if v.is_infinite() && v > 0.0 {
         Value::String("inf".into())
     } else {
@@ -62,13 +64,20 @@ impl Table {
         let cols = self.columns();
         let get = |r: &Map<String, Value>, c: &str| r.get(c).map(cell).unwrap_or_default();
         match format {
-            Format::Json => serde_json::to_string_pretty(&Value::Array(self.rows.iter().cloned().map(Value::Object).collect())).unwrap_or_default() + "\n",
+            Format::Json => {
+                serde_json::to_string_pretty(&Value::Array(
+                    self.rows.iter().cloned().map(Value::Object).collect(),
+                ))
+                .unwrap_or_default()
+                    + "\n"
+            }
             Format::Csv => {
                 let mut out: String = self.header.iter().map(|h| format!("# {h}\n")).collect();
                 out.push_str(&cols.join(","));
                 out.push('\n');
                 for r in &self.rows {
-                    let line: Vec<String> = cols.iter().map(|c| get(r, c).replace(',', ";")).collect();
+                    let line: Vec<String> =
+                        cols.iter().map(|c| get(r, c).replace(',', ";")).collect();
                     out.push_str(&line.join(","));
                     out.push('\n');
                 }
@@ -91,8 +100,15 @@ impl Table {
 
 /// The standard first header line.
 pub fn gl_header(info: &crate::gpu::GlInfo) -> String {
-    let timer = if info.timer_queries_real() { "GL timer queries reported beside CPU times" } else { "GL timer queries not real on this driver: CPU wall clock around glFinish only" };
-    format!("GL: {} / {} / {} ({timer})", info.vendor, info.renderer, info.version)
+    let timer = if info.timer_queries_real() {
+        "GL timer queries reported beside CPU times"
+    } else {
+        "GL timer queries not real on this driver: CPU wall clock around glFinish only"
+    };
+    format!(
+        "GL: {} / {} / {} ({timer})",
+        info.vendor, info.renderer, info.version
+    )
 }
 
 #[cfg(test)]
@@ -101,13 +117,18 @@ mod tests {
 
     #[test]
     fn formats_agree_on_columns() {
-        let mut t = Table { header: vec!["GL: x".into()], rows: vec![] };
+        let mut t = Table {
+            header: vec!["GL: x".into()],
+            rows: vec![],
+        };
         let mut r = Map::new();
         r.insert("preset".into(), Value::String("a".into()));
         r.insert("median_ms".into(), num(1.23456, 2));
         t.rows.push(r);
         assert_eq!(t.render(Format::Csv), "# GL: x\npreset,median_ms\na,1.23\n");
-        assert!(t.render(Format::Md).contains("| preset | median_ms |\n|---|---|\n| a | 1.23 |"));
+        assert!(t
+            .render(Format::Md)
+            .contains("| preset | median_ms |\n|---|---|\n| a | 1.23 |"));
         let v: Value = serde_json::from_str(&t.render(Format::Json)).expect("json");
         assert_eq!(v[0]["median_ms"], serde_json::json!(1.23));
         assert_eq!(num(f64::INFINITY, 2), Value::String("inf".into()));

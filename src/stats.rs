@@ -67,7 +67,11 @@ mod tests {
         ];
         for (samples, min, median, mean) in cases {
             let s = Summary::of(samples);
-            assert_eq!((s.min_ms, s.median_ms, s.mean_ms), (*min, *median, *mean), "{samples:?}");
+            assert_eq!(
+                (s.min_ms, s.median_ms, s.mean_ms),
+                (*min, *median, *mean),
+                "{samples:?}"
+            );
         }
         let many: Vec<f64> = (1..=101).map(f64::from).collect();
         let s = Summary::of(&many);

@@ -120,6 +120,16 @@ float shadowFactor(vec3 p, vec3 n, vec3 L, float dist, ShadeOptions o) {
 #if defined(FX_SHADOWS) || defined(FX_SOFT_SHADOWS)
     vec3 ro = p + n * 0.002 * max(1.0, length(p - uCamPos));
     float maxt = min(dist, uShadowMaxDist);
+#if defined(MARCH_BOUNDING) && defined(SCENE_BOUND)
+    // Bounding sphere (3.4.1) for shadow rays: a ray that misses every object's bound is
+    // lit. A ground plane cannot shadow a point on or above it from a light above it.
+    vec2 span = sphereSpan(ro, L, SCENE_BOUND);
+    bool planeSafe = true;
+#ifdef SCENE_PLANE_Y
+    planeSafe = L.y >= 0.0;
+#endif
+    if (planeSafe && (span.y < 0.0 || span.x > maxt)) return 1.0;
+#endif
     if (o.shadows == 1) s = hardShadow(ro, L, 0.01, maxt);
 #endif
 #ifdef FX_SOFT_SHADOWS

@@ -9,7 +9,7 @@
 
 uniform int uMaxSteps = 256;      // @slider(8, 2048)
 uniform float uHitEps = 0.001;    // @slider(1e-6, 0.1, log)
-uniform float uRelEps = 0.0005;   // @slider(1e-6, 0.05, log)
+uniform float uRelEps = 0.0001;   // @slider(1e-6, 0.05, log)
 uniform float uMaxDist = 100.0;   // @slider(1, 100000, log)
 uniform float uOmega = 1.6;       // @slider(1, 2)
 

@@ -13,9 +13,14 @@ use crate::cli::BenchArgs;
 const WARMUP: usize = 3;
 
 pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
-    let presets = if args.presets.is_empty() { vec!["fractal".to_string(), "demo1".into(), "demo2".into()] } else { args.presets.clone() };
+    let presets = if args.presets.is_empty() {
+        vec!["fractal".to_string(), "demo1".into(), "demo2".into()]
+    } else {
+        args.presets.clone()
+    };
     let ctx = marchlab::gpu::HeadlessContext::new()?;
-    let mut engine = marchlab::engine::Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut engine =
+        marchlab::engine::Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
     let sizes: Vec<String> = args.sizes.iter().map(|(w, h)| format!("{w}x{h}")).collect();
     let mut table = Table {
         header: vec![
@@ -28,13 +33,22 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
     if args.format != Format::Json {
         eprintln!("{}", table.header[0]);
     }
-    let bar = super::progress((presets.len() * args.sizes.len() * args.frames) as u64, "bench");
+    let bar = super::progress(
+        (presets.len() * args.sizes.len() * args.frames) as u64,
+        "bench",
+    );
     for name in &presets {
-        let config = SceneConfig::from_preset(&project.preset_path(name)).map_err(|e| anyhow::anyhow!("{e}"))?;
-        engine.load(project, &config).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let config = SceneConfig::from_preset(&project.preset_path(name))
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        engine
+            .load(project, &config)
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
         for &(w, h) in &args.sizes {
             bar.set_message(format!("{name} {w}x{h}"));
-            let m = measure(&mut engine, &config, w, h, WARMUP, args.frames, || bar.inc(1)).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let m = measure(&mut engine, &config, w, h, WARMUP, args.frames, || {
+                bar.inc(1)
+            })
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
             let s = m.summary;
             let mut row = Map::new();
             row.insert("preset".into(), Value::String(name.clone()));
@@ -49,8 +63,14 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
             row.insert("fps_low".into(), num(s.fps_low(), 2));
             row.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
             row.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
-            row.insert("gpu_median_ms".into(), m.gpu_median_ms.map(|g| num(g, 3)).unwrap_or(Value::Null));
-            row.insert("renderer".into(), Value::String(engine.info.renderer.clone()));
+            row.insert(
+                "gpu_median_ms".into(),
+                m.gpu_median_ms.map(|g| num(g, 3)).unwrap_or(Value::Null),
+            );
+            row.insert(
+                "renderer".into(),
+                Value::String(engine.info.renderer.clone()),
+            );
             table.rows.push(row);
         }
     }
@@ -58,7 +78,8 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
     let text = table.render(args.format);
     match &args.out {
         Some(path) => {
-            std::fs::write(path, &text).with_context(|| format!("{}: cannot write the report", path.display()))?;
+            std::fs::write(path, &text)
+                .with_context(|| format!("{}: cannot write the report", path.display()))?;
             eprintln!("wrote {}", path.display());
         }
         None => print!("{text}"),

@@ -21,28 +21,45 @@ pub const VARIANTS: &[(&str, &[&str])] = &[
     ("relative_eps", &["relative_eps"]),
     ("overrelax", &["relative_eps", "overrelax"]),
     ("bounding", &["relative_eps", "overrelax", "bounding"]),
-    ("analytic_planes", &["relative_eps", "overrelax", "bounding", "analytic_planes"]),
+    (
+        "analytic_planes",
+        &["relative_eps", "overrelax", "bounding", "analytic_planes"],
+    ),
 ];
 
 pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
-    let base = SceneConfig::from_preset(&project.preset_path(&args.preset)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let base = SceneConfig::from_preset(&project.preset_path(&args.preset))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
     let (w, h) = args.size;
     let bar = super::progress((2 + base.effects.len() + VARIANTS.len()) as u64, "cost");
     let run = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
-        engine.load(project, config).map_err(|e| anyhow::anyhow!("{e}"))?;
-        let m = measure(engine, config, w, h, 2, args.frames, || {}).map_err(|e| anyhow::anyhow!("{e}"))?;
+        engine
+            .load(project, config)
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        let m = measure(engine, config, w, h, 2, args.frames, || {})
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
         bar.inc(1);
         Ok(m)
     };
     // Reference: the plain marcher with an exact ground plane at the most accurate settings.
     let mut reference = base.clone();
     reference.marcher = marchlab::accuracy::reference_marcher(&[]);
-    let specs = engine.load(project, &reference).map_err(|e| anyhow::anyhow!("{e}"))?.assembly.specs.clone();
-    let settings: Vec<(String, String)> = MARCHER_REFERENCE.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+    let specs = engine
+        .load(project, &reference)
+        .map_err(|e| anyhow::anyhow!("{e}"))?
+        .assembly
+        .specs
+        .clone();
+    let settings: Vec<(String, String)> = MARCHER_REFERENCE
+        .iter()
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect();
     let applied = super::apply_settings(&mut reference, &specs, &settings)?;
-    let ref_img = run(&mut engine, &reference)?.image.ok_or_else(|| anyhow::anyhow!("no reference image"))?;
+    let ref_img = run(&mut engine, &reference)?
+        .image
+        .ok_or_else(|| anyhow::anyhow!("no reference image"))?;
 
     let mut table = Table {
         header: vec![
@@ -60,7 +77,10 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
         r.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
         r.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
         r.insert("psnr_db".into(), num(e.psnr_db, 2));
-        r.insert("share_pct".into(), share.map(|s| num(s, 1)).unwrap_or(Value::Null));
+        r.insert(
+            "share_pct".into(),
+            share.map(|s| num(s, 1)).unwrap_or(Value::Null),
+        );
         r
     };
     let all = run(&mut engine, &base)?;

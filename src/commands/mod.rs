@@ -3,9 +3,9 @@
 mod bench;
 mod check;
 mod cost;
-mod sweep;
 mod golden;
 mod render;
+mod sweep;
 
 use std::process::ExitCode;
 
@@ -49,6 +49,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Bench(args)) => bench::run(&project, &args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),
         Some(Command::Cost(args)) => cost::run(&project, &args),
+        Some(Command::Diff { a, b, out }) => diff(&a, &b, out.as_deref()),
         Some(Command::Golden { update }) => golden::run(&project, update),
         Some(Command::Presets) => {
             for (name, file) in project.preset_files() {
@@ -119,7 +120,9 @@ pub fn headless_engine(
 /// A progress bar on stderr (hidden when stderr is not a terminal).
 pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(len);
-    if let Ok(style) = indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed}") {
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed}")
+    {
         bar.set_style(style.progress_chars("=> "));
     }
     bar.set_message(what.to_string());
@@ -127,13 +130,63 @@ pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
 }
 
 /// Apply `NAME=VALUE` settings that the program declares; returns those applied.
-pub fn apply_settings(config: &mut SceneConfig, specs: &[marchlab::shader::UniformSpec], settings: &[(String, String)]) -> Result<Vec<String>> {
+pub fn apply_settings(
+    config: &mut SceneConfig,
+    specs: &[marchlab::shader::UniformSpec],
+    settings: &[(String, String)],
+) -> Result<Vec<String>> {
     let mut applied = Vec::new();
     for (name, value) in settings {
         if specs.iter().any(|s| &s.name == name) {
-            config.set_value(specs, name, value).map_err(|e| anyhow::anyhow!("{e}"))?;
+            config
+                .set_value(specs, name, value)
+                .map_err(|e| anyhow::anyhow!("{e}"))?;
             applied.push(format!("{name}={value}"));
         }
     }
     Ok(applied)
+}
+
+fn diff(
+    a: &std::path::Path,
+    b: &std::path::Path,
+    out: Option<&std::path::Path>,
+) -> Result<ExitCode> {
+    let open = |p: &std::path::Path| {
+        image::open(p)
+            .map(|i| i.to_rgba8())
+            .with_context(|| format!("{}: cannot read the PNG", p.display()))
+    };
+    let (x, y) = (open(a)?, open(b)?);
+    if x.dimensions() != y.dimensions() {
+        bail!(
+            "{} is {:?} but {} is {:?}; compare images of one size",
+            a.display(),
+            x.dimensions(),
+            b.display(),
+            y.dimensions()
+        );
+    }
+    let e = marchlab::image_diff::compare_rgba(x.as_raw(), y.as_raw());
+    println!(
+        "psnr_db {:.2} rmse {:.5} frac_off {:.4}",
+        e.psnr_db, e.rmse, e.frac_off
+    );
+    if let Some(out) = out {
+        let d: Vec<u8> = x
+            .as_raw()
+            .chunks_exact(4)
+            .zip(y.as_raw().chunks_exact(4))
+            .flat_map(|(p, q)| {
+                let m = (0..3)
+                    .map(|c| p[c].abs_diff(q[c]))
+                    .max()
+                    .unwrap_or(0)
+                    .saturating_mul(8);
+                [m, m, m, 255]
+            })
+            .collect();
+        marchlab::capture::write_png(out, x.width(), x.height(), &d, &[])?;
+    }
+    Ok(ExitCode::SUCCESS)
 }

@@ -29,23 +29,51 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     let start_time = config.time;
     for i in 0..frames {
         config.time = start_time + f64::from(i) / args.fps;
-        let image = engine.render(&config, w, h, tiles).map_err(|e| anyhow::anyhow!("{e}"))?;
-        let params = RenderParams::from_config(&config, &engine.values(&config), (w, h), engine.info.to_string());
-        let out = if args.frames.is_some() { frame_path(&args.out, i) } else { args.out.clone() };
+        let image = engine
+            .render(&config, w, h, tiles)
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        let params = RenderParams::from_config(
+            &config,
+            &engine.values(&config),
+            (w, h),
+            engine.info.to_string(),
+        );
+        let out = if args.frames.is_some() {
+            frame_path(&args.out, i)
+        } else {
+            args.out.clone()
+        };
         write_png(&out, w, h, &image.color, &params.text_chunks())?;
         if image.nan_pixels() > 0 {
-            eprintln!("warning: {} pixels are NaN/Inf (see --view nan)", image.nan_pixels());
+            eprintln!(
+                "warning: {} pixels are NaN/Inf (see --view nan)",
+                image.nan_pixels()
+            );
         }
-        eprintln!("wrote {} ({w}x{h}; {:.1} SDF evaluations, {:.1} steps per pixel)", out.display(), image.stat_mean(0), image.stat_mean(1));
+        eprintln!(
+            "wrote {} ({w}x{h}; {:.1} SDF evaluations, {:.1} steps per pixel)",
+            out.display(),
+            image.stat_mean(0),
+            image.stat_mean(1)
+        );
     }
     Ok(ExitCode::SUCCESS)
 }
 
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
-    let list = |s: &str| s.split(',').map(str::trim).filter(|s| !s.is_empty()).map(String::from).collect::<Vec<_>>();
+    let list = |s: &str| {
+        s.split(',')
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .map(String::from)
+            .collect::<Vec<_>>()
+    };
     if let Some(v) = &args.view {
         if !marchlab::scene::VIEWS.contains(&v.as_str()) {
-            bail!("--view {v}: unknown view; use one of {}", marchlab::scene::VIEWS.join(", "));
+            bail!(
+                "--view {v}: unknown view; use one of {}",
+                marchlab::scene::VIEWS.join(", ")
+            );
         }
         config.view = v.clone();
     }
@@ -53,7 +81,10 @@ fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
         config.marcher = list(m);
         for f in &config.marcher {
             if !marchlab::preset::KNOWN_MARCHER.contains(&f.as_str()) {
-                bail!("--marcher {f}: unknown; use {}", marchlab::preset::KNOWN_MARCHER.join(", "));
+                bail!(
+                    "--marcher {f}: unknown; use {}",
+                    marchlab::preset::KNOWN_MARCHER.join(", ")
+                );
             }
         }
     }
@@ -61,7 +92,10 @@ fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
         config.effects = list(e);
         for f in &config.effects {
             if !marchlab::preset::KNOWN_EFFECTS.contains(&f.as_str()) {
-                bail!("--effects {f}: unknown; use {}", marchlab::preset::KNOWN_EFFECTS.join(", "));
+                bail!(
+                    "--effects {f}: unknown; use {}",
+                    marchlab::preset::KNOWN_EFFECTS.join(", ")
+                );
             }
         }
     }
@@ -74,11 +108,20 @@ fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
 /// `out/frame_%04d.png` with frame 7 → `out/frame_0007.png` (also `%d`, `%05d`, ...).
 pub fn frame_path(pattern: &Path, frame: u32) -> PathBuf {
     let s = pattern.to_string_lossy();
-    let Some(start) = s.find('%') else { return pattern.to_path_buf() };
+    let Some(start) = s.find('%') else {
+        return pattern.to_path_buf();
+    };
     let rest = &s[start + 1..];
-    let Some(end) = rest.find('d') else { return pattern.to_path_buf() };
+    let Some(end) = rest.find('d') else {
+        return pattern.to_path_buf();
+    };
     let width: usize = rest[..end].trim_start_matches('0').parse().unwrap_or(0);
-    PathBuf::from(format!("{}{:0width$}{}", &s[..start], frame, &rest[end + 1..]))
+    PathBuf::from(format!(
+        "{}{:0width$}{}",
+        &s[..start],
+        frame,
+        &rest[end + 1..]
+    ))
 }
 
 #[cfg(test)]
@@ -87,7 +130,11 @@ mod tests {
 
     #[test]
     fn frame_patterns() {
-        for (pat, n, want) in [("out/frame_%04d.png", 7, "out/frame_0007.png"), ("f%d.png", 12, "f12.png"), ("a_%03d_b.png", 5, "a_005_b.png")] {
+        for (pat, n, want) in [
+            ("out/frame_%04d.png", 7, "out/frame_0007.png"),
+            ("f%d.png", 12, "f12.png"),
+            ("a_%03d_b.png", 5, "a_005_b.png"),
+        ] {
             assert_eq!(frame_path(Path::new(pat), n), PathBuf::from(want));
         }
     }

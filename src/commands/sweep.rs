@@ -21,19 +21,40 @@ use crate::cli::SweepArgs;
 const WARMUP: usize = 2;
 
 pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
-    let base = SceneConfig::from_preset(&project.preset_path(&args.preset)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let base = SceneConfig::from_preset(&project.preset_path(&args.preset))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let specs = engine.load(project, &base).map_err(|e| anyhow::anyhow!("{e}"))?.assembly.specs.clone();
+    let specs = engine
+        .load(project, &base)
+        .map_err(|e| anyhow::anyhow!("{e}"))?
+        .assembly
+        .specs
+        .clone();
     for p in &args.params {
         if !specs.iter().any(|s| s.name == p.name) {
             let knobs: Vec<&str> = specs.iter().map(|s| s.name.as_str()).collect();
-            bail!("--param {}: preset {} has no such uniform; it has: {}", p.name, args.preset, knobs.join(", "));
+            bail!(
+                "--param {}: preset {} has no such uniform; it has: {}",
+                p.name,
+                args.preset,
+                knobs.join(", ")
+            );
         }
     }
-    let mut settings: Vec<(String, String)> = REFERENCE.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+    for p in &args.params {
+        if !engine.uniform_active(&p.name) {
+            eprintln!("warning: {} has no effect in preset {} as compiled (e.g. uHitEps is unused with marcher relative_eps, which uses uRelEps); its rows will not change", p.name, args.preset);
+        }
+    }
+    let mut settings: Vec<(String, String)> = REFERENCE
+        .iter()
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect();
     for r in &args.reference {
-        let (k, v) = r.split_once('=').with_context(|| format!("--reference {r}: write NAME=VALUE"))?;
+        let (k, v) = r
+            .split_once('=')
+            .with_context(|| format!("--reference {r}: write NAME=VALUE"))?;
         settings.retain(|(name, _)| name != k.trim());
         settings.push((k.trim().to_string(), v.trim().to_string()));
     }
@@ -42,13 +63,18 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let mut applied = super::apply_settings(&mut reference, &specs, &settings)?;
     applied.push(format!("marcher=[{}]", reference.marcher.join(",")));
     eprintln!("reference: {}", applied.join(" "));
-    let out_dir = args.out.clone().unwrap_or_else(|| PathBuf::from("sweep-out").join(&args.preset));
-    std::fs::create_dir_all(&out_dir).with_context(|| format!("{}: cannot create the output folder", out_dir.display()))?;
+    let out_dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("sweep-out").join(&args.preset));
+    std::fs::create_dir_all(&out_dir)
+        .with_context(|| format!("{}: cannot create the output folder", out_dir.display()))?;
     let (w, h) = args.size;
     let total = args.params.iter().map(|p| p.count).sum::<usize>() + 2;
     let bar = super::progress(total as u64, "sweep");
     let run_one = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
-        let m = measure(engine, config, w, h, WARMUP, args.frames, || {}).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let m = measure(engine, config, w, h, WARMUP, args.frames, || {})
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
         bar.inc(1);
         Ok(m)
     };
@@ -56,12 +82,18 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let ref_img = ref_m.image.clone().context("reference image")?;
     write_png(&out_dir.join("reference.png"), w, h, &ref_img.color, &[])?;
     let ref_json = serde_json::json!({ "preset": args.preset, "size": [w, h], "renderer": engine.info.to_string(), "settings": applied });
-    std::fs::write(out_dir.join("reference.json"), serde_json::to_string_pretty(&ref_json)?)?;
+    std::fs::write(
+        out_dir.join("reference.json"),
+        serde_json::to_string_pretty(&ref_json)?,
+    )?;
 
     let mut table = Table {
         header: vec![
             gl_header(&engine.info),
-            format!("preset {}, size {w}x{h}, median of {} frames after {WARMUP} warm-up", args.preset, args.frames),
+            format!(
+                "preset {}, size {w}x{h}, median of {} frames after {WARMUP} warm-up",
+                args.preset, args.frames
+            ),
             format!("reference: {}", applied.join(" ")),
         ],
         rows: Vec::new(),
@@ -81,22 +113,41 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
         row.insert("hit_miss_pixels".into(), e.hit_miss.into());
         table.rows.push(row);
         if param != "reference" {
-            points.push(Point { series: param.into(), time_ms: m.summary.median_ms, psnr_db: e.psnr_db, label: value });
+            points.push(Point {
+                series: param.into(),
+                time_ms: m.summary.median_ms,
+                psnr_db: e.psnr_db,
+                label: value,
+            });
         }
     };
     // The reference row: the reference settings rendered again (deterministic: infinite PSNR).
     let again = run_one(&mut engine, &reference)?;
     push(&mut table, "reference", "-".into(), &again);
     for p in &args.params {
-        let integer = specs.iter().any(|s| s.name == p.name && matches!(s.ty, UniformType::Int));
+        let integer = specs
+            .iter()
+            .any(|s| s.name == p.name && matches!(s.ty, UniformType::Int));
         for v in p.values(integer) {
-            let text = if integer { format!("{}", v as i64) } else { format!("{v:.3e}") };
+            let text = if integer {
+                format!("{}", v as i64)
+            } else {
+                format!("{v:.3e}")
+            };
             bar.set_message(format!("{}={text}", p.name));
             let mut config = base.clone();
-            config.set_value(&specs, &p.name, &v.to_string()).map_err(|e| anyhow::anyhow!("{e}"))?;
+            config
+                .set_value(&specs, &p.name, &v.to_string())
+                .map_err(|e| anyhow::anyhow!("{e}"))?;
             let m = run_one(&mut engine, &config)?;
             if let Some(img) = &m.image {
-                write_png(&out_dir.join(format!("{}_{text}.png", p.name)), w, h, &img.color, &[])?;
+                write_png(
+                    &out_dir.join(format!("{}_{text}.png", p.name)),
+                    w,
+                    h,
+                    &img.color,
+                    &[],
+                )?;
             }
             push(&mut table, &p.name, text, &m);
         }
@@ -106,8 +157,15 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let md = table.render(Format::Md);
     std::fs::write(out_dir.join("sweep.md"), &md)?;
     let names: Vec<&str> = args.params.iter().map(|p| p.name.as_str()).collect();
-    write_svg(&out_dir.join("sweep.svg"), &format!("{}: {} — error against time", args.preset, names.join(", ")), &points)?;
+    write_svg(
+        &out_dir.join("sweep.svg"),
+        &format!("{}: {} — error against time", args.preset, names.join(", ")),
+        &points,
+    )?;
     print!("{md}");
-    eprintln!("wrote {}/{{sweep.csv, sweep.md, sweep.svg, reference.png, reference.json, images}}", out_dir.display());
+    eprintln!(
+        "wrote {}/{{sweep.csv, sweep.md, sweep.svg, reference.png, reference.json, images}}",
+        out_dir.display()
+    );
     Ok(ExitCode::SUCCESS)
 }
