@@ -45,6 +45,15 @@ pub enum Command {
     Sweep(SweepArgs),
     /// What each effect and each marcher variant costs.
     Cost(CostArgs),
+    /// Run the catalogue of numerically hard cases on this GL driver; non-zero exit on failure.
+    Selftest {
+        /// Only cases whose name contains this.
+        #[arg(long = "case")]
+        case: Option<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "md")]
+        format: marchlab::report::Format,
+    },
     /// Compare two PNGs: RMSE, PSNR, share of pixels off; optionally write a difference image.
     Diff {
         /// The image.

@@ -108,6 +108,15 @@ impl Engine {
         }
     }
 
+    /// Bind an extra texture to sampler `name` of the loaded program (probe inputs); it is
+    /// freed with the program.
+    pub fn add_texture(&mut self, name: &str, texture: glow::Texture) {
+        if let Some(l) = self.loaded.as_mut() {
+            l.textures.retain(|(n, _)| n != name);
+            l.textures.push((name.to_string(), texture));
+        }
+    }
+
     /// Whether the loaded program uses uniform `name` (the driver drops unused ones).
     pub fn uniform_active(&mut self, name: &str) -> bool {
         let gl = self.gl.clone();
@@ -152,6 +161,31 @@ impl Engine {
         self.renderer
             .draw(&self.gl, &mut loaded.program, target, &inputs);
         true
+    }
+
+    /// Draw like [`Self::draw`] and also set plain int uniforms (probe selectors without an
+    /// initializer, so not in the annotated set).
+    pub fn draw_raw(
+        &mut self,
+        target: &Target,
+        config: &SceneConfig,
+        clock: FrameClock,
+        resolution: [u32; 2],
+        ints: &[(&str, i32)],
+    ) {
+        use glow::HasContext;
+        let gl = self.gl.clone();
+        if let Some(l) = self.loaded.as_mut() {
+            // SAFETY: the program belongs to the current context.
+            unsafe { gl.use_program(Some(l.program.raw)) };
+            for (name, v) in ints {
+                if let Some(loc) = l.program.location(&gl, name) {
+                    // SAFETY: as above; location from this program.
+                    unsafe { gl.uniform_1_i32(Some(&loc), *v) };
+                }
+            }
+        }
+        self.draw(target, config, clock, resolution, [0, 0]);
     }
 
     /// Render a whole `width`x`height` image, in `tiles` (columns, rows) separate draws.

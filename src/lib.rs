@@ -16,5 +16,6 @@ pub mod plot;
 pub mod preset;
 pub mod report;
 pub mod scene;
+pub mod selftest;
 pub mod shader;
 pub mod stats;

@@ -60,7 +60,3 @@ Material mixMaterial(Material a, Material b, float t) {
 // Counters written to fragStats; the marcher and map() increment them.
 int gEvals = 0;
 int gSteps = 0;
-
-// Lipschitz factor of the field: transforms that stretch space (bend, twist, non-uniform
-// scale) raise it and the marcher divides every step by it.
-float gLipschitz = 1.0;

@@ -13,6 +13,9 @@ uniform float uRelEps = 0.0001;   // @slider(1e-6, 0.05, log)
 uniform float uMaxDist = 100.0;   // @slider(1, 100000, log)
 uniform float uOmega = 1.6;       // @slider(1, 2)
 
+// A few float32 ulps relative to t: distances below FLOAT_RES * t are rounding noise.
+const float FLOAT_RES = 4.0 * 1.1920929e-7;
+
 struct March {
     float t;          // distance travelled
     bool hit;
@@ -100,8 +103,10 @@ March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
         }
         float step = d;
 #endif
-        if (t + step == t) {
-            // Epsilon below float resolution at t: more steps would not move.
+        if (abs(d) < FLOAT_RES * max(t, 1.0)) {
+            // Epsilon below float resolution at t: d is rounding noise now and further
+            // steps would not move t reliably (t + d == t), so stop and report it. Written
+            // as a comparison, not `t + d == t`, which fast-math compilers fold to d == 0.
             r.stalled = true;
             r.hit = true;
             break;

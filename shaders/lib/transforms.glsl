@@ -1,14 +1,11 @@
 // transforms.glsl — space transforms applied to the point before an SDF (thesis 3.1.6,
 // 4.2.5). Distance-preserving: translate, rotate, symmetry, repetition. Uniform scale
 // needs the distance multiplied back (opScaled). Bend, twist and non-uniform scale break
-// the Lipschitz bound: they raise gLipschitz by their factor, and the marcher divides its
-// steps by it (set uLipschitzFix = false to see the overshoot).
+// the Lipschitz bound: divide the shape's distance by twistLipschitz / bendLipschitz (or use
+// opScaledNonUniform) so the field stays a bound everywhere the marcher, shadows and AO
+// sample it (set uLipschitzFix = false to see the overshoot).
 
 uniform bool uLipschitzFix = true;
-
-void lipschitz(float k) {
-    if (uLipschitzFix) gLipschitz = max(gLipschitz, k);
-}
 
 vec3 translate(vec3 p, vec3 t) { return p - t; }
 
@@ -43,17 +40,27 @@ vec3 repeatedLimited(vec3 p, float s, vec3 n) { return p - s * clamp(round(p / s
 // Spectral norm of a unit shear by a: the Lipschitz factor of twist and bend.
 float shearLipschitz(float a) { return 0.5 * (abs(a) + sqrt(a * a + 4.0)); }
 
-// Twist about y by k radians per unit; valid for shapes within `radius` of the y axis.
-vec3 twist(vec3 p, float k, float radius) {
-    lipschitz(shearLipschitz(k * radius));
+// Twist about y by k radians per unit of y.
+vec3 twist(vec3 p, float k) {
     float c = cos(k * p.y), s = sin(k * p.y);
     return vec3(c * p.x - s * p.z, p.y, s * p.x + c * p.z);
 }
 
-// Bend in the xy plane by k radians per unit of x; valid for shapes within |y| <= height.
-vec3 bend(vec3 p, float k, float height) {
-    lipschitz(shearLipschitz(k * height) * (1.0 + abs(k) * height));
+// Local Lipschitz factor of twist at p (the shear grows with the radius |p.xz|): divide the
+// twisted shape's distance by it. 1 when uLipschitzFix is off.
+float twistLipschitz(vec3 p, float k) {
+    return uLipschitzFix ? shearLipschitz(k * length(p.xz)) : 1.0;
+}
+
+// Bend in the xy plane by k radians per unit of x (rotation by k*x about z).
+vec3 bend(vec3 p, float k) {
     float c = cos(k * p.x), s = sin(k * p.x);
     vec2 q = mat2(c, -s, s, c) * p.xy;
     return vec3(q, p.z);
+}
+
+// Local Lipschitz factor of bend at p: Jacobian R * [[1 - k y, 0], [k x, 1]], norm at most
+// shear(k |p.xy|) + |k y|. Divide the bent shape's distance by it; 1 when the fix is off.
+float bendLipschitz(vec3 p, float k) {
+    return uLipschitzFix ? shearLipschitz(k * length(p.xy)) + abs(k * p.y) : 1.0;
 }

@@ -24,15 +24,15 @@ Hit sceneObjects(vec3 p) {
     vec3 q = cell(p, -1, -1);
     Hit h = opSmoothUnion(Hit(sdBox(q, vec3(0.55)), mat(vec3(0.9, 0.35, 0.25))),
                           Hit(sdSphere(translate(q, vec3(0.5, 0.45, 0.3)), 0.55), mat(vec3(0.95, 0.8, 0.3))), uBlend);
-    // 2 twisted box (Lipschitz-corrected)
-    q = twist(cell(p, 0, -1), uTwist, 0.75);
-    h = opUnion(h, Hit(sdBox(q, vec3(0.4, 0.95, 0.4)), mat(vec3(0.3, 0.75, 0.4))));
+    // 2 twisted box (distance divided by the twist's Lipschitz factor)
+    q = cell(p, 0, -1);
+    h = opUnion(h, Hit(sdBox(twist(q, uTwist), vec3(0.4, 0.95, 0.4)) / twistLipschitz(q, uTwist), mat(vec3(0.3, 0.75, 0.4))));
     // 3 torus rotated about x
     q = rotate(cell(p, 1, -1), vec3(1.0, 0.0, 0.0), 70.0);
     h = opUnion(h, Hit(sdTorus(q, vec2(0.65, 0.22)), matMirror(vec3(0.8, 0.8, 0.9), 0.4)));
-    // 4 bent plank
-    q = bend(cell(p, -1, 0), uBend, 0.15);
-    h = opUnion(h, Hit(sdRoundBox(q, vec3(0.95, 0.12, 0.45), 0.05), mat(vec3(0.7, 0.5, 0.3))));
+    // 4 bent plank (Lipschitz-corrected too)
+    q = cell(p, -1, 0);
+    h = opUnion(h, Hit(sdRoundBox(bend(q, uBend), vec3(0.95, 0.12, 0.45), 0.05) / bendLipschitz(q, uBend), mat(vec3(0.7, 0.5, 0.3))));
     // 5 octahedron spinning
     q = rotateY(cell(p, 0, 0), iTime * 30.0);
     h = opUnion(h, Hit(sdOctahedron(translate(q, vec3(0.0, 0.1, 0.0)), 0.9), mat(vec3(0.35, 0.5, 0.95))));

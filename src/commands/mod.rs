@@ -5,6 +5,7 @@ mod check;
 mod cost;
 mod golden;
 mod render;
+mod selftest;
 mod sweep;
 
 use std::process::ExitCode;
@@ -49,6 +50,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Bench(args)) => bench::run(&project, &args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),
         Some(Command::Cost(args)) => cost::run(&project, &args),
+        Some(Command::Selftest { case, format }) => {
+            selftest::run(&project, case.as_deref(), format)
+        }
         Some(Command::Diff { a, b, out }) => diff(&a, &b, out.as_deref()),
         Some(Command::Golden { update }) => golden::run(&project, update),
         Some(Command::Presets) => {

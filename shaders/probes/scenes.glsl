@@ -1,0 +1,26 @@
+// scenes.glsl — probe scenes (uScene picks one; PROBE_PLANE adds the ground plane y = 0).
+uniform int uScene;
+uniform vec4 uSphere = vec4(0.0, 0.0, 0.0, 1.0);
+uniform float uTwistK = 1.5;
+uniform float uBendK = 0.5;
+uniform float uPlateHalf = 0.005;
+
+#ifdef PROBE_PLANE
+#define SCENE_PLANE_Y 0.0
+Material scenePlaneMaterial(vec3 p) { return mat(vec3(0.5)); }
+#endif
+
+Hit sceneObjects(vec3 p) {
+    Material m = mat(vec3(0.8));
+    if (uScene == 0) return Hit(sdSphere(p - uSphere.xyz, uSphere.w), matGlass(vec3(1.0), 1.0, 1.5));
+    if (uScene == 1) return Hit(sdBox(twist(p, uTwistK), vec3(0.5, 2.0, 0.5)) / twistLipschitz(p, uTwistK), m);
+    if (uScene == 2) return Hit(sdBox(bend(p, uBendK), vec3(2.0, 0.1, 0.5)) / bendLipschitz(p, uBendK), m);
+    if (uScene == 3) return Hit(sdBox(p - vec3(0.0, 0.0, -5.0), vec3(2.0, 2.0, uPlateHalf)), m);
+    if (uScene == 4) return Hit(sdBox(p, vec3(1.0)), m);
+    if (uScene == 5) return Hit(min(p.x, min(p.y, p.z)), m);
+    if (uScene == 6) return Hit(sdMenger(repeated(p, vec3(3.0)), 8), m);
+    return Hit(1e9, m);
+}
+
+int sceneLightCount() { return 1; }
+Light sceneLight(int i) { return pointLight(vec3(3.0, 5.0, 4.0), vec3(1.0), 1.0); }

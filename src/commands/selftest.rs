@@ -1,0 +1,64 @@
+//! `marchlab selftest`: run the hard-case catalogue on the current GL driver.
+
+use std::process::ExitCode;
+
+use anyhow::Result;
+use marchlab::engine::Engine;
+use marchlab::report::{gl_header, Format, Table};
+use marchlab::scene::Project;
+use marchlab::selftest::{run as run_cases, Ctx};
+use serde_json::{Map, Value};
+
+pub fn run(project: &Project, case: Option<&str>, format: Format) -> Result<ExitCode> {
+    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let header = gl_header(&engine.info);
+    let results = run_cases(
+        &mut Ctx {
+            engine: &mut engine,
+            project,
+        },
+        case,
+    );
+    if results.is_empty() {
+        anyhow::bail!(
+            "no case matches `{}`; run `marchlab selftest` to list them all",
+            case.unwrap_or("")
+        );
+    }
+    let number = |v: f64| {
+        if v.is_finite() {
+            serde_json::Number::from_f64(v)
+                .map(Value::Number)
+                .unwrap_or(Value::Null)
+        } else if v.is_infinite() {
+            Value::String("inf".into())
+        } else {
+            Value::Null
+        }
+    };
+    let mut table = Table {
+        header: vec![header],
+        rows: Vec::new(),
+    };
+    for r in &results {
+        let mut row = Map::new();
+        row.insert("name".into(), Value::String(r.name.clone()));
+        row.insert("status".into(), Value::String(r.status.clone()));
+        row.insert("error".into(), number(r.error));
+        row.insert("tolerance".into(), number(r.tolerance));
+        row.insert("description".into(), Value::String(r.description.clone()));
+        row.insert("detail".into(), Value::String(r.detail.clone()));
+        table.rows.push(row);
+    }
+    print!("{}", table.render(format));
+    let failed = results.iter().filter(|r| r.status != "PASS").count();
+    if format != Format::Json {
+        println!("\n{} passed, {failed} failed", results.len() - failed);
+    }
+    Ok(if failed == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}

@@ -1,0 +1,116 @@
+//! Whole-image cases through the renderer: repetition far from the origin, deep Menger
+//! iterations, and every preset at a grid of cameras and times.
+
+use glam::DVec3;
+
+use super::{Case, Ctx, Outcome};
+use crate::image_diff::compare_rgba;
+use crate::scene::SceneConfig;
+
+pub fn cases() -> Vec<Case> {
+    vec![
+        Case { name: "far_repetition", description: "the infinitely repeated fractal with the camera 1e4, 1e5, 1e6 units out (whole periods): equals the image near the origin because the host re-centres the camera in f64; error = max RMSE (0..1)", run: far_repetition },
+        Case { name: "menger_deep", description: "Menger sponge at 7 iterations (detail far below a pixel): no NaN/Inf pixel and steps bounded by max steps; error = NaN pixels + pixels over the step budget", run: menger_deep },
+        Case { name: "presets_no_nan", description: "every preset at 5 camera positions x 2 times: error = NaN/Inf pixels", run: presets_no_nan },
+    ]
+}
+
+const SIZE: (u32, u32) = (48, 36);
+
+fn preset(ctx: &Ctx, name: &str) -> Result<SceneConfig, String> {
+    SceneConfig::from_preset(&ctx.project.preset_path(name)).map_err(|e| e.to_string())
+}
+
+fn render(ctx: &mut Ctx, config: &SceneConfig) -> Result<crate::gpu::Readback, String> {
+    ctx.engine
+        .load(ctx.project, config)
+        .map_err(|e| e.to_string())?;
+    ctx.engine
+        .render(config, SIZE.0, SIZE.1, (1, 1))
+        .map_err(|e| e.to_string())
+}
+
+fn far_repetition(ctx: &mut Ctx) -> Result<Outcome, String> {
+    let mut config = preset(ctx, "fractal")?;
+    let period = config.period.ok_or("fractal preset has no period")?;
+    let near = render(ctx, &config)?;
+    let base = config.camera.position;
+    let mut worst = 0.0f64;
+    let mut notes = Vec::new();
+    for far in [1e4, 1e5, 1e6] {
+        let k = (far / period).round();
+        config.camera.position = base + DVec3::new(k * period, k * period, -k * period);
+        let img = render(ctx, &config)?;
+        let e = compare_rgba(&img.color, &near.color);
+        worst = worst.max(e.rmse);
+        notes.push(format!("{far:.0e}: RMSE {:.4}", e.rmse));
+    }
+    // Without the fix (no host re-centring) float32 cannot hold the camera.
+    config.period = None;
+    let raw = render(ctx, &config)?;
+    let e = compare_rgba(&raw.color, &near.color);
+    notes.push(format!("without re-centring at 1e6: RMSE {:.3}", e.rmse));
+    Ok(Outcome::new(worst, 1.0 / 255.0, notes.join("; ")))
+}
+
+fn menger_deep(ctx: &mut Ctx) -> Result<Outcome, String> {
+    let mut config = preset(ctx, "fractal")?;
+    let specs = ctx
+        .engine
+        .load(ctx.project, &config)
+        .map_err(|e| e.to_string())?
+        .assembly
+        .specs
+        .clone();
+    config.set_value(&specs, "uMengerIterations", "7")?;
+    config.set_value(&specs, "uMaxSteps", "256")?;
+    let img = render(ctx, &config)?;
+    let over = img.stats.chunks_exact(4).filter(|p| p[1] > 256.0).count();
+    let nan = img.nan_pixels();
+    let mean_steps = img.stat_mean(1);
+    Ok(Outcome::new(
+        (nan + over) as f64,
+        0.0,
+        format!("NaN pixels {nan}; mean steps {mean_steps:.1} of 256; pixels over budget {over}"),
+    ))
+}
+
+fn presets_no_nan(ctx: &mut Ctx) -> Result<Outcome, String> {
+    let mut nan = 0;
+    let mut frames = 0;
+    let mut worst = String::new();
+    for (name, file) in ctx.project.preset_files() {
+        let base = SceneConfig::from_preset(&file).map_err(|e| e.to_string())?;
+        ctx.engine
+            .load(ctx.project, &base)
+            .map_err(|e| e.to_string())?;
+        for offset in [
+            DVec3::ZERO,
+            DVec3::new(1.5, 0.0, 0.0),
+            DVec3::new(-1.5, 0.5, 0.0),
+            DVec3::new(0.0, 0.0, 2.0),
+            DVec3::new(0.0, 2.0, -1.0),
+        ] {
+            for time in [0.0, 3.7] {
+                let mut c = base.clone();
+                c.camera.position += offset;
+                c.time = time;
+                let img = ctx
+                    .engine
+                    .render(&c, SIZE.0, SIZE.1, (1, 1))
+                    .map_err(|e| e.to_string())?;
+                frames += 1;
+                let n = img.nan_pixels();
+                if n > 0 && worst.is_empty() {
+                    worst = format!("; first: {name} offset {offset} time {time}: {n} pixels");
+                }
+                nan += n;
+            }
+        }
+    }
+    Ok(Outcome::new(
+        nan as f64,
+        0.0,
+        format!("{frames} frames, {nan} NaN/Inf pixels{worst}"),
+    ))
+}

@@ -1,0 +1,125 @@
+//! `marchlab selftest`: a catalogue of numerically hard cases run on the current GL driver.
+//! Probe shaders built from the real library files write raw floats into an RGBA32F target;
+//! the host checks them against values computed in f64. The same catalogue runs in
+//! `cargo test` (tests/selftest.rs): one source of truth.
+
+mod cases_geometry;
+mod cases_march;
+mod cases_render;
+mod cases_shading;
+pub mod exact;
+pub mod probe;
+
+use crate::engine::Engine;
+use crate::scene::Project;
+
+/// A case's measured result.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// The measured error (its unit is in the description).
+    pub error: f64,
+    /// The largest error that passes.
+    pub tolerance: f64,
+    /// What was seen, for the report.
+    pub detail: String,
+}
+
+impl Outcome {
+    /// Passes when `error <= tolerance` (NaN fails).
+    pub fn new(error: f64, tolerance: f64, detail: impl Into<String>) -> Self {
+        Self {
+            error,
+            tolerance,
+            detail: detail.into(),
+        }
+    }
+
+    /// Whether it passed.
+    pub fn pass(&self) -> bool {
+        self.error <= self.tolerance
+    }
+}
+
+/// What a case gets to work with.
+pub struct Ctx<'a> {
+    /// The engine on the current GL context.
+    pub engine: &'a mut Engine,
+    /// Shader roots and presets.
+    pub project: &'a Project,
+}
+
+impl Ctx<'_> {
+    /// Run a probe (see [`probe::run`]).
+    pub fn probe(
+        &mut self,
+        spec: &probe::ProbeSpec,
+        inputs: &[[[f64; 4]; 2]],
+        outputs: usize,
+    ) -> Result<probe::Outputs, String> {
+        probe::run(self.engine, self.project, spec, inputs, outputs)
+    }
+}
+
+/// One hard case.
+pub struct Case {
+    /// Short name (`--case NAME`).
+    pub name: &'static str,
+    /// What it checks and in what unit the error is.
+    pub description: &'static str,
+    /// The check.
+    pub run: fn(&mut Ctx) -> Result<Outcome, String>,
+}
+
+/// A case's line in the report.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct CaseResult {
+    /// Case name.
+    pub name: String,
+    /// What it checks.
+    pub description: String,
+    /// `PASS` or `FAIL`.
+    pub status: String,
+    /// Measured error.
+    pub error: f64,
+    /// Tolerance.
+    pub tolerance: f64,
+    /// What was seen.
+    pub detail: String,
+}
+
+/// The whole catalogue, in order.
+pub fn catalogue() -> Vec<Case> {
+    let mut all = Vec::new();
+    all.extend(cases_geometry::cases());
+    all.extend(cases_march::cases());
+    all.extend(cases_shading::cases());
+    all.extend(cases_render::cases());
+    all
+}
+
+/// Run the cases whose name contains `filter` (all when None).
+pub fn run(ctx: &mut Ctx, filter: Option<&str>) -> Vec<CaseResult> {
+    catalogue()
+        .into_iter()
+        .filter(|c| filter.is_none_or(|f| c.name.contains(f)))
+        .map(|c| {
+            let (status, error, tolerance, detail) = match (c.run)(ctx) {
+                Ok(o) => (
+                    if o.pass() { "PASS" } else { "FAIL" },
+                    o.error,
+                    o.tolerance,
+                    o.detail,
+                ),
+                Err(e) => ("FAIL", f64::NAN, f64::NAN, format!("could not run: {e}")),
+            };
+            CaseResult {
+                name: c.name.into(),
+                description: c.description.into(),
+                status: status.into(),
+                error,
+                tolerance,
+                detail,
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,113 @@
+//! Running a probe shader: host inputs (f64 → f32) in two RGBA32F textures, one sample per
+//! pixel, raw float outputs read back from the stats target, one vec4 per pass.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use crate::engine::{Engine, FrameClock};
+use crate::gpu::{texture, Target};
+use crate::scene::{Project, SceneConfig};
+use crate::shader::UniformValue;
+
+/// Samples per probe row.
+const ROW: usize = 64;
+
+/// One probe run's setup.
+pub struct ProbeSpec<'a> {
+    /// Probe file under `shaders/probes/`.
+    pub file: &'a str,
+    /// Effects compiled in.
+    pub effects: &'a [&'a str],
+    /// Marcher features compiled in.
+    pub marcher: &'a [&'a str],
+    /// Extra defines (e.g. `PROBE_PLANE`).
+    pub defines: &'a [&'a str],
+    /// Uniform values as text, `(name, value)`.
+    pub values: &'a [(&'a str, &'a str)],
+}
+
+/// Per sample, one vec4 per requested output.
+pub type Outputs = Vec<Vec<[f32; 4]>>;
+
+/// Run `spec` over `inputs` (two vec4 per sample) and read `outputs` vec4s per sample.
+pub fn run(
+    engine: &mut Engine,
+    project: &Project,
+    spec: &ProbeSpec,
+    inputs: &[[[f64; 4]; 2]],
+    outputs: usize,
+) -> Result<Outputs, String> {
+    let root = project.shader_roots.last().cloned().unwrap_or_default();
+    let file = root.join("probes").join(spec.file);
+    let mut config = SceneConfig::from_shader(Path::new(&file));
+    config.effects = spec.effects.iter().map(|s| s.to_string()).collect();
+    config.marcher = spec.marcher.iter().map(|s| s.to_string()).collect();
+    config.defines = spec
+        .defines
+        .iter()
+        .map(|d| (d.to_string(), "1".to_string()))
+        .collect();
+    let specs = engine
+        .load(project, &config)
+        .map_err(|e| e.to_string())?
+        .assembly
+        .specs
+        .clone();
+    let mut values = BTreeMap::new();
+    // Uniforms without an initializer (selectors such as uScene) are plain ints.
+    let mut ints: Vec<(String, i32)> = Vec::new();
+    for (name, text) in spec.values {
+        match specs.iter().find(|s| s.name == *name) {
+            Some(s) => {
+                values.insert(name.to_string(), UniformValue::parse_as(s.ty, text)?);
+            }
+            None => ints.push((
+                name.to_string(),
+                text.parse()
+                    .map_err(|_| format!("probe uniform {name}={text}: not an int"))?,
+            )),
+        }
+    }
+    config.values = values;
+    let n = inputs.len().max(1);
+    let (w, h) = (ROW.min(n), n.div_ceil(ROW));
+    let mut data = [vec![0f32; w * h * 4], vec![0f32; w * h * 4]];
+    for (i, sample) in inputs.iter().enumerate() {
+        for (k, v) in sample.iter().enumerate() {
+            for c in 0..4 {
+                data[k][i * 4 + c] = v[c] as f32;
+            }
+        }
+    }
+    for (k, name) in ["uInput0", "uInput1"].iter().enumerate() {
+        let tex = texture::upload_f32(&engine.gl, w as u32, h as u32, &data[k])?;
+        engine.add_texture(name, tex);
+    }
+    let target = Target::new(&engine.gl, w as u32, h as u32).map_err(|e| e.to_string())?;
+    let mut out = vec![Vec::with_capacity(outputs); inputs.len()];
+    for pass in 0..outputs {
+        let mut pass_ints: Vec<(&str, i32)> = ints.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        pass_ints.push(("uProbeOut", pass as i32));
+        engine.draw_raw(
+            &target,
+            &config,
+            FrameClock::default(),
+            [w as u32, h as u32],
+            &pass_ints,
+        );
+        let rb = target.read(&engine.gl);
+        for (i, o) in out.iter_mut().enumerate() {
+            // Readback is top row first; sample i sits at GL row i / ROW from the bottom.
+            let (x, y) = (i % ROW, i / ROW);
+            let idx = ((h - 1 - y) * w + x) * 4;
+            o.push([
+                rb.stats[idx],
+                rb.stats[idx + 1],
+                rb.stats[idx + 2],
+                rb.stats[idx + 3],
+            ]);
+        }
+    }
+    target.delete(&engine.gl);
+    Ok(out)
+}

@@ -1,0 +1,66 @@
+//! The hard-case catalogue of `marchlab selftest`, run on this machine's GL driver
+//! (llvmpipe in CI). One test per case so a failure names it.
+
+mod common;
+
+use marchlab::selftest::{catalogue, run, Ctx};
+
+fn check(name: &str) {
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let results = run(
+        &mut Ctx {
+            engine: &mut engine,
+            project: &project,
+        },
+        Some(name),
+    );
+    let r = results
+        .iter()
+        .find(|r| r.name == name)
+        .unwrap_or_else(|| panic!("case {name} not in the catalogue"));
+    eprintln!(
+        "{}: {} error {} tolerance {} — {}",
+        r.name, r.status, r.error, r.tolerance, r.detail
+    );
+    assert_eq!(
+        r.status, "PASS",
+        "{}: {} (error {} > tolerance {})",
+        r.name, r.detail, r.error, r.tolerance
+    );
+}
+
+macro_rules! cases {
+    ($($name:ident),* $(,)?) => {
+        $(#[test] fn $name() { check(stringify!($name)); })*
+
+        #[test]
+        fn every_catalogue_case_has_a_test() {
+            let tested = [$(stringify!($name)),*];
+            for case in catalogue() {
+                assert!(tested.contains(&case.name), "case {} has no test in tests/selftest.rs", case.name);
+            }
+        }
+    };
+}
+
+cases!(
+    primitives,
+    nonuniform_scale,
+    grazing_plane_analytic,
+    grazing_plane_plain,
+    tangent_sphere,
+    camera_inside,
+    far_distance,
+    eps_below_resolution,
+    normals,
+    bend_twist_lipschitz,
+    overrelax_thin_plate,
+    soft_shadow_limits,
+    ao_concave,
+    refraction,
+    fresnel,
+    far_repetition,
+    menger_deep,
+    presets_no_nan,
+);
