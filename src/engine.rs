@@ -70,6 +70,44 @@ impl Engine {
         self.install(program, assembly, compile_ms)
     }
 
+    /// Assemble and compile without installing (a compile worker's job).
+    pub fn build(
+        &self,
+        project: &Project,
+        config: &SceneConfig,
+    ) -> Result<(Program, Assembly, f64), BuildError> {
+        let start = Instant::now();
+        let assembly = config.assemble(project)?;
+        let program = Program::build(&self.gl, &assembly.assembled, &assembly.entry)?;
+        Ok((program, assembly, start.elapsed().as_secs_f64() * 1e3))
+    }
+
+    /// Draw `program` once into `target` and wait: llvmpipe JIT-compiles a shader at its
+    /// first draw, so a worker does it before handing the program to the render thread.
+    pub fn warm(
+        &self,
+        program: &mut Program,
+        target: &Target,
+        config: &SceneConfig,
+        specs: &[crate::shader::UniformSpec],
+    ) {
+        let values = resolve_values(specs, &config.values);
+        let camera = config.render_camera();
+        let inputs = FrameInputs {
+            resolution: [target.width, target.height],
+            tile_offset: [0, 0],
+            time: config.time as f32,
+            time_delta: 0.0,
+            frame: 0,
+            mouse: [0.0; 4],
+            camera: &camera,
+            uniforms: &values,
+            textures: &[],
+        };
+        self.renderer.draw(&self.gl, program, target, &inputs);
+        self.finish();
+    }
+
     /// Swap in a program built elsewhere (a worker context sharing this one).
     pub fn install(
         &mut self,

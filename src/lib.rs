@@ -5,6 +5,7 @@
 //! engine; the CLI never re-implements it.
 
 pub mod accuracy;
+pub mod app;
 pub mod camera;
 pub mod capture;
 pub mod engine;
@@ -19,3 +20,4 @@ pub mod scene;
 pub mod selftest;
 pub mod shader;
 pub mod stats;
+pub mod watch;

@@ -21,14 +21,19 @@ use crate::cli::{Cli, Command, SceneArgs};
 pub fn dispatch(cli: Cli) -> Result<ExitCode> {
     let project = Project::discover(&cli.shaders);
     match cli.command {
-        None => {
-            eprintln!("marchlab: the interactive window is not built yet; use the headless commands: render, check, assemble, presets (see --help)");
-            Ok(ExitCode::from(2))
-        }
-        Some(Command::Run(_)) => {
-            eprintln!("marchlab run: the interactive window is not built yet; use the headless commands: render, check, assemble, presets (see --help)");
-            Ok(ExitCode::from(2))
-        }
+        None => run_window(
+            &project,
+            &crate::cli::RunArgs {
+                scene: SceneArgs {
+                    preset: None,
+                    shader: None,
+                    set: vec![],
+                    time: None,
+                },
+                size: (960, 640),
+            },
+        ),
+        Some(Command::Run(args)) => run_window(&project, &args),
         Some(Command::Render(args)) => render::run(&project, &args),
         Some(Command::Check { items }) => check::run(&project, &items),
         Some(Command::Assemble { preset, shader }) => {
@@ -192,5 +197,28 @@ fn diff(
             .collect();
         marchlab::capture::write_png(out, x.width(), x.height(), &d, &[])?;
     }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode> {
+    let mut config = scene_config(project, &args.scene)?;
+    if !args.scene.set.is_empty() {
+        let asm = config
+            .assemble(project)
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        for s in &args.scene.set {
+            let (name, value) = s
+                .split_once('=')
+                .with_context(|| format!("--set {s}: write NAME=VALUE"))?;
+            config
+                .set_value(&asm.specs, name.trim(), value)
+                .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
+        }
+    }
+    marchlab::app::run(marchlab::app::RunOptions {
+        project: project.clone(),
+        config,
+        size: args.size,
+    })?;
     Ok(ExitCode::SUCCESS)
 }

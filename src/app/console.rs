@@ -1,0 +1,168 @@
+//! The scriptable console: one command per stdin line, exactly one answer line on stdout
+//! starting with `ok` or `error:`. Parsing is GL-free and unit-tested.
+
+use std::path::PathBuf;
+
+/// A parsed console command.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// `screenshot PATH`
+    Screenshot(PathBuf),
+    /// `screenshot-window PATH`: the whole window, overlay included.
+    ScreenshotWindow(PathBuf),
+    /// `set NAME VALUE`
+    Set(String, String),
+    /// `preset NAME`
+    Preset(String),
+    /// `effect NAME on|off`
+    Effect(String, bool),
+    /// `camera X Y Z YAW PITCH`
+    Camera([f64; 3], f64, f64),
+    /// `time SECONDS`
+    Time(f64),
+    /// `pause`
+    Pause,
+    /// `play`
+    Play,
+    /// `wait-reload [SECONDS]` (default 10 s)
+    WaitReload(f64),
+    /// `fps`
+    Fps,
+    /// `quit`
+    Quit,
+}
+
+/// Parse one line.
+pub fn parse(line: &str) -> Result<Command, String> {
+    let words: Vec<&str> = line.split_whitespace().collect();
+    let num = |s: &str| {
+        s.parse::<f64>()
+            .map_err(|_| format!("`{s}` is not a number"))
+    };
+    let arity = |n: usize, usage: &str| {
+        if words.len() == n + 1 {
+            Ok(())
+        } else {
+            Err(format!("usage: {usage}"))
+        }
+    };
+    match words.first().copied() {
+        None => Err("empty command; try fps, screenshot PATH, set NAME VALUE, quit".into()),
+        Some("screenshot") => {
+            arity(1, "screenshot PATH")?;
+            Ok(Command::Screenshot(PathBuf::from(words[1])))
+        }
+        Some("screenshot-window") => {
+            arity(1, "screenshot-window PATH")?;
+            Ok(Command::ScreenshotWindow(PathBuf::from(words[1])))
+        }
+        Some("set") => {
+            if words.len() < 3 {
+                return Err("usage: set NAME VALUE".into());
+            }
+            Ok(Command::Set(words[1].into(), words[2..].join(" ")))
+        }
+        Some("preset") => {
+            arity(1, "preset NAME")?;
+            Ok(Command::Preset(words[1].into()))
+        }
+        Some("effect") => {
+            arity(2, "effect NAME on|off")?;
+            let on = match words[2] {
+                "on" => true,
+                "off" => false,
+                other => return Err(format!("`{other}`: use on or off")),
+            };
+            Ok(Command::Effect(words[1].into(), on))
+        }
+        Some("camera") => {
+            arity(5, "camera X Y Z YAW PITCH")?;
+            Ok(Command::Camera([num(words[1])?, num(words[2])?, num(words[3])?], num(words[4])?, num(words[5])?))
+        }
+        Some("time") => {
+            arity(1, "time SECONDS")?;
+            Ok(Command::Time(num(words[1])?))
+        }
+        Some("pause") => arity(0, "pause").map(|_| Command::Pause),
+        Some("play") => arity(0, "play").map(|_| Command::Play),
+        Some("wait-reload") => match words.len() {
+            1 => Ok(Command::WaitReload(10.0)),
+            2 => Ok(Command::WaitReload(num(words[1])?)),
+            _ => Err("usage: wait-reload [SECONDS]".into()),
+        },
+        Some("fps") => arity(0, "fps").map(|_| Command::Fps),
+        Some("quit") => arity(0, "quit").map(|_| Command::Quit),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time pause play wait-reload fps quit")),
+    }
+}
+
+/// Read stdin lines on a thread and hand each to `send`; EOF ends the thread, not the app.
+pub fn spawn_reader(send: impl Fn(String) + Send + 'static) {
+    std::thread::spawn(move || {
+        use std::io::BufRead;
+        for line in std::io::stdin().lock().lines() {
+            match line {
+                Ok(l) if !l.trim().is_empty() => send(l),
+                Ok(_) => {}
+                Err(_) => break,
+            }
+        }
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn commands_parse() {
+        let cases = [
+            (
+                "screenshot out/a.png",
+                Command::Screenshot("out/a.png".into()),
+            ),
+            (
+                "screenshot-window w.png",
+                Command::ScreenshotWindow("w.png".into()),
+            ),
+            (
+                "set uColor 1 0.5 0",
+                Command::Set("uColor".into(), "1 0.5 0".into()),
+            ),
+            ("preset fractal", Command::Preset("fractal".into())),
+            ("effect ao off", Command::Effect("ao".into(), false)),
+            (
+                "camera 1 2 3 45 -10",
+                Command::Camera([1.0, 2.0, 3.0], 45.0, -10.0),
+            ),
+            ("time 2.5", Command::Time(2.5)),
+            ("pause", Command::Pause),
+            ("play", Command::Play),
+            ("wait-reload", Command::WaitReload(10.0)),
+            ("wait-reload 3", Command::WaitReload(3.0)),
+            ("fps", Command::Fps),
+            ("  quit  ", Command::Quit),
+        ];
+        for (line, want) in cases {
+            assert_eq!(parse(line), Ok(want), "{line}");
+        }
+    }
+
+    #[test]
+    fn malformed_commands_are_errors() {
+        for line in [
+            "",
+            "fly",
+            "screenshot",
+            "set x",
+            "effect ao maybe",
+            "camera 1 2",
+            "time soon",
+            "pause now",
+            "wait-reload a",
+            "quit 1",
+        ] {
+            assert!(parse(line).is_err(), "{line}");
+        }
+    }
+}

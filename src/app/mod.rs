@@ -1,0 +1,206 @@
+//! The interactive playground: a winit window drawing through the same [`Engine`] as the
+//! headless commands (into an offscreen [`Target`], blitted to the window), an egui
+//! overlay, a compile worker on a shared context, file watching and a stdin console.
+
+pub mod console;
+mod controls;
+mod frame;
+mod gl_window;
+mod session;
+mod ui;
+mod worker;
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, MouseButton, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, EventLoop, EventLoopProxy};
+use winit::keyboard::{KeyCode, PhysicalKey};
+use winit::window::WindowId;
+
+use crate::engine::Engine;
+use crate::scene::{Project, SceneConfig};
+use session::Session;
+
+/// What the window is opened with.
+pub struct RunOptions {
+    /// Shader roots and presets.
+    pub project: Project,
+    /// The scene to open.
+    pub config: SceneConfig,
+    /// Logical window size.
+    pub size: (u32, u32),
+}
+
+/// Events other threads send to the event loop.
+pub enum UserEvent {
+    /// A console line from stdin.
+    Console(String),
+    /// Files changed (paths, when the first event happened).
+    Files(Vec<PathBuf>, Instant),
+    /// The compile worker finished.
+    Built(Box<worker::BuildReply>),
+}
+
+/// Printed when there is no display to open.
+pub const NO_DISPLAY: &str = "marchlab run needs a display (X11 or Wayland) and none was found (DISPLAY and WAYLAND_DISPLAY are unset or unusable). The headless commands work without one: marchlab render, check, bench, sweep, cost, selftest (see marchlab --help); or run the window under Xvfb: xvfb-run marchlab run";
+
+/// Open the playground; returns when the window closes or `quit` is typed.
+pub fn run(opts: RunOptions) -> anyhow::Result<()> {
+    if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
+        anyhow::bail!("{NO_DISPLAY}");
+    }
+    let event_loop = EventLoop::<UserEvent>::with_user_event()
+        .build()
+        .map_err(|e| anyhow::anyhow!("{NO_DISPLAY} ({e})"))?;
+    let proxy = event_loop.create_proxy();
+    let mut app = App {
+        opts: Some(opts),
+        proxy,
+        gfx: None,
+        error: None,
+    };
+    event_loop.run_app(&mut app)?;
+    match app.error {
+        Some(e) => Err(anyhow::anyhow!(e)),
+        None => Ok(()),
+    }
+}
+
+struct Gfx {
+    window: gl_window::GlWindow,
+    egui: egui_glow::EguiGlow,
+    session: Session,
+}
+
+struct App {
+    opts: Option<RunOptions>,
+    proxy: EventLoopProxy<UserEvent>,
+    gfx: Option<Gfx>,
+    error: Option<String>,
+}
+
+impl App {
+    fn start(&mut self, event_loop: &ActiveEventLoop) -> Result<(), String> {
+        let Some(opts) = self.opts.take() else {
+            return Ok(());
+        };
+        let (window, shared) = gl_window::GlWindow::new(event_loop, "marchlab", opts.size)?;
+        let engine = Engine::new(window.gl.clone()).map_err(|e| e.to_string())?;
+        let egui = egui_glow::EguiGlow::new(event_loop, window.gl.clone(), None, None, true);
+        let proxy = self.proxy.clone();
+        let worker = worker::Worker::start(shared, move |reply| {
+            let _ = proxy.send_event(UserEvent::Built(Box::new(reply)));
+        });
+        let mut session = Session::new(opts.project, opts.config, engine, worker);
+        let proxy = self.proxy.clone();
+        session.start_watching(move |paths, when| {
+            let _ = proxy.send_event(UserEvent::Files(paths, when));
+        });
+        let proxy = self.proxy.clone();
+        console::spawn_reader(move |line| {
+            let _ = proxy.send_event(UserEvent::Console(line));
+        });
+        eprintln!(
+            "marchlab: {} — Esc: scenes, F12: screenshot, WASD/QE + right mouse: fly",
+            session.engine.info
+        );
+        window.window.request_redraw();
+        self.gfx = Some(Gfx {
+            window,
+            egui,
+            session,
+        });
+        Ok(())
+    }
+}
+
+impl ApplicationHandler<UserEvent> for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if let Err(e) = self.start(event_loop) {
+            self.error = Some(format!(
+                "cannot open the playground window: {e}\n{NO_DISPLAY}"
+            ));
+            event_loop.exit();
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let Some(gfx) = self.gfx.as_mut() else { return };
+        let response = gfx.egui.on_window_event(&gfx.window.window, &event);
+        let s = &mut gfx.session;
+        match &event {
+            WindowEvent::CloseRequested => {
+                event_loop.exit();
+                return;
+            }
+            WindowEvent::Resized(size) => gfx.window.resize(size.width, size.height),
+            WindowEvent::RedrawRequested => {
+                frame::redraw(&mut gfx.window, &mut gfx.egui, s);
+                if s.quit {
+                    event_loop.exit();
+                } else {
+                    gfx.window.window.request_redraw();
+                }
+                return;
+            }
+            WindowEvent::Focused(false) => s.controls.release_all(),
+            WindowEvent::KeyboardInput { event: key, .. } if !response.consumed => {
+                if let PhysicalKey::Code(code) = key.physical_key {
+                    let pressed = key.state == ElementState::Pressed;
+                    s.controls.key(code, pressed);
+                    if pressed && !key.repeat {
+                        match code {
+                            KeyCode::Escape => s.ui.menu_open = !s.ui.menu_open,
+                            KeyCode::F12 => s.request_screenshot(None),
+                            KeyCode::KeyR => s.reset_camera(),
+                            KeyCode::KeyP => s.paused = !s.paused,
+                            KeyCode::KeyT => s.time = 0.0,
+                            _ => {}
+                        }
+                    }
+                }
+            }
+            WindowEvent::MouseInput {
+                state,
+                button: MouseButton::Right,
+                ..
+            } => {
+                let pressed = *state == ElementState::Pressed;
+                if !pressed || !gfx.egui.egui_ctx.egui_wants_pointer_input() {
+                    s.controls.look_button(pressed);
+                }
+            }
+            WindowEvent::CursorMoved { position, .. } => {
+                let mut cam = s.config.camera;
+                if s.controls.cursor(&mut cam, position.x, position.y) {
+                    s.config.camera = cam;
+                }
+            }
+            _ => {}
+        }
+        if s.quit {
+            event_loop.exit();
+        }
+    }
+
+    fn user_event(&mut self, event_loop: &ActiveEventLoop, event: UserEvent) {
+        let Some(gfx) = self.gfx.as_mut() else { return };
+        let s = &mut gfx.session;
+        match event {
+            UserEvent::Console(line) => s.console(line),
+            UserEvent::Files(paths, when) => s.files_changed(&paths, when),
+            UserEvent::Built(reply) => s.built(*reply),
+        }
+        if s.quit {
+            event_loop.exit();
+        }
+    }
+
+    fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
+        if let Some(gfx) = self.gfx.as_mut() {
+            gfx.egui.destroy();
+        }
+    }
+}

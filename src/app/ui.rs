@@ -1,0 +1,363 @@
+//! The egui overlay: scene menu (Esc), diagnostics with a stale marker, sliders grouped by
+//! declaring file, effect toggles, view selector, timing with a frame-time graph,
+//! screenshot and preset saving.
+
+use egui::{Color32, RichText};
+
+use super::session::Session;
+use crate::preset::KNOWN_EFFECTS;
+use crate::scene::{SceneConfig, VIEWS};
+use crate::shader::uniforms::{UniformType, UniformValue, Widget};
+
+/// Draw the overlay for this frame.
+pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
+    let ctx = ui.ctx().clone();
+    egui::Panel::left("marchlab_controls")
+        .resizable(true)
+        .default_size(300.0)
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| controls(ui, s));
+        });
+    timing_window(&ctx, s);
+    if !s.diagnostics.is_empty() || s.stale {
+        diagnostics_window(&ctx, s);
+    }
+    if s.ui.menu_open {
+        scene_menu(&ctx, s);
+    }
+}
+
+fn controls(ui: &mut egui::Ui, s: &mut Session) {
+    ui.heading(s.title());
+    if let Some((_, p)) = s.config.preset() {
+        if let Some(f) = &p.figure {
+            ui.label(format!("thesis {f}"));
+        }
+    }
+    ui.horizontal(|ui| {
+        if ui.button("Scenes (Esc)").clicked() {
+            s.ui.menu_open = !s.ui.menu_open;
+        }
+        if ui.button("Screenshot (F12)").clicked() {
+            s.request_screenshot(None);
+        }
+    });
+    ui.horizontal(|ui| {
+        if ui
+            .button(if s.paused { "Play (P)" } else { "Pause (P)" })
+            .clicked()
+        {
+            s.paused = !s.paused;
+        }
+        if ui.button("Restart time (T)").clicked() {
+            s.time = 0.0;
+        }
+        if ui.button("Reset camera (R)").clicked() {
+            s.reset_camera();
+        }
+    });
+    ui.label(format!("time {:.2} s", s.time));
+    save_row(ui, s);
+    if !s.ui.message.is_empty() {
+        ui.label(&s.ui.message);
+    }
+    ui.separator();
+    let mut view = s.config.view.clone();
+    egui::ComboBox::from_label("view")
+        .selected_text(&view)
+        .show_ui(ui, |ui| {
+            for v in VIEWS {
+                ui.selectable_value(&mut view, v.to_string(), *v);
+            }
+        });
+    if view != s.config.view {
+        s.config.view = view;
+        s.rebuild(Vec::new(), None, false);
+    }
+    ui.collapsing("Effects", |ui| {
+        for fx in KNOWN_EFFECTS {
+            let mut on = s.config.effects.iter().any(|e| e == fx);
+            if ui.checkbox(&mut on, *fx).changed() {
+                s.set_effect(fx, on);
+                s.rebuild(Vec::new(), None, false);
+            }
+        }
+    });
+    ui.separator();
+    sliders(ui, s);
+}
+
+fn save_row(ui: &mut egui::Ui, s: &mut Session) {
+    let Some((file, _)) = s.config.preset() else {
+        return;
+    };
+    let file = file.to_path_buf();
+    ui.horizontal(|ui| {
+        if ui.button("Save preset").clicked() {
+            let r = s.save_preset(&file);
+            s.ui.message = match r {
+                Ok(()) => format!("saved {}", file.display()),
+                Err(e) => e,
+            };
+        }
+        ui.add(
+            egui::TextEdit::singleline(&mut s.ui.save_as)
+                .hint_text("name")
+                .desired_width(90.0),
+        );
+        if ui.button("Save as").clicked() {
+            let name = s.ui.save_as.trim().to_string();
+            s.ui.message = if name.is_empty() || name.contains(['/', '\\']) {
+                "type a plain name first".into()
+            } else {
+                let target = s.project.presets_dir.join(format!("{name}.toml"));
+                match s.save_preset(&target) {
+                    Ok(()) => format!("saved {}", target.display()),
+                    Err(e) => e,
+                }
+            };
+        }
+    });
+}
+
+fn sliders(ui: &mut egui::Ui, s: &mut Session) {
+    ui.horizontal(|ui| {
+        ui.strong("Uniforms");
+        if ui.button("reset all").clicked() {
+            s.config.values.clear();
+        }
+    });
+    for n in &s.ui.notes {
+        ui.label(RichText::new(n).color(Color32::YELLOW));
+    }
+    let mut files: Vec<std::path::PathBuf> = s.specs.iter().map(|u| u.file.clone()).collect();
+    files.dedup();
+    for file in files {
+        let name = file
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        egui::CollapsingHeader::new(name)
+            .default_open(!file.to_string_lossy().contains("/lib/"))
+            .show(ui, |ui| {
+                let specs: Vec<_> = s.specs.iter().filter(|u| u.file == file).cloned().collect();
+                for spec in specs {
+                    let current = s
+                        .config
+                        .values
+                        .get(&spec.name)
+                        .filter(|v| v.fits(spec.ty))
+                        .cloned()
+                        .unwrap_or_else(|| spec.default.clone());
+                    ui.horizontal(|ui| {
+                        if let Some(v) = widget(ui, &spec.name, spec.ty, &spec.widget, &current) {
+                            s.config.values.insert(spec.name.clone(), v);
+                        }
+                        if ui.small_button("reset").clicked() {
+                            s.config.values.remove(&spec.name);
+                        }
+                    });
+                }
+            });
+    }
+}
+
+/// One uniform's widget; returns the new value when changed.
+fn widget(
+    ui: &mut egui::Ui,
+    name: &str,
+    ty: UniformType,
+    w: &Widget,
+    v: &UniformValue,
+) -> Option<UniformValue> {
+    let comps = v.as_f32s();
+    match (ty, w) {
+        (UniformType::Bool, _) => {
+            let mut b = comps[0] != 0.0;
+            ui.checkbox(&mut b, name)
+                .changed()
+                .then_some(UniformValue::Bool(b))
+        }
+        (UniformType::Int, Widget::Slider { min, max, log }) => {
+            let mut i = comps[0] as i64;
+            ui.add(
+                egui::Slider::new(&mut i, *min as i64..=*max as i64)
+                    .logarithmic(*log)
+                    .text(name),
+            )
+            .changed()
+            .then_some(UniformValue::Int(i))
+        }
+        (UniformType::Int, _) => {
+            let mut i = comps[0] as i64;
+            ui.add(egui::DragValue::new(&mut i).prefix(format!("{name} ")))
+                .changed()
+                .then_some(UniformValue::Int(i))
+        }
+        (UniformType::Float, Widget::Slider { min, max, log }) => {
+            let mut f = f64::from(comps[0]);
+            ui.add(
+                egui::Slider::new(&mut f, *min..=*max)
+                    .logarithmic(*log)
+                    .text(name),
+            )
+            .changed()
+            .then_some(UniformValue::Float(f))
+        }
+        (UniformType::Float, _) => {
+            let mut f = f64::from(comps[0]);
+            ui.add(
+                egui::DragValue::new(&mut f)
+                    .speed(0.01)
+                    .prefix(format!("{name} ")),
+            )
+            .changed()
+            .then_some(UniformValue::Float(f))
+        }
+        (UniformType::Vec3, Widget::Color) => {
+            let mut c = [comps[0], comps[1], comps[2]];
+            let changed = ui.color_edit_button_rgb(&mut c).changed();
+            ui.label(name);
+            changed.then(|| UniformValue::Vec(c.iter().map(|x| f64::from(*x)).collect()))
+        }
+        (UniformType::Vec4, Widget::Color) => {
+            let mut c = [comps[0], comps[1], comps[2], comps[3]];
+            let changed = ui.color_edit_button_rgba_unmultiplied(&mut c).changed();
+            ui.label(name);
+            changed.then(|| UniformValue::Vec(c.iter().map(|x| f64::from(*x)).collect()))
+        }
+        (_, w) => {
+            let mut vals: Vec<f64> = comps.iter().map(|x| f64::from(*x)).collect();
+            let mut changed = false;
+            ui.vertical(|ui| {
+                ui.label(name);
+                for x in vals.iter_mut() {
+                    changed |= match w {
+                        Widget::Slider { min, max, log } => ui
+                            .add(egui::Slider::new(x, *min..=*max).logarithmic(*log))
+                            .changed(),
+                        _ => ui.add(egui::DragValue::new(x).speed(0.01)).changed(),
+                    };
+                }
+            });
+            changed.then_some(UniformValue::Vec(vals))
+        }
+    }
+}
+
+fn timing_window(ctx: &egui::Context, s: &Session) {
+    egui::Window::new("Timing")
+        .anchor(egui::Align2::RIGHT_TOP, [-8.0, 8.0])
+        .resizable(false)
+        .collapsible(true)
+        .show(ctx, |ui| {
+            let recent: Vec<f64> = s.frame_ms.iter().map(|(_, ms)| *ms).collect();
+            let sum = crate::stats::Summary::of(&recent);
+            ui.label(format!(
+                "FPS {:.1}   CPU frame {:.1} ms (median {:.1})",
+                1000.0 / sum.median_ms,
+                recent.last().copied().unwrap_or(0.0),
+                sum.median_ms
+            ));
+            ui.label(match s.gpu_ms {
+                Some(g) => format!("GPU {g:.2} ms (timer query)"),
+                None => "GPU time: n/a (timer queries are not real on this driver)".into(),
+            });
+            ui.label(format!(
+                "last compile {:.0} ms{}",
+                s.compile_ms,
+                if s.inflight.is_some() {
+                    " — compiling…"
+                } else {
+                    ""
+                }
+            ));
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(260.0, 60.0), egui::Sense::hover());
+            let painter = ui.painter_at(rect);
+            painter.rect_filled(rect, 2.0, Color32::from_black_alpha(120));
+            let max = recent.iter().copied().fold(1.0, f64::max);
+            let n = recent.len().max(2);
+            let pts: Vec<egui::Pos2> = recent
+                .iter()
+                .enumerate()
+                .map(|(i, ms)| {
+                    egui::pos2(
+                        rect.left() + rect.width() * i as f32 / (n - 1) as f32,
+                        rect.bottom() - rect.height() * (*ms / max) as f32,
+                    )
+                })
+                .collect();
+            painter.add(egui::Shape::line(
+                pts,
+                egui::Stroke::new(1.0, Color32::LIGHT_GREEN),
+            ));
+            painter.text(
+                rect.left_top(),
+                egui::Align2::LEFT_TOP,
+                format!("{max:.0} ms, last 5 s"),
+                egui::FontId::monospace(10.0),
+                Color32::WHITE,
+            );
+        });
+}
+
+fn diagnostics_window(ctx: &egui::Context, s: &Session) {
+    egui::Window::new("Diagnostics")
+        .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -8.0])
+        .default_width(640.0)
+        .show(ctx, |ui| {
+            if s.stale {
+                ui.label(
+                    RichText::new(
+                        "STALE IMAGE — the newest build failed; showing the last good program",
+                    )
+                    .color(Color32::from_rgb(255, 90, 90))
+                    .strong(),
+                );
+            }
+            for d in &s.diagnostics {
+                let color = if d.contains(": warning: ") {
+                    Color32::YELLOW
+                } else {
+                    Color32::from_rgb(255, 140, 140)
+                };
+                ui.label(RichText::new(d).monospace().color(color));
+            }
+        });
+}
+
+fn scene_menu(ctx: &egui::Context, s: &mut Session) {
+    let mut chosen = None;
+    egui::Window::new("Scenes")
+        .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
+        .default_width(520.0)
+        .show(ctx, |ui| {
+            for (name, file) in s.project.preset_files() {
+                let Ok(p) = crate::preset::Preset::load(&file) else {
+                    continue;
+                };
+                ui.group(|ui| {
+                    ui.horizontal(|ui| {
+                        if ui.button(RichText::new(&p.title).strong()).clicked() {
+                            chosen = Some(file.clone());
+                        }
+                        if let Some(f) = &p.figure {
+                            ui.label(format!("thesis {f}"));
+                        }
+                        ui.label(RichText::new(&name).weak());
+                    });
+                    ui.label(&p.description);
+                });
+            }
+        });
+    if let Some(file) = chosen {
+        match SceneConfig::from_preset(&file) {
+            Ok(c) => {
+                s.load_config(c);
+                s.rebuild(Vec::new(), None, false);
+                s.ui.menu_open = false;
+            }
+            Err(e) => s.ui.message = e.to_string(),
+        }
+    }
+}
