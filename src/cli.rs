@@ -41,6 +41,8 @@ pub enum Command {
     Presets,
     /// Frame time, FPS and SDF evaluations per preset and size (the thesis's Tables 2 and 3).
     Bench(BenchArgs),
+    /// Hot-reload latency on the real window (needs a display; xvfb-run works).
+    BenchReload(BenchReloadArgs),
     /// Accuracy against time: sweep uniforms, compare each image with a high-accuracy reference.
     Sweep(SweepArgs),
     /// What each effect and each marcher variant costs.
@@ -212,4 +214,18 @@ pub struct CostArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
     pub format: marchlab::report::Format,
+}
+
+/// `marchlab bench-reload`.
+#[derive(Args, Debug, Clone)]
+pub struct BenchReloadArgs {
+    /// Preset whose scene file is saved.
+    #[arg(long, default_value = "demo1")]
+    pub preset: String,
+    /// Number of saves.
+    #[arg(long, default_value_t = 10)]
+    pub saves: usize,
+    /// Window size.
+    #[arg(long, default_value = "600x400", value_parser = parse_size)]
+    pub size: (u32, u32),
 }

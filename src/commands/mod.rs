@@ -1,6 +1,7 @@
 //! The CLI's commands: thin edges over the library, errors with context here.
 
 mod bench;
+mod bench_reload;
 mod check;
 mod cost;
 mod golden;
@@ -53,6 +54,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Bench(args)) => bench::run(&project, &args),
+        Some(Command::BenchReload(args)) => bench_reload::run(&project, &args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),
         Some(Command::Cost(args)) => cost::run(&project, &args),
         Some(Command::Selftest { case, format }) => {
