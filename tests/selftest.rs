@@ -62,5 +62,6 @@ cases!(
     fresnel,
     far_repetition,
     menger_deep,
+    bounding_encloses,
     presets_no_nan,
 );

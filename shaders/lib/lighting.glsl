@@ -49,11 +49,24 @@ vec3 calcNormal(vec3 p, float t) {
 }
 
 #if defined(FX_SHADOWS) || defined(FX_SOFT_SHADOWS)
+// The field shadow rays march: without the ground plane when the ray rises, since a plane
+// cannot occlude a point on or above it from a light above it (and its own grazing
+// distances would only add a false penumbra).
+float mapShadow(vec3 p, vec3 rd) {
+#ifdef SCENE_PLANE_Y
+    if (rd.y >= 0.0) {
+        gEvals++;
+        return sceneObjects(p).d;
+    }
+#endif
+    return map(p);
+}
+
 // 1 lit, 0 occluded.
 float hardShadow(vec3 ro, vec3 rd, float mint, float maxt) {
     float t = mint;
     for (int i = 0; i < uShadowSteps && t < maxt; i++) {
-        float h = map(ro + rd * t);
+        float h = mapShadow(ro + rd * t, rd);
         if (h < 0.001 * max(1.0, t)) return 0.0;
         t += h;
     }
@@ -70,12 +83,16 @@ float softShadow(vec3 ro, vec3 rd, float mint, float maxt, float k) {
     float t = max(mint, 1e-4);
     float ph = 1e20;
     for (int i = 0; i < uShadowSteps && t < maxt; i++) {
-        float h = map(ro + rd * t);
+        float h = mapShadow(ro + rd * t, rd);
         if (h < 0.001 * max(1.0, t)) return 0.0;
         if (uShadowImproved) {
+            // Closest approach estimated from the previous sphere; only valid while
+            // h <= 2 ph, which a bound (not exact) SDF can break: then fall back to k*h/t
+            // instead of reading d = 0 (a false full shadow).
             float y = h * h / (2.0 * ph);
-            float d = sqrt(max(h * h - y * y, 0.0));
-            res = min(res, k * d / max(1e-4, t - y));
+            bool valid = y < h;
+            float d = valid ? sqrt(h * h - y * y) : h;
+            res = min(res, k * d / max(1e-4, valid ? t - y : t));
             ph = h;
         } else {
             res = min(res, k * h / t);
@@ -123,7 +140,13 @@ float shadowFactor(vec3 p, vec3 n, vec3 L, float dist, ShadeOptions o) {
 #if defined(MARCH_BOUNDING) && defined(SCENE_BOUND)
     // Bounding sphere (3.4.1) for shadow rays: a ray that misses every object's bound is
     // lit. A ground plane cannot shadow a point on or above it from a light above it.
-    vec2 span = sphereSpan(ro, L, SCENE_BOUND);
+    // A soft shadow darkens wherever k*h/t < 1, so its reach extends maxt/k beyond the
+    // objects: inflate the bound by that much.
+    vec4 bound = SCENE_BOUND;
+#ifdef FX_SOFT_SHADOWS
+    if (o.shadows == 2) bound.w += maxt / uShadowK;
+#endif
+    vec2 span = sphereSpan(ro, L, bound);
     bool planeSafe = true;
 #ifdef SCENE_PLANE_Y
     planeSafe = L.y >= 0.0;

@@ -81,6 +81,11 @@ March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
         r.steps++;
         float d = sgn * mapMarch(ro + rd * t);
 #ifdef MARCH_OVERRELAX
+        if (i == 0 && d < 0.0) {
+            // Origin inside an object: a hit at tmin, as the plain marcher reports.
+            r.hit = true;
+            break;
+        }
         float radius = abs(d);
         bool sorFail = omega > 1.0 && (radius + prevRadius) < stepLength;
         if (sorFail) {
@@ -91,10 +96,15 @@ March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
             stepLength = d * omega;
         }
         prevRadius = radius;
-        if (!sorFail && d < hitThreshold(t)) {
+        // |d|: a relaxed step may land inside a surface; then d < 0 and the next
+        // (negative) step walks back out instead of reporting a hit inside.
+        if (!sorFail && radius < hitThreshold(t)) {
             r.hit = true;
             break;
         }
+        // A relaxed step must not jump past tmax (the analytic plane or the far plane)
+        // before the fallback check at the next point has had a chance to run.
+        if (stepLength > d && t + stepLength > tmax) stepLength = max(d, tmax - t);
         float step = stepLength;
 #else
         if (d < hitThreshold(t)) {

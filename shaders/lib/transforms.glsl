@@ -64,3 +64,11 @@ vec3 bend(vec3 p, float k) {
 float bendLipschitz(vec3 p, float k) {
     return uLipschitzFix ? shearLipschitz(k * length(p.xy)) + abs(k * p.y) : 1.0;
 }
+
+// Both d / lipschitz and the distance to a sphere enclosing the shape are lower bounds, so
+// their max is one too: far from a bent or twisted shape the local factor grows with the
+// radius and d / L alone would crawl (and fake soft-shadow penumbrae). Bend and twist keep
+// the shape inside the sphere of radius r that encloses the unbent shape.
+float opLipschitzBounded(float d, float lipschitzFactor, vec3 q, float r) {
+    return max(d / lipschitzFactor, length(q) - r);
+}

@@ -13,8 +13,8 @@ Material scenePlaneMaterial(vec3 p) { return mat(vec3(0.5)); }
 Hit sceneObjects(vec3 p) {
     Material m = mat(vec3(0.8));
     if (uScene == 0) return Hit(sdSphere(p - uSphere.xyz, uSphere.w), matGlass(vec3(1.0), 1.0, 1.5));
-    if (uScene == 1) return Hit(sdBox(twist(p, uTwistK), vec3(0.5, 2.0, 0.5)) / twistLipschitz(p, uTwistK), m);
-    if (uScene == 2) return Hit(sdBox(bend(p, uBendK), vec3(2.0, 0.1, 0.5)) / bendLipschitz(p, uBendK), m);
+    if (uScene == 1) return Hit(opLipschitzBounded(sdBox(twist(p, uTwistK), vec3(0.5, 2.0, 0.5)), twistLipschitz(p, uTwistK), p, 2.13), m);
+    if (uScene == 2) return Hit(opLipschitzBounded(sdBox(bend(p, uBendK), vec3(2.0, 0.1, 0.5)), bendLipschitz(p, uBendK), p, 2.07), m);
     if (uScene == 3) return Hit(sdBox(p - vec3(0.0, 0.0, -5.0), vec3(2.0, 2.0, uPlateHalf)), m);
     if (uScene == 4) return Hit(sdBox(p, vec3(1.0)), m);
     if (uScene == 5) return Hit(min(p.x, min(p.y, p.z)), m);

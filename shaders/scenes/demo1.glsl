@@ -9,7 +9,7 @@ uniform float uBend = 0.35;        // @slider(-1, 1)
 uniform float uColorSpeed = 0.6;   // @slider(0, 4)
 
 #define SCENE_PLANE_Y -1.0
-#define SCENE_BOUND vec4(0.0, 0.2, 0.0, 5.2)
+#define SCENE_BOUND vec4(0.0, 0.2, 0.0, 6.0)
 
 Material scenePlaneMaterial(vec3 p) {
     return mat(mix(vec3(0.22, 0.23, 0.26), vec3(0.55, 0.56, 0.6), checker(p, 1.0)));
@@ -26,13 +26,13 @@ Hit sceneObjects(vec3 p) {
                           Hit(sdSphere(translate(q, vec3(0.5, 0.45, 0.3)), 0.55), mat(vec3(0.95, 0.8, 0.3))), uBlend);
     // 2 twisted box (distance divided by the twist's Lipschitz factor)
     q = cell(p, 0, -1);
-    h = opUnion(h, Hit(sdBox(twist(q, uTwist), vec3(0.4, 0.95, 0.4)) / twistLipschitz(q, uTwist), mat(vec3(0.3, 0.75, 0.4))));
+    h = opUnion(h, Hit(opLipschitzBounded(sdBox(twist(q, uTwist), vec3(0.4, 0.95, 0.4)), twistLipschitz(q, uTwist), q, 1.11), mat(vec3(0.3, 0.75, 0.4))));
     // 3 torus rotated about x
     q = rotate(cell(p, 1, -1), vec3(1.0, 0.0, 0.0), 70.0);
     h = opUnion(h, Hit(sdTorus(q, vec2(0.65, 0.22)), matMirror(vec3(0.8, 0.8, 0.9), 0.4)));
     // 4 bent plank (Lipschitz-corrected too)
     q = cell(p, -1, 0);
-    h = opUnion(h, Hit(sdRoundBox(bend(q, uBend), vec3(0.95, 0.12, 0.45), 0.05) / bendLipschitz(q, uBend), mat(vec3(0.7, 0.5, 0.3))));
+    h = opUnion(h, Hit(opLipschitzBounded(sdRoundBox(bend(q, uBend), vec3(0.95, 0.12, 0.45), 0.05), bendLipschitz(q, uBend), q, 1.07), mat(vec3(0.7, 0.5, 0.3))));
     // 5 octahedron spinning
     q = rotateY(cell(p, 0, 0), iTime * 30.0);
     h = opUnion(h, Hit(sdOctahedron(translate(q, vec3(0.0, 0.1, 0.0)), 0.9), mat(vec3(0.35, 0.5, 0.95))));

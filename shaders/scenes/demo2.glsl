@@ -8,7 +8,7 @@ uniform float uLensIor = 1.5;       // @slider(1.0, 2.4)
 uniform sampler2D uPhoneTexture;
 
 #define SCENE_PLANE_Y -1.0
-#define SCENE_BOUND vec4(0.0, 0.0, -0.8, 4.6)
+#define SCENE_BOUND vec4(0.0, 0.0, -0.8, 5.5)
 #define SCENE_TEXTURES
 
 const vec3 PHONE_POS = vec3(0.1, -0.05, -0.15);

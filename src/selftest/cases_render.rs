@@ -11,6 +11,7 @@ pub fn cases() -> Vec<Case> {
     vec![
         Case { name: "far_repetition", description: "the infinitely repeated fractal with the camera 1e4, 1e5, 1e6 units out (whole periods): equals the image near the origin because the host re-centres the camera in f64; error = max RMSE (0..1)", run: far_repetition },
         Case { name: "menger_deep", description: "Menger sponge at 7 iterations (detail far below a pixel): no NaN/Inf pixel and steps bounded by max steps; error = NaN pixels + pixels over the step budget", run: menger_deep },
+        Case { name: "bounding_encloses", description: "every preset's bounding sphere encloses its objects: turning the bounding marcher feature on leaves the image unchanged; error = 50 dB minus the worst PSNR (0 = all at 50 dB or better)", run: bounding_encloses },
         Case { name: "presets_no_nan", description: "every preset at 5 camera positions x 2 times: error = NaN/Inf pixels", run: presets_no_nan },
     ]
 }
@@ -112,5 +113,42 @@ fn presets_no_nan(ctx: &mut Ctx) -> Result<Outcome, String> {
         nan as f64,
         0.0,
         format!("{frames} frames, {nan} NaN/Inf pixels{worst}"),
+    ))
+}
+
+/// Every preset's bounding sphere (SCENE_BOUND) really encloses its objects: with the
+/// bounding marcher feature the image must not change.
+pub fn bounding_encloses(ctx: &mut Ctx) -> Result<Outcome, String> {
+    let mut worst = f64::INFINITY;
+    let mut notes = Vec::new();
+    for (name, file) in ctx.project.preset_files() {
+        let mut base = SceneConfig::from_preset(&file).map_err(|e| e.to_string())?;
+        base.marcher.retain(|m| m != "bounding");
+        // Compare with exact planes on both sides: the bound only applies with them.
+        if !base.marcher.iter().any(|m| m == "analytic_planes") {
+            base.marcher.push("analytic_planes".into());
+        }
+        let mut bounded = base.clone();
+        bounded.marcher.push("bounding".into());
+        let a = render(ctx, &base)?;
+        let b = render(ctx, &bounded)?;
+        let e = compare_rgba(&b.color, &a.color);
+        if e.psnr_db < worst {
+            worst = e.psnr_db;
+        }
+        if e.psnr_db < 50.0 {
+            notes.push(format!("{name}: {:.1} dB", e.psnr_db));
+        }
+    }
+    // Error in dB below 50 (0 when every preset is unchanged to 50 dB or better).
+    let error = (50.0 - worst).max(0.0);
+    Ok(Outcome::new(
+        error,
+        0.0,
+        if notes.is_empty() {
+            format!("all presets unchanged by bounding (worst {worst:.1} dB)")
+        } else {
+            format!("bound too small: {}", notes.join(", "))
+        },
     ))
 }
