@@ -188,6 +188,9 @@ pub struct SweepArgs {
     /// Reference settings NAME=VALUE beyond the built-in most-accurate values; repeatable.
     #[arg(long = "reference")]
     pub reference: Vec<String>,
+    /// Marcher features for the sweep (comma list; default: the preset's).
+    #[arg(long)]
+    pub marcher: Option<String>,
     /// Image size.
     #[arg(long, default_value = "320x240", value_parser = parse_size)]
     pub size: (u32, u32),

@@ -10,7 +10,7 @@ use plotters::prelude::*;
 pub struct Point {
     /// Series (the swept parameter).
     pub series: String,
-    /// Median frame time, ms.
+    /// The cost on the x axis: median frame time in ms, or SDF evaluations per pixel.
     pub time_ms: f64,
     /// PSNR in dB (infinite values are drawn at the top).
     pub psnr_db: f64,
@@ -33,8 +33,8 @@ pub fn pareto(points: &[Point]) -> Vec<usize> {
     out
 }
 
-/// Write the SVG plot.
-pub fn write_svg(path: &Path, title: &str, points: &[Point]) -> anyhow::Result<()> {
+/// Write the SVG plot; `x_label` names the cost axis.
+pub fn write_svg(path: &Path, title: &str, x_label: &str, points: &[Point]) -> anyhow::Result<()> {
     let finite_max = points
         .iter()
         .map(|p| p.psnr_db)
@@ -42,7 +42,17 @@ pub fn write_svg(path: &Path, title: &str, points: &[Point]) -> anyhow::Result<(
         .fold(20.0f64, f64::max);
     let top = finite_max + 10.0;
     let y = |v: f64| if v.is_finite() { v } else { top - 2.0 };
-    let tmax = points.iter().map(|p| p.time_ms).fold(1.0f64, f64::max) * 1.1;
+    let tmax = points
+        .iter()
+        .map(|p| p.time_ms)
+        .fold(f64::MIN_POSITIVE, f64::max)
+        * 1.1;
+    let tmin = points
+        .iter()
+        .map(|p| p.time_ms)
+        .fold(f64::INFINITY, f64::min)
+        .min(tmax / 1.1)
+        * 0.9;
     let ymin = points
         .iter()
         .map(|p| y(p.psnr_db))
@@ -56,10 +66,10 @@ pub fn write_svg(path: &Path, title: &str, points: &[Point]) -> anyhow::Result<(
         .margin(16)
         .x_label_area_size(40)
         .y_label_area_size(56)
-        .build_cartesian_2d(0.0..tmax, ymin..top)?;
+        .build_cartesian_2d(tmin..tmax, ymin..top)?;
     chart
         .configure_mesh()
-        .x_desc("median frame time (ms)")
+        .x_desc(x_label)
         .y_desc("PSNR vs reference (dB; top line = identical)")
         .draw()?;
     let mut names: Vec<String> = points.iter().map(|p| p.series.clone()).collect();

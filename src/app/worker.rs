@@ -58,7 +58,6 @@ impl Worker {
         std::thread::Builder::new()
             .name("marchlab-compile".into())
             .spawn(move || {
-                lower_priority();
                 let SharedContext { context, display } = shared;
                 let current: Result<Box<dyn std::any::Any>, String> = match context {
                     glutin::context::NotCurrentContext::Egl(c) => c.make_current_surfaceless().map(|c| Box::new(c) as Box<dyn std::any::Any>).map_err(|e| e.to_string()),
@@ -108,16 +107,5 @@ impl Worker {
     /// Queue a build.
     pub fn request(&self, req: BuildRequest) {
         let _ = self.tx.send(req);
-    }
-}
-
-/// Compiles share two cores with llvmpipe's render threads: give the render thread the
-/// upper hand so frames keep their pace while a compile runs (Linux: per-thread nice).
-fn lower_priority() {
-    #[cfg(target_os = "linux")]
-    // SAFETY: plain syscalls on the calling thread.
-    unsafe {
-        let tid = libc::syscall(libc::SYS_gettid) as libc::id_t;
-        libc::setpriority(libc::PRIO_PROCESS, tid, 19);
     }
 }

@@ -21,8 +21,26 @@ use crate::cli::SweepArgs;
 const WARMUP: usize = 2;
 
 pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
-    let base = SceneConfig::from_preset(&project.preset_path(&args.preset))
+    let mut base = SceneConfig::from_preset(&project.preset_path(&args.preset))
         .map_err(|e| anyhow::anyhow!("{e}"))?;
+    if let Some(m) = &args.marcher {
+        base.marcher = m
+            .split(',')
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .map(String::from)
+            .collect();
+        if let Some(bad) = base
+            .marcher
+            .iter()
+            .find(|f| !marchlab::preset::KNOWN_MARCHER.contains(&f.as_str()))
+        {
+            bail!(
+                "--marcher {bad}: unknown; use {}",
+                marchlab::preset::KNOWN_MARCHER.join(", ")
+            );
+        }
+    }
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
     let specs = engine
@@ -72,7 +90,11 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let (w, h) = args.size;
     let total = args.params.iter().map(|p| p.count).sum::<usize>() + 2;
     let bar = super::progress(total as u64, "sweep");
+    // Each config is compiled before it is measured: the reference's marcher differs.
     let run_one = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
+        engine
+            .load(project, config)
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
         let m = measure(engine, config, w, h, WARMUP, args.frames, || {})
             .map_err(|e| anyhow::anyhow!("{e}"))?;
         bar.inc(1);
@@ -91,14 +113,17 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
         header: vec![
             gl_header(&engine.info),
             format!(
-                "preset {}, size {w}x{h}, median of {} frames after {WARMUP} warm-up",
-                args.preset, args.frames
+                "preset {}, marcher [{}], size {w}x{h}, median of {} frames after {WARMUP} warm-up",
+                args.preset,
+                base.marcher.join(", "),
+                args.frames
             ),
             format!("reference: {}", applied.join(" ")),
         ],
         rows: Vec::new(),
     };
     let mut points = Vec::new();
+    let mut eval_points = Vec::new();
     let mut push = |table: &mut Table, param: &str, value: String, m: &Measurement| {
         let e = compare(m.image.as_ref().unwrap_or(&ref_img), &ref_img);
         let mut row = Map::new();
@@ -113,6 +138,12 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
         row.insert("hit_miss_pixels".into(), e.hit_miss.into());
         table.rows.push(row);
         if param != "reference" {
+            eval_points.push(Point {
+                series: param.into(),
+                time_ms: m.evals_per_pixel,
+                psnr_db: e.psnr_db,
+                label: value.clone(),
+            });
             points.push(Point {
                 series: param.into(),
                 time_ms: m.summary.median_ms,
@@ -160,11 +191,22 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     write_svg(
         &out_dir.join("sweep.svg"),
         &format!("{}: {} — error against time", args.preset, names.join(", ")),
+        "median frame time (ms)",
         &points,
+    )?;
+    write_svg(
+        &out_dir.join("sweep-evals.svg"),
+        &format!(
+            "{}: {} — error against SDF evaluations (machine-independent)",
+            args.preset,
+            names.join(", ")
+        ),
+        "SDF evaluations per pixel",
+        &eval_points,
     )?;
     print!("{md}");
     eprintln!(
-        "wrote {}/{{sweep.csv, sweep.md, sweep.svg, reference.png, reference.json, images}}",
+        "wrote {}/{{sweep.csv, sweep.md, sweep.svg, sweep-evals.svg, reference.png, reference.json, images}}",
         out_dir.display()
     );
     Ok(ExitCode::SUCCESS)

@@ -30,12 +30,30 @@ fn soft_shadows(ctx: &mut Ctx) -> Result<Outcome, String> {
         ] {
             inputs.push([[p.x, p.y, p.z, mint], [dir.x, dir.y, dir.z, 1.0]]);
         }
+        // From the floor, rays passing just outside the sphere's silhouette: penumbra.
+        for delta in [0.005, 0.02, 0.05] {
+            let from = DVec3::new(x, 0.0, -3.0);
+            let c = DVec3::new(0.0, 1.0, 0.0);
+            let to_c = (c - from).normalize();
+            let side = to_c.cross(DVec3::X).normalize();
+            let aim = c + side * (1.0 + delta);
+            let d = (aim - from).normalize();
+            inputs.push([[from.x, from.y, from.z, 0.0], [d.x, d.y, d.z, 1.0]]);
+        }
+        // Just above the sphere (h -> 0), rays tangent to it.
+        for lift in [1e-5, 1e-3] {
+            let n = DVec3::new(x, 1.0, 0.7).normalize();
+            let q = DVec3::new(0.0, 1.0, 0.0) + n * (1.0 + lift);
+            let tangent = n.cross(DVec3::Z).normalize();
+            inputs.push([[q.x, q.y, q.z, 0.0], [tangent.x, tangent.y, tangent.z, 1.0]]);
+        }
         // A point exactly on the sphere, towards and away from it.
         let s = DVec3::new(x, 1.0, 0.0).normalize() + DVec3::new(0.0, 1.0, 0.0);
         inputs.push([[s.x, s.y, s.z, 0.0], [light.x, light.y, light.z, 1.0]]);
     }
     let mut bad = 0;
     let (mut lo, mut hi) = (f32::INFINITY, f32::NEG_INFINITY);
+    let mut partial = 0;
     for improved in ["true", "false"] {
         let spec = ProbeSpec {
             file: "shading.glsl",
@@ -49,7 +67,11 @@ fn soft_shadows(ctx: &mut Ctx) -> Result<Outcome, String> {
                 ("uShadowK", "128"),
             ],
         };
-        for o in ctx.probe(&spec, &inputs, 1)? {
+        for (idx, o) in ctx.probe(&spec, &inputs, 1)?.into_iter().enumerate() {
+            if std::env::var_os("MARCHLAB_SELFTEST_DEBUG").is_some() {
+                eprintln!("{idx}: in {:?} out {:?}", inputs[idx], o[0]);
+            }
+            partial += usize::from(o[0][0] > 0.0 && o[0][0] < 1.0);
             for v in [o[0][0], o[0][1]] {
                 lo = lo.min(v);
                 hi = hi.max(v);
@@ -58,14 +80,9 @@ fn soft_shadows(ctx: &mut Ctx) -> Result<Outcome, String> {
             bad += usize::from(o[0][3] > 0.5);
         }
     }
-    Ok(Outcome::new(
-        bad as f64,
-        0.0,
-        format!(
-            "{} points x 2 variants (k = 128): factors in [{lo}, {hi}]",
-            inputs.len()
-        ),
-    ))
+    // The penumbra path must be exercised, not only the lit / occluded returns.
+    let bad = if partial == 0 { bad + 1 } else { bad };
+    Ok(Outcome::new(bad as f64, 0.0, format!("{} points x 2 variants (k = 128): factors in [{lo}, {hi}], {partial} in the penumbra (0 < s < 1)", inputs.len())))
 }
 
 fn ao_concave(ctx: &mut Ctx) -> Result<Outcome, String> {
