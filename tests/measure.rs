@@ -305,3 +305,42 @@ fn each_debug_view_renders() {
         }
     }
 }
+
+#[test]
+fn frame_sequences_advance_time() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let pattern = dir
+        .path()
+        .join("seq/frame_%04d.png")
+        .to_string_lossy()
+        .into_owned();
+    let (ok, _, err) = marchlab(&[
+        "render", "--preset", "demo1", "--size", "64x48", "--frames", "3", "--fps", "2", "--out",
+        &pattern,
+    ]);
+    assert!(ok, "{err}");
+    let frames: Vec<RenderParams> = (0..3)
+        .map(|i| {
+            RenderParams::from_png(&dir.path().join(format!("seq/frame_{i:04}.png")))
+                .expect("frame")
+        })
+        .collect();
+    let times: Vec<f64> = frames.iter().map(|p| p.time).collect();
+    assert_eq!(
+        times,
+        vec![1.0, 1.5, 2.0],
+        "demo1 starts at time 1.0, 2 fps"
+    );
+    // Demo 1's light colours change with time, so the frames differ.
+    let a = image::open(dir.path().join("seq/frame_0000.png"))
+        .expect("a")
+        .to_rgba8();
+    let b = image::open(dir.path().join("seq/frame_0002.png"))
+        .expect("b")
+        .to_rgba8();
+    assert!(a != b);
+    let (ok, _, err) = marchlab(&[
+        "render", "--preset", "demo1", "--frames", "3", "--out", "x.png",
+    ]);
+    assert!(!ok && err.contains("pattern"), "{err}");
+}

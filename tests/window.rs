@@ -274,7 +274,9 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     assert!(no_shadow != fixed);
     let fps = app.cmd("fps");
     assert!(
-        fps.starts_with("ok fps=") && fps.contains("median_ms="),
+        fps.starts_with("ok fps=")
+            && fps.contains("median_ms=")
+            && fps.contains("evals_per_pixel="),
         "{fps}"
     );
     assert_eq!(app.cmd("quit"), "ok");

@@ -74,6 +74,11 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
                 gl.bind_framebuffer(glow::FRAMEBUFFER, None);
                 gl.viewport(0, 0, w as i32, h as i32);
             }
+            // The same per-pixel cost figures as bench/cost, sampled twice a second or so.
+            if s.frame % 30 == 0 {
+                let rb = target.read(&gl);
+                s.evals_steps = Some((rb.stat_mean(0), rb.stat_mean(1)));
+            }
             if !s.screenshots.is_empty() {
                 let rb = target.read(&gl);
                 let params = RenderParams::from_config(

@@ -83,6 +83,8 @@ pub struct Session {
     /// (when, CPU ms) of recent frames.
     pub frame_ms: VecDeque<(Instant, f64)>,
     pub gpu_ms: Option<f64>,
+    /// Mean SDF evaluations and marching steps per pixel, sampled every 30 frames.
+    pub evals_steps: Option<(f64, f64)>,
     /// Longest frame while a compile was in flight, since the last `fps`.
     pub max_compile_frame_ms: f64,
     pub controls: Controls,
@@ -123,6 +125,7 @@ impl Session {
             last_frame: Instant::now(),
             frame_ms: VecDeque::new(),
             gpu_ms: None,
+            evals_steps: None,
             max_compile_frame_ms: 0.0,
             controls: Controls::default(),
             ui: UiState::default(),
@@ -561,8 +564,9 @@ impl Session {
             .gpu_ms
             .map(|g| format!("{g:.2}"))
             .unwrap_or_else(|| "n/a".into());
+        let (evals, steps) = self.evals_steps.unwrap_or((f64::NAN, f64::NAN));
         format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} frames={}",
+            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={}",
             1.0 / span,
             recent.last().copied().unwrap_or(f64::NAN),
             s.median_ms,

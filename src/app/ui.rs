@@ -272,6 +272,11 @@ fn timing_window(ctx: &egui::Context, s: &Session) {
                     ""
                 }
             ));
+            if let Some((evals, steps)) = s.evals_steps {
+                ui.label(format!(
+                    "{evals:.1} SDF evaluations, {steps:.1} steps per pixel"
+                ));
+            }
             let (rect, _) = ui.allocate_exact_size(egui::vec2(260.0, 60.0), egui::Sense::hover());
             let painter = ui.painter_at(rect);
             painter.rect_filled(rect, 2.0, Color32::from_black_alpha(120));
