@@ -7,6 +7,7 @@ mod common;
 #[path = "common/xvfb.rs"]
 mod xvfb;
 
+use image::GenericImageView;
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
@@ -272,6 +273,15 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         .starts_with("ok reload ok"));
     let no_shadow = app.screenshot(&tmp.path().join("noshadow.png"));
     assert!(no_shadow != fixed);
+    // Resizing re-creates the target at the new size: the image is never stretched.
+    assert_eq!(app.cmd("resize 200 150"), "ok");
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let shot = tmp.path().join("resized.png");
+    app.screenshot(&shot);
+    assert_eq!(image::open(&shot).expect("png").dimensions(), (200, 150));
+    assert_eq!(app.cmd("resize 1 1"), "ok");
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    assert_eq!(app.cmd("resize 240 180"), "ok");
     let fps = app.cmd("fps");
     assert!(
         fps.starts_with("ok fps=")

@@ -20,6 +20,8 @@ pub enum Command {
     Camera([f64; 3], f64, f64),
     /// `time SECONDS`
     Time(f64),
+    /// `resize W H`: the window's inner size in physical pixels.
+    Resize(u32, u32),
     /// `pause`
     Pause,
     /// `play`
@@ -79,6 +81,11 @@ pub fn parse(line: &str) -> Result<Command, String> {
             arity(5, "camera X Y Z YAW PITCH")?;
             Ok(Command::Camera([num(words[1])?, num(words[2])?, num(words[3])?], num(words[4])?, num(words[5])?))
         }
+        Some("resize") => {
+            arity(2, "resize W H")?;
+            let px = |s: &str| s.parse::<u32>().ok().filter(|v| (1..=16384).contains(v)).ok_or_else(|| format!("`{s}` is not a size in pixels (1..16384)"));
+            Ok(Command::Resize(px(words[1])?, px(words[2])?))
+        }
         Some("time") => {
             arity(1, "time SECONDS")?;
             Ok(Command::Time(num(words[1])?))
@@ -92,7 +99,7 @@ pub fn parse(line: &str) -> Result<Command, String> {
         },
         Some("fps") => arity(0, "fps").map(|_| Command::Fps),
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time pause play wait-reload fps quit")),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time resize pause play wait-reload fps quit")),
     }
 }
 
@@ -136,6 +143,7 @@ mod tests {
                 Command::Camera([1.0, 2.0, 3.0], 45.0, -10.0),
             ),
             ("time 2.5", Command::Time(2.5)),
+            ("resize 200 150", Command::Resize(200, 150)),
             ("pause", Command::Pause),
             ("play", Command::Play),
             ("wait-reload", Command::WaitReload(10.0)),

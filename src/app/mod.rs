@@ -193,6 +193,12 @@ impl ApplicationHandler<UserEvent> for App {
             UserEvent::Files(paths, when) => s.files_changed(&paths, when),
             UserEvent::Built(reply) => s.built(*reply),
         }
+        if let Some((w, h)) = s.resize.take() {
+            let _ = gfx
+                .window
+                .window
+                .request_inner_size(winit::dpi::PhysicalSize::new(w, h));
+        }
         if s.quit {
             event_loop.exit();
         }

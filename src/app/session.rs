@@ -90,6 +90,8 @@ pub struct Session {
     pub controls: Controls,
     pub ui: UiState,
     pub quit: bool,
+    /// A `resize` the window should apply.
+    pub resize: Option<(u32, u32)>,
     preset_camera: Camera,
 }
 
@@ -130,6 +132,7 @@ impl Session {
             controls: Controls::default(),
             ui: UiState::default(),
             quit: false,
+            resize: None,
             preset_camera,
         };
         match s.engine.load(&s.project, &s.config) {
@@ -469,6 +472,10 @@ impl Session {
                 self.config.camera.position = glam::DVec3::from_array(pos);
                 self.config.camera.yaw = yaw;
                 self.config.camera.pitch = pitch;
+                self.reply("ok");
+            }
+            Command::Resize(w, h) => {
+                self.resize = Some((w, h));
                 self.reply("ok");
             }
             Command::Time(t) => {
