@@ -2,6 +2,7 @@
 //! headless commands (into an offscreen [`Target`], blitted to the window), an egui
 //! overlay, a compile worker on a shared context, file watching and a stdin console.
 
+mod answers;
 pub mod console;
 mod controls;
 mod frame;

@@ -5,12 +5,10 @@ use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use super::console::{self, Command};
 use super::controls::Controls;
 use super::worker::{BuildReply, BuildRequest, Worker};
 use crate::camera::Camera;
 use crate::engine::Engine;
-use crate::preset::KNOWN_EFFECTS;
 use crate::scene::{BuildError, Project, SceneConfig};
 use crate::shader::uniforms::Widget;
 use crate::shader::UniformSpec;
@@ -54,25 +52,25 @@ pub struct Session {
     pub project: Project,
     pub config: SceneConfig,
     pub engine: Engine,
-    worker: Worker,
+    pub(super) worker: Worker,
     _watcher: Option<Watcher>,
     pub specs: Vec<UniformSpec>,
-    deps: DepTracker,
+    pub(super) deps: DepTracker,
     /// Diagnostics of the newest build (empty when it succeeded), warnings included.
     pub diagnostics: Vec<String>,
     /// The image comes from an older build than the newest attempt.
     pub stale: bool,
     pub compile_ms: f64,
-    generation: u64,
+    pub(super) generation: u64,
     pub inflight: Option<InFlight>,
     pub presenting: Option<Presenting>,
     /// Reload outcomes finished in total / when the last console answer went out.
-    reloads_done: u64,
-    reloads_answered: u64,
-    last_outcome: String,
+    pub(super) reloads_done: u64,
+    pub(super) reloads_answered: u64,
+    pub(super) last_outcome: String,
     /// Console lines not yet handled, and what blocks the head of the queue.
-    queue: VecDeque<String>,
-    waiting_reload: Option<Instant>,
+    pub(super) queue: VecDeque<String>,
+    pub(super) waiting_reload: Option<Instant>,
     pub screenshots: Vec<(PathBuf, bool)>,
     /// `screenshot-window` requests (overlay included).
     pub window_shots: Vec<PathBuf>,
@@ -92,7 +90,7 @@ pub struct Session {
     pub quit: bool,
     /// A `resize` the window should apply.
     pub resize: Option<(u32, u32)>,
-    preset_camera: Camera,
+    pub(super) preset_camera: Camera,
 }
 
 impl Session {
@@ -405,111 +403,6 @@ impl Session {
         self.pump();
     }
 
-    fn reply(&mut self, line: &str) {
-        use std::io::Write;
-        let mut out = std::io::stdout().lock();
-        let _ = writeln!(out, "{line}");
-        let _ = out.flush();
-        self.reloads_answered = self.reloads_done;
-    }
-
-    fn blocked(&self) -> bool {
-        self.waiting_reload.is_some()
-            || self.screenshots.iter().any(|(_, console)| *console)
-            || !self.window_shots.is_empty()
-            || self.inflight.as_ref().is_some_and(|f| f.answer)
-            || self.presenting.as_ref().is_some_and(|p| p.answer)
-    }
-
-    /// A console line arrived.
-    pub fn console(&mut self, line: String) {
-        self.queue.push_back(line);
-        self.pump();
-    }
-
-    fn pump(&mut self) {
-        while !self.blocked() {
-            let Some(line) = self.queue.pop_front() else {
-                break;
-            };
-            self.handle(&line);
-        }
-    }
-
-    fn handle(&mut self, line: &str) {
-        let cmd = match console::parse(line) {
-            Ok(c) => c,
-            Err(e) => return self.reply(&format!("error: {e}")),
-        };
-        match cmd {
-            Command::Screenshot(path) => self.request_screenshot(Some(path)),
-            Command::ScreenshotWindow(path) => self.window_shots.push(path),
-            Command::Set(name, value) => match self.config.set_value(&self.specs, &name, &value) {
-                Ok(()) => self.reply("ok"),
-                Err(e) => self.reply(&format!("error: {e}")),
-            },
-            Command::Preset(name) => {
-                let file = self.project.preset_path(&name);
-                match SceneConfig::from_preset(&file) {
-                    Ok(c) => {
-                        self.load_config(c);
-                        self.rebuild(Vec::new(), None, true);
-                    }
-                    Err(e) => self.reply(&format!("error: {e}")),
-                }
-            }
-            Command::Effect(name, on) => {
-                if !KNOWN_EFFECTS.contains(&name.as_str()) {
-                    return self.reply(&format!(
-                        "error: unknown effect `{name}`; known: {}",
-                        KNOWN_EFFECTS.join(", ")
-                    ));
-                }
-                self.set_effect(&name, on);
-                self.rebuild(Vec::new(), None, true);
-            }
-            Command::Camera(pos, yaw, pitch) => {
-                self.config.camera.position = glam::DVec3::from_array(pos);
-                self.config.camera.yaw = yaw;
-                self.config.camera.pitch = pitch;
-                self.reply("ok");
-            }
-            Command::Resize(w, h) => {
-                self.resize = Some((w, h));
-                self.reply("ok");
-            }
-            Command::Time(t) => {
-                self.time = t;
-                self.reply("ok");
-            }
-            Command::Pause => {
-                self.paused = true;
-                self.reply("ok");
-            }
-            Command::Play => {
-                self.paused = false;
-                self.reply("ok");
-            }
-            Command::WaitReload(secs) => {
-                if self.reloads_done > self.reloads_answered {
-                    self.reply(&format!("ok {}", self.last_outcome));
-                } else {
-                    self.waiting_reload =
-                        Some(Instant::now() + std::time::Duration::from_secs_f64(secs.max(0.0)));
-                }
-            }
-            Command::Fps => {
-                let line = self.fps_line();
-                self.max_compile_frame_ms = 0.0;
-                self.reply(&line);
-            }
-            Command::Quit => {
-                self.reply("ok");
-                self.quit = true;
-            }
-        }
-    }
-
     /// Switch scene, keeping nothing of the old one but the view mode.
     pub fn load_config(&mut self, c: SceneConfig) {
         self.preset_camera = c.camera;
@@ -555,33 +448,6 @@ impl Session {
     /// Back to the preset's camera.
     pub fn reset_camera(&mut self) {
         self.config.camera = self.preset_camera;
-    }
-
-    /// Median and latest frame figures as one `ok` line.
-    pub fn fps_line(&self) -> String {
-        let recent: Vec<f64> = self.frame_ms.iter().map(|(_, ms)| *ms).collect();
-        let s = crate::stats::Summary::of(&recent);
-        let span = match (self.frame_ms.front(), self.frame_ms.back()) {
-            (Some(a), Some(b)) if self.frame_ms.len() > 1 => {
-                (b.0 - a.0).as_secs_f64() / (self.frame_ms.len() - 1) as f64
-            }
-            _ => f64::NAN,
-        };
-        let gpu = self
-            .gpu_ms
-            .map(|g| format!("{g:.2}"))
-            .unwrap_or_else(|| "n/a".into());
-        let (evals, steps) = self.evals_steps.unwrap_or((f64::NAN, f64::NAN));
-        format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={}",
-            1.0 / span,
-            recent.last().copied().unwrap_or(f64::NAN),
-            s.median_ms,
-            s.max_ms,
-            self.max_compile_frame_ms,
-            self.compile_ms,
-            self.frame
-        )
     }
 
     /// Save the current camera, values and effects to `file` atomically.
