@@ -155,7 +155,7 @@ impl Preset {
                 .and_then(|l| l.split_once('='))
                 .map(|(k, _)| k.trim())
             {
-                if !message.contains(key) {
+                if !message.contains(key) && !message.starts_with("missing field") {
                     message = format!("key `{key}`: {message}");
                 }
             }

@@ -273,6 +273,21 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         .starts_with("ok reload ok"));
     let no_shadow = app.screenshot(&tmp.path().join("noshadow.png"));
     assert!(no_shadow != fixed);
+    // Save the current state as a preset (atomically) and render it headless: same camera.
+    assert_eq!(app.cmd("camera 0.5 1.5 4 10 -15"), "ok");
+    let saved = tmp.path().join("saved.toml");
+    assert!(app
+        .cmd(&format!("save-preset {}", saved.display()))
+        .starts_with("ok"));
+    let p = marchlab::preset::Preset::load(&saved).expect("saved preset loads");
+    assert_eq!(
+        (p.camera.position, p.camera.yaw, p.camera.pitch),
+        ([0.5, 1.5, 4.0], 10.0, -15.0)
+    );
+    assert!(
+        !p.effects.contains(&"soft_shadows".to_string()),
+        "effect state saved"
+    );
     // Resizing re-creates the target at the new size: the image is never stretched.
     assert_eq!(app.cmd("resize 200 150"), "ok");
     std::thread::sleep(std::time::Duration::from_millis(500));
@@ -292,6 +307,47 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     assert_eq!(app.cmd("quit"), "ok");
     let status = app.child.wait().expect("wait");
     assert_eq!(status.code(), Some(0));
+}
+
+#[test]
+fn a_users_shadertoy_file_is_watched_and_reloaded() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let toy = tmp.path().join("toy.glsl");
+    let body = |c: &str| {
+        format!("void mainImage(out vec4 fragColor, in vec2 fragCoord) {{\n    vec2 uv = fragCoord / iResolution.xy;\n    fragColor = vec4(uv, {c}, 1.0);\n}}\n")
+    };
+    std::fs::write(&toy, body("0.2")).expect("write");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_marchlab"))
+        .args(["run", "--shader"])
+        .arg(&toy)
+        .args(["--size", "160x120"])
+        .env("DISPLAY", &x.display)
+        .current_dir(common::root())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .expect("spawn");
+    let stdin = child.stdin.take();
+    let stdout = BufReader::new(child.stdout.take().expect("stdout"));
+    let mut app = App {
+        child,
+        stdin,
+        stdout,
+    };
+    let a = app.screenshot(&tmp.path().join("a.png"));
+    std::fs::write(&toy, body("0.9")).expect("write");
+    let r = app.cmd("wait-reload 10");
+    assert!(
+        r.starts_with("ok reload ok: ") && r.contains("toy.glsl"),
+        "{r}"
+    );
+    let b = app.screenshot(&tmp.path().join("b.png"));
+    assert!(a != b);
+    // Blue went from 0.2 to 0.9 everywhere.
+    assert!(b[2] > 220 && a[2] < 60, "blue {} -> {}", a[2], b[2]);
+    assert_eq!(app.cmd("quit"), "ok");
 }
 
 #[test]

@@ -79,6 +79,10 @@ impl Session {
                 self.config.camera.pitch = pitch;
                 self.reply("ok");
             }
+            Command::SavePreset(path) => match self.save_preset(&path) {
+                Ok(()) => self.reply(&format!("ok {}", path.display())),
+                Err(e) => self.reply(&format!("error: {e}")),
+            },
             Command::Resize(w, h) => {
                 self.resize = Some((w, h));
                 self.reply("ok");

@@ -20,6 +20,8 @@ pub enum Command {
     Camera([f64; 3], f64, f64),
     /// `time SECONDS`
     Time(f64),
+    /// `save-preset PATH`: the current camera, values and effects, saved atomically.
+    SavePreset(PathBuf),
     /// `resize W H`: the window's inner size in physical pixels.
     Resize(u32, u32),
     /// `pause`
@@ -81,6 +83,10 @@ pub fn parse(line: &str) -> Result<Command, String> {
             arity(5, "camera X Y Z YAW PITCH")?;
             Ok(Command::Camera([num(words[1])?, num(words[2])?, num(words[3])?], num(words[4])?, num(words[5])?))
         }
+        Some("save-preset") => {
+            arity(1, "save-preset PATH")?;
+            Ok(Command::SavePreset(PathBuf::from(words[1])))
+        }
         Some("resize") => {
             arity(2, "resize W H")?;
             let px = |s: &str| s.parse::<u32>().ok().filter(|v| (1..=16384).contains(v)).ok_or_else(|| format!("`{s}` is not a size in pixels (1..16384)"));
@@ -99,7 +105,7 @@ pub fn parse(line: &str) -> Result<Command, String> {
         },
         Some("fps") => arity(0, "fps").map(|_| Command::Fps),
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time resize pause play wait-reload fps quit")),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time resize save-preset pause play wait-reload fps quit")),
     }
 }
 
@@ -144,6 +150,7 @@ mod tests {
             ),
             ("time 2.5", Command::Time(2.5)),
             ("resize 200 150", Command::Resize(200, 150)),
+            ("save-preset p.toml", Command::SavePreset("p.toml".into())),
             ("pause", Command::Pause),
             ("play", Command::Play),
             ("wait-reload", Command::WaitReload(10.0)),
