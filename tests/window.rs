@@ -273,6 +273,33 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         .starts_with("ok reload ok"));
     let no_shadow = app.screenshot(&tmp.path().join("noshadow.png"));
     assert!(no_shadow != fixed);
+    // Slider values survive a reload while they still fit, and reset when the range shrinks.
+    let fitted = std::fs::read_to_string(&scene).expect("scene");
+    let default_look = app.screenshot(&tmp.path().join("k_default.png"));
+    assert_eq!(app.cmd("set uSmoothK 1.5"), "ok");
+    let k15 = app.screenshot(&tmp.path().join("k15.png"));
+    assert!(k15 != default_look, "uSmoothK changes the image");
+    std::fs::write(
+        &scene,
+        format!("{fitted}\n// a comment-only save still rebuilds\n"),
+    )
+    .expect("save");
+    assert!(app.cmd("wait-reload 10").starts_with("ok reload ok"));
+    assert!(
+        app.screenshot(&tmp.path().join("k15_again.png")) == k15,
+        "the value survived the reload"
+    );
+    let narrowed = fitted.replace(
+        "uniform float uSmoothK = 0.5;   // @slider(0.001, 2.0)",
+        "uniform float uSmoothK = 0.5;   // @slider(0.001, 1.0)",
+    );
+    assert_ne!(narrowed, fitted, "annotation found");
+    std::fs::write(&scene, narrowed).expect("save");
+    assert!(app.cmd("wait-reload 10").starts_with("ok reload ok"));
+    assert!(
+        app.screenshot(&tmp.path().join("k_reset.png")) == default_look,
+        "1.5 no longer fits @slider(0.001, 1.0): reset to the default"
+    );
     // Save the current state as a preset (atomically) and render it headless: same camera.
     assert_eq!(app.cmd("camera 0.5 1.5 4 10 -15"), "ok");
     let saved = tmp.path().join("saved.toml");
@@ -347,6 +374,39 @@ fn a_users_shadertoy_file_is_watched_and_reloaded() {
     assert!(a != b);
     // Blue went from 0.2 to 0.9 everywhere.
     assert!(b[2] > 220 && a[2] < 60, "blue {} -> {}", a[2], b[2]);
+    assert_eq!(app.cmd("quit"), "ok");
+}
+
+#[test]
+fn high_dpi_renders_at_physical_pixels() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_marchlab"))
+        .args(["run", "--preset", "basic", "--size", "160x120"])
+        .env("DISPLAY", &x.display)
+        .env("WINIT_X11_SCALE_FACTOR", "2")
+        .current_dir(common::root())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .expect("spawn");
+    let stdin = child.stdin.take();
+    let stdout = BufReader::new(child.stdout.take().expect("stdout"));
+    let mut app = App {
+        child,
+        stdin,
+        stdout,
+    };
+    let shot = tmp.path().join("hidpi.png");
+    app.screenshot(&shot);
+    // 160x120 logical points at scale 2: the scene is rendered at 320x240 pixels, not upscaled.
+    assert_eq!(image::open(&shot).expect("png").dimensions(), (320, 240));
+    let win = tmp.path().join("window.png");
+    assert!(app
+        .cmd(&format!("screenshot-window {}", win.display()))
+        .starts_with("ok"));
+    assert_eq!(image::open(&win).expect("png").dimensions(), (320, 240));
     assert_eq!(app.cmd("quit"), "ok");
 }
 
