@@ -317,10 +317,18 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     );
     // Resizing re-creates the target at the new size: the image is never stretched.
     assert_eq!(app.cmd("resize 200 150"), "ok");
-    std::thread::sleep(std::time::Duration::from_millis(500));
+    // The X server applies the size asynchronously: poll for up to 5 s.
     let shot = tmp.path().join("resized.png");
-    app.screenshot(&shot);
-    assert_eq!(image::open(&shot).expect("png").dimensions(), (200, 150));
+    let mut dims = (0, 0);
+    for _ in 0..50 {
+        app.screenshot(&shot);
+        dims = image::open(&shot).expect("png").dimensions();
+        if dims == (200, 150) {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    assert_eq!(dims, (200, 150));
     assert_eq!(app.cmd("resize 1 1"), "ok");
     std::thread::sleep(std::time::Duration::from_millis(300));
     assert_eq!(app.cmd("resize 240 180"), "ok");

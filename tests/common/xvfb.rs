@@ -1,8 +1,9 @@
 //! A private Xvfb server for window tests (the Debian package xvfb; .ci/run installs it).
+//! `-displayfd` lets the server pick a free display itself, so tests running in parallel
+//! never share (and kill) each other's server.
 
-use std::path::Path;
+use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
 
 /// A running Xvfb, killed on drop.
 pub struct Xvfb {
@@ -12,52 +13,38 @@ pub struct Xvfb {
 }
 
 impl Xvfb {
-    /// Start on the first free display from :91 on.
+    /// Start on a free display.
     pub fn start() -> Self {
-        let ok = Command::new("Xvfb")
-            .arg("-help")
+        let mut child = Command::new("Xvfb")
+            .args([
+                "-displayfd",
+                "1",
+                "-screen",
+                "0",
+                "1280x800x24",
+                "-nolisten",
+                "tcp",
+            ])
+            .stdout(Stdio::piped())
             .stderr(Stdio::null())
-            .stdout(Stdio::null())
-            .status()
-            .is_ok();
-        assert!(
-            ok,
-            "Xvfb not found: install the Debian package xvfb (.ci/run does)"
-        );
-        for n in 91..140 {
-            let lock = format!("/tmp/.X{n}-lock");
-            let sock = format!("/tmp/.X11-unix/X{n}");
-            if Path::new(&lock).exists() || Path::new(&sock).exists() {
-                continue;
+            .spawn()
+            .unwrap_or_else(|e| {
+                panic!("cannot start Xvfb ({e}): install the Debian package xvfb (.ci/run does)")
+            });
+        let mut line = String::new();
+        let read = BufReader::new(child.stdout.take().expect("Xvfb stdout")).read_line(&mut line);
+        let n: u32 = match (read, line.trim().parse()) {
+            (Ok(_), Ok(n)) => n,
+            _ => {
+                let _ = child.kill();
+                let _ = child.wait();
+                panic!("Xvfb did not report its display (got {line:?})");
             }
-            let display = format!(":{n}");
-            let mut child = Command::new("Xvfb")
-                .args([
-                    display.as_str(),
-                    "-screen",
-                    "0",
-                    "1280x800x24",
-                    "-nolisten",
-                    "tcp",
-                ])
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .spawn()
-                .expect("spawn Xvfb");
-            let start = Instant::now();
-            while start.elapsed() < Duration::from_secs(10) {
-                if Path::new(&sock).exists() {
-                    return Self { child, display };
-                }
-                if let Ok(Some(_)) = child.try_wait() {
-                    break;
-                }
-                std::thread::sleep(Duration::from_millis(50));
-            }
-            let _ = child.kill();
-            let _ = child.wait();
+        };
+        Self {
+            child,
+            display: format!(":{n}"),
         }
-        panic!("could not start Xvfb on any display :91..:139");
     }
 }
 
