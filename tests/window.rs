@@ -20,12 +20,28 @@ struct App {
 
 impl App {
     fn start(display: &str, shaders: &Path, preset: &str) -> Self {
+        let shaders = shaders.to_string_lossy().into_owned();
+        Self::spawn(
+            display,
+            &[
+                "--shaders",
+                &shaders,
+                "run",
+                "--preset",
+                preset,
+                "--size",
+                "240x180",
+            ],
+            &[],
+        )
+    }
+
+    fn spawn(display: &str, args: &[&str], env: &[(&str, &str)]) -> Self {
         let mut child = Command::new(env!("CARGO_BIN_EXE_marchlab"))
-            .arg("--shaders")
-            .arg(shaders)
-            .args(["run", "--preset", preset, "--size", "240x180"])
+            .args(args)
             .env("DISPLAY", display)
             .env_remove("WAYLAND_DISPLAY")
+            .envs(env.iter().copied())
             .current_dir(common::root())
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
@@ -353,24 +369,12 @@ fn a_users_shadertoy_file_is_watched_and_reloaded() {
         format!("void mainImage(out vec4 fragColor, in vec2 fragCoord) {{\n    vec2 uv = fragCoord / iResolution.xy;\n    fragColor = vec4(uv, {c}, 1.0);\n}}\n")
     };
     std::fs::write(&toy, body("0.2")).expect("write");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_marchlab"))
-        .args(["run", "--shader"])
-        .arg(&toy)
-        .args(["--size", "160x120"])
-        .env("DISPLAY", &x.display)
-        .current_dir(common::root())
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .expect("spawn");
-    let stdin = child.stdin.take();
-    let stdout = BufReader::new(child.stdout.take().expect("stdout"));
-    let mut app = App {
-        child,
-        stdin,
-        stdout,
-    };
+    let toy_path = toy.to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--shader", &toy_path, "--size", "160x120"],
+        &[],
+    );
     let a = app.screenshot(&tmp.path().join("a.png"));
     std::fs::write(&toy, body("0.9")).expect("write");
     let r = app.cmd("wait-reload 10");
@@ -389,23 +393,11 @@ fn a_users_shadertoy_file_is_watched_and_reloaded() {
 fn high_dpi_renders_at_physical_pixels() {
     let x = xvfb::Xvfb::start();
     let tmp = tempfile::tempdir().expect("tmp");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_marchlab"))
-        .args(["run", "--preset", "basic", "--size", "160x120"])
-        .env("DISPLAY", &x.display)
-        .env("WINIT_X11_SCALE_FACTOR", "2")
-        .current_dir(common::root())
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .expect("spawn");
-    let stdin = child.stdin.take();
-    let stdout = BufReader::new(child.stdout.take().expect("stdout"));
-    let mut app = App {
-        child,
-        stdin,
-        stdout,
-    };
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--preset", "basic", "--size", "160x120"],
+        &[("WINIT_X11_SCALE_FACTOR", "2")],
+    );
     let shot = tmp.path().join("hidpi.png");
     app.screenshot(&shot);
     // 160x120 logical points at scale 2: the scene is rendered at 320x240 pixels, not upscaled.
