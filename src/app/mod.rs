@@ -154,6 +154,7 @@ impl ApplicationHandler<UserEvent> for App {
                     if pressed && !key.repeat {
                         match code {
                             KeyCode::Escape => s.ui.menu_open = !s.ui.menu_open,
+                            KeyCode::Tab => s.ui.hidden = !s.ui.hidden,
                             KeyCode::F12 => s.request_screenshot(None),
                             KeyCode::KeyR => s.reset_camera(),
                             KeyCode::KeyP => s.paused = !s.paused,

@@ -39,6 +39,8 @@ pub struct Presenting {
 pub struct UiState {
     /// Scene menu open (Esc).
     pub menu_open: bool,
+    /// Overlay hidden (Tab).
+    pub hidden: bool,
     /// "Save as" name field.
     pub save_as: String,
     /// Last screenshot / save message.

@@ -12,6 +12,12 @@ use crate::shader::uniforms::{UniformType, UniformValue, Widget};
 /// Draw the overlay for this frame.
 pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
     let ctx = ui.ctx().clone();
+    if s.ui.hidden {
+        if s.stale {
+            diagnostics_window(&ctx, s);
+        }
+        return;
+    }
     egui::Panel::left("marchlab_controls")
         .resizable(true)
         .default_size(300.0)
