@@ -153,7 +153,10 @@ impl ApplicationHandler<UserEvent> for App {
                     s.controls.key(code, pressed);
                     if pressed && !key.repeat {
                         match code {
-                            KeyCode::Escape => s.ui.menu_open = !s.ui.menu_open,
+                            KeyCode::Escape => {
+                                s.ui.menu_open = !s.ui.menu_open;
+                                s.ui.menu_presets = None;
+                            }
                             KeyCode::Tab => s.ui.hidden = !s.ui.hidden,
                             KeyCode::F12 => s.request_screenshot(None),
                             KeyCode::KeyR => s.reset_camera(),

@@ -41,6 +41,8 @@ pub struct UiState {
     pub menu_open: bool,
     /// Overlay hidden (Tab).
     pub hidden: bool,
+    /// Presets listed by the open scene menu (read when it opens, not every frame).
+    pub menu_presets: Option<Vec<(String, PathBuf, crate::preset::Preset)>>,
     /// "Save as" name field.
     pub save_as: String,
     /// Last screenshot / save message.

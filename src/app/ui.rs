@@ -43,6 +43,7 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
     ui.horizontal(|ui| {
         if ui.button("Scenes (Esc)").clicked() {
             s.ui.menu_open = !s.ui.menu_open;
+            s.ui.menu_presets = None;
         }
         if ui.button("Screenshot (F12)").clicked() {
             s.request_screenshot(None);
@@ -339,14 +340,22 @@ fn diagnostics_window(ctx: &egui::Context, s: &Session) {
 
 fn scene_menu(ctx: &egui::Context, s: &mut Session) {
     let mut chosen = None;
+    let presets = s.ui.menu_presets.get_or_insert_with(|| {
+        s.project
+            .preset_files()
+            .into_iter()
+            .filter_map(|(name, file)| {
+                crate::preset::Preset::load(&file)
+                    .ok()
+                    .map(|p| (name, file, p))
+            })
+            .collect()
+    });
     egui::Window::new("Scenes")
         .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
         .default_width(520.0)
         .show(ctx, |ui| {
-            for (name, file) in s.project.preset_files() {
-                let Ok(p) = crate::preset::Preset::load(&file) else {
-                    continue;
-                };
+            for (name, file, p) in presets.iter() {
                 ui.group(|ui| {
                     ui.horizontal(|ui| {
                         if ui.button(RichText::new(&p.title).strong()).clicked() {
@@ -355,7 +364,7 @@ fn scene_menu(ctx: &egui::Context, s: &mut Session) {
                         if let Some(f) = &p.figure {
                             ui.label(format!("thesis {f}"));
                         }
-                        ui.label(RichText::new(&name).weak());
+                        ui.label(RichText::new(name).weak());
                     });
                     ui.label(&p.description);
                 });
@@ -367,6 +376,7 @@ fn scene_menu(ctx: &egui::Context, s: &mut Session) {
                 s.load_config(c);
                 s.rebuild(Vec::new(), None, false);
                 s.ui.menu_open = false;
+                s.ui.menu_presets = None;
             }
             Err(e) => s.ui.message = e.to_string(),
         }
