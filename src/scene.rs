@@ -23,25 +23,23 @@ pub struct Project {
 }
 
 impl Project {
-    /// `./shaders` and `./presets` when present, else the ones next to the sources this
-    /// binary was built from; `extra` roots go first.
+    /// The marchlab library in the working directory when it holds one (`./shaders/lib/prelude.glsl`),
+    /// else the one next to the sources this binary was built from; `extra` roots go first.
     pub fn discover(extra: &[PathBuf]) -> Self {
-        let base = |name: &str| {
-            let here = PathBuf::from(name);
-            if here.is_dir() {
-                here
-            } else {
-                Path::new(env!("CARGO_MANIFEST_DIR")).join(name)
-            }
+        let here = Path::new(".");
+        let base = if here.join("shaders/lib/prelude.glsl").is_file() {
+            here.to_path_buf()
+        } else {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         };
         let mut shader_roots: Vec<PathBuf> = extra.to_vec();
-        shader_roots.push(base("shaders"));
+        shader_roots.push(base.join("shaders"));
         Self {
             shader_roots: shader_roots
                 .into_iter()
                 .map(|p| p.canonicalize().unwrap_or(p))
                 .collect(),
-            presets_dir: base("presets"),
+            presets_dir: base.join("presets"),
         }
     }
 
