@@ -149,10 +149,18 @@ impl Engine {
     /// Bind an extra texture to sampler `name` of the loaded program (probe inputs); it is
     /// freed with the program.
     pub fn add_texture(&mut self, name: &str, texture: glow::Texture) {
-        if let Some(l) = self.loaded.as_mut() {
-            l.textures.retain(|(n, _)| n != name);
-            l.textures.push((name.to_string(), texture));
+        use glow::HasContext;
+        let Some(l) = self.loaded.as_mut() else {
+            // SAFETY: no program to bind it to; free it.
+            unsafe { self.gl.delete_texture(texture) };
+            return;
+        };
+        if let Some(i) = l.textures.iter().position(|(n, _)| n == name) {
+            let (_, old) = l.textures.remove(i);
+            // SAFETY: the replaced texture is ours and no longer referenced.
+            unsafe { self.gl.delete_texture(old) };
         }
+        l.textures.push((name.to_string(), texture));
     }
 
     /// Whether the loaded program uses uniform `name` (the driver drops unused ones).
