@@ -63,10 +63,7 @@ impl Engine {
 
     /// Assemble and compile `config`; on failure the previous program stays in use.
     pub fn load(&mut self, project: &Project, config: &SceneConfig) -> Result<&Loaded, BuildError> {
-        let start = Instant::now();
-        let assembly = config.assemble(project)?;
-        let program = Program::build(&self.gl, &assembly.assembled, &assembly.entry)?;
-        let compile_ms = start.elapsed().as_secs_f64() * 1e3;
+        let (program, assembly, compile_ms) = self.build(project, config)?;
         self.install(program, assembly, compile_ms)
     }
 
@@ -93,17 +90,16 @@ impl Engine {
     ) {
         let values = resolve_values(specs, &config.values);
         let camera = config.render_camera();
-        let inputs = FrameInputs {
-            resolution: [target.width, target.height],
-            tile_offset: [0, 0],
-            time: config.time as f32,
-            time_delta: 0.0,
-            frame: 0,
-            mouse: [0.0; 4],
-            camera: &camera,
-            uniforms: &values,
-            textures: &[],
-        };
+        let size = [target.width, target.height];
+        let inputs = frame_inputs(
+            config,
+            FrameClock::default(),
+            size,
+            [0, 0],
+            &camera,
+            &values,
+            &[],
+        );
         self.renderer.draw(&self.gl, program, target, &inputs);
         self.finish();
     }
@@ -193,17 +189,15 @@ impl Engine {
         let Some(loaded) = self.loaded.as_mut() else {
             return false;
         };
-        let inputs = FrameInputs {
+        let inputs = frame_inputs(
+            config,
+            clock,
             resolution,
             tile_offset,
-            time: config.time as f32,
-            time_delta: clock.delta,
-            frame: clock.frame,
-            mouse: clock.mouse,
-            camera: &camera,
-            uniforms: &values,
-            textures: &loaded.textures,
-        };
+            &camera,
+            &values,
+            &loaded.textures,
+        );
         self.renderer
             .draw(&self.gl, &mut loaded.program, target, &inputs);
         true
@@ -288,6 +282,29 @@ impl Engine {
         use glow::HasContext;
         // SAFETY: glFinish on the current context.
         unsafe { self.gl.finish() };
+    }
+}
+
+/// The uniforms of one frame: the single place a frame's inputs are put together.
+fn frame_inputs<'a>(
+    config: &SceneConfig,
+    clock: FrameClock,
+    resolution: [u32; 2],
+    tile_offset: [u32; 2],
+    camera: &'a crate::camera::Camera,
+    uniforms: &'a [(String, UniformType, UniformValue)],
+    textures: &'a [(String, glow::Texture)],
+) -> FrameInputs<'a> {
+    FrameInputs {
+        resolution,
+        tile_offset,
+        time: config.time as f32,
+        time_delta: clock.delta,
+        frame: clock.frame,
+        mouse: clock.mouse,
+        camera,
+        uniforms,
+        textures,
     }
 }
 

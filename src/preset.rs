@@ -26,6 +26,20 @@ pub const KNOWN_EFFECTS: &[&str] = &[
 /// Marcher features (`#define MARCH_<NAME>`); none is the thesis's plain sphere tracer.
 pub const KNOWN_MARCHER: &[&str] = &["relative_eps", "overrelax", "bounding", "analytic_planes"];
 
+/// Parse a comma list of names (`--effects`, `--marcher`) and check each is in `known`.
+pub fn parse_list(flag: &str, text: &str, known: &[&str]) -> Result<Vec<String>, String> {
+    let names: Vec<String> = text
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(String::from)
+        .collect();
+    match names.iter().find(|n| !known.contains(&n.as_str())) {
+        Some(bad) => Err(format!("{flag} {bad}: unknown; use {}", known.join(", "))),
+        None => Ok(names),
+    }
+}
+
 /// The camera a preset opens with.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -232,37 +246,36 @@ impl Preset {
     /// Check the files it names exist: the scene under one of `roots`, textures next to
     /// the preset. Returns the scene path.
     pub fn resolve_files(&self, file: &Path, roots: &[PathBuf]) -> Result<PathBuf, PresetError> {
-        let text = std::fs::read_to_string(file).unwrap_or_default();
         let scene = roots
             .iter()
             .map(|r| r.join(&self.scene))
             .find(|p| p.is_file())
-            .ok_or_else(|| PresetError::Invalid {
-                file: file.to_path_buf(),
-                line: key_line(&text, "scene"),
-                key: "scene".into(),
-                message: format!(
-                    "scene file {} not found in the shader roots ({}); fix the path",
-                    self.scene.display(),
-                    roots
-                        .iter()
-                        .map(|r| r.display().to_string())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
+            .ok_or_else(|| {
+                invalid_in_file(
+                    file,
+                    "scene",
+                    format!(
+                        "scene file {} not found in the shader roots ({}); fix the path",
+                        self.scene.display(),
+                        roots
+                            .iter()
+                            .map(|r| r.display().to_string())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                )
             })?;
         for (name, tex) in &self.textures {
             let p = self.texture_path(file, tex);
             if !p.is_file() {
-                return Err(PresetError::Invalid {
-                    file: file.to_path_buf(),
-                    line: key_line(&text, name),
-                    key: format!("textures.{name}"),
-                    message: format!(
+                return Err(invalid_in_file(
+                    file,
+                    &format!("textures.{name}"),
+                    format!(
                         "texture {} not found; fix the path (relative to the preset's folder)",
                         p.display()
                     ),
-                });
+                ));
             }
         }
         Ok(scene)
@@ -275,14 +288,9 @@ impl Preset {
 
     /// Check uniform values against the shader's declarations.
     pub fn check_uniforms(&self, file: &Path, specs: &[UniformSpec]) -> Result<(), PresetError> {
-        let text = std::fs::read_to_string(file).unwrap_or_default();
         for (name, value) in &self.uniforms {
-            let invalid = |message: String| PresetError::Invalid {
-                file: file.to_path_buf(),
-                line: key_line(&text, name),
-                key: format!("uniforms.{name}"),
-                message,
-            };
+            let invalid =
+                |message: String| invalid_in_file(file, &format!("uniforms.{name}"), message);
             let Some(spec) = specs.iter().find(|s| &s.name == name) else {
                 let known: Vec<&str> = specs.iter().map(|s| s.name.as_str()).collect();
                 return Err(invalid(format!(
@@ -327,6 +335,18 @@ impl Preset {
             let _ = std::fs::remove_file(&tmp);
             err(e)
         })
+    }
+}
+
+/// An error at dotted `key` of `file`; the file is read only now, to find the key's line
+/// (assembling a valid preset reads nothing twice).
+fn invalid_in_file(file: &Path, key: &str, message: String) -> PresetError {
+    let text = std::fs::read_to_string(file).unwrap_or_default();
+    PresetError::Invalid {
+        file: file.to_path_buf(),
+        line: key_line(&text, key.rsplit('.').next().unwrap_or(key)),
+        key: key.to_string(),
+        message,
     }
 }
 

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use anyhow::{bail, Result};
 use marchlab::capture::{write_png, RenderParams};
+use marchlab::preset::{parse_list, KNOWN_EFFECTS, KNOWN_MARCHER};
 use marchlab::scene::{Project, SceneConfig};
 
 use crate::cli::RenderArgs;
@@ -61,13 +62,6 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
 }
 
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
-    let list = |s: &str| {
-        s.split(',')
-            .map(str::trim)
-            .filter(|s| !s.is_empty())
-            .map(String::from)
-            .collect::<Vec<_>>()
-    };
     if let Some(v) = &args.view {
         if !marchlab::scene::VIEWS.contains(&v.as_str()) {
             bail!(
@@ -78,26 +72,10 @@ fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
         config.view = v.clone();
     }
     if let Some(m) = &args.marcher {
-        config.marcher = list(m);
-        for f in &config.marcher {
-            if !marchlab::preset::KNOWN_MARCHER.contains(&f.as_str()) {
-                bail!(
-                    "--marcher {f}: unknown; use {}",
-                    marchlab::preset::KNOWN_MARCHER.join(", ")
-                );
-            }
-        }
+        config.marcher = parse_list("--marcher", m, KNOWN_MARCHER).map_err(anyhow::Error::msg)?;
     }
     if let Some(e) = &args.effects {
-        config.effects = list(e);
-        for f in &config.effects {
-            if !marchlab::preset::KNOWN_EFFECTS.contains(&f.as_str()) {
-                bail!(
-                    "--effects {f}: unknown; use {}",
-                    marchlab::preset::KNOWN_EFFECTS.join(", ")
-                );
-            }
-        }
+        config.effects = parse_list("--effects", e, KNOWN_EFFECTS).map_err(anyhow::Error::msg)?;
     }
     if let Some(t) = args.scene.time {
         config.time = t;

@@ -24,22 +24,9 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let mut base = SceneConfig::from_preset(&project.preset_path(&args.preset))
         .map_err(|e| anyhow::anyhow!("{e}"))?;
     if let Some(m) = &args.marcher {
-        base.marcher = m
-            .split(',')
-            .map(str::trim)
-            .filter(|s| !s.is_empty())
-            .map(String::from)
-            .collect();
-        if let Some(bad) = base
-            .marcher
-            .iter()
-            .find(|f| !marchlab::preset::KNOWN_MARCHER.contains(&f.as_str()))
-        {
-            bail!(
-                "--marcher {bad}: unknown; use {}",
-                marchlab::preset::KNOWN_MARCHER.join(", ")
-            );
-        }
+        base.marcher =
+            marchlab::preset::parse_list("--marcher", m, marchlab::preset::KNOWN_MARCHER)
+                .map_err(anyhow::Error::msg)?;
     }
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
@@ -90,11 +77,16 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let (w, h) = args.size;
     let total = args.params.iter().map(|p| p.count).sum::<usize>() + 2;
     let bar = super::progress(total as u64, "sweep");
-    // Each config is compiled before it is measured: the reference's marcher differs.
-    let run_one = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
-        engine
-            .load(project, config)
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    // Only the marcher changes what is compiled (the reference adds features); the swept
+    // values are uniforms, so rows reuse the program.
+    let mut compiled: Option<Vec<String>> = None;
+    let mut run_one = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
+        if compiled.as_ref() != Some(&config.marcher) {
+            engine
+                .load(project, config)
+                .map_err(|e| anyhow::anyhow!("{e}"))?;
+            compiled = Some(config.marcher.clone());
+        }
         let m = measure(engine, config, w, h, WARMUP, args.frames, || {})
             .map_err(|e| anyhow::anyhow!("{e}"))?;
         bar.inc(1);

@@ -191,12 +191,6 @@ impl std::fmt::Debug for Readback {
 }
 
 impl Readback {
-    /// Colour as an RGBA image (top row first).
-    pub fn image(&self) -> image::RgbaImage {
-        image::RgbaImage::from_raw(self.width, self.height, self.color.clone())
-            .unwrap_or_else(|| image::RgbaImage::new(self.width, self.height))
-    }
-
     /// Mean of a stats channel (0 evals, 1 steps, 2 distance, 3 NaN flag) over all pixels.
     pub fn stat_mean(&self, channel: usize) -> f64 {
         let n = (self.width as usize * self.height as usize).max(1);
