@@ -43,6 +43,9 @@ pub enum Command {
     Bench(BenchArgs),
     /// Hot-reload latency on the real window (needs a display; xvfb-run works).
     BenchReload(BenchReloadArgs),
+    /// Hot-reload soak on the real window and watcher: every editor save pattern and bursts
+    /// of two saves; counts missed and stale reloads (needs a display; xvfb-run works).
+    SoakReload(SoakReloadArgs),
     /// Accuracy against time: sweep uniforms, compare each image with a high-accuracy reference.
     Sweep(SweepArgs),
     /// What each effect and each marcher variant costs.
@@ -230,5 +233,25 @@ pub struct BenchReloadArgs {
     pub saves: usize,
     /// Window size.
     #[arg(long, default_value = "600x400", value_parser = parse_size)]
+    pub size: (u32, u32),
+}
+
+/// `marchlab soak-reload`.
+#[derive(Args, Debug, Clone)]
+pub struct SoakReloadArgs {
+    /// Saves per save pattern.
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(0..=100_000))]
+    pub saves: u32,
+    /// Bursts of two saves 5-50 ms apart.
+    #[arg(long, default_value_t = 1000, value_parser = clap::value_parser!(u32).range(0..=100_000))]
+    pub doubles: u32,
+    /// Only these patterns (comma-separated names, as printed); default all.
+    #[arg(long)]
+    pub patterns: Option<String>,
+    /// Seconds a save may take to appear before it counts as missed.
+    #[arg(long, default_value_t = 10.0)]
+    pub timeout: f64,
+    /// Window size.
+    #[arg(long, default_value = "64x48", value_parser = parse_size)]
     pub size: (u32, u32),
 }

@@ -73,10 +73,26 @@ impl Engine {
         project: &Project,
         config: &SceneConfig,
     ) -> Result<(Program, Assembly, f64), BuildError> {
+        self.build_traced(project, config).0
+    }
+
+    /// Like [`Self::build`], and also every file the build read or looked for (what a
+    /// reload must watch, failed or not).
+    pub fn build_traced(
+        &self,
+        project: &Project,
+        config: &SceneConfig,
+    ) -> (
+        Result<(Program, Assembly, f64), BuildError>,
+        crate::shader::Reads,
+    ) {
         let start = Instant::now();
-        let assembly = config.assemble(project)?;
-        let program = Program::build(&self.gl, &assembly.assembled, &assembly.entry)?;
-        Ok((program, assembly, start.elapsed().as_secs_f64() * 1e3))
+        let (assembly, reads) = config.assemble_traced(project);
+        let result = assembly.and_then(|assembly| {
+            let program = Program::build(&self.gl, &assembly.assembled, &assembly.entry)?;
+            Ok((program, assembly, start.elapsed().as_secs_f64() * 1e3))
+        });
+        (result, reads)
     }
 
     /// Draw `program` once into `target` and wait: llvmpipe JIT-compiles a shader at its

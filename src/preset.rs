@@ -236,11 +236,24 @@ impl Preset {
 
     /// Read and parse a preset file.
     pub fn load(file: &Path) -> Result<Self, PresetError> {
-        let text = std::fs::read_to_string(file).map_err(|source| PresetError::Io {
+        Self::load_hashed(file).map(|(p, _)| p)
+    }
+
+    /// Read and parse a preset file; also the hash of the bytes parsed.
+    pub fn load_hashed(file: &Path) -> Result<(Self, u64), PresetError> {
+        let io = |source| PresetError::Io {
             file: file.to_path_buf(),
             source,
+        };
+        let bytes = std::fs::read(file).map_err(io)?;
+        let hash = crate::shader::reads::content_hash(&bytes);
+        let text = String::from_utf8(bytes).map_err(|_| {
+            io(std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                "stream did not contain valid UTF-8",
+            ))
         })?;
-        Self::parse(&text, file)
+        Ok((Self::parse(&text, file)?, hash))
     }
 
     /// Check the files it names exist: the scene under one of `roots`, textures next to
@@ -336,6 +349,47 @@ impl Preset {
             err(e)
         })
     }
+}
+
+/// Remove the temp files that [`Preset::save`] left in `dir` when it was killed mid-write
+/// (`.NAME.toml.PID.tmp`), if older than `min_age`; returns what was removed. Nothing else
+/// is touched: the name must have exactly that shape.
+pub fn remove_stale_temps(dir: &Path, min_age: std::time::Duration) -> Vec<PathBuf> {
+    let mut removed = Vec::new();
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return removed;
+    };
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        if !is_save_temp(&name) {
+            continue;
+        }
+        let old = e
+            .metadata()
+            .and_then(|m| m.modified())
+            .ok()
+            .and_then(|t| t.elapsed().ok())
+            .is_some_and(|age| age >= min_age);
+        if old && e.file_type().is_ok_and(|t| t.is_file()) && std::fs::remove_file(e.path()).is_ok()
+        {
+            removed.push(e.path());
+        }
+    }
+    removed
+}
+
+/// `.NAME.toml.1234.tmp`: the temp name [`Preset::save`] writes.
+fn is_save_temp(name: &str) -> bool {
+    let Some(inner) = name.strip_prefix('.').and_then(|n| n.strip_suffix(".tmp")) else {
+        return false;
+    };
+    let Some((stem, pid)) = inner.rsplit_once('.') else {
+        return false;
+    };
+    !pid.is_empty()
+        && pid.bytes().all(|b| b.is_ascii_digit())
+        && stem.ends_with(".toml")
+        && stem.len() > ".toml".len()
 }
 
 /// An error at dotted `key` of `file`; the file is read only now, to find the key's line

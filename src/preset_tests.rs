@@ -174,3 +174,54 @@ fn save_is_atomic_and_round_trips() {
         .collect();
     assert!(leftovers.is_empty());
 }
+
+#[test]
+fn a_failed_save_leaves_no_temp_file() {
+    let dir = tempfile::tempdir().expect("dir");
+    let p = Preset::parse(GOOD, &dir.path().join("p.toml")).expect("parse");
+    // Renaming a file over a folder fails after the temp file was written.
+    let target = dir.path().join("taken.toml");
+    std::fs::create_dir(&target).expect("mkdir");
+    std::fs::write(target.join("keep"), "x").expect("w");
+    assert!(p.save(&target).is_err());
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .expect("ls")
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, vec!["taken.toml".to_string()]);
+}
+
+#[test]
+fn stale_save_temps_are_removed_and_nothing_else() {
+    let dir = tempfile::tempdir().expect("dir");
+    let old = std::time::SystemTime::now() - std::time::Duration::from_secs(120);
+    let make = |name: &str, aged: bool| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, "x").expect("w");
+        if aged {
+            std::fs::File::options()
+                .write(true)
+                .open(&p)
+                .expect("open")
+                .set_modified(old)
+                .expect("mtime");
+        }
+        p
+    };
+    let stale = make(".demo.toml.4242.tmp", true);
+    let fresh = make(".demo.toml.4243.tmp", false);
+    let others = [
+        make("demo.toml", true),
+        make(".notes.tmp", true),
+        make(".demo.toml.12ab.tmp", true),
+        make(".x.glsl.77.tmp", true),
+    ];
+    let removed = remove_stale_temps(dir.path(), std::time::Duration::from_secs(60));
+    assert_eq!(removed, vec![stale.clone()]);
+    assert!(
+        !stale.exists() && fresh.exists(),
+        "a save in progress is kept"
+    );
+    assert!(others.iter().all(|p| p.exists()));
+}

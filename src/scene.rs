@@ -8,7 +8,7 @@ use crate::camera::Camera;
 use crate::preset::{Preset, PresetError};
 use crate::shader::diagnostics::Diagnostic;
 use crate::shader::uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue};
-use crate::shader::{assemble, AssembleError, AssembleOptions, Assembled};
+use crate::shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads};
 
 /// Debug views (`--view`, preset `view`), in `VIEW_MODE` order.
 pub const VIEWS: &[&str] = &["color", "steps", "evals", "distance", "normals", "nan"];
@@ -77,6 +77,8 @@ pub enum Source {
         file: PathBuf,
         /// Its parsed contents.
         preset: Box<Preset>,
+        /// Hash of the bytes those contents were parsed from.
+        hash: u64,
     },
     /// A user's fragment program (complete `main` or Shadertoy `mainImage`).
     Shader {
@@ -156,7 +158,7 @@ pub struct Assembly {
 impl SceneConfig {
     /// From a preset file.
     pub fn from_preset(file: &Path) -> Result<Self, BuildError> {
-        let preset = Preset::load(file)?;
+        let (preset, hash) = Preset::load_hashed(file)?;
         Ok(Self {
             effects: preset.effects.clone(),
             marcher: preset.marcher.clone(),
@@ -169,6 +171,7 @@ impl SceneConfig {
             source: Source::Preset {
                 file: file.to_path_buf(),
                 preset: Box::new(preset),
+                hash,
             },
         })
     }
@@ -203,15 +206,45 @@ impl SceneConfig {
     /// The preset, when the source is one.
     pub fn preset(&self) -> Option<(&Path, &Preset)> {
         match &self.source {
-            Source::Preset { file, preset } => Some((file, preset)),
+            Source::Preset { file, preset, .. } => Some((file, preset)),
             Source::Shader { .. } => None,
         }
     }
 
     /// Assemble and check annotations and preset values (GL-free).
     pub fn assemble(&self, project: &Project) -> Result<Assembly, BuildError> {
+        self.assemble_traced(project).0
+    }
+
+    /// Like [`Self::assemble`], and also every file it read (the preset's bytes as parsed,
+    /// textures, shader files) or looked for in vain, success or not: what a reload watches.
+    pub fn assemble_traced(&self, project: &Project) -> (Result<Assembly, BuildError>, Reads) {
+        let mut reads = Reads::default();
+        if let Source::Preset { file, preset, hash } = &self.source {
+            let file = file.canonicalize().unwrap_or_else(|_| file.clone());
+            reads
+                .files
+                .insert(file.clone(), crate::shader::Seen::Content(*hash));
+            for r in &project.shader_roots {
+                let scene = r.join(&preset.scene);
+                match scene.canonicalize() {
+                    Ok(_) => break,
+                    Err(_) => reads.missing(&scene),
+                }
+            }
+            for tex in preset.textures.values() {
+                let p = preset.texture_path(&file, tex);
+                let p = p.canonicalize().unwrap_or(p);
+                reads.files.insert(p.clone(), crate::shader::Seen::now(&p));
+            }
+        }
+        let result = self.assemble_into(project, &mut reads);
+        (result, reads)
+    }
+
+    fn assemble_into(&self, project: &Project, reads: &mut Reads) -> Result<Assembly, BuildError> {
         let (entry, textures) = match &self.source {
-            Source::Preset { file, preset } => {
+            Source::Preset { file, preset, .. } => {
                 let entry = preset.resolve_files(file, &project.shader_roots)?;
                 let tex = preset
                     .textures
@@ -244,7 +277,9 @@ impl SceneConfig {
             effects: self.effects.clone(),
             defines,
         };
-        let assembled = assemble(&entry, &opts)?;
+        let (assembled, shader_reads) = assemble_traced(&entry, &opts);
+        reads.merge(shader_reads);
+        let assembled = assembled?;
         let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
         if !diags.is_empty() {
             return Err(BuildError::Annotations(diags));

@@ -1,9 +1,8 @@
 //! File watching that survives real editors: notify (debounced) over directories, never
-//! single files (vim and JetBrains save by renaming), filtered by the program's dependency
-//! set, editor temp files ignored, and a rebuild only when a dependency's content changed
-//! and is not momentarily empty (VS Code truncates, then writes).
+//! single files (vim and JetBrains save by renaming), editor temp files ignored. Which
+//! events matter, and whether content changed, is the live loop's call ([`crate::live`]).
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -15,7 +14,32 @@ pub const DEBOUNCE: Duration = Duration::from_millis(15);
 
 /// Keeps the watch alive; drop to stop.
 pub struct Watcher {
-    _debouncer: Debouncer<RecommendedWatcher, RecommendedCache>,
+    debouncer: Debouncer<RecommendedWatcher, RecommendedCache>,
+    /// Folders watched recursively, and folders watched alone.
+    recursive: Vec<PathBuf>,
+    single: Vec<PathBuf>,
+}
+
+impl Watcher {
+    /// Make sure events in `dir` arrive: nothing to do inside a watched tree; otherwise
+    /// watch `dir` itself, or while it does not exist its nearest existing ancestor (whose
+    /// event for the new folder makes the next [`Self::cover`] watch it).
+    pub fn cover(&mut self, dir: &Path) -> Result<(), String> {
+        if self.recursive.iter().any(|r| dir.starts_with(r)) {
+            return Ok(());
+        }
+        let Some(existing) = dir.ancestors().find(|a| a.is_dir()) else {
+            return Ok(());
+        };
+        if self.single.iter().any(|s| s == existing) {
+            return Ok(());
+        }
+        self.debouncer
+            .watch(existing, RecursiveMode::NonRecursive)
+            .map_err(|e| format!("{}: cannot watch: {e}", existing.display()))?;
+        self.single.push(existing.to_path_buf());
+        Ok(())
+    }
 }
 
 /// Watch `dirs` recursively; `on_change` gets the changed paths (canonical where they exist)
@@ -55,7 +79,9 @@ pub fn watch(
             .map_err(|e| format!("{}: cannot watch: {e}", dir.display()))?;
     }
     Ok(Watcher {
-        _debouncer: debouncer,
+        debouncer,
+        recursive: dirs.to_vec(),
+        single: Vec::new(),
     })
 }
 
@@ -76,60 +102,6 @@ pub fn is_editor_temp(path: &Path) -> bool {
         || name.starts_with(".#")
 }
 
-/// Content hashes of the dependency set of the program in use.
-#[derive(Debug, Default)]
-pub struct DepTracker {
-    hashes: HashMap<PathBuf, u64>,
-}
-
-fn hash(bytes: &[u8]) -> u64 {
-    use std::hash::{Hash, Hasher};
-    let mut h = std::collections::hash_map::DefaultHasher::new();
-    bytes.hash(&mut h);
-    h.finish()
-}
-
-impl DepTracker {
-    /// Track `deps` with their current contents.
-    pub fn new(deps: impl IntoIterator<Item = PathBuf>) -> Self {
-        let hashes = deps.into_iter().map(|p| {
-            let h = std::fs::read(&p).map(|b| hash(&b)).unwrap_or(0);
-            (p, h)
-        });
-        Self {
-            hashes: hashes.collect(),
-        }
-    }
-
-    /// Whether `path` is a dependency.
-    pub fn contains(&self, path: &Path) -> bool {
-        self.hashes.contains_key(path)
-    }
-
-    /// Of `paths`, the dependencies whose content changed (and is not empty); their new
-    /// hashes are remembered so the same content never triggers twice.
-    pub fn changed(&mut self, paths: &[PathBuf]) -> Vec<PathBuf> {
-        let mut out = Vec::new();
-        for p in paths {
-            let Some(old) = self.hashes.get(p).copied() else {
-                continue;
-            };
-            let Ok(bytes) = std::fs::read(p) else {
-                continue;
-            };
-            if bytes.is_empty() {
-                continue;
-            }
-            let h = hash(&bytes);
-            if h != old {
-                self.hashes.insert(p.clone(), h);
-                out.push(p.clone());
-            }
-        }
-        out
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -148,33 +120,5 @@ mod tests {
         ] {
             assert_eq!(is_editor_temp(Path::new(name)), temp, "{name}");
         }
-    }
-
-    #[test]
-    fn only_changed_nonempty_dependencies_count() {
-        let dir = tempfile::tempdir().expect("tmp");
-        let a = dir.path().join("a.glsl");
-        let b = dir.path().join("b.glsl");
-        std::fs::write(&a, "one").expect("w");
-        std::fs::write(&b, "two").expect("w");
-        let mut t = DepTracker::new([a.clone(), b.clone()]);
-        assert!(
-            t.changed(std::slice::from_ref(&a)).is_empty(),
-            "unchanged content"
-        );
-        std::fs::write(&a, "").expect("w");
-        assert!(
-            t.changed(std::slice::from_ref(&a)).is_empty(),
-            "empty (truncated) file"
-        );
-        std::fs::write(&a, "one!").expect("w");
-        assert_eq!(
-            t.changed(&[a.clone(), b.clone(), dir.path().join("other.glsl")]),
-            vec![a.clone()]
-        );
-        assert!(
-            t.changed(std::slice::from_ref(&a)).is_empty(),
-            "same new content twice"
-        );
     }
 }

@@ -7,197 +7,12 @@ mod common;
 #[path = "common/xvfb.rs"]
 mod xvfb;
 
+#[path = "common/app.rs"]
+mod app;
+
+use app::{copy_dir, App};
 use image::GenericImageView;
-use std::io::{BufRead, BufReader, Write};
-use std::path::{Path, PathBuf};
-use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
-
-struct App {
-    child: Child,
-    stdin: Option<ChildStdin>,
-    stdout: BufReader<ChildStdout>,
-}
-
-impl App {
-    fn start(display: &str, shaders: &Path, preset: &str) -> Self {
-        let shaders = shaders.to_string_lossy().into_owned();
-        Self::spawn(
-            display,
-            &[
-                "--shaders",
-                &shaders,
-                "run",
-                "--preset",
-                preset,
-                "--size",
-                "240x180",
-            ],
-            &[],
-        )
-    }
-
-    fn spawn(display: &str, args: &[&str], env: &[(&str, &str)]) -> Self {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_marchlab"))
-            .args(args)
-            .env("DISPLAY", display)
-            .env_remove("WAYLAND_DISPLAY")
-            .envs(env.iter().copied())
-            .current_dir(common::root())
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .expect("spawn marchlab run");
-        let stdin = child.stdin.take();
-        let stdout = BufReader::new(child.stdout.take().expect("stdout"));
-        Self {
-            child,
-            stdin,
-            stdout,
-        }
-    }
-
-    fn cmd(&mut self, line: &str) -> String {
-        let stdin = self.stdin.as_mut().expect("stdin open");
-        writeln!(stdin, "{line}").expect("write command");
-        stdin.flush().expect("flush");
-        let mut answer = String::new();
-        self.stdout.read_line(&mut answer).expect("read answer");
-        let answer = answer.trim().to_string();
-        eprintln!("> {line}\n< {answer}");
-        assert!(
-            answer.starts_with("ok") || answer.starts_with("error:"),
-            "answer must start with ok or error: {answer}"
-        );
-        answer
-    }
-
-    fn screenshot(&mut self, path: &Path) -> Vec<u8> {
-        let a = self.cmd(&format!("screenshot {}", path.display()));
-        assert!(a.starts_with("ok"), "{a}");
-        image::open(path)
-            .expect("screenshot PNG")
-            .to_rgba8()
-            .into_raw()
-    }
-}
-
-impl Drop for App {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).expect("mkdir");
-    for e in std::fs::read_dir(from).expect("ls").flatten() {
-        let p = e.path();
-        let dest = to.join(e.file_name());
-        if p.is_dir() {
-            copy_dir(&p, &dest);
-        } else {
-            std::fs::copy(&p, &dest).expect("copy");
-        }
-    }
-}
-
-type Save = fn(&Path, &str);
-
-/// The ways editors and tools write a file.
-fn save_patterns() -> Vec<(&'static str, Save)> {
-    vec![
-        ("plain write", |p, t| std::fs::write(p, t).expect("write")),
-        ("vim (write temp + rename)", |p, t| {
-            let probe = p.with_file_name("4913");
-            std::fs::write(&probe, "").expect("probe");
-            std::fs::remove_file(&probe).expect("rm probe");
-            let tmp = p.with_extension("glsl.swp");
-            std::fs::write(&tmp, t).expect("write");
-            std::fs::rename(&tmp, p).expect("rename");
-        }),
-        (
-            "vim backupcopy=yes (backup copy, write in place)",
-            |p, t| {
-                let backup = PathBuf::from(format!("{}~", p.display()));
-                std::fs::copy(p, &backup).expect("backup");
-                std::fs::write(p, t).expect("write");
-                std::fs::remove_file(&backup).expect("rm backup");
-            },
-        ),
-        ("JetBrains safe-write (two renames)", |p, t| {
-            let tmp = PathBuf::from(format!("{}___jb_tmp___", p.display()));
-            let old = PathBuf::from(format!("{}___jb_old___", p.display()));
-            std::fs::write(&tmp, t).expect("write");
-            std::fs::rename(p, &old).expect("rename old");
-            std::fs::rename(&tmp, p).expect("rename new");
-            std::fs::remove_file(&old).expect("rm old");
-        }),
-        ("VS Code (truncate + write)", |p, t| {
-            use std::io::{Seek, Write};
-            let mut f = std::fs::OpenOptions::new()
-                .write(true)
-                .open(p)
-                .expect("open");
-            f.set_len(0).expect("truncate");
-            f.sync_all().expect("sync");
-            f.seek(std::io::SeekFrom::Start(0)).expect("seek");
-            f.write_all(t.as_bytes()).expect("write");
-        }),
-        ("sed -i", |p, t| {
-            std::fs::write(p.with_extension("sedtmp"), t).expect("write");
-            let status = Command::new("sed")
-                .args(["-i", "s/^$/&/"])
-                .arg(p.with_extension("sedtmp"))
-                .status()
-                .expect("sed");
-            assert!(status.success());
-            std::fs::rename(p.with_extension("sedtmp"), p).expect("rename");
-        }),
-        ("cp over the file", |p, t| {
-            let src = p.with_extension("src");
-            std::fs::write(&src, t).expect("write");
-            let status = Command::new("cp").arg(&src).arg(p).status().expect("cp");
-            assert!(status.success());
-            std::fs::remove_file(&src).expect("rm");
-        }),
-        ("delete and recreate", |p, t| {
-            std::fs::remove_file(p).expect("rm");
-            std::thread::sleep(std::time::Duration::from_millis(5));
-            std::fs::write(p, t).expect("write");
-        }),
-        ("git checkout of the file", |p, t| {
-            let dir = p.parent().expect("dir");
-            let git = |args: &[&str]| {
-                let s = Command::new("git")
-                    .args(args)
-                    .current_dir(dir)
-                    .env("GIT_AUTHOR_NAME", "t")
-                    .env("GIT_AUTHOR_EMAIL", "t@t")
-                    .env("GIT_COMMITTER_NAME", "t")
-                    .env("GIT_COMMITTER_EMAIL", "t@t")
-                    .output()
-                    .expect("git");
-                assert!(
-                    s.status.success(),
-                    "git {args:?}: {}",
-                    String::from_utf8_lossy(&s.stderr)
-                );
-            };
-            let name = p.file_name().and_then(|n| n.to_str()).expect("name");
-            if !dir.join(".git").exists() {
-                git(&["init", "-q"]);
-            }
-            // Commit the wanted content, put the file back, then check the commit out.
-            let now = std::fs::read_to_string(p).expect("read");
-            std::fs::write(p, t).expect("write");
-            git(&["add", name]);
-            git(&["commit", "-q", "-m", "wanted"]);
-            std::fs::write(p, &now).expect("restore without reload");
-            git(&["checkout", "HEAD", "--", name]);
-        }),
-    ]
-}
+use std::process::Command;
 
 #[test]
 fn console_drives_hot_reload_through_every_save_pattern() {
@@ -217,6 +32,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     assert!(app.cmd("pause").starts_with("ok"));
     let mut last = app.screenshot(&tmp.path().join("start.png"));
     let colours = [
+        "0.5, 0.5, 0.9",
         "0.9, 0.2, 0.2",
         "0.2, 0.9, 0.2",
         "0.9, 0.9, 0.2",
@@ -227,11 +43,13 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         "0.7, 0.7, 0.7",
         "0.3, 0.8, 0.5",
     ];
-    for (i, ((name, save), colour)) in save_patterns().into_iter().zip(colours).enumerate() {
+    let patterns = marchlab::save_patterns::all();
+    assert_eq!(patterns.len(), colours.len());
+    for (i, ((name, save), colour)) in patterns.into_iter().zip(colours).enumerate() {
         // The scene file is watched the first time the sphere's colour (a dependency) changes.
         let text = original.replace("mat(vec3(0.95, 0.4, 0.3))", &format!("mat(vec3({colour}))"));
         assert_ne!(text, original);
-        save(&scene, &text);
+        save(&scene, &text).expect("save");
         let r = app.cmd("wait-reload 10");
         assert!(
             r.starts_with("ok reload ok: ")

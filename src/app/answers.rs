@@ -15,19 +15,17 @@ impl Session {
         let mut out = std::io::stdout().lock();
         let _ = writeln!(out, "{line}");
         let _ = out.flush();
-        self.reloads_answered = self.reloads_done;
+        self.live.answered();
     }
 
     fn blocked(&self) -> bool {
-        self.waiting_reload.is_some()
+        self.live.blocks_console()
             || self.screenshots.iter().any(|(_, console)| *console)
             || !self.window_shots.is_empty()
-            || self.inflight.as_ref().is_some_and(|f| f.answer)
-            || self.presenting.as_ref().is_some_and(|p| p.answer)
     }
 
-    /// A console line arrived.
-    pub fn console(&mut self, line: String) {
+    /// A console line arrived (`Err`: it was not UTF-8).
+    pub fn console(&mut self, line: Result<String, String>) {
         self.queue.push_back(line);
         self.pump();
     }
@@ -41,7 +39,11 @@ impl Session {
         }
     }
 
-    fn handle(&mut self, line: &str) {
+    fn handle(&mut self, line: &Result<String, String>) {
+        let line = match line {
+            Ok(l) => l,
+            Err(e) => return self.reply(&format!("error: {e}")),
+        };
         let cmd = match console::parse(line) {
             Ok(c) => c,
             Err(e) => return self.reply(&format!("error: {e}")),
@@ -58,7 +60,7 @@ impl Session {
                 match SceneConfig::from_preset(&file) {
                     Ok(c) => {
                         self.load_config(c);
-                        self.rebuild(Vec::new(), None, true);
+                        self.request_build(true);
                     }
                     Err(e) => self.reply(&format!("error: {e}")),
                 }
@@ -71,7 +73,7 @@ impl Session {
                     ));
                 }
                 self.set_effect(&name, on);
-                self.rebuild(Vec::new(), None, true);
+                self.request_build(true);
             }
             Command::Camera(pos, yaw, pitch) => {
                 self.config.camera.position = glam::DVec3::from_array(pos);
@@ -100,16 +102,20 @@ impl Session {
                 self.reply("ok");
             }
             Command::WaitReload(secs) => {
-                if self.reloads_done > self.reloads_answered {
-                    self.reply(&format!("ok {}", self.last_outcome));
-                } else {
-                    self.waiting_reload =
-                        Some(Instant::now() + std::time::Duration::from_secs_f64(secs.max(0.0)));
-                }
+                let a = self.live.wait_reload(secs, Instant::now());
+                self.apply(a, &mut None);
             }
             Command::Fps => {
                 let line = self.fps_line();
                 self.max_compile_frame_ms = 0.0;
+                self.reply(&line);
+            }
+            Command::Diagnostics => {
+                let mut line = format!("ok count={} stale={}", self.diagnostics.len(), self.stale);
+                for d in &self.diagnostics {
+                    line.push_str(" | ");
+                    line.push_str(&d.replace('\n', " "));
+                }
                 self.reply(&line);
             }
             Command::Quit => {
@@ -135,14 +141,15 @@ impl Session {
             .unwrap_or_else(|| "n/a".into());
         let (evals, steps) = self.evals_steps.unwrap_or((f64::NAN, f64::NAN));
         format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={}",
-            1.0 / span,
+            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={}",
+            if span.is_finite() && span > 0.0 { 1.0 / span } else { 0.0 },
             recent.last().copied().unwrap_or(f64::NAN),
             s.median_ms,
             s.max_ms,
             self.max_compile_frame_ms,
             self.compile_ms,
-            self.frame
+            self.frame,
+            self.live.outcomes()
         )
     }
 }

@@ -32,6 +32,8 @@ pub enum Command {
     WaitReload(f64),
     /// `fps`
     Fps,
+    /// `diagnostics`: what the diagnostics window shows, on one line.
+    Diagnostics,
     /// `quit`
     Quit,
 }
@@ -104,20 +106,33 @@ pub fn parse(line: &str) -> Result<Command, String> {
             _ => Err("usage: wait-reload [SECONDS]".into()),
         },
         Some("fps") => arity(0, "fps").map(|_| Command::Fps),
+        Some("diagnostics") => arity(0, "diagnostics").map(|_| Command::Diagnostics),
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time resize save-preset pause play wait-reload fps quit")),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time resize save-preset pause play wait-reload fps diagnostics quit")),
     }
 }
 
-/// Read stdin lines on a thread and hand each to `send`; EOF ends the thread, not the app.
-pub fn spawn_reader(send: impl Fn(String) + Send + 'static) {
+/// A line that is not UTF-8 gets this answer (after `error: `); the next line still works.
+pub const NOT_UTF8: &str = "not UTF-8";
+
+/// Read stdin lines (as bytes) on a thread and hand each to `send`, `Err` for a line that is
+/// not UTF-8; EOF ends the thread, not the app. Empty lines are passed on too: every line
+/// gets exactly one answer.
+pub fn spawn_reader(send: impl Fn(Result<String, String>) + Send + 'static) {
     std::thread::spawn(move || {
         use std::io::BufRead;
-        for line in std::io::stdin().lock().lines() {
-            match line {
-                Ok(l) if !l.trim().is_empty() => send(l),
-                Ok(_) => {}
-                Err(_) => break,
+        let mut stdin = std::io::stdin().lock();
+        let mut buf = Vec::new();
+        loop {
+            buf.clear();
+            match stdin.read_until(b'\n', &mut buf) {
+                Ok(0) | Err(_) => break,
+                Ok(_) => {
+                    while buf.last().is_some_and(|b| *b == b'\n' || *b == b'\r') {
+                        buf.pop();
+                    }
+                    send(String::from_utf8(buf.clone()).map_err(|_| NOT_UTF8.to_string()));
+                }
             }
         }
     });
@@ -156,6 +171,7 @@ mod tests {
             ("wait-reload", Command::WaitReload(10.0)),
             ("wait-reload 3", Command::WaitReload(3.0)),
             ("fps", Command::Fps),
+            ("diagnostics", Command::Diagnostics),
             ("  quit  ", Command::Quit),
         ];
         for (line, want) in cases {

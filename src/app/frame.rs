@@ -50,7 +50,16 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
                 delta: dt as f32,
                 mouse: [0.0; 4],
             };
-            s.engine.draw(target, &s.config, clock, [w, h], [0, 0]);
+            if !s.engine.draw(target, &s.config, clock, [w, h], [0, 0]) {
+                // Nothing built yet (the first build runs on the worker): a dark screen.
+                // SAFETY: our target's FBO on the current context.
+                unsafe {
+                    gl.bind_framebuffer(glow::FRAMEBUFFER, Some(target.framebuffer()));
+                    gl.clear_color(0.06, 0.06, 0.08, 1.0);
+                    gl.clear(glow::COLOR_BUFFER_BIT);
+                    gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+                }
+            }
             if let Some(q) = query {
                 s.gpu_ms = Some(timing::end(&gl, q));
             }
@@ -133,7 +142,7 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     {
         s.frame_ms.pop_front();
     }
-    if s.inflight.is_some() {
+    if s.live.building() {
         s.max_compile_frame_ms = s.max_compile_frame_ms.max(ms);
     }
     if let Some((rb, params)) = shot_params {

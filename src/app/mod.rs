@@ -23,6 +23,7 @@ use winit::window::WindowId;
 use crate::engine::Engine;
 use crate::scene::{Project, SceneConfig};
 use session::Session;
+pub use worker::COMPILER_STACK;
 
 /// What the window is opened with.
 pub struct RunOptions {
@@ -36,8 +37,8 @@ pub struct RunOptions {
 
 /// Events other threads send to the event loop.
 pub enum UserEvent {
-    /// A console line from stdin.
-    Console(String),
+    /// A console line from stdin (`Err`: not UTF-8).
+    Console(Result<String, String>),
     /// Files changed (paths, when the first event happened).
     Files(Vec<PathBuf>, Instant),
     /// The compile worker finished.

@@ -1,38 +1,20 @@
-//! The playground's state between frames: the scene, the build in use and in flight,
-//! reload bookkeeping, console answers and timing. GL work goes through [`Engine`].
+//! The playground's state between frames: the scene, the program in use, console answers
+//! and timing. Reload decisions belong to [`LiveLoop`]; the session only carries its
+//! actions out (worker requests, installs, logs, answers). GL work goes through [`Engine`].
 
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use super::controls::Controls;
-use super::worker::{BuildReply, BuildRequest, Worker};
+use super::worker::{BuildReply, BuildRequest, Built, Worker};
 use crate::camera::Camera;
 use crate::engine::Engine;
-use crate::scene::{BuildError, Project, SceneConfig};
+use crate::live::{Action, LiveLoop, Outcome};
+use crate::scene::{Project, SceneConfig};
 use crate::shader::uniforms::Widget;
 use crate::shader::UniformSpec;
-use crate::watch::{DepTracker, Watcher};
-
-/// A build that was asked for and not yet in use.
-pub struct InFlight {
-    /// Its generation.
-    pub generation: u64,
-    /// Files whose change caused it (empty: effect/preset change).
-    pub files: Vec<PathBuf>,
-    /// When the first file event of the save happened.
-    pub saved_at: Option<Instant>,
-    /// Console line to answer when it finishes (`preset`, `effect`).
-    pub answer: bool,
-}
-
-/// Installed, waiting to be presented once before the reload counts as done.
-pub struct Presenting {
-    pub files: Vec<PathBuf>,
-    pub saved_at: Option<Instant>,
-    pub compile_ms: f64,
-    pub answer: bool,
-}
+use crate::watch::Watcher;
 
 /// Overlay state.
 #[derive(Default)]
@@ -57,24 +39,17 @@ pub struct Session {
     pub config: SceneConfig,
     pub engine: Engine,
     pub(super) worker: Worker,
-    _watcher: Option<Watcher>,
+    watcher: Option<Watcher>,
     pub specs: Vec<UniformSpec>,
-    pub(super) deps: DepTracker,
+    /// Reload decisions: what to build, install, report and answer.
+    pub live: LiveLoop,
     /// Diagnostics of the newest build (empty when it succeeded), warnings included.
     pub diagnostics: Vec<String>,
     /// The image comes from an older build than the newest attempt.
     pub stale: bool,
     pub compile_ms: f64,
-    pub(super) generation: u64,
-    pub inflight: Option<InFlight>,
-    pub presenting: Option<Presenting>,
-    /// Reload outcomes finished in total / when the last console answer went out.
-    pub(super) reloads_done: u64,
-    pub(super) reloads_answered: u64,
-    pub(super) last_outcome: String,
-    /// Console lines not yet handled, and what blocks the head of the queue.
-    pub(super) queue: VecDeque<String>,
-    pub(super) waiting_reload: Option<Instant>,
+    /// Console lines not yet handled (`Err`: not UTF-8).
+    pub(super) queue: VecDeque<Result<String, String>>,
     pub screenshots: Vec<(PathBuf, bool)>,
     /// `screenshot-window` requests (overlay included).
     pub window_shots: Vec<PathBuf>,
@@ -98,7 +73,8 @@ pub struct Session {
 }
 
 impl Session {
-    /// Build the opening scene synchronously (there is nothing older to show).
+    /// Start the opening build on the worker (the window shows at once; the console waits
+    /// for that first build).
     pub fn new(project: Project, config: SceneConfig, engine: Engine, worker: Worker) -> Self {
         let time = config.time;
         let preset_camera = config.camera;
@@ -107,20 +83,13 @@ impl Session {
             config,
             engine,
             worker,
-            _watcher: None,
+            watcher: None,
             specs: Vec::new(),
-            deps: DepTracker::default(),
+            live: LiveLoop::new("", None),
             diagnostics: Vec::new(),
             stale: false,
             compile_ms: 0.0,
-            generation: 0,
-            inflight: None,
-            presenting: None,
-            reloads_done: 0,
-            reloads_answered: 0,
-            last_outcome: String::new(),
             queue: VecDeque::new(),
-            waiting_reload: None,
             screenshots: Vec::new(),
             window_shots: Vec::new(),
             time,
@@ -137,21 +106,29 @@ impl Session {
             resize: None,
             preset_camera,
         };
-        match s.engine.load(&s.project, &s.config) {
-            Ok(l) => {
-                s.compile_ms = l.compile_ms;
-                s.specs = l.assembly.specs.clone();
-                s.diagnostics = l.program.warnings.iter().map(|d| d.to_string()).collect();
-                let deps = l.assembly.assembled.deps.clone();
-                s.deps = DepTracker::new(s.dep_files(&deps));
-                eprintln!("loaded {} — compile {:.0} ms", s.title(), s.compile_ms);
-            }
-            Err(e) => {
-                s.fail(&e);
-                s.deps = DepTracker::new(s.preset_file());
+        s.remove_stale_temps();
+        s.live = LiveLoop::new(&s.title(), s.config.preset().map(|(f, _)| f));
+        let start = s.live.start();
+        s.apply(start, &mut None);
+        s
+    }
+
+    /// Temp files of preset saves killed mid-write, in the folders this window saves to.
+    fn remove_stale_temps(&self) {
+        let mut dirs = vec![self.project.presets_dir.clone()];
+        if let Some(d) = self.config.preset().and_then(|(f, _)| f.parent()) {
+            dirs.push(d.to_path_buf());
+        }
+        dirs.dedup();
+        for d in dirs {
+            let age = std::time::Duration::from_secs(60);
+            for p in crate::preset::remove_stale_temps(&d, age) {
+                eprintln!(
+                    "removed {}: left by an interrupted preset save",
+                    p.display()
+                );
             }
         }
-        s
     }
 
     /// Title of the scene.
@@ -163,18 +140,6 @@ impl Session {
                 crate::scene::Source::Preset { file, .. } => file.display().to_string(),
             },
         }
-    }
-
-    fn preset_file(&self) -> Vec<PathBuf> {
-        self.config
-            .preset()
-            .map(|(f, _)| f.canonicalize().unwrap_or(f.to_path_buf()))
-            .into_iter()
-            .collect()
-    }
-
-    fn dep_files(&self, deps: &std::collections::BTreeSet<PathBuf>) -> Vec<PathBuf> {
-        deps.iter().cloned().chain(self.preset_file()).collect()
     }
 
     /// Watch the shader roots and the preset's folder (directories, recursive).
@@ -201,138 +166,115 @@ impl Session {
         dirs.sort();
         dirs.dedup_by(|a, b| a.starts_with(&*b));
         match crate::watch::watch(&dirs, on_change) {
-            Ok(w) => self._watcher = Some(w),
+            Ok(w) => self.watcher = Some(w),
             Err(e) => eprintln!("warning: {e}; hot reload is off"),
         }
+        self.cover_folders();
     }
 
-    fn fail(&mut self, e: &BuildError) {
-        self.diagnostics = e.diagnostics();
-        self.stale = self.engine.loaded().is_some();
-        let first = self
-            .diagnostics
-            .first()
-            .cloned()
-            .unwrap_or_else(|| "unknown error".into());
-        self.last_outcome = format!("reload failed: {first}");
-        eprintln!("{}", self.last_outcome);
-        for d in self.diagnostics.iter().skip(1) {
-            eprintln!("  {d}");
-        }
-    }
-
-    /// Ask the worker for a build of the current config.
-    pub fn rebuild(
-        &mut self,
-        mut files: Vec<PathBuf>,
-        mut saved_at: Option<Instant>,
-        mut answer: bool,
-    ) {
-        self.generation += 1;
-        if let Some(old) = self.inflight.take() {
-            // Superseded: this newer build reports (and answers) for it too.
-            answer |= old.answer;
-            saved_at = old.saved_at.or(saved_at);
-            for f in old.files {
-                if !files.contains(&f) {
-                    files.push(f);
-                }
+    /// Make sure the watcher sees every folder the newest build read from or looked in.
+    fn cover_folders(&mut self) {
+        let Some(w) = self.watcher.as_mut() else {
+            return;
+        };
+        for dir in self.live.folders() {
+            if let Err(e) = w.cover(&dir) {
+                eprintln!("warning: {e}");
             }
         }
-        self.inflight = Some(InFlight {
-            generation: self.generation,
-            files,
-            saved_at,
-            answer,
-        });
-        self.worker.request(BuildRequest {
-            generation: self.generation,
-            config: self.config.clone(),
-            project: self.project.clone(),
-        });
+    }
+
+    /// Carry out what the live loop decided; `built` is the program of the reply being
+    /// handled, if any.
+    pub(super) fn apply(&mut self, actions: Vec<Action>, built: &mut Option<Built>) {
+        for action in actions {
+            match action {
+                Action::Build { generation } => self.worker.request(BuildRequest {
+                    generation,
+                    config: self.config.clone(),
+                    project: self.project.clone(),
+                }),
+                Action::ApplyPreset(fresh) => {
+                    let mut fresh = *fresh;
+                    fresh.camera = self.config.camera;
+                    fresh.values.extend(self.config.values.clone());
+                    fresh.view = self.config.view.clone();
+                    self.config = fresh;
+                }
+                Action::Install => {
+                    let Some(b) = built.take() else { continue };
+                    self.install(b);
+                }
+                Action::Discard => {
+                    if let Some(b) = built.take() {
+                        b.program.delete(&self.engine.gl);
+                    }
+                }
+                Action::Diagnostics { lines, stale } => {
+                    self.diagnostics = lines;
+                    self.stale = stale;
+                }
+                Action::Log(line) => eprintln!("{line}"),
+                Action::Answer(line) => self.reply(&line),
+            }
+        }
+        if let Some(b) = built.take() {
+            b.program.delete(&self.engine.gl);
+        }
+        self.cover_folders();
+        self.pump();
+    }
+
+    fn install(&mut self, b: Built) {
+        let warnings: Vec<String> = b.program.warnings.iter().map(|d| d.to_string()).collect();
+        let specs = b.assembly.specs.clone();
+        match self.engine.install(b.program, *b.assembly, b.compile_ms) {
+            Ok(_) => {
+                self.carry_values(&specs);
+                self.specs = specs;
+                self.diagnostics = warnings;
+                self.stale = false;
+                self.compile_ms = b.compile_ms;
+            }
+            Err(e) => {
+                let more = self.live.install_failed(e.diagnostics());
+                self.apply(more, &mut None);
+            }
+        }
+    }
+
+    /// Ask for a build of the current config; `answer`: a console command waits for it.
+    pub fn request_build(&mut self, answer: bool) {
+        let a = self.live.request(Vec::new(), None, answer, true);
+        self.apply(a, &mut None);
     }
 
     /// Files changed on disk.
     pub fn files_changed(&mut self, paths: &[PathBuf], when: Instant) {
-        let changed = self.deps.changed(paths);
-        if changed.is_empty() {
-            return;
-        }
-        if let Some((file, _)) = self.config.preset() {
-            let file = file.to_path_buf();
-            if changed
-                .iter()
-                .any(|c| file.canonicalize().is_ok_and(|f| &f == c))
-            {
-                self.reload_preset_keep_view(&file);
-            }
-        }
-        self.rebuild(changed, Some(when), false);
-    }
-
-    fn reload_preset_keep_view(&mut self, file: &Path) {
-        match SceneConfig::from_preset(file) {
-            Ok(mut fresh) => {
-                fresh.camera = self.config.camera;
-                fresh.values.extend(self.config.values.clone());
-                fresh.view = self.config.view.clone();
-                self.config = fresh;
-            }
-            Err(e) => eprintln!("reload failed: {e}"),
-        }
+        let a = self.live.files_changed(paths, when);
+        self.apply(a, &mut None);
     }
 
     /// The worker finished a build.
     pub fn built(&mut self, reply: BuildReply) {
-        let generation = match &reply {
-            BuildReply::Ok { generation, .. } | BuildReply::Err { generation, .. } => *generation,
+        let (outcome, mut built) = match reply.result {
+            Ok(b) => (
+                Outcome::Ok {
+                    compile_ms: b.compile_ms,
+                },
+                Some(b),
+            ),
+            Err(e) => (
+                Outcome::Failed {
+                    diagnostics: e.diagnostics(),
+                },
+                None,
+            ),
         };
-        let Some(inflight) = self.inflight.take_if(|f| f.generation == generation) else {
-            if let BuildReply::Ok { program, .. } = reply {
-                program.delete(&self.engine.gl);
-            }
-            return;
-        };
-        match reply {
-            BuildReply::Ok {
-                program,
-                assembly,
-                compile_ms,
-                ..
-            } => {
-                let deps = self.dep_files(&assembly.assembled.deps);
-                let warnings: Vec<String> =
-                    program.warnings.iter().map(|d| d.to_string()).collect();
-                let specs = assembly.specs.clone();
-                match self.engine.install(program, *assembly, compile_ms) {
-                    Ok(_) => {
-                        self.carry_values(&specs);
-                        self.specs = specs;
-                        self.deps = DepTracker::new(deps);
-                        self.diagnostics = warnings;
-                        self.stale = false;
-                        self.compile_ms = compile_ms;
-                        self.presenting = Some(Presenting {
-                            files: inflight.files,
-                            saved_at: inflight.saved_at,
-                            compile_ms,
-                            answer: inflight.answer,
-                        });
-                    }
-                    Err(e) => self.finish_failed(&e, inflight.answer),
-                }
-            }
-            BuildReply::Err { error, .. } => self.finish_failed(&error, inflight.answer),
-        }
-    }
-
-    fn finish_failed(&mut self, e: &BuildError, answer: bool) {
-        self.fail(e);
-        self.reloads_done += 1;
-        if answer {
-            self.reply(&format!("error: {}", self.last_outcome));
-        }
-        self.pump();
+        let a = self
+            .live
+            .build_finished(reply.generation, reply.reads, outcome);
+        self.apply(a, &mut built);
     }
 
     /// Keep slider values by name while type and range still fit; note the others.
@@ -368,43 +310,10 @@ impl Session {
         }
     }
 
-    /// After a frame was presented: finish reloads, screenshots and waits.
+    /// After a frame was presented: finish reloads and waits.
     pub fn after_present(&mut self, presented: Instant) {
-        if let Some(p) = self.presenting.take() {
-            let names: Vec<String> = p
-                .files
-                .iter()
-                .map(|f| crate::shader::diagnostics::display_path(f))
-                .collect();
-            let what = if names.is_empty() {
-                "scene".to_string()
-            } else {
-                names.join(", ")
-            };
-            let s2f = p
-                .saved_at
-                .map(|t| format!("{:.0}", (presented - t).as_secs_f64() * 1e3))
-                .unwrap_or_else(|| "-".into());
-            self.last_outcome = format!(
-                "reload ok: {what} — compile {:.0} ms, save-to-frame {s2f} ms",
-                p.compile_ms
-            );
-            eprintln!("{}", self.last_outcome);
-            self.reloads_done += 1;
-            if p.answer {
-                self.reply(&format!("ok {}", self.last_outcome));
-            }
-        }
-        if let Some(deadline) = self.waiting_reload {
-            if self.reloads_done > self.reloads_answered {
-                self.waiting_reload = None;
-                self.reply(&format!("ok {}", self.last_outcome));
-            } else if Instant::now() > deadline {
-                self.waiting_reload = None;
-                self.reply("error: timeout");
-            }
-        }
-        self.pump();
+        let a = self.live.presented(presented);
+        self.apply(a, &mut None);
     }
 
     /// Switch scene, keeping nothing of the old one but the view mode.
@@ -413,6 +322,9 @@ impl Session {
         self.time = c.time;
         self.config = c;
         self.specs.clear();
+        let title = self.title();
+        self.live
+            .switch(&title, self.config.preset().map(|(f, _)| f));
     }
 
     /// Compile an effect in or out (takes effect with the next build).

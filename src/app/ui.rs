@@ -79,14 +79,14 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
         });
     if view != s.config.view {
         s.config.view = view;
-        s.rebuild(Vec::new(), None, false);
+        s.request_build(false);
     }
     ui.collapsing("Effects", |ui| {
         for fx in KNOWN_EFFECTS {
             let mut on = s.config.effects.iter().any(|e| e == fx);
             if ui.checkbox(&mut on, *fx).changed() {
                 s.set_effect(fx, on);
-                s.rebuild(Vec::new(), None, false);
+                s.request_build(false);
             }
         }
     });
@@ -273,7 +273,7 @@ fn timing_window(ctx: &egui::Context, s: &Session) {
             ui.label(format!(
                 "last compile {:.0} ms{}",
                 s.compile_ms,
-                if s.inflight.is_some() {
+                if s.live.building() {
                     " — compiling…"
                 } else {
                     ""
@@ -374,7 +374,7 @@ fn scene_menu(ctx: &egui::Context, s: &mut Session) {
         match SceneConfig::from_preset(&file) {
             Ok(c) => {
                 s.load_config(c);
-                s.rebuild(Vec::new(), None, false);
+                s.request_build(false);
                 s.ui.menu_open = false;
                 s.ui.menu_presets = None;
             }

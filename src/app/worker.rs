@@ -13,6 +13,7 @@ use super::gl_window::SharedContext;
 use crate::engine::Engine;
 use crate::gpu::{Program, Target};
 use crate::scene::{Assembly, BuildError, Project, SceneConfig};
+use crate::shader::Reads;
 
 /// What to build.
 pub struct BuildRequest {
@@ -24,27 +25,29 @@ pub struct BuildRequest {
     pub project: Project,
 }
 
-/// What came of it.
-pub enum BuildReply {
-    /// Linked and warmed.
-    Ok {
-        /// Request generation.
-        generation: u64,
-        /// The program (valid in the window's context through sharing).
-        program: Program,
-        /// Its source and specs.
-        assembly: Box<Assembly>,
-        /// Assemble + compile + link + warm time.
-        compile_ms: f64,
-    },
-    /// Failed; the window keeps its last good program.
-    Err {
-        /// Request generation.
-        generation: u64,
-        /// Why.
-        error: BuildError,
-    },
+/// A program linked and warmed on the worker.
+pub struct Built {
+    /// The program (valid in the window's context through sharing).
+    pub program: Program,
+    /// Its source and specs.
+    pub assembly: Box<Assembly>,
+    /// Assemble + compile + link + warm time.
+    pub compile_ms: f64,
 }
+
+/// What came of a request.
+pub struct BuildReply {
+    /// Request generation.
+    pub generation: u64,
+    /// Every file the build read (hashes of the bytes) or looked for in vain.
+    pub reads: Reads,
+    /// The program, or why there is none (the window keeps its last good one).
+    pub result: Result<Built, BuildError>,
+}
+
+/// Stack of every thread that calls the driver's compiler: GLSL front ends recurse on
+/// long expressions. Reserved address space, not memory.
+pub const COMPILER_STACK: usize = 256 << 20;
 
 /// Handle to the worker thread.
 pub struct Worker {
@@ -57,29 +60,47 @@ impl Worker {
         let (tx, rx): (Sender<BuildRequest>, Receiver<BuildRequest>) = channel();
         std::thread::Builder::new()
             .name("marchlab-compile".into())
+            .stack_size(COMPILER_STACK)
             .spawn(move || {
                 let SharedContext { context, display } = shared;
                 let current: Result<Box<dyn std::any::Any>, String> = match context {
-                    glutin::context::NotCurrentContext::Egl(c) => c.make_current_surfaceless().map(|c| Box::new(c) as Box<dyn std::any::Any>).map_err(|e| e.to_string()),
-                    glutin::context::NotCurrentContext::Glx(c) => c.make_current_surfaceless().map(|c| Box::new(c) as Box<dyn std::any::Any>).map_err(|e| e.to_string()),
+                    glutin::context::NotCurrentContext::Egl(c) => c
+                        .make_current_surfaceless()
+                        .map(|c| Box::new(c) as Box<dyn std::any::Any>)
+                        .map_err(|e| e.to_string()),
+                    glutin::context::NotCurrentContext::Glx(c) => c
+                        .make_current_surfaceless()
+                        .map(|c| Box::new(c) as Box<dyn std::any::Any>)
+                        .map_err(|e| e.to_string()),
                     #[allow(unreachable_patterns)]
                     _ => Err("unsupported GL platform".into()),
                 };
-                let context = match current {
-                    Ok(c) => c,
-                    Err(e) => {
-                        eprintln!("compile worker: cannot make its context current ({e}); reloads are disabled");
-                        return;
+                // Without a working context every request still gets an answer, so nothing
+                // (the console, the first frame) waits forever.
+                let refuse = |why: String| {
+                    eprintln!("compile worker: {why}");
+                    while let Ok(req) = rx.recv() {
+                        let error = BuildError::Other(format!(
+                            "the compile worker is unavailable: {why}; restart marchlab"
+                        ));
+                        reply(BuildReply {
+                            generation: req.generation,
+                            reads: Reads::default(),
+                            result: Err(error),
+                        });
                     }
                 };
+                let context = match current {
+                    Ok(c) => c,
+                    Err(e) => return refuse(format!("cannot make its GL context current ({e})")),
+                };
                 // SAFETY: the shared context is current on this thread.
-                let gl = Arc::new(unsafe { glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s)) });
+                let gl = Arc::new(unsafe {
+                    glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s))
+                });
                 let engine = match Engine::new(gl.clone()) {
                     Ok(e) => e,
-                    Err(e) => {
-                        eprintln!("compile worker: {e}");
-                        return;
-                    }
+                    Err(e) => return refuse(e.to_string()),
                 };
                 let warm_target = Target::new(&gl, 16, 16).ok();
                 while let Ok(mut req) = rx.recv() {
@@ -87,16 +108,22 @@ impl Worker {
                         req = newer;
                     }
                     let start = std::time::Instant::now();
-                    let out = match engine.build(&req.project, &req.config) {
-                        Ok((mut program, assembly, _)) => {
-                            if let Some(t) = &warm_target {
-                                engine.warm(&mut program, t, &req.config, &assembly.specs);
-                            }
-                            BuildReply::Ok { generation: req.generation, program, assembly: Box::new(assembly), compile_ms: start.elapsed().as_secs_f64() * 1e3 }
+                    let (result, reads) = engine.build_traced(&req.project, &req.config);
+                    let result = result.map(|(mut program, assembly, _)| {
+                        if let Some(t) = &warm_target {
+                            engine.warm(&mut program, t, &req.config, &assembly.specs);
                         }
-                        Err(error) => BuildReply::Err { generation: req.generation, error },
-                    };
-                    reply(out);
+                        Built {
+                            program,
+                            assembly: Box::new(assembly),
+                            compile_ms: start.elapsed().as_secs_f64() * 1e3,
+                        }
+                    });
+                    reply(BuildReply {
+                        generation: req.generation,
+                        reads,
+                        result,
+                    });
                 }
                 drop(context);
             })

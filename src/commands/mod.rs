@@ -7,6 +7,7 @@ mod cost;
 mod golden;
 mod render;
 mod selftest;
+mod soak_reload;
 mod sweep;
 
 use std::process::ExitCode;
@@ -55,6 +56,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         }
         Some(Command::Bench(args)) => bench::run(&project, &args),
         Some(Command::BenchReload(args)) => bench_reload::run(&project, &args),
+        Some(Command::SoakReload(args)) => soak_reload::run(&args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),
         Some(Command::Cost(args)) => cost::run(&project, &args),
         Some(Command::Selftest { case, format }) => {

@@ -8,6 +8,7 @@ use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use super::reads::Reads;
 use super::source_map::{Loc, SourceMap, LINE_STRIDE};
 
 /// What to assemble with.
@@ -32,6 +33,8 @@ pub struct Assembled {
     pub deps: BTreeSet<PathBuf>,
     /// The entry defined `mainImage` and no `main`, and was wrapped.
     pub shadertoy: bool,
+    /// The bytes read (hashes) and the include candidates that did not exist.
+    pub reads: Reads,
 }
 
 /// Why a set of files could not be assembled.
@@ -125,11 +128,39 @@ struct Walker {
     stack: Vec<PathBuf>,
     done: BTreeSet<PathBuf>,
     version: Option<String>,
+    reads: Reads,
 }
 
 /// Assemble `entry` and everything it includes into one fragment program.
 pub fn assemble(entry: &Path, opts: &AssembleOptions) -> Result<Assembled, AssembleError> {
-    let entry = canonical(entry)?;
+    assemble_traced(entry, opts).0
+}
+
+/// Like [`assemble`], and also what it read up to the point it stopped: on failure, the
+/// files a fix may touch (a missing include's candidate paths included).
+pub fn assemble_traced(
+    entry: &Path,
+    opts: &AssembleOptions,
+) -> (Result<Assembled, AssembleError>, Reads) {
+    let mut reads = Reads::default();
+    let result = assemble_into(entry, opts, &mut reads);
+    (result, reads)
+}
+
+fn assemble_into(
+    entry: &Path,
+    opts: &AssembleOptions,
+    reads: &mut Reads,
+) -> Result<Assembled, AssembleError> {
+    let entry = match canonical(entry) {
+        Ok(e) => e,
+        Err(e) => {
+            reads.missing(&normalize(
+                &std::path::absolute(entry).unwrap_or(entry.into()),
+            ));
+            return Err(e);
+        }
+    };
     let mut roots: Vec<PathBuf> = opts
         .roots
         .iter()
@@ -147,8 +178,11 @@ pub fn assemble(entry: &Path, opts: &AssembleOptions) -> Result<Assembled, Assem
         stack: Vec::new(),
         done: BTreeSet::new(),
         version: None,
+        reads: Reads::default(),
     };
-    w.walk(&entry)?;
+    let walked = w.walk(&entry);
+    reads.merge(std::mem::take(&mut w.reads));
+    walked?;
     let shadertoy = defines_fn(&w.body, "mainImage") && !defines_fn(&w.body, "main");
 
     let mut header = String::new();
@@ -197,14 +231,29 @@ pub fn assemble(entry: &Path, opts: &AssembleOptions) -> Result<Assembled, Assem
         source_map: w.map,
         deps: w.done,
         shadertoy,
+        reads: reads.clone(),
     })
 }
 
 impl Walker {
     fn walk(&mut self, file: &Path) -> Result<(), AssembleError> {
-        let text = std::fs::read_to_string(file).map_err(|source| AssembleError::Io {
+        let io = |source| AssembleError::Io {
             file: file.to_path_buf(),
             source,
+        };
+        let bytes = match std::fs::read(file) {
+            Ok(b) => b,
+            Err(e) => {
+                self.reads.missing(file);
+                return Err(io(e));
+            }
+        };
+        self.reads.read(file, &bytes);
+        let text = String::from_utf8(bytes).map_err(|_| {
+            io(std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                "stream did not contain valid UTF-8",
+            ))
         })?;
         self.stack.push(file.to_path_buf());
         self.done.insert(file.to_path_buf());
@@ -270,7 +319,7 @@ impl Walker {
         });
     }
 
-    fn resolve(&self, from: &Path, line: u32, name: &str) -> Result<PathBuf, AssembleError> {
+    fn resolve(&mut self, from: &Path, line: u32, name: &str) -> Result<PathBuf, AssembleError> {
         let here = from.parent().map(|d| d.join(name));
         let candidates = here
             .into_iter()
@@ -291,6 +340,14 @@ impl Walker {
                 return Ok(real);
             }
         }
+        // Creating any of these would change the outcome: the reload watches them.
+        let here = from.parent().map(|d| d.join(name));
+        for cand in here
+            .into_iter()
+            .chain(self.roots.iter().map(|r| r.join(name)))
+        {
+            self.reads.missing(&normalize(&cand));
+        }
         Err(AssembleError::MissingInclude {
             file: from.to_path_buf(),
             line,
@@ -310,6 +367,22 @@ fn canonical(p: &Path) -> Result<PathBuf, AssembleError> {
         file: p.to_path_buf(),
         source,
     })
+}
+
+/// `a/b/../c` → `a/c` without touching the disk (the path may not exist yet).
+fn normalize(p: &Path) -> PathBuf {
+    use std::path::Component;
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out
 }
 
 fn short(p: &Path) -> String {

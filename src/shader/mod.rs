@@ -4,11 +4,15 @@
 //! Nothing here touches OpenGL, so all of it is unit-tested on strings and temp dirs.
 
 pub mod assemble;
+pub mod callgraph;
 pub mod diagnostics;
+pub mod preprocess;
+pub mod reads;
 pub mod source_map;
 pub mod uniforms;
 
-pub use assemble::{assemble, AssembleError, AssembleOptions, Assembled};
+pub use assemble::{assemble, assemble_traced, AssembleError, AssembleOptions, Assembled};
 pub use diagnostics::{Diagnostic, Severity};
+pub use reads::{Reads, Seen};
 pub use source_map::SourceMap;
 pub use uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue, Widget};

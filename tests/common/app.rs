@@ -1,0 +1,116 @@
+//! The playground as a child process driven through its console, like a script would.
+#![allow(dead_code)]
+
+use std::io::{BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
+use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
+
+pub struct App {
+    pub child: Child,
+    pub stdin: Option<ChildStdin>,
+    pub stdout: BufReader<ChildStdout>,
+}
+
+impl App {
+    pub fn start(display: &str, shaders: &Path, preset: &str) -> Self {
+        let shaders = shaders.to_string_lossy().into_owned();
+        Self::spawn(
+            display,
+            &[
+                "--shaders",
+                &shaders,
+                "run",
+                "--preset",
+                preset,
+                "--size",
+                "240x180",
+            ],
+            &[],
+        )
+    }
+
+    pub fn spawn(display: &str, args: &[&str], env: &[(&str, &str)]) -> Self {
+        Self::spawn_logged(display, args, env, None)
+    }
+
+    /// Like [`Self::spawn`], with stderr (the log) going to `log` when given.
+    pub fn spawn_logged(
+        display: &str,
+        args: &[&str],
+        env: &[(&str, &str)],
+        log: Option<&Path>,
+    ) -> Self {
+        let stderr = match log {
+            Some(p) => Stdio::from(std::fs::File::create(p).expect("log file")),
+            None => Stdio::inherit(),
+        };
+        let mut child = Command::new(env!("CARGO_BIN_EXE_marchlab"))
+            .args(args)
+            .env("DISPLAY", display)
+            .env_remove("WAYLAND_DISPLAY")
+            .envs(env.iter().copied())
+            .current_dir(PathBuf::from(env!("CARGO_MANIFEST_DIR")))
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(stderr)
+            .spawn()
+            .expect("spawn marchlab run");
+        let stdin = child.stdin.take();
+        let stdout = BufReader::new(child.stdout.take().expect("stdout"));
+        Self {
+            child,
+            stdin,
+            stdout,
+        }
+    }
+
+    pub fn cmd(&mut self, line: &str) -> String {
+        self.send_raw(format!("{line}\n").as_bytes())
+    }
+
+    /// Send raw bytes (a line, newline included) and read the one answer line.
+    pub fn send_raw(&mut self, bytes: &[u8]) -> String {
+        let line = String::from_utf8_lossy(bytes).trim_end().to_string();
+        let stdin = self.stdin.as_mut().expect("stdin open");
+        stdin.write_all(bytes).expect("write command");
+        stdin.flush().expect("flush");
+        let mut answer = String::new();
+        self.stdout.read_line(&mut answer).expect("read answer");
+        let answer = answer.trim().to_string();
+        eprintln!("> {line}\n< {answer}");
+        assert!(
+            answer.starts_with("ok") || answer.starts_with("error:"),
+            "answer must start with ok or error: {answer}"
+        );
+        answer
+    }
+
+    pub fn screenshot(&mut self, path: &Path) -> Vec<u8> {
+        let a = self.cmd(&format!("screenshot {}", path.display()));
+        assert!(a.starts_with("ok"), "{a}");
+        image::open(path)
+            .expect("screenshot PNG")
+            .to_rgba8()
+            .into_raw()
+    }
+}
+
+impl Drop for App {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+pub fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).expect("mkdir");
+    for e in std::fs::read_dir(from).expect("ls").flatten() {
+        let p = e.path();
+        let dest = to.join(e.file_name());
+        if p.is_dir() {
+            copy_dir(&p, &dest);
+        } else {
+            std::fs::copy(&p, &dest).expect("copy");
+        }
+    }
+}
