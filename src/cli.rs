@@ -43,6 +43,8 @@ pub enum Command {
     Bench(BenchArgs),
     /// Hot-reload latency on the real window (needs a display; xvfb-run works).
     BenchReload(BenchReloadArgs),
+    /// The uncached cost of a program: assemble, compile + link, first draw (headless).
+    BenchCompile(BenchCompileArgs),
     /// Hot-reload soak on the real window and watcher: every editor save pattern and bursts
     /// of two saves; counts missed and stale reloads (needs a display; xvfb-run works).
     SoakReload(SoakReloadArgs),
@@ -254,4 +256,22 @@ pub struct SoakReloadArgs {
     /// Window size.
     #[arg(long, default_value = "64x48", value_parser = parse_size)]
     pub size: (u32, u32),
+}
+
+/// `marchlab bench-compile`.
+#[derive(Args, Debug, Clone)]
+pub struct BenchCompileArgs {
+    /// Comma list of presets (default: every shipped preset).
+    #[arg(long, value_delimiter = ',')]
+    pub presets: Vec<String>,
+    /// Runs per preset (medians are reported); each compiles a source never seen before.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub repeat: u32,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "md")]
+    pub format: marchlab::report::Format,
+    /// A second shader library (e.g. bench/shaders-v0, the library before the call-site
+    /// restructuring) measured in the same run, interleaved; rows for both and the ratio.
+    #[arg(long)]
+    pub baseline: Option<PathBuf>,
 }

@@ -6,6 +6,7 @@
 
 pub mod accuracy;
 pub mod app;
+pub mod build_queue;
 pub mod camera;
 pub mod capture;
 pub mod engine;

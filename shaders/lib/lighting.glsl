@@ -29,92 +29,170 @@ vec3 safeNormalize(vec3 n) {
     return l > 1e-30 ? n / l : vec3(0.0, 1.0, 0.0);
 }
 
-vec3 normalCentral(vec3 p, float t) {
+// Tap i of the tetrahedron (k.xyy, k.yyx, k.yxy, k.xxx with k = (1, -1); iq) or of the
+// central differences (+x, -x, +y, -y, +z, -z).
+vec3 normalTap(int i, bool tetra) {
+    if (tetra) {
+        return i == 0 ? vec3(1.0, -1.0, -1.0) : i == 1 ? vec3(-1.0, -1.0, 1.0)
+            : i == 2 ? vec3(-1.0, 1.0, -1.0) : vec3(1.0);
+    }
+    vec3 axis = vec3(equal(ivec3(i / 2), ivec3(0, 1, 2)));
+    return i % 2 == 0 ? axis : -axis;
+}
+
+// Sum of tap * field(p + tap * e): both estimators share one call site, in a loop the
+// compiler cannot unroll (its start depends on a uniform), so the scene is inlined once
+// here instead of ten times. Same sums in the same order as the written-out forms.
+vec3 normalTaps(vec3 p, float t, bool tetra) {
     float e = normalEps(t);
-    return safeNormalize(vec3(
-        map(p + vec3(e, 0, 0)) - map(p - vec3(e, 0, 0)),
-        map(p + vec3(0, e, 0)) - map(p - vec3(0, e, 0)),
-        map(p + vec3(0, 0, e)) - map(p - vec3(0, 0, e))));
+    vec3 n = vec3(0.0);
+    int taps = tetra ? 4 : 6;
+    for (int i = min(iFrame, 0); i < taps; i++) {
+        vec3 k = normalTap(i, tetra);
+        n += k * map(p + k * e);
+    }
+    return safeNormalize(n);
+}
+
+vec3 normalCentral(vec3 p, float t) {
+    return normalTaps(p, t, false);
 }
 
 vec3 normalTetra(vec3 p, float t) {
-    float e = normalEps(t);
-    const vec2 k = vec2(1.0, -1.0);
-    return safeNormalize(k.xyy * map(p + k.xyy * e) + k.yyx * map(p + k.yyx * e)
-        + k.yxy * map(p + k.yxy * e) + k.xxx * map(p + k.xxx * e));
+    return normalTaps(p, t, true);
 }
 
 vec3 calcNormal(vec3 p, float t) {
-    return uNormalTetra ? normalTetra(p, t) : normalCentral(p, t);
+    return normalTaps(p, t, uNormalTetra);
 }
 
 #if defined(FX_SHADOWS) || defined(FX_SOFT_SHADOWS)
 // The field shadow rays march: without the ground plane when the ray rises, since a plane
 // cannot occlude a point on or above it from a light above it (and its own grazing
 // distances would only add a false penumbra).
-float mapShadow(vec3 p, vec3 rd) {
-#ifdef SCENE_PLANE_Y
-    if (rd.y >= 0.0) {
-        gEvals++;
-        return sceneObjects(p).d;
-    }
-#endif
-    return map(p);
+bool shadowWithPlane(vec3 rd) {
+    return rd.y < 0.0;
 }
 
-// 1 lit, 0 occluded.
-float hardShadow(vec3 ro, vec3 rd, float mint, float maxt) {
-    float t = mint;
-    for (int i = 0; i < uShadowSteps && t < maxt; i++) {
-        float h = mapShadow(ro + rd * t, rd);
-        if (h < 0.001 * max(1.0, t)) return 0.0;
-        t += h;
+float mapShadow(vec3 p, vec3 rd) {
+    return field(p, shadowWithPlane(rd));
+}
+
+// A shadow ray, one step at a time: hard (soft = false: 1 lit, 0 occluded) or soft. Soft:
+// the thesis's k*h/t (Výpis 15), or the improved variant (Aaltonen / Quilez) that uses the
+// previous step to estimate the closest approach and so avoids banding and leaks. mint > 0
+// and t - y >= 1e-4 keep both away from division by zero; the result is clamped to [0, 1].
+// shadowRay() and the shading loop (shadeSurface) both step it, so they agree exactly.
+struct ShadowRay {
+    vec3 ro;
+    vec3 rd;
+    float t;
+    float maxt;
+    float res;
+    float ph;
+    int i;
+    bool soft;
+    float k;
+    bool done;
+    float lit;     // the result once done
+};
+
+float shadowResult(ShadowRay s) {
+    if (!s.soft) return 1.0;
+    float res = clamp(s.res, 0.0, 1.0);
+#ifdef FX_SOFT_SHADOWS
+    if (uShadowImproved) res = res * res * (3.0 - 2.0 * res);
+#endif
+    return res;
+}
+
+void shadowCheckEnd(inout ShadowRay s) {
+    if (!(s.i < uShadowSteps && s.t < s.maxt)) {
+        s.done = true;
+        s.lit = shadowResult(s);
     }
-    return 1.0;
+}
+
+ShadowRay shadowBegin(vec3 ro, vec3 rd, float mint, float maxt, bool soft, float k) {
+    ShadowRay s = ShadowRay(ro, rd, soft ? max(mint, 1e-4) : mint, maxt, 1.0, 1e20, 0, soft, k, false, 1.0);
+    shadowCheckEnd(s);
+    return s;
+}
+
+vec3 shadowPoint(ShadowRay s) {
+    return s.ro + s.rd * s.t;
+}
+
+// One step with h = the field at shadowPoint(s).
+void shadowStep(inout ShadowRay s, float h) {
+    if (h < 0.001 * max(1.0, s.t)) {
+        s.done = true;
+        s.lit = 0.0;
+        return;
+    }
+#ifdef FX_SOFT_SHADOWS
+    if (s.soft) {
+        if (uShadowImproved) {
+            // Closest approach estimated from the previous sphere; only valid while
+            // h <= 2 ph, which a bound (not exact) SDF can break: then fall back to
+            // k*h/t instead of reading d = 0 (a false full shadow).
+            float y = h * h / (2.0 * s.ph);
+            bool valid = y < h;
+            float d = valid ? sqrt(h * h - y * y) : h;
+            s.res = min(s.res, s.k * d / max(1e-4, valid ? s.t - y : s.t));
+            s.ph = h;
+        } else {
+            s.res = min(s.res, s.k * h / s.t);
+        }
+    }
+#endif
+    s.t += h;
+    s.i++;
+    shadowCheckEnd(s);
+}
+
+float shadowRay(vec3 ro, vec3 rd, float mint, float maxt, bool soft, float k) {
+    ShadowRay s = shadowBegin(ro, rd, mint, maxt, soft, k);
+    for (int i = 0; i < uShadowSteps && !s.done; i++) {
+        shadowStep(s, mapShadow(shadowPoint(s), s.rd));
+    }
+    return s.lit;
+}
+
+float hardShadow(vec3 ro, vec3 rd, float mint, float maxt) {
+    return shadowRay(ro, rd, mint, maxt, false, 0.0);
 }
 #endif
 
 #ifdef FX_SOFT_SHADOWS
-// The thesis's k*h/t (Výpis 15), and the improved variant (Aaltonen / Quilez) that uses the
-// previous step to estimate the closest approach and so avoids banding and leaks. mint > 0
-// and t - y >= 1e-4 keep both away from division by zero; the result is clamped to [0, 1].
 float softShadow(vec3 ro, vec3 rd, float mint, float maxt, float k) {
-    float res = 1.0;
-    float t = max(mint, 1e-4);
-    float ph = 1e20;
-    for (int i = 0; i < uShadowSteps && t < maxt; i++) {
-        float h = mapShadow(ro + rd * t, rd);
-        if (h < 0.001 * max(1.0, t)) return 0.0;
-        if (uShadowImproved) {
-            // Closest approach estimated from the previous sphere; only valid while
-            // h <= 2 ph, which a bound (not exact) SDF can break: then fall back to k*h/t
-            // instead of reading d = 0 (a false full shadow).
-            float y = h * h / (2.0 * ph);
-            bool valid = y < h;
-            float d = valid ? sqrt(h * h - y * y) : h;
-            res = min(res, k * d / max(1e-4, valid ? t - y : t));
-            ph = h;
-        } else {
-            res = min(res, k * h / t);
-        }
-        t += h;
-    }
-    res = clamp(res, 0.0, 1.0);
-    return uShadowImproved ? res * res * (3.0 - 2.0 * res) : res;
+    return shadowRay(ro, rd, mint, maxt, true, k);
 }
 #endif
 
 #ifdef FX_AO
 // Thesis Výpis 16, normalised by the sample count and clamped to [0, 1]. The samples split
 // a fixed radius (step = uAoRadius / uAoSamples), so more samples converge instead of
-// probing farther.
+// probing farther. Sample i (1-based) sits at aoDist(i) along the normal.
+float aoDist(int i) {
+    return uAoRadius * float(i) / float(max(uAoSamples, 1));
+}
+
+float aoTerm(int i, float d) {
+    float dist = aoDist(i);
+    return max(0.0, (dist - d) / dist);
+}
+
+float aoResult(float ao) {
+    return clamp(1.0 - ao * uAoIntensity / float(max(uAoSamples, 1)), 0.0, 1.0);
+}
+
 float ambientOcclusion(vec3 p, vec3 n) {
     float ao = 0.0;
     for (int i = 1; i <= uAoSamples; i++) {
-        float dist = uAoRadius * float(i) / float(max(uAoSamples, 1));
-        ao += max(0.0, (dist - map(p + n * dist)) / dist);
+        ao += aoTerm(i, map(p + n * aoDist(i)));
     }
-    return clamp(1.0 - ao * uAoIntensity / float(max(uAoSamples, 1)), 0.0, 1.0);
+    return aoResult(ao);
 }
 #endif
 
@@ -132,11 +210,12 @@ vec3 toLight(Light l, vec3 p, out float dist, out float cone) {
     return L;
 }
 
-float shadowFactor(vec3 p, vec3 n, vec3 L, float dist, ShadeOptions o) {
-    float s = 1.0;
 #if defined(FX_SHADOWS) || defined(FX_SOFT_SHADOWS)
+// The shadow ray towards a light at p, or one already done (lit) when no ray is needed.
+ShadowRay shadowSetup(vec3 p, vec3 n, vec3 L, float dist, ShadeOptions o) {
     vec3 ro = p + n * 0.002 * max(1.0, length(p - uCamPos));
     float maxt = min(dist, uShadowMaxDist);
+    ShadowRay lit = ShadowRay(ro, L, 0.0, maxt, 1.0, 1e20, 0, false, 0.0, true, 1.0);
 #if defined(MARCH_BOUNDING) && defined(SCENE_BOUND)
     // Bounding sphere (3.4.1) for shadow rays: a ray that misses every object's bound is
     // lit. A ground plane cannot shadow a point on or above it from a light above it.
@@ -151,40 +230,25 @@ float shadowFactor(vec3 p, vec3 n, vec3 L, float dist, ShadeOptions o) {
 #ifdef SCENE_PLANE_Y
     planeSafe = L.y >= 0.0;
 #endif
-    if (planeSafe && (span.y < 0.0 || span.x > maxt)) return 1.0;
+    if (planeSafe && (span.y < 0.0 || span.x > maxt)) return lit;
 #endif
-    if (o.shadows == 1) s = hardShadow(ro, L, 0.01, maxt);
-#endif
+    bool casts = o.shadows == 1;
+    float k = 0.0;
 #ifdef FX_SOFT_SHADOWS
-    if (o.shadows == 2) s = softShadow(ro, L, 0.01, maxt, uShadowK);
+    casts = casts || o.shadows == 2;
+    k = uShadowK;
 #endif
-    return s;
+    if (!casts) return lit;
+    return shadowBegin(ro, L, 0.01, maxt, o.shadows == 2, k);
 }
-
-// Blinn-Phong from every scene light, ambient tinted by their mean colour.
-vec3 shade(vec3 p, vec3 n, vec3 rd, Material m, ShadeOptions o) {
-    vec3 sum = vec3(0.0);
-    vec3 meanColor = vec3(0.0);
-    int count = sceneLightCount();
-    for (int i = 0; i < count; i++) {
-        Light l = sceneLight(i);
-        meanColor += l.color / float(count);
-        float dist, cone;
-        vec3 L = toLight(l, p, dist, cone);
-        float diff = max(0.0, dot(L, n));
-        if (diff <= 0.0 && !o.specular) continue;
-        float sh = (o.diffuse || o.specular) && diff > 0.0 ? shadowFactor(p, n, L, dist, o) : 1.0;
-        vec3 halfway = normalize(L - rd);
-        float spec = diff > 0.0 ? pow(max(0.0, dot(n, halfway)), m.shininess) * m.specular : 0.0;
-        vec3 c = vec3(0.0);
-        if (o.diffuse) c += m.color * diff;
-        if (o.specular) c += vec3(spec);
-        sum += c * l.color * l.intensity * cone * sh;
-    }
-    float occ = 1.0;
-#ifdef FX_AO
-    if (o.ao) occ = ambientOcclusion(p, n);
 #endif
-    if (o.ambient) sum += uAmbient * meanColor * m.color * occ;
-    return sum;
+
+// One light's Blinn-Phong term, shadow factor sh applied.
+vec3 lightTerm(Light l, vec3 L, vec3 n, vec3 rd, Material m, float diff, float cone, float sh, ShadeOptions o) {
+    vec3 halfway = normalize(L - rd);
+    float spec = diff > 0.0 ? pow(max(0.0, dot(n, halfway)), m.shininess) * m.specular : 0.0;
+    vec3 c = vec3(0.0);
+    if (o.diffuse) c += m.color * diff;
+    if (o.specular) c += vec3(spec);
+    return c * l.color * l.intensity * cone * sh;
 }

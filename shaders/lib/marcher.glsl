@@ -44,15 +44,50 @@ vec2 sphereSpan(vec3 ro, vec3 rd, vec4 sphere) {
     return vec2(-b - h, -b + h);
 }
 
+// A march in progress, one step at a time, so that march() and the shading loop
+// (shading.glsl) share every line of it: marchBegin, then while !done marchStep with the
+// field (times sgn is applied here) at marchPoint, then read .r.
+struct MarchState {
+    vec3 ro;
+    vec3 rd;
+    float sgn;
+    float t;
+    float tmax;
+    float planeT;
+    int i;
+    bool done;
+    March r;
+    float omega;
+    float prevRadius;
+    float stepLength;
+};
+
+void marchFinish(inout MarchState s) {
+    s.r.t = s.t;
+    if (!s.r.hit && s.planeT < INF && (s.t >= s.tmax || s.r.exhausted)) {
+        s.r.t = s.planeT;
+        s.r.hit = true;
+        s.r.plane = true;
+        s.r.exhausted = false;
+    }
+    gSteps += s.r.steps;
+    s.done = true;
+}
+
+// Stop before the next evaluation when the loop of the written-out marcher would.
+void marchCheck(inout MarchState s) {
+    if (!s.done && (s.i >= uMaxSteps || s.t > s.tmax)) marchFinish(s);
+}
+
 // March from ro along unit rd. sgn = -1 marches the inverted field (inside objects).
-March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
-    March r = March(tmin, false, false, false, 0, false);
-    float planeT = INF;
+MarchState marchBegin(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
+    MarchState s = MarchState(ro, rd, sgn, tmin, tmax, INF, 0, false,
+                              March(tmin, false, false, false, 0, false), 1.0, 0.0, 0.0);
 #if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
     if (sgn > 0.0) {
         float tp = (SCENE_PLANE_Y - ro.y) / rd.y;
-        if (tp > tmin && tp <= tmax && rd.y != 0.0) planeT = tp;
-        tmax = min(tmax, planeT);
+        if (tp > tmin && tp <= tmax && rd.y != 0.0) s.planeT = tp;
+        s.tmax = min(s.tmax, s.planeT);
     }
 #endif
 #if defined(MARCH_BOUNDING) && defined(SCENE_BOUND) && (!defined(SCENE_PLANE_Y) || defined(MARCH_ANALYTIC_PLANES))
@@ -60,77 +95,90 @@ March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
     // plane is intersected analytically (or there is none).
     if (sgn > 0.0) {
         vec2 span = sphereSpan(ro, rd, SCENE_BOUND);
-        if (span.y < tmin || span.x > tmax) {
-            r.t = planeT;
-            r.hit = planeT < INF;
-            r.plane = r.hit;
-            return r;
+        if (span.y < tmin || span.x > s.tmax) {
+            s.r.t = s.planeT;
+            s.r.hit = s.planeT < INF;
+            s.r.plane = s.r.hit;
+            s.done = true;
+            return s;
         }
-        r.t = max(tmin, span.x);
-        tmax = min(tmax, span.y);
+        s.r.t = max(tmin, span.x);
+        s.tmax = min(s.tmax, span.y);
     }
 #endif
-    float t = r.t;
+    s.t = s.r.t;
 #ifdef MARCH_OVERRELAX
-    float omega = uOmega;
-    float prevRadius = 0.0;
-    float stepLength = 0.0;
+    s.omega = uOmega;
 #endif
-    for (int i = 0; i < uMaxSteps; i++) {
-        if (t > tmax) break;
-        r.steps++;
-        float d = sgn * mapMarch(ro + rd * t);
+    marchCheck(s);
+    return s;
+}
+
+vec3 marchPoint(MarchState s) {
+    return s.ro + s.rd * s.t;
+}
+
+// One step; field = the marched field (mapMarch) at marchPoint(s).
+void marchStep(inout MarchState s, float field) {
+    int i = s.i;
+    float t = s.t;
+    s.r.steps++;
+    float d = s.sgn * field;
 #ifdef MARCH_OVERRELAX
-        if (i == 0 && d < 0.0) {
-            // Origin inside an object: a hit at tmin, as the plain marcher reports.
-            r.hit = true;
-            break;
-        }
-        float radius = abs(d);
-        bool sorFail = omega > 1.0 && (radius + prevRadius) < stepLength;
-        if (sorFail) {
-            // The enlarged step overshot: step back and continue unrelaxed.
-            stepLength -= omega * stepLength;
-            omega = 1.0;
-        } else {
-            stepLength = d * omega;
-        }
-        prevRadius = radius;
-        // |d|: a relaxed step may land inside a surface; then d < 0 and the next
-        // (negative) step walks back out instead of reporting a hit inside.
-        if (!sorFail && radius < hitThreshold(t)) {
-            r.hit = true;
-            break;
-        }
-        // A relaxed step must not jump past tmax (the analytic plane or the far plane)
-        // before the fallback check at the next point has had a chance to run.
-        if (stepLength > d && t + stepLength > tmax) stepLength = max(d, tmax - t);
-        float step = stepLength;
+    if (i == 0 && d < 0.0) {
+        // Origin inside an object: a hit at tmin, as the plain marcher reports.
+        s.r.hit = true;
+        marchFinish(s);
+        return;
+    }
+    float radius = abs(d);
+    bool sorFail = s.omega > 1.0 && (radius + s.prevRadius) < s.stepLength;
+    if (sorFail) {
+        // The enlarged step overshot: step back and continue unrelaxed.
+        s.stepLength -= s.omega * s.stepLength;
+        s.omega = 1.0;
+    } else {
+        s.stepLength = d * s.omega;
+    }
+    s.prevRadius = radius;
+    // |d|: a relaxed step may land inside a surface; then d < 0 and the next
+    // (negative) step walks back out instead of reporting a hit inside.
+    if (!sorFail && radius < hitThreshold(t)) {
+        s.r.hit = true;
+        marchFinish(s);
+        return;
+    }
+    // A relaxed step must not jump past tmax (the analytic plane or the far plane)
+    // before the fallback check at the next point has had a chance to run.
+    if (s.stepLength > d && t + s.stepLength > s.tmax) s.stepLength = max(d, s.tmax - t);
+    float step = s.stepLength;
 #else
-        if (d < hitThreshold(t)) {
-            r.hit = true;
-            break;
-        }
-        float step = d;
+    if (d < hitThreshold(t)) {
+        s.r.hit = true;
+        marchFinish(s);
+        return;
+    }
+    float step = d;
 #endif
-        if (abs(d) < FLOAT_RES * max(t, 1.0)) {
-            // Epsilon below float resolution at t: d is rounding noise now and further
-            // steps would not move t reliably (t + d == t), so stop and report it. Written
-            // as a comparison, not `t + d == t`, which fast-math compilers fold to d == 0.
-            r.stalled = true;
-            r.hit = true;
-            break;
-        }
-        t += step;
-        if (i == uMaxSteps - 1) r.exhausted = true;
+    if (abs(d) < FLOAT_RES * max(t, 1.0)) {
+        // Epsilon below float resolution at t: d is rounding noise now and further
+        // steps would not move t reliably (t + d == t), so stop and report it. Written
+        // as a comparison, not `t + d == t`, which fast-math compilers fold to d == 0.
+        s.r.stalled = true;
+        s.r.hit = true;
+        marchFinish(s);
+        return;
     }
-    r.t = t;
-    if (!r.hit && planeT < INF && (t >= tmax || r.exhausted)) {
-        r.t = planeT;
-        r.hit = true;
-        r.plane = true;
-        r.exhausted = false;
+    s.t = t + step;
+    if (i == uMaxSteps - 1) s.r.exhausted = true;
+    s.i = i + 1;
+    marchCheck(s);
+}
+
+March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
+    MarchState s = marchBegin(ro, rd, tmin, tmax, sgn);
+    for (int i = 0; i < uMaxSteps && !s.done; i++) {
+        marchStep(s, mapMarch(marchPoint(s)));
     }
-    gSteps += r.steps;
-    return r;
+    return s.r;
 }

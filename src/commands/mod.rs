@@ -1,6 +1,7 @@
 //! The CLI's commands: thin edges over the library, errors with context here.
 
 mod bench;
+mod bench_compile;
 mod bench_reload;
 mod check;
 mod cost;
@@ -56,6 +57,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         }
         Some(Command::Bench(args)) => bench::run(&project, &args),
         Some(Command::BenchReload(args)) => bench_reload::run(&project, &args),
+        Some(Command::BenchCompile(args)) => bench_compile::run(&project, &args),
         Some(Command::SoakReload(args)) => soak_reload::run(&args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),
         Some(Command::Cost(args)) => cost::run(&project, &args),

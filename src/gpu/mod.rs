@@ -2,6 +2,7 @@
 //! [`Renderer`] into a [`Target`]; only how the GL context is made differs
 //! ([`headless`] here, the window's surface in `app`).
 
+pub mod cache;
 pub mod headless;
 pub mod program;
 pub mod renderer;

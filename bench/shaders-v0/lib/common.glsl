@@ -1,0 +1,62 @@
+// common.glsl — what every marchlab scene shares: standard uniforms (Shadertoy names),
+// the host camera, outputs, the Material/Hit types and the evaluation counters.
+// Include first (prelude.glsl does).
+
+uniform vec3 iResolution;      // full image size in pixels
+uniform float iTime;           // seconds
+uniform float iTimeDelta;
+uniform int iFrame;
+uniform vec4 iMouse;
+uniform vec2 uTileOffset;      // pixel offset of this tile within the full image
+uniform vec3 uCamPos;          // camera position (host re-centres far cameras)
+uniform mat3 uCamRot;          // world_from_view: columns right, up, back
+uniform float uCamTanHalfFov;  // tan(vertical fov / 2)
+
+layout(location = 0) out vec4 fragColor;
+layout(location = 1) out vec4 fragStats;   // evals, steps, distance travelled, NaN/Inf flag
+
+const float INF = 1e30;
+const float PI = 3.14159265358979;
+
+// Surface properties carried by Hit so materials blend through smooth combinations.
+struct Material {
+    vec3 color;
+    float reflectivity;   // 0..1 share of the reflected ray
+    float refractivity;   // 0..1 share of the refracted ray
+    float ior;            // index of refraction
+    float specular;       // Blinn-Phong specular strength
+    float shininess;      // Blinn-Phong exponent
+    int texture;          // 0 none, >0 scene-defined texture id
+};
+
+struct Hit {
+    float d;       // signed distance
+    Material m;
+};
+
+Material mat(vec3 color) {
+    return Material(color, 0.0, 0.0, 1.5, 0.5, 32.0, 0);
+}
+
+Material matMirror(vec3 color, float reflectivity) {
+    return Material(color, reflectivity, 0.0, 1.5, 1.0, 128.0, 0);
+}
+
+Material matGlass(vec3 tint, float refractivity, float ior) {
+    return Material(tint, 0.0, refractivity, ior, 1.0, 128.0, 0);
+}
+
+Material matTextured(vec3 color, int tex) {
+    return Material(color, 0.0, 0.0, 1.5, 0.3, 16.0, tex);
+}
+
+Material mixMaterial(Material a, Material b, float t) {
+    return Material(mix(a.color, b.color, t), mix(a.reflectivity, b.reflectivity, t),
+        mix(a.refractivity, b.refractivity, t), mix(a.ior, b.ior, t),
+        mix(a.specular, b.specular, t), mix(a.shininess, b.shininess, t),
+        t < 0.5 ? a.texture : b.texture);
+}
+
+// Counters written to fragStats; the marcher and map() increment them.
+int gEvals = 0;
+int gSteps = 0;

@@ -1,0 +1,50 @@
+// main.glsl — include at the end of a scene: core.glsl (map, marcher, lighting, optics,
+// render) plus main(): camera ray, debug views and the stats output.
+#include "core.glsl"
+
+vec3 heat(float x) {
+    x = clamp(x, 0.0, 1.0);
+    return clamp(vec3(1.5 * x, 1.5 * x - 0.5, 3.0 * x - 2.0) + vec3(0.0, 0.0, 0.3 * (1.0 - x) * step(x, 0.33)), 0.0, 1.0);
+}
+
+void main() {
+    vec2 fragCoord = gl_FragCoord.xy + uTileOffset;
+    vec2 res = iResolution.xy;
+    vec2 fc = fragCoord;
+    vec2 optionsUv = fragCoord / iResolution.xy;
+#ifdef SCENE_GRID
+    // Side-by-side figures: the whole view repeated in a grid of cells, options per cell.
+    vec2 cellSize = iResolution.xy / SCENE_GRID;
+    vec2 cellIndex = min(floor(fc / cellSize), SCENE_GRID - 1.0);
+    fc -= cellIndex * cellSize;
+    res = cellSize;
+    optionsUv = (cellIndex + 0.5) / SCENE_GRID;
+#endif
+    vec2 uv = (2.0 * fc - res) / res.y;
+    vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
+    vec3 ro = uCamPos;
+    ShadeOptions o = defaultOptions();
+#ifdef SCENE_OPTIONS
+    sceneOptions(optionsUv, o);
+#endif
+    March first;
+    vec3 n;
+    vec3 color = render(ro, rd, o, first, n);
+    bool bad = any(isnan(color)) || any(isinf(color)) || isnan(first.t) || isinf(first.t);
+    color = pow(max(color, 0.0), vec3(1.0 / 2.2));
+    float legend = fragCoord.y < iResolution.y * 0.04 ? fragCoord.x / iResolution.x : -1.0;
+#if VIEW_MODE == 1
+    color = heat(legend >= 0.0 ? legend : float(gSteps) / float(uMaxSteps));
+#elif VIEW_MODE == 2
+    color = heat(legend >= 0.0 ? legend : float(gEvals) / float(2 * uMaxSteps));
+#elif VIEW_MODE == 3
+    // Thesis Obr. 11: distance travelled as greyscale (near dark, far bright).
+    color = vec3(first.hit ? clamp(first.t / min(uMaxDist, 30.0), 0.0, 1.0) : 1.0);
+#elif VIEW_MODE == 4
+    color = first.hit ? n * 0.5 + 0.5 : vec3(0.0);
+#elif VIEW_MODE == 5
+    color = bad ? vec3(1.0, 0.0, 1.0) : vec3(0.5);
+#endif
+    fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);
+    fragStats = vec4(float(gEvals), float(gSteps), first.hit ? first.t : -1.0, bad ? 1.0 : 0.0);
+}

@@ -1,0 +1,192 @@
+//! `marchlab bench-compile`: what a program costs before its first frame, uncached. Each
+//! run compiles a source the driver has never seen (a nonce define), with Mesa's on-disk
+//! shader cache turned off in-process, and times assemble, compile + link and the first
+//! (warm) draw separately — llvmpipe JIT-compiles at the first draw, so the GL calls alone
+//! are not the cost.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use marchlab::engine::Engine;
+use marchlab::gpu::{Program, Target};
+use marchlab::report::{gl_header, num, Format, Table};
+use marchlab::scene::{Project, SceneConfig};
+use marchlab::shader::callgraph::CallGraph;
+use marchlab::stats::Summary;
+use serde_json::{Map, Value};
+
+use crate::cli::BenchCompileArgs;
+
+/// One uncached build, timed in parts.
+struct Sample {
+    assemble_ms: f64,
+    compile_link_ms: f64,
+    first_draw_ms: f64,
+    source_lines: usize,
+    map_call_sites: u64,
+}
+
+fn ms(since: Instant) -> f64 {
+    since.elapsed().as_secs_f64() * 1e3
+}
+
+fn sample(
+    engine: &Engine,
+    project: &Project,
+    file: &Path,
+    nonce: &str,
+    target: &Target,
+) -> Result<Sample> {
+    let mut config = SceneConfig::from_preset(file).map_err(|e| anyhow::anyhow!("{e}"))?;
+    config
+        .defines
+        .push(("MARCHLAB_BENCH_NONCE".into(), nonce.to_string()));
+    let t = Instant::now();
+    let asm = config
+        .assemble(project)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let assemble_ms = ms(t);
+    let t = Instant::now();
+    let mut program = Program::build(&engine.gl, &asm.assembled, &asm.entry)?;
+    engine.finish();
+    let compile_link_ms = ms(t);
+    let t = Instant::now();
+    engine.warm(&mut program, target, &config, &asm.specs);
+    let first_draw_ms = ms(t);
+    program.delete(&engine.gl);
+    Ok(Sample {
+        assemble_ms,
+        compile_link_ms,
+        first_draw_ms,
+        source_lines: asm.assembled.source.lines().count(),
+        map_call_sites: CallGraph::of(&asm.assembled.source).copies("sceneObjects"),
+    })
+}
+
+pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
+    // Read when the driver opens its screen: set before the context exists.
+    let cache_was_on = std::env::var_os("MESA_SHADER_CACHE_DISABLE").is_none();
+    std::env::set_var("MESA_SHADER_CACHE_DISABLE", "true");
+    std::env::set_var("__GL_SHADER_DISK_CACHE", "0");
+    let presets: Vec<String> = if args.presets.is_empty() {
+        project.preset_files().into_iter().map(|(n, _)| n).collect()
+    } else {
+        args.presets.clone()
+    };
+    let mut libraries: Vec<(String, Project)> = vec![("current".into(), project.clone())];
+    if let Some(dir) = &args.baseline {
+        let root = dir
+            .canonicalize()
+            .with_context(|| format!("--baseline {}: no such folder", dir.display()))?;
+        libraries.push((
+            "baseline".into(),
+            Project {
+                shader_roots: vec![root],
+                presets_dir: project.presets_dir.clone(),
+            },
+        ));
+    }
+    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let target = Target::new(&engine.gl, 16, 16)?;
+    let runs = args.repeat as usize;
+    let bar = super::progress((runs * presets.len() * libraries.len()) as u64, "compiles");
+    let mut samples: Vec<Vec<Vec<Sample>>> = libraries
+        .iter()
+        .map(|_| presets.iter().map(|_| Vec::new()).collect())
+        .collect();
+    let stamp = format!(
+        "{}_{}",
+        std::process::id(),
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map(|d| d.as_nanos())
+            .unwrap_or(0)
+    );
+    // Round robin over runs, presets and libraries, so machine drift hits all alike.
+    for r in 0..runs {
+        for (p, name) in presets.iter().enumerate() {
+            for (l, (_, lib)) in libraries.iter().enumerate() {
+                bar.set_message(format!("{name} ({})", libraries[l].0));
+                let file: PathBuf = lib.preset_path(name);
+                let nonce = format!("{stamp}_{r}_{p}_{l}");
+                let s = sample(&engine, lib, &file, &nonce, &target)
+                    .with_context(|| format!("preset {name} ({} library)", libraries[l].0))?;
+                samples[l][p].push(s);
+                bar.inc(1);
+            }
+        }
+    }
+    bar.finish_and_clear();
+    target.delete(&engine.gl);
+    let mut table = Table {
+        header: vec![
+            gl_header(&engine.info),
+            format!(
+                "medians of {runs} runs; each run a unique source (nonce define), driver disk cache off in-process{}; first draw = one warm draw into 16x16 (llvmpipe JIT-compiles there); map_call_sites = copies of sceneObjects() the driver inlines",
+                if cache_was_on { "" } else { " (MESA_SHADER_CACHE_DISABLE was already set)" }
+            ),
+        ],
+        rows: Vec::new(),
+    };
+    let median = |v: Vec<f64>| Summary::of(&v).median_ms;
+    let mut totals: Vec<Vec<f64>> = Vec::new();
+    for (l, (lib_name, _)) in libraries.iter().enumerate() {
+        let mut lib_totals = Vec::new();
+        for (p, name) in presets.iter().enumerate() {
+            let s = &samples[l][p];
+            let total = median(
+                s.iter()
+                    .map(|x| x.assemble_ms + x.compile_link_ms + x.first_draw_ms)
+                    .collect(),
+            );
+            lib_totals.push(total);
+            let mut row = Map::new();
+            row.insert("preset".into(), Value::String(name.clone()));
+            if libraries.len() > 1 {
+                row.insert("library".into(), Value::String(lib_name.clone()));
+            }
+            row.insert(
+                "assemble_ms".into(),
+                num(median(s.iter().map(|x| x.assemble_ms).collect()), 2),
+            );
+            row.insert(
+                "compile_link_ms".into(),
+                num(median(s.iter().map(|x| x.compile_link_ms).collect()), 1),
+            );
+            row.insert(
+                "first_draw_ms".into(),
+                num(median(s.iter().map(|x| x.first_draw_ms).collect()), 1),
+            );
+            row.insert("total_ms".into(), num(total, 1));
+            row.insert(
+                "source_lines".into(),
+                s.first().map_or(0, |x| x.source_lines).into(),
+            );
+            row.insert(
+                "map_call_sites".into(),
+                s.first().map_or(0, |x| x.map_call_sites).into(),
+            );
+            table.rows.push(row);
+        }
+        totals.push(lib_totals);
+    }
+    if libraries.len() > 1 {
+        for (p, name) in presets.iter().enumerate() {
+            let ratio = totals[0][p] / totals[1][p];
+            if let Some(row) = table.rows.get_mut(p) {
+                row.insert("ratio_to_baseline".into(), num(ratio, 3));
+            }
+            table
+                .header
+                .push(format!("{name}: total_ms current / baseline = {ratio:.3}"));
+        }
+    }
+    print!("{}", table.render(args.format));
+    if args.format != Format::Json {
+        eprintln!("{}", table.header[0]);
+    }
+    Ok(ExitCode::SUCCESS)
+}

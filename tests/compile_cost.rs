@@ -1,0 +1,69 @@
+//! The call-site restructuring of the shader library (fewer inlined copies of the scene,
+//! faster compiles) changes no image and no evaluation count: every preset rendered with
+//! today's library and with the one before it (bench/shaders-v0) agrees to >= 50 dB, with
+//! the same SDF evaluations and marching steps per pixel.
+
+mod common;
+
+use common::*;
+use marchlab::scene::{Project, SceneConfig};
+
+fn baseline() -> Project {
+    Project {
+        shader_roots: vec![root()
+            .join("bench/shaders-v0")
+            .canonicalize()
+            .expect("bench/shaders-v0")],
+        presets_dir: root().join("presets"),
+    }
+}
+
+#[test]
+fn the_restructured_library_keeps_every_image_and_evaluation_count() {
+    let (_ctx, mut engine) = engine();
+    let (now, before) = (project(), baseline());
+    let mut report = Vec::new();
+    for (name, file) in now.preset_files() {
+        let config = SceneConfig::from_preset(&file).expect("preset");
+        let mut draw = |p: &Project| {
+            engine
+                .load(p, &config)
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            engine.render(&config, W, H, (1, 1)).expect("render")
+        };
+        let (a, b) = (draw(&now), draw(&before));
+        let e = marchlab::image_diff::compare(&a, &b);
+        let (evals, evals_before) = (a.stat_mean(0), b.stat_mean(0));
+        let (steps, steps_before) = (a.stat_mean(1), b.stat_mean(1));
+        report.push(format!(
+            "{name}: {:.1} dB, evals {evals:.2} (before {evals_before:.2}), steps {steps:.2} (before {steps_before:.2})",
+            e.psnr_db
+        ));
+        assert!(
+            e.psnr_db >= 50.0,
+            "{name}: {:.2} dB against the library before",
+            e.psnr_db
+        );
+        assert!(
+            evals <= evals_before + 1e-6,
+            "{name}: evaluations rose: {evals} > {evals_before}"
+        );
+        assert!(
+            steps <= steps_before + 1e-6,
+            "{name}: steps rose: {steps} > {steps_before}"
+        );
+    }
+    eprintln!("{}", report.join("\n"));
+}
+
+#[test]
+fn the_scene_is_inlined_once_per_kind_of_query() {
+    // Demo 2 uses every ray kind (primary, reflection, refraction inside, Fresnel, shadow,
+    // AO): the restructured renderer traces them all through one call.
+    let config = preset("demo2");
+    let now = config.assemble(&project()).expect("assemble");
+    let before = config.assemble(&baseline()).expect("assemble");
+    let copies = |s: &str| marchlab::shader::callgraph::CallGraph::of(s).copies("sceneObjects");
+    assert_eq!(copies(&before.assembled.source), 45);
+    assert_eq!(copies(&now.assembled.source), 5);
+}
