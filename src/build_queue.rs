@@ -69,10 +69,19 @@ impl<T> BuildQueue<T> {
 }
 
 /// [`BuildQueue`] behind a lock, with a wake-up for the worker threads.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct SharedQueue<T> {
     state: Mutex<BuildQueue<T>>,
     changed: Condvar,
+}
+
+impl<T> Default for SharedQueue<T> {
+    fn default() -> Self {
+        Self {
+            state: Mutex::new(BuildQueue::default()),
+            changed: Condvar::new(),
+        }
+    }
 }
 
 impl<T> SharedQueue<T> {

@@ -5,6 +5,7 @@
 use std::sync::Arc;
 use std::time::Instant;
 
+use crate::gpu::cache::{program_key, ProgramCache};
 use crate::gpu::target::{Readback, Target, TargetError};
 use crate::gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
 use crate::scene::{resolve_values, Assembly, BuildError, Project, SceneConfig};
@@ -20,7 +21,12 @@ pub struct Loaded {
     pub textures: Vec<(String, glow::Texture)>,
     /// Assemble + compile + link time.
     pub compile_ms: f64,
+    /// Key of its source in the program cache.
+    pub key: u64,
 }
+
+/// Programs an engine keeps for reuse (see [`ProgramCache`]).
+pub const CACHE_PROGRAMS: usize = 16;
 
 /// The one renderer's state on one GL context.
 pub struct Engine {
@@ -30,6 +36,7 @@ pub struct Engine {
     pub info: GlInfo,
     renderer: Renderer,
     loaded: Option<Loaded>,
+    cache: ProgramCache,
 }
 
 /// Frame timing inputs beyond the scene config.
@@ -53,6 +60,7 @@ impl Engine {
             info,
             renderer,
             loaded: None,
+            cache: ProgramCache::new(CACHE_PROGRAMS),
         })
     }
 
@@ -61,10 +69,42 @@ impl Engine {
         self.loaded.as_ref()
     }
 
-    /// Assemble and compile `config`; on failure the previous program stays in use.
+    /// Assemble and compile `config` (or take its program from the cache); on failure the
+    /// previous program stays in use.
     pub fn load(&mut self, project: &Project, config: &SceneConfig) -> Result<&Loaded, BuildError> {
-        let (program, assembly, compile_ms) = self.build(project, config)?;
-        self.install(program, assembly, compile_ms)
+        let start = Instant::now();
+        let assembly = config.assemble(project)?;
+        let program = match self.take_cached(&assembly) {
+            Some(p) => p,
+            None => Program::build(&self.gl, &assembly.assembled, &assembly.entry)?,
+        };
+        self.install(program, assembly, start.elapsed().as_secs_f64() * 1e3)
+    }
+
+    /// The cached program built from exactly this assembled source, taken out of the cache.
+    pub fn take_cached(&mut self, assembly: &Assembly) -> Option<Program> {
+        self.cache.take(program_key(&assembly.assembled.source))
+    }
+
+    /// Whether a program for this source is cached or in use.
+    pub fn has_program_for(&self, assembly: &Assembly) -> bool {
+        let key = program_key(&assembly.assembled.source);
+        self.cache.contains(key) || self.loaded.as_ref().is_some_and(|l| l.key == key)
+    }
+
+    /// Keep a program built elsewhere (a prefetch) for later.
+    pub fn cache_program(&mut self, assembly: &Assembly, program: Program) {
+        let key = program_key(&assembly.assembled.source);
+        if self.loaded.as_ref().is_some_and(|l| l.key == key) {
+            program.delete(&self.gl);
+        } else {
+            self.cache.put(&self.gl, key, program);
+        }
+    }
+
+    /// Programs in the cache (not counting the one in use).
+    pub fn cached_programs(&self) -> usize {
+        self.cache.len()
     }
 
     /// Assemble and compile without installing (a compile worker's job).
@@ -139,14 +179,17 @@ impl Engine {
             }
         }
         if let Some(old) = self.loaded.take() {
-            old.program.delete(&self.gl);
+            // Kept for an undo or a toggle back; the cache deletes what it evicts.
+            self.cache.put(&self.gl, old.key, old.program);
             self.free_textures(old.textures);
         }
+        let key = program_key(&assembly.assembled.source);
         Ok(self.loaded.insert(Loaded {
             program,
             assembly,
             textures,
             compile_ms,
+            key,
         }))
     }
 

@@ -45,8 +45,10 @@ pub enum Action {
 pub enum Outcome {
     /// Linked and warmed; `compile_ms` is the worker's whole cost.
     Ok {
-        /// Assemble + compile + link + warm draw.
+        /// Assemble + compile + link + warm draw (0 when cached).
         compile_ms: f64,
+        /// Taken from the program cache.
+        cached: bool,
     },
     /// Failed with these messages (first is the headline).
     Failed {
@@ -77,6 +79,7 @@ struct Presenting {
     files: Vec<PathBuf>,
     saved_at: Option<Instant>,
     compile_ms: f64,
+    cached: bool,
     answer: bool,
 }
 
@@ -269,11 +272,12 @@ impl LiveLoop {
         }
         self.shown = reads;
         match outcome {
-            Outcome::Ok { compile_ms } => {
+            Outcome::Ok { compile_ms, cached } => {
                 self.presenting = Some(Presenting {
                     files: p.files,
                     saved_at: p.saved_at,
                     compile_ms,
+                    cached,
                     answer: p.answer,
                 });
                 vec![Action::Install]
@@ -337,8 +341,9 @@ impl LiveLoop {
         out
     }
 
-    /// A frame was presented at `now`: an installed build is on screen.
-    pub fn presented(&mut self, now: Instant) -> Vec<Action> {
+    /// A frame was presented at `now`, drawn in `frame_ms`: an installed build is on screen
+    /// (its first frame, where llvmpipe may still JIT-compile, counts in the log).
+    pub fn presented(&mut self, now: Instant, frame_ms: f64) -> Vec<Action> {
         let mut out = Vec::new();
         if let Some(p) = self.presenting.take() {
             self.has_program = true;
@@ -351,15 +356,16 @@ impl LiveLoop {
                 .saved_at
                 .map(|t| format!("{:.0}", (now - t).as_secs_f64() * 1e3))
                 .unwrap_or_else(|| "-".into());
+            let cached = if p.cached { " (cached)" } else { "" };
             let line = format!(
-                "reload ok: {what} — compile {:.0} ms, save-to-frame {s2f} ms",
+                "reload ok: {what} — compile {:.0} ms{cached} + first frame {frame_ms:.0} ms, save-to-frame {s2f} ms",
                 p.compile_ms
             );
             if self.started {
                 out.push(Action::Log(line.clone()));
             } else {
                 out.push(Action::Log(format!(
-                    "loaded {} — compile {:.0} ms (assemble, compile, link, first draw)",
+                    "loaded {} — compile {:.0} ms (assemble, compile, link, warm draw){cached} + first frame {frame_ms:.0} ms",
                     self.title, p.compile_ms
                 )));
             }
@@ -411,6 +417,11 @@ impl LiveLoop {
             || self.waiting.is_some()
             || self.pending.as_ref().is_some_and(|p| p.answer)
             || self.presenting.as_ref().is_some_and(|p| p.answer)
+    }
+
+    /// An installed program waits for its first frame.
+    pub fn presenting(&self) -> bool {
+        self.presenting.is_some()
     }
 
     /// A build is running (frames during it count as compile frames).

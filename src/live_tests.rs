@@ -92,7 +92,10 @@ impl Harness {
     fn read_now(&self) -> (Reads, Outcome) {
         let (result, reads) = self.config.assemble_traced(&self.project);
         let outcome = match result {
-            Ok(_) => Outcome::Ok { compile_ms: 1.0 },
+            Ok(_) => Outcome::Ok {
+                compile_ms: 1.0,
+                cached: false,
+            },
             Err(e) => Outcome::Failed {
                 diagnostics: e.diagnostics(),
             },
@@ -109,7 +112,7 @@ impl Harness {
     }
 
     fn present(&mut self) {
-        let a = self.live.presented(Instant::now());
+        let a = self.live.presented(Instant::now(), 1.0);
         self.apply(a);
     }
 

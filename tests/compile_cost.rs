@@ -67,3 +67,45 @@ fn the_scene_is_inlined_once_per_kind_of_query() {
     assert_eq!(copies(&before.assembled.source), 45);
     assert_eq!(copies(&now.assembled.source), 5);
 }
+
+#[test]
+fn the_program_cache_reuses_programs_and_frees_what_it_evicts() {
+    use glow::HasContext;
+    let (_ctx, mut engine) = engine();
+    let dir = tempfile::tempdir().expect("tmp");
+    let file = dir.path().join("toy.glsl");
+    let toy = |i: usize| {
+        format!("void mainImage(out vec4 c, in vec2 f) {{ c = vec4({i}.0 / 255.0); }}\n")
+    };
+    let config = SceneConfig::from_shader(&file);
+    let load = |engine: &mut marchlab::engine::Engine, i: usize| {
+        std::fs::write(&file, toy(i)).expect("write");
+        engine.load(&project(), &config).expect("load").program.raw
+    };
+    let first = load(&mut engine, 0);
+    let second = load(&mut engine, 1);
+    assert_ne!(first, second, "a real change builds a new program");
+    assert_eq!(
+        load(&mut engine, 0),
+        first,
+        "undoing the edit reuses the first program"
+    );
+    assert_eq!(load(&mut engine, 1), second);
+    // Fill the cache past its bound: the least recently used programs are deleted.
+    let mut raws = vec![first, second];
+    for i in 2..(marchlab::engine::CACHE_PROGRAMS + 4) {
+        raws.push(load(&mut engine, i));
+    }
+    assert_eq!(engine.cached_programs(), marchlab::engine::CACHE_PROGRAMS);
+    let gl = engine.gl.clone();
+    // SAFETY: querying program names on the current context.
+    let live = |r: &glow::Program| unsafe { gl.is_program(*r) };
+    let alive = raws.iter().filter(|r| live(r)).count();
+    assert_eq!(
+        alive,
+        marchlab::engine::CACHE_PROGRAMS + 1,
+        "cache + the one in use"
+    );
+    assert!(!live(&first), "the oldest was evicted and deleted");
+    assert!(live(raws.last().expect("last")), "the one in use is alive");
+}

@@ -195,3 +195,50 @@ fn bytes_that_are_not_utf8_get_an_error_and_the_console_goes_on() {
     assert_eq!(app.cmd("quit"), "ok");
     assert_eq!(app.child.wait().expect("wait").code(), Some(0));
 }
+
+#[test]
+fn effect_toggles_and_undone_edits_come_from_the_program_cache() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let shaders = tmp.path().join("shaders");
+    copy_dir(&common::root().join("shaders"), &shaders);
+    let mut app = App::start(&x.display, &shaders, "basic");
+    // The prefetch worker compiles every effect toggle of the preset in the background.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    loop {
+        let fps = app.cmd("fps");
+        if fps.contains("prefetch_pending=0") && !fps.contains("cached_programs=0") {
+            break;
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "prefetch never finished: {fps}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(300));
+    }
+    let r = app.cmd("effect ao off");
+    assert!(
+        r.starts_with("ok reload ok") && r.contains("(cached)"),
+        "{r}"
+    );
+    let r = app.cmd("effect ao on");
+    assert!(
+        r.starts_with("ok reload ok") && r.contains("(cached)"),
+        "{r}"
+    );
+    let scene = shaders.join("scenes/basic.glsl");
+    let original = std::fs::read_to_string(&scene).expect("scene");
+    std::fs::write(&scene, format!("{original}\n// an edit\n")).expect("edit");
+    let r = app.cmd("wait-reload 30");
+    assert!(
+        r.starts_with("ok reload ok") && !r.contains("(cached)"),
+        "{r}"
+    );
+    std::fs::write(&scene, &original).expect("undo");
+    let r = app.cmd("wait-reload 30");
+    assert!(
+        r.starts_with("ok reload ok") && r.contains("(cached)"),
+        "undo: {r}"
+    );
+    assert_eq!(app.cmd("quit"), "ok");
+}

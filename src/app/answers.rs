@@ -141,7 +141,7 @@ impl Session {
             .unwrap_or_else(|| "n/a".into());
         let (evals, steps) = self.evals_steps.unwrap_or((f64::NAN, f64::NAN));
         format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={}",
+            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={}",
             if span.is_finite() && span > 0.0 { 1.0 / span } else { 0.0 },
             recent.last().copied().unwrap_or(f64::NAN),
             s.median_ms,
@@ -149,7 +149,9 @@ impl Session {
             self.max_compile_frame_ms,
             self.compile_ms,
             self.frame,
-            self.live.outcomes()
+            self.live.outcomes(),
+            self.engine.cached_programs(),
+            self.worker.prefetch_pending()
         )
     }
 }

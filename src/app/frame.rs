@@ -160,5 +160,5 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
             );
         }
     }
-    s.after_present(presented);
+    s.after_present(presented, ms);
 }

@@ -56,7 +56,7 @@ impl GlWindow {
         event_loop: &ActiveEventLoop,
         title: &str,
         size: (u32, u32),
-    ) -> Result<(Self, SharedContext), String> {
+    ) -> Result<(Self, SharedContext, Option<SharedContext>), String> {
         let attributes = Window::default_attributes()
             .with_title(title)
             .with_inner_size(winit::dpi::LogicalSize::new(size.0, size.1))
@@ -106,6 +106,15 @@ impl GlWindow {
         // SAFETY: the share context is created from the same config and display.
         let shared = unsafe { display.create_context(&config, &attrs(Some(raw), Some(&context))) }
             .map_err(|e| format!("cannot create the compile worker's shared context: {e}"))?;
+        // The prefetch worker's; without it there is no prefetching, nothing else changes.
+        // SAFETY: as above.
+        let prefetch =
+            unsafe { display.create_context(&config, &attrs(Some(raw), Some(&context))) }
+                .ok()
+                .map(|context| SharedContext {
+                    context,
+                    display: display.clone(),
+                });
         Ok((
             Self {
                 window,
@@ -117,6 +126,7 @@ impl GlWindow {
                 context: shared,
                 display,
             },
+            prefetch,
         ))
     }
 

@@ -88,11 +88,12 @@ impl App {
         let Some(opts) = self.opts.take() else {
             return Ok(());
         };
-        let (window, shared) = gl_window::GlWindow::new(event_loop, "marchlab", opts.size)?;
+        let (window, shared, prefetch) =
+            gl_window::GlWindow::new(event_loop, "marchlab", opts.size)?;
         let engine = Engine::new(window.gl.clone()).map_err(|e| e.to_string())?;
         let egui = egui_glow::EguiGlow::new(event_loop, window.gl.clone(), None, None, true);
         let proxy = self.proxy.clone();
-        let worker = worker::Worker::start(shared, move |reply| {
+        let worker = worker::Worker::start(shared, prefetch, move |reply| {
             let _ = proxy.send_event(UserEvent::Built(Box::new(reply)));
         });
         let mut session = Session::new(opts.project, opts.config, engine, worker);

@@ -48,6 +48,10 @@ pub struct Session {
     /// The image comes from an older build than the newest attempt.
     pub stale: bool,
     pub compile_ms: f64,
+    /// The first frame drawn with the newest program (llvmpipe may still JIT there).
+    pub first_frame_ms: f64,
+    /// Prefetch the effect toggles after the next successful install (a preset opened).
+    prefetch_pending: bool,
     /// Console lines not yet handled (`Err`: not UTF-8).
     pub(super) queue: VecDeque<Result<String, String>>,
     pub screenshots: Vec<(PathBuf, bool)>,
@@ -89,6 +93,8 @@ impl Session {
             diagnostics: Vec::new(),
             stale: false,
             compile_ms: 0.0,
+            first_frame_ms: 0.0,
+            prefetch_pending: false,
             queue: VecDeque::new(),
             screenshots: Vec::new(),
             window_shots: Vec::new(),
@@ -107,6 +113,7 @@ impl Session {
             preset_camera,
         };
         s.remove_stale_temps();
+        s.prefetch_pending = s.config.preset().is_some();
         s.live = LiveLoop::new(&s.title(), s.config.preset().map(|(f, _)| f));
         let start = s.live.start();
         s.apply(start, &mut None);
@@ -189,11 +196,7 @@ impl Session {
     pub(super) fn apply(&mut self, actions: Vec<Action>, built: &mut Option<Built>) {
         for action in actions {
             match action {
-                Action::Build { generation } => self.worker.request(BuildRequest {
-                    generation,
-                    config: self.config.clone(),
-                    project: self.project.clone(),
-                }),
+                Action::Build { generation } => self.build(generation),
                 Action::ApplyPreset(fresh) => {
                     let mut fresh = *fresh;
                     fresh.camera = self.config.camera;
@@ -225,6 +228,62 @@ impl Session {
         self.pump();
     }
 
+    /// Build generation `generation` of the current config: from the program cache when
+    /// its assembled source was built before (no compile at all), else on the worker.
+    fn build(&mut self, generation: u64) {
+        let (assembly, reads) = self.config.assemble_traced(&self.project);
+        if let Ok(assembly) = assembly {
+            if let Some(program) = self.engine.take_cached(&assembly) {
+                self.built(BuildReply {
+                    generation,
+                    reads,
+                    result: Ok(Built {
+                        program,
+                        assembly: Box::new(assembly),
+                        compile_ms: 0.0,
+                        cached: true,
+                    }),
+                    background: None,
+                });
+                return;
+            }
+        }
+        self.worker.request(BuildRequest {
+            generation,
+            config: self.config.clone(),
+            project: self.project.clone(),
+            background: None,
+        });
+    }
+
+    /// Prefetch, on the low-priority worker, the program of every effect toggle of the
+    /// scene (each known effect flipped), so that the first toggle is a cache hit.
+    fn prefetch_toggles(&mut self) {
+        let mut reqs = Vec::new();
+        for fx in crate::preset::KNOWN_EFFECTS {
+            let mut config = self.config.clone();
+            let on = !config.effects.iter().any(|e| e == fx);
+            config.effects.retain(|e| e != fx);
+            if on {
+                config.effects.push(fx.to_string());
+            }
+            let Ok(assembly) = config.assemble(&self.project) else {
+                continue;
+            };
+            if self.engine.has_program_for(&assembly) {
+                continue;
+            }
+            let label = format!("effect {fx} {}", if on { "on" } else { "off" });
+            reqs.push(BuildRequest {
+                generation: 0,
+                config,
+                project: self.project.clone(),
+                background: Some(label),
+            });
+        }
+        self.worker.prefetch(reqs);
+    }
+
     fn install(&mut self, b: Built) {
         let warnings: Vec<String> = b.program.warnings.iter().map(|d| d.to_string()).collect();
         let specs = b.assembly.specs.clone();
@@ -235,6 +294,9 @@ impl Session {
                 self.diagnostics = warnings;
                 self.stale = false;
                 self.compile_ms = b.compile_ms;
+                if std::mem::take(&mut self.prefetch_pending) {
+                    self.prefetch_toggles();
+                }
             }
             Err(e) => {
                 let more = self.live.install_failed(e.diagnostics());
@@ -257,10 +319,24 @@ impl Session {
 
     /// The worker finished a build.
     pub fn built(&mut self, reply: BuildReply) {
+        if let Some(label) = reply.background {
+            match reply.result {
+                Ok(b) => {
+                    eprintln!("prefetched: {label} — compile {:.0} ms", b.compile_ms);
+                    self.engine.cache_program(&b.assembly, b.program);
+                }
+                Err(e) => eprintln!(
+                    "prefetch failed: {label}: {}",
+                    e.diagnostics().first().cloned().unwrap_or_default()
+                ),
+            }
+            return;
+        }
         let (outcome, mut built) = match reply.result {
             Ok(b) => (
                 Outcome::Ok {
                     compile_ms: b.compile_ms,
+                    cached: b.cached,
                 },
                 Some(b),
             ),
@@ -310,9 +386,12 @@ impl Session {
         }
     }
 
-    /// After a frame was presented: finish reloads and waits.
-    pub fn after_present(&mut self, presented: Instant) {
-        let a = self.live.presented(presented);
+    /// After a frame (drawn in `frame_ms`) was presented: finish reloads and waits.
+    pub fn after_present(&mut self, presented: Instant, frame_ms: f64) {
+        if self.live.presenting() {
+            self.first_frame_ms = frame_ms;
+        }
+        let a = self.live.presented(presented, frame_ms);
         self.apply(a, &mut None);
     }
 

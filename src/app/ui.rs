@@ -271,8 +271,9 @@ fn timing_window(ctx: &egui::Context, s: &Session) {
                 None => "GPU time: n/a (timer queries are not real on this driver)".into(),
             });
             ui.label(format!(
-                "last compile {:.0} ms{}",
+                "last compile {:.0} ms (assemble, compile, link, warm draw) + first frame {:.0} ms{}",
                 s.compile_ms,
+                s.first_frame_ms,
                 if s.live.building() {
                     " — compiling…"
                 } else {

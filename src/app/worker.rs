@@ -1,15 +1,17 @@
-//! The compile worker: a thread with its own GL context sharing objects with the window's.
-//! It assembles, compiles, links and warms (one draw into a small target of the same
-//! formats, since llvmpipe JIT-compiles at the first draw), then hands the program over.
-//! The render thread never waits for a compile. Requests queued behind a newer one are
-//! dropped.
+//! The compile workers: threads with their own GL contexts sharing objects with the
+//! window's. Each assembles, compiles, links and warms (one draw into a small target of
+//! the same formats, since llvmpipe JIT-compiles at the first draw), then hands the
+//! program over. The render thread never waits for a compile. One worker builds the
+//! user's programs (a queued request is replaced by a newer one); a second, at low CPU
+//! priority, prefetches programs for the cache and starts nothing while a user build waits
+//! or runs ([`BuildQueue`]).
 
-use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Arc;
 
 use glutin::prelude::*;
 
 use super::gl_window::SharedContext;
+use crate::build_queue::{BuildQueue, SharedQueue};
 use crate::engine::Engine;
 use crate::gpu::{Program, Target};
 use crate::scene::{Assembly, BuildError, Project, SceneConfig};
@@ -23,6 +25,8 @@ pub struct BuildRequest {
     pub config: SceneConfig,
     /// Shader roots.
     pub project: Project,
+    /// A prefetch for the cache (its label for the log), not a user build.
+    pub background: Option<String>,
 }
 
 /// A program linked and warmed on the worker.
@@ -33,6 +37,8 @@ pub struct Built {
     pub assembly: Box<Assembly>,
     /// Assemble + compile + link + warm time.
     pub compile_ms: f64,
+    /// Taken from the program cache, not compiled.
+    pub cached: bool,
 }
 
 /// What came of a request.
@@ -43,96 +49,171 @@ pub struct BuildReply {
     pub reads: Reads,
     /// The program, or why there is none (the window keeps its last good one).
     pub result: Result<Built, BuildError>,
+    /// The request's prefetch label, when it was one.
+    pub background: Option<String>,
 }
 
 /// Stack of every thread that calls the driver's compiler: GLSL front ends recurse on
 /// long expressions. Reserved address space, not memory.
 pub const COMPILER_STACK: usize = 256 << 20;
 
-/// Handle to the worker thread.
+/// Handle to the worker threads; dropping it stops them.
 pub struct Worker {
-    tx: Sender<BuildRequest>,
+    queue: Arc<SharedQueue<BuildRequest>>,
 }
 
 impl Worker {
-    /// Start the worker on `shared`; `reply` is called from the worker thread.
-    pub fn start(shared: SharedContext, reply: impl Fn(BuildReply) + Send + 'static) -> Self {
-        let (tx, rx): (Sender<BuildRequest>, Receiver<BuildRequest>) = channel();
-        std::thread::Builder::new()
-            .name("marchlab-compile".into())
-            .stack_size(COMPILER_STACK)
-            .spawn(move || {
-                let SharedContext { context, display } = shared;
-                let current: Result<Box<dyn std::any::Any>, String> = match context {
-                    glutin::context::NotCurrentContext::Egl(c) => c
-                        .make_current_surfaceless()
-                        .map(|c| Box::new(c) as Box<dyn std::any::Any>)
-                        .map_err(|e| e.to_string()),
-                    glutin::context::NotCurrentContext::Glx(c) => c
-                        .make_current_surfaceless()
-                        .map(|c| Box::new(c) as Box<dyn std::any::Any>)
-                        .map_err(|e| e.to_string()),
-                    #[allow(unreachable_patterns)]
-                    _ => Err("unsupported GL platform".into()),
-                };
-                // Without a working context every request still gets an answer, so nothing
-                // (the console, the first frame) waits forever.
-                let refuse = |why: String| {
-                    eprintln!("compile worker: {why}");
-                    while let Ok(req) = rx.recv() {
-                        let error = BuildError::Other(format!(
-                            "the compile worker is unavailable: {why}; restart marchlab"
-                        ));
-                        reply(BuildReply {
-                            generation: req.generation,
-                            reads: Reads::default(),
-                            result: Err(error),
-                        });
-                    }
-                };
-                let context = match current {
-                    Ok(c) => c,
-                    Err(e) => return refuse(format!("cannot make its GL context current ({e})")),
-                };
-                // SAFETY: the shared context is current on this thread.
-                let gl = Arc::new(unsafe {
-                    glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s))
-                });
-                let engine = match Engine::new(gl.clone()) {
-                    Ok(e) => e,
-                    Err(e) => return refuse(e.to_string()),
-                };
-                let warm_target = Target::new(&gl, 16, 16).ok();
-                while let Ok(mut req) = rx.recv() {
-                    while let Ok(newer) = rx.try_recv() {
-                        req = newer;
-                    }
-                    let start = std::time::Instant::now();
-                    let (result, reads) = engine.build_traced(&req.project, &req.config);
-                    let result = result.map(|(mut program, assembly, _)| {
-                        if let Some(t) = &warm_target {
-                            engine.warm(&mut program, t, &req.config, &assembly.specs);
-                        }
-                        Built {
-                            program,
-                            assembly: Box::new(assembly),
-                            compile_ms: start.elapsed().as_secs_f64() * 1e3,
-                        }
-                    });
-                    reply(BuildReply {
-                        generation: req.generation,
-                        reads,
-                        result,
-                    });
-                }
-                drop(context);
-            })
-            .expect("spawn the compile worker thread");
-        Self { tx }
+    /// Start the user worker on `user` and, when given, the prefetch worker on
+    /// `background`; `reply` is called from the worker threads.
+    pub fn start(
+        user: SharedContext,
+        background: Option<SharedContext>,
+        reply: impl Fn(BuildReply) + Send + Sync + 'static,
+    ) -> Self {
+        let queue: Arc<SharedQueue<BuildRequest>> = Arc::new(SharedQueue::default());
+        let reply = Arc::new(reply);
+        for (shared, bg) in std::iter::once((user, false)).chain(background.map(|b| (b, true))) {
+            let (queue, reply) = (queue.clone(), reply.clone());
+            let name = if bg {
+                "marchlab-prefetch"
+            } else {
+                "marchlab-compile"
+            };
+            let spawned = std::thread::Builder::new()
+                .name(name.into())
+                .stack_size(COMPILER_STACK)
+                .spawn(move || run(shared, &queue, bg, &*reply));
+            if let Err(e) = spawned {
+                eprintln!("cannot start the {name} thread: {e}");
+            }
+        }
+        Self { queue }
     }
 
-    /// Queue a build.
+    /// Queue a user build (replacing one not started yet).
     pub fn request(&self, req: BuildRequest) {
-        let _ = self.tx.send(req);
+        self.queue.update(|q| q.push_user(req));
     }
+
+    /// Queue prefetches, dropping those of an older scene.
+    pub fn prefetch(&self, reqs: Vec<BuildRequest>) {
+        self.queue.update(|q| {
+            q.clear_background();
+            for r in reqs {
+                q.push_background(r);
+            }
+        });
+    }
+
+    /// Prefetches not started yet.
+    pub fn prefetch_pending(&self) -> usize {
+        let mut n = 0;
+        self.queue.update(|q| n = q.background_len());
+        n
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        self.queue.close();
+    }
+}
+
+/// Below normal CPU priority, so prefetching yields to the frame and to user builds.
+fn lower_priority() {
+    #[cfg(target_os = "linux")]
+    // SAFETY: setpriority on this thread's id; no memory is touched.
+    unsafe {
+        let tid = libc::gettid();
+        libc::setpriority(libc::PRIO_PROCESS, tid as libc::id_t, 10);
+    }
+}
+
+fn run(
+    shared: SharedContext,
+    queue: &SharedQueue<BuildRequest>,
+    background: bool,
+    reply: &dyn Fn(BuildReply),
+) {
+    if background {
+        lower_priority();
+    }
+    let next = || {
+        if background {
+            queue.wait_background()
+        } else {
+            queue.wait_user()
+        }
+    };
+    let done = || {
+        if !background {
+            queue.update(BuildQueue::user_done);
+        }
+    };
+    let SharedContext { context, display } = shared;
+    let current: Result<Box<dyn std::any::Any>, String> = match context {
+        glutin::context::NotCurrentContext::Egl(c) => c
+            .make_current_surfaceless()
+            .map(|c| Box::new(c) as Box<dyn std::any::Any>)
+            .map_err(|e| e.to_string()),
+        glutin::context::NotCurrentContext::Glx(c) => c
+            .make_current_surfaceless()
+            .map(|c| Box::new(c) as Box<dyn std::any::Any>)
+            .map_err(|e| e.to_string()),
+        #[allow(unreachable_patterns)]
+        _ => Err("unsupported GL platform".into()),
+    };
+    // Without a working context every request still gets an answer, so nothing (the
+    // console, the first frame) waits forever.
+    let refuse = |why: String| {
+        eprintln!("compile worker: {why}");
+        while let Some(req) = next() {
+            let error = BuildError::Other(format!(
+                "the compile worker is unavailable: {why}; restart marchlab"
+            ));
+            reply(BuildReply {
+                generation: req.generation,
+                reads: Reads::default(),
+                result: Err(error),
+                background: req.background,
+            });
+            done();
+        }
+    };
+    let context = match current {
+        Ok(c) => c,
+        Err(e) => return refuse(format!("cannot make its GL context current ({e})")),
+    };
+    // SAFETY: the shared context is current on this thread.
+    let gl = Arc::new(unsafe {
+        glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s))
+    });
+    let engine = match Engine::new(gl.clone()) {
+        Ok(e) => e,
+        Err(e) => return refuse(e.to_string()),
+    };
+    let warm_target = Target::new(&gl, 16, 16).ok();
+    while let Some(req) = next() {
+        let start = std::time::Instant::now();
+        let (result, reads) = engine.build_traced(&req.project, &req.config);
+        let result = result.map(|(mut program, assembly, _)| {
+            if let Some(t) = &warm_target {
+                engine.warm(&mut program, t, &req.config, &assembly.specs);
+            }
+            Built {
+                program,
+                assembly: Box::new(assembly),
+                compile_ms: start.elapsed().as_secs_f64() * 1e3,
+                cached: false,
+            }
+        });
+        reply(BuildReply {
+            generation: req.generation,
+            reads,
+            result,
+            background: req.background,
+        });
+        done();
+    }
+    drop(context);
 }
