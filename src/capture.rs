@@ -80,6 +80,13 @@ pub struct RenderParams {
     pub size: (u32, u32),
     /// GL vendor / renderer / version it was made with.
     pub renderer: String,
+    /// Jittered samples per pixel accumulated (1: pixel centres; older PNGs lack it).
+    #[serde(default = "one")]
+    pub samples: u32,
+}
+
+fn one() -> u32 {
+    1
 }
 
 /// Key of the JSON chunk.
@@ -119,6 +126,7 @@ impl RenderParams {
             view: config.view.clone(),
             size,
             renderer,
+            samples: 1,
         }
     }
 

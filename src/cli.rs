@@ -43,6 +43,9 @@ pub enum Command {
     Bench(BenchArgs),
     /// Hot-reload latency on the real window (needs a display; xvfb-run works).
     BenchReload(BenchReloadArgs),
+    /// The window driven along a camera path: frame times while moving, scale, frames during
+    /// a compile, time to converge, idle CPU (needs a display; xvfb-run works).
+    BenchInteractive(BenchInteractiveArgs),
     /// The uncached cost of a program: assemble, compile + link, first draw (headless).
     BenchCompile(BenchCompileArgs),
     /// Hot-reload soak on the real window and watcher: every editor save pattern and bursts
@@ -105,6 +108,26 @@ pub struct RunArgs {
     /// Window size WxH.
     #[arg(long, default_value = "960x640", value_parser = parse_size)]
     pub size: (u32, u32),
+    /// Frame budget in ms while the image changes: the scene renders at a lower resolution
+    /// to hold it (0: always full resolution).
+    #[arg(long, default_value_t = 33.0, value_parser = parse_budget)]
+    pub budget_ms: f64,
+    /// Jittered samples a still image refines to (default: the preset's `samples`, else 16).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: Option<u32>,
+}
+
+/// A frame budget: finite, 0..=10000 ms.
+pub fn parse_budget(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of milliseconds"))?;
+    if !(0.0..=10_000.0).contains(&v) {
+        return Err(format!(
+            "{v} ms: use 0 (always full resolution) up to 10000"
+        ));
+    }
+    Ok(v)
 }
 
 /// `marchlab render`.
@@ -134,6 +157,10 @@ pub struct RenderArgs {
     /// Re-render from the parameters stored in a marchlab PNG.
     #[arg(long, value_name = "FILE")]
     pub from_png: Option<PathBuf>,
+    /// Jittered samples per pixel, accumulated as the window refines (default 1: pixel
+    /// centres, today's image bit for bit).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: Option<u32>,
     /// Override a marcher feature list: comma list of relative_eps, overrelax, bounding, analytic_planes (empty = plain).
     #[arg(long)]
     pub marcher: Option<String>,
@@ -173,6 +200,9 @@ pub struct BenchArgs {
     /// Timed frames per row (after 3 warm-up frames).
     #[arg(long, default_value_t = 30)]
     pub frames: usize,
+    /// Jittered samples per frame, accumulated as the window refines (1: one plain draw).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
     pub format: marchlab::report::Format,
@@ -274,4 +304,41 @@ pub struct BenchCompileArgs {
     /// restructuring) measured in the same run, interleaved; rows for both and the ratio.
     #[arg(long)]
     pub baseline: Option<PathBuf>,
+}
+
+/// `marchlab bench-interactive`.
+#[derive(Args, Debug, Clone)]
+pub struct BenchInteractiveArgs {
+    /// Comma list of presets.
+    #[arg(long, value_delimiter = ',', default_value = "demo1")]
+    pub presets: Vec<String>,
+    /// Comma list of window sizes WxH.
+    #[arg(long, value_delimiter = ',', value_parser = parse_size, default_value = "1024x700")]
+    pub sizes: Vec<(u32, u32)>,
+    /// Seconds of camera motion.
+    #[arg(long, default_value_t = 6.0, value_parser = parse_seconds)]
+    pub seconds: f64,
+    /// Seconds of idle CPU sampling after convergence.
+    #[arg(long, default_value_t = 5.0, value_parser = parse_seconds)]
+    pub idle_seconds: f64,
+    /// The window's frame budget.
+    #[arg(long, default_value_t = 33.0, value_parser = parse_budget)]
+    pub budget_ms: f64,
+    /// Samples to converge to.
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "md")]
+    pub format: marchlab::report::Format,
+}
+
+/// A duration in seconds: finite, 0.1..=3600.
+pub fn parse_seconds(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of seconds"))?;
+    if !(0.1..=3600.0).contains(&v) {
+        return Err(format!("{v} s: use 0.1 to 3600"));
+    }
+    Ok(v)
 }

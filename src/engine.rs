@@ -6,7 +6,8 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use crate::gpu::cache::{program_key, ProgramCache};
-use crate::gpu::target::{Readback, Target, TargetError};
+use crate::gpu::passes::{sample_pass, PassKind};
+use crate::gpu::target::{ColorFormat, Readback, Target, TargetError};
 use crate::gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
 use crate::scene::{resolve_values, Assembly, BuildError, Project, SceneConfig};
 use crate::shader::uniforms::{UniformType, UniformValue};
@@ -39,7 +40,7 @@ pub struct Engine {
     cache: ProgramCache,
 }
 
-/// Frame timing inputs beyond the scene config.
+/// Frame timing and sample inputs beyond the scene config.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct FrameClock {
     /// Frame index.
@@ -48,6 +49,10 @@ pub struct FrameClock {
     pub delta: f32,
     /// Shadertoy `iMouse`.
     pub mouse: [f32; 4],
+    /// Subpixel offset of the sample (see [`crate::refine::jitter`]).
+    pub jitter: [f32; 2],
+    /// Blend into the target's running mean with this weight (progressive refinement).
+    pub accumulate: Option<f32>,
 }
 
 impl Engine {
@@ -295,9 +300,29 @@ impl Engine {
         height: u32,
         tiles: (u32, u32),
     ) -> Result<Readback, BuildError> {
+        self.render_samples(config, width, height, tiles, 1)
+    }
+
+    /// Like [`Self::render`] with `samples` jittered samples per pixel, accumulated exactly
+    /// as the window's progressive refinement does ([`crate::gpu::passes::sample_pass`]);
+    /// one sample is the plain image, bit for bit.
+    pub fn render_samples(
+        &mut self,
+        config: &SceneConfig,
+        width: u32,
+        height: u32,
+        tiles: (u32, u32),
+        samples: u32,
+    ) -> Result<Readback, BuildError> {
+        let samples = samples.max(1);
         let (cols, rows) = (tiles.0.max(1), tiles.1.max(1));
         let (tw, th) = (width.div_ceil(cols), height.div_ceil(rows));
-        let target = Target::new(&self.gl, tw, th).map_err(|e| match e {
+        let format = if samples == 1 {
+            ColorFormat::Rgba8
+        } else {
+            ColorFormat::Rgba32F
+        };
+        let target = Target::with(&self.gl, tw, th, format, true).map_err(|e| match e {
             TargetError::TooLarge { .. } if cols * rows == 1 => BuildError::Other(
                 TargetError::TooLarge {
                     width,
@@ -321,13 +346,16 @@ impl Engine {
                 if offset[0] >= width || offset[1] >= height {
                     continue;
                 }
-                self.draw(
-                    &target,
-                    config,
-                    FrameClock::default(),
-                    [width, height],
-                    offset,
-                );
+                for n in 0..samples {
+                    let mut clock = FrameClock::default();
+                    if samples > 1 {
+                        if let PassKind::Scene { jitter, accumulate } = sample_pass("", n).kind {
+                            clock.jitter = jitter;
+                            clock.accumulate = accumulate;
+                        }
+                    }
+                    self.draw(&target, config, clock, [width, height], offset);
+                }
                 let tile = target.read(&self.gl);
                 paste(&mut out, &tile, offset);
             }
@@ -357,6 +385,8 @@ fn frame_inputs<'a>(
     FrameInputs {
         resolution,
         tile_offset,
+        jitter: clock.jitter,
+        accumulate: clock.accumulate,
         time: config.time as f32,
         time_delta: clock.delta,
         frame: clock.frame,

@@ -17,6 +17,7 @@ pub mod live;
 pub mod measure;
 pub mod plot;
 pub mod preset;
+pub mod refine;
 pub mod report;
 pub mod save_patterns;
 pub mod scene;

@@ -419,6 +419,11 @@ impl LiveLoop {
             || self.presenting.as_ref().is_some_and(|p| p.answer)
     }
 
+    /// When a pending `wait-reload` times out.
+    pub fn waiting_until(&self) -> Option<Instant> {
+        self.waiting
+    }
+
     /// An installed program waits for its first frame.
     pub fn presenting(&self) -> bool {
         self.presenting.is_some()

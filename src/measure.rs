@@ -6,6 +6,8 @@
 use std::time::Instant;
 
 use crate::engine::{Engine, FrameClock};
+use crate::gpu::passes::{sample_pass, PassKind};
+use crate::gpu::target::ColorFormat;
 use crate::gpu::{timing, Readback, Target};
 use crate::scene::{BuildError, SceneConfig};
 use crate::stats::Summary;
@@ -36,10 +38,32 @@ pub fn measure(
     height: u32,
     warmup: usize,
     frames: usize,
+    tick: impl FnMut(),
+) -> Result<Measurement, BuildError> {
+    measure_samples(engine, config, width, height, warmup, frames, 1, tick)
+}
+
+/// Like [`measure`], each frame a whole image of `samples` jittered samples accumulated
+/// as the window's refinement does (1: one plain draw).
+#[allow(clippy::too_many_arguments)]
+pub fn measure_samples(
+    engine: &mut Engine,
+    config: &SceneConfig,
+    width: u32,
+    height: u32,
+    warmup: usize,
+    frames: usize,
+    samples: u32,
     mut tick: impl FnMut(),
 ) -> Result<Measurement, BuildError> {
-    let target =
-        Target::new(&engine.gl, width, height).map_err(|e| BuildError::Other(e.to_string()))?;
+    let samples = samples.max(1);
+    let format = if samples == 1 {
+        ColorFormat::Rgba8
+    } else {
+        ColorFormat::Rgba32F
+    };
+    let target = Target::with(&engine.gl, width, height, format, true)
+        .map_err(|e| BuildError::Other(e.to_string()))?;
     let real_gpu = engine.info.timer_queries_real();
     let mut frames_ms = Vec::with_capacity(frames);
     let mut gpu_ms = Vec::new();
@@ -54,7 +78,16 @@ pub fn measure(
         } else {
             None
         };
-        engine.draw(&target, config, clock, [width, height], [0, 0]);
+        for n in 0..samples {
+            let mut clock = clock;
+            if samples > 1 {
+                if let PassKind::Scene { jitter, accumulate } = sample_pass("", n).kind {
+                    clock.jitter = jitter;
+                    clock.accumulate = accumulate;
+                }
+            }
+            engine.draw(&target, config, clock, [width, height], [0, 0]);
+        }
         let gpu = query.map(|q| timing::end(&engine.gl, q));
         engine.finish();
         let ms = start.elapsed().as_secs_f64() * 1e3;

@@ -110,6 +110,9 @@ pub struct Preset {
     /// Sampler uniform → image file, relative to the preset's folder.
     #[serde(default)]
     pub textures: BTreeMap<String, PathBuf>,
+    /// Jittered samples the window refines a still image to (default 16).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub samples: Option<u32>,
 }
 
 /// Why a preset is unusable.
@@ -229,6 +232,12 @@ impl Preset {
                     "{} is not a field of view; use 1..179 degrees",
                     preset.camera.fov
                 ),
+            ));
+        }
+        if preset.samples.is_some_and(|n| !(1..=4096).contains(&n)) {
+            return Err(invalid(
+                "samples",
+                "must be 1..4096 samples per pixel".into(),
             ));
         }
         Ok(preset)

@@ -30,7 +30,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     );
     assert!(app.cmd("set uNoSuch 1").starts_with("error:"));
     assert!(app.cmd("pause").starts_with("ok"));
-    let mut last = app.screenshot(&tmp.path().join("start.png"));
+    let mut last = app.converged_screenshot(&tmp.path().join("start.png"));
     let colours = [
         "0.5, 0.5, 0.9",
         "0.9, 0.2, 0.2",
@@ -57,7 +57,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
                 && r.contains("save-to-frame"),
             "{name}: {r}"
         );
-        let img = app.screenshot(&tmp.path().join(format!("save{i}.png")));
+        let img = app.converged_screenshot(&tmp.path().join(format!("save{i}.png")));
         assert!(img != last, "{name}: the image did not change");
         last = img;
         let again = app.cmd("wait-reload 0.4");
@@ -85,7 +85,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
             && r.contains("rr"),
         "{r}"
     );
-    let broken = app.screenshot(&tmp.path().join("broken.png"));
+    let broken = app.converged_screenshot(&tmp.path().join("broken.png"));
     assert!(
         broken == last,
         "a failed build must keep the last good image"
@@ -96,7 +96,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         r.starts_with("ok reload ok: ") && r.contains("sdf.glsl"),
         "{r}"
     );
-    let fixed = app.screenshot(&tmp.path().join("fixed.png"));
+    let fixed = app.converged_screenshot(&tmp.path().join("fixed.png"));
     assert!(
         fixed == last,
         "the fixed file renders the same as before the break"
@@ -105,13 +105,13 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     assert!(app
         .cmd("effect soft_shadows off")
         .starts_with("ok reload ok"));
-    let no_shadow = app.screenshot(&tmp.path().join("noshadow.png"));
+    let no_shadow = app.converged_screenshot(&tmp.path().join("noshadow.png"));
     assert!(no_shadow != fixed);
     // Slider values survive a reload while they still fit, and reset when the range shrinks.
     let fitted = std::fs::read_to_string(&scene).expect("scene");
-    let default_look = app.screenshot(&tmp.path().join("k_default.png"));
+    let default_look = app.converged_screenshot(&tmp.path().join("k_default.png"));
     assert_eq!(app.cmd("set uSmoothK 1.5"), "ok");
-    let k15 = app.screenshot(&tmp.path().join("k15.png"));
+    let k15 = app.converged_screenshot(&tmp.path().join("k15.png"));
     assert!(k15 != default_look, "uSmoothK changes the image");
     std::fs::write(
         &scene,
@@ -120,7 +120,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     .expect("save");
     assert!(app.cmd("wait-reload 10").starts_with("ok reload ok"));
     assert!(
-        app.screenshot(&tmp.path().join("k15_again.png")) == k15,
+        app.converged_screenshot(&tmp.path().join("k15_again.png")) == k15,
         "the value survived the reload"
     );
     let narrowed = fitted.replace(
@@ -131,7 +131,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     std::fs::write(&scene, narrowed).expect("save");
     assert!(app.cmd("wait-reload 10").starts_with("ok reload ok"));
     assert!(
-        app.screenshot(&tmp.path().join("k_reset.png")) == default_look,
+        app.converged_screenshot(&tmp.path().join("k_reset.png")) == default_look,
         "1.5 no longer fits @slider(0.001, 1.0): reset to the default"
     );
     // Save the current state as a preset (atomically) and render it headless: same camera.

@@ -8,6 +8,9 @@ uniform float iTimeDelta;
 uniform int iFrame;
 uniform vec4 iMouse;
 uniform vec2 uTileOffset;      // pixel offset of this tile within the full image
+uniform vec2 uJitter;          // subpixel offset of this sample (progressive refinement)
+uniform int uZero;             // always 0: a loop starting at it is not unrolled, so the
+                               // scene SDF inside is compiled once, not once per iteration
 uniform vec3 uCamPos;          // camera position (host re-centres far cameras)
 uniform mat3 uCamRot;          // world_from_view: columns right, up, back
 uniform float uCamTanHalfFov;  // tan(vertical fov / 2)

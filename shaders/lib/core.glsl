@@ -142,7 +142,7 @@ vec3 render(vec3 ro, vec3 rd, ShadeOptions o, out March first, out vec3 firstNor
     vec3 q = vec3(0.0), d = vec3(0.0);
     int k = 0;
     int budget = (bounces + 1) * (internal + 3);
-    for (int seg = min(iFrame, 0); seg < budget; seg++) {
+    for (int seg = uZero; seg < budget; seg++) {
         vec3 sro = ro, srd = rd;
         float sgn = 1.0, tBase = 0.0;
         bool normalOnly = false;

@@ -5,7 +5,7 @@
 float sdMenger(vec3 p, int iterations) {
     float d = sdBox(p, vec3(1.0));
     float s = 1.0;
-    for (int m = min(iFrame, 0); m < iterations; m++) {
+    for (int m = uZero; m < iterations; m++) {
         vec3 a = mod(p * s, 2.0) - 1.0;
         s *= 3.0;
         vec3 r = abs(1.0 - 3.0 * abs(a));

@@ -47,7 +47,7 @@ vec3 normalTaps(vec3 p, float t, bool tetra) {
     float e = normalEps(t);
     vec3 n = vec3(0.0);
     int taps = tetra ? 4 : 6;
-    for (int i = min(iFrame, 0); i < taps; i++) {
+    for (int i = uZero; i < taps; i++) {
         vec3 k = normalTap(i, tetra);
         n += k * map(p + k * e);
     }

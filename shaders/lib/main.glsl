@@ -8,7 +8,7 @@ vec3 heat(float x) {
 }
 
 void main() {
-    vec2 fragCoord = gl_FragCoord.xy + uTileOffset;
+    vec2 fragCoord = gl_FragCoord.xy + uTileOffset + uJitter;
     vec2 res = iResolution.xy;
     vec2 fc = fragCoord;
     vec2 optionsUv = fragCoord / iResolution.xy;

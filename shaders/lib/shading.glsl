@@ -51,7 +51,7 @@ Trace traceShade(vec3 ro, vec3 rd, float sgn, bool normalOnly, float tBase, Shad
     vec3 meanColor = vec3(0.0);
     int count = sceneLightCount();
     // Not unrolled (the start depends on a uniform): one shadow ray for all lights.
-    for (int j = min(iFrame, 0); j < count; j++) {
+    for (int j = uZero; j < count; j++) {
         Light l = sceneLight(j);
         meanColor += l.color / float(count);
         float dist, cone;

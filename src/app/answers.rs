@@ -20,6 +20,7 @@ impl Session {
 
     fn blocked(&self) -> bool {
         self.live.blocks_console()
+            || self.view.wait_converged.is_some()
             || self.screenshots.iter().any(|(_, console)| *console)
             || !self.window_shots.is_empty()
     }
@@ -118,6 +119,28 @@ impl Session {
                 }
                 self.reply(&line);
             }
+            Command::FrameLog => {
+                let log: Vec<String> = self
+                    .frame_ms
+                    .iter()
+                    .map(|(_, ms, c)| format!("{ms:.2}:{}", u8::from(*c)))
+                    .collect();
+                self.reply(&format!("ok {}", log.join(",")));
+            }
+            Command::Budget(ms) => {
+                self.view.scaler = crate::refine::ScaleController::new(ms);
+                self.reply("ok");
+            }
+            Command::WaitConverged(secs) => {
+                let secs = if secs.is_finite() {
+                    secs.clamp(0.0, 86_400.0)
+                } else {
+                    0.0
+                };
+                self.view.wait_converged =
+                    Some(Instant::now() + std::time::Duration::from_secs_f64(secs));
+                self.check_converged(Instant::now());
+            }
             Command::Quit => {
                 self.reply("ok");
                 self.quit = true;
@@ -127,7 +150,7 @@ impl Session {
 
     /// Median and latest frame figures as one `ok` line.
     pub fn fps_line(&self) -> String {
-        let recent: Vec<f64> = self.frame_ms.iter().map(|(_, ms)| *ms).collect();
+        let recent: Vec<f64> = self.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
         let s = crate::stats::Summary::of(&recent);
         let span = match (self.frame_ms.front(), self.frame_ms.back()) {
             (Some(a), Some(b)) if self.frame_ms.len() > 1 => {
@@ -141,7 +164,7 @@ impl Session {
             .unwrap_or_else(|| "n/a".into());
         let (evals, steps) = self.evals_steps.unwrap_or((f64::NAN, f64::NAN));
         format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={}",
+            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} idle={}",
             if span.is_finite() && span > 0.0 { 1.0 / span } else { 0.0 },
             recent.last().copied().unwrap_or(f64::NAN),
             s.median_ms,
@@ -151,7 +174,10 @@ impl Session {
             self.frame,
             self.live.outcomes(),
             self.engine.cached_programs(),
-            self.worker.prefetch_pending()
+            self.worker.prefetch_pending(),
+            self.view.scale,
+            self.view.samples(),
+            self.view.idle()
         )
     }
 }

@@ -34,6 +34,12 @@ pub enum Command {
     Fps,
     /// `diagnostics`: what the diagnostics window shows, on one line.
     Diagnostics,
+    /// `frame-log`: the last 5 s of drawn frames, `ms:c` each (c = 1 while a compile ran).
+    FrameLog,
+    /// `budget MS`: the frame budget while the image changes (0: full resolution).
+    Budget(f64),
+    /// `wait-converged [SECONDS]` (default 30 s): until refinement is done.
+    WaitConverged(f64),
     /// `quit`
     Quit,
 }
@@ -107,8 +113,22 @@ pub fn parse(line: &str) -> Result<Command, String> {
         },
         Some("fps") => arity(0, "fps").map(|_| Command::Fps),
         Some("diagnostics") => arity(0, "diagnostics").map(|_| Command::Diagnostics),
+        Some("frame-log") => arity(0, "frame-log").map(|_| Command::FrameLog),
+        Some("budget") => {
+            arity(1, "budget MS")?;
+            let ms = num(words[1])?;
+            if !(0.0..=10_000.0).contains(&ms) {
+                return Err(format!("{ms} ms: use 0 (always full resolution) up to 10000"));
+            }
+            Ok(Command::Budget(ms))
+        }
+        Some("wait-converged") => match words.len() {
+            1 => Ok(Command::WaitConverged(30.0)),
+            2 => Ok(Command::WaitConverged(num(words[1])?)),
+            _ => Err("usage: wait-converged [SECONDS]".into()),
+        },
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time resize save-preset pause play wait-reload fps diagnostics quit")),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time resize save-preset pause play wait-reload wait-converged budget fps frame-log diagnostics quit")),
     }
 }
 
@@ -172,6 +192,10 @@ mod tests {
             ("wait-reload 3", Command::WaitReload(3.0)),
             ("fps", Command::Fps),
             ("diagnostics", Command::Diagnostics),
+            ("budget 20", Command::Budget(20.0)),
+            ("frame-log", Command::FrameLog),
+            ("wait-converged", Command::WaitConverged(30.0)),
+            ("wait-converged 5", Command::WaitConverged(5.0)),
             ("  quit  ", Command::Quit),
         ];
         for (line, want) in cases {
@@ -191,6 +215,8 @@ mod tests {
             "time soon",
             "pause now",
             "wait-reload a",
+            "budget -1",
+            "budget fast",
             "quit 1",
         ] {
             assert!(parse(line).is_err(), "{line}");

@@ -31,6 +31,11 @@ impl Controls {
         }
     }
 
+    /// A key is held (the camera may be flying): frames must keep coming.
+    pub fn active(&self) -> bool {
+        !self.held.is_empty()
+    }
+
     /// Forget held keys (focus lost).
     pub fn release_all(&mut self) {
         self.held.clear();

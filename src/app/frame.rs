@@ -1,20 +1,19 @@
-//! One window frame: advance time and camera, draw the scene through the engine into the
-//! offscreen target, blit it to the window, draw the overlay, present, then screenshots
-//! (from the target: no overlay) and reload bookkeeping.
+//! One window frame: advance time and camera, plan it (changing: one sample at the scale
+//! that holds the budget; still: the next jittered sample; converged: nothing), run the
+//! pass list through the engine, blit the output to the window, draw the overlay, present,
+//! then screenshots (from the output: no overlay) and reload bookkeeping.
 
 use std::time::Instant;
 
 use glow::HasContext;
 
 use super::gl_window::GlWindow;
+use super::progressive;
 use super::session::Session;
 use crate::capture::{write_png, RenderParams};
 use crate::engine::FrameClock;
-use crate::gpu::{timing, Target};
-
-thread_local! {
-    static TARGET: std::cell::RefCell<Option<Target>> = const { std::cell::RefCell::new(None) };
-}
+use crate::gpu::{passes, timing};
+use crate::refine::FramePlan;
 
 /// Draw and present one frame.
 pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Session) {
@@ -30,75 +29,81 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     let gl = window.gl.clone();
     let (w, h) = (size.width, size.height);
     let mut shot_params = None;
+    let mut drew = false;
     if w > 0 && h > 0 {
-        TARGET.with(|cell| {
-            let mut slot = cell.borrow_mut();
-            if slot.as_ref().is_none_or(|t| t.width != w || t.height != h) {
-                if let Some(old) = slot.take() {
-                    old.delete(&gl);
-                }
-                match Target::new(&gl, w, h) {
-                    Ok(t) => *slot = Some(t),
-                    Err(e) => s.ui.message = e.to_string(),
-                }
-            }
-            let Some(target) = slot.as_ref() else { return };
-            let real_gpu = s.engine.info.timer_queries_real();
-            let query = if real_gpu { timing::begin(&gl) } else { None };
-            let clock = FrameClock {
-                frame: s.frame,
-                delta: dt as f32,
-                mouse: [0.0; 4],
-            };
-            if !s.engine.draw(target, &s.config, clock, [w, h], [0, 0]) {
-                // Nothing built yet (the first build runs on the worker): a dark screen.
-                // SAFETY: our target's FBO on the current context.
-                unsafe {
-                    gl.bind_framebuffer(glow::FRAMEBUFFER, Some(target.framebuffer()));
-                    gl.clear_color(0.06, 0.06, 0.08, 1.0);
-                    gl.clear(glow::COLOR_BUFFER_BIT);
-                    gl.bind_framebuffer(glow::FRAMEBUFFER, None);
-                }
-            }
-            if let Some(q) = query {
-                s.gpu_ms = Some(timing::end(&gl, q));
-            }
-            // SAFETY: our target's FBO and the default framebuffer of the current context.
+        let plan = plan_frame(s, [w, h], start);
+        let scale = match plan {
+            FramePlan::Changing => s.view.scaler.scale(),
+            _ => 1.0,
+        };
+        if let Err(e) = s
+            .view
+            .targets
+            .ensure(&gl, &progressive::specs(scale), [w, h])
+        {
+            s.ui.message = e.to_string();
+            return;
+        }
+        let real_gpu = s.engine.info.timer_queries_real();
+        let query = if real_gpu { timing::begin(&gl) } else { None };
+        let clock = FrameClock {
+            frame: s.frame,
+            delta: dt as f32,
+            ..FrameClock::default()
+        };
+        let (passes, stats_from) = progressive::passes(plan, scale);
+        let scene_start = Instant::now();
+        drew = !passes.is_empty()
+            && passes::run(&mut s.engine, &s.view.targets, &passes, &s.config, clock);
+        if drew {
+            // Wait for the scene pass so its own cost is known (the scale controller needs
+            // it apart from the overlay and present).
+            s.engine.finish();
+        }
+        s.view.scene_ms = scene_start.elapsed().as_secs_f64() * 1e3;
+        let Some(output) = s.view.targets.get("output") else {
+            return;
+        };
+        if !drew && s.engine.loaded().is_none() {
+            // Nothing built yet (the first build runs on the worker): a dark screen.
+            // SAFETY: our target's FBO on the current context.
             unsafe {
-                gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(target.framebuffer()));
-                gl.read_buffer(glow::COLOR_ATTACHMENT0);
-                gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, None);
-                gl.blit_framebuffer(
-                    0,
-                    0,
-                    w as i32,
-                    h as i32,
-                    0,
-                    0,
-                    w as i32,
-                    h as i32,
-                    glow::COLOR_BUFFER_BIT,
-                    glow::NEAREST,
-                );
+                gl.bind_framebuffer(glow::FRAMEBUFFER, Some(output.framebuffer()));
+                gl.clear_color(0.06, 0.06, 0.08, 1.0);
+                gl.clear(glow::COLOR_BUFFER_BIT);
                 gl.bind_framebuffer(glow::FRAMEBUFFER, None);
-                gl.viewport(0, 0, w as i32, h as i32);
             }
-            // The same per-pixel cost figures as bench/cost, sampled twice a second or so.
-            if s.frame % 30 == 0 {
-                let rb = target.read(&gl);
+        }
+        if let Some(q) = query {
+            s.gpu_ms = Some(timing::end(&gl, q));
+        }
+        output.blit_to_framebuffer(&gl, None, w, h, false);
+        // SAFETY: back to the window's framebuffer for egui.
+        unsafe { gl.viewport(0, 0, w as i32, h as i32) };
+        // The same per-pixel cost figures as bench/cost, sampled twice a second or so.
+        if drew && s.frame % 30 == 0 {
+            if let Some(t) = stats_from.and_then(|n| s.view.targets.get(n)) {
+                let rb = t.read(&gl);
                 s.evals_steps = Some((rb.stat_mean(0), rb.stat_mean(1)));
             }
-            if !s.screenshots.is_empty() {
-                let rb = target.read(&gl);
-                let params = RenderParams::from_config(
-                    &s.config,
-                    &s.engine.values(&s.config),
-                    (w, h),
-                    s.engine.info.to_string(),
-                );
-                shot_params = Some((rb, params));
+        }
+        if !s.screenshots.is_empty() {
+            let rb = output.read(&gl);
+            let mut params = RenderParams::from_config(
+                &s.config,
+                &s.engine.values(&s.config),
+                (w, h),
+                s.engine.info.to_string(),
+            );
+            params.samples = s.view.samples();
+            shot_params = Some((rb, params));
+        }
+        if let FramePlan::Refine { .. } = plan {
+            if drew {
+                s.view.refinement.drew_sample(Instant::now());
             }
-        });
+        }
+        s.view.scale = scale;
         egui.run(&window.window, |ui| super::ui::overlay(ui, s));
         egui.paint(&window.window);
         for path in std::mem::take(&mut s.window_shots) {
@@ -133,17 +138,22 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     }
     let presented = Instant::now();
     let ms = (presented - start).as_secs_f64() * 1e3;
-    s.frame += 1;
-    s.frame_ms.push_back((presented, ms));
+    if drew {
+        s.frame += 1;
+        s.frame_ms.push_back((presented, ms, s.live.building()));
+        if s.view.plan == FramePlan::Changing {
+            s.view.scaler.frame(s.view.scale, s.view.scene_ms, ms);
+        }
+        if s.live.building() {
+            s.max_compile_frame_ms = s.max_compile_frame_ms.max(ms);
+        }
+    }
     while s
         .frame_ms
         .front()
-        .is_some_and(|(t, _)| (presented - *t).as_secs_f64() > 5.0)
+        .is_some_and(|(t, _, _)| (presented - *t).as_secs_f64() > 5.0)
     {
         s.frame_ms.pop_front();
-    }
-    if s.live.building() {
-        s.max_compile_frame_ms = s.max_compile_frame_ms.max(ms);
     }
     if let Some((rb, params)) = shot_params {
         for (path, console) in std::mem::take(&mut s.screenshots) {
@@ -161,4 +171,27 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
         }
     }
     s.after_present(presented, ms);
+    s.check_converged(presented);
+}
+
+/// What this frame draws: changing (scaled), the next refinement sample, or nothing.
+fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
+    let Some(program) = s.engine.loaded().map(|l| l.key) else {
+        s.view.plan = FramePlan::Changing;
+        return s.view.plan;
+    };
+    let animated = ["iTime", "iTimeDelta", "iFrame"]
+        .iter()
+        .any(|u| s.engine.uniform_active(u));
+    let time = (animated && !s.paused).then_some((s.time, s.frame));
+    s.view.blocked = (animated && !s.paused)
+        .then_some("time is playing and the scene reads it: pause (P) to refine");
+    let key = progressive::frame_key(&s.config, Some(program), size, time);
+    let mut plan = s.view.refinement.plan(key, now);
+    // Debug views stay one sample at pixel centres: they show counts, not colours to blend.
+    if s.config.view != "color" && matches!(plan, FramePlan::Refine { index } if index > 0) {
+        plan = FramePlan::Done;
+    }
+    s.view.plan = plan;
+    plan
 }

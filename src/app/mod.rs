@@ -7,6 +7,7 @@ pub mod console;
 mod controls;
 mod frame;
 mod gl_window;
+mod progressive;
 mod session;
 mod ui;
 mod worker;
@@ -15,13 +16,15 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use winit::application::ApplicationHandler;
+use winit::event::StartCause;
 use winit::event::{ElementState, MouseButton, WindowEvent};
-use winit::event_loop::{ActiveEventLoop, EventLoop, EventLoopProxy};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy};
 use winit::keyboard::{KeyCode, PhysicalKey};
 use winit::window::WindowId;
 
 use crate::engine::Engine;
 use crate::scene::{Project, SceneConfig};
+pub use progressive::{DEFAULT_BUDGET_MS, DEFAULT_SAMPLES};
 use session::Session;
 pub use worker::COMPILER_STACK;
 
@@ -33,6 +36,10 @@ pub struct RunOptions {
     pub config: SceneConfig,
     /// Logical window size.
     pub size: (u32, u32),
+    /// Frame budget while the image changes (0: always full resolution).
+    pub budget_ms: f64,
+    /// Samples a still image refines to.
+    pub samples: u32,
 }
 
 /// Events other threads send to the event loop.
@@ -97,6 +104,7 @@ impl App {
             let _ = proxy.send_event(UserEvent::Built(Box::new(reply)));
         });
         let mut session = Session::new(opts.project, opts.config, engine, worker);
+        session.view = progressive::Progressive::new(opts.budget_ms, opts.samples);
         let proxy = self.proxy.clone();
         session.start_watching(move |paths, when| {
             let _ = proxy.send_event(UserEvent::Files(paths, when));
@@ -120,6 +128,12 @@ impl App {
 }
 
 impl ApplicationHandler<UserEvent> for App {
+    fn new_events(&mut self, _event_loop: &ActiveEventLoop, cause: StartCause) {
+        if let (StartCause::ResumeTimeReached { .. }, Some(gfx)) = (cause, self.gfx.as_ref()) {
+            gfx.window.window.request_redraw();
+        }
+    }
+
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if let Err(e) = self.start(event_loop) {
             self.error = Some(format!(
@@ -143,8 +157,16 @@ impl ApplicationHandler<UserEvent> for App {
                 frame::redraw(&mut gfx.window, &mut gfx.egui, s);
                 if s.quit {
                     event_loop.exit();
-                } else {
+                } else if !s.view.idle() || s.wants_frame() {
+                    event_loop.set_control_flow(ControlFlow::Poll);
                     gfx.window.window.request_redraw();
+                } else {
+                    // Idle: converged and nothing pending; the next event asks for a frame,
+                    // or a console deadline (to answer its timeout).
+                    event_loop.set_control_flow(match s.next_deadline() {
+                        Some(t) => ControlFlow::WaitUntil(t),
+                        None => ControlFlow::Wait,
+                    });
                 }
                 return;
             }
@@ -190,6 +212,7 @@ impl ApplicationHandler<UserEvent> for App {
         if s.quit {
             event_loop.exit();
         }
+        gfx.window.window.request_redraw();
     }
 
     fn user_event(&mut self, event_loop: &ActiveEventLoop, event: UserEvent) {
@@ -209,6 +232,7 @@ impl ApplicationHandler<UserEvent> for App {
         if s.quit {
             event_loop.exit();
         }
+        gfx.window.window.request_redraw();
     }
 
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {

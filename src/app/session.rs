@@ -61,8 +61,8 @@ pub struct Session {
     pub paused: bool,
     pub frame: i32,
     pub last_frame: Instant,
-    /// (when, CPU ms) of recent frames.
-    pub frame_ms: VecDeque<(Instant, f64)>,
+    /// (when, CPU ms, drawn while a compile ran) of recent frames.
+    pub frame_ms: VecDeque<(Instant, f64, bool)>,
     pub gpu_ms: Option<f64>,
     /// Mean SDF evaluations and marching steps per pixel, sampled every 30 frames.
     pub evals_steps: Option<(f64, f64)>,
@@ -73,6 +73,8 @@ pub struct Session {
     pub quit: bool,
     /// A `resize` the window should apply.
     pub resize: Option<(u32, u32)>,
+    /// Render passes over time: scale while changing, refinement, idling.
+    pub view: super::progressive::Progressive,
     pub(super) preset_camera: Camera,
 }
 
@@ -110,6 +112,10 @@ impl Session {
             ui: UiState::default(),
             quit: false,
             resize: None,
+            view: super::progressive::Progressive::new(
+                super::progressive::DEFAULT_BUDGET_MS,
+                super::progressive::DEFAULT_SAMPLES,
+            ),
             preset_camera,
         };
         s.remove_stale_temps();
@@ -438,6 +444,52 @@ impl Session {
         if console {
             self.reply(&msg);
         }
+    }
+
+    /// Something needs a frame even though the image is converged: a screenshot, a reload
+    /// waiting to be presented, a held key or mouse look.
+    pub fn wants_frame(&self) -> bool {
+        !self.screenshots.is_empty()
+            || !self.window_shots.is_empty()
+            || self.live.presenting()
+            || self.controls.active()
+    }
+
+    /// The earliest console deadline (`wait-reload`, `wait-converged`): an idle window
+    /// wakes up then to answer `error: timeout`.
+    pub fn next_deadline(&self) -> Option<Instant> {
+        match (self.live.waiting_until(), self.view.wait_converged) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
+    /// Answer a pending `wait-converged` once refinement is done (or its time is up).
+    pub fn check_converged(&mut self, now: Instant) {
+        let Some(deadline) = self.view.wait_converged else {
+            return;
+        };
+        if let Some(took) = self
+            .view
+            .refinement
+            .converged()
+            .filter(|_| self.view.idle())
+        {
+            self.view.wait_converged = None;
+            let line = format!(
+                "ok samples={} ms={:.0}",
+                self.view.refinement.samples(),
+                took.as_secs_f64() * 1e3
+            );
+            self.reply(&line);
+        } else if now >= deadline {
+            self.view.wait_converged = None;
+            let why = self.view.blocked.unwrap_or("still refining");
+            self.reply(&format!("error: timeout ({why})"));
+        } else {
+            return;
+        }
+        self.pump();
     }
 
     /// Back to the preset's camera.

@@ -252,13 +252,13 @@ fn widget(
     }
 }
 
-fn timing_window(ctx: &egui::Context, s: &Session) {
+fn timing_window(ctx: &egui::Context, s: &mut Session) {
     egui::Window::new("Timing")
         .anchor(egui::Align2::RIGHT_TOP, [-8.0, 8.0])
         .resizable(false)
         .collapsible(true)
         .show(ctx, |ui| {
-            let recent: Vec<f64> = s.frame_ms.iter().map(|(_, ms)| *ms).collect();
+            let recent: Vec<f64> = s.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
             let sum = crate::stats::Summary::of(&recent);
             ui.label(format!(
                 "FPS {:.1}   CPU frame {:.1} ms (median {:.1})",
@@ -284,6 +284,31 @@ fn timing_window(ctx: &egui::Context, s: &Session) {
                 ui.label(format!(
                     "{evals:.1} SDF evaluations, {steps:.1} steps per pixel"
                 ));
+            }
+            let state = match s.view.plan {
+                crate::refine::FramePlan::Changing => format!(
+                    "changing: scale {:.0} % per axis",
+                    s.view.scale * 100.0
+                ),
+                crate::refine::FramePlan::Refine { .. } => format!(
+                    "refining: {} / {} samples",
+                    s.view.refinement.samples(),
+                    s.view.refinement.max_samples
+                ),
+                crate::refine::FramePlan::Done => format!(
+                    "converged: {} samples, idle",
+                    s.view.refinement.samples().max(1)
+                ),
+            };
+            ui.label(state);
+            if let Some(why) = s.view.blocked {
+                ui.label(format!("no refinement: {why}"));
+            }
+            let mut budget = s.view.scaler.budget_ms;
+            let slider = egui::Slider::new(&mut budget, 0.0..=200.0)
+                .text("frame budget ms (0: full resolution)");
+            if ui.add(slider).changed() {
+                s.view.scaler = crate::refine::ScaleController::new(budget);
             }
             let (rect, _) = ui.allocate_exact_size(egui::vec2(260.0, 60.0), egui::Sense::hover());
             let painter = ui.painter_at(rect);

@@ -3,7 +3,7 @@
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use marchlab::measure::measure;
+use marchlab::measure::measure_samples;
 use marchlab::report::{gl_header, num, Format, Table};
 use marchlab::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
@@ -45,9 +45,16 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
             .map_err(|e| anyhow::anyhow!("{e}"))?;
         for &(w, h) in &args.sizes {
             bar.set_message(format!("{name} {w}x{h}"));
-            let m = measure(&mut engine, &config, w, h, WARMUP, args.frames, || {
-                bar.inc(1)
-            })
+            let m = measure_samples(
+                &mut engine,
+                &config,
+                w,
+                h,
+                WARMUP,
+                args.frames,
+                args.samples,
+                || bar.inc(1),
+            )
             .map_err(|e| anyhow::anyhow!("{e}"))?;
             let s = m.summary;
             let mut row = Map::new();
@@ -55,6 +62,7 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
             row.insert("width".into(), w.into());
             row.insert("height".into(), h.into());
             row.insert("frames".into(), args.frames.into());
+            row.insert("samples".into(), args.samples.into());
             row.insert("min_ms".into(), num(s.min_ms, 2));
             row.insert("median_ms".into(), num(s.median_ms, 2));
             row.insert("mean_ms".into(), num(s.mean_ms, 2));

@@ -24,7 +24,7 @@ pub fn run(project: &Project, args: &BenchReloadArgs) -> Result<ExitCode> {
         .context("a preset")?;
     let library = project.shader_roots.last().context("a shader root")?;
     let tmp = std::env::temp_dir().join(format!("marchlab-bench-reload-{}", std::process::id()));
-    copy_dir(library, &tmp)?;
+    super::copy_dir(library, &tmp)?;
     let scene = tmp.join(&scene_rel);
     let original = std::fs::read_to_string(&scene)
         .with_context(|| format!("{}: cannot read", scene.display()))?;
@@ -122,17 +122,4 @@ pub fn run(project: &Project, args: &BenchReloadArgs) -> Result<ExitCode> {
     println!("| frame ms (all frames, last 5 s) | {median_frame:.1} | - |");
     println!("| longest frame during a compile ms (goal <= 2x median) | - | {max_compile_frame:.1} ({:.2}x median) |", max_compile_frame / median_frame);
     Ok(ExitCode::SUCCESS)
-}
-
-fn copy_dir(from: &std::path::Path, to: &std::path::Path) -> Result<()> {
-    std::fs::create_dir_all(to)?;
-    for e in std::fs::read_dir(from)?.flatten() {
-        let (p, dest) = (e.path(), to.join(e.file_name()));
-        if p.is_dir() {
-            copy_dir(&p, &dest)?;
-        } else {
-            std::fs::copy(&p, &dest)?;
-        }
-    }
-    Ok(())
 }

@@ -2,6 +2,7 @@
 
 mod bench;
 mod bench_compile;
+mod bench_interactive;
 mod bench_reload;
 mod check;
 mod cost;
@@ -34,6 +35,8 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     time: None,
                 },
                 size: (960, 640),
+                budget_ms: marchlab::app::DEFAULT_BUDGET_MS,
+                samples: None,
             },
         ),
         Some(Command::Run(args)) => run_window(&project, &args),
@@ -58,6 +61,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Bench(args)) => bench::run(&project, &args),
         Some(Command::BenchReload(args)) => bench_reload::run(&project, &args),
         Some(Command::BenchCompile(args)) => bench_compile::run(&project, &args),
+        Some(Command::BenchInteractive(args)) => bench_interactive::run(&project, &args),
         Some(Command::SoakReload(args)) => soak_reload::run(&args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),
         Some(Command::Cost(args)) => cost::run(&project, &args),
@@ -221,10 +225,30 @@ fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode>
                 .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
         }
     }
+    let preset_samples = config.preset().and_then(|(_, p)| p.samples);
     marchlab::app::run(marchlab::app::RunOptions {
         project: project.clone(),
         config,
         size: args.size,
+        budget_ms: args.budget_ms,
+        samples: args
+            .samples
+            .or(preset_samples)
+            .unwrap_or(marchlab::app::DEFAULT_SAMPLES),
     })?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// Copy a folder tree (a private copy of the shaders a benchmark may edit).
+pub(crate) fn copy_dir(from: &std::path::Path, to: &std::path::Path) -> Result<()> {
+    std::fs::create_dir_all(to)?;
+    for e in std::fs::read_dir(from)?.flatten() {
+        let (p, dest) = (e.path(), to.join(e.file_name()));
+        if p.is_dir() {
+            copy_dir(&p, &dest)?;
+        } else {
+            std::fs::copy(&p, &dest)?;
+        }
+    }
+    Ok(())
 }

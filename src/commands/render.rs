@@ -12,17 +12,22 @@ use marchlab::scene::{Project, SceneConfig};
 use crate::cli::RenderArgs;
 
 pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
-    let (mut config, stored_size) = match &args.from_png {
+    let (mut config, stored_size, stored_samples) = match &args.from_png {
         Some(png) => {
             let params = RenderParams::from_png(png)?;
-            (params.to_config()?, Some(params.size))
+            (params.to_config()?, Some(params.size), Some(params.samples))
         }
-        None => (super::scene_config(project, &args.scene)?, None),
+        None => (super::scene_config(project, &args.scene)?, None, None),
     };
     apply_overrides(&mut config, args)?;
     let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
     let (w, h) = args.size.or(stored_size).unwrap_or((600, 400));
     let tiles = args.tiles.unwrap_or((1, 1));
+    let mut samples = args.samples.or(stored_samples).unwrap_or(1);
+    if samples > 1 && config.view != "color" {
+        eprintln!("note: --samples {samples} ignored for the {} view: debug views show one sample at pixel centres", config.view);
+        samples = 1;
+    }
     let frames = args.frames.unwrap_or(1);
     if frames > 1 && !args.out.to_string_lossy().contains('%') {
         bail!("--frames {frames}: --out must be a pattern such as out/frame_%04d.png");
@@ -31,14 +36,15 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     for i in 0..frames {
         config.time = start_time + f64::from(i) / args.fps;
         let image = engine
-            .render(&config, w, h, tiles)
+            .render_samples(&config, w, h, tiles, samples)
             .map_err(|e| anyhow::anyhow!("{e}"))?;
-        let params = RenderParams::from_config(
+        let mut params = RenderParams::from_config(
             &config,
             &engine.values(&config),
             (w, h),
             engine.info.to_string(),
         );
+        params.samples = samples;
         let out = if args.frames.is_some() {
             frame_path(&args.out, i)
         } else {

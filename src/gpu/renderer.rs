@@ -14,6 +14,11 @@ pub struct FrameInputs<'a> {
     pub resolution: [u32; 2],
     /// Pixel offset of the target within the full image (tiles).
     pub tile_offset: [u32; 2],
+    /// Subpixel offset of this sample, pixels (`uJitter`).
+    pub jitter: [f32; 2],
+    /// Blend into the target's running mean with this weight of the new sample (1/(n+1)
+    /// for sample n), instead of overwriting it.
+    pub accumulate: Option<f32>,
     /// Seconds since start.
     pub time: f32,
     /// Seconds since the last frame.
@@ -57,6 +62,13 @@ impl Renderer {
             // Reset state another pass (egui) may have left on.
             gl.disable(glow::SCISSOR_TEST);
             gl.disable(glow::BLEND);
+            if let Some(w) = f.accumulate {
+                // mean' = w * sample + (1 - w) * mean, colour only; stats are overwritten.
+                gl.enable_draw_buffer(glow::BLEND, 0);
+                gl.blend_color(0.0, 0.0, 0.0, w);
+                gl.blend_func(glow::CONSTANT_ALPHA, glow::ONE_MINUS_CONSTANT_ALPHA);
+                gl.blend_equation(glow::FUNC_ADD);
+            }
             gl.disable(glow::DEPTH_TEST);
             gl.disable(glow::CULL_FACE);
             gl.disable(glow::FRAMEBUFFER_SRGB);
@@ -80,6 +92,7 @@ impl Renderer {
             set_f(program, "iTimeDelta", &[f.time_delta]);
             set_f(program, "iMouse", &f.mouse);
             set_f(program, "uTileOffset", &f.tile_offset.map(|v| v as f32));
+            set_f(program, "uJitter", &f.jitter);
             if let Some(loc) = program.location(gl, "iFrame") {
                 gl.uniform_1_i32(Some(&loc), f.frame);
             }
@@ -116,11 +129,16 @@ impl Renderer {
                     gl.uniform_1_i32(Some(&loc), unit as i32);
                 }
             }
-            gl.clear_buffer_f32_slice(glow::COLOR, 0, &[0.0, 0.0, 0.0, 1.0]);
-            gl.clear_buffer_f32_slice(glow::COLOR, 1, &[0.0; 4]);
+            if f.accumulate.is_none() {
+                gl.clear_buffer_f32_slice(glow::COLOR, 0, &[0.0, 0.0, 0.0, 1.0]);
+            }
+            if target.has_stats() {
+                gl.clear_buffer_f32_slice(glow::COLOR, 1, &[0.0; 4]);
+            }
             gl.bind_vertex_array(Some(self.vao));
             gl.draw_arrays(glow::TRIANGLES, 0, 3);
             gl.bind_vertex_array(None);
+            gl.disable(glow::BLEND);
             gl.active_texture(glow::TEXTURE0);
         }
     }

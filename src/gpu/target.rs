@@ -1,6 +1,7 @@
-//! Offscreen render target: colour (RGBA8) at location 0 and per-pixel statistics
-//! (RGBA32F: SDF evaluations, steps, distance travelled, NaN/Inf flag) at location 1.
-//! Readback flips rows so row 0 is the top of the image.
+//! Offscreen render target: colour (RGBA8, or float for accumulation) at location 0 and,
+//! unless made colour-only, per-pixel statistics (RGBA32F: SDF evaluations, steps,
+//! distance travelled, NaN/Inf flag) at location 1. Readback flips rows so row 0 is the
+//! top of the image; float colour reads back converted to 8 bits by the driver.
 
 use glow::HasContext;
 
@@ -22,11 +23,34 @@ pub enum TargetError {
     Gl(String, String),
 }
 
-/// A framebuffer with colour and stats attachments.
+/// Storage of a target's colour.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ColorFormat {
+    /// 8 bits per channel: what is shown and saved.
+    Rgba8,
+    /// Half floats.
+    Rgba16F,
+    /// Floats: accumulation of samples.
+    Rgba32F,
+}
+
+impl ColorFormat {
+    fn gl(self) -> u32 {
+        match self {
+            Self::Rgba8 => glow::RGBA8,
+            Self::Rgba16F => glow::RGBA16F,
+            Self::Rgba32F => glow::RGBA32F,
+        }
+    }
+}
+
+/// A framebuffer with colour and (optionally) stats attachments.
 pub struct Target {
     fbo: glow::Framebuffer,
     color: glow::Renderbuffer,
-    stats: glow::Renderbuffer,
+    stats: Option<glow::Renderbuffer>,
+    /// Colour storage.
+    pub format: ColorFormat,
     /// Width in pixels.
     pub width: u32,
     /// Height in pixels.
@@ -58,8 +82,19 @@ pub fn max_size(gl: &glow::Context) -> u32 {
 }
 
 impl Target {
-    /// Create a `width`x`height` target.
+    /// Create a `width`x`height` target: RGBA8 colour and stats.
     pub fn new(gl: &glow::Context, width: u32, height: u32) -> Result<Self, TargetError> {
+        Self::with(gl, width, height, ColorFormat::Rgba8, true)
+    }
+
+    /// Create a target with colour in `format`, with or without the stats attachment.
+    pub fn with(
+        gl: &glow::Context,
+        width: u32,
+        height: u32,
+        format: ColorFormat,
+        with_stats: bool,
+    ) -> Result<Self, TargetError> {
         let max = max_size(gl);
         if width > max || height > max {
             return Err(TargetError::TooLarge { width, height, max });
@@ -86,9 +121,15 @@ impl Target {
                 );
                 Ok(r)
             };
-            let color = rb(glow::RGBA8, glow::COLOR_ATTACHMENT0)?;
-            let stats = rb(glow::RGBA32F, glow::COLOR_ATTACHMENT1)?;
-            gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::COLOR_ATTACHMENT1]);
+            let color = rb(format.gl(), glow::COLOR_ATTACHMENT0)?;
+            let stats = if with_stats {
+                let s = rb(glow::RGBA32F, glow::COLOR_ATTACHMENT1)?;
+                gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::COLOR_ATTACHMENT1]);
+                Some(s)
+            } else {
+                gl.draw_buffers(&[glow::COLOR_ATTACHMENT0]);
+                None
+            };
             let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
             if status != glow::FRAMEBUFFER_COMPLETE {
@@ -101,6 +142,7 @@ impl Target {
                 fbo,
                 color,
                 stats,
+                format,
                 width,
                 height,
             })
@@ -119,6 +161,46 @@ impl Target {
     /// The framebuffer, for blits.
     pub fn framebuffer(&self) -> glow::Framebuffer {
         self.fbo
+    }
+
+    /// Whether the stats attachment exists.
+    pub fn has_stats(&self) -> bool {
+        self.stats.is_some()
+    }
+
+    /// Copy this target's colour over all of `to`'s (scaling, bilinear when `linear`).
+    pub fn blit_to(&self, gl: &glow::Context, to: &Target, linear: bool) {
+        self.blit_to_framebuffer(gl, Some(to.fbo), to.width, to.height, linear);
+    }
+
+    /// Copy colour onto a framebuffer (`None`: the window's) of the given size.
+    pub fn blit_to_framebuffer(
+        &self,
+        gl: &glow::Context,
+        to: Option<glow::Framebuffer>,
+        width: u32,
+        height: u32,
+        linear: bool,
+    ) {
+        // SAFETY: both framebuffers belong to the current context.
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbo));
+            gl.read_buffer(glow::COLOR_ATTACHMENT0);
+            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, to);
+            gl.blit_framebuffer(
+                0,
+                0,
+                self.width as i32,
+                self.height as i32,
+                0,
+                0,
+                width as i32,
+                height as i32,
+                glow::COLOR_BUFFER_BIT,
+                if linear { glow::LINEAR } else { glow::NEAREST },
+            );
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+        }
     }
 
     /// Read colour and stats back (waits for the GPU).
@@ -140,16 +222,18 @@ impl Target {
                 glow::UNSIGNED_BYTE,
                 glow::PixelPackData::Slice(Some(&mut color)),
             );
-            gl.read_buffer(glow::COLOR_ATTACHMENT1);
-            gl.read_pixels(
-                0,
-                0,
-                w as i32,
-                h as i32,
-                glow::RGBA,
-                glow::FLOAT,
-                glow::PixelPackData::Slice(Some(&mut stats_bytes)),
-            );
+            if self.stats.is_some() {
+                gl.read_buffer(glow::COLOR_ATTACHMENT1);
+                gl.read_pixels(
+                    0,
+                    0,
+                    w as i32,
+                    h as i32,
+                    glow::RGBA,
+                    glow::FLOAT,
+                    glow::PixelPackData::Slice(Some(&mut stats_bytes)),
+                );
+            }
             gl.read_buffer(glow::COLOR_ATTACHMENT0);
             gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
         }
@@ -171,7 +255,9 @@ impl Target {
         unsafe {
             gl.delete_framebuffer(self.fbo);
             gl.delete_renderbuffer(self.color);
-            gl.delete_renderbuffer(self.stats);
+            if let Some(s) = self.stats {
+                gl.delete_renderbuffer(s);
+            }
         }
     }
 }

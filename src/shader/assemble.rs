@@ -113,11 +113,12 @@ uniform float iTimeDelta;
 uniform int iFrame;
 uniform vec4 iMouse;
 uniform vec2 uTileOffset;
+uniform vec2 uJitter;
 out vec4 marchlab_FragColor;";
 
 const SHADERTOY_MAIN: &str = "void main() {
     vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
-    mainImage(color, gl_FragCoord.xy + uTileOffset);
+    mainImage(color, gl_FragCoord.xy + uTileOffset + uJitter);
     marchlab_FragColor = vec4(color.rgb, 1.0);
 }";
 

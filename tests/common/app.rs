@@ -85,6 +85,14 @@ impl App {
         answer
     }
 
+    /// A screenshot once progressive refinement is done (images compared across states
+    /// must have the same number of samples).
+    pub fn converged_screenshot(&mut self, path: &Path) -> Vec<u8> {
+        let a = self.cmd("wait-converged 60");
+        assert!(a.starts_with("ok samples="), "{a}");
+        self.screenshot(path)
+    }
+
     pub fn screenshot(&mut self, path: &Path) -> Vec<u8> {
         let a = self.cmd(&format!("screenshot {}", path.display()));
         assert!(a.starts_with("ok"), "{a}");

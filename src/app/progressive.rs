@@ -1,0 +1,197 @@
+//! The window's render passes over time: while the image changes, one sample at the scale
+//! that holds the frame budget, upscaled; when it stops, jittered full-resolution samples
+//! accumulated up to N; then nothing (the event loop idles until something changes).
+
+use std::hash::{Hash, Hasher};
+use std::time::Instant;
+
+use crate::gpu::passes::{sample_pass, Pass, PassKind, TargetSpec, Targets};
+use crate::gpu::target::ColorFormat;
+use crate::refine::{FramePlan, Refinement, ScaleController};
+use crate::scene::SceneConfig;
+
+/// Default frame budget while the image changes.
+pub const DEFAULT_BUDGET_MS: f64 = 33.0;
+/// Default samples a still image refines to.
+pub const DEFAULT_SAMPLES: u32 = 16;
+
+/// Render-pass state of one window.
+pub struct Progressive {
+    /// Targets of the pass lists below.
+    pub targets: Targets,
+    /// Restart / continue / done.
+    pub refinement: Refinement,
+    /// Scale while changing.
+    pub scaler: ScaleController,
+    /// The last frame's plan.
+    pub plan: FramePlan,
+    /// Scale of the last frame drawn (1 when refining).
+    pub scale: f64,
+    /// The last frame's scene passes, ms (waited for).
+    pub scene_ms: f64,
+    /// Why a still image does not refine (time plays and the program reads it).
+    pub blocked: Option<&'static str>,
+    /// A `wait-converged` deadline.
+    pub wait_converged: Option<Instant>,
+}
+
+impl Progressive {
+    /// With a frame budget (0: always full resolution) and samples to refine to.
+    pub fn new(budget_ms: f64, samples: u32) -> Self {
+        Self {
+            targets: Targets::default(),
+            refinement: Refinement::new(samples),
+            scaler: ScaleController::new(budget_ms),
+            plan: FramePlan::Changing,
+            scale: 1.0,
+            scene_ms: 0.0,
+            blocked: None,
+            wait_converged: None,
+        }
+    }
+
+    /// Nothing left to draw: the window may stop requesting frames.
+    pub fn idle(&self) -> bool {
+        self.plan == FramePlan::Done
+    }
+
+    /// Samples in the image on screen.
+    pub fn samples(&self) -> u32 {
+        match self.plan {
+            FramePlan::Changing => 1,
+            _ => self.refinement.samples().max(1),
+        }
+    }
+}
+
+/// The targets the window's passes use at `scale`.
+pub fn specs(scale: f64) -> [TargetSpec; 3] {
+    [
+        TargetSpec {
+            name: "scene",
+            scale,
+            format: ColorFormat::Rgba8,
+            stats: true,
+            history: false,
+        },
+        TargetSpec {
+            name: "accum",
+            scale: 1.0,
+            format: ColorFormat::Rgba32F,
+            stats: true,
+            history: false,
+        },
+        TargetSpec {
+            name: "output",
+            scale: 1.0,
+            format: ColorFormat::Rgba8,
+            stats: false,
+            history: false,
+        },
+    ]
+}
+
+/// The pass list of a plan: what ends up in `output` and which target holds the stats.
+pub fn passes(plan: FramePlan, scale: f64) -> (Vec<Pass>, Option<&'static str>) {
+    match plan {
+        FramePlan::Changing => (
+            vec![
+                Pass {
+                    target: "scene",
+                    kind: PassKind::Scene {
+                        jitter: [0.0, 0.0],
+                        accumulate: None,
+                    },
+                },
+                Pass {
+                    target: "output",
+                    kind: PassKind::Copy {
+                        from: "scene",
+                        linear: scale < 1.0,
+                    },
+                },
+            ],
+            Some("scene"),
+        ),
+        FramePlan::Refine { index } => (
+            vec![
+                sample_pass("accum", index),
+                Pass {
+                    target: "output",
+                    kind: PassKind::Copy {
+                        from: "accum",
+                        linear: false,
+                    },
+                },
+            ],
+            Some("accum"),
+        ),
+        FramePlan::Done => (Vec::new(), None),
+    }
+}
+
+/// Everything that changes the image: when it changes, refinement restarts. `time` counts
+/// only when the program reads iTime (or iTimeDelta / iFrame).
+pub fn frame_key(
+    config: &SceneConfig,
+    program_key: Option<u64>,
+    size: [u32; 2],
+    time: Option<(f64, i32)>,
+) -> u64 {
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    let cam = config.camera;
+    for v in [
+        cam.position.x,
+        cam.position.y,
+        cam.position.z,
+        cam.yaw,
+        cam.pitch,
+        cam.fov,
+    ] {
+        v.to_bits().hash(&mut h);
+    }
+    for (name, value) in &config.values {
+        name.hash(&mut h);
+        value.to_string().hash(&mut h);
+    }
+    config.effects.hash(&mut h);
+    config.marcher.hash(&mut h);
+    config.defines.hash(&mut h);
+    config.view.hash(&mut h);
+    program_key.hash(&mut h);
+    size.hash(&mut h);
+    if let Some((t, frame)) = time {
+        t.to_bits().hash(&mut h);
+        frame.hash(&mut h);
+    }
+    h.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_key_changes_with_what_changes_the_image_only() {
+        let c = SceneConfig::from_shader(std::path::Path::new("x.glsl"));
+        let base = frame_key(&c, Some(1), [64, 48], None);
+        assert_eq!(base, frame_key(&c, Some(1), [64, 48], None));
+        let mut moved = c.clone();
+        moved.camera.yaw += 1.0;
+        for other in [
+            frame_key(&moved, Some(1), [64, 48], None),
+            frame_key(&c, Some(2), [64, 48], None),
+            frame_key(&c, Some(1), [65, 48], None),
+            frame_key(&c, Some(1), [64, 48], Some((0.5, 3))),
+        ] {
+            assert_ne!(base, other);
+        }
+        let (changing, stats) = passes(FramePlan::Changing, 0.5);
+        assert_eq!(stats, Some("scene"));
+        assert!(matches!(
+            changing[1].kind,
+            PassKind::Copy { linear: true, .. }
+        ));
+        assert!(passes(FramePlan::Done, 1.0).0.is_empty());
+    }
+}

@@ -1,0 +1,221 @@
+//! `marchlab bench-interactive`: the window as a user drives it. For each preset and size
+//! it starts `marchlab run` on a private copy of the shaders, pauses time, flies the
+//! camera along a scripted orbit, saves the scene half way (a real compile during the
+//! motion), stops, waits for refinement to converge, then samples the process's CPU use
+//! from /proc for a few seconds of idling.
+
+use std::io::{BufRead, BufReader, Write};
+use std::path::Path;
+use std::process::{Child, ChildStdin, ChildStdout, Command, ExitCode, Stdio};
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context, Result};
+use marchlab::report::{num, Table};
+use marchlab::scene::{Project, SceneConfig};
+use marchlab::stats::Summary;
+use serde_json::{Map, Value};
+
+use crate::cli::BenchInteractiveArgs;
+
+struct Window {
+    child: Child,
+    stdin: ChildStdin,
+    stdout: BufReader<ChildStdout>,
+}
+
+impl Window {
+    fn ask(&mut self, line: &str) -> Result<String> {
+        writeln!(self.stdin, "{line}")?;
+        self.stdin.flush()?;
+        let mut a = String::new();
+        if self.stdout.read_line(&mut a)? == 0 {
+            bail!("the window exited (asked `{line}`)");
+        }
+        Ok(a.trim().to_string())
+    }
+}
+
+fn field(answer: &str, key: &str) -> Option<f64> {
+    answer
+        .split(&format!("{key}="))
+        .nth(1)?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
+/// User + system CPU seconds of a process.
+fn cpu_seconds(pid: u32) -> Result<f64> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat"))
+        .context("read /proc/PID/stat (Linux only)")?;
+    // Fields after the command name (which may contain spaces) start after the last ')'.
+    let rest = stat.rsplit_once(')').map(|(_, r)| r).unwrap_or("");
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0);
+    // SAFETY: sysconf has no preconditions.
+    let hz = unsafe { libc::sysconf(libc::_SC_CLK_TCK) }.max(1) as f64;
+    Ok((ticks(11) + ticks(12)) / hz)
+}
+
+pub fn run(project: &Project, args: &BenchInteractiveArgs) -> Result<ExitCode> {
+    if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
+        bail!("bench-interactive drives the real window and needs a display; run it as `xvfb-run marchlab bench-interactive`");
+    }
+    let mut table = Table {
+        header: vec![format!(
+            "orbit for {} s with the camera moved every 33 ms, a scene save half way; budget {} ms, {} samples; CPU after convergence from /proc over {} s (100 % = one core)",
+            args.seconds, args.budget_ms, args.samples, args.idle_seconds
+        )],
+        rows: Vec::new(),
+    };
+    for preset in &args.presets {
+        for &(w, h) in &args.sizes {
+            eprintln!("{preset} {w}x{h} ...");
+            let row =
+                one(project, args, preset, (w, h)).with_context(|| format!("{preset} {w}x{h}"))?;
+            table.rows.push(row);
+        }
+    }
+    print!("{}", table.render(args.format));
+    Ok(ExitCode::SUCCESS)
+}
+
+fn one(
+    project: &Project,
+    args: &BenchInteractiveArgs,
+    preset: &str,
+    (w, h): (u32, u32),
+) -> Result<Map<String, Value>> {
+    let config = SceneConfig::from_preset(&project.preset_path(preset))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let scene_rel = config
+        .preset()
+        .map(|(_, p)| p.scene.clone())
+        .context("a preset")?;
+    let library = project.shader_roots.last().context("a shader root")?;
+    let tmp =
+        std::env::temp_dir().join(format!("marchlab-bench-interactive-{}", std::process::id()));
+    super::copy_dir(library, &tmp)?;
+    let result = drive(args, preset, &config, &tmp, &tmp.join(&scene_rel), (w, h));
+    let _ = std::fs::remove_dir_all(&tmp);
+    result
+}
+
+fn drive(
+    args: &BenchInteractiveArgs,
+    preset: &str,
+    config: &SceneConfig,
+    shaders: &Path,
+    scene: &Path,
+    (w, h): (u32, u32),
+) -> Result<Map<String, Value>> {
+    let mut child = Command::new(std::env::current_exe()?)
+        .arg("--shaders")
+        .arg(shaders)
+        .args(["run", "--preset", preset, "--size", &format!("{w}x{h}")])
+        .args([
+            "--budget-ms",
+            &args.budget_ms.to_string(),
+            "--samples",
+            &args.samples.to_string(),
+        ])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .context("start marchlab run")?;
+    let pid = child.id();
+    let mut win = Window {
+        stdin: child.stdin.take().context("stdin")?,
+        stdout: BufReader::new(child.stdout.take().context("stdout")?),
+        child,
+    };
+    win.ask("pause")?;
+    win.ask("wait-converged 120")?;
+    let original = std::fs::read_to_string(scene)?;
+    let cam = config.camera;
+    let start = Instant::now();
+    let total = Duration::from_secs_f64(args.seconds);
+    let mut saved = false;
+    let mut scales = Vec::new();
+    while start.elapsed() < total {
+        let f = start.elapsed().as_secs_f64() / args.seconds;
+        let a = f * std::f64::consts::TAU;
+        let p = cam.position + glam::DVec3::new(a.sin(), 0.0, a.cos() - 1.0) * 0.6;
+        win.ask(&format!(
+            "camera {} {} {} {} {}",
+            p.x,
+            p.y,
+            p.z,
+            cam.yaw + 15.0 * a.sin(),
+            cam.pitch
+        ))?;
+        if !saved && f >= 0.5 {
+            std::fs::write(
+                scene,
+                format!(
+                    "{original}\n// bench-interactive {} {}\n",
+                    std::process::id(),
+                    start.elapsed().as_nanos()
+                ),
+            )?;
+            saved = true;
+        }
+        if let Some(s) = field(&win.ask("fps")?, "scale") {
+            scales.push(s);
+        }
+        std::thread::sleep(Duration::from_millis(33));
+    }
+    let log = win.ask("frame-log")?;
+    let frames: Vec<(f64, bool)> = log
+        .trim_start_matches("ok")
+        .split(',')
+        .filter_map(|e| {
+            let (ms, c) = e.trim().split_once(':')?;
+            Some((ms.parse().ok()?, c == "1"))
+        })
+        .collect();
+    let moving: Vec<f64> = frames.iter().map(|(ms, _)| *ms).collect();
+    let s = Summary::of(&moving);
+    let during_compile: Vec<f64> = frames
+        .iter()
+        .filter(|(_, c)| *c)
+        .map(|(ms, _)| *ms)
+        .collect();
+    let over = during_compile
+        .iter()
+        .filter(|ms| **ms > 2.0 * s.median_ms)
+        .count();
+    let stopped = Instant::now();
+    let conv = win.ask("wait-converged 120")?;
+    let stop_to_converged = stopped.elapsed().as_secs_f64() * 1e3;
+    let refine_ms = field(&conv, "ms").unwrap_or(f64::NAN);
+    let cpu0 = cpu_seconds(pid)?;
+    std::thread::sleep(Duration::from_secs_f64(args.idle_seconds));
+    let cpu1 = cpu_seconds(pid)?;
+    let _ = win.ask("quit");
+    let _ = win.child.wait();
+    let scale = Summary::of(&scales);
+    let mut row = Map::new();
+    row.insert("preset".into(), Value::String(preset.to_string()));
+    row.insert("size".into(), Value::String(format!("{w}x{h}")));
+    row.insert("moving_frames".into(), moving.len().into());
+    row.insert("moving_median_ms".into(), num(s.median_ms, 1));
+    row.insert("moving_fps".into(), num(1000.0 / s.median_ms, 1));
+    row.insert("moving_max_ms".into(), num(s.max_ms, 1));
+    row.insert("scale_median".into(), num(scale.median_ms, 3));
+    row.insert("compile_frames".into(), during_compile.len().into());
+    row.insert("compile_frames_over_2x_median".into(), over.into());
+    row.insert("stop_to_converged_ms".into(), num(stop_to_converged, 0));
+    row.insert("refine_ms".into(), num(refine_ms, 0));
+    row.insert(
+        "full_res_frame_ms".into(),
+        num(refine_ms / f64::from(args.samples.max(1)), 1),
+    );
+    row.insert(
+        "idle_cpu_pct".into(),
+        num((cpu1 - cpu0) / args.idle_seconds * 100.0, 2),
+    );
+    Ok(row)
+}

@@ -1,0 +1,269 @@
+//! GL-free decisions of the render passes: the subpixel jitter of each sample, the scale
+//! that holds a frame budget while the image changes, and when progressive refinement
+//! restarts, continues or is done (then the window idles).
+
+use std::time::{Duration, Instant};
+
+/// Subpixel offset of sample `index` in pixels, in [-0.5, 0.5)²: sample 0 is the pixel
+/// centre (so one sample is today's image), then the R2 low-discrepancy sequence
+/// (Roberts 2018), deterministic for a given index.
+pub fn jitter(index: u32) -> [f32; 2] {
+    if index == 0 {
+        return [0.0, 0.0];
+    }
+    // The plastic number's R2 constants, in f64 so the sequence is exact enough far out.
+    const A1: f64 = 0.754_877_666_246_692_8;
+    const A2: f64 = 0.569_840_290_998_053_2;
+    let n = f64::from(index);
+    let x = (0.5 + A1 * n).fract();
+    let y = (0.5 + A2 * n).fract();
+    [(x - 0.5) as f32, (y - 0.5) as f32]
+}
+
+/// Smallest scale per axis the controller goes down to.
+pub const MIN_SCALE: f64 = 0.125;
+
+/// Picks the scene pass's scale from recent frame times so a frame fits `budget_ms`.
+/// A frame is the scene pass, whose cost is proportional to its pixels (scale²), plus a
+/// fixed overhead (upscale, overlay, present); exponential averages of both smooth noise,
+/// and the scale changes only when the frame leaves a band around the budget
+/// (hysteresis), in steps of 1/16.
+#[derive(Clone, Debug)]
+pub struct ScaleController {
+    /// Frame budget; 0 means always full resolution.
+    pub budget_ms: f64,
+    scale: f64,
+    full_ms: Option<f64>,
+    overhead_ms: f64,
+}
+
+impl ScaleController {
+    /// At full resolution until frames are timed.
+    pub fn new(budget_ms: f64) -> Self {
+        Self {
+            budget_ms: if budget_ms.is_finite() {
+                budget_ms.max(0.0)
+            } else {
+                0.0
+            },
+            scale: 1.0,
+            full_ms: None,
+            overhead_ms: 0.0,
+        }
+    }
+
+    /// The scale to render the next changing frame at.
+    pub fn scale(&self) -> f64 {
+        if self.budget_ms <= 0.0 {
+            1.0
+        } else {
+            self.scale
+        }
+    }
+
+    /// A frame rendered at `scale` took `frame_ms`, of which the scene pass `scene_ms`.
+    pub fn frame(&mut self, scale: f64, scene_ms: f64, frame_ms: f64) {
+        let valid = |v: f64| v.is_finite() && v > 0.0;
+        if self.budget_ms <= 0.0 || !valid(scene_ms) || !valid(frame_ms) || scale <= 0.0 {
+            return;
+        }
+        let full = scene_ms / (scale * scale);
+        let avg = match self.full_ms {
+            Some(prev) => prev + 0.3 * (full - prev),
+            None => full,
+        };
+        self.full_ms = Some(avg);
+        self.overhead_ms += 0.3 * ((frame_ms - scene_ms).max(0.0) - self.overhead_ms);
+        // What the scene pass may take; at least a quarter of the budget.
+        let room = (self.budget_ms - self.overhead_ms).max(self.budget_ms * 0.25);
+        let at_current = avg * self.scale * self.scale;
+        let ideal = (room / avg).sqrt().clamp(MIN_SCALE, 1.0);
+        // Hysteresis: move only when over budget, or well under it.
+        let over = at_current > room * 1.1;
+        let roomy = ideal > self.scale * 1.25 || (self.scale < 1.0 && avg <= room * 0.8);
+        if over || roomy {
+            self.scale = if avg <= room * 0.8 {
+                1.0
+            } else {
+                // Steps of 1/16, with 5 % to spare, so noise cannot nudge it every frame.
+                ((ideal * 0.95 * 16.0).floor() / 16.0).clamp(MIN_SCALE, 1.0)
+            };
+        }
+    }
+}
+
+/// What the next frame should be.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FramePlan {
+    /// The image is changing: one sample at the scale controller's scale.
+    Changing,
+    /// Still: add sample number `index` (0-based) at full resolution.
+    Refine {
+        /// Sample index (0 restarts the accumulation).
+        index: u32,
+    },
+    /// Converged: nothing to draw; the window may idle.
+    Done,
+}
+
+/// Progressive refinement's bookkeeping.
+#[derive(Clone, Debug)]
+pub struct Refinement {
+    /// Samples to stop at.
+    pub max_samples: u32,
+    key: Option<u64>,
+    changed_at: Option<Instant>,
+    samples: u32,
+    started: Option<Instant>,
+    converged_after: Option<Duration>,
+}
+
+/// How long an image must stay unchanged before refinement starts (camera keys repeat,
+/// sliders drag in small steps: a frame or two without change is not "stopped").
+pub const SETTLE: Duration = Duration::from_millis(120);
+
+impl Refinement {
+    /// Stop at `max_samples` (at least 1).
+    pub fn new(max_samples: u32) -> Self {
+        Self {
+            max_samples: max_samples.max(1),
+            key: None,
+            changed_at: None,
+            samples: 0,
+            started: None,
+            converged_after: None,
+        }
+    }
+
+    /// Plan the frame for an image described by `key` (everything that changes the image:
+    /// camera, values, program, view, size, and time when the program reads it).
+    pub fn plan(&mut self, key: u64, now: Instant) -> FramePlan {
+        if self.key != Some(key) {
+            self.key = Some(key);
+            self.changed_at = Some(now);
+            self.samples = 0;
+            self.started = None;
+            self.converged_after = None;
+        }
+        if self
+            .changed_at
+            .is_some_and(|t| now.duration_since(t) < SETTLE)
+        {
+            return FramePlan::Changing;
+        }
+        if self.samples >= self.max_samples {
+            return FramePlan::Done;
+        }
+        FramePlan::Refine {
+            index: self.samples,
+        }
+    }
+
+    /// The planned refine frame was drawn.
+    pub fn drew_sample(&mut self, now: Instant) {
+        if self.samples == 0 {
+            self.started = Some(now);
+        }
+        self.samples += 1;
+        if self.samples >= self.max_samples {
+            self.converged_after = self.started.map(|s| now.duration_since(s));
+        }
+    }
+
+    /// Samples in the image now (0 while changing).
+    pub fn samples(&self) -> u32 {
+        self.samples
+    }
+
+    /// Converged: how long refinement took from its first sample.
+    pub fn converged(&self) -> Option<Duration> {
+        self.converged_after
+    }
+
+    /// Forget the image (a reload, a resize): the next plan restarts.
+    pub fn restart(&mut self) {
+        self.key = None;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jitter_is_deterministic_centred_first_and_spread() {
+        assert_eq!(jitter(0), [0.0, 0.0]);
+        assert_eq!(jitter(7), jitter(7));
+        let pts: Vec<[f32; 2]> = (0..16).map(jitter).collect();
+        for p in &pts {
+            assert!(p.iter().all(|v| (-0.5..0.5).contains(v)), "{p:?}");
+        }
+        // Low discrepancy: every quadrant of the pixel gets some of 16 samples.
+        for (qx, qy) in [(false, false), (false, true), (true, false), (true, true)] {
+            let n = pts
+                .iter()
+                .filter(|p| (p[0] >= 0.0) == qx && (p[1] >= 0.0) == qy)
+                .count();
+            assert!((2..=6).contains(&n), "quadrant {qx} {qy}: {n}");
+        }
+    }
+
+    /// The scene costs `full_ms` at full resolution times scale², with noise; each frame
+    /// adds a fixed 5 ms (upscale, overlay, present).
+    fn run(c: &mut ScaleController, full_ms: f64, frames: usize) -> Vec<f64> {
+        let mut scales = Vec::new();
+        for i in 0..frames {
+            let s = c.scale();
+            let noise = 1.0 + 0.08 * ((i * 7 % 5) as f64 - 2.0) / 2.0;
+            let scene = full_ms * s * s * noise;
+            c.frame(s, scene, scene + 5.0);
+            scales.push(c.scale());
+        }
+        scales
+    }
+
+    #[test]
+    fn the_scale_holds_the_budget_without_oscillating() {
+        let mut c = ScaleController::new(33.0);
+        let scales = run(&mut c, 360.0, 60);
+        let last = *scales.last().expect("frames");
+        assert!((0.2..0.35).contains(&last), "{last}");
+        assert!(360.0 * last * last + 5.0 <= 33.0 * 1.1, "fits the budget");
+        let changes = scales.windows(2).filter(|w| w[0] != w[1]).count();
+        assert!(changes <= 3, "{changes} changes: {scales:?}");
+        // Cheaper frames (a simpler view): the scale comes back up, to 1 if it fits.
+        let scales = run(&mut c, 20.0, 30);
+        assert_eq!(*scales.last().expect("frames"), 1.0, "{scales:?}");
+        let mut off = ScaleController::new(0.0);
+        run(&mut off, 1000.0, 10);
+        assert_eq!(off.scale(), 1.0, "budget 0: always full resolution");
+        let mut tiny = ScaleController::new(0.001);
+        assert_eq!(
+            *run(&mut tiny, 50.0, 10).last().expect("f"),
+            MIN_SCALE,
+            "floor"
+        );
+    }
+
+    #[test]
+    fn refinement_restarts_on_change_and_stops_at_n() {
+        let t0 = Instant::now();
+        let at = |ms: u64| t0 + Duration::from_millis(ms);
+        let mut r = Refinement::new(3);
+        assert_eq!(r.plan(1, at(0)), FramePlan::Changing);
+        assert_eq!(r.plan(1, at(200)), FramePlan::Refine { index: 0 });
+        r.drew_sample(at(200));
+        assert_eq!(r.plan(1, at(250)), FramePlan::Refine { index: 1 });
+        r.drew_sample(at(250));
+        assert_eq!(r.plan(2, at(300)), FramePlan::Changing, "changed");
+        assert_eq!(r.samples(), 0);
+        for (i, ms) in [(0, 500), (1, 520), (2, 540)] {
+            assert_eq!(r.plan(2, at(ms)), FramePlan::Refine { index: i });
+            r.drew_sample(at(ms));
+        }
+        assert_eq!(r.plan(2, at(600)), FramePlan::Done);
+        assert_eq!(r.converged(), Some(Duration::from_millis(40)));
+        r.restart();
+        assert_eq!(r.plan(2, at(700)), FramePlan::Changing);
+    }
+}

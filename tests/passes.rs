@@ -1,0 +1,194 @@
+//! Render passes in the window and headless: adaptive resolution while the image changes,
+//! progressive refinement when it stops (restarting on every change that matters), idling
+//! when done, and headless `render --samples N` accumulating exactly as the window does.
+
+mod common;
+
+#[path = "common/xvfb.rs"]
+mod xvfb;
+
+#[path = "common/app.rs"]
+mod app;
+
+use app::App;
+use image::GenericImageView;
+use std::process::Command;
+
+fn field(answer: &str, key: &str) -> String {
+    answer
+        .split(&format!("{key}="))
+        .nth(1)
+        .and_then(|t| t.split_whitespace().next())
+        .unwrap_or_else(|| panic!("no {key}= in `{answer}`"))
+        .to_string()
+}
+
+fn basic(display: &str, extra: &[&str]) -> App {
+    let mut args = vec!["run", "--preset", "basic", "--size", "160x120"];
+    args.extend_from_slice(extra);
+    App::spawn(display, &args, &[])
+}
+
+fn samples_in_png(path: &std::path::Path) -> u32 {
+    marchlab::capture::RenderParams::from_png(path)
+        .expect("params")
+        .samples
+}
+
+#[test]
+fn one_sample_is_todays_image_bit_for_bit() {
+    // The golden references were rendered before render passes existed; presets whose
+    // library code did not change since must match them exactly.
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    for name in ["basic", "demo1", "fractal", "shadows", "smooth_blend"] {
+        let file = project.preset_path(name);
+        let config = marchlab::scene::SceneConfig::from_preset(&file).expect("preset");
+        engine.load(&project, &config).expect("load");
+        let img = engine
+            .render_samples(&config, common::W, common::H, (1, 1), 1)
+            .expect("render");
+        let e = marchlab::golden::compare_with_reference(&common::root(), name, &img.color)
+            .expect("golden");
+        assert!(e.psnr_db.is_infinite(), "{name}: {} dB", e.psnr_db);
+        let many = engine
+            .render_samples(&config, common::W, common::H, (1, 1), 4)
+            .expect("render");
+        assert!(
+            many.color != img.color,
+            "{name}: 4 jittered samples differ from 1"
+        );
+    }
+}
+
+#[test]
+fn headless_samples_equal_the_windows_converged_image() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let mut app = basic(&x.display, &["--samples", "16"]);
+    assert_eq!(field(&app.cmd("wait-converged 60"), "ok samples"), "16");
+    let shot = tmp.path().join("window.png");
+    app.screenshot(&shot);
+    assert_eq!(samples_in_png(&shot), 16);
+    assert_eq!(app.cmd("quit"), "ok");
+    let out = tmp.path().join("headless.png");
+    let status = Command::new(env!("CARGO_BIN_EXE_marchlab"))
+        .args([
+            "render",
+            "--preset",
+            "basic",
+            "--size",
+            "160x120",
+            "--samples",
+            "16",
+            "--out",
+        ])
+        .arg(&out)
+        .status()
+        .expect("render");
+    assert!(status.success());
+    assert_eq!(samples_in_png(&out), 16);
+    let a = image::open(&shot).expect("png").to_rgba8().into_raw();
+    let b = image::open(&out).expect("png").to_rgba8().into_raw();
+    let e = marchlab::image_diff::compare_rgba(&a, &b);
+    assert!(e.psnr_db >= 50.0, "{} dB", e.psnr_db);
+}
+
+#[test]
+fn refinement_restarts_on_changes_and_the_window_idles_when_done() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let mut app = basic(&x.display, &[]);
+    assert_eq!(field(&app.cmd("wait-converged 60"), "ok samples"), "16");
+    // Converged and idle: no frames are drawn without input.
+    let fps = app.cmd("fps");
+    assert_eq!(field(&fps, "idle"), "true", "{fps}");
+    let frames = field(&fps, "frames");
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    assert_eq!(
+        field(&app.cmd("fps"), "frames"),
+        frames,
+        "no frames while idle"
+    );
+    // Basic does not read iTime: a time change keeps the converged image.
+    assert_eq!(app.cmd("time 5"), "ok");
+    let fps = app.cmd("fps");
+    assert_eq!(
+        (field(&fps, "samples"), field(&fps, "idle")),
+        ("16".into(), "true".into())
+    );
+    // A camera move restarts: right after it the image has one sample, then it converges.
+    for change in ["camera 0.2 1 5 3 -10", "set uAmbient 0.3"] {
+        assert_eq!(app.cmd(change), "ok");
+        let shot = tmp.path().join("after.png");
+        app.screenshot(&shot);
+        assert_eq!(
+            samples_in_png(&shot),
+            1,
+            "{change}: the screenshot right after"
+        );
+        assert_eq!(
+            field(&app.cmd("wait-converged 60"), "ok samples"),
+            "16",
+            "{change}"
+        );
+    }
+    let before = field(&app.cmd("fps"), "frames");
+    assert_eq!(app.cmd("set uAmbient 0.2"), "ok");
+    app.cmd("wait-converged 60");
+    assert_ne!(
+        field(&app.cmd("fps"), "frames"),
+        before,
+        "frames again after `set`"
+    );
+    // A reload restarts too.
+    assert!(app.cmd("effect ao off").starts_with("ok reload ok"));
+    assert_eq!(field(&app.cmd("fps"), "samples"), "1");
+    assert_eq!(app.cmd("quit"), "ok");
+}
+
+#[test]
+fn a_tiny_budget_lowers_the_scale_and_budget_zero_keeps_full_resolution() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    // Demo 1 reads iTime: while time plays the image keeps changing.
+    for (budget, want_low) in [("0.5", true), ("0", false)] {
+        let mut app = App::spawn(
+            &x.display,
+            &[
+                "run",
+                "--preset",
+                "demo1",
+                "--size",
+                "160x120",
+                "--budget-ms",
+                budget,
+            ],
+            &[],
+        );
+        let mut scale = 1.0;
+        for _ in 0..40 {
+            scale = field(&app.cmd("fps"), "scale")
+                .parse::<f64>()
+                .expect("scale");
+            if scale < 1.0 {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(100));
+        }
+        if want_low {
+            assert!(scale < 1.0, "budget {budget}: scale {scale}");
+        } else {
+            assert_eq!(scale, 1.0, "budget 0: full resolution");
+        }
+        let w = app.cmd("wait-converged 0.2");
+        assert!(
+            w.starts_with("error: timeout") && w.contains("pause"),
+            "{w}"
+        );
+        let shot = tmp.path().join(format!("b{budget}.png"));
+        app.screenshot(&shot);
+        assert_eq!(image::open(&shot).expect("png").dimensions(), (160, 120));
+        assert_eq!(app.cmd("quit"), "ok");
+    }
+}
