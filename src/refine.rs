@@ -154,6 +154,10 @@ impl Refinement {
         if self.samples >= self.max_samples {
             return FramePlan::Done;
         }
+        if self.samples == 0 && self.started.is_none() {
+            // Refinement time counts from the start of the first sample's frame.
+            self.started = Some(now);
+        }
         FramePlan::Refine {
             index: self.samples,
         }
@@ -161,9 +165,6 @@ impl Refinement {
 
     /// The planned refine frame was drawn.
     pub fn drew_sample(&mut self, now: Instant) {
-        if self.samples == 0 {
-            self.started = Some(now);
-        }
         self.samples += 1;
         if self.samples >= self.max_samples {
             self.converged_after = self.started.map(|s| now.duration_since(s));

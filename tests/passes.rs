@@ -192,3 +192,51 @@ fn a_tiny_budget_lowers_the_scale_and_budget_zero_keeps_full_resolution() {
         assert_eq!(app.cmd("quit"), "ok");
     }
 }
+
+#[test]
+fn a_history_target_keeps_the_previous_frame() {
+    use glow::HasContext;
+    use marchlab::gpu::passes::{TargetSpec, Targets};
+    use marchlab::gpu::target::ColorFormat;
+    let (_ctx, engine) = common::engine();
+    let gl = engine.gl.clone();
+    let spec = TargetSpec {
+        name: "buffer_a",
+        scale: 0.5,
+        format: ColorFormat::Rgba16F,
+        stats: false,
+        history: true,
+    };
+    let mut targets = Targets::default();
+    targets
+        .ensure(&gl, std::slice::from_ref(&spec), [8, 8])
+        .expect("targets");
+    let fill = |t: &marchlab::gpu::Target, v: f32| {
+        // SAFETY: our target's framebuffer on the current context.
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(t.framebuffer()));
+            gl.clear_buffer_f32_slice(glow::COLOR, 0, &[v, v, v, 1.0]);
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+        }
+    };
+    let current = targets.get("buffer_a").expect("current");
+    assert_eq!((current.width, current.height), (4, 4), "half the output");
+    fill(current, 1.0);
+    targets.swap_history();
+    fill(targets.get("buffer_a").expect("current"), 0.0);
+    let prev = targets.previous("buffer_a").expect("history").read(&gl);
+    let now = targets.get("buffer_a").expect("current").read(&gl);
+    assert_eq!(prev.color[0], 255, "the previous frame is kept");
+    assert_eq!(now.color[0], 0);
+    // Same size again: nothing re-created, the history survives.
+    targets.ensure(&gl, &[spec], [8, 8]).expect("targets");
+    assert_eq!(
+        targets
+            .previous("buffer_a")
+            .expect("history")
+            .read(&gl)
+            .color[0],
+        255
+    );
+    targets.delete(&gl);
+}

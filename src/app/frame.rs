@@ -192,6 +192,12 @@ fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
     if s.config.view != "color" && matches!(plan, FramePlan::Refine { index } if index > 0) {
         plan = FramePlan::Done;
     }
+    // No full-resolution samples while a build runs: the compile gets the CPU, and the new
+    // program's first frame does not wait behind a slow sample (it restarts refinement
+    // anyway). The image on screen stays as it is.
+    if s.live.building() && matches!(plan, FramePlan::Refine { index } if index > 0) {
+        plan = FramePlan::Done;
+    }
     s.view.plan = plan;
     plan
 }
