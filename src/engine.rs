@@ -53,6 +53,8 @@ pub struct FrameClock {
     pub jitter: [f32; 2],
     /// Blend into the target's running mean with this weight (progressive refinement).
     pub accumulate: Option<f32>,
+    /// Only target rows `[y0, y1)`: one band of a sample spread over several frames.
+    pub band: Option<[u32; 2]>,
 }
 
 impl Engine {
@@ -349,7 +351,10 @@ impl Engine {
                 for n in 0..samples {
                     let mut clock = FrameClock::default();
                     if samples > 1 {
-                        if let PassKind::Scene { jitter, accumulate } = sample_pass("", n).kind {
+                        if let PassKind::Scene {
+                            jitter, accumulate, ..
+                        } = sample_pass("", n).kind
+                        {
                             clock.jitter = jitter;
                             clock.accumulate = accumulate;
                         }
@@ -387,6 +392,7 @@ fn frame_inputs<'a>(
         tile_offset,
         jitter: clock.jitter,
         accumulate: clock.accumulate,
+        band: clock.band,
         time: config.time as f32,
         time_delta: clock.delta,
         frame: clock.frame,

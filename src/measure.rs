@@ -81,7 +81,10 @@ pub fn measure_samples(
         for n in 0..samples {
             let mut clock = clock;
             if samples > 1 {
-                if let PassKind::Scene { jitter, accumulate } = sample_pass("", n).kind {
+                if let PassKind::Scene {
+                    jitter, accumulate, ..
+                } = sample_pass("", n).kind
+                {
                     clock.jitter = jitter;
                     clock.accumulate = accumulate;
                 }

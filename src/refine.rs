@@ -61,6 +61,21 @@ impl ScaleController {
         }
     }
 
+    /// Estimated cost of one full-resolution scene pass, once frames were timed.
+    pub fn full_ms(&self) -> Option<f64> {
+        self.full_ms
+    }
+
+    /// How many horizontal bands a full-resolution sample costing `sample_ms` is split
+    /// into so that each frame fits the budget (1 with no budget; at most 16).
+    pub fn bands(&self, sample_ms: f64) -> u32 {
+        if self.budget_ms <= 0.0 || !sample_ms.is_finite() || sample_ms <= 0.0 {
+            return 1;
+        }
+        let room = (self.budget_ms - self.overhead_ms).max(self.budget_ms * 0.25);
+        ((sample_ms / room).ceil() as u32).clamp(1, 16)
+    }
+
     /// A frame rendered at `scale` took `frame_ms`, of which the scene pass `scene_ms`.
     pub fn frame(&mut self, scale: f64, scene_ms: f64, frame_ms: f64) {
         let valid = |v: f64| v.is_finite() && v > 0.0;

@@ -65,12 +65,6 @@ fn one_sample_is_todays_image_bit_for_bit() {
 fn headless_samples_equal_the_windows_converged_image() {
     let x = xvfb::Xvfb::start();
     let tmp = tempfile::tempdir().expect("tmp");
-    let mut app = basic(&x.display, &["--samples", "16"]);
-    assert_eq!(field(&app.cmd("wait-converged 60"), "ok samples"), "16");
-    let shot = tmp.path().join("window.png");
-    app.screenshot(&shot);
-    assert_eq!(samples_in_png(&shot), 16);
-    assert_eq!(app.cmd("quit"), "ok");
     let out = tmp.path().join("headless.png");
     let status = Command::new(env!("CARGO_BIN_EXE_marchlab"))
         .args([
@@ -88,10 +82,26 @@ fn headless_samples_equal_the_windows_converged_image() {
         .expect("render");
     assert!(status.success());
     assert_eq!(samples_in_png(&out), 16);
-    let a = image::open(&shot).expect("png").to_rgba8().into_raw();
     let b = image::open(&out).expect("png").to_rgba8().into_raw();
-    let e = marchlab::image_diff::compare_rgba(&a, &b);
-    assert!(e.psnr_db >= 50.0, "{} dB", e.psnr_db);
+    // A 1 ms budget splits every sample into bands drawn over several frames: the
+    // converged image must be the same.
+    for budget in ["33", "1"] {
+        let mut app = basic(&x.display, &["--samples", "16", "--budget-ms", budget]);
+        assert_eq!(field(&app.cmd("wait-converged 60"), "ok samples"), "16");
+        let bands: u32 = field(&app.cmd("fps"), "bands").parse().expect("bands");
+        assert_eq!(
+            bands > 1,
+            budget == "1",
+            "budget {budget}: {bands} bands per sample"
+        );
+        let shot = tmp.path().join(format!("window{budget}.png"));
+        app.screenshot(&shot);
+        assert_eq!(samples_in_png(&shot), 16);
+        assert_eq!(app.cmd("quit"), "ok");
+        let a = image::open(&shot).expect("png").to_rgba8().into_raw();
+        let e = marchlab::image_diff::compare_rgba(&a, &b);
+        assert!(e.psnr_db >= 50.0, "budget {budget}: {} dB", e.psnr_db);
+    }
 }
 
 #[test]

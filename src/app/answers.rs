@@ -164,7 +164,7 @@ impl Session {
             .unwrap_or_else(|| "n/a".into());
         let (evals, steps) = self.evals_steps.unwrap_or((f64::NAN, f64::NAN));
         format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} idle={}",
+            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={}",
             if span.is_finite() && span > 0.0 { 1.0 / span } else { 0.0 },
             recent.last().copied().unwrap_or(f64::NAN),
             s.median_ms,
@@ -177,6 +177,7 @@ impl Session {
             self.worker.prefetch_pending(),
             self.view.scale,
             self.view.samples(),
+            self.view.bands,
             self.view.idle()
         )
     }

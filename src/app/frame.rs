@@ -51,7 +51,28 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
             delta: dt as f32,
             ..FrameClock::default()
         };
-        let (passes, stats_from) = progressive::passes(plan, scale);
+        // A full-resolution sample that would not fit the budget is drawn in bands over
+        // several frames (the same pixels, weights and jitter: the converged image is the
+        // same), so no frame in flight blocks a reload or the overlay for long.
+        let mut band = None;
+        if let FramePlan::Refine { .. } = plan {
+            if s.view.band == 0 {
+                let estimate = s.view.sample_ms.or(s.view.scaler.full_ms()).unwrap_or(0.0);
+                s.view.bands = s.view.scaler.bands(estimate);
+            }
+            if s.view.bands > 1 {
+                band = Some(passes::band_rows(s.view.band, s.view.bands, h));
+            }
+        }
+        if plan == (FramePlan::Refine { index: 0 }) && s.view.band == 0 && s.view.bands > 1 {
+            // Rows of the first sample not drawn yet show the image on screen, not an old mean.
+            if let (Some(out), Some(acc)) =
+                (s.view.targets.get("output"), s.view.targets.get("accum"))
+            {
+                out.blit_to(&gl, acc, false);
+            }
+        }
+        let (passes, stats_from) = progressive::passes(plan, scale, band);
         let scene_start = Instant::now();
         drew = !passes.is_empty()
             && passes::run(&mut s.engine, &s.view.targets, &passes, &s.config, clock);
@@ -100,8 +121,17 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
         }
         if let FramePlan::Refine { .. } = plan {
             if drew {
-                s.view.refinement.drew_sample(Instant::now());
+                let whole = s.view.scene_ms * f64::from(s.view.bands);
+                let avg = s.view.sample_ms.map_or(whole, |a| a + 0.3 * (whole - a));
+                s.view.sample_ms = Some(avg);
+                s.view.band += 1;
+                if s.view.band >= s.view.bands {
+                    s.view.band = 0;
+                    s.view.refinement.drew_sample(Instant::now());
+                }
             }
+        } else {
+            s.view.band = 0;
         }
         s.view.scale = scale;
         egui.run(&window.window, |ui| super::ui::overlay(ui, s));

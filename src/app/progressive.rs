@@ -29,6 +29,12 @@ pub struct Progressive {
     pub scale: f64,
     /// The last frame's scene passes, ms (waited for).
     pub scene_ms: f64,
+    /// Band of the refinement sample in progress, and how many it is split into.
+    pub band: u32,
+    /// Bands per sample (fixed for a sample once it started).
+    pub bands: u32,
+    /// Cost of a whole full-resolution sample (averaged from band frames).
+    pub sample_ms: Option<f64>,
     /// Why a still image does not refine (time plays and the program reads it).
     pub blocked: Option<&'static str>,
     /// A `wait-converged` deadline.
@@ -45,6 +51,9 @@ impl Progressive {
             plan: FramePlan::Changing,
             scale: 1.0,
             scene_ms: 0.0,
+            band: 0,
+            bands: 1,
+            sample_ms: None,
             blocked: None,
             wait_converged: None,
         }
@@ -92,7 +101,12 @@ pub fn specs(scale: f64) -> [TargetSpec; 3] {
 }
 
 /// The pass list of a plan: what ends up in `output` and which target holds the stats.
-pub fn passes(plan: FramePlan, scale: f64) -> (Vec<Pass>, Option<&'static str>) {
+/// `band`: the rows of the refinement sample this frame draws (None: all of it).
+pub fn passes(
+    plan: FramePlan,
+    scale: f64,
+    band: Option<[u32; 2]>,
+) -> (Vec<Pass>, Option<&'static str>) {
     match plan {
         FramePlan::Changing => (
             vec![
@@ -101,6 +115,7 @@ pub fn passes(plan: FramePlan, scale: f64) -> (Vec<Pass>, Option<&'static str>) 
                     kind: PassKind::Scene {
                         jitter: [0.0, 0.0],
                         accumulate: None,
+                        band: None,
                     },
                 },
                 Pass {
@@ -115,7 +130,13 @@ pub fn passes(plan: FramePlan, scale: f64) -> (Vec<Pass>, Option<&'static str>) 
         ),
         FramePlan::Refine { index } => (
             vec![
-                sample_pass("accum", index),
+                {
+                    let mut p = sample_pass("accum", index);
+                    if let PassKind::Scene { band: b, .. } = &mut p.kind {
+                        *b = band;
+                    }
+                    p
+                },
                 Pass {
                     target: "output",
                     kind: PassKind::Copy {
@@ -186,12 +207,20 @@ mod tests {
         ] {
             assert_ne!(base, other);
         }
-        let (changing, stats) = passes(FramePlan::Changing, 0.5);
+        let (changing, stats) = passes(FramePlan::Changing, 0.5, None);
         assert_eq!(stats, Some("scene"));
         assert!(matches!(
             changing[1].kind,
             PassKind::Copy { linear: true, .. }
         ));
-        assert!(passes(FramePlan::Done, 1.0).0.is_empty());
+        assert!(passes(FramePlan::Done, 1.0, None).0.is_empty());
+        let (refine, _) = passes(FramePlan::Refine { index: 2 }, 1.0, Some([0, 10]));
+        assert!(matches!(
+            refine[0].kind,
+            PassKind::Scene {
+                band: Some([0, 10]),
+                ..
+            }
+        ));
     }
 }

@@ -41,6 +41,8 @@ pub enum PassKind {
         jitter: [f32; 2],
         /// Blend into the running mean with this weight (None: overwrite).
         accumulate: Option<f32>,
+        /// Only rows `[y0, y1)` of the target (None: all).
+        band: Option<[u32; 2]>,
     },
     /// Copy another target's colour, scaled to fit.
     Copy {
@@ -67,8 +69,16 @@ pub fn sample_pass(target: &'static str, index: u32) -> Pass {
         kind: PassKind::Scene {
             jitter: jitter(index),
             accumulate: Some(1.0 / (index as f32 + 1.0)),
+            band: None,
         },
     }
+}
+
+/// Rows `[y0, y1)` of band `band` of `bands` over a target `height` rows high.
+pub fn band_rows(band: u32, bands: u32, height: u32) -> [u32; 2] {
+    let bands = bands.max(1);
+    let row = |b: u32| (u64::from(height) * u64::from(b) / u64::from(bands)) as u32;
+    [row(band.min(bands)), row((band + 1).min(bands))]
 }
 
 struct Entry {
@@ -178,10 +188,15 @@ pub fn run(
             return false;
         };
         match &pass.kind {
-            PassKind::Scene { jitter, accumulate } => {
+            PassKind::Scene {
+                jitter,
+                accumulate,
+                band,
+            } => {
                 let clock = FrameClock {
                     jitter: *jitter,
                     accumulate: *accumulate,
+                    band: *band,
                     ..clock
                 };
                 let size = [target.width, target.height];
@@ -217,6 +232,16 @@ mod tests {
         assert_eq!(spec(0.25).size([1024, 700]), [256, 175]);
         assert_eq!(spec(0.125).size([3, 1]), [1, 1], "never below a pixel");
         assert_eq!(spec(0.5).size([0, 0]), [1, 1]);
+    }
+
+    #[test]
+    fn bands_cover_every_row_once() {
+        for (bands, height) in [(1, 7), (3, 10), (16, 700), (5, 3)] {
+            let rows: Vec<[u32; 2]> = (0..bands).map(|b| band_rows(b, bands, height)).collect();
+            assert_eq!(rows[0][0], 0);
+            assert_eq!(rows[bands as usize - 1][1], height);
+            assert!(rows.windows(2).all(|w| w[0][1] == w[1][0]), "{rows:?}");
+        }
     }
 
     #[test]

@@ -19,6 +19,8 @@ pub struct FrameInputs<'a> {
     /// Blend into the target's running mean with this weight of the new sample (1/(n+1)
     /// for sample n), instead of overwriting it.
     pub accumulate: Option<f32>,
+    /// Draw only target rows `[y0, y1)` (counted from the bottom): a band of a sample.
+    pub band: Option<[u32; 2]>,
     /// Seconds since start.
     pub time: f32,
     /// Seconds since the last frame.
@@ -73,6 +75,15 @@ impl Renderer {
             gl.disable(glow::CULL_FACE);
             gl.disable(glow::FRAMEBUFFER_SRGB);
             gl.color_mask(true, true, true, true);
+            if let Some([y0, y1]) = f.band {
+                gl.enable(glow::SCISSOR_TEST);
+                gl.scissor(
+                    0,
+                    y0 as i32,
+                    target.width as i32,
+                    y1.saturating_sub(y0) as i32,
+                );
+            }
             gl.use_program(Some(program.raw));
             let set_f = |p: &mut Program, name: &str, v: &[f32]| {
                 if let Some(loc) = p.location(gl, name) {
@@ -139,6 +150,7 @@ impl Renderer {
             gl.draw_arrays(glow::TRIANGLES, 0, 3);
             gl.bind_vertex_array(None);
             gl.disable(glow::BLEND);
+            gl.disable(glow::SCISSOR_TEST);
             gl.active_texture(glow::TEXTURE0);
         }
     }
