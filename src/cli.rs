@@ -63,6 +63,10 @@ pub enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value = "md")]
         format: marchlab::report::Format,
+        /// Mutation testing: apply each mutant of FILE (default shaders/probes/mutants.toml)
+        /// to a copy of the library and run the catalogue on it; exit 1 if one survives.
+        #[arg(long, value_name = "FILE", num_args = 0..=1, default_missing_value = "@library")]
+        mutants: Option<PathBuf>,
     },
     /// Compare two PNGs: RMSE, PSNR, share of pixels off; optionally write a difference image.
     Diff {

@@ -65,7 +65,11 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::SoakReload(args)) => soak_reload::run(&args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),
         Some(Command::Cost(args)) => cost::run(&project, &args),
-        Some(Command::Selftest { case, format }) => {
+        Some(Command::Selftest {
+            mutants: Some(list),
+            ..
+        }) => selftest::run_mutants(&project, &list),
+        Some(Command::Selftest { case, format, .. }) => {
             selftest::run(&project, case.as_deref(), format)
         }
         Some(Command::Diff { a, b, out }) => diff(&a, &b, out.as_deref()),

@@ -62,3 +62,53 @@ pub fn run(project: &Project, case: Option<&str>, format: Format) -> Result<Exit
         ExitCode::FAILURE
     })
 }
+
+/// `marchlab selftest --mutants [FILE]`: the mutation table.
+pub fn run_mutants(project: &Project, list: &std::path::Path) -> Result<ExitCode> {
+    use marchlab::selftest::mutants::{self, Fate};
+    let list = if list.as_os_str() == "@library" {
+        mutants::default_list(project)
+    } else {
+        list.to_path_buf()
+    };
+    let all = mutants::load(&list).map_err(anyhow::Error::msg)?;
+    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let scratch = std::env::temp_dir().join(format!("marchlab-mutants-{}", std::process::id()));
+    println!(
+        "{}  \nmutants: {} ({} listed)\n",
+        gl_header(&engine.info),
+        list.display(),
+        all.len()
+    );
+    println!("| mutant | file | breaks | killed by |\n|---|---|---|---|");
+    let (mut killed, mut bad) = (0, 0);
+    for m in &all {
+        let fate = mutants::run_one(&mut engine, project, m, &scratch);
+        let verdict = match &fate {
+            Fate::Killed(case) => {
+                killed += 1;
+                case.clone()
+            }
+            Fate::Survived => {
+                bad += 1;
+                "**SURVIVED**".into()
+            }
+            Fate::Stale(why) => {
+                bad += 1;
+                format!("**STALE**: {why}")
+            }
+        };
+        println!("| {} | {} | {} | {verdict} |", m.name, m.file, m.breaks);
+    }
+    let _ = std::fs::remove_dir_all(&scratch);
+    println!(
+        "\n{killed} killed, {bad} survived or stale, of {}",
+        all.len()
+    );
+    Ok(if bad == 0 && !all.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}

@@ -8,6 +8,7 @@ mod cases_march;
 mod cases_render;
 mod cases_shading;
 pub mod exact;
+pub mod mutants;
 pub mod probe;
 
 use crate::engine::Engine;

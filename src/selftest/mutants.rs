@@ -1,0 +1,152 @@
+//! Mutation testing of the shader library: each mutant (a list in the repository,
+//! `shaders/probes/mutants.toml`) replaces one exact text of one library file in a private
+//! copy of the shader roots, and the hard-case catalogue runs on it. A mutant no case
+//! fails SURVIVED: the catalogue cannot see that regression. A mutant whose text is no
+//! longer in the library is an error (a stale list is fixed, not skipped).
+
+use std::path::{Path, PathBuf};
+
+use super::{catalogue, Ctx};
+use crate::engine::Engine;
+use crate::scene::Project;
+
+/// One mutation.
+#[derive(Clone, Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Mutant {
+    /// Short name.
+    pub name: String,
+    /// File relative to the shader root (`lib/sdf.glsl`).
+    pub file: String,
+    /// Exact text to replace (its first occurrence).
+    pub find: String,
+    /// The replacement.
+    pub replace: String,
+    /// What it breaks.
+    pub breaks: String,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MutantFile {
+    mutant: Vec<Mutant>,
+}
+
+/// The list shipped with the library.
+pub fn default_list(project: &Project) -> PathBuf {
+    library_root(project).join("probes").join("mutants.toml")
+}
+
+/// The library's shader root (the last root: user roots come first).
+pub fn library_root(project: &Project) -> PathBuf {
+    project
+        .shader_roots
+        .last()
+        .cloned()
+        .unwrap_or_else(|| PathBuf::from("shaders"))
+}
+
+/// Read a mutant list.
+pub fn load(path: &Path) -> Result<Vec<Mutant>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        format!(
+            "{}: error: cannot read the mutant list: {e}",
+            path.display()
+        )
+    })?;
+    let file: MutantFile =
+        toml::from_str(&text).map_err(|e| format!("{}: error: {}", path.display(), e.message()))?;
+    Ok(file.mutant)
+}
+
+/// What became of a mutant.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Fate {
+    /// The first case that failed on it.
+    Killed(String),
+    /// Every case passed.
+    Survived,
+    /// Its text is not in the library (or the copy failed).
+    Stale(String),
+}
+
+fn copy_dir(from: &Path, to: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(to)?;
+    for e in std::fs::read_dir(from)?.flatten() {
+        let (p, dest) = (e.path(), to.join(e.file_name()));
+        if p.is_dir() {
+            copy_dir(&p, &dest)?;
+        } else {
+            std::fs::copy(&p, &dest)?;
+        }
+    }
+    Ok(())
+}
+
+/// Apply `m` to a copy of the library under `scratch` and run the catalogue on it, stopping
+/// at the first failing case.
+pub fn run_one(engine: &mut Engine, project: &Project, m: &Mutant, scratch: &Path) -> Fate {
+    let root = scratch.join("shaders");
+    let _ = std::fs::remove_dir_all(&root);
+    if let Err(e) = copy_dir(&library_root(project), &root) {
+        return Fate::Stale(format!("cannot copy the library: {e}"));
+    }
+    let file = root.join(&m.file);
+    let Ok(text) = std::fs::read_to_string(&file) else {
+        return Fate::Stale(format!("{}: no such library file", m.file));
+    };
+    if !text.contains(&m.find) {
+        return Fate::Stale(format!(
+            "{}: the text `{}` is not there any more; update the mutant",
+            m.file, m.find
+        ));
+    }
+    if let Err(e) = std::fs::write(&file, text.replacen(&m.find, &m.replace, 1)) {
+        return Fate::Stale(format!("{}: cannot write: {e}", file.display()));
+    }
+    let mutated = Project {
+        shader_roots: vec![root.canonicalize().unwrap_or(root.clone())],
+        presets_dir: project.presets_dir.clone(),
+    };
+    let mut ctx = Ctx {
+        engine,
+        project: &mutated,
+    };
+    for case in catalogue() {
+        let killed = match (case.run)(&mut ctx) {
+            Ok(o) => !o.pass(),
+            Err(_) => true,
+        };
+        if killed {
+            return Fate::Killed(case.name.to_string());
+        }
+    }
+    Fate::Survived
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_list_parses_and_every_text_is_in_the_library() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+        let list = load(&root.join("probes/mutants.toml")).expect("mutants.toml");
+        assert!(list.len() >= 30, "{} mutants", list.len());
+        for m in &list {
+            let text = std::fs::read_to_string(root.join(&m.file)).expect("library file");
+            assert!(
+                text.contains(&m.find),
+                "{}: `{}` not in {}",
+                m.name,
+                m.find,
+                m.file
+            );
+            assert_ne!(m.find, m.replace, "{}", m.name);
+        }
+        let mut names: Vec<&str> = list.iter().map(|m| m.name.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), list.len(), "names are unique");
+    }
+}
