@@ -64,4 +64,34 @@ cases!(
     menger_deep,
     bounding_encloses,
     presets_no_nan,
+    primitive_interiors,
+    hex_prism,
+    ellipsoid_bound,
+    scaled_uniform,
+    repetition_cells,
+    cusp_normals,
+    bounding_tight,
+    soft_shadow_leaving,
+    bend_thick,
+    mirror_reflection,
 );
+
+/// Mutation testing: every mutant of the shipped list must make some case fail (the whole
+/// set runs in about a minute and a half here, so it runs in `cargo test`).
+#[test]
+fn every_mutant_of_the_library_is_killed() {
+    use marchlab::selftest::mutants::{default_list, load, run_one, Fate};
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let list = load(&default_list(&project)).expect("mutant list");
+    assert!(list.len() >= 30, "{} mutants", list.len());
+    let scratch = tempfile::tempdir().expect("tmp");
+    let mut bad = Vec::new();
+    for m in &list {
+        match run_one(&mut engine, &project, m, scratch.path()) {
+            Fate::Killed(case) => eprintln!("{}: killed by {case}", m.name),
+            other => bad.push(format!("{}: {other:?}", m.name)),
+        }
+    }
+    assert!(bad.is_empty(), "survived or stale: {bad:?}");
+}

@@ -14,6 +14,13 @@ float prim(vec3 p) {
     if (uPrim == 6) return sdOctahedron(p, 1.0);
     if (uPrim == 7) return sdPlane(p, normalize(vec3(1.0, 2.0, 2.0)), 0.5);
     if (uPrim == 8) return sdCone(p, 0.5, 1.0);
+    if (uPrim == 10) return sdHexPrism(p, vec2(0.6, 0.4));
+    if (uPrim == 11) return sdEllipsoid(p, vec3(1.0, 0.5, 0.25));
+    // 12, 13: uniform scale by 1e-3 and 1e3 of a box (distance multiplied back)
+    if (uPrim == 12) return opScaled(sdBox(scaleUniform(p, 1e-3), vec3(1.0, 0.5, 0.25)), 1e-3);
+    if (uPrim == 13) return opScaled(sdBox(scaleUniform(p, 1e3), vec3(1.0, 0.5, 0.25)), 1e3);
+    // 14: spheres of radius 0.5 repeated every 2 units, centred on the lattice points
+    if (uPrim == 14) return sdSphere(repeated(p, vec3(2.0)), 0.5);
     // 9: non-uniform scale of a unit sphere (an ellipsoid bound)
     vec3 s = vec3(1.0, 0.5, 0.25);
     return opScaledNonUniform(sdSphere(scaleNonUniform(p, s), 1.0), s);

@@ -5,6 +5,10 @@ uniform float uTwistK = 1.5;
 uniform float uBendK = 0.5;
 uniform float uPlateHalf = 0.005;
 
+#ifdef PROBE_BOUND
+#define SCENE_BOUND uSphere   // the bound is the probe sphere itself: as tight as it gets
+#endif
+
 #ifdef PROBE_PLANE
 #define SCENE_PLANE_Y 0.0
 Material scenePlaneMaterial(vec3 p) { return mat(vec3(0.5)); }
@@ -19,6 +23,10 @@ Hit sceneObjects(vec3 p) {
     if (uScene == 4) return Hit(sdBox(p, vec3(1.0)), m);
     if (uScene == 5) return Hit(min(p.x, min(p.y, p.z)), m);
     if (uScene == 6) return Hit(sdMenger(repeated(p, vec3(3.0)), 8), m);
+    if (uScene == 7) return Hit(sdCone(p, 0.5, 1.0), m);
+    if (uScene == 8) return Hit(sdOctahedron(p, 1.0), m);
+    if (uScene == 10) return Hit(sdSphere(p - uSphere.xyz, uSphere.w), matMirror(vec3(1.0), 1.0));
+    if (uScene == 9) return Hit(opLipschitzBounded(sdBox(bend(p, uBendK), vec3(1.0, 0.8, 0.3)), bendLipschitz(p, uBendK), p, 1.5), m);
     return Hit(1e9, m);
 }
 

@@ -94,6 +94,42 @@ pub fn ellipsoid(p: DVec3, s: DVec3) -> f64 {
     (p - x).length()
 }
 
+/// Signed distance to a regular hexagon in the xy plane with inradius `a` (flat sides at
+/// y = ±a), from its six edges as segments; negative inside.
+pub fn hexagon2(x: f64, y: f64, a: f64) -> f64 {
+    let c = a / 3f64.sqrt();
+    let v = [
+        (c, a),
+        (-c, a),
+        (-2.0 * c, 0.0),
+        (-c, -a),
+        (c, -a),
+        (2.0 * c, 0.0),
+    ];
+    let mut d = f64::INFINITY;
+    let mut inside = true;
+    for i in 0..6 {
+        let (ax, ay) = v[i];
+        let (bx, by) = v[(i + 1) % 6];
+        let (ex, ey, px, py) = (bx - ax, by - ay, x - ax, y - ay);
+        let h = ((px * ex + py * ey) / (ex * ex + ey * ey)).clamp(0.0, 1.0);
+        d = d.min(((px - ex * h).powi(2) + (py - ey * h).powi(2)).sqrt());
+        // Counter-clockwise vertices: inside is left of every edge.
+        inside &= ex * py - ey * px >= 0.0;
+    }
+    if inside {
+        -d
+    } else {
+        d
+    }
+}
+
+/// Hexagonal prism: the hexagon of inradius h.x extruded to |z| <= h.y.
+pub fn hexprism(p: DVec3, hx: f64, hy: f64) -> f64 {
+    let d = glam::DVec2::new(hexagon2(p.x, p.y, hx), p.z.abs() - hy);
+    d.max_element().min(0.0) + d.max(glam::DVec2::ZERO).length()
+}
+
 /// Snell refraction of unit d at unit normal n (facing against d) from n1 to n2; None
 /// beyond the critical angle.
 pub fn refract(d: DVec3, n: DVec3, n1: f64, n2: f64) -> Option<DVec3> {

@@ -4,9 +4,11 @@
 //! `cargo test` (tests/selftest.rs): one source of truth.
 
 mod cases_geometry;
+mod cases_limits;
 mod cases_march;
 mod cases_render;
 mod cases_shading;
+mod cases_shapes;
 pub mod exact;
 pub mod mutants;
 pub mod probe;
@@ -92,8 +94,10 @@ pub struct CaseResult {
 pub fn catalogue() -> Vec<Case> {
     let mut all = Vec::new();
     all.extend(cases_geometry::cases());
+    all.extend(cases_shapes::cases());
     all.extend(cases_march::cases());
     all.extend(cases_shading::cases());
+    all.extend(cases_limits::cases());
     all.extend(cases_render::cases());
     all
 }
