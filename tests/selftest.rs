@@ -74,6 +74,7 @@ cases!(
     soft_shadow_leaving,
     bend_thick,
     mirror_reflection,
+    overrelax_before_plane,
 );
 
 /// Mutation testing: every mutant of the shipped list must make some case fail (the whole

@@ -13,6 +13,7 @@ pub fn cases() -> Vec<Case> {
         Case { name: "bounding_tight", description: "a sphere whose bounding sphere is the sphere itself, marched with the bounding feature: every hit at the exact ray-sphere distance (marching starts at the bound's entry); error = max |t - t_exact|", run: bounding_tight },
         Case { name: "soft_shadow_leaving", description: "improved soft shadows from points above a surface towards a light straight above, nothing in between: lit (where the closest-approach estimate is invalid the k*h/t fallback must be used); error = 1 - the darkest factor", run: soft_shadow_leaving },
         Case { name: "mirror_reflection", description: "a perfect mirror sphere (reflectivity 1, white) under the default sky: every pixel is the sky in the exactly reflected direction, one bounce, no energy added or lost; error = max colour difference", run: mirror },
+        Case { name: "overrelax_before_plane", description: "over-relaxed marching (omega 1.9) with the analytic ground plane towards a thin plate standing just in front of where the ray meets the plane: every ray must stop on the plate, not jump over it and past the plane limit; error = rays that miss the plate", run: overrelax_before_plane },
         Case { name: "bend_thick", description: "a thick box bent strongly (k = 1.2, k y up to 0.7) vs a tiny fixed-step reference march: no ray overshoots with the Lipschitz-corrected step; error = overshooting rays", run: bend_thick },
     ]
 }
@@ -143,6 +144,49 @@ fn mirror(ctx: &mut Ctx) -> Result<Outcome, String> {
         format!(
             "{} rays on the mirror: max colour error {worst:.2e}; missed {missed}",
             rays.len()
+        ),
+    ))
+}
+
+fn overrelax_before_plane(ctx: &mut Ctx) -> Result<Outcome, String> {
+    // The plate (scene 3) is the slab |z + 5| <= 0.005 for |x|, |y| <= 2; the plane is y = 0.
+    let mut rays = Vec::new();
+    for i in 0..48 {
+        let gap = 0.006 + 0.3 * (i as f64 / 47.0).powi(2);
+        let x = -1.0 + 2.0 * (i % 6) as f64 / 5.0;
+        let o = DVec3::new(x * 0.2, 0.5, 0.0);
+        let hit_plane = DVec3::new(x, 0.0, -5.0 - gap);
+        rays.push((o, (hit_plane - o).normalize()));
+    }
+    let inputs: Vec<[[f64; 4]; 2]> = rays
+        .iter()
+        .map(|(o, d)| [[o.x, o.y, o.z, 50.0], [d.x, d.y, d.z, 0.0]])
+        .collect();
+    let probe = ProbeSpec {
+        file: "march.glsl",
+        effects: &[],
+        marcher: &["overrelax", "analytic_planes"],
+        defines: &["PROBE_PLANE"],
+        values: &[
+            ("uScene", "3"),
+            ("uOmega", "1.9"),
+            ("uPlateHalf", "0.005"),
+            ("uMaxSteps", "512"),
+        ],
+    };
+    let out = ctx.probe(&probe, &inputs, 1)?;
+    let mut bad = 0;
+    for ((o, d), r) in rays.iter().zip(&out) {
+        let p = *o + *d * f64::from(r[0][0]);
+        bad += usize::from(!(r[0][1] > 0.5 && (p.z + 5.0).abs() < 0.005 + 2e-3));
+    }
+    Ok(Outcome::new(
+        bad as f64,
+        0.0,
+        format!(
+            "{} rays meeting the plane 0.006-0.306 behind the plate: {} stop on it",
+            rays.len(),
+            rays.len() - bad
         ),
     ))
 }
