@@ -38,7 +38,8 @@ pub struct ScaleController {
 }
 
 impl ScaleController {
-    /// At full resolution until frames are timed.
+    /// Starts at a quarter of the resolution per axis (an untimed full-resolution first
+    /// frame can take seconds on software GL) and grows once frames are timed.
     pub fn new(budget_ms: f64) -> Self {
         Self {
             budget_ms: if budget_ms.is_finite() {
@@ -46,7 +47,7 @@ impl ScaleController {
             } else {
                 0.0
             },
-            scale: 1.0,
+            scale: 0.25,
             full_ms: None,
             overhead_ms: 0.0,
         }
