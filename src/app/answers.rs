@@ -49,6 +49,11 @@ impl Session {
             Ok(c) => c,
             Err(e) => return self.reply(&format!("error: {e}")),
         };
+        if cmd.may_change_image() {
+            // Not converged until a frame has looked at the new state (a `wait-converged`
+            // right after must not answer for the image before the change).
+            self.view.plan = crate::refine::FramePlan::Changing;
+        }
         match cmd {
             Command::Screenshot(path) => self.request_screenshot(Some(path)),
             Command::ScreenshotWindow(path) => self.window_shots.push(path),

@@ -44,6 +44,23 @@ pub enum Command {
     Quit,
 }
 
+impl Command {
+    /// Whether the command can change what the window shows.
+    pub fn may_change_image(&self) -> bool {
+        matches!(
+            self,
+            Self::Set(..)
+                | Self::Preset(_)
+                | Self::Effect(..)
+                | Self::Camera(..)
+                | Self::Time(_)
+                | Self::Resize(..)
+                | Self::Pause
+                | Self::Play
+        )
+    }
+}
+
 /// Parse one line.
 pub fn parse(line: &str) -> Result<Command, String> {
     let words: Vec<&str> = line.split_whitespace().collect();

@@ -3,6 +3,7 @@
 //! overlay, a compile worker on a shared context, file watching and a stdin console.
 
 mod answers;
+mod builds;
 pub mod console;
 mod controls;
 mod frame;

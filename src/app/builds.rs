@@ -1,0 +1,186 @@
+//! The build side of a session: carrying out the live loop's actions (worker requests,
+//! cache hits, installs, diagnostics, logs, answers), prefetching effect toggles, and
+//! routing the worker's replies. Decisions are [`crate::live::LiveLoop`]'s; this only executes them.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use super::session::Session;
+use super::worker::{BuildReply, BuildRequest, Built};
+use crate::live::{Action, Outcome};
+
+impl Session {
+    /// Make sure the watcher sees every folder the newest build read from or looked in.
+    pub(super) fn cover_folders(&mut self) {
+        let Some(w) = self.watcher.as_mut() else {
+            return;
+        };
+        for dir in self.live.folders() {
+            if let Err(e) = w.cover(&dir) {
+                eprintln!("warning: {e}");
+            }
+        }
+    }
+
+    /// Carry out what the live loop decided; `built` is the program of the reply being
+    /// handled, if any.
+    pub(super) fn apply(&mut self, actions: Vec<Action>, built: &mut Option<Built>) {
+        for action in actions {
+            match action {
+                Action::Build { generation } => self.build(generation),
+                Action::ApplyPreset(fresh) => {
+                    let mut fresh = *fresh;
+                    fresh.camera = self.config.camera;
+                    fresh.values.extend(self.config.values.clone());
+                    fresh.view = self.config.view.clone();
+                    self.config = fresh;
+                }
+                Action::Install => {
+                    let Some(b) = built.take() else { continue };
+                    self.install(b);
+                }
+                Action::Discard => {
+                    if let Some(b) = built.take() {
+                        b.program.delete(&self.engine.gl);
+                    }
+                }
+                Action::Diagnostics { lines, stale } => {
+                    self.diagnostics = lines;
+                    self.stale = stale;
+                }
+                Action::Log(line) => eprintln!("{line}"),
+                Action::Answer(line) => self.reply(&line),
+            }
+        }
+        if let Some(b) = built.take() {
+            b.program.delete(&self.engine.gl);
+        }
+        self.cover_folders();
+        self.pump();
+    }
+
+    /// Build generation `generation` of the current config: from the program cache when
+    /// its assembled source was built before (no compile at all), else on the worker.
+    fn build(&mut self, generation: u64) {
+        let (assembly, reads) = self.config.assemble_traced(&self.project);
+        if let Ok(assembly) = assembly {
+            if let Some(program) = self.engine.take_cached(&assembly) {
+                self.built(BuildReply {
+                    generation,
+                    reads,
+                    result: Ok(Built {
+                        program,
+                        assembly: Box::new(assembly),
+                        compile_ms: 0.0,
+                        cached: true,
+                    }),
+                    background: None,
+                });
+                return;
+            }
+        }
+        self.worker.request(BuildRequest {
+            generation,
+            config: self.config.clone(),
+            project: self.project.clone(),
+            background: None,
+        });
+    }
+
+    /// Prefetch, on the low-priority worker, the program of every effect toggle of the
+    /// scene (each known effect flipped), so that the first toggle is a cache hit.
+    fn prefetch_toggles(&mut self) {
+        let mut reqs = Vec::new();
+        for fx in crate::preset::KNOWN_EFFECTS {
+            let mut config = self.config.clone();
+            let on = !config.effects.iter().any(|e| e == fx);
+            config.effects.retain(|e| e != fx);
+            if on {
+                config.effects.push(fx.to_string());
+            }
+            let Ok(assembly) = config.assemble(&self.project) else {
+                continue;
+            };
+            if self.engine.has_program_for(&assembly) {
+                continue;
+            }
+            let label = format!("effect {fx} {}", if on { "on" } else { "off" });
+            reqs.push(BuildRequest {
+                generation: 0,
+                config,
+                project: self.project.clone(),
+                background: Some(label),
+            });
+        }
+        self.worker.prefetch(reqs);
+    }
+
+    fn install(&mut self, b: Built) {
+        let warnings: Vec<String> = b.program.warnings.iter().map(|d| d.to_string()).collect();
+        let specs = b.assembly.specs.clone();
+        match self.engine.install(b.program, *b.assembly, b.compile_ms) {
+            Ok(_) => {
+                self.carry_values(&specs);
+                self.specs = specs;
+                self.diagnostics = warnings;
+                self.stale = false;
+                self.compile_ms = b.compile_ms;
+                if std::mem::take(&mut self.prefetch_pending) {
+                    self.prefetch_toggles();
+                }
+            }
+            Err(e) => {
+                let more = self.live.install_failed(e.diagnostics());
+                self.apply(more, &mut None);
+            }
+        }
+    }
+
+    /// Ask for a build of the current config; `answer`: a console command waits for it.
+    pub fn request_build(&mut self, answer: bool) {
+        let a = self.live.request(Vec::new(), None, answer, true);
+        self.apply(a, &mut None);
+    }
+
+    /// Files changed on disk.
+    pub fn files_changed(&mut self, paths: &[PathBuf], when: Instant) {
+        let a = self.live.files_changed(paths, when);
+        self.apply(a, &mut None);
+    }
+
+    /// The worker finished a build.
+    pub fn built(&mut self, reply: BuildReply) {
+        if let Some(label) = reply.background {
+            match reply.result {
+                Ok(b) => {
+                    eprintln!("prefetched: {label} — compile {:.0} ms", b.compile_ms);
+                    self.engine.cache_program(&b.assembly, b.program);
+                }
+                Err(e) => eprintln!(
+                    "prefetch failed: {label}: {}",
+                    e.diagnostics().first().cloned().unwrap_or_default()
+                ),
+            }
+            return;
+        }
+        let (outcome, mut built) = match reply.result {
+            Ok(b) => (
+                Outcome::Ok {
+                    compile_ms: b.compile_ms,
+                    cached: b.cached,
+                },
+                Some(b),
+            ),
+            Err(e) => (
+                Outcome::Failed {
+                    diagnostics: e.diagnostics(),
+                },
+                None,
+            ),
+        };
+        let a = self
+            .live
+            .build_finished(reply.generation, reply.reads, outcome);
+        self.apply(a, &mut built);
+    }
+}
