@@ -116,7 +116,7 @@ fn a_broken_preset_is_a_failure_and_the_last_image_stays() {
         &[],
         Some(&log),
     );
-    let before = app.screenshot(&tmp.path().join("before.png"));
+    let before = app.converged_screenshot(&tmp.path().join("before.png"));
     std::fs::write(&preset, "title = \"P\"\ndescription = \"d\"\nscene = [\n").expect("break");
     let r = app.cmd("wait-reload 20");
     assert!(
@@ -126,7 +126,7 @@ fn a_broken_preset_is_a_failure_and_the_last_image_stays() {
     let d = app.cmd("diagnostics");
     assert!(d.contains("stale=true") && d.contains("p.toml:"), "{d}");
     assert!(
-        app.screenshot(&tmp.path().join("after.png")) == before,
+        app.converged_screenshot(&tmp.path().join("after.png")) == before,
         "last good image kept"
     );
     std::fs::write(&preset, format!("{good}effects = [\"ao\"]\n")).expect("fix");
