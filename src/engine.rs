@@ -6,7 +6,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use crate::gpu::cache::{program_key, ProgramCache};
-use crate::gpu::passes::{sample_pass, PassKind};
+use crate::gpu::passes::sample_clock;
 use crate::gpu::target::{ColorFormat, Readback, Target, TargetError};
 use crate::gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
 use crate::scene::{resolve_values, Assembly, BuildError, Project, SceneConfig};
@@ -349,16 +349,7 @@ impl Engine {
                     continue;
                 }
                 for n in 0..samples {
-                    let mut clock = FrameClock::default();
-                    if samples > 1 {
-                        if let PassKind::Scene {
-                            jitter, accumulate, ..
-                        } = sample_pass("", n).kind
-                        {
-                            clock.jitter = jitter;
-                            clock.accumulate = accumulate;
-                        }
-                    }
+                    let clock = sample_clock(FrameClock::default(), n, samples);
                     self.draw(&target, config, clock, [width, height], offset);
                 }
                 let tile = target.read(&self.gl);

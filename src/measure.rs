@@ -6,7 +6,7 @@
 use std::time::Instant;
 
 use crate::engine::{Engine, FrameClock};
-use crate::gpu::passes::{sample_pass, PassKind};
+use crate::gpu::passes::sample_clock;
 use crate::gpu::target::ColorFormat;
 use crate::gpu::{timing, Readback, Target};
 use crate::scene::{BuildError, SceneConfig};
@@ -79,16 +79,7 @@ pub fn measure_samples(
             None
         };
         for n in 0..samples {
-            let mut clock = clock;
-            if samples > 1 {
-                if let PassKind::Scene {
-                    jitter, accumulate, ..
-                } = sample_pass("", n).kind
-                {
-                    clock.jitter = jitter;
-                    clock.accumulate = accumulate;
-                }
-            }
+            let clock = sample_clock(clock, n, samples);
             engine.draw(&target, config, clock, [width, height], [0, 0]);
         }
         let gpu = query.map(|q| timing::end(&engine.gl, q));

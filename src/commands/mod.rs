@@ -245,14 +245,6 @@ fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode>
 
 /// Copy a folder tree (a private copy of the shaders a benchmark may edit).
 pub(crate) fn copy_dir(from: &std::path::Path, to: &std::path::Path) -> Result<()> {
-    std::fs::create_dir_all(to)?;
-    for e in std::fs::read_dir(from)?.flatten() {
-        let (p, dest) = (e.path(), to.join(e.file_name()));
-        if p.is_dir() {
-            copy_dir(&p, &dest)?;
-        } else {
-            std::fs::copy(&p, &dest)?;
-        }
-    }
-    Ok(())
+    marchlab::selftest::mutants::copy_dir(from, to)
+        .with_context(|| format!("copy {} to {}", from.display(), to.display()))
 }

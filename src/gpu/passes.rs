@@ -74,6 +74,24 @@ pub fn sample_pass(target: &'static str, index: u32) -> Pass {
     }
 }
 
+/// `clock` for sample `index` of `samples` accumulated into one target: the jitter and
+/// weight of [`sample_pass`]; with one sample, the plain clock (pixel centres, overwrite).
+pub fn sample_clock(clock: FrameClock, index: u32, samples: u32) -> FrameClock {
+    if samples <= 1 {
+        return clock;
+    }
+    match sample_pass("", index).kind {
+        PassKind::Scene {
+            jitter, accumulate, ..
+        } => FrameClock {
+            jitter,
+            accumulate,
+            ..clock
+        },
+        PassKind::Copy { .. } => clock,
+    }
+}
+
 /// Rows `[y0, y1)` of band `band` of `bands` over a target `height` rows high.
 pub fn band_rows(band: u32, bands: u32, height: u32) -> [u32; 2] {
     let bands = bands.max(1);

@@ -70,7 +70,8 @@ pub enum Fate {
     Stale(String),
 }
 
-fn copy_dir(from: &Path, to: &Path) -> std::io::Result<()> {
+/// Copy a folder tree (a private copy of the shader roots).
+pub fn copy_dir(from: &Path, to: &Path) -> std::io::Result<()> {
     std::fs::create_dir_all(to)?;
     for e in std::fs::read_dir(from)?.flatten() {
         let (p, dest) = (e.path(), to.join(e.file_name()));
