@@ -52,11 +52,32 @@ pub struct SweepParam {
     pub count: usize,
 }
 
+/// Most values one swept parameter may take.
+pub const MAX_SWEEP_COUNT: usize = 1000;
+
+/// Why a `--param` does not parse.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepParamError {
+    /// Not `NAME=FROM..TO[:log][:COUNT]`.
+    #[error("--param {0}: write NAME=FROM..TO[:log][:COUNT], e.g. uHitEps=1e-5..1e-1:log:9")]
+    Usage(String),
+    /// A value that parses but cannot be swept.
+    #[error("--param {param}: {why}")]
+    Invalid {
+        /// The argument as given.
+        param: String,
+        /// What is wrong and what to do.
+        why: String,
+    },
+}
+
 impl std::str::FromStr for SweepParam {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        let usage = || {
-            format!("--param {s}: write NAME=FROM..TO[:log][:COUNT], e.g. uHitEps=1e-5..1e-1:log:9")
+    type Err = SweepParamError;
+    fn from_str(s: &str) -> Result<Self, SweepParamError> {
+        let usage = || SweepParamError::Usage(s.to_string());
+        let invalid = |why: String| SweepParamError::Invalid {
+            param: s.to_string(),
+            why,
         };
         let (name, range) = s.split_once('=').ok_or_else(usage)?;
         let mut parts = range.split(':');
@@ -71,14 +92,25 @@ impl std::str::FromStr for SweepParam {
         for p in parts {
             match p.trim() {
                 "log" => log = true,
-                n => count = n.parse().map_err(|_| usage())?,
+                n => {
+                    count = n
+                        .parse()
+                        .map_err(|_| invalid(format!("COUNT `{n}` is not a whole number")))?
+                }
             }
         }
-        if count < 2 {
-            return Err(format!("--param {s}: COUNT must be at least 2"));
+        if !(2..=MAX_SWEEP_COUNT).contains(&count) {
+            return Err(invalid(format!(
+                "COUNT {count}: use 2 to {MAX_SWEEP_COUNT} values"
+            )));
+        }
+        if !from.is_finite() || !to.is_finite() || from.abs().max(to.abs()) > f64::from(f32::MAX) {
+            return Err(invalid(
+                "the ends must be finite numbers within float range".into(),
+            ));
         }
         if log && (from <= 0.0 || to <= 0.0) {
-            return Err(format!("--param {s}: a log sweep needs positive ends"));
+            return Err(invalid("a log sweep needs positive ends".into()));
         }
         Ok(Self {
             name: name.trim().to_string(),

@@ -13,8 +13,13 @@ pub fn write_png(
 ) -> anyhow::Result<()> {
     use anyhow::Context;
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("{}: cannot create the folder", dir.display()))?;
+        std::fs::create_dir_all(dir).with_context(|| {
+            format!(
+                "{}: cannot create its folder {}; choose a writable --out",
+                path.display(),
+                dir.display()
+            )
+        })?;
     }
     let file = std::fs::File::create(path)
         .with_context(|| format!("{}: cannot create the PNG; check the path", path.display()))?;
@@ -170,16 +175,37 @@ impl RenderParams {
             .find(|(k, _)| k == PARAMS_KEY)
             .map(|(_, v)| v.clone())
             .with_context(|| format!("{}: no {PARAMS_KEY} text chunk; only PNGs written by marchlab carry their parameters", path.display()))?;
-        serde_json::from_str(&json)
-            .with_context(|| format!("{}: {PARAMS_KEY} is not valid", path.display()))
+        let params: Self = serde_json::from_str(&json).with_context(|| {
+            format!(
+                "{}: {PARAMS_KEY} is not valid (a number that is not finite reads as null)",
+                path.display()
+            )
+        })?;
+        params
+            .check_finite()
+            .with_context(|| format!("{}", path.display()))?;
+        Ok(params)
+    }
+
+    /// Every number finite: camera, time and uniform values.
+    fn check_finite(&self) -> anyhow::Result<()> {
+        let c = &self.camera;
+        let mut numbers: Vec<f64> = c.position.to_vec();
+        numbers.extend([c.yaw, c.pitch, c.fov, self.time]);
+        for v in self.uniforms.values() {
+            numbers.extend(v.as_f32s().iter().map(|x| f64::from(*x)));
+        }
+        if numbers.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            anyhow::bail!("the stored camera, time or a uniform is not finite (nan or inf); render it again from its preset")
+        }
     }
 
     /// Rebuild the scene it describes.
     pub fn to_config(&self) -> anyhow::Result<crate::scene::SceneConfig> {
         let mut config = match (&self.preset, &self.shader) {
-            (Some(p), _) => {
-                crate::scene::SceneConfig::from_preset(p).map_err(|e| anyhow::anyhow!("{e}"))?
-            }
+            (Some(p), _) => crate::scene::SceneConfig::from_preset(p)?,
             (None, Some(s)) => crate::scene::SceneConfig::from_shader(s),
             (None, None) => anyhow::bail!("the PNG names neither a preset nor a shader"),
         };

@@ -99,9 +99,34 @@ pub struct SceneArgs {
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
     /// Scene time in seconds.
-    #[arg(long)]
+    #[arg(long, value_parser = parse_time)]
     pub time: Option<f64>,
 }
+
+/// A scene time: finite seconds within ±1e7 (float32 still resolves frames there).
+pub fn parse_time(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of seconds"))?;
+    if !v.is_finite() || v.abs() > 1e7 {
+        return Err(format!("{s}: use a finite time within ±1e7 seconds"));
+    }
+    Ok(v)
+}
+
+/// Frames per second of a sequence: finite, 0.001..=10000.
+pub fn parse_fps(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of frames per second"))?;
+    if !(0.001..=10_000.0).contains(&v) {
+        return Err(format!("{s}: use 0.001 to 10000 frames per second"));
+    }
+    Ok(v)
+}
+
+/// Most pixels one image may have (16384x16384), tiled or not.
+pub const MAX_IMAGE_PIXELS: u64 = 16384 * 16384;
 
 /// `marchlab run`.
 #[derive(Args, Debug, Clone)]
@@ -153,10 +178,10 @@ pub struct RenderArgs {
     #[arg(long, value_parser = parse_size)]
     pub tiles: Option<(u32, u32)>,
     /// Render a sequence of N frames (time advances by 1/--fps).
-    #[arg(long)]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub frames: Option<u32>,
     /// Frames per second of a sequence.
-    #[arg(long, default_value_t = 30.0)]
+    #[arg(long, default_value_t = 30.0, value_parser = parse_fps)]
     pub fps: f64,
     /// Re-render from the parameters stored in a marchlab PNG.
     #[arg(long, value_name = "FILE")]
@@ -189,6 +214,13 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
     if w == 0 || h == 0 {
         return Err(format!("`{s}`: width and height must be at least 1"));
     }
+    if u64::from(w) * u64::from(h) > MAX_IMAGE_PIXELS {
+        return Err(format!(
+            "`{s}` is {} megapixels; marchlab renders at most {} (16384x16384)",
+            u64::from(w) * u64::from(h) / 1_000_000,
+            MAX_IMAGE_PIXELS / 1_000_000
+        ));
+    }
     Ok((w, h))
 }
 
@@ -202,7 +234,7 @@ pub struct BenchArgs {
     #[arg(long, value_delimiter = ',', value_parser = parse_size, default_value = "600x400,1680x1050")]
     pub sizes: Vec<(u32, u32)>,
     /// Timed frames per row (after 3 warm-up frames).
-    #[arg(long, default_value_t = 30)]
+    #[arg(long, default_value_t = 30, value_parser = frame_count)]
     pub frames: usize,
     /// Jittered samples per frame, accumulated as the window refines (1: one plain draw).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=4096))]
@@ -234,7 +266,7 @@ pub struct SweepArgs {
     #[arg(long, default_value = "320x240", value_parser = parse_size)]
     pub size: (u32, u32),
     /// Timed frames per value.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, value_parser = frame_count)]
     pub frames: usize,
     /// Output folder (default sweep-out/PRESET).
     #[arg(long)]
@@ -251,7 +283,7 @@ pub struct CostArgs {
     #[arg(long, default_value = "320x240", value_parser = parse_size)]
     pub size: (u32, u32),
     /// Timed frames per row.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, value_parser = frame_count)]
     pub frames: usize,
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
@@ -265,7 +297,7 @@ pub struct BenchReloadArgs {
     #[arg(long, default_value = "demo1")]
     pub preset: String,
     /// Number of saves.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 10, value_parser = frame_count)]
     pub saves: usize,
     /// Window size.
     #[arg(long, default_value = "600x400", value_parser = parse_size)]
@@ -285,7 +317,7 @@ pub struct SoakReloadArgs {
     #[arg(long)]
     pub patterns: Option<String>,
     /// Seconds a save may take to appear before it counts as missed.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, value_parser = parse_seconds)]
     pub timeout: f64,
     /// Window size.
     #[arg(long, default_value = "64x48", value_parser = parse_size)]
@@ -334,6 +366,17 @@ pub struct BenchInteractiveArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
     pub format: marchlab::report::Format,
+}
+
+/// A count of timed frames (or saves): 1..=100000.
+pub fn frame_count(s: &str) -> Result<usize, String> {
+    let v: usize = s
+        .parse()
+        .map_err(|_| format!("`{s}` is not a whole number"))?;
+    if !(1..=100_000).contains(&v) {
+        return Err(format!("{v}: use 1 to 100000"));
+    }
+    Ok(v)
 }
 
 /// A duration in seconds: finite, 0.1..=3600.

@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use crate::gpu::cache::{program_key, ProgramCache};
 use crate::gpu::passes::sample_clock;
-use crate::gpu::target::{ColorFormat, Readback, Target, TargetError};
+use crate::gpu::target::{ColorFormat, Readback, Target};
 use crate::gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
 use crate::scene::{resolve_values, Assembly, BuildError, Project, SceneConfig};
 use crate::shader::uniforms::{UniformType, UniformValue};
@@ -60,7 +60,7 @@ pub struct FrameClock {
 impl Engine {
     /// Wrap a current context.
     pub fn new(gl: Arc<glow::Context>) -> Result<Self, BuildError> {
-        let renderer = Renderer::new(&gl).map_err(BuildError::Other)?;
+        let renderer = Renderer::new(&gl).map_err(BuildError::Gl)?;
         let info = GlInfo::query(&gl);
         Ok(Self {
             gl,
@@ -181,7 +181,7 @@ impl Engine {
                 Err(e) => {
                     program.delete(&self.gl);
                     self.free_textures(textures);
-                    return Err(BuildError::Other(e));
+                    return Err(e.into());
                 }
             }
         }
@@ -324,22 +324,13 @@ impl Engine {
         } else {
             ColorFormat::Rgba32F
         };
-        let target = Target::with(&self.gl, tw, th, format, true).map_err(|e| match e {
-            TargetError::TooLarge { .. } if cols * rows == 1 => BuildError::Other(
-                TargetError::TooLarge {
-                    width,
-                    height,
-                    max: crate::gpu::target::max_size(&self.gl),
-                }
-                .to_string(),
-            ),
-            other => BuildError::Other(other.to_string()),
-        })?;
+        let target = Target::with(&self.gl, tw, th, format, true)?;
+        let pixels = width as usize * height as usize;
         let mut out = Readback {
             width,
             height,
-            color: vec![0; (width * height * 4) as usize],
-            stats: vec![0.0; (width * height * 4) as usize],
+            color: vec![0; pixels * 4],
+            stats: vec![0.0; pixels * 4],
         };
         for row in 0..rows {
             for col in 0..cols {

@@ -35,14 +35,25 @@ fn main() -> std::process::ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
-            // Library errors already read `file:line: error: ...`; do not prefix twice.
-            let text = format!("{e:#}");
-            if text.contains("error: ") {
-                eprintln!("{text}");
+            // Errors that carry a location print as `file:line: error: ...` themselves.
+            if located(&e) {
+                eprintln!("{e:#}");
             } else {
-                eprintln!("error: {text}");
+                eprintln!("error: {e:#}");
             }
             std::process::ExitCode::FAILURE
         }
     }
+}
+
+/// Whether the error's cause is a library error that names its file and severity.
+fn located(e: &anyhow::Error) -> bool {
+    use marchlab::scene::BuildError;
+    e.chain().any(|c| {
+        c.downcast_ref::<BuildError>()
+            .is_some_and(BuildError::is_located)
+            || c.is::<marchlab::shader::AssembleError>()
+            || c.is::<marchlab::preset::PresetError>()
+            || c.is::<marchlab::gpu::texture::TextureError>()
+    })
 }

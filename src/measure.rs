@@ -62,8 +62,7 @@ pub fn measure_samples(
     } else {
         ColorFormat::Rgba32F
     };
-    let target = Target::with(&engine.gl, width, height, format, true)
-        .map_err(|e| BuildError::Other(e.to_string()))?;
+    let target = Target::with(&engine.gl, width, height, format, true)?;
     let real_gpu = engine.info.timer_queries_real();
     let mut frames_ms = Vec::with_capacity(frames);
     let mut gpu_ms = Vec::new();

@@ -79,6 +79,7 @@ pub struct Preset {
     /// Short title.
     pub title: String,
     /// What the scene shows.
+    #[serde(default)]
     pub description: String,
     /// The thesis figure or scene it reproduces, e.g. "Obr. 15".
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -163,9 +164,22 @@ pub enum PresetError {
 impl Preset {
     /// Parse preset text; `file` is used in errors.
     pub fn parse(text: &str, file: &Path) -> Result<Self, PresetError> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let preset: Preset = toml::from_str(text).map_err(|e| {
-            let (line, column) = e.span().map(|s| line_col(text, s.start)).unwrap_or((1, 1));
+            let start = e.span().map(|s| s.start).unwrap_or(0);
             let mut message = e.message().trim().to_string();
+            // An unclosed `[` is only noticed at the next key: point at the bracket.
+            let start = match unclosed_bracket(text, start) {
+                Some(open) if message.contains("expected `]`") || message.contains("invalid array") => {
+                    message = "this `[` is never closed; add the missing `]`".into();
+                    open
+                }
+                _ => start,
+            };
+            if message.contains("untagged enum UniformValue") {
+                message = "a uniform value is a number, true/false, or an array of 2 to 4 numbers (vec2..vec4)".into();
+            }
+            let (line, column) = line_col(text, start);
             if let Some(key) = text
                 .lines()
                 .nth(line - 1)
@@ -219,6 +233,38 @@ impl Preset {
                 ));
             }
         }
+        let cam = &preset.camera;
+        if !cam
+            .position
+            .iter()
+            .chain([&cam.yaw, &cam.pitch, &cam.fov])
+            .all(|v| v.is_finite())
+        {
+            return Err(invalid(
+                "position",
+                "camera numbers must be finite (no nan or inf)".into(),
+            ));
+        }
+        if !preset.time.is_finite() {
+            return Err(invalid("time", "must be a finite number of seconds".into()));
+        }
+        for (name, value) in &preset.uniforms {
+            let finite = match value {
+                UniformValue::Float(f) => f.is_finite() && f.abs() <= f64::from(f32::MAX),
+                UniformValue::Vec(v) => v
+                    .iter()
+                    .all(|f| f.is_finite() && f.abs() <= f64::from(f32::MAX)),
+                _ => true,
+            };
+            if !finite {
+                return Err(invalid(
+                    name,
+                    format!(
+                        "`{name}` must be finite and within float range (no nan, inf or 1e300)"
+                    ),
+                ));
+            }
+        }
         if preset.period.is_some_and(|p| !(p > 0.0 && p.is_finite())) {
             return Err(invalid(
                 "period",
@@ -268,34 +314,67 @@ impl Preset {
     /// Check the files it names exist: the scene under one of `roots`, textures next to
     /// the preset. Returns the scene path.
     pub fn resolve_files(&self, file: &Path, roots: &[PathBuf]) -> Result<PathBuf, PresetError> {
-        let scene = roots
+        let folder = preset_folder(file);
+        let allowed: Vec<PathBuf> = roots
             .iter()
+            .chain(std::iter::once(&folder))
+            .filter_map(|r| r.canonicalize().ok())
+            .collect();
+        let inside = |p: &Path| -> Option<PathBuf> {
+            let real = p.canonicalize().ok()?;
+            allowed.iter().any(|r| real.starts_with(r)).then_some(real)
+        };
+        let candidates: Vec<PathBuf> = roots
+            .iter()
+            .chain(std::iter::once(&folder))
             .map(|r| r.join(&self.scene))
-            .find(|p| p.is_file())
-            .ok_or_else(|| {
-                invalid_in_file(
-                    file,
-                    "scene",
-                    format!(
-                        "scene file {} not found in the shader roots ({}); fix the path",
-                        self.scene.display(),
-                        roots
-                            .iter()
-                            .map(|r| r.display().to_string())
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    ),
-                )
-            })?;
+            .filter(|p| p.is_file())
+            .collect();
+        let Some(scene) = candidates.first() else {
+            return Err(invalid_in_file(
+                file,
+                "scene",
+                format!(
+                    "scene file {} not found in the shader roots ({}) or next to the preset; fix the path",
+                    self.scene.display(),
+                    roots
+                        .iter()
+                        .map(|r| r.display().to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+        };
+        let scene = inside(scene).ok_or_else(|| {
+            invalid_in_file(
+                file,
+                "scene",
+                format!(
+                    "{} lies outside the shader roots and the preset's folder; a preset may only name files inside them",
+                    self.scene.display()
+                ),
+            )
+        })?;
         for (name, tex) in &self.textures {
+            let key = format!("textures.{name}");
             let p = self.texture_path(file, tex);
             if !p.is_file() {
                 return Err(invalid_in_file(
                     file,
-                    &format!("textures.{name}"),
+                    &key,
                     format!(
                         "texture {} not found; fix the path (relative to the preset's folder)",
                         p.display()
+                    ),
+                ));
+            }
+            if inside(&p).is_none() {
+                return Err(invalid_in_file(
+                    file,
+                    &key,
+                    format!(
+                        "{} lies outside the shader roots and the preset's folder; a preset may only name files inside them",
+                        tex.display()
                     ),
                 ));
             }
@@ -305,12 +384,35 @@ impl Preset {
 
     /// A texture's path on disk.
     pub fn texture_path(&self, preset_file: &Path, tex: &Path) -> PathBuf {
-        preset_file.parent().unwrap_or(Path::new(".")).join(tex)
+        preset_folder(preset_file).join(tex)
+    }
+
+    /// The same preset for a file saved at `to` instead of `from`: texture paths are
+    /// rewritten so they still name the same files.
+    pub fn rebased(&self, from: &Path, to: &Path) -> Self {
+        let mut out = self.clone();
+        let to_dir = std::path::absolute(preset_folder(to)).unwrap_or_else(|_| preset_folder(to));
+        for tex in out.textures.values_mut() {
+            let abs = self.texture_path(from, tex);
+            let abs = abs.canonicalize().unwrap_or(abs);
+            let to_dir = to_dir.canonicalize().unwrap_or_else(|_| to_dir.clone());
+            *tex = relative_path(&abs, &to_dir).unwrap_or(abs);
+        }
+        out
     }
 
     /// Check uniform values against the shader's declarations.
-    pub fn check_uniforms(&self, file: &Path, specs: &[UniformSpec]) -> Result<(), PresetError> {
+    /// Values for uniforms in `compiled_out` (kept for when their effect is enabled) pass.
+    pub fn check_uniforms(
+        &self,
+        file: &Path,
+        specs: &[UniformSpec],
+        compiled_out: &[String],
+    ) -> Result<(), PresetError> {
         for (name, value) in &self.uniforms {
+            if compiled_out.contains(name) {
+                continue;
+            }
             let invalid =
                 |message: String| invalid_in_file(file, &format!("uniforms.{name}"), message);
             let Some(spec) = specs.iter().find(|s| &s.name == name) else {
@@ -411,6 +513,56 @@ fn invalid_in_file(file: &Path, key: &str, message: String) -> PresetError {
         key: key.to_string(),
         message,
     }
+}
+
+/// The folder a preset's relative paths start from.
+fn preset_folder(file: &Path) -> PathBuf {
+    match file.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// `path` relative to `base` (both absolute), through `..` where needed.
+fn relative_path(path: &Path, base: &Path) -> Option<PathBuf> {
+    use std::path::Component;
+    let p: Vec<Component> = path.components().collect();
+    let b: Vec<Component> = base.components().collect();
+    if p.first() != b.first() {
+        return None;
+    }
+    let common = p.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let mut out = PathBuf::new();
+    for _ in common..b.len() {
+        out.push("..");
+    }
+    for c in &p[common..] {
+        out.push(c.as_os_str());
+    }
+    Some(out)
+}
+
+/// Offset of the last `[` before `offset` that no `]` closes (strings and comments skipped).
+fn unclosed_bracket(text: &str, offset: usize) -> Option<usize> {
+    let mut open: Vec<usize> = Vec::new();
+    let mut in_str: Option<char> = None;
+    let mut comment = false;
+    for (i, c) in text[..offset.min(text.len())].char_indices() {
+        match (in_str, c) {
+            _ if comment => comment = c != '\n',
+            (Some(q), c) if c == q => in_str = None,
+            (Some(_), _) => {}
+            (None, '"' | '\'') => in_str = Some(c),
+            (None, '#') => comment = true,
+            (None, '[') => open.push(i),
+            (None, ']') => {
+                open.pop();
+            }
+            _ => {}
+        }
+    }
+    // A table header `[name]` closes on its own line; what remains open is an array.
+    open.pop()
 }
 
 fn line_col(text: &str, offset: usize) -> (usize, usize) {

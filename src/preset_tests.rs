@@ -37,7 +37,7 @@ fn good_preset_parses() {
         spec("uMaxSteps", UniformType::Int),
         spec("uSky", UniformType::Vec3),
     ];
-    p.check_uniforms(Path::new("p.toml"), &specs)
+    p.check_uniforms(Path::new("p.toml"), &specs, &[])
         .expect("uniforms fit");
 }
 
@@ -123,14 +123,17 @@ fn uniform_errors_name_the_key() {
         spec("uMaxSteps", UniformType::Int),
         spec("uSky", UniformType::Vec2),
     ];
-    let msg = p.check_uniforms(&f, &wrong).expect_err("type").to_string();
+    let msg = p
+        .check_uniforms(&f, &wrong, &[])
+        .expect_err("type")
+        .to_string();
     assert!(
         msg.contains("`uniforms.uSky`") && msg.contains(":12:"),
         "{msg}"
     );
     let unknown = [spec("uMaxSteps", UniformType::Int)];
     let msg = p
-        .check_uniforms(&f, &unknown)
+        .check_uniforms(&f, &unknown, &[])
         .expect_err("unknown")
         .to_string();
     assert!(
@@ -224,4 +227,52 @@ fn stale_save_temps_are_removed_and_nothing_else() {
         "a save in progress is kept"
     );
     assert!(others.iter().all(|p| p.exists()));
+}
+
+#[test]
+fn saving_elsewhere_rebases_texture_paths() {
+    let dir = tempfile::tempdir().expect("dir");
+    let root = dir.path().canonicalize().expect("canonical");
+    std::fs::create_dir_all(root.join("a/tex")).expect("mkdir");
+    std::fs::create_dir_all(root.join("b/c")).expect("mkdir");
+    std::fs::write(root.join("a/tex/wood.png"), b"png").expect("write");
+    let mut p = Preset::parse(GOOD, Path::new("p.toml")).expect("parse");
+    p.textures.insert("uWood".into(), "tex/wood.png".into());
+    let from = root.join("a/p.toml");
+    let to = root.join("b/c/q.toml");
+    let moved = p.rebased(&from, &to);
+    assert_eq!(
+        moved.textures["uWood"],
+        PathBuf::from("../../a/tex/wood.png")
+    );
+    assert_eq!(
+        moved
+            .texture_path(&to, &moved.textures["uWood"])
+            .canonicalize()
+            .expect("resolves"),
+        root.join("a/tex/wood.png")
+    );
+    // Same folder: unchanged.
+    let same = p.rebased(&from, &root.join("a/copy.toml"));
+    assert_eq!(same.textures["uWood"], PathBuf::from("tex/wood.png"));
+}
+
+#[test]
+fn non_finite_numbers_are_refused() {
+    for (what, text) in [
+        (
+            "camera",
+            GOOD.replace("position = [0.0, 1.0, 4.0]", "position = [nan, 1.0, 4.0]"),
+        ),
+        ("yaw", GOOD.replace("yaw = 10.0", "yaw = inf")),
+        ("time", format!("time = -inf\n{GOOD}")),
+        (
+            "uniform",
+            GOOD.replace("uMaxSteps = 128", "uMaxSteps = 128\nuK = nan"),
+        ),
+        ("vector", GOOD.replace("[0.1, 0.2, 0.3]", "[0.1, nan, 0.3]")),
+    ] {
+        let err = Preset::parse(&text, Path::new("p.toml")).expect_err(what);
+        assert!(err.to_string().contains("finite"), "{what}: {err}");
+    }
 }

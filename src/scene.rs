@@ -102,12 +102,36 @@ pub enum BuildError {
     /// Driver compile/link errors.
     #[error(transparent)]
     Compile(#[from] crate::gpu::CompileError),
-    /// Other (textures, targets).
-    #[error("{0}")]
-    Other(String),
+    /// A texture could not be loaded.
+    #[error(transparent)]
+    Texture(#[from] crate::gpu::texture::TextureError),
+    /// A render target could not be made.
+    #[error(transparent)]
+    Target(#[from] crate::gpu::target::TargetError),
+    /// A debug view name that does not exist.
+    #[error("unknown view `{view}`; use one of {}", VIEWS.join(", "))]
+    UnknownView {
+        /// The name given.
+        view: String,
+    },
+    /// The GL context cannot do what marchlab needs (no worker context, no vertex array).
+    #[error("{0}; restart marchlab (or check the GL driver with `marchlab selftest`)")]
+    Gl(String),
 }
 
 impl BuildError {
+    /// Whether the message starts with `file[:line]: error:` (the edge adds no prefix).
+    pub fn is_located(&self) -> bool {
+        matches!(
+            self,
+            Self::Preset(_)
+                | Self::Assemble(_)
+                | Self::Annotations(_)
+                | Self::Compile(_)
+                | Self::Texture(_)
+        )
+    }
+
     /// The diagnostics, one per message, for panels and `reload failed:` lines.
     pub fn diagnostics(&self) -> Vec<String> {
         match self {
@@ -153,6 +177,57 @@ pub struct Assembly {
     pub specs: Vec<UniformSpec>,
     /// Sampler → texture file.
     pub textures: Vec<(String, PathBuf)>,
+    /// Annotated uniforms that the enabled effects and features compile out.
+    pub compiled_out: Vec<String>,
+    /// What builds but is probably a mistake (a texture for a sampler the shader lacks).
+    pub warnings: Vec<String>,
+}
+
+/// Why `--set` or the console's `set` cannot apply a value.
+#[derive(Debug, thiserror::Error)]
+pub enum SetError {
+    /// The program has no such annotated uniform.
+    #[error("no annotated uniform `{name}`; known: {known}")]
+    Unknown {
+        /// The name given.
+        name: String,
+        /// The names it has, joined.
+        known: String,
+    },
+    /// The value does not parse as the uniform's type.
+    #[error("{name}: {cause}")]
+    Value {
+        /// The uniform.
+        name: String,
+        /// What is wrong with the text.
+        cause: crate::shader::uniforms::ValueError,
+    },
+}
+
+/// A value applied with a caveat the user should hear.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SetNote {
+    /// Applied as given.
+    Applied,
+    /// Applied, though outside the slider's range.
+    OutsideRange {
+        /// Slider minimum.
+        min: f64,
+        /// Slider maximum.
+        max: f64,
+    },
+}
+
+impl SetNote {
+    /// The warning to print, if any.
+    pub fn warning(&self, name: &str, text: &str) -> Option<String> {
+        match self {
+            Self::Applied => None,
+            Self::OutsideRange { min, max } => Some(format!(
+                "{name}={text} lies outside its slider's range {min}..{max}; applied anyway"
+            )),
+        }
+    }
 }
 
 impl SceneConfig {
@@ -264,11 +339,9 @@ impl SceneConfig {
             Some(0) => {}
             Some(i) => defines.push(("VIEW_MODE".into(), i.to_string())),
             None => {
-                return Err(BuildError::Other(format!(
-                    "unknown view `{}`; known: {}",
-                    self.view,
-                    VIEWS.join(", ")
-                )))
+                return Err(BuildError::UnknownView {
+                    view: self.view.clone(),
+                })
             }
         }
         defines.extend(self.defines.iter().cloned());
@@ -280,18 +353,49 @@ impl SceneConfig {
         let (assembled, shader_reads) = assemble_traced(&entry, &opts);
         reads.merge(shader_reads);
         let assembled = assembled?;
+        if !crate::shader::assemble::defines_fn(&assembled.source, "main") {
+            return Err(AssembleError::NoEntry { file: entry }.into());
+        }
         let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
+        let compiled_out =
+            crate::shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);
         if !diags.is_empty() {
             return Err(BuildError::Annotations(diags));
         }
         if let Some((file, preset)) = self.preset() {
-            preset.check_uniforms(file, &specs)?;
+            preset.check_uniforms(file, &specs, &compiled_out)?;
         }
+        let active = crate::shader::preprocess::active_lines(&assembled.source);
+        let mut warnings: Vec<String> = Vec::new();
+        let body = &assembled.source;
+        // A wrapped Shadertoy program's `main` is marchlab's own.
+        if !assembled.shadertoy && crate::shader::assemble::defines_fn(body, "mainImage") {
+            warnings.push(format!(
+                "{}: warning: defines both `main` and `mainImage`; marchlab runs `main` and ignores `mainImage` (delete one)",
+                crate::shader::diagnostics::display_path(&entry)
+            ));
+        }
+        let unused = textures
+            .iter()
+            .filter(|(name, _)| !declares_sampler(&active, name))
+            .map(|(name, path)| {
+                let preset = self
+                    .preset()
+                    .map(|(f, _)| f.display().to_string())
+                    .unwrap_or_default();
+                format!(
+                    "{preset}: warning: [textures] {name} = {}: the shader declares no `uniform sampler2D {name}`; the texture is unused",
+                    path.display()
+                )
+            });
+        warnings.extend(unused);
         Ok(Assembly {
             assembled,
             entry,
             specs,
             textures,
+            compiled_out,
+            warnings,
         })
     }
 
@@ -301,21 +405,45 @@ impl SceneConfig {
         specs: &[UniformSpec],
         name: &str,
         text: &str,
-    ) -> Result<(), String> {
-        let spec = specs.iter().find(|s| s.name == name).ok_or_else(|| {
-            format!(
-                "no annotated uniform `{name}`; known: {}",
-                specs
+    ) -> Result<SetNote, SetError> {
+        let spec = specs
+            .iter()
+            .find(|s| s.name == name)
+            .ok_or_else(|| SetError::Unknown {
+                name: name.to_string(),
+                known: specs
                     .iter()
                     .map(|s| s.name.as_str())
                     .collect::<Vec<_>>()
-                    .join(", ")
-            )
+                    .join(", "),
+            })?;
+        let v = UniformValue::parse_as(spec.ty, text).map_err(|cause| SetError::Value {
+            name: name.to_string(),
+            cause,
         })?;
-        let v = UniformValue::parse_as(spec.ty, text).map_err(|e| format!("{name}: {e}"))?;
+        let note = match spec.widget {
+            crate::shader::Widget::Slider { min, max, .. }
+                if v.as_f32s()
+                    .iter()
+                    .any(|x| f64::from(*x) < min || f64::from(*x) > max) =>
+            {
+                SetNote::OutsideRange { min, max }
+            }
+            _ => SetNote::Applied,
+        };
         self.values.insert(name.to_string(), v);
-        Ok(())
+        Ok(note)
     }
+}
+
+/// Whether `source` declares `uniform sampler2D NAME`.
+fn declares_sampler(source: &str, name: &str) -> bool {
+    source.lines().any(|l| {
+        let mut w = l.split_whitespace();
+        w.next() == Some("uniform")
+            && w.next() == Some("sampler2D")
+            && w.next().map(|n| n.trim_end_matches(';')) == Some(name)
+    })
 }
 
 /// Values in force: each spec's default, overridden where `values` holds a fitting value.

@@ -120,12 +120,18 @@ fn refinement_restarts_on_changes_and_the_window_idles_when_done() {
         frames,
         "no frames while idle"
     );
-    // Basic does not read iTime: a time change keeps the converged image.
+    // Basic does not read iTime: a time change keeps the converged image. (The answer
+    // right after the command may precede the frame that looks at it, so wait for it.)
+    let before: u64 = field(&app.cmd("fps"), "frames").parse().expect("frames");
     assert_eq!(app.cmd("time 5"), "ok");
+    assert_eq!(field(&app.cmd("wait-converged 30"), "ok samples"), "16");
     let fps = app.cmd("fps");
-    assert_eq!(
-        (field(&fps, "samples"), field(&fps, "idle")),
-        ("16".into(), "true".into())
+    let after: u64 = field(&fps, "frames").parse().expect("frames");
+    assert_eq!(field(&fps, "idle"), "true", "{fps}");
+    assert!(
+        after - before <= 2,
+        "a time change redrew {} frames of a scene that ignores time",
+        after - before
     );
     // A camera move restarts: right after it the image has one sample, then it converges.
     for change in ["camera 0.2 1 5 3 -10", "set uAmbient 0.3"] {

@@ -57,8 +57,14 @@ impl Session {
         match cmd {
             Command::Screenshot(path) => self.request_screenshot(Some(path)),
             Command::ScreenshotWindow(path) => self.window_shots.push(path),
+            Command::Set(name, _) if self.compiled_out.contains(&name) => self.reply(&format!(
+                "error: {name} is compiled out by the enabled effects; turn its effect on first (effect NAME on)"
+            )),
             Command::Set(name, value) => match self.config.set_value(&self.specs, &name, &value) {
-                Ok(()) => self.reply("ok"),
+                Ok(note) => match note.warning(&name, &value) {
+                    None => self.reply("ok"),
+                    Some(w) => self.reply(&format!("ok warning: {w}")),
+                },
                 Err(e) => self.reply(&format!("error: {e}")),
             },
             Command::Preset(name) => {
@@ -167,13 +173,16 @@ impl Session {
             .gpu_ms
             .map(|g| format!("{g:.2}"))
             .unwrap_or_else(|| "n/a".into());
-        let (evals, steps) = self.evals_steps.unwrap_or((f64::NAN, f64::NAN));
+        // Before the first timed frame every figure reads 0, never NaN (scripts parse them).
+        let z = |v: f64| if v.is_finite() { v } else { 0.0 };
+        let (evals, steps) = self.evals_steps.unwrap_or((0.0, 0.0));
+        let (evals, steps) = (z(evals), z(steps));
         format!(
             "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={}",
             if span.is_finite() && span > 0.0 { 1.0 / span } else { 0.0 },
-            recent.last().copied().unwrap_or(f64::NAN),
-            s.median_ms,
-            s.max_ms,
+            z(recent.last().copied().unwrap_or(0.0)),
+            z(s.median_ms),
+            z(s.max_ms),
             self.max_compile_frame_ms,
             self.compile_ms,
             self.frame,

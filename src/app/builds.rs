@@ -116,12 +116,15 @@ impl Session {
     }
 
     fn install(&mut self, b: Built) {
-        let warnings: Vec<String> = b.program.warnings.iter().map(|d| d.to_string()).collect();
+        let mut warnings: Vec<String> = b.program.warnings.iter().map(|d| d.to_string()).collect();
+        warnings.extend(b.assembly.warnings.iter().cloned());
         let specs = b.assembly.specs.clone();
+        let compiled_out = b.assembly.compiled_out.clone();
         match self.engine.install(b.program, *b.assembly, b.compile_ms) {
             Ok(_) => {
                 self.carry_values(&specs);
                 self.specs = specs;
+                self.compiled_out = compiled_out;
                 self.diagnostics = warnings;
                 self.stale = false;
                 self.compile_ms = b.compile_ms;

@@ -66,7 +66,9 @@ pub fn parse(line: &str) -> Result<Command, String> {
     let words: Vec<&str> = line.split_whitespace().collect();
     let num = |s: &str| {
         s.parse::<f64>()
-            .map_err(|_| format!("`{s}` is not a number"))
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("`{s}` is not a finite number"))
     };
     let arity = |n: usize, usage: &str| {
         if words.len() == n + 1 {
@@ -235,6 +237,11 @@ mod tests {
             "budget -1",
             "budget fast",
             "quit 1",
+            "camera nan nan nan 0 0",
+            "camera 1 2 3 inf 0",
+            "time inf",
+            "time nan",
+            "wait-reload nan",
         ] {
             assert!(parse(line).is_err(), "{line}");
         }

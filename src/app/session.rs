@@ -41,6 +41,8 @@ pub struct Session {
     pub(super) worker: Worker,
     pub(super) watcher: Option<Watcher>,
     pub specs: Vec<UniformSpec>,
+    /// Annotated uniforms the program in use compiles out.
+    pub compiled_out: Vec<String>,
     /// Reload decisions: what to build, install, report and answer.
     pub live: LiveLoop,
     /// Diagnostics of the newest build (empty when it succeeded), warnings included.
@@ -91,6 +93,7 @@ impl Session {
             worker,
             watcher: None,
             specs: Vec::new(),
+            compiled_out: Vec::new(),
             live: LiveLoop::new("", None),
             diagnostics: Vec::new(),
             stale: false,
@@ -321,11 +324,12 @@ impl Session {
 
     /// Save the current camera, values and effects to `file` atomically.
     pub fn save_preset(&mut self, file: &Path) -> Result<(), String> {
-        let (_, base) = self
+        let (from, base) = self
             .config
             .preset()
             .ok_or("only a preset can be saved (this is a bare shader)")?;
-        let mut p = base.clone();
+        // Texture paths are relative to the preset's folder: keep them naming the same files.
+        let mut p = base.rebased(from, file);
         p.camera = self.config.camera.spec();
         p.effects = self.config.effects.clone();
         p.marcher = self.config.marcher.clone();

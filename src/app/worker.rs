@@ -168,9 +168,7 @@ fn run(
     let refuse = |why: String| {
         eprintln!("compile worker: {why}");
         while let Some(req) = next() {
-            let error = BuildError::Other(format!(
-                "the compile worker is unavailable: {why}; restart marchlab"
-            ));
+            let error = BuildError::Gl(format!("the compile worker is unavailable: {why}"));
             reply(BuildReply {
                 generation: req.generation,
                 reads: Reads::default(),

@@ -19,8 +19,7 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
         args.presets.clone()
     };
     let ctx = marchlab::gpu::HeadlessContext::new()?;
-    let mut engine =
-        marchlab::engine::Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut engine = marchlab::engine::Engine::new(ctx.gl.clone())?;
     let sizes: Vec<String> = args.sizes.iter().map(|(w, h)| format!("{w}x{h}")).collect();
     let mut table = Table {
         header: vec![
@@ -38,11 +37,8 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
         "bench",
     );
     for name in &presets {
-        let config = SceneConfig::from_preset(&project.preset_path(name))
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
-        engine
-            .load(project, &config)
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        let config = SceneConfig::from_preset(&project.preset_path(name))?;
+        engine.load(project, &config)?;
         for &(w, h) in &args.sizes {
             bar.set_message(format!("{name} {w}x{h}"));
             let m = measure_samples(
@@ -54,8 +50,7 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
                 args.frames,
                 args.samples,
                 || bar.inc(1),
-            )
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            )?;
             let s = m.summary;
             let mut row = Map::new();
             row.insert("preset".into(), Value::String(name.clone()));

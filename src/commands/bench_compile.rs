@@ -39,14 +39,12 @@ fn sample(
     nonce: &str,
     target: &Target,
 ) -> Result<Sample> {
-    let mut config = SceneConfig::from_preset(file).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut config = SceneConfig::from_preset(file)?;
     config
         .defines
         .push(("MARCHLAB_BENCH_NONCE".into(), nonce.to_string()));
     let t = Instant::now();
-    let asm = config
-        .assemble(project)
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let asm = config.assemble(project)?;
     let assemble_ms = ms(t);
     let t = Instant::now();
     let mut program = Program::build(&engine.gl, &asm.assembled, &asm.entry)?;
@@ -89,7 +87,7 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
         ));
     }
     let ctx = marchlab::gpu::HeadlessContext::new()?;
-    let engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let engine = Engine::new(ctx.gl.clone())?;
     let target = Target::new(&engine.gl, 16, 16)?;
     let runs = args.repeat as usize;
     let bar = super::progress((runs * presets.len() * libraries.len()) as u64, "compiles");

@@ -87,8 +87,7 @@ fn one(
     preset: &str,
     (w, h): (u32, u32),
 ) -> Result<Map<String, Value>> {
-    let config = SceneConfig::from_preset(&project.preset_path(preset))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let config = SceneConfig::from_preset(&project.preset_path(preset))?;
     let scene_rel = config
         .preset()
         .map(|(_, p)| p.scene.clone())

@@ -16,8 +16,7 @@ pub fn run(project: &Project, args: &BenchReloadArgs) -> Result<ExitCode> {
     if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
         bail!("bench-reload measures the real window and needs a display; run it as `xvfb-run marchlab bench-reload`");
     }
-    let config = SceneConfig::from_preset(&project.preset_path(&args.preset))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let config = SceneConfig::from_preset(&project.preset_path(&args.preset))?;
     let scene_rel = config
         .preset()
         .map(|(_, p)| p.scene.clone())

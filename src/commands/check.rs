@@ -27,7 +27,7 @@ pub fn run(project: &Project, items: &[String]) -> Result<ExitCode> {
             .collect()
     };
     let ctx = HeadlessContext::new()?;
-    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut engine = Engine::new(ctx.gl.clone())?;
     let mut failed = 0;
     for (name, path) in &targets {
         let config = if path.extension().is_some_and(|x| x == "glsl") {
@@ -45,7 +45,12 @@ pub fn run(project: &Project, items: &[String]) -> Result<ExitCode> {
         let result = config.and_then(|c| {
             engine
                 .load(project, &c)
-                .map(|l| (l.compile_ms, l.program.warnings.clone()))
+                .map(|l| {
+                    let mut warnings: Vec<String> =
+                        l.program.warnings.iter().map(|w| w.to_string()).collect();
+                    warnings.extend(l.assembly.warnings.iter().cloned());
+                    (l.compile_ms, warnings)
+                })
                 .map_err(|e| e.to_string())
         });
         match result {

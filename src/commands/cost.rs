@@ -28,30 +28,21 @@ pub const VARIANTS: &[(&str, &[&str])] = &[
 ];
 
 pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
-    let base = SceneConfig::from_preset(&project.preset_path(&args.preset))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let base = SceneConfig::from_preset(&project.preset_path(&args.preset))?;
     let ctx = marchlab::gpu::HeadlessContext::new()?;
-    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut engine = Engine::new(ctx.gl.clone())?;
     let (w, h) = args.size;
     let bar = super::progress((2 + base.effects.len() + VARIANTS.len()) as u64, "cost");
     let run = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
-        engine
-            .load(project, config)
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
-        let m = measure(engine, config, w, h, 2, args.frames, || {})
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        engine.load(project, config)?;
+        let m = measure(engine, config, w, h, 2, args.frames, || {})?;
         bar.inc(1);
         Ok(m)
     };
     // Reference: the plain marcher with an exact ground plane at the most accurate settings.
     let mut reference = base.clone();
     reference.marcher = marchlab::accuracy::reference_marcher(&[]);
-    let specs = engine
-        .load(project, &reference)
-        .map_err(|e| anyhow::anyhow!("{e}"))?
-        .assembly
-        .specs
-        .clone();
+    let specs = engine.load(project, &reference)?.assembly.specs.clone();
     let settings: Vec<(String, String)> = MARCHER_REFERENCE
         .iter()
         .map(|(k, v)| (k.to_string(), v.to_string()))

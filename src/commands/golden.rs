@@ -17,12 +17,11 @@ pub fn run(project: &Project, update: bool) -> Result<ExitCode> {
         .unwrap_or(Path::new("."))
         .to_path_buf();
     let ctx = HeadlessContext::new()?;
-    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut engine = Engine::new(ctx.gl.clone())?;
     let (w, h) = golden::SIZE;
     let mut failed = 0;
     for (name, file) in project.preset_files() {
-        let rgba =
-            golden::render(&mut engine, project, &file).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let rgba = golden::render(&mut engine, project, &file)?;
         if update {
             let out = golden::dir(&root).join(format!("{name}.png"));
             marchlab::capture::write_png(&out, w, h, &rgba, &[])?;

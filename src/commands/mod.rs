@@ -23,6 +23,14 @@ use crate::cli::{Cli, Command, SceneArgs};
 
 /// Run the parsed command line.
 pub fn dispatch(cli: Cli) -> Result<ExitCode> {
+    for dir in &cli.shaders {
+        if !dir.is_dir() {
+            bail!(
+                "--shaders {}: not a folder; give a folder of GLSL files (an extra shader root)",
+                dir.display()
+            );
+        }
+    }
     let project = Project::discover(&cli.shaders);
     match cli.command {
         None => run_window(
@@ -52,9 +60,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     time: None,
                 },
             )?;
-            let asm = config
-                .assemble(&project)
-                .map_err(|e| anyhow::anyhow!("{e}"))?;
+            let asm = config.assemble(&project)?;
             print!("{}", asm.assembled.source);
             Ok(ExitCode::SUCCESS)
         }
@@ -102,11 +108,8 @@ pub fn scene_config(project: &Project, args: &SceneArgs) -> Result<SceneConfig> 
             }
             SceneConfig::from_shader(shader)
         }
-        (Some(p), None) => {
-            SceneConfig::from_preset(&project.preset_path(p)).map_err(|e| anyhow::anyhow!("{e}"))?
-        }
-        (None, None) => SceneConfig::from_preset(&project.preset_path(DEFAULT_PRESET))
-            .map_err(|e| anyhow::anyhow!("{e}"))?,
+        (Some(p), None) => SceneConfig::from_preset(&project.preset_path(p))?,
+        (None, None) => SceneConfig::from_preset(&project.preset_path(DEFAULT_PRESET))?,
     };
     if let Some(t) = args.time {
         config.time = t;
@@ -124,20 +127,42 @@ pub fn headless_engine(
     sets: &[String],
 ) -> Result<(HeadlessContext, Engine)> {
     let ctx = HeadlessContext::new()?;
-    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let loaded = engine
-        .load(project, config)
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
-    let specs = loaded.assembly.specs.clone();
+    let mut engine = Engine::new(ctx.gl.clone())?;
+    let loaded = engine.load(project, config)?;
+    let assembly = loaded.assembly.clone();
+    for w in &assembly.warnings {
+        eprintln!("{w}");
+    }
+    apply_sets(config, &assembly, sets)?;
+    Ok((ctx, engine))
+}
+
+/// Apply `--set NAME=VALUE` arguments; warns on stderr about values outside a slider's
+/// range and uniforms the enabled effects compile out (those are not applied).
+pub fn apply_sets(
+    config: &mut SceneConfig,
+    assembly: &marchlab::scene::Assembly,
+    sets: &[String],
+) -> Result<()> {
     for s in sets {
         let (name, value) = s
             .split_once('=')
             .with_context(|| format!("--set {s}: write NAME=VALUE"))?;
-        config
-            .set_value(&specs, name.trim(), value)
-            .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
+        let name = name.trim();
+        if assembly.compiled_out.iter().any(|n| n == name) {
+            eprintln!(
+                "warning: --set {s}: `{name}` is compiled out by the enabled effects and features; ignored (enable its effect with --effects)"
+            );
+            continue;
+        }
+        let note = config
+            .set_value(&assembly.specs, name, value)
+            .with_context(|| format!("--set {s}"))?;
+        if let Some(w) = note.warning(name, value) {
+            eprintln!("warning: --set {w}");
+        }
     }
-    Ok((ctx, engine))
+    Ok(())
 }
 
 /// A progress bar on stderr (hidden when stderr is not a terminal).
@@ -161,9 +186,7 @@ pub fn apply_settings(
     let mut applied = Vec::new();
     for (name, value) in settings {
         if specs.iter().any(|s| &s.name == name) {
-            config
-                .set_value(specs, name, value)
-                .map_err(|e| anyhow::anyhow!("{e}"))?;
+            config.set_value(specs, name, value)?;
             applied.push(format!("{name}={value}"));
         }
     }
@@ -217,17 +240,8 @@ fn diff(
 fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode> {
     let mut config = scene_config(project, &args.scene)?;
     if !args.scene.set.is_empty() {
-        let asm = config
-            .assemble(project)
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
-        for s in &args.scene.set {
-            let (name, value) = s
-                .split_once('=')
-                .with_context(|| format!("--set {s}: write NAME=VALUE"))?;
-            config
-                .set_value(&asm.specs, name.trim(), value)
-                .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
-        }
+        let asm = config.assemble(project)?;
+        apply_sets(&mut config, &asm, &args.scene.set)?;
     }
     let preset_samples = config.preset().and_then(|(_, p)| p.samples);
     marchlab::app::run(marchlab::app::RunOptions {

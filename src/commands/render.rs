@@ -35,9 +35,7 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     let start_time = config.time;
     for i in 0..frames {
         config.time = start_time + f64::from(i) / args.fps;
-        let image = engine
-            .render_samples(&config, w, h, tiles, samples)
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        let image = engine.render_samples(&config, w, h, tiles, samples)?;
         let mut params = RenderParams::from_config(
             &config,
             &engine.values(&config),

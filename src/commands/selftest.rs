@@ -11,7 +11,7 @@ use serde_json::{Map, Value};
 
 pub fn run(project: &Project, case: Option<&str>, format: Format) -> Result<ExitCode> {
     let ctx = marchlab::gpu::HeadlessContext::new()?;
-    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut engine = Engine::new(ctx.gl.clone())?;
     let header = gl_header(&engine.info);
     let results = run_cases(
         &mut Ctx {
@@ -73,7 +73,7 @@ pub fn run_mutants(project: &Project, list: &std::path::Path) -> Result<ExitCode
     };
     let all = mutants::load(&list).map_err(anyhow::Error::msg)?;
     let ctx = marchlab::gpu::HeadlessContext::new()?;
-    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut engine = Engine::new(ctx.gl.clone())?;
     let scratch = std::env::temp_dir().join(format!("marchlab-mutants-{}", std::process::id()));
     println!(
         "{}  \nmutants: {} ({} listed)\n",

@@ -21,21 +21,15 @@ use crate::cli::SweepArgs;
 const WARMUP: usize = 2;
 
 pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
-    let mut base = SceneConfig::from_preset(&project.preset_path(&args.preset))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut base = SceneConfig::from_preset(&project.preset_path(&args.preset))?;
     if let Some(m) = &args.marcher {
         base.marcher =
             marchlab::preset::parse_list("--marcher", m, marchlab::preset::KNOWN_MARCHER)
                 .map_err(anyhow::Error::msg)?;
     }
     let ctx = marchlab::gpu::HeadlessContext::new()?;
-    let mut engine = Engine::new(ctx.gl.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let specs = engine
-        .load(project, &base)
-        .map_err(|e| anyhow::anyhow!("{e}"))?
-        .assembly
-        .specs
-        .clone();
+    let mut engine = Engine::new(ctx.gl.clone())?;
+    let specs = engine.load(project, &base)?.assembly.specs.clone();
     for p in &args.params {
         if !specs.iter().any(|s| s.name == p.name) {
             let knobs: Vec<&str> = specs.iter().map(|s| s.name.as_str()).collect();
@@ -60,6 +54,13 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
         let (k, v) = r
             .split_once('=')
             .with_context(|| format!("--reference {r}: write NAME=VALUE"))?;
+        if !specs.iter().any(|s| s.name == k.trim()) {
+            eprintln!(
+                "warning: --reference {r}: preset {} has no annotated uniform `{}`; ignored",
+                args.preset,
+                k.trim()
+            );
+        }
         settings.retain(|(name, _)| name != k.trim());
         settings.push((k.trim().to_string(), v.trim().to_string()));
     }
@@ -82,13 +83,10 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let mut compiled: Option<Vec<String>> = None;
     let mut run_one = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
         if compiled.as_ref() != Some(&config.marcher) {
-            engine
-                .load(project, config)
-                .map_err(|e| anyhow::anyhow!("{e}"))?;
+            engine.load(project, config)?;
             compiled = Some(config.marcher.clone());
         }
-        let m = measure(engine, config, w, h, WARMUP, args.frames, || {})
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        let m = measure(engine, config, w, h, WARMUP, args.frames, || {})?;
         bar.inc(1);
         Ok(m)
     };
@@ -159,9 +157,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
             };
             bar.set_message(format!("{}={text}", p.name));
             let mut config = base.clone();
-            config
-                .set_value(&specs, &p.name, &v.to_string())
-                .map_err(|e| anyhow::anyhow!("{e}"))?;
+            config.set_value(&specs, &p.name, &v.to_string())?;
             let m = run_one(&mut engine, &config)?;
             if let Some(img) = &m.image {
                 write_png(

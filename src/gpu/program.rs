@@ -48,6 +48,7 @@ impl Program {
                 column: None,
                 severity: Severity::Error,
                 message,
+                notes: Vec::new(),
             }],
         };
         // SAFETY: all objects are created and used on the current context.

@@ -18,6 +18,18 @@ pub enum TargetError {
         /// Driver limit per side.
         max: u32,
     },
+    /// The driver could not allocate it.
+    #[error("cannot allocate a {width}x{height} render target ({mib} MiB of colour and statistics; the driver reports {status}); render it in tiles, e.g. --tiles 4x4")]
+    NoMemory {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// Bytes it needs, in MiB.
+        mib: u64,
+        /// What the driver said.
+        status: String,
+    },
     /// A GL failure.
     #[error("cannot create a {0} render target: {1}")]
     Gl(String, String),
@@ -132,11 +144,24 @@ impl Target {
             };
             let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
-            if status != glow::FRAMEBUFFER_COMPLETE {
-                return Err(TargetError::Gl(
-                    size,
-                    format!("framebuffer incomplete (status 0x{status:x})"),
-                ));
+            let gl_error = gl.get_error();
+            if status != glow::FRAMEBUFFER_COMPLETE || gl_error == glow::OUT_OF_MEMORY {
+                gl.delete_framebuffer(fbo);
+                gl.delete_renderbuffer(color);
+                if let Some(s) = stats {
+                    gl.delete_renderbuffer(s);
+                }
+                let per_pixel = match format {
+                    ColorFormat::Rgba8 => 4,
+                    ColorFormat::Rgba16F => 8,
+                    ColorFormat::Rgba32F => 16,
+                } + if with_stats { 16 } else { 0 };
+                return Err(TargetError::NoMemory {
+                    width,
+                    height,
+                    mib: (u64::from(width) * u64::from(height) * per_pixel) >> 20,
+                    status: format!("framebuffer status 0x{status:x}, error 0x{gl_error:x}"),
+                });
             }
             Ok(Self {
                 fbo,

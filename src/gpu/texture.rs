@@ -1,23 +1,84 @@
 //! Image textures for samplers a preset names: RGBA8, mipmapped, repeating.
+//!
+//! The size is read from the header first, so a huge image is refused with its size and
+//! the limit before anything is decoded.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use glow::HasContext;
 
+/// Most pixels a texture may have (8192x8192: 256 MiB as RGBA8).
+pub const MAX_TEXTURE_PIXELS: u64 = 8192 * 8192;
+
+/// Why a texture could not be loaded; each names the file.
+#[derive(Debug, thiserror::Error)]
+pub enum TextureError {
+    /// Not readable or not an image this build decodes.
+    #[error("{}: error: cannot load texture: {cause}; use a PNG file", file.display())]
+    Decode {
+        /// The image file.
+        file: PathBuf,
+        /// The decoder's message.
+        cause: String,
+    },
+    /// Larger than the driver or marchlab allows.
+    #[error("{}: error: texture is {width}x{height}; the limit is {max_side} pixels per side and {} megapixels; scale it down", file.display(), MAX_TEXTURE_PIXELS / 1_000_000)]
+    TooLarge {
+        /// The image file.
+        file: PathBuf,
+        /// Its width.
+        width: u32,
+        /// Its height.
+        height: u32,
+        /// GL_MAX_TEXTURE_SIZE.
+        max_side: u32,
+    },
+    /// The driver refused.
+    #[error("{}: error: cannot upload texture: {cause}", file.display())]
+    Gl {
+        /// The image file.
+        file: PathBuf,
+        /// The driver's message.
+        cause: String,
+    },
+}
+
 /// Load `path` and upload it; errors name the file.
-pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, String> {
-    let img = image::open(path)
-        .map_err(|e| {
-            format!(
-                "{}: error: cannot load texture: {e}; use a PNG file",
-                path.display()
-            )
-        })?
+pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
+    let decode = |cause: String| TextureError::Decode {
+        file: path.to_path_buf(),
+        cause,
+    };
+    let reader = image::ImageReader::open(path)
+        .and_then(|r| r.with_guessed_format())
+        .map_err(|e| decode(e.to_string()))?;
+    let (w, h) = reader
+        .into_dimensions()
+        .map_err(|e| decode(e.to_string()))?;
+    // SAFETY: an integer query on the current context.
+    let max_side = unsafe { gl.get_parameter_i32(glow::MAX_TEXTURE_SIZE) }.max(1) as u32;
+    if w > max_side || h > max_side || u64::from(w) * u64::from(h) > MAX_TEXTURE_PIXELS {
+        return Err(TextureError::TooLarge {
+            file: path.to_path_buf(),
+            width: w,
+            height: h,
+            max_side,
+        });
+    }
+    let mut reader = image::ImageReader::open(path)
+        .and_then(|r| r.with_guessed_format())
+        .map_err(|e| decode(e.to_string()))?;
+    reader.no_limits();
+    let img = reader
+        .decode()
+        .map_err(|e| decode(e.to_string()))?
         .to_rgba8();
-    let (w, h) = img.dimensions();
     // SAFETY: a new texture on the current context, data sized w*h*4.
     unsafe {
-        let tex = gl.create_texture()?;
+        let tex = gl.create_texture().map_err(|cause| TextureError::Gl {
+            file: path.to_path_buf(),
+            cause,
+        })?;
         gl.bind_texture(glow::TEXTURE_2D, Some(tex));
         gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
         gl.tex_image_2d(

@@ -63,8 +63,12 @@ fn menger_deep(ctx: &mut Ctx) -> Result<Outcome, String> {
         .assembly
         .specs
         .clone();
-    config.set_value(&specs, "uMengerIterations", "7")?;
-    config.set_value(&specs, "uMaxSteps", "256")?;
+    config
+        .set_value(&specs, "uMengerIterations", "7")
+        .map_err(|e| e.to_string())?;
+    config
+        .set_value(&specs, "uMaxSteps", "256")
+        .map_err(|e| e.to_string())?;
     let img = render(ctx, &config)?;
     let over = img.stats.chunks_exact(4).filter(|p| p[1] > 256.0).count();
     let nan = img.nan_pixels();

@@ -59,7 +59,10 @@ pub fn run(
     for (name, text) in spec.values {
         match specs.iter().find(|s| s.name == *name) {
             Some(s) => {
-                values.insert(name.to_string(), UniformValue::parse_as(s.ty, text)?);
+                values.insert(
+                    name.to_string(),
+                    UniformValue::parse_as(s.ty, text).map_err(|e| e.to_string())?,
+                );
             }
             None => ints.push((
                 name.to_string(),

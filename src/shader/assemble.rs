@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use super::reads::Reads;
-use super::source_map::{Loc, SourceMap, LINE_STRIDE};
+use super::source_map::{Loc, SourceMap, LINE_STRIDE, MAX_FILES, MAX_FILE_BYTES, MAX_FILE_LINES};
 
 /// What to assemble with.
 #[derive(Clone, Debug, Default)]
@@ -82,6 +82,30 @@ pub enum AssembleError {
         /// Where it resolved.
         resolved: PathBuf,
     },
+    /// The program defines neither entry point (an empty file, a library file).
+    #[error("{}: error: defines neither `void mainImage(out vec4 fragColor, in vec2 fragCoord)` nor `void main()`; add one (an empty file too)", file.display())]
+    NoEntry {
+        /// The entry file.
+        file: PathBuf,
+    },
+    /// A file beyond what the source map can encode.
+    #[error("{}: error: {what}", file.display())]
+    TooLarge {
+        /// The file.
+        file: PathBuf,
+        /// What is too large, the limit and what to do.
+        what: String,
+    },
+    /// A `#version` line marchlab cannot keep (it writes `#version 330 core` itself).
+    #[error("{}:{line}: error: `{text}`: marchlab compiles desktop GLSL and writes `#version 330 core` itself; delete this line", file.display())]
+    Version {
+        /// The file.
+        file: PathBuf,
+        /// Line of the directive.
+        line: u32,
+        /// The directive as written.
+        text: String,
+    },
     /// An `#include` line that is not `#include "name"`.
     #[error("{}:{line}: error: malformed include `{text}`; write #include \"file.glsl\"", file.display())]
     Malformed {
@@ -98,10 +122,13 @@ impl AssembleError {
     /// The file and line the error points at.
     pub fn location(&self) -> (&Path, u32) {
         match self {
-            Self::Io { file, .. } => (file, 0),
+            Self::Io { file, .. } | Self::TooLarge { file, .. } | Self::NoEntry { file } => {
+                (file, 0)
+            }
             Self::MissingInclude { file, line, .. }
             | Self::Cycle { file, line, .. }
             | Self::OutsideRoots { file, line, .. }
+            | Self::Version { file, line, .. }
             | Self::Malformed { file, line, .. } => (file, *line),
         }
     }
@@ -242,6 +269,15 @@ impl Walker {
             file: file.to_path_buf(),
             source,
         };
+        let too_large = |what: String| AssembleError::TooLarge {
+            file: file.to_path_buf(),
+            what,
+        };
+        if self.map.files.len() > MAX_FILES {
+            return Err(too_large(format!(
+                "the program reads more than {MAX_FILES} files; include fewer"
+            )));
+        }
         let bytes = match std::fs::read(file) {
             Ok(b) => b,
             Err(e) => {
@@ -250,12 +286,27 @@ impl Walker {
             }
         };
         self.reads.read(file, &bytes);
+        if bytes.len() as u64 > MAX_FILE_BYTES {
+            return Err(too_large(format!(
+                "{} bytes; marchlab reads shader files of at most {} MiB; split it into included files",
+                bytes.len(),
+                MAX_FILE_BYTES >> 20
+            )));
+        }
         let text = String::from_utf8(bytes).map_err(|_| {
             io(std::io::Error::new(
                 std::io::ErrorKind::InvalidData,
                 "stream did not contain valid UTF-8",
             ))
         })?;
+        // Editors on Windows write a byte-order mark; the driver would see a stray token.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+        if text.lines().count() > MAX_FILE_LINES {
+            return Err(too_large(format!(
+                "{} lines; marchlab maps errors for files of at most {MAX_FILE_LINES} lines; split it into included files",
+                text.lines().count()
+            )));
+        }
         self.stack.push(file.to_path_buf());
         self.done.insert(file.to_path_buf());
         let idx = self.map.file_index(file);
@@ -291,6 +342,21 @@ impl Walker {
                 self.walk(&target)?;
                 self.directive_line(line + 1, idx);
             } else if trimmed.starts_with("#version") {
+                let words: Vec<&str> = trimmed.split_whitespace().collect();
+                let desktop = words
+                    .get(1)
+                    .and_then(|v| v.parse::<u32>().ok())
+                    .is_some_and(|v| v >= 330)
+                    && words
+                        .get(2)
+                        .is_none_or(|p| *p == "core" || p.starts_with("//"));
+                if !desktop {
+                    return Err(AssembleError::Version {
+                        file: file.to_path_buf(),
+                        line,
+                        text: trimmed.trim_end().to_string(),
+                    });
+                }
                 if self.stack.len() == 1 && self.version.is_none() {
                     self.version = Some(trimmed.trim_end().to_string());
                 }

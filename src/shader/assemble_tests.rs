@@ -69,10 +69,13 @@ fn source_map_points_at_original_lines() {
         .expect("b");
     assert_eq!(
         lines[y1 - 1],
-        format!("#line {} {b_idx}", b_idx * 100_000 + 1)
+        format!(
+            "#line {} {b_idx}",
+            b_idx * crate::shader::source_map::LINE_STRIDE as usize + 1
+        )
     );
     let x3 = lines.iter().position(|l| *l == "x3").expect("x3");
-    assert_eq!(lines[x3 - 1], "#line 100003 1");
+    assert_eq!(lines[x3 - 1], "#line 1000003 1");
 }
 
 #[test]

@@ -44,6 +44,9 @@ pub struct Diagnostic {
     pub severity: Severity,
     /// The message.
     pub message: String,
+    /// Follow-up lines the driver printed for this message (overload candidates).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
 }
 
 impl std::fmt::Display for Diagnostic {
@@ -54,10 +57,14 @@ impl std::fmt::Display for Diagnostic {
         };
         let file = display_path(&self.file);
         match (self.line, self.column) {
-            (0, _) => write!(f, "{file}: {sev}: {}", self.message),
-            (l, Some(c)) => write!(f, "{file}:{l}:{c}: {sev}: {}", self.message),
-            (l, None) => write!(f, "{file}:{l}: {sev}: {}", self.message),
+            (0, _) => write!(f, "{file}: {sev}: {}", self.message)?,
+            (l, Some(c)) => write!(f, "{file}:{l}:{c}: {sev}: {}", self.message)?,
+            (l, None) => write!(f, "{file}:{l}: {sev}: {}", self.message)?,
         }
+        for note in &self.notes {
+            write!(f, "\n    note: {note}")?;
+        }
+        Ok(())
     }
 }
 
@@ -110,12 +117,25 @@ pub fn parse_log(log: &str, map: &SourceMap, fallback: &Path) -> Vec<Diagnostic>
         match parsed {
             Some((string, line_no, column, severity, message)) => {
                 let (file, line) = map_location(map, string, line_no);
+                let column = column.filter(|c| *c > 0);
+                let message = message.trim().to_string();
+                // Mesa prints each overload candidate as another error at the same place.
+                if let Some(prev) = out.last_mut().filter(|p: &&mut Diagnostic| {
+                    p.file == file
+                        && p.line == line
+                        && p.column == column
+                        && (p.message.ends_with("candidates are:") || !p.notes.is_empty())
+                }) {
+                    prev.notes.push(format!("candidate: {message}"));
+                    continue;
+                }
                 out.push(Diagnostic {
                     file,
                     line,
-                    column: column.filter(|c| *c > 0),
+                    column,
                     severity,
-                    message: message.trim().to_string(),
+                    message,
+                    notes: Vec::new(),
                 });
             }
             None if is_summary(line) => {}
@@ -129,6 +149,7 @@ pub fn parse_log(log: &str, map: &SourceMap, fallback: &Path) -> Vec<Diagnostic>
                     Severity::Error
                 },
                 message: line.trim_start_matches("error:").trim().to_string(),
+                notes: Vec::new(),
             }),
         }
     }
@@ -190,7 +211,7 @@ mod tests {
         let cases = [
             // Mesa llvmpipe 22.3
             (
-                "1:100013(2): error: `foo' undeclared",
+                "1:1000013(2): error: `foo' undeclared",
                 "/s/scene.glsl",
                 13,
                 Some(2),
@@ -207,7 +228,7 @@ mod tests {
             ),
             // Mesa reporting string 0 for an undeclared identifier: the line still says file 2.
             (
-                "0:200003(9): error: `undefinedThing' undeclared",
+                "0:2000003(9): error: `undefinedThing' undeclared",
                 "/s/lib/sdf.glsl",
                 3,
                 Some(9),
@@ -268,7 +289,7 @@ mod tests {
 
     #[test]
     fn summaries_skip_and_link_errors_keep_fallback() {
-        let log = "ERROR: 1:100002: 'x' : bad\nERROR: 1 compilation errors.  No code generated.\nerror: fragment shader does not write to an output\n";
+        let log = "ERROR: 1:1000002: 'x' : bad\nERROR: 1 compilation errors.  No code generated.\nerror: fragment shader does not write to an output\n";
         let d = parse_log(log, &map(), Path::new("/s/scene.glsl"));
         assert_eq!(d.len(), 2);
         assert_eq!(d[1].line, 0);
@@ -279,6 +300,22 @@ mod tests {
     }
 
     #[test]
+    fn overload_candidates_fold_into_one_error() {
+        let log = "1:1000001(47): error: no matching function for call to `mix(float)'; candidates are:\n1:1000001(47): error: float mix(float, float, float)\n1:1000001(47): error: vec2 mix(vec2, vec2, float)\n1:1000002(3): error: `x' undeclared\n";
+        let d = parse_log(log, &map(), Path::new("/s/scene.glsl"));
+        assert_eq!(d.len(), 2, "{d:?}");
+        assert_eq!(
+            d[0].notes,
+            [
+                "candidate: float mix(float, float, float)",
+                "candidate: vec2 mix(vec2, vec2, float)"
+            ]
+        );
+        assert!(d[0].to_string().contains("\n    note: candidate: vec2 mix"));
+        assert_eq!(d[1].line, 2);
+    }
+
+    #[test]
     fn display_is_compiler_style() {
         let d = Diagnostic {
             file: "/x/a.glsl".into(),
@@ -286,6 +323,7 @@ mod tests {
             column: Some(7),
             severity: Severity::Error,
             message: "boom".into(),
+            notes: Vec::new(),
         };
         assert_eq!(d.to_string(), "/x/a.glsl:4:7: error: boom");
         let d = Diagnostic { column: None, ..d };

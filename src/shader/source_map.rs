@@ -9,7 +9,18 @@ use std::path::{Path, PathBuf};
 
 /// `#line` numbers are `file * LINE_STRIDE + line`, so a driver that loses the source-string
 /// number (Mesa does for undeclared identifiers) still tells us the file.
-pub const LINE_STRIDE: u32 = 100_000;
+/// `#line` takes a 32-bit int: 1e6 lines per file leaves room for [`MAX_FILES`] files, and
+/// the assembler refuses anything beyond, so the encoding cannot collide.
+pub const LINE_STRIDE: u32 = 1_000_000;
+
+/// Most lines one file may have (line numbers must stay below [`LINE_STRIDE`]).
+pub const MAX_FILE_LINES: usize = LINE_STRIDE as usize - 1;
+
+/// Most files one program may read (`MAX_FILES * LINE_STRIDE` must fit in an `i32`).
+pub const MAX_FILES: usize = 2000;
+
+/// Largest shader file read, in bytes.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
 
 /// Name used for lines the assembler generated itself (version, defines, wrappers).
 pub const GENERATED: &str = "<marchlab generated>";

@@ -76,9 +76,18 @@ pub enum UniformValue {
     Vec(Vec<f64>),
 }
 
+/// Why a text is not a value of a uniform's type (says what to write instead).
+#[derive(Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct ValueError(String);
+
 impl UniformValue {
     /// Parse `text` (from a console or `--set`) as a value of type `ty`.
-    pub fn parse_as(ty: UniformType, text: &str) -> Result<Self, String> {
+    pub fn parse_as(ty: UniformType, text: &str) -> Result<Self, ValueError> {
+        Self::parse_text(ty, text).map_err(ValueError)
+    }
+
+    fn parse_text(ty: UniformType, text: &str) -> Result<Self, String> {
         let text = text.trim();
         match ty {
             UniformType::Bool => match text {
@@ -87,12 +96,13 @@ impl UniformValue {
                 _ => Err(format!("`{text}` is not a bool; use true or false")),
             },
             UniformType::Int => parse_num(text)
-                .filter(|v| v.fract() == 0.0)
+                .filter(|v| v.fract() == 0.0 && v.abs() <= f64::from(i32::MAX))
                 .map(|v| Self::Int(v as i64))
                 .ok_or_else(|| format!("`{text}` is not an int")),
             UniformType::Float => parse_num(text)
+                .filter(|v| v.abs() <= f64::from(f32::MAX))
                 .map(Self::Float)
-                .ok_or_else(|| format!("`{text}` is not a float")),
+                .ok_or_else(|| format!("`{text}` is not a finite float (within ±3.4e38)")),
             _ => {
                 let inner = text
                     .strip_prefix(ty.glsl())
@@ -101,7 +111,7 @@ impl UniformValue {
                 let parts: Option<Vec<f64>> = inner
                     .split([',', ' '])
                     .filter(|s| !s.is_empty())
-                    .map(parse_num)
+                    .map(|t| parse_num(t).filter(|v| v.abs() <= f64::from(f32::MAX)))
                     .collect();
                 let n = ty.components();
                 match parts {
@@ -191,8 +201,30 @@ pub struct UniformSpec {
 }
 
 /// All uniforms with an initializer or annotation in an assembled source, plus the
-/// diagnostics for malformed ones.
+/// diagnostics for malformed ones. Declarations in `#if` branches the defines switch off
+/// are left out: the program does not have them.
 pub fn parse_uniforms(source: &str, map: &SourceMap) -> (Vec<UniformSpec>, Vec<Diagnostic>) {
+    parse_uniforms_in(&super::preprocess::active_lines(source), map)
+}
+
+/// The names of annotated uniforms that `#if` branches compile out of this source.
+pub fn compiled_out(source: &str, map: &SourceMap) -> Vec<String> {
+    let active: Vec<String> = parse_uniforms(source, map)
+        .0
+        .into_iter()
+        .map(|s| s.name)
+        .collect();
+    let mut out: Vec<String> = parse_uniforms_in(source, map)
+        .0
+        .into_iter()
+        .map(|s| s.name)
+        .filter(|n| !active.contains(n))
+        .collect();
+    out.dedup();
+    out
+}
+
+fn parse_uniforms_in(source: &str, map: &SourceMap) -> (Vec<UniformSpec>, Vec<Diagnostic>) {
     let mut specs = Vec::new();
     let mut diags = Vec::new();
     for (i, raw) in source.lines().enumerate() {
@@ -209,6 +241,7 @@ pub fn parse_uniforms(source: &str, map: &SourceMap) -> (Vec<UniformSpec>, Vec<D
             column: None,
             severity: Severity::Error,
             message,
+            notes: Vec::new(),
         };
         match parse_decl(rest) {
             Ok(Some((name, ty, default, widget))) => specs.push(UniformSpec {
@@ -263,7 +296,7 @@ fn parse_decl(rest: &str) -> Result<Option<Decl>, String> {
             None => Ok(None),
         };
     };
-    let default = UniformValue::parse_as(ty, init)
+    let default = UniformValue::parse_text(ty, init)
         .map_err(|e| format!("uniform `{name}`: initializer {e}"))?;
     let widget = match annotation {
         None if ty == UniformType::Bool => Widget::Checkbox,
@@ -293,6 +326,12 @@ fn parse_annotation(a: &str, ty: UniformType, default: &UniformValue) -> Result<
             .ok_or_else(|| format!("@slider min `{}` is not a number", parts[0]))?;
         let max = parse_num(parts[1])
             .ok_or_else(|| format!("@slider max `{}` is not a number", parts[1]))?;
+        let float_max = f64::from(f32::MAX);
+        if min.abs() > float_max || max.abs() > float_max {
+            return Err(format!(
+                "@slider({min}, {max}) lies beyond float range (±3.4e38); use smaller ends"
+            ));
+        }
         let log = match parts.get(2) {
             None => false,
             Some(&"log") => true,

@@ -106,7 +106,7 @@ fn each_malformed_form_is_a_diagnostic() {
         ("uniform float a; // @slider(0, 1)", "needs an initializer"),
         (
             "uniform float a = vec3(1); // @slider(0, 1)",
-            "is not a float",
+            "is not a finite float",
         ),
         ("uniform int a = 1.5; // @slider(0, 2)", "is not an int"),
         (
