@@ -30,23 +30,45 @@ pub fn render(
     Ok(engine.render(&config, SIZE.0, SIZE.1, (1, 1))?.color)
 }
 
+/// Why a golden reference cannot be compared with.
+#[derive(Debug, thiserror::Error)]
+pub enum GoldenError {
+    /// Missing or not an image.
+    #[error("{}: cannot read the reference ({cause}); run `marchlab golden --update`", file.display())]
+    Read {
+        /// The reference PNG.
+        file: std::path::PathBuf,
+        /// The decoder's reason.
+        cause: image::ImageError,
+    },
+    /// Not the size references are rendered at.
+    #[error("{}: reference is {size:?}, expected {SIZE:?}; run `marchlab golden --update`", file.display())]
+    Size {
+        /// The reference PNG.
+        file: std::path::PathBuf,
+        /// Its size.
+        size: (u32, u32),
+    },
+}
+
 /// Compare a render with the stored reference for `name`.
-pub fn compare_with_reference(root: &Path, name: &str, rgba: &[u8]) -> Result<ImageError, String> {
+pub fn compare_with_reference(
+    root: &Path,
+    name: &str,
+    rgba: &[u8],
+) -> Result<ImageError, GoldenError> {
     let path = dir(root).join(format!("{name}.png"));
     let reference = image::open(&path)
-        .map_err(|e| {
-            format!(
-                "{}: cannot read the reference ({e}); run `marchlab golden --update`",
-                path.display()
-            )
+        .map_err(|cause| GoldenError::Read {
+            file: path.clone(),
+            cause,
         })?
         .to_rgba8();
     if reference.dimensions() != SIZE {
-        return Err(format!(
-            "{}: reference is {:?}, expected {SIZE:?}; run `marchlab golden --update`",
-            path.display(),
-            reference.dimensions()
-        ));
+        return Err(GoldenError::Size {
+            file: path,
+            size: reference.dimensions(),
+        });
     }
     Ok(compare_rgba(rgba, reference.as_raw()))
 }

@@ -26,8 +26,20 @@ pub const KNOWN_EFFECTS: &[&str] = &[
 /// Marcher features (`#define MARCH_<NAME>`); none is the thesis's plain sphere tracer.
 pub const KNOWN_MARCHER: &[&str] = &["relative_eps", "overrelax", "bounding", "analytic_planes"];
 
+/// A name in `--effects` / `--marcher` that is not known.
+#[derive(Debug, thiserror::Error)]
+#[error("{flag} {name}: unknown; use {known}")]
+pub struct UnknownName {
+    /// The flag.
+    pub flag: String,
+    /// The name given.
+    pub name: String,
+    /// The names known, joined.
+    pub known: String,
+}
+
 /// Parse a comma list of names (`--effects`, `--marcher`) and check each is in `known`.
-pub fn parse_list(flag: &str, text: &str, known: &[&str]) -> Result<Vec<String>, String> {
+pub fn parse_list(flag: &str, text: &str, known: &[&str]) -> Result<Vec<String>, UnknownName> {
     let names: Vec<String> = text
         .split(',')
         .map(str::trim)
@@ -35,7 +47,11 @@ pub fn parse_list(flag: &str, text: &str, known: &[&str]) -> Result<Vec<String>,
         .map(String::from)
         .collect();
     match names.iter().find(|n| !known.contains(&n.as_str())) {
-        Some(bad) => Err(format!("{flag} {bad}: unknown; use {}", known.join(", "))),
+        Some(bad) => Err(UnknownName {
+            flag: flag.to_string(),
+            name: bad.clone(),
+            known: known.join(", "),
+        }),
         None => Ok(names),
     }
 }

@@ -12,6 +12,22 @@ use notify_debouncer_full::{new_debouncer, DebounceEventResult, Debouncer, Recom
 /// Debounce window: merges the several events of one save (write + rename + chmod).
 pub const DEBOUNCE: Duration = Duration::from_millis(15);
 
+/// Why a folder cannot be watched.
+#[derive(Debug, thiserror::Error)]
+pub enum WatchError {
+    /// The OS watcher did not start.
+    #[error("cannot start the file watcher: {0}; saves will not reload (check inotify limits: fs.inotify.max_user_watches)")]
+    Start(notify_debouncer_full::notify::Error),
+    /// A folder could not be added.
+    #[error("{}: cannot watch: {cause}; saves there will not reload", dir.display())]
+    Folder {
+        /// The folder.
+        dir: PathBuf,
+        /// The OS's reason.
+        cause: notify_debouncer_full::notify::Error,
+    },
+}
+
 /// Keeps the watch alive; drop to stop.
 pub struct Watcher {
     debouncer: Debouncer<RecommendedWatcher, RecommendedCache>,
@@ -24,7 +40,7 @@ impl Watcher {
     /// Make sure events in `dir` arrive: nothing to do inside a watched tree; otherwise
     /// watch `dir` itself, or while it does not exist its nearest existing ancestor (whose
     /// event for the new folder makes the next [`Self::cover`] watch it).
-    pub fn cover(&mut self, dir: &Path) -> Result<(), String> {
+    pub fn cover(&mut self, dir: &Path) -> Result<(), WatchError> {
         if self.recursive.iter().any(|r| dir.starts_with(r)) {
             return Ok(());
         }
@@ -36,7 +52,10 @@ impl Watcher {
         }
         self.debouncer
             .watch(existing, RecursiveMode::NonRecursive)
-            .map_err(|e| format!("{}: cannot watch: {e}", existing.display()))?;
+            .map_err(|cause| WatchError::Folder {
+                dir: existing.to_path_buf(),
+                cause,
+            })?;
         self.single.push(existing.to_path_buf());
         Ok(())
     }
@@ -47,7 +66,7 @@ impl Watcher {
 pub fn watch(
     dirs: &[PathBuf],
     on_change: impl Fn(Vec<PathBuf>, Instant) + Send + 'static,
-) -> Result<Watcher, String> {
+) -> Result<Watcher, WatchError> {
     let mut debouncer = new_debouncer(
         DEBOUNCE,
         Some(Duration::from_millis(3)),
@@ -72,11 +91,14 @@ pub fn watch(
             }
         },
     )
-    .map_err(|e| format!("cannot start the file watcher: {e}"))?;
+    .map_err(WatchError::Start)?;
     for dir in dirs {
         debouncer
             .watch(dir, RecursiveMode::Recursive)
-            .map_err(|e| format!("{}: cannot watch: {e}", dir.display()))?;
+            .map_err(|cause| WatchError::Folder {
+                dir: dir.clone(),
+                cause,
+            })?;
     }
     Ok(Watcher {
         debouncer,

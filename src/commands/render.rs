@@ -76,10 +76,10 @@ fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
         config.view = v.clone();
     }
     if let Some(m) = &args.marcher {
-        config.marcher = parse_list("--marcher", m, KNOWN_MARCHER).map_err(anyhow::Error::msg)?;
+        config.marcher = parse_list("--marcher", m, KNOWN_MARCHER)?;
     }
     if let Some(e) = &args.effects {
-        config.effects = parse_list("--effects", e, KNOWN_EFFECTS).map_err(anyhow::Error::msg)?;
+        config.effects = parse_list("--effects", e, KNOWN_EFFECTS)?;
     }
     if let Some(t) = args.scene.time {
         config.time = t;

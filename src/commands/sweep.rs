@@ -24,8 +24,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let mut base = SceneConfig::from_preset(&project.preset_path(&args.preset))?;
     if let Some(m) = &args.marcher {
         base.marcher =
-            marchlab::preset::parse_list("--marcher", m, marchlab::preset::KNOWN_MARCHER)
-                .map_err(anyhow::Error::msg)?;
+            marchlab::preset::parse_list("--marcher", m, marchlab::preset::KNOWN_MARCHER)?;
     }
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
