@@ -78,6 +78,15 @@ pub enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Create a workspace to edit: the library, a scene copied from the template and a
+    /// preset for it (then `marchlab run --preset DIR/presets/NAME.toml`).
+    Init {
+        /// A new or empty folder.
+        dir: PathBuf,
+        /// Name of the scene and preset files.
+        #[arg(long, default_value = "my_scene")]
+        name: String,
+    },
     /// Compare every preset with its golden image (tests/golden), or rewrite them.
     Golden {
         /// Rewrite the references from the current renders.

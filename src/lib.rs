@@ -9,6 +9,7 @@ pub mod app;
 pub mod build_queue;
 pub mod camera;
 pub mod capture;
+pub mod embedded;
 pub mod engine;
 pub mod golden;
 pub mod gpu;

@@ -16,31 +16,85 @@ pub const VIEWS: &[&str] = &["color", "steps", "evals", "distance", "normals", "
 /// Where shaders and presets are found.
 #[derive(Clone, Debug)]
 pub struct Project {
-    /// Shader roots, searched in order (the first is the library's).
+    /// Shader roots, searched in order (the user's `--shaders`, then the library's).
     pub shader_roots: Vec<PathBuf>,
     /// Folder of the shipped presets.
     pub presets_dir: PathBuf,
 }
 
+/// Which copy of the library a [`Project`] uses (said in the start-up log).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Library {
+    /// A checkout's `shaders/` (the working directory or one of its ancestors).
+    Checkout(PathBuf),
+    /// The copy embedded in the binary, written out to this folder.
+    Embedded(PathBuf),
+}
+
+impl std::fmt::Display for Library {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Checkout(d) => write!(f, "the checkout's library in {}", d.display()),
+            Self::Embedded(d) => write!(f, "the embedded library (written out to {})", d.display()),
+        }
+    }
+}
+
+/// The folder above `start` (itself included) that holds a marchlab library
+/// (`shaders/lib/prelude.glsl`) and presets: a checkout or a workspace from `marchlab init`.
+pub fn find_checkout(start: &Path) -> Option<PathBuf> {
+    let start = start.canonicalize().ok()?;
+    start
+        .ancestors()
+        .find(|d| d.join("shaders/lib/prelude.glsl").is_file() && d.join("presets").is_dir())
+        .map(Path::to_path_buf)
+}
+
 impl Project {
-    /// The marchlab library in the working directory when it holds one (`./shaders/lib/prelude.glsl`),
-    /// else the one next to the sources this binary was built from; `extra` roots go first.
+    /// The library of the checkout the working directory lies in, else the embedded one
+    /// (written out on first use); `extra` roots go first.
     pub fn discover(extra: &[PathBuf]) -> Self {
-        let here = Path::new(".");
-        let base = if here.join("shaders/lib/prelude.glsl").is_file() {
-            here.to_path_buf()
-        } else {
-            PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        Self::discover_library(extra).0
+    }
+
+    /// Like [`Self::discover`], and which library it chose.
+    pub fn discover_library(extra: &[PathBuf]) -> (Self, Library) {
+        let (base, library) = match find_checkout(Path::new(".")) {
+            Some(dir) => (dir.clone(), Library::Checkout(dir.join("shaders"))),
+            None => match crate::embedded::installed_dir() {
+                Ok(dir) => (dir.clone(), Library::Embedded(dir)),
+                Err(e) => {
+                    eprintln!("warning: {e}");
+                    let dir = PathBuf::from(".");
+                    (dir.clone(), Library::Checkout(dir))
+                }
+            },
         };
         let mut shader_roots: Vec<PathBuf> = extra.to_vec();
         shader_roots.push(base.join("shaders"));
-        Self {
+        let project = Self {
             shader_roots: shader_roots
                 .into_iter()
                 .map(|p| p.canonicalize().unwrap_or(p))
                 .collect(),
             presets_dir: base.join("presets"),
+        };
+        (project, library)
+    }
+
+    /// The shader roots for a preset file: a workspace's or checkout's `shaders/` the preset
+    /// lies in comes right after the user's roots.
+    pub fn roots_for_preset(&self, preset_file: &Path) -> Vec<PathBuf> {
+        let mut roots = self.shader_roots.clone();
+        let dir = preset_file.parent().filter(|d| !d.as_os_str().is_empty());
+        if let Some(ws) = dir.and_then(find_checkout) {
+            let shaders = ws.join("shaders");
+            if !roots.contains(&shaders) {
+                let at = roots.len().saturating_sub(1);
+                roots.insert(at, shaders);
+            }
         }
+        roots
     }
 
     /// A preset by name (`fractal`) or path (`presets/fractal.toml`).
@@ -300,7 +354,7 @@ impl SceneConfig {
             reads
                 .files
                 .insert(file.clone(), crate::shader::Seen::Content(*hash));
-            for r in &project.shader_roots {
+            for r in &self.roots(project) {
                 let scene = r.join(&preset.scene);
                 match scene.canonicalize() {
                     Ok(_) => break,
@@ -317,10 +371,18 @@ impl SceneConfig {
         (result, reads)
     }
 
+    /// The shader roots this scene assembles with.
+    pub fn roots(&self, project: &Project) -> Vec<PathBuf> {
+        match &self.source {
+            Source::Preset { file, .. } => project.roots_for_preset(file),
+            Source::Shader { .. } => project.shader_roots.clone(),
+        }
+    }
+
     fn assemble_into(&self, project: &Project, reads: &mut Reads) -> Result<Assembly, BuildError> {
         let (entry, textures) = match &self.source {
             Source::Preset { file, preset, .. } => {
-                let entry = preset.resolve_files(file, &project.shader_roots)?;
+                let entry = preset.resolve_files(file, &self.roots(project))?;
                 let tex = preset
                     .textures
                     .iter()
@@ -346,7 +408,7 @@ impl SceneConfig {
         }
         defines.extend(self.defines.iter().cloned());
         let opts = AssembleOptions {
-            roots: project.shader_roots.clone(),
+            roots: self.roots(project),
             effects: self.effects.clone(),
             defines,
         };

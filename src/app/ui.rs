@@ -117,7 +117,7 @@ fn save_row(ui: &mut egui::Ui, s: &mut Session) {
             s.ui.message = if name.is_empty() || name.contains(['/', '\\']) {
                 "type a plain name first".into()
             } else {
-                let target = s.project.presets_dir.join(format!("{name}.toml"));
+                let target = save_as_folder(s).join(format!("{name}.toml"));
                 match s.save_preset(&target) {
                     Ok(()) => format!("saved {}", target.display()),
                     Err(e) => e,
@@ -406,5 +406,25 @@ fn scene_menu(ctx: &egui::Context, s: &mut Session) {
             }
             Err(e) => s.ui.message = e.to_string(),
         }
+    }
+}
+
+/// Where "Save as" writes: next to the open preset (or shader), except inside the embedded
+/// library's folder, which is never written: then the working directory.
+fn save_as_folder(s: &Session) -> std::path::PathBuf {
+    let open = match &s.config.source {
+        crate::scene::Source::Preset { file, .. } | crate::scene::Source::Shader { file } => {
+            file.canonicalize().unwrap_or_else(|_| file.clone())
+        }
+    };
+    let folder = open
+        .parent()
+        .map(std::path::Path::to_path_buf)
+        .unwrap_or_default();
+    let embedded = crate::embedded::installed_dir().ok();
+    if embedded.is_some_and(|lib| folder.starts_with(lib)) || folder.as_os_str().is_empty() {
+        std::path::PathBuf::from(".")
+    } else {
+        folder
     }
 }

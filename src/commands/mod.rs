@@ -7,6 +7,7 @@ mod bench_reload;
 mod check;
 mod cost;
 mod golden;
+mod init;
 mod render;
 mod selftest;
 mod soak_reload;
@@ -31,7 +32,10 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             );
         }
     }
-    let project = Project::discover(&cli.shaders);
+    let (project, library) = Project::discover_library(&cli.shaders);
+    if matches!(cli.command, None | Some(Command::Run(_))) {
+        eprintln!("marchlab: using {library}");
+    }
     match cli.command {
         None => run_window(
             &project,
@@ -80,6 +84,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         }
         Some(Command::Diff { a, b, out }) => diff(&a, &b, out.as_deref()),
         Some(Command::Golden { update }) => golden::run(&project, update),
+        Some(Command::Init { dir, name }) => init::run(&dir, &name),
         Some(Command::Presets) => {
             for (name, file) in project.preset_files() {
                 match marchlab::preset::Preset::load(&file) {
