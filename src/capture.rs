@@ -69,6 +69,9 @@ pub struct RenderParams {
     pub preset: Option<std::path::PathBuf>,
     /// Shader file, when rendered from one.
     pub shader: Option<std::path::PathBuf>,
+    /// Shadertoy project folder, when rendered from one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub project: Option<std::path::PathBuf>,
     /// Camera.
     pub camera: crate::preset::CameraSpec,
     /// Scene time.
@@ -109,17 +112,16 @@ impl RenderParams {
         size: (u32, u32),
         renderer: String,
     ) -> Self {
-        let (preset, shader) = match &config.source {
-            crate::scene::Source::Preset { file, .. } => {
-                (Some(file.canonicalize().unwrap_or(file.clone())), None)
-            }
-            crate::scene::Source::Shader { file } => {
-                (None, Some(file.canonicalize().unwrap_or(file.clone())))
-            }
+        let real = |f: &std::path::PathBuf| Some(f.canonicalize().unwrap_or(f.clone()));
+        let (preset, shader, project) = match &config.source {
+            crate::scene::Source::Preset { file, .. } => (real(file), None, None),
+            crate::scene::Source::Shader { file } => (None, real(file), None),
+            crate::scene::Source::Project { dir } => (None, None, real(dir)),
         };
         Self {
             preset,
             shader,
+            project,
             camera: config.camera.spec(),
             time: config.time,
             uniforms: values
@@ -145,6 +147,7 @@ impl RenderParams {
             .preset
             .as_ref()
             .or(self.shader.as_ref())
+            .or(self.project.as_ref())
             .map(|p| p.display().to_string())
             .unwrap_or_default();
         out.push(("marchlab:preset".into(), src));
@@ -207,7 +210,10 @@ impl RenderParams {
         let mut config = match (&self.preset, &self.shader) {
             (Some(p), _) => crate::scene::SceneConfig::from_preset(p)?,
             (None, Some(s)) => crate::scene::SceneConfig::from_shader(s),
-            (None, None) => anyhow::bail!("the PNG names neither a preset nor a shader"),
+            (None, None) => match &self.project {
+                Some(d) => crate::scene::SceneConfig::from_project(d),
+                None => anyhow::bail!("the PNG names neither a preset nor a shader"),
+            },
         };
         config.camera = crate::camera::Camera::from(&self.camera);
         config.time = self.time;

@@ -27,6 +27,20 @@ pub enum Command {
     Check {
         /// Preset names, preset files (.toml) or shader files (.glsl); default: all presets.
         items: Vec<String>,
+        /// Shadertoy project folders to check (every pass); repeatable.
+        #[arg(long, value_name = "DIR")]
+        project: Vec<PathBuf>,
+    },
+    /// Turn Shadertoy's JSON (API or export) into a project folder.
+    ImportShadertoy {
+        /// The JSON file.
+        file: PathBuf,
+        /// The project folder to write (new or without project files).
+        #[arg(long)]
+        out: PathBuf,
+        /// Substitute generated 256x256 noise for media not available offline.
+        #[arg(long)]
+        noise: bool,
     },
     /// Print the assembled source the driver sees.
     Assemble {
@@ -99,11 +113,14 @@ pub enum Command {
 #[derive(Args, Debug, Clone)]
 pub struct SceneArgs {
     /// Preset name (see `marchlab presets`) or path to a preset TOML.
-    #[arg(long, conflicts_with = "shader")]
+    #[arg(long, conflicts_with_all = ["shader", "project"])]
     pub preset: Option<String>,
     /// A fragment shader file (complete `main`, or Shadertoy `mainImage`).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "project")]
     pub shader: Option<PathBuf>,
+    /// A Shadertoy project folder (image.glsl, buffer_a..d.glsl, common.glsl, shadertoy.toml).
+    #[arg(long, value_name = "DIR")]
+    pub project: Option<PathBuf>,
     /// Override a uniform: NAME=VALUE (vectors as 1,2,3); repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -239,6 +256,9 @@ pub struct BenchArgs {
     /// Comma list of presets (default: the thesis's fractal, demo1, demo2).
     #[arg(long, value_delimiter = ',')]
     pub presets: Vec<String>,
+    /// Shadertoy project folders to bench (instead of presets); repeatable.
+    #[arg(long, value_name = "DIR")]
+    pub project: Vec<PathBuf>,
     /// Comma list of sizes WxH.
     #[arg(long, value_delimiter = ',', value_parser = parse_size, default_value = "600x400,1680x1050")]
     pub sizes: Vec<(u32, u32)>,

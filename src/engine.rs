@@ -5,7 +5,7 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use crate::gpu::cache::{program_key, ProgramCache};
+use crate::gpu::cache::ProgramCache;
 use crate::gpu::passes::sample_clock;
 use crate::gpu::target::{ColorFormat, Readback, Target};
 use crate::gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
@@ -24,6 +24,8 @@ pub struct Loaded {
     pub compile_ms: f64,
     /// Key of its source in the program cache.
     pub key: u64,
+    /// A Shadertoy project's buffers and channel inputs.
+    pub multipass: Option<crate::gpu::multipass::Multipass>,
 }
 
 /// Programs an engine keeps for reuse (see [`ProgramCache`]).
@@ -83,25 +85,25 @@ impl Engine {
         let assembly = config.assemble(project)?;
         let program = match self.take_cached(&assembly) {
             Some(p) => p,
-            None => Program::build(&self.gl, &assembly.assembled, &assembly.entry)?,
+            None => build_programs(&self.gl, &assembly)?,
         };
         self.install(program, assembly, start.elapsed().as_secs_f64() * 1e3)
     }
 
     /// The cached program built from exactly this assembled source, taken out of the cache.
     pub fn take_cached(&mut self, assembly: &Assembly) -> Option<Program> {
-        self.cache.take(program_key(&assembly.assembled.source))
+        self.cache.take(assembly.program_key())
     }
 
     /// Whether a program for this source is cached or in use.
     pub fn has_program_for(&self, assembly: &Assembly) -> bool {
-        let key = program_key(&assembly.assembled.source);
+        let key = assembly.program_key();
         self.cache.contains(key) || self.loaded.as_ref().is_some_and(|l| l.key == key)
     }
 
     /// Keep a program built elsewhere (a prefetch) for later.
     pub fn cache_program(&mut self, assembly: &Assembly, program: Program) {
-        let key = program_key(&assembly.assembled.source);
+        let key = assembly.program_key();
         if self.loaded.as_ref().is_some_and(|l| l.key == key) {
             program.delete(&self.gl);
         } else {
@@ -136,7 +138,7 @@ impl Engine {
         let start = Instant::now();
         let (assembly, reads) = config.assemble_traced(project);
         let result = assembly.and_then(|assembly| {
-            let program = Program::build(&self.gl, &assembly.assembled, &assembly.entry)?;
+            let program = build_programs(&self.gl, &assembly)?;
             Ok((program, assembly, start.elapsed().as_secs_f64() * 1e3))
         });
         (result, reads)
@@ -185,18 +187,44 @@ impl Engine {
                 }
             }
         }
+        let multipass = if assembly.is_multipass() {
+            let mut needed = [false; 4];
+            for p in &assembly.passes {
+                needed[p.buffer] = true;
+            }
+            let channels: Vec<&[Option<crate::shadertoy::Channel>; 4]> = assembly
+                .passes
+                .iter()
+                .map(|p| &p.channels)
+                .chain(std::iter::once(&assembly.image_channels))
+                .collect();
+            match crate::gpu::multipass::Multipass::new(&self.gl, needed, &channels) {
+                Ok(m) => Some(m),
+                Err(e) => {
+                    program.delete(&self.gl);
+                    self.free_textures(textures);
+                    return Err(e.into());
+                }
+            }
+        } else {
+            None
+        };
         if let Some(old) = self.loaded.take() {
             // Kept for an undo or a toggle back; the cache deletes what it evicts.
             self.cache.put(&self.gl, old.key, old.program);
             self.free_textures(old.textures);
+            if let Some(m) = old.multipass {
+                m.delete(&self.gl);
+            }
         }
-        let key = program_key(&assembly.assembled.source);
+        let key = assembly.program_key();
         Ok(self.loaded.insert(Loaded {
             program,
             assembly,
             textures,
             compile_ms,
             key,
+            multipass,
         }))
     }
 
@@ -255,18 +283,53 @@ impl Engine {
         let Some(loaded) = self.loaded.as_mut() else {
             return false;
         };
-        let inputs = frame_inputs(
-            config,
-            clock,
-            resolution,
+        let base = frame_inputs(config, clock, resolution, [0, 0], &camera, &values, &[]);
+        crate::gpu::multipass::run_buffer_passes(&self.gl, &self.renderer, loaded, &base);
+        let mut textures = loaded.textures.clone();
+        let mut samplers = Vec::new();
+        let mut channel_resolution = [[0.0; 3]; 4];
+        if let Some(mp) = loaded.multipass.as_mut() {
+            let inputs = mp.inputs(&self.gl, &loaded.assembly.image_channels);
+            textures.extend(inputs.textures);
+            samplers = inputs.samplers;
+            channel_resolution = inputs.resolution;
+        }
+        let inputs = FrameInputs {
             tile_offset,
-            &camera,
-            &values,
-            &loaded.textures,
-        );
+            textures: &textures,
+            samplers: &samplers,
+            channel_resolution,
+            ..frame_inputs(
+                config,
+                clock,
+                resolution,
+                tile_offset,
+                &camera,
+                &values,
+                &[],
+            )
+        };
         self.renderer
             .draw(&self.gl, &mut loaded.program, target, &inputs);
         true
+    }
+
+    /// Whether the program in use is a Shadertoy project with buffers or channels.
+    pub fn is_multipass(&self) -> bool {
+        self.loaded.as_ref().is_some_and(|l| l.multipass.is_some())
+    }
+
+    /// Key `code` (JavaScript keyCode) went down or up: Shadertoy's keyboard texture.
+    pub fn key(&mut self, code: u8, down: bool) {
+        if let Some(mp) = self.loaded.as_mut().and_then(|l| l.multipass.as_mut()) {
+            mp.keyboard.key(code, down);
+        }
+    }
+
+    /// Buffer `i`'s (0..3 = A..D) latest frame as RGBA floats, top row first.
+    pub fn read_buffer(&self, i: usize) -> Option<Vec<f32>> {
+        let mp = self.loaded.as_ref()?.multipass.as_ref()?;
+        mp.read_buffer(&self.gl, i)
     }
 
     /// Draw like [`Self::draw`] and also set plain int uniforms (probe selectors without an
@@ -316,6 +379,20 @@ impl Engine {
         tiles: (u32, u32),
         samples: u32,
     ) -> Result<Readback, BuildError> {
+        self.render_clocked(config, width, height, tiles, samples, FrameClock::default())
+    }
+
+    /// Like [`Self::render_samples`] for frame `base.frame` of a sequence (a Shadertoy
+    /// project's buffers step once per frame index).
+    pub fn render_clocked(
+        &mut self,
+        config: &SceneConfig,
+        width: u32,
+        height: u32,
+        tiles: (u32, u32),
+        samples: u32,
+        base: FrameClock,
+    ) -> Result<Readback, BuildError> {
         let samples = samples.max(1);
         let (cols, rows) = (tiles.0.max(1), tiles.1.max(1));
         let (tw, th) = (width.div_ceil(cols), height.div_ceil(rows));
@@ -340,7 +417,7 @@ impl Engine {
                     continue;
                 }
                 for n in 0..samples {
-                    let clock = sample_clock(FrameClock::default(), n, samples);
+                    let clock = sample_clock(base, n, samples);
                     self.draw(&target, config, clock, [width, height], offset);
                 }
                 let tile = target.read(&self.gl);
@@ -357,6 +434,21 @@ impl Engine {
         // SAFETY: glFinish on the current context.
         unsafe { self.gl.finish() };
     }
+}
+
+/// The image program and, for a Shadertoy project, one program per buffer pass.
+pub fn build_programs(gl: &glow::Context, assembly: &Assembly) -> Result<Program, BuildError> {
+    let mut program = Program::build(gl, &assembly.assembled, &assembly.entry)?;
+    for pass in &assembly.passes {
+        match Program::build(gl, &pass.assembled, &pass.file) {
+            Ok(p) => program.passes.push(p),
+            Err(e) => {
+                program.delete(gl);
+                return Err(e.into());
+            }
+        }
+    }
+    Ok(program)
 }
 
 /// The uniforms of one frame: the single place a frame's inputs are put together.
@@ -382,6 +474,9 @@ fn frame_inputs<'a>(
         camera,
         uniforms,
         textures,
+        samplers: &[],
+        channel_resolution: [[0.0; 3]; 4],
+        date: crate::gpu::multipass::date_now(),
     }
 }
 

@@ -24,5 +24,6 @@ pub mod save_patterns;
 pub mod scene;
 pub mod selftest;
 pub mod shader;
+pub mod shadertoy;
 pub mod stats;
 pub mod watch;

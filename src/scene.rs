@@ -87,7 +87,13 @@ impl Project {
     pub fn roots_for_preset(&self, preset_file: &Path) -> Vec<PathBuf> {
         let mut roots = self.shader_roots.clone();
         let dir = preset_file.parent().filter(|d| !d.as_os_str().is_empty());
-        if let Some(ws) = dir.and_then(find_checkout) {
+        // The project's own presets use the project's library (a baseline, a mutant copy).
+        let own = |ws: &Path| {
+            self.presets_dir
+                .canonicalize()
+                .is_ok_and(|p| p.starts_with(ws))
+        };
+        if let Some(ws) = dir.and_then(find_checkout).filter(|ws| !own(ws)) {
             let shaders = ws.join("shaders");
             if !roots.contains(&shaders) {
                 let at = roots.len().saturating_sub(1);
@@ -139,6 +145,11 @@ pub enum Source {
         /// The GLSL file.
         file: PathBuf,
     },
+    /// A Shadertoy project folder (image.glsl, buffers, common.glsl, shadertoy.toml).
+    Project {
+        /// The folder.
+        dir: PathBuf,
+    },
 }
 
 /// Any reason a scene did not build; each names the file and line.
@@ -156,6 +167,9 @@ pub enum BuildError {
     /// Driver compile/link errors.
     #[error(transparent)]
     Compile(#[from] crate::gpu::CompileError),
+    /// A Shadertoy project folder or its settings.
+    #[error(transparent)]
+    Project(#[from] crate::shadertoy::ProjectError),
     /// A texture could not be loaded.
     #[error(transparent)]
     Texture(#[from] crate::gpu::texture::TextureError),
@@ -179,6 +193,7 @@ impl BuildError {
         matches!(
             self,
             Self::Preset(_)
+                | Self::Project(_)
                 | Self::Assemble(_)
                 | Self::Annotations(_)
                 | Self::Compile(_)
@@ -235,6 +250,26 @@ pub struct Assembly {
     pub compiled_out: Vec<String>,
     /// What builds but is probably a mistake (a texture for a sampler the shader lacks).
     pub warnings: Vec<String>,
+    /// A Shadertoy project's buffer passes, in run order (empty otherwise).
+    pub passes: Vec<crate::shadertoy::PassAssembly>,
+    /// A Shadertoy project's image-pass channels.
+    pub image_channels: [Option<crate::shadertoy::Channel>; 4],
+}
+
+impl Assembly {
+    /// Identity of the programs this assembly compiles to (cache key).
+    pub fn program_key(&self) -> u64 {
+        let mut key = crate::gpu::cache::program_key(&self.assembled.source);
+        for p in &self.passes {
+            key = key.rotate_left(7) ^ crate::gpu::cache::program_key(&p.assembled.source);
+        }
+        key
+    }
+
+    /// Whether this is a Shadertoy project with buffers or channel inputs.
+    pub fn is_multipass(&self) -> bool {
+        !self.passes.is_empty() || self.image_channels.iter().any(Option::is_some)
+    }
 }
 
 /// Why `--set` or the console's `set` cannot apply a value.
@@ -305,6 +340,16 @@ impl SceneConfig {
         })
     }
 
+    /// From a Shadertoy project folder.
+    pub fn from_project(dir: &Path) -> Self {
+        Self {
+            source: Source::Project {
+                dir: dir.to_path_buf(),
+            },
+            ..Self::from_shader(dir)
+        }
+    }
+
     /// From a bare shader file.
     pub fn from_shader(file: &Path) -> Self {
         Self {
@@ -336,7 +381,7 @@ impl SceneConfig {
     pub fn preset(&self) -> Option<(&Path, &Preset)> {
         match &self.source {
             Source::Preset { file, preset, .. } => Some((file, preset)),
-            Source::Shader { .. } => None,
+            Source::Shader { .. } | Source::Project { .. } => None,
         }
     }
 
@@ -375,11 +420,14 @@ impl SceneConfig {
     pub fn roots(&self, project: &Project) -> Vec<PathBuf> {
         match &self.source {
             Source::Preset { file, .. } => project.roots_for_preset(file),
-            Source::Shader { .. } => project.shader_roots.clone(),
+            Source::Shader { .. } | Source::Project { .. } => project.shader_roots.clone(),
         }
     }
 
     fn assemble_into(&self, project: &Project, reads: &mut Reads) -> Result<Assembly, BuildError> {
+        if let Source::Project { dir } = &self.source {
+            return self.assemble_project(dir, project, reads);
+        }
         let (entry, textures) = match &self.source {
             Source::Preset { file, preset, .. } => {
                 let entry = preset.resolve_files(file, &self.roots(project))?;
@@ -390,7 +438,7 @@ impl SceneConfig {
                     .collect();
                 (entry, tex)
             }
-            Source::Shader { file } => (file.clone(), Vec::new()),
+            Source::Shader { file } | Source::Project { dir: file } => (file.clone(), Vec::new()),
         };
         let mut defines: Vec<(String, String)> = self
             .marcher
@@ -411,6 +459,7 @@ impl SceneConfig {
             roots: self.roots(project),
             effects: self.effects.clone(),
             defines,
+            prelude: None,
         };
         let (assembled, shader_reads) = assemble_traced(&entry, &opts);
         reads.merge(shader_reads);
@@ -458,6 +507,48 @@ impl SceneConfig {
             textures,
             compiled_out,
             warnings,
+            passes: Vec::new(),
+            image_channels: Default::default(),
+        })
+    }
+
+    fn assemble_project(
+        &self,
+        dir: &Path,
+        project: &Project,
+        reads: &mut Reads,
+    ) -> Result<Assembly, BuildError> {
+        let (spec, assembled, passes) = crate::shadertoy::assemble::assemble_project(
+            dir,
+            &self.roots(project),
+            &self.defines,
+            reads,
+        )?;
+        let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
+        if !diags.is_empty() {
+            return Err(BuildError::Annotations(diags));
+        }
+        let compiled_out =
+            crate::shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);
+        let image = spec
+            .passes
+            .last()
+            .map(|p| p.file.clone())
+            .unwrap_or_default();
+        let image_channels = spec
+            .passes
+            .last()
+            .map(|p| p.channels.clone())
+            .unwrap_or_default();
+        Ok(Assembly {
+            assembled,
+            entry: image,
+            specs,
+            textures: Vec::new(),
+            compiled_out,
+            warnings: Vec::new(),
+            passes,
+            image_channels,
         })
     }
 

@@ -79,6 +79,7 @@ proptest! {
             roots: vec![dir.path().to_path_buf()],
             effects: vec!["ao".into()],
             defines: vec![],
+            prelude: None,
         };
         let out = match assemble(&entry, &opts) {
             Ok(out) => out,

@@ -105,6 +105,10 @@ impl Session {
                 self.time = t;
                 self.reply("ok");
             }
+            Command::Key(code, down) => {
+                self.engine.key(code, down);
+                self.reply("ok");
+            }
             Command::Pause => {
                 self.paused = true;
                 self.reply("ok");

@@ -20,6 +20,8 @@ pub enum Command {
     Camera([f64; 3], f64, f64),
     /// `time SECONDS`
     Time(f64),
+    /// `key CODE down|up`: a key (JavaScript keyCode) for Shadertoy's keyboard texture.
+    Key(u8, bool),
     /// `save-preset PATH`: the current camera, values and effects, saved atomically.
     SavePreset(PathBuf),
     /// `resize W H`: the window's inner size in physical pixels.
@@ -54,6 +56,7 @@ impl Command {
                 | Self::Effect(..)
                 | Self::Camera(..)
                 | Self::Time(_)
+                | Self::Key(..)
                 | Self::Resize(..)
                 | Self::Pause
                 | Self::Play
@@ -110,6 +113,18 @@ pub fn parse(line: &str) -> Result<Command, String> {
             arity(5, "camera X Y Z YAW PITCH")?;
             Ok(Command::Camera([num(words[1])?, num(words[2])?, num(words[3])?], num(words[4])?, num(words[5])?))
         }
+        Some("key") => {
+            arity(2, "key CODE down|up")?;
+            let code = words[1]
+                .parse::<u8>()
+                .map_err(|_| format!("`{}` is not a key code (0..255, JavaScript keyCode)", words[1]))?;
+            let down = match words[2] {
+                "down" => true,
+                "up" => false,
+                other => return Err(format!("`{other}`: use down or up")),
+            };
+            Ok(Command::Key(code, down))
+        }
         Some("save-preset") => {
             arity(1, "save-preset PATH")?;
             Ok(Command::SavePreset(PathBuf::from(words[1])))
@@ -147,7 +162,7 @@ pub fn parse(line: &str) -> Result<Command, String> {
             _ => Err("usage: wait-converged [SECONDS]".into()),
         },
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time resize save-preset pause play wait-reload wait-converged budget fps frame-log diagnostics quit")),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged budget fps frame-log diagnostics quit")),
     }
 }
 

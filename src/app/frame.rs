@@ -32,8 +32,9 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     let mut drew = false;
     if w > 0 && h > 0 {
         let plan = plan_frame(s, [w, h], start);
+        // A project's buffers live at the output size: scaling would clear them.
         let scale = match plan {
-            FramePlan::Changing => s.view.scaler.scale(),
+            FramePlan::Changing if !s.engine.is_multipass() => s.view.scaler.scale(),
             _ => 1.0,
         };
         if let Err(e) = s
@@ -47,8 +48,9 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
         let real_gpu = s.engine.info.timer_queries_real();
         let query = if real_gpu { timing::begin(&gl) } else { None };
         let clock = FrameClock {
-            frame: s.frame,
+            frame: s.frame - s.frame_origin,
             delta: dt as f32,
+            mouse: s.mouse,
             ..FrameClock::default()
         };
         // A full-resolution sample that would not fit the budget is drawn in bands over
@@ -210,9 +212,10 @@ fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
         s.view.plan = FramePlan::Changing;
         return s.view.plan;
     };
-    let animated = ["iTime", "iTimeDelta", "iFrame"]
-        .iter()
-        .any(|u| s.engine.uniform_active(u));
+    let animated = s.engine.is_multipass()
+        || ["iTime", "iTimeDelta", "iFrame"]
+            .iter()
+            .any(|u| s.engine.uniform_active(u));
     let time = (animated && !s.paused).then_some((s.time, s.frame));
     s.view.blocked = (animated && !s.paused)
         .then_some("time is playing and the scene reads it: pause (P) to refine");

@@ -8,6 +8,7 @@ pub mod console;
 mod controls;
 mod frame;
 mod gl_window;
+mod keyboard;
 mod progressive;
 mod session;
 mod ui;
@@ -176,6 +177,9 @@ impl ApplicationHandler<UserEvent> for App {
                 if let PhysicalKey::Code(code) = key.physical_key {
                     let pressed = key.state == ElementState::Pressed;
                     s.controls.key(code, pressed);
+                    if let Some(js) = keyboard::js_key_code(code) {
+                        s.engine.key(js, pressed);
+                    }
                     if pressed && !key.repeat {
                         match code {
                             KeyCode::Escape => {
@@ -186,7 +190,10 @@ impl ApplicationHandler<UserEvent> for App {
                             KeyCode::F12 => s.request_screenshot(None),
                             KeyCode::KeyR => s.reset_camera(),
                             KeyCode::KeyP => s.paused = !s.paused,
-                            KeyCode::KeyT => s.time = 0.0,
+                            KeyCode::KeyT => {
+                                s.time = 0.0;
+                                s.frame_origin = s.frame;
+                            }
                             _ => {}
                         }
                     }
@@ -202,7 +209,21 @@ impl ApplicationHandler<UserEvent> for App {
                     s.controls.look_button(pressed);
                 }
             }
+            WindowEvent::MouseInput {
+                state,
+                button: MouseButton::Left,
+                ..
+            } if !gfx.egui.egui_ctx.egui_wants_pointer_input() => {
+                let down = *state == ElementState::Pressed;
+                s.mouse = keyboard::mouse_button(s.mouse, s.cursor, down);
+            }
             WindowEvent::CursorMoved { position, .. } => {
+                let h = gfx.window.window.inner_size().height as f32;
+                s.cursor = [position.x as f32, h - position.y as f32];
+                if s.mouse[2] > 0.0 {
+                    s.mouse[0] = s.cursor[0];
+                    s.mouse[1] = s.cursor[1];
+                }
                 let mut cam = s.config.camera;
                 if s.controls.cursor(&mut cam, position.x, position.y) {
                     s.config.camera = cam;

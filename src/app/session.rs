@@ -62,6 +62,13 @@ pub struct Session {
     pub time: f64,
     pub paused: bool,
     pub frame: i32,
+    /// `frame` at the last restart (T): iFrame counts from here.
+    pub frame_origin: i32,
+    /// Shadertoy `iMouse`: xy while the left button is down, zw the click position,
+    /// negative once released.
+    pub mouse: [f32; 4],
+    /// The cursor in pixels, bottom-left origin.
+    pub cursor: [f32; 2],
     pub last_frame: Instant,
     /// (when, CPU ms, drawn while a compile ran) of recent frames.
     pub frame_ms: VecDeque<(Instant, f64, bool)>,
@@ -106,6 +113,9 @@ impl Session {
             time,
             paused: false,
             frame: 0,
+            frame_origin: 0,
+            mouse: [0.0; 4],
+            cursor: [0.0; 2],
             last_frame: Instant::now(),
             frame_ms: VecDeque::new(),
             gpu_ms: None,
@@ -154,6 +164,7 @@ impl Session {
             None => match &self.config.source {
                 crate::scene::Source::Shader { file } => file.display().to_string(),
                 crate::scene::Source::Preset { file, .. } => file.display().to_string(),
+                crate::scene::Source::Project { dir } => dir.display().to_string(),
             },
         }
     }
@@ -176,6 +187,11 @@ impl Session {
                 .ok()
                 .and_then(|f| f.parent().map(Path::to_path_buf))
             {
+                dirs.push(d);
+            }
+        }
+        if let crate::scene::Source::Project { dir } = &self.config.source {
+            if let Ok(d) = dir.canonicalize() {
                 dirs.push(d);
             }
         }

@@ -416,6 +416,7 @@ fn save_as_folder(s: &Session) -> std::path::PathBuf {
         crate::scene::Source::Preset { file, .. } | crate::scene::Source::Shader { file } => {
             file.canonicalize().unwrap_or_else(|_| file.clone())
         }
+        crate::scene::Source::Project { dir } => dir.join("preset.toml"),
     };
     let folder = open
         .parent()

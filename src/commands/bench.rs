@@ -13,7 +13,12 @@ use crate::cli::BenchArgs;
 const WARMUP: usize = 3;
 
 pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
-    let presets = if args.presets.is_empty() {
+    let presets = if !args.project.is_empty() {
+        args.project
+            .iter()
+            .map(|d| d.display().to_string())
+            .collect()
+    } else if args.presets.is_empty() {
         vec!["fractal".to_string(), "demo1".into(), "demo2".into()]
     } else {
         args.presets.clone()
@@ -37,7 +42,11 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
         "bench",
     );
     for name in &presets {
-        let config = SceneConfig::from_preset(&project.preset_path(name))?;
+        let config = if args.project.is_empty() {
+            SceneConfig::from_preset(&project.preset_path(name))?
+        } else {
+            SceneConfig::from_project(std::path::Path::new(name))
+        };
         engine.load(project, &config)?;
         for &(w, h) in &args.sizes {
             bar.set_message(format!("{name} {w}x{h}"));

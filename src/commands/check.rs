@@ -8,8 +8,10 @@ use marchlab::engine::Engine;
 use marchlab::gpu::HeadlessContext;
 use marchlab::scene::{Project, SceneConfig};
 
-pub fn run(project: &Project, items: &[String]) -> Result<ExitCode> {
-    let targets: Vec<(String, PathBuf)> = if items.is_empty() {
+pub fn run(project: &Project, items: &[String], dirs: &[PathBuf]) -> Result<ExitCode> {
+    let mut targets: Vec<(String, PathBuf)> = if items.is_empty() && !dirs.is_empty() {
+        Vec::new()
+    } else if items.is_empty() {
         project.preset_files()
     } else {
         items
@@ -26,11 +28,21 @@ pub fn run(project: &Project, items: &[String]) -> Result<ExitCode> {
             })
             .collect()
     };
+    targets.extend(dirs.iter().map(|d| (d.display().to_string(), d.clone())));
     let ctx = HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     let mut failed = 0;
     for (name, path) in &targets {
-        let config = if path.extension().is_some_and(|x| x == "glsl") {
+        let config = if dirs.contains(path) {
+            if path.is_dir() {
+                Ok(SceneConfig::from_project(path))
+            } else {
+                Err(format!(
+                    "{}: error: not a folder; give a Shadertoy project folder",
+                    path.display()
+                ))
+            }
+        } else if path.extension().is_some_and(|x| x == "glsl") {
             if path.is_file() {
                 Ok(SceneConfig::from_shader(path))
             } else {

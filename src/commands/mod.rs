@@ -43,6 +43,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 scene: SceneArgs {
                     preset: None,
                     shader: None,
+                    project: None,
                     set: vec![],
                     time: None,
                 },
@@ -53,13 +54,30 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         ),
         Some(Command::Run(args)) => run_window(&project, &args),
         Some(Command::Render(args)) => render::run(&project, &args),
-        Some(Command::Check { items }) => check::run(&project, &items),
+        Some(Command::Check {
+            items,
+            project: dirs,
+        }) => check::run(&project, &items, &dirs),
+        Some(Command::ImportShadertoy { file, out, noise }) => {
+            let done = marchlab::shadertoy::import::import(&file, &out, noise)?;
+            for s in &done.substituted {
+                eprintln!("note: substituted {s}");
+            }
+            println!(
+                "wrote {} ({}); run it: marchlab run --project {}",
+                out.display(),
+                done.files.join(", "),
+                out.display()
+            );
+            Ok(ExitCode::SUCCESS)
+        }
         Some(Command::Assemble { preset, shader }) => {
             let config = scene_config(
                 &project,
                 &SceneArgs {
                     preset,
                     shader,
+                    project: None,
                     set: vec![],
                     time: None,
                 },
@@ -104,6 +122,16 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
 /// The scene the arguments name (default preset when none).
 pub fn scene_config(project: &Project, args: &SceneArgs) -> Result<SceneConfig> {
     let mut config = match (&args.preset, &args.shader) {
+        _ if args.project.is_some() => {
+            let dir = args.project.clone().unwrap_or_default();
+            if !dir.is_dir() {
+                bail!(
+                    "{}: error: not a folder; give a Shadertoy project folder (image.glsl, optional buffer_a..d.glsl, common.glsl, shadertoy.toml)",
+                    dir.display()
+                );
+            }
+            SceneConfig::from_project(&dir)
+        }
         (_, Some(shader)) => {
             if !shader.is_file() {
                 bail!(

@@ -35,7 +35,12 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     let start_time = config.time;
     for i in 0..frames {
         config.time = start_time + f64::from(i) / args.fps;
-        let image = engine.render_samples(&config, w, h, tiles, samples)?;
+        let clock = marchlab::engine::FrameClock {
+            frame: i as i32,
+            delta: (1.0 / args.fps) as f32,
+            ..Default::default()
+        };
+        let image = engine.render_clocked(&config, w, h, tiles, samples, clock)?;
         let mut params = RenderParams::from_config(
             &config,
             &engine.values(&config),

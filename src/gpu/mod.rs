@@ -4,6 +4,7 @@
 
 pub mod cache;
 pub mod headless;
+pub mod multipass;
 pub mod passes;
 pub mod program;
 pub mod renderer;

@@ -31,6 +31,8 @@ pub struct Program {
     pub raw: glow::Program,
     /// Warnings the driver gave.
     pub warnings: Vec<Diagnostic>,
+    /// A Shadertoy project's buffer passes, in run order (empty otherwise).
+    pub passes: Vec<Program>,
     locations: HashMap<String, Option<glow::UniformLocation>>,
 }
 
@@ -94,6 +96,7 @@ impl Program {
             Ok(Self {
                 raw: program,
                 warnings,
+                passes: Vec::new(),
                 locations: HashMap::new(),
             })
         }
@@ -112,6 +115,9 @@ impl Program {
 
     /// Free the GL program.
     pub fn delete(self, gl: &glow::Context) {
+        for p in self.passes {
+            p.delete(gl);
+        }
         // SAFETY: the program is ours and no longer used.
         unsafe { gl.delete_program(self.raw) };
     }

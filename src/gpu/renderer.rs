@@ -35,6 +35,34 @@ pub struct FrameInputs<'a> {
     pub uniforms: &'a [(String, UniformType, UniformValue)],
     /// Sampler name → texture.
     pub textures: &'a [(String, glow::Texture)],
+    /// Sampler name → sampler object (filter and wrap of a Shadertoy channel).
+    pub samplers: &'a [(String, glow::Sampler)],
+    /// Shadertoy `iChannelResolution`.
+    pub channel_resolution: [[f32; 3]; 4],
+    /// Shadertoy `iDate`: year, month (0-based), day, seconds since midnight (UTC).
+    pub date: [f32; 4],
+}
+
+/// What a frame can be drawn into.
+pub trait DrawTarget {
+    /// Bind for drawing, viewport over the whole target.
+    fn bind_target(&self, gl: &glow::Context);
+    /// Whether attachment 1 holds statistics (cleared before the draw).
+    fn has_stats(&self) -> bool;
+    /// Width in pixels.
+    fn width(&self) -> u32;
+}
+
+impl DrawTarget for Target {
+    fn bind_target(&self, gl: &glow::Context) {
+        self.bind(gl);
+    }
+    fn has_stats(&self) -> bool {
+        Target::has_stats(self)
+    }
+    fn width(&self) -> u32 {
+        self.width
+    }
 }
 
 /// Owns the empty vertex array the full-screen triangle needs; stateless otherwise.
@@ -55,10 +83,10 @@ impl Renderer {
         &self,
         gl: &glow::Context,
         program: &mut Program,
-        target: &Target,
+        target: &dyn DrawTarget,
         f: &FrameInputs,
     ) {
-        target.bind(gl);
+        target.bind_target(gl);
         // SAFETY: program, VAO and target belong to the current context.
         unsafe {
             // Reset state another pass (egui) may have left on.
@@ -80,7 +108,7 @@ impl Renderer {
                 gl.scissor(
                     0,
                     y0 as i32,
-                    target.width as i32,
+                    target.width() as i32,
                     y1.saturating_sub(y0) as i32,
                 );
             }
@@ -104,6 +132,23 @@ impl Renderer {
             set_f(program, "iMouse", &f.mouse);
             set_f(program, "uTileOffset", &f.tile_offset.map(|v| v as f32));
             set_f(program, "uJitter", &f.jitter);
+            set_f(program, "iDate", &f.date);
+            set_f(program, "iSampleRate", &[44100.0]);
+            set_f(
+                program,
+                "iFrameRate",
+                &[if f.time_delta > 0.0 {
+                    1.0 / f.time_delta
+                } else {
+                    60.0
+                }],
+            );
+            if let Some(loc) = program.location(gl, "iChannelTime") {
+                gl.uniform_1_f32_slice(Some(&loc), &[f.time; 4]);
+            }
+            if let Some(loc) = program.location(gl, "iChannelResolution") {
+                gl.uniform_3_f32_slice(Some(&loc), f.channel_resolution.as_flattened());
+            }
             if let Some(loc) = program.location(gl, "iFrame") {
                 gl.uniform_1_i32(Some(&loc), f.frame);
             }
@@ -136,6 +181,8 @@ impl Renderer {
             for (unit, (name, tex)) in f.textures.iter().enumerate() {
                 gl.active_texture(glow::TEXTURE0 + unit as u32);
                 gl.bind_texture(glow::TEXTURE_2D, Some(*tex));
+                let sampler = f.samplers.iter().find(|(n, _)| n == name).map(|(_, s)| *s);
+                gl.bind_sampler(unit as u32, sampler);
                 if let Some(loc) = program.location(gl, name) {
                     gl.uniform_1_i32(Some(&loc), unit as i32);
                 }
@@ -151,6 +198,9 @@ impl Renderer {
             gl.bind_vertex_array(None);
             gl.disable(glow::BLEND);
             gl.disable(glow::SCISSOR_TEST);
+            for unit in 0..f.textures.len() {
+                gl.bind_sampler(unit as u32, None);
+            }
             gl.active_texture(glow::TEXTURE0);
         }
     }

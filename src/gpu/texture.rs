@@ -43,8 +43,18 @@ pub enum TextureError {
     },
 }
 
-/// Load `path` and upload it; errors name the file.
+/// Load `path` and upload it (mipmapped, repeating); errors name the file.
 pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
+    load_with(gl, path, false).map(|(t, _)| t)
+}
+
+/// Like [`load`]; `vflip` puts the image's top row at v = 1 (Shadertoy's `vflip`). Also
+/// returns the size.
+pub fn load_with(
+    gl: &glow::Context,
+    path: &Path,
+    vflip: bool,
+) -> Result<(glow::Texture, [u32; 2]), TextureError> {
     let decode = |cause: String| TextureError::Decode {
         file: path.to_path_buf(),
         cause,
@@ -69,10 +79,13 @@ pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureErr
         .and_then(|r| r.with_guessed_format())
         .map_err(|e| decode(e.to_string()))?;
     reader.no_limits();
-    let img = reader
+    let mut img = reader
         .decode()
         .map_err(|e| decode(e.to_string()))?
         .to_rgba8();
+    if vflip {
+        image::imageops::flip_vertical_in_place(&mut img);
+    }
     // SAFETY: a new texture on the current context, data sized w*h*4.
     unsafe {
         let tex = gl.create_texture().map_err(|cause| TextureError::Gl {
@@ -106,7 +119,7 @@ pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureErr
         gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_S, glow::REPEAT as i32);
         gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_T, glow::REPEAT as i32);
         gl.bind_texture(glow::TEXTURE_2D, None);
-        Ok(tex)
+        Ok((tex, [w, h]))
     }
 }
 

@@ -20,6 +20,8 @@ pub struct AssembleOptions {
     pub effects: Vec<String>,
     /// Extra `#define NAME VALUE` lines (marcher variants, debug views).
     pub defines: Vec<(String, String)>,
+    /// A file walked before the entry (a Shadertoy project's `common.glsl`).
+    pub prelude: Option<PathBuf>,
 }
 
 /// One fragment program, ready for the driver.
@@ -139,14 +141,29 @@ uniform float iTime;
 uniform float iTimeDelta;
 uniform int iFrame;
 uniform vec4 iMouse;
+uniform vec4 iDate;
+uniform float iSampleRate;
+uniform float iFrameRate;
+uniform sampler2D iChannel0;
+uniform sampler2D iChannel1;
+uniform sampler2D iChannel2;
+uniform sampler2D iChannel3;
+uniform vec3 iChannelResolution[4];
+uniform float iChannelTime[4];
 uniform vec2 uTileOffset;
 uniform vec2 uJitter;
-out vec4 marchlab_FragColor;";
+layout(location = 0) out vec4 marchlab_FragColor;
+layout(location = 1) out vec4 marchlab_Stats;";
 
 const SHADERTOY_MAIN: &str = "void main() {
     vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
     mainImage(color, gl_FragCoord.xy + uTileOffset + uJitter);
+    marchlab_Stats = vec4(0.0);
+#ifdef MARCHLAB_BUFFER_PASS
+    marchlab_FragColor = color;
+#else
     marchlab_FragColor = vec4(color.rgb, 1.0);
+#endif
 }";
 
 struct Walker {
@@ -208,7 +225,18 @@ fn assemble_into(
         version: None,
         reads: Reads::default(),
     };
-    let walked = w.walk(&entry);
+    let walked = match &opts.prelude {
+        Some(prelude) => canonical(prelude).and_then(|p| {
+            if let Some(dir) = p.parent() {
+                if !w.roots.iter().any(|r| p.starts_with(r)) {
+                    w.roots.push(dir.to_path_buf());
+                }
+            }
+            w.walk(&p)
+        }),
+        None => Ok(()),
+    }
+    .and_then(|()| w.walk(&entry));
     reads.merge(std::mem::take(&mut w.reads));
     walked?;
     let shadertoy = defines_fn(&w.body, "mainImage") && !defines_fn(&w.body, "main");

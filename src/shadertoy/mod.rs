@@ -1,0 +1,9 @@
+//! Shadertoy projects: a folder of passes (Buffer A–D feeding Image, `common.glsl`
+//! prepended to each) with channel bindings, and the import of Shadertoy's JSON.
+
+pub mod assemble;
+pub mod import;
+pub mod project;
+
+pub use assemble::PassAssembly;
+pub use project::{Channel, Filter, PassSpec, ProjectError, ProjectSpec, Wrap};

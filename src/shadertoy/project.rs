@@ -1,0 +1,397 @@
+//! A Shadertoy project folder, GL-free: `image.glsl`, optional `common.glsl` (prepended to
+//! every pass), optional `buffer_a.glsl` … `buffer_d.glsl`, and an optional
+//! `shadertoy.toml` binding each pass's `iChannel0..3`:
+//!
+//! ```toml
+//! [buffer_a]
+//! iChannel0 = { buffer = "a" }                  # its own previous frame
+//! iChannel1 = { texture = "noise.png", filter = "nearest", wrap = "repeat", vflip = true }
+//! [image]
+//! iChannel0 = { buffer = "a" }                  # this frame's result (A runs first)
+//! iChannel1 = { keyboard = true }               # Shadertoy's 256x3 keyboard texture
+//! ```
+//!
+//! Passes run A, B, C, D, Image; a buffer read by itself or by an earlier pass gives its
+//! previous frame, as on Shadertoy.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// The project's settings file.
+pub const SETTINGS: &str = "shadertoy.toml";
+/// Buffer pass names in run order.
+pub const BUFFERS: [&str; 4] = ["buffer_a", "buffer_b", "buffer_c", "buffer_d"];
+
+/// Texture filtering of a channel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Filter {
+    /// Nearest texel.
+    Nearest,
+    /// Bilinear.
+    #[default]
+    Linear,
+    /// Trilinear with mipmaps (images; buffers sample linearly).
+    Mipmap,
+}
+
+/// Texture wrapping of a channel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Wrap {
+    /// Clamp to the edge.
+    #[default]
+    Clamp,
+    /// Repeat.
+    Repeat,
+}
+
+/// What one `iChannelN` reads.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Channel {
+    /// Buffer 0..3 (A..D).
+    Buffer {
+        /// Which buffer.
+        index: usize,
+        /// Filtering.
+        filter: Filter,
+        /// Wrapping.
+        wrap: Wrap,
+    },
+    /// An image file in the project folder.
+    Texture {
+        /// The file (inside the project).
+        file: PathBuf,
+        /// Filtering.
+        filter: Filter,
+        /// Wrapping.
+        wrap: Wrap,
+        /// Flip rows so the image's top is at v = 1.
+        vflip: bool,
+    },
+    /// Shadertoy's keyboard texture (256x3: down, pressed this frame, toggled).
+    Keyboard,
+}
+
+/// One pass: buffer `Some(i)` or the image (`None`), its file and channels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PassSpec {
+    /// Buffer index, or `None` for the image pass.
+    pub buffer: Option<usize>,
+    /// Its GLSL file.
+    pub file: PathBuf,
+    /// `iChannel0..3`.
+    pub channels: [Option<Channel>; 4],
+}
+
+/// A parsed project.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProjectSpec {
+    /// The folder (canonical).
+    pub dir: PathBuf,
+    /// `common.glsl`, when present.
+    pub common: Option<PathBuf>,
+    /// Buffer passes in run order, then the image pass last.
+    pub passes: Vec<PassSpec>,
+}
+
+/// Why a project folder is unusable; each names the file (and line where there is one).
+#[derive(Debug, thiserror::Error)]
+pub enum ProjectError {
+    /// Not a folder, or no `image.glsl`.
+    #[error("{}: error: {what}", dir.display())]
+    Folder {
+        /// The folder.
+        dir: PathBuf,
+        /// What is missing and what to do.
+        what: String,
+    },
+    /// `shadertoy.toml` does not parse.
+    #[error("{}:{line}: error: {message}", file.display())]
+    Syntax {
+        /// The settings file.
+        file: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// toml's message.
+        message: String,
+    },
+    /// A pass or channel that cannot be set up.
+    #[error("{}:{line}: error: [{pass}] {channel}: {message}", file.display())]
+    Channel {
+        /// The settings file.
+        file: PathBuf,
+        /// Line of the key (0 when unknown).
+        line: usize,
+        /// The section.
+        pass: String,
+        /// The key.
+        channel: String,
+        /// What is wrong and what to do.
+        message: String,
+    },
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ChannelToml {
+    buffer: Option<String>,
+    texture: Option<PathBuf>,
+    keyboard: Option<bool>,
+    filter: Option<String>,
+    wrap: Option<String>,
+    vflip: Option<bool>,
+    cubemap: Option<toml::Value>,
+    video: Option<toml::Value>,
+    music: Option<toml::Value>,
+    webcam: Option<toml::Value>,
+}
+
+/// Buffer index of a name: `a`, `A`, `buffer_a`, `Buffer A`.
+pub fn buffer_index(name: &str) -> Option<usize> {
+    let n = name.trim().to_ascii_lowercase().replace([' ', '-'], "_");
+    let letter = n.strip_prefix("buffer_").unwrap_or(&n);
+    match letter {
+        "a" => Some(0),
+        "b" => Some(1),
+        "c" => Some(2),
+        "d" => Some(3),
+        _ => None,
+    }
+}
+
+impl ProjectSpec {
+    /// Parse the folder; `settings` is the text of `shadertoy.toml` when it exists.
+    pub fn parse(dir: &Path, settings: Option<&str>) -> Result<Self, ProjectError> {
+        let folder = |what: String| ProjectError::Folder {
+            dir: dir.to_path_buf(),
+            what,
+        };
+        let dir = dir.canonicalize().map_err(|e| {
+            folder(format!(
+                "not a project folder ({e}); give a folder holding image.glsl"
+            ))
+        })?;
+        let image = dir.join("image.glsl");
+        if !image.is_file() {
+            return Err(ProjectError::Folder {
+                dir,
+                what: "no image.glsl; a project needs image.glsl (mainImage), optionally common.glsl and buffer_a.glsl … buffer_d.glsl".into(),
+            });
+        }
+        let settings_file = dir.join(SETTINGS);
+        let text = settings.unwrap_or("");
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let table: BTreeMap<String, BTreeMap<String, ChannelToml>> =
+            toml::from_str(text).map_err(|e| ProjectError::Syntax {
+                file: settings_file.clone(),
+                line: e
+                    .span()
+                    .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
+                    .unwrap_or(1),
+                message: e.message().trim().to_string(),
+            })?;
+        let present: Vec<bool> = BUFFERS
+            .iter()
+            .map(|b| dir.join(format!("{b}.glsl")).is_file())
+            .collect();
+        for section in table.keys() {
+            let known = section == "image" || BUFFERS.contains(&section.as_str());
+            if !known {
+                return Err(ProjectError::Channel {
+                    file: settings_file.clone(),
+                    line: line_of(text, &format!("[{section}]")),
+                    pass: section.clone(),
+                    channel: String::new(),
+                    message: "unknown pass; use [image] or [buffer_a] … [buffer_d]".into(),
+                });
+            }
+            if let Some(i) = BUFFERS.iter().position(|b| b == section) {
+                if !present[i] {
+                    return Err(ProjectError::Channel {
+                        file: settings_file.clone(),
+                        line: line_of(text, &format!("[{section}]")),
+                        pass: section.clone(),
+                        channel: String::new(),
+                        message: format!(
+                            "{section}.glsl does not exist; create it or remove the section"
+                        ),
+                    });
+                }
+            }
+        }
+        let mut passes = Vec::new();
+        for (i, name) in BUFFERS.iter().enumerate().filter(|(i, _)| present[*i]) {
+            passes.push(PassSpec {
+                buffer: Some(i),
+                file: dir.join(format!("{name}.glsl")),
+                channels: channels(&dir, &settings_file, text, name, table.get(*name), &present)?,
+            });
+        }
+        passes.push(PassSpec {
+            buffer: None,
+            file: image,
+            channels: channels(
+                &dir,
+                &settings_file,
+                text,
+                "image",
+                table.get("image"),
+                &present,
+            )?,
+        });
+        let common = Some(dir.join("common.glsl")).filter(|c| c.is_file());
+        Ok(Self {
+            dir,
+            common,
+            passes,
+        })
+    }
+
+    /// Every image file the channels read.
+    pub fn texture_files(&self) -> Vec<PathBuf> {
+        let mut out: Vec<PathBuf> = self
+            .passes
+            .iter()
+            .flat_map(|p| p.channels.iter().flatten())
+            .filter_map(|c| match c {
+                Channel::Texture { file, .. } => Some(file.clone()),
+                _ => None,
+            })
+            .collect();
+        out.sort();
+        out.dedup();
+        out
+    }
+}
+
+fn channels(
+    dir: &Path,
+    settings: &Path,
+    text: &str,
+    pass: &str,
+    table: Option<&BTreeMap<String, ChannelToml>>,
+    present: &[bool],
+) -> Result<[Option<Channel>; 4], ProjectError> {
+    let mut out: [Option<Channel>; 4] = Default::default();
+    let Some(table) = table else {
+        return Ok(out);
+    };
+    for (key, c) in table {
+        let err = |message: String| ProjectError::Channel {
+            file: settings.to_path_buf(),
+            line: key_line(text, pass, key),
+            pass: pass.to_string(),
+            channel: key.clone(),
+            message,
+        };
+        let slot = key
+            .strip_prefix("iChannel")
+            .and_then(|n| n.parse::<usize>().ok())
+            .filter(|n| *n < 4)
+            .ok_or_else(|| err("unknown key; use iChannel0 … iChannel3".into()))?;
+        let unsupported = [
+            ("cubemap", c.cubemap.is_some()),
+            ("video", c.video.is_some()),
+            ("music", c.music.is_some()),
+            ("webcam", c.webcam.is_some()),
+        ];
+        if let Some((kind, _)) = unsupported.iter().find(|(_, on)| *on) {
+            return Err(err(format!(
+                "{kind} inputs are not supported; use a buffer, a texture (PNG/JPEG) or the keyboard"
+            )));
+        }
+        let filter = match c.filter.as_deref() {
+            None | Some("linear") => Filter::Linear,
+            Some("nearest") => Filter::Nearest,
+            Some("mipmap") => Filter::Mipmap,
+            Some(other) => {
+                return Err(err(format!(
+                    "filter `{other}`: use nearest, linear or mipmap"
+                )))
+            }
+        };
+        let wrap = match c.wrap.as_deref() {
+            None | Some("clamp") => Wrap::Clamp,
+            Some("repeat") => Wrap::Repeat,
+            Some(other) => return Err(err(format!("wrap `{other}`: use clamp or repeat"))),
+        };
+        let kinds = [
+            c.buffer.is_some(),
+            c.texture.is_some(),
+            c.keyboard == Some(true),
+        ];
+        if kinds.iter().filter(|k| **k).count() != 1 {
+            return Err(err(
+                "give exactly one of buffer = \"a\", texture = \"file.png\" or keyboard = true"
+                    .into(),
+            ));
+        }
+        let channel = if let Some(b) = &c.buffer {
+            let index = buffer_index(b).ok_or_else(|| {
+                err(format!(
+                    "buffer `{b}`: use a, b, c or d (the image pass cannot be read)"
+                ))
+            })?;
+            if !present[index] {
+                return Err(err(format!(
+                    "buffer `{b}` has no {}.glsl; create it or bind another input",
+                    BUFFERS[index]
+                )));
+            }
+            Channel::Buffer {
+                index,
+                filter,
+                wrap,
+            }
+        } else if let Some(t) = &c.texture {
+            let file = dir.join(t);
+            let real = file.canonicalize().map_err(|e| {
+                err(format!(
+                    "texture {}: {e}; fix the path (relative to the project)",
+                    t.display()
+                ))
+            })?;
+            if !real.starts_with(dir) {
+                return Err(err(format!(
+                    "texture {} lies outside the project folder; copy it in",
+                    t.display()
+                )));
+            }
+            Channel::Texture {
+                file: real,
+                filter,
+                wrap,
+                vflip: c.vflip.unwrap_or(true),
+            }
+        } else {
+            Channel::Keyboard
+        };
+        out[slot] = Some(channel);
+    }
+    Ok(out)
+}
+
+/// Line of `key` inside `[section]`; 0 when absent.
+fn key_line(text: &str, section: &str, key: &str) -> usize {
+    let header = format!("[{section}]");
+    let start = text
+        .lines()
+        .position(|l| l.trim() == header)
+        .map_or(0, |i| i + 1);
+    text.lines()
+        .enumerate()
+        .skip(start)
+        .find(|(_, l)| l.trim_start().starts_with(key))
+        .map_or(0, |(i, _)| i + 1)
+}
+
+/// Line of the first line starting with `needle` (trimmed); 0 when absent.
+fn line_of(text: &str, needle: &str) -> usize {
+    text.lines()
+        .position(|l| l.trim_start().starts_with(needle))
+        .map(|i| i + 1)
+        .unwrap_or(0)
+}
+
+#[cfg(test)]
+#[path = "project_tests.rs"]
+mod tests;
