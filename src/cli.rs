@@ -297,6 +297,9 @@ pub struct SweepArgs {
     /// Timed frames per value.
     #[arg(long, default_value_t = 5, value_parser = frame_count)]
     pub frames: usize,
+    /// Jittered samples per pixel for every image compared (the same sequence for all).
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
     /// Output folder (default sweep-out/PRESET).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -314,6 +317,9 @@ pub struct CostArgs {
     /// Timed frames per row.
     #[arg(long, default_value_t = 5, value_parser = frame_count)]
     pub frames: usize,
+    /// Jittered samples per pixel for every image compared (the same sequence for all).
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
     pub format: marchlab::report::Format,

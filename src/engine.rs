@@ -26,6 +26,8 @@ pub struct Loaded {
     pub key: u64,
     /// A Shadertoy project's buffers and channel inputs.
     pub multipass: Option<crate::gpu::multipass::Multipass>,
+    /// The cone pre-pass's target (1/8 resolution start distances), made at first draw.
+    pub cone: Option<crate::gpu::multipass::PingPong>,
 }
 
 /// Programs an engine keeps for reuse (see [`ProgramCache`]).
@@ -57,6 +59,9 @@ pub struct FrameClock {
     pub accumulate: Option<f32>,
     /// Only target rows `[y0, y1)`: one band of a sample spread over several frames.
     pub band: Option<[u32; 2]>,
+    /// Which jitter sequence samples follow (0: the window's; others: independent ones,
+    /// for the aliasing floor).
+    pub sequence: u32,
 }
 
 impl Engine {
@@ -216,6 +221,9 @@ impl Engine {
             if let Some(m) = old.multipass {
                 m.delete(&self.gl);
             }
+            if let Some(c) = old.cone {
+                c.delete(&self.gl);
+            }
         }
         let key = assembly.program_key();
         Ok(self.loaded.insert(Loaded {
@@ -225,6 +233,7 @@ impl Engine {
             compile_ms,
             key,
             multipass,
+            cone: None,
         }))
     }
 
@@ -286,6 +295,9 @@ impl Engine {
         let base = frame_inputs(config, clock, resolution, [0, 0], &camera, &values, &[]);
         crate::gpu::multipass::run_buffer_passes(&self.gl, &self.renderer, loaded, &base);
         let mut textures = loaded.textures.clone();
+        if let Some(cone) = cone_prepass(&self.gl, &self.renderer, loaded, &base) {
+            textures.push(("uConeStart".into(), cone));
+        }
         let mut samplers = Vec::new();
         let mut channel_resolution = [[0.0; 3]; 4];
         if let Some(mp) = loaded.multipass.as_mut() {
@@ -436,9 +448,54 @@ impl Engine {
     }
 }
 
+/// Run the cone pre-pass of `loaded` (if it has one) for `base`'s full image; returns the
+/// texture of start distances the main pass reads.
+fn cone_prepass(
+    gl: &glow::Context,
+    renderer: &Renderer,
+    loaded: &mut Loaded,
+    base: &FrameInputs,
+) -> Option<glow::Texture> {
+    loaded.assembly.prepass.as_ref()?;
+    const TILE: u32 = 8;
+    let size = [
+        base.resolution[0].div_ceil(TILE),
+        base.resolution[1].div_ceil(TILE),
+    ];
+    if loaded.cone.as_ref().is_some_and(|c| c.size() != size) {
+        if let Some(c) = loaded.cone.take() {
+            c.delete(gl);
+        }
+    }
+    if loaded.cone.is_none() {
+        loaded.cone = crate::gpu::multipass::PingPong::new(gl, size[0], size[1]).ok();
+    }
+    let cone = loaded.cone.as_mut()?;
+    let program = loaded.program.passes.first_mut()?;
+    let f = FrameInputs {
+        tile_offset: [0, 0],
+        jitter: [0.0, 0.0],
+        accumulate: None,
+        band: None,
+        ..*base
+    };
+    renderer.draw(gl, program, &cone.back(), &f);
+    cone.swap();
+    Some(cone.front_texture())
+}
+
 /// The image program and, for a Shadertoy project, one program per buffer pass.
 pub fn build_programs(gl: &glow::Context, assembly: &Assembly) -> Result<Program, BuildError> {
     let mut program = Program::build(gl, &assembly.assembled, &assembly.entry)?;
+    if let Some(pre) = &assembly.prepass {
+        match Program::build(gl, pre, &assembly.entry) {
+            Ok(p) => program.passes.push(p),
+            Err(e) => {
+                program.delete(gl);
+                return Err(e.into());
+            }
+        }
+    }
     for pass in &assembly.passes {
         match Program::build(gl, &pass.assembled, &pass.file) {
             Ok(p) => program.passes.push(p),

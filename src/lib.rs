@@ -16,6 +16,7 @@ pub mod gpu;
 pub mod image_diff;
 pub mod live;
 pub mod measure;
+pub mod metric;
 pub mod plot;
 pub mod preset;
 pub mod refine;

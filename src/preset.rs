@@ -24,7 +24,16 @@ pub const KNOWN_EFFECTS: &[&str] = &[
 ];
 
 /// Marcher features (`#define MARCH_<NAME>`); none is the thesis's plain sphere tracer.
-pub const KNOWN_MARCHER: &[&str] = &["relative_eps", "overrelax", "bounding", "analytic_planes"];
+pub const KNOWN_MARCHER: &[&str] = &[
+    "relative_eps",
+    "overrelax",
+    "bounding",
+    "analytic_planes",
+    "auto_relax",
+    "shadow_exit",
+    "ao_exit",
+    "cone_prepass",
+];
 
 /// A name in `--effects` / `--marcher` that is not known.
 #[derive(Debug, thiserror::Error)]

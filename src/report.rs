@@ -59,6 +59,15 @@ impl Table {
         cols
     }
 
+    /// The preamble and the rows as one JSON object: `{"header": [...], "rows": [...]}`.
+    pub fn to_json_document(&self) -> String {
+        let doc = serde_json::json!({
+            "header": self.header,
+            "rows": self.rows.iter().cloned().map(Value::Object).collect::<Vec<_>>(),
+        });
+        serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+    }
+
     /// Render in `format`.
     pub fn render(&self, format: Format) -> String {
         let cols = self.columns();
@@ -72,14 +81,18 @@ impl Table {
                     + "\n"
             }
             Format::Csv => {
-                let mut out: String = self.header.iter().map(|h| format!("# {h}\n")).collect();
-                out.push_str(&cols.join(","));
-                out.push('\n');
+                // RFC 4180: the header line first (the preamble lives in the JSON and
+                // Markdown forms), fields quoted where they hold a comma, quote or newline.
+                let mut out = cols
+                    .iter()
+                    .map(|c| csv_field(c))
+                    .collect::<Vec<_>>()
+                    .join(",");
+                out.push_str("\r\n");
                 for r in &self.rows {
-                    let line: Vec<String> =
-                        cols.iter().map(|c| get(r, c).replace(',', ";")).collect();
+                    let line: Vec<String> = cols.iter().map(|c| csv_field(&get(r, c))).collect();
                     out.push_str(&line.join(","));
-                    out.push('\n');
+                    out.push_str("\r\n");
                 }
                 out
             }
@@ -111,6 +124,15 @@ pub fn gl_header(info: &crate::gpu::GlInfo) -> String {
     )
 }
 
+/// One CSV field, quoted when it must be (RFC 4180).
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -125,7 +147,7 @@ mod tests {
         r.insert("preset".into(), Value::String("a".into()));
         r.insert("median_ms".into(), num(1.23456, 2));
         t.rows.push(r);
-        assert_eq!(t.render(Format::Csv), "# GL: x\npreset,median_ms\na,1.23\n");
+        assert_eq!(t.render(Format::Csv), "preset,median_ms\r\na,1.23\r\n");
         assert!(t
             .render(Format::Md)
             .contains("| preset | median_ms |\n|---|---|\n| a | 1.23 |"));

@@ -254,6 +254,8 @@ pub struct Assembly {
     pub passes: Vec<crate::shadertoy::PassAssembly>,
     /// A Shadertoy project's image-pass channels.
     pub image_channels: [Option<crate::shadertoy::Channel>; 4],
+    /// The cone pre-pass program's source (marcher feature `cone_prepass`).
+    pub prepass: Option<Assembled>,
 }
 
 impl Assembly {
@@ -262,6 +264,9 @@ impl Assembly {
         let mut key = crate::gpu::cache::program_key(&self.assembled.source);
         for p in &self.passes {
             key = key.rotate_left(7) ^ crate::gpu::cache::program_key(&p.assembled.source);
+        }
+        if let Some(p) = &self.prepass {
+            key = key.rotate_left(11) ^ crate::gpu::cache::program_key(&p.source);
         }
         key
     }
@@ -464,6 +469,13 @@ impl SceneConfig {
         let (assembled, shader_reads) = assemble_traced(&entry, &opts);
         reads.merge(shader_reads);
         let assembled = assembled?;
+        let prepass = if self.marcher.iter().any(|m| m == "cone_prepass") {
+            let mut pre = opts.clone();
+            pre.defines.push(("CONE_PREPASS_PASS".into(), "1".into()));
+            Some(crate::shader::assemble(&entry, &pre)?)
+        } else {
+            None
+        };
         if !crate::shader::assemble::defines_fn(&assembled.source, "main") {
             return Err(AssembleError::NoEntry { file: entry }.into());
         }
@@ -509,6 +521,7 @@ impl SceneConfig {
             warnings,
             passes: Vec::new(),
             image_channels: Default::default(),
+            prepass,
         })
     }
 
@@ -549,6 +562,7 @@ impl SceneConfig {
             warnings: Vec::new(),
             passes,
             image_channels,
+            prepass: None,
         })
     }
 

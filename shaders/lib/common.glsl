@@ -63,3 +63,7 @@ Material mixMaterial(Material a, Material b, float t) {
 // Counters written to fragStats; the marcher and map() increment them.
 int gEvals = 0;
 int gSteps = 0;
+// cone_prepass: where this pixel's primary ray may start (free space up to there), and the
+// pre-pass's evaluations for its tile shared out per pixel.
+float gConeStart = 0.0;
+float gEvalsShared = 0.0;

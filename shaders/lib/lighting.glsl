@@ -6,6 +6,9 @@
 uniform float uNormalEps = 0.0005;  // @slider(1e-6, 0.1, log)
 uniform bool uNormalTetra = true;
 uniform float uAmbient = 0.15;      // @slider(0, 1)
+#ifndef SHADOW_MIN_STEP
+#define SHADOW_MIN_STEP 0.01
+#endif
 #if defined(FX_SHADOWS) || defined(FX_SOFT_SHADOWS)
 uniform int uShadowSteps = 64;      // @slider(4, 512)
 uniform float uShadowMaxDist = 20.0; // @slider(0.5, 200, log)
@@ -95,6 +98,9 @@ struct ShadowRay {
     float k;
     bool done;
     float lit;     // the result once done
+    float prevT;   // auto_relax: the last point whose sphere the next must overlap
+    float prevH;
+    float slope;
 };
 
 float shadowResult(ShadowRay s) {
@@ -114,7 +120,8 @@ void shadowCheckEnd(inout ShadowRay s) {
 }
 
 ShadowRay shadowBegin(vec3 ro, vec3 rd, float mint, float maxt, bool soft, float k) {
-    ShadowRay s = ShadowRay(ro, rd, soft ? max(mint, 1e-4) : mint, maxt, 1.0, 1e20, 0, soft, k, false, 1.0);
+    float t0 = soft ? max(mint, 1e-4) : mint;
+    ShadowRay s = ShadowRay(ro, rd, t0, maxt, 1.0, 1e20, 0, soft, k, false, 1.0, t0, 0.0, -1.0);
     shadowCheckEnd(s);
     return s;
 }
@@ -136,17 +143,62 @@ void shadowStep(inout ShadowRay s, float h) {
             // Closest approach estimated from the previous sphere; only valid while
             // h <= 2 ph, which a bound (not exact) SDF can break: then fall back to
             // k*h/t instead of reading d = 0 (a false full shadow).
+            // Two spheres (ph at the last sample, h here) `gap` apart meet y before this
+            // point: y = (h^2 - ph^2 + gap^2) / (2 gap); with gap = ph (plain steps) that
+            // is iq's h^2 / (2 ph), and it stays right for relaxed or floored steps.
+#if defined(MARCH_AUTO_RELAX) || defined(MARCH_SHADOW_EXIT)
+            float gap = s.t - s.prevT;
+            float y = gap > 0.0 ? (h * h - s.ph * s.ph + gap * gap) / (2.0 * gap) : 0.0;
+            bool valid = s.ph < 1e19 && gap > 0.0 && y > 0.0 && y < h;
+#else
             float y = h * h / (2.0 * s.ph);
             bool valid = y < h;
+#endif
             float d = valid ? sqrt(h * h - y * y) : h;
             s.res = min(s.res, s.k * d / max(1e-4, valid ? s.t - y : s.t));
             s.ph = h;
         } else {
             s.res = min(s.res, s.k * h / s.t);
         }
+#ifdef MARCH_SHADOW_EXIT
+        // Fully dark (the result would round to 0 in 8 bits): nothing left to learn.
+        if (s.res < 1e-3) {
+            s.res = 0.0;
+            s.done = true;
+            s.lit = shadowResult(s);
+            return;
+        }
+#endif
     }
 #endif
-    s.t += h;
+    float step = h;
+#ifndef MARCH_AUTO_RELAX
+    s.prevT = s.t;
+#else
+    // Relaxed like the primary marcher: omega = 2 / (1 - slope) from the averaged slope of
+    // h; when this point's sphere misses the last one's, go back to that point's own
+    // (safe) sphere, so no occluder is stepped over.
+    float gap = s.t - s.prevT;
+    if (s.prevH > 0.0 && h + s.prevH < gap) {
+        s.t = s.prevT + s.prevH;
+        s.slope = -1.0;
+        s.ph = 1e20;
+        s.i++;
+        shadowCheckEnd(s);
+        return;
+    }
+    if (s.prevH > 0.0 && gap > 0.0) {
+        s.slope = mix(s.slope, clamp((h - s.prevH) / gap, -1.0, -0.333), 0.3);
+    }
+    s.prevT = s.t;
+    s.prevH = h;
+    step = h * 2.0 / (1.0 - s.slope); // omega in [1, 1.5]: gentler than primary rays, the penumbra is sampled at these points
+#endif
+#ifdef MARCH_SHADOW_EXIT
+    // A floor on the step (iq's clamp): grazing an occluder no longer crawls.
+    step = max(step, SHADOW_MIN_STEP * max(1.0, s.t));
+#endif
+    s.t += step;
     s.i++;
     shadowCheckEnd(s);
 }
@@ -191,6 +243,10 @@ float ambientOcclusion(vec3 p, vec3 n) {
     float ao = 0.0;
     for (int i = 1; i <= uAoSamples; i++) {
         ao += aoTerm(i, map(p + n * aoDist(i)));
+#ifdef MARCH_AO_EXIT
+        // Fully occluded already: more samples only add to a term clamped at 0.
+        if (aoResult(ao) <= 0.0) break;
+#endif
     }
     return aoResult(ao);
 }
@@ -215,7 +271,7 @@ vec3 toLight(Light l, vec3 p, out float dist, out float cone) {
 ShadowRay shadowSetup(vec3 p, vec3 n, vec3 L, float dist, ShadeOptions o) {
     vec3 ro = p + n * 0.002 * max(1.0, length(p - uCamPos));
     float maxt = min(dist, uShadowMaxDist);
-    ShadowRay lit = ShadowRay(ro, L, 0.0, maxt, 1.0, 1e20, 0, false, 0.0, true, 1.0);
+    ShadowRay lit = ShadowRay(ro, L, 0.0, maxt, 1.0, 1e20, 0, false, 0.0, true, 1.0, 0.0, 0.0, -1.0);
 #if defined(MARCH_BOUNDING) && defined(SCENE_BOUND)
     // Bounding sphere (3.4.1) for shadow rays: a ray that misses every object's bound is
     // lit. A ground plane cannot shadow a point on or above it from a light above it.
@@ -231,6 +287,10 @@ ShadowRay shadowSetup(vec3 p, vec3 n, vec3 L, float dist, ShadeOptions o) {
     planeSafe = L.y >= 0.0;
 #endif
     if (planeSafe && (span.y < 0.0 || span.x > maxt)) return lit;
+#ifdef MARCH_SHADOW_EXIT
+    // Past the (penumbra-inflated) bound nothing can darken the ray: stop there.
+    if (planeSafe) maxt = min(maxt, span.y);
+#endif
 #endif
     bool casts = o.shadows == 1;
     float k = 0.0;

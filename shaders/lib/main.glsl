@@ -7,8 +7,45 @@ vec3 heat(float x) {
     return clamp(vec3(1.5 * x, 1.5 * x - 0.5, 3.0 * x - 2.0) + vec3(0.0, 0.0, 0.3 * (1.0 - x) * step(x, 0.33)), 0.0, 1.0);
 }
 
+#if defined(MARCH_CONE_PREPASS) && !defined(SCENE_GRID)
+#define CONE_ON
+// Pixels per pre-pass tile side.
+const int CONE_TILE = 8;
+uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations
+#endif
+
+#ifdef CONE_PREPASS_PASS
+// The pre-pass: one cone per CONE_TILE x CONE_TILE tile, its half-angle covering the tile's
+// pixels plus a pixel of jitter. At a point t on the centre ray with free radius d every
+// ray of the cone is free within d - t tan(a); stepping (d - r) / (1 + tan(a)) keeps the
+// spheres covering the whole cone, so each ray of the tile may start at the t reached.
+void main() {
+    vec2 centre = (floor(gl_FragCoord.xy) + 0.5) * float(CONE_TILE);
+    vec2 uv = (2.0 * centre - iResolution.xy) / iResolution.y;
+    vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
+    float pixel = 2.0 * uCamTanHalfFov / iResolution.y;
+    float tanA = (0.7072 * float(CONE_TILE) + 1.5) * pixel;
+    float t = 0.0;
+    int n = 0;
+    for (int i = uZero; i < 96; i++) {
+        float d = map(uCamPos + rd * t);
+        n++;
+        float free = d - t * tanA;
+        if (free < 1e-4 * (1.0 + t) || t > uMaxDist) break;
+        t += free / (1.0 + tanA);
+    }
+    fragColor = vec4(min(t, uMaxDist), float(n), 0.0, 1.0);
+    fragStats = vec4(0.0);
+}
+#else
 void main() {
     vec2 fragCoord = gl_FragCoord.xy + uTileOffset + uJitter;
+#ifdef CONE_ON
+    ivec2 coneSize = textureSize(uConeStart, 0);
+    vec4 cone = texelFetch(uConeStart, clamp(ivec2(floor(fragCoord / float(CONE_TILE))), ivec2(0), coneSize - 1), 0);
+    gConeStart = cone.x;
+    gEvalsShared = cone.y / float(CONE_TILE * CONE_TILE);
+#endif
     vec2 res = iResolution.xy;
     vec2 fc = fragCoord;
     vec2 optionsUv = fragCoord / iResolution.xy;
@@ -46,5 +83,6 @@ void main() {
     color = bad ? vec3(1.0, 0.0, 1.0) : vec3(0.5);
 #endif
     fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);
-    fragStats = vec4(float(gEvals), float(gSteps), first.hit ? first.t : -1.0, bad ? 1.0 : 0.0);
+    fragStats = vec4(float(gEvals) + gEvalsShared, float(gSteps), first.hit ? first.t : -1.0, bad ? 1.0 : 0.0);
 }
+#endif

@@ -5,6 +5,13 @@
 //   overrelax        step omega * d with the Keinert et al. 2014 fallback
 //   bounding         skip to / stop at the scene's bounding sphere (SCENE_BOUND, 3.4.1)
 //   analytic_planes  the ground plane SCENE_PLANE_Y is intersected exactly (3.4.2)
+//   auto_relax       step omega * d with omega set by a moving average of the distance
+//                    slope (Ban & Valasek 2023), with the same overlap fallback
+//   shadow_exit      shadow rays stop once fully dark and at the scene bound (lighting.glsl)
+//   ao_exit          AO stops once fully occluded (lighting.glsl)
+//   cone_prepass     a pass at 1/CONE_TILE resolution marches one cone per tile and each
+//                    primary ray starts where its tile's cone first came near a surface
+//                    (main.glsl)
 // Needs map() / mapMarch() (main.glsl defines them before including this file).
 
 uniform int uMaxSteps = 256;      // @slider(8, 2048)
@@ -60,6 +67,7 @@ struct MarchState {
     float omega;
     float prevRadius;
     float stepLength;
+    float slope;      // auto_relax: moving average of d's slope along the ray
 };
 
 void marchFinish(inout MarchState s) {
@@ -82,7 +90,7 @@ void marchCheck(inout MarchState s) {
 // March from ro along unit rd. sgn = -1 marches the inverted field (inside objects).
 MarchState marchBegin(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
     MarchState s = MarchState(ro, rd, sgn, tmin, tmax, INF, 0, false,
-                              March(tmin, false, false, false, 0, false), 1.0, 0.0, 0.0);
+                              March(tmin, false, false, false, 0, false), 1.0, 0.0, 0.0, -1.0);
 #if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
     if (sgn > 0.0) {
         float tp = (SCENE_PLANE_Y - ro.y) / rd.y;
@@ -124,7 +132,7 @@ void marchStep(inout MarchState s, float field) {
     float t = s.t;
     s.r.steps++;
     float d = s.sgn * field;
-#ifdef MARCH_OVERRELAX
+#if defined(MARCH_OVERRELAX) || defined(MARCH_AUTO_RELAX)
     if (i == 0 && d < 0.0) {
         // Origin inside an object: a hit at tmin, as the plain marcher reports.
         s.r.hit = true;
@@ -137,7 +145,20 @@ void marchStep(inout MarchState s, float field) {
         // The enlarged step overshot: step back and continue unrelaxed.
         s.stepLength -= s.omega * s.stepLength;
         s.omega = 1.0;
+#ifdef MARCH_AUTO_RELAX
+        s.slope = -1.0;
+#endif
     } else {
+#ifdef MARCH_AUTO_RELAX
+        // A field linear along the ray with slope m keeps consecutive spheres overlapping
+        // up to a step of 2 d / (1 - m): omega = 2 / (1 - m), m averaged over steps and
+        // held in [-1, 0] (omega in [1, 2]).
+        if (i > 0 && s.stepLength > 0.0) {
+            float m = clamp((radius - s.prevRadius) / s.stepLength, -1.0, 0.0);
+            s.slope = mix(s.slope, m, 0.3);
+            s.omega = 2.0 / (1.0 - s.slope);
+        }
+#endif
         s.stepLength = d * s.omega;
     }
     s.prevRadius = radius;

@@ -38,7 +38,10 @@ struct Trace {
 // march ended, its epsilon scaled by tBase + t (refraction inside an object).
 Trace traceShade(vec3 ro, vec3 rd, float sgn, bool normalOnly, float tBase, ShadeOptions o) {
     Trace tr;
-    tr.r = march(ro, rd, 0.0, uMaxDist, sgn);
+    // The first segment is the primary ray: it starts where the cone pre-pass found space
+    // free (0 without it); later segments start at their own origin.
+    tr.r = march(ro, rd, gConeStart, uMaxDist, sgn);
+    gConeStart = 0.0;
     tr.n = vec3(0.0, 1.0, 0.0);
     tr.m = mat(vec3(1.0));
     tr.local = vec3(0.0);

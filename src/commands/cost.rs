@@ -1,21 +1,26 @@
 //! `marchlab cost`: each effect's share of the frame (compiled out in turn) and the marcher
 //! variants from the thesis's plain sphere tracer to the improved ones, against a
-//! high-accuracy reference.
+//! high-accuracy reference. Images are compared resolved at N jittered samples (the same
+//! sequence for all), next to the aliasing floor and per-ray agreement (`metric`); frames
+//! are timed round-robin over all rows so machine drift hits every row alike.
 
 use std::process::ExitCode;
 
 use anyhow::Result;
 use marchlab::accuracy::MARCHER_REFERENCE;
 use marchlab::engine::Engine;
-use marchlab::image_diff::compare;
-use marchlab::measure::{measure, Measurement};
+use marchlab::image_diff::compare_rgba;
+use marchlab::measure::{measure_samples, Measurement};
+use marchlab::metric::{agreement, aliasing_floor, rays, resolved};
 use marchlab::report::{gl_header, num, Table};
 use marchlab::scene::{Project, SceneConfig};
+use marchlab::stats::Summary;
 use serde_json::{Map, Value};
 
 use crate::cli::CostArgs;
 
-/// The marcher variants, cumulative, the thesis's plain marcher first.
+/// The marcher variants, cumulative, the thesis's plain marcher first; the last replaces
+/// the fixed-omega over-relaxation by the automatic one.
 pub const VARIANTS: &[(&str, &[&str])] = &[
     ("plain", &[]),
     ("relative_eps", &["relative_eps"]),
@@ -25,20 +30,53 @@ pub const VARIANTS: &[(&str, &[&str])] = &[
         "analytic_planes",
         &["relative_eps", "overrelax", "bounding", "analytic_planes"],
     ),
+    (
+        "shadow_exit",
+        &[
+            "relative_eps",
+            "overrelax",
+            "bounding",
+            "analytic_planes",
+            "shadow_exit",
+        ],
+    ),
+    (
+        "ao_exit",
+        &[
+            "relative_eps",
+            "overrelax",
+            "bounding",
+            "analytic_planes",
+            "shadow_exit",
+            "ao_exit",
+        ],
+    ),
+    (
+        "auto_relax",
+        &[
+            "relative_eps",
+            "auto_relax",
+            "bounding",
+            "analytic_planes",
+            "shadow_exit",
+            "ao_exit",
+        ],
+    ),
 ];
+
+struct Row {
+    kind: &'static str,
+    name: String,
+    config: SceneConfig,
+    frames_ms: Vec<f64>,
+}
 
 pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
     let base = SceneConfig::from_preset(&project.preset_path(&args.preset))?;
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
-    let (w, h) = args.size;
-    let bar = super::progress((2 + base.effects.len() + VARIANTS.len()) as u64, "cost");
-    let run = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
-        engine.load(project, config)?;
-        let m = measure(engine, config, w, h, 2, args.frames, || {})?;
-        bar.inc(1);
-        Ok(m)
-    };
+    let size = args.size;
+    let n = args.samples;
     // Reference: the plain marcher with an exact ground plane at the most accurate settings.
     let mut reference = base.clone();
     reference.marcher = marchlab::accuracy::reference_marcher(&[]);
@@ -48,49 +86,124 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
         .map(|(k, v)| (k.to_string(), v.to_string()))
         .collect();
     let applied = super::apply_settings(&mut reference, &specs, &settings)?;
-    let ref_img = run(&mut engine, &reference)?
-        .image
-        .ok_or_else(|| anyhow::anyhow!("no reference image"))?;
+    let ref_img = resolved(&mut engine, &reference, size, n, 0)?;
+    let floor = aliasing_floor(&mut engine, &reference, size, n)?;
+    let ref_rays = rays(&mut engine, project, &reference, size)?;
 
-    let mut table = Table {
-        header: vec![
-            gl_header(&engine.info),
-            format!("preset {}, size {w}x{h}, median of {} frames; PSNR against the marcher [{}] at {}", args.preset, args.frames, reference.marcher.join(", "), applied.join(" ")),
-            "effect rows: the preset as it is, then with one effect compiled out (share = time it saves); variant rows: the preset's effects with each marcher".into(),
-        ],
-        rows: Vec::new(),
-    };
-    let row = |kind: &str, name: &str, m: &Measurement, share: Option<f64>| {
-        let e = compare(m.image.as_ref().unwrap_or(&ref_img), &ref_img);
-        let mut r = Map::new();
-        r.insert(kind.into(), Value::String(name.into()));
-        r.insert("median_ms".into(), num(m.summary.median_ms, 2));
-        r.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
-        r.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
-        r.insert("psnr_db".into(), num(e.psnr_db, 2));
-        r.insert(
-            "share_pct".into(),
-            share.map(|s| num(s, 1)).unwrap_or(Value::Null),
-        );
-        r
-    };
-    let all = run(&mut engine, &base)?;
-    table.rows.push(row("effect", "(all)", &all, None));
+    let mut rows: Vec<Row> = Vec::new();
+    rows.push(Row {
+        kind: "effect",
+        name: "(all)".into(),
+        config: base.clone(),
+        frames_ms: vec![],
+    });
     for fx in &base.effects {
         let mut c = base.clone();
         c.effects.retain(|e| e != fx);
-        let m = run(&mut engine, &c)?;
-        let share = 100.0 * (all.summary.median_ms - m.summary.median_ms) / all.summary.median_ms;
-        table.rows.push(row("effect", fx, &m, Some(share)));
+        rows.push(Row {
+            kind: "effect",
+            name: fx.clone(),
+            config: c,
+            frames_ms: vec![],
+        });
     }
     for (name, features) in VARIANTS {
         let mut c = base.clone();
         c.marcher = features.iter().map(|s| s.to_string()).collect();
-        let m = run(&mut engine, &c)?;
-        table.rows.push(row("variant", name, &m, None));
+        rows.push(Row {
+            kind: "variant",
+            name: name.to_string(),
+            config: c,
+            frames_ms: vec![],
+        });
+    }
+    let bar = super::progress((rows.len() * (args.frames + 3)) as u64, "cost");
+    // Round-robin: one frame of every row per round; round 0 is warm-up.
+    let mut last: Vec<Option<Measurement>> = vec![None; rows.len()];
+    for round in 0..=args.frames {
+        for (i, row) in rows.iter_mut().enumerate() {
+            engine.load(project, &row.config)?;
+            let m = measure_samples(&mut engine, &row.config, size.0, size.1, 0, 1, n, || {})?;
+            if round > 0 {
+                row.frames_ms.extend(&m.frames_ms);
+            }
+            last[i] = Some(m);
+            bar.inc(1);
+        }
+    }
+    let plain = rows
+        .iter()
+        .position(|r| r.kind == "variant" && r.name == "plain")
+        .unwrap_or(0);
+    let all_ms = Summary::of(&rows[0].frames_ms).median_ms;
+    let plain_evals = last[plain]
+        .as_ref()
+        .map_or(1.0, |m| m.evals_per_pixel)
+        .max(1e-9);
+    let mut table = Table {
+        header: vec![
+            gl_header(&engine.info),
+            format!(
+                "preset {}, size {}x{}, {n} samples per pixel (same jitter sequence for every image); median of {} frames timed round-robin over all rows; PSNR against the marcher [{}] at {}",
+                args.preset, size.0, size.1, args.frames, reference.marcher.join(", "), applied.join(" ")
+            ),
+            format!("aliasing floor: {floor:.2} dB (the reference against itself along another jitter sequence; within 0.5 dB of it is as good as {n} samples can show)"),
+            "effect rows: the preset as it is, then with one effect compiled out (share = time it saves); variant rows: the preset's effects with each marcher, cumulative; per-ray columns compare pixel-centre rays with the reference's (depth error in pixel footprints at t)".into(),
+            "time_ratio: median over rounds of (row frame / plain frame in the same round), with min and max".into(),
+        ],
+        rows: Vec::new(),
+    };
+    for (i, row) in rows.iter().enumerate() {
+        let Some(m) = &last[i] else { continue };
+        let img = m.image.as_ref().unwrap_or(&ref_img);
+        let e = compare_rgba(&img.color, &ref_img.color);
+        let row_rays = rays(&mut engine, project, &row.config, size)?;
+        let a = agreement(&row_rays, &ref_rays);
+        let s = Summary::of(&row.frames_ms);
+        let mut ratios: Vec<f64> = row
+            .frames_ms
+            .iter()
+            .zip(&rows[plain].frames_ms)
+            .map(|(x, p)| x / p.max(1e-9))
+            .collect();
+        ratios.sort_by(f64::total_cmp);
+        let ratio = Summary::of(&ratios).median_ms;
+        let mut r = Map::new();
+        r.insert(row.kind.into(), Value::String(row.name.clone()));
+        r.insert("median_ms".into(), num(s.median_ms, 2));
+        r.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
+        r.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
+        r.insert("psnr_db".into(), num(e.psnr_db, 2));
+        let share =
+            (row.kind == "effect" && i > 0).then(|| 100.0 * (all_ms - s.median_ms) / all_ms);
+        r.insert(
+            "share_pct".into(),
+            share.map(|s| num(s, 1)).unwrap_or(Value::Null),
+        );
+        r.insert("samples".into(), n.into());
+        r.insert("floor_db".into(), num(floor, 2));
+        r.insert("within_floor".into(), Value::Bool(e.psnr_db >= floor - 0.5));
+        r.insert("hit_miss_pct".into(), num(a.hit_miss_pct, 3));
+        r.insert("depth_err_px_p50".into(), num(a.depth_err_px_p50, 4));
+        r.insert("depth_err_px_p99".into(), num(a.depth_err_px_p99, 4));
+        r.insert("normal_err_deg_p99".into(), num(a.normal_err_deg_p99, 3));
+        r.insert(
+            "evals_ratio".into(),
+            num(m.evals_per_pixel / plain_evals, 3),
+        );
+        r.insert("time_ratio".into(), num(ratio, 3));
+        r.insert(
+            "time_ratio_min".into(),
+            num(ratios.first().copied().unwrap_or(f64::NAN), 3),
+        );
+        r.insert(
+            "time_ratio_max".into(),
+            num(ratios.last().copied().unwrap_or(f64::NAN), 3),
+        );
+        table.rows.push(r);
+        bar.inc(2);
     }
     bar.finish_and_clear();
-    // Only the variant/effect key differs per row; keep both columns in md by name.
     print!("{}", table.render(args.format));
     Ok(ExitCode::SUCCESS)
 }

@@ -9,7 +9,8 @@ use marchlab::accuracy::REFERENCE;
 use marchlab::capture::write_png;
 use marchlab::engine::Engine;
 use marchlab::image_diff::compare;
-use marchlab::measure::{measure, Measurement};
+use marchlab::measure::{measure_samples, Measurement};
+use marchlab::metric::{agreement, aliasing_floor, rays, RayAgreement};
 use marchlab::plot::{write_svg, Point};
 use marchlab::report::{gl_header, num, Format, Table};
 use marchlab::scene::{Project, SceneConfig};
@@ -79,18 +80,26 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let bar = super::progress(total as u64, "sweep");
     // Only the marcher changes what is compiled (the reference adds features); the swept
     // values are uniforms, so rows reuse the program.
-    let mut compiled: Option<Vec<String>> = None;
-    let mut run_one = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
-        if compiled.as_ref() != Some(&config.marcher) {
-            engine.load(project, config)?;
-            compiled = Some(config.marcher.clone());
-        }
-        let m = measure(engine, config, w, h, WARMUP, args.frames, || {})?;
+    // (The engine's program cache makes a reload of a program already built cheap.)
+    let run_one = |engine: &mut Engine, config: &SceneConfig| -> Result<Measurement> {
+        engine.load(project, config)?;
+        let m = measure_samples(
+            engine,
+            config,
+            w,
+            h,
+            WARMUP,
+            args.frames,
+            args.samples,
+            || {},
+        )?;
         bar.inc(1);
         Ok(m)
     };
     let ref_m = run_one(&mut engine, &reference)?;
     let ref_img = ref_m.image.clone().context("reference image")?;
+    let floor = aliasing_floor(&mut engine, &reference, (w, h), args.samples)?;
+    let ref_rays = rays(&mut engine, project, &reference, (w, h))?;
     write_png(&out_dir.join("reference.png"), w, h, &ref_img.color, &[])?;
     let ref_json = serde_json::json!({ "preset": args.preset, "size": [w, h], "renderer": engine.info.to_string(), "settings": applied });
     std::fs::write(
@@ -108,42 +117,56 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
                 args.frames
             ),
             format!("reference: {}", applied.join(" ")),
+            format!("{} samples per pixel for every image (the same jitter sequence); aliasing floor {floor:.2} dB (the reference against itself along another sequence: within 0.5 dB of it is as good as {} samples can show); per-ray columns compare pixel-centre rays with the reference's, depth error in pixel footprints at t", args.samples, args.samples),
         ],
         rows: Vec::new(),
     };
     let mut points = Vec::new();
     let mut eval_points = Vec::new();
-    let mut push = |table: &mut Table, param: &str, value: String, m: &Measurement| {
-        let e = compare(m.image.as_ref().unwrap_or(&ref_img), &ref_img);
-        let mut row = Map::new();
-        row.insert("param".into(), Value::String(param.into()));
-        row.insert("value".into(), Value::String(value.clone()));
-        row.insert("median_ms".into(), num(m.summary.median_ms, 2));
-        row.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
-        row.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
-        row.insert("psnr_db".into(), num(e.psnr_db, 2));
-        row.insert("rmse".into(), num(e.rmse, 5));
-        row.insert("frac_off".into(), num(e.frac_off, 4));
-        row.insert("hit_miss_pixels".into(), e.hit_miss.into());
-        table.rows.push(row);
-        if param != "reference" {
-            eval_points.push(Point {
-                series: param.into(),
-                time_ms: m.evals_per_pixel,
-                psnr_db: e.psnr_db,
-                label: value.clone(),
-            });
-            points.push(Point {
-                series: param.into(),
-                time_ms: m.summary.median_ms,
-                psnr_db: e.psnr_db,
-                label: value,
-            });
-        }
-    };
+    let mut push =
+        |table: &mut Table, param: &str, value: String, m: &Measurement, a: RayAgreement| {
+            let e = compare(m.image.as_ref().unwrap_or(&ref_img), &ref_img);
+            let mut row = Map::new();
+            row.insert("param".into(), Value::String(param.into()));
+            row.insert("value".into(), Value::String(value.clone()));
+            row.insert("median_ms".into(), num(m.summary.median_ms, 2));
+            row.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
+            row.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
+            row.insert("psnr_db".into(), num(e.psnr_db, 2));
+            row.insert("rmse".into(), num(e.rmse, 5));
+            row.insert("frac_off".into(), num(e.frac_off, 4));
+            row.insert("hit_miss_pixels".into(), e.hit_miss.into());
+            row.insert("samples".into(), args.samples.into());
+            row.insert("floor_db".into(), num(floor, 2));
+            row.insert("hit_miss_pct".into(), num(a.hit_miss_pct, 3));
+            row.insert("depth_err_px_p50".into(), num(a.depth_err_px_p50, 4));
+            row.insert("depth_err_px_p99".into(), num(a.depth_err_px_p99, 4));
+            row.insert("normal_err_deg_p99".into(), num(a.normal_err_deg_p99, 3));
+            table.rows.push(row);
+            if param != "reference" {
+                eval_points.push(Point {
+                    series: param.into(),
+                    time_ms: m.evals_per_pixel,
+                    psnr_db: e.psnr_db,
+                    label: value.clone(),
+                });
+                points.push(Point {
+                    series: param.into(),
+                    time_ms: m.summary.median_ms,
+                    psnr_db: e.psnr_db,
+                    label: value,
+                });
+            }
+        };
     // The reference row: the reference settings rendered again (deterministic: infinite PSNR).
     let again = run_one(&mut engine, &reference)?;
-    push(&mut table, "reference", "-".into(), &again);
+    push(
+        &mut table,
+        "reference",
+        "-".into(),
+        &again,
+        agreement(&ref_rays, &ref_rays),
+    );
     for p in &args.params {
         let integer = specs
             .iter()
@@ -158,6 +181,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
             let mut config = base.clone();
             config.set_value(&specs, &p.name, &v.to_string())?;
             let m = run_one(&mut engine, &config)?;
+            let a = agreement(&rays(&mut engine, project, &config, (w, h))?, &ref_rays);
             if let Some(img) = &m.image {
                 write_png(
                     &out_dir.join(format!("{}_{text}.png", p.name)),
@@ -167,11 +191,12 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
                     &[],
                 )?;
             }
-            push(&mut table, &p.name, text, &m);
+            push(&mut table, &p.name, text, &m, a);
         }
     }
     bar.finish_and_clear();
     std::fs::write(out_dir.join("sweep.csv"), table.render(Format::Csv))?;
+    std::fs::write(out_dir.join("sweep.json"), table.to_json_document())?;
     let md = table.render(Format::Md);
     std::fs::write(out_dir.join("sweep.md"), &md)?;
     let names: Vec<&str> = args.params.iter().map(|p| p.name.as_str()).collect();
@@ -193,7 +218,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     )?;
     print!("{md}");
     eprintln!(
-        "wrote {}/{{sweep.csv, sweep.md, sweep.svg, sweep-evals.svg, reference.png, reference.json, images}}",
+        "wrote {}/{{sweep.csv, sweep.json, sweep.md, sweep.svg, sweep-evals.svg, reference.png, reference.json, images}}",
         out_dir.display()
     );
     Ok(ExitCode::SUCCESS)

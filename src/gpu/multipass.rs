@@ -42,7 +42,8 @@ impl DrawTarget for Back<'_> {
 }
 
 impl PingPong {
-    fn new(gl: &glow::Context, width: u32, height: u32) -> Result<Self, String> {
+    /// Two cleared RGBA32F textures of `width` x `height`.
+    pub fn new(gl: &glow::Context, width: u32, height: u32) -> Result<Self, String> {
         // SAFETY: new objects on the current context; storage sized by GL.
         unsafe {
             let mut textures = Vec::new();
@@ -95,7 +96,28 @@ impl PingPong {
         }
     }
 
-    fn delete(&self, gl: &glow::Context) {
+    /// The half that holds the latest finished frame.
+    pub fn front_texture(&self) -> glow::Texture {
+        self.textures[self.front]
+    }
+
+    /// The half to draw into.
+    pub fn back(&self) -> Back<'_> {
+        Back(self)
+    }
+
+    /// The back half is finished: it becomes the front.
+    pub fn swap(&mut self) {
+        self.front = 1 - self.front;
+    }
+
+    /// Size in pixels.
+    pub fn size(&self) -> [u32; 2] {
+        [self.width, self.height]
+    }
+
+    /// Free both halves.
+    pub fn delete(&self, gl: &glow::Context) {
         // SAFETY: ours, no longer bound.
         unsafe {
             for i in 0..2 {

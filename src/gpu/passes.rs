@@ -84,7 +84,12 @@ pub fn sample_clock(clock: FrameClock, index: u32, samples: u32) -> FrameClock {
         PassKind::Scene {
             jitter, accumulate, ..
         } => FrameClock {
-            jitter,
+            // Another sequence: the same R2 points shifted far along it.
+            jitter: if clock.sequence == 0 {
+                jitter
+            } else {
+                crate::refine::jitter(index + clock.sequence.wrapping_mul(1_000_003))
+            },
             accumulate,
             ..clock
         },

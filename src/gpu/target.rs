@@ -274,6 +274,33 @@ impl Target {
         }
     }
 
+    /// Read colour back as floats, RGBA, top row first (exact for float targets).
+    pub fn read_color_f32(&self, gl: &glow::Context) -> Vec<f32> {
+        let (w, h) = (self.width as usize, self.height as usize);
+        let mut bytes = vec![0u8; w * h * 16];
+        // SAFETY: buffer sized for w*h RGBA32F.
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbo));
+            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 4);
+            gl.read_buffer(glow::COLOR_ATTACHMENT0);
+            gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::RGBA,
+                glow::FLOAT,
+                glow::PixelPackData::Slice(Some(&mut bytes)),
+            );
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+        }
+        let floats: Vec<f32> = bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        flip_rows(&floats, w * 4)
+    }
+
     /// Free GL objects.
     pub fn delete(self, gl: &glow::Context) {
         // SAFETY: our objects, no longer bound.

@@ -12,6 +12,7 @@ pub fn cases() -> Vec<Case> {
         Case { name: "far_repetition", description: "the infinitely repeated fractal with the camera 1e4, 1e5, 1e6 units out (whole periods): equals the image near the origin because the host re-centres the camera in f64; error = max RMSE (0..1)", run: far_repetition },
         Case { name: "menger_deep", description: "Menger sponge at 7 iterations (detail far below a pixel): no NaN/Inf pixel and steps bounded by max steps; error = NaN pixels + pixels over the step budget", run: menger_deep },
         Case { name: "bounding_encloses", description: "every preset's bounding sphere encloses its objects: turning the bounding marcher feature on leaves the image unchanged; error = 50 dB minus the worst PSNR (0 = all at 50 dB or better)", run: bounding_encloses },
+        Case { name: "cone_prepass_skips_nothing", description: "poles and beads thinner than a pixel (and than the pre-pass's 8x8 tiles) over a grazing plane: with the cone pre-pass no primary ray ends past the surface the plain marcher finds; error = such rays (farther by over 2 pixel footprints, or missing)", run: cone_prepass_skips_nothing },
         Case { name: "presets_no_nan", description: "every preset at 5 camera positions x 2 times: error = NaN/Inf pixels", run: presets_no_nan },
     ]
 }
@@ -154,5 +155,35 @@ pub fn bounding_encloses(ctx: &mut Ctx) -> Result<Outcome, String> {
         } else {
             format!("bound too small: {}", notes.join(", "))
         },
+    ))
+}
+
+fn cone_prepass_skips_nothing(ctx: &mut Ctx) -> Result<Outcome, String> {
+    let size = (96, 72);
+    let file = crate::selftest::mutants::library_root(ctx.project).join("probes/thin_scene.glsl");
+    let mut plain = SceneConfig::from_shader(&file);
+    plain.camera.position = DVec3::new(0.0, -0.96, 6.0);
+    plain.camera.pitch = -1.0;
+    let mut cone = plain.clone();
+    cone.marcher = vec!["cone_prepass".into()];
+    let a =
+        crate::metric::rays(ctx.engine, ctx.project, &plain, size).map_err(|e| e.to_string())?;
+    let b = crate::metric::rays(ctx.engine, ctx.project, &cone, size).map_err(|e| e.to_string())?;
+    let mut skipped = 0usize;
+    let mut hits = 0usize;
+    for (t0, t1) in a.t.iter().zip(&b.t) {
+        if *t0 < 0.0 {
+            continue;
+        }
+        hits += 1;
+        let footprint = f64::from(*t0) * a.footprint_per_t;
+        if *t1 < 0.0 || f64::from(*t1 - *t0) > 2.0 * footprint {
+            skipped += 1;
+        }
+    }
+    Ok(Outcome::new(
+        skipped as f64,
+        0.0,
+        format!("{skipped} of {hits} hits skipped"),
     ))
 }

@@ -1,0 +1,145 @@
+//! The accuracy metric on the real driver: the aliasing floor, per-ray agreement on known
+//! geometry, and `sweep.csv` as a standard CSV file.
+
+mod common;
+
+use std::path::Path;
+
+use marchlab::image_diff::compare_rgba;
+use marchlab::metric::{agreement, aliasing_floor, rays, resolved};
+use marchlab::scene::{Project, SceneConfig};
+
+const SIZE: (u32, u32) = (80, 60);
+
+#[test]
+fn the_floor_is_finite_and_identical_sequences_agree_exactly() {
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let config = common::preset("demo1");
+    engine.load(&project, &config).expect("load");
+    let floor = aliasing_floor(&mut engine, &config, SIZE, 4).expect("floor");
+    assert!(floor.is_finite() && floor > 10.0, "floor {floor}");
+    let a = resolved(&mut engine, &config, SIZE, 4, 0).expect("a");
+    let b = resolved(&mut engine, &config, SIZE, 4, 0).expect("b");
+    assert!(
+        compare_rgba(&a.color, &b.color).psnr_db.is_infinite(),
+        "same sequence"
+    );
+    // A variant that is the reference: infinite PSNR and every ray agrees.
+    let r = rays(&mut engine, &project, &config, SIZE).expect("rays");
+    let same = agreement(&r, &r);
+    assert_eq!(same.hit_miss_pct, 0.0);
+    assert_eq!(same.depth_err_px_p99, 0.0);
+    // One sample is pixel centres along any sequence: no floor to speak of.
+    assert!(aliasing_floor(&mut engine, &config, SIZE, 1)
+        .expect("floor")
+        .is_infinite());
+}
+
+/// A scene seen from inside a sphere of radius `uR` around the camera: every primary ray
+/// hits at t = uR exactly.
+fn inside_sphere(dir: &Path) -> (Project, SceneConfig) {
+    std::fs::create_dir_all(dir.join("scenes")).expect("mkdir");
+    std::fs::write(
+        dir.join("scenes/inside.glsl"),
+        "#include \"../lib/prelude.glsl\"\n\
+         uniform float uR = 5.0; // @slider(1, 10)\n\
+         Hit sceneObjects(vec3 p) { return Hit(uR - length(p), mat(vec3(0.8))); }\n\
+         int sceneLightCount() { return 1; }\n\
+         Light sceneLight(int i) { return pointLight(vec3(0.0), vec3(1.0), 1.0); }\n\
+         #include \"../lib/main.glsl\"\n",
+    )
+    .expect("scene");
+    std::fs::write(
+        dir.join("inside.toml"),
+        "title = \"inside\"\nscene = \"scenes/inside.glsl\"\n[camera]\nposition = [0.0, 0.0, 0.0]\nfov = 60.0\n",
+    )
+    .expect("preset");
+    let mut project = common::project();
+    project
+        .shader_roots
+        .insert(0, dir.canonicalize().expect("dir"));
+    // The scene includes ../lib from the temp root: point that at the library.
+    std::os::unix::fs::symlink(common::root().join("shaders/lib"), dir.join("lib")).expect("link");
+    let config = SceneConfig::from_preset(&dir.join("inside.toml")).expect("preset");
+    (project, config)
+}
+
+#[test]
+fn depth_error_in_pixel_footprints_matches_the_analytic_value() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let (project, reference) = inside_sphere(tmp.path());
+    let (_ctx, mut engine) = common::engine();
+    let r = rays(&mut engine, &project, &reference, SIZE).expect("reference rays");
+    assert!(
+        r.t.iter().all(|t| (*t - 5.0).abs() < 1e-4),
+        "every ray hits at 5"
+    );
+    let mut variant = reference.clone();
+    variant
+        .values
+        .insert("uR".into(), marchlab::shader::UniformValue::Float(5.05));
+    let v = rays(&mut engine, &project, &variant, SIZE).expect("variant rays");
+    let a = agreement(&v, &r);
+    // |t - t_ref| = 0.05; footprint at t = 5: 5 * 2 tan(30 deg) / 60.
+    let want = 0.05 / (5.0 * 2.0 * 30f64.to_radians().tan() / 60.0);
+    assert_eq!(a.hit_miss_pct, 0.0);
+    assert!(
+        (a.depth_err_px_p50 - want).abs() < 1e-3,
+        "{} vs {want}",
+        a.depth_err_px_p50
+    );
+    assert!(
+        (a.depth_err_px_p99 - want).abs() < 1e-3,
+        "{} vs {want}",
+        a.depth_err_px_p99
+    );
+    assert!(a.normal_err_deg_p99 < 0.1, "{a:?}");
+}
+
+#[test]
+fn sweep_csv_is_a_standard_csv_from_its_first_line() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let out = tmp.path().join("sweep");
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_marchlab"))
+        .args([
+            "sweep",
+            "--preset",
+            "basic",
+            "--param",
+            "uShadowK=4..16:2",
+            "--size",
+            "48x32",
+            "--frames",
+            "1",
+            "--samples",
+            "2",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .expect("sweep");
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let script = "import csv,sys\nrows=list(csv.DictReader(open(sys.argv[1], newline='')))\nassert len(rows)==3, rows\nfor r in rows:\n    for k in ['samples','floor_db','hit_miss_pct','depth_err_px_p50','depth_err_px_p99','normal_err_deg_p99','psnr_db']:\n        assert k in r, (k, r)\nassert rows[0]['param']=='reference' and rows[0]['psnr_db']=='inf', rows[0]\nprint('ok', len(rows))\n";
+    let py = std::process::Command::new("python3")
+        .arg("-c")
+        .arg(script)
+        .arg(out.join("sweep.csv"))
+        .output()
+        .expect("python3");
+    assert!(
+        py.status.success(),
+        "{}{}",
+        String::from_utf8_lossy(&py.stdout),
+        String::from_utf8_lossy(&py.stderr)
+    );
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("sweep.json")).expect("json"))
+            .expect("parse");
+    assert!(json["header"].as_array().is_some_and(|h| !h.is_empty()));
+    assert_eq!(json["rows"].as_array().map(Vec::len), Some(3));
+}
