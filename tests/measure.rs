@@ -158,9 +158,33 @@ fn cost_json_lists_effects_then_variants_plain_first() {
         .filter_map(|r| r.get("variant")?.as_str())
         .collect();
     assert_eq!(variants.first(), Some(&"plain"));
-    assert_eq!(variants.len(), 5);
+    assert_eq!(
+        variants,
+        vec![
+            "plain",
+            "relative_eps",
+            "overrelax",
+            "bounding",
+            "analytic_planes",
+            "shadow_exit",
+            "ao_exit",
+            "auto_relax",
+            "cone_prepass"
+        ]
+    );
     for r in rows {
-        for key in ["median_ms", "evals_per_pixel", "psnr_db"] {
+        for key in [
+            "median_ms",
+            "evals_per_pixel",
+            "psnr_db",
+            "samples",
+            "floor_db",
+            "hit_miss_pct",
+            "depth_err_px_p50",
+            "depth_err_px_p99",
+            "normal_err_deg_p99",
+            "time_ratio",
+        ] {
             assert!(r.get(key).is_some(), "missing {key} in {r}");
         }
     }

@@ -143,3 +143,26 @@ fn sweep_csv_is_a_standard_csv_from_its_first_line() {
     assert!(json["header"].as_array().is_some_and(|h| !h.is_empty()));
     assert_eq!(json["rows"].as_array().map(Vec::len), Some(3));
 }
+
+#[test]
+fn the_cone_prepass_keeps_every_preset_within_the_aliasing_floor() {
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let size = (64, 48);
+    let samples = 8;
+    let mut report = Vec::new();
+    for name in common::preset_names() {
+        let without = common::preset(&name);
+        let mut with = without.clone();
+        with.marcher.push("cone_prepass".into());
+        engine.load(&project, &without).expect("load");
+        let floor = aliasing_floor(&mut engine, &without, size, samples).expect("floor");
+        let a = resolved(&mut engine, &without, size, samples, 0).expect("without");
+        engine.load(&project, &with).expect("load with");
+        let b = resolved(&mut engine, &with, size, samples, 0).expect("with");
+        let psnr = compare_rgba(&b.color, &a.color).psnr_db;
+        report.push(format!("{name}: {psnr:.1} dB (floor {floor:.1})"));
+        assert!(psnr >= floor - 0.5, "{}", report.join("; "));
+    }
+    eprintln!("{}", report.join("\n"));
+}

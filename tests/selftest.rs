@@ -55,6 +55,7 @@ cases!(
     eps_below_resolution,
     normals,
     bend_twist_lipschitz,
+    cone_prepass_skips_nothing,
     overrelax_thin_plate,
     soft_shadow_limits,
     ao_concave,

@@ -188,11 +188,11 @@ void shadowStep(inout ShadowRay s, float h) {
         return;
     }
     if (s.prevH > 0.0 && gap > 0.0) {
-        s.slope = mix(s.slope, clamp((h - s.prevH) / gap, -1.0, -0.333), 0.3);
+        s.slope = mix(s.slope, clamp((h - s.prevH) / gap, -1.0, 0.0), 0.3);
     }
     s.prevT = s.t;
     s.prevH = h;
-    step = h * 2.0 / (1.0 - s.slope); // omega in [1, 1.5]: gentler than primary rays, the penumbra is sampled at these points
+    step = h * 2.0 / (1.0 - s.slope); // omega in [1, 2], as for primary rays
 #endif
 #ifdef MARCH_SHADOW_EXIT
     // A floor on the step (iq's clamp): grazing an occluder no longer crawls.

@@ -7,10 +7,12 @@ vec3 heat(float x) {
     return clamp(vec3(1.5 * x, 1.5 * x - 0.5, 3.0 * x - 2.0) + vec3(0.0, 0.0, 0.3 * (1.0 - x) * step(x, 0.33)), 0.0, 1.0);
 }
 
-#if defined(MARCH_CONE_PREPASS) && !defined(SCENE_GRID)
-#define CONE_ON
+#ifdef MARCH_CONE_PREPASS
 // Pixels per pre-pass tile side.
 const int CONE_TILE = 8;
+#endif
+#if defined(MARCH_CONE_PREPASS) && !defined(SCENE_GRID)
+#define CONE_ON
 uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations
 #endif
 
@@ -20,6 +22,11 @@ uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations
 // ray of the cone is free within d - t tan(a); stepping (d - r) / (1 + tan(a)) keeps the
 // spheres covering the whole cone, so each ray of the tile may start at the t reached.
 void main() {
+#ifdef SCENE_GRID
+    // Side-by-side cells have cameras of their own: no cone, every ray starts at 0.
+    fragColor = vec4(0.0);
+    fragStats = vec4(0.0);
+#else
     vec2 centre = (floor(gl_FragCoord.xy) + 0.5) * float(CONE_TILE);
     vec2 uv = (2.0 * centre - iResolution.xy) / iResolution.y;
     vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
@@ -36,6 +43,7 @@ void main() {
     }
     fragColor = vec4(min(t, uMaxDist), float(n), 0.0, 1.0);
     fragStats = vec4(0.0);
+#endif
 }
 #else
 void main() {

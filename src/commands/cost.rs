@@ -19,8 +19,8 @@ use serde_json::{Map, Value};
 
 use crate::cli::CostArgs;
 
-/// The marcher variants, cumulative, the thesis's plain marcher first; the last replaces
-/// the fixed-omega over-relaxation by the automatic one.
+/// The marcher variants, cumulative, the thesis's plain marcher first; `auto_relax`
+/// replaces the fixed-omega over-relaxation by the automatic one.
 pub const VARIANTS: &[(&str, &[&str])] = &[
     ("plain", &[]),
     ("relative_eps", &["relative_eps"]),
@@ -60,6 +60,18 @@ pub const VARIANTS: &[(&str, &[&str])] = &[
             "analytic_planes",
             "shadow_exit",
             "ao_exit",
+        ],
+    ),
+    (
+        "cone_prepass",
+        &[
+            "relative_eps",
+            "auto_relax",
+            "bounding",
+            "analytic_planes",
+            "shadow_exit",
+            "ao_exit",
+            "cone_prepass",
         ],
     ),
 ];

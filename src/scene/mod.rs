@@ -5,128 +5,18 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::camera::Camera;
-use crate::preset::{Preset, PresetError};
-use crate::shader::diagnostics::Diagnostic;
+use crate::preset::Preset;
 use crate::shader::uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue};
 use crate::shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads};
 
+mod errors;
+mod project;
+
+pub use errors::{BuildError, SetError, SetNote};
+pub use project::{find_checkout, Library, Project};
+
 /// Debug views (`--view`, preset `view`), in `VIEW_MODE` order.
 pub const VIEWS: &[&str] = &["color", "steps", "evals", "distance", "normals", "nan"];
-
-/// Where shaders and presets are found.
-#[derive(Clone, Debug)]
-pub struct Project {
-    /// Shader roots, searched in order (the user's `--shaders`, then the library's).
-    pub shader_roots: Vec<PathBuf>,
-    /// Folder of the shipped presets.
-    pub presets_dir: PathBuf,
-}
-
-/// Which copy of the library a [`Project`] uses (said in the start-up log).
-#[derive(Clone, Debug, PartialEq)]
-pub enum Library {
-    /// A checkout's `shaders/` (the working directory or one of its ancestors).
-    Checkout(PathBuf),
-    /// The copy embedded in the binary, written out to this folder.
-    Embedded(PathBuf),
-}
-
-impl std::fmt::Display for Library {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::Checkout(d) => write!(f, "the checkout's library in {}", d.display()),
-            Self::Embedded(d) => write!(f, "the embedded library (written out to {})", d.display()),
-        }
-    }
-}
-
-/// The folder above `start` (itself included) that holds a marchlab library
-/// (`shaders/lib/prelude.glsl`) and presets: a checkout or a workspace from `marchlab init`.
-pub fn find_checkout(start: &Path) -> Option<PathBuf> {
-    let start = start.canonicalize().ok()?;
-    start
-        .ancestors()
-        .find(|d| d.join("shaders/lib/prelude.glsl").is_file() && d.join("presets").is_dir())
-        .map(Path::to_path_buf)
-}
-
-impl Project {
-    /// The library of the checkout the working directory lies in, else the embedded one
-    /// (written out on first use); `extra` roots go first.
-    pub fn discover(extra: &[PathBuf]) -> Self {
-        Self::discover_library(extra).0
-    }
-
-    /// Like [`Self::discover`], and which library it chose.
-    pub fn discover_library(extra: &[PathBuf]) -> (Self, Library) {
-        let (base, library) = match find_checkout(Path::new(".")) {
-            Some(dir) => (dir.clone(), Library::Checkout(dir.join("shaders"))),
-            None => match crate::embedded::installed_dir() {
-                Ok(dir) => (dir.clone(), Library::Embedded(dir)),
-                Err(e) => {
-                    eprintln!("warning: {e}");
-                    let dir = PathBuf::from(".");
-                    (dir.clone(), Library::Checkout(dir))
-                }
-            },
-        };
-        let mut shader_roots: Vec<PathBuf> = extra.to_vec();
-        shader_roots.push(base.join("shaders"));
-        let project = Self {
-            shader_roots: shader_roots
-                .into_iter()
-                .map(|p| p.canonicalize().unwrap_or(p))
-                .collect(),
-            presets_dir: base.join("presets"),
-        };
-        (project, library)
-    }
-
-    /// The shader roots for a preset file: a workspace's or checkout's `shaders/` the preset
-    /// lies in comes right after the user's roots.
-    pub fn roots_for_preset(&self, preset_file: &Path) -> Vec<PathBuf> {
-        let mut roots = self.shader_roots.clone();
-        let dir = preset_file.parent().filter(|d| !d.as_os_str().is_empty());
-        // The project's own presets use the project's library (a baseline, a mutant copy).
-        let own = |ws: &Path| {
-            self.presets_dir
-                .canonicalize()
-                .is_ok_and(|p| p.starts_with(ws))
-        };
-        if let Some(ws) = dir.and_then(find_checkout).filter(|ws| !own(ws)) {
-            let shaders = ws.join("shaders");
-            if !roots.contains(&shaders) {
-                let at = roots.len().saturating_sub(1);
-                roots.insert(at, shaders);
-            }
-        }
-        roots
-    }
-
-    /// A preset by name (`fractal`) or path (`presets/fractal.toml`).
-    pub fn preset_path(&self, name_or_path: &str) -> PathBuf {
-        let p = PathBuf::from(name_or_path);
-        if p.extension().is_some() || p.components().count() > 1 {
-            p
-        } else {
-            self.presets_dir.join(format!("{name_or_path}.toml"))
-        }
-    }
-
-    /// All shipped presets: (name, file), sorted by name.
-    pub fn preset_files(&self) -> Vec<(String, PathBuf)> {
-        let mut out: Vec<(String, PathBuf)> = std::fs::read_dir(&self.presets_dir)
-            .into_iter()
-            .flatten()
-            .filter_map(|e| e.ok())
-            .map(|e| e.path())
-            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-            .filter_map(|p| Some((p.file_stem()?.to_string_lossy().into_owned(), p)))
-            .collect();
-        out.sort();
-        out
-    }
-}
 
 /// Where the program comes from.
 #[derive(Clone, Debug)]
@@ -150,65 +40,6 @@ pub enum Source {
         /// The folder.
         dir: PathBuf,
     },
-}
-
-/// Any reason a scene did not build; each names the file and line.
-#[derive(Debug, thiserror::Error)]
-pub enum BuildError {
-    /// Preset file problem.
-    #[error(transparent)]
-    Preset(#[from] PresetError),
-    /// Include/assembly problem.
-    #[error(transparent)]
-    Assemble(#[from] AssembleError),
-    /// Malformed slider annotations.
-    #[error("{}", .0.iter().map(|d| d.to_string()).collect::<Vec<_>>().join("\n"))]
-    Annotations(Vec<Diagnostic>),
-    /// Driver compile/link errors.
-    #[error(transparent)]
-    Compile(#[from] crate::gpu::CompileError),
-    /// A Shadertoy project folder or its settings.
-    #[error(transparent)]
-    Project(#[from] crate::shadertoy::ProjectError),
-    /// A texture could not be loaded.
-    #[error(transparent)]
-    Texture(#[from] crate::gpu::texture::TextureError),
-    /// A render target could not be made.
-    #[error(transparent)]
-    Target(#[from] crate::gpu::target::TargetError),
-    /// A debug view name that does not exist.
-    #[error("unknown view `{view}`; use one of {}", VIEWS.join(", "))]
-    UnknownView {
-        /// The name given.
-        view: String,
-    },
-    /// The GL context cannot do what marchlab needs (no worker context, no vertex array).
-    #[error("{0}; restart marchlab (or check the GL driver with `marchlab selftest`)")]
-    Gl(String),
-}
-
-impl BuildError {
-    /// Whether the message starts with `file[:line]: error:` (the edge adds no prefix).
-    pub fn is_located(&self) -> bool {
-        matches!(
-            self,
-            Self::Preset(_)
-                | Self::Project(_)
-                | Self::Assemble(_)
-                | Self::Annotations(_)
-                | Self::Compile(_)
-                | Self::Texture(_)
-        )
-    }
-
-    /// The diagnostics, one per message, for panels and `reload failed:` lines.
-    pub fn diagnostics(&self) -> Vec<String> {
-        match self {
-            Self::Annotations(d) => d.iter().map(|d| d.to_string()).collect(),
-            Self::Compile(c) => c.diagnostics.iter().map(|d| d.to_string()).collect(),
-            other => other.to_string().lines().map(str::to_string).collect(),
-        }
-    }
 }
 
 /// The scene as the user has it now: source plus everything that changes the program or
@@ -274,53 +105,6 @@ impl Assembly {
     /// Whether this is a Shadertoy project with buffers or channel inputs.
     pub fn is_multipass(&self) -> bool {
         !self.passes.is_empty() || self.image_channels.iter().any(Option::is_some)
-    }
-}
-
-/// Why `--set` or the console's `set` cannot apply a value.
-#[derive(Debug, thiserror::Error)]
-pub enum SetError {
-    /// The program has no such annotated uniform.
-    #[error("no annotated uniform `{name}`; known: {known}")]
-    Unknown {
-        /// The name given.
-        name: String,
-        /// The names it has, joined.
-        known: String,
-    },
-    /// The value does not parse as the uniform's type.
-    #[error("{name}: {cause}")]
-    Value {
-        /// The uniform.
-        name: String,
-        /// What is wrong with the text.
-        cause: crate::shader::uniforms::ValueError,
-    },
-}
-
-/// A value applied with a caveat the user should hear.
-#[derive(Clone, Debug, PartialEq)]
-pub enum SetNote {
-    /// Applied as given.
-    Applied,
-    /// Applied, though outside the slider's range.
-    OutsideRange {
-        /// Slider minimum.
-        min: f64,
-        /// Slider maximum.
-        max: f64,
-    },
-}
-
-impl SetNote {
-    /// The warning to print, if any.
-    pub fn warning(&self, name: &str, text: &str) -> Option<String> {
-        match self {
-            Self::Applied => None,
-            Self::OutsideRange { min, max } => Some(format!(
-                "{name}={text} lies outside its slider's range {min}..{max}; applied anyway"
-            )),
-        }
     }
 }
 

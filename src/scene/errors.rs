@@ -1,0 +1,113 @@
+//! Why a scene did not build, and why a value could not be set.
+
+use crate::preset::PresetError;
+use crate::shader::diagnostics::Diagnostic;
+use crate::shader::AssembleError;
+
+use super::VIEWS;
+
+/// Any reason a scene did not build; each names the file and line.
+#[derive(Debug, thiserror::Error)]
+pub enum BuildError {
+    /// Preset file problem.
+    #[error(transparent)]
+    Preset(#[from] PresetError),
+    /// Include/assembly problem.
+    #[error(transparent)]
+    Assemble(#[from] AssembleError),
+    /// Malformed slider annotations.
+    #[error("{}", .0.iter().map(|d| d.to_string()).collect::<Vec<_>>().join("\n"))]
+    Annotations(Vec<Diagnostic>),
+    /// Driver compile/link errors.
+    #[error(transparent)]
+    Compile(#[from] crate::gpu::CompileError),
+    /// A Shadertoy project folder or its settings.
+    #[error(transparent)]
+    Project(#[from] crate::shadertoy::ProjectError),
+    /// A texture could not be loaded.
+    #[error(transparent)]
+    Texture(#[from] crate::gpu::texture::TextureError),
+    /// A render target could not be made.
+    #[error(transparent)]
+    Target(#[from] crate::gpu::target::TargetError),
+    /// A debug view name that does not exist.
+    #[error("unknown view `{view}`; use one of {}", VIEWS.join(", "))]
+    UnknownView {
+        /// The name given.
+        view: String,
+    },
+    /// The GL context cannot do what marchlab needs (no worker context, no vertex array).
+    #[error("{0}; restart marchlab (or check the GL driver with `marchlab selftest`)")]
+    Gl(String),
+}
+
+impl BuildError {
+    /// Whether the message starts with `file[:line]: error:` (the edge adds no prefix).
+    pub fn is_located(&self) -> bool {
+        matches!(
+            self,
+            Self::Preset(_)
+                | Self::Project(_)
+                | Self::Assemble(_)
+                | Self::Annotations(_)
+                | Self::Compile(_)
+                | Self::Texture(_)
+        )
+    }
+
+    /// The diagnostics, one per message, for panels and `reload failed:` lines.
+    pub fn diagnostics(&self) -> Vec<String> {
+        match self {
+            Self::Annotations(d) => d.iter().map(|d| d.to_string()).collect(),
+            Self::Compile(c) => c.diagnostics.iter().map(|d| d.to_string()).collect(),
+            other => other.to_string().lines().map(str::to_string).collect(),
+        }
+    }
+}
+
+/// Why `--set` or the console's `set` cannot apply a value.
+#[derive(Debug, thiserror::Error)]
+pub enum SetError {
+    /// The program has no such annotated uniform.
+    #[error("no annotated uniform `{name}`; known: {known}")]
+    Unknown {
+        /// The name given.
+        name: String,
+        /// The names it has, joined.
+        known: String,
+    },
+    /// The value does not parse as the uniform's type.
+    #[error("{name}: {cause}")]
+    Value {
+        /// The uniform.
+        name: String,
+        /// What is wrong with the text.
+        cause: crate::shader::uniforms::ValueError,
+    },
+}
+
+/// A value applied with a caveat the user should hear.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SetNote {
+    /// Applied as given.
+    Applied,
+    /// Applied, though outside the slider's range.
+    OutsideRange {
+        /// Slider minimum.
+        min: f64,
+        /// Slider maximum.
+        max: f64,
+    },
+}
+
+impl SetNote {
+    /// The warning to print, if any.
+    pub fn warning(&self, name: &str, text: &str) -> Option<String> {
+        match self {
+            Self::Applied => None,
+            Self::OutsideRange { min, max } => Some(format!(
+                "{name}={text} lies outside its slider's range {min}..{max}; applied anyway"
+            )),
+        }
+    }
+}

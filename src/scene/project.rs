@@ -1,0 +1,119 @@
+//! Where shaders and presets are found: the user's roots, a checkout's or workspace's
+//! library, or the one embedded in the binary.
+
+use std::path::{Path, PathBuf};
+
+/// Where shaders and presets are found.
+#[derive(Clone, Debug)]
+pub struct Project {
+    /// Shader roots, searched in order (the user's `--shaders`, then the library's).
+    pub shader_roots: Vec<PathBuf>,
+    /// Folder of the shipped presets.
+    pub presets_dir: PathBuf,
+}
+
+/// Which copy of the library a [`Project`] uses (said in the start-up log).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Library {
+    /// A checkout's `shaders/` (the working directory or one of its ancestors).
+    Checkout(PathBuf),
+    /// The copy embedded in the binary, written out to this folder.
+    Embedded(PathBuf),
+}
+
+impl std::fmt::Display for Library {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Checkout(d) => write!(f, "the checkout's library in {}", d.display()),
+            Self::Embedded(d) => write!(f, "the embedded library (written out to {})", d.display()),
+        }
+    }
+}
+
+/// The folder above `start` (itself included) that holds a marchlab library
+/// (`shaders/lib/prelude.glsl`) and presets: a checkout or a workspace from `marchlab init`.
+pub fn find_checkout(start: &Path) -> Option<PathBuf> {
+    let start = start.canonicalize().ok()?;
+    start
+        .ancestors()
+        .find(|d| d.join("shaders/lib/prelude.glsl").is_file() && d.join("presets").is_dir())
+        .map(Path::to_path_buf)
+}
+
+impl Project {
+    /// The library of the checkout the working directory lies in, else the embedded one
+    /// (written out on first use); `extra` roots go first.
+    pub fn discover(extra: &[PathBuf]) -> Self {
+        Self::discover_library(extra).0
+    }
+
+    /// Like [`Self::discover`], and which library it chose.
+    pub fn discover_library(extra: &[PathBuf]) -> (Self, Library) {
+        let (base, library) = match find_checkout(Path::new(".")) {
+            Some(dir) => (dir.clone(), Library::Checkout(dir.join("shaders"))),
+            None => match crate::embedded::installed_dir() {
+                Ok(dir) => (dir.clone(), Library::Embedded(dir)),
+                Err(e) => {
+                    eprintln!("warning: {e}");
+                    let dir = PathBuf::from(".");
+                    (dir.clone(), Library::Checkout(dir))
+                }
+            },
+        };
+        let mut shader_roots: Vec<PathBuf> = extra.to_vec();
+        shader_roots.push(base.join("shaders"));
+        let project = Self {
+            shader_roots: shader_roots
+                .into_iter()
+                .map(|p| p.canonicalize().unwrap_or(p))
+                .collect(),
+            presets_dir: base.join("presets"),
+        };
+        (project, library)
+    }
+
+    /// The shader roots for a preset file: a workspace's or checkout's `shaders/` the preset
+    /// lies in comes right after the user's roots.
+    pub fn roots_for_preset(&self, preset_file: &Path) -> Vec<PathBuf> {
+        let mut roots = self.shader_roots.clone();
+        let dir = preset_file.parent().filter(|d| !d.as_os_str().is_empty());
+        // The project's own presets use the project's library (a baseline, a mutant copy).
+        let own = |ws: &Path| {
+            self.presets_dir
+                .canonicalize()
+                .is_ok_and(|p| p.starts_with(ws))
+        };
+        if let Some(ws) = dir.and_then(find_checkout).filter(|ws| !own(ws)) {
+            let shaders = ws.join("shaders");
+            if !roots.contains(&shaders) {
+                let at = roots.len().saturating_sub(1);
+                roots.insert(at, shaders);
+            }
+        }
+        roots
+    }
+
+    /// A preset by name (`fractal`) or path (`presets/fractal.toml`).
+    pub fn preset_path(&self, name_or_path: &str) -> PathBuf {
+        let p = PathBuf::from(name_or_path);
+        if p.extension().is_some() || p.components().count() > 1 {
+            p
+        } else {
+            self.presets_dir.join(format!("{name_or_path}.toml"))
+        }
+    }
+
+    /// All shipped presets: (name, file), sorted by name.
+    pub fn preset_files(&self) -> Vec<(String, PathBuf)> {
+        let mut out: Vec<(String, PathBuf)> = std::fs::read_dir(&self.presets_dir)
+            .into_iter()
+            .flatten()
+            .filter_map(|e| e.ok())
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+            .filter_map(|p| Some((p.file_stem()?.to_string_lossy().into_owned(), p)))
+            .collect();
+        out.sort();
+        out
+    }
+}
