@@ -11,6 +11,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::shader::uniforms::{UniformSpec, UniformValue};
 
+mod files;
+mod text;
+
+pub use files::remove_stale_temps;
+use files::{preset_folder, relative_path};
+use text::{key_line, line_col, unclosed_bracket};
+
 /// Effects the library can compile in (`#define FX_<NAME>`).
 pub const KNOWN_EFFECTS: &[&str] = &[
     "shadows",
@@ -487,47 +494,6 @@ impl Preset {
     }
 }
 
-/// Remove the temp files that [`Preset::save`] left in `dir` when it was killed mid-write
-/// (`.NAME.toml.PID.tmp`), if older than `min_age`; returns what was removed. Nothing else
-/// is touched: the name must have exactly that shape.
-pub fn remove_stale_temps(dir: &Path, min_age: std::time::Duration) -> Vec<PathBuf> {
-    let mut removed = Vec::new();
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return removed;
-    };
-    for e in entries.flatten() {
-        let name = e.file_name().to_string_lossy().into_owned();
-        if !is_save_temp(&name) {
-            continue;
-        }
-        let old = e
-            .metadata()
-            .and_then(|m| m.modified())
-            .ok()
-            .and_then(|t| t.elapsed().ok())
-            .is_some_and(|age| age >= min_age);
-        if old && e.file_type().is_ok_and(|t| t.is_file()) && std::fs::remove_file(e.path()).is_ok()
-        {
-            removed.push(e.path());
-        }
-    }
-    removed
-}
-
-/// `.NAME.toml.1234.tmp`: the temp name [`Preset::save`] writes.
-fn is_save_temp(name: &str) -> bool {
-    let Some(inner) = name.strip_prefix('.').and_then(|n| n.strip_suffix(".tmp")) else {
-        return false;
-    };
-    let Some((stem, pid)) = inner.rsplit_once('.') else {
-        return false;
-    };
-    !pid.is_empty()
-        && pid.bytes().all(|b| b.is_ascii_digit())
-        && stem.ends_with(".toml")
-        && stem.len() > ".toml".len()
-}
-
 /// An error at dotted `key` of `file`; the file is read only now, to find the key's line
 /// (assembling a valid preset reads nothing twice).
 fn invalid_in_file(file: &Path, key: &str, message: String) -> PresetError {
@@ -540,75 +506,5 @@ fn invalid_in_file(file: &Path, key: &str, message: String) -> PresetError {
     }
 }
 
-/// The folder a preset's relative paths start from.
-fn preset_folder(file: &Path) -> PathBuf {
-    match file.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    }
-}
-
-/// `path` relative to `base` (both absolute), through `..` where needed.
-fn relative_path(path: &Path, base: &Path) -> Option<PathBuf> {
-    use std::path::Component;
-    let p: Vec<Component> = path.components().collect();
-    let b: Vec<Component> = base.components().collect();
-    if p.first() != b.first() {
-        return None;
-    }
-    let common = p.iter().zip(&b).take_while(|(x, y)| x == y).count();
-    let mut out = PathBuf::new();
-    for _ in common..b.len() {
-        out.push("..");
-    }
-    for c in &p[common..] {
-        out.push(c.as_os_str());
-    }
-    Some(out)
-}
-
-/// Offset of the last `[` before `offset` that no `]` closes (strings and comments skipped).
-fn unclosed_bracket(text: &str, offset: usize) -> Option<usize> {
-    let mut open: Vec<usize> = Vec::new();
-    let mut in_str: Option<char> = None;
-    let mut comment = false;
-    for (i, c) in text[..offset.min(text.len())].char_indices() {
-        match (in_str, c) {
-            _ if comment => comment = c != '\n',
-            (Some(q), c) if c == q => in_str = None,
-            (Some(_), _) => {}
-            (None, '"' | '\'') => in_str = Some(c),
-            (None, '#') => comment = true,
-            (None, '[') => open.push(i),
-            (None, ']') => {
-                open.pop();
-            }
-            _ => {}
-        }
-    }
-    // A table header `[name]` closes on its own line; what remains open is an array.
-    open.pop()
-}
-
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before.rfind('\n').map(|p| offset - p).unwrap_or(offset + 1);
-    (line, col)
-}
-
-/// Line of the first `key =` in the text (0 when absent).
-fn key_line(text: &str, key: &str) -> usize {
-    text.lines()
-        .position(|l| {
-            let l = l.trim_start();
-            l.strip_prefix(key)
-                .is_some_and(|r| r.trim_start().starts_with('='))
-        })
-        .map(|i| i + 1)
-        .unwrap_or(0)
-}
-
 #[cfg(test)]
-#[path = "preset_tests.rs"]
 mod tests;

@@ -1,0 +1,117 @@
+//! What every draw shares: the programs a scene compiles to, one frame's inputs, the cone
+//! pre-pass before the main pass, and tiles pasted into the full image.
+
+use crate::gpu::target::Readback;
+use crate::gpu::{FrameInputs, Program, Renderer};
+use crate::scene::{Assembly, BuildError, SceneConfig};
+use crate::shader::uniforms::{UniformType, UniformValue};
+
+use super::{FrameClock, Loaded};
+
+/// Run the cone pre-pass of `loaded` (if it has one) for `base`'s full image; returns the
+/// texture of start distances the main pass reads.
+pub(super) fn cone_prepass(
+    gl: &glow::Context,
+    renderer: &Renderer,
+    loaded: &mut Loaded,
+    base: &FrameInputs,
+) -> Option<glow::Texture> {
+    loaded.assembly.prepass.as_ref()?;
+    const TILE: u32 = 8;
+    let size = [
+        base.resolution[0].div_ceil(TILE),
+        base.resolution[1].div_ceil(TILE),
+    ];
+    if loaded.cone.as_ref().is_some_and(|c| c.size() != size) {
+        if let Some(c) = loaded.cone.take() {
+            c.delete(gl);
+        }
+    }
+    if loaded.cone.is_none() {
+        loaded.cone = crate::gpu::multipass::PingPong::new(gl, size[0], size[1]).ok();
+    }
+    let cone = loaded.cone.as_mut()?;
+    let program = loaded.program.passes.first_mut()?;
+    let f = FrameInputs {
+        tile_offset: [0, 0],
+        jitter: [0.0, 0.0],
+        accumulate: None,
+        band: None,
+        ..*base
+    };
+    renderer.draw(gl, program, &cone.back(), &f);
+    cone.swap();
+    Some(cone.front_texture())
+}
+
+/// The image program and, for a Shadertoy project, one program per buffer pass.
+pub fn build_programs(gl: &glow::Context, assembly: &Assembly) -> Result<Program, BuildError> {
+    let mut program = Program::build(gl, &assembly.assembled, &assembly.entry)?;
+    if let Some(pre) = &assembly.prepass {
+        match Program::build(gl, pre, &assembly.entry) {
+            Ok(p) => program.passes.push(p),
+            Err(e) => {
+                program.delete(gl);
+                return Err(e.into());
+            }
+        }
+    }
+    for pass in &assembly.passes {
+        match Program::build(gl, &pass.assembled, &pass.file) {
+            Ok(p) => program.passes.push(p),
+            Err(e) => {
+                program.delete(gl);
+                return Err(e.into());
+            }
+        }
+    }
+    Ok(program)
+}
+
+/// The uniforms of one frame: the single place a frame's inputs are put together.
+pub(super) fn frame_inputs<'a>(
+    config: &SceneConfig,
+    clock: FrameClock,
+    resolution: [u32; 2],
+    tile_offset: [u32; 2],
+    camera: &'a crate::camera::Camera,
+    uniforms: &'a [(String, UniformType, UniformValue)],
+    textures: &'a [(String, glow::Texture)],
+) -> FrameInputs<'a> {
+    FrameInputs {
+        resolution,
+        tile_offset,
+        jitter: clock.jitter,
+        accumulate: clock.accumulate,
+        band: clock.band,
+        time: config.time as f32,
+        time_delta: clock.delta,
+        frame: clock.frame,
+        mouse: clock.mouse,
+        camera,
+        uniforms,
+        textures,
+        samplers: &[],
+        channel_resolution: [[0.0; 3]; 4],
+        date: crate::gpu::multipass::date_now(),
+    }
+}
+
+/// Copy a tile (top row first) into the full image at a bottom-left based offset.
+pub(super) fn paste(out: &mut Readback, tile: &Readback, offset: [u32; 2]) {
+    let (w, h) = (out.width as usize, out.height as usize);
+    for ty in 0..tile.height as usize {
+        // Tile row ty (from its top) sits at image row counted from the bottom:
+        let from_bottom = offset[1] as usize + (tile.height as usize - 1 - ty);
+        if from_bottom >= h {
+            continue;
+        }
+        let y = h - 1 - from_bottom;
+        let x0 = offset[0] as usize;
+        let n = (tile.width as usize).min(w - x0);
+        let src = ty * tile.width as usize * 4;
+        let dst = (y * w + x0) * 4;
+        out.color[dst..dst + n * 4].copy_from_slice(&tile.color[src..src + n * 4]);
+        out.stats[dst..dst + n * 4].copy_from_slice(&tile.stats[src..src + n * 4]);
+    }
+}
