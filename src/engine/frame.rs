@@ -28,7 +28,7 @@ pub(super) fn cone_prepass(
         }
     }
     if loaded.cone.is_none() {
-        loaded.cone = crate::gpu::multipass::PingPong::new(gl, size[0], size[1]).ok();
+        loaded.cone = crate::gpu::pingpong::PingPong::new(gl, size[0], size[1]).ok();
     }
     let cone = loaded.cone.as_mut()?;
     let program = loaded.program.passes.first_mut()?;
@@ -93,7 +93,7 @@ pub(super) fn frame_inputs<'a>(
         textures,
         samplers: &[],
         channel_resolution: [[0.0; 3]; 4],
-        date: crate::gpu::multipass::date_now(),
+        date: crate::shadertoy::date::date_now(),
     }
 }
 

@@ -32,7 +32,7 @@ pub struct Loaded {
     /// A Shadertoy project's buffers and channel inputs.
     pub multipass: Option<crate::gpu::multipass::Multipass>,
     /// The cone pre-pass's target (1/8 resolution start distances), made at first draw.
-    pub cone: Option<crate::gpu::multipass::PingPong>,
+    pub cone: Option<crate::gpu::pingpong::PingPong>,
 }
 
 /// Programs an engine keeps for reuse (see [`ProgramCache`]).

@@ -6,6 +6,7 @@ pub mod cache;
 pub mod headless;
 pub mod multipass;
 pub mod passes;
+pub mod pingpong;
 pub mod program;
 pub mod renderer;
 pub mod target;

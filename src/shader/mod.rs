@@ -4,6 +4,7 @@
 //! Nothing here touches OpenGL, so all of it is unit-tested on strings and temp dirs.
 
 pub mod assemble;
+mod assemble_error;
 pub mod callgraph;
 pub mod diagnostics;
 pub mod preprocess;

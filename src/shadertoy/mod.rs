@@ -2,7 +2,9 @@
 //! prepended to each) with channel bindings, and the import of Shadertoy's JSON.
 
 pub mod assemble;
+pub mod date;
 pub mod import;
+pub mod keyboard;
 pub mod project;
 
 pub use assemble::PassAssembly;

@@ -1,6 +1,9 @@
 //! A private Xvfb server for window tests (the Debian package xvfb; .ci/run installs it).
 //! `-displayfd` lets the server pick a free display itself, so tests running in parallel
-//! never share (and kill) each other's server.
+//! never share (and kill) each other's server. `-noreset`: without it the server resets
+//! when its last client disconnects, and a window started right after another one quit
+//! could not connect during the reset ("Failed to open connection to X server": seen when
+//! a test opens two windows one after the other on a loaded machine).
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
@@ -24,6 +27,7 @@ impl Xvfb {
                 "1280x800x24",
                 "-nolisten",
                 "tcp",
+                "-noreset",
             ])
             .stdout(Stdio::piped())
             .stderr(Stdio::null())

@@ -1,0 +1,149 @@
+//! A pair of RGBA32F textures with framebuffers: one is drawn while the other is read
+//! (Shadertoy buffers, the cone pre-pass).
+
+use glow::HasContext;
+
+use super::renderer::DrawTarget;
+
+/// Two textures and framebuffers; `front` holds the latest finished frame.
+pub struct PingPong {
+    textures: [glow::Texture; 2],
+    fbos: [glow::Framebuffer; 2],
+    front: usize,
+    width: u32,
+    height: u32,
+}
+
+/// The back half of a [`PingPong`], drawn into.
+pub struct Back<'a>(&'a PingPong);
+
+impl DrawTarget for Back<'_> {
+    fn bind_target(&self, gl: &glow::Context) {
+        // SAFETY: our framebuffer on the current context.
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.0.fbos[1 - self.0.front]));
+            gl.draw_buffers(&[glow::COLOR_ATTACHMENT0]);
+            gl.viewport(0, 0, self.0.width as i32, self.0.height as i32);
+        }
+    }
+    fn has_stats(&self) -> bool {
+        false
+    }
+    fn width(&self) -> u32 {
+        self.0.width
+    }
+}
+
+impl PingPong {
+    /// Two cleared RGBA32F textures of `width` x `height`.
+    pub fn new(gl: &glow::Context, width: u32, height: u32) -> Result<Self, String> {
+        // SAFETY: new objects on the current context; storage sized by GL.
+        unsafe {
+            let mut textures = Vec::new();
+            let mut fbos = Vec::new();
+            for _ in 0..2 {
+                let t = gl.create_texture()?;
+                gl.bind_texture(glow::TEXTURE_2D, Some(t));
+                gl.tex_image_2d(
+                    glow::TEXTURE_2D,
+                    0,
+                    glow::RGBA32F as i32,
+                    width as i32,
+                    height as i32,
+                    0,
+                    glow::RGBA,
+                    glow::FLOAT,
+                    glow::PixelUnpackData::Slice(None),
+                );
+                // Complete without mipmaps even where no sampler object overrides.
+                gl.tex_parameter_i32(
+                    glow::TEXTURE_2D,
+                    glow::TEXTURE_MIN_FILTER,
+                    glow::LINEAR as i32,
+                );
+                let f = gl.create_framebuffer()?;
+                gl.bind_framebuffer(glow::FRAMEBUFFER, Some(f));
+                gl.framebuffer_texture_2d(
+                    glow::FRAMEBUFFER,
+                    glow::COLOR_ATTACHMENT0,
+                    glow::TEXTURE_2D,
+                    Some(t),
+                    0,
+                );
+                if gl.check_framebuffer_status(glow::FRAMEBUFFER) != glow::FRAMEBUFFER_COMPLETE {
+                    return Err(format!("cannot make a {width}x{height} RGBA32F buffer"));
+                }
+                gl.clear_buffer_f32_slice(glow::COLOR, 0, &[0.0; 4]);
+                textures.push(t);
+                fbos.push(f);
+            }
+            gl.bind_texture(glow::TEXTURE_2D, None);
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+            Ok(Self {
+                textures: [textures[0], textures[1]],
+                fbos: [fbos[0], fbos[1]],
+                front: 0,
+                width,
+                height,
+            })
+        }
+    }
+
+    /// The half that holds the latest finished frame.
+    pub fn front_texture(&self) -> glow::Texture {
+        self.textures[self.front]
+    }
+
+    /// The half to draw into.
+    pub fn back(&self) -> Back<'_> {
+        Back(self)
+    }
+
+    /// The back half is finished: it becomes the front.
+    pub fn swap(&mut self) {
+        self.front = 1 - self.front;
+    }
+
+    /// Size in pixels.
+    pub fn size(&self) -> [u32; 2] {
+        [self.width, self.height]
+    }
+
+    /// Free both halves.
+    pub fn delete(&self, gl: &glow::Context) {
+        // SAFETY: ours, no longer bound.
+        unsafe {
+            for i in 0..2 {
+                gl.delete_framebuffer(self.fbos[i]);
+                gl.delete_texture(self.textures[i]);
+            }
+        }
+    }
+
+    /// Read the latest finished frame as floats, top row first (tests, screenshots).
+    pub fn read(&self, gl: &glow::Context) -> Vec<f32> {
+        let (w, h) = (self.width as usize, self.height as usize);
+        let mut bytes = vec![0u8; w * h * 16];
+        // SAFETY: buffer sized for w*h RGBA32F.
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbos[self.front]));
+            gl.read_buffer(glow::COLOR_ATTACHMENT0);
+            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 4);
+            gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::RGBA,
+                glow::FLOAT,
+                glow::PixelPackData::Slice(Some(&mut bytes)),
+            );
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+        }
+        let rows: Vec<f32> = bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        rows.chunks_exact(w * 4).rev().flatten().copied().collect()
+    }
+}
