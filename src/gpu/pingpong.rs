@@ -122,28 +122,12 @@ impl PingPong {
 
     /// Read the latest finished frame as floats, top row first (tests, screenshots).
     pub fn read(&self, gl: &glow::Context) -> Vec<f32> {
-        let (w, h) = (self.width as usize, self.height as usize);
-        let mut bytes = vec![0u8; w * h * 16];
-        // SAFETY: buffer sized for w*h RGBA32F.
-        unsafe {
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbos[self.front]));
-            gl.read_buffer(glow::COLOR_ATTACHMENT0);
-            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 4);
-            gl.read_pixels(
-                0,
-                0,
-                w as i32,
-                h as i32,
-                glow::RGBA,
-                glow::FLOAT,
-                glow::PixelPackData::Slice(Some(&mut bytes)),
-            );
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
-        }
-        let rows: Vec<f32> = bytes
-            .chunks_exact(4)
-            .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
-        rows.chunks_exact(w * 4).rev().flatten().copied().collect()
+        super::target::read_rgba_f32(
+            gl,
+            self.fbos[self.front],
+            glow::COLOR_ATTACHMENT0,
+            self.width,
+            self.height,
+        )
     }
 }

@@ -232,8 +232,7 @@ impl Target {
     pub fn read(&self, gl: &glow::Context) -> Readback {
         let (w, h) = (self.width as usize, self.height as usize);
         let mut color = vec![0u8; w * h * 4];
-        let mut stats_bytes = vec![0u8; w * h * 16];
-        // SAFETY: buffers sized for w*h RGBA8 / RGBA32F; pack alignment 1.
+        // SAFETY: buffer sized for w*h RGBA8; pack alignment 1.
         unsafe {
             gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbo));
             gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
@@ -247,58 +246,36 @@ impl Target {
                 glow::UNSIGNED_BYTE,
                 glow::PixelPackData::Slice(Some(&mut color)),
             );
-            if self.stats.is_some() {
-                gl.read_buffer(glow::COLOR_ATTACHMENT1);
-                gl.read_pixels(
-                    0,
-                    0,
-                    w as i32,
-                    h as i32,
-                    glow::RGBA,
-                    glow::FLOAT,
-                    glow::PixelPackData::Slice(Some(&mut stats_bytes)),
-                );
-            }
-            gl.read_buffer(glow::COLOR_ATTACHMENT0);
             gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
         }
-        let stats_bottom_up: Vec<f32> = stats_bytes
-            .chunks_exact(4)
-            .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
+        let stats = if self.stats.is_some() {
+            read_rgba_f32(
+                gl,
+                self.fbo,
+                glow::COLOR_ATTACHMENT1,
+                self.width,
+                self.height,
+            )
+        } else {
+            vec![0.0; w * h * 4]
+        };
         Readback {
             width: self.width,
             height: self.height,
             color: flip_rows(&color, w * 4),
-            stats: flip_rows(&stats_bottom_up, w * 4),
+            stats,
         }
     }
 
     /// Read colour back as floats, RGBA, top row first (exact for float targets).
     pub fn read_color_f32(&self, gl: &glow::Context) -> Vec<f32> {
-        let (w, h) = (self.width as usize, self.height as usize);
-        let mut bytes = vec![0u8; w * h * 16];
-        // SAFETY: buffer sized for w*h RGBA32F.
-        unsafe {
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbo));
-            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 4);
-            gl.read_buffer(glow::COLOR_ATTACHMENT0);
-            gl.read_pixels(
-                0,
-                0,
-                w as i32,
-                h as i32,
-                glow::RGBA,
-                glow::FLOAT,
-                glow::PixelPackData::Slice(Some(&mut bytes)),
-            );
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
-        }
-        let floats: Vec<f32> = bytes
-            .chunks_exact(4)
-            .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
-        flip_rows(&floats, w * 4)
+        read_rgba_f32(
+            gl,
+            self.fbo,
+            glow::COLOR_ATTACHMENT0,
+            self.width,
+            self.height,
+        )
     }
 
     /// Free GL objects.
@@ -312,6 +289,40 @@ impl Target {
             }
         }
     }
+}
+
+/// One attachment of `fbo` read back as RGBA floats, top row first.
+pub fn read_rgba_f32(
+    gl: &glow::Context,
+    fbo: glow::Framebuffer,
+    attachment: u32,
+    width: u32,
+    height: u32,
+) -> Vec<f32> {
+    let (w, h) = (width as usize, height as usize);
+    let mut bytes = vec![0u8; w * h * 16];
+    // SAFETY: buffer sized for w*h RGBA32F; the framebuffer belongs to the current context.
+    unsafe {
+        gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(fbo));
+        gl.pixel_store_i32(glow::PACK_ALIGNMENT, 4);
+        gl.read_buffer(attachment);
+        gl.read_pixels(
+            0,
+            0,
+            w as i32,
+            h as i32,
+            glow::RGBA,
+            glow::FLOAT,
+            glow::PixelPackData::Slice(Some(&mut bytes)),
+        );
+        gl.read_buffer(glow::COLOR_ATTACHMENT0);
+        gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+    }
+    let floats: Vec<f32> = bytes
+        .chunks_exact(4)
+        .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+        .collect();
+    flip_rows(&floats, w * 4)
 }
 
 fn flip_rows<T: Copy>(data: &[T], row: usize) -> Vec<T> {
