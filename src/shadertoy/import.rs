@@ -1,8 +1,11 @@
 //! Shadertoy's JSON (its API and export tools: `{"Shader": {"info", "renderpass": [...]}}`)
-//! → a project folder. Buffer inputs are matched to buffer outputs by `id`, or by `src`
-//! names such as `buffer00.png` when ids are absent. Media that are not available offline
-//! (Shadertoy's built-in textures) are an error naming the pass, channel and file, unless
-//! a file of that name lies next to the JSON, or `noise` asks for a generated stand-in.
+//! → a project folder. A buffer pass's letter comes from Shadertoy's own output id, else its
+//! name (`Buffer A`, `Buf A`, …), never from its place in the list; buffer inputs are bound
+//! by output id, else by `src` names such as `buffer00.png`, and must name a buffer the JSON
+//! has. Media that are not available offline (Shadertoy's built-in textures) are an error
+//! naming the pass, channel and file, unless a file of that name lies next to the JSON, or
+//! `noise` asks for a generated stand-in. Everything is checked before anything is written,
+//! and no existing file is replaced.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -10,7 +13,11 @@ use std::path::{Path, PathBuf};
 
 use serde_json::Value;
 
-use super::project::{buffer_index, BUFFERS, SETTINGS};
+use super::import_json::{
+    buffer_of_known_id, buffer_of_name, buffer_of_src, channel_of, flag, id_text, nul_at,
+    InputJson, PassJson, ShaderJson,
+};
+use super::project::{BUFFERS, SETTINGS};
 
 /// Side of the noise texture that stands in for unavailable media (Shadertoy's own media
 /// sizes are not in the JSON).
@@ -35,7 +42,7 @@ pub enum ImportError {
         /// The pass's name.
         pass: String,
         /// The channel, when the input is at fault.
-        channel: Option<u64>,
+        channel: Option<usize>,
         /// What is wrong and what to do.
         what: String,
     },
@@ -58,276 +65,350 @@ pub struct Imported {
     pub substituted: Vec<String>,
 }
 
-struct Pass<'a> {
-    name: String,
-    kind: String,
-    code: String,
-    inputs: Vec<&'a Value>,
-    outputs: Vec<&'a Value>,
+/// What a pass becomes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Role {
+    Image,
+    Common,
+    Buffer(usize),
 }
 
-fn id_of(v: &Value) -> Option<String> {
-    match v.get("id")? {
-        Value::String(s) if !s.is_empty() => Some(s.clone()),
-        Value::Number(n) => Some(n.to_string()),
-        _ => None,
+impl Role {
+    fn stem(self) -> &'static str {
+        match self {
+            Self::Image => "image",
+            Self::Common => "common",
+            Self::Buffer(b) => BUFFERS[b],
+        }
     }
 }
 
-fn flag(v: Option<&Value>) -> Option<bool> {
-    match v? {
-        Value::Bool(b) => Some(*b),
-        Value::String(s) => Some(s == "true"),
-        _ => None,
+struct Ctx<'a> {
+    json_file: &'a Path,
+    noise: bool,
+}
+
+impl Ctx<'_> {
+    fn read_err(&self, what: String) -> ImportError {
+        ImportError::Read {
+            file: self.json_file.to_path_buf(),
+            what,
+        }
+    }
+
+    fn input_err(&self, pass: &PassJson, channel: Option<usize>, what: String) -> ImportError {
+        ImportError::Input {
+            file: self.json_file.to_path_buf(),
+            pass: if pass.name.is_empty() {
+                pass.kind.clone()
+            } else {
+                pass.name.clone()
+            },
+            channel,
+            what,
+        }
     }
 }
 
-/// Import `json_file` into `out` (which must not hold project files yet).
+/// Import `json_file` into `out`; no file in `out` is replaced.
 pub fn import(json_file: &Path, out: &Path, noise: bool) -> Result<Imported, ImportError> {
-    let read = |what: String| ImportError::Read {
-        file: json_file.to_path_buf(),
-        what,
-    };
-    let text = std::fs::read_to_string(json_file).map_err(|e| read(format!("cannot read: {e}")))?;
-    let root: Value = serde_json::from_str(&text).map_err(|e| {
-        read(format!(
+    let ctx = Ctx { json_file, noise };
+    let passes = read_passes(&ctx)?;
+    let roles = assign_roles(&ctx, &passes)?;
+    let buffer_of_id = output_ids(&ctx, &passes, &roles)?;
+    let mut imported = Imported::default();
+    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+    let mut settings = String::from(
+        "# Written by `marchlab import-shadertoy`; see README (Shadertoy projects).\n",
+    );
+    for (pass, role) in passes.iter().zip(&roles) {
+        if let Some((line, col)) = nul_at(&pass.code) {
+            return Err(ctx.input_err(pass, None, format!("the code holds a NUL byte at line {line}, column {col}; GLSL cannot contain one: remove it from the JSON")));
+        }
+        files.push((
+            format!("{}.glsl", role.stem()),
+            pass.code.clone().into_bytes(),
+        ));
+        let mut lines: BTreeMap<usize, String> = BTreeMap::new();
+        for input in &pass.inputs {
+            let channel = channel_of(input.channel.as_ref())
+                .map_err(|w| ctx.input_err(pass, None, format!("an input {w}")))?;
+            let binding = binding(
+                &ctx,
+                pass,
+                input,
+                channel,
+                &roles,
+                &buffer_of_id,
+                &mut files,
+                &mut imported,
+            )?;
+            if lines.insert(channel, binding).is_some() {
+                return Err(ctx.input_err(pass, Some(channel), "two inputs on one channel; a channel reads one input: fix the JSON's `channel` numbers".into()));
+            }
+        }
+        if !lines.is_empty() {
+            let _ = writeln!(settings, "\n[{}]", role.stem());
+            for (channel, binding) in lines {
+                let _ = writeln!(settings, "iChannel{channel} = {binding}");
+            }
+        }
+    }
+    files.push((SETTINGS.into(), settings.into_bytes()));
+    let files = check_files(out, files)?;
+    write_files(out, files, &mut imported)?;
+    Ok(imported)
+}
+
+/// The JSON's passes (a UTF-8 byte-order mark is skipped).
+fn read_passes(ctx: &Ctx) -> Result<Vec<PassJson>, ImportError> {
+    let text = std::fs::read_to_string(ctx.json_file)
+        .map_err(|e| ctx.read_err(format!("cannot read: {e}")))?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    let root: Value = serde_json::from_str(text).map_err(|e| {
+        ctx.read_err(format!(
             "not JSON (line {}, column {}): {e}",
             e.line(),
             e.column()
         ))
     })?;
     let shader = root.get("Shader").or_else(|| root.get(0)).unwrap_or(&root);
-    let passes: Vec<Pass> = shader
-        .get("renderpass")
-        .and_then(Value::as_array)
-        .ok_or_else(|| {
-            read(
-                "no `renderpass` list; expected Shadertoy's {\"Shader\": {\"renderpass\": [...]}}"
-                    .into(),
-            )
-        })?
-        .iter()
-        .map(|p| Pass {
-            name: p
-                .get("name")
-                .and_then(Value::as_str)
-                .unwrap_or("")
-                .to_string(),
-            kind: p
-                .get("type")
-                .and_then(Value::as_str)
-                .unwrap_or("")
-                .to_string(),
-            code: p
-                .get("code")
-                .and_then(Value::as_str)
-                .unwrap_or("")
-                .to_string(),
-            inputs: p
-                .get("inputs")
-                .and_then(Value::as_array)
-                .map(|a| a.iter().collect())
-                .unwrap_or_default(),
-            outputs: p
-                .get("outputs")
-                .and_then(Value::as_array)
-                .map(|a| a.iter().collect())
-                .unwrap_or_default(),
-        })
-        .collect();
-    let input_err = |pass: &Pass, channel: Option<u64>, what: String| ImportError::Input {
-        file: json_file.to_path_buf(),
-        pass: if pass.name.is_empty() {
-            pass.kind.clone()
-        } else {
-            pass.name.clone()
-        },
-        channel,
-        what,
-    };
-    // Buffers: by name ("Buffer A"), else in order of appearance.
-    let mut buffer_of_pass: BTreeMap<usize, usize> = BTreeMap::new();
-    let mut next = 0;
-    for (i, p) in passes.iter().enumerate() {
-        match p.kind.as_str() {
+    let shader: ShaderJson = serde_json::from_value(shader.clone())
+        .map_err(|e| ctx.read_err(format!("not a Shadertoy shader: {e}")))?;
+    let passes = shader.renderpass.ok_or_else(|| {
+        ctx.read_err(
+            "no `renderpass` list; expected Shadertoy's {\"Shader\": {\"renderpass\": [...]}}"
+                .into(),
+        )
+    })?;
+    Ok(passes)
+}
+
+/// Each pass's role; buffers by Shadertoy's output id, else by name; one image, at most
+/// one common, no letter twice.
+fn assign_roles(ctx: &Ctx, passes: &[PassJson]) -> Result<Vec<Role>, ImportError> {
+    let mut roles: Vec<Role> = Vec::new();
+    for p in passes {
+        let role = match p.kind.as_str() {
+            "image" => Role::Image,
+            "common" => Role::Common,
             "buffer" => {
-                let index = buffer_index(&p.name).unwrap_or(next);
-                if index >= 4 || buffer_of_pass.values().any(|b| *b == index) {
-                    return Err(input_err(
-                        p,
-                        None,
-                        "more than four buffers, or two named alike; marchlab runs Buffer A–D"
-                            .into(),
-                    ));
-                }
-                buffer_of_pass.insert(i, index);
-                next = index + 1;
+                let by_id = p
+                    .outputs
+                    .iter()
+                    .find_map(|o| id_text(o.id.as_ref()).and_then(|id| buffer_of_known_id(&id)));
+                let b = by_id.or_else(|| buffer_of_name(&p.name)).ok_or_else(|| {
+                    ctx.input_err(p, None, "cannot tell which buffer (A–D) this is: its output id is not one of Shadertoy's and its name is not `Buffer A` … `Buffer D`; rename the pass".into())
+                })?;
+                Role::Buffer(b)
             }
-            "image" | "common" => {}
             other => {
-                return Err(input_err(
+                return Err(ctx.input_err(
                     p,
                     None,
                     format!("`{other}` passes are not supported (only image, buffer and common)"),
                 ))
             }
-        }
-    }
-    if !passes.iter().any(|p| p.kind == "image") {
-        return Err(read("no pass of type `image`".into()));
-    }
-    let mut buffer_of_id: BTreeMap<String, usize> = BTreeMap::new();
-    for (i, b) in &buffer_of_pass {
-        for o in &passes[*i].outputs {
-            if let Some(id) = id_of(o) {
-                buffer_of_id.insert(id, *b);
-            }
-        }
-    }
-    for name in ["image.glsl", "common.glsl", SETTINGS]
-        .iter()
-        .map(|s| s.to_string())
-        .chain(BUFFERS.iter().map(|b| format!("{b}.glsl")))
-    {
-        if out.join(&name).exists() {
-            return Err(ImportError::Out {
-                dir: out.to_path_buf(),
-                what: format!("{name} exists; import into a new folder (nothing was written)"),
-            });
-        }
-    }
-    let mut imported = Imported::default();
-    let mut settings = String::from(
-        "# Written by `marchlab import-shadertoy`; see README (Shadertoy projects).\n",
-    );
-    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
-    for (i, p) in passes.iter().enumerate() {
-        let file_stem = match p.kind.as_str() {
-            "common" => {
-                files.push(("common.glsl".into(), p.code.clone().into_bytes()));
-                continue;
-            }
-            "image" => "image".to_string(),
-            _ => BUFFERS[buffer_of_pass[&i]].to_string(),
         };
-        files.push((format!("{file_stem}.glsl"), p.code.clone().into_bytes()));
-        let mut lines = Vec::new();
-        for input in &p.inputs {
-            let channel = input.get("channel").and_then(Value::as_u64).unwrap_or(0);
-            if channel > 3 {
-                return Err(input_err(
-                    p,
-                    Some(channel),
-                    "channel out of range 0..3".into(),
-                ));
-            }
-            let ctype = input
-                .get("ctype")
-                .or_else(|| input.get("type"))
-                .and_then(Value::as_str)
-                .unwrap_or("");
-            let src = input
-                .get("src")
-                .or_else(|| input.get("filepath"))
-                .and_then(Value::as_str)
-                .unwrap_or("");
-            let sampler = input.get("sampler");
-            let filter = sampler
-                .and_then(|s| s.get("filter"))
-                .and_then(Value::as_str)
-                .unwrap_or("linear");
-            let wrap = sampler
-                .and_then(|s| s.get("wrap"))
-                .and_then(Value::as_str)
-                .unwrap_or("clamp");
-            let vflip = flag(sampler.and_then(|s| s.get("vflip"))).unwrap_or(true);
-            let filter = if ["nearest", "linear", "mipmap"].contains(&filter) {
-                filter
-            } else {
-                "linear"
-            };
-            let wrap = if wrap == "repeat" { "repeat" } else { "clamp" };
-            let binding = match ctype {
-                "buffer" => {
-                    let by_src = Path::new(src)
-                        .file_stem()
-                        .and_then(|s| s.to_str())
-                        .and_then(|s| s.strip_prefix("buffer"))
-                        .and_then(|n| n.parse::<usize>().ok());
-                    let index = id_of(input)
-                        .and_then(|id| buffer_of_id.get(&id).copied())
-                        .or(by_src)
-                        .filter(|b| *b < 4)
-                        .ok_or_else(|| {
-                            input_err(
-                                p,
-                                Some(channel),
-                                format!(
-                                    "buffer input {} matches no buffer's output",
-                                    id_of(input).unwrap_or_else(|| src.to_string())
-                                ),
-                            )
-                        })?;
-                    format!(
-                        "{{ buffer = \"{}\", filter = \"{filter}\", wrap = \"{wrap}\" }}",
-                        ["a", "b", "c", "d"][index]
-                    )
-                }
-                "keyboard" => "{ keyboard = true }".to_string(),
-                "texture" => {
-                    let base = Path::new(src)
-                        .file_name()
-                        .and_then(|n| n.to_str())
-                        .unwrap_or("texture.png")
-                        .to_string();
-                    let local = json_file.parent().unwrap_or(Path::new(".")).join(&base);
-                    let name = if local.is_file() {
-                        let bytes = std::fs::read(&local)
-                            .map_err(|e| read(format!("{}: {e}", local.display())))?;
-                        files.push((base.clone(), bytes));
-                        base
-                    } else if noise {
-                        let name = format!(
-                            "noise_{}.png",
-                            Path::new(&base)
-                                .file_stem()
-                                .and_then(|s| s.to_str())
-                                .unwrap_or("tex")
-                        );
-                        files.push((name.clone(), noise_png(NOISE_SIZE, channel as u32 + 1)));
-                        imported.substituted.push(format!("{} iChannel{channel}: {src} -> {name} ({NOISE_SIZE}x{NOISE_SIZE} noise)", p.name));
-                        name
-                    } else {
-                        return Err(input_err(p, Some(channel), format!("texture {src} is Shadertoy media, not available offline; put {base} next to the JSON, or pass --noise to substitute a generated {NOISE_SIZE}x{NOISE_SIZE} noise texture")));
-                    };
-                    format!("{{ texture = \"{name}\", filter = \"{filter}\", wrap = \"{wrap}\", vflip = {vflip} }}")
-                }
-                other => {
-                    return Err(input_err(p, Some(channel), format!("`{other}` inputs are not supported; use a buffer, a texture or the keyboard")));
-                }
-            };
-            lines.push(format!("iChannel{channel} = {binding}"));
+        if let Some(i) = roles.iter().position(|r| *r == role) {
+            let first = &passes[i];
+            return Err(ctx.input_err(p, None, format!("pass `{}` is {} already; a project has one image, one common and one pass per buffer A–D", first.name, role.stem())));
         }
-        if !lines.is_empty() {
-            let _ = writeln!(settings, "\n[{file_stem}]");
-            for l in lines {
-                let _ = writeln!(settings, "{l}");
+        roles.push(role);
+    }
+    if !roles.contains(&Role::Image) {
+        return Err(ctx.read_err("no pass of type `image`".into()));
+    }
+    Ok(roles)
+}
+
+/// Output id → buffer; an id two buffers share is an error.
+fn output_ids(
+    ctx: &Ctx,
+    passes: &[PassJson],
+    roles: &[Role],
+) -> Result<BTreeMap<String, usize>, ImportError> {
+    let mut buffer_of_id: BTreeMap<String, usize> = BTreeMap::new();
+    for (p, role) in passes.iter().zip(roles) {
+        let Role::Buffer(b) = role else { continue };
+        for id in p.outputs.iter().filter_map(|o| id_text(o.id.as_ref())) {
+            if let Some(other) = buffer_of_id.insert(id.clone(), *b) {
+                if other != *b {
+                    return Err(ctx.input_err(
+                        p,
+                        None,
+                        format!(
+                            "output id {id} is {}'s too; each buffer needs its own id",
+                            BUFFERS[other]
+                        ),
+                    ));
+                }
             }
         }
     }
-    files.push((SETTINGS.into(), settings.into_bytes()));
-    std::fs::create_dir_all(out).map_err(|e| ImportError::Out {
+    Ok(buffer_of_id)
+}
+
+/// The `shadertoy.toml` value for one input; textures it needs go into `files`.
+#[allow(clippy::too_many_arguments)]
+fn binding(
+    ctx: &Ctx,
+    pass: &PassJson,
+    input: &InputJson,
+    channel: usize,
+    roles: &[Role],
+    buffer_of_id: &BTreeMap<String, usize>,
+    files: &mut Vec<(String, Vec<u8>)>,
+    imported: &mut Imported,
+) -> Result<String, ImportError> {
+    let err = |what: String| ctx.input_err(pass, Some(channel), what);
+    let src = input.src.as_deref().unwrap_or("");
+    let sampler = input.sampler.as_ref();
+    let filter = sampler
+        .and_then(|s| s.filter.as_deref())
+        .unwrap_or("linear");
+    let filter = if ["nearest", "linear", "mipmap"].contains(&filter) {
+        filter
+    } else {
+        "linear"
+    };
+    let wrap = match sampler.and_then(|s| s.wrap.as_deref()) {
+        Some("repeat") => "repeat",
+        _ => "clamp",
+    };
+    let vflip = flag(sampler.and_then(|s| s.vflip.as_ref())).unwrap_or(true);
+    match input.ctype.as_deref().unwrap_or("") {
+        "buffer" => {
+            let id = id_text(input.id.as_ref());
+            let index = id
+                .as_ref()
+                .and_then(|id| {
+                    buffer_of_id
+                        .get(id)
+                        .copied()
+                        .or_else(|| buffer_of_known_id(id))
+                })
+                .or_else(|| buffer_of_src(src))
+                .ok_or_else(|| {
+                    err(format!(
+                        "buffer input {} matches no buffer's output",
+                        id.clone().unwrap_or_else(|| src.to_string())
+                    ))
+                })?;
+            if !roles.contains(&Role::Buffer(index)) {
+                return Err(err(format!(
+                    "reads {}, which this JSON has no pass for; add the pass or remove the input",
+                    BUFFERS[index]
+                )));
+            }
+            Ok(format!(
+                "{{ buffer = \"{}\", filter = \"{filter}\", wrap = \"{wrap}\" }}",
+                ["a", "b", "c", "d"][index]
+            ))
+        }
+        "keyboard" => Ok("{ keyboard = true }".to_string()),
+        "texture" => {
+            let name = texture(ctx, pass, channel, src, files, imported)?;
+            Ok(format!("{{ texture = \"{name}\", filter = \"{filter}\", wrap = \"{wrap}\", vflip = {vflip} }}"))
+        }
+        other => Err(err(format!(
+            "`{other}` inputs are not supported; use a buffer, a texture or the keyboard"
+        ))),
+    }
+}
+
+/// The project file a texture input reads: the file next to the JSON, else generated noise.
+fn texture(
+    ctx: &Ctx,
+    pass: &PassJson,
+    channel: usize,
+    src: &str,
+    files: &mut Vec<(String, Vec<u8>)>,
+    imported: &mut Imported,
+) -> Result<String, ImportError> {
+    let base = Path::new(src)
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or("texture.png")
+        .to_string();
+    let local = ctx.json_file.parent().unwrap_or(Path::new(".")).join(&base);
+    if local.is_file() {
+        let bytes =
+            std::fs::read(&local).map_err(|e| ctx.read_err(format!("{}: {e}", local.display())))?;
+        files.push((base.clone(), bytes));
+        return Ok(base);
+    }
+    if !ctx.noise {
+        return Err(ctx.input_err(pass, Some(channel), format!("texture {src} is Shadertoy media, not available offline; put {base} next to the JSON, or pass --noise to substitute a generated {NOISE_SIZE}x{NOISE_SIZE} noise texture")));
+    }
+    let stem = Path::new(&base)
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("tex");
+    let name = format!("noise_{stem}.png");
+    let seed = stem
+        .bytes()
+        .fold(1u32, |h, b| h.wrapping_mul(31).wrapping_add(b as u32));
+    files.push((name.clone(), noise_png(NOISE_SIZE, seed | 1)));
+    imported.substituted.push(format!(
+        "{} iChannel{channel}: {src} -> {name} ({NOISE_SIZE}x{NOISE_SIZE} noise)",
+        pass.name
+    ));
+    Ok(name)
+}
+
+/// The files to write, each name once: two different contents under one name, or a file in
+/// `out` that differs from what would be written, is an error (nothing is written).
+fn check_files(
+    out: &Path,
+    files: Vec<(String, Vec<u8>)>,
+) -> Result<Vec<(String, Vec<u8>)>, ImportError> {
+    let out_err = |what: String| ImportError::Out {
         dir: out.to_path_buf(),
-        what: format!("cannot create: {e}"),
-    })?;
+        what,
+    };
+    let mut unique: Vec<(String, Vec<u8>)> = Vec::new();
     for (name, bytes) in files {
-        std::fs::write(out.join(&name), bytes).map_err(|e| ImportError::Out {
-            dir: out.to_path_buf(),
-            what: format!("cannot write {name}: {e}"),
-        })?;
+        match unique.iter().find(|(n, _)| *n == name) {
+            Some((_, b)) if *b == bytes => continue,
+            Some(_) => {
+                return Err(out_err(format!("two different files would be written as {name} (a texture named like a pass file, or two textures of one name); rename one next to the JSON (nothing was written)")))
+            }
+            None => unique.push((name, bytes)),
+        }
+    }
+    for (name, bytes) in &unique {
+        let path = out.join(name);
+        let same = std::fs::read(&path).is_ok_and(|b| b == *bytes);
+        let project_file = name.ends_with(".glsl") || name == SETTINGS;
+        if path.exists() && (project_file || !same) {
+            return Err(out_err(format!(
+                "{name} exists; import into a new folder (nothing was written)"
+            )));
+        }
+    }
+    Ok(unique)
+}
+
+fn write_files(
+    out: &Path,
+    files: Vec<(String, Vec<u8>)>,
+    imported: &mut Imported,
+) -> Result<(), ImportError> {
+    let out_err = |what: String| ImportError::Out {
+        dir: out.to_path_buf(),
+        what,
+    };
+    std::fs::create_dir_all(out).map_err(|e| out_err(format!("cannot create: {e}")))?;
+    for (name, bytes) in files {
+        let path = out.join(&name);
+        if !path.exists() {
+            std::fs::write(&path, bytes)
+                .map_err(|e| out_err(format!("cannot write {name}: {e}")))?;
+        }
         imported.files.push(name);
     }
-    Ok(imported)
+    Ok(())
 }
 
 /// A deterministic RGBA noise PNG.
@@ -349,3 +430,7 @@ fn noise_png(size: u32, seed: u32) -> Vec<u8> {
     }
     out
 }
+
+#[cfg(test)]
+#[path = "import_tests.rs"]
+mod tests;

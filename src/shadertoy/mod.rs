@@ -4,6 +4,7 @@
 pub mod assemble;
 pub mod date;
 pub mod import;
+pub mod import_json;
 pub mod keyboard;
 pub mod project;
 

@@ -1,0 +1,254 @@
+//! The importer on JSON that used to import wrong without a word (issue 19, items 1–9).
+
+use super::*;
+use serde_json::json;
+
+const CODE: &str = "void mainImage(out vec4 c, in vec2 p) { c = vec4(1.0); }";
+
+fn image(inputs: Value) -> Value {
+    json!({"type": "image", "name": "Image", "code": CODE, "inputs": inputs, "outputs": [{"id": "4dfGRr", "channel": 0}]})
+}
+
+fn buffer(name: &str, code: &str, id: Value, inputs: Value) -> Value {
+    json!({"type": "buffer", "name": name, "code": code, "inputs": inputs, "outputs": [{"id": id, "channel": 0}]})
+}
+
+fn buf_in(id: Value, channel: Value) -> Value {
+    json!({"id": id, "src": "/media/previz/buffer00.png", "ctype": "buffer", "channel": channel})
+}
+
+/// Import `passes` (written next to `extra` files) into a fresh `out`.
+fn run(
+    passes: Value,
+    extra: &[(&str, &[u8])],
+) -> (tempfile::TempDir, Result<Imported, ImportError>) {
+    let d = tempfile::tempdir().expect("dir");
+    let json_file = d.path().join("s.json");
+    std::fs::write(
+        &json_file,
+        json!({"Shader": {"renderpass": passes}}).to_string(),
+    )
+    .expect("w");
+    for (name, bytes) in extra {
+        std::fs::write(d.path().join(name), bytes).expect("w");
+    }
+    let r = import(&json_file, &d.path().join("out"), true);
+    (d, r)
+}
+
+#[test]
+fn buffer_letters_come_from_shadertoy_ids_and_names_not_list_order() {
+    // Buf B (reads A) listed first; both named the short way.
+    let passes = json!([
+        buffer(
+            "Buf B",
+            "// B\n",
+            json!("custom-b"),
+            json!([buf_in(json!("custom-a"), json!(0))])
+        ),
+        buffer("Buf A", "// A\n", json!("custom-a"), json!([])),
+        image(json!([buf_in(json!("custom-b"), json!(0))])),
+    ]);
+    let (d, r) = run(passes, &[]);
+    r.expect("import");
+    let out = d.path().join("out");
+    let read = |n: &str| std::fs::read_to_string(out.join(n)).expect(n);
+    assert_eq!(read("buffer_a.glsl"), "// A\n");
+    assert_eq!(read("buffer_b.glsl"), "// B\n");
+    let toml = read("shadertoy.toml");
+    assert!(
+        toml.contains("[buffer_b]\niChannel0 = { buffer = \"a\""),
+        "{toml}"
+    );
+    assert!(
+        toml.contains("[image]\niChannel0 = { buffer = \"b\""),
+        "{toml}"
+    );
+    // Shadertoy's own output id wins over list order and an unhelpful name.
+    let passes = json!([
+        buffer("second", "// B\n", json!("XsXGR8"), json!([])),
+        buffer("first", "// A\n", json!(257), json!([])),
+        image(json!([buf_in(json!("XsXGR8"), json!(0))])),
+    ]);
+    let (d, r) = run(passes, &[]);
+    r.expect("import");
+    let b = std::fs::read_to_string(d.path().join("out/buffer_b.glsl")).expect("b");
+    assert_eq!(b, "// B\n");
+}
+
+#[test]
+fn json_that_would_import_wrong_is_refused_by_name() {
+    let cases: Vec<(&str, Value, &str)> = vec![
+        (
+            "two common passes",
+            json!([image(json!([])), {"type": "common", "name": "Common", "code": "//1"}, {"type": "common", "name": "Common 2", "code": "//2"}]),
+            "is common already",
+        ),
+        (
+            "two image passes",
+            json!([image(json!([])), image(json!([]))]),
+            "is image already",
+        ),
+        (
+            "two buffers named A",
+            json!([
+                image(json!([])),
+                buffer("Buffer A", CODE, json!("x"), json!([])),
+                buffer("Buf A", CODE, json!("y"), json!([]))
+            ]),
+            "is buffer_a already",
+        ),
+        (
+            "a buffer of no letter",
+            json!([
+                image(json!([])),
+                buffer("Fluid", CODE, json!("x"), json!([]))
+            ]),
+            "cannot tell which buffer",
+        ),
+        (
+            "two inputs on one channel",
+            json!([
+                image(json!([
+                    buf_in(json!("a1"), json!(0)),
+                    buf_in(json!("a1"), json!(0))
+                ])),
+                buffer("Buffer A", CODE, json!("a1"), json!([]))
+            ]),
+            "two inputs on one channel",
+        ),
+        (
+            "inputs without a channel",
+            json!([
+                image(json!([{"id": "a1", "ctype": "buffer"}, {"ctype": "keyboard"}])),
+                buffer("Buffer A", CODE, json!("a1"), json!([]))
+            ]),
+            "has no `channel`",
+        ),
+        (
+            "channel -1",
+            json!([
+                image(json!([buf_in(json!("a1"), json!(-1))])),
+                buffer("Buffer A", CODE, json!("a1"), json!([]))
+            ]),
+            "`channel` is -1",
+        ),
+        (
+            "channel 4",
+            json!([
+                image(json!([buf_in(json!("a1"), json!(4))])),
+                buffer("Buffer A", CODE, json!("a1"), json!([]))
+            ]),
+            "`channel` is 4",
+        ),
+        (
+            "two buffers, one output id",
+            json!([
+                image(json!([buf_in(json!("same"), json!(0))])),
+                buffer("Buffer A", CODE, json!("same"), json!([])),
+                buffer("Buffer B", CODE, json!("same"), json!([]))
+            ]),
+            "output id same is buffer_a's too",
+        ),
+        (
+            "an input of a missing buffer",
+            json!([
+                image(
+                    json!([{"id": "nope", "src": "/media/previz/buffer01.png", "ctype": "buffer", "channel": 0}])
+                ),
+                buffer("Buffer A", CODE, json!("a1"), json!([]))
+            ]),
+            "reads buffer_b, which this JSON has no pass for",
+        ),
+        (
+            "a NUL in the code",
+            json!([{"type": "image", "name": "Image", "code": "void mainImage(out vec4 c, in vec2 p) {\n c = vec4(1.0);\u{0} }"}]),
+            "NUL byte at line 2, column 16",
+        ),
+    ];
+    for (what, passes, want) in cases {
+        let (d, r) = run(passes, &[]);
+        let e = r.expect_err(what).to_string();
+        assert!(e.contains(want), "{what}: {e}");
+        assert!(!d.path().join("out").exists(), "{what}: wrote files");
+    }
+}
+
+#[test]
+fn a_string_channel_is_that_channel() {
+    let passes = json!([
+        image(json!([buf_in(json!("a1"), json!("2"))])),
+        buffer("Buffer A", CODE, json!("a1"), json!([]))
+    ]);
+    let (d, r) = run(passes, &[]);
+    r.expect("import");
+    let toml = std::fs::read_to_string(d.path().join("out/shadertoy.toml")).expect("toml");
+    assert!(toml.contains("iChannel2 = { buffer = \"a\""), "{toml}");
+    assert!(!toml.contains("iChannel0"), "{toml}");
+}
+
+#[test]
+fn no_file_is_overwritten_and_names_do_not_collide() {
+    let tex = |src: &str, channel: u32| json!({"id": 9, "src": src, "ctype": "texture", "channel": channel});
+    // A texture next to the JSON named like a pass file.
+    let (d, r) = run(
+        json!([image(json!([tex("/media/a/image.glsl", 0)]))]),
+        &[("image.glsl", b"not glsl")],
+    );
+    let e = r.expect_err("collision").to_string();
+    assert!(
+        e.contains("two different files would be written as image.glsl"),
+        "{e}"
+    );
+    assert!(!d.path().join("out").exists());
+    // One texture on two channels is one file.
+    let (_d, r) = run(
+        json!([image(json!([
+            tex("/media/a/rock.png", 0),
+            tex("/media/a/rock.png", 1)
+        ]))]),
+        &[],
+    );
+    assert_eq!(
+        r.expect("import")
+            .files
+            .iter()
+            .filter(|f| f.ends_with(".png"))
+            .count(),
+        1
+    );
+    // An existing user file with a texture's name stays as it is.
+    let d = tempfile::tempdir().expect("dir");
+    let json_file = d.path().join("s.json");
+    let passes = json!([image(json!([tex("/media/a/rock.png", 0)]))]);
+    std::fs::write(
+        &json_file,
+        json!({"Shader": {"renderpass": passes}}).to_string(),
+    )
+    .expect("w");
+    let out = d.path().join("mine");
+    std::fs::create_dir(&out).expect("mkdir");
+    std::fs::write(out.join("noise_rock.png"), b"my own picture").expect("w");
+    let e = import(&json_file, &out, true)
+        .expect_err("exists")
+        .to_string();
+    assert!(e.contains("noise_rock.png exists"), "{e}");
+    assert_eq!(
+        std::fs::read(out.join("noise_rock.png")).expect("r"),
+        b"my own picture"
+    );
+    assert!(!out.join("image.glsl").exists());
+}
+
+#[test]
+fn a_byte_order_mark_is_not_an_error() {
+    let d = tempfile::tempdir().expect("dir");
+    let json_file = d.path().join("s.json");
+    let text = format!(
+        "\u{feff}{}",
+        json!({"Shader": {"renderpass": [image(json!([]))]}})
+    );
+    std::fs::write(&json_file, text).expect("w");
+    import(&json_file, &d.path().join("out"), false).expect("import");
+    assert!(d.path().join("out/image.glsl").is_file());
+}
