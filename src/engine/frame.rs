@@ -44,27 +44,31 @@ pub(super) fn cone_prepass(
     Some(cone.front_texture())
 }
 
-/// The image program and, for a Shadertoy project, one program per buffer pass.
+/// The image program and, for a Shadertoy project, one program per buffer pass. Every
+/// pass is compiled, so a failure reports the errors of all passes at once.
 pub fn build_programs(gl: &glow::Context, assembly: &Assembly) -> Result<Program, BuildError> {
-    let mut program = Program::build(gl, &assembly.assembled, &assembly.entry)?;
-    if let Some(pre) = &assembly.prepass {
-        match Program::build(gl, pre, &assembly.entry) {
-            Ok(p) => program.passes.push(p),
-            Err(e) => {
-                program.delete(gl);
-                return Err(e.into());
-            }
+    let mut built = Vec::new();
+    let mut diagnostics = Vec::new();
+    let sources = std::iter::once((&assembly.assembled, &assembly.entry))
+        .chain(assembly.prepass.iter().map(|p| (p, &assembly.entry)))
+        .chain(assembly.passes.iter().map(|p| (&p.assembled, &p.file)));
+    for (assembled, file) in sources {
+        match Program::build(gl, assembled, file) {
+            Ok(p) => built.push(p),
+            Err(e) => diagnostics.extend(e.diagnostics),
         }
     }
-    for pass in &assembly.passes {
-        match Program::build(gl, &pass.assembled, &pass.file) {
-            Ok(p) => program.passes.push(p),
-            Err(e) => {
-                program.delete(gl);
-                return Err(e.into());
-            }
+    if !diagnostics.is_empty() {
+        for p in built {
+            p.delete(gl);
         }
+        return Err(crate::gpu::CompileError { diagnostics }.into());
     }
+    let mut built = built.into_iter();
+    let mut program = built
+        .next()
+        .ok_or_else(|| BuildError::Gl("no program was built".into()))?;
+    program.passes.extend(built);
     Ok(program)
 }
 

@@ -36,6 +36,9 @@ pub enum BuildError {
         /// The name given.
         view: String,
     },
+    /// Several passes of a Shadertoy project failed; each error in its own right.
+    #[error("{}", .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))]
+    Many(Vec<BuildError>),
     /// The GL context cannot do what marchlab needs (no worker context, no vertex array).
     #[error("{0}; restart marchlab (or check the GL driver with `marchlab selftest`)")]
     Gl(String),
@@ -44,6 +47,9 @@ pub enum BuildError {
 impl BuildError {
     /// Whether the message starts with `file[:line]: error:` (the edge adds no prefix).
     pub fn is_located(&self) -> bool {
+        if let Self::Many(all) = self {
+            return all.iter().all(Self::is_located);
+        }
         matches!(
             self,
             Self::Preset(_)
@@ -60,6 +66,7 @@ impl BuildError {
         match self {
             Self::Annotations(d) => d.iter().map(|d| d.to_string()).collect(),
             Self::Compile(c) => c.diagnostics.iter().map(|d| d.to_string()).collect(),
+            Self::Many(all) => all.iter().flat_map(Self::diagnostics).collect(),
             other => other.to_string().lines().map(str::to_string).collect(),
         }
     }

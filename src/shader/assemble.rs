@@ -61,7 +61,9 @@ layout(location = 1) out vec4 marchlab_Stats;";
 
 const SHADERTOY_MAIN: &str = "void main() {
     vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
-    mainImage(color, gl_FragCoord.xy + uTileOffset + uJitter);
+    // One name, not an expression: a macro `mainImage(O, u)` may use `u` unparenthesised.
+    vec2 marchlab_FragCoord = gl_FragCoord.xy + uTileOffset + uJitter;
+    mainImage(color, marchlab_FragCoord);
     marchlab_Stats = vec4(0.0);
 #ifdef MARCHLAB_BUFFER_PASS
     marchlab_FragColor = color;
@@ -143,7 +145,8 @@ fn assemble_into(
     .and_then(|()| w.walk(&entry));
     reads.merge(std::mem::take(&mut w.reads));
     walked?;
-    let shadertoy = defines_fn(&w.body, "mainImage") && !defines_fn(&w.body, "main");
+    // Shadertoy wraps every pass without `main`; golfed ones define `mainImage` as a macro.
+    let shadertoy = !defines_fn(&w.body, "main") && mentions_ident(&w.body, "mainImage");
 
     let mut header = String::new();
     let version = w
@@ -159,8 +162,21 @@ fn assemble_into(
         let _ = writeln!(header, "#define {name} {value}");
     }
     if shadertoy {
-        header.push_str(SHADERTOY_PREAMBLE);
-        header.push('\n');
+        // Declare only what the file does not: a shader that declares `iChannel0` itself
+        // runs on Shadertoy too.
+        let own = declared_uniforms(&w.body);
+        for l in SHADERTOY_PREAMBLE.lines() {
+            let name = l
+                .trim_end_matches(';')
+                .split_whitespace()
+                .last()
+                .unwrap_or("");
+            let name = name.split('[').next().unwrap_or(name);
+            if !(l.starts_with("uniform ") && own.contains(name)) {
+                header.push_str(l);
+                header.push('\n');
+            }
+        }
     }
     let header_lines = header.lines().count() as u32;
     let mut lines: Vec<Loc> = (1..=header_lines)
@@ -245,7 +261,20 @@ impl Walker {
         self.directive_line(1, idx);
         for (i, raw) in text.lines().enumerate() {
             let line = i as u32 + 1;
+            if let Some(col) = raw.find('\0') {
+                return Err(AssembleError::Nul {
+                    file: file.to_path_buf(),
+                    line,
+                    column: raw[..col].chars().count() as u32 + 1,
+                });
+            }
             let trimmed = raw.trim_start();
+            if is_line_directive(trimmed) {
+                // marchlab's own `#line`s map errors to this file's real lines; a file's own
+                // would send them to a line that is not there.
+                self.push_line("", idx, line);
+                continue;
+            }
             if let Some(rest) = trimmed.strip_prefix("#include") {
                 let name = parse_include(rest).ok_or_else(|| AssembleError::Malformed {
                     file: file.to_path_buf(),
@@ -401,6 +430,50 @@ fn parse_include(rest: &str) -> Option<String> {
         return None;
     }
     Some(name.to_string())
+}
+
+/// Whether the identifier `name` occurs in `src` (comments stripped).
+fn mentions_ident(src: &str, name: &str) -> bool {
+    let code = super::uniforms::strip_comments(src);
+    let bytes = code.as_bytes();
+    code.match_indices(name).any(|(at, _)| {
+        let before = at.checked_sub(1).map(|i| bytes[i]);
+        let after = bytes.get(at + name.len()).copied();
+        !before.is_some_and(is_ident) && !after.is_some_and(is_ident)
+    })
+}
+
+/// Names of the uniforms `src` declares (`uniform TYPE a, b[2] = …;`).
+fn declared_uniforms(src: &str) -> BTreeSet<String> {
+    let code = super::uniforms::strip_comments(src);
+    let mut out = BTreeSet::new();
+    let mut rest = code.as_str();
+    while let Some(at) = rest.find("uniform") {
+        let boundary = at == 0 || !is_ident(rest.as_bytes()[at - 1]);
+        rest = &rest[at + "uniform".len()..];
+        if !boundary || !rest.starts_with(char::is_whitespace) {
+            continue;
+        }
+        let decl = rest.split(';').next().unwrap_or("");
+        for (i, part) in decl.split(',').enumerate() {
+            let part = part.split(['=', '[']).next().unwrap_or("");
+            let words: Vec<&str> = part.split_whitespace().collect();
+            let name = if i == 0 { words.last() } else { words.first() };
+            if let Some(n) = name {
+                out.insert((*n).to_string());
+            }
+        }
+    }
+    out
+}
+
+/// `#line N` (with any spacing after `#`).
+fn is_line_directive(trimmed: &str) -> bool {
+    trimmed.strip_prefix('#').is_some_and(|r| {
+        r.trim_start()
+            .strip_prefix("line")
+            .is_some_and(|t| t.starts_with(char::is_whitespace))
+    })
 }
 
 /// Whether `src` defines a function `void NAME(` (comments stripped, roughly).

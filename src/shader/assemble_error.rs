@@ -53,6 +53,24 @@ pub enum AssembleError {
         /// The entry file.
         file: PathBuf,
     },
+    /// A Shadertoy project pass that defines `main()` instead of `mainImage`.
+    #[error("{}:{line}: error: a project pass defines `void main()`; marchlab calls each pass as Shadertoy does, so define `void mainImage(out vec4 fragColor, in vec2 fragCoord)` instead", file.display())]
+    PassMain {
+        /// The pass's file.
+        file: PathBuf,
+        /// Line of `main`.
+        line: u32,
+    },
+    /// A NUL byte, which no GLSL source may hold (the driver would cut the source there).
+    #[error("{}:{line}: error: a NUL byte at column {column}; GLSL source cannot hold one: delete it", file.display())]
+    Nul {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line.
+        line: u32,
+        /// 1-based column.
+        column: u32,
+    },
     /// A file beyond what the source map can encode.
     #[error("{}: error: {what}", file.display())]
     TooLarge {
@@ -94,6 +112,8 @@ impl AssembleError {
             | Self::Cycle { file, line, .. }
             | Self::OutsideRoots { file, line, .. }
             | Self::Version { file, line, .. }
+            | Self::PassMain { file, line }
+            | Self::Nul { file, line, .. }
             | Self::Malformed { file, line, .. } => (file, *line),
         }
     }

@@ -172,7 +172,7 @@ fn shadertoy_main_image_is_wrapped() {
         "uniform float iTimeDelta;",
         "uniform int iFrame;",
         "uniform vec4 iMouse;",
-        "mainImage(color, gl_FragCoord.xy",
+        "mainImage(color, marchlab_FragCoord)",
     ] {
         assert!(out.source.contains(needle), "missing {needle}");
     }
@@ -182,4 +182,63 @@ fn shadertoy_main_image_is_wrapped() {
     )]);
     let out = assemble(&with_main.path("m.glsl"), &with_main.opts()).expect("assemble");
     assert!(!out.shadertoy, "a file with main is left alone");
+}
+
+#[test]
+fn shadertoy_declares_only_what_the_file_does_not() {
+    let t = Tree::new(&[(
+        "own.glsl",
+        "uniform sampler2D iChannel0;\nuniform  vec3 iResolution ;\nuniform float a, iTime;\nvoid mainImage(out vec4 c, in vec2 f) { c = texture(iChannel0, f / iResolution.xy * iTime); }\n",
+    )]);
+    let out = assemble(&t.path("own.glsl"), &t.opts()).expect("assemble");
+    assert!(out.shadertoy);
+    for name in ["sampler2D iChannel0", "vec3 iResolution", "float iTime"] {
+        assert_eq!(
+            out.source.matches(name).count(),
+            1,
+            "{name} declared once:\n{}",
+            out.source
+        );
+    }
+    assert!(out.source.contains("uniform sampler2D iChannel1;"));
+}
+
+#[test]
+fn a_macro_main_image_is_wrapped() {
+    let t = Tree::new(&[(
+        "golf.glsl",
+        "#define mainImage(O,u) O = vec4(u/iResolution.xy, 0, 1)\n",
+    )]);
+    let out = assemble(&t.path("golf.glsl"), &t.opts()).expect("assemble");
+    assert!(out.shadertoy, "{}", out.source);
+    let lib = Tree::new(&[("lib.glsl", "float mainImageHelper() { return 1.0; }\n")]);
+    assert!(
+        !assemble(&lib.path("lib.glsl"), &lib.opts())
+            .expect("assemble")
+            .shadertoy
+    );
+}
+
+#[test]
+fn a_files_own_line_directives_do_not_move_its_errors() {
+    let t = Tree::new(&[("l.glsl", "#line 500\n  # line 7 2\nvoid main() {}\n")]);
+    let out = assemble(&t.path("l.glsl"), &t.opts()).expect("assemble");
+    assert!(!out.source.contains("#line 500"), "{}", out.source);
+    assert!(!out.source.contains("# line 7"), "{}", out.source);
+    let main_at = out
+        .source
+        .lines()
+        .position(|l| l.starts_with("void main"))
+        .expect("main");
+    let loc = out.source_map.lines[main_at];
+    assert_eq!(loc.line, 3, "main is line 3 of l.glsl");
+}
+
+#[test]
+fn a_nul_byte_is_named_at_its_line_and_column() {
+    let t = Tree::new(&[("n.glsl", "void main() {\n  int a\u{0} = 1;\n}\n")]);
+    let e = assemble(&t.path("n.glsl"), &t.opts())
+        .expect_err("nul")
+        .to_string();
+    assert!(e.contains("n.glsl:2: error: a NUL byte at column 8"), "{e}");
 }

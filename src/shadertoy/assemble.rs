@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use super::project::{Channel, ProjectSpec, BUFFERS, SETTINGS};
 use crate::scene::BuildError;
-use crate::shader::{assemble_traced, AssembleOptions, Assembled, Reads, Seen};
+use crate::shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads, Seen};
 
 /// One buffer pass, ready to compile.
 #[derive(Clone, Debug)]
@@ -51,9 +51,17 @@ pub fn assemble_project(
                 })?,
             )
         }
-        Err(_) => {
+        Err(_) if !settings_file.exists() => {
             reads.missing(&settings_file);
             None
+        }
+        Err(e) => {
+            reads.read(&settings_file, &[]);
+            return Err(super::ProjectError::Folder {
+                dir: settings_file.clone(),
+                what: format!("cannot read the project's settings ({e}); {SETTINGS} must be a file: remove or replace it"),
+            }
+            .into());
         }
     };
     let spec = ProjectSpec::parse(dir, settings.as_deref())?;
@@ -62,6 +70,7 @@ pub fn assemble_project(
     }
     let mut image = None;
     let mut passes = Vec::new();
+    let mut errors: Vec<BuildError> = Vec::new();
     for pass in &spec.passes {
         let mut defines = defines.to_vec();
         if pass.buffer.is_some() {
@@ -77,13 +86,13 @@ pub fn assemble_project(
         };
         let (assembled, r) = assemble_traced(&pass.file, &opts);
         reads.merge(r);
-        let assembled = assembled?;
-        if !assembled.shadertoy {
-            return Err(crate::shader::AssembleError::NoEntry {
-                file: pass.file.clone(),
+        let assembled = match assembled.and_then(|a| entry_of_pass(a, &pass.file)) {
+            Ok(a) => a,
+            Err(e) => {
+                errors.push(e.into());
+                continue;
             }
-            .into());
-        }
+        };
         match pass.buffer {
             Some(buffer) => passes.push(PassAssembly {
                 buffer,
@@ -94,9 +103,38 @@ pub fn assemble_project(
             None => image = Some(assembled),
         }
     }
+    match errors.len() {
+        0 => {}
+        1 => return Err(errors.remove(0)),
+        _ => return Err(BuildError::Many(errors)),
+    }
     let image = image.ok_or_else(|| super::ProjectError::Folder {
         dir: spec.dir.clone(),
         what: "no image pass".into(),
     })?;
     Ok((spec, image, passes))
+}
+
+/// A pass must be Shadertoy's `mainImage` (the assembler wrapped it); one that defines
+/// `main()` is told so at its line.
+fn entry_of_pass(assembled: Assembled, file: &Path) -> Result<Assembled, AssembleError> {
+    if assembled.shadertoy {
+        return Ok(assembled);
+    }
+    if crate::shader::assemble::defines_fn(&assembled.source, "main") {
+        let line = std::fs::read_to_string(file)
+            .ok()
+            .and_then(|t| {
+                t.lines()
+                    .position(|l| crate::shader::assemble::defines_fn(l, "main"))
+            })
+            .map_or(1, |i| i as u32 + 1);
+        return Err(AssembleError::PassMain {
+            file: file.to_path_buf(),
+            line,
+        });
+    }
+    Err(AssembleError::NoEntry {
+        file: file.to_path_buf(),
+    })
 }

@@ -130,6 +130,13 @@ pub enum ProjectError {
     },
 }
 
+/// A section (`[image]`, `[buffer_a]`): keys with where their values are written (toml
+/// cannot give a dotted key's own span).
+type Section = BTreeMap<String, toml::Spanned<ChannelToml>>;
+/// The whole file (toml gives no span for a table made by dotted keys; see
+/// [`section_line`]).
+type Settings = BTreeMap<String, Section>;
+
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ChannelToml {
@@ -180,35 +187,40 @@ impl ProjectSpec {
         let settings_file = dir.join(SETTINGS);
         let text = settings.unwrap_or("");
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let table: BTreeMap<String, BTreeMap<String, ChannelToml>> =
-            toml::from_str(text).map_err(|e| ProjectError::Syntax {
-                file: settings_file.clone(),
-                line: e
-                    .span()
-                    .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
-                    .unwrap_or(1),
-                message: e.message().trim().to_string(),
-            })?;
+        let syntax = |e: toml::de::Error| ProjectError::Syntax {
+            file: settings_file.clone(),
+            line: e.span().map_or(1, |s| line_at(text, s.start)),
+            message: e.message().trim().to_string(),
+        };
+        // Section names first, so a key at the top level is told where it belongs.
+        let names: BTreeMap<String, serde::de::IgnoredAny> =
+            toml::from_str(text).map_err(syntax)?;
+        for section in names.keys() {
+            if section != "image" && !BUFFERS.contains(&section.as_str()) {
+                return Err(ProjectError::Channel {
+                    file: settings_file.clone(),
+                    line: section_line(text, section),
+                    pass: section.clone(),
+                    channel: String::new(),
+                    message: "unknown pass; use [image] or [buffer_a] … [buffer_d] (a channel key belongs under one of them)".into(),
+                });
+            }
+        }
+        let table: Settings = toml::from_str(text).map_err(syntax)?;
+        let table: BTreeMap<String, (usize, &Section)> = table
+            .iter()
+            .map(|(k, v)| (k.clone(), (section_line(text, k), v)))
+            .collect();
         let present: Vec<bool> = BUFFERS
             .iter()
             .map(|b| dir.join(format!("{b}.glsl")).is_file())
             .collect();
-        for section in table.keys() {
-            let known = section == "image" || BUFFERS.contains(&section.as_str());
-            if !known {
-                return Err(ProjectError::Channel {
-                    file: settings_file.clone(),
-                    line: line_of(text, &format!("[{section}]")),
-                    pass: section.clone(),
-                    channel: String::new(),
-                    message: "unknown pass; use [image] or [buffer_a] … [buffer_d]".into(),
-                });
-            }
+        for (section, (section_line, _)) in &table {
             if let Some(i) = BUFFERS.iter().position(|b| b == section) {
                 if !present[i] {
                     return Err(ProjectError::Channel {
                         file: settings_file.clone(),
-                        line: line_of(text, &format!("[{section}]")),
+                        line: *section_line,
                         pass: section.clone(),
                         channel: String::new(),
                         message: format!(
@@ -223,7 +235,14 @@ impl ProjectSpec {
             passes.push(PassSpec {
                 buffer: Some(i),
                 file: dir.join(format!("{name}.glsl")),
-                channels: channels(&dir, &settings_file, text, name, table.get(*name), &present)?,
+                channels: channels(
+                    &dir,
+                    &settings_file,
+                    text,
+                    name,
+                    table.get(*name).map(|t| t.1),
+                    &present,
+                )?,
             });
         }
         passes.push(PassSpec {
@@ -234,7 +253,7 @@ impl ProjectSpec {
                 &settings_file,
                 text,
                 "image",
-                table.get("image"),
+                table.get("image").map(|t| t.1),
                 &present,
             )?,
         });
@@ -268,7 +287,7 @@ fn channels(
     settings: &Path,
     text: &str,
     pass: &str,
-    table: Option<&BTreeMap<String, ChannelToml>>,
+    table: Option<&Section>,
     present: &[bool],
 ) -> Result<[Option<Channel>; 4], ProjectError> {
     let mut out: [Option<Channel>; 4] = Default::default();
@@ -276,9 +295,11 @@ fn channels(
         return Ok(out);
     };
     for (key, c) in table {
+        let line = line_at(text, c.span().start);
+        let c = c.get_ref();
         let err = |message: String| ProjectError::Channel {
             file: settings.to_path_buf(),
-            line: key_line(text, pass, key),
+            line,
             pass: pass.to_string(),
             channel: key.clone(),
             message,
@@ -370,26 +391,25 @@ fn channels(
     Ok(out)
 }
 
-/// Line of `key` inside `[section]`; 0 when absent.
-fn key_line(text: &str, section: &str, key: &str) -> usize {
-    let header = format!("[{section}]");
-    let start = text
-        .lines()
-        .position(|l| l.trim() == header)
-        .map_or(0, |i| i + 1);
+/// 1-based line where `section` is first written: `[ image ]`, `image = {…}`,
+/// `image.iChannel0 = …`, quoted or not; 1 when not found.
+fn section_line(text: &str, section: &str) -> usize {
+    let bare = |l: &str| l.trim().trim_matches(['"', '\'']).trim().to_string();
     text.lines()
-        .enumerate()
-        .skip(start)
-        .find(|(_, l)| l.trim_start().starts_with(key))
-        .map_or(0, |(i, _)| i + 1)
+        .position(|l| {
+            let l = l.trim_start();
+            if let Some(h) = l.strip_prefix('[').and_then(|h| h.split(']').next()) {
+                return bare(h) == section;
+            }
+            let key = l.split(['=', '.']).next().unwrap_or("");
+            bare(key) == section && l.len() > key.len()
+        })
+        .map_or(1, |i| i + 1)
 }
 
-/// Line of the first line starting with `needle` (trimmed); 0 when absent.
-fn line_of(text: &str, needle: &str) -> usize {
-    text.lines()
-        .position(|l| l.trim_start().starts_with(needle))
-        .map(|i| i + 1)
-        .unwrap_or(0)
+/// 1-based line of byte `offset` in `text`.
+fn line_at(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
 }
 
 #[cfg(test)]

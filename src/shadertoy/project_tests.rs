@@ -1,4 +1,5 @@
 use super::*;
+use std::path::Path;
 
 fn folder(files: &[(&str, &str)]) -> tempfile::TempDir {
     let d = tempfile::tempdir().expect("dir");
@@ -117,4 +118,76 @@ fn buffer_names() {
     ] {
         assert_eq!(buffer_index(n), i, "{n}");
     }
+}
+
+#[test]
+fn errors_point_at_the_line_however_the_toml_is_written() {
+    let d = folder(&[("image.glsl", IMG), ("buffer_a.glsl", IMG)]);
+    let cases = [
+        ("# c\n\"iChannel0\" = { buffer = \"q\" }\n", 2, "unknown pass"),
+        ("[image]\n\"iChannel0\" = { buffer = \"q\" }\n", 2, "buffer `q`"),
+        ("# c\n\nimage = { iChannel0 = { buffer = \"z\" } }\n", 3, "buffer `z`"),
+        ("[buffer_a]\niChannel0 = { buffer = \"a\" }\n[ image ]\niChannel0 = { buffer = \"z\" }\n", 4, "buffer `z`"),
+        ("# c\n\nimage.iChannel1 = { buffer = \"z\" }\n[buffer_a]\niChannel0 = { buffer = \"a\" }\n", 3, "buffer `z`"),
+        ("[ sound ]\n", 1, "unknown pass"),
+    ];
+    for (toml, line, want) in cases {
+        let e = ProjectSpec::parse(d.path(), Some(toml))
+            .expect_err(toml)
+            .to_string();
+        assert!(
+            e.contains(&format!("shadertoy.toml:{line}:")),
+            "{toml}: {e}"
+        );
+        assert!(e.contains(want), "{toml}: {e}");
+    }
+}
+
+/// Assemble a project folder the way every command does.
+fn assemble(d: &Path) -> Result<(), String> {
+    let mut reads = crate::shader::Reads::default();
+    super::super::assemble::assemble_project(d, &[], &[], &mut reads)
+        .map(|_| ())
+        .map_err(|e| e.to_string())
+}
+
+#[test]
+fn a_pass_with_main_is_told_to_define_main_image() {
+    let d = folder(&[
+        ("image.glsl", IMG),
+        (
+            "buffer_a.glsl",
+            "// A\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n",
+        ),
+    ]);
+    let e = assemble(d.path()).expect_err("main");
+    assert!(
+        e.contains("buffer_a.glsl:3: error: a project pass defines `void main()`"),
+        "{e}"
+    );
+    assert!(
+        e.contains("define `void mainImage(out vec4 fragColor, in vec2 fragCoord)`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn every_failing_pass_is_reported_at_once() {
+    let d = folder(&[
+        ("image.glsl", "#include \"gone_i.glsl\"\n"),
+        ("buffer_a.glsl", "#include \"gone_a.glsl\"\n"),
+        ("buffer_b.glsl", "void main() {}\n"),
+    ]);
+    let e = assemble(d.path()).expect_err("three");
+    for want in ["image.glsl:1:", "buffer_a.glsl:1:", "buffer_b.glsl:1:"] {
+        assert!(e.contains(want), "{want}: {e}");
+    }
+}
+
+#[test]
+fn a_settings_folder_is_an_error_not_an_empty_binding() {
+    let d = folder(&[("image.glsl", IMG)]);
+    std::fs::create_dir(d.path().join("shadertoy.toml")).expect("mkdir");
+    let e = assemble(d.path()).expect_err("dir");
+    assert!(e.contains("shadertoy.toml must be a file"), "{e}");
 }
