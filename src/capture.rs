@@ -91,6 +91,12 @@ pub struct RenderParams {
     /// Jittered samples per pixel accumulated (1: pixel centres; older PNGs lack it).
     #[serde(default = "one")]
     pub samples: u32,
+    /// Frame index within its sequence (`iFrame`; a project's buffers stepped this often).
+    #[serde(default)]
+    pub frame: u32,
+    /// Frames per second of its sequence, when it was one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fps: Option<f64>,
 }
 
 fn one() -> u32 {
@@ -134,6 +140,8 @@ impl RenderParams {
             size,
             renderer,
             samples: 1,
+            frame: 0,
+            fps: None,
         }
     }
 
@@ -156,6 +164,7 @@ impl RenderParams {
             serde_json::to_string(&self.camera).unwrap_or_default(),
         ));
         out.push(("marchlab:time".into(), self.time.to_string()));
+        out.push(("marchlab:frame".into(), self.frame.to_string()));
         out.push((
             "marchlab:uniforms".into(),
             self.uniforms

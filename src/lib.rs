@@ -11,6 +11,7 @@ pub mod camera;
 pub mod capture;
 pub mod embedded;
 pub mod engine;
+pub mod frame_pattern;
 pub mod golden;
 pub mod gpu;
 pub mod image_diff;

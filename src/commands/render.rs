@@ -1,46 +1,70 @@
 //! `marchlab render`: images, tiled images and frame sequences through the shared engine,
 //! written as PNGs that carry their parameters.
 
-use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{bail, Result};
 use marchlab::capture::{write_png, RenderParams};
+use marchlab::frame_pattern::FramePattern;
 use marchlab::preset::{parse_list, KNOWN_EFFECTS, KNOWN_MARCHER};
 use marchlab::scene::{Project, SceneConfig};
 
 use crate::cli::RenderArgs;
 
 pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
-    let (mut config, stored_size, stored_samples) = match &args.from_png {
+    let (mut config, stored) = match &args.from_png {
         Some(png) => {
             let params = RenderParams::from_png(png)?;
-            (params.to_config()?, Some(params.size), Some(params.samples))
+            (params.to_config()?, Some(params))
         }
-        None => (super::scene_config(project, &args.scene)?, None, None),
+        None => (super::scene_config(project, &args.scene)?, None),
     };
     apply_overrides(&mut config, args)?;
     let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
-    let (w, h) = args.size.or(stored_size).unwrap_or((600, 400));
+    let (w, h) = args
+        .size
+        .or(stored.as_ref().map(|p| p.size))
+        .unwrap_or((600, 400));
     let tiles = args.tiles.unwrap_or((1, 1));
-    let mut samples = args.samples.or(stored_samples).unwrap_or(1);
+    let mut samples = args
+        .samples
+        .or(stored.as_ref().map(|p| p.samples))
+        .unwrap_or(1);
     if samples > 1 && config.view != "color" {
         eprintln!("note: --samples {samples} ignored for the {} view: debug views show one sample at pixel centres", config.view);
         samples = 1;
     }
     let frames = args.frames.unwrap_or(1);
-    if frames > 1 && !args.out.to_string_lossy().contains('%') {
-        bail!("--frames {frames}: --out must be a pattern such as out/frame_%04d.png");
+    let pattern = if frames > 1 || args.out.to_string_lossy().contains('%') {
+        Some(FramePattern::parse(&args.out).map_err(|e| {
+            anyhow::anyhow!(
+                "{e}{}",
+                if frames > 1 {
+                    format!(" (--frames {frames}: --out must be a pattern)")
+                } else {
+                    String::new()
+                }
+            )
+        })?)
+    } else {
+        None
+    };
+    // A PNG of frame N of a sequence is re-rendered as frame N: a project's buffers step
+    // through frames 0..N first, as they did when it was made.
+    let (first, fps) = match &stored {
+        Some(p) if args.scene.time.is_none() => (p.frame, p.fps.unwrap_or(args.fps)),
+        _ => (0, args.fps),
+    };
+    let start_time = config.time - f64::from(first) / fps;
+    if engine.is_multipass() {
+        for i in 0..first {
+            config.time = start_time + f64::from(i) / fps;
+            engine.render_clocked(&config, w, h, tiles, 1, clock(i, fps))?;
+        }
     }
-    let start_time = config.time;
-    for i in 0..frames {
-        config.time = start_time + f64::from(i) / args.fps;
-        let clock = marchlab::engine::FrameClock {
-            frame: i as i32,
-            delta: (1.0 / args.fps) as f32,
-            ..Default::default()
-        };
-        let image = engine.render_clocked(&config, w, h, tiles, samples, clock)?;
+    for i in first..first + frames {
+        config.time = start_time + f64::from(i) / fps;
+        let image = engine.render_clocked(&config, w, h, tiles, samples, clock(i, fps))?;
         let mut params = RenderParams::from_config(
             &config,
             &engine.values(&config),
@@ -48,17 +72,26 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
             engine.info.to_string(),
         );
         params.samples = samples;
-        let out = if args.frames.is_some() {
-            frame_path(&args.out, i)
-        } else {
-            args.out.clone()
+        params.frame = i;
+        params.fps = Some(fps);
+        let out = match &pattern {
+            Some(p) => p.path(i - first),
+            None => args.out.clone(),
         };
         write_png(&out, w, h, &image.color, &params.text_chunks())?;
         if image.nan_pixels() > 0 {
             eprintln!(
-                "warning: {} pixels are NaN/Inf (see --view nan)",
-                image.nan_pixels()
+                "warning: {} pixels are NaN/Inf{}",
+                image.nan_pixels(),
+                if engine.is_multipass() {
+                    " in the image pass"
+                } else {
+                    " (see --view nan)"
+                }
             );
+        }
+        for w in buffer_warnings(&engine, i) {
+            eprintln!("warning: {w}");
         }
         eprintln!(
             "wrote {} ({w}x{h}; {:.1} SDF evaluations, {:.1} steps per pixel)",
@@ -70,6 +103,40 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+fn clock(frame: u32, fps: f64) -> marchlab::engine::FrameClock {
+    marchlab::engine::FrameClock {
+        frame: frame as i32,
+        delta: (1.0 / fps) as f32,
+        ..Default::default()
+    }
+}
+
+/// A project's buffers that hold NaN or Inf after frame `frame`: a pass reading them gets
+/// undefined values and the screen shows black, so say which file wrote them.
+fn buffer_warnings(engine: &marchlab::engine::Engine, frame: u32) -> Vec<String> {
+    let Some(loaded) = engine.loaded() else {
+        return Vec::new();
+    };
+    loaded
+        .assembly
+        .passes
+        .iter()
+        .filter_map(|p| {
+            let texels = engine.read_buffer(p.buffer)?;
+            let bad = texels
+                .chunks_exact(4)
+                .filter(|t| t.iter().any(|v| !v.is_finite()))
+                .count();
+            (bad > 0).then(|| {
+                format!(
+                    "{}: wrote NaN/Inf in {bad} pixels at frame {frame}; passes that read it get undefined values (black on screen)",
+                    p.file.display()
+                )
+            })
+        })
+        .collect()
+}
+
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
     if let Some(v) = &args.view {
         if !marchlab::scene::VIEWS.contains(&v.as_str()) {
@@ -77,6 +144,9 @@ fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
                 "--view {v}: unknown view; use one of {}",
                 marchlab::scene::VIEWS.join(", ")
             );
+        }
+        if matches!(config.source, marchlab::scene::Source::Project { .. }) && v != "color" {
+            bail!("--view {v}: a Shadertoy project shows its image pass; debug views apply to marchlab scenes (drop --view)");
         }
         config.view = v.clone();
     }
@@ -90,39 +160,4 @@ fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
         config.time = t;
     }
     Ok(())
-}
-
-/// `out/frame_%04d.png` with frame 7 → `out/frame_0007.png` (also `%d`, `%05d`, ...).
-pub fn frame_path(pattern: &Path, frame: u32) -> PathBuf {
-    let s = pattern.to_string_lossy();
-    let Some(start) = s.find('%') else {
-        return pattern.to_path_buf();
-    };
-    let rest = &s[start + 1..];
-    let Some(end) = rest.find('d') else {
-        return pattern.to_path_buf();
-    };
-    let width: usize = rest[..end].trim_start_matches('0').parse().unwrap_or(0);
-    PathBuf::from(format!(
-        "{}{:0width$}{}",
-        &s[..start],
-        frame,
-        &rest[end + 1..]
-    ))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn frame_patterns() {
-        for (pat, n, want) in [
-            ("out/frame_%04d.png", 7, "out/frame_0007.png"),
-            ("f%d.png", 12, "f12.png"),
-            ("a_%03d_b.png", 5, "a_005_b.png"),
-        ] {
-            assert_eq!(frame_path(Path::new(pat), n), PathBuf::from(want));
-        }
-    }
 }

@@ -64,7 +64,8 @@ const SHADERTOY_MAIN: &str = "void main() {
     // One name, not an expression: a macro `mainImage(O, u)` may use `u` unparenthesised.
     vec2 marchlab_FragCoord = gl_FragCoord.xy + uTileOffset + uJitter;
     mainImage(color, marchlab_FragCoord);
-    marchlab_Stats = vec4(0.0);
+    // Alpha flags NaN/Inf, as marchlab's own scenes do, so a broken pass is counted.
+    marchlab_Stats = vec4(0.0, 0.0, 0.0, any(isnan(color)) || any(isinf(color)) ? 1.0 : 0.0);
 #ifdef MARCHLAB_BUFFER_PASS
     marchlab_FragColor = color;
 #else

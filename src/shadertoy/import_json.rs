@@ -195,6 +195,6 @@ mod tests {
         ] {
             assert!(channel_of(Some(&v)).is_err(), "{v}");
         }
-        assert!(channel_of(None).unwrap_err().contains("no `channel`"));
+        assert!(channel_of(None).expect_err("none").contains("no `channel`"));
     }
 }

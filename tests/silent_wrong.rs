@@ -1,0 +1,293 @@
+//! Inputs that used to give a silent wrong result on the Shadertoy surfaces (issue 19), run
+//! through the real binary on real files and the real driver.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn write(dir: &Path, files: &[(&str, &str)]) {
+    std::fs::create_dir_all(dir).expect("mkdir");
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).expect("write");
+    }
+}
+
+fn marchlab(dir: &Path, args: &[&str]) -> (Output, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_marchlab"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("spawn");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(!text.contains("panicked"), "{text}");
+    (out, text)
+}
+
+fn ok(dir: &Path, args: &[&str]) -> String {
+    let (out, text) = marchlab(dir, args);
+    assert!(out.status.success(), "marchlab {}: {text}", args.join(" "));
+    text
+}
+
+fn fails(dir: &Path, args: &[&str]) -> String {
+    let (out, text) = marchlab(dir, args);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "marchlab {}: {text}",
+        args.join(" ")
+    );
+    text
+}
+
+fn pixel(png: &Path, x: u32, y: u32) -> [u8; 4] {
+    image::open(png).expect("png").to_rgba8().get_pixel(x, y).0
+}
+
+const COPY0: &str =
+    "void mainImage(out vec4 o, in vec2 p) { o = texelFetch(iChannel0, ivec2(p), 0); }\n";
+
+#[test]
+fn buffers_listed_out_of_order_run_in_shadertoy_order() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let d = tmp.path();
+    let input = |id: &str| serde_json::json!({"id": id, "src": "/media/previz/buffer00.png", "ctype": "buffer", "channel": 0});
+    let red = "void mainImage(out vec4 o, in vec2 p) { o = vec4(1.0, 0.0, 0.0, 1.0); }\n";
+    let json = serde_json::json!({"Shader": {"renderpass": [
+        {"type": "buffer", "name": "Buf B", "code": COPY0, "inputs": [input("idA")], "outputs": [{"id": "idB"}]},
+        {"type": "image", "name": "Image", "code": COPY0, "inputs": [input("idB")], "outputs": []},
+        {"type": "buffer", "name": "Buf A", "code": red, "inputs": [], "outputs": [{"id": "idA"}]},
+    ]}});
+    std::fs::write(d.join("s.json"), json.to_string()).expect("json");
+    ok(d, &["import-shadertoy", "s.json", "--out", "p"]);
+    ok(
+        d,
+        &[
+            "render",
+            "--project",
+            "p",
+            "--size",
+            "8x8",
+            "--out",
+            "f0.png",
+        ],
+    );
+    assert_eq!(
+        pixel(&d.join("f0.png"), 3, 3),
+        [255, 0, 0, 255],
+        "frame 0 reads A through B"
+    );
+}
+
+#[test]
+fn project_errors_come_all_at_once_and_at_the_real_line() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let p = tmp.path().join("p");
+    write(
+        &p,
+        &[
+            (
+                "image.glsl",
+                "void mainImage(out vec4 o, in vec2 p) {\n  o = vec4(imageMissing);\n}\n",
+            ),
+            (
+                "buffer_a.glsl",
+                "#line 500\nvoid mainImage(out vec4 o, in vec2 p) {\n  o = vec4(aMissing);\n}\n",
+            ),
+            (
+                "buffer_b.glsl",
+                "void mainImage(out vec4 o, in vec2 p) {\n\n  o = vec4(bMissing);\n}\n",
+            ),
+        ],
+    );
+    let text = fails(tmp.path(), &["check", "--project", "p"]);
+    for want in ["image.glsl:2:", "buffer_a.glsl:3:", "buffer_b.glsl:3:"] {
+        assert!(text.contains(want), "{want}: {text}");
+    }
+    assert!(!text.contains("marchlab generated"), "{text}");
+    std::fs::create_dir(p.join("shadertoy.toml")).expect("mkdir");
+    let text = fails(tmp.path(), &["check", "--project", "p"]);
+    assert!(text.contains("shadertoy.toml must be a file"), "{text}");
+}
+
+#[test]
+fn nan_in_a_buffer_is_named_and_debug_views_are_refused() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let p = tmp.path().join("p");
+    write(&p, &[
+        ("buffer_a.glsl", "void mainImage(out vec4 o, in vec2 p) { float z = 0.0; o = vec4(z / z, 1.0 / z, 0.0, 1.0); }\n"),
+        ("image.glsl", COPY0),
+        ("shadertoy.toml", "[image]\niChannel0 = { buffer = \"a\" }\n"),
+    ]);
+    let text = ok(
+        tmp.path(),
+        &[
+            "render",
+            "--project",
+            "p",
+            "--size",
+            "8x8",
+            "--out",
+            "n.png",
+        ],
+    );
+    assert!(
+        text.contains("buffer_a.glsl: wrote NaN/Inf in 64 pixels at frame 0"),
+        "{text}"
+    );
+    assert!(
+        text.contains("64 pixels are NaN/Inf in the image pass"),
+        "{text}"
+    );
+    for view in ["nan", "steps"] {
+        let text = fails(
+            tmp.path(),
+            &[
+                "render",
+                "--project",
+                "p",
+                "--size",
+                "8x8",
+                "--view",
+                view,
+                "--out",
+                "v.png",
+            ],
+        );
+        assert!(
+            text.contains("a Shadertoy project shows its image pass"),
+            "{text}"
+        );
+    }
+}
+
+#[test]
+fn only_the_documented_pattern_numbers_frames() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let d = tmp.path();
+    write(
+        d,
+        &[(
+            "ok.glsl",
+            "void mainImage(out vec4 c, in vec2 p) { c = vec4(1.0); }\n",
+        )],
+    );
+    for (out, want) in [
+        ("f_%i.png", "`%i` is not a frame number"),
+        ("d%x/f_%04d.png", "2 `%` signs"),
+        ("d%02d/f.png", "lies in a folder name"),
+        ("f.png", "--out must be a pattern"),
+    ] {
+        let text = fails(
+            d,
+            &[
+                "render", "--shader", "ok.glsl", "--size", "4x4", "--frames", "3", "--out", out,
+            ],
+        );
+        assert!(text.contains(want), "{out}: {text}");
+    }
+    let left: Vec<_> = std::fs::read_dir(d)
+        .expect("dir")
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(left.len(), 1, "nothing written: {left:?}");
+}
+
+#[test]
+fn a_frame_re_renders_as_that_frame() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let p = tmp.path().join("p");
+    write(&p, &[
+        ("buffer_a.glsl", "void mainImage(out vec4 o, in vec2 p) { o = iFrame == 0 ? vec4(0.0) : texelFetch(iChannel0, ivec2(p), 0) + vec4(0.25); }\n"),
+        ("image.glsl", COPY0),
+        ("shadertoy.toml", "[buffer_a]\niChannel0 = { buffer = \"a\" }\n[image]\niChannel0 = { buffer = \"a\" }\n"),
+    ]);
+    let d = tmp.path();
+    ok(
+        d,
+        &[
+            "render",
+            "--project",
+            "p",
+            "--size",
+            "4x4",
+            "--frames",
+            "3",
+            "--fps",
+            "60",
+            "--out",
+            "f_%d.png",
+        ],
+    );
+    assert_eq!(
+        pixel(&d.join("f_2.png"), 1, 1)[0],
+        128,
+        "frame 2: two steps of 0.25"
+    );
+    ok(
+        d,
+        &["render", "--from-png", "f_2.png", "--out", "again.png"],
+    );
+    let a = image::open(d.join("f_2.png")).expect("a").to_rgba8();
+    let b = image::open(d.join("again.png")).expect("b").to_rgba8();
+    assert_eq!(a.as_raw(), b.as_raw(), "frame 2 re-rendered as frame 2");
+}
+
+#[test]
+fn shaders_shadertoy_runs_run_here() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let d = tmp.path();
+    write(d, &[
+        ("own.glsl", "uniform sampler2D iChannel0;\nuniform vec3 iResolution;\nvoid mainImage(out vec4 o, in vec2 u) { o = vec4(u / iResolution.xy, texture(iChannel0, u).b, 1.0); }\n"),
+        ("golf.glsl", "#define mainImage(O,u) O = vec4(u/iResolution.xy, 0, 1)\n"),
+    ]);
+    ok(
+        d,
+        &[
+            "render", "--shader", "own.glsl", "--size", "8x8", "--out", "own.png",
+        ],
+    );
+    ok(
+        d,
+        &[
+            "render",
+            "--shader",
+            "golf.glsl",
+            "--size",
+            "8x8",
+            "--out",
+            "golf.png",
+        ],
+    );
+    // u / iResolution.xy with u the whole pixel centre: red rises left to right.
+    let g = |x| pixel(&d.join("golf.png"), x, 0)[0];
+    assert!(g(0) < 30 && g(7) > 220, "{} {}", g(0), g(7));
+    let p = d.join("p");
+    write(&p, &[
+        ("common.glsl", "#define mainImage(O,u) O = texelFetch(iChannel0, ivec2(u), 0) + vec4(0.5, 0.0, 0.0, 1.0)\n"),
+        ("buffer_a.glsl", ""),
+        ("image.glsl", ""),
+        ("shadertoy.toml", "[image]\niChannel0 = { buffer = \"a\" }\n"),
+    ]);
+    ok(
+        d,
+        &[
+            "render",
+            "--project",
+            "p",
+            "--size",
+            "4x4",
+            "--out",
+            "m.png",
+        ],
+    );
+    assert_eq!(
+        pixel(&d.join("m.png"), 1, 1)[0],
+        255,
+        "A's 0.5 plus the image's 0.5"
+    );
+}
