@@ -101,7 +101,14 @@ pub struct LiveLoop {
     answered: u64,
     last_outcome: String,
     waiting: Option<Instant>,
+    /// A file the shown result read was gone at the last event: if it is still gone then,
+    /// it was deleted (or renamed away), and the build must see that.
+    gone_check: Option<Instant>,
 }
+
+/// How long a read file may stay gone before it counts as deleted: editors that save by
+/// delete-and-recreate write the new file within milliseconds.
+pub const GONE_GRACE: std::time::Duration = std::time::Duration::from_millis(300);
 
 fn canonical(p: &Path) -> PathBuf {
     p.canonicalize().unwrap_or_else(|_| p.to_path_buf())
@@ -124,6 +131,7 @@ impl LiveLoop {
             answered: 0,
             last_outcome: String::new(),
             waiting: None,
+            gone_check: None,
         }
     }
 
@@ -187,9 +195,32 @@ impl LiveLoop {
         }
         let changed = self.shown.changed_on_disk();
         if changed.is_empty() {
+            if !self.shown.gone_on_disk().is_empty() {
+                self.gone_check = Some(when + GONE_GRACE);
+            }
             return Vec::new();
         }
+        self.gone_check = None;
         self.rebuild_for(changed, Some(when), false, false)
+    }
+
+    /// At `now`, files still gone since the grace began were deleted: build without them.
+    fn check_gone(&mut self, now: Instant) -> Vec<Action> {
+        match self.gone_check {
+            Some(at) if now >= at && self.pending.is_none() => {}
+            _ => return Vec::new(),
+        }
+        self.gone_check = None;
+        let gone = self.shown.gone_on_disk();
+        if gone.is_empty() {
+            return Vec::new();
+        }
+        let mut out = vec![Action::Log(format!(
+            "{} deleted; building without it",
+            names(&gone)
+        ))];
+        out.extend(self.rebuild_for(gone, Some(now), false, false));
+        out
     }
 
     /// Files changed: re-read the preset first if it is one of them (or is broken), then build.
@@ -390,20 +421,20 @@ impl LiveLoop {
         Vec::new()
     }
 
-    /// Check a pending `wait-reload` at `now`.
+    /// Check a pending `wait-reload` and a file that went away, at `now`.
     pub fn tick(&mut self, now: Instant) -> Vec<Action> {
+        let mut out = self.check_gone(now);
         let Some(deadline) = self.waiting else {
-            return Vec::new();
+            return out;
         };
         if self.outcomes > self.answered {
             self.waiting = None;
-            vec![Action::Answer(format!("ok {}", self.last_outcome))]
+            out.push(Action::Answer(format!("ok {}", self.last_outcome)));
         } else if now >= deadline {
             self.waiting = None;
-            vec![Action::Answer("error: timeout".into())]
-        } else {
-            Vec::new()
+            out.push(Action::Answer("error: timeout".into()));
         }
+        out
     }
 
     /// Every console answer consumes the outcomes so far (`wait-reload` waits for a new one).
@@ -419,9 +450,13 @@ impl LiveLoop {
             || self.presenting.as_ref().is_some_and(|p| p.answer)
     }
 
-    /// When a pending `wait-reload` times out.
+    /// When [`Self::tick`] has something to do: a `wait-reload` times out, or a gone file
+    /// counts as deleted.
     pub fn waiting_until(&self) -> Option<Instant> {
-        self.waiting
+        match (self.waiting, self.gone_check) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
     }
 
     /// An installed program waits for its first frame.

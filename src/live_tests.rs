@@ -404,3 +404,81 @@ fn a_config_change_during_a_build_is_not_lost() {
         .is_some_and(|a| a.starts_with("ok reload ok:")));
     assert!(matches!(h.config.source, Source::Shader { .. }));
 }
+
+/// Deleting (or renaming away) a file the shown build read rebuilds once the grace for an
+/// editor's delete-and-recreate is over; a recreate within it builds nothing extra.
+#[test]
+fn a_deleted_or_renamed_file_rebuilds_after_the_grace() {
+    let mut h = Harness::new(
+        &[
+            (
+                "image.glsl",
+                "void mainImage(out vec4 o, in vec2 p) { o = vec4(helper()); }\n",
+            ),
+            ("common.glsl", "float helper() { return 1.0; }\n"),
+            (
+                "buffer_b.glsl",
+                "void mainImage(out vec4 o, in vec2 p) { o = vec4(helper()); }\n",
+            ),
+            (
+                "shadertoy.toml",
+                "[image]\niChannel0 = { buffer = \"b\" }\n",
+            ),
+            // Harness::new opens scene.glsl first; the test switches to the project.
+            ("scene.glsl", "void main() {}\n"),
+        ],
+        false,
+    );
+    h.settle();
+    h.config = SceneConfig::from_project(h.dir.path());
+    let a = h.live.request(Vec::new(), None, false, true);
+    h.apply(a);
+    h.settle();
+    assert!(h.diagnostics.is_empty(), "{:?}", h.diagnostics);
+    let built = h.installed;
+    // An editor deletes and writes again: nothing to build, before or after the grace.
+    let common = h.path("common.glsl");
+    fs::remove_file(&common).expect("rm");
+    h.event(&["common.glsl"]);
+    fs::write(&common, "float helper() { return 1.0; }\n").expect("w");
+    h.event(&["common.glsl"]);
+    let a = h.live.tick(Instant::now() + GONE_GRACE);
+    h.apply(a);
+    assert!(h.queued.is_empty(), "same bytes back: no build");
+    // Renamed away: no build at the event, one after the grace, and it fails by name.
+    fs::rename(h.path("buffer_b.glsl"), h.path("buffer_b_old.glsl")).expect("mv");
+    h.event(&["buffer_b.glsl", "buffer_b_old.glsl"]);
+    assert!(h.queued.is_empty(), "maybe an editor mid-save");
+    assert!(
+        h.live.waiting_until().is_some(),
+        "the window wakes for the check"
+    );
+    let a = h.live.tick(Instant::now() + GONE_GRACE);
+    h.apply(a);
+    assert_eq!(h.queued.len(), 1, "gone after the grace: deleted");
+    h.settle();
+    assert!(
+        h.logs.iter().any(|l| l.contains("buffer_b.glsl deleted")),
+        "{:?}",
+        h.logs
+    );
+    assert!(
+        h.diagnostics
+            .iter()
+            .any(|d| d.contains("buffer `b` has no buffer_b.glsl")),
+        "{:?}",
+        h.diagnostics
+    );
+    assert_eq!(h.installed, built);
+    // Settings deleted: the project builds without the bindings.
+    fs::rename(h.path("buffer_b_old.glsl"), h.path("buffer_b.glsl")).expect("mv");
+    h.event(&["buffer_b.glsl"]);
+    h.settle();
+    assert_eq!(h.installed, built + 1);
+    fs::remove_file(h.path("shadertoy.toml")).expect("rm");
+    h.event(&["shadertoy.toml"]);
+    let a = h.live.tick(Instant::now() + GONE_GRACE);
+    h.apply(a);
+    h.settle();
+    assert_eq!(h.installed, built + 2, "rebuilt without shadertoy.toml");
+}

@@ -64,6 +64,9 @@ impl Command {
     }
 }
 
+/// The longest `wait-reload` / `wait-converged` (an hour).
+pub const MAX_WAIT_S: f64 = 3600.0;
+
 /// Parse one line.
 pub fn parse(line: &str) -> Result<Command, String> {
     let words: Vec<&str> = line.split_whitespace().collect();
@@ -80,16 +83,58 @@ pub fn parse(line: &str) -> Result<Command, String> {
             Err(format!("usage: {usage}"))
         }
     };
+    // A path is the rest of the line (spaces kept), optionally in double quotes.
+    let path = |usage: &str| -> Result<PathBuf, String> {
+        let rest = line
+            .trim()
+            .splitn(2, char::is_whitespace)
+            .nth(1)
+            .unwrap_or("")
+            .trim();
+        let p = match rest.strip_prefix('"') {
+            Some(q) => q
+                .strip_suffix('"')
+                .ok_or_else(|| format!("unclosed quote; usage: {usage}"))?,
+            None => rest,
+        };
+        if p.is_empty() {
+            return Err(format!("usage: {usage}"));
+        }
+        if p.ends_with('/') || std::path::Path::new(p).is_dir() {
+            return Err(format!(
+                "{p} is a folder; give a file name in it, e.g. {}/name{}",
+                p.trim_end_matches('/'),
+                if usage.starts_with("save-preset") {
+                    ".toml"
+                } else {
+                    ".png"
+                }
+            ));
+        }
+        Ok(PathBuf::from(p))
+    };
+    // Waits are bounded so a typo cannot block the queue (and `quit`) for ever.
+    let wait = |usage: &str, default: f64| -> Result<f64, String> {
+        match words.len() {
+            1 => Ok(default),
+            2 => {
+                let v = num(words[1])?;
+                if (0.0..=MAX_WAIT_S).contains(&v) {
+                    Ok(v)
+                } else {
+                    Err(format!(
+                        "{} {}: use 0 to {MAX_WAIT_S} seconds",
+                        words[0], words[1]
+                    ))
+                }
+            }
+            _ => Err(format!("usage: {usage}")),
+        }
+    };
     match words.first().copied() {
         None => Err("empty command; try fps, screenshot PATH, set NAME VALUE, quit".into()),
-        Some("screenshot") => {
-            arity(1, "screenshot PATH")?;
-            Ok(Command::Screenshot(PathBuf::from(words[1])))
-        }
-        Some("screenshot-window") => {
-            arity(1, "screenshot-window PATH")?;
-            Ok(Command::ScreenshotWindow(PathBuf::from(words[1])))
-        }
+        Some("screenshot") => Ok(Command::Screenshot(path("screenshot PATH")?)),
+        Some("screenshot-window") => Ok(Command::ScreenshotWindow(path("screenshot-window PATH")?)),
         Some("set") => {
             if words.len() < 3 {
                 return Err("usage: set NAME VALUE".into());
@@ -125,10 +170,7 @@ pub fn parse(line: &str) -> Result<Command, String> {
             };
             Ok(Command::Key(code, down))
         }
-        Some("save-preset") => {
-            arity(1, "save-preset PATH")?;
-            Ok(Command::SavePreset(PathBuf::from(words[1])))
-        }
+        Some("save-preset") => Ok(Command::SavePreset(path("save-preset PATH")?)),
         Some("resize") => {
             arity(2, "resize W H")?;
             let px = |s: &str| s.parse::<u32>().ok().filter(|v| (1..=16384).contains(v)).ok_or_else(|| format!("`{s}` is not a size in pixels (1..16384)"));
@@ -140,11 +182,7 @@ pub fn parse(line: &str) -> Result<Command, String> {
         }
         Some("pause") => arity(0, "pause").map(|_| Command::Pause),
         Some("play") => arity(0, "play").map(|_| Command::Play),
-        Some("wait-reload") => match words.len() {
-            1 => Ok(Command::WaitReload(10.0)),
-            2 => Ok(Command::WaitReload(num(words[1])?)),
-            _ => Err("usage: wait-reload [SECONDS]".into()),
-        },
+        Some("wait-reload") => Ok(Command::WaitReload(wait("wait-reload [SECONDS]", 10.0)?)),
         Some("fps") => arity(0, "fps").map(|_| Command::Fps),
         Some("diagnostics") => arity(0, "diagnostics").map(|_| Command::Diagnostics),
         Some("frame-log") => arity(0, "frame-log").map(|_| Command::FrameLog),
@@ -156,11 +194,7 @@ pub fn parse(line: &str) -> Result<Command, String> {
             }
             Ok(Command::Budget(ms))
         }
-        Some("wait-converged") => match words.len() {
-            1 => Ok(Command::WaitConverged(30.0)),
-            2 => Ok(Command::WaitConverged(num(words[1])?)),
-            _ => Err("usage: wait-converged [SECONDS]".into()),
-        },
+        Some("wait-converged") => Ok(Command::WaitConverged(wait("wait-converged [SECONDS]", 30.0)?)),
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
         Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged budget fps frame-log diagnostics quit")),
     }
@@ -231,6 +265,16 @@ mod tests {
             ("wait-converged", Command::WaitConverged(30.0)),
             ("wait-converged 5", Command::WaitConverged(5.0)),
             ("  quit  ", Command::Quit),
+            (
+                "screenshot shots/a b.png",
+                Command::Screenshot("shots/a b.png".into()),
+            ),
+            (
+                "save-preset \"my shots/a b.toml\"",
+                Command::SavePreset("my shots/a b.toml".into()),
+            ),
+            ("wait-converged 0", Command::WaitConverged(0.0)),
+            ("wait-reload 3600", Command::WaitReload(3600.0)),
         ];
         for (line, want) in cases {
             assert_eq!(parse(line), Ok(want), "{line}");
@@ -259,6 +303,31 @@ mod tests {
             "wait-reload nan",
         ] {
             assert!(parse(line).is_err(), "{line}");
+        }
+        let refused = [
+            (
+                "wait-converged 1e300",
+                "wait-converged 1e300: use 0 to 3600 seconds",
+            ),
+            (
+                "wait-reload 1e300",
+                "wait-reload 1e300: use 0 to 3600 seconds",
+            ),
+            (
+                "wait-converged -5",
+                "wait-converged -5: use 0 to 3600 seconds",
+            ),
+            ("wait-reload -0.1", "use 0 to 3600 seconds"),
+            (
+                "save-preset shots/",
+                "shots/ is a folder; give a file name in it, e.g. shots/name.toml",
+            ),
+            ("screenshot /tmp", "/tmp is a folder"),
+            ("save-preset \"a b.toml", "unclosed quote"),
+        ];
+        for (line, want) in refused {
+            let e = parse(line).expect_err(line);
+            assert!(e.contains(want), "{line}: {e}");
         }
     }
 }

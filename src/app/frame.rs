@@ -216,7 +216,7 @@ fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
         || ["iTime", "iTimeDelta", "iFrame"]
             .iter()
             .any(|u| s.engine.uniform_active(u));
-    let time = (animated && !s.paused).then_some((s.time, s.frame));
+    let time = progressive::time_key(animated, s.paused, s.time, s.frame);
     s.view.blocked = (animated && !s.paused)
         .then_some("time is playing and the scene reads it: pause (P) to refine");
     let key = progressive::frame_key(&s.config, Some(program), size, time);

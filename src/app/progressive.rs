@@ -151,6 +151,13 @@ pub fn passes(
     }
 }
 
+/// The part of the clock that enters [`frame_key`]: nothing when the program reads no time;
+/// the time alone while paused (a `time` command then restarts refinement; the frame
+/// counter that runs on does not); time and frame while playing.
+pub fn time_key(reads_time: bool, paused: bool, time: f64, frame: i32) -> Option<(f64, i32)> {
+    reads_time.then_some((time, if paused { 0 } else { frame }))
+}
+
 /// Everything that changes the image: when it changes, refinement restarts. `time` counts
 /// only when the program reads iTime (or iTimeDelta / iFrame).
 pub fn frame_key(
@@ -191,6 +198,34 @@ pub fn frame_key(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_new_time_restarts_refinement_paused_or_not() {
+        let c = SceneConfig::from_shader(std::path::Path::new("x.glsl"));
+        let key = |reads, paused, t, frame| {
+            frame_key(&c, Some(1), [8, 8], time_key(reads, paused, t, frame))
+        };
+        assert_ne!(
+            key(true, true, 1.0, 5),
+            key(true, true, 7.0, 5),
+            "paused, time 7"
+        );
+        assert_eq!(
+            key(true, true, 1.0, 5),
+            key(true, true, 1.0, 6),
+            "paused, frames run on"
+        );
+        assert_ne!(
+            key(true, false, 1.0, 5),
+            key(true, false, 1.0, 6),
+            "playing"
+        );
+        assert_eq!(
+            key(false, true, 1.0, 5),
+            key(false, false, 7.0, 9),
+            "reads no time"
+        );
+    }
 
     #[test]
     fn the_key_changes_with_what_changes_the_image_only() {

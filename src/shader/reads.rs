@@ -101,6 +101,16 @@ impl Reads {
             .collect()
     }
 
+    /// Files that were read and are gone now: a deletion, or an editor between deleting
+    /// and writing again (the live loop tells the two apart by waiting a moment).
+    pub fn gone_on_disk(&self) -> Vec<PathBuf> {
+        self.files
+            .iter()
+            .filter(|(p, seen)| matches!(seen, Seen::Content(_)) && std::fs::metadata(p).is_err())
+            .map(|(p, _)| p.clone())
+            .collect()
+    }
+
     /// Folders whose events matter: the parent of every path (existing or not).
     pub fn folders(&self) -> Vec<PathBuf> {
         let mut dirs: Vec<PathBuf> = self
