@@ -30,36 +30,106 @@ pub fn write_out(dir: &Path) -> std::io::Result<()> {
     Ok(())
 }
 
-/// Where the embedded library lives on disk, written out on first use:
-/// `$MARCHLAB_HOME`, else `$XDG_DATA_HOME/marchlab`, else `~/.local/share/marchlab`, else the
-/// temp folder; then `library-<hash>`. Concurrent first runs each write a private folder and
-/// rename it into place; the loser's rename fails harmlessly.
-pub fn installed_dir() -> std::io::Result<PathBuf> {
-    let base = std::env::var_os("MARCHLAB_HOME")
-        .map(PathBuf::from)
-        .or_else(|| std::env::var_os("XDG_DATA_HOME").map(|d| PathBuf::from(d).join("marchlab")))
-        .or_else(|| {
-            std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".local/share/marchlab"))
-        })
-        .unwrap_or_else(|| std::env::temp_dir().join("marchlab"));
-    let dir = base.join(format!("library-{:016x}", content_hash()));
-    if dir.join(".complete").is_file() {
-        return Ok(dir);
+/// Why the embedded library cannot be used from disk; each names the folder.
+#[derive(Debug, thiserror::Error)]
+pub enum LibraryError {
+    /// `MARCHLAB_HOME=` (set, empty).
+    #[error("MARCHLAB_HOME is set but empty; unset it or set it to a folder marchlab may write")]
+    EmptyHome,
+    /// The folder cannot be made or written.
+    #[error("{}: cannot write the embedded shader library there ({cause}); set MARCHLAB_HOME to a writable folder", dir.display())]
+    Unwritable {
+        /// The folder.
+        dir: PathBuf,
+        /// The OS's reason.
+        cause: std::io::Error,
+    },
+}
+
+/// The files of the written-out copy in `dir` that differ from the embedded ones (edited,
+/// missing or unreadable), by relative path; empty when it is intact.
+pub fn damaged_files(dir: &Path) -> Vec<&'static str> {
+    FILES
+        .iter()
+        .filter(|(rel, data)| std::fs::read(dir.join(rel)).map_or(true, |b| b != *data))
+        .map(|(rel, _)| *rel)
+        .collect()
+}
+
+/// The folder that holds written-out libraries: `$MARCHLAB_HOME`, else
+/// `$XDG_DATA_HOME/marchlab`, else `~/.local/share/marchlab`, else the temp folder.
+fn home() -> Result<PathBuf, LibraryError> {
+    if let Some(h) = std::env::var_os("MARCHLAB_HOME") {
+        return if h.is_empty() {
+            Err(LibraryError::EmptyHome)
+        } else {
+            Ok(PathBuf::from(h))
+        };
     }
-    std::fs::create_dir_all(&base)?;
+    Ok(std::env::var_os("XDG_DATA_HOME")
+        .filter(|d| !d.is_empty())
+        .map(|d| PathBuf::from(d).join("marchlab"))
+        .or_else(|| {
+            std::env::var_os("HOME")
+                .filter(|h| !h.is_empty())
+                .map(|h| PathBuf::from(h).join(".local/share/marchlab"))
+        })
+        .unwrap_or_else(|| std::env::temp_dir().join("marchlab")))
+}
+
+/// Where the written-out library is (or would be), without writing or checking it.
+pub fn installed_path() -> Option<PathBuf> {
+    home()
+        .ok()
+        .map(|b| b.join(format!("library-{:016x}", content_hash())))
+}
+
+/// Where the embedded library lives on disk (`<home>/library-<hash>`), written out on first
+/// use and checked byte for byte on every use: a copy that was edited or left incomplete
+/// is written again (the warning says which files), so what renders is what the binary
+/// ships. Concurrent first runs each write a private folder and rename it into place.
+pub fn installed_dir() -> Result<PathBuf, LibraryError> {
+    let base = home()?;
+    let dir = base.join(format!("library-{:016x}", content_hash()));
+    let unwritable = |cause: std::io::Error| LibraryError::Unwritable {
+        dir: base.clone(),
+        cause,
+    };
+    if dir.join(".complete").is_file() {
+        let damaged = damaged_files(&dir);
+        if damaged.is_empty() {
+            return Ok(dir);
+        }
+        eprintln!(
+            "warning: {}: {} differ from this marchlab's library; writing it again (edit a workspace from `marchlab init` instead)",
+            dir.display(),
+            damaged.iter().take(3).copied().collect::<Vec<_>>().join(", ")
+                + if damaged.len() > 3 { ", …" } else { "" }
+        );
+    }
+    std::fs::create_dir_all(&base).map_err(unwritable)?;
     let tmp = base.join(format!(".library-{}.tmp", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
-    write_out(&tmp)?;
-    std::fs::write(tmp.join(".complete"), b"")?;
+    write_out(&tmp)
+        .and_then(|()| std::fs::write(tmp.join(".complete"), b""))
+        .map_err(|e| {
+            let _ = std::fs::remove_dir_all(&tmp);
+            unwritable(e)
+        })?;
+    if dir.exists() {
+        // Edited or incomplete: set it aside, then put the fresh copy in its place.
+        let old = base.join(format!(".library-{}.old", std::process::id()));
+        std::fs::rename(&dir, &old).map_err(unwritable)?;
+        let _ = std::fs::remove_dir_all(&old);
+    }
     if std::fs::rename(&tmp, &dir).is_err() {
         let _ = std::fs::remove_dir_all(&tmp);
     }
-    if dir.join(".complete").is_file() {
+    if dir.join(".complete").is_file() && damaged_files(&dir).is_empty() {
         Ok(dir)
     } else {
-        Err(std::io::Error::other(format!(
-            "{}: cannot write the embedded shader library there; set MARCHLAB_HOME to a writable folder",
-            dir.display()
+        Err(unwritable(std::io::Error::other(
+            "the written copy does not read back",
         )))
     }
 }

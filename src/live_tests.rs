@@ -30,6 +30,7 @@ impl Harness {
         let project = Project {
             shader_roots: vec![dir.path().canonicalize().expect("canon")],
             presets_dir: dir.path().to_path_buf(),
+            fallback_presets: None,
         };
         let (config, live) = if preset {
             let file = dir.path().join("p.toml");

@@ -15,6 +15,7 @@ fn baseline() -> Project {
             .canonicalize()
             .expect("bench/shaders-v0")],
         presets_dir: root().join("presets"),
+        fallback_presets: None,
     }
 }
 

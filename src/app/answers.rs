@@ -84,6 +84,11 @@ impl Session {
                         KNOWN_EFFECTS.join(", ")
                     ));
                 }
+                if matches!(self.config.source, crate::scene::Source::Project { .. }) {
+                    return self.reply(&format!(
+                        "error: effect {name}: a Shadertoy project compiles no marchlab effects; edit its passes instead"
+                    ));
+                }
                 self.set_effect(&name, on);
                 self.request_build(true);
             }

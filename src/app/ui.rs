@@ -422,7 +422,7 @@ fn save_as_folder(s: &Session) -> std::path::PathBuf {
         .parent()
         .map(std::path::Path::to_path_buf)
         .unwrap_or_default();
-    let embedded = crate::embedded::installed_dir().ok();
+    let embedded = crate::embedded::installed_path();
     if embedded.is_some_and(|lib| folder.starts_with(lib)) || folder.as_os_str().is_empty() {
         std::path::PathBuf::from(".")
     } else {

@@ -83,6 +83,7 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
             Project {
                 shader_roots: vec![root],
                 presets_dir: project.presets_dir.clone(),
+                fallback_presets: project.fallback_presets.clone(),
             },
         ));
     }

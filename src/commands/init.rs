@@ -12,6 +12,9 @@ use marchlab::embedded::FILES;
 const TEMPLATE_SCENE: &str = "shaders/scenes/basic.glsl";
 const TEMPLATE_PRESET: &str = "presets/basic.toml";
 
+/// Longest `--name`: it names `NAME.glsl` and `NAME.toml`, and file names stop at 255 bytes.
+const MAX_NAME: usize = 200;
+
 pub fn run(dir: &Path, name: &str) -> Result<ExitCode> {
     if name.is_empty()
         || !name
@@ -20,6 +23,12 @@ pub fn run(dir: &Path, name: &str) -> Result<ExitCode> {
     {
         bail!(
             "--name {name}: use letters, digits, `_` and `-` (it names the scene and preset files)"
+        );
+    }
+    if name.len() > MAX_NAME {
+        bail!(
+            "--name: {} characters; use at most {MAX_NAME} (it names the scene and preset files; nothing was written)",
+            name.len()
         );
     }
     if dir.exists()
@@ -33,6 +42,52 @@ pub fn run(dir: &Path, name: &str) -> Result<ExitCode> {
             dir.display()
         );
     }
+    // Everything is written into a folder beside DIR, then renamed into place: a failure
+    // leaves DIR as it was.
+    let parent = match dir.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent)
+        .with_context(|| format!("{}: cannot create the folder", parent.display()))?;
+    let staging = tempfile::Builder::new()
+        .prefix(".marchlab-init-")
+        .tempdir_in(&parent)
+        .with_context(|| {
+            format!(
+                "{}: cannot write there (nothing was written)",
+                parent.display()
+            )
+        })?;
+    let preset_file = write_workspace(staging.path(), name).context("nothing was written")?;
+    if dir.exists() {
+        // Empty (checked above): rename replaces an empty folder.
+        std::fs::remove_dir(dir)
+            .with_context(|| format!("{}: cannot replace the empty folder", dir.display()))?;
+    }
+    let staged = staging.keep();
+    if let Err(e) = std::fs::rename(&staged, dir) {
+        let _ = std::fs::remove_dir_all(&staged);
+        bail!(
+            "{}: cannot create the workspace ({e}); nothing was written",
+            dir.display()
+        );
+    }
+    let scene_rel = format!("shaders/scenes/{name}.glsl");
+    let preset_file = dir.join(preset_file);
+    println!("created workspace {}", dir.display());
+    println!("  scene   {}", dir.join(&scene_rel).display());
+    println!("  preset  {}", preset_file.display());
+    println!("  library {}", dir.join("shaders/lib").display());
+    println!(
+        "run it:   marchlab run --preset {}",
+        shell_quote(&preset_file.to_string_lossy())
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Write the workspace's files under `dir`; returns the preset's path relative to it.
+fn write_workspace(dir: &Path, name: &str) -> Result<String> {
     let file = |rel: &str| -> Result<&[u8]> {
         FILES
             .iter()
@@ -60,14 +115,35 @@ pub fn run(dir: &Path, name: &str) -> Result<ExitCode> {
     preset.description = format!("A new scene, copied from {TEMPLATE_SCENE}.");
     preset.figure = None;
     preset.scene = format!("scenes/{name}.glsl").into();
-    let preset_file = dir.join(format!("presets/{name}.toml"));
+    let preset_rel = format!("presets/{name}.toml");
     std::fs::create_dir_all(dir.join("presets"))
         .with_context(|| format!("{}: cannot create presets/", dir.display()))?;
-    preset.save(&preset_file)?;
-    println!("created workspace {}", dir.display());
-    println!("  scene   {}", dir.join(&scene_rel).display());
-    println!("  preset  {}", preset_file.display());
-    println!("  library {}", dir.join("shaders/lib").display());
-    println!("run it:   marchlab run --preset {}", preset_file.display());
-    Ok(ExitCode::SUCCESS)
+    preset.save(&dir.join(&preset_rel))?;
+    Ok(preset_rel)
+}
+
+/// `text` as one shell word: as it is when it needs no quoting, else in single quotes.
+fn shell_quote(text: &str) -> String {
+    let plain = |c: char| c.is_ascii_alphanumeric() || "/._-+:,=@%".contains(c);
+    if !text.is_empty() && text.chars().all(plain) {
+        text.to_string()
+    } else {
+        format!("'{}'", text.replace('\'', "'\\''"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::shell_quote;
+
+    #[test]
+    fn hints_quote_what_a_shell_would_split() {
+        for (text, want) in [
+            ("ws/presets/a.toml", "ws/presets/a.toml"),
+            ("my ws/presets/a.toml", "'my ws/presets/a.toml'"),
+            ("it's/a.toml", "'it'\\''s/a.toml'"),
+        ] {
+            assert_eq!(shell_quote(text), want, "{text}");
+        }
+    }
 }

@@ -32,7 +32,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             );
         }
     }
-    let (project, library) = Project::discover_library(&cli.shaders);
+    let (project, library) = Project::discover_library(&cli.shaders)?;
     if matches!(cli.command, None | Some(Command::Run(_))) {
         eprintln!("marchlab: using {library}");
     }

@@ -138,6 +138,7 @@ fn buffer_warnings(engine: &marchlab::engine::Engine, frame: u32) -> Vec<String>
 }
 
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
+    let project = matches!(config.source, marchlab::scene::Source::Project { .. });
     if let Some(v) = &args.view {
         if !marchlab::scene::VIEWS.contains(&v.as_str()) {
             bail!(
@@ -145,10 +146,13 @@ fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
                 marchlab::scene::VIEWS.join(", ")
             );
         }
-        if matches!(config.source, marchlab::scene::Source::Project { .. }) && v != "color" {
+        if project && v != "color" {
             bail!("--view {v}: a Shadertoy project shows its image pass; debug views apply to marchlab scenes (drop --view)");
         }
         config.view = v.clone();
+    }
+    if project && (args.effects.is_some() || args.marcher.is_some()) {
+        bail!("--effects / --marcher: a Shadertoy project compiles no marchlab effects or marcher features; edit its passes instead");
     }
     if let Some(m) = &args.marcher {
         config.marcher = parse_list("--marcher", m, KNOWN_MARCHER)?;

@@ -14,7 +14,7 @@ pub const MAX_TEXTURE_PIXELS: u64 = 8192 * 8192;
 #[derive(Debug, thiserror::Error)]
 pub enum TextureError {
     /// Not readable or not an image this build decodes.
-    #[error("{}: error: cannot load texture: {cause}; use a PNG file", file.display())]
+    #[error("{}: error: cannot load texture: {cause}; save it again as a PNG or JPEG file", file.display())]
     Decode {
         /// The image file.
         file: PathBuf,

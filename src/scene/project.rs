@@ -8,8 +8,11 @@ use std::path::{Path, PathBuf};
 pub struct Project {
     /// Shader roots, searched in order (the user's `--shaders`, then the library's).
     pub shader_roots: Vec<PathBuf>,
-    /// Folder of the shipped presets.
+    /// Folder of the presets: a checkout's, a workspace's or the embedded library's.
     pub presets_dir: PathBuf,
+    /// A workspace's second folder of presets: the embedded library's (the thesis scenes),
+    /// listed after the workspace's own and shadowed by them.
+    pub fallback_presets: Option<PathBuf>,
 }
 
 /// Which copy of the library a [`Project`] uses (said in the start-up log).
@@ -19,6 +22,9 @@ pub enum Library {
     Checkout(PathBuf),
     /// The copy embedded in the binary, written out to this folder.
     Embedded(PathBuf),
+    /// A workspace from `marchlab init` (its own `shaders/` and `presets/`), with the
+    /// embedded library's presets too.
+    Workspace(PathBuf, PathBuf),
 }
 
 impl std::fmt::Display for Library {
@@ -26,6 +32,12 @@ impl std::fmt::Display for Library {
         match self {
             Self::Checkout(d) => write!(f, "the checkout's library in {}", d.display()),
             Self::Embedded(d) => write!(f, "the embedded library (written out to {})", d.display()),
+            Self::Workspace(w, e) => write!(
+                f,
+                "the workspace {} and the embedded library's presets (written out to {})",
+                w.display(),
+                e.display()
+            ),
         }
     }
 }
@@ -40,25 +52,36 @@ pub fn find_checkout(start: &Path) -> Option<PathBuf> {
         .map(Path::to_path_buf)
 }
 
+/// Whether a folder [`find_checkout`] found is marchlab's source tree (its presets are
+/// the shipped ones) rather than a workspace from `marchlab init`.
+fn is_source_tree(dir: &Path) -> bool {
+    std::fs::read_to_string(dir.join("Cargo.toml")).is_ok_and(|t| t.contains("name = \"marchlab\""))
+}
+
 impl Project {
-    /// The library of the checkout the working directory lies in, else the embedded one
-    /// (written out on first use); `extra` roots go first.
-    pub fn discover(extra: &[PathBuf]) -> Self {
-        Self::discover_library(extra).0
+    /// The library of the checkout or workspace the working directory lies in, else the
+    /// embedded one (written out on first use); `extra` roots go first.
+    pub fn discover(extra: &[PathBuf]) -> Result<Self, crate::embedded::LibraryError> {
+        Ok(Self::discover_library(extra)?.0)
     }
 
     /// Like [`Self::discover`], and which library it chose.
-    pub fn discover_library(extra: &[PathBuf]) -> (Self, Library) {
-        let (base, library) = match find_checkout(Path::new(".")) {
-            Some(dir) => (dir.clone(), Library::Checkout(dir.join("shaders"))),
-            None => match crate::embedded::installed_dir() {
-                Ok(dir) => (dir.clone(), Library::Embedded(dir)),
-                Err(e) => {
-                    eprintln!("warning: {e}");
-                    let dir = PathBuf::from(".");
-                    (dir.clone(), Library::Checkout(dir))
-                }
-            },
+    pub fn discover_library(
+        extra: &[PathBuf],
+    ) -> Result<(Self, Library), crate::embedded::LibraryError> {
+        let (base, library, fallback) = match find_checkout(Path::new(".")) {
+            Some(dir) if is_source_tree(&dir) => {
+                (dir.clone(), Library::Checkout(dir.join("shaders")), None)
+            }
+            Some(ws) => {
+                let lib = crate::embedded::installed_dir()?;
+                let presets = lib.join("presets");
+                (ws.clone(), Library::Workspace(ws, lib), Some(presets))
+            }
+            None => {
+                let dir = crate::embedded::installed_dir()?;
+                (dir.clone(), Library::Embedded(dir), None)
+            }
         };
         let mut shader_roots: Vec<PathBuf> = extra.to_vec();
         shader_roots.push(base.join("shaders"));
@@ -68,8 +91,9 @@ impl Project {
                 .map(|p| p.canonicalize().unwrap_or(p))
                 .collect(),
             presets_dir: base.join("presets"),
+            fallback_presets: fallback,
         };
-        (project, library)
+        Ok((project, library))
     }
 
     /// The shader roots for a preset file: a workspace's or checkout's `shaders/` the preset
@@ -93,27 +117,43 @@ impl Project {
         roots
     }
 
-    /// A preset by name (`fractal`) or path (`presets/fractal.toml`).
+    /// A preset by name (`fractal`: the workspace's own, else the embedded one) or path
+    /// (`presets/fractal.toml`).
     pub fn preset_path(&self, name_or_path: &str) -> PathBuf {
         let p = PathBuf::from(name_or_path);
         if p.extension().is_some() || p.components().count() > 1 {
-            p
-        } else {
-            self.presets_dir.join(format!("{name_or_path}.toml"))
+            return p;
+        }
+        let own = self.presets_dir.join(format!("{name_or_path}.toml"));
+        match &self.fallback_presets {
+            Some(dir) if !own.exists() => dir.join(format!("{name_or_path}.toml")),
+            _ => own,
         }
     }
 
-    /// All shipped presets: (name, file), sorted by name.
+    /// All presets: (name, file), sorted by name; a workspace's own shadow the embedded
+    /// ones of the same name.
     pub fn preset_files(&self) -> Vec<(String, PathBuf)> {
-        let mut out: Vec<(String, PathBuf)> = std::fs::read_dir(&self.presets_dir)
-            .into_iter()
-            .flatten()
-            .filter_map(|e| e.ok())
-            .map(|e| e.path())
-            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-            .filter_map(|p| Some((p.file_stem()?.to_string_lossy().into_owned(), p)))
-            .collect();
+        let mut out = presets_in(&self.presets_dir);
+        if let Some(dir) = &self.fallback_presets {
+            for (name, file) in presets_in(dir) {
+                if !out.iter().any(|(n, _)| *n == name) {
+                    out.push((name, file));
+                }
+            }
+        }
         out.sort();
         out
     }
+}
+
+fn presets_in(dir: &Path) -> Vec<(String, PathBuf)> {
+    std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .filter_map(|p| Some((p.file_stem()?.to_string_lossy().into_owned(), p)))
+        .collect()
 }

@@ -108,6 +108,7 @@ pub fn run_one(engine: &mut Engine, project: &Project, m: &Mutant, scratch: &Pat
     let mutated = Project {
         shader_roots: vec![root.canonicalize().unwrap_or(root.clone())],
         presets_dir: project.presets_dir.clone(),
+        fallback_presets: project.fallback_presets.clone(),
     };
     let mut ctx = Ctx {
         engine,

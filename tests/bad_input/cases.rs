@@ -183,6 +183,26 @@ pub fn setup(d: &Path) {
         b"title = \"caf\xe9\"\nscene = \"scene.glsl\"\n",
     );
     w("not_png.png", b"hello");
+    // Shadertoy projects (issue 19).
+    w("proj_ok/image.glsl", OK_SCENE.as_bytes());
+    w(
+        "proj_jpg/image.glsl",
+        b"void mainImage(out vec4 c, in vec2 p) { c = texture(iChannel0, p); }\n",
+    );
+    w("proj_jpg/bad.jpg", b"\xff\xd8\xff\xe0 not really a JPEG");
+    w(
+        "proj_jpg/shadertoy.toml",
+        b"[image]\niChannel0 = { texture = \"bad.jpg\" }\n",
+    );
+    w("proj_main/image.glsl", OK_SCENE.as_bytes());
+    w(
+        "proj_main/buffer_a.glsl",
+        b"out vec4 o;\nvoid main() { o = vec4(1.0); }\n",
+    );
+    w(
+        "proj_nul/image.glsl",
+        b"void mainImage(out vec4 c, in vec2 p) {\n c = vec4(1.0);\0\n}\n",
+    );
     w("plain.png", &png_bytes(4, 4));
     std::fs::create_dir_all(d.join("a_dir.png")).expect("dir");
 }
@@ -339,6 +359,15 @@ pub const CASES: &[Case] = &[
     case!("set beyond float range", ["render", "--preset", "p/ok.toml", "--set", "uK=1e300", "--size", "8x8", "--out", "x.png"], 1, ["`1e300` is not a finite float"]),
     case!("set outside the slider", ["render", "--preset", "p/ok.toml", "--set", "uK=7", "--size", "8x8", "--out", "x.png"], 0, ["warning: --set uK=7 lies outside its slider's range 0..1; applied anyway"]),
     case!("set of a compiled-out uniform", ["render", "--preset", "basic", "--effects", "ao", "--set", "uShadowK=3", "--size", "8x8", "--out", "x.png"], 0, ["warning: --set uShadowK=3: `uShadowK` is compiled out"]),
+    // Shadertoy projects and frame patterns (issue 19).
+    case!("project corrupt jpeg", ["render", "--project", "proj_jpg", "--size", "8x8", "--out", "x.png"], 1, ["bad.jpg: error: cannot load texture", "save it again as a PNG or JPEG file"]),
+    case!("project effects", ["render", "--project", "proj_ok", "--effects", "ao", "--size", "8x8", "--out", "x.png"], 1, ["a Shadertoy project compiles no marchlab effects"]),
+    case!("project debug view", ["render", "--project", "proj_ok", "--view", "steps", "--size", "8x8", "--out", "x.png"], 1, ["--view steps: a Shadertoy project shows its image pass"]),
+    case!("project pass with main", ["check", "--project", "proj_main"], 1, ["buffer_a.glsl:2: error: a project pass defines `void main()`"]),
+    case!("project NUL byte", ["check", "--project", "proj_nul"], 1, ["image.glsl:2: error: a NUL byte at column 16"]),
+    case!("frame pattern %i", ["render", "--shader", "ok.glsl", "--size", "4x4", "--frames", "2", "--out", "f_%i.png"], 1, ["`%i` is not a frame number"]),
+    case!("frame pattern in a folder", ["render", "--shader", "ok.glsl", "--size", "4x4", "--frames", "2", "--out", "d%02d/f.png"], 1, ["lies in a folder name"]),
+    case!("init name too long", ["init", "ws_long", "--name", "nnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnn"], 1, ["use at most 200"]),
     // --from-png.
     case!("from-png not a PNG", ["render", "--from-png", "not_png.png", "--out", "x.png"], 1, ["not_png.png"]),
     case!("from-png without parameters", ["render", "--from-png", "plain.png", "--out", "x.png"], 1, ["plain.png: no marchlab:params text chunk"]),

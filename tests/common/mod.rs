@@ -21,6 +21,7 @@ pub fn project() -> Project {
     Project {
         shader_roots: vec![root().join("shaders").canonicalize().expect("shaders dir")],
         presets_dir: root().join("presets"),
+        fallback_presets: None,
     }
 }
 
