@@ -207,6 +207,37 @@ fn a_users_shadertoy_file_is_watched_and_reloaded() {
     assert_eq!(app.cmd("quit"), "ok");
 }
 
+/// Paused, a new `time` restarts refinement: the converged screenshot shows the new time
+/// (issue 19, item 19); a screenshot path may hold spaces (item 22).
+#[test]
+fn a_new_time_while_paused_shows_that_time() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let toy = tmp.path().join("clock.glsl");
+    std::fs::write(
+        &toy,
+        "void mainImage(out vec4 o, in vec2 p) { o = vec4(fract(iTime / 10.0), 0.0, 0.0, 1.0); }\n",
+    )
+    .expect("write");
+    let toy_path = toy.to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--shader", &toy_path, "--size", "64x48"],
+        &[],
+    );
+    assert_eq!(app.cmd("pause"), "ok");
+    assert_eq!(app.cmd("time 1"), "ok");
+    let a = app.converged_screenshot(&tmp.path().join("a b.png"));
+    assert_eq!(app.cmd("time 7"), "ok");
+    let b = app.converged_screenshot(&tmp.path().join("c d.png"));
+    assert!((i32::from(a[0]) - 26).abs() <= 2, "t = 1: red {}", a[0]);
+    assert!((i32::from(b[0]) - 179).abs() <= 2, "t = 7: red {}", b[0]);
+    assert!(app
+        .cmd("wait-converged 1e300")
+        .starts_with("error: wait-converged 1e300: use 0 to 3600 seconds"));
+    assert_eq!(app.cmd("quit"), "ok");
+}
+
 #[test]
 fn high_dpi_renders_at_physical_pixels() {
     let x = xvfb::Xvfb::start();
