@@ -85,7 +85,7 @@ float mapShadow(vec3 p, vec3 rd) {
 // the thesis's k*h/t (Výpis 15), or the improved variant (Aaltonen / Quilez) that uses the
 // previous step to estimate the closest approach and so avoids banding and leaks. mint > 0
 // and t - y >= 1e-4 keep both away from division by zero; the result is clamped to [0, 1].
-// shadowRay() and the shading loop (shadeSurface) both step it, so they agree exactly.
+// shadowRay() and the shading loop (traceShade) both step it, so they agree exactly.
 struct ShadowRay {
     vec3 ro;
     vec3 rd;

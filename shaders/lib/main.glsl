@@ -7,10 +7,8 @@ vec3 heat(float x) {
     return clamp(vec3(1.5 * x, 1.5 * x - 0.5, 3.0 * x - 2.0) + vec3(0.0, 0.0, 0.3 * (1.0 - x) * step(x, 0.33)), 0.0, 1.0);
 }
 
-#ifdef MARCH_CONE_PREPASS
-// Pixels per pre-pass tile side.
-const int CONE_TILE = 8;
-#endif
+// CONE_TILE (pixels per pre-pass tile side) is defined by the host with MARCH_CONE_PREPASS
+// (scene::CONE_TILE), which sizes the pre-pass target from the same number.
 #if defined(MARCH_CONE_PREPASS) && !defined(SCENE_GRID)
 #define CONE_ON
 uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations

@@ -11,8 +11,8 @@
 //   ao_exit          AO stops once fully occluded (lighting.glsl)
 //   cone_prepass     a pass at 1/CONE_TILE resolution marches one cone per tile and each
 //                    primary ray starts where its tile's cone first came near a surface
-//                    (main.glsl)
-// Needs map() / mapMarch() (main.glsl defines them before including this file).
+//                    (the pre-pass and the start lookup are in main.glsl)
+// Needs map() / mapMarch() (core.glsl defines them before including this file).
 
 uniform int uMaxSteps = 256;      // @slider(8, 2048)
 uniform float uHitEps = 0.001;    // @slider(1e-6, 0.1, log)

@@ -1,5 +1,5 @@
 // optics.glsl — reflection and refraction (thesis 3.1.7, 4.4). Directions here are pure
-// functions (tested by `marchlab selftest`); the bounce loop lives in main.glsl and exists
+// functions (tested by `marchlab selftest`); the bounce loop lives in core.glsl and exists
 // only under FX_REFLECTION / FX_REFRACTION.
 
 #if defined(FX_REFLECTION) || defined(FX_REFRACTION)

@@ -15,7 +15,7 @@ float sdRoundBox(vec3 p, vec3 b, float r) {
     return length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0) - r;
 }
 
-// Plane through the origin with unit normal n, offset h along it.
+// Plane dot(p, n) = h with unit normal n: h along n from the origin, positive on n's side.
 float sdPlane(vec3 p, vec3 n, float h) {
     return dot(p, n) - h;
 }
@@ -80,7 +80,8 @@ float sdHexPrism(vec3 p, vec2 h) {
     return min(max(d.x, d.y), 0.0) + length(max(d, 0.0));
 }
 
-// Infinite cross of three boxes (the Menger sponge's cutter), half width w.
+// Infinite cross of three axis-aligned boxes of half width w (a library primitive; the
+// sponge in fractal.glsl folds space instead of cutting with it).
 float sdCross(vec3 p, float w) {
     float da = sdBox(p.xyz, vec3(INF, w, w));
     float db = sdBox(p.yzx, vec3(w, INF, w));

@@ -17,10 +17,9 @@ pub(super) fn cone_prepass(
     base: &FrameInputs,
 ) -> Option<glow::Texture> {
     loaded.assembly.prepass.as_ref()?;
-    const TILE: u32 = 8;
     let size = [
-        base.resolution[0].div_ceil(TILE),
-        base.resolution[1].div_ceil(TILE),
+        base.resolution[0].div_ceil(crate::scene::CONE_TILE),
+        base.resolution[1].div_ceil(crate::scene::CONE_TILE),
     ];
     if loaded.cone.as_ref().is_some_and(|c| c.size() != size) {
         if let Some(c) = loaded.cone.take() {

@@ -1,6 +1,7 @@
-//! The one renderer: glow only. The window and every headless command draw through
-//! [`Renderer`] into a [`Target`]; only how the GL context is made differs
-//! ([`headless`] here, the window's surface in `app`).
+//! GL objects and the draw call, glow only: programs, targets, textures, timing. The engine
+//! ([`crate::engine`], the one renderer) draws through [`Renderer`] into a [`Target`] for the
+//! window and every headless command; only how the GL context is made differs ([`headless`]
+//! here, the window's surface in `app`).
 
 pub mod cache;
 pub mod headless;

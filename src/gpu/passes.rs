@@ -3,7 +3,7 @@
 //! passes that draw into them — one sample of the scene (at pixel centres or jittered,
 //! overwriting or blended into a running mean), or a copy of another target (bilinear
 //! when it scales). The window and the headless commands run their frames through these
-//! lists; today's single full-resolution pass is the one-pass case.
+//! lists; a headless render at one sample is the one-pass case.
 
 use super::target::{ColorFormat, Target, TargetError};
 use crate::engine::{Engine, FrameClock};

@@ -31,7 +31,8 @@ pub struct Program {
     pub raw: glow::Program,
     /// Warnings the driver gave.
     pub warnings: Vec<Diagnostic>,
-    /// A Shadertoy project's buffer passes, in run order (empty otherwise).
+    /// Further programs of the same scene: the cone pre-pass (when on), then a Shadertoy
+    /// project's buffer passes in run order.
     pub passes: Vec<Program>,
     locations: HashMap<String, Option<glow::UniformLocation>>,
 }

@@ -12,6 +12,10 @@ use crate::shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, 
 mod errors;
 mod project;
 
+/// Pixels per side of a cone pre-pass tile: `#define CONE_TILE` for the shader, and the
+/// pre-pass target's size divisor for the engine.
+pub const CONE_TILE: u32 = 8;
+
 pub use errors::{BuildError, SetError, SetNote};
 pub use project::{find_checkout, Library, Project};
 
@@ -233,6 +237,12 @@ impl SceneConfig {
             .marcher
             .iter()
             .map(|m| (format!("MARCH_{}", m.to_ascii_uppercase()), "1".into()))
+            .chain(
+                self.marcher
+                    .iter()
+                    .any(|m| m == "cone_prepass")
+                    .then(|| ("CONE_TILE".to_string(), CONE_TILE.to_string())),
+            )
             .collect();
         match VIEWS.iter().position(|v| *v == self.view) {
             Some(0) => {}
