@@ -87,9 +87,8 @@ pub fn parse(line: &str) -> Result<Command, String> {
     let path = |usage: &str| -> Result<PathBuf, String> {
         let rest = line
             .trim()
-            .splitn(2, char::is_whitespace)
-            .nth(1)
-            .unwrap_or("")
+            .split_once(char::is_whitespace)
+            .map_or("", |(_, r)| r)
             .trim();
         let p = match rest.strip_prefix('"') {
             Some(q) => q
