@@ -3,9 +3,10 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::engine::BuildError;
 use crate::engine::Engine;
 use crate::image_diff::{compare_rgba, ImageError};
-use crate::scene::{BuildError, Project, SceneConfig};
+use crate::scene::{Project, SceneConfig};
 
 /// Size of the golden renders.
 pub const SIZE: (u32, u32) = (160, 120);

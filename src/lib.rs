@@ -4,28 +4,23 @@
 //! [`gpu::Target`]) → readback / window. The window and every headless command share the
 //! engine; the CLI never re-implements it.
 
+// The layers below, re-exported under their module names: each is its own crate, so no
+// layer can reach one above it.
+pub use marchlab_gpu as gpu;
+pub use marchlab_live::{build_queue, live, save_patterns, watch};
+pub use marchlab_render::{engine, refine};
+pub use marchlab_scene::{camera, embedded, preset, scene, shadertoy};
+pub use marchlab_shader as shader;
+
 pub mod accuracy;
 pub mod app;
-pub mod build_queue;
-pub mod camera;
 pub mod capture;
-pub mod embedded;
-pub mod engine;
 pub mod frame_pattern;
 pub mod golden;
-pub mod gpu;
 pub mod image_diff;
-pub mod live;
 pub mod measure;
 pub mod metric;
 pub mod plot;
-pub mod preset;
-pub mod refine;
 pub mod report;
-pub mod save_patterns;
-pub mod scene;
 pub mod selftest;
-pub mod shader;
-pub mod shadertoy;
 pub mod stats;
-pub mod watch;

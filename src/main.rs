@@ -48,7 +48,7 @@ fn main() -> std::process::ExitCode {
 
 /// Whether the error's cause is a library error that names its file and severity.
 fn located(e: &anyhow::Error) -> bool {
-    use marchlab::scene::BuildError;
+    use marchlab::engine::BuildError;
     e.chain().any(|c| {
         c.downcast_ref::<BuildError>()
             .is_some_and(BuildError::is_located)

@@ -5,11 +5,12 @@
 
 use std::time::Instant;
 
+use crate::engine::passes::sample_clock;
+use crate::engine::BuildError;
 use crate::engine::{Engine, FrameClock};
-use crate::gpu::passes::sample_clock;
 use crate::gpu::target::ColorFormat;
 use crate::gpu::{timing, Readback, Target};
-use crate::scene::{BuildError, SceneConfig};
+use crate::scene::SceneConfig;
 use crate::stats::Summary;
 
 /// One scene at one size.

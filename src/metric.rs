@@ -5,10 +5,11 @@
 //! compares identical rays (pixel centres): the share of hit/miss disagreements, |t - t_ref|
 //! in pixel footprints at t, and the normal's angle error.
 
+use crate::engine::BuildError;
 use crate::engine::{Engine, FrameClock};
 use crate::gpu::target::{ColorFormat, Readback, Target};
 use crate::image_diff::compare_rgba;
-use crate::scene::{BuildError, Project, SceneConfig};
+use crate::scene::{Project, SceneConfig};
 
 /// What one ray found: distance (negative: missed) and unit normal, per pixel.
 #[derive(Clone, Debug)]

@@ -212,7 +212,7 @@ fn a_tiny_budget_lowers_the_scale_and_budget_zero_keeps_full_resolution() {
 #[test]
 fn a_history_target_keeps_the_previous_frame() {
     use glow::HasContext;
-    use marchlab::gpu::passes::{TargetSpec, Targets};
+    use marchlab::engine::passes::{TargetSpec, Targets};
     use marchlab::gpu::target::ColorFormat;
     let (_ctx, engine) = common::engine();
     let gl = engine.gl.clone();

@@ -4,7 +4,8 @@
 mod common;
 
 use common::*;
-use marchlab::scene::{BuildError, SceneConfig};
+use marchlab::engine::BuildError;
+use marchlab::scene::SceneConfig;
 use marchlab::shader::AssembleOptions;
 
 #[test]

@@ -11,8 +11,9 @@ use super::gl_window::GlWindow;
 use super::progressive;
 use super::session::Session;
 use crate::capture::{write_png, RenderParams};
+use crate::engine::passes;
 use crate::engine::FrameClock;
-use crate::gpu::{passes, timing};
+use crate::gpu::timing;
 use crate::refine::FramePlan;
 
 /// Draw and present one frame.

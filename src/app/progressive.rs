@@ -5,7 +5,7 @@
 use std::hash::{Hash, Hasher};
 use std::time::Instant;
 
-use crate::gpu::passes::{sample_pass, Pass, PassKind, TargetSpec, Targets};
+use crate::engine::passes::{sample_pass, Pass, PassKind, TargetSpec, Targets};
 use crate::gpu::target::ColorFormat;
 use crate::refine::{FramePlan, Refinement, ScaleController};
 use crate::scene::SceneConfig;

@@ -12,9 +12,10 @@ use glutin::prelude::*;
 
 use super::gl_window::SharedContext;
 use crate::build_queue::{BuildQueue, SharedQueue};
+use crate::engine::BuildError;
 use crate::engine::Engine;
 use crate::gpu::{Program, Target};
-use crate::scene::{Assembly, BuildError, Project, SceneConfig};
+use crate::scene::{Assembly, Project, SceneConfig};
 use crate::shader::Reads;
 
 /// What to build.

@@ -16,7 +16,7 @@ mod project;
 /// pre-pass target's size divisor for the engine.
 pub const CONE_TILE: u32 = 8;
 
-pub use errors::{BuildError, SetError, SetNote};
+pub use errors::{SceneError, SetError, SetNote};
 pub use project::{find_checkout, Library, Project};
 
 /// Debug views (`--view`, preset `view`), in `VIEW_MODE` order.
@@ -96,12 +96,13 @@ pub struct Assembly {
 impl Assembly {
     /// Identity of the programs this assembly compiles to (cache key).
     pub fn program_key(&self) -> u64 {
-        let mut key = crate::gpu::cache::program_key(&self.assembled.source);
+        let mut key = crate::shader::reads::content_hash(self.assembled.source.as_bytes());
         for p in &self.passes {
-            key = key.rotate_left(7) ^ crate::gpu::cache::program_key(&p.assembled.source);
+            key = key.rotate_left(7)
+                ^ crate::shader::reads::content_hash(p.assembled.source.as_bytes());
         }
         if let Some(p) = &self.prepass {
-            key = key.rotate_left(11) ^ crate::gpu::cache::program_key(&p.source);
+            key = key.rotate_left(11) ^ crate::shader::reads::content_hash(p.source.as_bytes());
         }
         key
     }
@@ -114,7 +115,7 @@ impl Assembly {
 
 impl SceneConfig {
     /// From a preset file.
-    pub fn from_preset(file: &Path) -> Result<Self, BuildError> {
+    pub fn from_preset(file: &Path) -> Result<Self, SceneError> {
         let (preset, hash) = Preset::load_hashed(file)?;
         Ok(Self {
             effects: preset.effects.clone(),
@@ -179,13 +180,13 @@ impl SceneConfig {
     }
 
     /// Assemble and check annotations and preset values (GL-free).
-    pub fn assemble(&self, project: &Project) -> Result<Assembly, BuildError> {
+    pub fn assemble(&self, project: &Project) -> Result<Assembly, SceneError> {
         self.assemble_traced(project).0
     }
 
     /// Like [`Self::assemble`], and also every file it read (the preset's bytes as parsed,
     /// textures, shader files) or looked for in vain, success or not: what a reload watches.
-    pub fn assemble_traced(&self, project: &Project) -> (Result<Assembly, BuildError>, Reads) {
+    pub fn assemble_traced(&self, project: &Project) -> (Result<Assembly, SceneError>, Reads) {
         let mut reads = Reads::default();
         if let Source::Preset { file, preset, hash } = &self.source {
             let file = file.canonicalize().unwrap_or_else(|_| file.clone());
@@ -217,7 +218,7 @@ impl SceneConfig {
         }
     }
 
-    fn assemble_into(&self, project: &Project, reads: &mut Reads) -> Result<Assembly, BuildError> {
+    fn assemble_into(&self, project: &Project, reads: &mut Reads) -> Result<Assembly, SceneError> {
         if let Source::Project { dir } = &self.source {
             return self.assemble_project(dir, project, reads);
         }
@@ -248,7 +249,7 @@ impl SceneConfig {
             Some(0) => {}
             Some(i) => defines.push(("VIEW_MODE".into(), i.to_string())),
             None => {
-                return Err(BuildError::UnknownView {
+                return Err(SceneError::UnknownView {
                     view: self.view.clone(),
                 })
             }
@@ -277,7 +278,7 @@ impl SceneConfig {
         let compiled_out =
             crate::shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);
         if !diags.is_empty() {
-            return Err(BuildError::Annotations(diags));
+            return Err(SceneError::Annotations(diags));
         }
         if let Some((file, preset)) = self.preset() {
             preset.check_uniforms(file, &specs, &compiled_out)?;
@@ -324,7 +325,7 @@ impl SceneConfig {
         dir: &Path,
         project: &Project,
         reads: &mut Reads,
-    ) -> Result<Assembly, BuildError> {
+    ) -> Result<Assembly, SceneError> {
         let (spec, assembled, passes) = crate::shadertoy::assemble::assemble_project(
             dir,
             &self.roots(project),
@@ -333,7 +334,7 @@ impl SceneConfig {
         )?;
         let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
         if !diags.is_empty() {
-            return Err(BuildError::Annotations(diags));
+            return Err(SceneError::Annotations(diags));
         }
         let compiled_out =
             crate::shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);

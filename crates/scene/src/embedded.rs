@@ -148,9 +148,10 @@ mod tests {
         let dir = tempfile::tempdir().expect("dir");
         write_out(dir.path()).expect("write");
         let on_disk = std::fs::read(dir.path().join("shaders/lib/prelude.glsl")).expect("read");
-        let here =
-            std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders/lib/prelude.glsl"))
-                .expect("checkout");
+        let here = std::fs::read(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shaders/lib/prelude.glsl"),
+        )
+        .expect("checkout");
         assert_eq!(on_disk, here);
     }
 }

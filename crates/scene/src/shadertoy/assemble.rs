@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use super::project::{Channel, ProjectSpec, BUFFERS, SETTINGS};
-use crate::scene::BuildError;
+use crate::scene::SceneError;
 use crate::shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads, Seen};
 
 /// One buffer pass, ready to compile.
@@ -27,7 +27,7 @@ pub fn assemble_project(
     roots: &[PathBuf],
     defines: &[(String, String)],
     reads: &mut Reads,
-) -> Result<(ProjectSpec, Assembled, Vec<PassAssembly>), BuildError> {
+) -> Result<(ProjectSpec, Assembled, Vec<PassAssembly>), SceneError> {
     let base = dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf());
     for name in ["image.glsl", "common.glsl"]
         .iter()
@@ -70,7 +70,7 @@ pub fn assemble_project(
     }
     let mut image = None;
     let mut passes = Vec::new();
-    let mut errors: Vec<BuildError> = Vec::new();
+    let mut errors: Vec<SceneError> = Vec::new();
     for pass in &spec.passes {
         let mut defines = defines.to_vec();
         if pass.buffer.is_some() {
@@ -106,7 +106,7 @@ pub fn assemble_project(
     match errors.len() {
         0 => {}
         1 => return Err(errors.remove(0)),
-        _ => return Err(BuildError::Many(errors)),
+        _ => return Err(SceneError::Many(errors)),
     }
     let image = image.ok_or_else(|| super::ProjectError::Folder {
         dir: spec.dir.clone(),

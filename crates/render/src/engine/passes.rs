@@ -5,8 +5,8 @@
 //! when it scales). The window and the headless commands run their frames through these
 //! lists; a headless render at one sample is the one-pass case.
 
-use super::target::{ColorFormat, Target, TargetError};
 use crate::engine::{Engine, FrameClock};
+use crate::gpu::target::{ColorFormat, Target, TargetError};
 use crate::refine::jitter;
 use crate::scene::SceneConfig;
 

@@ -71,7 +71,7 @@ fn source_map_points_at_original_lines() {
         lines[y1 - 1],
         format!(
             "#line {} {b_idx}",
-            b_idx * crate::shader::source_map::LINE_STRIDE as usize + 1
+            b_idx * crate::source_map::LINE_STRIDE as usize + 1
         )
     );
     let x3 = lines.iter().position(|l| *l == "x3").expect("x3");

@@ -6,11 +6,6 @@
 
 use super::Program;
 
-/// Key of an assembled source (the GL context is implied: one cache per engine).
-pub fn program_key(source: &str) -> u64 {
-    crate::shader::reads::content_hash(source.as_bytes())
-}
-
 /// Programs not in use, most recently used last.
 pub struct ProgramCache {
     capacity: usize,

@@ -19,10 +19,14 @@ fn collect(dir: &Path, out: &mut Vec<PathBuf>) {
 }
 
 fn main() {
-    let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("manifest dir"));
+    // The library lives at the workspace root, two folders above this crate.
+    let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("manifest dir"))
+        .join("../..")
+        .canonicalize()
+        .expect("workspace root");
     let mut files = Vec::new();
     for top in ["shaders", "presets"] {
-        println!("cargo:rerun-if-changed={top}");
+        println!("cargo:rerun-if-changed={}", root.join(top).display());
         collect(&root.join(top), &mut files);
     }
     let mut code = String::from("/// (path relative to the library folder, bytes) of every embedded file.\npub const FILES: &[(&str, &[u8])] = &[\n");

@@ -196,7 +196,7 @@ fn sev(s: &str) -> Severity {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shader::source_map::Loc;
+    use crate::source_map::Loc;
 
     fn map() -> SourceMap {
         let mut m = SourceMap::new();

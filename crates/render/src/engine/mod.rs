@@ -5,16 +5,20 @@
 use std::sync::Arc;
 use std::time::Instant;
 
+use crate::engine::passes::sample_clock;
 use crate::gpu::cache::ProgramCache;
-use crate::gpu::passes::sample_clock;
 use crate::gpu::target::{ColorFormat, Readback, Target};
 use crate::gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
-use crate::scene::{resolve_values, Assembly, BuildError, Project, SceneConfig};
+use crate::scene::{resolve_values, Assembly, Project, SceneConfig};
 use crate::shader::uniforms::{UniformType, UniformValue};
 
+mod error;
 mod frame;
+pub mod multipass;
+pub mod passes;
 
-pub use frame::build_programs;
+pub use error::BuildError;
+pub use frame::{build_programs, camera_uniforms};
 use frame::{cone_prepass, frame_inputs, paste};
 
 /// A compiled scene.
@@ -30,7 +34,7 @@ pub struct Loaded {
     /// Key of its source in the program cache.
     pub key: u64,
     /// A Shadertoy project's buffers and channel inputs.
-    pub multipass: Option<crate::gpu::multipass::Multipass>,
+    pub multipass: Option<crate::engine::multipass::Multipass>,
     /// The cone pre-pass's target (1/8 resolution start distances), made at first draw.
     pub cone: Option<crate::gpu::pingpong::PingPong>,
 }
@@ -147,7 +151,7 @@ impl Engine {
     ) {
         let start = Instant::now();
         let (assembly, reads) = config.assemble_traced(project);
-        let result = assembly.and_then(|assembly| {
+        let result = assembly.map_err(BuildError::from).and_then(|assembly| {
             let program = build_programs(&self.gl, &assembly)?;
             Ok((program, assembly, start.elapsed().as_secs_f64() * 1e3))
         });
@@ -208,7 +212,7 @@ impl Engine {
                 .map(|p| &p.channels)
                 .chain(std::iter::once(&assembly.image_channels))
                 .collect();
-            match crate::gpu::multipass::Multipass::new(&self.gl, needed, &channels) {
+            match crate::engine::multipass::Multipass::new(&self.gl, needed, &channels) {
                 Ok(m) => Some(m),
                 Err(e) => {
                     program.delete(&self.gl);
@@ -298,7 +302,7 @@ impl Engine {
             return false;
         };
         let base = frame_inputs(config, clock, resolution, [0, 0], &camera, &values, &[]);
-        crate::gpu::multipass::run_buffer_passes(&self.gl, &self.renderer, loaded, &base);
+        crate::engine::multipass::run_buffer_passes(&self.gl, &self.renderer, loaded, &base);
         let mut textures = loaded.textures.clone();
         if let Some(cone) = cone_prepass(&self.gl, &self.renderer, loaded, &base) {
             textures.push(("uConeStart".into(), cone));
@@ -386,7 +390,7 @@ impl Engine {
     }
 
     /// Like [`Self::render`] with `samples` jittered samples per pixel, accumulated exactly
-    /// as the window's progressive refinement does ([`crate::gpu::passes::sample_pass`]);
+    /// as the window's progressive refinement does ([`crate::engine::passes::sample_pass`]);
     /// one sample is the plain image, bit for bit.
     pub fn render_samples(
         &mut self,

@@ -1,12 +1,14 @@
-//! GL objects and the draw call, glow only: programs, targets, textures, timing. The engine
-//! ([`crate::engine`], the one renderer) draws through [`Renderer`] into a [`Target`] for the
-//! window and every headless command; only how the GL context is made differs ([`headless`]
-//! here, the window's surface in `app`).
+//! GL objects and the draw call, glow only: contexts, programs, targets, textures, ping-pong
+//! buffers, timing and a program cache keyed by a hash it is given. It knows shader sources
+//! and their source maps, and no scene, preset or Shadertoy type. The engine (the
+//! `marchlab-render` crate, the one renderer) draws through [`Renderer`] into a [`Target`]
+//! for the window and every headless command; only how the GL context is made differs
+//! ([`headless`] here, the window's surface in the app).
+
+pub(crate) use marchlab_shader as shader;
 
 pub mod cache;
 pub mod headless;
-pub mod multipass;
-pub mod passes;
 pub mod pingpong;
 pub mod program;
 pub mod renderer;
@@ -16,7 +18,7 @@ pub mod timing;
 
 pub use headless::HeadlessContext;
 pub use program::{CompileError, Program};
-pub use renderer::{FrameInputs, Renderer};
+pub use renderer::{CameraUniforms, FrameInputs, Renderer};
 pub use target::{Readback, Target};
 
 /// GL vendor, renderer and version strings, for reports.

@@ -6,9 +6,10 @@ use crate::shader::AssembleError;
 
 use super::VIEWS;
 
-/// Any reason a scene did not build; each names the file and line.
+/// Why a scene could not be assembled (GL-free); each names the file and line. The render
+/// layer's `SceneError` adds what only a GL driver can say.
 #[derive(Debug, thiserror::Error)]
-pub enum BuildError {
+pub enum SceneError {
     /// Preset file problem.
     #[error(transparent)]
     Preset(#[from] PresetError),
@@ -18,18 +19,9 @@ pub enum BuildError {
     /// Malformed slider annotations.
     #[error("{}", .0.iter().map(|d| d.to_string()).collect::<Vec<_>>().join("\n"))]
     Annotations(Vec<Diagnostic>),
-    /// Driver compile/link errors.
-    #[error(transparent)]
-    Compile(#[from] crate::gpu::CompileError),
     /// A Shadertoy project folder or its settings.
     #[error(transparent)]
     Project(#[from] crate::shadertoy::ProjectError),
-    /// A texture could not be loaded.
-    #[error(transparent)]
-    Texture(#[from] crate::gpu::texture::TextureError),
-    /// A render target could not be made.
-    #[error(transparent)]
-    Target(#[from] crate::gpu::target::TargetError),
     /// A debug view name that does not exist.
     #[error("unknown view `{view}`; use one of {}", VIEWS.join(", "))]
     UnknownView {
@@ -38,34 +30,23 @@ pub enum BuildError {
     },
     /// Several passes of a Shadertoy project failed; each error in its own right.
     #[error("{}", .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))]
-    Many(Vec<BuildError>),
-    /// The GL context cannot do what marchlab needs (no worker context, no vertex array).
-    #[error("{0}; restart marchlab (or check the GL driver with `marchlab selftest`)")]
-    Gl(String),
+    Many(Vec<SceneError>),
 }
 
-impl BuildError {
+impl SceneError {
     /// Whether the message starts with `file[:line]: error:` (the edge adds no prefix).
     pub fn is_located(&self) -> bool {
-        if let Self::Many(all) = self {
-            return all.iter().all(Self::is_located);
+        match self {
+            Self::Many(all) => all.iter().all(Self::is_located),
+            Self::UnknownView { .. } => false,
+            _ => true,
         }
-        matches!(
-            self,
-            Self::Preset(_)
-                | Self::Project(_)
-                | Self::Assemble(_)
-                | Self::Annotations(_)
-                | Self::Compile(_)
-                | Self::Texture(_)
-        )
     }
 
     /// The diagnostics, one per message, for panels and `reload failed:` lines.
     pub fn diagnostics(&self) -> Vec<String> {
         match self {
             Self::Annotations(d) => d.iter().map(|d| d.to_string()).collect(),
-            Self::Compile(c) => c.diagnostics.iter().map(|d| d.to_string()).collect(),
             Self::Many(all) => all.iter().flat_map(Self::diagnostics).collect(),
             other => other.to_string().lines().map(str::to_string).collect(),
         }

@@ -5,8 +5,18 @@ use glow::HasContext;
 
 use super::program::Program;
 use super::target::Target;
-use crate::camera::Camera;
 use crate::shader::uniforms::{UniformType, UniformValue};
+
+/// The camera as the shader reads it (`uCamPos`, `uCamRot`, `uCamTanHalfFov`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CameraUniforms {
+    /// World-space position.
+    pub position: [f32; 3],
+    /// `world_from_view`, column-major.
+    pub world_from_view: [f32; 9],
+    /// tan(vertical field of view / 2).
+    pub tan_half_fov: f32,
+}
 
 /// Everything a frame depends on besides the program.
 pub struct FrameInputs<'a> {
@@ -30,7 +40,7 @@ pub struct FrameInputs<'a> {
     /// Shadertoy `iMouse`.
     pub mouse: [f32; 4],
     /// The camera.
-    pub camera: &'a Camera,
+    pub camera: CameraUniforms,
     /// Slider values by name.
     pub uniforms: &'a [(String, UniformType, UniformValue)],
     /// Sampler name → texture.
@@ -153,17 +163,9 @@ impl Renderer {
                 gl.uniform_1_i32(Some(&loc), f.frame);
             }
             let cam = f.camera;
-            set_f(program, "uCamPos", &cam.position.as_vec3().to_array());
-            set_f(
-                program,
-                "uCamRot",
-                &cam.world_from_view().as_mat3().to_cols_array(),
-            );
-            set_f(
-                program,
-                "uCamTanHalfFov",
-                &[(cam.fov.to_radians() * 0.5).tan() as f32],
-            );
+            set_f(program, "uCamPos", &cam.position);
+            set_f(program, "uCamRot", &cam.world_from_view);
+            set_f(program, "uCamTanHalfFov", &[cam.tan_half_fov]);
             for (name, ty, value) in f.uniforms {
                 let Some(loc) = program.location(gl, name) else {
                     continue;

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 
 use glow::HasContext;
 
-use super::pingpong::PingPong;
+use crate::gpu::pingpong::PingPong;
 use crate::shadertoy::keyboard::Keyboard;
 use crate::shadertoy::{Channel, Filter, Wrap};
 
@@ -42,12 +42,12 @@ impl Multipass {
         gl: &glow::Context,
         needed: [bool; 4],
         channels: &[&[Option<Channel>; 4]],
-    ) -> Result<Self, super::texture::TextureError> {
+    ) -> Result<Self, crate::gpu::texture::TextureError> {
         let mut images = Vec::new();
         for c in channels.iter().flat_map(|c| c.iter().flatten()) {
             if let Channel::Texture { file, vflip, .. } = c {
                 if !images.iter().any(|(f, v, _, _)| f == file && v == vflip) {
-                    let (t, size) = super::texture::load_with(gl, file, *vflip)?;
+                    let (t, size) = crate::gpu::texture::load_with(gl, file, *vflip)?;
                     images.push((file.clone(), *vflip, t, size));
                 }
             }
@@ -56,7 +56,7 @@ impl Multipass {
         let keyboard_texture = unsafe {
             let t = gl
                 .create_texture()
-                .map_err(|cause| super::texture::TextureError::Gl {
+                .map_err(|cause| crate::gpu::texture::TextureError::Gl {
                     file: "keyboard".into(),
                     cause,
                 })?;
@@ -151,7 +151,7 @@ impl Multipass {
     }
 
     /// The back half of buffer `i`, to draw into.
-    pub fn back(&self, i: usize) -> Option<super::pingpong::Back<'_>> {
+    pub fn back(&self, i: usize) -> Option<crate::gpu::pingpong::Back<'_>> {
         self.buffers[i].as_ref().map(PingPong::back)
     }
 
@@ -275,9 +275,9 @@ impl Multipass {
 /// frame, another sample or tile, reuses them).
 pub fn run_buffer_passes(
     gl: &glow::Context,
-    renderer: &super::Renderer,
+    renderer: &crate::gpu::Renderer,
     loaded: &mut crate::engine::Loaded,
-    base: &super::FrameInputs,
+    base: &crate::gpu::FrameInputs,
 ) {
     let Some(mp) = loaded.multipass.as_mut() else {
         return;
@@ -298,7 +298,7 @@ pub fn run_buffer_passes(
         let Some(back) = mp.back(pass.buffer) else {
             continue;
         };
-        let f = super::FrameInputs {
+        let f = crate::gpu::FrameInputs {
             tile_offset: [0, 0],
             jitter: [0.0, 0.0],
             accumulate: None,

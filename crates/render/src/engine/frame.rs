@@ -1,9 +1,10 @@
 //! What every draw shares: the programs a scene compiles to, one frame's inputs, the cone
 //! pre-pass before the main pass, and tiles pasted into the full image.
 
+use super::BuildError;
 use crate::gpu::target::Readback;
 use crate::gpu::{FrameInputs, Program, Renderer};
-use crate::scene::{Assembly, BuildError, SceneConfig};
+use crate::scene::{Assembly, SceneConfig};
 use crate::shader::uniforms::{UniformType, UniformValue};
 
 use super::{FrameClock, Loaded};
@@ -91,12 +92,21 @@ pub(super) fn frame_inputs<'a>(
         time_delta: clock.delta,
         frame: clock.frame,
         mouse: clock.mouse,
-        camera,
+        camera: camera_uniforms(camera),
         uniforms,
         textures,
         samplers: &[],
         channel_resolution: [[0.0; 3]; 4],
         date: crate::shadertoy::date::date_now(),
+    }
+}
+
+/// The camera as the shader's uniforms.
+pub fn camera_uniforms(camera: &crate::camera::Camera) -> crate::gpu::CameraUniforms {
+    crate::gpu::CameraUniforms {
+        position: camera.position.as_vec3().to_array(),
+        world_from_view: camera.world_from_view().as_mat3().to_cols_array(),
+        tan_half_fov: (camera.fov.to_radians() * 0.5).tan() as f32,
     }
 }
 

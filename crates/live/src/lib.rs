@@ -1,0 +1,11 @@
+//! The live loop, GL-free: the reload state machine ([`live`]), the directory watcher
+//! ([`watch`]), the build queue and editors' save patterns. Every race is a unit test that
+//! drives these types step by step on real files.
+
+pub(crate) use marchlab_scene::scene;
+pub(crate) use marchlab_shader as shader;
+
+pub mod build_queue;
+pub mod live;
+pub mod save_patterns;
+pub mod watch;

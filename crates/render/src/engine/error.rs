@@ -1,0 +1,57 @@
+//! Why a scene did not build into programs: what the scene model says, and what only the
+//! GL driver can (compile errors, textures, targets, the context itself).
+
+use crate::scene::SceneError;
+use crate::shader::AssembleError;
+
+/// Any reason a scene did not build; each names the file and line where there is one.
+#[derive(Debug, thiserror::Error)]
+pub enum BuildError {
+    /// The scene could not be assembled (preset, includes, annotations, project).
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    /// Driver compile/link errors (every pass's, for a project).
+    #[error(transparent)]
+    Compile(#[from] crate::gpu::CompileError),
+    /// A texture could not be loaded.
+    #[error(transparent)]
+    Texture(#[from] crate::gpu::texture::TextureError),
+    /// A render target could not be made.
+    #[error(transparent)]
+    Target(#[from] crate::gpu::target::TargetError),
+    /// The GL context cannot do what marchlab needs (no worker context, no vertex array).
+    #[error("{0}; restart marchlab (or check the GL driver with `marchlab selftest`)")]
+    Gl(String),
+}
+
+impl From<AssembleError> for BuildError {
+    fn from(e: AssembleError) -> Self {
+        Self::Scene(e.into())
+    }
+}
+
+impl From<crate::shadertoy::ProjectError> for BuildError {
+    fn from(e: crate::shadertoy::ProjectError) -> Self {
+        Self::Scene(e.into())
+    }
+}
+
+impl BuildError {
+    /// Whether the message starts with `file[:line]: error:` (the edge adds no prefix).
+    pub fn is_located(&self) -> bool {
+        match self {
+            Self::Scene(e) => e.is_located(),
+            Self::Compile(_) | Self::Texture(_) => true,
+            Self::Target(_) | Self::Gl(_) => false,
+        }
+    }
+
+    /// The diagnostics, one per message, for panels and `reload failed:` lines.
+    pub fn diagnostics(&self) -> Vec<String> {
+        match self {
+            Self::Scene(e) => e.diagnostics(),
+            Self::Compile(c) => c.diagnostics.iter().map(|d| d.to_string()).collect(),
+            other => other.to_string().lines().map(str::to_string).collect(),
+        }
+    }
+}

@@ -1,0 +1,10 @@
+//! The one renderer: the engine that compiles a scene config into programs and draws
+//! frames (tiles, samples, Shadertoy buffer passes, the cone pre-pass), the render pass
+//! lists and the refinement state. The window and every headless command share it.
+
+pub(crate) use marchlab_gpu as gpu;
+pub(crate) use marchlab_scene::{camera, scene, shadertoy};
+pub(crate) use marchlab_shader as shader;
+
+pub mod engine;
+pub mod refine;

@@ -1,0 +1,12 @@
+//! The scene model, GL-free: the camera and its serde form, presets (strict TOML, atomic
+//! save), Shadertoy project folders and the import of Shadertoy's JSON, scene configs
+//! (what to render, assembled into programs) and the library embedded in the binary.
+//! Builds without any GL crate; its tests run on strings and temp folders.
+
+pub(crate) use marchlab_shader as shader;
+
+pub mod camera;
+pub mod embedded;
+pub mod preset;
+pub mod scene;
+pub mod shadertoy;
