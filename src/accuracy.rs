@@ -1,5 +1,6 @@
 //! The accuracy knobs of the library and the value of each that gives the most accurate
 //! image: what `sweep` and `cost` render their reference with.
+use crate::scene::Marcher;
 
 /// The marcher's own knobs at their most accurate: what `cost` compares the variants with.
 pub const MARCHER_REFERENCE: &[(&str, &str)] = &[
@@ -11,14 +12,14 @@ pub const MARCHER_REFERENCE: &[(&str, &str)] = &[
 /// Marcher features of every reference: a ground plane intersected exactly. Without it even
 /// 4096 steps at epsilon 1e-6 run out on grazing rays (steps grow like ln(h/eps)/sin(angle))
 /// and the far plane would read as sky in the reference itself.
-pub const REFERENCE_MARCHER: &[&str] = &["analytic_planes"];
+pub const REFERENCE_MARCHER: &[Marcher] = &[Marcher::AnalyticPlanes];
 
 /// `marcher` plus [`REFERENCE_MARCHER`], without repeats.
-pub fn reference_marcher(marcher: &[String]) -> Vec<String> {
+pub fn reference_marcher(marcher: &[Marcher]) -> Vec<Marcher> {
     let mut out = marcher.to_vec();
     for m in REFERENCE_MARCHER {
-        if !out.iter().any(|x| x == m) {
-            out.push(m.to_string());
+        if !out.contains(m) {
+            out.push(*m);
         }
     }
     out

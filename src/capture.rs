@@ -79,11 +79,11 @@ pub struct RenderParams {
     /// Every uniform value in force.
     pub uniforms: std::collections::BTreeMap<String, crate::shader::UniformValue>,
     /// Effects compiled in.
-    pub effects: Vec<String>,
+    pub effects: Vec<crate::scene::Effect>,
     /// Marcher features compiled in.
-    pub marcher: Vec<String>,
+    pub marcher: Vec<crate::scene::Marcher>,
     /// Debug view.
-    pub view: String,
+    pub view: crate::scene::View,
     /// Image size.
     pub size: (u32, u32),
     /// GL vendor / renderer / version it was made with.
@@ -136,7 +136,7 @@ impl RenderParams {
                 .collect(),
             effects: config.effects.clone(),
             marcher: config.marcher.clone(),
-            view: config.view.clone(),
+            view: config.view,
             size,
             renderer,
             samples: 1,
@@ -173,7 +173,14 @@ impl RenderParams {
                 .collect::<Vec<_>>()
                 .join(" "),
         ));
-        out.push(("marchlab:effects".into(), self.effects.join(",")));
+        out.push((
+            "marchlab:effects".into(),
+            self.effects
+                .iter()
+                .map(|e| crate::scene::Named::name(*e))
+                .collect::<Vec<_>>()
+                .join(","),
+        ));
         out.push(("marchlab:renderer".into(), self.renderer.clone()));
         out
     }
@@ -229,7 +236,7 @@ impl RenderParams {
         config.values = self.uniforms.clone();
         config.effects = self.effects.clone();
         config.marcher = self.marcher.clone();
-        config.view = self.view.clone();
+        config.view = self.view;
         Ok(config)
     }
 }

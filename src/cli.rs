@@ -197,8 +197,8 @@ pub struct RenderArgs {
     /// Image size WxH (default 600x400, or the size stored in --from-png).
     #[arg(long, value_parser = parse_size)]
     pub size: Option<(u32, u32)>,
-    /// Debug view: color, steps, evals, distance, normals, nan.
-    #[arg(long)]
+    /// Debug view.
+    #[arg(long, help = view_help())]
     pub view: Option<String>,
     /// Render in CxR tiles, each a separate draw (huge images, driver watchdogs).
     #[arg(long, value_parser = parse_size)]
@@ -216,12 +216,36 @@ pub struct RenderArgs {
     /// centres, today's image bit for bit).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: Option<u32>,
-    /// Override a marcher feature list: comma list of relative_eps, overrelax, bounding, analytic_planes (empty = plain).
-    #[arg(long)]
+    /// Override the marcher features (comma list; empty = the plain sphere tracer).
+    #[arg(long, help = marcher_help())]
     pub marcher: Option<String>,
-    /// Override the effects: comma list.
-    #[arg(long)]
+    /// Override the effects (comma list; empty = none).
+    #[arg(long, help = effects_help())]
     pub effects: Option<String>,
+}
+
+/// `--view`'s help: every view, from the one list of them.
+fn view_help() -> String {
+    use marchlab::scene::{Named, View};
+    format!("Debug view: {}", View::known())
+}
+
+/// `--marcher`'s help: every feature, from the one list of them.
+fn marcher_help() -> String {
+    use marchlab::scene::{Marcher, Named};
+    format!(
+        "Override the marcher features: comma list of {} (empty = the plain sphere tracer)",
+        Marcher::known()
+    )
+}
+
+/// `--effects`' help: every effect, from the one list of them.
+fn effects_help() -> String {
+    use marchlab::scene::{Effect, Named};
+    format!(
+        "Override the effects: comma list of {} (empty = none)",
+        Effect::known()
+    )
 }
 
 /// Parse `WxH`.
@@ -289,7 +313,7 @@ pub struct SweepArgs {
     #[arg(long = "reference")]
     pub reference: Vec<String>,
     /// Marcher features for the sweep (comma list; default: the preset's).
-    #[arg(long)]
+    #[arg(long, help = marcher_help())]
     pub marcher: Option<String>,
     /// Image size.
     #[arg(long, default_value = "320x240", value_parser = parse_size)]

@@ -115,7 +115,7 @@ pub fn rays(
     size: (u32, u32),
 ) -> Result<RayMap, BuildError> {
     let mut view = config.clone();
-    view.view = "normals".into();
+    view.view = crate::scene::View::Normals;
     engine.load(project, &view)?;
     let target = Target::with(&engine.gl, size.0, size.1, ColorFormat::Rgba32F, true)?;
     engine.draw(

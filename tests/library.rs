@@ -83,7 +83,10 @@ fn preprocessed(effects: &[&str]) -> String {
     let tool = glslang();
     let project = project();
     let mut config = preset("basic");
-    config.effects = effects.iter().map(|s| s.to_string()).collect();
+    config.effects = effects
+        .iter()
+        .map(|s| s.parse().expect("known effect"))
+        .collect();
     let asm = config.assemble(&project).expect("assemble");
     let dir = tempfile::tempdir().expect("tmp");
     let path = dir.path().join("x.frag");
@@ -126,7 +129,7 @@ fn turning_an_effect_off_changes_the_image_only_where_it_shows() {
     let (_ctx, mut engine) = engine();
     for fx in ["ao", "soft_shadows", "shadows"] {
         let mut with = preset("basic");
-        with.effects = vec![fx.to_string()];
+        with.effects = vec![fx.parse().expect("known effect")];
         let mut without = with.clone();
         without.effects.clear();
         let a = render(&mut engine, &with, W, H);
@@ -189,4 +192,52 @@ fn the_nan_flag_catches_a_nan_scene() {
     let n = img.nan_pixels();
     assert!(n > 100, "only {n} NaN pixels flagged");
     assert!(n < (W * H / 2) as usize, "{n}: flagged beyond the NaN half");
+}
+
+/// No effect is a checkbox that does nothing: each one's define is read by the library or
+/// a shipped scene.
+#[test]
+fn every_effect_gates_some_shader_code() {
+    use marchlab::scene::{Effect, Named};
+    let mut text = String::new();
+    for dir in ["shaders/lib", "shaders/scenes"] {
+        for e in std::fs::read_dir(common::root().join(dir))
+            .expect("ls")
+            .flatten()
+        {
+            text.push_str(&std::fs::read_to_string(e.path()).unwrap_or_default());
+        }
+    }
+    for fx in Effect::ALL {
+        assert!(
+            text.contains(&fx.define()),
+            "{} ({}) is read by no shader",
+            fx.name(),
+            fx.define()
+        );
+    }
+}
+
+/// Demo 2 without `textures`: the phone's sampler and the triplanar code are compiled
+/// out, no texture is bound, and the image changes only in its materials.
+#[test]
+fn demo2_without_textures_compiles_its_samplers_out() {
+    use marchlab::scene::Effect;
+    let project = project();
+    let with = preset("demo2");
+    let mut without = with.clone();
+    without.effects.retain(|e| *e != Effect::Textures);
+    let a = with.assemble(&project).expect("with");
+    let b = without.assemble(&project).expect("without");
+    let active = |s: &str| marchlab::shader::preprocess::active_lines(s);
+    assert!(active(&a.assembled.source).contains("uniform sampler2D uPhoneTexture"));
+    assert!(!active(&b.assembled.source).contains("uPhoneTexture"));
+    assert!(!active(&b.assembled.source).contains("triplanar(uPhoneTexture"));
+    assert_eq!(a.textures.len(), 1);
+    assert!(b.textures.is_empty(), "nothing bound: {:?}", b.textures);
+    assert!(b.warnings.is_empty(), "no warning: {:?}", b.warnings);
+    let (_ctx, mut engine) = engine();
+    let x = render(&mut engine, &with, 64, 48);
+    let y = render(&mut engine, &without, 64, 48);
+    assert_ne!(x.color, y.color, "the textures show");
 }

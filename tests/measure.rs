@@ -7,7 +7,7 @@ use std::process::Command;
 
 use common::*;
 use marchlab::capture::RenderParams;
-use marchlab::scene::VIEWS;
+use marchlab::scene::{Named, View};
 
 fn marchlab(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_marchlab"))
@@ -301,11 +301,11 @@ fn png_parameters_round_trip_through_from_png() {
 fn each_debug_view_renders() {
     let (_ctx, mut engine) = engine();
     let mut images = Vec::new();
-    for view in VIEWS {
+    for view in View::ALL {
         let mut config = preset("basic");
-        config.view = view.to_string();
+        config.view = *view;
         let img = render(&mut engine, &config, W, H);
-        if *view == "nan" {
+        if *view == View::Nan {
             // No NaN in basic: every pixel is the neutral grey.
             assert!(
                 img.color
@@ -323,8 +323,8 @@ fn each_debug_view_renders() {
             assert!(
                 images[i] != images[j],
                 "views {} and {} render the same",
-                VIEWS[i],
-                VIEWS[j]
+                View::ALL[i].name(),
+                View::ALL[j].name()
             );
         }
     }

@@ -154,7 +154,7 @@ fn the_cone_prepass_keeps_every_preset_within_the_aliasing_floor() {
     for name in common::preset_names() {
         let without = common::preset(&name);
         let mut with = without.clone();
-        with.marcher.push("cone_prepass".into());
+        with.marcher.push(marchlab::scene::Marcher::ConePrepass);
         engine.load(&project, &without).expect("load");
         let floor = aliasing_floor(&mut engine, &without, size, samples).expect("floor");
         let a = resolved(&mut engine, &without, size, samples, 0).expect("without");

@@ -136,7 +136,7 @@ fn check_exits_nonzero_on_a_broken_preset() {
 fn assembled_effects_are_compiled_in_only_when_listed() {
     let project = project();
     let mut config = preset("basic");
-    config.effects = vec!["ao".into()];
+    config.effects = vec![marchlab::scene::Effect::Ao];
     let asm = config.assemble(&project).expect("assemble");
     assert!(asm.assembled.source.contains("#define FX_AO"));
     assert!(!asm.assembled.source.contains("#define FX_SOFT_SHADOWS"));

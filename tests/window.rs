@@ -146,7 +146,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         ([0.5, 1.5, 4.0], 10.0, -15.0)
     );
     assert!(
-        !p.effects.contains(&"soft_shadows".to_string()),
+        !p.effects.contains(&marchlab::scene::Effect::SoftShadows),
         "effect state saved"
     );
     // Resizing re-creates the target at the new size: the image is never stretched.

@@ -5,7 +5,8 @@
 //   int sceneLightCount(); Light sceneLight(int i)
 // and may define SCENE_PLANE_Y + Material scenePlaneMaterial(vec3 p) (ground plane),
 // SCENE_BOUND (vec4 bounding sphere), SCENE_BACKGROUND + vec3 sceneBackground(vec3 rd),
-// SCENE_TEXTURES + vec3 sceneTexture(int id, vec3 p, vec3 n, vec3 base),
+// SCENE_TEXTURES + vec3 sceneTexture(int id, vec3 p, vec3 n, vec3 base) (used only with the
+// textures effect),
 // SCENE_OPTIONS + void sceneOptions(vec2 uv, inout ShadeOptions o), and SCENE_GRID (vec2:
 // the view repeated in cols x rows cells; sceneOptions then gets each cell's centre).
 

@@ -19,7 +19,7 @@ Hit fieldHit(vec3 p, bool withPlane) {
 }
 
 Material surfaceMaterial(Material m, vec3 p, vec3 n) {
-#ifdef SCENE_TEXTURES
+#if defined(SCENE_TEXTURES) && defined(FX_TEXTURES)
     if (m.texture > 0) m.color = sceneTexture(m.texture, p, n, m.color);
 #endif
     return m;

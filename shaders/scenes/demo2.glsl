@@ -5,11 +5,9 @@
 
 uniform float uLensRadius = 1.2;    // @slider(0.6, 4.0)
 uniform float uLensIor = 1.5;       // @slider(1.0, 2.4)
-uniform sampler2D uPhoneTexture;
 
 #define SCENE_PLANE_Y -1.0
 #define SCENE_BOUND vec4(0.0, 0.0, -0.8, 5.5)
-#define SCENE_TEXTURES
 
 const vec3 PHONE_POS = vec3(0.1, -0.05, -0.15);
 const vec3 PHONE_HALF = vec3(0.5, 0.95, 0.05);
@@ -17,6 +15,12 @@ const vec3 PHONE_HALF = vec3(0.5, 0.95, 0.05);
 Material scenePlaneMaterial(vec3 p) {
     return matTextured(vec3(0.6, 0.45, 0.3), 2);
 }
+
+// The phone's image and the table's rings: only with the `textures` effect (without it the
+// materials keep their base colours and the sampler is compiled out).
+#ifdef FX_TEXTURES
+#define SCENE_TEXTURES
+uniform sampler2D uPhoneTexture;
 
 vec3 sceneTexture(int id, vec3 p, vec3 n, vec3 base) {
     if (id == 1) {
@@ -27,6 +31,7 @@ vec3 sceneTexture(int id, vec3 p, vec3 n, vec3 base) {
     float rings = fract(length(p.xz * vec2(1.0, 0.25)) * 3.0 + valueNoise(p * 3.0) * 0.6);
     return base * (0.75 + 0.35 * smoothstep(0.2, 0.8, rings));
 }
+#endif
 
 // Biconvex lens: intersection of two spheres of radius R, clipped to a disc of radius r.
 float sdLens(vec3 p, float R, float r, float halfThick) {

@@ -6,7 +6,6 @@ use std::time::Instant;
 
 use super::console::{self, Command};
 use super::session::Session;
-use crate::preset::KNOWN_EFFECTS;
 use crate::scene::SceneConfig;
 
 impl Session {
@@ -78,18 +77,12 @@ impl Session {
                 }
             }
             Command::Effect(name, on) => {
-                if !KNOWN_EFFECTS.contains(&name.as_str()) {
-                    return self.reply(&format!(
-                        "error: unknown effect `{name}`; known: {}",
-                        KNOWN_EFFECTS.join(", ")
-                    ));
-                }
                 if matches!(self.config.source, crate::scene::Source::Project { .. }) {
                     return self.reply(&format!(
                         "error: effect {name}: a Shadertoy project compiles no marchlab effects; edit its passes instead"
                     ));
                 }
-                self.set_effect(&name, on);
+                self.set_effect(name, on);
                 self.request_build(true);
             }
             Command::Camera(pos, yaw, pitch) => {

@@ -32,7 +32,7 @@ impl Session {
                     let mut fresh = *fresh;
                     fresh.camera = self.config.camera;
                     fresh.values.extend(self.config.values.clone());
-                    fresh.view = self.config.view.clone();
+                    fresh.view = self.config.view;
                     self.config = fresh;
                 }
                 Action::Install => {
@@ -91,12 +91,12 @@ impl Session {
     /// scene (each known effect flipped), so that the first toggle is a cache hit.
     fn prefetch_toggles(&mut self) {
         let mut reqs = Vec::new();
-        for fx in crate::preset::KNOWN_EFFECTS {
+        for fx in <crate::scene::Effect as crate::scene::Named>::ALL {
             let mut config = self.config.clone();
-            let on = !config.effects.iter().any(|e| e == fx);
+            let on = !config.effects.contains(fx);
             config.effects.retain(|e| e != fx);
             if on {
-                config.effects.push(fx.to_string());
+                config.effects.push(*fx);
             }
             let Ok(assembly) = config.assemble(&self.project) else {
                 continue;

@@ -15,7 +15,7 @@ pub enum Command {
     /// `preset NAME`
     Preset(String),
     /// `effect NAME on|off`
-    Effect(String, bool),
+    Effect(crate::scene::Effect, bool),
     /// `camera X Y Z YAW PITCH`
     Camera([f64; 3], f64, f64),
     /// `time SECONDS`
@@ -151,7 +151,8 @@ pub fn parse(line: &str) -> Result<Command, String> {
                 "off" => false,
                 other => return Err(format!("`{other}`: use on or off")),
             };
-            Ok(Command::Effect(words[1].into(), on))
+            let effect = <crate::scene::Effect as crate::scene::Named>::parse_name(words[1])?;
+            Ok(Command::Effect(effect, on))
         }
         Some("camera") => {
             arity(5, "camera X Y Z YAW PITCH")?;
@@ -245,7 +246,10 @@ mod tests {
                 Command::Set("uColor".into(), "1 0.5 0".into()),
             ),
             ("preset fractal", Command::Preset("fractal".into())),
-            ("effect ao off", Command::Effect("ao".into(), false)),
+            (
+                "effect ao off",
+                Command::Effect(crate::scene::Effect::Ao, false),
+            ),
             (
                 "camera 1 2 3 45 -10",
                 Command::Camera([1.0, 2.0, 3.0], 45.0, -10.0),

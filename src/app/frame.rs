@@ -223,7 +223,9 @@ fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
     let key = progressive::frame_key(&s.config, Some(program), size, time);
     let mut plan = s.view.refinement.plan(key, now);
     // Debug views stay one sample at pixel centres: they show counts, not colours to blend.
-    if s.config.view != "color" && matches!(plan, FramePlan::Refine { index } if index > 0) {
+    if s.config.view != crate::scene::View::Color
+        && matches!(plan, FramePlan::Refine { index } if index > 0)
+    {
         plan = FramePlan::Done;
     }
     // No full-resolution samples while a build runs: the compile gets the CPU, and the new

@@ -258,10 +258,10 @@ impl Session {
     }
 
     /// Compile an effect in or out (takes effect with the next build).
-    pub fn set_effect(&mut self, name: &str, on: bool) {
-        self.config.effects.retain(|e| e != name);
+    pub fn set_effect(&mut self, effect: crate::scene::Effect, on: bool) {
+        self.config.effects.retain(|e| *e != effect);
         if on {
-            self.config.effects.push(name.to_string());
+            self.config.effects.push(effect);
         }
     }
 

@@ -5,8 +5,7 @@
 use egui::{Color32, RichText};
 
 use super::session::Session;
-use crate::preset::KNOWN_EFFECTS;
-use crate::scene::{SceneConfig, VIEWS};
+use crate::scene::{Effect, Named, SceneConfig, View};
 use crate::shader::uniforms::{UniformType, UniformValue, Widget};
 
 /// Draw the overlay for this frame.
@@ -69,12 +68,12 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
         ui.label(&s.ui.message);
     }
     ui.separator();
-    let mut view = s.config.view.clone();
+    let mut view = s.config.view;
     egui::ComboBox::from_label("view")
-        .selected_text(&view)
+        .selected_text(view.name())
         .show_ui(ui, |ui| {
-            for v in VIEWS {
-                ui.selectable_value(&mut view, v.to_string(), *v);
+            for v in View::ALL {
+                ui.selectable_value(&mut view, *v, v.name());
             }
         });
     if view != s.config.view {
@@ -82,10 +81,10 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
         s.request_build(false);
     }
     ui.collapsing("Effects", |ui| {
-        for fx in KNOWN_EFFECTS {
-            let mut on = s.config.effects.iter().any(|e| e == fx);
-            if ui.checkbox(&mut on, *fx).changed() {
-                s.set_effect(fx, on);
+        for fx in Effect::ALL {
+            let mut on = s.config.effects.contains(fx);
+            if ui.checkbox(&mut on, fx.name()).changed() {
+                s.set_effect(*fx, on);
                 s.request_build(false);
             }
         }

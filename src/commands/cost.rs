@@ -4,6 +4,7 @@
 //! sequence for all), next to the aliasing floor and per-ray agreement (`metric`); frames
 //! are timed round-robin over all rows so machine drift hits every row alike.
 
+use marchlab::scene::Marcher;
 use std::process::ExitCode;
 
 use anyhow::Result;
@@ -21,57 +22,65 @@ use crate::cli::CostArgs;
 
 /// The marcher variants, cumulative, the thesis's plain marcher first; `auto_relax`
 /// replaces the fixed-omega over-relaxation by the automatic one.
-pub const VARIANTS: &[(&str, &[&str])] = &[
+pub const VARIANTS: &[(&str, &[Marcher])] = &[
     ("plain", &[]),
-    ("relative_eps", &["relative_eps"]),
-    ("overrelax", &["relative_eps", "overrelax"]),
-    ("bounding", &["relative_eps", "overrelax", "bounding"]),
+    ("relative_eps", &[Marcher::RelativeEps]),
+    ("overrelax", &[Marcher::RelativeEps, Marcher::Overrelax]),
+    (
+        "bounding",
+        &[Marcher::RelativeEps, Marcher::Overrelax, Marcher::Bounding],
+    ),
     (
         "analytic_planes",
-        &["relative_eps", "overrelax", "bounding", "analytic_planes"],
+        &[
+            Marcher::RelativeEps,
+            Marcher::Overrelax,
+            Marcher::Bounding,
+            Marcher::AnalyticPlanes,
+        ],
     ),
     (
         "shadow_exit",
         &[
-            "relative_eps",
-            "overrelax",
-            "bounding",
-            "analytic_planes",
-            "shadow_exit",
+            Marcher::RelativeEps,
+            Marcher::Overrelax,
+            Marcher::Bounding,
+            Marcher::AnalyticPlanes,
+            Marcher::ShadowExit,
         ],
     ),
     (
         "ao_exit",
         &[
-            "relative_eps",
-            "overrelax",
-            "bounding",
-            "analytic_planes",
-            "shadow_exit",
-            "ao_exit",
+            Marcher::RelativeEps,
+            Marcher::Overrelax,
+            Marcher::Bounding,
+            Marcher::AnalyticPlanes,
+            Marcher::ShadowExit,
+            Marcher::AoExit,
         ],
     ),
     (
         "auto_relax",
         &[
-            "relative_eps",
-            "auto_relax",
-            "bounding",
-            "analytic_planes",
-            "shadow_exit",
-            "ao_exit",
+            Marcher::RelativeEps,
+            Marcher::AutoRelax,
+            Marcher::Bounding,
+            Marcher::AnalyticPlanes,
+            Marcher::ShadowExit,
+            Marcher::AoExit,
         ],
     ),
     (
         "cone_prepass",
         &[
-            "relative_eps",
-            "auto_relax",
-            "bounding",
-            "analytic_planes",
-            "shadow_exit",
-            "ao_exit",
-            "cone_prepass",
+            Marcher::RelativeEps,
+            Marcher::AutoRelax,
+            Marcher::Bounding,
+            Marcher::AnalyticPlanes,
+            Marcher::ShadowExit,
+            Marcher::AoExit,
+            Marcher::ConePrepass,
         ],
     ),
 ];
@@ -114,14 +123,14 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
         c.effects.retain(|e| e != fx);
         rows.push(Row {
             kind: "effect",
-            name: fx.clone(),
+            name: fx.to_string(),
             config: c,
             frames_ms: vec![],
         });
     }
     for (name, features) in VARIANTS {
         let mut c = base.clone();
-        c.marcher = features.iter().map(|s| s.to_string()).collect();
+        c.marcher = features.to_vec();
         rows.push(Row {
             kind: "variant",
             name: name.to_string(),
@@ -157,7 +166,7 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
             gl_header(&engine.info),
             format!(
                 "preset {}, size {}x{}, {n} samples per pixel (same jitter sequence for every image); median of {} frames timed round-robin over all rows; PSNR against the marcher [{}] at {}",
-                args.preset, size.0, size.1, args.frames, reference.marcher.join(", "), applied.join(" ")
+                args.preset, size.0, size.1, args.frames, marchlab::names::join(&reference.marcher, ", "), applied.join(" ")
             ),
             format!("aliasing floor: {floor:.2} dB (the reference against itself along another jitter sequence; within 0.5 dB of it is as good as {n} samples can show)"),
             "effect rows: the preset as it is, then with one effect compiled out (share = time it saves); variant rows: the preset's effects with each marcher, cumulative; per-ray columns compare pixel-centre rays with the reference's (depth error in pixel footprints at t)".into(),

@@ -6,7 +6,8 @@ use std::process::ExitCode;
 use anyhow::{bail, Result};
 use marchlab::capture::{write_png, RenderParams};
 use marchlab::frame_pattern::FramePattern;
-use marchlab::preset::{parse_list, KNOWN_EFFECTS, KNOWN_MARCHER};
+use marchlab::preset::parse_list;
+use marchlab::scene::{Named, View};
 use marchlab::scene::{Project, SceneConfig};
 
 use crate::cli::RenderArgs;
@@ -30,7 +31,7 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
         .samples
         .or(stored.as_ref().map(|p| p.samples))
         .unwrap_or(1);
-    if samples > 1 && config.view != "color" {
+    if samples > 1 && config.view != View::Color {
         eprintln!("note: --samples {samples} ignored for the {} view: debug views show one sample at pixel centres", config.view);
         samples = 1;
     }
@@ -140,25 +141,22 @@ fn buffer_warnings(engine: &marchlab::engine::Engine, frame: u32) -> Vec<String>
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
     let project = matches!(config.source, marchlab::scene::Source::Project { .. });
     if let Some(v) = &args.view {
-        if !marchlab::scene::VIEWS.contains(&v.as_str()) {
-            bail!(
-                "--view {v}: unknown view; use one of {}",
-                marchlab::scene::VIEWS.join(", ")
-            );
-        }
-        if project && v != "color" {
+        let Some(view) = View::from_name(v) else {
+            bail!("--view {v}: unknown view; use one of {}", View::known());
+        };
+        if project && view != View::Color {
             bail!("--view {v}: a Shadertoy project shows its image pass; debug views apply to marchlab scenes (drop --view)");
         }
-        config.view = v.clone();
+        config.view = view;
     }
     if project && (args.effects.is_some() || args.marcher.is_some()) {
         bail!("--effects / --marcher: a Shadertoy project compiles no marchlab effects or marcher features; edit its passes instead");
     }
     if let Some(m) = &args.marcher {
-        config.marcher = parse_list("--marcher", m, KNOWN_MARCHER)?;
+        config.marcher = parse_list("--marcher", m)?;
     }
     if let Some(e) = &args.effects {
-        config.effects = parse_list("--effects", e, KNOWN_EFFECTS)?;
+        config.effects = parse_list("--effects", e)?;
     }
     if let Some(t) = args.scene.time {
         config.time = t;

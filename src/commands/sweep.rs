@@ -24,8 +24,7 @@ const WARMUP: usize = 2;
 pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let mut base = SceneConfig::from_preset(&project.preset_path(&args.preset))?;
     if let Some(m) = &args.marcher {
-        base.marcher =
-            marchlab::preset::parse_list("--marcher", m, marchlab::preset::KNOWN_MARCHER)?;
+        base.marcher = marchlab::preset::parse_list("--marcher", m)?;
     }
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
@@ -67,7 +66,10 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let mut reference = base.clone();
     reference.marcher = marchlab::accuracy::reference_marcher(&base.marcher);
     let mut applied = super::apply_settings(&mut reference, &specs, &settings)?;
-    applied.push(format!("marcher=[{}]", reference.marcher.join(",")));
+    applied.push(format!(
+        "marcher=[{}]",
+        marchlab::names::join(&reference.marcher, ",")
+    ));
     eprintln!("reference: {}", applied.join(" "));
     let out_dir = args
         .out
@@ -113,7 +115,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
             format!(
                 "preset {}, marcher [{}], size {w}x{h}, median of {} frames after {WARMUP} warm-up",
                 args.preset,
-                base.marcher.join(", "),
+                marchlab::names::join(&base.marcher, ", "),
                 args.frames
             ),
             format!("reference: {}", applied.join(" ")),

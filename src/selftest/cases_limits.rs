@@ -2,6 +2,7 @@
 //! surface (where the improved estimate's closest approach is invalid), and a strongly
 //! bent thick shape (the k*y term of bend's Lipschitz factor).
 
+use crate::scene::{Effect, Marcher};
 use glam::DVec3;
 
 use super::exact::{self, Lcg};
@@ -35,7 +36,7 @@ fn bounding_tight(ctx: &mut Ctx) -> Result<Outcome, String> {
     let probe = ProbeSpec {
         file: "march.glsl",
         effects: &[],
-        marcher: &["bounding"],
+        marcher: &[Marcher::Bounding],
         defines: &["PROBE_BOUND"],
         values: &[("uScene", "0"), ("uHitEps", "0.0001")],
     };
@@ -74,7 +75,7 @@ fn soft_shadow_leaving(ctx: &mut Ctx) -> Result<Outcome, String> {
     }
     let probe = ProbeSpec {
         file: "shading.glsl",
-        effects: &["soft_shadows", "ao"],
+        effects: &[Effect::SoftShadows, Effect::Ao],
         marcher: &[],
         defines: &[],
         values: &[
@@ -117,7 +118,7 @@ fn mirror(ctx: &mut Ctx) -> Result<Outcome, String> {
         .collect();
     let probe = ProbeSpec {
         file: "render.glsl",
-        effects: &["reflection"],
+        effects: &[Effect::Reflection],
         marcher: &[],
         defines: &[],
         values: &[("uScene", "10"), ("uBounces", "1"), ("uHitEps", "0.00001")],
@@ -165,7 +166,7 @@ fn overrelax_before_plane(ctx: &mut Ctx) -> Result<Outcome, String> {
     let probe = ProbeSpec {
         file: "march.glsl",
         effects: &[],
-        marcher: &["overrelax", "analytic_planes"],
+        marcher: &[Marcher::Overrelax, Marcher::AnalyticPlanes],
         defines: &["PROBE_PLANE"],
         values: &[
             ("uScene", "3"),

@@ -1,6 +1,7 @@
 //! Marching cases: grazing planes, tangent rays, camera inside, far hits, epsilon below
 //! float resolution, normals, bend/twist Lipschitz correction, over-relaxation past plates.
 
+use crate::scene::{Effect, Marcher};
 use glam::DVec3;
 
 use super::probe::ProbeSpec;
@@ -24,7 +25,7 @@ pub fn cases() -> Vec<Case> {
 /// (normal, |n|), (reference t).
 fn march(
     ctx: &mut Ctx,
-    marcher: &[&str],
+    marcher: &[Marcher],
     defines: &[&str],
     values: &[(&str, &str)],
     rays: &[(DVec3, DVec3, f64)],
@@ -69,7 +70,7 @@ fn grazing_analytic(ctx: &mut Ctx) -> Result<Outcome, String> {
     let rays = grazing_rays();
     let out = march(
         ctx,
-        &["analytic_planes"],
+        &[Marcher::AnalyticPlanes],
         &["PROBE_PLANE"],
         &[("uScene", "7"), ("uMaxDist", "100000")],
         &rays,
@@ -139,7 +140,7 @@ fn tangent_sphere(ctx: &mut Ctx) -> Result<Outcome, String> {
         .collect();
     let mut errors = 0;
     let mut notes = Vec::new();
-    for (marcher, allowance) in [(&[][..], 1e-3), (&["relative_eps"][..], 1e-4 * 5.0)] {
+    for (marcher, allowance) in [(&[][..], 1e-3), (&[Marcher::RelativeEps][..], 1e-4 * 5.0)] {
         let out = march(
             ctx,
             marcher,
@@ -196,7 +197,7 @@ fn camera_inside(ctx: &mut Ctx) -> Result<Outcome, String> {
         .map(|d| (DVec3::new(0.1, 0.2, 0.0), *d, 10.0))
         .collect();
     let mut errors = 0;
-    for marcher in [&[][..], &["relative_eps", "overrelax"][..]] {
+    for marcher in [&[][..], &[Marcher::RelativeEps, Marcher::Overrelax][..]] {
         let out = march(ctx, marcher, &[], &[("uScene", "0")], &rays)?;
         for o in &out {
             let ok = o[0][1] > 0.5
@@ -224,7 +225,7 @@ fn far_distance(ctx: &mut Ctx) -> Result<Outcome, String> {
         rays.push((DVec3::ZERO, DVec3::NEG_Z, 0.5 * d));
         let out = march(
             ctx,
-            &["relative_eps"],
+            &[Marcher::RelativeEps],
             &[],
             &[("uScene", "0"), ("uSphere", &sphere), ("uMaxSteps", "512")],
             &rays,
@@ -308,7 +309,7 @@ fn normals(ctx: &mut Ctx) -> Result<Outcome, String> {
         .collect();
     let spec = ProbeSpec {
         file: "shading.glsl",
-        effects: &["soft_shadows", "ao"],
+        effects: &[Effect::SoftShadows, Effect::Ao],
         marcher: &[],
         defines: &[],
         values: &[("uScene", "4")],
@@ -330,7 +331,7 @@ fn normals(ctx: &mut Ctx) -> Result<Outcome, String> {
     let mut angle = |eps: &str| -> Result<f64, String> {
         let out = march(
             ctx,
-            &["relative_eps"],
+            &[Marcher::RelativeEps],
             &[],
             &[
                 ("uScene", "0"),
@@ -422,7 +423,7 @@ fn overrelax_thin(ctx: &mut Ctx) -> Result<Outcome, String> {
     }
     let out = march(
         ctx,
-        &["relative_eps", "overrelax"],
+        &[Marcher::RelativeEps, Marcher::Overrelax],
         &[],
         &[
             ("uScene", "3"),

@@ -5,7 +5,7 @@ use glam::DVec3;
 
 use super::{Case, Ctx, Outcome};
 use crate::image_diff::compare_rgba;
-use crate::scene::SceneConfig;
+use crate::scene::{Marcher, SceneConfig};
 
 pub fn cases() -> Vec<Case> {
     vec![
@@ -128,13 +128,13 @@ pub fn bounding_encloses(ctx: &mut Ctx) -> Result<Outcome, String> {
     let mut notes = Vec::new();
     for (name, file) in ctx.project.preset_files() {
         let mut base = SceneConfig::from_preset(&file).map_err(|e| e.to_string())?;
-        base.marcher.retain(|m| m != "bounding");
+        base.marcher.retain(|m| *m != Marcher::Bounding);
         // Compare with exact planes on both sides: the bound only applies with them.
-        if !base.marcher.iter().any(|m| m == "analytic_planes") {
-            base.marcher.push("analytic_planes".into());
+        if !base.marcher.contains(&Marcher::AnalyticPlanes) {
+            base.marcher.push(Marcher::AnalyticPlanes);
         }
         let mut bounded = base.clone();
-        bounded.marcher.push("bounding".into());
+        bounded.marcher.push(Marcher::Bounding);
         let a = render(ctx, &base)?;
         let b = render(ctx, &bounded)?;
         let e = compare_rgba(&b.color, &a.color);
@@ -165,7 +165,7 @@ fn cone_prepass_skips_nothing(ctx: &mut Ctx) -> Result<Outcome, String> {
     plain.camera.position = DVec3::new(0.0, -0.96, 6.0);
     plain.camera.pitch = -1.0;
     let mut cone = plain.clone();
-    cone.marcher = vec!["cone_prepass".into()];
+    cone.marcher = vec![Marcher::ConePrepass];
     let a =
         crate::metric::rays(ctx.engine, ctx.project, &plain, size).map_err(|e| e.to_string())?;
     let b = crate::metric::rays(ctx.engine, ctx.project, &cone, size).map_err(|e| e.to_string())?;

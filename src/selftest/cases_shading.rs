@@ -1,6 +1,7 @@
 //! Shading and optics cases: soft shadows at t -> 0 and h -> 0, AO in concave corners,
 //! refraction around the critical angle and through a sphere, Fresnel.
 
+use crate::scene::{Effect, Marcher};
 use glam::DVec3;
 
 use super::exact;
@@ -57,7 +58,7 @@ fn soft_shadows(ctx: &mut Ctx) -> Result<Outcome, String> {
     for improved in ["true", "false"] {
         let spec = ProbeSpec {
             file: "shading.glsl",
-            effects: &["soft_shadows", "ao"],
+            effects: &[Effect::SoftShadows, Effect::Ao],
             marcher: &[],
             defines: &["PROBE_PLANE"],
             values: &[
@@ -100,7 +101,7 @@ fn ao_concave(ctx: &mut Ctx) -> Result<Outcome, String> {
     for intensity in ["1", "4"] {
         let spec = ProbeSpec {
             file: "shading.glsl",
-            effects: &["soft_shadows", "ao"],
+            effects: &[Effect::SoftShadows, Effect::Ao],
             marcher: &[],
             defines: &[],
             values: &[
@@ -151,7 +152,7 @@ fn refraction(ctx: &mut Ctx) -> Result<Outcome, String> {
     }
     let spec = ProbeSpec {
         file: "optics.glsl",
-        effects: &["refraction"],
+        effects: &[Effect::Refraction],
         marcher: &[],
         defines: &[],
         values: &[("uMode", "0")],
@@ -186,8 +187,8 @@ fn refraction(ctx: &mut Ctx) -> Result<Outcome, String> {
         .collect();
     let spec = ProbeSpec {
         file: "optics.glsl",
-        effects: &["refraction"],
-        marcher: &["relative_eps"],
+        effects: &[Effect::Refraction],
+        marcher: &[Marcher::RelativeEps],
         defines: &[],
         values: &[
             ("uMode", "1"),
@@ -227,7 +228,7 @@ fn fresnel(ctx: &mut Ctx) -> Result<Outcome, String> {
     }
     let spec = ProbeSpec {
         file: "optics.glsl",
-        effects: &["refraction"],
+        effects: &[Effect::Refraction],
         marcher: &[],
         defines: &[],
         values: &[("uMode", "0")],

@@ -2,6 +2,7 @@
 //! primitive, the hex prism, the ellipsoid bound, uniform scale by 1e-3 and 1e3,
 //! repetition cells — and normals at cusps.
 
+use crate::scene::Effect;
 use glam::DVec3;
 
 use super::exact::{self, Lcg};
@@ -253,7 +254,7 @@ fn cusp_normals(ctx: &mut Ctx) -> Result<Outcome, String> {
             .collect();
         let probe = ProbeSpec {
             file: "shading.glsl",
-            effects: &["soft_shadows", "ao"],
+            effects: &[Effect::SoftShadows, Effect::Ao],
             marcher: &[],
             defines: &[],
             values: &[("uScene", scene)],

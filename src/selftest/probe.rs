@@ -17,9 +17,9 @@ pub struct ProbeSpec<'a> {
     /// Probe file under `shaders/probes/`.
     pub file: &'a str,
     /// Effects compiled in.
-    pub effects: &'a [&'a str],
+    pub effects: &'a [crate::scene::Effect],
     /// Marcher features compiled in.
-    pub marcher: &'a [&'a str],
+    pub marcher: &'a [crate::scene::Marcher],
     /// Extra defines (e.g. `PROBE_PLANE`).
     pub defines: &'a [&'a str],
     /// Uniform values as text, `(name, value)`.
@@ -40,8 +40,8 @@ pub fn run(
     let root = project.shader_roots.last().cloned().unwrap_or_default();
     let file = root.join("probes").join(spec.file);
     let mut config = SceneConfig::from_shader(Path::new(&file));
-    config.effects = spec.effects.iter().map(|s| s.to_string()).collect();
-    config.marcher = spec.marcher.iter().map(|s| s.to_string()).collect();
+    config.effects = spec.effects.to_vec();
+    config.marcher = spec.marcher.to_vec();
     config.defines = spec
         .defines
         .iter()

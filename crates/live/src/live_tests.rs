@@ -320,7 +320,7 @@ fn a_broken_preset_is_a_failure_until_fixed() {
     assert_eq!(h.queued.len(), 1);
     assert_eq!(
         h.config.effects,
-        vec!["ao".to_string()],
+        vec![crate::scene::Effect::Ao],
         "the fixed preset is applied"
     );
     h.settle();

@@ -7,6 +7,7 @@ pub(crate) use marchlab_shader as shader;
 
 pub mod camera;
 pub mod embedded;
+pub mod names;
 pub mod preset;
 pub mod scene;
 pub mod shadertoy;

@@ -18,59 +18,8 @@ pub use files::remove_stale_temps;
 use files::{preset_folder, relative_path};
 use text::{key_line, line_col, unclosed_bracket};
 
-/// Effects the library can compile in (`#define FX_<NAME>`).
-pub const KNOWN_EFFECTS: &[&str] = &[
-    "shadows",
-    "soft_shadows",
-    "ao",
-    "reflection",
-    "refraction",
-    "fresnel",
-    "textures",
-    "fog",
-];
-
-/// Marcher features (`#define MARCH_<NAME>`); none is the thesis's plain sphere tracer.
-pub const KNOWN_MARCHER: &[&str] = &[
-    "relative_eps",
-    "overrelax",
-    "bounding",
-    "analytic_planes",
-    "auto_relax",
-    "shadow_exit",
-    "ao_exit",
-    "cone_prepass",
-];
-
-/// A name in `--effects` / `--marcher` that is not known.
-#[derive(Debug, thiserror::Error)]
-#[error("{flag} {name}: unknown; use {known}")]
-pub struct UnknownName {
-    /// The flag.
-    pub flag: String,
-    /// The name given.
-    pub name: String,
-    /// The names known, joined.
-    pub known: String,
-}
-
-/// Parse a comma list of names (`--effects`, `--marcher`) and check each is in `known`.
-pub fn parse_list(flag: &str, text: &str, known: &[&str]) -> Result<Vec<String>, UnknownName> {
-    let names: Vec<String> = text
-        .split(',')
-        .map(str::trim)
-        .filter(|s| !s.is_empty())
-        .map(String::from)
-        .collect();
-    match names.iter().find(|n| !known.contains(&n.as_str())) {
-        Some(bad) => Err(UnknownName {
-            flag: flag.to_string(),
-            name: bad.clone(),
-            known: known.join(", "),
-        }),
-        None => Ok(names),
-    }
-}
+pub use crate::names::{parse_list, UnknownName};
+use crate::names::{Effect, Marcher, View};
 
 /// The camera a preset opens with.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -120,13 +69,13 @@ pub struct Preset {
     pub scene: PathBuf,
     /// Effects compiled in.
     #[serde(default)]
-    pub effects: Vec<String>,
+    pub effects: Vec<Effect>,
     /// Marcher features compiled in.
     #[serde(default)]
-    pub marcher: Vec<String>,
-    /// Debug view the preset opens in (`color` when absent); see [`crate::scene::VIEWS`].
+    pub marcher: Vec<Marcher>,
+    /// Debug view the preset opens in (`color` when absent).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub view: Option<String>,
+    pub view: Option<View>,
     /// Period of a scene repeated infinitely in all directions: the host re-centres the
     /// camera by whole periods (in f64) so far-away cameras keep float32 precision.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -235,36 +184,6 @@ impl Preset {
             key: key.to_string(),
             message,
         };
-        for fx in &preset.effects {
-            if !KNOWN_EFFECTS.contains(&fx.as_str()) {
-                return Err(invalid(
-                    "effects",
-                    format!("unknown effect `{fx}`; known: {}", KNOWN_EFFECTS.join(", ")),
-                ));
-            }
-        }
-        for m in &preset.marcher {
-            if !KNOWN_MARCHER.contains(&m.as_str()) {
-                return Err(invalid(
-                    "marcher",
-                    format!(
-                        "unknown marcher feature `{m}`; known: {}",
-                        KNOWN_MARCHER.join(", ")
-                    ),
-                ));
-            }
-        }
-        if let Some(v) = &preset.view {
-            if !crate::scene::VIEWS.contains(&v.as_str()) {
-                return Err(invalid(
-                    "view",
-                    format!(
-                        "unknown view `{v}`; known: {}",
-                        crate::scene::VIEWS.join(", ")
-                    ),
-                ));
-            }
-        }
         let cam = &preset.camera;
         if !cam
             .position

@@ -29,7 +29,10 @@ fn spec(name: &str, ty: UniformType) -> UniformSpec {
 #[test]
 fn good_preset_parses() {
     let p = Preset::parse(GOOD, Path::new("p.toml")).expect("parse");
-    assert_eq!(p.effects, vec!["ao", "soft_shadows"]);
+    assert_eq!(
+        p.effects,
+        [crate::names::Effect::Ao, crate::names::Effect::SoftShadows]
+    );
     assert_eq!(p.camera.fov, 60.0);
     assert_eq!(p.uniforms["uMaxSteps"], UniformValue::Int(128));
     assert_eq!(p.uniforms["uSky"], UniformValue::Vec(vec![0.1, 0.2, 0.3]));

@@ -4,8 +4,6 @@ use crate::preset::PresetError;
 use crate::shader::diagnostics::Diagnostic;
 use crate::shader::AssembleError;
 
-use super::VIEWS;
-
 /// Why a scene could not be assembled (GL-free); each names the file and line. The render
 /// layer's `SceneError` adds what only a GL driver can say.
 #[derive(Debug, thiserror::Error)]
@@ -22,12 +20,6 @@ pub enum SceneError {
     /// A Shadertoy project folder or its settings.
     #[error(transparent)]
     Project(#[from] crate::shadertoy::ProjectError),
-    /// A debug view name that does not exist.
-    #[error("unknown view `{view}`; use one of {}", VIEWS.join(", "))]
-    UnknownView {
-        /// The name given.
-        view: String,
-    },
     /// Several passes of a Shadertoy project failed; each error in its own right.
     #[error("{}", .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))]
     Many(Vec<SceneError>),
@@ -38,7 +30,6 @@ impl SceneError {
     pub fn is_located(&self) -> bool {
         match self {
             Self::Many(all) => all.iter().all(Self::is_located),
-            Self::UnknownView { .. } => false,
             _ => true,
         }
     }

@@ -19,8 +19,7 @@ pub const CONE_TILE: u32 = 8;
 pub use errors::{SceneError, SetError, SetNote};
 pub use project::{find_checkout, Library, Project};
 
-/// Debug views (`--view`, preset `view`), in `VIEW_MODE` order.
-pub const VIEWS: &[&str] = &["color", "steps", "evals", "distance", "normals", "nan"];
+pub use crate::names::{Effect, Marcher, Named, View};
 
 /// Where the program comes from.
 #[derive(Clone, Debug)]
@@ -53,9 +52,9 @@ pub struct SceneConfig {
     /// Preset or shader.
     pub source: Source,
     /// Effects compiled in.
-    pub effects: Vec<String>,
+    pub effects: Vec<Effect>,
     /// Marcher features compiled in.
-    pub marcher: Vec<String>,
+    pub marcher: Vec<Marcher>,
     /// Extra defines (debug view, probes).
     pub defines: Vec<(String, String)>,
     /// Uniform overrides by name (preset values, then `--set`/console/sliders).
@@ -64,8 +63,8 @@ pub struct SceneConfig {
     pub camera: Camera,
     /// Scene time.
     pub time: f64,
-    /// Debug view, one of [`VIEWS`].
-    pub view: String,
+    /// Debug view.
+    pub view: View,
     /// Repetition period for host-side camera re-centring (see [`Preset::period`]).
     pub period: Option<f64>,
 }
@@ -124,7 +123,7 @@ impl SceneConfig {
             values: preset.uniforms.clone(),
             camera: Camera::from(&preset.camera),
             time: preset.time,
-            view: preset.view.clone().unwrap_or_else(|| "color".into()),
+            view: preset.view.unwrap_or_default(),
             period: preset.period,
             source: Source::Preset {
                 file: file.to_path_buf(),
@@ -156,7 +155,7 @@ impl SceneConfig {
             values: BTreeMap::new(),
             camera: Camera::from(&crate::preset::CameraSpec::default()),
             time: 0.0,
-            view: "color".into(),
+            view: View::Color,
             period: None,
         }
     }
@@ -234,37 +233,27 @@ impl SceneConfig {
             }
             Source::Shader { file } | Source::Project { dir: file } => (file.clone(), Vec::new()),
         };
+        let cone = self.marcher.contains(&Marcher::ConePrepass);
         let mut defines: Vec<(String, String)> = self
             .marcher
             .iter()
-            .map(|m| (format!("MARCH_{}", m.to_ascii_uppercase()), "1".into()))
-            .chain(
-                self.marcher
-                    .iter()
-                    .any(|m| m == "cone_prepass")
-                    .then(|| ("CONE_TILE".to_string(), CONE_TILE.to_string())),
-            )
+            .map(|m| (m.define(), "1".into()))
+            .chain(cone.then(|| ("CONE_TILE".to_string(), CONE_TILE.to_string())))
             .collect();
-        match VIEWS.iter().position(|v| *v == self.view) {
-            Some(0) => {}
-            Some(i) => defines.push(("VIEW_MODE".into(), i.to_string())),
-            None => {
-                return Err(SceneError::UnknownView {
-                    view: self.view.clone(),
-                })
-            }
+        if let Some(mode) = self.view.mode() {
+            defines.push(("VIEW_MODE".into(), mode.to_string()));
         }
         defines.extend(self.defines.iter().cloned());
         let opts = AssembleOptions {
             roots: self.roots(project),
-            effects: self.effects.clone(),
+            effects: self.effects.iter().map(|e| e.name().to_string()).collect(),
             defines,
             prelude: None,
         };
         let (assembled, shader_reads) = assemble_traced(&entry, &opts);
         reads.merge(shader_reads);
         let assembled = assembled?;
-        let prepass = if self.marcher.iter().any(|m| m == "cone_prepass") {
+        let prepass = if cone {
             let mut pre = opts.clone();
             pre.defines.push(("CONE_PREPASS_PASS".into(), "1".into()));
             Some(crate::shader::assemble(&entry, &pre)?)
@@ -293,9 +282,14 @@ impl SceneConfig {
                 crate::shader::diagnostics::display_path(&entry)
             ));
         }
-        let unused = textures
+        // A sampler the enabled effects compile out (`textures` off) is neither bound nor a
+        // mistake; one the shader never declares is.
+        let (textures, unbound): (Vec<_>, Vec<_>) = textures
+            .into_iter()
+            .partition(|(name, _)| declares_sampler(&active, name));
+        let unused = unbound
             .iter()
-            .filter(|(name, _)| !declares_sampler(&active, name))
+            .filter(|(name, _)| !declares_sampler(&assembled.source, name))
             .map(|(name, path)| {
                 let preset = self
                     .preset()
