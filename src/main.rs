@@ -35,6 +35,15 @@ fn main() -> std::process::ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
+            if std::env::var_os("MARCHLAB_DRIVER_LOG").is_some() {
+                let logs = e.chain().filter_map(|c| {
+                    c.downcast_ref::<marchlab::engine::BuildError>()
+                        .and_then(|b| b.driver_log())
+                });
+                for log in logs {
+                    eprintln!("driver log:\n{log}");
+                }
+            }
             // Errors that carry a location print as `file:line: error: ...` themselves.
             if located(&e) {
                 eprintln!("{e:#}");

@@ -291,3 +291,52 @@ fn shaders_shadertoy_runs_run_here() {
         "A's 0.5 plus the image's 0.5"
     );
 }
+
+/// Buffers the driver cannot make (wider than GL_MAX_TEXTURE_SIZE, the image drawn in two
+/// tiles that fit) skip the buffer passes with a warning naming the pass, never silently.
+#[test]
+fn buffers_that_cannot_be_made_are_a_warning_not_silence() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let p = tmp.path().join("p");
+    write(
+        &p,
+        &[
+            (
+                "buffer_a.glsl",
+                "void mainImage(out vec4 o, in vec2 p) { o = vec4(1.0); }\n",
+            ),
+            ("image.glsl", COPY0),
+            (
+                "shadertoy.toml",
+                "[image]\niChannel0 = { buffer = \"a\" }\n",
+            ),
+        ],
+    );
+    let ctx = marchlab::gpu::HeadlessContext::new().expect("context");
+    let mut engine = marchlab::engine::Engine::new(ctx.gl.clone()).expect("engine");
+    let project = marchlab::scene::Project {
+        shader_roots: vec![],
+        presets_dir: tmp.path().to_path_buf(),
+        fallback_presets: None,
+    };
+    let config = marchlab::scene::SceneConfig::from_project(&p);
+    engine.load(&project, &config).expect("load");
+    use glow::HasContext;
+    // SAFETY: an integer query on the current context.
+    let max = unsafe { ctx.gl.get_parameter_i32(glow::MAX_TEXTURE_SIZE) } as u32;
+    engine.render(&config, 4, 2, (1, 1)).expect("small");
+    assert!(engine.take_warnings().is_empty());
+    engine
+        .render(&config, max + 2, 1, (2, 1))
+        .expect("two tiles");
+    let warnings: Vec<String> = engine
+        .take_warnings()
+        .iter()
+        .map(|w| w.to_string())
+        .collect();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(
+        warnings[0].contains("buffer_a.glsl: warning: buffer passes skipped"),
+        "{warnings:?}"
+    );
+}

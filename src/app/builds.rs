@@ -174,12 +174,20 @@ impl Session {
                 },
                 Some(b),
             ),
-            Err(e) => (
-                Outcome::Failed {
-                    diagnostics: e.diagnostics(),
-                },
-                None,
-            ),
+            Err(e) => {
+                if let Some(log) = e
+                    .driver_log()
+                    .filter(|_| std::env::var_os("MARCHLAB_DRIVER_LOG").is_some())
+                {
+                    eprintln!("driver log:\n{log}");
+                }
+                (
+                    Outcome::Failed {
+                        diagnostics: e.diagnostics(),
+                    },
+                    None,
+                )
+            }
         };
         let a = self
             .live

@@ -239,6 +239,13 @@ impl Session {
 
     /// After a frame (drawn in `frame_ms`) was presented: finish reloads and waits.
     pub fn after_present(&mut self, presented: Instant, frame_ms: f64) {
+        // What the frame skipped shows in the diagnostics window (and `diagnostics`).
+        for w in self.engine.take_warnings() {
+            let line = w.to_string();
+            if !self.diagnostics.contains(&line) {
+                self.diagnostics.push(line);
+            }
+        }
         if self.live.presenting() {
             self.first_frame_ms = frame_ms;
         }

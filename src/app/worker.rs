@@ -169,7 +169,7 @@ fn run(
     let refuse = |why: String| {
         eprintln!("compile worker: {why}");
         while let Some(req) = next() {
-            let error = BuildError::Gl(format!("the compile worker is unavailable: {why}"));
+            let error = BuildError::Gl(crate::gpu::GlError::new("the compile worker", why.clone()));
             reply(BuildReply {
                 generation: req.generation,
                 reads: Reads::default(),

@@ -94,6 +94,9 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
         for w in buffer_warnings(&engine, i) {
             eprintln!("warning: {w}");
         }
+        for w in engine.take_warnings() {
+            eprintln!("{w}");
+        }
         eprintln!(
             "wrote {} ({w}x{h}; {:.1} SDF evaluations, {:.1} steps per pixel)",
             out.display(),

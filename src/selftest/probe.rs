@@ -83,7 +83,8 @@ pub fn run(
         }
     }
     for (k, name) in ["uInput0", "uInput1"].iter().enumerate() {
-        let tex = texture::upload_f32(&engine.gl, w as u32, h as u32, &data[k])?;
+        let tex = texture::upload_f32(&engine.gl, w as u32, h as u32, &data[k])
+            .map_err(|e| e.to_string())?;
         engine.add_texture(name, tex);
     }
     let target = Target::new(&engine.gl, w as u32, h as u32).map_err(|e| e.to_string())?;

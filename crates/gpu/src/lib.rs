@@ -8,6 +8,7 @@
 pub(crate) use marchlab_shader as shader;
 
 pub mod cache;
+mod error;
 pub mod headless;
 pub mod pingpong;
 pub mod program;
@@ -16,6 +17,7 @@ pub mod target;
 pub mod texture;
 pub mod timing;
 
+pub use error::GlError;
 pub use headless::HeadlessContext;
 pub use program::{CompileError, Program};
 pub use renderer::{CameraUniforms, FrameInputs, Renderer};

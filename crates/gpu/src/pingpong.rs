@@ -36,13 +36,15 @@ impl DrawTarget for Back<'_> {
 
 impl PingPong {
     /// Two cleared RGBA32F textures of `width` x `height`.
-    pub fn new(gl: &glow::Context, width: u32, height: u32) -> Result<Self, String> {
+    pub fn new(gl: &glow::Context, width: u32, height: u32) -> Result<Self, super::GlError> {
         // SAFETY: new objects on the current context; storage sized by GL.
         unsafe {
             let mut textures = Vec::new();
             let mut fbos = Vec::new();
             for _ in 0..2 {
-                let t = gl.create_texture()?;
+                let t = gl
+                    .create_texture()
+                    .map_err(|e| super::GlError::new("a ping-pong texture", e))?;
                 gl.bind_texture(glow::TEXTURE_2D, Some(t));
                 gl.tex_image_2d(
                     glow::TEXTURE_2D,
@@ -61,7 +63,9 @@ impl PingPong {
                     glow::TEXTURE_MIN_FILTER,
                     glow::LINEAR as i32,
                 );
-                let f = gl.create_framebuffer()?;
+                let f = gl
+                    .create_framebuffer()
+                    .map_err(|e| super::GlError::new("a ping-pong framebuffer", e))?;
                 gl.bind_framebuffer(glow::FRAMEBUFFER, Some(f));
                 gl.framebuffer_texture_2d(
                     glow::FRAMEBUFFER,
@@ -71,7 +75,10 @@ impl PingPong {
                     0,
                 );
                 if gl.check_framebuffer_status(glow::FRAMEBUFFER) != glow::FRAMEBUFFER_COMPLETE {
-                    return Err(format!("cannot make a {width}x{height} RGBA32F buffer"));
+                    return Err(super::GlError::new(
+                        format!("a {width}x{height} RGBA32F buffer"),
+                        "the framebuffer is incomplete",
+                    ));
                 }
                 gl.clear_buffer_f32_slice(glow::COLOR, 0, &[0.0; 4]);
                 textures.push(t);

@@ -23,7 +23,12 @@ void main() {
 pub struct CompileError {
     /// All messages (errors first as the driver gave them).
     pub diagnostics: Vec<Diagnostic>,
+    /// The driver's own log, unmapped (`MARCHLAB_DRIVER_LOG=1` prints it at the edge).
+    pub driver_log: String,
 }
+
+/// A shader the driver did not compile: its info log.
+struct DriverLog(String);
 
 /// A linked program and its uniform locations.
 pub struct Program {
@@ -45,6 +50,7 @@ impl Program {
         entry: &Path,
     ) -> Result<Self, CompileError> {
         let fail = |message: String| CompileError {
+            driver_log: message.clone(),
             diagnostics: vec![Diagnostic {
                 file: PathBuf::from(entry),
                 line: 0,
@@ -57,19 +63,19 @@ impl Program {
         // SAFETY: all objects are created and used on the current context.
         unsafe {
             let vs = compile(gl, glow::VERTEX_SHADER, VERTEX)
-                .map_err(|log| fail(format!("internal vertex shader: {log}")))?;
+                .map_err(|DriverLog(log)| fail(format!("internal vertex shader: {log}")))?;
             let fs = match compile(gl, glow::FRAGMENT_SHADER, &assembled.source) {
                 Ok(fs) => fs,
-                Err(log) => {
+                Err(DriverLog(log)) => {
                     gl.delete_shader(vs);
-                    if std::env::var_os("MARCHLAB_DRIVER_LOG").is_some() {
-                        eprintln!("driver log:\n{log}");
-                    }
                     let mut diagnostics = parse_log(&log, &assembled.source_map, entry);
                     if diagnostics.is_empty() {
-                        diagnostics = fail(log).diagnostics;
+                        diagnostics = fail(log.clone()).diagnostics;
                     }
-                    return Err(CompileError { diagnostics });
+                    return Err(CompileError {
+                        diagnostics,
+                        driver_log: log,
+                    });
                 }
             };
             let fs_log = gl.get_shader_info_log(fs);
@@ -88,7 +94,10 @@ impl Program {
                 if diagnostics.is_empty() {
                     diagnostics = fail(format!("link failed: {log}")).diagnostics;
                 }
-                return Err(CompileError { diagnostics });
+                return Err(CompileError {
+                    diagnostics,
+                    driver_log: log,
+                });
             }
             let warnings = parse_log(&fs_log, &assembled.source_map, entry)
                 .into_iter()
@@ -124,10 +133,10 @@ impl Program {
     }
 }
 
-unsafe fn compile(gl: &glow::Context, kind: u32, source: &str) -> Result<glow::Shader, String> {
+unsafe fn compile(gl: &glow::Context, kind: u32, source: &str) -> Result<glow::Shader, DriverLog> {
     // SAFETY: caller holds a current context.
     unsafe {
-        let shader = gl.create_shader(kind)?;
+        let shader = gl.create_shader(kind).map_err(DriverLog)?;
         gl.shader_source(shader, source);
         gl.compile_shader(shader);
         if gl.get_shader_compile_status(shader) {
@@ -135,7 +144,7 @@ unsafe fn compile(gl: &glow::Context, kind: u32, source: &str) -> Result<glow::S
         } else {
             let log = gl.get_shader_info_log(shader);
             gl.delete_shader(shader);
-            Err(log)
+            Err(DriverLog(log))
         }
     }
 }

@@ -82,9 +82,10 @@ pub struct Renderer {
 
 impl Renderer {
     /// Create on the current context.
-    pub fn new(gl: &glow::Context) -> Result<Self, String> {
+    pub fn new(gl: &glow::Context) -> Result<Self, super::GlError> {
         // SAFETY: a vertex array on the current context.
-        let vao = unsafe { gl.create_vertex_array()? };
+        let vao = unsafe { gl.create_vertex_array() }
+            .map_err(|e| super::GlError::new("the vertex array", e))?;
         Ok(Self { vao })
     }
 

@@ -130,18 +130,23 @@ pub fn upload_f32(
     width: u32,
     height: u32,
     data: &[f32],
-) -> Result<glow::Texture, String> {
+) -> Result<glow::Texture, super::GlError> {
     if data.len() != (width * height * 4) as usize {
-        return Err(format!(
-            "probe input has {} floats, expected {}",
-            data.len(),
-            width * height * 4
+        return Err(super::GlError::new(
+            "a float texture",
+            format!(
+                "{} floats given, {} expected",
+                data.len(),
+                width * height * 4
+            ),
         ));
     }
     let bytes: Vec<u8> = data.iter().flat_map(|f| f.to_ne_bytes()).collect();
     // SAFETY: a new texture on the current context, data sized w*h*16 bytes.
     unsafe {
-        let tex = gl.create_texture()?;
+        let tex = gl
+            .create_texture()
+            .map_err(|e| super::GlError::new("a float texture", e))?;
         gl.bind_texture(glow::TEXTURE_2D, Some(tex));
         gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 4);
         gl.tex_image_2d(

@@ -21,7 +21,7 @@ pub enum BuildError {
     Target(#[from] crate::gpu::target::TargetError),
     /// The GL context cannot do what marchlab needs (no worker context, no vertex array).
     #[error("{0}; restart marchlab (or check the GL driver with `marchlab selftest`)")]
-    Gl(String),
+    Gl(#[from] crate::gpu::GlError),
 }
 
 impl From<AssembleError> for BuildError {
@@ -43,6 +43,14 @@ impl BuildError {
             Self::Scene(e) => e.is_located(),
             Self::Compile(_) | Self::Texture(_) => true,
             Self::Target(_) | Self::Gl(_) => false,
+        }
+    }
+
+    /// The driver's raw log of a failed compile (for `MARCHLAB_DRIVER_LOG=1`).
+    pub fn driver_log(&self) -> Option<&str> {
+        match self {
+            Self::Compile(c) => Some(&c.driver_log),
+            _ => None,
         }
     }
 

@@ -10,14 +10,16 @@ use crate::shader::uniforms::{UniformType, UniformValue};
 use super::{FrameClock, Loaded};
 
 /// Run the cone pre-pass of `loaded` (if it has one) for `base`'s full image; returns the
-/// texture of start distances the main pass reads.
+/// texture of start distances the main pass reads, or why it could not run.
 pub(super) fn cone_prepass(
     gl: &glow::Context,
     renderer: &Renderer,
     loaded: &mut Loaded,
     base: &FrameInputs,
-) -> Option<glow::Texture> {
-    loaded.assembly.prepass.as_ref()?;
+) -> Result<Option<glow::Texture>, super::RenderWarning> {
+    if loaded.assembly.prepass.is_none() {
+        return Ok(None);
+    }
     let size = [
         base.resolution[0].div_ceil(crate::scene::CONE_TILE),
         base.resolution[1].div_ceil(crate::scene::CONE_TILE),
@@ -27,11 +29,21 @@ pub(super) fn cone_prepass(
             c.delete(gl);
         }
     }
+    let warn = |cause: String| super::RenderWarning::ConePrepass {
+        file: loaded.assembly.entry.clone(),
+        cause,
+    };
     if loaded.cone.is_none() {
-        loaded.cone = crate::gpu::pingpong::PingPong::new(gl, size[0], size[1]).ok();
+        let target = crate::gpu::pingpong::PingPong::new(gl, size[0], size[1])
+            .map_err(|e| warn(e.to_string()))?;
+        loaded.cone = Some(target);
     }
-    let cone = loaded.cone.as_mut()?;
-    let program = loaded.program.passes.first_mut()?;
+    let Some(program) = loaded.program.passes.first_mut() else {
+        return Err(warn("its program is missing".into()));
+    };
+    let Some(cone) = loaded.cone.as_mut() else {
+        return Ok(None);
+    };
     let f = FrameInputs {
         tile_offset: [0, 0],
         jitter: [0.0, 0.0],
@@ -41,7 +53,7 @@ pub(super) fn cone_prepass(
     };
     renderer.draw(gl, program, &cone.back(), &f);
     cone.swap();
-    Some(cone.front_texture())
+    Ok(Some(cone.front_texture()))
 }
 
 /// The image program and, for a Shadertoy project, one program per buffer pass. Every
@@ -49,25 +61,33 @@ pub(super) fn cone_prepass(
 pub fn build_programs(gl: &glow::Context, assembly: &Assembly) -> Result<Program, BuildError> {
     let mut built = Vec::new();
     let mut diagnostics = Vec::new();
+    let mut driver_log = String::new();
     let sources = std::iter::once((&assembly.assembled, &assembly.entry))
         .chain(assembly.prepass.iter().map(|p| (p, &assembly.entry)))
         .chain(assembly.passes.iter().map(|p| (&p.assembled, &p.file)));
     for (assembled, file) in sources {
         match Program::build(gl, assembled, file) {
             Ok(p) => built.push(p),
-            Err(e) => diagnostics.extend(e.diagnostics),
+            Err(e) => {
+                diagnostics.extend(e.diagnostics);
+                driver_log.push_str(&e.driver_log);
+            }
         }
     }
     if !diagnostics.is_empty() {
         for p in built {
             p.delete(gl);
         }
-        return Err(crate::gpu::CompileError { diagnostics }.into());
+        return Err(crate::gpu::CompileError {
+            diagnostics,
+            driver_log,
+        }
+        .into());
     }
     let mut built = built.into_iter();
     let mut program = built
         .next()
-        .ok_or_else(|| BuildError::Gl("no program was built".into()))?;
+        .ok_or_else(|| crate::gpu::GlError::new("the programs", "none was built"))?;
     program.passes.extend(built);
     Ok(program)
 }

@@ -16,10 +16,12 @@ mod error;
 mod frame;
 pub mod multipass;
 pub mod passes;
+mod warning;
 
 pub use error::BuildError;
 pub use frame::{build_programs, camera_uniforms};
 use frame::{cone_prepass, frame_inputs, paste};
+pub use warning::RenderWarning;
 
 /// A compiled scene.
 pub struct Loaded {
@@ -51,6 +53,7 @@ pub struct Engine {
     renderer: Renderer,
     loaded: Option<Loaded>,
     cache: ProgramCache,
+    warnings: Vec<RenderWarning>,
 }
 
 /// Frame timing and sample inputs beyond the scene config.
@@ -76,15 +79,21 @@ pub struct FrameClock {
 impl Engine {
     /// Wrap a current context.
     pub fn new(gl: Arc<glow::Context>) -> Result<Self, BuildError> {
-        let renderer = Renderer::new(&gl).map_err(BuildError::Gl)?;
+        let renderer = Renderer::new(&gl)?;
         let info = GlInfo::query(&gl);
         Ok(Self {
             gl,
             info,
             renderer,
+            warnings: Vec::new(),
             loaded: None,
             cache: ProgramCache::new(CACHE_PROGRAMS),
         })
+    }
+
+    /// What frames skipped since the last call (each once), for the front end to show.
+    pub fn take_warnings(&mut self) -> Vec<RenderWarning> {
+        std::mem::take(&mut self.warnings)
     }
 
     /// The program in use, if any built.
@@ -302,10 +311,22 @@ impl Engine {
             return false;
         };
         let base = frame_inputs(config, clock, resolution, [0, 0], &camera, &values, &[]);
-        crate::engine::multipass::run_buffer_passes(&self.gl, &self.renderer, loaded, &base);
+        let mut warnings = Vec::new();
+        if let Err(w) =
+            crate::engine::multipass::run_buffer_passes(&self.gl, &self.renderer, loaded, &base)
+        {
+            warnings.push(w);
+        }
         let mut textures = loaded.textures.clone();
-        if let Some(cone) = cone_prepass(&self.gl, &self.renderer, loaded, &base) {
-            textures.push(("uConeStart".into(), cone));
+        match cone_prepass(&self.gl, &self.renderer, loaded, &base) {
+            Ok(Some(cone)) => textures.push(("uConeStart".into(), cone)),
+            Ok(None) => {}
+            Err(w) => warnings.push(w),
+        }
+        for w in warnings {
+            if !self.warnings.contains(&w) {
+                self.warnings.push(w);
+            }
         }
         let mut samplers = Vec::new();
         let mut channel_resolution = [[0.0; 3]; 4];

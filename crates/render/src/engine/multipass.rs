@@ -104,7 +104,7 @@ impl Multipass {
         gl: &glow::Context,
         size: [u32; 2],
         frame: i32,
-    ) -> Result<bool, String> {
+    ) -> Result<bool, crate::gpu::GlError> {
         let restart = self.last_frame.is_some_and(|l| frame < l);
         if size != self.size || restart {
             for b in self.buffers.iter_mut() {
@@ -278,16 +278,21 @@ pub fn run_buffer_passes(
     renderer: &crate::gpu::Renderer,
     loaded: &mut crate::engine::Loaded,
     base: &crate::gpu::FrameInputs,
-) {
+) -> Result<(), super::RenderWarning> {
     let Some(mp) = loaded.multipass.as_mut() else {
-        return;
+        return Ok(());
     };
     match mp.begin(gl, base.resolution, base.frame) {
         Ok(true) => {}
-        Ok(false) => return,
+        Ok(false) => return Ok(()),
         Err(e) => {
-            eprintln!("warning: {e}");
-            return;
+            let file = loaded
+                .assembly
+                .passes
+                .first()
+                .map(|p| p.file.clone())
+                .unwrap_or_else(|| loaded.assembly.entry.clone());
+            return Err(super::RenderWarning::buffers(file, &e));
         }
     }
     for (i, pass) in loaded.assembly.passes.iter().enumerate() {
@@ -312,4 +317,5 @@ pub fn run_buffer_passes(
         mp.swap(pass.buffer);
     }
     mp.end();
+    Ok(())
 }

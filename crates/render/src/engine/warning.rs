@@ -1,0 +1,39 @@
+//! What a frame could not do but drew anyway: kept by the engine until the front end takes
+//! them (the window's diagnostics, a headless command's stderr).
+
+use std::path::PathBuf;
+
+use crate::gpu::GlError;
+
+/// A part of a frame that was skipped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RenderWarning {
+    /// A project's buffers could not be made at the frame's size: its buffer passes did
+    /// not run, and passes reading them see stale or empty buffers.
+    #[error("{}: warning: buffer passes skipped: {cause}; the image reads stale buffers (resize the window smaller, or restart with T)", file.display())]
+    Buffers {
+        /// The first buffer pass's file.
+        file: PathBuf,
+        /// The driver's word.
+        cause: String,
+    },
+    /// The cone pre-pass target could not be made: primary rays start at the camera, as
+    /// without `cone_prepass` (the image is the same, the frame slower).
+    #[error("{}: warning: cone pre-pass off: {cause}; rays start at the camera", file.display())]
+    ConePrepass {
+        /// The scene's entry file.
+        file: PathBuf,
+        /// The driver's word.
+        cause: String,
+    },
+}
+
+impl RenderWarning {
+    /// A buffer warning for `file` from a GL failure.
+    pub fn buffers(file: PathBuf, e: &GlError) -> Self {
+        Self::Buffers {
+            file,
+            cause: e.to_string(),
+        }
+    }
+}
