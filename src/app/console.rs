@@ -151,7 +151,8 @@ pub fn parse(line: &str) -> Result<Command, String> {
                 "off" => false,
                 other => return Err(format!("`{other}`: use on or off")),
             };
-            let effect = <crate::scene::Effect as crate::scene::Named>::parse_name(words[1])?;
+            let effect = <crate::scene::Effect as crate::scene::Named>::parse_name(words[1])
+                .map_err(|e| e.to_string())?;
             Ok(Command::Effect(effect, on))
         }
         Some("camera") => {

@@ -32,7 +32,10 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             );
         }
     }
-    let (project, library) = Project::discover_library(&cli.shaders)?;
+    let (project, library, note) = Project::discover_noted(&cli.shaders)?;
+    if let Some(note) = note {
+        eprintln!("warning: {note}");
+    }
     if matches!(cli.command, None | Some(Command::Run(_))) {
         eprintln!("marchlab: using {library}");
     }

@@ -46,6 +46,19 @@ pub enum LibraryError {
     },
 }
 
+/// Something the caller should tell the user about the written-out copy.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LibraryNote {
+    /// It differed from the binary's library and was written again.
+    #[error("{}: {} differ from this marchlab's library; writing it again (edit a workspace from `marchlab init` instead)", dir.display(), files.join(", "))]
+    Rewritten {
+        /// The folder.
+        dir: PathBuf,
+        /// The differing files (the first few, `…` when there were more).
+        files: Vec<String>,
+    },
+}
+
 /// The files of the written-out copy in `dir` that differ from the embedded ones (edited,
 /// missing or unreadable), by relative path; empty when it is intact.
 pub fn damaged_files(dir: &Path) -> Vec<&'static str> {
@@ -88,24 +101,27 @@ pub fn installed_path() -> Option<PathBuf> {
 /// use and checked byte for byte on every use: a copy that was edited or left incomplete
 /// is written again (the warning says which files), so what renders is what the binary
 /// ships. Concurrent first runs each write a private folder and rename it into place.
-pub fn installed_dir() -> Result<PathBuf, LibraryError> {
+pub fn installed_dir() -> Result<(PathBuf, Option<LibraryNote>), LibraryError> {
     let base = home()?;
     let dir = base.join(format!("library-{:016x}", content_hash()));
     let unwritable = |cause: std::io::Error| LibraryError::Unwritable {
         dir: base.clone(),
         cause,
     };
+    let mut note = None;
     if dir.join(".complete").is_file() {
         let damaged = damaged_files(&dir);
         if damaged.is_empty() {
-            return Ok(dir);
+            return Ok((dir, None));
         }
-        eprintln!(
-            "warning: {}: {} differ from this marchlab's library; writing it again (edit a workspace from `marchlab init` instead)",
-            dir.display(),
-            damaged.iter().take(3).copied().collect::<Vec<_>>().join(", ")
-                + if damaged.len() > 3 { ", …" } else { "" }
-        );
+        let mut files: Vec<String> = damaged.iter().take(3).map(|f| f.to_string()).collect();
+        if damaged.len() > 3 {
+            files.push("…".into());
+        }
+        note = Some(LibraryNote::Rewritten {
+            dir: dir.clone(),
+            files,
+        });
     }
     std::fs::create_dir_all(&base).map_err(unwritable)?;
     let tmp = base.join(format!(".library-{}.tmp", std::process::id()));
@@ -126,7 +142,7 @@ pub fn installed_dir() -> Result<PathBuf, LibraryError> {
         let _ = std::fs::remove_dir_all(&tmp);
     }
     if dir.join(".complete").is_file() && damaged_files(&dir).is_empty() {
-        Ok(dir)
+        Ok((dir, note))
     } else {
         Err(unwritable(std::io::Error::other(
             "the written copy does not read back",

@@ -5,6 +5,18 @@
 
 use std::fmt;
 
+/// A name that is none of the known ones.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("unknown {kind} `{name}`; known: {known}")]
+pub struct UnknownValue {
+    /// `effect`, `marcher feature`, `view`.
+    pub kind: &'static str,
+    /// The name given.
+    pub name: String,
+    /// The names known, joined.
+    pub known: String,
+}
+
 /// A name marchlab knows: its text, the list of all, and the error for an unknown one.
 pub trait Named: Copy + Eq + 'static {
     /// What it is called in messages (`effect`, `marcher feature`, `view`).
@@ -26,9 +38,12 @@ pub trait Named: Copy + Eq + 'static {
             .join(", ")
     }
     /// [`Self::from_name`], or what is wrong: `unknown effect `warp`; known: …`.
-    fn parse_name(text: &str) -> Result<Self, String> {
-        Self::from_name(text)
-            .ok_or_else(|| format!("unknown {} `{text}`; known: {}", Self::KIND, Self::known()))
+    fn parse_name(text: &str) -> Result<Self, UnknownValue> {
+        Self::from_name(text).ok_or_else(|| UnknownValue {
+            kind: Self::KIND,
+            name: text.to_string(),
+            known: Self::known(),
+        })
     }
 }
 
@@ -53,8 +68,8 @@ macro_rules! named_enum {
         }
 
         impl std::str::FromStr for $ty {
-            type Err = String;
-            fn from_str(s: &str) -> Result<Self, String> {
+            type Err = UnknownValue;
+            fn from_str(s: &str) -> Result<Self, UnknownValue> {
                 Self::parse_name(s)
             }
         }
@@ -218,7 +233,7 @@ mod tests {
 
     #[test]
     fn unknown_names_are_refused_with_the_known_ones() {
-        let e = "warp".parse::<Effect>().expect_err("warp");
+        let e = "warp".parse::<Effect>().expect_err("warp").to_string();
         assert!(
             e.starts_with("unknown effect `warp`; known: shadows, soft_shadows"),
             "{e}"

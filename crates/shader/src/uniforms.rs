@@ -81,28 +81,57 @@ pub enum UniformValue {
 #[error("{0}")]
 pub struct ValueError(String);
 
+impl From<String> for ValueError {
+    fn from(s: String) -> Self {
+        Self(s)
+    }
+}
+
+impl From<&str> for ValueError {
+    fn from(s: &str) -> Self {
+        Self(s.to_string())
+    }
+}
+
+/// Why a `uniform` line's declaration or annotation is malformed (a diagnostic's message).
+#[derive(Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct AnnotationError(String);
+
+impl From<String> for AnnotationError {
+    fn from(s: String) -> Self {
+        Self(s)
+    }
+}
+
+impl From<&str> for AnnotationError {
+    fn from(s: &str) -> Self {
+        Self(s.to_string())
+    }
+}
+
 impl UniformValue {
     /// Parse `text` (from a console or `--set`) as a value of type `ty`.
     pub fn parse_as(ty: UniformType, text: &str) -> Result<Self, ValueError> {
-        Self::parse_text(ty, text).map_err(ValueError)
+        Self::parse_text(ty, text)
     }
 
-    fn parse_text(ty: UniformType, text: &str) -> Result<Self, String> {
+    fn parse_text(ty: UniformType, text: &str) -> Result<Self, ValueError> {
         let text = text.trim();
         match ty {
             UniformType::Bool => match text {
                 "true" | "1" | "on" => Ok(Self::Bool(true)),
                 "false" | "0" | "off" => Ok(Self::Bool(false)),
-                _ => Err(format!("`{text}` is not a bool; use true or false")),
+                _ => Err(format!("`{text}` is not a bool; use true or false").into()),
             },
             UniformType::Int => parse_num(text)
                 .filter(|v| v.fract() == 0.0 && v.abs() <= f64::from(i32::MAX))
                 .map(|v| Self::Int(v as i64))
-                .ok_or_else(|| format!("`{text}` is not an int")),
+                .ok_or_else(|| format!("`{text}` is not an int").into()),
             UniformType::Float => parse_num(text)
                 .filter(|v| v.abs() <= f64::from(f32::MAX))
                 .map(Self::Float)
-                .ok_or_else(|| format!("`{text}` is not a finite float (within ±3.4e38)")),
+                .ok_or_else(|| format!("`{text}` is not a finite float (within ±3.4e38)").into()),
             _ => {
                 let inner = text
                     .strip_prefix(ty.glsl())
@@ -117,10 +146,7 @@ impl UniformValue {
                 match parts {
                     Some(v) if v.len() == n => Ok(Self::Vec(v)),
                     Some(v) if v.len() == 1 => Ok(Self::Vec(vec![v[0]; n])),
-                    _ => Err(format!(
-                        "`{text}` is not a {}; write {n} numbers",
-                        ty.glsl()
-                    )),
+                    _ => Err(format!("`{text}` is not a {}; write {n} numbers", ty.glsl()).into()),
                 }
             }
         }
@@ -253,7 +279,7 @@ fn parse_uniforms_in(source: &str, map: &SourceMap) -> (Vec<UniformSpec>, Vec<Di
                 line,
             }),
             Ok(None) => {}
-            Err(msg) => diags.push(diag(msg)),
+            Err(msg) => diags.push(diag(msg.to_string())),
         }
     }
     (specs, diags)
@@ -261,7 +287,7 @@ fn parse_uniforms_in(source: &str, map: &SourceMap) -> (Vec<UniformSpec>, Vec<Di
 
 type Decl = (String, UniformType, UniformValue, Widget);
 
-fn parse_decl(rest: &str) -> Result<Option<Decl>, String> {
+fn parse_decl(rest: &str) -> Result<Option<Decl>, AnnotationError> {
     let (code, comment) = match rest.find("//") {
         Some(p) => (&rest[..p], Some(rest[p + 2..].trim())),
         None => (rest, None),
@@ -284,7 +310,8 @@ fn parse_decl(rest: &str) -> Result<Option<Decl>, String> {
         return match annotation {
             Some(_) => Err(format!(
                 "`{ty_word}` cannot carry an annotation; use float, int, bool or vec2/3/4"
-            )),
+            )
+            .into()),
             None => Ok(None),
         };
     };
@@ -292,7 +319,8 @@ fn parse_decl(rest: &str) -> Result<Option<Decl>, String> {
         return match annotation {
             Some(_) => Err(format!(
                 "annotated uniform `{name}` needs an initializer (`= value`) as its default"
-            )),
+            )
+            .into()),
             None => Ok(None),
         };
     };
@@ -308,7 +336,11 @@ fn parse_decl(rest: &str) -> Result<Option<Decl>, String> {
     Ok(Some((name.to_string(), ty, default, widget)))
 }
 
-fn parse_annotation(a: &str, ty: UniformType, default: &UniformValue) -> Result<Widget, String> {
+fn parse_annotation(
+    a: &str,
+    ty: UniformType,
+    default: &UniformValue,
+) -> Result<Widget, AnnotationError> {
     if let Some(args) = a.strip_prefix("slider") {
         if ty == UniformType::Bool {
             return Err("a bool is a checkbox; remove @slider".into());
@@ -330,38 +362,35 @@ fn parse_annotation(a: &str, ty: UniformType, default: &UniformValue) -> Result<
         if min.abs() > float_max || max.abs() > float_max {
             return Err(format!(
                 "@slider({min}, {max}) lies beyond float range (±3.4e38); use smaller ends"
-            ));
+            )
+            .into());
         }
         let log = match parts.get(2) {
             None => false,
             Some(&"log") => true,
             Some(other) => {
-                return Err(format!("@slider scale `{other}` is unknown; only `log` is"))
+                return Err(format!("@slider scale `{other}` is unknown; only `log` is").into())
             }
         };
         if min >= max {
-            return Err(format!("@slider min {min} must be below max {max}"));
+            return Err(format!("@slider min {min} must be below max {max}").into());
         }
         if log && min <= 0.0 {
-            return Err(format!("@slider log scale needs min > 0, got {min}"));
+            return Err(format!("@slider log scale needs min > 0, got {min}").into());
         }
         if default.as_f32s().iter().any(|v| {
             f64::from(*v) < min - 1e-9 * min.abs() || f64::from(*v) > max + 1e-9 * max.abs()
         }) {
-            return Err(format!(
-                "default {default} lies outside @slider({min}, {max})"
-            ));
+            return Err(format!("default {default} lies outside @slider({min}, {max})").into());
         }
         Ok(Widget::Slider { min, max, log })
     } else if a == "color" {
         match ty {
             UniformType::Vec3 | UniformType::Vec4 => Ok(Widget::Color),
-            _ => Err(format!("@color needs vec3 or vec4, not {}", ty.glsl())),
+            _ => Err(format!("@color needs vec3 or vec4, not {}", ty.glsl()).into()),
         }
     } else {
-        Err(format!(
-            "unknown annotation `@{a}`; use @slider(min, max[, log]) or @color"
-        ))
+        Err(format!("unknown annotation `@{a}`; use @slider(min, max[, log]) or @color").into())
     }
 }
 

@@ -65,22 +65,27 @@ impl Project {
         Ok(Self::discover_library(extra)?.0)
     }
 
-    /// Like [`Self::discover`], and which library it chose.
-    pub fn discover_library(
+    /// Like [`Self::discover_library`], and what to tell the user about the written-out
+    /// library (it was edited and written again).
+    pub fn discover_noted(
         extra: &[PathBuf],
-    ) -> Result<(Self, Library), crate::embedded::LibraryError> {
-        let (base, library, fallback) = match find_checkout(Path::new(".")) {
-            Some(dir) if is_source_tree(&dir) => {
-                (dir.clone(), Library::Checkout(dir.join("shaders")), None)
-            }
+    ) -> Result<(Self, Library, Option<crate::embedded::LibraryNote>), crate::embedded::LibraryError>
+    {
+        let (base, library, fallback, note) = match find_checkout(Path::new(".")) {
+            Some(dir) if is_source_tree(&dir) => (
+                dir.clone(),
+                Library::Checkout(dir.join("shaders")),
+                None,
+                None,
+            ),
             Some(ws) => {
-                let lib = crate::embedded::installed_dir()?;
+                let (lib, note) = crate::embedded::installed_dir()?;
                 let presets = lib.join("presets");
-                (ws.clone(), Library::Workspace(ws, lib), Some(presets))
+                (ws.clone(), Library::Workspace(ws, lib), Some(presets), note)
             }
             None => {
-                let dir = crate::embedded::installed_dir()?;
-                (dir.clone(), Library::Embedded(dir), None)
+                let (dir, note) = crate::embedded::installed_dir()?;
+                (dir.clone(), Library::Embedded(dir), None, note)
             }
         };
         let mut shader_roots: Vec<PathBuf> = extra.to_vec();
@@ -93,7 +98,14 @@ impl Project {
             presets_dir: base.join("presets"),
             fallback_presets: fallback,
         };
-        Ok((project, library))
+        Ok((project, library, note))
+    }
+
+    /// Like [`Self::discover`], and which library it chose.
+    pub fn discover_library(
+        extra: &[PathBuf],
+    ) -> Result<(Self, Library), crate::embedded::LibraryError> {
+        Self::discover_noted(extra).map(|(p, l, _)| (p, l))
     }
 
     /// The shader roots for a preset file: a workspace's or checkout's `shaders/` the preset

@@ -118,10 +118,21 @@ pub fn buffer_of_src(src: &str) -> Option<usize> {
         .filter(|b| *b < 4)
 }
 
-/// The channel of an input: a number 0..3 (or a string of one); what is wrong otherwise.
-pub fn channel_of(v: Option<&Value>) -> Result<usize, String> {
+/// What is wrong with an input's `channel`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ChannelError {
+    /// No `channel` key.
+    #[error("has no `channel`; add \"channel\": 0 … 3")]
+    Missing,
+    /// Not 0..3.
+    #[error("`channel` is {0}; use 0, 1, 2 or 3")]
+    OutOfRange(String),
+}
+
+/// The channel of an input: a number 0..3 (or a string of one).
+pub fn channel_of(v: Option<&Value>) -> Result<usize, ChannelError> {
     let text = match v {
-        None => return Err("has no `channel`; add \"channel\": 0 … 3".into()),
+        None => return Err(ChannelError::Missing),
         Some(Value::Number(n)) => n.to_string(),
         Some(Value::String(s)) => s.trim().to_string(),
         Some(other) => other.to_string(),
@@ -129,7 +140,7 @@ pub fn channel_of(v: Option<&Value>) -> Result<usize, String> {
     text.parse::<usize>()
         .ok()
         .filter(|c| *c < 4)
-        .ok_or_else(|| format!("`channel` is {text}; use 0, 1, 2 or 3"))
+        .ok_or(ChannelError::OutOfRange(text))
 }
 
 /// A sampler flag given as a boolean or `"true"`/`"false"`.
@@ -195,6 +206,6 @@ mod tests {
         ] {
             assert!(channel_of(Some(&v)).is_err(), "{v}");
         }
-        assert!(channel_of(None).expect_err("none").contains("no `channel`"));
+        assert_eq!(channel_of(None), Err(ChannelError::Missing));
     }
 }
