@@ -5,6 +5,8 @@
 //! for the window and every headless command; only how the GL context is made differs
 //! ([`headless`] here, the window's surface in the app).
 
+#![warn(missing_docs)]
+
 pub(crate) use marchlab_shader as shader;
 
 pub mod cache;

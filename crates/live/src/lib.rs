@@ -2,6 +2,8 @@
 //! ([`watch`]), the build queue and editors' save patterns. Every race is a unit test that
 //! drives these types step by step on real files.
 
+#![warn(missing_docs)]
+
 pub(crate) use marchlab_scene::scene;
 pub(crate) use marchlab_shader as shader;
 

@@ -2,6 +2,8 @@
 //! frames (tiles, samples, Shadertoy buffer passes, the cone pre-pass), the render pass
 //! lists and the refinement state. The window and every headless command share it.
 
+#![warn(missing_docs)]
+
 pub(crate) use marchlab_gpu as gpu;
 pub(crate) use marchlab_scene::{camera, scene, shadertoy};
 pub(crate) use marchlab_shader as shader;

@@ -3,6 +3,8 @@
 //! (what to render, assembled into programs) and the library embedded in the binary.
 //! Builds without any GL crate; its tests run on strings and temp folders.
 
+#![warn(missing_docs)]
+
 pub(crate) use marchlab_shader as shader;
 
 pub mod camera;

@@ -3,6 +3,8 @@
 //!
 //! Nothing here touches OpenGL, so all of it is unit-tested on strings and temp dirs.
 
+#![warn(missing_docs)]
+
 pub mod assemble;
 mod assemble_error;
 pub mod callgraph;
