@@ -20,19 +20,19 @@ impl Session {
     fn blocked(&self) -> bool {
         self.live.blocks_console()
             || self.view.wait_converged.is_some()
-            || self.screenshots.iter().any(|(_, console)| *console)
-            || !self.window_shots.is_empty()
+            || self.console.screenshots.iter().any(|(_, console)| *console)
+            || !self.console.window_shots.is_empty()
     }
 
     /// A console line arrived (`Err`: it was not UTF-8).
     pub fn console(&mut self, line: Result<String, String>) {
-        self.queue.push_back(line);
+        self.console.queue.push_back(line);
         self.pump();
     }
 
     pub(super) fn pump(&mut self) {
         while !self.blocked() {
-            let Some(line) = self.queue.pop_front() else {
+            let Some(line) = self.console.queue.pop_front() else {
                 break;
             };
             self.handle(&line);
@@ -55,11 +55,11 @@ impl Session {
         }
         match cmd {
             Command::Screenshot(path) => self.request_screenshot(Some(path)),
-            Command::ScreenshotWindow(path) => self.window_shots.push(path),
-            Command::Set(name, _) if self.compiled_out.contains(&name) => self.reply(&format!(
+            Command::ScreenshotWindow(path) => self.console.window_shots.push(path),
+            Command::Set(name, _) if self.builds.compiled_out.contains(&name) => self.reply(&format!(
                 "error: {name} is compiled out by the enabled effects; turn its effect on first (effect NAME on)"
             )),
-            Command::Set(name, value) => match self.config.set_value(&self.specs, &name, &value) {
+            Command::Set(name, value) => match self.config.set_value(&self.builds.specs, &name, &value) {
                 Ok(note) => match note.warning(&name, &value) {
                     None => self.reply("ok"),
                     Some(w) => self.reply(&format!("ok warning: {w}")),
@@ -96,11 +96,11 @@ impl Session {
                 Err(e) => self.reply(&format!("error: {e}")),
             },
             Command::Resize(w, h) => {
-                self.resize = Some((w, h));
+                self.console.resize = Some((w, h));
                 self.reply("ok");
             }
             Command::Time(t) => {
-                self.time = t;
+                self.clock.time = t;
                 self.reply("ok");
             }
             Command::Key(code, down) => {
@@ -108,11 +108,11 @@ impl Session {
                 self.reply("ok");
             }
             Command::Pause => {
-                self.paused = true;
+                self.clock.paused = true;
                 self.reply("ok");
             }
             Command::Play => {
-                self.paused = false;
+                self.clock.paused = false;
                 self.reply("ok");
             }
             Command::WaitReload(secs) => {
@@ -121,12 +121,12 @@ impl Session {
             }
             Command::Fps => {
                 let line = self.fps_line();
-                self.max_compile_frame_ms = 0.0;
+                self.stats.max_compile_frame_ms = 0.0;
                 self.reply(&line);
             }
             Command::Diagnostics => {
-                let mut line = format!("ok count={} stale={}", self.diagnostics.len(), self.stale);
-                for d in &self.diagnostics {
+                let mut line = format!("ok count={} stale={}", self.builds.diagnostics.len(), self.builds.stale);
+                for d in &self.builds.diagnostics {
                     line.push_str(" | ");
                     line.push_str(&d.replace('\n', " "));
                 }
@@ -134,6 +134,7 @@ impl Session {
             }
             Command::FrameLog => {
                 let log: Vec<String> = self
+                    .stats
                     .frame_ms
                     .iter()
                     .map(|(_, ms, c)| format!("{ms:.2}:{}", u8::from(*c)))
@@ -156,28 +157,29 @@ impl Session {
             }
             Command::Quit => {
                 self.reply("ok");
-                self.quit = true;
+                self.console.quit = true;
             }
         }
     }
 
     /// Median and latest frame figures as one `ok` line.
     pub fn fps_line(&self) -> String {
-        let recent: Vec<f64> = self.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
+        let recent: Vec<f64> = self.stats.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
         let s = crate::stats::Summary::of(&recent);
-        let span = match (self.frame_ms.front(), self.frame_ms.back()) {
-            (Some(a), Some(b)) if self.frame_ms.len() > 1 => {
-                (b.0 - a.0).as_secs_f64() / (self.frame_ms.len() - 1) as f64
+        let span = match (self.stats.frame_ms.front(), self.stats.frame_ms.back()) {
+            (Some(a), Some(b)) if self.stats.frame_ms.len() > 1 => {
+                (b.0 - a.0).as_secs_f64() / (self.stats.frame_ms.len() - 1) as f64
             }
             _ => f64::NAN,
         };
         let gpu = self
+            .stats
             .gpu_ms
             .map(|g| format!("{g:.2}"))
             .unwrap_or_else(|| "n/a".into());
         // Before the first timed frame every figure reads 0, never NaN (scripts parse them).
         let z = |v: f64| if v.is_finite() { v } else { 0.0 };
-        let (evals, steps) = self.evals_steps.unwrap_or((0.0, 0.0));
+        let (evals, steps) = self.stats.evals_steps.unwrap_or((0.0, 0.0));
         let (evals, steps) = (z(evals), z(steps));
         format!(
             "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={}",
@@ -185,12 +187,12 @@ impl Session {
             z(recent.last().copied().unwrap_or(0.0)),
             z(s.median_ms),
             z(s.max_ms),
-            self.max_compile_frame_ms,
-            self.compile_ms,
-            self.frame,
+            self.stats.max_compile_frame_ms,
+            self.builds.compile_ms,
+            self.clock.frame,
             self.live.outcomes(),
             self.engine.cached_programs(),
-            self.worker.prefetch_pending(),
+            self.builds.worker.prefetch_pending(),
             self.view.scale,
             self.view.samples(),
             self.view.bands,

@@ -12,7 +12,7 @@ use crate::live::{Action, Outcome};
 impl Session {
     /// Make sure the watcher sees every folder the newest build read from or looked in.
     pub(super) fn cover_folders(&mut self) {
-        let Some(w) = self.watcher.as_mut() else {
+        let Some(w) = self.builds.watcher.as_mut() else {
             return;
         };
         for dir in self.live.folders() {
@@ -45,8 +45,8 @@ impl Session {
                     }
                 }
                 Action::Diagnostics { lines, stale } => {
-                    self.diagnostics = lines;
-                    self.stale = stale;
+                    self.builds.diagnostics = lines;
+                    self.builds.stale = stale;
                 }
                 Action::Log(line) => eprintln!("{line}"),
                 Action::Answer(line) => self.reply(&line),
@@ -79,7 +79,7 @@ impl Session {
                 return;
             }
         }
-        self.worker.request(BuildRequest {
+        self.builds.worker.request(BuildRequest {
             generation,
             config: self.config.clone(),
             project: self.project.clone(),
@@ -112,7 +112,7 @@ impl Session {
                 background: Some(label),
             });
         }
-        self.worker.prefetch(reqs);
+        self.builds.worker.prefetch(reqs);
     }
 
     fn install(&mut self, b: Built) {
@@ -123,12 +123,12 @@ impl Session {
         match self.engine.install(b.program, *b.assembly, b.compile_ms) {
             Ok(_) => {
                 self.carry_values(&specs);
-                self.specs = specs;
-                self.compiled_out = compiled_out;
-                self.diagnostics = warnings;
-                self.stale = false;
-                self.compile_ms = b.compile_ms;
-                if std::mem::take(&mut self.prefetch_pending) {
+                self.builds.specs = specs;
+                self.builds.compiled_out = compiled_out;
+                self.builds.diagnostics = warnings;
+                self.builds.stale = false;
+                self.builds.compile_ms = b.compile_ms;
+                if std::mem::take(&mut self.builds.prefetch_pending) {
                     self.prefetch_toggles();
                 }
             }

@@ -19,13 +19,13 @@ use crate::refine::FramePlan;
 /// Draw and present one frame.
 pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Session) {
     let start = Instant::now();
-    let dt = (start - s.last_frame).as_secs_f64().min(0.25);
-    s.last_frame = start;
-    if !s.paused {
-        s.time += dt;
+    let dt = (start - s.clock.last_frame).as_secs_f64().min(0.25);
+    s.clock.last_frame = start;
+    if !s.clock.paused {
+        s.clock.time += dt;
     }
-    s.controls.fly(&mut s.config.camera, dt);
-    s.config.time = s.time;
+    s.input.controls.fly(&mut s.config.camera, dt);
+    s.config.time = s.clock.time;
     let size = window.window.inner_size();
     let gl = window.gl.clone();
     let (w, h) = (size.width, size.height);
@@ -49,9 +49,9 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
         let real_gpu = s.engine.info.timer_queries_real();
         let query = if real_gpu { timing::begin(&gl) } else { None };
         let clock = FrameClock {
-            frame: s.frame - s.frame_origin,
+            frame: s.clock.frame - s.clock.frame_origin,
             delta: dt as f32,
-            mouse: s.mouse,
+            mouse: s.input.mouse,
             ..FrameClock::default()
         };
         // A full-resolution sample that would not fit the budget is drawn in bands over
@@ -99,19 +99,19 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
             }
         }
         if let Some(q) = query {
-            s.gpu_ms = Some(timing::end(&gl, q));
+            s.stats.gpu_ms = Some(timing::end(&gl, q));
         }
         output.blit_to_framebuffer(&gl, None, w, h, false);
         // SAFETY: back to the window's framebuffer for egui.
         unsafe { gl.viewport(0, 0, w as i32, h as i32) };
         // The same per-pixel cost figures as bench/cost, sampled twice a second or so.
-        if drew && s.frame % 30 == 0 {
+        if drew && s.clock.frame % 30 == 0 {
             if let Some(t) = stats_from.and_then(|n| s.view.targets.get(n)) {
                 let rb = t.read(&gl);
-                s.evals_steps = Some((rb.stat_mean(0), rb.stat_mean(1)));
+                s.stats.evals_steps = Some((rb.stat_mean(0), rb.stat_mean(1)));
             }
         }
-        if !s.screenshots.is_empty() {
+        if !s.console.screenshots.is_empty() {
             let rb = output.read(&gl);
             let mut params = RenderParams::from_config(
                 &s.config,
@@ -139,7 +139,7 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
         s.view.scale = scale;
         egui.run(&window.window, |ui| super::ui::overlay(ui, s));
         egui.paint(&window.window);
-        for path in std::mem::take(&mut s.window_shots) {
+        for path in std::mem::take(&mut s.console.window_shots) {
             let mut px = vec![0u8; (w * h * 4) as usize];
             // SAFETY: reading the current context's default back buffer into a sized buffer.
             unsafe {
@@ -172,30 +172,33 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     let presented = Instant::now();
     let ms = (presented - start).as_secs_f64() * 1e3;
     if drew {
-        s.frame += 1;
-        s.frame_ms.push_back((presented, ms, s.live.building()));
+        s.clock.frame += 1;
+        s.stats
+            .frame_ms
+            .push_back((presented, ms, s.live.building()));
         if s.view.plan == FramePlan::Changing {
             s.view.scaler.frame(s.view.scale, s.view.scene_ms, ms);
         }
         if s.live.building() {
-            s.max_compile_frame_ms = s.max_compile_frame_ms.max(ms);
+            s.stats.max_compile_frame_ms = s.stats.max_compile_frame_ms.max(ms);
         }
     }
     while s
+        .stats
         .frame_ms
         .front()
         .is_some_and(|(t, _, _)| (presented - *t).as_secs_f64() > 5.0)
     {
-        s.frame_ms.pop_front();
+        s.stats.frame_ms.pop_front();
     }
     if let Some((rb, params)) = shot_params {
-        for (path, console) in std::mem::take(&mut s.screenshots) {
+        for (path, console) in std::mem::take(&mut s.console.screenshots) {
             let result = write_png(&path, rb.width, rb.height, &rb.color, &params.text_chunks())
                 .map_err(|e| format!("{e:#}"));
             s.screenshot_done(&path, console, result);
         }
     } else if w == 0 || h == 0 {
-        for (path, console) in std::mem::take(&mut s.screenshots) {
+        for (path, console) in std::mem::take(&mut s.console.screenshots) {
             s.screenshot_done(
                 &path,
                 console,
@@ -217,8 +220,8 @@ fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
         || ["iTime", "iTimeDelta", "iFrame"]
             .iter()
             .any(|u| s.engine.uniform_active(u));
-    let time = progressive::time_key(animated, s.paused, s.time, s.frame);
-    s.view.blocked = (animated && !s.paused)
+    let time = progressive::time_key(animated, s.clock.paused, s.clock.time, s.clock.frame);
+    s.view.blocked = (animated && !s.clock.paused)
         .then_some("time is playing and the scene reads it: pause (P) to refine");
     let key = progressive::frame_key(&s.config, Some(program), size, time);
     let mut plan = s.view.refinement.plan(key, now);

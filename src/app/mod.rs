@@ -11,6 +11,7 @@ mod gl_window;
 mod keyboard;
 mod progressive;
 mod session;
+mod state;
 mod ui;
 mod worker;
 
@@ -157,7 +158,7 @@ impl ApplicationHandler<UserEvent> for App {
             WindowEvent::Resized(size) => gfx.window.resize(size.width, size.height),
             WindowEvent::RedrawRequested => {
                 frame::redraw(&mut gfx.window, &mut gfx.egui, s);
-                if s.quit {
+                if s.console.quit {
                     event_loop.exit();
                 } else if !s.view.idle() || s.wants_frame() {
                     event_loop.set_control_flow(ControlFlow::Poll);
@@ -172,11 +173,11 @@ impl ApplicationHandler<UserEvent> for App {
                 }
                 return;
             }
-            WindowEvent::Focused(false) => s.controls.release_all(),
+            WindowEvent::Focused(false) => s.input.controls.release_all(),
             WindowEvent::KeyboardInput { event: key, .. } if !response.consumed => {
                 if let PhysicalKey::Code(code) = key.physical_key {
                     let pressed = key.state == ElementState::Pressed;
-                    s.controls.key(code, pressed);
+                    s.input.controls.key(code, pressed);
                     if let Some(js) = keyboard::js_key_code(code) {
                         s.engine.key(js, pressed);
                     }
@@ -189,10 +190,10 @@ impl ApplicationHandler<UserEvent> for App {
                             KeyCode::Tab => s.ui.hidden = !s.ui.hidden,
                             KeyCode::F12 => s.request_screenshot(None),
                             KeyCode::KeyR => s.reset_camera(),
-                            KeyCode::KeyP => s.paused = !s.paused,
+                            KeyCode::KeyP => s.clock.paused = !s.clock.paused,
                             KeyCode::KeyT => {
-                                s.time = 0.0;
-                                s.frame_origin = s.frame;
+                                s.clock.time = 0.0;
+                                s.clock.frame_origin = s.clock.frame;
                             }
                             _ => {}
                         }
@@ -206,7 +207,7 @@ impl ApplicationHandler<UserEvent> for App {
             } => {
                 let pressed = *state == ElementState::Pressed;
                 if !pressed || !gfx.egui.egui_ctx.egui_wants_pointer_input() {
-                    s.controls.look_button(pressed);
+                    s.input.controls.look_button(pressed);
                 }
             }
             WindowEvent::MouseInput {
@@ -215,23 +216,23 @@ impl ApplicationHandler<UserEvent> for App {
                 ..
             } if !gfx.egui.egui_ctx.egui_wants_pointer_input() => {
                 let down = *state == ElementState::Pressed;
-                s.mouse = keyboard::mouse_button(s.mouse, s.cursor, down);
+                s.input.mouse = keyboard::mouse_button(s.input.mouse, s.input.cursor, down);
             }
             WindowEvent::CursorMoved { position, .. } => {
                 let h = gfx.window.window.inner_size().height as f32;
-                s.cursor = [position.x as f32, h - position.y as f32];
-                if s.mouse[2] > 0.0 {
-                    s.mouse[0] = s.cursor[0];
-                    s.mouse[1] = s.cursor[1];
+                s.input.cursor = [position.x as f32, h - position.y as f32];
+                if s.input.mouse[2] > 0.0 {
+                    s.input.mouse[0] = s.input.cursor[0];
+                    s.input.mouse[1] = s.input.cursor[1];
                 }
                 let mut cam = s.config.camera;
-                if s.controls.cursor(&mut cam, position.x, position.y) {
+                if s.input.controls.cursor(&mut cam, position.x, position.y) {
                     s.config.camera = cam;
                 }
             }
             _ => {}
         }
-        if s.quit {
+        if s.console.quit {
             event_loop.exit();
         }
         gfx.window.window.request_redraw();
@@ -245,13 +246,13 @@ impl ApplicationHandler<UserEvent> for App {
             UserEvent::Files(paths, when) => s.files_changed(&paths, when),
             UserEvent::Built(reply) => s.built(*reply),
         }
-        if let Some((w, h)) = s.resize.take() {
+        if let Some((w, h)) = s.console.resize.take() {
             let _ = gfx
                 .window
                 .window
                 .request_inner_size(winit::dpi::PhysicalSize::new(w, h));
         }
-        if s.quit {
+        if s.console.quit {
             event_loop.exit();
         }
         gfx.window.window.request_redraw();

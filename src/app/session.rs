@@ -2,11 +2,10 @@
 //! and timing. Reload decisions belong to [`LiveLoop`]; the session only carries its
 //! actions out (worker requests, installs, logs, answers). GL work goes through [`Engine`].
 
-use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use super::controls::Controls;
+use super::state::{Builds, Clock, ConsoleIo, FrameStats, Input};
 use super::worker::Worker;
 use crate::camera::Camera;
 use crate::engine::Engine;
@@ -14,7 +13,6 @@ use crate::live::LiveLoop;
 use crate::scene::{Project, SceneConfig};
 use crate::shader::uniforms::Widget;
 use crate::shader::UniformSpec;
-use crate::watch::Watcher;
 
 /// Overlay state.
 #[derive(Default)]
@@ -33,107 +31,58 @@ pub struct UiState {
     pub notes: Vec<String>,
 }
 
-/// Everything between frames.
+/// Everything between frames: the scene, the engine and the reload loop, and the parts
+/// in [`super::state`] each with one job.
 pub struct Session {
+    /// Where shaders and presets are found.
     pub project: Project,
+    /// The scene as the user has it now.
     pub config: SceneConfig,
+    /// The camera the scene opened with (R returns to it).
+    pub(super) preset_camera: Camera,
+    /// The renderer.
     pub engine: Engine,
-    pub(super) worker: Worker,
-    pub(super) watcher: Option<Watcher>,
-    pub specs: Vec<UniformSpec>,
-    /// Annotated uniforms the program in use compiles out.
-    pub compiled_out: Vec<String>,
     /// Reload decisions: what to build, install, report and answer.
     pub live: LiveLoop,
-    /// Diagnostics of the newest build (empty when it succeeded), warnings included.
-    pub diagnostics: Vec<String>,
-    /// The image comes from an older build than the newest attempt.
-    pub stale: bool,
-    pub compile_ms: f64,
-    /// The first frame drawn with the newest program (llvmpipe may still JIT there).
-    pub first_frame_ms: f64,
-    /// Prefetch the effect toggles after the next successful install (a preset opened).
-    pub(super) prefetch_pending: bool,
-    /// Console lines not yet handled (`Err`: not UTF-8).
-    pub(super) queue: VecDeque<Result<String, String>>,
-    pub screenshots: Vec<(PathBuf, bool)>,
-    /// `screenshot-window` requests (overlay included).
-    pub window_shots: Vec<PathBuf>,
-    pub time: f64,
-    pub paused: bool,
-    pub frame: i32,
-    /// `frame` at the last restart (T): iFrame counts from here.
-    pub frame_origin: i32,
-    /// Shadertoy `iMouse`: xy while the left button is down, zw the click position,
-    /// negative once released.
-    pub mouse: [f32; 4],
-    /// The cursor in pixels, bottom-left origin.
-    pub cursor: [f32; 2],
-    pub last_frame: Instant,
-    /// (when, CPU ms, drawn while a compile ran) of recent frames.
-    pub frame_ms: VecDeque<(Instant, f64, bool)>,
-    pub gpu_ms: Option<f64>,
-    /// Mean SDF evaluations and marching steps per pixel, sampled every 30 frames.
-    pub evals_steps: Option<(f64, f64)>,
-    /// Longest frame while a compile was in flight, since the last `fps`.
-    pub max_compile_frame_ms: f64,
-    pub controls: Controls,
+    /// The worker, the watcher and the newest builds' results.
+    pub builds: Builds,
+    /// Console lines and the requests that hold answers back.
+    pub console: ConsoleIo,
+    /// Scene time and frames.
+    pub clock: Clock,
+    /// Keys and mouse.
+    pub input: Input,
+    /// Recent frames' figures.
+    pub stats: FrameStats,
+    /// Overlay state.
     pub ui: UiState,
-    pub quit: bool,
-    /// A `resize` the window should apply.
-    pub resize: Option<(u32, u32)>,
     /// Render passes over time: scale while changing, refinement, idling.
     pub view: super::progressive::Progressive,
-    pub(super) preset_camera: Camera,
 }
 
 impl Session {
     /// Start the opening build on the worker (the window shows at once; the console waits
     /// for that first build).
     pub fn new(project: Project, config: SceneConfig, engine: Engine, worker: Worker) -> Self {
-        let time = config.time;
-        let preset_camera = config.camera;
+        let live = LiveLoop::new(&title_of(&config), config.preset().map(|(f, _)| f));
         let mut s = Self {
+            clock: Clock::new(config.time),
+            preset_camera: config.camera,
+            builds: Builds::new(worker, config.preset().is_some()),
             project,
             config,
             engine,
-            worker,
-            watcher: None,
-            specs: Vec::new(),
-            compiled_out: Vec::new(),
-            live: LiveLoop::new("", None),
-            diagnostics: Vec::new(),
-            stale: false,
-            compile_ms: 0.0,
-            first_frame_ms: 0.0,
-            prefetch_pending: false,
-            queue: VecDeque::new(),
-            screenshots: Vec::new(),
-            window_shots: Vec::new(),
-            time,
-            paused: false,
-            frame: 0,
-            frame_origin: 0,
-            mouse: [0.0; 4],
-            cursor: [0.0; 2],
-            last_frame: Instant::now(),
-            frame_ms: VecDeque::new(),
-            gpu_ms: None,
-            evals_steps: None,
-            max_compile_frame_ms: 0.0,
-            controls: Controls::default(),
+            live,
+            console: ConsoleIo::default(),
+            input: Input::default(),
+            stats: FrameStats::default(),
             ui: UiState::default(),
-            quit: false,
-            resize: None,
             view: super::progressive::Progressive::new(
                 super::progressive::DEFAULT_BUDGET_MS,
                 super::progressive::DEFAULT_SAMPLES,
             ),
-            preset_camera,
         };
         s.remove_stale_temps();
-        s.prefetch_pending = s.config.preset().is_some();
-        s.live = LiveLoop::new(&s.title(), s.config.preset().map(|(f, _)| f));
         let start = s.live.start();
         s.apply(start, &mut None);
         s
@@ -159,14 +108,7 @@ impl Session {
 
     /// Title of the scene.
     pub fn title(&self) -> String {
-        match self.config.preset() {
-            Some((_, p)) => p.title.clone(),
-            None => match &self.config.source {
-                crate::scene::Source::Shader { file } => file.display().to_string(),
-                crate::scene::Source::Preset { file, .. } => file.display().to_string(),
-                crate::scene::Source::Project { dir } => dir.display().to_string(),
-            },
-        }
+        title_of(&self.config)
     }
 
     /// Watch the shader roots and the preset's folder (directories, recursive).
@@ -198,7 +140,7 @@ impl Session {
         dirs.sort();
         dirs.dedup_by(|a, b| a.starts_with(&*b));
         match crate::watch::watch(&dirs, on_change) {
-            Ok(w) => self.watcher = Some(w),
+            Ok(w) => self.builds.watcher = Some(w),
             Err(e) => eprintln!("warning: {e}; hot reload is off"),
         }
         self.cover_folders();
@@ -242,12 +184,12 @@ impl Session {
         // What the frame skipped shows in the diagnostics window (and `diagnostics`).
         for w in self.engine.take_warnings() {
             let line = w.to_string();
-            if !self.diagnostics.contains(&line) {
-                self.diagnostics.push(line);
+            if !self.builds.diagnostics.contains(&line) {
+                self.builds.diagnostics.push(line);
             }
         }
         if self.live.presenting() {
-            self.first_frame_ms = frame_ms;
+            self.builds.first_frame_ms = frame_ms;
         }
         let a = self.live.presented(presented, frame_ms);
         self.apply(a, &mut None);
@@ -256,9 +198,9 @@ impl Session {
     /// Switch scene, keeping nothing of the old one but the view mode.
     pub fn load_config(&mut self, c: SceneConfig) {
         self.preset_camera = c.camera;
-        self.time = c.time;
+        self.clock.time = c.time;
         self.config = c;
-        self.specs.clear();
+        self.builds.specs.clear();
         let title = self.title();
         self.live
             .switch(&title, self.config.preset().map(|(f, _)| f));
@@ -282,7 +224,7 @@ impl Session {
                 .unwrap_or(0);
             PathBuf::from(format!("marchlab-{secs}.png"))
         });
-        self.screenshots.push((path, console));
+        self.console.screenshots.push((path, console));
     }
 
     /// Answer for screenshots taken this frame.
@@ -301,10 +243,10 @@ impl Session {
     /// Something needs a frame even though the image is converged: a screenshot, a reload
     /// waiting to be presented, a held key or mouse look.
     pub fn wants_frame(&self) -> bool {
-        !self.screenshots.is_empty()
-            || !self.window_shots.is_empty()
+        !self.console.screenshots.is_empty()
+            || !self.console.window_shots.is_empty()
             || self.live.presenting()
-            || self.controls.active()
+            || self.input.controls.active()
     }
 
     /// The earliest console deadline (`wait-reload`, `wait-converged`): an idle window
@@ -357,7 +299,19 @@ impl Session {
         p.effects = self.config.effects.clone();
         p.marcher = self.config.marcher.clone();
         p.uniforms = self.config.values.clone();
-        p.time = self.time;
+        p.time = self.clock.time;
         p.save(file).map_err(|e| e.to_string())
+    }
+}
+
+/// The preset's title, else the shader file or project folder.
+fn title_of(config: &SceneConfig) -> String {
+    match config.preset() {
+        Some((_, p)) => p.title.clone(),
+        None => match &config.source {
+            crate::scene::Source::Shader { file } => file.display().to_string(),
+            crate::scene::Source::Preset { file, .. } => file.display().to_string(),
+            crate::scene::Source::Project { dir } => dir.display().to_string(),
+        },
     }
 }

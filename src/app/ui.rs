@@ -12,7 +12,7 @@ use crate::shader::uniforms::{UniformType, UniformValue, Widget};
 pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
     let ctx = ui.ctx().clone();
     if s.ui.hidden {
-        if s.stale {
+        if s.builds.stale {
             diagnostics_window(&ctx, s);
         }
         return;
@@ -24,7 +24,7 @@ pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
             egui::ScrollArea::vertical().show(ui, |ui| controls(ui, s));
         });
     timing_window(&ctx, s);
-    if !s.diagnostics.is_empty() || s.stale {
+    if !s.builds.diagnostics.is_empty() || s.builds.stale {
         diagnostics_window(&ctx, s);
     }
     if s.ui.menu_open {
@@ -50,19 +50,23 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
     });
     ui.horizontal(|ui| {
         if ui
-            .button(if s.paused { "Play (P)" } else { "Pause (P)" })
+            .button(if s.clock.paused {
+                "Play (P)"
+            } else {
+                "Pause (P)"
+            })
             .clicked()
         {
-            s.paused = !s.paused;
+            s.clock.paused = !s.clock.paused;
         }
         if ui.button("Restart time (T)").clicked() {
-            s.time = 0.0;
+            s.clock.time = 0.0;
         }
         if ui.button("Reset camera (R)").clicked() {
             s.reset_camera();
         }
     });
-    ui.label(format!("time {:.2} s", s.time));
+    ui.label(format!("time {:.2} s", s.clock.time));
     save_row(ui, s);
     if !s.ui.message.is_empty() {
         ui.label(&s.ui.message);
@@ -136,7 +140,8 @@ fn sliders(ui: &mut egui::Ui, s: &mut Session) {
     for n in &s.ui.notes {
         ui.label(RichText::new(n).color(Color32::YELLOW));
     }
-    let mut files: Vec<std::path::PathBuf> = s.specs.iter().map(|u| u.file.clone()).collect();
+    let mut files: Vec<std::path::PathBuf> =
+        s.builds.specs.iter().map(|u| u.file.clone()).collect();
     files.dedup();
     for file in files {
         let name = file
@@ -146,7 +151,13 @@ fn sliders(ui: &mut egui::Ui, s: &mut Session) {
         egui::CollapsingHeader::new(name)
             .default_open(!file.to_string_lossy().contains("/lib/"))
             .show(ui, |ui| {
-                let specs: Vec<_> = s.specs.iter().filter(|u| u.file == file).cloned().collect();
+                let specs: Vec<_> = s
+                    .builds
+                    .specs
+                    .iter()
+                    .filter(|u| u.file == file)
+                    .cloned()
+                    .collect();
                 for spec in specs {
                     let current = s
                         .config
@@ -257,7 +268,7 @@ fn timing_window(ctx: &egui::Context, s: &mut Session) {
         .resizable(false)
         .collapsible(true)
         .show(ctx, |ui| {
-            let recent: Vec<f64> = s.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
+            let recent: Vec<f64> = s.stats.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
             let sum = crate::stats::Summary::of(&recent);
             ui.label(format!(
                 "FPS {:.1}   CPU frame {:.1} ms (median {:.1})",
@@ -265,21 +276,21 @@ fn timing_window(ctx: &egui::Context, s: &mut Session) {
                 recent.last().copied().unwrap_or(0.0),
                 sum.median_ms
             ));
-            ui.label(match s.gpu_ms {
+            ui.label(match s.stats.gpu_ms {
                 Some(g) => format!("GPU {g:.2} ms (timer query)"),
                 None => "GPU time: n/a (timer queries are not real on this driver)".into(),
             });
             ui.label(format!(
                 "last compile {:.0} ms (assemble, compile, link, warm draw) + first frame {:.0} ms{}",
-                s.compile_ms,
-                s.first_frame_ms,
+                s.builds.compile_ms,
+                s.builds.first_frame_ms,
                 if s.live.building() {
                     " — compiling…"
                 } else {
                     ""
                 }
             ));
-            if let Some((evals, steps)) = s.evals_steps {
+            if let Some((evals, steps)) = s.stats.evals_steps {
                 ui.label(format!(
                     "{evals:.1} SDF evaluations, {steps:.1} steps per pixel"
                 ));
@@ -343,7 +354,7 @@ fn diagnostics_window(ctx: &egui::Context, s: &Session) {
         .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -8.0])
         .default_width(640.0)
         .show(ctx, |ui| {
-            if s.stale {
+            if s.builds.stale {
                 ui.label(
                     RichText::new(
                         "STALE IMAGE — the newest build failed; showing the last good program",
@@ -352,7 +363,7 @@ fn diagnostics_window(ctx: &egui::Context, s: &Session) {
                     .strong(),
                 );
             }
-            for d in &s.diagnostics {
+            for d in &s.builds.diagnostics {
                 let color = if d.contains(": warning: ") {
                     Color32::YELLOW
                 } else {

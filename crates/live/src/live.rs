@@ -97,13 +97,20 @@ pub struct LiveLoop {
     has_program: bool,
     started: bool,
     preset_broken: bool,
-    outcomes: u64,
-    answered: u64,
-    last_outcome: String,
-    waiting: Option<Instant>,
+    answers: Answers,
     /// A file the shown result read was gone at the last event: if it is still gone then,
     /// it was deleted (or renamed away), and the build must see that.
     gone_check: Option<Instant>,
+}
+
+/// What the console has been told: reload outcomes so far, how many were answered, the
+/// latest one's line, and a `wait-reload` deadline.
+#[derive(Debug, Default)]
+struct Answers {
+    outcomes: u64,
+    answered: u64,
+    last: String,
+    waiting: Option<Instant>,
 }
 
 /// How long a read file may stay gone before it counts as deleted: editors that save by
@@ -127,10 +134,7 @@ impl LiveLoop {
             has_program: false,
             started: false,
             preset_broken: false,
-            outcomes: 0,
-            answered: 0,
-            last_outcome: String::new(),
-            waiting: None,
+            answers: Answers::default(),
             gone_check: None,
         }
     }
@@ -353,9 +357,9 @@ impl LiveLoop {
 
     /// An outcome happened (the start-up one does not count for `wait-reload`).
     fn record(&mut self, outcome: String) {
-        self.last_outcome = outcome;
+        self.answers.last = outcome;
         if self.started {
-            self.outcomes += 1;
+            self.answers.outcomes += 1;
         }
         self.started = true;
     }
@@ -364,9 +368,9 @@ impl LiveLoop {
         let mut out = Vec::new();
         if answer {
             let prefix = if ok { "ok" } else { "error:" };
-            out.push(Action::Answer(format!("{prefix} {}", self.last_outcome)));
+            out.push(Action::Answer(format!("{prefix} {}", self.answers.last)));
         }
-        if let Some(w) = self.waiting {
+        if let Some(w) = self.answers.waiting {
             out.extend(self.tick(w.min(Instant::now())));
         }
         out
@@ -409,29 +413,29 @@ impl LiveLoop {
 
     /// `wait-reload SECONDS`: answer with the next outcome not yet answered, or time out.
     pub fn wait_reload(&mut self, secs: f64, now: Instant) -> Vec<Action> {
-        if self.outcomes > self.answered {
-            return vec![Action::Answer(format!("ok {}", self.last_outcome))];
+        if self.answers.outcomes > self.answers.answered {
+            return vec![Action::Answer(format!("ok {}", self.answers.last))];
         }
         let secs = if secs.is_finite() {
             secs.clamp(0.0, 86_400.0)
         } else {
             0.0
         };
-        self.waiting = Some(now + std::time::Duration::from_secs_f64(secs));
+        self.answers.waiting = Some(now + std::time::Duration::from_secs_f64(secs));
         Vec::new()
     }
 
     /// Check a pending `wait-reload` and a file that went away, at `now`.
     pub fn tick(&mut self, now: Instant) -> Vec<Action> {
         let mut out = self.check_gone(now);
-        let Some(deadline) = self.waiting else {
+        let Some(deadline) = self.answers.waiting else {
             return out;
         };
-        if self.outcomes > self.answered {
-            self.waiting = None;
-            out.push(Action::Answer(format!("ok {}", self.last_outcome)));
+        if self.answers.outcomes > self.answers.answered {
+            self.answers.waiting = None;
+            out.push(Action::Answer(format!("ok {}", self.answers.last)));
         } else if now >= deadline {
-            self.waiting = None;
+            self.answers.waiting = None;
             out.push(Action::Answer("error: timeout".into()));
         }
         out
@@ -439,13 +443,13 @@ impl LiveLoop {
 
     /// Every console answer consumes the outcomes so far (`wait-reload` waits for a new one).
     pub fn answered(&mut self) {
-        self.answered = self.outcomes;
+        self.answers.answered = self.answers.outcomes;
     }
 
     /// Console lines must wait: start-up, a `wait-reload`, or a command awaiting its build.
     pub fn blocks_console(&self) -> bool {
         !self.started
-            || self.waiting.is_some()
+            || self.answers.waiting.is_some()
             || self.pending.as_ref().is_some_and(|p| p.answer)
             || self.presenting.as_ref().is_some_and(|p| p.answer)
     }
@@ -453,7 +457,7 @@ impl LiveLoop {
     /// When [`Self::tick`] has something to do: a `wait-reload` times out, or a gone file
     /// counts as deleted.
     pub fn waiting_until(&self) -> Option<Instant> {
-        match (self.waiting, self.gone_check) {
+        match (self.answers.waiting, self.gone_check) {
             (Some(a), Some(b)) => Some(a.min(b)),
             (a, b) => a.or(b),
         }
@@ -471,7 +475,7 @@ impl LiveLoop {
 
     /// Reload outcomes so far (start-up excluded).
     pub fn outcomes(&self) -> u64 {
-        self.outcomes
+        self.answers.outcomes
     }
 
     /// Folders the watcher must cover: where every read (or missing) file lives.
