@@ -269,7 +269,7 @@ fn png_parameters_round_trip_through_from_png() {
     assert_eq!(params.size, (80, 60));
     assert_eq!(params.uniforms["uTwist"].to_string(), "-2");
     assert_eq!(params.uniforms["uMaxSteps"].to_string(), "100");
-    assert!(params.renderer.contains("Mesa") || !params.renderer.is_empty());
+    assert!(!params.renderer.is_empty(), "the GL renderer is recorded");
     let chunks = marchlab::capture::read_png_text(std::path::Path::new(&a)).expect("chunks");
     for key in [
         "marchlab:preset",

@@ -124,19 +124,36 @@ fn sweep_csv_is_a_standard_csv_from_its_first_line() {
         "{}",
         String::from_utf8_lossy(&status.stderr)
     );
-    let script = "import csv,sys\nrows=list(csv.DictReader(open(sys.argv[1], newline='')))\nassert len(rows)==3, rows\nfor r in rows:\n    for k in ['samples','floor_db','hit_miss_pct','depth_err_px_p50','depth_err_px_p99','normal_err_deg_p99','psnr_db']:\n        assert k in r, (k, r)\nassert rows[0]['param']=='reference' and rows[0]['psnr_db']=='inf', rows[0]\nprint('ok', len(rows))\n";
-    let py = std::process::Command::new("python3")
-        .arg("-c")
-        .arg(script)
-        .arg(out.join("sweep.csv"))
-        .output()
-        .expect("python3");
-    assert!(
-        py.status.success(),
-        "{}{}",
-        String::from_utf8_lossy(&py.stdout),
-        String::from_utf8_lossy(&py.stderr)
-    );
+    // Read it as any CSV reader would (the `csv` crate: RFC 4180, header row first).
+    let mut reader = csv::Reader::from_path(out.join("sweep.csv")).expect("csv");
+    let header = reader.headers().expect("header").clone();
+    let rows: Vec<std::collections::HashMap<String, String>> = reader
+        .records()
+        .map(|r| {
+            let r = r.expect("record");
+            header
+                .iter()
+                .map(String::from)
+                .zip(r.iter().map(String::from))
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), 3, "{rows:?}");
+    for r in &rows {
+        for k in [
+            "samples",
+            "floor_db",
+            "hit_miss_pct",
+            "depth_err_px_p50",
+            "depth_err_px_p99",
+            "normal_err_deg_p99",
+            "psnr_db",
+        ] {
+            assert!(r.contains_key(k), "{k} missing: {r:?}");
+        }
+    }
+    assert_eq!(rows[0]["param"], "reference", "{:?}", rows[0]);
+    assert_eq!(rows[0]["psnr_db"], "inf", "{:?}", rows[0]);
     let json: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("sweep.json")).expect("json"))
             .expect("parse");

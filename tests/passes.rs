@@ -114,7 +114,9 @@ fn refinement_restarts_on_changes_and_the_window_idles_when_done() {
     let fps = app.cmd("fps");
     assert_eq!(field(&fps, "idle"), "true", "{fps}");
     let frames = field(&fps, "frames");
-    std::thread::sleep(std::time::Duration::from_secs(2));
+    // The one wait that proving a negative needs: the window says it drew nothing for 2 s.
+    let w = app.cmd("wait-frames 1 2");
+    assert!(w.starts_with("error: timeout") && w.contains("idle"), "{w}");
     assert_eq!(
         field(&app.cmd("fps"), "frames"),
         frames,
@@ -182,16 +184,11 @@ fn a_tiny_budget_lowers_the_scale_and_budget_zero_keeps_full_resolution() {
             ],
             &[],
         );
-        let mut scale = 1.0;
-        for _ in 0..40 {
-            scale = field(&app.cmd("fps"), "scale")
-                .parse::<f64>()
-                .expect("scale");
-            if scale < 1.0 {
-                break;
-            }
-            std::thread::sleep(std::time::Duration::from_millis(100));
-        }
+        // Twenty frames while the image changes: the scale controller has acted on them.
+        assert!(app.cmd("wait-frames 20 120").starts_with("ok frames="));
+        let scale = field(&app.cmd("fps"), "scale")
+            .parse::<f64>()
+            .expect("scale");
         if want_low {
             assert!(scale < 1.0, "budget {budget}: scale {scale}");
         } else {

@@ -133,7 +133,7 @@ fn a_broken_preset_is_a_failure_and_the_last_image_stays() {
     let r = app.cmd("wait-reload 30");
     assert!(r.starts_with("ok reload ok: "), "{r}");
     assert_eq!(app.cmd("quit"), "ok");
-    let _ = app.child.wait();
+    let _ = app.client.child().wait();
     let log = std::fs::read_to_string(&log).expect("log");
     let lines: Vec<&str> = log.lines().collect();
     let failed = lines
@@ -193,7 +193,7 @@ fn bytes_that_are_not_utf8_get_an_error_and_the_console_goes_on() {
     assert!(app.send_raw(b"\n").starts_with("error: empty command"));
     assert!(app.cmd("fps").starts_with("ok fps="));
     assert_eq!(app.cmd("quit"), "ok");
-    assert_eq!(app.child.wait().expect("wait").code(), Some(0));
+    assert_eq!(app.client.child().wait().expect("wait").code(), Some(0));
 }
 
 #[test]

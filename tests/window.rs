@@ -150,21 +150,14 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         "effect state saved"
     );
     // Resizing re-creates the target at the new size: the image is never stretched.
+    // `resize` answers once the window has the size, so the next frame is drawn at it.
     assert_eq!(app.cmd("resize 200 150"), "ok");
-    // The X server applies the size asynchronously: poll for up to 5 s.
     let shot = tmp.path().join("resized.png");
-    let mut dims = (0, 0);
-    for _ in 0..50 {
-        app.screenshot(&shot);
-        dims = image::open(&shot).expect("png").dimensions();
-        if dims == (200, 150) {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(100));
-    }
-    assert_eq!(dims, (200, 150));
+    app.screenshot(&shot);
+    assert_eq!(image::open(&shot).expect("png").dimensions(), (200, 150));
     assert_eq!(app.cmd("resize 1 1"), "ok");
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    app.screenshot(&shot);
+    assert_eq!(image::open(&shot).expect("png").dimensions(), (1, 1));
     assert_eq!(app.cmd("resize 240 180"), "ok");
     let fps = app.cmd("fps");
     assert!(
@@ -174,7 +167,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         "{fps}"
     );
     assert_eq!(app.cmd("quit"), "ok");
-    let status = app.child.wait().expect("wait");
+    let status = app.client.child().wait().expect("wait");
     assert_eq!(status.code(), Some(0));
 }
 
@@ -262,12 +255,45 @@ fn high_dpi_renders_at_physical_pixels() {
 #[test]
 fn the_app_keeps_running_when_stdin_closes() {
     let x = xvfb::Xvfb::start();
-    let mut app = App::start(&x.display, &common::root().join("shaders"), "basic");
+    let tmp = tempfile::tempdir().expect("tmp");
+    let log = tmp.path().join("log.txt");
+    let shaders = common::root().join("shaders");
+    let shaders = shaders.to_string_lossy();
+    let mut app = App::spawn_logged(
+        &x.display,
+        &[
+            "--shaders",
+            &shaders,
+            "run",
+            "--preset",
+            "basic",
+            "--size",
+            "240x180",
+        ],
+        &[],
+        Some(&log),
+    );
     assert!(app.cmd("fps").starts_with("ok"));
-    drop(app.stdin.take());
-    std::thread::sleep(std::time::Duration::from_millis(1500));
+    app.client.close_stdin();
+    // The window logs that it handled the end of its console; it must still run then.
+    let ack = "console closed (stdin ended); the window keeps running";
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    while !std::fs::read_to_string(&log)
+        .unwrap_or_default()
+        .contains(ack)
+    {
+        assert!(
+            app.client.child().try_wait().expect("try_wait").is_none(),
+            "the app exited when stdin closed"
+        );
+        assert!(
+            std::time::Instant::now() < deadline,
+            "no acknowledgement in the log"
+        );
+        std::thread::yield_now();
+    }
     assert!(
-        app.child.try_wait().expect("try_wait").is_none(),
+        app.client.child().try_wait().expect("try_wait").is_none(),
         "the app exited when stdin closed"
     );
 }

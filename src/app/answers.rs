@@ -22,6 +22,54 @@ impl Session {
             || self.view.wait_converged.is_some()
             || self.console.screenshots.iter().any(|(_, console)| *console)
             || !self.console.window_shots.is_empty()
+            || self.console.resize_ack.is_some()
+            || self.console.wait_frames.is_some()
+    }
+
+    /// Answer a pending `wait-frames` once its frames are drawn (or its time is up).
+    pub fn check_frames(&mut self, now: Instant) {
+        let Some((target, deadline)) = self.console.wait_frames else {
+            return;
+        };
+        if self.clock.frame >= target {
+            self.console.wait_frames = None;
+            self.reply(&format!("ok frames={}", self.clock.frame));
+        } else if now >= deadline {
+            self.console.wait_frames = None;
+            let why = if self.view.idle() {
+                "the window is idle: nothing changes"
+            } else {
+                "frames are slow"
+            };
+            self.reply(&format!(
+                "error: timeout (frames={}; {why})",
+                self.clock.frame
+            ));
+        } else {
+            return;
+        }
+        self.pump();
+    }
+
+    /// The window is `size` at `now`: answer a pending `resize` that it matches, or that
+    /// the window manager did not grant in time.
+    pub fn check_resize(&mut self, size: (u32, u32), now: Instant) {
+        let Some((want, deadline)) = self.console.resize_ack else {
+            return;
+        };
+        if size == want {
+            self.console.resize_ack = None;
+            self.reply("ok");
+        } else if now >= deadline {
+            self.console.resize_ack = None;
+            self.reply(&format!(
+                "error: resize: the window is {}x{}, not {}x{} (the window manager kept its size)",
+                size.0, size.1, want.0, want.1
+            ));
+        } else {
+            return;
+        }
+        self.pump();
     }
 
     /// A console line arrived (`Err`: it was not UTF-8).
@@ -96,8 +144,11 @@ impl Session {
                 Err(e) => self.reply(&format!("error: {e}")),
             },
             Command::Resize(w, h) => {
+                // Answered once the window has the size (`check_resize`): a script's next
+                // command sees it.
                 self.console.resize = Some((w, h));
-                self.reply("ok");
+                self.console.resize_ack =
+                    Some(((w, h), Instant::now() + std::time::Duration::from_secs(5)));
             }
             Command::Time(t) => {
                 self.clock.time = t;
@@ -154,6 +205,11 @@ impl Session {
                 self.view.wait_converged =
                     Some(Instant::now() + std::time::Duration::from_secs_f64(secs));
                 self.check_converged(Instant::now());
+            }
+            Command::WaitFrames(n, secs) => {
+                let target = self.clock.frame.saturating_add(n as i32);
+                let deadline = Instant::now() + std::time::Duration::from_secs_f64(secs);
+                self.console.wait_frames = Some((target, deadline));
             }
             Command::Quit => {
                 self.reply("ok");

@@ -42,6 +42,8 @@ pub enum Command {
     Budget(f64),
     /// `wait-converged [SECONDS]` (default 30 s): until refinement is done.
     WaitConverged(f64),
+    /// `wait-frames N [SECONDS]` (default 30 s): until N more frames have been drawn.
+    WaitFrames(u32, f64),
     /// `quit`
     Quit,
 }
@@ -196,8 +198,28 @@ pub fn parse(line: &str) -> Result<Command, String> {
             Ok(Command::Budget(ms))
         }
         Some("wait-converged") => Ok(Command::WaitConverged(wait("wait-converged [SECONDS]", 30.0)?)),
+        Some("wait-frames") => {
+            let usage = "wait-frames N [SECONDS]";
+            let n = words
+                .get(1)
+                .and_then(|n| n.parse::<u32>().ok())
+                .filter(|n| (1..=100_000).contains(n))
+                .ok_or_else(|| format!("usage: {usage} (N from 1 to 100000)"))?;
+            let secs = match words.get(2) {
+                None => 30.0,
+                Some(s) if words.len() == 3 => {
+                    let v = num(s)?;
+                    if !(0.0..=MAX_WAIT_S).contains(&v) {
+                        return Err(format!("wait-frames {s}: use 0 to {MAX_WAIT_S} seconds"));
+                    }
+                    v
+                }
+                Some(_) => return Err(format!("usage: {usage}")),
+            };
+            Ok(Command::WaitFrames(n, secs))
+        }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged budget fps frame-log diagnostics quit")),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics quit")),
     }
 }
 
@@ -205,9 +227,12 @@ pub fn parse(line: &str) -> Result<Command, String> {
 pub const NOT_UTF8: &str = "not UTF-8";
 
 /// Read stdin lines (as bytes) on a thread and hand each to `send`, `Err` for a line that is
-/// not UTF-8; EOF ends the thread, not the app. Empty lines are passed on too: every line
-/// gets exactly one answer.
-pub fn spawn_reader(send: impl Fn(Result<String, String>) + Send + 'static) {
+/// not UTF-8; EOF calls `closed` and ends the thread, not the app. Empty lines are passed
+/// on too: every line gets exactly one answer.
+pub fn spawn_reader(
+    send: impl Fn(Result<String, String>) + Send + 'static,
+    closed: impl FnOnce() + Send + 'static,
+) {
     std::thread::spawn(move || {
         use std::io::BufRead;
         let mut stdin = std::io::stdin().lock();
@@ -215,7 +240,10 @@ pub fn spawn_reader(send: impl Fn(Result<String, String>) + Send + 'static) {
         loop {
             buf.clear();
             match stdin.read_until(b'\n', &mut buf) {
-                Ok(0) | Err(_) => break,
+                Ok(0) | Err(_) => {
+                    closed();
+                    break;
+                }
                 Ok(_) => {
                     while buf.last().is_some_and(|b| *b == b'\n' || *b == b'\r') {
                         buf.pop();
@@ -279,6 +307,8 @@ mod tests {
             ),
             ("wait-converged 0", Command::WaitConverged(0.0)),
             ("wait-reload 3600", Command::WaitReload(3600.0)),
+            ("wait-frames 30", Command::WaitFrames(30, 30.0)),
+            ("wait-frames 1 2", Command::WaitFrames(1, 2.0)),
         ];
         for (line, want) in cases {
             assert_eq!(parse(line), Ok(want), "{line}");
@@ -328,6 +358,8 @@ mod tests {
             ),
             ("screenshot /tmp", "/tmp is a folder"),
             ("save-preset \"a b.toml", "unclosed quote"),
+            ("wait-frames 0", "N from 1 to 100000"),
+            ("wait-frames 5 1e9", "use 0 to 3600 seconds"),
         ];
         for (line, want) in refused {
             let e = parse(line).expect_err(line);

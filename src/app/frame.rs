@@ -208,6 +208,8 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     }
     s.after_present(presented, ms);
     s.check_converged(presented);
+    s.check_resize((w, h), presented);
+    s.check_frames(presented);
 }
 
 /// What this frame draws: changing (scaled), the next refinement sample, or nothing.

@@ -4,6 +4,7 @@
 
 mod answers;
 mod builds;
+pub mod client;
 pub mod console;
 mod controls;
 mod frame;
@@ -49,6 +50,8 @@ pub struct RunOptions {
 pub enum UserEvent {
     /// A console line from stdin (`Err`: not UTF-8).
     Console(Result<String, String>),
+    /// stdin reached its end: no more lines will come.
+    ConsoleClosed,
     /// Files changed (paths, when the first event happened).
     Files(Vec<PathBuf>, Instant),
     /// The compile worker finished.
@@ -113,9 +116,15 @@ impl App {
             let _ = proxy.send_event(UserEvent::Files(paths, when));
         });
         let proxy = self.proxy.clone();
-        console::spawn_reader(move |line| {
-            let _ = proxy.send_event(UserEvent::Console(line));
-        });
+        let closed = proxy.clone();
+        console::spawn_reader(
+            move |line| {
+                let _ = proxy.send_event(UserEvent::Console(line));
+            },
+            move || {
+                let _ = closed.send_event(UserEvent::ConsoleClosed);
+            },
+        );
         eprintln!(
             "marchlab: {} — Esc: scenes, F12: screenshot, WASD/QE + right mouse: fly",
             session.engine.info
@@ -155,7 +164,10 @@ impl ApplicationHandler<UserEvent> for App {
                 event_loop.exit();
                 return;
             }
-            WindowEvent::Resized(size) => gfx.window.resize(size.width, size.height),
+            WindowEvent::Resized(size) => {
+                gfx.window.resize(size.width, size.height);
+                s.check_resize((size.width, size.height), Instant::now());
+            }
             WindowEvent::RedrawRequested => {
                 frame::redraw(&mut gfx.window, &mut gfx.egui, s);
                 if s.console.quit {
@@ -243,14 +255,22 @@ impl ApplicationHandler<UserEvent> for App {
         let s = &mut gfx.session;
         match event {
             UserEvent::Console(line) => s.console(line),
+            // The acknowledgement a script (or test) can wait for: handled, still running.
+            UserEvent::ConsoleClosed => eprintln!(
+                "console closed (stdin ended); the window keeps running: close it to quit"
+            ),
             UserEvent::Files(paths, when) => s.files_changed(&paths, when),
             UserEvent::Built(reply) => s.built(*reply),
         }
         if let Some((w, h)) = s.console.resize.take() {
-            let _ = gfx
+            let applied = gfx
                 .window
                 .window
                 .request_inner_size(winit::dpi::PhysicalSize::new(w, h));
+            if let Some(size) = applied {
+                s.check_resize((size.width, size.height), Instant::now());
+            }
+            gfx.window.window.request_redraw();
         }
         if s.console.quit {
             event_loop.exit();

@@ -252,10 +252,15 @@ impl Session {
     /// The earliest console deadline (`wait-reload`, `wait-converged`): an idle window
     /// wakes up then to answer `error: timeout`.
     pub fn next_deadline(&self) -> Option<Instant> {
-        match (self.live.waiting_until(), self.view.wait_converged) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        }
+        [
+            self.live.waiting_until(),
+            self.view.wait_converged,
+            self.console.resize_ack.map(|(_, t)| t),
+            self.console.wait_frames.map(|(_, t)| t),
+        ]
+        .into_iter()
+        .flatten()
+        .min()
     }
 
     /// Answer a pending `wait-converged` once refinement is done (or its time is up).

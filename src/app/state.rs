@@ -60,8 +60,12 @@ pub struct ConsoleIo {
     pub window_shots: Vec<PathBuf>,
     /// A `resize` the window should apply.
     pub resize: Option<(u32, u32)>,
+    /// A `resize` whose answer waits until the window has that size (or the deadline).
+    pub resize_ack: Option<((u32, u32), Instant)>,
     /// `quit` was answered.
     pub quit: bool,
+    /// A `wait-frames`: the frame count to reach, and its deadline.
+    pub wait_frames: Option<(i32, Instant)>,
 }
 
 /// Figures of recent frames (the `fps` answer).

@@ -4,12 +4,12 @@
 //! motion), stops, waits for refinement to converge, then samples the process's CPU use
 //! from /proc for a few seconds of idling.
 
-use std::io::{BufRead, BufReader, Write};
 use std::path::Path;
-use std::process::{Child, ChildStdin, ChildStdout, Command, ExitCode, Stdio};
+use std::process::{Command, ExitCode, Stdio};
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
+use marchlab::app::client::ConsoleClient;
 use marchlab::report::{num, Table};
 use marchlab::scene::{Project, SceneConfig};
 use marchlab::stats::Summary;
@@ -17,32 +17,8 @@ use serde_json::{Map, Value};
 
 use crate::cli::BenchInteractiveArgs;
 
-struct Window {
-    child: Child,
-    stdin: ChildStdin,
-    stdout: BufReader<ChildStdout>,
-}
-
-impl Window {
-    fn ask(&mut self, line: &str) -> Result<String> {
-        writeln!(self.stdin, "{line}")?;
-        self.stdin.flush()?;
-        let mut a = String::new();
-        if self.stdout.read_line(&mut a)? == 0 {
-            bail!("the window exited (asked `{line}`)");
-        }
-        Ok(a.trim().to_string())
-    }
-}
-
 fn field(answer: &str, key: &str) -> Option<f64> {
-    answer
-        .split(&format!("{key}="))
-        .nth(1)?
-        .split_whitespace()
-        .next()?
-        .parse()
-        .ok()
+    marchlab::app::client::field(answer, key)?.parse().ok()
 }
 
 /// User + system CPU seconds of a process.
@@ -109,7 +85,8 @@ fn drive(
     scene: &Path,
     (w, h): (u32, u32),
 ) -> Result<Map<String, Value>> {
-    let mut child = Command::new(std::env::current_exe()?)
+    let mut command = Command::new(std::env::current_exe()?);
+    command
         .arg("--shaders")
         .arg(shaders)
         .args(["run", "--preset", preset, "--size", &format!("{w}x{h}")])
@@ -119,17 +96,9 @@ fn drive(
             "--samples",
             &args.samples.to_string(),
         ])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .context("start marchlab run")?;
-    let pid = child.id();
-    let mut win = Window {
-        stdin: child.stdin.take().context("stdin")?,
-        stdout: BufReader::new(child.stdout.take().context("stdout")?),
-        child,
-    };
+        .stderr(Stdio::null());
+    let mut win = ConsoleClient::spawn(command)?;
+    let pid = win.child().id();
     win.ask("pause")?;
     win.ask("wait-converged 120")?;
     let original = std::fs::read_to_string(scene)?;
@@ -194,7 +163,7 @@ fn drive(
     std::thread::sleep(Duration::from_secs_f64(args.idle_seconds));
     let cpu1 = cpu_seconds(pid)?;
     let _ = win.ask("quit");
-    let _ = win.child.wait();
+    let _ = win.child().wait();
     let scale = Summary::of(&scales);
     let mut row = Map::new();
     row.insert("preset".into(), Value::String(preset.to_string()));

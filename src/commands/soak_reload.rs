@@ -4,12 +4,12 @@
 //! and still show it just before the next save. Every save's source is unique, so the
 //! driver's shader cache never answers for a compile.
 
-use std::io::{BufRead, BufReader, Write};
 use std::path::Path;
-use std::process::{Child, ChildStdin, ChildStdout, Command, ExitCode, Stdio};
+use std::process::{Command, ExitCode, Stdio};
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
+use marchlab::app::client::ConsoleClient;
 use marchlab::save_patterns::{self, Save};
 use marchlab::stats::Summary;
 
@@ -24,21 +24,12 @@ fn shader(id: u32) -> String {
     )
 }
 
-struct Window {
-    child: Child,
-    stdin: ChildStdin,
-    stdout: BufReader<ChildStdout>,
-}
+/// The soak's window: the console client and what the soak reads off the screen.
+struct Window(ConsoleClient);
 
 impl Window {
     fn ask(&mut self, line: &str) -> Result<String> {
-        writeln!(self.stdin, "{line}")?;
-        self.stdin.flush()?;
-        let mut a = String::new();
-        if self.stdout.read_line(&mut a)? == 0 {
-            bail!("the window exited (asked `{line}`)");
-        }
-        Ok(a.trim().to_string())
+        Ok(self.0.ask(line)?)
     }
 
     /// The save number on screen now (None: not a soak colour).
@@ -54,9 +45,7 @@ impl Window {
 
     fn reloads(&mut self) -> Result<u64> {
         let a = self.ask("fps")?;
-        a.split("reloads=")
-            .nth(1)
-            .and_then(|t| t.split_whitespace().next())
+        marchlab::app::client::field(&a, "reloads")
             .and_then(|v| v.parse().ok())
             .with_context(|| format!("no reloads= in `{a}`"))
     }
@@ -107,20 +96,13 @@ fn soak(
     let mut id = 1u32;
     std::fs::write(&file, shader(id))?;
     let (w, h) = args.size;
-    let mut child = Command::new(std::env::current_exe()?)
+    let mut command = Command::new(std::env::current_exe()?);
+    command
         .args(["run", "--shader"])
         .arg(&file)
         .args(["--size", &format!("{w}x{h}")])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .context("start marchlab run")?;
-    let mut win = Window {
-        stdin: child.stdin.take().context("stdin")?,
-        stdout: BufReader::new(child.stdout.take().context("stdout")?),
-        child,
-    };
+        .stderr(Stdio::null());
+    let mut win = Window(ConsoleClient::spawn(command)?);
     if win.shown(&shot)? != Some(id) {
         bail!("the soak shader did not render its first colour");
     }
@@ -165,7 +147,7 @@ fn soak(
     }
     bar.finish_and_clear();
     let _ = win.ask("quit");
-    let _ = win.child.wait();
+    let _ = win.0.child().wait();
     print_table(&rows, args);
     let bad = rows.iter().any(|(_, r)| r.missed > 0 || r.stale > 0);
     Ok(if bad {

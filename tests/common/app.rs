@@ -1,14 +1,15 @@
 //! The playground as a child process driven through its console, like a script would.
 #![allow(dead_code)]
 
-use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
-use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
+use std::process::{Command, Stdio};
 
+use marchlab::app::client::ConsoleClient;
+
+/// A window under test, driven through the library's one console client; every answer
+/// is logged to the test's stderr and must start with `ok` or `error:`.
 pub struct App {
-    pub child: Child,
-    pub stdin: Option<ChildStdin>,
-    pub stdout: BufReader<ChildStdout>,
+    pub client: ConsoleClient,
 }
 
 impl App {
@@ -44,23 +45,16 @@ impl App {
             Some(p) => Stdio::from(std::fs::File::create(p).expect("log file")),
             None => Stdio::inherit(),
         };
-        let mut child = Command::new(env!("CARGO_BIN_EXE_marchlab"))
+        let mut command = Command::new(env!("CARGO_BIN_EXE_marchlab"));
+        command
             .args(args)
             .env("DISPLAY", display)
             .env_remove("WAYLAND_DISPLAY")
             .envs(env.iter().copied())
             .current_dir(PathBuf::from(env!("CARGO_MANIFEST_DIR")))
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(stderr)
-            .spawn()
-            .expect("spawn marchlab run");
-        let stdin = child.stdin.take();
-        let stdout = BufReader::new(child.stdout.take().expect("stdout"));
+            .stderr(stderr);
         Self {
-            child,
-            stdin,
-            stdout,
+            client: ConsoleClient::spawn(command).expect("spawn marchlab run"),
         }
     }
 
@@ -71,12 +65,7 @@ impl App {
     /// Send raw bytes (a line, newline included) and read the one answer line.
     pub fn send_raw(&mut self, bytes: &[u8]) -> String {
         let line = String::from_utf8_lossy(bytes).trim_end().to_string();
-        let stdin = self.stdin.as_mut().expect("stdin open");
-        stdin.write_all(bytes).expect("write command");
-        stdin.flush().expect("flush");
-        let mut answer = String::new();
-        self.stdout.read_line(&mut answer).expect("read answer");
-        let answer = answer.trim().to_string();
+        let answer = self.client.send_raw(bytes).expect("console answer");
         eprintln!("> {line}\n< {answer}");
         assert!(
             answer.starts_with("ok") || answer.starts_with("error:"),
@@ -100,13 +89,6 @@ impl App {
             .expect("screenshot PNG")
             .to_rgba8()
             .into_raw()
-    }
-}
-
-impl Drop for App {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
     }
 }
 

@@ -158,10 +158,15 @@ mod tests {
         };
         q.update(|s| s.push_user(1));
         assert_eq!(q.wait_user(), Some(1));
-        q.update(|s| s.push_background(7));
-        // The user build still runs: the background worker must not take 7 yet.
-        std::thread::sleep(std::time::Duration::from_millis(50));
-        assert!(!bg.is_finished());
+        // The user build still runs: 7 stays queued (only `take_background` removes it, and
+        // it refuses while a user build runs), whatever the woken background worker does.
+        let mut queued = 0;
+        q.update(|s| {
+            s.push_background(7);
+            assert!(s.take_background().is_none(), "taken during a user build");
+            queued = s.background_len();
+        });
+        assert_eq!(queued, 1);
         q.update(BuildQueue::user_done);
         assert_eq!(bg.join().expect("join"), Some(7));
         let waiting = {

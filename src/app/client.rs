@@ -1,0 +1,118 @@
+//! The console's other end: a `marchlab run` child driven one line at a time, each line
+//! answered by exactly one `ok …` / `error: …` line. The benches, the soak and the window
+//! tests all drive the window through this one client.
+
+use std::io::{BufRead, BufReader, Write};
+use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
+
+/// Why the window could not be asked.
+#[derive(Debug, thiserror::Error)]
+pub enum ClientError {
+    /// The child did not start.
+    #[error("cannot start marchlab run: {0}")]
+    Spawn(std::io::Error),
+    /// Writing the line or reading the answer failed.
+    #[error("the console pipe failed (asked `{line}`): {cause}")]
+    Pipe {
+        /// The line sent.
+        line: String,
+        /// The OS's reason.
+        cause: std::io::Error,
+    },
+    /// The window exited before it answered.
+    #[error("the window exited (asked `{line}`)")]
+    Exited {
+        /// The line sent.
+        line: String,
+    },
+}
+
+/// A running window and its console.
+pub struct ConsoleClient {
+    child: Child,
+    stdin: Option<ChildStdin>,
+    stdout: BufReader<ChildStdout>,
+}
+
+impl ConsoleClient {
+    /// Start `command` (a `marchlab run …`) with its stdin and stdout as the console; its
+    /// stderr (the log) stays as the caller set it.
+    pub fn spawn(mut command: Command) -> Result<Self, ClientError> {
+        let mut child = command
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .spawn()
+            .map_err(ClientError::Spawn)?;
+        let stdin = child.stdin.take();
+        let stdout = child
+            .stdout
+            .take()
+            .ok_or_else(|| ClientError::Spawn(std::io::Error::other("no stdout pipe")))?;
+        Ok(Self {
+            child,
+            stdin,
+            stdout: BufReader::new(stdout),
+        })
+    }
+
+    /// Send `line` and read its one answer (trimmed).
+    pub fn ask(&mut self, line: &str) -> Result<String, ClientError> {
+        self.send_raw(format!("{line}\n").as_bytes())
+    }
+
+    /// Send raw bytes (a line, newline included: not necessarily UTF-8) and read the answer.
+    pub fn send_raw(&mut self, bytes: &[u8]) -> Result<String, ClientError> {
+        let line = String::from_utf8_lossy(bytes).trim_end().to_string();
+        let pipe = |cause| ClientError::Pipe {
+            line: line.clone(),
+            cause,
+        };
+        let stdin = self
+            .stdin
+            .as_mut()
+            .ok_or_else(|| pipe(std::io::Error::other("stdin was closed")))?;
+        stdin.write_all(bytes).map_err(pipe)?;
+        stdin.flush().map_err(pipe)?;
+        let mut answer = String::new();
+        if self.stdout.read_line(&mut answer).map_err(pipe)? == 0 {
+            return Err(ClientError::Exited { line });
+        }
+        Ok(answer.trim().to_string())
+    }
+
+    /// Close the console (the window keeps running).
+    pub fn close_stdin(&mut self) {
+        self.stdin = None;
+    }
+
+    /// The window's process.
+    pub fn child(&mut self) -> &mut Child {
+        &mut self.child
+    }
+}
+
+impl Drop for ConsoleClient {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// The value of `key=` in an answer (`fps`: `frames=12 … idle=true`).
+pub fn field<'a>(answer: &'a str, key: &str) -> Option<&'a str> {
+    answer
+        .split_whitespace()
+        .find_map(|w| w.strip_prefix(key)?.strip_prefix('='))
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn fields_are_read_by_whole_key() {
+        let a = "ok fps=30.0 frame_ms=2.5 max_compile_frame_ms=9 frames=12 idle=true";
+        assert_eq!(super::field(a, "frames"), Some("12"));
+        assert_eq!(super::field(a, "frame_ms"), Some("2.5"));
+        assert_eq!(super::field(a, "idle"), Some("true"));
+        assert_eq!(super::field(a, "nope"), None);
+    }
+}
