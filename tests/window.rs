@@ -231,6 +231,44 @@ fn a_new_time_while_paused_shows_that_time() {
     assert_eq!(app.cmd("quit"), "ok");
 }
 
+/// A project buffer that writes NaN/Inf shows in the diagnostics with its file (issue 19,
+/// item 15), not only as black pixels.
+#[test]
+fn a_nan_buffer_shows_in_the_diagnostics() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let p = tmp.path().join("p");
+    std::fs::create_dir_all(&p).expect("mkdir");
+    std::fs::write(
+        p.join("buffer_a.glsl"),
+        "void mainImage(out vec4 o, in vec2 u) { float z = 0.0; o = vec4(z / z); }\n",
+    )
+    .expect("w");
+    std::fs::write(
+        p.join("image.glsl"),
+        "void mainImage(out vec4 o, in vec2 u) { o = texelFetch(iChannel0, ivec2(u), 0); }\n",
+    )
+    .expect("w");
+    std::fs::write(
+        p.join("shadertoy.toml"),
+        "[image]\niChannel0 = { buffer = \"a\" }\n",
+    )
+    .expect("w");
+    let dir = p.to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--project", &dir, "--size", "64x48"],
+        &[],
+    );
+    assert!(app.cmd("wait-frames 3 60").starts_with("ok frames="));
+    let d = app.cmd("diagnostics");
+    assert!(
+        d.contains("buffer_a.glsl: wrote NaN/Inf in 3072 pixels"),
+        "{d}"
+    );
+    assert_eq!(app.cmd("quit"), "ok");
+}
+
 #[test]
 fn high_dpi_renders_at_physical_pixels() {
     let x = xvfb::Xvfb::start();

@@ -181,12 +181,18 @@ impl Session {
 
     /// After a frame (drawn in `frame_ms`) was presented: finish reloads and waits.
     pub fn after_present(&mut self, presented: Instant, frame_ms: f64) {
-        // What the frame skipped shows in the diagnostics window (and `diagnostics`).
-        for w in self.engine.take_warnings() {
+        // What the frame skipped shows in the diagnostics window (and `diagnostics`), and
+        // about once a second a project's buffers are checked for NaN/Inf.
+        let mut warnings = self.engine.take_warnings();
+        if self.engine.is_multipass() && self.clock.frame % 60 == 1 {
+            warnings.extend(self.engine.nonfinite_buffers(self.clock.frame));
+        }
+        for w in warnings {
             let line = w.to_string();
-            if !self.builds.diagnostics.contains(&line) {
-                self.builds.diagnostics.push(line);
-            }
+            // A newer NaN count of the same buffer replaces the older line.
+            let key = line.split(" at frame ").next().unwrap_or(&line).to_string();
+            self.builds.diagnostics.retain(|d| !d.starts_with(&key));
+            self.builds.diagnostics.push(line);
         }
         if self.live.presenting() {
             self.builds.first_frame_ms = frame_ms;

@@ -91,7 +91,7 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
                 }
             );
         }
-        for w in buffer_warnings(&engine, i) {
+        for w in engine.nonfinite_buffers(i as i32) {
             eprintln!("warning: {w}");
         }
         for w in engine.take_warnings() {
@@ -113,32 +113,6 @@ fn clock(frame: u32, fps: f64) -> marchlab::engine::FrameClock {
         delta: (1.0 / fps) as f32,
         ..Default::default()
     }
-}
-
-/// A project's buffers that hold NaN or Inf after frame `frame`: a pass reading them gets
-/// undefined values and the screen shows black, so say which file wrote them.
-fn buffer_warnings(engine: &marchlab::engine::Engine, frame: u32) -> Vec<String> {
-    let Some(loaded) = engine.loaded() else {
-        return Vec::new();
-    };
-    loaded
-        .assembly
-        .passes
-        .iter()
-        .filter_map(|p| {
-            let texels = engine.read_buffer(p.buffer)?;
-            let bad = texels
-                .chunks_exact(4)
-                .filter(|t| t.iter().any(|v| !v.is_finite()))
-                .count();
-            (bad > 0).then(|| {
-                format!(
-                    "{}: wrote NaN/Inf in {bad} pixels at frame {frame}; passes that read it get undefined values (black on screen)",
-                    p.file.display()
-                )
-            })
-        })
-        .collect()
 }
 
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {

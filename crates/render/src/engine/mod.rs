@@ -368,6 +368,31 @@ impl Engine {
         }
     }
 
+    /// A project's buffers that hold NaN or Inf now: a pass reading them gets undefined
+    /// values and the screen shows black. (RenderWarning::NonFinite each, naming the file.)
+    pub fn nonfinite_buffers(&self, frame: i32) -> Vec<RenderWarning> {
+        let Some(loaded) = self.loaded.as_ref() else {
+            return Vec::new();
+        };
+        loaded
+            .assembly
+            .passes
+            .iter()
+            .filter_map(|p| {
+                let texels = self.read_buffer(p.buffer)?;
+                let pixels = texels
+                    .chunks_exact(4)
+                    .filter(|t| t.iter().any(|v| !v.is_finite()))
+                    .count();
+                (pixels > 0).then(|| RenderWarning::NonFinite {
+                    file: p.file.clone(),
+                    pixels,
+                    frame,
+                })
+            })
+            .collect()
+    }
+
     /// Buffer `i`'s (0..3 = A..D) latest frame as RGBA floats, top row first.
     pub fn read_buffer(&self, i: usize) -> Option<Vec<f32>> {
         let mp = self.loaded.as_ref()?.multipass.as_ref()?;

@@ -17,6 +17,16 @@ pub enum RenderWarning {
         /// The driver's word.
         cause: String,
     },
+    /// A buffer pass wrote NaN or Inf.
+    #[error("{}: wrote NaN/Inf in {pixels} pixels at frame {frame}; passes that read it get undefined values (black on screen)", file.display())]
+    NonFinite {
+        /// The buffer pass's file.
+        file: PathBuf,
+        /// Pixels with a NaN or Inf channel.
+        pixels: usize,
+        /// The frame it was seen after.
+        frame: i32,
+    },
     /// The cone pre-pass target could not be made: primary rays start at the camera, as
     /// without `cone_prepass` (the image is the same, the frame slower).
     #[error("{}: warning: cone pre-pass off: {cause}; rays start at the camera", file.display())]
