@@ -395,7 +395,7 @@ pub struct BenchCompileArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
     pub format: marchlab::report::Format,
-    /// A second shader library (e.g. bench/shaders-v0, the library before the call-site
+    /// A second shader library (e.g. bench/shaders-v0.tar.gz, the library before the call-site
     /// restructuring) measured in the same run, interleaved; rows for both and the ratio.
     #[arg(long)]
     pub baseline: Option<PathBuf>,

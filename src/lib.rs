@@ -13,6 +13,7 @@ pub use marchlab_scene::{camera, embedded, names, preset, scene, shadertoy};
 pub use marchlab_shader as shader;
 
 pub mod accuracy;
+pub mod baseline;
 pub mod app;
 pub mod capture;
 pub mod frame_pattern;

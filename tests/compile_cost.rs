@@ -1,6 +1,6 @@
 //! The call-site restructuring of the shader library (fewer inlined copies of the scene,
 //! faster compiles) changes no image and no evaluation count: every preset rendered with
-//! today's library and with the one before it (bench/shaders-v0) agrees to >= 50 dB, with
+//! today's library and with the one before it (bench/shaders-v0.tar.gz) agrees to >= 50 dB, with
 //! the same SDF evaluations and marching steps per pixel.
 
 mod common;
@@ -8,21 +8,23 @@ mod common;
 use common::*;
 use marchlab::scene::{Project, SceneConfig};
 
-fn baseline() -> Project {
-    Project {
-        shader_roots: vec![root()
-            .join("bench/shaders-v0")
-            .canonicalize()
-            .expect("bench/shaders-v0")],
+/// The frozen library, unpacked for as long as the returned guard lives.
+fn baseline() -> (Project, marchlab::baseline::Baseline) {
+    let b = marchlab::baseline::Baseline::open(&root().join("bench/shaders-v0.tar.gz"))
+        .expect("bench/shaders-v0.tar.gz");
+    let project = Project {
+        shader_roots: vec![b.root().to_path_buf()],
         presets_dir: root().join("presets"),
         fallback_presets: None,
-    }
+    };
+    (project, b)
 }
 
 #[test]
 fn the_restructured_library_keeps_every_image_and_evaluation_count() {
     let (_ctx, mut engine) = engine();
-    let (now, before) = (project(), baseline());
+    let (before, _unpacked) = baseline();
+    let now = project();
     let mut report = Vec::new();
     for (name, file) in now.preset_files() {
         let config = SceneConfig::from_preset(&file).expect("preset");
@@ -63,7 +65,8 @@ fn the_scene_is_inlined_once_per_kind_of_query() {
     // AO): the restructured renderer traces them all through one call.
     let config = preset("demo2");
     let now = config.assemble(&project()).expect("assemble");
-    let before = config.assemble(&baseline()).expect("assemble");
+    let (lib, _unpacked) = baseline();
+    let before = config.assemble(&lib).expect("assemble");
     let copies = |s: &str| marchlab::shader::callgraph::CallGraph::of(s).copies("sceneObjects");
     assert_eq!(copies(&before.assembled.source), 45);
     assert_eq!(copies(&now.assembled.source), 5);

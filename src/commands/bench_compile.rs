@@ -74,10 +74,13 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
         args.presets.clone()
     };
     let mut libraries: Vec<(String, Project)> = vec![("current".into(), project.clone())];
-    if let Some(dir) = &args.baseline {
-        let root = dir
-            .canonicalize()
-            .with_context(|| format!("--baseline {}: no such folder", dir.display()))?;
+    let baseline = args
+        .baseline
+        .as_deref()
+        .map(marchlab::baseline::Baseline::open)
+        .transpose()?;
+    if let Some(b) = &baseline {
+        let root = b.root().to_path_buf();
         libraries.push((
             "baseline".into(),
             Project {
