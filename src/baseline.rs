@@ -30,7 +30,12 @@ impl Baseline {
         let tmp = tempfile::tempdir().context("--baseline: a temporary folder")?;
         tar::Archive::new(flate2::read::GzDecoder::new(file))
             .unpack(tmp.path())
-            .with_context(|| format!("--baseline {}: not a .tar.gz of a shader folder", path.display()))?;
+            .with_context(|| {
+                format!(
+                    "--baseline {}: not a .tar.gz of a shader folder",
+                    path.display()
+                )
+            })?;
         let mut tops = std::fs::read_dir(tmp.path())?
             .flatten()
             .map(|e| e.path())

@@ -28,7 +28,9 @@ pub fn render(
 ) -> Result<Vec<u8>, BuildError> {
     let config = SceneConfig::from_preset(preset_file)?;
     engine.load(project, &config)?;
-    Ok(engine.render(&config, SIZE.0, SIZE.1, (1, 1))?.color)
+    Ok(engine
+        .render(&config, &crate::engine::RenderRequest::new(SIZE.0, SIZE.1))?
+        .color)
 }
 
 /// Why a golden reference cannot be compared with.

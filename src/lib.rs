@@ -13,8 +13,8 @@ pub use marchlab_scene::{camera, embedded, names, preset, scene, shadertoy};
 pub use marchlab_shader as shader;
 
 pub mod accuracy;
-pub mod baseline;
 pub mod app;
+pub mod baseline;
 pub mod capture;
 pub mod frame_pattern;
 pub mod golden;

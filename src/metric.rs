@@ -90,7 +90,12 @@ pub fn resolved(
         sequence,
         ..FrameClock::default()
     };
-    engine.render_clocked(config, size.0, size.1, (1, 1), samples, clock)
+    engine.render(
+        config,
+        &crate::engine::RenderRequest::new(size.0, size.1)
+            .samples(samples)
+            .clock(clock),
+    )
 }
 
 /// PSNR between two resolves of `reference` along different jitter sequences: the best a

@@ -32,7 +32,9 @@ fn the_restructured_library_keeps_every_image_and_evaluation_count() {
             engine
                 .load(p, &config)
                 .unwrap_or_else(|e| panic!("{name}: {e}"));
-            engine.render(&config, W, H, (1, 1)).expect("render")
+            engine
+                .render(&config, &marchlab::engine::RenderRequest::new(W, H))
+                .expect("render")
         };
         let (a, b) = (draw(&now), draw(&before));
         let e = marchlab::image_diff::compare(&a, &b);

@@ -188,7 +188,9 @@ fn the_nan_flag_catches_a_nan_scene() {
     engine
         .load(&project, &config)
         .unwrap_or_else(|e| panic!("{e}"));
-    let img = engine.render(&config, W, H, (1, 1)).expect("render");
+    let img = engine
+        .render(&config, &marchlab::engine::RenderRequest::new(W, H))
+        .expect("render");
     let n = img.nan_pixels();
     assert!(n > 100, "only {n} NaN pixels flagged");
     assert!(n < (W * H / 2) as usize, "{n}: flagged beyond the NaN half");

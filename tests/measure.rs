@@ -196,8 +196,15 @@ fn tiled_render_is_bit_identical_to_untiled() {
     let config = preset("demo1");
     engine.load(&project(), &config).expect("load");
     let (w, h) = (161, 121);
-    let whole = engine.render(&config, w, h, (1, 1)).expect("whole");
-    let tiled = engine.render(&config, w, h, (3, 2)).expect("tiled");
+    let whole = engine
+        .render(&config, &marchlab::engine::RenderRequest::new(w, h))
+        .expect("whole");
+    let tiled = engine
+        .render(
+            &config,
+            &marchlab::engine::RenderRequest::new(w, h).tiles((3, 2)),
+        )
+        .expect("tiled");
     assert!(
         whole.color == tiled.color,
         "tiles differ from the untiled image"

@@ -12,6 +12,7 @@ mod app;
 
 use app::App;
 use image::GenericImageView;
+use marchlab::engine::RenderRequest;
 use std::process::Command;
 
 fn field(answer: &str, key: &str) -> String {
@@ -46,13 +47,16 @@ fn one_sample_is_todays_image_bit_for_bit() {
         let config = marchlab::scene::SceneConfig::from_preset(&file).expect("preset");
         engine.load(&project, &config).expect("load");
         let img = engine
-            .render_samples(&config, common::W, common::H, (1, 1), 1)
+            .render(&config, &RenderRequest::new(common::W, common::H))
             .expect("render");
         let e = marchlab::golden::compare_with_reference(&common::root(), name, &img.color)
             .expect("golden");
         assert!(e.psnr_db.is_infinite(), "{name}: {} dB", e.psnr_db);
         let many = engine
-            .render_samples(&config, common::W, common::H, (1, 1), 4)
+            .render(
+                &config,
+                &RenderRequest::new(common::W, common::H).samples(4),
+            )
             .expect("render");
         assert!(
             many.color != img.color,

@@ -170,7 +170,10 @@ fn the_keyboard_texture_follows_key_events() {
             ..Default::default()
         };
         let rb = engine
-            .render_clocked(&config, 4, 4, (1, 1), 1, clock)
+            .render(
+                &config,
+                &marchlab::engine::RenderRequest::new(4, 4).clock(clock),
+            )
             .expect("render");
         [rb.color[0], rb.color[1]]
     };

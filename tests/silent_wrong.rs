@@ -2,6 +2,8 @@
 //! through the real binary on real files and the real driver.
 
 use std::path::Path;
+
+use marchlab::engine::RenderRequest;
 use std::process::{Command, Output};
 
 fn write(dir: &Path, files: &[(&str, &str)]) {
@@ -324,10 +326,12 @@ fn buffers_that_cannot_be_made_are_a_warning_not_silence() {
     use glow::HasContext;
     // SAFETY: an integer query on the current context.
     let max = unsafe { ctx.gl.get_parameter_i32(glow::MAX_TEXTURE_SIZE) } as u32;
-    engine.render(&config, 4, 2, (1, 1)).expect("small");
+    engine
+        .render(&config, &RenderRequest::new(4, 2))
+        .expect("small");
     assert!(engine.take_warnings().is_empty());
     engine
-        .render(&config, max + 2, 1, (2, 1))
+        .render(&config, &RenderRequest::new(max + 2, 1).tiles((2, 1)))
         .expect("two tiles");
     let warnings: Vec<String> = engine
         .take_warnings()

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use anyhow::{bail, Result};
 use marchlab::capture::{write_png, RenderParams};
+use marchlab::engine::RenderRequest;
 use marchlab::frame_pattern::FramePattern;
 use marchlab::preset::parse_list;
 use marchlab::scene::{Named, View};
@@ -60,12 +61,19 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     if engine.is_multipass() {
         for i in 0..first {
             config.time = start_time + f64::from(i) / fps;
-            engine.render_clocked(&config, w, h, tiles, 1, clock(i, fps))?;
+            engine.render(
+                &config,
+                &RenderRequest::new(w, h).tiles(tiles).clock(clock(i, fps)),
+            )?;
         }
     }
     for i in first..first + frames {
         config.time = start_time + f64::from(i) / fps;
-        let image = engine.render_clocked(&config, w, h, tiles, samples, clock(i, fps))?;
+        let request = RenderRequest::new(w, h)
+            .tiles(tiles)
+            .samples(samples)
+            .clock(clock(i, fps));
+        let image = engine.render(&config, &request)?;
         let mut params = RenderParams::from_config(
             &config,
             &engine.values(&config),

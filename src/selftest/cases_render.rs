@@ -28,7 +28,7 @@ fn render(ctx: &mut Ctx, config: &SceneConfig) -> Result<crate::gpu::Readback, S
         .load(ctx.project, config)
         .map_err(|e| e.to_string())?;
     ctx.engine
-        .render(config, SIZE.0, SIZE.1, (1, 1))
+        .render(config, &crate::engine::RenderRequest::new(SIZE.0, SIZE.1))
         .map_err(|e| e.to_string())
 }
 
@@ -103,7 +103,7 @@ fn presets_no_nan(ctx: &mut Ctx) -> Result<Outcome, String> {
                 c.time = time;
                 let img = ctx
                     .engine
-                    .render(&c, SIZE.0, SIZE.1, (1, 1))
+                    .render(&c, &crate::engine::RenderRequest::new(SIZE.0, SIZE.1))
                     .map_err(|e| e.to_string())?;
                 frames += 1;
                 let n = img.nan_pixels();

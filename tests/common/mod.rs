@@ -36,7 +36,7 @@ pub fn render(engine: &mut Engine, config: &SceneConfig, w: u32, h: u32) -> Read
         .load(&project(), config)
         .unwrap_or_else(|e| panic!("build failed:\n{e}"));
     engine
-        .render(config, w, h, (1, 1))
+        .render(config, &marchlab::engine::RenderRequest::new(w, h))
         .unwrap_or_else(|e| panic!("render failed: {e}"))
 }
 

@@ -56,6 +56,46 @@ pub struct Engine {
     warnings: Vec<RenderWarning>,
 }
 
+/// One whole image to render headless: see [`Engine::render`].
+#[derive(Clone, Copy, Debug)]
+pub struct RenderRequest {
+    /// Image size in pixels.
+    pub size: (u32, u32),
+    /// Columns and rows of separate draws (1x1: one draw).
+    pub tiles: (u32, u32),
+    /// Jittered samples per pixel (1: pixel centres).
+    pub samples: u32,
+    /// Frame index, time step and mouse of this image.
+    pub clock: FrameClock,
+}
+
+impl RenderRequest {
+    /// `width`x`height`, one draw, one sample, frame 0.
+    pub fn new(width: u32, height: u32) -> Self {
+        Self {
+            size: (width, height),
+            tiles: (1, 1),
+            samples: 1,
+            clock: FrameClock::default(),
+        }
+    }
+
+    /// Drawn in `tiles` (columns, rows).
+    pub fn tiles(self, tiles: (u32, u32)) -> Self {
+        Self { tiles, ..self }
+    }
+
+    /// With `samples` jittered samples per pixel.
+    pub fn samples(self, samples: u32) -> Self {
+        Self { samples, ..self }
+    }
+
+    /// As frame `clock.frame` of a sequence.
+    pub fn clock(self, clock: FrameClock) -> Self {
+        Self { clock, ..self }
+    }
+}
+
 /// Frame timing and sample inputs beyond the scene config.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct FrameClock {
@@ -424,42 +464,22 @@ impl Engine {
         self.draw(target, config, clock, resolution, [0, 0]);
     }
 
-    /// Render a whole `width`x`height` image, in `tiles` (columns, rows) separate draws.
+    /// Render one whole image as `request` says: its size, drawn in tiles (each a separate
+    /// draw), `samples` jittered samples per pixel accumulated exactly as the window's
+    /// refinement does ([`crate::engine::passes::sample_pass`]; one sample is the plain
+    /// image, bit for bit), for frame `request.clock.frame` of a sequence (a Shadertoy
+    /// project's buffers step once per frame index).
     pub fn render(
         &mut self,
         config: &SceneConfig,
-        width: u32,
-        height: u32,
-        tiles: (u32, u32),
+        request: &RenderRequest,
     ) -> Result<Readback, BuildError> {
-        self.render_samples(config, width, height, tiles, 1)
-    }
-
-    /// Like [`Self::render`] with `samples` jittered samples per pixel, accumulated exactly
-    /// as the window's progressive refinement does ([`crate::engine::passes::sample_pass`]);
-    /// one sample is the plain image, bit for bit.
-    pub fn render_samples(
-        &mut self,
-        config: &SceneConfig,
-        width: u32,
-        height: u32,
-        tiles: (u32, u32),
-        samples: u32,
-    ) -> Result<Readback, BuildError> {
-        self.render_clocked(config, width, height, tiles, samples, FrameClock::default())
-    }
-
-    /// Like [`Self::render_samples`] for frame `base.frame` of a sequence (a Shadertoy
-    /// project's buffers step once per frame index).
-    pub fn render_clocked(
-        &mut self,
-        config: &SceneConfig,
-        width: u32,
-        height: u32,
-        tiles: (u32, u32),
-        samples: u32,
-        base: FrameClock,
-    ) -> Result<Readback, BuildError> {
+        let RenderRequest {
+            size: (width, height),
+            tiles,
+            samples,
+            clock: base,
+        } = *request;
         let samples = samples.max(1);
         let (cols, rows) = (tiles.0.max(1), tiles.1.max(1));
         let (tw, th) = (width.div_ceil(cols), height.div_ceil(rows));
