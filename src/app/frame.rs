@@ -19,6 +19,42 @@ use crate::refine::FramePlan;
 /// Draw and present one frame.
 pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Session) {
     let start = Instant::now();
+    let dt = advance_clock(s, start);
+    let size = window.window.inner_size();
+    let gl = window.gl.clone();
+    let (w, h) = (size.width, size.height);
+    let mut shot_params = None;
+    let mut drew = false;
+    if w > 0 && h > 0 {
+        let Some((d, plan, scale)) = draw_scene(s, &gl, [w, h], dt, start) else {
+            return;
+        };
+        drew = d;
+        if !s.console.screenshots.is_empty() {
+            shot_params = capture_params(s, &gl, [w, h]);
+        }
+        // After the capture: a screenshot's sample count is the one its image holds.
+        advance_bands(s, plan, drew);
+        s.view.scale = scale;
+        egui.run(&window.window, |ui| super::ui::overlay(ui, s));
+        egui.paint(&window.window);
+        window_screenshots(s, &gl, [w, h]);
+        if let Err(e) = window.swap() {
+            eprintln!("warning: swap failed: {e}");
+        }
+    }
+    let presented = Instant::now();
+    let ms = (presented - start).as_secs_f64() * 1e3;
+    record_frame(s, drew, presented, ms);
+    finish_screenshots(s, shot_params, [w, h]);
+    s.after_present(presented, ms);
+    s.check_converged(presented);
+    s.check_resize((w, h), presented);
+    s.check_frames(presented);
+}
+
+/// Advance the scene time (unless paused) and the fly camera; returns the frame's dt.
+fn advance_clock(s: &mut Session, start: Instant) -> f64 {
     let dt = (start - s.clock.last_frame).as_secs_f64().min(0.25);
     s.clock.last_frame = start;
     if !s.clock.paused {
@@ -26,151 +62,180 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     }
     s.input.controls.fly(&mut s.config.camera, dt);
     s.config.time = s.clock.time;
-    let size = window.window.inner_size();
-    let gl = window.gl.clone();
-    let (w, h) = (size.width, size.height);
-    let mut shot_params = None;
-    let mut drew = false;
-    if w > 0 && h > 0 {
-        let plan = plan_frame(s, [w, h], start);
-        // A project's buffers live at the output size: scaling would clear them.
-        let scale = match plan {
-            FramePlan::Changing if !s.engine.is_multipass() => s.view.scaler.scale(),
-            _ => 1.0,
-        };
-        if let Err(e) = s
-            .view
-            .targets
-            .ensure(&gl, &progressive::specs(scale), [w, h])
-        {
-            s.ui.message = e.to_string();
-            return;
-        }
-        let real_gpu = s.engine.info.timer_queries_real();
-        let query = if real_gpu { timing::begin(&gl) } else { None };
-        let clock = FrameClock {
-            frame: s.clock.frame - s.clock.frame_origin,
-            delta: dt as f32,
-            mouse: s.input.mouse,
-            ..FrameClock::default()
-        };
-        // A full-resolution sample that would not fit the budget is drawn in bands over
-        // several frames (the same pixels, weights and jitter: the converged image is the
-        // same), so no frame in flight blocks a reload or the overlay for long.
-        let mut band = None;
-        if let FramePlan::Refine { .. } = plan {
-            if s.view.band == 0 {
-                let estimate = s.view.sample_ms.or(s.view.scaler.full_ms()).unwrap_or(0.0);
-                s.view.bands = s.view.scaler.bands(estimate);
-            }
-            if s.view.bands > 1 {
-                band = Some(passes::band_rows(s.view.band, s.view.bands, h));
-            }
-        }
-        if plan == (FramePlan::Refine { index: 0 }) && s.view.band == 0 && s.view.bands > 1 {
-            // Rows of the first sample not drawn yet show the image on screen, not an old mean.
-            if let (Some(out), Some(acc)) =
-                (s.view.targets.get("output"), s.view.targets.get("accum"))
-            {
-                out.blit_to(&gl, acc, false);
-            }
-        }
-        let (passes, stats_from) = progressive::passes(plan, scale, band);
-        let scene_start = Instant::now();
-        drew = !passes.is_empty()
-            && passes::run(&mut s.engine, &s.view.targets, &passes, &s.config, clock);
-        if drew {
-            // Wait for the scene pass so its own cost is known (the scale controller needs
-            // it apart from the overlay and present).
-            s.engine.finish();
-        }
-        s.view.scene_ms = scene_start.elapsed().as_secs_f64() * 1e3;
-        let Some(output) = s.view.targets.get("output") else {
-            return;
-        };
-        if !drew && s.engine.loaded().is_none() {
-            // Nothing built yet (the first build runs on the worker): a dark screen.
-            // SAFETY: our target's FBO on the current context.
-            unsafe {
-                gl.bind_framebuffer(glow::FRAMEBUFFER, Some(output.framebuffer()));
-                gl.clear_color(0.06, 0.06, 0.08, 1.0);
-                gl.clear(glow::COLOR_BUFFER_BIT);
-                gl.bind_framebuffer(glow::FRAMEBUFFER, None);
-            }
-        }
-        if let Some(q) = query {
-            s.stats.gpu_ms = Some(timing::end(&gl, q));
-        }
-        output.blit_to_framebuffer(&gl, None, w, h, false);
-        // SAFETY: back to the window's framebuffer for egui.
-        unsafe { gl.viewport(0, 0, w as i32, h as i32) };
-        // The same per-pixel cost figures as bench/cost, sampled twice a second or so.
-        if drew && s.clock.frame % 30 == 0 {
-            if let Some(t) = stats_from.and_then(|n| s.view.targets.get(n)) {
-                let rb = t.read(&gl);
-                s.stats.evals_steps = Some((rb.stat_mean(0), rb.stat_mean(1)));
-            }
-        }
-        if !s.console.screenshots.is_empty() {
-            let rb = output.read(&gl);
-            let mut params = RenderParams::from_config(
-                &s.config,
-                &s.engine.values(&s.config),
-                (w, h),
-                s.engine.info.to_string(),
-            );
-            params.samples = s.view.samples();
-            shot_params = Some((rb, params));
-        }
-        if let FramePlan::Refine { .. } = plan {
-            if drew {
-                let whole = s.view.scene_ms * f64::from(s.view.bands);
-                let avg = s.view.sample_ms.map_or(whole, |a| a + 0.3 * (whole - a));
-                s.view.sample_ms = Some(avg);
-                s.view.band += 1;
-                if s.view.band >= s.view.bands {
-                    s.view.band = 0;
-                    s.view.refinement.drew_sample(Instant::now());
-                }
-            }
-        } else {
-            s.view.band = 0;
-        }
-        s.view.scale = scale;
-        egui.run(&window.window, |ui| super::ui::overlay(ui, s));
-        egui.paint(&window.window);
-        for path in std::mem::take(&mut s.console.window_shots) {
-            let mut px = vec![0u8; (w * h * 4) as usize];
-            // SAFETY: reading the current context's default back buffer into a sized buffer.
-            unsafe {
-                gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
-                gl.read_buffer(glow::BACK);
-                gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
-                gl.read_pixels(
-                    0,
-                    0,
-                    w as i32,
-                    h as i32,
-                    glow::RGBA,
-                    glow::UNSIGNED_BYTE,
-                    glow::PixelPackData::Slice(Some(&mut px)),
-                );
-            }
-            let rows: Vec<u8> = px
-                .chunks_exact((w * 4) as usize)
-                .rev()
-                .flatten()
-                .copied()
-                .collect();
-            let result = write_png(&path, w, h, &rows, &[]).map_err(|e| format!("{e:#}"));
-            s.screenshot_done(&path, true, result);
-        }
-        if let Err(e) = window.swap() {
-            eprintln!("warning: swap failed: {e}");
+    dt
+}
+
+/// Plan the frame, run its passes and put the output on the window's framebuffer; `None`
+/// when the targets could not be made. Returns whether the scene was drawn, the plan and
+/// the scale it was drawn at.
+fn draw_scene(
+    s: &mut Session,
+    gl: &glow::Context,
+    [w, h]: [u32; 2],
+    dt: f64,
+    start: Instant,
+) -> Option<(bool, FramePlan, f64)> {
+    let plan = plan_frame(s, [w, h], start);
+    // A project's buffers live at the output size: scaling would clear them.
+    let scale = match plan {
+        FramePlan::Changing if !s.engine.is_multipass() => s.view.scaler.scale(),
+        _ => 1.0,
+    };
+    if let Err(e) = s
+        .view
+        .targets
+        .ensure(gl, &progressive::specs(scale), [w, h])
+    {
+        s.ui.message = e.to_string();
+        return None;
+    }
+    let query = if s.engine.info.timer_queries_real() {
+        timing::begin(gl)
+    } else {
+        None
+    };
+    let clock = FrameClock {
+        frame: s.clock.frame - s.clock.frame_origin,
+        delta: dt as f32,
+        mouse: s.input.mouse,
+        ..FrameClock::default()
+    };
+    let band = schedule_bands(s, gl, plan, h);
+    let (passes, stats_from) = progressive::passes(plan, scale, band);
+    let scene_start = Instant::now();
+    let drew = !passes.is_empty()
+        && passes::run(&mut s.engine, &s.view.targets, &passes, &s.config, clock);
+    if drew {
+        // Wait for the scene pass so its own cost is known (the scale controller needs
+        // it apart from the overlay and present).
+        s.engine.finish();
+    }
+    s.view.scene_ms = scene_start.elapsed().as_secs_f64() * 1e3;
+    let output = s.view.targets.get("output")?;
+    if !drew && s.engine.loaded().is_none() {
+        // Nothing built yet (the first build runs on the worker): a dark screen.
+        // SAFETY: our target's FBO on the current context.
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(output.framebuffer()));
+            gl.clear_color(0.06, 0.06, 0.08, 1.0);
+            gl.clear(glow::COLOR_BUFFER_BIT);
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
         }
     }
-    let presented = Instant::now();
-    let ms = (presented - start).as_secs_f64() * 1e3;
+    if let Some(q) = query {
+        s.stats.gpu_ms = Some(timing::end(gl, q));
+    }
+    output.blit_to_framebuffer(gl, None, w, h, false);
+    // SAFETY: back to the window's framebuffer for egui.
+    unsafe { gl.viewport(0, 0, w as i32, h as i32) };
+    // The same per-pixel cost figures as bench/cost, sampled twice a second or so.
+    if drew && s.clock.frame % 30 == 0 {
+        if let Some(t) = stats_from.and_then(|n| s.view.targets.get(n)) {
+            let rb = t.read(gl);
+            s.stats.evals_steps = Some((rb.stat_mean(0), rb.stat_mean(1)));
+        }
+    }
+    Some((drew, plan, scale))
+}
+
+/// A full-resolution sample that would not fit the budget is drawn in bands over several
+/// frames (the same pixels, weights and jitter: the converged image is the same), so no
+/// frame in flight blocks a reload or the overlay for long. Returns this frame's rows.
+fn schedule_bands(
+    s: &mut Session,
+    gl: &glow::Context,
+    plan: FramePlan,
+    h: u32,
+) -> Option<[u32; 2]> {
+    let mut band = None;
+    if let FramePlan::Refine { .. } = plan {
+        if s.view.band == 0 {
+            let estimate = s.view.sample_ms.or(s.view.scaler.full_ms()).unwrap_or(0.0);
+            s.view.bands = s.view.scaler.bands(estimate);
+        }
+        if s.view.bands > 1 {
+            band = Some(passes::band_rows(s.view.band, s.view.bands, h));
+        }
+    }
+    if plan == (FramePlan::Refine { index: 0 }) && s.view.band == 0 && s.view.bands > 1 {
+        // Rows of the first sample not drawn yet show the image on screen, not an old mean.
+        if let (Some(out), Some(acc)) = (s.view.targets.get("output"), s.view.targets.get("accum"))
+        {
+            out.blit_to(gl, acc, false);
+        }
+    }
+    band
+}
+
+/// After a refinement frame: the next band, or the next sample once all bands are drawn.
+fn advance_bands(s: &mut Session, plan: FramePlan, drew: bool) {
+    if let FramePlan::Refine { .. } = plan {
+        if drew {
+            let whole = s.view.scene_ms * f64::from(s.view.bands);
+            let avg = s.view.sample_ms.map_or(whole, |a| a + 0.3 * (whole - a));
+            s.view.sample_ms = Some(avg);
+            s.view.band += 1;
+            if s.view.band >= s.view.bands {
+                s.view.band = 0;
+                s.view.refinement.drew_sample(Instant::now());
+            }
+        }
+    } else {
+        s.view.band = 0;
+    }
+}
+
+/// The output image and its parameters, for the screenshots this frame answers.
+fn capture_params(
+    s: &Session,
+    gl: &glow::Context,
+    [w, h]: [u32; 2],
+) -> Option<(crate::gpu::Readback, RenderParams)> {
+    let output = s.view.targets.get("output")?;
+    let rb = output.read(gl);
+    let mut params = RenderParams::from_config(
+        &s.config,
+        &s.engine.values(&s.config),
+        (w, h),
+        s.engine.info.to_string(),
+    );
+    params.samples = s.view.samples();
+    Some((rb, params))
+}
+
+/// `screenshot-window`: the back buffer, overlay included.
+fn window_screenshots(s: &mut Session, gl: &glow::Context, [w, h]: [u32; 2]) {
+    for path in std::mem::take(&mut s.console.window_shots) {
+        let mut px = vec![0u8; (w * h * 4) as usize];
+        // SAFETY: reading the current context's default back buffer into a sized buffer.
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+            gl.read_buffer(glow::BACK);
+            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+            gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelPackData::Slice(Some(&mut px)),
+            );
+        }
+        let rows: Vec<u8> = px
+            .chunks_exact((w * 4) as usize)
+            .rev()
+            .flatten()
+            .copied()
+            .collect();
+        let result = write_png(&path, w, h, &rows, &[]).map_err(|e| format!("{e:#}"));
+        s.screenshot_done(&path, true, result);
+    }
+}
+
+/// Count a drawn frame (frame log, scale controller, compile-frame maximum) and forget
+/// frames older than 5 s.
+fn record_frame(s: &mut Session, drew: bool, presented: Instant, ms: f64) {
     if drew {
         s.clock.frame += 1;
         s.stats
@@ -191,7 +256,15 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     {
         s.stats.frame_ms.pop_front();
     }
-    if let Some((rb, params)) = shot_params {
+}
+
+/// Write the screenshots this frame captured (or refuse them while minimised).
+fn finish_screenshots(
+    s: &mut Session,
+    shot: Option<(crate::gpu::Readback, RenderParams)>,
+    [w, h]: [u32; 2],
+) {
+    if let Some((rb, params)) = shot {
         for (path, console) in std::mem::take(&mut s.console.screenshots) {
             let result = write_png(&path, rb.width, rb.height, &rb.color, &params.text_chunks())
                 .map_err(|e| format!("{e:#}"));
@@ -206,10 +279,6 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
             );
         }
     }
-    s.after_present(presented, ms);
-    s.check_converged(presented);
-    s.check_resize((w, h), presented);
-    s.check_frames(presented);
 }
 
 /// What this frame draws: changing (scaled), the next refinement sample, or nothing.

@@ -12,6 +12,7 @@ mod render;
 mod selftest;
 mod soak_reload;
 mod sweep;
+mod sweep_report;
 
 use std::process::ExitCode;
 
