@@ -8,12 +8,12 @@ use std::time::Instant;
 use glow::HasContext;
 
 use super::gl_window::GlWindow;
-use super::progressive;
 use super::session::Session;
 use crate::capture::{write_png, RenderParams};
 use crate::engine::passes;
 use crate::engine::FrameClock;
 use crate::gpu::timing;
+use crate::progressive;
 use crate::refine::FramePlan;
 
 /// Draw and present one frame.
@@ -34,7 +34,7 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
             shot_params = capture_params(s, &gl, [w, h]);
         }
         // After the capture: a screenshot's sample count is the one its image holds.
-        advance_bands(s, plan, drew);
+        s.view.end_bands(plan, drew, Instant::now());
         s.view.scale = scale;
         egui.run(&window.window, |ui| super::ui::overlay(ui, s));
         egui.paint(&window.window);
@@ -100,7 +100,7 @@ fn draw_scene(
         mouse: s.input.mouse,
         ..FrameClock::default()
     };
-    let band = schedule_bands(s, gl, plan, h);
+    let band = s.view.begin_bands(gl, plan, h);
     let (passes, stats_from) = progressive::passes(plan, scale, band);
     let scene_start = Instant::now();
     let drew = !passes.is_empty()
@@ -136,53 +136,6 @@ fn draw_scene(
         }
     }
     Some((drew, plan, scale))
-}
-
-/// A full-resolution sample that would not fit the budget is drawn in bands over several
-/// frames (the same pixels, weights and jitter: the converged image is the same), so no
-/// frame in flight blocks a reload or the overlay for long. Returns this frame's rows.
-fn schedule_bands(
-    s: &mut Session,
-    gl: &glow::Context,
-    plan: FramePlan,
-    h: u32,
-) -> Option<[u32; 2]> {
-    let mut band = None;
-    if let FramePlan::Refine { .. } = plan {
-        if s.view.band == 0 {
-            let estimate = s.view.sample_ms.or(s.view.scaler.full_ms()).unwrap_or(0.0);
-            s.view.bands = s.view.scaler.bands(estimate);
-        }
-        if s.view.bands > 1 {
-            band = Some(passes::band_rows(s.view.band, s.view.bands, h));
-        }
-    }
-    if plan == (FramePlan::Refine { index: 0 }) && s.view.band == 0 && s.view.bands > 1 {
-        // Rows of the first sample not drawn yet show the image on screen, not an old mean.
-        if let (Some(out), Some(acc)) = (s.view.targets.get("output"), s.view.targets.get("accum"))
-        {
-            out.blit_to(gl, acc, false);
-        }
-    }
-    band
-}
-
-/// After a refinement frame: the next band, or the next sample once all bands are drawn.
-fn advance_bands(s: &mut Session, plan: FramePlan, drew: bool) {
-    if let FramePlan::Refine { .. } = plan {
-        if drew {
-            let whole = s.view.scene_ms * f64::from(s.view.bands);
-            let avg = s.view.sample_ms.map_or(whole, |a| a + 0.3 * (whole - a));
-            s.view.sample_ms = Some(avg);
-            s.view.band += 1;
-            if s.view.band >= s.view.bands {
-                s.view.band = 0;
-                s.view.refinement.drew_sample(Instant::now());
-            }
-        }
-    } else {
-        s.view.band = 0;
-    }
 }
 
 /// The output image and its parameters, for the screenshots this frame answers.

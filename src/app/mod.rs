@@ -10,7 +10,6 @@ mod controls;
 mod frame;
 mod gl_window;
 mod keyboard;
-mod progressive;
 mod session;
 mod state;
 mod ui;
@@ -27,8 +26,8 @@ use winit::keyboard::{KeyCode, PhysicalKey};
 use winit::window::WindowId;
 
 use crate::engine::Engine;
+pub use crate::progressive::{DEFAULT_BUDGET_MS, DEFAULT_SAMPLES};
 use crate::scene::{Project, SceneConfig};
-pub use progressive::{DEFAULT_BUDGET_MS, DEFAULT_SAMPLES};
 use session::Session;
 pub use worker::COMPILER_STACK;
 
@@ -110,7 +109,7 @@ impl App {
             let _ = proxy.send_event(UserEvent::Built(Box::new(reply)));
         });
         let mut session = Session::new(opts.project, opts.config, engine, worker);
-        session.view = progressive::Progressive::new(opts.budget_ms, opts.samples);
+        session.view = crate::progressive::Progressive::new(opts.budget_ms, opts.samples);
         let proxy = self.proxy.clone();
         session.start_watching(move |paths, when| {
             let _ = proxy.send_event(UserEvent::Files(paths, when));

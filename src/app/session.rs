@@ -57,7 +57,7 @@ pub struct Session {
     /// Overlay state.
     pub ui: UiState,
     /// Render passes over time: scale while changing, refinement, idling.
-    pub view: super::progressive::Progressive,
+    pub view: crate::progressive::Progressive,
 }
 
 impl Session {
@@ -77,9 +77,9 @@ impl Session {
             input: Input::default(),
             stats: FrameStats::default(),
             ui: UiState::default(),
-            view: super::progressive::Progressive::new(
-                super::progressive::DEFAULT_BUDGET_MS,
-                super::progressive::DEFAULT_SAMPLES,
+            view: crate::progressive::Progressive::new(
+                crate::progressive::DEFAULT_BUDGET_MS,
+                crate::progressive::DEFAULT_SAMPLES,
             ),
         };
         s.remove_stale_temps();

@@ -9,4 +9,5 @@ pub(crate) use marchlab_scene::{camera, scene, shadertoy};
 pub(crate) use marchlab_shader as shader;
 
 pub mod engine;
+pub mod progressive;
 pub mod refine;

@@ -1,6 +1,7 @@
 //! The window's render passes over time: while the image changes, one sample at the scale
 //! that holds the frame budget, upscaled; when it stops, jittered full-resolution samples
-//! accumulated up to N; then nothing (the event loop idles until something changes).
+//! accumulated up to N, each drawn in bands when it would not fit the budget; then nothing
+//! (the event loop idles until something changes). The window only says what changed.
 
 use std::hash::{Hash, Hasher};
 use std::time::Instant;
@@ -42,6 +43,51 @@ pub struct Progressive {
 }
 
 impl Progressive {
+    /// Band scheduling before a frame drawn with `plan` at output height `h`: a
+    /// full-resolution sample that would not fit the budget is drawn in bands over several
+    /// frames (the same pixels, weights and jitter: the converged image is the same), so no
+    /// frame in flight blocks a reload or the overlay for long. Returns this frame's rows.
+    pub fn begin_bands(&mut self, gl: &glow::Context, plan: FramePlan, h: u32) -> Option<[u32; 2]> {
+        let mut band = None;
+        if let FramePlan::Refine { .. } = plan {
+            if self.band == 0 {
+                let estimate = self.sample_ms.or(self.scaler.full_ms()).unwrap_or(0.0);
+                self.bands = self.scaler.bands(estimate);
+            }
+            if self.bands > 1 {
+                band = Some(crate::engine::passes::band_rows(self.band, self.bands, h));
+            }
+        }
+        if plan == (FramePlan::Refine { index: 0 }) && self.band == 0 && self.bands > 1 {
+            // Rows of the first sample not drawn yet show the image on screen, not an old
+            // mean.
+            if let (Some(out), Some(acc)) = (self.targets.get("output"), self.targets.get("accum"))
+            {
+                out.blit_to(gl, acc, false);
+            }
+        }
+        band
+    }
+
+    /// After a frame drawn (or not) with `plan`: the next band, or the next sample once all
+    /// bands of this one are drawn.
+    pub fn end_bands(&mut self, plan: FramePlan, drew: bool, now: Instant) {
+        if let FramePlan::Refine { .. } = plan {
+            if drew {
+                let whole = self.scene_ms * f64::from(self.bands);
+                let avg = self.sample_ms.map_or(whole, |a| a + 0.3 * (whole - a));
+                self.sample_ms = Some(avg);
+                self.band += 1;
+                if self.band >= self.bands {
+                    self.band = 0;
+                    self.refinement.drew_sample(now);
+                }
+            }
+        } else {
+            self.band = 0;
+        }
+    }
+
     /// With a frame budget (0: always full resolution) and samples to refine to.
     pub fn new(budget_ms: f64, samples: u32) -> Self {
         Self {
