@@ -3,6 +3,8 @@
 
 use std::path::PathBuf;
 
+use super::console_args::{self as args, num};
+
 /// A parsed console command.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
@@ -72,12 +74,6 @@ pub const MAX_WAIT_S: f64 = 3600.0;
 /// Parse one line.
 pub fn parse(line: &str) -> Result<Command, String> {
     let words: Vec<&str> = line.split_whitespace().collect();
-    let num = |s: &str| {
-        s.parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| format!("`{s}` is not a finite number"))
-    };
     let arity = |n: usize, usage: &str| {
         if words.len() == n + 1 {
             Ok(())
@@ -85,53 +81,8 @@ pub fn parse(line: &str) -> Result<Command, String> {
             Err(format!("usage: {usage}"))
         }
     };
-    // A path is the rest of the line (spaces kept), optionally in double quotes.
-    let path = |usage: &str| -> Result<PathBuf, String> {
-        let rest = line
-            .trim()
-            .split_once(char::is_whitespace)
-            .map_or("", |(_, r)| r)
-            .trim();
-        let p = match rest.strip_prefix('"') {
-            Some(q) => q
-                .strip_suffix('"')
-                .ok_or_else(|| format!("unclosed quote; usage: {usage}"))?,
-            None => rest,
-        };
-        if p.is_empty() {
-            return Err(format!("usage: {usage}"));
-        }
-        if p.ends_with('/') || std::path::Path::new(p).is_dir() {
-            return Err(format!(
-                "{p} is a folder; give a file name in it, e.g. {}/name{}",
-                p.trim_end_matches('/'),
-                if usage.starts_with("save-preset") {
-                    ".toml"
-                } else {
-                    ".png"
-                }
-            ));
-        }
-        Ok(PathBuf::from(p))
-    };
-    // Waits are bounded so a typo cannot block the queue (and `quit`) for ever.
-    let wait = |usage: &str, default: f64| -> Result<f64, String> {
-        match words.len() {
-            1 => Ok(default),
-            2 => {
-                let v = num(words[1])?;
-                if (0.0..=MAX_WAIT_S).contains(&v) {
-                    Ok(v)
-                } else {
-                    Err(format!(
-                        "{} {}: use 0 to {MAX_WAIT_S} seconds",
-                        words[0], words[1]
-                    ))
-                }
-            }
-            _ => Err(format!("usage: {usage}")),
-        }
-    };
+    let path = |usage: &str| args::path(line, usage);
+    let wait = |usage: &str, default: f64| args::wait(&words, usage, default);
     match words.first().copied() {
         None => Err("empty command; try fps, screenshot PATH, set NAME VALUE, quit".into()),
         Some("screenshot") => Ok(Command::Screenshot(path("screenshot PATH")?)),
@@ -205,16 +156,10 @@ pub fn parse(line: &str) -> Result<Command, String> {
                 .and_then(|n| n.parse::<u32>().ok())
                 .filter(|n| (1..=100_000).contains(n))
                 .ok_or_else(|| format!("usage: {usage} (N from 1 to 100000)"))?;
-            let secs = match words.get(2) {
-                None => 30.0,
-                Some(s) if words.len() == 3 => {
-                    let v = num(s)?;
-                    if !(0.0..=MAX_WAIT_S).contains(&v) {
-                        return Err(format!("wait-frames {s}: use 0 to {MAX_WAIT_S} seconds"));
-                    }
-                    v
-                }
-                Some(_) => return Err(format!("usage: {usage}")),
+            let secs = match &words[2..] {
+                [] => 30.0,
+                [s] => args::seconds(words[0], s)?,
+                _ => return Err(format!("usage: {usage}")),
             };
             Ok(Command::WaitFrames(n, secs))
         }

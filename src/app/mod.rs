@@ -6,6 +6,7 @@ mod answers;
 mod builds;
 pub mod client;
 pub mod console;
+mod console_args;
 mod controls;
 mod frame;
 mod gl_window;
