@@ -7,12 +7,13 @@
 use marchlab::scene::Marcher;
 use std::process::ExitCode;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use marchlab::accuracy::MARCHER_REFERENCE;
 use marchlab::engine::Engine;
+use marchlab::gpu::Readback;
 use marchlab::image_diff::compare_rgba;
 use marchlab::measure::{measure_samples, Measurement};
-use marchlab::metric::{agreement, aliasing_floor, rays, resolved};
+use marchlab::metric::{agreement, aliasing_floor, rays, resolved, RayAgreement};
 use marchlab::report::{gl_header, num, Table};
 use marchlab::scene::{Project, SceneConfig};
 use marchlab::stats::Summary;
@@ -92,12 +93,18 @@ struct Row {
     frames_ms: Vec<f64>,
 }
 
+/// What one row measured: its last frame (evaluations, the image) and its rays' agreement
+/// with the reference.
+struct Measured {
+    last: Measurement,
+    agreement: RayAgreement,
+}
+
 pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
     let base = SceneConfig::from_preset(&project.preset_path(&args.preset))?;
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
-    let size = args.size;
-    let n = args.samples;
+    let (size, n) = (args.size, args.samples);
     // Reference: the plain marcher with an exact ground plane at the most accurate settings.
     let mut reference = base.clone();
     reference.marcher = marchlab::accuracy::reference_marcher(&[]);
@@ -110,57 +117,10 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
     let ref_img = resolved(&mut engine, &reference, size, n, 0)?;
     let floor = aliasing_floor(&mut engine, &reference, size, n)?;
     let ref_rays = rays(&mut engine, project, &reference, size)?;
-
-    let mut rows: Vec<Row> = Vec::new();
-    rows.push(Row {
-        kind: "effect",
-        name: "(all)".into(),
-        config: base.clone(),
-        frames_ms: vec![],
-    });
-    for fx in &base.effects {
-        let mut c = base.clone();
-        c.effects.retain(|e| e != fx);
-        rows.push(Row {
-            kind: "effect",
-            name: fx.to_string(),
-            config: c,
-            frames_ms: vec![],
-        });
-    }
-    for (name, features) in VARIANTS {
-        let mut c = base.clone();
-        c.marcher = features.to_vec();
-        rows.push(Row {
-            kind: "variant",
-            name: name.to_string(),
-            config: c,
-            frames_ms: vec![],
-        });
-    }
+    let mut rows = row_list(&base);
     let bar = super::progress((rows.len() * (args.frames + 3)) as u64, "cost");
-    // Round-robin: one frame of every row per round; round 0 is warm-up.
-    let mut last: Vec<Option<Measurement>> = vec![None; rows.len()];
-    for round in 0..=args.frames {
-        for (i, row) in rows.iter_mut().enumerate() {
-            engine.load(project, &row.config)?;
-            let m = measure_samples(&mut engine, &row.config, size.0, size.1, 0, 1, n, || {})?;
-            if round > 0 {
-                row.frames_ms.extend(&m.frames_ms);
-            }
-            last[i] = Some(m);
-            bar.inc(1);
-        }
-    }
-    let plain = rows
-        .iter()
-        .position(|r| r.kind == "variant" && r.name == "plain")
-        .unwrap_or(0);
-    let all_ms = Summary::of(&rows[0].frames_ms).median_ms;
-    let plain_evals = last[plain]
-        .as_ref()
-        .map_or(1.0, |m| m.evals_per_pixel)
-        .max(1e-9);
+    let measured = measure(&mut engine, project, args, &mut rows, &ref_rays, &bar)?;
+    bar.finish_and_clear();
     let mut table = Table {
         header: vec![
             gl_header(&engine.info),
@@ -174,12 +134,92 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
         ],
         rows: Vec::new(),
     };
-    for (i, row) in rows.iter().enumerate() {
-        let Some(m) = &last[i] else { continue };
-        let img = m.image.as_ref().unwrap_or(&ref_img);
+    tabulate(&mut table, &rows, &measured, &ref_img, floor, n);
+    print!("{}", table.render(args.format));
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The preset as it is, without each of its effects, then with each marcher variant.
+fn row_list(base: &SceneConfig) -> Vec<Row> {
+    let row = |kind, name: String, config| Row {
+        kind,
+        name,
+        config,
+        frames_ms: vec![],
+    };
+    let mut rows = vec![row("effect", "(all)".into(), base.clone())];
+    for fx in &base.effects {
+        let mut c = base.clone();
+        c.effects.retain(|e| e != fx);
+        rows.push(row("effect", fx.to_string(), c));
+    }
+    for (name, features) in VARIANTS {
+        let mut c = base.clone();
+        c.marcher = features.to_vec();
+        rows.push(row("variant", name.to_string(), c));
+    }
+    rows
+}
+
+/// Time every row round-robin (one frame of each per round; round 0 is warm-up), then
+/// each row's rays against the reference's.
+fn measure(
+    engine: &mut Engine,
+    project: &Project,
+    args: &CostArgs,
+    rows: &mut [Row],
+    ref_rays: &marchlab::metric::RayMap,
+    bar: &indicatif::ProgressBar,
+) -> Result<Vec<Measured>> {
+    let (size, n) = (args.size, args.samples);
+    let mut last: Vec<Option<Measurement>> = vec![None; rows.len()];
+    for round in 0..=args.frames {
+        for (i, row) in rows.iter_mut().enumerate() {
+            engine.load(project, &row.config)?;
+            let m = measure_samples(engine, &row.config, size.0, size.1, 0, 1, n, || {})?;
+            if round > 0 {
+                row.frames_ms.extend(&m.frames_ms);
+            }
+            last[i] = Some(m);
+            bar.inc(1);
+        }
+    }
+    let mut out = Vec::new();
+    for (row, m) in rows.iter().zip(last) {
+        let m = m.context("a row was not measured")?;
+        let row_rays = rays(engine, project, &row.config, size)?;
+        out.push(Measured {
+            last: m,
+            agreement: agreement(&row_rays, ref_rays),
+        });
+        bar.inc(2);
+    }
+    Ok(out)
+}
+
+/// One table row per measured row: time (and its ratio to the plain marcher in the same
+/// rounds), evaluations, error against the reference, the effect's share.
+fn tabulate(
+    table: &mut Table,
+    rows: &[Row],
+    measured: &[Measured],
+    ref_img: &Readback,
+    floor: f64,
+    n: u32,
+) {
+    let plain = rows
+        .iter()
+        .position(|r| r.kind == "variant" && r.name == "plain")
+        .unwrap_or(0);
+    let all_ms = Summary::of(&rows[0].frames_ms).median_ms;
+    let plain_evals = measured
+        .get(plain)
+        .map_or(1.0, |m| m.last.evals_per_pixel)
+        .max(1e-9);
+    for (i, (row, done)) in rows.iter().zip(measured).enumerate() {
+        let (m, a) = (&done.last, &done.agreement);
+        let img = m.image.as_ref().unwrap_or(ref_img);
         let e = compare_rgba(&img.color, &ref_img.color);
-        let row_rays = rays(&mut engine, project, &row.config, size)?;
-        let a = agreement(&row_rays, &ref_rays);
         let s = Summary::of(&row.frames_ms);
         let mut ratios: Vec<f64> = row
             .frames_ms
@@ -222,9 +262,5 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
             num(ratios.last().copied().unwrap_or(f64::NAN), 3),
         );
         table.rows.push(r);
-        bar.inc(2);
     }
-    bar.finish_and_clear();
-    print!("{}", table.render(args.format));
-    Ok(ExitCode::SUCCESS)
 }
