@@ -19,6 +19,7 @@ pub mod capture;
 pub mod frame_pattern;
 pub mod golden;
 pub mod image_diff;
+pub mod located;
 pub mod measure;
 pub mod metric;
 pub mod plot;

@@ -57,12 +57,5 @@ fn main() -> std::process::ExitCode {
 
 /// Whether the error's cause is a library error that names its file and severity.
 fn located(e: &anyhow::Error) -> bool {
-    use marchlab::engine::BuildError;
-    e.chain().any(|c| {
-        c.downcast_ref::<BuildError>()
-            .is_some_and(BuildError::is_located)
-            || c.is::<marchlab::shader::AssembleError>()
-            || c.is::<marchlab::preset::PresetError>()
-            || c.is::<marchlab::gpu::texture::TextureError>()
-    })
+    marchlab::located::in_chain(e)
 }

@@ -43,6 +43,12 @@ pub enum TextureError {
     },
 }
 
+impl crate::shader::Located for TextureError {
+    fn is_located(&self) -> bool {
+        true
+    }
+}
+
 /// Load `path` and upload it (mipmapped, repeating); errors name the file.
 pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
     load_with(gl, path, false).map(|(t, _)| t)

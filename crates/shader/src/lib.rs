@@ -9,6 +9,7 @@ pub mod assemble;
 mod assemble_error;
 pub mod callgraph;
 pub mod diagnostics;
+mod located;
 pub mod preprocess;
 pub mod reads;
 pub mod source_map;
@@ -16,6 +17,7 @@ pub mod uniforms;
 
 pub use assemble::{assemble, assemble_traced, AssembleError, AssembleOptions, Assembled};
 pub use diagnostics::{Diagnostic, Severity};
+pub use located::Located;
 pub use reads::{Reads, Seen};
 pub use source_map::SourceMap;
 pub use uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue, Widget};

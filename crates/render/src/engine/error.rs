@@ -36,16 +36,17 @@ impl From<crate::shadertoy::ProjectError> for BuildError {
     }
 }
 
-impl BuildError {
-    /// Whether the message starts with `file[:line]: error:` (the edge adds no prefix).
-    pub fn is_located(&self) -> bool {
+impl crate::shader::Located for BuildError {
+    fn is_located(&self) -> bool {
         match self {
             Self::Scene(e) => e.is_located(),
             Self::Compile(_) | Self::Texture(_) => true,
             Self::Target(_) | Self::Gl(_) => false,
         }
     }
+}
 
+impl BuildError {
     /// The driver's raw log of a failed compile (for `MARCHLAB_DRIVER_LOG=1`).
     pub fn driver_log(&self) -> Option<&str> {
         match self {

@@ -25,15 +25,20 @@ pub enum SceneError {
     Many(Vec<SceneError>),
 }
 
-impl SceneError {
-    /// Whether the message starts with `file[:line]: error:` (the edge adds no prefix).
-    pub fn is_located(&self) -> bool {
+impl crate::shader::Located for SceneError {
+    fn is_located(&self) -> bool {
         match self {
-            Self::Many(all) => all.iter().all(Self::is_located),
+            Self::Many(all) => all.iter().all(|e| e.is_located()),
             _ => true,
         }
     }
+}
 
+impl crate::shader::Located for PresetError {}
+impl crate::shader::Located for crate::shadertoy::ProjectError {}
+impl crate::shader::Located for crate::shadertoy::import::ImportError {}
+
+impl SceneError {
     /// The diagnostics, one per message, for panels and `reload failed:` lines.
     pub fn diagnostics(&self) -> Vec<String> {
         match self {
