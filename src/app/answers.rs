@@ -101,6 +101,12 @@ impl Session {
             // right after must not answer for the image before the change).
             self.view.plan = crate::refine::FramePlan::Changing;
         }
+        self.dispatch(cmd);
+    }
+
+    /// The table from a console command to what it does (each answers, or holds its answer
+    /// until what it waits for happens).
+    fn dispatch(&mut self, cmd: Command) {
         match cmd {
             Command::Screenshot(path) => self.request_screenshot(Some(path)),
             Command::ScreenshotWindow(path) => self.console.window_shots.push(path),
@@ -176,32 +182,19 @@ impl Session {
                 self.reply(&line);
             }
             Command::Diagnostics => {
-                let mut line = format!("ok count={} stale={}", self.builds.diagnostics.len(), self.builds.stale);
-                for d in &self.builds.diagnostics {
-                    line.push_str(" | ");
-                    line.push_str(&d.replace('\n', " "));
-                }
+                let line = self.diagnostics_line();
                 self.reply(&line);
             }
             Command::FrameLog => {
-                let log: Vec<String> = self
-                    .stats
-                    .frame_ms
-                    .iter()
-                    .map(|(_, ms, c)| format!("{ms:.2}:{}", u8::from(*c)))
-                    .collect();
-                self.reply(&format!("ok {}", log.join(",")));
+                let line = self.frame_log_line();
+                self.reply(&line);
             }
             Command::Budget(ms) => {
                 self.view.scaler = crate::refine::ScaleController::new(ms);
                 self.reply("ok");
             }
             Command::WaitConverged(secs) => {
-                let secs = if secs.is_finite() {
-                    secs.clamp(0.0, 86_400.0)
-                } else {
-                    0.0
-                };
+                // `secs` is 0..MAX_WAIT_S (console::parse refuses anything else).
                 self.view.wait_converged =
                     Some(Instant::now() + std::time::Duration::from_secs_f64(secs));
                 self.check_converged(Instant::now());
@@ -216,6 +209,31 @@ impl Session {
                 self.console.quit = true;
             }
         }
+    }
+
+    /// `diagnostics`: the count, whether the image is stale, then each message on the line.
+    fn diagnostics_line(&self) -> String {
+        let mut line = format!(
+            "ok count={} stale={}",
+            self.builds.diagnostics.len(),
+            self.builds.stale
+        );
+        for d in &self.builds.diagnostics {
+            line.push_str(" | ");
+            line.push_str(&d.replace('\n', " "));
+        }
+        line
+    }
+
+    /// `frame-log`: `ms:c` of each frame of the last 5 s.
+    fn frame_log_line(&self) -> String {
+        let log: Vec<String> = self
+            .stats
+            .frame_ms
+            .iter()
+            .map(|(_, ms, c)| format!("{ms:.2}:{}", u8::from(*c)))
+            .collect();
+        format!("ok {}", log.join(","))
     }
 
     /// Median and latest frame figures as one `ok` line.
