@@ -73,18 +73,18 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
     } else {
         args.presets.clone()
     };
-    let mut libraries: Vec<(String, Project)> = vec![("current".into(), project.clone())];
+    // The baseline stays unpacked while it is measured.
     let baseline = args
         .baseline
         .as_deref()
         .map(marchlab::baseline::Baseline::open)
         .transpose()?;
+    let mut libraries: Vec<(String, Project)> = vec![("current".into(), project.clone())];
     if let Some(b) = &baseline {
-        let root = b.root().to_path_buf();
         libraries.push((
             "baseline".into(),
             Project {
-                shader_roots: vec![root],
+                shader_roots: vec![b.root().to_path_buf()],
                 presets_dir: project.presets_dir.clone(),
                 fallback_presets: project.fallback_presets.clone(),
             },
@@ -92,8 +92,35 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
     }
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let engine = Engine::new(ctx.gl.clone())?;
-    let target = Target::new(&engine.gl, 16, 16)?;
     let runs = args.repeat as usize;
+    let samples = measure(&engine, &libraries, &presets, runs)?;
+    let mut table = Table {
+        header: vec![
+            gl_header(&engine.info),
+            format!(
+                "medians of {runs} runs; each run a unique source (nonce define), driver disk cache off in-process{}; first draw = one warm draw into 16x16 (llvmpipe JIT-compiles there); map_call_sites = copies of sceneObjects() the driver inlines",
+                if cache_was_on { "" } else { " (MESA_SHADER_CACHE_DISABLE was already set)" }
+            ),
+        ],
+        rows: Vec::new(),
+    };
+    tabulate(&mut table, &samples, &libraries, &presets);
+    print!("{}", table.render(args.format));
+    if args.format != Format::Json {
+        eprintln!("{}", table.header[0]);
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `samples[library][preset]`: every preset of every library built `runs` times, round
+/// robin over runs, presets and libraries so machine drift hits all alike.
+fn measure(
+    engine: &Engine,
+    libraries: &[(String, Project)],
+    presets: &[String],
+    runs: usize,
+) -> Result<Vec<Vec<Vec<Sample>>>> {
+    let target = Target::new(&engine.gl, 16, 16)?;
     let bar = super::progress((runs * presets.len() * libraries.len()) as u64, "compiles");
     let mut samples: Vec<Vec<Vec<Sample>>> = libraries
         .iter()
@@ -107,15 +134,14 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
             .map(|d| d.as_nanos())
             .unwrap_or(0)
     );
-    // Round robin over runs, presets and libraries, so machine drift hits all alike.
     for r in 0..runs {
         for (p, name) in presets.iter().enumerate() {
-            for (l, (_, lib)) in libraries.iter().enumerate() {
-                bar.set_message(format!("{name} ({})", libraries[l].0));
+            for (l, (lib_name, lib)) in libraries.iter().enumerate() {
+                bar.set_message(format!("{name} ({lib_name})"));
                 let file: PathBuf = lib.preset_path(name);
                 let nonce = format!("{stamp}_{r}_{p}_{l}");
-                let s = sample(&engine, lib, &file, &nonce, &target)
-                    .with_context(|| format!("preset {name} ({} library)", libraries[l].0))?;
+                let s = sample(engine, lib, &file, &nonce, &target)
+                    .with_context(|| format!("preset {name} ({lib_name} library)"))?;
                 samples[l][p].push(s);
                 bar.inc(1);
             }
@@ -123,16 +149,16 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
     }
     bar.finish_and_clear();
     target.delete(&engine.gl);
-    let mut table = Table {
-        header: vec![
-            gl_header(&engine.info),
-            format!(
-                "medians of {runs} runs; each run a unique source (nonce define), driver disk cache off in-process{}; first draw = one warm draw into 16x16 (llvmpipe JIT-compiles there); map_call_sites = copies of sceneObjects() the driver inlines",
-                if cache_was_on { "" } else { " (MESA_SHADER_CACHE_DISABLE was already set)" }
-            ),
-        ],
-        rows: Vec::new(),
-    };
+    Ok(samples)
+}
+
+/// One row per library and preset (medians), and each preset's ratio to the baseline.
+fn tabulate(
+    table: &mut Table,
+    samples: &[Vec<Vec<Sample>>],
+    libraries: &[(String, Project)],
+    presets: &[String],
+) {
     let median = |v: Vec<f64>| Summary::of(&v).median_ms;
     let mut totals: Vec<Vec<f64>> = Vec::new();
     for (l, (lib_name, _)) in libraries.iter().enumerate() {
@@ -150,18 +176,10 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
             if libraries.len() > 1 {
                 row.insert("library".into(), Value::String(lib_name.clone()));
             }
-            row.insert(
-                "assemble_ms".into(),
-                num(median(s.iter().map(|x| x.assemble_ms).collect()), 2),
-            );
-            row.insert(
-                "compile_link_ms".into(),
-                num(median(s.iter().map(|x| x.compile_link_ms).collect()), 1),
-            );
-            row.insert(
-                "first_draw_ms".into(),
-                num(median(s.iter().map(|x| x.first_draw_ms).collect()), 1),
-            );
+            let col = |f: fn(&Sample) -> f64| median(s.iter().map(f).collect());
+            row.insert("assemble_ms".into(), num(col(|x| x.assemble_ms), 2));
+            row.insert("compile_link_ms".into(), num(col(|x| x.compile_link_ms), 1));
+            row.insert("first_draw_ms".into(), num(col(|x| x.first_draw_ms), 1));
             row.insert("total_ms".into(), num(total, 1));
             row.insert(
                 "source_lines".into(),
@@ -186,9 +204,4 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
                 .push(format!("{name}: total_ms current / baseline = {ratio:.3}"));
         }
     }
-    print!("{}", table.render(args.format));
-    if args.format != Format::Json {
-        eprintln!("{}", table.header[0]);
-    }
-    Ok(ExitCode::SUCCESS)
 }
