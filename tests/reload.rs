@@ -193,7 +193,8 @@ fn bytes_that_are_not_utf8_get_an_error_and_the_console_goes_on() {
     assert!(app.send_raw(b"\n").starts_with("error: empty command"));
     assert!(app.cmd("fps").starts_with("ok fps="));
     assert_eq!(app.cmd("quit"), "ok");
-    assert_eq!(app.client.child().wait().expect("wait").code(), Some(0));
+    let status = app.client.child().wait().expect("wait");
+    assert_eq!(status.code(), Some(0), "{status:?}");
 }
 
 #[test]

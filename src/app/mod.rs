@@ -83,10 +83,12 @@ pub fn run(opts: RunOptions) -> anyhow::Result<()> {
     }
 }
 
+/// Fields drop in this order: the session (its worker threads joined) before egui and the
+/// window's context they draw with.
 struct Gfx {
-    window: gl_window::GlWindow,
-    egui: egui_glow::EguiGlow,
     session: Session,
+    egui: egui_glow::EguiGlow,
+    window: gl_window::GlWindow,
 }
 
 struct App {

@@ -58,9 +58,12 @@ pub struct BuildReply {
 /// long expressions. Reserved address space, not memory.
 pub const COMPILER_STACK: usize = 256 << 20;
 
-/// Handle to the worker threads; dropping it stops them.
+/// Handle to the worker threads; dropping it stops them and waits for them, so no thread is
+/// inside the driver when the window's context and the process are torn down (a compile
+/// still running at exit corrupted Mesa's heap: "double free or corruption" after `quit`).
 pub struct Worker {
     queue: Arc<SharedQueue<BuildRequest>>,
+    threads: Vec<std::thread::JoinHandle<()>>,
 }
 
 impl Worker {
@@ -73,6 +76,7 @@ impl Worker {
     ) -> Self {
         let queue: Arc<SharedQueue<BuildRequest>> = Arc::new(SharedQueue::default());
         let reply = Arc::new(reply);
+        let mut threads = Vec::new();
         for (shared, bg) in std::iter::once((user, false)).chain(background.map(|b| (b, true))) {
             let (queue, reply) = (queue.clone(), reply.clone());
             let name = if bg {
@@ -84,11 +88,12 @@ impl Worker {
                 .name(name.into())
                 .stack_size(COMPILER_STACK)
                 .spawn(move || run(shared, &queue, bg, &*reply));
-            if let Err(e) = spawned {
-                eprintln!("cannot start the {name} thread: {e}");
+            match spawned {
+                Ok(t) => threads.push(t),
+                Err(e) => eprintln!("cannot start the {name} thread: {e}"),
             }
         }
-        Self { queue }
+        Self { queue, threads }
     }
 
     /// Queue a user build (replacing one not started yet).
@@ -117,6 +122,9 @@ impl Worker {
 impl Drop for Worker {
     fn drop(&mut self) {
         self.queue.close();
+        for t in self.threads.drain(..) {
+            let _ = t.join();
+        }
     }
 }
 
