@@ -296,7 +296,6 @@ fn channels(
     };
     for (key, c) in table {
         let line = line_at(text, c.span().start);
-        let c = c.get_ref();
         let err = |message: String| ProjectError::Channel {
             file: settings.to_path_buf(),
             line,
@@ -309,86 +308,111 @@ fn channels(
             .and_then(|n| n.parse::<usize>().ok())
             .filter(|n| *n < 4)
             .ok_or_else(|| err("unknown key; use iChannel0 … iChannel3".into()))?;
-        let unsupported = [
-            ("cubemap", c.cubemap.is_some()),
-            ("video", c.video.is_some()),
-            ("music", c.music.is_some()),
-            ("webcam", c.webcam.is_some()),
-        ];
-        if let Some((kind, _)) = unsupported.iter().find(|(_, on)| *on) {
-            return Err(err(format!(
-                "{kind} inputs are not supported; use a buffer, a texture (PNG/JPEG) or the keyboard"
-            )));
-        }
-        let filter = match c.filter.as_deref() {
-            None | Some("linear") => Filter::Linear,
-            Some("nearest") => Filter::Nearest,
-            Some("mipmap") => Filter::Mipmap,
-            Some(other) => {
-                return Err(err(format!(
-                    "filter `{other}`: use nearest, linear or mipmap"
-                )))
-            }
-        };
-        let wrap = match c.wrap.as_deref() {
-            None | Some("clamp") => Wrap::Clamp,
-            Some("repeat") => Wrap::Repeat,
-            Some(other) => return Err(err(format!("wrap `{other}`: use clamp or repeat"))),
-        };
-        let kinds = [
-            c.buffer.is_some(),
-            c.texture.is_some(),
-            c.keyboard == Some(true),
-        ];
-        if kinds.iter().filter(|k| **k).count() != 1 {
-            return Err(err(
-                "give exactly one of buffer = \"a\", texture = \"file.png\" or keyboard = true"
-                    .into(),
-            ));
-        }
-        let channel = if let Some(b) = &c.buffer {
-            let index = buffer_index(b).ok_or_else(|| {
-                err(format!(
-                    "buffer `{b}`: use a, b, c or d (the image pass cannot be read)"
-                ))
-            })?;
-            if !present[index] {
-                return Err(err(format!(
-                    "buffer `{b}` has no {}.glsl; create it or bind another input",
-                    BUFFERS[index]
-                )));
-            }
-            Channel::Buffer {
-                index,
-                filter,
-                wrap,
-            }
-        } else if let Some(t) = &c.texture {
-            let file = dir.join(t);
-            let real = file.canonicalize().map_err(|e| {
-                err(format!(
-                    "texture {}: {e}; fix the path (relative to the project)",
-                    t.display()
-                ))
-            })?;
-            if !real.starts_with(dir) {
-                return Err(err(format!(
-                    "texture {} lies outside the project folder; copy it in",
-                    t.display()
-                )));
-            }
-            Channel::Texture {
-                file: real,
-                filter,
-                wrap,
-                vflip: c.vflip.unwrap_or(true),
-            }
-        } else {
-            Channel::Keyboard
-        };
-        out[slot] = Some(channel);
+        out[slot] = Some(channel(dir, c.get_ref(), present).map_err(|Problem(m)| err(m))?);
     }
     Ok(out)
+}
+
+/// What is wrong with one channel's value, and what to do (the message of a
+/// [`ProjectError::Channel`] at its key's line).
+struct Problem(String);
+
+impl From<String> for Problem {
+    fn from(s: String) -> Self {
+        Self(s)
+    }
+}
+
+impl From<&str> for Problem {
+    fn from(s: &str) -> Self {
+        Self(s.to_string())
+    }
+}
+
+/// One `iChannelN = { … }` value as a channel.
+fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Problem> {
+    let unsupported = [
+        ("cubemap", c.cubemap.is_some()),
+        ("video", c.video.is_some()),
+        ("music", c.music.is_some()),
+        ("webcam", c.webcam.is_some()),
+    ];
+    if let Some((kind, _)) = unsupported.iter().find(|(_, on)| *on) {
+        return Err(format!(
+            "{kind} inputs are not supported; use a buffer, a texture (PNG/JPEG) or the keyboard"
+        )
+        .into());
+    }
+    let (filter, wrap) = sampling(c)?;
+    let kinds = [
+        c.buffer.is_some(),
+        c.texture.is_some(),
+        c.keyboard == Some(true),
+    ];
+    if kinds.iter().filter(|k| **k).count() != 1 {
+        return Err(
+            "give exactly one of buffer = \"a\", texture = \"file.png\" or keyboard = true".into(),
+        );
+    }
+    if let Some(b) = &c.buffer {
+        let index = buffer_index(b)
+            .ok_or_else(|| {
+                format!("buffer `{b}`: use a, b, c or d (the image pass cannot be read)")
+            })
+            .map_err(Problem)?;
+        if !present[index] {
+            return Err(format!(
+                "buffer `{b}` has no {}.glsl; create it or bind another input",
+                BUFFERS[index]
+            )
+            .into());
+        }
+        return Ok(Channel::Buffer {
+            index,
+            filter,
+            wrap,
+        });
+    }
+    if let Some(t) = &c.texture {
+        let real = dir.join(t).canonicalize().map_err(|e| {
+            Problem(format!(
+                "texture {}: {e}; fix the path (relative to the project)",
+                t.display()
+            ))
+        })?;
+        if !real.starts_with(dir) {
+            return Err(format!(
+                "texture {} lies outside the project folder; copy it in",
+                t.display()
+            )
+            .into());
+        }
+        return Ok(Channel::Texture {
+            file: real,
+            filter,
+            wrap,
+            vflip: c.vflip.unwrap_or(true),
+        });
+    }
+    Ok(Channel::Keyboard)
+}
+
+/// A channel's filter and wrap (linear and clamp when not given).
+fn sampling(c: &ChannelToml) -> Result<(Filter, Wrap), Problem> {
+    let filter = match c.filter.as_deref() {
+        None | Some("linear") => Filter::Linear,
+        Some("nearest") => Filter::Nearest,
+        Some("mipmap") => Filter::Mipmap,
+        Some(other) => {
+            return Err(format!("filter `{other}`: use nearest, linear or mipmap").into())
+        }
+    };
+    let wrap = match c.wrap.as_deref() {
+        None | Some("clamp") => Wrap::Clamp,
+        Some("repeat") => Wrap::Repeat,
+        Some(other) => return Err(format!("wrap `{other}`: use clamp or repeat").into()),
+    };
+    Ok((filter, wrap))
 }
 
 /// 1-based line where `section` is first written: `[ image ]`, `image = {…}`,
