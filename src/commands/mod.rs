@@ -33,7 +33,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             );
         }
     }
-    let (project, library, note) = Project::discover_noted(&cli.shaders)?;
+    let (project, library, note) = Project::discover(&cli.shaders)?;
     if let Some(note) = note {
         eprintln!("warning: {note}");
     }

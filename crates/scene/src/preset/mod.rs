@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::shader::uniforms::{UniformSpec, UniformValue};
 
 mod files;
-mod text;
+pub(crate) mod text;
 
 pub use files::remove_stale_temps;
 use files::{preset_folder, relative_path};

@@ -23,7 +23,7 @@ pub(super) fn unclosed_bracket(text: &str, offset: usize) -> Option<usize> {
     open.pop()
 }
 
-pub(super) fn line_col(text: &str, offset: usize) -> (usize, usize) {
+pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
     let col = before.rfind('\n').map(|p| offset - p).unwrap_or(offset + 1);

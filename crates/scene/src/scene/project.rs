@@ -60,14 +60,10 @@ fn is_source_tree(dir: &Path) -> bool {
 
 impl Project {
     /// The library of the checkout or workspace the working directory lies in, else the
-    /// embedded one (written out on first use); `extra` roots go first.
-    pub fn discover(extra: &[PathBuf]) -> Result<Self, crate::embedded::LibraryError> {
-        Ok(Self::discover_library(extra)?.0)
-    }
-
-    /// Like [`Self::discover_library`], and what to tell the user about the written-out
-    /// library (it was edited and written again).
-    pub fn discover_noted(
+    /// embedded one (written out on first use; `extra` roots go first): the project, which
+    /// library it chose, and what to tell the user about the written-out copy (it was edited
+    /// and written again).
+    pub fn discover(
         extra: &[PathBuf],
     ) -> Result<(Self, Library, Option<crate::embedded::LibraryNote>), crate::embedded::LibraryError>
     {
@@ -99,13 +95,6 @@ impl Project {
             fallback_presets: fallback,
         };
         Ok((project, library, note))
-    }
-
-    /// Like [`Self::discover`], and which library it chose.
-    pub fn discover_library(
-        extra: &[PathBuf],
-    ) -> Result<(Self, Library), crate::embedded::LibraryError> {
-        Self::discover_noted(extra).map(|(p, l, _)| (p, l))
     }
 
     /// The shader roots for a preset file: a workspace's or checkout's `shaders/` the preset

@@ -14,10 +14,10 @@ use std::path::{Path, PathBuf};
 use serde_json::Value;
 
 use super::import_json::{
-    buffer_of_known_id, buffer_of_name, buffer_of_src, channel_of, flag, id_text, nul_at,
-    InputJson, PassJson, ShaderJson,
+    buffer_of_known_id, buffer_of_src, channel_of, flag, id_text, nul_at, InputJson, PassJson,
+    ShaderJson,
 };
-use super::project::{BUFFERS, SETTINGS};
+use super::project::{buffer_index, BUFFERS, SETTINGS};
 
 /// Side of the noise texture that stands in for unavailable media (Shadertoy's own media
 /// sizes are not in the JSON).
@@ -197,7 +197,7 @@ fn assign_roles(ctx: &Ctx, passes: &[PassJson]) -> Result<Vec<Role>, ImportError
                     .outputs
                     .iter()
                     .find_map(|o| id_text(o.id.as_ref()).and_then(|id| buffer_of_known_id(&id)));
-                let b = by_id.or_else(|| buffer_of_name(&p.name)).ok_or_else(|| {
+                let b = by_id.or_else(|| buffer_index(&p.name)).ok_or_else(|| {
                     ctx.input_err(p, None, "cannot tell which buffer (A–D) this is: its output id is not one of Shadertoy's and its name is not `Buffer A` … `Buffer D`; rename the pass".into())
                 })?;
                 Role::Buffer(b)

@@ -92,21 +92,6 @@ pub fn buffer_of_known_id(id: &str) -> Option<usize> {
         .position(|(s, n)| *s == id || n.to_string() == id)
 }
 
-/// Buffer 0..3 of a pass name as Shadertoy and its users write it: `Buffer A`, `Buf A`,
-/// `BufferA`, `buffer_a`, `Buf-A`, `A`.
-pub fn buffer_of_name(name: &str) -> Option<usize> {
-    let n: String = name
-        .chars()
-        .filter(|c| !matches!(c, ' ' | '_' | '-' | '.'))
-        .collect::<String>()
-        .to_ascii_lowercase();
-    let letter = n
-        .strip_prefix("buffer")
-        .or_else(|| n.strip_prefix("buf"))
-        .unwrap_or(&n);
-    ["a", "b", "c", "d"].iter().position(|l| *l == letter)
-}
-
 /// Buffer 0..3 of a `src` such as `/media/previz/buffer01.png`.
 pub fn buffer_of_src(src: &str) -> Option<usize> {
     std::path::Path::new(src)
@@ -177,7 +162,7 @@ mod tests {
             ("", None),
         ];
         for (n, want) in names {
-            assert_eq!(buffer_of_name(n), want, "{n}");
+            assert_eq!(super::super::project::buffer_index(n), want, "{n}");
         }
         for (id, want) in [
             ("4dXGR8", Some(0)),

@@ -17,6 +17,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use crate::preset::text::line_col;
+
 /// The project's settings file.
 pub const SETTINGS: &str = "shadertoy.toml";
 /// Buffer pass names in run order.
@@ -152,17 +154,19 @@ struct ChannelToml {
     webcam: Option<toml::Value>,
 }
 
-/// Buffer index of a name: `a`, `A`, `buffer_a`, `Buffer A`.
+/// Buffer index of a name as Shadertoy and its users write it: `a`, `B`, `buffer_c`,
+/// `Buffer D`, `Buf A`, `BufferA`, `Buf-A`.
 pub fn buffer_index(name: &str) -> Option<usize> {
-    let n = name.trim().to_ascii_lowercase().replace([' ', '-'], "_");
-    let letter = n.strip_prefix("buffer_").unwrap_or(&n);
-    match letter {
-        "a" => Some(0),
-        "b" => Some(1),
-        "c" => Some(2),
-        "d" => Some(3),
-        _ => None,
-    }
+    let n: String = name
+        .chars()
+        .filter(|c| !matches!(c, ' ' | '_' | '-' | '.'))
+        .collect::<String>()
+        .to_ascii_lowercase();
+    let letter = n
+        .strip_prefix("buffer")
+        .or_else(|| n.strip_prefix("buf"))
+        .unwrap_or(&n);
+    ["a", "b", "c", "d"].iter().position(|l| *l == letter)
 }
 
 impl ProjectSpec {
@@ -189,7 +193,7 @@ impl ProjectSpec {
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let syntax = |e: toml::de::Error| ProjectError::Syntax {
             file: settings_file.clone(),
-            line: e.span().map_or(1, |s| line_at(text, s.start)),
+            line: e.span().map_or(1, |s| line_of_offset(text, s.start)),
             message: e.message().trim().to_string(),
         };
         // Section names first, so a key at the top level is told where it belongs.
@@ -295,7 +299,7 @@ fn channels(
         return Ok(out);
     };
     for (key, c) in table {
-        let line = line_at(text, c.span().start);
+        let line = line_of_offset(text, c.span().start);
         let err = |message: String| ProjectError::Channel {
             file: settings.to_path_buf(),
             line,
@@ -415,6 +419,11 @@ fn sampling(c: &ChannelToml) -> Result<(Filter, Wrap), Problem> {
     Ok((filter, wrap))
 }
 
+/// 1-based line of byte `offset` in `text`.
+fn line_of_offset(text: &str, offset: usize) -> usize {
+    line_col(text, offset).0
+}
+
 /// 1-based line where `section` is first written: `[ image ]`, `image = {…}`,
 /// `image.iChannel0 = …`, quoted or not; 1 when not found.
 fn section_line(text: &str, section: &str) -> usize {
@@ -429,11 +438,6 @@ fn section_line(text: &str, section: &str) -> usize {
             bare(key) == section && l.len() > key.len()
         })
         .map_or(1, |i| i + 1)
-}
-
-/// 1-based line of byte `offset` in `text`.
-fn line_at(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())].matches('\n').count() + 1
 }
 
 #[cfg(test)]
