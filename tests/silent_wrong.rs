@@ -344,3 +344,26 @@ fn buffers_that_cannot_be_made_are_a_warning_not_silence() {
         "{warnings:?}"
     );
 }
+
+/// The one rule for what a project cannot take holds for the window's view menu too (it
+/// sets the config and builds): the build fails naming the project, never ignores it.
+#[test]
+fn a_debug_view_of_a_project_is_refused_by_the_build_itself() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let p = tmp.path().join("p");
+    write(&p, &[("image.glsl", COPY0)]);
+    let project = marchlab::scene::Project {
+        shader_roots: vec![],
+        presets_dir: tmp.path().to_path_buf(),
+        fallback_presets: None,
+    };
+    let mut config = marchlab::scene::SceneConfig::from_project(&p);
+    assert!(config.assemble(&project).is_ok());
+    config.view = marchlab::scene::View::Steps;
+    let e = config.assemble(&project).err().expect("refused").to_string();
+    assert!(e.contains("p: error: view `steps`: a Shadertoy project shows its image pass"), "{e}");
+    config.view = marchlab::scene::View::Color;
+    config.effects = vec![marchlab::scene::Effect::Ao];
+    let e = config.assemble(&project).err().expect("refused").to_string();
+    assert!(e.contains("effects [ao] / marcher []"), "{e}");
+}

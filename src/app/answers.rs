@@ -131,12 +131,13 @@ impl Session {
                 }
             }
             Command::Effect(name, on) => {
-                if matches!(self.config.source, crate::scene::Source::Project { .. }) {
-                    return self.reply(&format!(
-                        "error: effect {name}: a Shadertoy project compiles no marchlab effects; edit its passes instead"
-                    ));
-                }
+                let before = self.config.effects.clone();
                 self.set_effect(name, on);
+                if let Some(e) = self.config.project_option_error() {
+                    // Refused before a build: the program on screen stays as it is.
+                    self.config.effects = before;
+                    return self.reply(&format!("error: {e}"));
+                }
                 self.request_build(true);
             }
             Command::Camera(pos, yaw, pitch) => {

@@ -124,18 +124,11 @@ fn clock(frame: u32, fps: f64) -> marchlab::engine::FrameClock {
 }
 
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
-    let project = matches!(config.source, marchlab::scene::Source::Project { .. });
     if let Some(v) = &args.view {
         let Some(view) = View::from_name(v) else {
             bail!("--view {v}: unknown view; use one of {}", View::known());
         };
-        if project && view != View::Color {
-            bail!("--view {v}: a Shadertoy project shows its image pass; debug views apply to marchlab scenes (drop --view)");
-        }
         config.view = view;
-    }
-    if project && (args.effects.is_some() || args.marcher.is_some()) {
-        bail!("--effects / --marcher: a Shadertoy project compiles no marchlab effects or marcher features; edit its passes instead");
     }
     if let Some(m) = &args.marcher {
         config.marcher = parse_list("--marcher", m)?;

@@ -361,8 +361,8 @@ pub const CASES: &[Case] = &[
     case!("set of a compiled-out uniform", ["render", "--preset", "basic", "--effects", "ao", "--set", "uShadowK=3", "--size", "8x8", "--out", "x.png"], 0, ["warning: --set uShadowK=3: `uShadowK` is compiled out"]),
     // Shadertoy projects and frame patterns (issue 19).
     case!("project corrupt jpeg", ["render", "--project", "proj_jpg", "--size", "8x8", "--out", "x.png"], 1, ["bad.jpg: error: cannot load texture", "save it again as a PNG or JPEG file"]),
-    case!("project effects", ["render", "--project", "proj_ok", "--effects", "ao", "--size", "8x8", "--out", "x.png"], 1, ["a Shadertoy project compiles no marchlab effects"]),
-    case!("project debug view", ["render", "--project", "proj_ok", "--view", "steps", "--size", "8x8", "--out", "x.png"], 1, ["--view steps: a Shadertoy project shows its image pass"]),
+    case!("project effects", ["render", "--project", "proj_ok", "--effects", "ao", "--size", "8x8", "--out", "x.png"], 1, ["proj_ok: error: effects [ao] / marcher []: a Shadertoy project compiles no marchlab effects"]),
+    case!("project debug view", ["render", "--project", "proj_ok", "--view", "steps", "--size", "8x8", "--out", "x.png"], 1, ["proj_ok: error: view `steps`: a Shadertoy project shows its image pass"]),
     case!("project pass with main", ["check", "--project", "proj_main"], 1, ["buffer_a.glsl:2: error: a project pass defines `void main()`"]),
     case!("project NUL byte", ["check", "--project", "proj_nul"], 1, ["image.glsl:2: error: a NUL byte at column 16"]),
     case!("frame pattern %i", ["render", "--shader", "ok.glsl", "--size", "4x4", "--frames", "2", "--out", "f_%i.png"], 1, ["`%i` is not a frame number"]),

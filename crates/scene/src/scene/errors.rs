@@ -20,6 +20,14 @@ pub enum SceneError {
     /// A Shadertoy project folder or its settings.
     #[error(transparent)]
     Project(#[from] crate::shadertoy::ProjectError),
+    /// A setting a Shadertoy project cannot take (its passes are the whole program).
+    #[error("{}: error: {what}", dir.display())]
+    ProjectOption {
+        /// The project folder.
+        dir: std::path::PathBuf,
+        /// The setting and what to do.
+        what: String,
+    },
     /// Several passes of a Shadertoy project failed; each error in its own right.
     #[error("{}", .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))]
     Many(Vec<SceneError>),

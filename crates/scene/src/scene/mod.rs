@@ -320,6 +320,9 @@ impl SceneConfig {
         project: &Project,
         reads: &mut Reads,
     ) -> Result<Assembly, SceneError> {
+        if let Some(e) = self.project_option_error() {
+            return Err(e);
+        }
         let (spec, assembled, passes) = crate::shadertoy::assemble::assemble_project(
             dir,
             &self.roots(project),
@@ -352,6 +355,30 @@ impl SceneConfig {
             passes,
             image_channels,
             prepass: None,
+        })
+    }
+
+    /// What a Shadertoy project cannot take: a debug view, effects or marcher features (its
+    /// passes are the whole program). `None` for every other scene and a plain project. The
+    /// one rule behind `--view`, `--effects`, the console's `effect` and the view menu.
+    pub fn project_option_error(&self) -> Option<SceneError> {
+        let Source::Project { dir } = &self.source else {
+            return None;
+        };
+        let what = if self.view != View::Color {
+            format!("view `{}`: a Shadertoy project shows its image pass; debug views apply to marchlab scenes (use the color view)", self.view)
+        } else if !self.effects.is_empty() || !self.marcher.is_empty() {
+            format!(
+                "effects [{}] / marcher [{}]: a Shadertoy project compiles no marchlab effects or marcher features; edit its passes instead",
+                crate::names::join(&self.effects, ", "),
+                crate::names::join(&self.marcher, ", ")
+            )
+        } else {
+            return None;
+        };
+        Some(SceneError::ProjectOption {
+            dir: dir.clone(),
+            what,
         })
     }
 
