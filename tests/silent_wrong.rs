@@ -1,10 +1,13 @@
 //! Inputs that used to give a silent wrong result on the Shadertoy surfaces (issue 19), run
 //! through the real binary on real files and the real driver.
 
+#[path = "common/cli.rs"]
+mod cli;
+
 use std::path::Path;
 
+use cli::marchlab_in;
 use marchlab::engine::RenderRequest;
-use std::process::{Command, Output};
 
 fn write(dir: &Path, files: &[(&str, &str)]) {
     std::fs::create_dir_all(dir).expect("mkdir");
@@ -13,35 +16,15 @@ fn write(dir: &Path, files: &[(&str, &str)]) {
     }
 }
 
-fn marchlab(dir: &Path, args: &[&str]) -> (Output, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_marchlab"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("spawn");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(!text.contains("panicked"), "{text}");
-    (out, text)
-}
-
 fn ok(dir: &Path, args: &[&str]) -> String {
-    let (out, text) = marchlab(dir, args);
-    assert!(out.status.success(), "marchlab {}: {text}", args.join(" "));
+    let (code, text) = marchlab_in(dir, args, &[]);
+    assert_eq!(code, Some(0), "marchlab {}: {text}", args.join(" "));
     text
 }
 
 fn fails(dir: &Path, args: &[&str]) -> String {
-    let (out, text) = marchlab(dir, args);
-    assert_eq!(
-        out.status.code(),
-        Some(1),
-        "marchlab {}: {text}",
-        args.join(" ")
-    );
+    let (code, text) = marchlab_in(dir, args, &[]);
+    assert_eq!(code, Some(1), "marchlab {}: {text}", args.join(" "));
     text
 }
 
@@ -360,10 +343,21 @@ fn a_debug_view_of_a_project_is_refused_by_the_build_itself() {
     let mut config = marchlab::scene::SceneConfig::from_project(&p);
     assert!(config.assemble(&project).is_ok());
     config.view = marchlab::scene::View::Steps;
-    let e = config.assemble(&project).err().expect("refused").to_string();
-    assert!(e.contains("p: error: view `steps`: a Shadertoy project shows its image pass"), "{e}");
+    let e = config
+        .assemble(&project)
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(
+        e.contains("p: error: view `steps`: a Shadertoy project shows its image pass"),
+        "{e}"
+    );
     config.view = marchlab::scene::View::Color;
     config.effects = vec![marchlab::scene::Effect::Ao];
-    let e = config.assemble(&project).err().expect("refused").to_string();
+    let e = config
+        .assemble(&project)
+        .err()
+        .expect("refused")
+        .to_string();
     assert!(e.contains("effects [ao] / marcher []"), "{e}");
 }

@@ -2,23 +2,14 @@
 //! embedded presets, `init` writes all or nothing, an unusable MARCHLAB_HOME is an error
 //! naming it, and an edited written-out library is written again.
 
+#[path = "common/cli.rs"]
+mod cli;
+
 use std::path::Path;
-use std::process::Command;
 
 fn run(cwd: &Path, home: &std::ffi::OsStr, args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_marchlab"))
-        .args(args)
-        .current_dir(cwd)
-        .env("MARCHLAB_HOME", home)
-        .output()
-        .expect("spawn");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(!text.contains("panicked"), "{text}");
-    (out.status.code().unwrap_or(-1), text)
+    let (code, text) = cli::marchlab_in(cwd, args, &[("MARCHLAB_HOME", home)]);
+    (code.unwrap_or(-1), text)
 }
 
 #[test]

@@ -47,7 +47,7 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     let ms = (presented - start).as_secs_f64() * 1e3;
     record_frame(s, drew, presented, ms);
     finish_screenshots(s, shot_params, [w, h]);
-    s.after_present(presented, ms);
+    s.after_present(presented, ms, drew);
     s.check_converged(presented);
     s.check_resize((w, h), presented);
     s.check_frames(presented);

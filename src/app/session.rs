@@ -179,12 +179,13 @@ impl Session {
         }
     }
 
-    /// After a frame (drawn in `frame_ms`) was presented: finish reloads and waits.
-    pub fn after_present(&mut self, presented: Instant, frame_ms: f64) {
+    /// After a frame (drawn in `frame_ms`; `drew`: the scene was) was presented: finish
+    /// reloads and waits.
+    pub fn after_present(&mut self, presented: Instant, frame_ms: f64, drew: bool) {
         // What the frame skipped shows in the diagnostics window (and `diagnostics`), and
-        // about once a second a project's buffers are checked for NaN/Inf.
+        // every 60th drawn frame a project's buffers are read back and checked for NaN/Inf.
         let mut warnings = self.engine.take_warnings();
-        if self.engine.is_multipass() && self.clock.frame % 60 == 1 {
+        if drew && self.engine.is_multipass() && self.clock.frame % 60 == 1 {
             warnings.extend(self.engine.nonfinite_buffers(self.clock.frame));
         }
         for w in warnings {

@@ -1,0 +1,25 @@
+//! The binary run the way a user types it: in a folder, with some environment; stdout and
+//! stderr together, and never a panic.
+#![allow(dead_code)]
+
+use std::ffi::OsStr;
+use std::path::Path;
+use std::process::Command;
+
+/// Run `marchlab ARGS` in `cwd` with `env`; the exit code (None: killed by a signal) and
+/// stdout + stderr.
+pub fn marchlab_in(cwd: &Path, args: &[&str], env: &[(&str, &OsStr)]) -> (Option<i32>, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_marchlab"))
+        .args(args)
+        .current_dir(cwd)
+        .envs(env.iter().copied())
+        .output()
+        .expect("spawn");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(!text.contains("panicked"), "{text}");
+    (out.status.code(), text)
+}
