@@ -343,21 +343,13 @@ fn a_debug_view_of_a_project_is_refused_by_the_build_itself() {
     let mut config = marchlab::scene::SceneConfig::from_project(&p);
     assert!(config.assemble(&project).is_ok());
     config.view = marchlab::scene::View::Steps;
-    let e = config
-        .assemble(&project)
-        .err()
-        .expect("refused")
-        .to_string();
+    let e = config.assemble(&project).expect_err("refused").to_string();
     assert!(
         e.contains("p: error: view `steps`: a Shadertoy project shows its image pass"),
         "{e}"
     );
     config.view = marchlab::scene::View::Color;
     config.effects = vec![marchlab::scene::Effect::Ao];
-    let e = config
-        .assemble(&project)
-        .err()
-        .expect("refused")
-        .to_string();
+    let e = config.assemble(&project).expect_err("refused").to_string();
     assert!(e.contains("effects [ao] / marcher []"), "{e}");
 }
