@@ -77,6 +77,16 @@ fn one(
     result
 }
 
+/// What the orbit measured.
+struct Figures {
+    moving: Vec<f64>,
+    during_compile: Vec<f64>,
+    scales: Vec<f64>,
+    stop_to_converged_ms: f64,
+    refine_ms: f64,
+    idle_cpu_s: f64,
+}
+
 fn drive(
     args: &BenchInteractiveArgs,
     preset: &str,
@@ -101,6 +111,34 @@ fn drive(
     let pid = win.child().id();
     win.ask("pause")?;
     win.ask("wait-converged 120")?;
+    let scales = orbit(&mut win, args, config, scene)?;
+    let (moving, during_compile) = frame_log(&win.ask("frame-log")?);
+    let stopped = Instant::now();
+    let conv = win.ask("wait-converged 120")?;
+    let stop_to_converged_ms = stopped.elapsed().as_secs_f64() * 1e3;
+    let cpu0 = cpu_seconds(pid)?;
+    std::thread::sleep(Duration::from_secs_f64(args.idle_seconds));
+    let cpu1 = cpu_seconds(pid)?;
+    let _ = win.ask("quit");
+    let _ = win.child().wait();
+    let figures = Figures {
+        moving,
+        during_compile,
+        scales,
+        stop_to_converged_ms,
+        refine_ms: field(&conv, "ms").unwrap_or(f64::NAN),
+        idle_cpu_s: cpu1 - cpu0,
+    };
+    Ok(row(args, preset, (w, h), &figures))
+}
+
+/// Fly the orbit for `args.seconds`, saving `scene` half way; the scale of each moment.
+fn orbit(
+    win: &mut ConsoleClient,
+    args: &BenchInteractiveArgs,
+    config: &SceneConfig,
+    scene: &Path,
+) -> Result<Vec<f64>> {
     let original = std::fs::read_to_string(scene)?;
     let cam = config.camera;
     let start = Instant::now();
@@ -135,7 +173,11 @@ fn drive(
         }
         std::thread::sleep(Duration::from_millis(33));
     }
-    let log = win.ask("frame-log")?;
+    Ok(scales)
+}
+
+/// The `frame-log` answer (`ok MS:C, …`): every frame's ms, and those drawn during a compile.
+fn frame_log(log: &str) -> (Vec<f64>, Vec<f64>) {
     let frames: Vec<(f64, bool)> = log
         .trim_start_matches("ok")
         .split(',')
@@ -144,46 +186,51 @@ fn drive(
             Some((ms.parse().ok()?, c == "1"))
         })
         .collect();
-    let moving: Vec<f64> = frames.iter().map(|(ms, _)| *ms).collect();
-    let s = Summary::of(&moving);
-    let during_compile: Vec<f64> = frames
+    let all = frames.iter().map(|(ms, _)| *ms).collect();
+    let compiling = frames
         .iter()
         .filter(|(_, c)| *c)
         .map(|(ms, _)| *ms)
         .collect();
-    let over = during_compile
+    (all, compiling)
+}
+
+/// One table row of the figures.
+fn row(
+    args: &BenchInteractiveArgs,
+    preset: &str,
+    (w, h): (u32, u32),
+    m: &Figures,
+) -> Map<String, Value> {
+    let s = Summary::of(&m.moving);
+    let over = m
+        .during_compile
         .iter()
         .filter(|ms| **ms > 2.0 * s.median_ms)
         .count();
-    let stopped = Instant::now();
-    let conv = win.ask("wait-converged 120")?;
-    let stop_to_converged = stopped.elapsed().as_secs_f64() * 1e3;
-    let refine_ms = field(&conv, "ms").unwrap_or(f64::NAN);
-    let cpu0 = cpu_seconds(pid)?;
-    std::thread::sleep(Duration::from_secs_f64(args.idle_seconds));
-    let cpu1 = cpu_seconds(pid)?;
-    let _ = win.ask("quit");
-    let _ = win.child().wait();
-    let scale = Summary::of(&scales);
+    let scale = Summary::of(&m.scales);
     let mut row = Map::new();
     row.insert("preset".into(), Value::String(preset.to_string()));
     row.insert("size".into(), Value::String(format!("{w}x{h}")));
-    row.insert("moving_frames".into(), moving.len().into());
+    row.insert("moving_frames".into(), m.moving.len().into());
     row.insert("moving_median_ms".into(), num(s.median_ms, 1));
     row.insert("moving_fps".into(), num(1000.0 / s.median_ms, 1));
     row.insert("moving_max_ms".into(), num(s.max_ms, 1));
     row.insert("scale_median".into(), num(scale.median_ms, 3));
-    row.insert("compile_frames".into(), during_compile.len().into());
+    row.insert("compile_frames".into(), m.during_compile.len().into());
     row.insert("compile_frames_over_2x_median".into(), over.into());
-    row.insert("stop_to_converged_ms".into(), num(stop_to_converged, 0));
-    row.insert("refine_ms".into(), num(refine_ms, 0));
+    row.insert(
+        "stop_to_converged_ms".into(),
+        num(m.stop_to_converged_ms, 0),
+    );
+    row.insert("refine_ms".into(), num(m.refine_ms, 0));
     row.insert(
         "full_res_frame_ms".into(),
-        num(refine_ms / f64::from(args.samples.max(1)), 1),
+        num(m.refine_ms / f64::from(args.samples.max(1)), 1),
     );
     row.insert(
         "idle_cpu_pct".into(),
-        num((cpu1 - cpu0) / args.idle_seconds * 100.0, 2),
+        num(m.idle_cpu_s / args.idle_seconds * 100.0, 2),
     );
-    Ok(row)
+    row
 }

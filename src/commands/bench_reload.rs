@@ -3,14 +3,29 @@
 //! save changes the source, so every compile is real), and reports save-to-frame against
 //! the compile itself and the longest frame during compiles against the median frame.
 
-use std::io::{BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
+use std::time::Duration;
 
 use anyhow::{bail, Context, Result};
+use marchlab::app::client::{field, ConsoleClient};
 use marchlab::scene::{Project, SceneConfig};
 use marchlab::stats::Summary;
 
 use crate::cli::BenchReloadArgs;
+
+/// Time between saves: frames without a compile, so the median frame is an idle-compile one.
+const BETWEEN_SAVES: Duration = Duration::from_millis(300);
+
+/// What the saves measured, in ms.
+#[derive(Default)]
+struct Samples {
+    compile: Vec<f64>,
+    save_to_frame: Vec<f64>,
+    overhead: Vec<f64>,
+    median_frame: f64,
+    max_compile_frame: f64,
+}
 
 pub fn run(project: &Project, args: &BenchReloadArgs) -> Result<ExitCode> {
     if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
@@ -24,14 +39,21 @@ pub fn run(project: &Project, args: &BenchReloadArgs) -> Result<ExitCode> {
     let library = project.shader_roots.last().context("a shader root")?;
     let tmp = std::env::temp_dir().join(format!("marchlab-bench-reload-{}", std::process::id()));
     super::copy_dir(library, &tmp)?;
-    let scene = tmp.join(&scene_rel);
-    let original = std::fs::read_to_string(&scene)
+    let samples = measure(args, &tmp, &tmp.join(&scene_rel));
+    let _ = std::fs::remove_dir_all(&tmp);
+    report(args, &samples?);
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Start the window on the private copy `shaders`, save `scene` `args.saves` times.
+fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Samples> {
+    let original = std::fs::read_to_string(scene)
         .with_context(|| format!("{}: cannot read", scene.display()))?;
-    let exe = std::env::current_exe()?;
     let (w, h) = args.size;
-    let mut child = Command::new(exe)
+    let mut command = Command::new(std::env::current_exe()?);
+    command
         .arg("--shaders")
-        .arg(&tmp)
+        .arg(shaders)
         .args([
             "run",
             "--preset",
@@ -39,68 +61,58 @@ pub fn run(project: &Project, args: &BenchReloadArgs) -> Result<ExitCode> {
             "--size",
             &format!("{w}x{h}"),
         ])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .context("start marchlab run")?;
-    let mut stdin = child.stdin.take().context("stdin")?;
-    let mut stdout = BufReader::new(child.stdout.take().context("stdout")?);
-    let mut ask = |line: &str| -> Result<String> {
-        writeln!(stdin, "{line}")?;
-        stdin.flush()?;
-        let mut a = String::new();
-        stdout.read_line(&mut a)?;
-        Ok(a.trim().to_string())
-    };
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    ask("fps")?;
-    let (mut compile, mut s2f, mut overhead) = (Vec::new(), Vec::new(), Vec::new());
+        .stderr(Stdio::null());
+    let mut win = ConsoleClient::spawn(command)?;
+    win.ask("wait-converged 120")?;
+    let mut out = Samples::default();
     let bar = super::progress(args.saves as u64, "saves");
     for i in 0..args.saves {
         std::fs::write(
-            &scene,
+            scene,
             format!(
                 "{original}\n// bench-reload save {i} {}\n",
                 std::process::id()
             ),
         )?;
-        let r = ask("wait-reload 30")?;
+        let r = win.ask("wait-reload 30")?;
         let num = |key: &str| {
             r.split(key)
                 .nth(1)
                 .and_then(|t| t.split_whitespace().next())
                 .and_then(|v| v.parse::<f64>().ok())
         };
-        match (num("compile "), num("save-to-frame ")) {
-            (Some(c), Some(s)) => {
-                compile.push(c);
-                s2f.push(s);
-                overhead.push(s - c);
-            }
-            _ => bail!("save {i}: unexpected answer `{r}`"),
-        }
-        std::thread::sleep(std::time::Duration::from_millis(300));
+        let (Some(c), Some(s)) = (num("compile "), num("save-to-frame ")) else {
+            bail!("save {i}: unexpected answer `{r}`");
+        };
+        out.compile.push(c);
+        out.save_to_frame.push(s);
+        out.overhead.push(s - c);
+        std::thread::sleep(BETWEEN_SAVES);
         bar.inc(1);
     }
     bar.finish_and_clear();
-    let fps = ask("fps")?;
-    let _ = ask("quit");
-    let _ = child.wait();
-    let _ = std::fs::remove_dir_all(&tmp);
-    let field = |key: &str| {
-        fps.split(key)
-            .nth(1)
-            .and_then(|t| t.split_whitespace().next())
+    let fps = win.ask("fps")?;
+    let _ = win.ask("quit");
+    let _ = win.child().wait();
+    let value = |key: &str| {
+        field(&fps, key)
             .and_then(|v| v.parse::<f64>().ok())
             .unwrap_or(f64::NAN)
     };
-    let (median_frame, max_compile_frame) = (field("median_ms="), field("max_compile_frame_ms="));
+    out.median_frame = value("median_ms");
+    out.max_compile_frame = value("max_compile_frame_ms");
+    Ok(out)
+}
+
+/// The table of figures.
+fn report(args: &BenchReloadArgs, m: &Samples) {
+    let (w, h) = args.size;
     let (c, s, o) = (
-        Summary::of(&compile),
-        Summary::of(&s2f),
-        Summary::of(&overhead),
+        Summary::of(&m.compile),
+        Summary::of(&m.save_to_frame),
+        Summary::of(&m.overhead),
     );
+    let (median_frame, max_compile_frame) = (m.median_frame, m.max_compile_frame);
     println!(
         "GL: see `marchlab bench`; window {w}x{h}, preset {}, {} saves (each a real compile)\n",
         args.preset, args.saves
@@ -120,5 +132,4 @@ pub fn run(project: &Project, args: &BenchReloadArgs) -> Result<ExitCode> {
     );
     println!("| frame ms (all frames, last 5 s) | {median_frame:.1} | - |");
     println!("| longest frame during a compile ms (goal <= 2x median) | - | {max_compile_frame:.1} ({:.2}x median) |", max_compile_frame / median_frame);
-    Ok(ExitCode::SUCCESS)
 }

@@ -1,12 +1,14 @@
 //! `marchlab render`: images, tiled images and frame sequences through the shared engine,
 //! written as PNGs that carry their parameters.
 
+use std::path::Path;
 use std::process::ExitCode;
 
 use anyhow::{bail, Result};
 use marchlab::capture::{write_png, RenderParams};
-use marchlab::engine::RenderRequest;
+use marchlab::engine::{Engine, RenderRequest};
 use marchlab::frame_pattern::FramePattern;
+use marchlab::gpu::target::Readback;
 use marchlab::preset::parse_list;
 use marchlab::scene::{Named, View};
 use marchlab::scene::{Project, SceneConfig};
@@ -37,20 +39,7 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
         samples = 1;
     }
     let frames = args.frames.unwrap_or(1);
-    let pattern = if frames > 1 || args.out.to_string_lossy().contains('%') {
-        Some(FramePattern::parse(&args.out).map_err(|e| {
-            anyhow::anyhow!(
-                "{e}{}",
-                if frames > 1 {
-                    format!(" (--frames {frames}: --out must be a pattern)")
-                } else {
-                    String::new()
-                }
-            )
-        })?)
-    } else {
-        None
-    };
+    let pattern = output_pattern(args, frames)?;
     // A PNG of frame N of a sequence is re-rendered as frame N: a project's buffers step
     // through frames 0..N first, as they did when it was made.
     let (first, fps) = match &stored {
@@ -74,6 +63,10 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
             .samples(samples)
             .clock(clock(i, fps));
         let image = engine.render(&config, &request)?;
+        let out = match &pattern {
+            Some(p) => p.path(i - first),
+            None => args.out.clone(),
+        };
         let mut params = RenderParams::from_config(
             &config,
             &engine.values(&config),
@@ -83,36 +76,57 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
         params.samples = samples;
         params.frame = i;
         params.fps = Some(fps);
-        let out = match &pattern {
-            Some(p) => p.path(i - first),
-            None => args.out.clone(),
-        };
-        write_png(&out, w, h, &image.color, &params.text_chunks())?;
-        if image.nan_pixels() > 0 {
-            eprintln!(
-                "warning: {} pixels are NaN/Inf{}",
-                image.nan_pixels(),
-                if engine.is_multipass() {
-                    " in the image pass"
-                } else {
-                    " (see --view nan)"
-                }
-            );
-        }
-        for w in engine.nonfinite_buffers(i as i32) {
-            eprintln!("warning: {w}");
-        }
-        for w in engine.take_warnings() {
-            eprintln!("{w}");
-        }
-        eprintln!(
-            "wrote {} ({w}x{h}; {:.1} SDF evaluations, {:.1} steps per pixel)",
-            out.display(),
-            image.stat_mean(0),
-            image.stat_mean(1)
-        );
+        write_frame(&mut engine, &out, &image, &params)?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The frame pattern `--out` names, when it is one (or must be: `--frames N`).
+fn output_pattern(args: &RenderArgs, frames: u32) -> Result<Option<FramePattern>> {
+    if frames <= 1 && !args.out.to_string_lossy().contains('%') {
+        return Ok(None);
+    }
+    let pattern = FramePattern::parse(&args.out).map_err(|e| {
+        let why = if frames > 1 {
+            format!(" (--frames {frames}: --out must be a pattern)")
+        } else {
+            String::new()
+        };
+        anyhow::anyhow!("{e}{why}")
+    })?;
+    Ok(Some(pattern))
+}
+
+/// Write one rendered frame as a PNG that carries `params`, then say what it holds.
+fn write_frame(
+    engine: &mut Engine,
+    out: &Path,
+    image: &Readback,
+    params: &RenderParams,
+) -> Result<()> {
+    let (w, h) = params.size;
+    write_png(out, w, h, &image.color, &params.text_chunks())?;
+    if image.nan_pixels() > 0 {
+        let hint = if engine.is_multipass() {
+            " in the image pass"
+        } else {
+            " (see --view nan)"
+        };
+        eprintln!("warning: {} pixels are NaN/Inf{hint}", image.nan_pixels());
+    }
+    for w in engine.nonfinite_buffers(params.frame as i32) {
+        eprintln!("warning: {w}");
+    }
+    for w in engine.take_warnings() {
+        eprintln!("{w}");
+    }
+    eprintln!(
+        "wrote {} ({w}x{h}; {:.1} SDF evaluations, {:.1} steps per pixel)",
+        out.display(),
+        image.stat_mean(0),
+        image.stat_mean(1)
+    );
+    Ok(())
 }
 
 fn clock(frame: u32, fps: f64) -> marchlab::engine::FrameClock {

@@ -98,98 +98,13 @@ impl Renderer {
         f: &FrameInputs,
     ) {
         target.bind_target(gl);
+        set_state(gl, target, f);
         // SAFETY: program, VAO and target belong to the current context.
         unsafe {
-            // Reset state another pass (egui) may have left on.
-            gl.disable(glow::SCISSOR_TEST);
-            gl.disable(glow::BLEND);
-            if let Some(w) = f.accumulate {
-                // mean' = w * sample + (1 - w) * mean, colour only; stats are overwritten.
-                gl.enable_draw_buffer(glow::BLEND, 0);
-                gl.blend_color(0.0, 0.0, 0.0, w);
-                gl.blend_func(glow::CONSTANT_ALPHA, glow::ONE_MINUS_CONSTANT_ALPHA);
-                gl.blend_equation(glow::FUNC_ADD);
-            }
-            gl.disable(glow::DEPTH_TEST);
-            gl.disable(glow::CULL_FACE);
-            gl.disable(glow::FRAMEBUFFER_SRGB);
-            gl.color_mask(true, true, true, true);
-            if let Some([y0, y1]) = f.band {
-                gl.enable(glow::SCISSOR_TEST);
-                gl.scissor(
-                    0,
-                    y0 as i32,
-                    target.width() as i32,
-                    y1.saturating_sub(y0) as i32,
-                );
-            }
             gl.use_program(Some(program.raw));
-            let set_f = |p: &mut Program, name: &str, v: &[f32]| {
-                if let Some(loc) = p.location(gl, name) {
-                    match v.len() {
-                        1 => gl.uniform_1_f32(Some(&loc), v[0]),
-                        2 => gl.uniform_2_f32(Some(&loc), v[0], v[1]),
-                        3 => gl.uniform_3_f32(Some(&loc), v[0], v[1], v[2]),
-                        4 => gl.uniform_4_f32(Some(&loc), v[0], v[1], v[2], v[3]),
-                        9 => gl.uniform_matrix_3_f32_slice(Some(&loc), false, v),
-                        _ => {}
-                    }
-                }
-            };
-            let [w, h] = f.resolution.map(|v| v as f32);
-            set_f(program, "iResolution", &[w, h, 1.0]);
-            set_f(program, "iTime", &[f.time]);
-            set_f(program, "iTimeDelta", &[f.time_delta]);
-            set_f(program, "iMouse", &f.mouse);
-            set_f(program, "uTileOffset", &f.tile_offset.map(|v| v as f32));
-            set_f(program, "uJitter", &f.jitter);
-            set_f(program, "iDate", &f.date);
-            set_f(program, "iSampleRate", &[44100.0]);
-            set_f(
-                program,
-                "iFrameRate",
-                &[if f.time_delta > 0.0 {
-                    1.0 / f.time_delta
-                } else {
-                    60.0
-                }],
-            );
-            if let Some(loc) = program.location(gl, "iChannelTime") {
-                gl.uniform_1_f32_slice(Some(&loc), &[f.time; 4]);
-            }
-            if let Some(loc) = program.location(gl, "iChannelResolution") {
-                gl.uniform_3_f32_slice(Some(&loc), f.channel_resolution.as_flattened());
-            }
-            if let Some(loc) = program.location(gl, "iFrame") {
-                gl.uniform_1_i32(Some(&loc), f.frame);
-            }
-            let cam = f.camera;
-            set_f(program, "uCamPos", &cam.position);
-            set_f(program, "uCamRot", &cam.world_from_view);
-            set_f(program, "uCamTanHalfFov", &[cam.tan_half_fov]);
-            for (name, ty, value) in f.uniforms {
-                let Some(loc) = program.location(gl, name) else {
-                    continue;
-                };
-                match (ty, value) {
-                    (UniformType::Int, v) => {
-                        gl.uniform_1_i32(Some(&loc), v.as_f32s()[0].round() as i32)
-                    }
-                    (UniformType::Bool, v) => {
-                        gl.uniform_1_i32(Some(&loc), i32::from(v.as_f32s()[0] != 0.0))
-                    }
-                    (_, v) => set_f(program, name, &v.as_f32s()),
-                }
-            }
-            for (unit, (name, tex)) in f.textures.iter().enumerate() {
-                gl.active_texture(glow::TEXTURE0 + unit as u32);
-                gl.bind_texture(glow::TEXTURE_2D, Some(*tex));
-                let sampler = f.samplers.iter().find(|(n, _)| n == name).map(|(_, s)| *s);
-                gl.bind_sampler(unit as u32, sampler);
-                if let Some(loc) = program.location(gl, name) {
-                    gl.uniform_1_i32(Some(&loc), unit as i32);
-                }
-            }
+            set_shadertoy_uniforms(gl, program, f);
+            set_user_uniforms(gl, program, f.uniforms);
+            bind_textures(gl, program, f);
             if f.accumulate.is_none() {
                 gl.clear_buffer_f32_slice(glow::COLOR, 0, &[0.0, 0.0, 0.0, 1.0]);
             }
@@ -212,5 +127,125 @@ impl Renderer {
     pub fn delete(self, gl: &glow::Context) {
         // SAFETY: ours, unbound.
         unsafe { gl.delete_vertex_array(self.vao) };
+    }
+}
+
+/// Blend, scissor and the rest of the fixed-function state a frame is drawn with: reset what
+/// another pass (egui) may have left on.
+fn set_state(gl: &glow::Context, target: &dyn DrawTarget, f: &FrameInputs) {
+    // SAFETY: state of the current context.
+    unsafe {
+        gl.disable(glow::SCISSOR_TEST);
+        gl.disable(glow::BLEND);
+        if let Some(w) = f.accumulate {
+            // mean' = w * sample + (1 - w) * mean, colour only; stats are overwritten.
+            gl.enable_draw_buffer(glow::BLEND, 0);
+            gl.blend_color(0.0, 0.0, 0.0, w);
+            gl.blend_func(glow::CONSTANT_ALPHA, glow::ONE_MINUS_CONSTANT_ALPHA);
+            gl.blend_equation(glow::FUNC_ADD);
+        }
+        gl.disable(glow::DEPTH_TEST);
+        gl.disable(glow::CULL_FACE);
+        gl.disable(glow::FRAMEBUFFER_SRGB);
+        gl.color_mask(true, true, true, true);
+        if let Some([y0, y1]) = f.band {
+            gl.enable(glow::SCISSOR_TEST);
+            gl.scissor(
+                0,
+                y0 as i32,
+                target.width() as i32,
+                y1.saturating_sub(y0) as i32,
+            );
+        }
+    }
+}
+
+/// Set a float uniform of 1–4 components or a 3x3 matrix, when the program has it.
+fn set_f(gl: &glow::Context, p: &mut Program, name: &str, v: &[f32]) {
+    if let Some(loc) = p.location(gl, name) {
+        // SAFETY: the program is in use on the current context.
+        unsafe {
+            match v.len() {
+                1 => gl.uniform_1_f32(Some(&loc), v[0]),
+                2 => gl.uniform_2_f32(Some(&loc), v[0], v[1]),
+                3 => gl.uniform_3_f32(Some(&loc), v[0], v[1], v[2]),
+                4 => gl.uniform_4_f32(Some(&loc), v[0], v[1], v[2], v[3]),
+                9 => gl.uniform_matrix_3_f32_slice(Some(&loc), false, v),
+                _ => {}
+            }
+        }
+    }
+}
+
+/// Shadertoy's inputs (`iResolution`, `iTime`, …), the tile, the jitter and the camera.
+fn set_shadertoy_uniforms(gl: &glow::Context, program: &mut Program, f: &FrameInputs) {
+    let [w, h] = f.resolution.map(|v| v as f32);
+    set_f(gl, program, "iResolution", &[w, h, 1.0]);
+    set_f(gl, program, "iTime", &[f.time]);
+    set_f(gl, program, "iTimeDelta", &[f.time_delta]);
+    set_f(gl, program, "iMouse", &f.mouse);
+    set_f(gl, program, "uTileOffset", &f.tile_offset.map(|v| v as f32));
+    set_f(gl, program, "uJitter", &f.jitter);
+    set_f(gl, program, "iDate", &f.date);
+    set_f(gl, program, "iSampleRate", &[44100.0]);
+    let frame_rate = if f.time_delta > 0.0 {
+        1.0 / f.time_delta
+    } else {
+        60.0
+    };
+    set_f(gl, program, "iFrameRate", &[frame_rate]);
+    // SAFETY: the program is in use on the current context.
+    unsafe {
+        if let Some(loc) = program.location(gl, "iChannelTime") {
+            gl.uniform_1_f32_slice(Some(&loc), &[f.time; 4]);
+        }
+        if let Some(loc) = program.location(gl, "iChannelResolution") {
+            gl.uniform_3_f32_slice(Some(&loc), f.channel_resolution.as_flattened());
+        }
+        if let Some(loc) = program.location(gl, "iFrame") {
+            gl.uniform_1_i32(Some(&loc), f.frame);
+        }
+    }
+    let cam = f.camera;
+    set_f(gl, program, "uCamPos", &cam.position);
+    set_f(gl, program, "uCamRot", &cam.world_from_view);
+    set_f(gl, program, "uCamTanHalfFov", &[cam.tan_half_fov]);
+}
+
+/// The sliders' values; ints and bools as the shader declares them.
+fn set_user_uniforms(
+    gl: &glow::Context,
+    program: &mut Program,
+    uniforms: &[(String, UniformType, UniformValue)],
+) {
+    for (name, ty, value) in uniforms {
+        let Some(loc) = program.location(gl, name) else {
+            continue;
+        };
+        let values = value.as_f32s();
+        // SAFETY: the program is in use on the current context.
+        unsafe {
+            match (ty, values.first()) {
+                (UniformType::Int, Some(v)) => gl.uniform_1_i32(Some(&loc), v.round() as i32),
+                (UniformType::Bool, Some(v)) => gl.uniform_1_i32(Some(&loc), i32::from(*v != 0.0)),
+                _ => set_f(gl, program, name, &values),
+            }
+        }
+    }
+}
+
+/// Each texture on its own unit, with its channel's sampler object when it has one.
+fn bind_textures(gl: &glow::Context, program: &mut Program, f: &FrameInputs) {
+    for (unit, (name, tex)) in f.textures.iter().enumerate() {
+        // SAFETY: textures and samplers belong to the current context.
+        unsafe {
+            gl.active_texture(glow::TEXTURE0 + unit as u32);
+            gl.bind_texture(glow::TEXTURE_2D, Some(*tex));
+            let sampler = f.samplers.iter().find(|(n, _)| n == name).map(|(_, s)| *s);
+            gl.bind_sampler(unit as u32, sampler);
+            if let Some(loc) = program.location(gl, name) {
+                gl.uniform_1_i32(Some(&loc), unit as i32);
+            }
+        }
     }
 }

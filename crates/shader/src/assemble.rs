@@ -1,4 +1,5 @@
-//! `#include` resolution, effect defines, `#line` directives and Shadertoy wrapping.
+//! `#include` resolution, effect defines, `#line` directives and Shadertoy wrapping
+//! (the wrapper itself is in `shadertoy_wrap.rs`).
 //!
 //! Includes resolve relative to the including file, then each shader root, and are included
 //! once. The include stack is checked before the once-set, so a cycle is an error naming the
@@ -9,7 +10,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 pub use super::assemble_error::AssembleError;
+use super::glsl_scan::{defines_fn, mentions_ident};
 use super::reads::Reads;
+use super::shadertoy_wrap;
 use super::source_map::{Loc, SourceMap, LINE_STRIDE, MAX_FILES, MAX_FILE_BYTES, MAX_FILE_LINES};
 
 /// What to assemble with.
@@ -39,39 +42,6 @@ pub struct Assembled {
     /// The bytes read (hashes) and the include candidates that did not exist.
     pub reads: Reads,
 }
-
-const SHADERTOY_PREAMBLE: &str = "uniform vec3 iResolution;
-uniform float iTime;
-uniform float iTimeDelta;
-uniform int iFrame;
-uniform vec4 iMouse;
-uniform vec4 iDate;
-uniform float iSampleRate;
-uniform float iFrameRate;
-uniform sampler2D iChannel0;
-uniform sampler2D iChannel1;
-uniform sampler2D iChannel2;
-uniform sampler2D iChannel3;
-uniform vec3 iChannelResolution[4];
-uniform float iChannelTime[4];
-uniform vec2 uTileOffset;
-uniform vec2 uJitter;
-layout(location = 0) out vec4 marchlab_FragColor;
-layout(location = 1) out vec4 marchlab_Stats;";
-
-const SHADERTOY_MAIN: &str = "void main() {
-    vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
-    // One name, not an expression: a macro `mainImage(O, u)` may use `u` unparenthesised.
-    vec2 marchlab_FragCoord = gl_FragCoord.xy + uTileOffset + uJitter;
-    mainImage(color, marchlab_FragCoord);
-    // Alpha flags NaN/Inf, as marchlab's own scenes do, so a broken pass is counted.
-    marchlab_Stats = vec4(0.0, 0.0, 0.0, any(isnan(color)) || any(isinf(color)) ? 1.0 : 0.0);
-#ifdef MARCHLAB_BUFFER_PASS
-    marchlab_FragColor = color;
-#else
-    marchlab_FragColor = vec4(color.rgb, 1.0);
-#endif
-}";
 
 struct Walker {
     roots: Vec<PathBuf>,
@@ -113,18 +83,12 @@ fn assemble_into(
             return Err(e);
         }
     };
-    let mut roots: Vec<PathBuf> = opts
-        .roots
-        .iter()
-        .filter_map(|r| r.canonicalize().ok())
-        .collect();
-    if let Some(dir) = entry.parent() {
-        if !roots.iter().any(|r| entry.starts_with(r)) {
-            roots.push(dir.to_path_buf());
-        }
-    }
     let mut w = Walker {
-        roots,
+        roots: opts
+            .roots
+            .iter()
+            .filter_map(|r| r.canonicalize().ok())
+            .collect(),
         body: String::new(),
         map: SourceMap::new(),
         stack: Vec::new(),
@@ -132,13 +96,10 @@ fn assemble_into(
         version: None,
         reads: Reads::default(),
     };
+    w.add_root_of(&entry);
     let walked = match &opts.prelude {
         Some(prelude) => canonical(prelude).and_then(|p| {
-            if let Some(dir) = p.parent() {
-                if !w.roots.iter().any(|r| p.starts_with(r)) {
-                    w.roots.push(dir.to_path_buf());
-                }
-            }
+            w.add_root_of(&p);
             w.walk(&p)
         }),
         None => Ok(()),
@@ -148,59 +109,15 @@ fn assemble_into(
     walked?;
     // Shadertoy wraps every pass without `main`; golfed ones define `mainImage` as a macro.
     let shadertoy = !defines_fn(&w.body, "main") && mentions_ident(&w.body, "mainImage");
-
-    let mut header = String::new();
-    let version = w
-        .version
-        .clone()
-        .unwrap_or_else(|| "#version 330 core".into());
-    header.push_str(&version);
-    header.push('\n');
-    for fx in &opts.effects {
-        let _ = writeln!(header, "#define FX_{}", fx.to_ascii_uppercase());
-    }
-    for (name, value) in &opts.defines {
-        let _ = writeln!(header, "#define {name} {value}");
-    }
-    if shadertoy {
-        // Declare only what the file does not: a shader that declares `iChannel0` itself
-        // runs on Shadertoy too.
-        let own = declared_uniforms(&w.body);
-        for l in SHADERTOY_PREAMBLE.lines() {
-            let name = l
-                .trim_end_matches(';')
-                .split_whitespace()
-                .last()
-                .unwrap_or("");
-            let name = name.split('[').next().unwrap_or(name);
-            if !(l.starts_with("uniform ") && own.contains(name)) {
-                header.push_str(l);
-                header.push('\n');
-            }
-        }
-    }
-    let header_lines = header.lines().count() as u32;
-    let mut lines: Vec<Loc> = (1..=header_lines)
+    let header = header(&w, opts, shadertoy);
+    let mut lines: Vec<Loc> = (1..=header.lines().count() as u32)
         .map(|line| Loc { file: 0, line })
         .collect();
     lines.append(&mut w.map.lines);
     let mut source = header;
     source.push_str(&w.body);
     if shadertoy {
-        let start = lines.len() as u32 + 2;
-        let _ = writeln!(source, "#line {start} 0");
-        lines.push(Loc {
-            file: 0,
-            line: start - 1,
-        });
-        for (i, l) in SHADERTOY_MAIN.lines().enumerate() {
-            source.push_str(l);
-            source.push('\n');
-            lines.push(Loc {
-                file: 0,
-                line: start + i as u32,
-            });
-        }
+        shadertoy_wrap::append_main(&mut source, &mut lines);
     }
     w.map.lines = lines;
     Ok(Assembled {
@@ -212,8 +129,88 @@ fn assemble_into(
     })
 }
 
+/// The lines before the first file: `#version`, the effects' and options' defines and, for a
+/// Shadertoy pass, the uniforms it does not declare itself.
+fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool) -> String {
+    let mut header = w
+        .version
+        .clone()
+        .unwrap_or_else(|| "#version 330 core".into());
+    header.push('\n');
+    for fx in &opts.effects {
+        let _ = writeln!(header, "#define FX_{}", fx.to_ascii_uppercase());
+    }
+    for (name, value) in &opts.defines {
+        let _ = writeln!(header, "#define {name} {value}");
+    }
+    if shadertoy {
+        header.push_str(&shadertoy_wrap::preamble(&w.body));
+    }
+    header
+}
+
 impl Walker {
+    /// A file outside every root still finds its neighbours: its folder becomes a root.
+    fn add_root_of(&mut self, file: &Path) {
+        if let Some(dir) = file.parent() {
+            if !self.roots.iter().any(|r| file.starts_with(r)) {
+                self.roots.push(dir.to_path_buf());
+            }
+        }
+    }
+
     fn walk(&mut self, file: &Path) -> Result<(), AssembleError> {
+        if self.map.files.len() > MAX_FILES {
+            return Err(AssembleError::TooLarge {
+                file: file.to_path_buf(),
+                what: format!("the program reads more than {MAX_FILES} files; include fewer"),
+            });
+        }
+        let text = self.read_text(file)?;
+        self.stack.push(file.to_path_buf());
+        self.done.insert(file.to_path_buf());
+        let idx = self.map.file_index(file);
+        self.directive_line(1, idx);
+        for (i, raw) in text.lines().enumerate() {
+            self.walk_line(file, idx, i as u32 + 1, raw)?;
+        }
+        self.stack.pop();
+        Ok(())
+    }
+
+    /// One line of `file`: an include walked into, a directive checked, or the text kept.
+    fn walk_line(
+        &mut self,
+        file: &Path,
+        idx: u32,
+        line: u32,
+        raw: &str,
+    ) -> Result<(), AssembleError> {
+        if let Some(col) = raw.find('\0') {
+            return Err(AssembleError::Nul {
+                file: file.to_path_buf(),
+                line,
+                column: raw[..col].chars().count() as u32 + 1,
+            });
+        }
+        let trimmed = raw.trim_start();
+        if is_line_directive(trimmed) {
+            // marchlab's own `#line`s map errors to this file's real lines; a file's own
+            // would send them to a line that is not there.
+            self.push_line("", idx, line);
+        } else if let Some(rest) = trimmed.strip_prefix("#include") {
+            self.include(file, idx, line, raw, rest)?;
+        } else if trimmed.starts_with("#version") {
+            self.version_line(file, line, trimmed.trim_end())?;
+            self.push_line("", idx, line);
+        } else {
+            self.push_line(raw, idx, line);
+        }
+        Ok(())
+    }
+
+    /// The file's bytes as text: within the size limits, UTF-8, without a byte-order mark.
+    fn read_text(&mut self, file: &Path) -> Result<String, AssembleError> {
         let io = |source| AssembleError::Io {
             file: file.to_path_buf(),
             source,
@@ -222,11 +219,6 @@ impl Walker {
             file: file.to_path_buf(),
             what,
         };
-        if self.map.files.len() > MAX_FILES {
-            return Err(too_large(format!(
-                "the program reads more than {MAX_FILES} files; include fewer"
-            )));
-        }
         let bytes = match std::fs::read(file) {
             Ok(b) => b,
             Err(e) => {
@@ -249,85 +241,77 @@ impl Walker {
             ))
         })?;
         // Editors on Windows write a byte-order mark; the driver would see a stray token.
-        let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
-        if text.lines().count() > MAX_FILE_LINES {
+        let text = match text.strip_prefix('\u{feff}') {
+            Some(t) => t.to_string(),
+            None => text,
+        };
+        let count = text.lines().count();
+        if count > MAX_FILE_LINES {
             return Err(too_large(format!(
-                "{} lines; marchlab maps errors for files of at most {MAX_FILE_LINES} lines; split it into included files",
-                text.lines().count()
+                "{count} lines; marchlab maps errors for files of at most {MAX_FILE_LINES} lines; split it into included files"
             )));
         }
-        self.stack.push(file.to_path_buf());
-        self.done.insert(file.to_path_buf());
-        let idx = self.map.file_index(file);
-        self.directive_line(1, idx);
-        for (i, raw) in text.lines().enumerate() {
-            let line = i as u32 + 1;
-            if let Some(col) = raw.find('\0') {
-                return Err(AssembleError::Nul {
-                    file: file.to_path_buf(),
-                    line,
-                    column: raw[..col].chars().count() as u32 + 1,
-                });
-            }
-            let trimmed = raw.trim_start();
-            if is_line_directive(trimmed) {
-                // marchlab's own `#line`s map errors to this file's real lines; a file's own
-                // would send them to a line that is not there.
-                self.push_line("", idx, line);
-                continue;
-            }
-            if let Some(rest) = trimmed.strip_prefix("#include") {
-                let name = parse_include(rest).ok_or_else(|| AssembleError::Malformed {
-                    file: file.to_path_buf(),
-                    line,
-                    text: raw.trim().to_string(),
-                })?;
-                let target = self.resolve(file, line, &name)?;
-                if self.stack.contains(&target) {
-                    let mut chain: Vec<String> = self
-                        .stack
-                        .iter()
-                        .skip_while(|f| **f != target)
-                        .map(|f| short(f))
-                        .collect();
-                    chain.push(short(&target));
-                    return Err(AssembleError::Cycle {
-                        file: file.to_path_buf(),
-                        line,
-                        chain: chain.join(" -> "),
-                    });
-                }
-                if self.done.contains(&target) {
-                    self.push_line("", idx, line);
-                    continue;
-                }
-                self.walk(&target)?;
-                self.directive_line(line + 1, idx);
-            } else if trimmed.starts_with("#version") {
-                let words: Vec<&str> = trimmed.split_whitespace().collect();
-                let desktop = words
-                    .get(1)
-                    .and_then(|v| v.parse::<u32>().ok())
-                    .is_some_and(|v| v >= 330)
-                    && words
-                        .get(2)
-                        .is_none_or(|p| *p == "core" || p.starts_with("//"));
-                if !desktop {
-                    return Err(AssembleError::Version {
-                        file: file.to_path_buf(),
-                        line,
-                        text: trimmed.trim_end().to_string(),
-                    });
-                }
-                if self.stack.len() == 1 && self.version.is_none() {
-                    self.version = Some(trimmed.trim_end().to_string());
-                }
-                self.push_line("", idx, line);
-            } else {
-                self.push_line(raw, idx, line);
-            }
+        Ok(text)
+    }
+
+    /// `#include` at `line`: walked once, refused when it closes a cycle.
+    fn include(
+        &mut self,
+        file: &Path,
+        idx: u32,
+        line: u32,
+        raw: &str,
+        rest: &str,
+    ) -> Result<(), AssembleError> {
+        let name = parse_include(rest).ok_or_else(|| AssembleError::Malformed {
+            file: file.to_path_buf(),
+            line,
+            text: raw.trim().to_string(),
+        })?;
+        let target = self.resolve(file, line, &name)?;
+        if self.stack.contains(&target) {
+            let mut chain: Vec<String> = self
+                .stack
+                .iter()
+                .skip_while(|f| **f != target)
+                .map(|f| short(f))
+                .collect();
+            chain.push(short(&target));
+            return Err(AssembleError::Cycle {
+                file: file.to_path_buf(),
+                line,
+                chain: chain.join(" -> "),
+            });
         }
-        self.stack.pop();
+        if self.done.contains(&target) {
+            self.push_line("", idx, line);
+            return Ok(());
+        }
+        self.walk(&target)?;
+        self.directive_line(line + 1, idx);
+        Ok(())
+    }
+
+    /// `#version`: desktop 330 or later; the entry file's first one is the program's.
+    fn version_line(&mut self, file: &Path, line: u32, text: &str) -> Result<(), AssembleError> {
+        let words: Vec<&str> = text.split_whitespace().collect();
+        let desktop = words
+            .get(1)
+            .and_then(|v| v.parse::<u32>().ok())
+            .is_some_and(|v| v >= 330)
+            && words
+                .get(2)
+                .is_none_or(|p| *p == "core" || p.starts_with("//"));
+        if !desktop {
+            return Err(AssembleError::Version {
+                file: file.to_path_buf(),
+                line,
+                text: text.to_string(),
+            });
+        }
+        if self.stack.len() == 1 && self.version.is_none() {
+            self.version = Some(text.to_string());
+        }
         Ok(())
     }
 
@@ -433,41 +417,6 @@ fn parse_include(rest: &str) -> Option<String> {
     Some(name.to_string())
 }
 
-/// Whether the identifier `name` occurs in `src` (comments stripped).
-fn mentions_ident(src: &str, name: &str) -> bool {
-    let code = super::uniforms::strip_comments(src);
-    let bytes = code.as_bytes();
-    code.match_indices(name).any(|(at, _)| {
-        let before = at.checked_sub(1).map(|i| bytes[i]);
-        let after = bytes.get(at + name.len()).copied();
-        !before.is_some_and(is_ident) && !after.is_some_and(is_ident)
-    })
-}
-
-/// Names of the uniforms `src` declares (`uniform TYPE a, b[2] = …;`).
-fn declared_uniforms(src: &str) -> BTreeSet<String> {
-    let code = super::uniforms::strip_comments(src);
-    let mut out = BTreeSet::new();
-    let mut rest = code.as_str();
-    while let Some(at) = rest.find("uniform") {
-        let boundary = at == 0 || !is_ident(rest.as_bytes()[at - 1]);
-        rest = &rest[at + "uniform".len()..];
-        if !boundary || !rest.starts_with(char::is_whitespace) {
-            continue;
-        }
-        let decl = rest.split(';').next().unwrap_or("");
-        for (i, part) in decl.split(',').enumerate() {
-            let part = part.split(['=', '[']).next().unwrap_or("");
-            let words: Vec<&str> = part.split_whitespace().collect();
-            let name = if i == 0 { words.last() } else { words.first() };
-            if let Some(n) = name {
-                out.insert((*n).to_string());
-            }
-        }
-    }
-    out
-}
-
 /// `#line N` (with any spacing after `#`).
 fn is_line_directive(trimmed: &str) -> bool {
     trimmed.strip_prefix('#').is_some_and(|r| {
@@ -475,29 +424,6 @@ fn is_line_directive(trimmed: &str) -> bool {
             .strip_prefix("line")
             .is_some_and(|t| t.starts_with(char::is_whitespace))
     })
-}
-
-/// Whether `src` defines a function `void NAME(` (comments stripped, roughly).
-pub fn defines_fn(src: &str, name: &str) -> bool {
-    let code = super::uniforms::strip_comments(src);
-    let mut rest = code.as_str();
-    while let Some(pos) = rest.find("void") {
-        let after = rest[pos + 4..].trim_start();
-        let boundary = pos == 0 || !is_ident(rest.as_bytes()[pos - 1]);
-        if boundary {
-            if let Some(tail) = after.strip_prefix(name) {
-                if tail.trim_start().starts_with('(') {
-                    return true;
-                }
-            }
-        }
-        rest = &rest[pos + 4..];
-    }
-    false
-}
-
-fn is_ident(b: u8) -> bool {
-    b.is_ascii_alphanumeric() || b == b'_'
 }
 
 #[cfg(test)]

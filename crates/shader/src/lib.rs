@@ -9,9 +9,11 @@ pub mod assemble;
 mod assemble_error;
 pub mod callgraph;
 pub mod diagnostics;
+pub mod glsl_scan;
 mod located;
 pub mod preprocess;
 pub mod reads;
+mod shadertoy_wrap;
 pub mod source_map;
 pub mod uniforms;
 

@@ -13,10 +13,11 @@ use crate::shader::uniforms::{UniformSpec, UniformValue};
 
 mod files;
 pub(crate) mod text;
+mod validate;
 
 pub use files::remove_stale_temps;
 use files::{preset_folder, relative_path};
-use text::{key_line, line_col, unclosed_bracket};
+use text::key_line;
 
 pub use crate::names::{parse_list, UnknownName};
 use crate::names::{Effect, Marcher, View};
@@ -146,97 +147,9 @@ impl Preset {
     /// Parse preset text; `file` is used in errors.
     pub fn parse(text: &str, file: &Path) -> Result<Self, PresetError> {
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let preset: Preset = toml::from_str(text).map_err(|e| {
-            let start = e.span().map(|s| s.start).unwrap_or(0);
-            let mut message = e.message().trim().to_string();
-            // An unclosed `[` is only noticed at the next key: point at the bracket.
-            let start = match unclosed_bracket(text, start) {
-                Some(open) if message.contains("expected `]`") || message.contains("invalid array") => {
-                    message = "this `[` is never closed; add the missing `]`".into();
-                    open
-                }
-                _ => start,
-            };
-            if message.contains("untagged enum UniformValue") {
-                message = "a uniform value is a number, true/false, or an array of 2 to 4 numbers (vec2..vec4)".into();
-            }
-            let (line, column) = line_col(text, start);
-            if let Some(key) = text
-                .lines()
-                .nth(line - 1)
-                .and_then(|l| l.split_once('='))
-                .map(|(k, _)| k.trim())
-            {
-                if !message.contains(key) && !message.starts_with("missing field") {
-                    message = format!("key `{key}`: {message}");
-                }
-            }
-            PresetError::Syntax {
-                file: file.to_path_buf(),
-                line,
-                column,
-                message,
-            }
-        })?;
-        let invalid = |key: &str, message: String| PresetError::Invalid {
-            file: file.to_path_buf(),
-            line: key_line(text, key.rsplit('.').next().unwrap_or(key)),
-            key: key.to_string(),
-            message,
-        };
-        let cam = &preset.camera;
-        if !cam
-            .position
-            .iter()
-            .chain([&cam.yaw, &cam.pitch, &cam.fov])
-            .all(|v| v.is_finite())
-        {
-            return Err(invalid(
-                "position",
-                "camera numbers must be finite (no nan or inf)".into(),
-            ));
-        }
-        if !preset.time.is_finite() {
-            return Err(invalid("time", "must be a finite number of seconds".into()));
-        }
-        for (name, value) in &preset.uniforms {
-            let finite = match value {
-                UniformValue::Float(f) => f.is_finite() && f.abs() <= f64::from(f32::MAX),
-                UniformValue::Vec(v) => v
-                    .iter()
-                    .all(|f| f.is_finite() && f.abs() <= f64::from(f32::MAX)),
-                _ => true,
-            };
-            if !finite {
-                return Err(invalid(
-                    name,
-                    format!(
-                        "`{name}` must be finite and within float range (no nan, inf or 1e300)"
-                    ),
-                ));
-            }
-        }
-        if preset.period.is_some_and(|p| !(p > 0.0 && p.is_finite())) {
-            return Err(invalid(
-                "period",
-                "must be a positive number of world units".into(),
-            ));
-        }
-        if !(1.0..=179.0).contains(&preset.camera.fov) {
-            return Err(invalid(
-                "camera.fov",
-                format!(
-                    "{} is not a field of view; use 1..179 degrees",
-                    preset.camera.fov
-                ),
-            ));
-        }
-        if preset.samples.is_some_and(|n| !(1..=4096).contains(&n)) {
-            return Err(invalid(
-                "samples",
-                "must be 1..4096 samples per pixel".into(),
-            ));
-        }
+        let preset: Preset =
+            toml::from_str(text).map_err(|e| validate::syntax_error(text, file, &e))?;
+        validate::check_values(&preset, text, file)?;
         Ok(preset)
     }
 

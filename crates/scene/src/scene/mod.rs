@@ -234,16 +234,7 @@ impl SceneConfig {
             Source::Shader { file } | Source::Project { dir: file } => (file.clone(), Vec::new()),
         };
         let cone = self.marcher.contains(&Marcher::ConePrepass);
-        let mut defines: Vec<(String, String)> = self
-            .marcher
-            .iter()
-            .map(|m| (m.define(), "1".into()))
-            .chain(cone.then(|| ("CONE_TILE".to_string(), CONE_TILE.to_string())))
-            .collect();
-        if let Some(mode) = self.view.mode() {
-            defines.push(("VIEW_MODE".into(), mode.to_string()));
-        }
-        defines.extend(self.defines.iter().cloned());
+        let defines = self.program_defines();
         let opts = AssembleOptions {
             roots: self.roots(project),
             effects: self.effects.iter().map(|e| e.name().to_string()).collect(),
@@ -260,7 +251,7 @@ impl SceneConfig {
         } else {
             None
         };
-        if !crate::shader::assemble::defines_fn(&assembled.source, "main") {
+        if !crate::shader::glsl_scan::defines_fn(&assembled.source, "main") {
             return Err(AssembleError::NoEntry { file: entry }.into());
         }
         let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
@@ -273,10 +264,11 @@ impl SceneConfig {
             preset.check_uniforms(file, &specs, &compiled_out)?;
         }
         let active = crate::shader::preprocess::active_lines(&assembled.source);
-        let mut warnings: Vec<String> = Vec::new();
-        let body = &assembled.source;
+        let mut warnings = Vec::new();
         // A wrapped Shadertoy program's `main` is marchlab's own.
-        if !assembled.shadertoy && crate::shader::assemble::defines_fn(body, "mainImage") {
+        if !assembled.shadertoy
+            && crate::shader::glsl_scan::defines_fn(&assembled.source, "mainImage")
+        {
             warnings.push(format!(
                 "{}: warning: defines both `main` and `mainImage`; marchlab runs `main` and ignores `mainImage` (delete one)",
                 crate::shader::diagnostics::display_path(&entry)
@@ -287,20 +279,7 @@ impl SceneConfig {
         let (textures, unbound): (Vec<_>, Vec<_>) = textures
             .into_iter()
             .partition(|(name, _)| declares_sampler(&active, name));
-        let unused = unbound
-            .iter()
-            .filter(|(name, _)| !declares_sampler(&assembled.source, name))
-            .map(|(name, path)| {
-                let preset = self
-                    .preset()
-                    .map(|(f, _)| f.display().to_string())
-                    .unwrap_or_default();
-                format!(
-                    "{preset}: warning: [textures] {name} = {}: the shader declares no `uniform sampler2D {name}`; the texture is unused",
-                    path.display()
-                )
-            });
-        warnings.extend(unused);
+        warnings.extend(self.unused_textures(&unbound, &assembled.source));
         Ok(Assembly {
             assembled,
             entry,
@@ -312,6 +291,40 @@ impl SceneConfig {
             image_channels: Default::default(),
             prepass,
         })
+    }
+
+    /// The defines the marcher features and the debug view set, then the scene's own.
+    fn program_defines(&self) -> Vec<(String, String)> {
+        let cone = self.marcher.contains(&Marcher::ConePrepass);
+        let mut defines: Vec<(String, String)> = self
+            .marcher
+            .iter()
+            .map(|m| (m.define(), "1".into()))
+            .chain(cone.then(|| ("CONE_TILE".to_string(), CONE_TILE.to_string())))
+            .collect();
+        if let Some(mode) = self.view.mode() {
+            defines.push(("VIEW_MODE".into(), mode.to_string()));
+        }
+        defines.extend(self.defines.iter().cloned());
+        defines
+    }
+
+    /// A warning for each preset texture whose sampler `source` never declares.
+    fn unused_textures(&self, unbound: &[(String, PathBuf)], source: &str) -> Vec<String> {
+        let preset = self
+            .preset()
+            .map(|(f, _)| f.display().to_string())
+            .unwrap_or_default();
+        unbound
+            .iter()
+            .filter(|(name, _)| !declares_sampler(source, name))
+            .map(|(name, path)| {
+                format!(
+                    "{preset}: warning: [textures] {name} = {}: the shader declares no `uniform sampler2D {name}`; the texture is unused",
+                    path.display()
+                )
+            })
+            .collect()
     }
 
     fn assemble_project(

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::project::{Channel, ProjectSpec, BUFFERS, SETTINGS};
+use super::project::{Channel, PassSpec, ProjectSpec, BUFFERS, SETTINGS};
 use crate::scene::SceneError;
 use crate::shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads, Seen};
 
@@ -28,42 +28,7 @@ pub fn assemble_project(
     defines: &[(String, String)],
     reads: &mut Reads,
 ) -> Result<(ProjectSpec, Assembled, Vec<PassAssembly>), SceneError> {
-    let base = dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf());
-    for name in ["image.glsl", "common.glsl"]
-        .iter()
-        .map(|s| s.to_string())
-        .chain(BUFFERS.iter().map(|b| format!("{b}.glsl")))
-    {
-        let p = base.join(name);
-        if !p.is_file() {
-            reads.missing(&p);
-        }
-    }
-    let settings_file = base.join(SETTINGS);
-    let settings = match std::fs::read(&settings_file) {
-        Ok(bytes) => {
-            reads.read(&settings_file, &bytes);
-            Some(
-                String::from_utf8(bytes).map_err(|_| super::ProjectError::Syntax {
-                    file: settings_file.clone(),
-                    line: 1,
-                    message: "not UTF-8; save it as UTF-8".into(),
-                })?,
-            )
-        }
-        Err(_) if !settings_file.exists() => {
-            reads.missing(&settings_file);
-            None
-        }
-        Err(e) => {
-            reads.read(&settings_file, &[]);
-            return Err(super::ProjectError::Folder {
-                dir: settings_file.clone(),
-                what: format!("cannot read the project's settings ({e}); {SETTINGS} must be a file: remove or replace it"),
-            }
-            .into());
-        }
-    };
+    let settings = read_settings(dir, reads)?;
     let spec = ProjectSpec::parse(dir, settings.as_deref())?;
     for t in spec.texture_files() {
         reads.files.insert(t.clone(), Seen::now(&t));
@@ -72,21 +37,7 @@ pub fn assemble_project(
     let mut passes = Vec::new();
     let mut errors: Vec<SceneError> = Vec::new();
     for pass in &spec.passes {
-        let mut defines = defines.to_vec();
-        if pass.buffer.is_some() {
-            defines.push(("MARCHLAB_BUFFER_PASS".into(), "1".into()));
-        }
-        let opts = AssembleOptions {
-            roots: std::iter::once(spec.dir.clone())
-                .chain(roots.iter().cloned())
-                .collect(),
-            effects: Vec::new(),
-            defines,
-            prelude: spec.common.clone(),
-        };
-        let (assembled, r) = assemble_traced(&pass.file, &opts);
-        reads.merge(r);
-        let assembled = match assembled.and_then(|a| entry_of_pass(a, &pass.file)) {
+        let assembled = match assemble_pass(&spec, pass, roots, defines, reads) {
             Ok(a) => a,
             Err(e) => {
                 errors.push(e.into());
@@ -115,18 +66,83 @@ pub fn assemble_project(
     Ok((spec, image, passes))
 }
 
+/// `shadertoy.toml`'s text, if the file exists; every pass file and the settings are put in
+/// `reads`, found or not, so creating one later rebuilds.
+fn read_settings(dir: &Path, reads: &mut Reads) -> Result<Option<String>, SceneError> {
+    let base = dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf());
+    for name in ["image.glsl", "common.glsl"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain(BUFFERS.iter().map(|b| format!("{b}.glsl")))
+    {
+        let p = base.join(name);
+        if !p.is_file() {
+            reads.missing(&p);
+        }
+    }
+    let settings_file = base.join(SETTINGS);
+    match std::fs::read(&settings_file) {
+        Ok(bytes) => {
+            reads.read(&settings_file, &bytes);
+            let text = String::from_utf8(bytes).map_err(|_| super::ProjectError::Syntax {
+                file: settings_file.clone(),
+                line: 1,
+                message: "not UTF-8; save it as UTF-8".into(),
+            })?;
+            Ok(Some(text))
+        }
+        Err(_) if !settings_file.exists() => {
+            reads.missing(&settings_file);
+            Ok(None)
+        }
+        Err(e) => {
+            reads.read(&settings_file, &[]);
+            Err(super::ProjectError::Folder {
+                dir: settings_file.clone(),
+                what: format!("cannot read the project's settings ({e}); {SETTINGS} must be a file: remove or replace it"),
+            }
+            .into())
+        }
+    }
+}
+
+/// One pass: `common.glsl` as its prelude, the project folder as its first root.
+fn assemble_pass(
+    spec: &ProjectSpec,
+    pass: &PassSpec,
+    roots: &[PathBuf],
+    defines: &[(String, String)],
+    reads: &mut Reads,
+) -> Result<Assembled, AssembleError> {
+    let mut defines = defines.to_vec();
+    if pass.buffer.is_some() {
+        defines.push(("MARCHLAB_BUFFER_PASS".into(), "1".into()));
+    }
+    let opts = AssembleOptions {
+        roots: std::iter::once(spec.dir.clone())
+            .chain(roots.iter().cloned())
+            .collect(),
+        effects: Vec::new(),
+        defines,
+        prelude: spec.common.clone(),
+    };
+    let (assembled, r) = assemble_traced(&pass.file, &opts);
+    reads.merge(r);
+    assembled.and_then(|a| entry_of_pass(a, &pass.file))
+}
+
 /// A pass must be Shadertoy's `mainImage` (the assembler wrapped it); one that defines
 /// `main()` is told so at its line.
 fn entry_of_pass(assembled: Assembled, file: &Path) -> Result<Assembled, AssembleError> {
     if assembled.shadertoy {
         return Ok(assembled);
     }
-    if crate::shader::assemble::defines_fn(&assembled.source, "main") {
+    if crate::shader::glsl_scan::defines_fn(&assembled.source, "main") {
         let line = std::fs::read_to_string(file)
             .ok()
             .and_then(|t| {
                 t.lines()
-                    .position(|l| crate::shader::assemble::defines_fn(l, "main"))
+                    .position(|l| crate::shader::glsl_scan::defines_fn(l, "main"))
             })
             .map_or(1, |i| i as u32 + 1);
         return Err(AssembleError::PassMain {

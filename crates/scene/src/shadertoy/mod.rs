@@ -7,6 +7,7 @@ pub mod import;
 pub mod import_json;
 pub mod keyboard;
 pub mod project;
+mod settings;
 
 pub use assemble::PassAssembly;
 pub use project::{Channel, Filter, PassSpec, ProjectError, ProjectSpec, Wrap};

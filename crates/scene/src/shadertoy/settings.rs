@@ -1,0 +1,252 @@
+//! `shadertoy.toml`, read: its sections (one per pass) and each `iChannelN = { … }` as a
+//! [`Channel`], every error at the line of its key.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use super::project::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS};
+use crate::preset::text::line_col;
+
+/// A section (`[image]`, `[buffer_a]`): keys with where their values are written (toml
+/// cannot give a dotted key's own span).
+type Section = BTreeMap<String, toml::Spanned<ChannelToml>>;
+/// The whole file (toml gives no span for a table made by dotted keys; see
+/// [`section_line`]).
+type Settings = BTreeMap<String, Section>;
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ChannelToml {
+    buffer: Option<String>,
+    texture: Option<PathBuf>,
+    keyboard: Option<bool>,
+    filter: Option<String>,
+    wrap: Option<String>,
+    vflip: Option<bool>,
+    cubemap: Option<toml::Value>,
+    video: Option<toml::Value>,
+    music: Option<toml::Value>,
+    webcam: Option<toml::Value>,
+}
+
+/// The settings file, parsed and checked against the passes that exist.
+pub(super) struct SettingsFile<'a> {
+    file: PathBuf,
+    text: &'a str,
+    table: Settings,
+}
+
+impl<'a> SettingsFile<'a> {
+    /// Parse `text` (the file at `file`; empty when there is none). `present[i]`: buffer i's
+    /// file exists.
+    pub(super) fn parse(
+        file: PathBuf,
+        text: &'a str,
+        present: &[bool],
+    ) -> Result<Self, ProjectError> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let syntax = |e: toml::de::Error| ProjectError::Syntax {
+            file: file.clone(),
+            line: e.span().map_or(1, |s| line_of_offset(text, s.start)),
+            message: e.message().trim().to_string(),
+        };
+        let section_error = |section: &str, message: String| ProjectError::Channel {
+            file: file.clone(),
+            line: section_line(text, section),
+            pass: section.to_string(),
+            channel: String::new(),
+            message,
+        };
+        // Section names first, so a key at the top level is told where it belongs.
+        let names: BTreeMap<String, serde::de::IgnoredAny> =
+            toml::from_str(text).map_err(syntax)?;
+        for section in names.keys() {
+            if section != "image" && !BUFFERS.contains(&section.as_str()) {
+                return Err(section_error(section, "unknown pass; use [image] or [buffer_a] … [buffer_d] (a channel key belongs under one of them)".into()));
+            }
+        }
+        let table: Settings = toml::from_str(text).map_err(syntax)?;
+        for section in table.keys() {
+            if let Some(i) = BUFFERS.iter().position(|b| b == section) {
+                if !present[i] {
+                    return Err(section_error(
+                        section,
+                        format!("{section}.glsl does not exist; create it or remove the section"),
+                    ));
+                }
+            }
+        }
+        Ok(Self { file, text, table })
+    }
+
+    /// The channels of `pass` (`image`, `buffer_a`, …); none bound when it has no section.
+    pub(super) fn channels(
+        &self,
+        dir: &Path,
+        pass: &str,
+        present: &[bool],
+    ) -> Result<[Option<Channel>; 4], ProjectError> {
+        channels(
+            dir,
+            &self.file,
+            self.text,
+            pass,
+            self.table.get(pass),
+            present,
+        )
+    }
+}
+
+fn channels(
+    dir: &Path,
+    settings: &Path,
+    text: &str,
+    pass: &str,
+    table: Option<&Section>,
+    present: &[bool],
+) -> Result<[Option<Channel>; 4], ProjectError> {
+    let mut out: [Option<Channel>; 4] = Default::default();
+    let Some(table) = table else {
+        return Ok(out);
+    };
+    for (key, c) in table {
+        let line = line_of_offset(text, c.span().start);
+        let err = |message: String| ProjectError::Channel {
+            file: settings.to_path_buf(),
+            line,
+            pass: pass.to_string(),
+            channel: key.clone(),
+            message,
+        };
+        let slot = key
+            .strip_prefix("iChannel")
+            .and_then(|n| n.parse::<usize>().ok())
+            .filter(|n| *n < 4)
+            .ok_or_else(|| err("unknown key; use iChannel0 … iChannel3".into()))?;
+        out[slot] = Some(channel(dir, c.get_ref(), present).map_err(|Problem(m)| err(m))?);
+    }
+    Ok(out)
+}
+
+/// What is wrong with one channel's value, and what to do (the message of a
+/// [`ProjectError::Channel`] at its key's line).
+struct Problem(String);
+
+impl From<String> for Problem {
+    fn from(s: String) -> Self {
+        Self(s)
+    }
+}
+
+impl From<&str> for Problem {
+    fn from(s: &str) -> Self {
+        Self(s.to_string())
+    }
+}
+
+/// One `iChannelN = { … }` value as a channel.
+fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Problem> {
+    let unsupported = [
+        ("cubemap", c.cubemap.is_some()),
+        ("video", c.video.is_some()),
+        ("music", c.music.is_some()),
+        ("webcam", c.webcam.is_some()),
+    ];
+    if let Some((kind, _)) = unsupported.iter().find(|(_, on)| *on) {
+        return Err(format!(
+            "{kind} inputs are not supported; use a buffer, a texture (PNG/JPEG) or the keyboard"
+        )
+        .into());
+    }
+    let (filter, wrap) = sampling(c)?;
+    let kinds = [
+        c.buffer.is_some(),
+        c.texture.is_some(),
+        c.keyboard == Some(true),
+    ];
+    if kinds.iter().filter(|k| **k).count() != 1 {
+        return Err(
+            "give exactly one of buffer = \"a\", texture = \"file.png\" or keyboard = true".into(),
+        );
+    }
+    if let Some(b) = &c.buffer {
+        let index = buffer_index(b)
+            .ok_or_else(|| {
+                format!("buffer `{b}`: use a, b, c or d (the image pass cannot be read)")
+            })
+            .map_err(Problem)?;
+        if !present[index] {
+            return Err(format!(
+                "buffer `{b}` has no {}.glsl; create it or bind another input",
+                BUFFERS[index]
+            )
+            .into());
+        }
+        return Ok(Channel::Buffer {
+            index,
+            filter,
+            wrap,
+        });
+    }
+    if let Some(t) = &c.texture {
+        let real = dir.join(t).canonicalize().map_err(|e| {
+            Problem(format!(
+                "texture {}: {e}; fix the path (relative to the project)",
+                t.display()
+            ))
+        })?;
+        if !real.starts_with(dir) {
+            return Err(format!(
+                "texture {} lies outside the project folder; copy it in",
+                t.display()
+            )
+            .into());
+        }
+        return Ok(Channel::Texture {
+            file: real,
+            filter,
+            wrap,
+            vflip: c.vflip.unwrap_or(true),
+        });
+    }
+    Ok(Channel::Keyboard)
+}
+
+/// A channel's filter and wrap (linear and clamp when not given).
+fn sampling(c: &ChannelToml) -> Result<(Filter, Wrap), Problem> {
+    let filter = match c.filter.as_deref() {
+        None | Some("linear") => Filter::Linear,
+        Some("nearest") => Filter::Nearest,
+        Some("mipmap") => Filter::Mipmap,
+        Some(other) => {
+            return Err(format!("filter `{other}`: use nearest, linear or mipmap").into())
+        }
+    };
+    let wrap = match c.wrap.as_deref() {
+        None | Some("clamp") => Wrap::Clamp,
+        Some("repeat") => Wrap::Repeat,
+        Some(other) => return Err(format!("wrap `{other}`: use clamp or repeat").into()),
+    };
+    Ok((filter, wrap))
+}
+
+/// 1-based line of byte `offset` in `text`.
+fn line_of_offset(text: &str, offset: usize) -> usize {
+    line_col(text, offset).0
+}
+
+/// 1-based line where `section` is first written: `[ image ]`, `image = {…}`,
+/// `image.iChannel0 = …`, quoted or not; 1 when not found.
+fn section_line(text: &str, section: &str) -> usize {
+    let bare = |l: &str| l.trim().trim_matches(['"', '\'']).trim().to_string();
+    text.lines()
+        .position(|l| {
+            let l = l.trim_start();
+            if let Some(h) = l.strip_prefix('[').and_then(|h| h.split(']').next()) {
+                return bare(h) == section;
+            }
+            let key = l.split(['=', '.']).next().unwrap_or("");
+            bare(key) == section && l.len() > key.len()
+        })
+        .map_or(1, |i| i + 1)
+}

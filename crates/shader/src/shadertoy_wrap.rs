@@ -1,0 +1,78 @@
+//! The Shadertoy wrapper: the uniforms a pass may read and the `main` that calls its
+//! `mainImage`, so a pass pasted from Shadertoy compiles as it is.
+
+use std::fmt::Write as _;
+
+use crate::glsl_scan::declared_uniforms;
+use crate::source_map::Loc;
+
+const PREAMBLE: &str = "uniform vec3 iResolution;
+uniform float iTime;
+uniform float iTimeDelta;
+uniform int iFrame;
+uniform vec4 iMouse;
+uniform vec4 iDate;
+uniform float iSampleRate;
+uniform float iFrameRate;
+uniform sampler2D iChannel0;
+uniform sampler2D iChannel1;
+uniform sampler2D iChannel2;
+uniform sampler2D iChannel3;
+uniform vec3 iChannelResolution[4];
+uniform float iChannelTime[4];
+uniform vec2 uTileOffset;
+uniform vec2 uJitter;
+layout(location = 0) out vec4 marchlab_FragColor;
+layout(location = 1) out vec4 marchlab_Stats;";
+
+const MAIN: &str = "void main() {
+    vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
+    // One name, not an expression: a macro `mainImage(O, u)` may use `u` unparenthesised.
+    vec2 marchlab_FragCoord = gl_FragCoord.xy + uTileOffset + uJitter;
+    mainImage(color, marchlab_FragCoord);
+    // Alpha flags NaN/Inf, as marchlab's own scenes do, so a broken pass is counted.
+    marchlab_Stats = vec4(0.0, 0.0, 0.0, any(isnan(color)) || any(isinf(color)) ? 1.0 : 0.0);
+#ifdef MARCHLAB_BUFFER_PASS
+    marchlab_FragColor = color;
+#else
+    marchlab_FragColor = vec4(color.rgb, 1.0);
+#endif
+}";
+
+/// The preamble's lines a pass of `body` does not declare itself, one per line: a shader that
+/// declares `iChannel0` itself runs on Shadertoy too.
+pub(crate) fn preamble(body: &str) -> String {
+    let own = declared_uniforms(body);
+    let mut out = String::new();
+    for l in PREAMBLE.lines() {
+        let name = l
+            .trim_end_matches(';')
+            .split_whitespace()
+            .last()
+            .unwrap_or("");
+        let name = name.split('[').next().unwrap_or(name);
+        if !(l.starts_with("uniform ") && own.contains(name)) {
+            out.push_str(l);
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// The `main` that calls a Shadertoy pass's `mainImage`, mapped to the generated file 0.
+pub(crate) fn append_main(source: &mut String, lines: &mut Vec<Loc>) {
+    let start = lines.len() as u32 + 2;
+    let _ = writeln!(source, "#line {start} 0");
+    lines.push(Loc {
+        file: 0,
+        line: start - 1,
+    });
+    for (i, l) in MAIN.lines().enumerate() {
+        source.push_str(l);
+        source.push('\n');
+        lines.push(Loc {
+            file: 0,
+            line: start + i as u32,
+        });
+    }
+}
