@@ -65,13 +65,9 @@ pub fn read_png_text(path: &Path) -> anyhow::Result<Vec<(String, String)>> {
 /// `render --from-png` can reproduce it.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RenderParams {
-    /// Preset file, when rendered from one.
-    pub preset: Option<std::path::PathBuf>,
-    /// Shader file, when rendered from one.
-    pub shader: Option<std::path::PathBuf>,
-    /// Shadertoy project folder, when rendered from one.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub project: Option<std::path::PathBuf>,
+    /// What was rendered.
+    #[serde(flatten)]
+    pub source: ParamsSource,
     /// Camera.
     pub camera: crate::preset::CameraSpec,
     /// Scene time.
@@ -91,6 +87,26 @@ pub struct RenderParams {
     /// Jittered samples per pixel accumulated (1: pixel centres; older PNGs lack it).
     #[serde(default = "one")]
     pub samples: u32,
+    /// Where in a sequence it is.
+    #[serde(flatten)]
+    pub sequence: SequencePos,
+}
+
+/// The file or folder a render came from: one of the three (stored as top-level keys).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ParamsSource {
+    /// Preset file, when rendered from one.
+    pub preset: Option<std::path::PathBuf>,
+    /// Shader file, when rendered from one.
+    pub shader: Option<std::path::PathBuf>,
+    /// Shadertoy project folder, when rendered from one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub project: Option<std::path::PathBuf>,
+}
+
+/// A frame's place in its sequence (stored as top-level keys).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SequencePos {
     /// Frame index within its sequence (`iFrame`; a project's buffers stepped this often).
     #[serde(default)]
     pub frame: u32,
@@ -125,9 +141,11 @@ impl RenderParams {
             crate::scene::Source::Project { dir } => (None, None, real(dir)),
         };
         Self {
-            preset,
-            shader,
-            project,
+            source: ParamsSource {
+                preset,
+                shader,
+                project,
+            },
             camera: config.camera.spec(),
             time: config.time,
             uniforms: values
@@ -140,8 +158,7 @@ impl RenderParams {
             size,
             renderer,
             samples: 1,
-            frame: 0,
-            fps: None,
+            sequence: SequencePos::default(),
         }
     }
 
@@ -151,11 +168,12 @@ impl RenderParams {
             PARAMS_KEY.to_string(),
             serde_json::to_string(self).unwrap_or_default(),
         )];
-        let src = self
+        let source = &self.source;
+        let src = source
             .preset
             .as_ref()
-            .or(self.shader.as_ref())
-            .or(self.project.as_ref())
+            .or(source.shader.as_ref())
+            .or(source.project.as_ref())
             .map(|p| p.display().to_string())
             .unwrap_or_default();
         out.push(("marchlab:preset".into(), src));
@@ -164,7 +182,7 @@ impl RenderParams {
             serde_json::to_string(&self.camera).unwrap_or_default(),
         ));
         out.push(("marchlab:time".into(), self.time.to_string()));
-        out.push(("marchlab:frame".into(), self.frame.to_string()));
+        out.push(("marchlab:frame".into(), self.sequence.frame.to_string()));
         out.push((
             "marchlab:uniforms".into(),
             self.uniforms
@@ -223,10 +241,11 @@ impl RenderParams {
 
     /// Rebuild the scene it describes.
     pub fn to_config(&self) -> anyhow::Result<crate::scene::SceneConfig> {
-        let mut config = match (&self.preset, &self.shader) {
+        let source = &self.source;
+        let mut config = match (&source.preset, &source.shader) {
             (Some(p), _) => crate::scene::SceneConfig::from_preset(p)?,
             (None, Some(s)) => crate::scene::SceneConfig::from_shader(s),
-            (None, None) => match &self.project {
+            (None, None) => match &source.project {
                 Some(d) => crate::scene::SceneConfig::from_project(d),
                 None => anyhow::bail!("the PNG names neither a preset nor a shader"),
             },

@@ -4,6 +4,18 @@
 
 use std::path::{Path, PathBuf};
 
+/// Why `--out` is not a frame pattern: the pattern as given and what is wrong with it.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "--out {pattern}: {problem}; write one %d or %0Nd in the file name, e.g. out/frame_%04d.png"
+)]
+pub struct FramePatternError {
+    /// The pattern.
+    pub pattern: String,
+    /// What is wrong.
+    pub problem: String,
+}
+
 /// A parsed `--out` pattern.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FramePattern {
@@ -17,31 +29,34 @@ pub struct FramePattern {
 
 impl FramePattern {
     /// Parse `pattern`; the error says what is wrong and what to write instead.
-    pub fn parse(pattern: &Path) -> Result<Self, String> {
+    pub fn parse(pattern: &Path) -> Result<Self, FramePatternError> {
         let s = pattern.to_string_lossy();
-        let fix = "write one %d or %0Nd in the file name, e.g. out/frame_%04d.png";
+        let error = |problem: String| FramePatternError {
+            pattern: s.to_string(),
+            problem,
+        };
         let count = s.matches('%').count();
         if count != 1 {
-            return Err(format!("--out {s}: {count} `%` signs; {fix}"));
+            return Err(error(format!("{count} `%` signs")));
         }
         let start = s.find('%').unwrap_or(0);
         let name_start = pattern
             .file_name()
             .map_or(s.len(), |n| s.len() - n.to_string_lossy().len());
         if start < name_start {
-            return Err(format!("--out {s}: the `%` lies in a folder name; {fix}"));
+            return Err(error("the `%` lies in a folder name".into()));
         }
         let rest = &s[start + 1..];
         let digits = rest.chars().take_while(char::is_ascii_digit).count();
         if !rest[digits..].starts_with('d') {
-            return Err(format!(
-                "--out {s}: `%{}` is not a frame number; {fix}",
+            return Err(error(format!(
+                "`%{}` is not a frame number",
                 rest.chars().take(digits + 1).collect::<String>()
-            ));
+            )));
         }
         let width: usize = rest[..digits].parse().unwrap_or(0);
         if width > 9 {
-            return Err(format!("--out {s}: width {width} is over 9 digits; {fix}"));
+            return Err(error(format!("width {width} is over 9 digits")));
         }
         Ok(Self {
             prefix: s[..start].to_string(),
@@ -91,6 +106,7 @@ mod tests {
             ("f_%0000000000012d.png", "over 9 digits"),
         ] {
             let e = FramePattern::parse(Path::new(pat)).expect_err(pat);
+            let e = e.to_string();
             assert!(e.contains(want), "{pat}: {e}");
         }
     }

@@ -33,32 +33,65 @@ pub fn pareto(points: &[Point]) -> Vec<usize> {
     out
 }
 
+/// The axes' ranges: x from the cheapest to the dearest point, y with room above the best
+/// finite PSNR, where identical (infinite) points are drawn.
+struct Axes {
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+}
+
+impl Axes {
+    fn of(points: &[Point]) -> Self {
+        let finite_max = points
+            .iter()
+            .map(|p| p.psnr_db)
+            .filter(|v| v.is_finite())
+            .fold(20.0f64, f64::max);
+        let top = finite_max + 10.0;
+        let tmax = points
+            .iter()
+            .map(|p| p.time_ms)
+            .fold(f64::MIN_POSITIVE, f64::max)
+            * 1.1;
+        let tmin = points
+            .iter()
+            .map(|p| p.time_ms)
+            .fold(f64::INFINITY, f64::min)
+            .min(tmax / 1.1)
+            * 0.9;
+        let mut axes = Self {
+            x: tmin..tmax,
+            y: 0.0..top,
+        };
+        let ymin = points
+            .iter()
+            .map(|p| axes.y_of(p.psnr_db))
+            .fold(top, f64::min)
+            .min(10.0)
+            - 2.0;
+        axes.y.start = ymin;
+        axes
+    }
+
+    /// Where a PSNR is drawn: an infinite one just under the top.
+    fn y_of(&self, psnr_db: f64) -> f64 {
+        if psnr_db.is_finite() {
+            psnr_db
+        } else {
+            self.y.end - 2.0
+        }
+    }
+}
+
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
 /// Write the SVG plot; `x_label` names the cost axis.
 pub fn write_svg(path: &Path, title: &str, x_label: &str, points: &[Point]) -> anyhow::Result<()> {
-    let finite_max = points
-        .iter()
-        .map(|p| p.psnr_db)
-        .filter(|v| v.is_finite())
-        .fold(20.0f64, f64::max);
-    let top = finite_max + 10.0;
-    let y = |v: f64| if v.is_finite() { v } else { top - 2.0 };
-    let tmax = points
-        .iter()
-        .map(|p| p.time_ms)
-        .fold(f64::MIN_POSITIVE, f64::max)
-        * 1.1;
-    let tmin = points
-        .iter()
-        .map(|p| p.time_ms)
-        .fold(f64::INFINITY, f64::min)
-        .min(tmax / 1.1)
-        * 0.9;
-    let ymin = points
-        .iter()
-        .map(|p| y(p.psnr_db))
-        .fold(top, f64::min)
-        .min(10.0)
-        - 2.0;
+    let axes = Axes::of(points);
     let root = SVGBackend::new(path, (900, 560)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
@@ -66,7 +99,7 @@ pub fn write_svg(path: &Path, title: &str, x_label: &str, points: &[Point]) -> a
         .margin(16)
         .x_label_area_size(40)
         .y_label_area_size(56)
-        .build_cartesian_2d(tmin..tmax, ymin..top)?;
+        .build_cartesian_2d(axes.x.clone(), axes.y.clone())?;
     chart
         .configure_mesh()
         .x_desc(x_label)
@@ -75,33 +108,62 @@ pub fn write_svg(path: &Path, title: &str, x_label: &str, points: &[Point]) -> a
     let mut names: Vec<String> = points.iter().map(|p| p.series.clone()).collect();
     names.dedup();
     for (i, name) in names.iter().enumerate() {
-        let color = Palette99::pick(i).to_rgba();
-        let pts: Vec<(f64, f64)> = points
-            .iter()
-            .filter(|p| &p.series == name)
-            .map(|p| (p.time_ms, y(p.psnr_db)))
-            .collect();
-        chart
-            .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))?
-            .label(name.clone())
-            .legend(move |(x, yy)| {
-                PathElement::new(vec![(x, yy), (x + 16, yy)], color.stroke_width(2))
-            });
-        chart.draw_series(
-            pts.iter()
-                .map(|&(x, yy)| Circle::new((x, yy), 4, color.filled())),
+        draw_series(
+            &mut chart,
+            &axes,
+            points,
+            name,
+            Palette99::pick(i).to_rgba(),
         )?;
-        for p in points.iter().filter(|p| &p.series == name) {
-            chart.draw_series(std::iter::once(Text::new(
-                p.label.clone(),
-                (p.time_ms, y(p.psnr_db)),
-                ("sans-serif", 11).into_font().color(&BLACK),
-            )))?;
-        }
     }
+    draw_front(&mut chart, &axes, points)?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE.mix(0.8))
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+/// One swept parameter: its line, its points and their value labels.
+fn draw_series(
+    chart: &mut Chart,
+    axes: &Axes,
+    points: &[Point],
+    name: &str,
+    color: RGBAColor,
+) -> anyhow::Result<()> {
+    let pts: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| p.series == name)
+        .map(|p| (p.time_ms, axes.y_of(p.psnr_db)))
+        .collect();
+    chart
+        .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))?
+        .label(name.to_string())
+        .legend(move |(x, yy)| {
+            PathElement::new(vec![(x, yy), (x + 16, yy)], color.stroke_width(2))
+        });
+    chart.draw_series(
+        pts.iter()
+            .map(|&(x, yy)| Circle::new((x, yy), 4, color.filled())),
+    )?;
+    for p in points.iter().filter(|p| p.series == name) {
+        chart.draw_series(std::iter::once(Text::new(
+            p.label.clone(),
+            (p.time_ms, axes.y_of(p.psnr_db)),
+            ("sans-serif", 11).into_font().color(&BLACK),
+        )))?;
+    }
+    Ok(())
+}
+
+/// The Pareto front, ringed.
+fn draw_front(chart: &mut Chart, axes: &Axes, points: &[Point]) -> anyhow::Result<()> {
     let front: Vec<(f64, f64)> = pareto(points)
         .into_iter()
-        .map(|i| (points[i].time_ms, y(points[i].psnr_db)))
+        .map(|i| (points[i].time_ms, axes.y_of(points[i].psnr_db)))
         .collect();
     chart
         .draw_series(LineSeries::new(front.clone(), BLACK.stroke_width(1)))?
@@ -112,12 +174,6 @@ pub fn write_svg(path: &Path, title: &str, x_label: &str, points: &[Point]) -> a
             .iter()
             .map(|&(x, yy)| Circle::new((x, yy), 7, BLACK.stroke_width(1))),
     )?;
-    chart
-        .configure_series_labels()
-        .border_style(BLACK)
-        .background_style(WHITE.mix(0.8))
-        .draw()?;
-    root.present()?;
     Ok(())
 }
 

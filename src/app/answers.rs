@@ -2,6 +2,7 @@
 //! `ok` / `error:` line on stdout, and holding answers back while a screenshot, a reload or a
 //! `wait-reload` is pending.
 
+use crate::app::console::ConsoleError;
 use std::time::Instant;
 
 use super::console::{self, Command};
@@ -73,7 +74,7 @@ impl Session {
     }
 
     /// A console line arrived (`Err`: it was not UTF-8).
-    pub fn console(&mut self, line: Result<String, String>) {
+    pub fn console(&mut self, line: Result<String, ConsoleError>) {
         self.console.queue.push_back(line);
         self.pump();
     }
@@ -87,7 +88,7 @@ impl Session {
         }
     }
 
-    fn handle(&mut self, line: &Result<String, String>) {
+    fn handle(&mut self, line: &Result<String, ConsoleError>) {
         let line = match line {
             Ok(l) => l,
             Err(e) => return self.reply(&format!("error: {e}")),

@@ -17,7 +17,7 @@ impl Session {
         };
         for dir in self.live.folders() {
             if let Err(e) = w.cover(&dir) {
-                eprintln!("warning: {e}");
+                super::log::line(format_args!("warning: {e}"));
             }
         }
     }
@@ -48,7 +48,7 @@ impl Session {
                     self.builds.diagnostics = lines;
                     self.builds.stale = stale;
                 }
-                Action::Log(line) => eprintln!("{line}"),
+                Action::Log(line) => super::log::line(format_args!("{line}")),
                 Action::Answer(line) => self.reply(&line),
             }
         }
@@ -156,13 +156,16 @@ impl Session {
         if let Some(label) = reply.background {
             match reply.result {
                 Ok(b) => {
-                    eprintln!("prefetched: {label} — compile {:.0} ms", b.compile_ms);
+                    super::log::line(format_args!(
+                        "prefetched: {label} — compile {:.0} ms",
+                        b.compile_ms
+                    ));
                     self.engine.cache_program(&b.assembly, b.program);
                 }
-                Err(e) => eprintln!(
+                Err(e) => super::log::line(format_args!(
                     "prefetch failed: {label}: {}",
                     e.diagnostics().first().cloned().unwrap_or_default()
-                ),
+                )),
             }
             return;
         }
@@ -179,7 +182,7 @@ impl Session {
                     .driver_log()
                     .filter(|_| std::env::var_os("MARCHLAB_DRIVER_LOG").is_some())
                 {
-                    eprintln!("driver log:\n{log}");
+                    super::log::line(format_args!("driver log:\n{log}"));
                 }
                 (
                     Outcome::Failed {

@@ -72,13 +72,13 @@ impl Command {
 pub const MAX_WAIT_S: f64 = 3600.0;
 
 /// Parse one line.
-pub fn parse(line: &str) -> Result<Command, String> {
+pub fn parse(line: &str) -> Result<Command, ConsoleError> {
     let words: Vec<&str> = line.split_whitespace().collect();
     let arity = |n: usize, usage: &str| {
         if words.len() == n + 1 {
             Ok(())
         } else {
-            Err(format!("usage: {usage}"))
+            Err(format!("usage: {usage}").into())
         }
     };
     let path = |usage: &str| args::path(line, usage);
@@ -102,7 +102,7 @@ pub fn parse(line: &str) -> Result<Command, String> {
             let on = match words[2] {
                 "on" => true,
                 "off" => false,
-                other => return Err(format!("`{other}`: use on or off")),
+                other => return Err(format!("`{other}`: use on or off").into()),
             };
             let effect = <crate::scene::Effect as crate::scene::Named>::parse_name(words[1])
                 .map_err(|e| e.to_string())?;
@@ -120,7 +120,7 @@ pub fn parse(line: &str) -> Result<Command, String> {
             let down = match words[2] {
                 "down" => true,
                 "up" => false,
-                other => return Err(format!("`{other}`: use down or up")),
+                other => return Err(format!("`{other}`: use down or up").into()),
             };
             Ok(Command::Key(code, down))
         }
@@ -144,7 +144,7 @@ pub fn parse(line: &str) -> Result<Command, String> {
             arity(1, "budget MS")?;
             let ms = num(words[1])?;
             if !(0.0..=10_000.0).contains(&ms) {
-                return Err(format!("{ms} ms: use 0 (always full resolution) up to 10000"));
+                return Err(format!("{ms} ms: use 0 (always full resolution) up to 10000").into());
             }
             Ok(Command::Budget(ms))
         }
@@ -159,12 +159,29 @@ pub fn parse(line: &str) -> Result<Command, String> {
             let secs = match &words[2..] {
                 [] => 30.0,
                 [s] => args::seconds(words[0], s)?,
-                _ => return Err(format!("usage: {usage}")),
+                _ => return Err(format!("usage: {usage}").into()),
             };
             Ok(Command::WaitFrames(n, secs))
         }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics quit")),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics quit").into()),
+    }
+}
+
+/// Why a console line gets `error: …`: what is wrong and the usage to follow.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct ConsoleError(pub String);
+
+impl From<String> for ConsoleError {
+    fn from(s: String) -> Self {
+        Self(s)
+    }
+}
+
+impl From<&str> for ConsoleError {
+    fn from(s: &str) -> Self {
+        Self(s.to_string())
     }
 }
 
@@ -175,7 +192,7 @@ pub const NOT_UTF8: &str = "not UTF-8";
 /// not UTF-8; EOF calls `closed` and ends the thread, not the app. Empty lines are passed
 /// on too: every line gets exactly one answer.
 pub fn spawn_reader(
-    send: impl Fn(Result<String, String>) + Send + 'static,
+    send: impl Fn(Result<String, ConsoleError>) + Send + 'static,
     closed: impl FnOnce() + Send + 'static,
 ) {
     std::thread::spawn(move || {
@@ -193,7 +210,7 @@ pub fn spawn_reader(
                     while buf.last().is_some_and(|b| *b == b'\n' || *b == b'\r') {
                         buf.pop();
                     }
-                    send(String::from_utf8(buf.clone()).map_err(|_| NOT_UTF8.to_string()));
+                    send(String::from_utf8(buf.clone()).map_err(|_| ConsoleError::from(NOT_UTF8)));
                 }
             }
         }
@@ -308,7 +325,7 @@ mod tests {
         ];
         for (line, want) in refused {
             let e = parse(line).expect_err(line);
-            assert!(e.contains(want), "{line}: {e}");
+            assert!(e.0.contains(want), "{line}: {e}");
         }
     }
 }

@@ -3,19 +3,19 @@
 
 use std::path::PathBuf;
 
-use super::console::MAX_WAIT_S;
+use super::console::{ConsoleError, MAX_WAIT_S};
 
 /// `s` as a finite number.
-pub fn num(s: &str) -> Result<f64, String> {
+pub fn num(s: &str) -> Result<f64, ConsoleError> {
     s.parse::<f64>()
         .ok()
         .filter(|v| v.is_finite())
-        .ok_or_else(|| format!("`{s}` is not a finite number"))
+        .ok_or_else(|| format!("`{s}` is not a finite number").into())
 }
 
 /// A path: the rest of `line` after the command (spaces kept), optionally in double
 /// quotes; a folder is refused with the file name to give instead.
-pub fn path(line: &str, usage: &str) -> Result<PathBuf, String> {
+pub fn path(line: &str, usage: &str) -> Result<PathBuf, ConsoleError> {
     let rest = line
         .trim()
         .split_once(char::is_whitespace)
@@ -28,7 +28,7 @@ pub fn path(line: &str, usage: &str) -> Result<PathBuf, String> {
         None => rest,
     };
     if p.is_empty() {
-        return Err(format!("usage: {usage}"));
+        return Err(format!("usage: {usage}").into());
     }
     if p.ends_with('/') || std::path::Path::new(p).is_dir() {
         let ext = if usage.starts_with("save-preset") {
@@ -39,27 +39,28 @@ pub fn path(line: &str, usage: &str) -> Result<PathBuf, String> {
         return Err(format!(
             "{p} is a folder; give a file name in it, e.g. {}/name{ext}",
             p.trim_end_matches('/')
-        ));
+        )
+        .into());
     }
     Ok(PathBuf::from(p))
 }
 
 /// `[SECONDS]` of a wait: `default` when absent, else 0..[`MAX_WAIT_S`], so a typo cannot
 /// block the queue (and `quit`) for ever.
-pub fn wait(words: &[&str], usage: &str, default: f64) -> Result<f64, String> {
+pub fn wait(words: &[&str], usage: &str, default: f64) -> Result<f64, ConsoleError> {
     match words.len() {
         1 => Ok(default),
         2 => seconds(words[0], words[1]),
-        _ => Err(format!("usage: {usage}")),
+        _ => Err(format!("usage: {usage}").into()),
     }
 }
 
 /// `text` as seconds of `command`'s wait, 0..[`MAX_WAIT_S`].
-pub fn seconds(command: &str, text: &str) -> Result<f64, String> {
+pub fn seconds(command: &str, text: &str) -> Result<f64, ConsoleError> {
     let v = num(text)?;
     if (0.0..=MAX_WAIT_S).contains(&v) {
         Ok(v)
     } else {
-        Err(format!("{command} {text}: use 0 to {MAX_WAIT_S} seconds"))
+        Err(format!("{command} {text}: use 0 to {MAX_WAIT_S} seconds").into())
     }
 }

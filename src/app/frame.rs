@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use glow::HasContext;
 
+use super::errors::ScreenshotError;
 use super::gl_window::GlWindow;
 use super::session::Session;
 use crate::capture::{write_png, RenderParams};
@@ -40,7 +41,7 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
         egui.paint(&window.window);
         window_screenshots(s, &gl, [w, h]);
         if let Err(e) = window.swap() {
-            eprintln!("warning: swap failed: {e}");
+            super::log::line(format_args!("warning: swap failed: {e}"));
         }
     }
     let presented = Instant::now();
@@ -181,7 +182,7 @@ fn window_screenshots(s: &mut Session, gl: &glow::Context, [w, h]: [u32; 2]) {
             .flatten()
             .copied()
             .collect();
-        let result = write_png(&path, w, h, &rows, &[]).map_err(|e| format!("{e:#}"));
+        let result = write_png(&path, w, h, &rows, &[]).map_err(ScreenshotError::Write);
         s.screenshot_done(&path, true, result);
     }
 }
@@ -220,16 +221,12 @@ fn finish_screenshots(
     if let Some((rb, params)) = shot {
         for (path, console) in std::mem::take(&mut s.console.screenshots) {
             let result = write_png(&path, rb.width, rb.height, &rb.color, &params.text_chunks())
-                .map_err(|e| format!("{e:#}"));
+                .map_err(ScreenshotError::Write);
             s.screenshot_done(&path, console, result);
         }
     } else if w == 0 || h == 0 {
         for (path, console) in std::mem::take(&mut s.console.screenshots) {
-            s.screenshot_done(
-                &path,
-                console,
-                Err("the window is minimised; restore it first".into()),
-            );
+            s.screenshot_done(&path, console, Err(ScreenshotError::Minimised));
         }
     }
 }

@@ -16,6 +16,8 @@ use raw_window_handle::HasWindowHandle;
 use winit::event_loop::ActiveEventLoop;
 use winit::window::Window;
 
+use super::errors::WindowError;
+
 /// Window, surface, current context.
 pub struct GlWindow {
     /// The winit window.
@@ -56,7 +58,7 @@ impl GlWindow {
         event_loop: &ActiveEventLoop,
         title: &str,
         size: (u32, u32),
-    ) -> Result<(Self, SharedContext, Option<SharedContext>), String> {
+    ) -> Result<(Self, SharedContext, Option<SharedContext>), WindowError> {
         let attributes = Window::default_attributes()
             .with_title(title)
             .with_inner_size(winit::dpi::LogicalSize::new(size.0, size.1))
@@ -71,20 +73,20 @@ impl GlWindow {
             .build(event_loop, template, |mut configs| {
                 configs.next().expect("at least one GL config")
             })
-            .map_err(|e| format!("no GL configuration for a window: {e}"))?;
+            .map_err(|e| WindowError::new("no GL configuration for a window", e))?;
         let display = config.display();
         let window = match window {
             Some(w) => w,
             None => glutin_winit::finalize_window(event_loop, attributes, &config)
-                .map_err(|e| format!("cannot create the window: {e}"))?,
+                .map_err(|e| WindowError::new("cannot create the window", e))?,
         };
         let raw = window
             .window_handle()
-            .map_err(|e| format!("window handle: {e}"))?
+            .map_err(|e| WindowError::new("window handle", e))?
             .as_raw();
         // SAFETY: the raw handle belongs to `window`, which outlives the context.
         let not_current = unsafe { display.create_context(&config, &attrs(Some(raw), None)) }
-            .map_err(|e| format!("cannot create an OpenGL 3.3 core context: {e}"))?;
+            .map_err(|e| WindowError::new("cannot create an OpenGL 3.3 core context", e))?;
         let (w, h): (u32, u32) = window.inner_size().into();
         let surface_attrs = SurfaceAttributesBuilder::<WindowSurface>::new().build(
             raw,
@@ -93,10 +95,10 @@ impl GlWindow {
         );
         // SAFETY: as above.
         let surface = unsafe { display.create_window_surface(&config, &surface_attrs) }
-            .map_err(|e| format!("cannot create the window surface: {e}"))?;
+            .map_err(|e| WindowError::new("cannot create the window surface", e))?;
         let context = not_current
             .make_current(&surface)
-            .map_err(|e| format!("cannot make the context current: {e}"))?;
+            .map_err(|e| WindowError::new("cannot make the context current", e))?;
         // No vsync: frames are timed and must show compile stalls, not the monitor's rate.
         let _ = surface.set_swap_interval(&context, SwapInterval::DontWait);
         // SAFETY: the context is current; addresses come from its display.
@@ -105,7 +107,9 @@ impl GlWindow {
         });
         // SAFETY: the share context is created from the same config and display.
         let shared = unsafe { display.create_context(&config, &attrs(Some(raw), Some(&context))) }
-            .map_err(|e| format!("cannot create the compile worker's shared context: {e}"))?;
+            .map_err(|e| {
+                WindowError::new("cannot create the compile worker's shared context", e)
+            })?;
         // The prefetch worker's; without it there is no prefetching, nothing else changes.
         // SAFETY: as above.
         let prefetch =
@@ -138,9 +142,7 @@ impl GlWindow {
     }
 
     /// Present.
-    pub fn swap(&self) -> Result<(), String> {
-        self.surface
-            .swap_buffers(&self.context)
-            .map_err(|e| e.to_string())
+    pub fn swap(&self) -> Result<(), glutin::error::Error> {
+        self.surface.swap_buffers(&self.context)
     }
 }

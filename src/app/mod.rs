@@ -8,12 +8,16 @@ pub mod client;
 pub mod console;
 mod console_args;
 mod controls;
+pub mod errors;
 mod frame;
 mod gl_window;
+mod input_events;
 mod keyboard;
+mod log;
 mod session;
 mod state;
 mod ui;
+mod ui_timing;
 mod worker;
 
 use std::path::PathBuf;
@@ -23,7 +27,7 @@ use winit::application::ApplicationHandler;
 use winit::event::StartCause;
 use winit::event::{ElementState, MouseButton, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy};
-use winit::keyboard::{KeyCode, PhysicalKey};
+use winit::keyboard::PhysicalKey;
 use winit::window::WindowId;
 
 use crate::engine::Engine;
@@ -49,7 +53,7 @@ pub struct RunOptions {
 /// Events other threads send to the event loop.
 pub enum UserEvent {
     /// A console line from stdin (`Err`: not UTF-8).
-    Console(Result<String, String>),
+    Console(Result<String, console::ConsoleError>),
     /// stdin reached its end: no more lines will come.
     ConsoleClosed,
     /// Files changed (paths, when the first event happened).
@@ -78,7 +82,9 @@ pub fn run(opts: RunOptions) -> anyhow::Result<()> {
     };
     event_loop.run_app(&mut app)?;
     match app.error {
-        Some(e) => Err(anyhow::anyhow!(e)),
+        Some(e) => Err(anyhow::anyhow!(
+            "cannot open the playground window: {e}\n{NO_DISPLAY}"
+        )),
         None => Ok(()),
     }
 }
@@ -95,17 +101,17 @@ struct App {
     opts: Option<RunOptions>,
     proxy: EventLoopProxy<UserEvent>,
     gfx: Option<Gfx>,
-    error: Option<String>,
+    error: Option<errors::StartError>,
 }
 
 impl App {
-    fn start(&mut self, event_loop: &ActiveEventLoop) -> Result<(), String> {
+    fn start(&mut self, event_loop: &ActiveEventLoop) -> Result<(), errors::StartError> {
         let Some(opts) = self.opts.take() else {
             return Ok(());
         };
         let (window, shared, prefetch) =
             gl_window::GlWindow::new(event_loop, "marchlab", opts.size)?;
-        let engine = Engine::new(window.gl.clone()).map_err(|e| e.to_string())?;
+        let engine = Engine::new(window.gl.clone())?;
         let egui = egui_glow::EguiGlow::new(event_loop, window.gl.clone(), None, None, true);
         let proxy = self.proxy.clone();
         let worker = worker::Worker::start(shared, prefetch, move |reply| {
@@ -127,10 +133,10 @@ impl App {
                 let _ = closed.send_event(UserEvent::ConsoleClosed);
             },
         );
-        eprintln!(
+        log::line(format_args!(
             "marchlab: {} — Esc: scenes, F12: screenshot, WASD/QE + right mouse: fly",
             session.engine.info
-        );
+        ));
         window.window.request_redraw();
         self.gfx = Some(Gfx {
             window,
@@ -138,6 +144,23 @@ impl App {
             session,
         });
         Ok(())
+    }
+}
+
+/// Keep drawing while the image changes; when idle, sleep until an event or the next console
+/// deadline (to answer its timeout).
+fn after_redraw(event_loop: &ActiveEventLoop, gfx: &mut Gfx) {
+    let s = &gfx.session;
+    if s.console.quit {
+        event_loop.exit();
+    } else if !s.view.idle() || s.wants_frame() {
+        event_loop.set_control_flow(ControlFlow::Poll);
+        gfx.window.window.request_redraw();
+    } else {
+        event_loop.set_control_flow(match s.next_deadline() {
+            Some(t) => ControlFlow::WaitUntil(t),
+            None => ControlFlow::Wait,
+        });
     }
 }
 
@@ -150,9 +173,7 @@ impl ApplicationHandler<UserEvent> for App {
 
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if let Err(e) = self.start(event_loop) {
-            self.error = Some(format!(
-                "cannot open the playground window: {e}\n{NO_DISPLAY}"
-            ));
+            self.error = Some(e);
             event_loop.exit();
         }
     }
@@ -172,46 +193,13 @@ impl ApplicationHandler<UserEvent> for App {
             }
             WindowEvent::RedrawRequested => {
                 frame::redraw(&mut gfx.window, &mut gfx.egui, s);
-                if s.console.quit {
-                    event_loop.exit();
-                } else if !s.view.idle() || s.wants_frame() {
-                    event_loop.set_control_flow(ControlFlow::Poll);
-                    gfx.window.window.request_redraw();
-                } else {
-                    // Idle: converged and nothing pending; the next event asks for a frame,
-                    // or a console deadline (to answer its timeout).
-                    event_loop.set_control_flow(match s.next_deadline() {
-                        Some(t) => ControlFlow::WaitUntil(t),
-                        None => ControlFlow::Wait,
-                    });
-                }
+                after_redraw(event_loop, gfx);
                 return;
             }
             WindowEvent::Focused(false) => s.input.controls.release_all(),
             WindowEvent::KeyboardInput { event: key, .. } if !response.consumed => {
                 if let PhysicalKey::Code(code) = key.physical_key {
-                    let pressed = key.state == ElementState::Pressed;
-                    s.input.controls.key(code, pressed);
-                    if let Some(js) = keyboard::js_key_code(code) {
-                        s.engine.key(js, pressed);
-                    }
-                    if pressed && !key.repeat {
-                        match code {
-                            KeyCode::Escape => {
-                                s.ui.menu_open = !s.ui.menu_open;
-                                s.ui.menu_presets = None;
-                            }
-                            KeyCode::Tab => s.ui.hidden = !s.ui.hidden,
-                            KeyCode::F12 => s.request_screenshot(None),
-                            KeyCode::KeyR => s.reset_camera(),
-                            KeyCode::KeyP => s.clock.paused = !s.clock.paused,
-                            KeyCode::KeyT => {
-                                s.clock.time = 0.0;
-                                s.clock.frame_origin = s.clock.frame;
-                            }
-                            _ => {}
-                        }
-                    }
+                    s.key_event(code, key.state == ElementState::Pressed, key.repeat);
                 }
             }
             WindowEvent::MouseInput {
@@ -229,20 +217,11 @@ impl ApplicationHandler<UserEvent> for App {
                 button: MouseButton::Left,
                 ..
             } if !gfx.egui.egui_ctx.egui_wants_pointer_input() => {
-                let down = *state == ElementState::Pressed;
-                s.input.mouse = keyboard::mouse_button(s.input.mouse, s.input.cursor, down);
+                s.left_button(*state == ElementState::Pressed);
             }
             WindowEvent::CursorMoved { position, .. } => {
                 let h = gfx.window.window.inner_size().height as f32;
-                s.input.cursor = [position.x as f32, h - position.y as f32];
-                if s.input.mouse[2] > 0.0 {
-                    s.input.mouse[0] = s.input.cursor[0];
-                    s.input.mouse[1] = s.input.cursor[1];
-                }
-                let mut cam = s.config.camera;
-                if s.input.controls.cursor(&mut cam, position.x, position.y) {
-                    s.config.camera = cam;
-                }
+                s.cursor_moved(position.x, position.y, h);
             }
             _ => {}
         }
@@ -258,9 +237,9 @@ impl ApplicationHandler<UserEvent> for App {
         match event {
             UserEvent::Console(line) => s.console(line),
             // The acknowledgement a script (or test) can wait for: handled, still running.
-            UserEvent::ConsoleClosed => eprintln!(
+            UserEvent::ConsoleClosed => log::line(format_args!(
                 "console closed (stdin ended); the window keeps running: close it to quit"
-            ),
+            )),
             UserEvent::Files(paths, when) => s.files_changed(&paths, when),
             UserEvent::Built(reply) => s.built(*reply),
         }

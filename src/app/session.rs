@@ -98,10 +98,10 @@ impl Session {
         for d in dirs {
             let age = std::time::Duration::from_secs(60);
             for p in crate::preset::remove_stale_temps(&d, age) {
-                eprintln!(
+                super::log::line(format_args!(
                     "removed {}: left by an interrupted preset save",
                     p.display()
-                );
+                ));
             }
         }
     }
@@ -141,7 +141,7 @@ impl Session {
         dirs.dedup_by(|a, b| a.starts_with(&*b));
         match crate::watch::watch(&dirs, on_change) {
             Ok(w) => self.builds.watcher = Some(w),
-            Err(e) => eprintln!("warning: {e}; hot reload is off"),
+            Err(e) => super::log::line(format_args!("warning: {e}; hot reload is off")),
         }
         self.cover_folders();
     }
@@ -172,7 +172,7 @@ impl Session {
                 },
             });
         for n in &notes {
-            eprintln!("note: {n}");
+            super::log::line(format_args!("note: {n}"));
         }
         if !notes.is_empty() {
             self.ui.notes = notes;
@@ -235,12 +235,17 @@ impl Session {
     }
 
     /// Answer for screenshots taken this frame.
-    pub fn screenshot_done(&mut self, path: &Path, console: bool, result: Result<(), String>) {
+    pub fn screenshot_done(
+        &mut self,
+        path: &Path,
+        console: bool,
+        result: Result<(), super::errors::ScreenshotError>,
+    ) {
         let msg = match &result {
             Ok(()) => format!("ok {}", path.display()),
             Err(e) => format!("error: {e}"),
         };
-        eprintln!("screenshot: {msg}");
+        super::log::line(format_args!("screenshot: {msg}"));
         self.ui.message = msg.clone();
         if console {
             self.reply(&msg);
@@ -300,11 +305,11 @@ impl Session {
     }
 
     /// Save the current camera, values and effects to `file` atomically.
-    pub fn save_preset(&mut self, file: &Path) -> Result<(), String> {
+    pub fn save_preset(&mut self, file: &Path) -> Result<(), super::errors::SavePresetError> {
         let (from, base) = self
             .config
             .preset()
-            .ok_or("only a preset can be saved (this is a bare shader)")?;
+            .ok_or(super::errors::SavePresetError::NotAPreset)?;
         // Texture paths are relative to the preset's folder: keep them naming the same files.
         let mut p = base.rebased(from, file);
         p.camera = self.config.camera.spec();
@@ -312,7 +317,7 @@ impl Session {
         p.marcher = self.config.marcher.clone();
         p.uniforms = self.config.values.clone();
         p.time = self.clock.time;
-        p.save(file).map_err(|e| e.to_string())
+        Ok(p.save(file)?)
     }
 }
 

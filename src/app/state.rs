@@ -53,7 +53,7 @@ pub struct Input {
 #[derive(Default)]
 pub struct ConsoleIo {
     /// Console lines not yet handled (`Err`: not UTF-8).
-    pub queue: VecDeque<Result<String, String>>,
+    pub queue: VecDeque<Result<String, super::console::ConsoleError>>,
     /// Screenshots of the next frame (path, asked by the console).
     pub screenshots: Vec<(PathBuf, bool)>,
     /// `screenshot-window` requests (overlay included).

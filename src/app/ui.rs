@@ -23,7 +23,7 @@ pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
         .show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| controls(ui, s));
         });
-    timing_window(&ctx, s);
+    super::ui_timing::timing_window(&ctx, s);
     if !s.builds.diagnostics.is_empty() || s.builds.stale {
         diagnostics_window(&ctx, s);
     }
@@ -107,7 +107,7 @@ fn save_row(ui: &mut egui::Ui, s: &mut Session) {
             let r = s.save_preset(&file);
             s.ui.message = match r {
                 Ok(()) => format!("saved {}", file.display()),
-                Err(e) => e,
+                Err(e) => e.to_string(),
             };
         }
         ui.add(
@@ -123,7 +123,7 @@ fn save_row(ui: &mut egui::Ui, s: &mut Session) {
                 let target = save_as_folder(s).join(format!("{name}.toml"));
                 match s.save_preset(&target) {
                     Ok(()) => format!("saved {}", target.display()),
-                    Err(e) => e,
+                    Err(e) => e.to_string(),
                 }
             };
         }
@@ -231,19 +231,28 @@ fn widget(
             .changed()
             .then_some(UniformValue::Float(f))
         }
-        (UniformType::Vec3, Widget::Color) => {
-            let mut c = [comps[0], comps[1], comps[2]];
+        _ => vector_widget(ui, name, w, &comps),
+    }
+}
+
+/// A vec2..vec4's widget: a colour picker for a colour, else one slider or drag value a
+/// component.
+fn vector_widget(ui: &mut egui::Ui, name: &str, w: &Widget, comps: &[f32]) -> Option<UniformValue> {
+    let as_value = |c: &[f32]| UniformValue::Vec(c.iter().map(|x| f64::from(*x)).collect());
+    match (comps, w) {
+        ([r, g, b], Widget::Color) => {
+            let mut c = [*r, *g, *b];
             let changed = ui.color_edit_button_rgb(&mut c).changed();
             ui.label(name);
-            changed.then(|| UniformValue::Vec(c.iter().map(|x| f64::from(*x)).collect()))
+            changed.then(|| as_value(&c))
         }
-        (UniformType::Vec4, Widget::Color) => {
-            let mut c = [comps[0], comps[1], comps[2], comps[3]];
+        ([r, g, b, a], Widget::Color) => {
+            let mut c = [*r, *g, *b, *a];
             let changed = ui.color_edit_button_rgba_unmultiplied(&mut c).changed();
             ui.label(name);
-            changed.then(|| UniformValue::Vec(c.iter().map(|x| f64::from(*x)).collect()))
+            changed.then(|| as_value(&c))
         }
-        (_, w) => {
+        _ => {
             let mut vals: Vec<f64> = comps.iter().map(|x| f64::from(*x)).collect();
             let mut changed = false;
             ui.vertical(|ui| {
@@ -260,93 +269,6 @@ fn widget(
             changed.then_some(UniformValue::Vec(vals))
         }
     }
-}
-
-fn timing_window(ctx: &egui::Context, s: &mut Session) {
-    egui::Window::new("Timing")
-        .anchor(egui::Align2::RIGHT_TOP, [-8.0, 8.0])
-        .resizable(false)
-        .collapsible(true)
-        .show(ctx, |ui| {
-            let recent: Vec<f64> = s.stats.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
-            let sum = crate::stats::Summary::of(&recent);
-            ui.label(format!(
-                "FPS {:.1}   CPU frame {:.1} ms (median {:.1})",
-                1000.0 / sum.median_ms,
-                recent.last().copied().unwrap_or(0.0),
-                sum.median_ms
-            ));
-            ui.label(match s.stats.gpu_ms {
-                Some(g) => format!("GPU {g:.2} ms (timer query)"),
-                None => "GPU time: n/a (timer queries are not real on this driver)".into(),
-            });
-            ui.label(format!(
-                "last compile {:.0} ms (assemble, compile, link, warm draw) + first frame {:.0} ms{}",
-                s.builds.compile_ms,
-                s.builds.first_frame_ms,
-                if s.live.building() {
-                    " — compiling…"
-                } else {
-                    ""
-                }
-            ));
-            if let Some((evals, steps)) = s.stats.evals_steps {
-                ui.label(format!(
-                    "{evals:.1} SDF evaluations, {steps:.1} steps per pixel"
-                ));
-            }
-            let state = match s.view.plan {
-                crate::refine::FramePlan::Changing => format!(
-                    "changing: scale {:.0} % per axis",
-                    s.view.scale * 100.0
-                ),
-                crate::refine::FramePlan::Refine { .. } => format!(
-                    "refining: {} / {} samples",
-                    s.view.refinement.samples(),
-                    s.view.refinement.max_samples
-                ),
-                crate::refine::FramePlan::Done => format!(
-                    "converged: {} samples, idle",
-                    s.view.refinement.samples().max(1)
-                ),
-            };
-            ui.label(state);
-            if let Some(why) = s.view.blocked {
-                ui.label(format!("no refinement: {why}"));
-            }
-            let mut budget = s.view.scaler.budget_ms;
-            let slider = egui::Slider::new(&mut budget, 0.0..=200.0)
-                .text("frame budget ms (0: full resolution)");
-            if ui.add(slider).changed() {
-                s.view.scaler = crate::refine::ScaleController::new(budget);
-            }
-            let (rect, _) = ui.allocate_exact_size(egui::vec2(260.0, 60.0), egui::Sense::hover());
-            let painter = ui.painter_at(rect);
-            painter.rect_filled(rect, 2.0, Color32::from_black_alpha(120));
-            let max = recent.iter().copied().fold(1.0, f64::max);
-            let n = recent.len().max(2);
-            let pts: Vec<egui::Pos2> = recent
-                .iter()
-                .enumerate()
-                .map(|(i, ms)| {
-                    egui::pos2(
-                        rect.left() + rect.width() * i as f32 / (n - 1) as f32,
-                        rect.bottom() - rect.height() * (*ms / max) as f32,
-                    )
-                })
-                .collect();
-            painter.add(egui::Shape::line(
-                pts,
-                egui::Stroke::new(1.0, Color32::LIGHT_GREEN),
-            ));
-            painter.text(
-                rect.left_top(),
-                egui::Align2::LEFT_TOP,
-                format!("{max:.0} ms, last 5 s"),
-                egui::FontId::monospace(10.0),
-                Color32::WHITE,
-            );
-        });
 }
 
 fn diagnostics_window(ctx: &egui::Context, s: &Session) {

@@ -90,7 +90,7 @@ impl Worker {
                 .spawn(move || run(shared, &queue, bg, &*reply));
             match spawned {
                 Ok(t) => threads.push(t),
-                Err(e) => eprintln!("cannot start the {name} thread: {e}"),
+                Err(e) => super::log::line(format_args!("cannot start the {name} thread: {e}")),
             }
         }
         Self { queue, threads }
@@ -138,6 +138,95 @@ fn lower_priority() {
     }
 }
 
+/// One worker's side of the queue: which requests it takes and where it answers.
+struct Service<'a> {
+    queue: &'a SharedQueue<BuildRequest>,
+    background: bool,
+    reply: &'a dyn Fn(BuildReply),
+}
+
+impl Service<'_> {
+    fn next(&self) -> Option<BuildRequest> {
+        if self.background {
+            self.queue.wait_background()
+        } else {
+            self.queue.wait_user()
+        }
+    }
+
+    fn done(&self) {
+        if !self.background {
+            self.queue.update(BuildQueue::user_done);
+        }
+    }
+
+    /// Without a working context every request still gets an answer, so nothing (the
+    /// console, the first frame) waits forever.
+    fn refuse(&self, why: String) {
+        super::log::line(format_args!("compile worker: {why}"));
+        while let Some(req) = self.next() {
+            let error = BuildError::Gl(crate::gpu::GlError::new("the compile worker", why.clone()));
+            (self.reply)(BuildReply {
+                generation: req.generation,
+                reads: Reads::default(),
+                result: Err(error),
+                background: req.background,
+            });
+            self.done();
+        }
+    }
+
+    /// Build each request (and draw it once, so the driver finishes the program) until the
+    /// queue closes.
+    fn serve(&self, engine: &Engine, gl: &Arc<glow::Context>) {
+        let warm_target = Target::new(gl, 16, 16).ok();
+        while let Some(req) = self.next() {
+            let start = std::time::Instant::now();
+            let (result, reads) = engine.build_traced(&req.project, &req.config);
+            let result = result.map(|(mut program, assembly, _)| {
+                if let Some(t) = &warm_target {
+                    engine.warm(&mut program, t, &req.config, &assembly.specs);
+                }
+                Built {
+                    program,
+                    assembly: Box::new(assembly),
+                    compile_ms: start.elapsed().as_secs_f64() * 1e3,
+                    cached: false,
+                }
+            });
+            (self.reply)(BuildReply {
+                generation: req.generation,
+                reads,
+                result,
+                background: req.background,
+            });
+            self.done();
+        }
+    }
+}
+
+/// Make the shared context current on this thread, without a surface.
+fn make_current(
+    context: glutin::context::NotCurrentContext,
+) -> Result<Box<dyn std::any::Any>, super::errors::WindowError> {
+    let step = "cannot make its GL context current";
+    match context {
+        glutin::context::NotCurrentContext::Egl(c) => c
+            .make_current_surfaceless()
+            .map(|c| Box::new(c) as Box<dyn std::any::Any>)
+            .map_err(|e| super::errors::WindowError::new(step, e)),
+        glutin::context::NotCurrentContext::Glx(c) => c
+            .make_current_surfaceless()
+            .map(|c| Box::new(c) as Box<dyn std::any::Any>)
+            .map_err(|e| super::errors::WindowError::new(step, e)),
+        #[allow(unreachable_patterns)]
+        _ => Err(super::errors::WindowError::new(
+            step,
+            "unsupported GL platform",
+        )),
+    }
+}
+
 fn run(
     shared: SharedContext,
     queue: &SharedQueue<BuildRequest>,
@@ -147,80 +236,23 @@ fn run(
     if background {
         lower_priority();
     }
-    let next = || {
-        if background {
-            queue.wait_background()
-        } else {
-            queue.wait_user()
-        }
-    };
-    let done = || {
-        if !background {
-            queue.update(BuildQueue::user_done);
-        }
+    let service = Service {
+        queue,
+        background,
+        reply,
     };
     let SharedContext { context, display } = shared;
-    let current: Result<Box<dyn std::any::Any>, String> = match context {
-        glutin::context::NotCurrentContext::Egl(c) => c
-            .make_current_surfaceless()
-            .map(|c| Box::new(c) as Box<dyn std::any::Any>)
-            .map_err(|e| e.to_string()),
-        glutin::context::NotCurrentContext::Glx(c) => c
-            .make_current_surfaceless()
-            .map(|c| Box::new(c) as Box<dyn std::any::Any>)
-            .map_err(|e| e.to_string()),
-        #[allow(unreachable_patterns)]
-        _ => Err("unsupported GL platform".into()),
-    };
-    // Without a working context every request still gets an answer, so nothing (the
-    // console, the first frame) waits forever.
-    let refuse = |why: String| {
-        eprintln!("compile worker: {why}");
-        while let Some(req) = next() {
-            let error = BuildError::Gl(crate::gpu::GlError::new("the compile worker", why.clone()));
-            reply(BuildReply {
-                generation: req.generation,
-                reads: Reads::default(),
-                result: Err(error),
-                background: req.background,
-            });
-            done();
-        }
-    };
-    let context = match current {
+    let context = match make_current(context) {
         Ok(c) => c,
-        Err(e) => return refuse(format!("cannot make its GL context current ({e})")),
+        Err(e) => return service.refuse(e.to_string()),
     };
     // SAFETY: the shared context is current on this thread.
     let gl = Arc::new(unsafe {
         glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s))
     });
-    let engine = match Engine::new(gl.clone()) {
-        Ok(e) => e,
-        Err(e) => return refuse(e.to_string()),
-    };
-    let warm_target = Target::new(&gl, 16, 16).ok();
-    while let Some(req) = next() {
-        let start = std::time::Instant::now();
-        let (result, reads) = engine.build_traced(&req.project, &req.config);
-        let result = result.map(|(mut program, assembly, _)| {
-            if let Some(t) = &warm_target {
-                engine.warm(&mut program, t, &req.config, &assembly.specs);
-            }
-            Built {
-                program,
-                assembly: Box::new(assembly),
-                compile_ms: start.elapsed().as_secs_f64() * 1e3,
-                cached: false,
-            }
-        });
-        reply(BuildReply {
-            generation: req.generation,
-            reads,
-            result,
-            background: req.background,
-        });
-        done();
+    match Engine::new(gl.clone()) {
+        Ok(engine) => service.serve(&engine, &gl),
+        Err(e) => service.refuse(e.to_string()),
     }
     drop(context);
 }

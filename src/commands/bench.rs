@@ -3,7 +3,7 @@
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use marchlab::measure::measure_samples;
+use marchlab::measure::{measure_samples, Measurement};
 use marchlab::report::{gl_header, num, Format, Table};
 use marchlab::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
@@ -12,8 +12,9 @@ use crate::cli::BenchArgs;
 
 const WARMUP: usize = 3;
 
-pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
-    let presets = if !args.project.is_empty() {
+/// What to measure: the given projects, else the given presets, else the thesis's three.
+fn scenes(args: &BenchArgs) -> Vec<String> {
+    if !args.project.is_empty() {
         args.project
             .iter()
             .map(|d| d.display().to_string())
@@ -22,7 +23,42 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
         vec!["fractal".to_string(), "demo1".into(), "demo2".into()]
     } else {
         args.presets.clone()
-    };
+    }
+}
+
+/// One table row: a scene at one size.
+fn row(
+    name: &str,
+    (w, h): (u32, u32),
+    args: &BenchArgs,
+    m: &Measurement,
+    renderer: &str,
+) -> Map<String, Value> {
+    let s = &m.summary;
+    let mut row = Map::new();
+    row.insert("preset".into(), Value::String(name.to_string()));
+    row.insert("width".into(), w.into());
+    row.insert("height".into(), h.into());
+    row.insert("frames".into(), args.frames.into());
+    row.insert("samples".into(), args.samples.into());
+    row.insert("min_ms".into(), num(s.min_ms, 2));
+    row.insert("median_ms".into(), num(s.median_ms, 2));
+    row.insert("mean_ms".into(), num(s.mean_ms, 2));
+    row.insert("p95_ms".into(), num(s.p95_ms, 2));
+    row.insert("fps_median".into(), num(s.fps_median(), 2));
+    row.insert("fps_low".into(), num(s.fps_low(), 2));
+    row.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
+    row.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
+    row.insert(
+        "gpu_median_ms".into(),
+        m.gpu_median_ms.map(|g| num(g, 3)).unwrap_or(Value::Null),
+    );
+    row.insert("renderer".into(), Value::String(renderer.to_string()));
+    row
+}
+
+pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
+    let presets = scenes(args);
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = marchlab::engine::Engine::new(ctx.gl.clone())?;
     let sizes: Vec<String> = args.sizes.iter().map(|(w, h)| format!("{w}x{h}")).collect();
@@ -60,29 +96,7 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
                 args.samples,
                 || bar.inc(1),
             )?;
-            let s = m.summary;
-            let mut row = Map::new();
-            row.insert("preset".into(), Value::String(name.clone()));
-            row.insert("width".into(), w.into());
-            row.insert("height".into(), h.into());
-            row.insert("frames".into(), args.frames.into());
-            row.insert("samples".into(), args.samples.into());
-            row.insert("min_ms".into(), num(s.min_ms, 2));
-            row.insert("median_ms".into(), num(s.median_ms, 2));
-            row.insert("mean_ms".into(), num(s.mean_ms, 2));
-            row.insert("p95_ms".into(), num(s.p95_ms, 2));
-            row.insert("fps_median".into(), num(s.fps_median(), 2));
-            row.insert("fps_low".into(), num(s.fps_low(), 2));
-            row.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
-            row.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
-            row.insert(
-                "gpu_median_ms".into(),
-                m.gpu_median_ms.map(|g| num(g, 3)).unwrap_or(Value::Null),
-            );
-            row.insert(
-                "renderer".into(),
-                Value::String(engine.info.renderer.clone()),
-            );
+            let row = row(name, (w, h), args, &m, &engine.info.renderer);
             table.rows.push(row);
         }
     }

@@ -43,7 +43,9 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     // A PNG of frame N of a sequence is re-rendered as frame N: a project's buffers step
     // through frames 0..N first, as they did when it was made.
     let (first, fps) = match &stored {
-        Some(p) if args.scene.time.is_none() => (p.frame, p.fps.unwrap_or(args.fps)),
+        Some(p) if args.scene.time.is_none() => {
+            (p.sequence.frame, p.sequence.fps.unwrap_or(args.fps))
+        }
         _ => (0, args.fps),
     };
     let start_time = config.time - f64::from(first) / fps;
@@ -74,8 +76,8 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
             engine.info.to_string(),
         );
         params.samples = samples;
-        params.frame = i;
-        params.fps = Some(fps);
+        params.sequence.frame = i;
+        params.sequence.fps = Some(fps);
         write_frame(&mut engine, &out, &image, &params)?;
     }
     Ok(ExitCode::SUCCESS)
@@ -114,7 +116,7 @@ fn write_frame(
         };
         eprintln!("warning: {} pixels are NaN/Inf{hint}", image.nan_pixels());
     }
-    for w in engine.nonfinite_buffers(params.frame as i32) {
+    for w in engine.nonfinite_buffers(params.sequence.frame as i32) {
         eprintln!("warning: {w}");
     }
     for w in engine.take_warnings() {

@@ -71,7 +71,7 @@ pub fn run_mutants(project: &Project, list: &std::path::Path) -> Result<ExitCode
     } else {
         list.to_path_buf()
     };
-    let all = mutants::load(&list).map_err(anyhow::Error::msg)?;
+    let all = mutants::load(&list)?;
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     let scratch = std::env::temp_dir().join(format!("marchlab-mutants-{}", std::process::id()));

@@ -65,43 +65,78 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     }];
     rows.extend(sweep.values(&base, &specs, &ref_rays)?);
     sweep.bar.finish_and_clear();
-    // Reporting.
-    write_png(&out_dir.join("reference.png"), w, h, &ref_img.color, &[])?;
-    let ref_json = serde_json::json!({ "preset": args.preset, "size": [w, h], "renderer": engine.info.to_string(), "settings": applied });
+    let measured = Measured {
+        rows,
+        reference: ref_img,
+        floor,
+        applied,
+    };
+    report(args, &engine.info, &base, &out_dir, &measured)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// What the sweep measured: the rows (reference first), the reference image, its aliasing
+/// floor, and the reference's settings as applied.
+struct Measured {
+    rows: Vec<SweepRow>,
+    reference: marchlab::gpu::Readback,
+    floor: f64,
+    applied: Vec<String>,
+}
+
+/// Write the reference, the table (csv, json, md), the plots and the images into `out_dir`;
+/// print the markdown table.
+fn report(
+    args: &SweepArgs,
+    info: &marchlab::gpu::GlInfo,
+    base: &SceneConfig,
+    out_dir: &std::path::Path,
+    m: &Measured,
+) -> Result<()> {
+    let (w, h) = args.size;
+    let floor = m.floor;
+    write_png(
+        &out_dir.join("reference.png"),
+        w,
+        h,
+        &m.reference.color,
+        &[],
+    )?;
+    let ref_json = serde_json::json!({ "preset": args.preset, "size": [w, h], "renderer": info.to_string(), "settings": m.applied });
     std::fs::write(
         out_dir.join("reference.json"),
         serde_json::to_string_pretty(&ref_json)?,
     )?;
     let mut table = Table {
         header: vec![
-            gl_header(&engine.info),
+            gl_header(info),
             format!(
                 "preset {}, marcher [{}], size {w}x{h}, median of {} frames after {WARMUP} warm-up",
                 args.preset,
                 marchlab::names::join(&base.marcher, ", "),
                 args.frames
             ),
-            format!("reference: {}", applied.join(" ")),
+            format!("reference: {}", m.applied.join(" ")),
             format!("{} samples per pixel for every image (the same jitter sequence); aliasing floor {floor:.2} dB (the reference against itself along another sequence: within 0.5 dB of it is as good as {} samples can show); per-ray columns compare pixel-centre rays with the reference's, depth error in pixel footprints at t", args.samples, args.samples),
         ],
         rows: Vec::new(),
     };
     let reference_cmp = Reference {
-        image: &ref_img,
+        image: &m.reference,
         samples: args.samples,
         floor,
     };
-    let points = tabulate(&mut table, &rows, &reference_cmp);
-    write_images(&out_dir, &rows)?;
+    let points = tabulate(&mut table, &m.rows, &reference_cmp);
+    write_images(out_dir, &m.rows)?;
     let names: Vec<&str> = args.params.iter().map(|p| p.name.as_str()).collect();
     let title = format!("{}: {}", args.preset, names.join(", "));
-    let md = write_reports(&out_dir, &table, &title, points)?;
+    let md = write_reports(out_dir, &table, &title, points)?;
     print!("{md}");
     eprintln!(
         "wrote {}/{{sweep.csv, sweep.json, sweep.md, sweep.svg, sweep-evals.svg, reference.png, reference.json, images}}",
         out_dir.display()
     );
-    Ok(ExitCode::SUCCESS)
+    Ok(())
 }
 
 /// Every `--param` names an annotated uniform; one the program does not use is a warning.

@@ -1,6 +1,7 @@
 //! Cases 1 and 16: every primitive against its exact f64 distance; non-uniform scale stays
 //! a bound.
 
+use super::CaseError;
 use glam::DVec3;
 
 use super::exact::{self, Lcg};
@@ -54,7 +55,7 @@ fn sample_points(rng: &mut Lcg) -> Vec<DVec3> {
     pts
 }
 
-fn primitives(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn primitives(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut rng = Lcg(7);
     let pts = sample_points(&mut rng);
     let inputs: Vec<[[f64; 4]; 2]> = pts
@@ -93,7 +94,7 @@ fn primitives(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(error, 2e-6, format!("{} primitives x {} points; worst {at}; max relative error {worst_rel:.2e}; NaN/Inf: {bad}", PRIMS.len(), pts.len())))
 }
 
-fn nonuniform_scale(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn nonuniform_scale(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let s = DVec3::new(1.0, 0.5, 0.25);
     let mut rng = Lcg(11);
     let pts: Vec<DVec3> = (0..256).map(|_| rng.point(2.0)).collect();

@@ -2,6 +2,7 @@
 //! surface (where the improved estimate's closest approach is invalid), and a strongly
 //! bent thick shape (the k*y term of bend's Lipschitz factor).
 
+use super::CaseError;
 use crate::scene::{Effect, Marcher};
 use glam::DVec3;
 
@@ -19,7 +20,7 @@ pub fn cases() -> Vec<Case> {
     ]
 }
 
-fn bounding_tight(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn bounding_tight(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut rng = Lcg(71);
     let o = DVec3::new(0.0, 0.0, 5.0);
     let rays: Vec<(DVec3, DVec3)> = (0..64)
@@ -63,7 +64,7 @@ fn bounding_tight(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn soft_shadow_leaving(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn soft_shadow_leaving(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     // Scene 5 is the corner x, y, z >= 0 planes; far from the x and z planes only y = 0
     // matters, and the light straight above leaves it unobstructed.
     let mut inputs = Vec::new();
@@ -103,7 +104,7 @@ fn sky(d: DVec3) -> DVec3 {
     DVec3::new(0.75, 0.82, 0.9).lerp(DVec3::new(0.3, 0.5, 0.85), f)
 }
 
-fn mirror(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn mirror(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut rng = Lcg(81);
     let o = DVec3::new(0.0, 0.3, 4.0);
     let rays: Vec<DVec3> = (0..64)
@@ -149,7 +150,7 @@ fn mirror(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn overrelax_before_plane(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn overrelax_before_plane(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     // The plate (scene 3) is the slab |z + 5| <= 0.005 for |x|, |y| <= 2; the plane is y = 0.
     let mut rays = Vec::new();
     for i in 0..48 {
@@ -192,7 +193,7 @@ fn overrelax_before_plane(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn bend_thick(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn bend_thick(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut rays = Vec::new();
     for i in 0..32 {
         let a = i as f64 / 32.0 * std::f64::consts::TAU;

@@ -1,6 +1,7 @@
 //! Marching cases: grazing planes, tangent rays, camera inside, far hits, epsilon below
 //! float resolution, normals, bend/twist Lipschitz correction, over-relaxation past plates.
 
+use super::CaseError;
 use crate::scene::{Effect, Marcher};
 use glam::DVec3;
 
@@ -29,7 +30,7 @@ fn march(
     defines: &[&str],
     values: &[(&str, &str)],
     rays: &[(DVec3, DVec3, f64)],
-) -> Result<super::probe::Outputs, String> {
+) -> Result<super::probe::Outputs, CaseError> {
     let inputs: Vec<[[f64; 4]; 2]> = rays
         .iter()
         .map(|(o, d, tmax)| [[o.x, o.y, o.z, *tmax], [d.x, d.y, d.z, 0.0]])
@@ -66,7 +67,7 @@ fn grazing_rays() -> Vec<(DVec3, DVec3, f64)> {
     rays
 }
 
-fn grazing_analytic(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn grazing_analytic(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let rays = grazing_rays();
     let out = march(
         ctx,
@@ -94,7 +95,7 @@ fn grazing_analytic(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(error, 2e-6, format!("{} grazing rays exact to {worst:.1e} relative; parallel and rising rays miss; wrong: {wrong}", ANGLES.len())))
 }
 
-fn grazing_plain(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn grazing_plain(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let rays = grazing_rays();
     let eps = 1e-3;
     let out = march(
@@ -130,7 +131,7 @@ fn grazing_plain(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(false_hits as f64, 0.0, format!("{hits} rays hit within epsilon, {exhausted} reported step exhaustion (256 steps), {false_hits} false hits")))
 }
 
-fn tangent_sphere(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn tangent_sphere(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let offsets = [
         0.0, 0.5, 0.9, 0.99, 0.999, 0.9999, 1.0, 1.0001, 1.001, 1.003, 1.01, 1.1, 2.0,
     ];
@@ -183,7 +184,7 @@ fn tangent_sphere(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn camera_inside(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn camera_inside(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let dirs = [
         DVec3::X,
         DVec3::NEG_X,
@@ -210,7 +211,7 @@ fn camera_inside(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(errors as f64, 0.0, "plain and relaxed marchers: hit at t = 0, unit normal, no NaN (the camera is treated as on the surface)"))
 }
 
-fn far_distance(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn far_distance(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut worst = 0.0f64;
     let mut wrong = 0;
     for d in [1e3, 1e4] {
@@ -246,7 +247,7 @@ fn far_distance(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(error, 2e-4, format!("relative epsilon 1e-4: max relative hit error {worst:.2e} at t up to 9000; beyond-far-plane sphere missed; wrong: {wrong}")))
 }
 
-fn eps_below_resolution(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn eps_below_resolution(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let rays: Vec<(DVec3, DVec3, f64)> = (0..32)
         .map(|i| {
             (
@@ -281,18 +282,10 @@ fn eps_below_resolution(ctx: &mut Ctx) -> Result<Outcome, String> {
     } else {
         f64::INFINITY
     };
-    if std::env::var_os("MARCHLAB_SELFTEST_DEBUG").is_some() {
-        for (i, o) in out.iter().enumerate() {
-            eprintln!(
-                "ray {i}: t {} hit {} exhausted {} steps {} stalled {}",
-                o[0][0], o[0][1], o[0][2], o[0][3], o[1][0]
-            );
-        }
-    }
     Ok(Outcome::new(error, 0.2, format!("{} rays: all stopped within {max_steps} of 1000 steps, {stalled} of them by the stall check (|d| below float resolution at t), the rest by d rounding to <= 0; hits accurate: {accurate}", rays.len())))
 }
 
-fn normals(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn normals(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     // Box faces, edges, corners (probe: shading.glsl returns calcNormal at a point).
     let mut pts = vec![
         DVec3::new(1.0, 0.0, 0.0),
@@ -328,7 +321,7 @@ fn normals(ctx: &mut Ctx) -> Result<Outcome, String> {
         .iter()
         .map(|x: &f64| (DVec3::ZERO, DVec3::new(*x, 0.02, -1.0).normalize(), 20000.0))
         .collect();
-    let mut angle = |eps: &str| -> Result<f64, String> {
+    let mut angle = |eps: &str| -> Result<f64, CaseError> {
         let out = march(
             ctx,
             &[Marcher::RelativeEps],
@@ -364,7 +357,7 @@ fn normals(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(error, 1e-2, format!("box: max | |n| - 1 | {unit_err:.1e}, NaN {nan}; far sphere at t = 9000: angle error {scaled:.1e} rad with epsilon scaled by t, {unscaled:.2} rad with a fixed 5e-4 epsilon")))
 }
 
-fn bend_twist(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn bend_twist(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut rays = Vec::new();
     for i in 0..24 {
         let a = i as f64 / 24.0 * std::f64::consts::TAU;
@@ -410,7 +403,7 @@ fn bend_twist(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(error, 0.0, format!("{} rays each: overshoot with fix twist {twist_fix} bend {bend_fix}; without fix twist {twist_raw} bend {bend_raw} (detected: {detected})", rays.len())))
 }
 
-fn overrelax_thin(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn overrelax_thin(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut rays = Vec::new();
     for i in 0..32 {
         let x = -1.5 + 3.0 * (i % 8) as f64 / 7.0;

@@ -1,6 +1,7 @@
 //! Whole-image cases through the renderer: repetition far from the origin, deep Menger
 //! iterations, and every preset at a grid of cameras and times.
 
+use super::CaseError;
 use glam::DVec3;
 
 use super::{Case, Ctx, Outcome};
@@ -19,20 +20,20 @@ pub fn cases() -> Vec<Case> {
 
 const SIZE: (u32, u32) = (48, 36);
 
-fn preset(ctx: &Ctx, name: &str) -> Result<SceneConfig, String> {
-    SceneConfig::from_preset(&ctx.project.preset_path(name)).map_err(|e| e.to_string())
+fn preset(ctx: &Ctx, name: &str) -> Result<SceneConfig, CaseError> {
+    SceneConfig::from_preset(&ctx.project.preset_path(name)).map_err(|e| CaseError(e.to_string()))
 }
 
-fn render(ctx: &mut Ctx, config: &SceneConfig) -> Result<crate::gpu::Readback, String> {
+fn render(ctx: &mut Ctx, config: &SceneConfig) -> Result<crate::gpu::Readback, CaseError> {
     ctx.engine
         .load(ctx.project, config)
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| CaseError(e.to_string()))?;
     ctx.engine
         .render(config, &crate::engine::RenderRequest::new(SIZE.0, SIZE.1))
-        .map_err(|e| e.to_string())
+        .map_err(|e| CaseError(e.to_string()))
 }
 
-fn far_repetition(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn far_repetition(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut config = preset(ctx, "fractal")?;
     let period = config.period.ok_or("fractal preset has no period")?;
     let near = render(ctx, &config)?;
@@ -55,21 +56,21 @@ fn far_repetition(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(worst, 1.0 / 255.0, notes.join("; ")))
 }
 
-fn menger_deep(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn menger_deep(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut config = preset(ctx, "fractal")?;
     let specs = ctx
         .engine
         .load(ctx.project, &config)
-        .map_err(|e| e.to_string())?
+        .map_err(|e| CaseError(e.to_string()))?
         .assembly
         .specs
         .clone();
     config
         .set_value(&specs, "uMengerIterations", "7")
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| CaseError(e.to_string()))?;
     config
         .set_value(&specs, "uMaxSteps", "256")
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| CaseError(e.to_string()))?;
     let img = render(ctx, &config)?;
     let over = img.stats.chunks_exact(4).filter(|p| p[1] > 256.0).count();
     let nan = img.nan_pixels();
@@ -81,15 +82,15 @@ fn menger_deep(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn presets_no_nan(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn presets_no_nan(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut nan = 0;
     let mut frames = 0;
     let mut worst = String::new();
     for (name, file) in ctx.project.preset_files() {
-        let base = SceneConfig::from_preset(&file).map_err(|e| e.to_string())?;
+        let base = SceneConfig::from_preset(&file).map_err(|e| CaseError(e.to_string()))?;
         ctx.engine
             .load(ctx.project, &base)
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| CaseError(e.to_string()))?;
         for offset in [
             DVec3::ZERO,
             DVec3::new(1.5, 0.0, 0.0),
@@ -104,7 +105,7 @@ fn presets_no_nan(ctx: &mut Ctx) -> Result<Outcome, String> {
                 let img = ctx
                     .engine
                     .render(&c, &crate::engine::RenderRequest::new(SIZE.0, SIZE.1))
-                    .map_err(|e| e.to_string())?;
+                    .map_err(|e| CaseError(e.to_string()))?;
                 frames += 1;
                 let n = img.nan_pixels();
                 if n > 0 && worst.is_empty() {
@@ -123,11 +124,11 @@ fn presets_no_nan(ctx: &mut Ctx) -> Result<Outcome, String> {
 
 /// Every preset's bounding sphere (SCENE_BOUND) really encloses its objects: with the
 /// bounding marcher feature the image must not change.
-pub fn bounding_encloses(ctx: &mut Ctx) -> Result<Outcome, String> {
+pub fn bounding_encloses(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut worst = f64::INFINITY;
     let mut notes = Vec::new();
     for (name, file) in ctx.project.preset_files() {
-        let mut base = SceneConfig::from_preset(&file).map_err(|e| e.to_string())?;
+        let mut base = SceneConfig::from_preset(&file).map_err(|e| CaseError(e.to_string()))?;
         base.marcher.retain(|m| *m != Marcher::Bounding);
         // Compare with exact planes on both sides: the bound only applies with them.
         if !base.marcher.contains(&Marcher::AnalyticPlanes) {
@@ -158,7 +159,7 @@ pub fn bounding_encloses(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn cone_prepass_skips_nothing(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn cone_prepass_skips_nothing(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let size = (96, 72);
     let file = crate::selftest::mutants::library_root(ctx.project).join("probes/thin_scene.glsl");
     let mut plain = SceneConfig::from_shader(&file);
@@ -166,9 +167,10 @@ fn cone_prepass_skips_nothing(ctx: &mut Ctx) -> Result<Outcome, String> {
     plain.camera.pitch = -1.0;
     let mut cone = plain.clone();
     cone.marcher = vec![Marcher::ConePrepass];
-    let a =
-        crate::metric::rays(ctx.engine, ctx.project, &plain, size).map_err(|e| e.to_string())?;
-    let b = crate::metric::rays(ctx.engine, ctx.project, &cone, size).map_err(|e| e.to_string())?;
+    let a = crate::metric::rays(ctx.engine, ctx.project, &plain, size)
+        .map_err(|e| CaseError(e.to_string()))?;
+    let b = crate::metric::rays(ctx.engine, ctx.project, &cone, size)
+        .map_err(|e| CaseError(e.to_string()))?;
     let mut skipped = 0usize;
     let mut hits = 0usize;
     for (t0, t1) in a.t.iter().zip(&b.t) {

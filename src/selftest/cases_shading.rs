@@ -1,6 +1,7 @@
 //! Shading and optics cases: soft shadows at t -> 0 and h -> 0, AO in concave corners,
 //! refraction around the critical angle and through a sphere, Fresnel.
 
+use super::CaseError;
 use crate::scene::{Effect, Marcher};
 use glam::DVec3;
 
@@ -17,7 +18,7 @@ pub fn cases() -> Vec<Case> {
     ]
 }
 
-fn soft_shadows(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn soft_shadows(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let light = DVec3::new(0.3, 1.0, 0.2).normalize();
     let mut inputs = Vec::new();
     for i in 0..16 {
@@ -68,10 +69,7 @@ fn soft_shadows(ctx: &mut Ctx) -> Result<Outcome, String> {
                 ("uShadowK", "128"),
             ],
         };
-        for (idx, o) in ctx.probe(&spec, &inputs, 1)?.into_iter().enumerate() {
-            if std::env::var_os("MARCHLAB_SELFTEST_DEBUG").is_some() {
-                eprintln!("{idx}: in {:?} out {:?}", inputs[idx], o[0]);
-            }
+        for o in ctx.probe(&spec, &inputs, 1)? {
             partial += usize::from(o[0][0] > 0.0 && o[0][0] < 1.0);
             for v in [o[0][0], o[0][1]] {
                 lo = lo.min(v);
@@ -86,7 +84,7 @@ fn soft_shadows(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(bad as f64, 0.0, format!("{} points x 2 variants (k = 128): factors in [{lo}, {hi}], {partial} in the penumbra (0 < s < 1)", inputs.len())))
 }
 
-fn ao_concave(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn ao_concave(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let diag = DVec3::ONE.normalize();
     let mut inputs = Vec::new();
     for i in 0..12 {
@@ -137,7 +135,7 @@ fn angle(a: DVec3, b: DVec3) -> f64 {
         .acos()
 }
 
-fn refraction(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn refraction(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let n = DVec3::Y;
     let degs = [0.0, 20.0, 41.0, 41.8103149, 42.5, 60.0, 89.0];
     let mut inputs = Vec::new();
@@ -215,7 +213,7 @@ fn refraction(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(error, 2e-3, format!("Snell/TIR max angle error {worst:.1e} rad over {} directions; through a sphere {sphere_worst:.1e} rad; failures {bad}", cases.len())))
 }
 
-fn fresnel(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn fresnel(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut inputs = Vec::new();
     let mut want = Vec::new();
     for (n1, n2) in [(1.0, 1.5), (1.5, 1.0), (1.0, 2.4)] {

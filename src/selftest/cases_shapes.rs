@@ -2,6 +2,7 @@
 //! primitive, the hex prism, the ellipsoid bound, uniform scale by 1e-3 and 1e3,
 //! repetition cells — and normals at cusps.
 
+use super::CaseError;
 use crate::scene::Effect;
 use glam::DVec3;
 
@@ -25,7 +26,7 @@ fn spec(prim: &str) -> [(&'static str, String); 1] {
 }
 
 /// Run the primitives probe for `prim` at `pts`: (distance, NaN flag) per point.
-fn distances(ctx: &mut Ctx, prim: u32, pts: &[DVec3]) -> Result<Vec<(f64, bool)>, String> {
+fn distances(ctx: &mut Ctx, prim: u32, pts: &[DVec3]) -> Result<Vec<(f64, bool)>, CaseError> {
     let inputs: Vec<[[f64; 4]; 2]> = pts
         .iter()
         .map(|p| [[p.x, p.y, p.z, 0.0], [0.0; 4]])
@@ -75,7 +76,7 @@ const EXACT: &[Exact] = &[
     (10, "hex prism", |p| exact::hexprism(p, 0.6, 0.4)),
 ];
 
-fn interiors(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn interiors(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let (mut worst, mut at, mut sign_errors, mut total) = (0.0f64, String::new(), 0, 0);
     for (id, name, f) in EXACT {
         let mut rng = Lcg(100 + u64::from(*id));
@@ -85,7 +86,7 @@ fn interiors(ctx: &mut Ctx) -> Result<Outcome, String> {
             .take(40)
             .collect();
         if pts.len() < 10 {
-            return Err(format!("{name}: only {} interior sample points", pts.len()));
+            return Err(format!("{name}: only {} interior sample points", pts.len()).into());
         }
         total += pts.len();
         for (p, (got, nan)) in pts.iter().zip(distances(ctx, *id, &pts)?) {
@@ -113,7 +114,7 @@ fn interiors(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn hex_prism(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn hex_prism(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut rng = Lcg(31);
     let mut pts: Vec<DVec3> = (0..300).map(|_| f32p(rng.point(1.2))).collect();
     // On and near the faces, edges and vertices.
@@ -147,7 +148,7 @@ fn hex_prism(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn ellipsoid(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn ellipsoid(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let s = DVec3::new(1.0, 0.5, 0.25);
     let mut rng = Lcg(41);
     let pts: Vec<DVec3> = (0..400).map(|_| f32p(rng.point(2.0))).collect();
@@ -177,7 +178,7 @@ fn ellipsoid(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn scaled_uniform(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn scaled_uniform(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let b = DVec3::new(1.0, 0.5, 0.25);
     let mut worst = 0.0f64;
     let mut notes = Vec::new();
@@ -200,7 +201,7 @@ fn scaled_uniform(ctx: &mut Ctx) -> Result<Outcome, String> {
     Ok(Outcome::new(worst, 2e-6, notes.join(", ")))
 }
 
-fn repetition(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn repetition(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut rng = Lcg(61);
     let pts: Vec<DVec3> = (0..400).map(|_| f32p(rng.point(5.0))).collect();
     let (mut worst, mut at) = (0.0f64, String::new());
@@ -225,7 +226,7 @@ fn repetition(ctx: &mut Ctx) -> Result<Outcome, String> {
     ))
 }
 
-fn cusp_normals(ctx: &mut Ctx) -> Result<Outcome, String> {
+fn cusp_normals(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let cases: [(&str, Vec<DVec3>); 2] = [
         (
             "7",

@@ -16,6 +16,24 @@ pub mod probe;
 use crate::engine::Engine;
 use crate::scene::Project;
 
+/// Why a case could not run (it then fails with this reason): a probe that did not build, a
+/// preset that did not load, an output that was missing.
+#[derive(Clone, Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct CaseError(pub String);
+
+impl From<String> for CaseError {
+    fn from(s: String) -> Self {
+        Self(s)
+    }
+}
+
+impl From<&str> for CaseError {
+    fn from(s: &str) -> Self {
+        Self(s.to_string())
+    }
+}
+
 /// A case's measured result.
 #[derive(Clone, Debug)]
 pub struct Outcome {
@@ -58,7 +76,7 @@ impl Ctx<'_> {
         spec: &probe::ProbeSpec,
         inputs: &[[[f64; 4]; 2]],
         outputs: usize,
-    ) -> Result<probe::Outputs, String> {
+    ) -> Result<probe::Outputs, CaseError> {
         probe::run(self.engine, self.project, spec, inputs, outputs)
     }
 }
@@ -70,7 +88,7 @@ pub struct Case {
     /// What it checks and in what unit the error is.
     pub description: &'static str,
     /// The check.
-    pub run: fn(&mut Ctx) -> Result<Outcome, String>,
+    pub run: fn(&mut Ctx) -> Result<Outcome, CaseError>,
 }
 
 /// A case's line in the report.

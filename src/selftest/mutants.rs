@@ -46,16 +46,42 @@ pub fn library_root(project: &Project) -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("shaders"))
 }
 
+/// A mutant list that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum MutantListError {
+    /// Not readable.
+    #[error("{}: error: cannot read the mutant list: {source}", file.display())]
+    Read {
+        /// The list.
+        file: PathBuf,
+        /// The OS's reason.
+        source: std::io::Error,
+    },
+    /// Not a list of `[[mutant]]` tables.
+    #[error("{}:{line}: error: {message}", file.display())]
+    Syntax {
+        /// The list.
+        file: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// toml's message.
+        message: String,
+    },
+}
+
 /// Read a mutant list.
-pub fn load(path: &Path) -> Result<Vec<Mutant>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        format!(
-            "{}: error: cannot read the mutant list: {e}",
-            path.display()
-        )
+pub fn load(path: &Path) -> Result<Vec<Mutant>, MutantListError> {
+    let text = std::fs::read_to_string(path).map_err(|source| MutantListError::Read {
+        file: path.to_path_buf(),
+        source,
     })?;
-    let file: MutantFile =
-        toml::from_str(&text).map_err(|e| format!("{}: error: {}", path.display(), e.message()))?;
+    let file: MutantFile = toml::from_str(&text).map_err(|e| MutantListError::Syntax {
+        file: path.to_path_buf(),
+        line: e.span().map_or(1, |s| {
+            text[..s.start.min(text.len())].matches('\n').count() + 1
+        }),
+        message: e.message().trim().to_string(),
+    })?;
     Ok(file.mutant)
 }
 

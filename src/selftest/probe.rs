@@ -4,10 +4,11 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use super::CaseError;
 use crate::engine::{Engine, FrameClock};
 use crate::gpu::{texture, Target};
 use crate::scene::{Project, SceneConfig};
-use crate::shader::UniformValue;
+use crate::shader::{UniformSpec, UniformValue};
 
 /// Samples per probe row.
 const ROW: usize = 64;
@@ -29,40 +30,21 @@ pub struct ProbeSpec<'a> {
 /// Per sample, one vec4 per requested output.
 pub type Outputs = Vec<Vec<[f32; 4]>>;
 
-/// Run `spec` over `inputs` (two vec4 per sample) and read `outputs` vec4s per sample.
-pub fn run(
-    engine: &mut Engine,
-    project: &Project,
-    spec: &ProbeSpec,
-    inputs: &[[[f64; 4]; 2]],
-    outputs: usize,
-) -> Result<Outputs, String> {
-    let root = project.shader_roots.last().cloned().unwrap_or_default();
-    let file = root.join("probes").join(spec.file);
-    let mut config = SceneConfig::from_shader(Path::new(&file));
-    config.effects = spec.effects.to_vec();
-    config.marcher = spec.marcher.to_vec();
-    config.defines = spec
-        .defines
-        .iter()
-        .map(|d| (d.to_string(), "1".to_string()))
-        .collect();
-    let specs = engine
-        .load(project, &config)
-        .map_err(|e| e.to_string())?
-        .assembly
-        .specs
-        .clone();
+/// Values of the probe's sliders, parsed as declared; uniforms without an initializer
+/// (selectors such as uScene) are plain ints.
+#[allow(clippy::type_complexity)]
+fn probe_values(
+    specs: &[UniformSpec],
+    given: &[(&str, &str)],
+) -> Result<(BTreeMap<String, UniformValue>, Vec<(String, i32)>), CaseError> {
     let mut values = BTreeMap::new();
-    // Uniforms without an initializer (selectors such as uScene) are plain ints.
-    let mut ints: Vec<(String, i32)> = Vec::new();
-    for (name, text) in spec.values {
+    let mut ints = Vec::new();
+    for (name, text) in given {
         match specs.iter().find(|s| s.name == *name) {
             Some(s) => {
-                values.insert(
-                    name.to_string(),
-                    UniformValue::parse_as(s.ty, text).map_err(|e| e.to_string())?,
-                );
+                let value =
+                    UniformValue::parse_as(s.ty, text).map_err(|e| CaseError(e.to_string()))?;
+                values.insert(name.to_string(), value);
             }
             None => ints.push((
                 name.to_string(),
@@ -71,7 +53,15 @@ pub fn run(
             )),
         }
     }
-    config.values = values;
+    Ok((values, ints))
+}
+
+/// Upload the samples as the float textures `uInput0` and `uInput1`, [`ROW`] samples a row;
+/// the size of the grid.
+fn upload_inputs(
+    engine: &mut Engine,
+    inputs: &[[[f64; 4]; 2]],
+) -> Result<(usize, usize), CaseError> {
     let n = inputs.len().max(1);
     let (w, h) = (ROW.min(n), n.div_ceil(ROW));
     let mut data = [vec![0f32; w * h * 4], vec![0f32; w * h * 4]];
@@ -84,10 +74,41 @@ pub fn run(
     }
     for (k, name) in ["uInput0", "uInput1"].iter().enumerate() {
         let tex = texture::upload_f32(&engine.gl, w as u32, h as u32, &data[k])
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| CaseError(e.to_string()))?;
         engine.add_texture(name, tex);
     }
-    let target = Target::new(&engine.gl, w as u32, h as u32).map_err(|e| e.to_string())?;
+    Ok((w, h))
+}
+
+/// Run `spec` over `inputs` (two vec4 per sample) and read `outputs` vec4s per sample.
+pub fn run(
+    engine: &mut Engine,
+    project: &Project,
+    spec: &ProbeSpec,
+    inputs: &[[[f64; 4]; 2]],
+    outputs: usize,
+) -> Result<Outputs, CaseError> {
+    let root = project.shader_roots.last().cloned().unwrap_or_default();
+    let file = root.join("probes").join(spec.file);
+    let mut config = SceneConfig::from_shader(Path::new(&file));
+    config.effects = spec.effects.to_vec();
+    config.marcher = spec.marcher.to_vec();
+    config.defines = spec
+        .defines
+        .iter()
+        .map(|d| (d.to_string(), "1".to_string()))
+        .collect();
+    let specs = engine
+        .load(project, &config)
+        .map_err(|e| CaseError(e.to_string()))?
+        .assembly
+        .specs
+        .clone();
+    let (values, ints) = probe_values(&specs, spec.values)?;
+    config.values = values;
+    let (w, h) = upload_inputs(engine, inputs)?;
+    let target =
+        Target::new(&engine.gl, w as u32, h as u32).map_err(|e| CaseError(e.to_string()))?;
     let mut out = vec![Vec::with_capacity(outputs); inputs.len()];
     for pass in 0..outputs {
         let mut pass_ints: Vec<(&str, i32)> = ints.iter().map(|(n, v)| (n.as_str(), *v)).collect();

@@ -1,0 +1,58 @@
+//! Keys and the mouse as the session takes them: flying, Shadertoy's keyboard and
+//! `iMouse`, and the window's shortcuts (Esc, Tab, F12, R, P, T).
+
+use winit::keyboard::KeyCode;
+
+use super::keyboard;
+use super::session::Session;
+
+impl Session {
+    /// A key went down or up (not one egui took).
+    pub(super) fn key_event(&mut self, code: KeyCode, pressed: bool, repeat: bool) {
+        self.input.controls.key(code, pressed);
+        if let Some(js) = keyboard::js_key_code(code) {
+            self.engine.key(js, pressed);
+        }
+        if pressed && !repeat {
+            self.shortcut(code);
+        }
+    }
+
+    /// What a shortcut key does.
+    fn shortcut(&mut self, code: KeyCode) {
+        match code {
+            KeyCode::Escape => {
+                self.ui.menu_open = !self.ui.menu_open;
+                self.ui.menu_presets = None;
+            }
+            KeyCode::Tab => self.ui.hidden = !self.ui.hidden,
+            KeyCode::F12 => self.request_screenshot(None),
+            KeyCode::KeyR => self.reset_camera(),
+            KeyCode::KeyP => self.clock.paused = !self.clock.paused,
+            KeyCode::KeyT => {
+                self.clock.time = 0.0;
+                self.clock.frame_origin = self.clock.frame;
+            }
+            _ => {}
+        }
+    }
+
+    /// The cursor moved to window pixel (`x`, `y`) of a window `height` pixels high
+    /// (`iMouse` counts from the bottom); mouse look turns the camera.
+    pub(super) fn cursor_moved(&mut self, x: f64, y: f64, height: f32) {
+        self.input.cursor = [x as f32, height - y as f32];
+        if self.input.mouse[2] > 0.0 {
+            self.input.mouse[0] = self.input.cursor[0];
+            self.input.mouse[1] = self.input.cursor[1];
+        }
+        let mut cam = self.config.camera;
+        if self.input.controls.cursor(&mut cam, x, y) {
+            self.config.camera = cam;
+        }
+    }
+
+    /// The left button went down or up over the image (Shadertoy's `iMouse` click).
+    pub(super) fn left_button(&mut self, down: bool) {
+        self.input.mouse = keyboard::mouse_button(self.input.mouse, self.input.cursor, down);
+    }
+}
