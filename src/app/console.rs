@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use super::console_args::{self as args, num};
+pub use super::console_args::{ConsoleError, MAX_WAIT_S};
 
 /// A parsed console command.
 #[derive(Clone, Debug, PartialEq)]
@@ -67,9 +68,6 @@ impl Command {
         )
     }
 }
-
-/// The longest `wait-reload` / `wait-converged` (an hour).
-pub const MAX_WAIT_S: f64 = 3600.0;
 
 /// Parse one line.
 pub fn parse(line: &str) -> Result<Command, ConsoleError> {
@@ -165,23 +163,6 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
         }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
         Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics quit").into()),
-    }
-}
-
-/// Why a console line gets `error: …`: what is wrong and the usage to follow.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{0}")]
-pub struct ConsoleError(pub String);
-
-impl From<String> for ConsoleError {
-    fn from(s: String) -> Self {
-        Self(s)
-    }
-}
-
-impl From<&str> for ConsoleError {
-    fn from(s: &str) -> Self {
-        Self(s.to_string())
     }
 }
 

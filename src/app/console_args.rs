@@ -3,7 +3,25 @@
 
 use std::path::PathBuf;
 
-use super::console::{ConsoleError, MAX_WAIT_S};
+/// The longest `wait-reload` / `wait-converged` (an hour).
+pub const MAX_WAIT_S: f64 = 3600.0;
+
+/// Why a console line gets `error: …`: what is wrong and the usage to follow.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct ConsoleError(pub String);
+
+impl From<String> for ConsoleError {
+    fn from(s: String) -> Self {
+        Self(s)
+    }
+}
+
+impl From<&str> for ConsoleError {
+    fn from(s: &str) -> Self {
+        Self(s.to_string())
+    }
+}
 
 /// `s` as a finite number.
 pub fn num(s: &str) -> Result<f64, ConsoleError> {

@@ -9,6 +9,7 @@ pub(crate) use marchlab_shader as shader;
 
 pub mod camera;
 pub mod embedded;
+pub mod error;
 pub mod names;
 pub mod preset;
 pub mod scene;

@@ -9,14 +9,13 @@ use crate::preset::Preset;
 use crate::shader::uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue};
 use crate::shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads};
 
-mod errors;
 mod project;
 
 /// Pixels per side of a cone pre-pass tile: `#define CONE_TILE` for the shader, and the
 /// pre-pass target's size divisor for the engine.
 pub const CONE_TILE: u32 = 8;
 
-pub use errors::{SceneError, SetError, SetNote};
+pub use crate::error::{SceneError, SetError, SetNote};
 pub use project::{find_checkout, Library, Project};
 
 pub use crate::names::{Effect, Marcher, Named, View};

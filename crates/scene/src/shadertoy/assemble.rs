@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use super::project::{Channel, PassSpec, ProjectSpec, BUFFERS, SETTINGS};
-use crate::scene::SceneError;
+use crate::error::SceneError;
 use crate::shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads, Seen};
 
 /// One buffer pass, ready to compile.

@@ -2,6 +2,7 @@
 //! prepended to each) with channel bindings, and the import of Shadertoy's JSON.
 
 pub mod assemble;
+mod channel;
 pub mod date;
 pub mod import;
 pub mod import_json;

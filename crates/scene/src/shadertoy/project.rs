@@ -16,62 +16,11 @@
 
 use std::path::{Path, PathBuf};
 
+pub use super::channel::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS};
 use super::settings::SettingsFile;
 
 /// The project's settings file.
 pub const SETTINGS: &str = "shadertoy.toml";
-/// Buffer pass names in run order.
-pub const BUFFERS: [&str; 4] = ["buffer_a", "buffer_b", "buffer_c", "buffer_d"];
-
-/// Texture filtering of a channel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum Filter {
-    /// Nearest texel.
-    Nearest,
-    /// Bilinear.
-    #[default]
-    Linear,
-    /// Trilinear with mipmaps (images; buffers sample linearly).
-    Mipmap,
-}
-
-/// Texture wrapping of a channel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum Wrap {
-    /// Clamp to the edge.
-    #[default]
-    Clamp,
-    /// Repeat.
-    Repeat,
-}
-
-/// What one `iChannelN` reads.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Channel {
-    /// Buffer 0..3 (A..D).
-    Buffer {
-        /// Which buffer.
-        index: usize,
-        /// Filtering.
-        filter: Filter,
-        /// Wrapping.
-        wrap: Wrap,
-    },
-    /// An image file in the project folder.
-    Texture {
-        /// The file (inside the project).
-        file: PathBuf,
-        /// Filtering.
-        filter: Filter,
-        /// Wrapping.
-        wrap: Wrap,
-        /// Flip rows so the image's top is at v = 1.
-        vflip: bool,
-    },
-    /// Shadertoy's keyboard texture (256x3: down, pressed this frame, toggled).
-    Keyboard,
-}
-
 /// One pass: buffer `Some(i)` or the image (`None`), its file and channels.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PassSpec {
@@ -92,58 +41,6 @@ pub struct ProjectSpec {
     pub common: Option<PathBuf>,
     /// Buffer passes in run order, then the image pass last.
     pub passes: Vec<PassSpec>,
-}
-
-/// Why a project folder is unusable; each names the file (and line where there is one).
-#[derive(Debug, thiserror::Error)]
-pub enum ProjectError {
-    /// Not a folder, or no `image.glsl`.
-    #[error("{}: error: {what}", dir.display())]
-    Folder {
-        /// The folder.
-        dir: PathBuf,
-        /// What is missing and what to do.
-        what: String,
-    },
-    /// `shadertoy.toml` does not parse.
-    #[error("{}:{line}: error: {message}", file.display())]
-    Syntax {
-        /// The settings file.
-        file: PathBuf,
-        /// 1-based line.
-        line: usize,
-        /// toml's message.
-        message: String,
-    },
-    /// A pass or channel that cannot be set up.
-    #[error("{}:{line}: error: [{pass}] {channel}: {message}", file.display())]
-    Channel {
-        /// The settings file.
-        file: PathBuf,
-        /// Line of the key (0 when unknown).
-        line: usize,
-        /// The section.
-        pass: String,
-        /// The key.
-        channel: String,
-        /// What is wrong and what to do.
-        message: String,
-    },
-}
-
-/// Buffer index of a name as Shadertoy and its users write it: `a`, `B`, `buffer_c`,
-/// `Buffer D`, `Buf A`, `BufferA`, `Buf-A`.
-pub fn buffer_index(name: &str) -> Option<usize> {
-    let n: String = name
-        .chars()
-        .filter(|c| !matches!(c, ' ' | '_' | '-' | '.'))
-        .collect::<String>()
-        .to_ascii_lowercase();
-    let letter = n
-        .strip_prefix("buffer")
-        .or_else(|| n.strip_prefix("buf"))
-        .unwrap_or(&n);
-    ["a", "b", "c", "d"].iter().position(|l| *l == letter)
 }
 
 impl ProjectSpec {

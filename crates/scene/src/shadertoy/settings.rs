@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use super::project::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS};
+use super::channel::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS};
 use crate::preset::text::line_col;
 
 /// A section (`[image]`, `[buffer_a]`): keys with where their values are written (toml
