@@ -81,6 +81,9 @@ pub enum Command {
         /// to a copy of the library and run the catalogue on it; exit 1 if one survives.
         #[arg(long, value_name = "FILE", num_args = 0..=1, default_missing_value = "@library")]
         mutants: Option<PathBuf>,
+        /// Print which cases and mutants guard each feature (Markdown) and exit; no GL needed.
+        #[arg(long, conflicts_with_all = ["case", "mutants"])]
+        guards: bool,
     },
     /// Compare two PNGs: RMSE, PSNR, share of pixels off; optionally write a difference image.
     Diff {

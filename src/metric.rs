@@ -119,17 +119,26 @@ pub fn rays(
     config: &SceneConfig,
     size: (u32, u32),
 ) -> Result<RayMap, BuildError> {
+    rays_at(engine, project, config, size, [0.0, 0.0])
+}
+
+/// [`rays`] with every ray offset by `jitter` pixels (one sample of the window's sequence).
+pub fn rays_at(
+    engine: &mut Engine,
+    project: &Project,
+    config: &SceneConfig,
+    size: (u32, u32),
+    jitter: [f32; 2],
+) -> Result<RayMap, BuildError> {
     let mut view = config.clone();
     view.view = crate::scene::View::Normals;
     engine.load(project, &view)?;
     let target = Target::with(&engine.gl, size.0, size.1, ColorFormat::Rgba32F, true)?;
-    engine.draw(
-        &target,
-        &view,
-        FrameClock::default(),
-        [size.0, size.1],
-        [0, 0],
-    );
+    let clock = FrameClock {
+        jitter,
+        ..FrameClock::default()
+    };
+    engine.draw(&target, &view, clock, [size.0, size.1], [0, 0]);
     let color = target.read_color_f32(&engine.gl);
     let stats = target.read(&engine.gl).stats;
     target.delete(&engine.gl);

@@ -76,17 +76,29 @@ cases!(
     bend_thick,
     mirror_reflection,
     overrelax_before_plane,
+    relax_thin_features,
+    relax_steps_safe,
+    analytic_planes_field,
+    shadow_occluders_f64,
+    shadow_step_floor,
+    shadow_dark_exit_8bit,
+    shadow_bound_clip,
+    shadow_closest_approach,
+    ao_exit_full_sum,
+    ao_exit_f64,
+    cone_prepass_jittered,
 );
 
-/// Mutation testing: every mutant of the shipped list must make some case fail (the whole
-/// set runs in about a minute and a half here, so it runs in `cargo test`).
+/// Mutation testing: every mutant of the shipped list must make some case fail (the cases
+/// guarding a mutant's features run first; the whole set runs in a few minutes here, so it
+/// runs in `cargo test`).
 #[test]
 fn every_mutant_of_the_library_is_killed() {
     use marchlab::selftest::mutants::{default_list, load, run_one, Fate};
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
     let list = load(&default_list(&project)).expect("mutant list");
-    assert!(list.len() >= 30, "{} mutants", list.len());
+    assert!(list.len() >= 70, "{} mutants", list.len());
     let scratch = tempfile::tempdir().expect("tmp");
     let mut bad = Vec::new();
     for m in &list {

@@ -193,6 +193,9 @@ void shadowStep(inout ShadowRay s, float h) {
     s.prevT = s.t;
     s.prevH = h;
     step = h * 2.0 / (1.0 - s.slope); // omega in [1, 2], as for primary rays
+    // A relaxed step past maxt would end the ray with its last stretch unchecked (an
+    // occluder just before the light missed): the last step is the safe one.
+    if (s.t + step >= s.maxt) step = h;
 #endif
 #ifdef MARCH_SHADOW_EXIT
     // A floor on the step (iq's clamp): grazing an occluder no longer crawls.

@@ -26,6 +26,16 @@ Hit sceneObjects(vec3 p) {
     if (uScene == 7) return Hit(sdCone(p, 0.5, 1.0), m);
     if (uScene == 8) return Hit(sdOctahedron(p, 1.0), m);
     if (uScene == 10) return Hit(sdSphere(p - uSphere.xyz, uSphere.w), matMirror(vec3(1.0), 1.0));
+    if (uScene == 11) {
+        // Features thinner than a pixel at these distances: poles 0.006 wide every 0.2,
+        // a bead on each, and a slab 0.004 thick above them.
+        vec3 q = p - vec3(0.0, 0.0, -3.0);
+        q.x -= 0.2 * clamp(round(q.x / 0.2), -5.0, 5.0);
+        float pole = max(length(q.xz) - 0.003, abs(p.y) - 1.0);
+        float bead = length(q - vec3(0.0, -0.5, 0.3)) - 0.004;
+        float slab = sdBox(p - vec3(0.0, 1.3, -4.0), vec3(1.5, 0.002, 1.0));
+        return Hit(min(pole, min(bead, slab)), m);
+    }
     if (uScene == 9) return Hit(opLipschitzBounded(sdBox(bend(p, uBendK), vec3(1.0, 0.8, 0.3)), bendLipschitz(p, uBendK), p, 1.5), m);
     return Hit(1e9, m);
 }

@@ -97,6 +97,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::SoakReload(args)) => soak_reload::run(&args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),
         Some(Command::Cost(args)) => cost::run(&project, &args),
+        Some(Command::Selftest { guards: true, .. }) => selftest::guards(&project),
         Some(Command::Selftest {
             mutants: Some(list),
             ..

@@ -9,6 +9,14 @@ use marchlab::scene::Project;
 use marchlab::selftest::{run as run_cases, Ctx};
 use serde_json::{Map, Value};
 
+/// `selftest --guards`: the catalogue table (feature, cases, mutants of the shipped list).
+pub fn guards(project: &Project) -> Result<ExitCode> {
+    use marchlab::selftest::{catalogue, guards, mutants};
+    let list = mutants::load(&mutants::default_list(project))?;
+    print!("{}", guards::markdown(&guards::table(&catalogue(), &list)));
+    Ok(ExitCode::SUCCESS)
+}
+
 pub fn run(project: &Project, case: Option<&str>, format: Format) -> Result<ExitCode> {
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;

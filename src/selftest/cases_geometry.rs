@@ -10,8 +10,8 @@ use super::{Case, Ctx, Outcome};
 
 pub fn cases() -> Vec<Case> {
     vec![
-        Case { name: "primitives", description: "every SDF vs its exact f64 distance at random, surface, edge and corner points; error = max |d_gpu - d_exact| / max(1, |p|)", run: primitives },
-        Case { name: "nonuniform_scale", description: "non-uniform scale of a sphere vs the exact ellipsoid distance; error = max overestimate (d_gpu - d_exact), must never be positive beyond float rounding", run: nonuniform_scale },
+        Case { name: "primitives", description: "every SDF vs its exact f64 distance at random, surface, edge and corner points; error = max |d_gpu - d_exact| / max(1, |p|)", guards: &["primitives"], run: primitives },
+        Case { name: "nonuniform_scale", description: "non-uniform scale of a sphere vs the exact ellipsoid distance; error = max overestimate (d_gpu - d_exact), must never be positive beyond float rounding", guards: &["transforms"], run: nonuniform_scale },
     ]
 }
 

@@ -12,11 +12,11 @@ use super::{Case, Ctx, Outcome};
 
 pub fn cases() -> Vec<Case> {
     vec![
-        Case { name: "bounding_tight", description: "a sphere whose bounding sphere is the sphere itself, marched with the bounding feature: every hit at the exact ray-sphere distance (marching starts at the bound's entry); error = max |t - t_exact|", run: bounding_tight },
-        Case { name: "soft_shadow_leaving", description: "improved soft shadows from points above a surface towards a light straight above, nothing in between: lit (where the closest-approach estimate is invalid the k*h/t fallback must be used); error = 1 - the darkest factor", run: soft_shadow_leaving },
-        Case { name: "mirror_reflection", description: "a perfect mirror sphere (reflectivity 1, white) under the default sky: every pixel is the sky in the exactly reflected direction, one bounce, no energy added or lost; error = max colour difference", run: mirror },
-        Case { name: "overrelax_before_plane", description: "over-relaxed marching (omega 1.9) with the analytic ground plane towards a thin plate standing just in front of where the ray meets the plane: every ray must stop on the plate, not jump over it and past the plane limit; error = rays that miss the plate", run: overrelax_before_plane },
-        Case { name: "bend_thick", description: "a thick box bent strongly (k = 1.2, k y up to 0.7) vs a tiny fixed-step reference march: no ray overshoots with the Lipschitz-corrected step; error = overshooting rays", run: bend_thick },
+        Case { name: "bounding_tight", description: "a sphere whose bounding sphere is the sphere itself, marched with the bounding feature: every hit at the exact ray-sphere distance (marching starts at the bound's entry); error = max |t - t_exact|", guards: &["bounding"], run: bounding_tight },
+        Case { name: "soft_shadow_leaving", description: "improved soft shadows from points above a surface towards a light straight above, nothing in between: lit (where the closest-approach estimate is invalid the k*h/t fallback must be used); error = 1 - the darkest factor", guards: &["soft_shadows"], run: soft_shadow_leaving },
+        Case { name: "mirror_reflection", description: "a perfect mirror sphere (reflectivity 1, white) under the default sky: every pixel is the sky in the exactly reflected direction, one bounce, no energy added or lost; error = max colour difference", guards: &["reflection"], run: mirror },
+        Case { name: "overrelax_before_plane", description: "over-relaxed marching (omega 1.9) with the analytic ground plane towards a thin plate standing just in front of where the ray meets the plane: every ray must stop on the plate, not jump over it and past the plane limit; error = rays that miss the plate", guards: &["overrelax", "analytic_planes"], run: overrelax_before_plane },
+        Case { name: "bend_thick", description: "a thick box bent strongly (k = 1.2, k y up to 0.7) vs a tiny fixed-step reference march: no ray overshoots with the Lipschitz-corrected step; error = overshooting rays", guards: &["transforms"], run: bend_thick },
     ]
 }
 

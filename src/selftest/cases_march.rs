@@ -10,21 +10,21 @@ use super::{Case, Ctx, Outcome};
 
 pub fn cases() -> Vec<Case> {
     vec![
-        Case { name: "grazing_plane_analytic", description: "rays grazing the ground plane at 0.3..1e-4 rad with analytic_planes: hit distance vs h/sin(angle); error = max relative error; parallel rays must miss", run: grazing_analytic },
-        Case { name: "grazing_plane_plain", description: "the same rays with the thesis's plain marcher: each either hits within epsilon of the plane or reports exhaustion; error = false hits", run: grazing_plain },
-        Case { name: "tangent_sphere", description: "rays tangent to a unit sphere and just missing it (plain and relative epsilon): error = false hits + missed hits + NaN", run: tangent_sphere },
-        Case { name: "camera_inside", description: "ray origins inside a sphere: documented result is a hit at t = 0 with a finite unit normal; error = rays that differ or NaN", run: camera_inside },
-        Case { name: "far_distance", description: "spheres hit at t = 900, 9000 with the relative epsilon; error = max relative hit error; a sphere beyond the far plane must miss", run: far_distance },
-        Case { name: "eps_below_resolution", description: "hit epsilon 1e-9 far below float resolution at t = 900: the marcher stops (stalled flag) instead of looping to max steps; error = max steps used / max steps", run: eps_below_resolution },
-        Case { name: "normals", description: "normals on a box's faces, edges and corners and on a far sphere (t = 9000): unit length, no NaN, far normals accurate because the epsilon scales with t; error = max angle error (rad) on the far sphere", run: normals },
-        Case { name: "bend_twist_lipschitz", description: "twisted and bent boxes vs a tiny fixed-step reference march: with the Lipschitz-corrected step no ray overshoots; without it overshoot is detected; error = overshooting rays with the fix", run: bend_twist },
-        Case { name: "overrelax_thin_plate", description: "over-relaxation (omega 1.9, Keinert fallback) towards a 0.01-thick plate at many angles: no ray skips it; error = skipped rays + hits off the plate", run: overrelax_thin },
+        Case { name: "grazing_plane_analytic", description: "rays grazing the ground plane at 0.3..1e-4 rad with analytic_planes: hit distance vs h/sin(angle); error = max relative error; parallel rays must miss", guards: &["analytic_planes"], run: grazing_analytic },
+        Case { name: "grazing_plane_plain", description: "the same rays with the thesis's plain marcher: each either hits within epsilon of the plane or reports exhaustion; error = false hits", guards: &["marcher"], run: grazing_plain },
+        Case { name: "tangent_sphere", description: "rays tangent to a unit sphere and just missing it (plain and relative epsilon): error = false hits + missed hits + NaN", guards: &["marcher", "relative_eps"], run: tangent_sphere },
+        Case { name: "camera_inside", description: "ray origins inside a sphere: documented result is a hit at t = 0 with a finite unit normal; error = rays that differ or NaN", guards: &["marcher"], run: camera_inside },
+        Case { name: "far_distance", description: "spheres hit at t = 900, 9000 with the relative epsilon; error = max relative hit error; a sphere beyond the far plane must miss", guards: &["relative_eps"], run: far_distance },
+        Case { name: "eps_below_resolution", description: "hit epsilon 1e-9 far below float resolution at t = 900: the marcher stops (stalled flag) instead of looping to max steps; error = max steps used / max steps", guards: &["marcher"], run: eps_below_resolution },
+        Case { name: "normals", description: "normals on a box's faces, edges and corners and on a far sphere (t = 9000): unit length, no NaN, far normals accurate because the epsilon scales with t; error = max angle error (rad) on the far sphere", guards: &["normals"], run: normals },
+        Case { name: "bend_twist_lipschitz", description: "twisted and bent boxes vs a tiny fixed-step reference march: with the Lipschitz-corrected step no ray overshoots; without it overshoot is detected; error = overshooting rays with the fix", guards: &["transforms"], run: bend_twist },
+        Case { name: "overrelax_thin_plate", description: "over-relaxation (omega 1.9, Keinert fallback) towards a 0.01-thick plate at many angles: no ray skips it; error = skipped rays + hits off the plate", guards: &["overrelax"], run: overrelax_thin },
     ]
 }
 
 /// Marching probe outputs per ray: (t, hit, exhausted, steps), (stalled, plane, evals, bad),
 /// (normal, |n|), (reference t).
-fn march(
+pub(super) fn march(
     ctx: &mut Ctx,
     marcher: &[Marcher],
     defines: &[&str],

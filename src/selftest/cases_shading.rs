@@ -11,10 +11,10 @@ use super::{Case, Ctx, Outcome};
 
 pub fn cases() -> Vec<Case> {
     vec![
-        Case { name: "soft_shadow_limits", description: "soft shadows (thesis k*h/t and improved) and hard shadows from points on surfaces (h -> 0) with mint = 0 (t -> 0), grazing and blocked directions: error = NaN/Inf or factors outside [0, 1]", run: soft_shadows },
-        Case { name: "ao_concave", description: "ambient occlusion inside a concave corner (three planes), intensities 1 and 4: error = values outside [0, 1] or NaN; occlusion must darken towards the corner", run: ao_concave },
-        Case { name: "refraction", description: "glass->air and air->glass refraction below, at and beyond the critical angle (41.81 deg): vs f64 Snell, total internal reflection gives the mirror direction (never zero); and the double refraction through a sphere vs f64 tracing; error = max angle (rad)", run: refraction },
-        Case { name: "fresnel", description: "Schlick Fresnel at normal, oblique and grazing incidence both ways vs f64: error = max absolute difference; values in [0, 1]", run: fresnel },
+        Case { name: "soft_shadow_limits", description: "soft shadows (thesis k*h/t and improved) and hard shadows from points on surfaces (h -> 0) with mint = 0 (t -> 0), grazing and blocked directions: error = NaN/Inf or factors outside [0, 1]", guards: &["soft_shadows", "shadows"], run: soft_shadows },
+        Case { name: "ao_concave", description: "ambient occlusion inside a concave corner (three planes), intensities 1 and 4: error = values outside [0, 1] or NaN; occlusion must darken towards the corner", guards: &["ao"], run: ao_concave },
+        Case { name: "refraction", description: "glass->air and air->glass refraction below, at and beyond the critical angle (41.81 deg): vs f64 Snell, total internal reflection gives the mirror direction (never zero); and the double refraction through a sphere vs f64 tracing; error = max angle (rad)", guards: &["refraction"], run: refraction },
+        Case { name: "fresnel", description: "Schlick Fresnel at normal, oblique and grazing incidence both ways vs f64: error = max absolute difference; values in [0, 1]", guards: &["fresnel"], run: fresnel },
     ]
 }
 

@@ -12,12 +12,12 @@ use super::{Case, Ctx, Outcome};
 
 pub fn cases() -> Vec<Case> {
     vec![
-        Case { name: "primitive_interiors", description: "points well inside every exact primitive: the distance is negative and equals the exact one; error = max |d_gpu - d_exact| / max(1, |p|), infinite on a sign error", run: interiors },
-        Case { name: "hex_prism", description: "the hex prism vs an exact f64 distance from the hexagon's edges, inside and outside; error = max |d_gpu - d_exact| / max(1, |p|)", run: hex_prism },
-        Case { name: "ellipsoid_bound", description: "sdEllipsoid vs the exact ellipsoid distance: a bound must never overestimate outside and must be negative inside; error = max overestimate", run: ellipsoid },
-        Case { name: "scaled_uniform", description: "a box scaled uniformly by 1e-3 and 1e3 (distance multiplied back) vs the exact scaled box; error = max |d_gpu - d_exact| / (s max(1, |p| / s))", run: scaled_uniform },
-        Case { name: "repetition_cells", description: "spheres repeated every 2 units vs the exact distance to the nearest lattice sphere; error = max |d_gpu - d_exact|", run: repetition },
-        Case { name: "cusp_normals", description: "normals at a cone apex and octahedron vertices and edges (gradient undefined): finite and unit length; error = max | |n| - 1 |, infinite on NaN", run: cusp_normals },
+        Case { name: "primitive_interiors", description: "points well inside every exact primitive: the distance is negative and equals the exact one; error = max |d_gpu - d_exact| / max(1, |p|), infinite on a sign error", guards: &["primitives"], run: interiors },
+        Case { name: "hex_prism", description: "the hex prism vs an exact f64 distance from the hexagon's edges, inside and outside; error = max |d_gpu - d_exact| / max(1, |p|)", guards: &["primitives"], run: hex_prism },
+        Case { name: "ellipsoid_bound", description: "sdEllipsoid vs the exact ellipsoid distance: a bound must never overestimate outside and must be negative inside; error = max overestimate", guards: &["primitives"], run: ellipsoid },
+        Case { name: "scaled_uniform", description: "a box scaled uniformly by 1e-3 and 1e3 (distance multiplied back) vs the exact scaled box; error = max |d_gpu - d_exact| / (s max(1, |p| / s))", guards: &["primitives"], run: scaled_uniform },
+        Case { name: "repetition_cells", description: "spheres repeated every 2 units vs the exact distance to the nearest lattice sphere; error = max |d_gpu - d_exact|", guards: &["transforms"], run: repetition },
+        Case { name: "cusp_normals", description: "normals at a cone apex and octahedron vertices and edges (gradient undefined): finite and unit length; error = max | |n| - 1 |, infinite on NaN", guards: &["normals"], run: cusp_normals },
     ]
 }
 

@@ -3,15 +3,21 @@
 //! the host checks them against values computed in f64. The same catalogue runs in
 //! `cargo test` (tests/selftest.rs): one source of truth.
 
+mod cases_ao;
 mod cases_geometry;
 mod cases_limits;
 mod cases_march;
+mod cases_planes;
+mod cases_relax;
 mod cases_render;
 mod cases_shading;
+mod cases_shadow;
 mod cases_shapes;
 pub mod exact;
+pub mod guards;
 pub mod mutants;
 pub mod probe;
+pub mod steps;
 
 use crate::engine::Engine;
 use crate::scene::Project;
@@ -87,6 +93,9 @@ pub struct Case {
     pub name: &'static str,
     /// What it checks and in what unit the error is.
     pub description: &'static str,
+    /// The features whose promises it checks (marcher features, effects, or `marcher`,
+    /// `normals`, `primitives`, `transforms`): the README's catalogue table.
+    pub guards: &'static [&'static str],
     /// The check.
     pub run: fn(&mut Ctx) -> Result<Outcome, CaseError>,
 }
@@ -114,7 +123,11 @@ pub fn catalogue() -> Vec<Case> {
     all.extend(cases_geometry::cases());
     all.extend(cases_shapes::cases());
     all.extend(cases_march::cases());
+    all.extend(cases_relax::cases());
+    all.extend(cases_planes::cases());
     all.extend(cases_shading::cases());
+    all.extend(cases_shadow::cases());
+    all.extend(cases_ao::cases());
     all.extend(cases_limits::cases());
     all.extend(cases_render::cases());
     all

@@ -16,6 +16,8 @@ use crate::scene::Project;
 pub struct Mutant {
     /// Short name.
     pub name: String,
+    /// The features whose code it edits (as [`super::Case::guards`] names them).
+    pub guards: Vec<String>,
     /// File relative to the shader root (`lib/sdf.glsl`).
     pub file: String,
     /// Exact text to replace (its first occurrence).
@@ -140,7 +142,10 @@ pub fn run_one(engine: &mut Engine, project: &Project, m: &Mutant, scratch: &Pat
         engine,
         project: &mutated,
     };
-    for case in catalogue() {
+    // The cases guarding the mutant's features first: the same verdict, sooner.
+    let mut cases = catalogue();
+    cases.sort_by_key(|c| !c.guards.iter().any(|g| m.guards.iter().any(|f| f == g)));
+    for case in cases {
         let killed = match (case.run)(&mut ctx) {
             Ok(o) => !o.pass(),
             Err(_) => true,

@@ -21,7 +21,7 @@ pub struct ProbeSpec<'a> {
     pub effects: &'a [crate::scene::Effect],
     /// Marcher features compiled in.
     pub marcher: &'a [crate::scene::Marcher],
-    /// Extra defines (e.g. `PROBE_PLANE`).
+    /// Extra defines: `NAME` (defined as 1, e.g. `PROBE_PLANE`) or `NAME=VALUE`.
     pub defines: &'a [&'a str],
     /// Uniform values as text, `(name, value)`.
     pub values: &'a [(&'a str, &'a str)],
@@ -96,7 +96,10 @@ pub fn run(
     config.defines = spec
         .defines
         .iter()
-        .map(|d| (d.to_string(), "1".to_string()))
+        .map(|d| match d.split_once('=') {
+            Some((name, value)) => (name.to_string(), value.to_string()),
+            None => (d.to_string(), "1".to_string()),
+        })
         .collect();
     let specs = engine
         .load(project, &config)
