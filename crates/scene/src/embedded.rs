@@ -102,7 +102,11 @@ pub fn installed_path() -> Option<PathBuf> {
 /// is written again (the warning says which files), so what renders is what the binary
 /// ships. Concurrent first runs each write a private folder and rename it into place.
 pub fn installed_dir() -> Result<(PathBuf, Option<LibraryNote>), LibraryError> {
-    let base = home()?;
+    installed_in(home()?)
+}
+
+/// [`installed_dir`] under `base`.
+fn installed_in(base: PathBuf) -> Result<(PathBuf, Option<LibraryNote>), LibraryError> {
     let dir = base.join(format!("library-{:016x}", content_hash()));
     let unwritable = |cause: std::io::Error| LibraryError::Unwritable {
         dir: base.clone(),
@@ -124,7 +128,9 @@ pub fn installed_dir() -> Result<(PathBuf, Option<LibraryNote>), LibraryError> {
         });
     }
     std::fs::create_dir_all(&base).map_err(unwritable)?;
-    let tmp = base.join(format!(".library-{}.tmp", std::process::id()));
+    let writer = format!("{}-{:?}", std::process::id(), std::thread::current().id())
+        .replace(|c: char| !c.is_ascii_alphanumeric() && c != '-', "");
+    let tmp = base.join(format!(".library-{writer}.tmp"));
     let _ = std::fs::remove_dir_all(&tmp);
     write_out(&tmp)
         .and_then(|()| std::fs::write(tmp.join(".complete"), b""))
@@ -132,27 +138,61 @@ pub fn installed_dir() -> Result<(PathBuf, Option<LibraryNote>), LibraryError> {
             let _ = std::fs::remove_dir_all(&tmp);
             unwritable(e)
         })?;
-    if dir.exists() {
+    let sound = |dir: &Path| dir.join(".complete").is_file() && damaged_files(dir).is_empty();
+    // Another first run may have put a sound copy in place meanwhile: keep it (the folder
+    // is named by the content, so it is the same bytes); only a damaged one is replaced.
+    if dir.exists() && !sound(&dir) {
         // Edited or incomplete: set it aside, then put the fresh copy in its place.
-        let old = base.join(format!(".library-{}.old", std::process::id()));
-        std::fs::rename(&dir, &old).map_err(unwritable)?;
-        let _ = std::fs::remove_dir_all(&old);
+        let old = base.join(format!(".library-{writer}.old"));
+        if std::fs::rename(&dir, &old).is_ok() {
+            let _ = std::fs::remove_dir_all(&old);
+        }
     }
     if std::fs::rename(&tmp, &dir).is_err() {
         let _ = std::fs::remove_dir_all(&tmp);
     }
-    if dir.join(".complete").is_file() && damaged_files(&dir).is_empty() {
-        Ok((dir, note))
-    } else {
-        Err(unwritable(std::io::Error::other(
-            "the written copy does not read back",
-        )))
+    // A concurrent run may be between setting a damaged copy aside and renaming its own in:
+    // look again a few times before calling the folder unwritable.
+    for _ in 0..50 {
+        if sound(&dir) {
+            return Ok((dir, note));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
     }
+    Err(unwritable(std::io::Error::other(
+        "the written copy does not read back",
+    )))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn concurrent_first_runs_all_get_a_sound_copy() {
+        // Eight first runs at once (an upgrade, then several windows and commands started
+        // together), twenty times: each writes its own copy; none may find the folder mid-swap.
+        for _ in 0..20 {
+            let home = tempfile::tempdir().expect("home");
+            let start = std::sync::Arc::new(std::sync::Barrier::new(8));
+            let runs: Vec<_> = (0..8)
+                .map(|_| {
+                    let (base, start) = (home.path().to_path_buf(), start.clone());
+                    std::thread::spawn(move || {
+                        start.wait();
+                        installed_in(base).map(|(dir, _)| dir)
+                    })
+                })
+                .collect();
+            for run in runs {
+                let dir = run.join().expect("thread").expect("a sound copy");
+                assert!(dir.join(".complete").is_file());
+                assert!(damaged_files(&dir).is_empty());
+            }
+            let left = std::fs::read_dir(home.path()).expect("home").count();
+            assert_eq!(left, 1, "only the library folder is left");
+        }
+    }
 
     #[test]
     fn the_library_and_presets_are_embedded() {
