@@ -146,7 +146,7 @@ impl RenderParams {
                 shader,
                 project,
             },
-            camera: config.camera.spec(),
+            camera: config.camera_now().spec(),
             time: config.time,
             uniforms: values
                 .iter()

@@ -16,6 +16,7 @@ pub mod accuracy;
 pub mod app;
 pub mod baseline;
 pub mod capture;
+pub mod export;
 pub mod frame_pattern;
 pub mod golden;
 pub mod image_diff;

@@ -313,6 +313,10 @@ impl Session {
         // Texture paths are relative to the preset's folder: keep them naming the same files.
         let mut p = base.rebased(from, file);
         p.camera = self.config.camera.spec();
+        if let Some(path) = &self.config.path {
+            p.camera.keys = path.keys().to_vec();
+            p.camera.easing = path.easing();
+        }
         p.effects = self.config.effects.clone();
         p.marcher = self.config.marcher.clone();
         p.uniforms = self.config.values.clone();

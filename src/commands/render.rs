@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use anyhow::{bail, Result};
 use marchlab::capture::{write_png, RenderParams};
 use marchlab::engine::{Engine, RenderRequest};
+use marchlab::export::{AnimationWriter, Container};
 use marchlab::frame_pattern::FramePattern;
 use marchlab::gpu::target::Readback;
 use marchlab::preset::parse_list;
@@ -39,7 +40,14 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
         samples = 1;
     }
     let frames = args.frames.unwrap_or(1);
-    let pattern = output_pattern(args, frames)?;
+    check_output(args, frames)?;
+    let animated =
+        !args.out.to_string_lossy().contains('%') && Container::of(&args.out, frames).is_some();
+    let pattern = if animated {
+        None
+    } else {
+        output_pattern(args, frames)?
+    };
     // A PNG of frame N of a sequence is re-rendered as frame N: a project's buffers step
     // through frames 0..N first, as they did when it was made.
     let (first, fps) = match &stored {
@@ -57,6 +65,18 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
                 &RenderRequest::new(w, h).tiles(tiles).clock(clock(i, fps)),
             )?;
         }
+    }
+    if animated {
+        let sequence = Sequence {
+            first,
+            frames,
+            fps,
+            start_time,
+            size: (w, h),
+            tiles,
+            samples,
+        };
+        return render_animation(&mut engine, &mut config, &args.out, &sequence);
     }
     for i in first..first + frames {
         config.time = start_time + f64::from(i) / fps;
@@ -80,6 +100,84 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
         params.sequence.fps = Some(fps);
         write_frame(&mut engine, &out, &image, &params)?;
     }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `--out` is a file it can write: not a folder; for more than one frame an animation
+/// format or a frame pattern.
+fn check_output(args: &RenderArgs, frames: u32) -> Result<()> {
+    let out = &args.out;
+    let text = out.to_string_lossy();
+    if out.is_dir() || text.ends_with('/') {
+        bail!(
+            "--out {text}: is a folder; give a file in it, e.g. {}/out.png",
+            text.trim_end_matches('/')
+        );
+    }
+    if frames > 1 && !text.contains('%') && Container::of(out, frames).is_none() {
+        bail!("--out {text}: not an animation format for --frames {frames}; write .gif, .png (APNG), .mp4, .webm, .mkv or a pattern like out/frame_%04d.png");
+    }
+    Ok(())
+}
+
+/// Which frames an animation holds and how each is rendered.
+struct Sequence {
+    first: u32,
+    frames: u32,
+    fps: f64,
+    start_time: f64,
+    size: (u32, u32),
+    tiles: (u32, u32),
+    samples: u32,
+}
+
+/// Render the frames into one GIF, APNG or video (see [`marchlab::export`]), with
+/// frames/s and the time left on a bar.
+fn render_animation(
+    engine: &mut Engine,
+    config: &mut SceneConfig,
+    out: &Path,
+    seq: &Sequence,
+) -> Result<ExitCode> {
+    let (w, h) = seq.size;
+    let mut writer = AnimationWriter::create(out, seq.size, seq.fps, seq.frames)?;
+    let bar = indicatif::ProgressBar::new(u64::from(seq.frames));
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{msg} [{bar:30}] {pos}/{len} frames, {per_sec}, {eta} left",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(out.display().to_string());
+    let (mut evals, mut steps) = (0.0, 0.0);
+    for i in seq.first..seq.first + seq.frames {
+        config.time = seq.start_time + f64::from(i) / seq.fps;
+        let request = RenderRequest::new(w, h)
+            .tiles(seq.tiles)
+            .samples(seq.samples)
+            .clock(clock(i, seq.fps));
+        let image = engine.render(config, &request)?;
+        writer.push(&image.color, seq.fps)?;
+        evals += image.stat_mean(0);
+        steps += image.stat_mean(1);
+        for w in engine.nonfinite_buffers(i as i32) {
+            bar.suspend(|| eprintln!("warning: {w}"));
+        }
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    for w in engine.take_warnings() {
+        eprintln!("{w}");
+    }
+    let path = writer.finish()?;
+    let n = f64::from(seq.frames);
+    eprintln!(
+        "wrote {} ({} frames of {w}x{h} at {} fps; {:.1} SDF evaluations, {:.1} steps per pixel)",
+        path.display(),
+        seq.frames,
+        seq.fps,
+        evals / n,
+        steps / n
+    );
     Ok(ExitCode::SUCCESS)
 }
 

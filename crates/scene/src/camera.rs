@@ -38,6 +38,8 @@ impl Camera {
             yaw: self.yaw,
             pitch: self.pitch,
             fov: self.fov,
+            keys: Vec::new(),
+            easing: crate::camera_path::Easing::None,
         }
     }
 

@@ -8,6 +8,7 @@
 pub(crate) use marchlab_shader as shader;
 
 pub mod camera;
+pub mod camera_path;
 pub mod embedded;
 pub mod error;
 pub mod names;

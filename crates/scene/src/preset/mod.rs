@@ -19,6 +19,7 @@ pub use files::remove_stale_temps;
 use files::{preset_folder, relative_path};
 use text::key_line;
 
+use crate::camera_path::{CameraKey, CameraPath, Easing};
 pub use crate::names::{parse_list, UnknownName};
 use crate::names::{Effect, Marcher, View};
 
@@ -37,6 +38,16 @@ pub struct CameraSpec {
     /// Vertical field of view in degrees.
     #[serde(default = "default_fov")]
     pub fov: f64,
+    /// A path through the scene (`[[camera.keys]]`): headless renders follow it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub keys: Vec<CameraKey>,
+    /// How time runs along the path.
+    #[serde(default, skip_serializing_if = "is_default_easing")]
+    pub easing: Easing,
+}
+
+fn is_default_easing(e: &Easing) -> bool {
+    *e == Easing::None
 }
 
 fn default_fov() -> f64 {
@@ -50,6 +61,8 @@ impl Default for CameraSpec {
             yaw: 0.0,
             pitch: 0.0,
             fov: default_fov(),
+            keys: Vec::new(),
+            easing: Easing::None,
         }
     }
 }
@@ -144,6 +157,14 @@ pub enum PresetError {
 }
 
 impl Preset {
+    /// The camera path of `[[camera.keys]]` (checked when the preset was parsed).
+    pub fn camera_path(&self) -> Option<CameraPath> {
+        if self.camera.keys.is_empty() {
+            return None;
+        }
+        CameraPath::new(self.camera.keys.clone(), self.camera.easing).ok()
+    }
+
     /// Parse preset text; `file` is used in errors.
     pub fn parse(text: &str, file: &Path) -> Result<Self, PresetError> {
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);

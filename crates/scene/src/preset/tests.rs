@@ -279,3 +279,37 @@ fn non_finite_numbers_are_refused() {
         assert!(err.to_string().contains("finite"), "{what}: {err}");
     }
 }
+
+#[test]
+fn camera_keys_make_a_path_and_bad_keys_name_their_line() {
+    let keys = |body: &str| GOOD.replacen("[uniforms]", &format!("{body}[uniforms]"), 1);
+    let two = keys(
+        "[[camera.keys]]\ntime = 0.0\nposition = [0.0, 1.0, 4.0]\n[[camera.keys]]\ntime = 2.0\nposition = [1.0, 1.0, 2.0]\nyaw = 30.0\n",
+    );
+    let p = Preset::parse(&two, Path::new("p.toml")).expect("two keys");
+    let path = p.camera_path().expect("a path");
+    assert_eq!(path.keys().len(), 2);
+    assert_eq!(path.at(2.0).yaw, 30.0);
+    let cases = [
+        ("one key", "[[camera.keys]]\ntime = 0.0\nposition = [0.0, 1.0, 4.0]\n", 10, "at least two keys"),
+        (
+            "out of order",
+            "[[camera.keys]]\ntime = 1.0\nposition = [0.0, 1.0, 4.0]\n[[camera.keys]]\ntime = 0.5\nposition = [1.0, 1.0, 2.0]\n",
+            13,
+            "key 1: time 0.5 is not after the previous key's 1",
+        ),
+        (
+            "nan",
+            "[[camera.keys]]\ntime = 0.0\nposition = [0.0, 1.0, 4.0]\n[[camera.keys]]\ntime = 1.0\nposition = [1.0, nan, 2.0]\n",
+            13,
+            "key 1: position is not a finite number",
+        ),
+    ];
+    for (what, body, line, want) in cases {
+        let msg = Preset::parse(&keys(body), Path::new("p.toml"))
+            .expect_err(what)
+            .to_string();
+        assert!(msg.starts_with(&format!("p.toml:{line}:")), "{what}: {msg}");
+        assert!(msg.contains(want), "{what}: {msg}");
+    }
+}

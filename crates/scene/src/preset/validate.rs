@@ -6,6 +6,7 @@ use std::path::Path;
 
 use super::text::{key_line, line_col, unclosed_bracket};
 use super::{Preset, PresetError};
+use crate::camera_path::{CameraPath, PathError};
 use crate::shader::uniforms::UniformValue;
 
 /// toml's error `e` in `text`, at the line and column of the mistake, with what to do.
@@ -103,5 +104,38 @@ pub(super) fn check_values(preset: &Preset, text: &str, file: &Path) -> Result<(
             "must be 1..4096 samples per pixel".into(),
         ));
     }
+    if !preset.camera.keys.is_empty() {
+        if let Err(e) = CameraPath::new(preset.camera.keys.clone(), preset.camera.easing) {
+            return Err(PresetError::Invalid {
+                file: file.to_path_buf(),
+                line: key_table_line(text, path_error_key(&e)),
+                key: "camera.keys".into(),
+                message: e.to_string(),
+            });
+        }
+    }
     Ok(())
+}
+
+/// Which key (0-based) a path error names.
+fn path_error_key(e: &PathError) -> usize {
+    match e {
+        PathError::OneKey => 0,
+        PathError::Order { key, .. }
+        | PathError::NotFinite { key, .. }
+        | PathError::FovMixed { key, .. }
+        | PathError::Fov { key, .. } => *key,
+    }
+}
+
+/// 1-based line of the `n`th `[[camera.keys]]` header (1 when not found).
+fn key_table_line(text: &str, n: usize) -> usize {
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| {
+            let l: String = l.chars().filter(|c| !c.is_whitespace()).collect();
+            l.starts_with("[[camera.keys]]")
+        })
+        .nth(n)
+        .map_or(1, |(i, _)| i + 1)
 }

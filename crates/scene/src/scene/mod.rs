@@ -18,6 +18,7 @@ pub const CONE_TILE: u32 = 8;
 pub use crate::error::{SceneError, SetError, SetNote};
 pub use project::{find_checkout, Library, Project};
 
+use crate::camera_path::CameraPath;
 pub use crate::names::{Effect, Marcher, Named, View};
 
 /// Where the program comes from.
@@ -66,6 +67,11 @@ pub struct SceneConfig {
     pub view: View,
     /// Repetition period for host-side camera re-centring (see [`Preset::period`]).
     pub period: Option<f64>,
+    /// The preset's camera path (`[[camera.keys]]`), when it has one.
+    pub path: Option<CameraPath>,
+    /// Whether the camera follows `path` at `time` (headless renders do; the window while
+    /// playing along it).
+    pub follow_path: bool,
 }
 
 /// An assembled scene, ready to compile.
@@ -124,6 +130,8 @@ impl SceneConfig {
             time: preset.time,
             view: preset.view.unwrap_or_default(),
             period: preset.period,
+            path: preset.camera_path(),
+            follow_path: true,
             source: Source::Preset {
                 file: file.to_path_buf(),
                 preset: Box::new(preset),
@@ -156,13 +164,31 @@ impl SceneConfig {
             time: 0.0,
             view: View::Color,
             period: None,
+            path: None,
+            follow_path: true,
+        }
+    }
+
+    /// The camera at `time`: on the path when following one, else [`Self::camera`].
+    pub fn camera_now(&self) -> Camera {
+        match (&self.path, self.follow_path) {
+            (Some(path), true) => {
+                let pose = path.at(self.time);
+                Camera {
+                    position: pose.position,
+                    yaw: pose.yaw,
+                    pitch: pose.pitch,
+                    fov: pose.fov.unwrap_or(self.camera.fov),
+                }
+            }
+            _ => self.camera,
         }
     }
 
     /// The camera as sent to the GPU: re-centred by whole periods in f64 when the scene
     /// repeats, so float32 sees a camera near the origin however far it flew.
     pub fn render_camera(&self) -> Camera {
-        let mut cam = self.camera;
+        let mut cam = self.camera_now();
         if let Some(p) = self.period {
             cam.position -= (cam.position / p).round() * p;
         }

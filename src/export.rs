@@ -1,0 +1,336 @@
+//! Animation files from rendered frames: GIF (the image crate's encoder, NeuQuant palettes,
+//! looping forever), APNG (the png crate) and MP4 / WebM / MKV through an `ffmpeg` process
+//! (raw RGBA frames on its stdin). Every file is written under a temporary name beside the
+//! asked one and renamed into place only when complete, so a failed or interrupted render
+//! never leaves a half-written file under the asked name.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+
+/// Why an animation could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum ExportError {
+    /// An extension no writer takes.
+    #[error("{}: unknown animation format; use .gif, .png (APNG), .mp4, .webm, .mkv or a %04d PNG pattern", path.display())]
+    Format {
+        /// The asked file.
+        path: PathBuf,
+    },
+    /// A video format without ffmpeg.
+    #[error("{}: {ext} needs ffmpeg on PATH, which was not found ({cause}); install it (Debian: apt install ffmpeg) or write .gif, .png (APNG) or a %04d PNG sequence, which need nothing", path.display())]
+    NoFfmpeg {
+        /// The asked file.
+        path: PathBuf,
+        /// Its extension.
+        ext: String,
+        /// The OS's reason.
+        cause: std::io::Error,
+    },
+    /// ffmpeg refused or failed.
+    #[error("{}: ffmpeg failed: {message}", path.display())]
+    Ffmpeg {
+        /// The asked file.
+        path: PathBuf,
+        /// Its status and last words.
+        message: String,
+    },
+    /// The encoder failed.
+    #[error("{}: cannot encode: {message}", path.display())]
+    Encode {
+        /// The asked file.
+        path: PathBuf,
+        /// The encoder's reason.
+        message: String,
+    },
+    /// Writing or renaming failed.
+    #[error("{}: cannot write: {cause}", path.display())]
+    Io {
+        /// The asked file.
+        path: PathBuf,
+        /// The OS's reason.
+        cause: std::io::Error,
+    },
+}
+
+/// The container a path asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Container {
+    /// Animated GIF.
+    Gif,
+    /// Animated PNG.
+    Apng,
+    /// A video through ffmpeg (the extension picks the muxer).
+    Video,
+}
+
+impl Container {
+    /// The container `path`'s extension names (`.png` only for more than one frame).
+    pub fn of(path: &Path, frames: u32) -> Option<Self> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        match ext.as_str() {
+            "gif" => Some(Self::Gif),
+            "png" if frames > 1 => Some(Self::Apng),
+            "mp4" | "webm" | "mkv" => Some(Self::Video),
+            _ => None,
+        }
+    }
+}
+
+/// Frames going into one file.
+pub struct AnimationWriter {
+    path: PathBuf,
+    tmp: PathBuf,
+    size: (u32, u32),
+    sink: Option<Sink>,
+}
+
+enum Sink {
+    Gif(Box<image::codecs::gif::GifEncoder<std::fs::File>>),
+    Apng(png::Writer<std::io::BufWriter<std::fs::File>>),
+    Video(Ffmpeg),
+}
+
+/// The ffmpeg process; one dropped unfinished (an error mid-render) is stopped.
+struct Ffmpeg(Option<Child>);
+
+impl Drop for Ffmpeg {
+    fn drop(&mut self) {
+        if let Some(mut child) = self.0.take() {
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+    }
+}
+
+impl AnimationWriter {
+    /// Start `path` for `frames` frames of `size` at `fps`.
+    pub fn create(
+        path: &Path,
+        size: (u32, u32),
+        fps: f64,
+        frames: u32,
+    ) -> Result<Self, ExportError> {
+        let container =
+            Container::of(path, frames).ok_or_else(|| ExportError::Format { path: path.into() })?;
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().to_string())
+            .unwrap_or_default();
+        let ext = path
+            .extension()
+            .map(|e| e.to_string_lossy().to_string())
+            .unwrap_or_default();
+        // The same extension, so ffmpeg picks the muxer; hidden, so it is not mistaken.
+        let tmp = path.with_file_name(format!(".{name}.{}.part.{ext}", std::process::id()));
+        let io = |cause| ExportError::Io {
+            path: path.into(),
+            cause,
+        };
+        let encode = |message: String| ExportError::Encode {
+            path: path.into(),
+            message,
+        };
+        let sink = match container {
+            Container::Gif => {
+                let file = std::fs::File::create(&tmp).map_err(io)?;
+                let mut enc = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
+                enc.set_repeat(image::codecs::gif::Repeat::Infinite)
+                    .map_err(|e| encode(e.to_string()))?;
+                Sink::Gif(Box::new(enc))
+            }
+            Container::Apng => {
+                let file = std::fs::File::create(&tmp).map_err(io)?;
+                let mut enc = png::Encoder::new(std::io::BufWriter::new(file), size.0, size.1);
+                enc.set_color(png::ColorType::Rgba);
+                enc.set_depth(png::BitDepth::Eight);
+                let (num, den) = delay_fraction(fps);
+                let setup = enc
+                    .set_animated(frames, 0)
+                    .and_then(|()| enc.set_frame_delay(num, den));
+                setup.map_err(|e| encode(e.to_string()))?;
+                Sink::Apng(enc.write_header().map_err(|e| encode(e.to_string()))?)
+            }
+            Container::Video => {
+                Sink::Video(Ffmpeg(Some(spawn_ffmpeg(path, &tmp, &ext, size, fps)?)))
+            }
+        };
+        Ok(Self {
+            path: path.into(),
+            tmp,
+            size,
+            sink: Some(sink),
+        })
+    }
+
+    /// Add one frame: RGBA8, top row first, `size` as created.
+    pub fn push(&mut self, rgba: &[u8], fps: f64) -> Result<(), ExportError> {
+        let encode = |message: String| ExportError::Encode {
+            path: self.path.clone(),
+            message,
+        };
+        let Some(sink) = self.sink.as_mut() else {
+            return Err(encode("the file is finished".into()));
+        };
+        match sink {
+            Sink::Gif(enc) => {
+                let img = image::RgbaImage::from_raw(self.size.0, self.size.1, rgba.to_vec())
+                    .ok_or_else(|| encode("frame size".into()))?;
+                let delay = image::Delay::from_numer_denom_ms(gif_delay_cs(fps) * 10, 1);
+                enc.encode_frame(image::Frame::from_parts(img, 0, 0, delay))
+                    .map_err(|e| encode(e.to_string()))
+            }
+            Sink::Apng(w) => w.write_image_data(rgba).map_err(|e| encode(e.to_string())),
+            Sink::Video(Ffmpeg(child)) => {
+                let stdin = child
+                    .as_mut()
+                    .and_then(|c| c.stdin.as_mut())
+                    .ok_or_else(|| encode("ffmpeg's stdin".into()))?;
+                stdin.write_all(rgba).map_err(|e| ExportError::Ffmpeg {
+                    path: self.path.clone(),
+                    message: format!("it stopped reading frames ({e})"),
+                })
+            }
+        }
+    }
+
+    /// Close the file and move it to the asked name.
+    pub fn finish(mut self) -> Result<PathBuf, ExportError> {
+        let path = self.path.clone();
+        let encode = |message: String| ExportError::Encode {
+            path: path.clone(),
+            message,
+        };
+        let done = match self.sink.take() {
+            None => Err(encode("the file is finished".into())),
+            Some(Sink::Gif(enc)) => {
+                drop(enc);
+                Ok(())
+            }
+            Some(Sink::Apng(w)) => w.finish().map_err(|e| encode(e.to_string())),
+            Some(Sink::Video(mut ffmpeg)) => match ffmpeg.0.take() {
+                None => Err(encode("ffmpeg is gone".into())),
+                Some(mut child) => {
+                    drop(child.stdin.take());
+                    match child.wait_with_output() {
+                        Ok(out) if out.status.success() => Ok(()),
+                        Ok(out) => Err(ExportError::Ffmpeg {
+                            path: path.clone(),
+                            message: format!(
+                                "{}: {}",
+                                out.status,
+                                String::from_utf8_lossy(&out.stderr).trim()
+                            ),
+                        }),
+                        Err(cause) => Err(ExportError::Io {
+                            path: path.clone(),
+                            cause,
+                        }),
+                    }
+                }
+            },
+        };
+        done?;
+        std::fs::rename(&self.tmp, &path).map_err(|cause| ExportError::Io {
+            path: path.clone(),
+            cause,
+        })?;
+        Ok(path)
+    }
+}
+
+/// A writer dropped before [`AnimationWriter::finish`] (or failing in it) leaves no file.
+impl Drop for AnimationWriter {
+    fn drop(&mut self) {
+        drop(self.sink.take());
+        let _ = std::fs::remove_file(&self.tmp);
+    }
+}
+
+/// GIF delays are hundredths of a second: the nearest to 1 / fps (at least 2, the
+/// shortest browsers honour).
+pub fn gif_delay_cs(fps: f64) -> u32 {
+    ((100.0 / fps).round() as u32).max(2)
+}
+
+/// 1 / fps as an APNG delay fraction (numerator, denominator).
+pub fn delay_fraction(fps: f64) -> (u16, u16) {
+    if fps.fract() == 0.0 && fps <= f64::from(u16::MAX) {
+        (1, fps as u16)
+    } else {
+        (
+            (1000.0 / fps).round().clamp(1.0, f64::from(u16::MAX)) as u16,
+            1000,
+        )
+    }
+}
+
+fn spawn_ffmpeg(
+    path: &Path,
+    tmp: &Path,
+    ext: &str,
+    (w, h): (u32, u32),
+    fps: f64,
+) -> Result<Child, ExportError> {
+    if w % 2 == 1 || h % 2 == 1 {
+        return Err(ExportError::Encode {
+            path: path.into(),
+            message: format!(
+                "{w}x{h}: video needs an even width and height (yuv420p); use --size {}x{}",
+                w + w % 2,
+                h + h % 2
+            ),
+        });
+    }
+    let codec: &[&str] = if ext.eq_ignore_ascii_case("webm") {
+        &["-c:v", "libvpx-vp9", "-b:v", "0", "-crf", "32"]
+    } else {
+        &["-c:v", "libx264", "-preset", "medium", "-crf", "18"]
+    };
+    Command::new("ffmpeg")
+        .args([
+            "-hide_banner",
+            "-loglevel",
+            "error",
+            "-y",
+            "-f",
+            "rawvideo",
+            "-pix_fmt",
+            "rgba",
+        ])
+        .args(["-s", &format!("{w}x{h}"), "-r", &fps.to_string(), "-i", "-"])
+        .args(codec)
+        .args(["-pix_fmt", "yuv420p"])
+        .arg(tmp)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(|cause| ExportError::NoFfmpeg {
+            path: path.into(),
+            ext: format!(".{ext}"),
+            cause,
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn containers_and_delays() {
+        assert_eq!(Container::of(Path::new("a.GIF"), 1), Some(Container::Gif));
+        assert_eq!(Container::of(Path::new("a.png"), 1), None);
+        assert_eq!(Container::of(Path::new("a.png"), 3), Some(Container::Apng));
+        assert_eq!(
+            Container::of(Path::new("a.webm"), 3),
+            Some(Container::Video)
+        );
+        assert_eq!(Container::of(Path::new("a.avi"), 3), None);
+        assert_eq!(gif_delay_cs(25.0), 4);
+        assert_eq!(gif_delay_cs(30.0), 3);
+        assert_eq!(gif_delay_cs(100.0), 2);
+        assert_eq!(delay_fraction(24.0), (1, 24));
+        assert_eq!(delay_fraction(29.97), (33, 1000));
+    }
+}
