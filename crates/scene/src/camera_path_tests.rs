@@ -79,7 +79,7 @@ fn yaw_takes_the_shortest_arc_and_time_is_held_outside() {
     )
     .expect("path");
     let mid = path.at(1.0).yaw.rem_euclid(360.0);
-    assert!(mid > 355.0 || mid < 5.0, "through 0, not 180: {mid}");
+    assert!(!(5.0..=355.0).contains(&mid), "through 0, not 180: {mid}");
     assert_eq!(path.at(-5.0).position, DVec3::ZERO);
     assert_eq!(path.at(9.0).position, DVec3::new(1.0, 0.0, 0.0));
 }
