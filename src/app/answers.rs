@@ -25,6 +25,8 @@ impl Session {
             || !self.console.window_shots.is_empty()
             || self.console.resize_ack.is_some()
             || self.console.wait_frames.is_some()
+            || self.motion.recording.is_some()
+            || self.motion.pending.is_some()
     }
 
     /// Answer a pending `wait-frames` once its frames are drawn (or its time is up).
@@ -147,6 +149,20 @@ impl Session {
                 self.config.camera.pitch = pitch;
                 self.reply("ok");
             }
+            Command::PathKey => {
+                let n = self.path_key();
+                self.reply(&format!("ok keys={n}"));
+            }
+            Command::PathClear => {
+                self.path_clear();
+                self.reply("ok keys=0");
+            }
+            Command::PathPlay(on) => match self.path_play(on) {
+                Ok(()) => self.reply("ok"),
+                Err(e) => self.reply(&format!("error: {e}")),
+            },
+            // Started by the next frame, which knows the window's size.
+            Command::Record(spec) => self.motion.pending = Some(spec),
             Command::SavePreset(path) => match self.save_preset(&path) {
                 Ok(()) => self.reply(&format!("ok {}", path.display())),
                 Err(e) => self.reply(&format!("error: {e}")),

@@ -47,8 +47,40 @@ pub enum Command {
     WaitConverged(f64),
     /// `wait-frames N [SECONDS]` (default 30 s): until N more frames have been drawn.
     WaitFrames(u32, f64),
+    /// `path-key`: a camera-path key at the current camera and time.
+    PathKey,
+    /// `path-clear`: no camera path.
+    PathClear,
+    /// `path-play on|off`: the camera follows the path as time runs.
+    PathPlay(bool),
+    /// `record FILE START END FPS [WxH] [SAMPLES]`: an animation rendered offscreen.
+    Record(RecordSpec),
     /// `quit`
     Quit,
+}
+
+/// What `record` renders: frames at START + k / FPS for START <= t < END.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RecordSpec {
+    /// The file (.gif, .png, .mp4, .webm, .mkv).
+    pub file: PathBuf,
+    /// First frame's time.
+    pub start: f64,
+    /// End time (exclusive).
+    pub end: f64,
+    /// Frames per second.
+    pub fps: f64,
+    /// Size (the window's when absent).
+    pub size: Option<(u32, u32)>,
+    /// Samples per pixel.
+    pub samples: u32,
+}
+
+impl RecordSpec {
+    /// Number of frames.
+    pub fn frames(&self) -> u32 {
+        (((self.end - self.start) * self.fps).round() as u32).max(1)
+    }
 }
 
 impl Command {
@@ -65,6 +97,7 @@ impl Command {
                 | Self::Resize(..)
                 | Self::Pause
                 | Self::Play
+                | Self::PathPlay(_)
         )
     }
 }
@@ -161,6 +194,17 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             };
             Ok(Command::WaitFrames(n, secs))
         }
+        Some("path-key") => arity(0, "path-key").map(|_| Command::PathKey),
+        Some("path-clear") => arity(0, "path-clear").map(|_| Command::PathClear),
+        Some("path-play") => {
+            arity(1, "path-play on|off")?;
+            match words[1] {
+                "on" => Ok(Command::PathPlay(true)),
+                "off" => Ok(Command::PathPlay(false)),
+                other => Err(format!("`{other}`: use on or off").into()),
+            }
+        }
+        Some("record") => args::record(&words).map(Command::Record),
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
         Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics quit").into()),
     }
@@ -252,6 +296,20 @@ mod tests {
             ("wait-reload 3600", Command::WaitReload(3600.0)),
             ("wait-frames 30", Command::WaitFrames(30, 30.0)),
             ("wait-frames 1 2", Command::WaitFrames(1, 2.0)),
+            ("path-key", Command::PathKey),
+            ("path-clear", Command::PathClear),
+            ("path-play on", Command::PathPlay(true)),
+            (
+                "record out/a.gif 0 1.5 10 64x48 4",
+                Command::Record(RecordSpec {
+                    file: "out/a.gif".into(),
+                    start: 0.0,
+                    end: 1.5,
+                    fps: 10.0,
+                    size: Some((64, 48)),
+                    samples: 4,
+                }),
+            ),
         ];
         for (line, want) in cases {
             assert_eq!(parse(line), Ok(want), "{line}");
@@ -303,6 +361,16 @@ mod tests {
             ("save-preset \"a b.toml", "unclosed quote"),
             ("wait-frames 0", "N from 1 to 100000"),
             ("wait-frames 5 1e9", "use 0 to 3600 seconds"),
+            ("path-play maybe", "use on or off"),
+            (
+                "record a.gif 0 1",
+                "usage: record FILE START END FPS [WxH] [SAMPLES]",
+            ),
+            ("record a.gif 2 1 10", "END 1 is not after START 2"),
+            ("record a.gif 0 1 nan", "is not a finite number"),
+            ("record a.gif 0 1 10 0x48", "not a size WxH"),
+            ("record a.gif 0 1 10 lots", "neither WxH nor SAMPLES"),
+            ("record a.gif 0 1e9 240", "at most 100000"),
         ];
         for (line, want) in refused {
             let e = parse(line).expect_err(line);

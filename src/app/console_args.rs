@@ -82,3 +82,46 @@ pub fn seconds(command: &str, text: &str) -> Result<f64, ConsoleError> {
         Err(format!("{command} {text}: use 0 to {MAX_WAIT_S} seconds").into())
     }
 }
+
+/// `record FILE START END FPS [WxH] [SAMPLES]`.
+pub fn record(words: &[&str]) -> Result<super::console::RecordSpec, ConsoleError> {
+    let usage = "usage: record FILE START END FPS [WxH] [SAMPLES]";
+    if !(5..=7).contains(&words.len()) {
+        return Err(usage.into());
+    }
+    let (start, end, fps) = (num(words[2])?, num(words[3])?, num(words[4])?);
+    if end <= start {
+        return Err(format!("record: END {end} is not after START {start}").into());
+    }
+    if !(0.1..=240.0).contains(&fps) {
+        return Err(format!("record: FPS {fps}: use 0.1 to 240").into());
+    }
+    let mut spec = super::console::RecordSpec {
+        file: PathBuf::from(words[1]),
+        start,
+        end,
+        fps,
+        size: None,
+        samples: 1,
+    };
+    if spec.frames() > 100_000 {
+        return Err(format!("record: {} frames; record at most 100000", spec.frames()).into());
+    }
+    for w in &words[5..] {
+        if let Some((a, b)) = w.split_once('x') {
+            let px = |s: &str| s.parse::<u32>().ok().filter(|v| (1..=16384).contains(v));
+            spec.size = Some(
+                px(a)
+                    .zip(px(b))
+                    .ok_or_else(|| format!("`{w}` is not a size WxH (1..16384)"))?,
+            );
+        } else {
+            spec.samples = w
+                .parse::<u32>()
+                .ok()
+                .filter(|n| (1..=4096).contains(n))
+                .ok_or_else(|| format!("`{w}` is neither WxH nor SAMPLES (1..4096); {usage}"))?;
+        }
+    }
+    Ok(spec)
+}

@@ -52,6 +52,7 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     s.check_converged(presented);
     s.check_resize((w, h), presented);
     s.check_frames(presented);
+    s.record_step((w, h));
 }
 
 /// Advance the scene time (unless paused) and the fly camera; returns the frame's dt.

@@ -14,9 +14,11 @@ mod gl_window;
 mod input_events;
 mod keyboard;
 mod log;
+mod motion;
 mod session;
 mod state;
 mod ui;
+mod ui_path;
 mod ui_timing;
 mod worker;
 

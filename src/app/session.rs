@@ -7,7 +7,6 @@ use std::time::Instant;
 
 use super::state::{Builds, Clock, ConsoleIo, FrameStats, Input};
 use super::worker::Worker;
-use crate::camera::Camera;
 use crate::engine::Engine;
 use crate::live::LiveLoop;
 use crate::scene::{Project, SceneConfig};
@@ -38,8 +37,8 @@ pub struct Session {
     pub project: Project,
     /// The scene as the user has it now.
     pub config: SceneConfig,
-    /// The camera the scene opened with (R returns to it).
-    pub(super) preset_camera: Camera,
+    /// The camera it opened with, its path and an animation being recorded.
+    pub motion: super::motion::Motion,
     /// The renderer.
     pub engine: Engine,
     /// Reload decisions: what to build, install, report and answer.
@@ -63,11 +62,13 @@ pub struct Session {
 impl Session {
     /// Start the opening build on the worker (the window shows at once; the console waits
     /// for that first build).
-    pub fn new(project: Project, config: SceneConfig, engine: Engine, worker: Worker) -> Self {
+    pub fn new(project: Project, mut config: SceneConfig, engine: Engine, worker: Worker) -> Self {
+        // The window flies its camera; a path is followed once `path-play on` says so.
+        config.follow_path = false;
         let live = LiveLoop::new(&title_of(&config), config.preset().map(|(f, _)| f));
         let mut s = Self {
             clock: Clock::new(config.time),
-            preset_camera: config.camera,
+            motion: super::motion::Motion::of(&config),
             builds: Builds::new(worker, config.preset().is_some()),
             project,
             config,
@@ -203,8 +204,9 @@ impl Session {
     }
 
     /// Switch scene, keeping nothing of the old one but the view mode.
-    pub fn load_config(&mut self, c: SceneConfig) {
-        self.preset_camera = c.camera;
+    pub fn load_config(&mut self, mut c: SceneConfig) {
+        c.follow_path = false;
+        self.motion = super::motion::Motion::of(&c);
         self.clock.time = c.time;
         self.config = c;
         self.builds.specs.clear();
@@ -259,6 +261,8 @@ impl Session {
             || !self.console.window_shots.is_empty()
             || self.live.presenting()
             || self.input.controls.active()
+            || self.motion.recording.is_some()
+            || self.motion.pending.is_some()
     }
 
     /// The earliest console deadline (`wait-reload`, `wait-converged`): an idle window
@@ -301,7 +305,7 @@ impl Session {
 
     /// Back to the preset's camera.
     pub fn reset_camera(&mut self) {
-        self.config.camera = self.preset_camera;
+        self.config.camera = self.motion.preset_camera;
     }
 
     /// Save the current camera, values and effects to `file` atomically.
@@ -313,10 +317,8 @@ impl Session {
         // Texture paths are relative to the preset's folder: keep them naming the same files.
         let mut p = base.rebased(from, file);
         p.camera = self.config.camera.spec();
-        if let Some(path) = &self.config.path {
-            p.camera.keys = path.keys().to_vec();
-            p.camera.easing = path.easing();
-        }
+        p.camera.keys = self.motion.keys.clone();
+        p.camera.easing = self.motion.easing;
         p.effects = self.config.effects.clone();
         p.marcher = self.config.marcher.clone();
         p.uniforms = self.config.values.clone();

@@ -67,6 +67,7 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
         }
     });
     ui.label(format!("time {:.2} s", s.clock.time));
+    super::ui_path::timeline(ui, s);
     save_row(ui, s);
     if !s.ui.message.is_empty() {
         ui.label(&s.ui.message);

@@ -213,7 +213,7 @@ pub fn frame_key(
     time: Option<(f64, i32)>,
 ) -> u64 {
     let mut h = std::collections::hash_map::DefaultHasher::new();
-    let cam = config.camera;
+    let cam = config.camera_now();
     for v in [
         cam.position.x,
         cam.position.y,

@@ -42,6 +42,9 @@ pub enum Easing {
 /// Why keys do not make a path; `key` is its index (0-based).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PathError {
+    /// No keys: no path.
+    #[error("a camera path needs at least two keys (it has none)")]
+    NoKeys,
     /// One key cannot be interpolated.
     #[error("a camera path needs at least two keys (it has one); add a key or remove it")]
     OneKey,
@@ -243,8 +246,10 @@ fn smoothstep(s: f64) -> f64 {
 }
 
 fn check(keys: &[CameraKey]) -> Result<(), PathError> {
-    if keys.len() == 1 {
-        return Err(PathError::OneKey);
+    match keys.len() {
+        0 => return Err(PathError::NoKeys),
+        1 => return Err(PathError::OneKey),
+        _ => {}
     }
     for (i, k) in keys.iter().enumerate() {
         let values = [

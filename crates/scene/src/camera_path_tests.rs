@@ -99,6 +99,10 @@ fn easing_rests_at_the_ends_or_at_every_key() {
 
 #[test]
 fn bad_keys_are_refused_by_index() {
+    assert_eq!(
+        CameraPath::new(Vec::new(), Easing::None),
+        Err(PathError::NoKeys)
+    );
     let one = CameraPath::new(vec![key(0.0, [0.0; 3], 0.0, 0.0)], Easing::None);
     assert_eq!(one, Err(PathError::OneKey));
     let order = CameraPath::new(

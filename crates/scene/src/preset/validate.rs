@@ -120,7 +120,7 @@ pub(super) fn check_values(preset: &Preset, text: &str, file: &Path) -> Result<(
 /// Which key (0-based) a path error names.
 fn path_error_key(e: &PathError) -> usize {
     match e {
-        PathError::OneKey => 0,
+        PathError::NoKeys | PathError::OneKey => 0,
         PathError::Order { key, .. }
         | PathError::NotFinite { key, .. }
         | PathError::FovMixed { key, .. }

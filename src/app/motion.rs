@@ -1,0 +1,217 @@
+//! Camera paths and recording in the window: keys added at the current camera and time,
+//! the camera following the path while it plays, and `record`, which renders an animation
+//! offscreen through the engine, one frame per window frame, while the window keeps
+//! running — the same requests `render --frames` makes, so the same frames.
+
+use std::path::PathBuf;
+
+use super::console::RecordSpec;
+use super::session::Session;
+use crate::camera::Camera;
+use crate::camera_path::{CameraKey, CameraPath, Easing};
+use crate::engine::{FrameClock, RenderRequest};
+use crate::export::{AnimationWriter, Container};
+use crate::scene::SceneConfig;
+
+/// The camera's path and an animation being recorded.
+pub struct Motion {
+    /// The camera the scene opened with (R returns to it).
+    pub preset_camera: Camera,
+    /// The path's keys as edited (a path needs two).
+    pub keys: Vec<CameraKey>,
+    /// How time runs along the path.
+    pub easing: Easing,
+    /// A `record` the next frame starts.
+    pub pending: Option<RecordSpec>,
+    /// The animation being recorded.
+    pub recording: Option<Recording>,
+}
+
+impl Motion {
+    /// The motion of a freshly opened scene.
+    pub fn of(config: &SceneConfig) -> Self {
+        Self {
+            preset_camera: config.camera,
+            keys: config
+                .path
+                .as_ref()
+                .map(|p| p.keys().to_vec())
+                .unwrap_or_default(),
+            easing: config.path.as_ref().map(|p| p.easing()).unwrap_or_default(),
+            pending: None,
+            recording: None,
+        }
+    }
+}
+
+/// `record` in progress: a snapshot of the scene, the next frame, the file.
+pub struct Recording {
+    spec: RecordSpec,
+    size: (u32, u32),
+    config: SceneConfig,
+    next: u32,
+    writer: AnimationWriter,
+}
+
+impl Recording {
+    /// Frames written and in all.
+    pub fn progress(&self) -> (u32, u32) {
+        (self.next, self.spec.frames())
+    }
+
+    /// The file.
+    pub fn file(&self) -> &PathBuf {
+        &self.spec.file
+    }
+}
+
+impl Session {
+    /// `path-key`: a key at the current camera and time (replacing one at that time);
+    /// the number of keys.
+    pub(super) fn path_key(&mut self) -> usize {
+        let cam = self.config.camera_now();
+        let key = CameraKey {
+            time: self.clock.time,
+            position: cam.position.to_array(),
+            yaw: cam.yaw,
+            pitch: cam.pitch,
+            fov: self
+                .motion
+                .keys
+                .first()
+                .and_then(|k| k.fov.map(|_| cam.fov)),
+        };
+        let keys = &mut self.motion.keys;
+        keys.retain(|k| k.time != key.time);
+        let at = keys.partition_point(|k| k.time < key.time);
+        keys.insert(at, key);
+        self.rebuild_path();
+        self.motion.keys.len()
+    }
+
+    /// `path-clear`: no path; the camera stays where it is.
+    pub(super) fn path_clear(&mut self) {
+        self.config.camera = self.config.camera_now();
+        self.motion.keys.clear();
+        self.rebuild_path();
+    }
+
+    /// `path-play on|off`: follow the path as time runs (or stop where it is).
+    pub(super) fn path_play(&mut self, on: bool) -> Result<(), String> {
+        if on && self.config.path.is_none() {
+            return Err(format!(
+                "path-play: a camera path needs two keys (it has {}); add them with path-key",
+                self.motion.keys.len()
+            ));
+        }
+        if !on {
+            self.config.camera = self.config.camera_now();
+        }
+        self.config.follow_path = on;
+        Ok(())
+    }
+
+    fn rebuild_path(&mut self) {
+        self.config.path = CameraPath::new(self.motion.keys.clone(), self.motion.easing).ok();
+        if self.config.path.is_none() {
+            self.config.follow_path = false;
+        }
+    }
+
+    /// `record`: start rendering `spec` offscreen (frames follow the path when there is
+    /// one, as `render --frames` does); the answer comes when the file is written.
+    fn start_recording(&mut self, spec: RecordSpec, window: (u32, u32)) -> Result<(), String> {
+        if self.motion.recording.is_some() {
+            return Err("record: a recording is running; wait for its answer".into());
+        }
+        if self.engine.is_multipass() {
+            return Err("record: a Shadertoy project's buffers run in the window; record it with marchlab render --project DIR --frames N".into());
+        }
+        if self.engine.loaded().is_none() {
+            return Err("record: no program yet; fix the build first (diagnostics)".into());
+        }
+        let frames = spec.frames();
+        if spec.file.is_dir() {
+            return Err(format!(
+                "record: {} is a folder; give a file in it, e.g. {}/out.gif",
+                spec.file.display(),
+                spec.file.display()
+            ));
+        }
+        if Container::of(&spec.file, frames.max(2)).is_none() {
+            return Err(format!(
+                "record: {}: use .gif, .png (APNG), .mp4, .webm or .mkv",
+                spec.file.display()
+            ));
+        }
+        let size = spec.size.unwrap_or(window);
+        if size.0 == 0 || size.1 == 0 {
+            return Err("record: the window is minimised; restore it or give WxH".into());
+        }
+        let writer = AnimationWriter::create(&spec.file, size, spec.fps, frames)
+            .map_err(|e| e.to_string())?;
+        let mut config = self.config.clone();
+        config.follow_path = config.path.is_some();
+        self.motion.recording = Some(Recording {
+            spec,
+            size,
+            config,
+            next: 0,
+            writer,
+        });
+        Ok(())
+    }
+
+    /// Start a pending `record` (at the window's `size` unless it gives one), then render
+    /// the next frame of the recording (one a window frame); answer when done.
+    pub(super) fn record_step(&mut self, size: (u32, u32)) {
+        if let Some(spec) = self.motion.pending.take() {
+            if let Err(e) = self.start_recording(spec, size) {
+                self.reply(&format!("error: {e}"));
+                self.pump();
+                return;
+            }
+        }
+        let Some(rec) = self.motion.recording.as_mut() else {
+            return;
+        };
+        let k = rec.next;
+        rec.config.time = rec.spec.start + f64::from(k) / rec.spec.fps;
+        let request = RenderRequest::new(rec.size.0, rec.size.1)
+            .samples(rec.spec.samples)
+            .clock(FrameClock {
+                frame: k as i32,
+                delta: (1.0 / rec.spec.fps) as f32,
+                ..Default::default()
+            });
+        let pushed = self
+            .engine
+            .render(&rec.config, &request)
+            .map_err(|e| e.to_string())
+            .and_then(|image| {
+                rec.writer
+                    .push(&image.color, rec.spec.fps)
+                    .map_err(|e| e.to_string())
+            });
+        rec.next += 1;
+        let done = rec.next >= rec.spec.frames();
+        let answer = match pushed {
+            Err(e) => Some(format!("error: record: {e}")),
+            Ok(()) if done => self.motion.recording.take().map(|rec| {
+                let frames = rec.spec.frames();
+                match rec.writer.finish() {
+                    Ok(path) => format!("ok {} frames={frames}", path.display()),
+                    Err(e) => format!("error: record: {e}"),
+                }
+            }),
+            Ok(()) => None,
+        };
+        if let Some(answer) = answer {
+            self.motion.recording = None;
+            super::log::line(format_args!("record: {answer}"));
+            self.ui.message = answer.clone();
+            self.reply(&answer);
+            self.pump();
+        }
+    }
+}
