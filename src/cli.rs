@@ -62,6 +62,9 @@ pub enum Command {
     BenchInteractive(BenchInteractiveArgs),
     /// The uncached cost of a program: assemble, compile + link, first draw (headless).
     BenchCompile(BenchCompileArgs),
+    /// What writing an animation adds to rendering it: frames rendered and discarded vs
+    /// rendered into GIF, APNG and (with ffmpeg) MP4, interleaved; medians and ratios.
+    BenchExport(BenchExportArgs),
     /// Hot-reload soak on the real window and watcher: every editor save pattern and bursts
     /// of two saves; counts missed and stale reloads (needs a display; xvfb-run works).
     SoakReload(SoakReloadArgs),
@@ -402,6 +405,23 @@ pub struct BenchCompileArgs {
     /// restructuring) measured in the same run, interleaved; rows for both and the ratio.
     #[arg(long)]
     pub baseline: Option<PathBuf>,
+}
+
+/// `marchlab bench-export`.
+#[derive(Args, Debug, Clone)]
+pub struct BenchExportArgs {
+    /// The preset.
+    #[arg(long, default_value = "demo1")]
+    pub preset: String,
+    /// Frame size WxH.
+    #[arg(long, value_parser = parse_size, default_value = "320x240")]
+    pub size: (u32, u32),
+    /// Frames per animation.
+    #[arg(long, default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=100000))]
+    pub frames: u32,
+    /// Rounds (each runs every format once, in turn).
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100))]
+    pub rounds: u32,
 }
 
 /// `marchlab bench-interactive`.

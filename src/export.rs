@@ -1,6 +1,7 @@
 //! Animation files from rendered frames: GIF (the image crate's encoder, NeuQuant palettes,
 //! looping forever), APNG (the png crate) and MP4 / WebM / MKV through an `ffmpeg` process
-//! (raw RGBA frames on its stdin). Every file is written under a temporary name beside the
+//! (raw RGBA frames on its stdin); GIF and APNG encode on a thread while the next frame
+//! renders. Every file is written under a temporary name beside the
 //! asked one and renamed into place only when complete, so a failed or interrupted render
 //! never leaves a half-written file under the asked name.
 
@@ -81,14 +82,99 @@ impl Container {
 pub struct AnimationWriter {
     path: PathBuf,
     tmp: PathBuf,
-    size: (u32, u32),
     sink: Option<Sink>,
 }
 
 enum Sink {
-    Gif(Box<image::codecs::gif::GifEncoder<std::fs::File>>),
-    Apng(png::Writer<std::io::BufWriter<std::fs::File>>),
+    /// GIF or APNG, encoded on a thread of its own while the next frame renders.
+    Thread(Encoding),
     Video(Ffmpeg),
+}
+
+/// An in-process encoder: one frame at a time, then the end of the file.
+trait Encoder: Send {
+    fn frame(&mut self, rgba: Vec<u8>) -> Result<(), String>;
+    fn end(self: Box<Self>) -> Result<(), String>;
+}
+
+struct Gif {
+    enc: image::codecs::gif::GifEncoder<std::fs::File>,
+    size: (u32, u32),
+    delay_cs: u32,
+}
+
+impl Encoder for Gif {
+    fn frame(&mut self, rgba: Vec<u8>) -> Result<(), String> {
+        let img = image::RgbaImage::from_raw(self.size.0, self.size.1, rgba)
+            .ok_or_else(|| "frame size".to_string())?;
+        let delay = image::Delay::from_numer_denom_ms(self.delay_cs * 10, 1);
+        self.enc
+            .encode_frame(image::Frame::from_parts(img, 0, 0, delay))
+            .map_err(|e| e.to_string())
+    }
+
+    fn end(self: Box<Self>) -> Result<(), String> {
+        drop(self.enc);
+        Ok(())
+    }
+}
+
+struct Apng(png::Writer<std::io::BufWriter<std::fs::File>>);
+
+impl Encoder for Apng {
+    fn frame(&mut self, rgba: Vec<u8>) -> Result<(), String> {
+        self.0.write_image_data(&rgba).map_err(|e| e.to_string())
+    }
+
+    fn end(self: Box<Self>) -> Result<(), String> {
+        self.0.finish().map_err(|e| e.to_string())
+    }
+}
+
+/// The encoding thread: frames in (two queued at most), its verdict when joined.
+struct Encoding {
+    frames: Option<std::sync::mpsc::SyncSender<Vec<u8>>>,
+    done: Option<std::thread::JoinHandle<Result<(), String>>>,
+}
+
+impl Encoding {
+    fn start(mut encoder: Box<dyn Encoder>) -> Result<Self, String> {
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<u8>>(2);
+        let done = std::thread::Builder::new()
+            .name("marchlab-encode".into())
+            .spawn(move || {
+                for frame in rx {
+                    encoder.frame(frame)?;
+                }
+                encoder.end()
+            })
+            .map_err(|e| format!("cannot start the encoding thread: {e}"))?;
+        Ok(Self {
+            frames: Some(tx),
+            done: Some(done),
+        })
+    }
+
+    fn push(&mut self, rgba: &[u8]) -> Result<(), String> {
+        let sent = self.frames.as_ref().map(|tx| tx.send(rgba.to_vec()));
+        match sent {
+            Some(Ok(())) => Ok(()),
+            // The thread stopped: its error says why.
+            _ => Err(self
+                .join()
+                .err()
+                .unwrap_or_else(|| "the encoder stopped".into())),
+        }
+    }
+
+    fn join(&mut self) -> Result<(), String> {
+        drop(self.frames.take());
+        match self.done.take().map(|h| h.join()) {
+            Some(Ok(result)) => result,
+            Some(Err(_)) => Err("the encoding thread panicked".into()),
+            None => Err("the file is finished".into()),
+        }
+    }
 }
 
 /// The ffmpeg process; one dropped unfinished (an error mid-render) is stopped.
@@ -137,7 +223,12 @@ impl AnimationWriter {
                 let mut enc = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
                 enc.set_repeat(image::codecs::gif::Repeat::Infinite)
                     .map_err(|e| encode(e.to_string()))?;
-                Sink::Gif(Box::new(enc))
+                let gif = Gif {
+                    enc,
+                    size,
+                    delay_cs: gif_delay_cs(fps),
+                };
+                Sink::Thread(Encoding::start(Box::new(gif)).map_err(encode)?)
             }
             Container::Apng => {
                 let file = std::fs::File::create(&tmp).map_err(io)?;
@@ -149,7 +240,8 @@ impl AnimationWriter {
                     .set_animated(frames, 0)
                     .and_then(|()| enc.set_frame_delay(num, den));
                 setup.map_err(|e| encode(e.to_string()))?;
-                Sink::Apng(enc.write_header().map_err(|e| encode(e.to_string()))?)
+                let writer = enc.write_header().map_err(|e| encode(e.to_string()))?;
+                Sink::Thread(Encoding::start(Box::new(Apng(writer))).map_err(encode)?)
             }
             Container::Video => {
                 Sink::Video(Ffmpeg(Some(spawn_ffmpeg(path, &tmp, &ext, size, fps)?)))
@@ -158,13 +250,12 @@ impl AnimationWriter {
         Ok(Self {
             path: path.into(),
             tmp,
-            size,
             sink: Some(sink),
         })
     }
 
     /// Add one frame: RGBA8, top row first, `size` as created.
-    pub fn push(&mut self, rgba: &[u8], fps: f64) -> Result<(), ExportError> {
+    pub fn push(&mut self, rgba: &[u8]) -> Result<(), ExportError> {
         let encode = |message: String| ExportError::Encode {
             path: self.path.clone(),
             message,
@@ -173,14 +264,7 @@ impl AnimationWriter {
             return Err(encode("the file is finished".into()));
         };
         match sink {
-            Sink::Gif(enc) => {
-                let img = image::RgbaImage::from_raw(self.size.0, self.size.1, rgba.to_vec())
-                    .ok_or_else(|| encode("frame size".into()))?;
-                let delay = image::Delay::from_numer_denom_ms(gif_delay_cs(fps) * 10, 1);
-                enc.encode_frame(image::Frame::from_parts(img, 0, 0, delay))
-                    .map_err(|e| encode(e.to_string()))
-            }
-            Sink::Apng(w) => w.write_image_data(rgba).map_err(|e| encode(e.to_string())),
+            Sink::Thread(encoding) => encoding.push(rgba).map_err(encode),
             Sink::Video(Ffmpeg(child)) => {
                 let stdin = child
                     .as_mut()
@@ -203,11 +287,7 @@ impl AnimationWriter {
         };
         let done = match self.sink.take() {
             None => Err(encode("the file is finished".into())),
-            Some(Sink::Gif(enc)) => {
-                drop(enc);
-                Ok(())
-            }
-            Some(Sink::Apng(w)) => w.finish().map_err(|e| encode(e.to_string())),
+            Some(Sink::Thread(mut encoding)) => encoding.join().map_err(encode),
             Some(Sink::Video(mut ffmpeg)) => match ffmpeg.0.take() {
                 None => Err(encode("ffmpeg is gone".into())),
                 Some(mut child) => {
@@ -285,7 +365,7 @@ fn spawn_ffmpeg(
     let codec: &[&str] = if ext.eq_ignore_ascii_case("webm") {
         &["-c:v", "libvpx-vp9", "-b:v", "0", "-crf", "32"]
     } else {
-        &["-c:v", "libx264", "-preset", "medium", "-crf", "18"]
+        &["-c:v", "libx264", "-preset", "veryfast", "-crf", "18"]
     };
     Command::new("ffmpeg")
         .args([

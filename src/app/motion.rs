@@ -188,11 +188,7 @@ impl Session {
             .engine
             .render(&rec.config, &request)
             .map_err(|e| e.to_string())
-            .and_then(|image| {
-                rec.writer
-                    .push(&image.color, rec.spec.fps)
-                    .map_err(|e| e.to_string())
-            });
+            .and_then(|image| rec.writer.push(&image.color).map_err(|e| e.to_string()));
         rec.next += 1;
         let done = rec.next >= rec.spec.frames();
         let answer = match pushed {

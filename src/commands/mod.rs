@@ -2,6 +2,7 @@
 
 mod bench;
 mod bench_compile;
+mod bench_export;
 mod bench_interactive;
 mod bench_reload;
 mod check;
@@ -93,6 +94,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Bench(args)) => bench::run(&project, &args),
         Some(Command::BenchReload(args)) => bench_reload::run(&project, &args),
         Some(Command::BenchCompile(args)) => bench_compile::run(&project, &args),
+        Some(Command::BenchExport(args)) => bench_export::run(&project, &args),
         Some(Command::BenchInteractive(args)) => bench_interactive::run(&project, &args),
         Some(Command::SoakReload(args)) => soak_reload::run(&args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),

@@ -3,6 +3,7 @@
 
 use std::path::Path;
 use std::process::ExitCode;
+use std::time::{Duration, Instant};
 
 use anyhow::{bail, Result};
 use marchlab::capture::{write_png, RenderParams};
@@ -149,14 +150,19 @@ fn render_animation(
     }
     bar.set_message(out.display().to_string());
     let (mut evals, mut steps) = (0.0, 0.0);
+    let (mut rendering, mut encoding) = (Duration::ZERO, Duration::ZERO);
     for i in seq.first..seq.first + seq.frames {
         config.time = seq.start_time + f64::from(i) / seq.fps;
         let request = RenderRequest::new(w, h)
             .tiles(seq.tiles)
             .samples(seq.samples)
             .clock(clock(i, seq.fps));
+        let started = Instant::now();
         let image = engine.render(config, &request)?;
-        writer.push(&image.color, seq.fps)?;
+        let rendered = Instant::now();
+        writer.push(&image.color)?;
+        rendering += rendered - started;
+        encoding += rendered.elapsed();
         evals += image.stat_mean(0);
         steps += image.stat_mean(1);
         for w in engine.nonfinite_buffers(i as i32) {
@@ -168,15 +174,20 @@ fn render_animation(
     for w in engine.take_warnings() {
         eprintln!("{w}");
     }
+    let finishing = Instant::now();
     let path = writer.finish()?;
+    encoding += finishing.elapsed();
     let n = f64::from(seq.frames);
     eprintln!(
-        "wrote {} ({} frames of {w}x{h} at {} fps; {:.1} SDF evaluations, {:.1} steps per pixel)",
+        "wrote {} ({} frames of {w}x{h} at {} fps; {:.1} SDF evaluations, {:.1} steps per pixel; render {:.2} s, encoding {:.2} s = {:.0} % of the render)",
         path.display(),
         seq.frames,
         seq.fps,
         evals / n,
-        steps / n
+        steps / n,
+        rendering.as_secs_f64(),
+        encoding.as_secs_f64(),
+        100.0 * encoding.as_secs_f64() / rendering.as_secs_f64().max(1e-9)
     );
     Ok(ExitCode::SUCCESS)
 }
