@@ -89,6 +89,15 @@ impl Session {
         self.motion.keys.len()
     }
 
+    /// Remove key `i` (the overlay's timeline).
+    pub(super) fn path_remove(&mut self, i: usize) {
+        if i < self.motion.keys.len() {
+            self.config.camera = self.config.camera_now();
+            self.motion.keys.remove(i);
+            self.rebuild_path();
+        }
+    }
+
     /// `path-clear`: no path; the camera stays where it is.
     pub(super) fn path_clear(&mut self) {
         self.config.camera = self.config.camera_now();

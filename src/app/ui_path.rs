@@ -1,5 +1,5 @@
 //! The overlay's timeline: the camera path's keys (add at the current camera and time,
-//! clear), playing along the path, scrubbing its time, and a recording's progress. The
+//! remove one, clear), playing along the path, scrubbing its time, and a recording's progress. The
 //! preset's Save writes the keys.
 
 use super::session::Session;
@@ -37,11 +37,20 @@ pub(super) fn timeline(ui: &mut egui::Ui, s: &mut Session) {
             } else {
                 ui.label("two keys make a path");
             }
-            for k in &s.motion.keys {
-                ui.label(format!(
-                    "t {:.2}: ({:.2}, {:.2}, {:.2}) yaw {:.0} pitch {:.0}",
-                    k.time, k.position[0], k.position[1], k.position[2], k.yaw, k.pitch
-                ));
+            let mut remove = None;
+            for (i, k) in s.motion.keys.iter().enumerate() {
+                ui.horizontal(|ui| {
+                    if ui.small_button("remove").clicked() {
+                        remove = Some(i);
+                    }
+                    ui.label(format!(
+                        "t {:.2}: ({:.2}, {:.2}, {:.2}) yaw {:.0} pitch {:.0}",
+                        k.time, k.position[0], k.position[1], k.position[2], k.yaw, k.pitch
+                    ));
+                });
+            }
+            if let Some(i) = remove {
+                s.path_remove(i);
             }
         },
     );
