@@ -91,10 +91,13 @@ enum Sink {
     Video(Ffmpeg),
 }
 
+/// Why an encoder or its thread stopped (the image crate's, png's, or a thread's reason).
+type Failure = Box<dyn std::error::Error + Send + Sync>;
+
 /// An in-process encoder: one frame at a time, then the end of the file.
 trait Encoder: Send {
-    fn frame(&mut self, rgba: Vec<u8>) -> Result<(), String>;
-    fn end(self: Box<Self>) -> Result<(), String>;
+    fn frame(&mut self, rgba: Vec<u8>) -> Result<(), Failure>;
+    fn end(self: Box<Self>) -> Result<(), Failure>;
 }
 
 struct Gif {
@@ -104,16 +107,15 @@ struct Gif {
 }
 
 impl Encoder for Gif {
-    fn frame(&mut self, rgba: Vec<u8>) -> Result<(), String> {
-        let img = image::RgbaImage::from_raw(self.size.0, self.size.1, rgba)
-            .ok_or_else(|| "frame size".to_string())?;
+    fn frame(&mut self, rgba: Vec<u8>) -> Result<(), Failure> {
+        let img = image::RgbaImage::from_raw(self.size.0, self.size.1, rgba).ok_or("frame size")?;
         let delay = image::Delay::from_numer_denom_ms(self.delay_cs * 10, 1);
         self.enc
             .encode_frame(image::Frame::from_parts(img, 0, 0, delay))
-            .map_err(|e| e.to_string())
+            .map_err(Into::into)
     }
 
-    fn end(self: Box<Self>) -> Result<(), String> {
+    fn end(self: Box<Self>) -> Result<(), Failure> {
         drop(self.enc);
         Ok(())
     }
@@ -122,23 +124,23 @@ impl Encoder for Gif {
 struct Apng(png::Writer<std::io::BufWriter<std::fs::File>>);
 
 impl Encoder for Apng {
-    fn frame(&mut self, rgba: Vec<u8>) -> Result<(), String> {
-        self.0.write_image_data(&rgba).map_err(|e| e.to_string())
+    fn frame(&mut self, rgba: Vec<u8>) -> Result<(), Failure> {
+        self.0.write_image_data(&rgba).map_err(Into::into)
     }
 
-    fn end(self: Box<Self>) -> Result<(), String> {
-        self.0.finish().map_err(|e| e.to_string())
+    fn end(self: Box<Self>) -> Result<(), Failure> {
+        self.0.finish().map_err(Into::into)
     }
 }
 
 /// The encoding thread: frames in (two queued at most), its verdict when joined.
 struct Encoding {
     frames: Option<std::sync::mpsc::SyncSender<Vec<u8>>>,
-    done: Option<std::thread::JoinHandle<Result<(), String>>>,
+    done: Option<std::thread::JoinHandle<Result<(), Failure>>>,
 }
 
 impl Encoding {
-    fn start(mut encoder: Box<dyn Encoder>) -> Result<Self, String> {
+    fn start(mut encoder: Box<dyn Encoder>) -> Result<Self, Failure> {
         let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<u8>>(2);
         let done = std::thread::Builder::new()
             .name("marchlab-encode".into())
@@ -155,7 +157,7 @@ impl Encoding {
         })
     }
 
-    fn push(&mut self, rgba: &[u8]) -> Result<(), String> {
+    fn push(&mut self, rgba: &[u8]) -> Result<(), Failure> {
         let sent = self.frames.as_ref().map(|tx| tx.send(rgba.to_vec()));
         match sent {
             Some(Ok(())) => Ok(()),
@@ -167,7 +169,7 @@ impl Encoding {
         }
     }
 
-    fn join(&mut self) -> Result<(), String> {
+    fn join(&mut self) -> Result<(), Failure> {
         drop(self.frames.take());
         match self.done.take().map(|h| h.join()) {
             Some(Ok(result)) => result,
@@ -228,7 +230,7 @@ impl AnimationWriter {
                     size,
                     delay_cs: gif_delay_cs(fps),
                 };
-                Sink::Thread(Encoding::start(Box::new(gif)).map_err(encode)?)
+                Sink::Thread(Encoding::start(Box::new(gif)).map_err(|e| encode(e.to_string()))?)
             }
             Container::Apng => {
                 let file = std::fs::File::create(&tmp).map_err(io)?;
@@ -241,7 +243,9 @@ impl AnimationWriter {
                     .and_then(|()| enc.set_frame_delay(num, den));
                 setup.map_err(|e| encode(e.to_string()))?;
                 let writer = enc.write_header().map_err(|e| encode(e.to_string()))?;
-                Sink::Thread(Encoding::start(Box::new(Apng(writer))).map_err(encode)?)
+                Sink::Thread(
+                    Encoding::start(Box::new(Apng(writer))).map_err(|e| encode(e.to_string()))?,
+                )
             }
             Container::Video => {
                 Sink::Video(Ffmpeg(Some(spawn_ffmpeg(path, &tmp, &ext, size, fps)?)))
@@ -264,7 +268,7 @@ impl AnimationWriter {
             return Err(encode("the file is finished".into()));
         };
         match sink {
-            Sink::Thread(encoding) => encoding.push(rgba).map_err(encode),
+            Sink::Thread(encoding) => encoding.push(rgba).map_err(|e| encode(e.to_string())),
             Sink::Video(Ffmpeg(child)) => {
                 let stdin = child
                     .as_mut()
@@ -287,7 +291,7 @@ impl AnimationWriter {
         };
         let done = match self.sink.take() {
             None => Err(encode("the file is finished".into())),
-            Some(Sink::Thread(mut encoding)) => encoding.join().map_err(encode),
+            Some(Sink::Thread(mut encoding)) => encoding.join().map_err(|e| encode(e.to_string())),
             Some(Sink::Video(mut ffmpeg)) => match ffmpeg.0.take() {
                 None => Err(encode("ffmpeg is gone".into())),
                 Some(mut child) => {

@@ -370,8 +370,12 @@ fn frame_sequences_advance_time() {
         .expect("b")
         .to_rgba8();
     assert!(a != b);
+    // Without a pattern, several frames need an animation format (x.png would be an APNG).
     let (ok, _, err) = marchlab(&[
-        "render", "--preset", "demo1", "--frames", "3", "--out", "x.png",
+        "render", "--preset", "demo1", "--frames", "3", "--out", "x.bmp",
     ]);
-    assert!(!ok && err.contains("pattern"), "{err}");
+    assert!(
+        !ok && err.contains("pattern like out/frame_%04d.png"),
+        "{err}"
+    );
 }

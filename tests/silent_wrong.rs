@@ -164,7 +164,8 @@ fn only_the_documented_pattern_numbers_frames() {
         ("f_%i.png", "`%i` is not a frame number"),
         ("d%x/f_%04d.png", "2 `%` signs"),
         ("d%02d/f.png", "lies in a folder name"),
-        ("f.png", "--out must be a pattern"),
+        // Several frames into one .png are an APNG now; another extension is refused.
+        ("f.tga", "not an animation format for --frames 3"),
     ] {
         let text = fails(
             d,

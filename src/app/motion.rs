@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use super::console::RecordSpec;
+use super::console::{ConsoleError, RecordSpec};
 use super::session::Session;
 use crate::camera::Camera;
 use crate::camera_path::{CameraKey, CameraPath, Easing};
@@ -106,12 +106,12 @@ impl Session {
     }
 
     /// `path-play on|off`: follow the path as time runs (or stop where it is).
-    pub(super) fn path_play(&mut self, on: bool) -> Result<(), String> {
+    pub(super) fn path_play(&mut self, on: bool) -> Result<(), ConsoleError> {
         if on && self.config.path.is_none() {
-            return Err(format!(
+            return Err(ConsoleError(format!(
                 "path-play: a camera path needs two keys (it has {}); add them with path-key",
                 self.motion.keys.len()
-            ));
+            )));
         }
         if !on {
             self.config.camera = self.config.camera_now();
@@ -129,7 +129,11 @@ impl Session {
 
     /// `record`: start rendering `spec` offscreen (frames follow the path when there is
     /// one, as `render --frames` does); the answer comes when the file is written.
-    fn start_recording(&mut self, spec: RecordSpec, window: (u32, u32)) -> Result<(), String> {
+    fn start_recording(
+        &mut self,
+        spec: RecordSpec,
+        window: (u32, u32),
+    ) -> Result<(), ConsoleError> {
         if self.motion.recording.is_some() {
             return Err("record: a recording is running; wait for its answer".into());
         }
@@ -145,20 +149,22 @@ impl Session {
                 "record: {} is a folder; give a file in it, e.g. {}/out.gif",
                 spec.file.display(),
                 spec.file.display()
-            ));
+            )
+            .into());
         }
         if Container::of(&spec.file, frames.max(2)).is_none() {
             return Err(format!(
                 "record: {}: use .gif, .png (APNG), .mp4, .webm or .mkv",
                 spec.file.display()
-            ));
+            )
+            .into());
         }
         let size = spec.size.unwrap_or(window);
         if size.0 == 0 || size.1 == 0 {
             return Err("record: the window is minimised; restore it or give WxH".into());
         }
         let writer = AnimationWriter::create(&spec.file, size, spec.fps, frames)
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| ConsoleError(format!("record: {e}")))?;
         let mut config = self.config.clone();
         config.follow_path = config.path.is_some();
         self.motion.recording = Some(Recording {
