@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use super::console_args::{self as args, num};
-pub use super::console_args::{ConsoleError, MAX_WAIT_S};
+pub use super::console_args::{ConsoleError, RecordSpec, MAX_WAIT_S};
 
 /// A parsed console command.
 #[derive(Clone, Debug, PartialEq)]
@@ -57,30 +57,6 @@ pub enum Command {
     Record(RecordSpec),
     /// `quit`
     Quit,
-}
-
-/// What `record` renders: frames at START + k / FPS for START <= t < END.
-#[derive(Clone, Debug, PartialEq)]
-pub struct RecordSpec {
-    /// The file (.gif, .png, .mp4, .webm, .mkv).
-    pub file: PathBuf,
-    /// First frame's time.
-    pub start: f64,
-    /// End time (exclusive).
-    pub end: f64,
-    /// Frames per second.
-    pub fps: f64,
-    /// Size (the window's when absent).
-    pub size: Option<(u32, u32)>,
-    /// Samples per pixel.
-    pub samples: u32,
-}
-
-impl RecordSpec {
-    /// Number of frames.
-    pub fn frames(&self) -> u32 {
-        (((self.end - self.start) * self.fps).round() as u32).max(1)
-    }
 }
 
 impl Command {

@@ -83,8 +83,32 @@ pub fn seconds(command: &str, text: &str) -> Result<f64, ConsoleError> {
     }
 }
 
+/// What `record` renders: frames at START + k / FPS for START <= t < END.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RecordSpec {
+    /// The file (.gif, .png, .mp4, .webm, .mkv).
+    pub file: PathBuf,
+    /// First frame's time.
+    pub start: f64,
+    /// End time (exclusive).
+    pub end: f64,
+    /// Frames per second.
+    pub fps: f64,
+    /// Size (the window's when absent).
+    pub size: Option<(u32, u32)>,
+    /// Samples per pixel.
+    pub samples: u32,
+}
+
+impl RecordSpec {
+    /// Number of frames.
+    pub fn frames(&self) -> u32 {
+        (((self.end - self.start) * self.fps).round() as u32).max(1)
+    }
+}
+
 /// `record FILE START END FPS [WxH] [SAMPLES]`.
-pub fn record(words: &[&str]) -> Result<super::console::RecordSpec, ConsoleError> {
+pub fn record(words: &[&str]) -> Result<RecordSpec, ConsoleError> {
     let usage = "usage: record FILE START END FPS [WxH] [SAMPLES]";
     if !(5..=7).contains(&words.len()) {
         return Err(usage.into());
@@ -96,7 +120,7 @@ pub fn record(words: &[&str]) -> Result<super::console::RecordSpec, ConsoleError
     if !(0.1..=240.0).contains(&fps) {
         return Err(format!("record: FPS {fps}: use 0.1 to 240").into());
     }
-    let mut spec = super::console::RecordSpec {
+    let mut spec = RecordSpec {
         file: PathBuf::from(words[1]),
         start,
         end,

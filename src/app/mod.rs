@@ -15,6 +15,7 @@ mod input_events;
 mod keyboard;
 mod log;
 mod motion;
+mod motion_state;
 mod session;
 mod state;
 mod ui;

@@ -3,67 +3,12 @@
 //! offscreen through the engine, one frame per window frame, while the window keeps
 //! running — the same requests `render --frames` makes, so the same frames.
 
-use std::path::PathBuf;
-
 use super::console::{ConsoleError, RecordSpec};
+use super::motion_state::Recording;
 use super::session::Session;
-use crate::camera::Camera;
-use crate::camera_path::{CameraKey, CameraPath, Easing};
+use crate::camera_path::{CameraKey, CameraPath};
 use crate::engine::{FrameClock, RenderRequest};
 use crate::export::{AnimationWriter, Container};
-use crate::scene::SceneConfig;
-
-/// The camera's path and an animation being recorded.
-pub struct Motion {
-    /// The camera the scene opened with (R returns to it).
-    pub preset_camera: Camera,
-    /// The path's keys as edited (a path needs two).
-    pub keys: Vec<CameraKey>,
-    /// How time runs along the path.
-    pub easing: Easing,
-    /// A `record` the next frame starts.
-    pub pending: Option<RecordSpec>,
-    /// The animation being recorded.
-    pub recording: Option<Recording>,
-}
-
-impl Motion {
-    /// The motion of a freshly opened scene.
-    pub fn of(config: &SceneConfig) -> Self {
-        Self {
-            preset_camera: config.camera,
-            keys: config
-                .path
-                .as_ref()
-                .map(|p| p.keys().to_vec())
-                .unwrap_or_default(),
-            easing: config.path.as_ref().map(|p| p.easing()).unwrap_or_default(),
-            pending: None,
-            recording: None,
-        }
-    }
-}
-
-/// `record` in progress: a snapshot of the scene, the next frame, the file.
-pub struct Recording {
-    spec: RecordSpec,
-    size: (u32, u32),
-    config: SceneConfig,
-    next: u32,
-    writer: AnimationWriter,
-}
-
-impl Recording {
-    /// Frames written and in all.
-    pub fn progress(&self) -> (u32, u32) {
-        (self.next, self.spec.frames())
-    }
-
-    /// The file.
-    pub fn file(&self) -> &PathBuf {
-        &self.spec.file
-    }
-}
 
 impl Session {
     /// `path-key`: a key at the current camera and time (replacing one at that time);

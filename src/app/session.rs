@@ -38,7 +38,7 @@ pub struct Session {
     /// The scene as the user has it now.
     pub config: SceneConfig,
     /// The camera it opened with, its path and an animation being recorded.
-    pub motion: super::motion::Motion,
+    pub motion: super::motion_state::Motion,
     /// The renderer.
     pub engine: Engine,
     /// Reload decisions: what to build, install, report and answer.
@@ -68,7 +68,7 @@ impl Session {
         let live = LiveLoop::new(&title_of(&config), config.preset().map(|(f, _)| f));
         let mut s = Self {
             clock: Clock::new(config.time),
-            motion: super::motion::Motion::of(&config),
+            motion: super::motion_state::Motion::of(&config),
             builds: Builds::new(worker, config.preset().is_some()),
             project,
             config,
@@ -206,7 +206,7 @@ impl Session {
     /// Switch scene, keeping nothing of the old one but the view mode.
     pub fn load_config(&mut self, mut c: SceneConfig) {
         c.follow_path = false;
-        self.motion = super::motion::Motion::of(&c);
+        self.motion = super::motion_state::Motion::of(&c);
         self.clock.time = c.time;
         self.config = c;
         self.builds.specs.clear();

@@ -27,67 +27,37 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     };
     apply_overrides(&mut config, args)?;
     let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
-    let (w, h) = args
-        .size
-        .or(stored.as_ref().map(|p| p.size))
-        .unwrap_or((600, 400));
-    let tiles = args.tiles.unwrap_or((1, 1));
-    let mut samples = args
-        .samples
-        .or(stored.as_ref().map(|p| p.samples))
-        .unwrap_or(1);
-    if samples > 1 && config.view != View::Color {
-        eprintln!("note: --samples {samples} ignored for the {} view: debug views show one sample at pixel centres", config.view);
-        samples = 1;
-    }
-    let frames = args.frames.unwrap_or(1);
-    check_output(args, frames)?;
+    let seq = sequence(args, &config, stored.as_ref());
+    check_output(args, seq.frames)?;
     let animated =
-        !args.out.to_string_lossy().contains('%') && Container::of(&args.out, frames).is_some();
+        !args.out.to_string_lossy().contains('%') && Container::of(&args.out, seq.frames).is_some();
     let pattern = if animated {
         None
     } else {
-        output_pattern(args, frames)?
+        output_pattern(args, seq.frames)?
     };
-    // A PNG of frame N of a sequence is re-rendered as frame N: a project's buffers step
-    // through frames 0..N first, as they did when it was made.
-    let (first, fps) = match &stored {
-        Some(p) if args.scene.time.is_none() => {
-            (p.sequence.frame, p.sequence.fps.unwrap_or(args.fps))
-        }
-        _ => (0, args.fps),
-    };
-    let start_time = config.time - f64::from(first) / fps;
+    let (w, h) = seq.size;
     if engine.is_multipass() {
-        for i in 0..first {
-            config.time = start_time + f64::from(i) / fps;
-            engine.render(
-                &config,
-                &RenderRequest::new(w, h).tiles(tiles).clock(clock(i, fps)),
-            )?;
+        for i in 0..seq.first {
+            config.time = seq.start_time + f64::from(i) / seq.fps;
+            let request = RenderRequest::new(w, h)
+                .tiles(seq.tiles)
+                .clock(clock(i, seq.fps));
+            engine.render(&config, &request)?;
         }
     }
     if animated {
-        let sequence = Sequence {
-            first,
-            frames,
-            fps,
-            start_time,
-            size: (w, h),
-            tiles,
-            samples,
-        };
-        return render_animation(&mut engine, &mut config, &args.out, &sequence);
+        return render_animation(&mut engine, &mut config, &args.out, &seq);
     }
-    for i in first..first + frames {
-        config.time = start_time + f64::from(i) / fps;
+    for i in seq.first..seq.first + seq.frames {
+        config.time = seq.start_time + f64::from(i) / seq.fps;
         let request = RenderRequest::new(w, h)
-            .tiles(tiles)
-            .samples(samples)
-            .clock(clock(i, fps));
+            .tiles(seq.tiles)
+            .samples(seq.samples)
+            .clock(clock(i, seq.fps));
         let image = engine.render(&config, &request)?;
         let out = match &pattern {
-            Some(p) => p.path(i - first),
+            Some(p) => p.path(i - seq.first),
             None => args.out.clone(),
         };
         let mut params = RenderParams::from_config(
@@ -96,12 +66,39 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
             (w, h),
             engine.info.to_string(),
         );
-        params.samples = samples;
+        params.samples = seq.samples;
         params.sequence.frame = i;
-        params.sequence.fps = Some(fps);
+        params.sequence.fps = Some(seq.fps);
         write_frame(&mut engine, &out, &image, &params)?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The frames to render: size, tiles, samples, and where in its sequence the first is
+/// (a PNG of frame N of a sequence is re-rendered as frame N: a project's buffers step
+/// through frames 0..N first, as they did when it was made).
+fn sequence(args: &RenderArgs, config: &SceneConfig, stored: Option<&RenderParams>) -> Sequence {
+    let size = args.size.or(stored.map(|p| p.size)).unwrap_or((600, 400));
+    let mut samples = args.samples.or(stored.map(|p| p.samples)).unwrap_or(1);
+    if samples > 1 && config.view != View::Color {
+        eprintln!("note: --samples {samples} ignored for the {} view: debug views show one sample at pixel centres", config.view);
+        samples = 1;
+    }
+    let (first, fps) = match stored {
+        Some(p) if args.scene.time.is_none() => {
+            (p.sequence.frame, p.sequence.fps.unwrap_or(args.fps))
+        }
+        _ => (0, args.fps),
+    };
+    Sequence {
+        first,
+        frames: args.frames.unwrap_or(1),
+        fps,
+        start_time: config.time - f64::from(first) / fps,
+        size,
+        tiles: args.tiles.unwrap_or((1, 1)),
+        samples,
+    }
 }
 
 /// `--out` is a file it can write: not a folder; for more than one frame an animation

@@ -228,56 +228,59 @@ fn cone_skips(
     Ok((skipped, hits))
 }
 
+/// The cone cases' views: file, camera position, pitch, whether with relative_eps.
+const CONE_VIEWS: [(&str, DVec3, f64, bool); 7] = [
+    (
+        "probes/dots_scene.glsl",
+        DVec3::new(0.0, 0.0, 2.0),
+        0.0,
+        false,
+    ),
+    (
+        "probes/dots_scene.glsl",
+        DVec3::new(0.217, 0.131, 2.0),
+        0.0,
+        false,
+    ),
+    (
+        "probes/dots_scene.glsl",
+        DVec3::new(-0.343, 0.287, 1.7),
+        1.0,
+        true,
+    ),
+    (
+        "probes/thin_scene.glsl",
+        DVec3::new(0.0, -0.96, 6.0),
+        -1.0,
+        false,
+    ),
+    (
+        "probes/thin_scene.glsl",
+        DVec3::new(0.6, 0.4, 4.0),
+        -8.0,
+        true,
+    ),
+    (
+        "probes/thin_scene.glsl",
+        DVec3::new(-0.3, -0.99, 2.5),
+        -0.3,
+        false,
+    ),
+    // Looking up: the poles against the sky, so a skipped pole is a miss.
+    (
+        "probes/thin_scene.glsl",
+        DVec3::new(0.1, -0.2, 3.0),
+        12.0,
+        false,
+    ),
+];
+
 fn cone_prepass_jittered(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     // The window's first jitter samples and the pixel's corners, where a ray lies farthest
     // from its tile's cone axis; silhouettes of poles, a grazing plane and relative_eps.
     let mut jitters: Vec<[f32; 2]> = (0..6).map(crate::refine::jitter).collect();
     jitters.extend([[0.49, 0.49], [-0.49, 0.49], [0.49, -0.49], [-0.49, -0.49]]);
-    let views = [
-        (
-            "probes/dots_scene.glsl",
-            DVec3::new(0.0, 0.0, 2.0),
-            0.0,
-            false,
-        ),
-        (
-            "probes/dots_scene.glsl",
-            DVec3::new(0.217, 0.131, 2.0),
-            0.0,
-            false,
-        ),
-        (
-            "probes/dots_scene.glsl",
-            DVec3::new(-0.343, 0.287, 1.7),
-            1.0,
-            true,
-        ),
-        (
-            "probes/thin_scene.glsl",
-            DVec3::new(0.0, -0.96, 6.0),
-            -1.0,
-            false,
-        ),
-        (
-            "probes/thin_scene.glsl",
-            DVec3::new(0.6, 0.4, 4.0),
-            -8.0,
-            true,
-        ),
-        (
-            "probes/thin_scene.glsl",
-            DVec3::new(-0.3, -0.99, 2.5),
-            -0.3,
-            false,
-        ),
-        // Looking up: the poles against the sky, so a skipped pole is a miss.
-        (
-            "probes/thin_scene.glsl",
-            DVec3::new(0.1, -0.2, 3.0),
-            12.0,
-            false,
-        ),
-    ];
+    let views = CONE_VIEWS;
     let mut notes = Vec::new();
     let (mut skipped, mut hits) = (0, 0);
     for (file, position, pitch, relative) in views {
