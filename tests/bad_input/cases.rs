@@ -345,6 +345,7 @@ pub const CASES: &[Case] = &[
     case!("frames of zero", ["render", "--shader", "ok.glsl", "--frames", "0", "--out", "f_%d.png"], 2, ["--frames"]),
     case!("frames into no animation format", ["render", "--shader", "ok.glsl", "--size", "8x8", "--frames", "2", "--out", "x.bmp"], 1, ["--out x.bmp: not an animation format for --frames 2"]),
     case!("animation into a folder", ["render", "--shader", "ok.glsl", "--size", "8x8", "--frames", "2", "--out", "sub/"], 1, ["is a folder"]),
+    case!("animation larger than the driver takes", ["render", "--shader", "ok.glsl", "--size", "20000x20000", "--frames", "2", "--out", "big.gif"], 2, ["--size", "at most 268"]),
     case!("video of an odd size", ["render", "--shader", "ok.glsl", "--size", "9x8", "--frames", "2", "--out", "x.mp4"], 1, ["even width and height", "--size 10x8"]),
     case!("fps of zero", ["render", "--shader", "ok.glsl", "--fps", "0", "--out", "x.png"], 2, ["frames per second"]),
     case!("time NaN", ["render", "--shader", "ok.glsl", "--time", "nan", "--out", "x.png"], 2, ["use a finite time"]),
