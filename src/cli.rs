@@ -65,6 +65,10 @@ pub enum Command {
     /// What writing an animation adds to rendering it: frames rendered and discarded vs
     /// rendered into GIF, APNG and (with ffmpeg) MP4, interleaved; medians and ratios.
     BenchExport(BenchExportArgs),
+    /// One pixel's primary ray replayed on the GL driver with the scene's own program and
+    /// marcher: every step (t, d, step, omega, evaluations) and why it stopped, as
+    /// steps.csv and steps.json.
+    Inspect(InspectArgs),
     /// Hot-reload soak on the real window and watcher: every editor save pattern and bursts
     /// of two saves; counts missed and stale reloads (needs a display; xvfb-run works).
     SoakReload(SoakReloadArgs),
@@ -405,6 +409,36 @@ pub struct BenchCompileArgs {
     /// restructuring) measured in the same run, interleaved; rows for both and the ratio.
     #[arg(long)]
     pub baseline: Option<PathBuf>,
+}
+
+/// `marchlab inspect`.
+#[derive(Args, Debug, Clone)]
+pub struct InspectArgs {
+    /// The scene.
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// The pixel X,Y (from the top-left, as in the image).
+    #[arg(long, value_parser = parse_pixel)]
+    pub pixel: (u32, u32),
+    /// Image size WxH the pixel belongs to.
+    #[arg(long, value_parser = parse_size, default_value = "600x400")]
+    pub size: (u32, u32),
+    /// Folder for steps.csv and steps.json (created).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// `X,Y` pixel coordinates.
+pub fn parse_pixel(s: &str) -> Result<(u32, u32), String> {
+    let (x, y) = s
+        .split_once(',')
+        .ok_or_else(|| format!("`{s}` is not X,Y (e.g. 300,200)"))?;
+    let n = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{v}` is not a pixel coordinate"))
+    };
+    Ok((n(x)?, n(y)?))
 }
 
 /// `marchlab bench-export`.

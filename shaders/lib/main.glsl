@@ -43,6 +43,35 @@ void main() {
     fragStats = vec4(0.0);
 #endif
 }
+#elif defined(INSPECT_PASS)
+// The ray inspector: fragment k of an N x 1 target replays the primary ray of pixel
+// (uInspectX, uInspectY) (GL rows, from the bottom; its centre) with the library's marcher
+// for k steps and records step k: where the field was read, its value, the step and omega
+// chosen (stats), and whether it was evaluated, done, hit and the ray's end (colour).
+uniform int uInspectX;
+uniform int uInspectY;
+void main() {
+    vec2 fc = vec2(float(uInspectX), float(uInspectY)) + 0.5;
+    vec2 uv = (2.0 * fc - iResolution.xy) / iResolution.y;
+    vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
+    int k = int(gl_FragCoord.x);
+    MarchState s = marchBegin(uCamPos, rd, 0.0, uMaxDist, 1.0);
+    for (int i = uZero; i < k && !s.done; i++) {
+        marchStep(s, mapMarch(marchPoint(s)));
+    }
+    bool evaluated = !s.done;
+    float t = s.t;
+    float d = 0.0;
+    int evals = gEvals;
+    if (evaluated) {
+        d = mapMarch(marchPoint(s));
+        marchStep(s, d);
+    }
+    float stop = !s.done ? 0.0 : s.r.hit ? (s.r.stalled ? 4.0 : s.r.plane ? 5.0 : 1.0)
+        : s.r.exhausted ? 3.0 : 2.0;
+    fragStats = vec4(t, d, s.omega, s.t - t);
+    fragColor = vec4(evaluated ? 1.0 : 0.0, stop, s.r.t, float(gEvals - evals));
+}
 #else
 void main() {
     vec2 fragCoord = gl_FragCoord.xy + uTileOffset + uJitter;

@@ -9,6 +9,7 @@ mod check;
 mod cost;
 mod golden;
 mod init;
+mod inspect;
 mod render;
 mod selftest;
 mod soak_reload;
@@ -95,6 +96,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::BenchReload(args)) => bench_reload::run(&project, &args),
         Some(Command::BenchCompile(args)) => bench_compile::run(&project, &args),
         Some(Command::BenchExport(args)) => bench_export::run(&project, &args),
+        Some(Command::Inspect(args)) => inspect::run(&project, &args),
         Some(Command::BenchInteractive(args)) => bench_interactive::run(&project, &args),
         Some(Command::SoakReload(args)) => soak_reload::run(&args),
         Some(Command::Sweep(args)) => sweep::run(&project, &args),
