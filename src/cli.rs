@@ -30,6 +30,16 @@ pub enum Command {
         /// Shadertoy project folders to check (every pass); repeatable.
         #[arg(long, value_name = "DIR")]
         project: Vec<PathBuf>,
+        /// Also check the field's numerics along every primary and shadow ray: the largest
+        /// secant slope (above 1 it is no distance), proven overshoots; exit 1 on an overshoot.
+        #[arg(long)]
+        numerics: bool,
+        /// Image size WxH of the numerics check.
+        #[arg(long, value_parser = parse_size, default_value = "320x240")]
+        size: (u32, u32),
+        /// Output format of the numerics check.
+        #[arg(long, value_enum, default_value = "md")]
+        format: marchlab::report::Format,
     },
     /// Turn Shadertoy's JSON (API or export) into a project folder.
     ImportShadertoy {

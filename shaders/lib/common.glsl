@@ -67,3 +67,48 @@ int gSteps = 0;
 // pre-pass's evaluations for its tile shared out per pixel.
 float gConeStart = 0.0;
 float gEvalsShared = 0.0;
+
+#if defined(VIEW_MODE) && !defined(NUMERICS_PASS)
+#if VIEW_MODE == 6 || VIEW_MODE == 7
+#define NUMERICS_VIEW
+#endif
+#endif
+#if defined(NUMERICS_PASS) || defined(NUMERICS_VIEW)
+// The numerics check along every primary and shadow ray: the largest secant slope
+// |d1 - d0| / |t1 - t0| between consecutive samples (above 1 the field is no distance
+// there), where along the ray it was, and whether a step of at most d landed at d < 0.
+#define TRACK_NUMERICS
+float gMaxSlope = 0.0;
+float gSlopeT = -1.0;
+bool gOvershoot = false;
+bool gBadField = false;
+float gPrevT = 0.0;
+float gPrevD = 0.0;
+bool gHavePrev = false;
+bool gPrevPlain = false;
+
+// A new ray begins: no previous sample.
+void numericsBegin() {
+    gHavePrev = false;
+}
+
+// The field read d at t; plainStep: the step that led here was at most the previous d.
+void numericsSample(float t, float d, bool plainStep, bool primary) {
+    if (isnan(d) || isinf(d)) gBadField = true;
+    if (gHavePrev) {
+        float dt = abs(t - gPrevT);
+        if (dt > 1e-4 * max(1.0, t)) {
+            float slope = abs(d - gPrevD) / dt;
+            if (slope > gMaxSlope) {
+                gMaxSlope = slope;
+                gSlopeT = primary ? t : -1.0;
+            }
+        }
+        if (gPrevPlain && gPrevD > 0.0 && d < -1e-6 * max(1.0, t)) gOvershoot = true;
+    }
+    gPrevT = t;
+    gPrevD = d;
+    gHavePrev = true;
+    gPrevPlain = plainStep;
+}
+#endif

@@ -122,6 +122,9 @@ void shadowCheckEnd(inout ShadowRay s) {
 ShadowRay shadowBegin(vec3 ro, vec3 rd, float mint, float maxt, bool soft, float k) {
     float t0 = soft ? max(mint, 1e-4) : mint;
     ShadowRay s = ShadowRay(ro, rd, t0, maxt, 1.0, 1e20, 0, soft, k, false, 1.0, t0, 0.0, -1.0);
+#ifdef TRACK_NUMERICS
+    numericsBegin();
+#endif
     shadowCheckEnd(s);
     return s;
 }
@@ -132,6 +135,14 @@ vec3 shadowPoint(ShadowRay s) {
 
 // One step with h = the field at shadowPoint(s).
 void shadowStep(inout ShadowRay s, float h) {
+#ifdef TRACK_NUMERICS
+    // A shadow step is at most h unless relaxed; the floor may exceed it (not a proof).
+    bool plain = true;
+#if defined(MARCH_AUTO_RELAX) || defined(MARCH_SHADOW_EXIT)
+    plain = false;
+#endif
+    numericsSample(s.t, h, plain, false);
+#endif
     if (h < 0.001 * max(1.0, s.t)) {
         s.done = true;
         s.lit = 0.0;

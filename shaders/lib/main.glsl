@@ -116,8 +116,20 @@ void main() {
     color = first.hit ? n * 0.5 + 0.5 : vec3(0.0);
 #elif VIEW_MODE == 5
     color = bad ? vec3(1.0, 0.0, 1.0) : vec3(0.5);
+#elif VIEW_MODE == 6
+    // The largest secant slope on the heat scale: 1 (a distance's bound) sits at the middle.
+    color = heat(legend >= 0.0 ? legend : gMaxSlope / 2.0);
+#elif VIEW_MODE == 7
+    // Red: a proven overshoot; magenta: NaN/Inf in the field; else the image, greyed.
+    color = gOvershoot ? vec3(1.0, 0.0, 0.0) : gBadField ? vec3(1.0, 0.0, 1.0)
+        : vec3(dot(color, vec3(0.3, 0.5, 0.2)) * 0.6);
 #endif
     fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);
+#ifdef NUMERICS_PASS
+    fragColor = vec4(gSlopeT, first.hit ? first.t : -1.0, first.exhausted ? 1.0 : 0.0, 1.0);
+    fragStats = vec4(gMaxSlope, gOvershoot ? 1.0 : 0.0, gBadField ? 1.0 : 0.0, 0.0);
+    return;
+#endif
     fragStats = vec4(float(gEvals) + gEvalsShared, float(gSteps), first.hit ? first.t : -1.0, bad ? 1.0 : 0.0);
 }
 #endif

@@ -118,6 +118,9 @@ MarchState marchBegin(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
 #ifdef MARCH_OVERRELAX
     s.omega = uOmega;
 #endif
+#ifdef TRACK_NUMERICS
+    if (sgn > 0.0) numericsBegin();
+#endif
     marchCheck(s);
     return s;
 }
@@ -132,6 +135,10 @@ void marchStep(inout MarchState s, float field) {
     float t = s.t;
     s.r.steps++;
     float d = s.sgn * field;
+#ifdef TRACK_NUMERICS
+    // Inside objects (sgn < 0) the field is marched inverted: only outside rays count.
+    if (s.sgn > 0.0) numericsSample(t, d, s.omega <= 1.0, true);
+#endif
 #if defined(MARCH_OVERRELAX) || defined(MARCH_AUTO_RELAX)
     if (i == 0 && d < 0.0) {
         // Origin inside an object: a hit at tmin, as the plain marcher reports.

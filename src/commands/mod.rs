@@ -10,6 +10,7 @@ mod cost;
 mod golden;
 mod init;
 mod inspect;
+mod numerics;
 mod render;
 mod selftest;
 mod soak_reload;
@@ -63,6 +64,14 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Check {
             items,
             project: dirs,
+            numerics: true,
+            size,
+            format,
+        }) => numerics::run(&project, &items, &dirs, size, format),
+        Some(Command::Check {
+            items,
+            project: dirs,
+            ..
         }) => check::run(&project, &items, &dirs),
         Some(Command::ImportShadertoy { file, out, noise }) => {
             let done = marchlab::shadertoy::import::import(&file, &out, noise)?;

@@ -148,6 +148,10 @@ named_enum!(
         Normals = "normals",
         /// NaN / Inf pixels.
         Nan = "nan",
+        /// The largest secant slope |Δd| / |Δt| along the pixel's rays (1 = a distance).
+        Lipschitz = "lipschitz",
+        /// Pixels where a step of at most d landed inside a surface (a proven overshoot).
+        Overshoot = "overshoot",
     }
 );
 
