@@ -82,6 +82,23 @@ fn a_sphere_straight_ahead_steps_as_sphere_tracing_does_and_ends_at_the_rendered
             "step {k}: {g:?} vs f64 {e:?}"
         );
     }
+    // The slice (field on the plane through the ray) shows the hit on its zero contour.
+    let slice = image::open(dir.path().join("out/slice.png"))
+        .expect("slice")
+        .to_rgba8();
+    assert_eq!(slice.dimensions(), (640, 400));
+    let at_hit = slice.get_pixel((1.1 / 1.2 * 640.0) as u32, 200).0;
+    assert!(
+        at_hit[0] < 60 && at_hit[1] < 60 && at_hit[2] < 60,
+        "the hit lies on the zero contour: {at_hit:?}"
+    );
+    let svg = std::fs::read_to_string(dir.path().join("out/slice.svg")).expect("svg");
+    assert_eq!(
+        svg.matches("<g id=\"step-").count(),
+        got.len(),
+        "one circle per step"
+    );
+    assert!(svg.contains("fill=\"red\"><title>hit at t = "), "{svg}");
     // The inspected end is that pixel's rendered depth.
     let (_ctx, mut engine) = common::engine();
     let mut project = common::project();

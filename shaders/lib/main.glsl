@@ -43,6 +43,35 @@ void main() {
     fragStats = vec4(0.0);
 #endif
 }
+#elif defined(INSPECT_SLICE)
+// The field on the plane through the inspected pixel's ray (thesis Obr. 4): the plane is
+// spanned by the ray and the camera's up made orthogonal to it; pixel (x, y) of the slice
+// is the point at u = (x / w * 1.2 - 0.1) L along the ray and v = (y / h - 0.5) * 1.2 L * h / w
+// beside it, L = uSliceMilli / 1000 (the ray's length to its end). Stats: the signed field.
+uniform int uInspectX;
+uniform int uInspectY;
+uniform int uSliceMilli;
+uniform int uSliceW;
+uniform int uSliceH;
+void main() {
+    vec2 fc = vec2(float(uInspectX), float(uInspectY)) + 0.5;
+    vec2 uv = (2.0 * fc - iResolution.xy) / iResolution.y;
+    vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
+    vec3 up = uCamRot[1] - dot(uCamRot[1], rd) * rd;
+    up = length(up) > 1e-6 ? normalize(up) : vec3(0.0, 0.0, 1.0);
+    float L = float(uSliceMilli) / 1000.0;
+    vec2 size = vec2(float(uSliceW), float(uSliceH));
+    float u = (gl_FragCoord.x / size.x * 1.2 - 0.1) * L;
+    float v = (gl_FragCoord.y / size.y - 0.5) * 1.2 * L * size.y / size.x;
+    float d = map(uCamPos + rd * u + up * v);
+    // Outside warm, inside cool, bands every L / 20, black at the zero contour.
+    float band = 0.75 + 0.25 * cos(6.2831853 * d / (L / 20.0));
+    vec3 c = (d > 0.0 ? vec3(0.95, 0.75, 0.5) : vec3(0.45, 0.6, 0.95)) * band;
+    float px = 1.2 * L / size.x;
+    c = mix(vec3(0.0), c, smoothstep(0.5 * px, 1.5 * px, abs(d)));
+    fragColor = vec4(c, 1.0);
+    fragStats = vec4(d, u, v, 0.0);
+}
 #elif defined(INSPECT_PASS)
 // The ray inspector: fragment k of an N x 1 target replays the primary ray of pixel
 // (uInspectX, uInspectY) (GL rows, from the bottom; its centre) with the library's marcher

@@ -1,7 +1,8 @@
 //! `marchlab inspect`: one pixel's primary ray replayed on the GL driver. The scene's own
 //! program is built with `INSPECT_PASS` (main.glsl): fragment k of an N x 1 target runs the
 //! library's marcher for k steps and records step k, so every step is the driver's own
-//! arithmetic, not a CPU re-implementation. Writes `steps.csv` and `steps.json`.
+//! arithmetic, not a CPU re-implementation. Writes `steps.csv`, `steps.json` and the slice
+//! through the ray (`inspect_slice.rs`: `slice.png`, `slice.svg`).
 
 use std::path::Path;
 use std::process::ExitCode;
@@ -77,8 +78,23 @@ pub fn run(project: &marchlab::scene::Project, args: &InspectArgs) -> Result<Exi
         config.render_camera().position.to_array(),
     )?;
     write(&args.out, &report)?;
+    // A hit: the slice spans the ray to it; a miss: to half again past its closest approach
+    // (the far plane would shrink the scene to a dot).
+    let closest = report
+        .steps
+        .iter()
+        .min_by(|a, b| a.d.abs().total_cmp(&b.d.abs()))
+        .map_or(1.0, |s| s.t * 1.5);
+    let length = if report.stop == "hit" {
+        report.end_t
+    } else {
+        closest
+    }
+    .max(1e-3);
+    super::inspect_slice::slice(&mut engine, project, &mut config, args, length)?;
+    super::inspect_slice::write_svg(&args.out, &report.steps, report.end_t, report.stop, length)?;
     eprintln!(
-        "wrote {0}/steps.csv, {0}/steps.json ({1} steps, {2} at t = {3})",
+        "wrote {0}/steps.csv, {0}/steps.json, {0}/slice.png, {0}/slice.svg ({1} steps, {2} at t = {3})",
         args.out.display(),
         report.steps.len(),
         report.stop,

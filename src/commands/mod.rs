@@ -10,6 +10,7 @@ mod cost;
 mod golden;
 mod init;
 mod inspect;
+mod inspect_slice;
 mod numerics;
 mod render;
 mod selftest;
