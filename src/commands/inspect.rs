@@ -14,27 +14,11 @@ use marchlab::gpu::Target;
 use marchlab::scene::Source;
 use serde::Serialize;
 
+pub use super::inspect_slice::StepRow;
 use crate::cli::InspectArgs;
 
 /// The most steps recorded (the marcher's own limit is `uMaxSteps`).
 const MAX_STEPS: u32 = 4096;
-
-/// One step of the ray.
-#[derive(Clone, Debug, Serialize)]
-pub struct StepRow {
-    /// Step index.
-    pub k: u32,
-    /// Distance along the ray where the field was read.
-    pub t: f64,
-    /// The field there.
-    pub d: f64,
-    /// The step taken: the next t minus this one (negative for a relaxed back-step).
-    pub step: f64,
-    /// Omega after the step (1 without relaxation).
-    pub omega: f64,
-    /// Field evaluations this step made.
-    pub evals: u32,
-}
 
 /// The whole replay.
 #[derive(Debug, Serialize)]

@@ -10,8 +10,26 @@ use marchlab::gpu::target::ColorFormat;
 use marchlab::gpu::Target;
 use marchlab::scene::{Project, SceneConfig};
 
-use super::inspect::StepRow;
 use crate::cli::InspectArgs;
+
+use serde::Serialize;
+
+/// One step of the ray.
+#[derive(Clone, Debug, Serialize)]
+pub struct StepRow {
+    /// Step index.
+    pub k: u32,
+    /// Distance along the ray where the field was read.
+    pub t: f64,
+    /// The field there.
+    pub d: f64,
+    /// The step taken: the next t minus this one (negative for a relaxed back-step).
+    pub step: f64,
+    /// Omega after the step (1 without relaxation).
+    pub omega: f64,
+    /// Field evaluations this step made.
+    pub evals: u32,
+}
 
 /// Slice image size (the ray runs along its width, from 0.1 L before the camera to 1.1 L).
 pub const SLICE: (u32, u32) = (640, 400);
