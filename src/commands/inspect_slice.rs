@@ -9,10 +9,9 @@ use marchlab::engine::{Engine, FrameClock};
 use marchlab::gpu::target::ColorFormat;
 use marchlab::gpu::Target;
 use marchlab::scene::{Project, SceneConfig};
+use serde::Serialize;
 
 use crate::cli::InspectArgs;
-
-use serde::Serialize;
 
 /// One step of the ray.
 #[derive(Clone, Debug, Serialize)]
