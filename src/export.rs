@@ -12,6 +12,12 @@ use std::process::{Child, Command, Stdio};
 /// Why an animation could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum ExportError {
+    /// The asked name is a folder.
+    #[error("{}: is a folder; give a file in it, e.g. {}/out.gif", path.display(), path.display())]
+    Folder {
+        /// The asked file.
+        path: PathBuf,
+    },
     /// An extension no writer takes.
     #[error("{}: unknown animation format; use .gif, .png (APNG), .mp4, .webm, .mkv or a %04d PNG pattern", path.display())]
     Format {
@@ -199,6 +205,9 @@ impl AnimationWriter {
         fps: f64,
         frames: u32,
     ) -> Result<Self, ExportError> {
+        if path.is_dir() {
+            return Err(ExportError::Folder { path: path.into() });
+        }
         let container =
             Container::of(path, frames).ok_or_else(|| ExportError::Format { path: path.into() })?;
         let name = path

@@ -26,4 +26,5 @@ pub mod metric;
 pub mod plot;
 pub mod report;
 pub mod selftest;
+pub mod sequence;
 pub mod stats;

@@ -7,8 +7,7 @@ use super::console::{ConsoleError, RecordSpec};
 use super::motion_state::Recording;
 use super::session::Session;
 use crate::camera_path::{CameraKey, CameraPath};
-use crate::engine::{FrameClock, RenderRequest};
-use crate::export::{AnimationWriter, Container};
+use crate::export::AnimationWriter;
 
 impl Session {
     /// `path-key`: a key at the current camera and time (replacing one at that time);
@@ -89,21 +88,6 @@ impl Session {
             return Err("record: no program yet; fix the build first (diagnostics)".into());
         }
         let frames = spec.frames();
-        if spec.file.is_dir() {
-            return Err(format!(
-                "record: {} is a folder; give a file in it, e.g. {}/out.gif",
-                spec.file.display(),
-                spec.file.display()
-            )
-            .into());
-        }
-        if Container::of(&spec.file, frames.max(2)).is_none() {
-            return Err(format!(
-                "record: {}: use .gif, .png (APNG), .mp4, .webm or .mkv",
-                spec.file.display()
-            )
-            .into());
-        }
         let size = spec.size.unwrap_or(window);
         if size.0 == 0 || size.1 == 0 {
             return Err("record: the window is minimised; restore it or give WxH".into());
@@ -112,9 +96,16 @@ impl Session {
             .map_err(|e| ConsoleError(format!("record: {e}")))?;
         let mut config = self.config.clone();
         config.follow_path = config.path.is_some();
+        let look = crate::sequence::FrameSequence {
+            start_time: spec.start,
+            fps: spec.fps,
+            size,
+            tiles: (1, 1),
+            samples: spec.samples,
+        };
         self.motion.recording = Some(Recording {
             spec,
-            size,
+            look,
             config,
             next: 0,
             writer,
@@ -135,18 +126,9 @@ impl Session {
         let Some(rec) = self.motion.recording.as_mut() else {
             return;
         };
-        let k = rec.next;
-        rec.config.time = rec.spec.start + f64::from(k) / rec.spec.fps;
-        let request = RenderRequest::new(rec.size.0, rec.size.1)
-            .samples(rec.spec.samples)
-            .clock(FrameClock {
-                frame: k as i32,
-                delta: (1.0 / rec.spec.fps) as f32,
-                ..Default::default()
-            });
-        let pushed = self
-            .engine
-            .render(&rec.config, &request)
+        let pushed = rec
+            .look
+            .frame(&mut self.engine, &mut rec.config, rec.next)
             .map_err(|e| e.to_string())
             .and_then(|image| rec.writer.push(&image.color).map_err(|e| e.to_string()));
         rec.next += 1;

@@ -43,7 +43,7 @@ impl Motion {
 /// `record` in progress: a snapshot of the scene, the next frame, the file.
 pub struct Recording {
     pub(super) spec: RecordSpec,
-    pub(super) size: (u32, u32),
+    pub(super) look: crate::sequence::FrameSequence,
     pub(super) config: SceneConfig,
     pub(super) next: u32,
     pub(super) writer: AnimationWriter,

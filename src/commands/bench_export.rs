@@ -6,9 +6,10 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::Result;
-use marchlab::engine::{Engine, FrameClock, RenderRequest};
+use marchlab::engine::Engine;
 use marchlab::export::AnimationWriter;
 use marchlab::scene::{Project, SceneConfig};
+use marchlab::sequence::FrameSequence;
 use marchlab::stats::Summary;
 
 use crate::cli::BenchExportArgs;
@@ -65,14 +66,15 @@ fn animate(
         Some(p) => Some(AnimationWriter::create(p, args.size, fps, args.frames)?),
         None => None,
     };
+    let look = FrameSequence {
+        start_time: 0.0,
+        fps,
+        size: args.size,
+        tiles: (1, 1),
+        samples: 1,
+    };
     for k in 0..args.frames {
-        config.time = f64::from(k) / fps;
-        let request = RenderRequest::new(args.size.0, args.size.1).clock(FrameClock {
-            frame: k as i32,
-            delta: (1.0 / fps) as f32,
-            ..Default::default()
-        });
-        let image = engine.render(config, &request)?;
+        let image = look.frame(engine, config, k)?;
         if let Some(w) = writer.as_mut() {
             w.push(&image.color)?;
         }

@@ -7,13 +7,14 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Result};
 use marchlab::capture::{write_png, RenderParams};
-use marchlab::engine::{Engine, RenderRequest};
+use marchlab::engine::Engine;
 use marchlab::export::{AnimationWriter, Container};
 use marchlab::frame_pattern::FramePattern;
 use marchlab::gpu::target::Readback;
 use marchlab::preset::parse_list;
 use marchlab::scene::{Named, View};
 use marchlab::scene::{Project, SceneConfig};
+use marchlab::sequence::FrameSequence;
 
 use crate::cli::RenderArgs;
 
@@ -36,26 +37,22 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     } else {
         output_pattern(args, seq.frames)?
     };
-    let (w, h) = seq.size;
+    let (w, h) = seq.look.size;
     if engine.is_multipass() {
+        // The buffers step through the frames before the first, one sample each.
+        let steps = FrameSequence {
+            samples: 1,
+            ..seq.look
+        };
         for i in 0..seq.first {
-            config.time = seq.start_time + f64::from(i) / seq.fps;
-            let request = RenderRequest::new(w, h)
-                .tiles(seq.tiles)
-                .clock(clock(i, seq.fps));
-            engine.render(&config, &request)?;
+            steps.frame(&mut engine, &mut config, i)?;
         }
     }
     if animated {
         return render_animation(&mut engine, &mut config, &args.out, &seq);
     }
     for i in seq.first..seq.first + seq.frames {
-        config.time = seq.start_time + f64::from(i) / seq.fps;
-        let request = RenderRequest::new(w, h)
-            .tiles(seq.tiles)
-            .samples(seq.samples)
-            .clock(clock(i, seq.fps));
-        let image = engine.render(&config, &request)?;
+        let image = seq.look.frame(&mut engine, &mut config, i)?;
         let out = match &pattern {
             Some(p) => p.path(i - seq.first),
             None => args.out.clone(),
@@ -66,9 +63,9 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
             (w, h),
             engine.info.to_string(),
         );
-        params.samples = seq.samples;
+        params.samples = seq.look.samples;
         params.sequence.frame = i;
-        params.sequence.fps = Some(seq.fps);
+        params.sequence.fps = Some(seq.look.fps);
         write_frame(&mut engine, &out, &image, &params)?;
     }
     Ok(ExitCode::SUCCESS)
@@ -93,11 +90,13 @@ fn sequence(args: &RenderArgs, config: &SceneConfig, stored: Option<&RenderParam
     Sequence {
         first,
         frames: args.frames.unwrap_or(1),
-        fps,
-        start_time: config.time - f64::from(first) / fps,
-        size,
-        tiles: args.tiles.unwrap_or((1, 1)),
-        samples,
+        look: FrameSequence {
+            start_time: config.time - f64::from(first) / fps,
+            fps,
+            size,
+            tiles: args.tiles.unwrap_or((1, 1)),
+            samples,
+        },
     }
 }
 
@@ -118,15 +117,11 @@ fn check_output(args: &RenderArgs, frames: u32) -> Result<()> {
     Ok(())
 }
 
-/// Which frames an animation holds and how each is rendered.
+/// Which frames to render: frames `first..first + frames` of `look`.
 struct Sequence {
     first: u32,
     frames: u32,
-    fps: f64,
-    start_time: f64,
-    size: (u32, u32),
-    tiles: (u32, u32),
-    samples: u32,
+    look: FrameSequence,
 }
 
 /// Render the frames into one GIF, APNG or video (see [`marchlab::export`]), with
@@ -137,8 +132,9 @@ fn render_animation(
     out: &Path,
     seq: &Sequence,
 ) -> Result<ExitCode> {
-    let (w, h) = seq.size;
-    let mut writer = AnimationWriter::create(out, seq.size, seq.fps, seq.frames)?;
+    let (w, h) = seq.look.size;
+    let fps = seq.look.fps;
+    let mut writer = AnimationWriter::create(out, seq.look.size, fps, seq.frames)?;
     let bar = indicatif::ProgressBar::new(u64::from(seq.frames));
     if let Ok(style) = indicatif::ProgressStyle::with_template(
         "{msg} [{bar:30}] {pos}/{len} frames, {per_sec}, {eta} left",
@@ -149,13 +145,8 @@ fn render_animation(
     let (mut evals, mut steps) = (0.0, 0.0);
     let (mut rendering, mut encoding) = (Duration::ZERO, Duration::ZERO);
     for i in seq.first..seq.first + seq.frames {
-        config.time = seq.start_time + f64::from(i) / seq.fps;
-        let request = RenderRequest::new(w, h)
-            .tiles(seq.tiles)
-            .samples(seq.samples)
-            .clock(clock(i, seq.fps));
         let started = Instant::now();
-        let image = engine.render(config, &request)?;
+        let image = seq.look.frame(engine, config, i)?;
         let rendered = Instant::now();
         writer.push(&image.color)?;
         rendering += rendered - started;
@@ -179,7 +170,7 @@ fn render_animation(
         "wrote {} ({} frames of {w}x{h} at {} fps; {:.1} SDF evaluations, {:.1} steps per pixel; render {:.2} s, encoding {:.2} s = {:.0} % of the render)",
         path.display(),
         seq.frames,
-        seq.fps,
+        fps,
         evals / n,
         steps / n,
         rendering.as_secs_f64(),
@@ -235,14 +226,6 @@ fn write_frame(
         image.stat_mean(1)
     );
     Ok(())
-}
-
-fn clock(frame: u32, fps: f64) -> marchlab::engine::FrameClock {
-    marchlab::engine::FrameClock {
-        frame: frame as i32,
-        delta: (1.0 / fps) as f32,
-        ..Default::default()
-    }
 }
 
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {

@@ -116,6 +116,18 @@ pub struct FrameClock {
     pub sequence: u32,
 }
 
+impl FrameClock {
+    /// Frame `frame` of a sequence at `fps`: what `render --frames`, `record` and
+    /// `bench-export` draw each frame with.
+    pub fn of_sequence(frame: u32, fps: f64) -> Self {
+        Self {
+            frame: frame as i32,
+            delta: (1.0 / fps) as f32,
+            ..Default::default()
+        }
+    }
+}
+
 impl Engine {
     /// Wrap a current context.
     pub fn new(gl: Arc<glow::Context>) -> Result<Self, BuildError> {
