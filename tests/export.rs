@@ -284,6 +284,13 @@ fn a_path_render_is_the_single_render_at_the_interpolated_camera() {
 #[test]
 fn an_interrupted_render_leaves_nothing_under_the_asked_name() {
     let dir = tempfile::tempdir().expect("tmp");
+    // Known, not waited for: the watcher reports the partial file when frames are written.
+    use notify::Watcher;
+    let (tx, rx) = std::sync::mpsc::channel();
+    let mut watcher = notify::recommended_watcher(tx).expect("watcher");
+    watcher
+        .watch(dir.path(), notify::RecursiveMode::NonRecursive)
+        .expect("watch");
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_marchlab"))
         .args([
             "render",
@@ -300,26 +307,20 @@ fn an_interrupted_render_leaves_nothing_under_the_asked_name() {
         .stderr(std::process::Stdio::null())
         .spawn()
         .expect("spawn");
-    // Known, not waited for: the partial file exists once frames are being written.
-    let started = std::time::Instant::now();
     let partial = loop {
-        let found = std::fs::read_dir(dir.path())
-            .expect("dir")
-            .flatten()
-            .map(|e| e.file_name().to_string_lossy().to_string())
+        let event = rx
+            .recv_timeout(std::time::Duration::from_secs(60))
+            .expect("no partial file within 60 s")
+            .expect("watch event");
+        let found = event
+            .paths
+            .iter()
+            .filter_map(|p| p.file_name())
+            .map(|n| n.to_string_lossy().to_string())
             .find(|n| n.starts_with(".long.gif.") && n.ends_with(".part.gif"));
         if let Some(name) = found {
             break name;
         }
-        assert!(
-            child.try_wait().expect("wait").is_none(),
-            "the render ended before it began"
-        );
-        assert!(
-            started.elapsed().as_secs() < 60,
-            "no partial file after 60 s"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(5));
     };
     child.kill().expect("kill");
     child.wait().expect("wait");

@@ -9,13 +9,6 @@ mod common;
 use cli::marchlab_in;
 use glam::DVec3;
 
-const SPHERE: &str = "#include \"lib/prelude.glsl\"
-Hit sceneObjects(vec3 p) { return Hit(sdSphere(p - vec3(0.0, 1.0, 0.0), 1.0), mat(vec3(0.8))); }
-int sceneLightCount() { return 1; }
-Light sceneLight(int i) { return pointLight(vec3(3.0, 5.0, 4.0), vec3(1.0), 1.0); }
-#include \"lib/main.glsl\"
-";
-
 fn steps(json: &serde_json::Value) -> Vec<(f64, f64)> {
     json["steps"]
         .as_array()
@@ -29,7 +22,11 @@ fn steps(json: &serde_json::Value) -> Vec<(f64, f64)> {
 fn a_sphere_straight_ahead_steps_as_sphere_tracing_does_and_ends_at_the_rendered_depth() {
     let dir = tempfile::tempdir().expect("tmp");
     let shader = dir.path().join("sphere.glsl");
-    std::fs::write(&shader, SPHERE).expect("write");
+    std::fs::write(
+        &shader,
+        common::scene_shader("return Hit(sdSphere(p - vec3(0.0, 1.0, 0.0), 1.0), mat(vec3(0.8)));"),
+    )
+    .expect("write");
     let shaders = common::root().join("shaders").display().to_string();
     let (w, h, x, y) = (160u32, 120u32, 93u32, 51u32);
     let args = [

@@ -8,14 +8,10 @@ mod common;
 
 use cli::marchlab_in;
 
-fn scene(body: &str) -> String {
-    format!("#include \"lib/prelude.glsl\"\nHit sceneObjects(vec3 p) {{ {body} }}\nint sceneLightCount() {{ return 1; }}\nLight sceneLight(int i) {{ return pointLight(vec3(3.0, 5.0, 4.0), vec3(1.0), 1.0); }}\n#include \"lib/main.glsl\"\n")
-}
-
 /// `check --numerics` of one shader at 160x120: exit code and its row.
 fn check(dir: &std::path::Path, name: &str, body: &str) -> (Option<i32>, serde_json::Value) {
     let file = dir.join(name);
-    std::fs::write(&file, scene(body)).expect("write");
+    std::fs::write(&file, common::scene_shader(body)).expect("write");
     let shaders = common::root().join("shaders").display().to_string();
     let f = file.display().to_string();
     let (code, out) = marchlab_in(

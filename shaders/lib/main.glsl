@@ -7,6 +7,12 @@ vec3 heat(float x) {
     return clamp(vec3(1.5 * x, 1.5 * x - 0.5, 3.0 * x - 2.0) + vec3(0.0, 0.0, 0.3 * (1.0 - x) * step(x, 0.33)), 0.0, 1.0);
 }
 
+// The primary ray through pixel coordinate fc of an image res pixels large.
+vec3 cameraRay(vec2 fc, vec2 res) {
+    vec2 uv = (2.0 * fc - res) / res.y;
+    return normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
+}
+
 // CONE_TILE (pixels per pre-pass tile side) is defined by the host with MARCH_CONE_PREPASS
 // (scene::CONE_TILE), which sizes the pre-pass target from the same number.
 #if defined(MARCH_CONE_PREPASS) && !defined(SCENE_GRID)
@@ -26,8 +32,7 @@ void main() {
     fragStats = vec4(0.0);
 #else
     vec2 centre = (floor(gl_FragCoord.xy) + 0.5) * float(CONE_TILE);
-    vec2 uv = (2.0 * centre - iResolution.xy) / iResolution.y;
-    vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
+    vec3 rd = cameraRay(centre, iResolution.xy);
     float pixel = 2.0 * uCamTanHalfFov / iResolution.y;
     float tanA = (0.7072 * float(CONE_TILE) + 1.5) * pixel;
     float t = 0.0;
@@ -55,8 +60,7 @@ uniform int uSliceW;
 uniform int uSliceH;
 void main() {
     vec2 fc = vec2(float(uInspectX), float(uInspectY)) + 0.5;
-    vec2 uv = (2.0 * fc - iResolution.xy) / iResolution.y;
-    vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
+    vec3 rd = cameraRay(fc, iResolution.xy);
     vec3 up = uCamRot[1] - dot(uCamRot[1], rd) * rd;
     up = length(up) > 1e-6 ? normalize(up) : vec3(0.0, 0.0, 1.0);
     float L = float(uSliceMilli) / 1000.0;
@@ -81,8 +85,7 @@ uniform int uInspectX;
 uniform int uInspectY;
 void main() {
     vec2 fc = vec2(float(uInspectX), float(uInspectY)) + 0.5;
-    vec2 uv = (2.0 * fc - iResolution.xy) / iResolution.y;
-    vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
+    vec3 rd = cameraRay(fc, iResolution.xy);
     int k = int(gl_FragCoord.x);
     MarchState s = marchBegin(uCamPos, rd, 0.0, uMaxDist, 1.0);
     for (int i = uZero; i < k && !s.done; i++) {
@@ -121,8 +124,7 @@ void main() {
     res = cellSize;
     optionsUv = (cellIndex + 0.5) / SCENE_GRID;
 #endif
-    vec2 uv = (2.0 * fc - res) / res.y;
-    vec3 rd = normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
+    vec3 rd = cameraRay(fc, res);
     vec3 ro = uCamPos;
     ShadeOptions o = defaultOptions();
 #ifdef SCENE_OPTIONS

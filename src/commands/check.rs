@@ -8,25 +8,30 @@ use marchlab::engine::Engine;
 use marchlab::gpu::HeadlessContext;
 use marchlab::scene::{Project, SceneConfig};
 
+/// What `check ITEMS...` names: preset names or files, and shader files; every preset when
+/// none is given.
+pub fn targets(project: &Project, items: &[String]) -> Vec<(String, PathBuf)> {
+    if items.is_empty() {
+        return project.preset_files();
+    }
+    items
+        .iter()
+        .map(|i| {
+            let path = if i.ends_with(".glsl") {
+                PathBuf::from(i)
+            } else {
+                project.preset_path(i)
+            };
+            (i.clone(), path)
+        })
+        .collect()
+}
+
 pub fn run(project: &Project, items: &[String], dirs: &[PathBuf]) -> Result<ExitCode> {
-    let mut targets: Vec<(String, PathBuf)> = if items.is_empty() && !dirs.is_empty() {
+    let mut targets = if items.is_empty() && !dirs.is_empty() {
         Vec::new()
-    } else if items.is_empty() {
-        project.preset_files()
     } else {
-        items
-            .iter()
-            .map(|i| {
-                (
-                    i.clone(),
-                    if i.ends_with(".glsl") {
-                        PathBuf::from(i)
-                    } else {
-                        project.preset_path(i)
-                    },
-                )
-            })
-            .collect()
+        targets(project, items)
     };
     targets.extend(dirs.iter().map(|d| (d.display().to_string(), d.clone())));
     let ctx = HeadlessContext::new()?;

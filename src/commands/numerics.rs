@@ -29,21 +29,7 @@ pub fn run(
     if !dirs.is_empty() {
         bail!("--numerics with --project: a Shadertoy project's passes have no marchlab marcher to check; check a preset or a marchlab shader");
     }
-    let targets: Vec<(String, PathBuf)> = if items.is_empty() {
-        project.preset_files()
-    } else {
-        items
-            .iter()
-            .map(|i| {
-                let path = if i.ends_with(".glsl") {
-                    PathBuf::from(i)
-                } else {
-                    project.preset_path(i)
-                };
-                (i.clone(), path)
-            })
-            .collect()
-    };
+    let targets = super::check::targets(project, items);
     let mut table = Table {
         header: vec![format!("numerics along every primary and shadow ray at {}x{}; slope = the largest |Δd|/|Δt| between consecutive samples (above 1 + {SLOPE_TOLERANCE}: not a distance there); safe factor = 1 / slope", size.0, size.1)],
         rows: Vec::new(),
@@ -88,8 +74,6 @@ fn measure(project: &Project, config: &mut SceneConfig, (w, h): (u32, u32)) -> R
     let stats = target.read(&engine.gl).stats;
     target.delete(&engine.gl);
     let cam = config.render_camera();
-    let tan = (cam.fov.to_radians() * 0.5).tan();
-    let m = cam.world_from_view();
     let mut f = Figures {
         max_slope: 0.0,
         over_one: 0,
@@ -115,14 +99,9 @@ fn measure(project: &Project, config: &mut SceneConfig, (w, h): (u32, u32)) -> R
         .take(3)
         .filter(|a| a.0 > 1.0 + SLOPE_TOLERANCE)
     {
-        // Readback rows are top first; the ray as main.glsl makes it, at the pixel centre.
+        // Readback rows are top first.
         let (x, y) = ((i as u32) % w, (i as u32) / w);
-        let fc = (f64::from(x) + 0.5, f64::from(h - 1 - y) + 0.5);
-        let uv = (
-            (2.0 * fc.0 - f64::from(w)) / f64::from(h),
-            (2.0 * fc.1 - f64::from(h)) / f64::from(h),
-        );
-        let rd = (m * DVec3::new(uv.0 * tan, uv.1 * tan, -1.0)).normalize();
+        let rd = cam.pixel_ray((x, y), (w, h));
         let at = (t >= 0.0).then(|| cam.position + rd * t);
         f.worst.push((x, y, slope, at));
     }

@@ -70,3 +70,8 @@ pub fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     std::fs::write(&p, text).expect("write");
     p
 }
+
+/// A marchlab scene file whose `sceneObjects` body is `body` (one light, the library's main).
+pub fn scene_shader(body: &str) -> String {
+    format!("#include \"lib/prelude.glsl\"\nHit sceneObjects(vec3 p) {{ {body} }}\nint sceneLightCount() {{ return 1; }}\nLight sceneLight(int i) {{ return pointLight(vec3(3.0, 5.0, 4.0), vec3(1.0), 1.0); }}\n#include \"lib/main.glsl\"\n")
+}

@@ -166,6 +166,19 @@ pub fn upload_f32(
             glow::FLOAT,
             glow::PixelUnpackData::Slice(Some(&bytes)),
         );
+        set_nearest(gl);
+        gl.bind_texture(glow::TEXTURE_2D, None);
+        Ok(tex)
+    }
+}
+
+/// Nearest-texel filtering for the bound 2D texture (raw data read texel for texel).
+///
+/// # Safety
+/// A texture must be bound to `TEXTURE_2D` on the current context.
+pub unsafe fn set_nearest(gl: &glow::Context) {
+    // SAFETY: the caller's: a texture is bound on the current context.
+    unsafe {
         gl.tex_parameter_i32(
             glow::TEXTURE_2D,
             glow::TEXTURE_MIN_FILTER,
@@ -176,7 +189,5 @@ pub fn upload_f32(
             glow::TEXTURE_MAG_FILTER,
             glow::NEAREST as i32,
         );
-        gl.bind_texture(glow::TEXTURE_2D, None);
-        Ok(tex)
     }
 }

@@ -59,6 +59,19 @@ impl Camera {
         DMat3::from_cols(right, up, -forward)
     }
 
+    /// The primary ray through the centre of pixel (`x`, `y`) (from the top-left) of an image
+    /// `size` pixels large, as main.glsl's `cameraRay` makes it; unit, world space.
+    pub fn pixel_ray(&self, (x, y): (u32, u32), (w, h): (u32, u32)) -> DVec3 {
+        let tan = (self.fov.to_radians() * 0.5).tan();
+        let fc = (f64::from(x) + 0.5, f64::from(h - 1 - y) + 0.5);
+        let uv = DVec3::new(
+            (2.0 * fc.0 - f64::from(w)) / f64::from(h) * tan,
+            (2.0 * fc.1 - f64::from(h)) / f64::from(h) * tan,
+            -1.0,
+        );
+        (self.world_from_view() * uv).normalize()
+    }
+
     /// Unit view direction in world space.
     pub fn forward(&self) -> DVec3 {
         -self.world_from_view().z_axis
@@ -81,6 +94,22 @@ impl Camera {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pixel_rays_go_through_pixel_centres() {
+        let cam = Camera::from(&CameraSpec {
+            yaw: 30.0,
+            pitch: -10.0,
+            ..CameraSpec::default()
+        });
+        // The middle pixel of an odd image looks straight ahead.
+        assert!((cam.pixel_ray((2, 1), (5, 3)) - cam.forward()).length() < 1e-12);
+        // The top-left pixel's centre, by hand, in view space.
+        let tan = 30f64.to_radians().tan();
+        let view = DVec3::new(-4.0 / 3.0 * tan, 2.0 / 3.0 * tan, -1.0).normalize();
+        let want = cam.world_from_view() * view;
+        assert!((cam.pixel_ray((0, 0), (5, 3)) - want).length() < 1e-12);
+    }
 
     #[test]
     fn default_looks_down_negative_z_and_is_orthonormal() {

@@ -140,25 +140,25 @@ fn installed_in(base: PathBuf) -> Result<(PathBuf, Option<LibraryNote>), Library
         })?;
     let sound = |dir: &Path| dir.join(".complete").is_file() && damaged_files(dir).is_empty();
     // Another first run may have put a sound copy in place meanwhile: keep it (the folder
-    // is named by the content, so it is the same bytes); only a damaged one is replaced.
-    if dir.exists() && !sound(&dir) {
-        // Edited or incomplete: set it aside, then put the fresh copy in its place.
-        let old = base.join(format!(".library-{writer}.old"));
-        if std::fs::rename(&dir, &old).is_ok() {
-            let _ = std::fs::remove_dir_all(&old);
-        }
-    }
-    if std::fs::rename(&tmp, &dir).is_err() {
-        let _ = std::fs::remove_dir_all(&tmp);
-    }
-    // A concurrent run may be between setting a damaged copy aside and renaming its own in:
-    // look again a few times before calling the folder unwritable.
-    for _ in 0..50 {
+    // is named by the content, so it is the same bytes); only a damaged one is replaced,
+    // set aside first. A concurrent run may be between setting a damaged copy aside and
+    // renaming its own in: then the folder is free and ours goes in. Each round either
+    // finds a sound copy or installs ours, so a few rounds settle any interleaving.
+    for _ in 0..8 {
         if sound(&dir) {
+            let _ = std::fs::remove_dir_all(&tmp);
             return Ok((dir, note));
         }
-        std::thread::sleep(std::time::Duration::from_millis(10));
+        // Looked at again right before: a copy another run put in meanwhile is sound.
+        if dir.exists() && !sound(&dir) {
+            let old = base.join(format!(".library-{writer}.old"));
+            if std::fs::rename(&dir, &old).is_ok() {
+                let _ = std::fs::remove_dir_all(&old);
+            }
+        }
+        let _ = std::fs::rename(&tmp, &dir);
     }
+    let _ = std::fs::remove_dir_all(&tmp);
     Err(unwritable(std::io::Error::other(
         "the written copy does not read back",
     )))

@@ -72,16 +72,7 @@ impl Multipass {
                 glow::UNSIGNED_BYTE,
                 glow::PixelUnpackData::Slice(Some(&[0u8; 768])),
             );
-            gl.tex_parameter_i32(
-                glow::TEXTURE_2D,
-                glow::TEXTURE_MIN_FILTER,
-                glow::NEAREST as i32,
-            );
-            gl.tex_parameter_i32(
-                glow::TEXTURE_2D,
-                glow::TEXTURE_MAG_FILTER,
-                glow::NEAREST as i32,
-            );
+            crate::gpu::texture::set_nearest(gl);
             gl.bind_texture(glow::TEXTURE_2D, None);
             t
         };
