@@ -433,9 +433,30 @@ pub struct InspectArgs {
     /// Image size WxH the pixel belongs to.
     #[arg(long, value_parser = parse_size, default_value = "600x400")]
     pub size: (u32, u32),
-    /// Folder for steps.csv and steps.json (created).
+    /// Folder for steps.csv, steps.json, slice.png and slice.svg (created).
     #[arg(long)]
     pub out: PathBuf,
+    /// The slice's plane: through the ray and the camera's up, or the hit normal.
+    #[arg(long, value_enum, default_value = "up")]
+    pub plane: SlicePlaneArg,
+}
+
+/// `--plane`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum SlicePlaneArg {
+    /// The ray and the camera's up.
+    Up,
+    /// The ray and the hit normal.
+    Normal,
+}
+
+impl From<SlicePlaneArg> for marchlab::inspect::slice::Plane {
+    fn from(p: SlicePlaneArg) -> Self {
+        match p {
+            SlicePlaneArg::Up => Self::Up,
+            SlicePlaneArg::Normal => Self::Normal,
+        }
+    }
 }
 
 /// `X,Y` pixel coordinates.

@@ -146,3 +146,205 @@ fn bad_inspect_arguments_are_named() {
     );
     assert!(!dir.path().join("o").exists(), "nothing written");
 }
+
+/// A sphere on a ground (both in the scene's objects), one point light, hard shadows, AO and
+/// reflection (the sphere a mirror).
+fn lit_scene(dir: &std::path::Path) -> std::path::PathBuf {
+    let shader = dir.join("lit.glsl");
+    std::fs::write(
+        &shader,
+        "#define FX_SHADOWS\n#define FX_AO\n#define FX_REFLECTION\n#include \"lib/prelude.glsl\"\n\
+         Hit sceneObjects(vec3 p) { return opUnion(Hit(sdSphere(p - vec3(0.0, 1.0, 0.0), 1.0), matMirror(vec3(0.9), 0.5)), Hit(p.y, mat(vec3(0.7)))); }\n\
+         int sceneLightCount() { return 1; }\n\
+         Light sceneLight(int i) { return pointLight(vec3(4.0, 5.0, 0.0), vec3(1.0), 1.0); }\n\
+         #include \"lib/main.glsl\"\n",
+    )
+    .expect("write");
+    shader
+}
+
+/// The scene's field in f64.
+fn lit_field(p: DVec3) -> f64 {
+    ((p - DVec3::Y).length() - 1.0).min(p.y)
+}
+
+fn inspect_json(
+    dir: &std::path::Path,
+    shader: &std::path::Path,
+    pixel: &str,
+    extra: &[&str],
+) -> serde_json::Value {
+    let shaders = common::root().join("shaders").display().to_string();
+    let shader = shader.display().to_string();
+    let mut args = vec![
+        "--shaders",
+        &shaders,
+        "inspect",
+        "--shader",
+        &shader,
+        "--size",
+        "160x120",
+        "--pixel",
+        pixel,
+        "--out",
+        "out",
+    ];
+    args.extend_from_slice(extra);
+    let (code, out) = marchlab_in(dir, &args, &[]);
+    assert_eq!(code, Some(0), "{out}");
+    serde_json::from_str(&std::fs::read_to_string(dir.join("out/steps.json")).expect("json"))
+        .expect("parse")
+}
+
+fn v3(v: &serde_json::Value) -> DVec3 {
+    let a: Vec<f64> = v
+        .as_array()
+        .expect("vec")
+        .iter()
+        .map(|x| x.as_f64().expect("f"))
+        .collect();
+    DVec3::new(a[0], a[1], a[2])
+}
+
+fn ray<'a>(json: &'a serde_json::Value, kind: &str) -> &'a serde_json::Value {
+    json["rays"]
+        .as_array()
+        .expect("rays")
+        .iter()
+        .find(|r| r["kind"] == kind)
+        .unwrap_or_else(|| panic!("no {kind} ray in {json}"))
+}
+
+/// A hard shadow ray replayed in f64 from the recorded origin and direction (lighting.glsl:
+/// start at 0.01, step h, occluded when h < 0.001 max(1, t), at most 64 steps, up to maxt).
+fn shadow_f64(o: DVec3, d: DVec3, maxt: f64) -> (Vec<(f64, f64)>, bool) {
+    let mut t = 0.01;
+    let mut out = Vec::new();
+    for _ in 0..64 {
+        if t >= maxt {
+            break;
+        }
+        let h = lit_field(o + d * t);
+        out.push((t, h));
+        if h < 0.001 * t.max(1.0) {
+            return (out, true);
+        }
+        t += h;
+    }
+    (out, false)
+}
+
+#[test]
+fn the_hit_its_shadow_ray_and_ao_samples_are_the_drivers_and_agree_with_f64() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let shader = lit_scene(dir.path());
+    let light = DVec3::new(4.0, 5.0, 0.0);
+    // Ground point (-1, 0, 0) lies in the sphere's shadow; (1.5, 0, 1.5) is lit.
+    for (pixel, occluded) in [("59,80", true), ("124,89", false)] {
+        let json = inspect_json(dir.path(), &shader, pixel, &[]);
+        let hit = &json["hit"];
+        let p = v3(&hit["origin"]);
+        let n = v3(&hit["direction"]);
+        assert!(p.y.abs() < 2e-3, "{pixel}: on the ground: {p}");
+        assert!((n - DVec3::Y).length() < 1e-3, "{pixel}: ground normal {n}");
+        assert_eq!(
+            hit["steps"].as_array().expect("taps").len(),
+            4,
+            "tetrahedron taps"
+        );
+        assert!((hit["material"]["color"][0].as_f64().expect("c") - 0.7).abs() < 1e-6);
+        let shadow = ray(&json, "shadow");
+        let (o, d) = (v3(&shadow["origin"]), v3(&shadow["direction"]));
+        assert!(
+            (d - (light - p).normalize()).length() < 1e-4,
+            "{pixel}: towards the light: {d}"
+        );
+        let (want, blocked) = shadow_f64(o, d, (light - p).length());
+        assert_eq!(blocked, occluded, "{pixel}: f64 reference");
+        let got: Vec<(f64, f64)> = shadow["steps"]
+            .as_array()
+            .expect("steps")
+            .iter()
+            .map(|s| (s["t"].as_f64().expect("t"), s["d"].as_f64().expect("d")))
+            .collect();
+        assert_eq!(got.len(), want.len(), "{pixel}: {got:?} vs {want:?}");
+        for (g, e) in got.iter().zip(&want) {
+            assert!(
+                (g.0 - e.0).abs() < 1e-4 && (g.1 - e.1).abs() < 1e-4,
+                "{pixel}: {g:?} vs f64 {e:?}"
+            );
+        }
+        let (stop, lit) = (
+            shadow["stop"].as_str().expect("stop"),
+            shadow["result"].as_f64().expect("r"),
+        );
+        if occluded {
+            assert_eq!((stop, lit), ("occluded", 0.0), "{pixel}");
+        } else {
+            assert_eq!((stop, lit), ("reached_light", 1.0), "{pixel}");
+        }
+        // AO: five samples at 0.08 i along the normal, the term and the factor as in f64.
+        let ao = ray(&json, "ao");
+        let samples = ao["steps"].as_array().expect("samples");
+        assert_eq!(samples.len(), 5);
+        let mut sum = 0.0;
+        for (i, s) in samples.iter().enumerate() {
+            let dist = 0.4 * (i + 1) as f64 / 5.0;
+            let d = lit_field(p + n * dist);
+            assert!((s["t"].as_f64().expect("t") - dist).abs() < 1e-6);
+            assert!(
+                (s["d"].as_f64().expect("d") - d).abs() < 1e-4,
+                "{pixel}: AO {i}"
+            );
+            sum += ((dist - d) / dist).max(0.0);
+        }
+        let want_ao = (1.0 - sum / 5.0).clamp(0.0, 1.0);
+        assert!(
+            (ao["result"].as_f64().expect("ao") - want_ao).abs() < 1e-4,
+            "{pixel}: AO factor"
+        );
+    }
+}
+
+#[test]
+fn a_mirror_sphere_records_its_reflected_segment_and_the_normal_plane_slice() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let shader = lit_scene(dir.path());
+    // The sphere's centre pixel area: the camera (0, 1, 5) looks at it straight on.
+    let json = inspect_json(dir.path(), &shader, "86,55", &["--plane", "normal"]);
+    let primary = ray(&json, "primary");
+    assert_eq!(primary["stop"], "hit");
+    let rd = v3(&primary["direction"]);
+    let n = v3(&json["hit"]["direction"]);
+    let p = v3(&json["hit"]["origin"]);
+    assert!(
+        ((p - DVec3::Y).length() - 1.0).abs() < 2e-3,
+        "on the sphere: {p}"
+    );
+    assert!(
+        ((p - DVec3::Y).normalize() - n).length() < 1e-3,
+        "sphere normal {n}"
+    );
+    let bounce = ray(&json, "bounce");
+    let want = rd - 2.0 * rd.dot(n) * n;
+    assert!(
+        (v3(&bounce["direction"]) - want).length() < 1e-4,
+        "reflect(rd, n)"
+    );
+    assert!(
+        (v3(&bounce["origin"]) - p).length() < 0.01,
+        "starts at the hit"
+    );
+    // The slice plane holds the ray and the normal (made orthogonal to the ray).
+    let slice = &json["slice"];
+    assert_eq!(slice["plane"], "normal");
+    let (u, v) = (v3(&slice["u_axis"]), v3(&slice["v_axis"]));
+    assert!(u.dot(v).abs() < 1e-9 && (u - rd.normalize()).length() < 1e-9);
+    let w = (n - n.dot(u) * u).normalize();
+    assert!((v - w).length() < 1e-9, "{v} vs {w}");
+    let svg = std::fs::read_to_string(dir.path().join("out/slice.svg")).expect("svg");
+    assert!(
+        svg.contains("<title>bounce ray"),
+        "the reflected segment is drawn"
+    );
+}

@@ -54,6 +54,7 @@ float mapMarch(vec3 p) {
 #endif
 }
 
+#include "inspect.glsl"
 #include "marcher.glsl"
 #include "lighting.glsl"
 #include "shading.glsl"
@@ -157,6 +158,10 @@ vec3 render(vec3 ro, vec3 rd, ShadeOptions o, out March first, out vec3 firstNor
             normalOnly = true;
             tBase = tEnter + inside;
         }
+#ifdef INSPECT_PASS
+        gTraceKind = kind == SEG_FRESNEL ? TRACE_FRESNEL : kind == SEG_INSIDE ? TRACE_INSIDE
+            : b == 0 ? TRACE_PRIMARY : TRACE_BOUNCE;
+#endif
         Trace tr = traceShade(sro, srd, sgn, normalOnly, tBase, o);
         if (kind == SEG_MAIN) {
             March r = tr.r;

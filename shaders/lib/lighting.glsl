@@ -50,10 +50,23 @@ vec3 normalTaps(vec3 p, float t, bool tetra) {
     float e = normalEps(t);
     vec3 n = vec3(0.0);
     int taps = tetra ? 4 : 6;
+#ifdef INSPECT_PASS
+    traceBegin(TRACE_NORMAL, taps, p, vec3(0.0), 0.0);
+#endif
     for (int i = uZero; i < taps; i++) {
         vec3 k = normalTap(i, tetra);
+#ifdef INSPECT_PASS
+        float d = map(p + k * e);
+        n += k * d;
+        traceStep(float(i), d, e, 0.0);
+#else
         n += k * map(p + k * e);
+#endif
     }
+#ifdef INSPECT_PASS
+    traceEnd(10, 0.0, 0.0);
+    traceDirection(safeNormalize(n));
+#endif
     return safeNormalize(n);
 }
 
@@ -255,13 +268,25 @@ float aoResult(float ao) {
 
 float ambientOcclusion(vec3 p, vec3 n) {
     float ao = 0.0;
+#ifdef INSPECT_PASS
+    traceBegin(TRACE_AO, uAoSamples, p, n, 0.0);
+#endif
     for (int i = 1; i <= uAoSamples; i++) {
+#ifdef INSPECT_PASS
+        float d = map(p + n * aoDist(i));
+        ao += aoTerm(i, d);
+        traceStep(aoDist(i), d, aoTerm(i, d), 0.0);
+#else
         ao += aoTerm(i, map(p + n * aoDist(i)));
+#endif
 #ifdef MARCH_AO_EXIT
         // Fully occluded already: more samples only add to a term clamped at 0.
         if (aoResult(ao) <= 0.0) break;
 #endif
     }
+#ifdef INSPECT_PASS
+    traceEnd(10, 0.0, aoResult(ao));
+#endif
     return aoResult(ao);
 }
 #endif

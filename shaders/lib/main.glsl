@@ -13,6 +13,25 @@ vec3 cameraRay(vec2 fc, vec2 res) {
     return normalize(uCamRot * vec3(uv * uCamTanHalfFov, -1.0));
 }
 
+// The ray and shading options of pixel coordinate fragCoord in an image res pixels large.
+void pixelRay(vec2 fragCoord, vec2 res, out vec3 rd, out ShadeOptions o) {
+    vec2 fc = fragCoord;
+    vec2 optionsUv = fragCoord / res;
+#ifdef SCENE_GRID
+    // Side-by-side figures: the whole view repeated in a grid of cells, options per cell.
+    vec2 cellSize = res / SCENE_GRID;
+    vec2 cellIndex = min(floor(fc / cellSize), SCENE_GRID - 1.0);
+    fc -= cellIndex * cellSize;
+    res = cellSize;
+    optionsUv = (cellIndex + 0.5) / SCENE_GRID;
+#endif
+    rd = cameraRay(fc, res);
+    o = defaultOptions();
+#ifdef SCENE_OPTIONS
+    sceneOptions(optionsUv, o);
+#endif
+}
+
 // CONE_TILE (pixels per pre-pass tile side) is defined by the host with MARCH_CONE_PREPASS
 // (scene::CONE_TILE), which sizes the pre-pass target from the same number.
 #if defined(MARCH_CONE_PREPASS) && !defined(SCENE_GRID)
@@ -48,61 +67,46 @@ void main() {
     fragStats = vec4(0.0);
 #endif
 }
-#elif defined(INSPECT_SLICE)
-// The field on the plane through the inspected pixel's ray (thesis Obr. 4): the plane is
-// spanned by the ray and the camera's up made orthogonal to it; pixel (x, y) of the slice
-// is the point at u = (x / w * 1.2 - 0.1) L along the ray and v = (y / h - 0.5) * 1.2 L * h / w
-// beside it, L = uSliceMilli / 1000 (the ray's length to its end). Stats: the signed field.
-uniform int uInspectX;
-uniform int uInspectY;
-uniform int uSliceMilli;
-uniform int uSliceW;
-uniform int uSliceH;
-void main() {
-    vec2 fc = vec2(float(uInspectX), float(uInspectY)) + 0.5;
-    vec3 rd = cameraRay(fc, iResolution.xy);
-    vec3 up = uCamRot[1] - dot(uCamRot[1], rd) * rd;
-    up = length(up) > 1e-6 ? normalize(up) : vec3(0.0, 0.0, 1.0);
-    float L = float(uSliceMilli) / 1000.0;
-    vec2 size = vec2(float(uSliceW), float(uSliceH));
-    float u = (gl_FragCoord.x / size.x * 1.2 - 0.1) * L;
-    float v = (gl_FragCoord.y / size.y - 0.5) * 1.2 * L * size.y / size.x;
-    float d = map(uCamPos + rd * u + up * v);
-    // Outside warm, inside cool, bands every L / 20, black at the zero contour.
-    float band = 0.75 + 0.25 * cos(6.2831853 * d / (L / 20.0));
-    vec3 c = (d > 0.0 ? vec3(0.95, 0.75, 0.5) : vec3(0.45, 0.6, 0.95)) * band;
-    float px = 1.2 * L / size.x;
-    c = mix(vec3(0.0), c, smoothstep(0.5 * px, 1.5 * px, abs(d)));
-    fragColor = vec4(c, 1.0);
-    fragStats = vec4(d, u, v, 0.0);
-}
 #elif defined(INSPECT_PASS)
-// The ray inspector: fragment k of an N x 1 target replays the primary ray of pixel
-// (uInspectX, uInspectY) (GL rows, from the bottom; its centre) with the library's marcher
-// for k steps and records step k: where the field was read, its value, the step and omega
-// chosen (stats), and whether it was evaluated, done, hit and the ray's end (colour).
+// The ray inspector (inspect.glsl). uInspectSlice 0: cell (column, row) of the record runs
+// render() for pixel (uInspectX, uInspectY) (GL rows, from the bottom; its centre, no
+// jitter) and keeps its one record. 1: the field on a plane (the thesis's Obr. 4), point
+// uSliceOrigin + u uSliceU + v uSliceV for (u, v) across uSliceWindow (u0, v0, u1, v1);
+// stats hold the signed field and (u, v).
 uniform int uInspectX;
 uniform int uInspectY;
+uniform int uInspectSlice;
+uniform vec3 uSliceOrigin;
+uniform vec3 uSliceU;
+uniform vec3 uSliceV;
+uniform vec4 uSliceWindow;
 void main() {
-    vec2 fc = vec2(float(uInspectX), float(uInspectY)) + 0.5;
-    vec3 rd = cameraRay(fc, iResolution.xy);
-    int k = int(gl_FragCoord.x);
-    MarchState s = marchBegin(uCamPos, rd, 0.0, uMaxDist, 1.0);
-    for (int i = uZero; i < k && !s.done; i++) {
-        marchStep(s, mapMarch(marchPoint(s)));
+    if (uInspectSlice == 1) {
+        vec2 f = gl_FragCoord.xy / iResolution.xy;
+        float u = mix(uSliceWindow.x, uSliceWindow.z, f.x);
+        float v = mix(uSliceWindow.y, uSliceWindow.w, f.y);
+        float d = map(uSliceOrigin + uSliceU * u + uSliceV * v);
+        // Outside warm, inside cool, bands every 1/24 of the width, black at the zero contour.
+        float span = uSliceWindow.z - uSliceWindow.x;
+        float band = 0.75 + 0.25 * cos(6.2831853 * d / (span / 24.0));
+        vec3 c = (d > 0.0 ? vec3(0.95, 0.75, 0.5) : vec3(0.45, 0.6, 0.95)) * band;
+        float px = span / iResolution.x;
+        c = mix(vec3(0.0), c, smoothstep(0.5 * px, 1.5 * px, abs(d)));
+        fragColor = vec4(c, 1.0);
+        fragStats = vec4(d, u, v, 0.0);
+        return;
     }
-    bool evaluated = !s.done;
-    float t = s.t;
-    float d = 0.0;
-    int evals = gEvals;
-    if (evaluated) {
-        d = mapMarch(marchPoint(s));
-        marchStep(s, d);
-    }
-    float stop = !s.done ? 0.0 : s.r.hit ? (s.r.stalled ? 4.0 : s.r.plane ? 5.0 : 1.0)
-        : s.r.exhausted ? 3.0 : 2.0;
-    fragStats = vec4(t, d, s.omega, s.t - t);
-    fragColor = vec4(evaluated ? 1.0 : 0.0, stop, s.r.t, float(gEvals - evals));
+    gWantCell = int(gl_FragCoord.x);
+    gWantRay = int(gl_FragCoord.y);
+    vec3 rd;
+    ShadeOptions o;
+    pixelRay(vec2(float(uInspectX), float(uInspectY)) + 0.5, iResolution.xy, rd, o);
+    March first;
+    vec3 n;
+    render(uCamPos, rd, o, first, n);
+    traceFinish();
+    fragColor = gCellColor;
+    fragStats = gCellStats;
 }
 #else
 void main() {
@@ -113,23 +117,10 @@ void main() {
     gConeStart = cone.x;
     gEvalsShared = cone.y / float(CONE_TILE * CONE_TILE);
 #endif
-    vec2 res = iResolution.xy;
-    vec2 fc = fragCoord;
-    vec2 optionsUv = fragCoord / iResolution.xy;
-#ifdef SCENE_GRID
-    // Side-by-side figures: the whole view repeated in a grid of cells, options per cell.
-    vec2 cellSize = iResolution.xy / SCENE_GRID;
-    vec2 cellIndex = min(floor(fc / cellSize), SCENE_GRID - 1.0);
-    fc -= cellIndex * cellSize;
-    res = cellSize;
-    optionsUv = (cellIndex + 0.5) / SCENE_GRID;
-#endif
-    vec3 rd = cameraRay(fc, res);
+    vec3 rd;
+    ShadeOptions o;
+    pixelRay(fragCoord, iResolution.xy, rd, o);
     vec3 ro = uCamPos;
-    ShadeOptions o = defaultOptions();
-#ifdef SCENE_OPTIONS
-    sceneOptions(optionsUv, o);
-#endif
     March first;
     vec3 n;
     vec3 color = render(ro, rd, o, first, n);

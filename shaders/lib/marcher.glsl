@@ -205,8 +205,22 @@ void marchStep(inout MarchState s, float field) {
 
 March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
     MarchState s = marchBegin(ro, rd, tmin, tmax, sgn);
+#ifdef INSPECT_PASS
+    traceBegin(gTraceKind, 0, ro, rd, s.t);
+#endif
     for (int i = 0; i < uMaxSteps && !s.done; i++) {
+#ifdef INSPECT_PASS
+        float t = s.t;
+        float d = mapMarch(marchPoint(s));
+        marchStep(s, d);
+        traceStep(t, s.sgn * d, s.omega, s.t - t);
+#else
         marchStep(s, mapMarch(marchPoint(s)));
+#endif
     }
+#ifdef INSPECT_PASS
+    traceEnd(s.r.hit ? (s.r.stalled ? 4 : s.r.plane ? 5 : 1) : s.r.exhausted ? 3 : 2, s.r.t,
+             s.r.hit ? 1.0 : 0.0);
+#endif
     return s.r;
 }

@@ -50,6 +50,9 @@ Trace traceShade(vec3 ro, vec3 rd, float sgn, bool normalOnly, float tBase, Shad
     tr.n = calcNormal(p, tBase + tr.r.t);
     if (normalOnly) return tr;
     tr.m = surfaceMaterial(fieldHit(p, true).m, p, tr.n);
+#ifdef INSPECT_PASS
+    traceMaterial(tr.m);
+#endif
     vec3 sum = vec3(0.0);
     vec3 meanColor = vec3(0.0);
     int count = sceneLightCount();
@@ -60,15 +63,35 @@ Trace traceShade(vec3 ro, vec3 rd, float sgn, bool normalOnly, float tBase, Shad
         float dist, cone;
         vec3 L = toLight(l, p, dist, cone);
         float diff = max(0.0, dot(L, tr.n));
+#if defined(INSPECT_PASS) && (defined(FX_SHADOWS) || defined(FX_SOFT_SHADOWS))
+        if (diff <= 0.0) {
+            traceBegin(TRACE_SHADOW, j, p, L, 0.0);
+            traceEnd(9, 0.0, 0.0);
+        }
+#endif
         if (diff <= 0.0 && !o.specular) continue;
         float sh = 1.0;
 #if defined(FX_SHADOWS) || defined(FX_SOFT_SHADOWS)
         if ((o.diffuse || o.specular) && diff > 0.0) {
             ShadowRay sr = shadowSetup(p, tr.n, L, dist, o);
+#ifdef INSPECT_PASS
+            bool needed = !sr.done;
+            traceBegin(TRACE_SHADOW, j, sr.ro, sr.rd, sr.t);
+#endif
             for (int i = 0; i < uShadowSteps && !sr.done; i++) {
+#ifdef INSPECT_PASS
+                float t = sr.t;
+                float h = mapShadow(shadowPoint(sr), sr.rd);
+                shadowStep(sr, h);
+                traceStep(t, h, sr.res, sr.t - t);
+#else
                 shadowStep(sr, mapShadow(shadowPoint(sr), sr.rd));
+#endif
             }
             sh = sr.lit;
+#ifdef INSPECT_PASS
+            traceEnd(!needed ? 8 : sr.lit <= 0.0 ? 6 : sr.t < sr.maxt ? 3 : 7, sr.t, sr.lit);
+#endif
         }
 #endif
         sum += lightTerm(l, L, tr.n, rd, tr.m, diff, cone, sh, o);

@@ -1,137 +1,81 @@
-//! `marchlab inspect`: one pixel's primary ray replayed on the GL driver. The scene's own
-//! program is built with `INSPECT_PASS` (main.glsl): fragment k of an N x 1 target runs the
-//! library's marcher for k steps and records step k, so every step is the driver's own
-//! arithmetic, not a CPU re-implementation. Writes `steps.csv`, `steps.json` and the slice
-//! through the ray (`inspect_slice.rs`: `slice.png`, `slice.svg`).
+//! `marchlab inspect`: one pixel's rays replayed on the GL driver by the scene's own program
+//! ([`marchlab::inspect`], shared with the window). Writes `steps.csv` (the primary ray),
+//! `steps.json` (every ray: primary, shadow rays, AO samples, normal taps, reflection and
+//! refraction segments) and the slice through the ray (`inspect_slice.rs`: `slice.png`,
+//! `slice.svg`).
 
 use std::path::Path;
 use std::process::ExitCode;
 
-use anyhow::{bail, Context, Result};
-use marchlab::engine::FrameClock;
-use marchlab::gpu::target::ColorFormat;
-use marchlab::gpu::Target;
-use marchlab::scene::Source;
+use anyhow::{Context, Result};
+use marchlab::inspect::slice::{slice, SlicePlane};
+use marchlab::inspect::{self, Inspection, Ray, Step};
 use serde::Serialize;
 
-pub use super::inspect_slice::StepRow;
 use crate::cli::InspectArgs;
 
-/// The most steps recorded (the marcher's own limit is `uMaxSteps`).
-const MAX_STEPS: u32 = 4096;
+/// Slice image size (the ray runs along its width, from 0.1 L before the camera to 1.1 L).
+pub const SLICE: (u32, u32) = (640, 400);
 
-/// The whole replay.
-#[derive(Debug, Serialize)]
-struct Report {
+/// `steps.json`: the primary ray's steps at the top (as `steps.csv`), then every ray.
+#[derive(Serialize)]
+struct Report<'a> {
     pixel: (u32, u32),
     size: (u32, u32),
     camera: [f64; 3],
     direction_note: &'static str,
-    steps: Vec<StepRow>,
+    steps: &'a [Step],
     stop: &'static str,
     end_t: f64,
+    hit: Option<&'a Ray>,
+    rays: &'a [Ray],
+    rays_traced: u32,
+    slice: Option<&'a SlicePlane>,
 }
 
 pub fn run(project: &marchlab::scene::Project, args: &InspectArgs) -> Result<ExitCode> {
     let (w, h) = args.size;
     let (x, y) = args.pixel;
     if x >= w || y >= h {
-        bail!(
-            "--pixel {x},{y}: outside the {w}x{h} image; use 0..{} , 0..{}",
-            w - 1,
-            h - 1
-        );
+        return Err(inspect::InspectError::PixelOutside { x, y, w, h }.into());
     }
-    let mut config = super::scene_config(project, &args.scene)?;
-    if matches!(config.source, Source::Project { .. }) {
-        bail!("--project: a Shadertoy project's passes have no marchlab marcher to replay; inspect a preset or a marchlab shader");
-    }
-    config.view = marchlab::scene::View::Color;
-    config.defines.push(("INSPECT_PASS".into(), "1".into()));
+    let config = super::scene_config(project, &args.scene)?;
+    let mut config = inspect::inspect_config(&config)?;
     let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
-    let target = Target::with(&engine.gl, MAX_STEPS, 1, ColorFormat::Rgba32F, true)?;
-    let ints = [("uInspectX", x as i32), ("uInspectY", (h - 1 - y) as i32)];
-    engine.draw_raw(&target, &config, FrameClock::default(), [w, h], &ints);
-    let color = target.read_color_f32(&engine.gl);
-    let stats = target.read(&engine.gl).stats;
-    target.delete(&engine.gl);
-    let report = collect(
-        &color,
-        &stats,
-        args,
-        config.render_camera().position.to_array(),
-    )?;
-    write(&args.out, &report)?;
-    // A hit: the slice spans the ray to it; a miss: to half again past its closest approach
-    // (the far plane would shrink the scene to a dot).
-    let closest = report
-        .steps
-        .iter()
-        .min_by(|a, b| a.d.abs().total_cmp(&b.d.abs()))
-        .map_or(1.0, |s| s.t * 1.5);
-    let length = if report.stop == "hit" {
-        report.end_t
-    } else {
-        closest
+    let found = inspect::record(&mut engine, &config, args.pixel, args.size)?;
+    let up = config.render_camera().world_from_view().col(1);
+    let plane = SlicePlane::through(&found, args.plane.into(), up, SLICE);
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("{}: cannot create the folder", args.out.display()))?;
+    write(&args.out, &found, plane.as_ref())?;
+    if let Some(plane) = &plane {
+        let image = slice(&mut engine, &config, plane, SLICE)?;
+        marchlab::capture::write_png(
+            &args.out.join("slice.png"),
+            SLICE.0,
+            SLICE.1,
+            &image.rgba,
+            &[],
+        )?;
+        super::inspect_slice::write_svg(&args.out, &found, plane, SLICE)?;
     }
-    .max(1e-3);
-    super::inspect_slice::slice(&mut engine, project, &mut config, args, length)?;
-    super::inspect_slice::write_svg(&args.out, &report.steps, report.end_t, report.stop, length)?;
+    let primary = found.primary();
     eprintln!(
-        "wrote {0}/steps.csv, {0}/steps.json, {0}/slice.png, {0}/slice.svg ({1} steps, {2} at t = {3})",
+        "wrote {0}/steps.csv, {0}/steps.json, {0}/slice.png, {0}/slice.svg ({1} steps, {2} at t = {3}; {4} rays)",
         args.out.display(),
-        report.steps.len(),
-        report.stop,
-        report.end_t
+        primary.map_or(0, |r| r.steps.len()),
+        primary.map_or("no primary ray", |r| r.stop.words()),
+        primary.map_or(f64::NAN, |r| r.end_t),
+        found.rays_traced
     );
     Ok(ExitCode::SUCCESS)
 }
 
-fn collect(color: &[f32], stats: &[f32], args: &InspectArgs, camera: [f64; 3]) -> Result<Report> {
-    let mut steps = Vec::new();
-    let mut stop = "steps recorded ran out";
-    let mut end_t = f64::NAN;
-    for (k, (c, s)) in color.chunks_exact(4).zip(stats.chunks_exact(4)).enumerate() {
-        if c[0] < 0.5 {
-            break;
-        }
-        steps.push(StepRow {
-            k: k as u32,
-            t: f64::from(s[0]),
-            d: f64::from(s[1]),
-            step: f64::from(s[3]),
-            omega: f64::from(s[2]),
-            evals: c[3] as u32,
-        });
-        end_t = f64::from(c[2]);
-        stop = match c[1] as u32 {
-            0 => continue,
-            1 => "hit",
-            2 => "far plane or bound",
-            3 => "step limit",
-            4 => "stall (d below float resolution)",
-            _ => "analytic plane",
-        };
-    }
-    if steps.is_empty() {
-        stop = "no step: the ray left the scene's bound at once";
-    }
-    Ok(Report {
-        pixel: args.pixel,
-        size: args.size,
-        camera,
-        direction_note: "the pixel's centre, no jitter; a cone pre-pass start is not applied",
-        steps,
-        stop,
-        end_t,
-    })
-}
-
-fn write(dir: &Path, report: &Report) -> Result<()> {
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("{}: cannot create the folder", dir.display()))?;
+fn write(dir: &Path, found: &Inspection, plane: Option<&SlicePlane>) -> Result<()> {
+    let primary = found.primary();
+    let steps = primary.map_or(&[][..], |r| &r.steps);
     let mut csv = String::from("k,t,d,step,omega,evals\n");
-    for s in &report.steps {
+    for s in steps {
         csv.push_str(&format!(
             "{},{},{},{},{},{}\n",
             s.k, s.t, s.d, s.step, s.omega, s.evals
@@ -139,7 +83,22 @@ fn write(dir: &Path, report: &Report) -> Result<()> {
     }
     std::fs::write(dir.join("steps.csv"), csv)
         .with_context(|| format!("{}: cannot write steps.csv", dir.display()))?;
-    let json = serde_json::to_string_pretty(report)?;
+    let report = Report {
+        pixel: found.pixel,
+        size: found.size,
+        camera: found.camera,
+        direction_note: "the pixel's centre, no jitter; a cone pre-pass start is not applied",
+        steps,
+        stop: primary.map_or("no step: the ray left the scene's bound at once", |r| {
+            r.stop.words()
+        }),
+        end_t: primary.map_or(f64::NAN, |r| r.end_t),
+        hit: found.hit(),
+        rays: &found.rays,
+        rays_traced: found.rays_traced,
+        slice: plane,
+    };
+    let json = serde_json::to_string_pretty(&report)?;
     std::fs::write(dir.join("steps.json"), json)
         .with_context(|| format!("{}: cannot write steps.json", dir.display()))?;
     Ok(())

@@ -9,5 +9,6 @@ pub(crate) use marchlab_scene::{camera, scene, shadertoy};
 pub(crate) use marchlab_shader as shader;
 
 pub mod engine;
+pub mod inspect;
 pub mod progressive;
 pub mod refine;

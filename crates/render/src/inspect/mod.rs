@@ -1,0 +1,219 @@
+//! The ray inspector, shared by `marchlab inspect` and the window: one pixel's rays replayed
+//! on the GL driver by the scene's own program built with `INSPECT_PASS` (main.glsl; the
+//! recorder is shaders/lib/inspect.glsl). Cell (column, row) of the record target keeps one
+//! record of ray `row`: its header or one step, so the primary ray, each light's shadow ray,
+//! the AO samples, the normal taps and every reflection / refraction segment come back with
+//! the driver's own values. [`slice`] draws the field on a plane through the ray.
+
+use glam::DVec3;
+use serde::Serialize;
+
+use crate::engine::{BuildError, Engine, FrameClock, RawUniform};
+use crate::gpu::target::{ColorFormat, TargetError};
+use crate::gpu::Target;
+use crate::scene::{SceneConfig, Source};
+
+mod record;
+pub mod slice;
+
+pub use record::{RayKind, Stop};
+
+/// Cells of a ray's header before its steps (inspect.glsl `TRACE_HEADER`).
+pub const HEADER: u32 = 3;
+/// The most rays recorded (rows of the record target).
+pub const MAX_RAYS: u32 = 32;
+/// The most steps recorded per ray.
+pub const MAX_STEPS: u32 = 4096;
+
+/// Why a pixel could not be inspected.
+#[derive(Debug, thiserror::Error)]
+pub enum InspectError {
+    /// The pixel lies outside the image.
+    #[error("--pixel {x},{y}: outside the {w}x{h} image; use 0..{} , 0..{}", w - 1, h - 1)]
+    PixelOutside {
+        /// Column.
+        x: u32,
+        /// Row.
+        y: u32,
+        /// Image width.
+        w: u32,
+        /// Image height.
+        h: u32,
+    },
+    /// A Shadertoy project has no marchlab marcher.
+    #[error("--project: a Shadertoy project's passes have no marchlab marcher to replay; inspect a preset or a marchlab shader")]
+    Project,
+    /// The inspect program did not build.
+    #[error(transparent)]
+    Build(#[from] BuildError),
+    /// The record target could not be made.
+    #[error(transparent)]
+    Target(#[from] TargetError),
+}
+
+/// One step of a ray.
+#[derive(Clone, Debug, Serialize)]
+pub struct Step {
+    /// Step index.
+    pub k: u32,
+    /// Where the field was read: distance along the ray (AO: along the normal; normal taps:
+    /// the tap's index).
+    pub t: f64,
+    /// The field there (signed: inside a refractive object the inverted field is marched).
+    pub d: f64,
+    /// The step taken: the next t minus this one (negative for a relaxed back-step).
+    pub step: f64,
+    /// Omega after the step (primary rays; 1 unrelaxed), the penumbra so far (shadow rays),
+    /// the sample's occlusion term (AO) or the tap offset (normal).
+    pub omega: f64,
+    /// Field evaluations this step made.
+    pub evals: u32,
+}
+
+/// A surface's material, as the shading read it.
+#[derive(Clone, Debug, Serialize)]
+pub struct MaterialRow {
+    /// Base colour (textured).
+    pub color: [f64; 3],
+    /// Reflected share.
+    pub reflectivity: f64,
+    /// Refracted share.
+    pub refractivity: f64,
+    /// Index of refraction.
+    pub ior: f64,
+    /// Specular strength.
+    pub specular: f64,
+    /// Blinn-Phong exponent.
+    pub shininess: f64,
+}
+
+/// One recorded ray.
+#[derive(Clone, Debug, Serialize)]
+pub struct Ray {
+    /// What it is.
+    pub kind: RayKind,
+    /// Shadow rays: the light; normal taps and AO: their count.
+    pub index: u32,
+    /// Where it starts (normal taps, AO: the surface point).
+    pub origin: [f64; 3],
+    /// Its unit direction (normal taps: the normal they give).
+    pub direction: [f64; 3],
+    /// Where the march started along it.
+    pub start_t: f64,
+    /// Where it ended.
+    pub end_t: f64,
+    /// Why it ended.
+    pub stop: Stop,
+    /// Hit (1) or not (0) for marched rays, the light reaching the point for shadow rays,
+    /// the AO factor for AO.
+    pub result: f64,
+    /// Its steps, in order.
+    pub steps: Vec<Step>,
+    /// Normal taps: the material of that surface point.
+    pub material: Option<MaterialRow>,
+}
+
+/// Everything recorded for one pixel.
+#[derive(Clone, Debug, Serialize)]
+pub struct Inspection {
+    /// The pixel (from the top-left).
+    pub pixel: (u32, u32),
+    /// The image it belongs to.
+    pub size: (u32, u32),
+    /// Camera position (as sent to the GPU).
+    pub camera: [f64; 3],
+    /// Every ray render() traced for it, in order (at most [`MAX_RAYS`]).
+    pub rays: Vec<Ray>,
+    /// Rays traced in all (more than `rays.len()` when some were past [`MAX_RAYS`]).
+    pub rays_traced: u32,
+}
+
+impl Inspection {
+    /// The primary ray (the first recorded).
+    pub fn primary(&self) -> Option<&Ray> {
+        self.rays.first().filter(|r| r.kind == RayKind::Primary)
+    }
+
+    /// The primary hit's normal taps ray (surface point, normal, material).
+    pub fn hit(&self) -> Option<&Ray> {
+        let primary = self.primary()?;
+        if primary.stop.is_hit() {
+            self.rays.get(1).filter(|r| r.kind == RayKind::Normal)
+        } else {
+            None
+        }
+    }
+}
+
+/// The scene config `config` inspected: its own program plus the recorder, colour view.
+pub fn inspect_config(config: &SceneConfig) -> Result<SceneConfig, InspectError> {
+    if matches!(config.source, Source::Project { .. }) {
+        return Err(InspectError::Project);
+    }
+    let mut c = config.clone();
+    c.view = crate::scene::View::Color;
+    c.defines.retain(|(n, _)| n != "INSPECT_PASS");
+    c.defines.push(("INSPECT_PASS".into(), "1".into()));
+    Ok(c)
+}
+
+/// Replay pixel `pixel` of a `size` image with the loaded inspect program (built from
+/// [`inspect_config`]): one draw sizes the record (headers only), a second records it.
+pub fn record(
+    engine: &mut Engine,
+    config: &SceneConfig,
+    pixel: (u32, u32),
+    size: (u32, u32),
+) -> Result<Inspection, InspectError> {
+    let ((x, y), (w, h)) = (pixel, size);
+    if x >= w || y >= h {
+        return Err(InspectError::PixelOutside { x, y, w, h });
+    }
+    let heads = draw_cells(engine, config, pixel, size, HEADER, MAX_RAYS)?;
+    let traced = record::rays_traced(&heads, HEADER);
+    let rows = traced.clamp(1, MAX_RAYS);
+    let longest = (0..rows)
+        .map(|r| record::header(&heads, HEADER, MAX_RAYS, r).steps)
+        .max()
+        .unwrap_or(0)
+        .min(MAX_STEPS);
+    let width = HEADER + longest.max(1);
+    let cells = draw_cells(engine, config, pixel, size, width, rows)?;
+    let rays = (0..traced.min(rows))
+        .map(|r| record::ray(&cells, width, rows, r))
+        .collect();
+    Ok(Inspection {
+        pixel,
+        size,
+        camera: config.render_camera().position.to_array(),
+        rays,
+        rays_traced: traced,
+    })
+}
+
+/// Colour and stats of a `width` x `rows` record draw, top row first.
+fn draw_cells(
+    engine: &mut Engine,
+    config: &SceneConfig,
+    (x, y): (u32, u32),
+    (w, h): (u32, u32),
+    width: u32,
+    rows: u32,
+) -> Result<record::Cells, InspectError> {
+    let target = Target::with(&engine.gl, width, rows, ColorFormat::Rgba32F, true)?;
+    let raw = [
+        ("uInspectSlice", RawUniform::Int(0)),
+        ("uInspectX", RawUniform::Int(x as i32)),
+        ("uInspectY", RawUniform::Int((h - 1 - y) as i32)),
+    ];
+    engine.draw_uniforms(&target, config, FrameClock::default(), [w, h], &raw);
+    let color = target.read_color_f32(&engine.gl);
+    let stats = target.read(&engine.gl).stats;
+    target.delete(&engine.gl);
+    Ok(record::Cells { color, stats })
+}
+
+/// `v` as a world vector.
+pub(crate) fn vec3(v: [f64; 3]) -> DVec3 {
+    DVec3::from_array(v)
+}

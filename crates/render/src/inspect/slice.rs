@@ -1,0 +1,175 @@
+//! The inspector's figure (the thesis's Obr. 4): the field on a plane through the primary
+//! ray, drawn on the driver by the inspect program (main.glsl, `uInspectSlice = 1`) as a
+//! signed colour map with its zero contour. The plane is spanned by the ray and either the
+//! camera's up or the hit normal, each made orthogonal to the ray; [`SlicePlane`] maps world
+//! points to slice pixels for any overlay (the SVG, the window's painter), and zooms and pans.
+
+use glam::DVec3;
+use serde::Serialize;
+
+use super::{vec3, InspectError, Inspection};
+use crate::engine::{Engine, FrameClock, RawUniform};
+use crate::gpu::target::ColorFormat;
+use crate::gpu::Target;
+use crate::scene::SceneConfig;
+
+/// Which second axis spans the plane with the ray.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Plane {
+    /// The camera's up.
+    #[default]
+    Up,
+    /// The primary hit's normal (the camera's up when the ray missed or runs along it).
+    Normal,
+}
+
+/// A plane through the ray and the part of it shown.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct SlicePlane {
+    /// World point at (u, v) = (0, 0): the ray's origin.
+    pub origin: [f64; 3],
+    /// Unit world axis of u: the ray's direction.
+    pub u_axis: [f64; 3],
+    /// Unit world axis of v, orthogonal to u.
+    pub v_axis: [f64; 3],
+    /// Shown part (u0, v0, u1, v1) in world units.
+    pub window: [f64; 4],
+    /// Which axis v is.
+    pub plane: Plane,
+}
+
+impl SlicePlane {
+    /// The plane through `inspection`'s primary ray, showing from 0.1 L before its origin to
+    /// 1.1 L, L its length to the hit (a miss: 1.5 x its closest approach), at the aspect
+    /// `size`. `camera_up` is the camera's world up.
+    pub fn through(
+        inspection: &Inspection,
+        plane: Plane,
+        camera_up: DVec3,
+        size: (u32, u32),
+    ) -> Option<Self> {
+        let ray = inspection.primary()?;
+        let u = vec3(ray.direction).normalize_or_zero();
+        let along = |v: DVec3| {
+            let w = v - v.dot(u) * u;
+            (w.length() > 1e-6).then(|| w.normalize())
+        };
+        let normal = inspection.hit().and_then(|h| along(vec3(h.direction)));
+        let (v, plane) = match (plane, normal) {
+            (Plane::Normal, Some(n)) => (n, Plane::Normal),
+            _ => (along(camera_up).unwrap_or(DVec3::Z), Plane::Up),
+        };
+        let length = if ray.stop.is_hit() {
+            ray.end_t
+        } else {
+            ray.steps
+                .iter()
+                .min_by(|a, b| a.d.abs().total_cmp(&b.d.abs()))
+                .map_or(1.0, |s| s.t * 1.5)
+        }
+        .max(1e-3);
+        let half = 0.6 * length * f64::from(size.1) / f64::from(size.0);
+        Some(Self {
+            origin: ray.origin,
+            u_axis: u.to_array(),
+            v_axis: v.to_array(),
+            window: [-0.1 * length, -half, 1.1 * length, half],
+            plane,
+        })
+    }
+
+    /// World point `p` in this plane's (u, v) (projected onto it).
+    pub fn uv(&self, p: DVec3) -> (f64, f64) {
+        let q = p - vec3(self.origin);
+        (q.dot(vec3(self.u_axis)), q.dot(vec3(self.v_axis)))
+    }
+
+    /// (u, v) as a pixel of a `size` slice image (x right, y down).
+    pub fn pixel(&self, (u, v): (f64, f64), size: (f64, f64)) -> (f64, f64) {
+        let [u0, v0, u1, v1] = self.window;
+        ((u - u0) / (u1 - u0) * size.0, (v1 - v) / (v1 - v0) * size.1)
+    }
+
+    /// World units per slice pixel of a `width` image.
+    pub fn scale(&self, width: f64) -> f64 {
+        (self.window[2] - self.window[0]) / width
+    }
+
+    /// Zoom by `factor` (> 1 closer) about the fraction (fx, fy) of the image (y down).
+    pub fn zoom(&mut self, factor: f64, (fx, fy): (f64, f64)) {
+        let [u0, v0, u1, v1] = self.window;
+        let (cu, cv) = (u0 + fx * (u1 - u0), v1 - fy * (v1 - v0));
+        let f = 1.0 / factor.clamp(1e-3, 1e3);
+        self.window = [
+            cu + (u0 - cu) * f,
+            cv + (v0 - cv) * f,
+            cu + (u1 - cu) * f,
+            cv + (v1 - cv) * f,
+        ];
+    }
+
+    /// Move the view by a fraction (dx, dy) of its size (image directions, y down).
+    pub fn pan(&mut self, (dx, dy): (f64, f64)) {
+        let (du, dv) = (
+            -dx * (self.window[2] - self.window[0]),
+            dy * (self.window[3] - self.window[1]),
+        );
+        self.window = [
+            self.window[0] + du,
+            self.window[1] + dv,
+            self.window[2] + du,
+            self.window[3] + dv,
+        ];
+    }
+}
+
+/// A rendered slice: RGBA8, top row first, and the signed field per pixel.
+pub struct SliceImage {
+    /// Width, height.
+    pub size: (u32, u32),
+    /// Colour.
+    pub rgba: Vec<u8>,
+    /// The field at each pixel, top row first.
+    pub field: Vec<f32>,
+}
+
+/// Draw `plane` at `size` with the loaded inspect program.
+pub fn slice(
+    engine: &mut Engine,
+    config: &SceneConfig,
+    plane: &SlicePlane,
+    size: (u32, u32),
+) -> Result<SliceImage, InspectError> {
+    let f3 = |v: [f64; 3]| [v[0] as f32, v[1] as f32, v[2] as f32];
+    let w = plane.window;
+    let raw = [
+        ("uInspectSlice", RawUniform::Int(1)),
+        ("uSliceOrigin", RawUniform::Vec3(f3(plane.origin))),
+        ("uSliceU", RawUniform::Vec3(f3(plane.u_axis))),
+        ("uSliceV", RawUniform::Vec3(f3(plane.v_axis))),
+        (
+            "uSliceWindow",
+            RawUniform::Vec4([w[0] as f32, w[1] as f32, w[2] as f32, w[3] as f32]),
+        ),
+    ];
+    let target = Target::with(&engine.gl, size.0, size.1, ColorFormat::Rgba32F, true)?;
+    engine.draw_uniforms(
+        &target,
+        config,
+        FrameClock::default(),
+        [size.0, size.1],
+        &raw,
+    );
+    let color = target.read_color_f32(&engine.gl);
+    let stats = target.read(&engine.gl).stats;
+    target.delete(&engine.gl);
+    Ok(SliceImage {
+        size,
+        rgba: color
+            .iter()
+            .map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
+            .collect(),
+        field: stats.chunks_exact(4).map(|s| s[0]).collect(),
+    })
+}

@@ -1,0 +1,86 @@
+// inspect.glsl — the ray inspector's recorder (main.glsl INSPECT_PASS). Every fragment of
+// the inspector's target runs render() for the one inspected pixel; the marcher, the shadow
+// rays, the AO samples and the normal taps report each ray they trace and each step to the
+// hooks below, and a fragment keeps the one record its cell asks for: column c of row r is
+// ray r's header (c < TRACE_HEADER) or its step c - TRACE_HEADER. So every recorded value is
+// the driver's own arithmetic in the scene's own program. Without INSPECT_PASS the hooks
+// compile to nothing.
+//
+// Header, three cells (colour, stats):
+//   0: (kind, index, stop, steps)             (origin xyz, start t)
+//   1: (direction xyz, end t)                 (result, evaluations at begin, rays in all, 0)
+//   2: (material colour rgb, reflectivity)    (refractivity, ior, specular, shininess)
+// Step cell: (1, evaluations so far, extra, 0)  (t, d, omega or penumbra, step length)
+// kind: 0 primary, 1 bounce (reflected or leaving a refraction), 2 Fresnel reflection,
+// 3 inside a refractive object, 4 shadow ray (index: light), 5 AO samples, 6 normal taps.
+// stop: 1 hit, 2 far plane or bound, 3 step limit, 4 stall, 5 analytic plane, 6 occluded,
+// 7 reached the light or the shadow range, 8 no ray needed (bound or no caster),
+// 9 light behind the surface, 10 done (AO, normal).
+
+#define TRACE_HEADER 3
+#define TRACE_PRIMARY 0
+#define TRACE_BOUNCE 1
+#define TRACE_FRESNEL 2
+#define TRACE_INSIDE 3
+#define TRACE_SHADOW 4
+#define TRACE_AO 5
+#define TRACE_NORMAL 6
+
+#ifdef INSPECT_PASS
+int gTraceRay = -1;      // the ray being traced (its row)
+int gTraceStep = 0;      // its steps so far
+int gTraceKind = 0;      // what render() traces next (TRACE_PRIMARY ...)
+int gWantRay = 0;        // this fragment's row
+int gWantCell = 0;       // and column
+vec4 gCellColor = vec4(0.0);
+vec4 gCellStats = vec4(0.0);
+
+void traceBegin(int kind, int index, vec3 ro, vec3 rd, float t0) {
+    gTraceRay++;
+    gTraceStep = 0;
+    if (gTraceRay != gWantRay) return;
+    if (gWantCell == 0) {
+        gCellColor = vec4(float(kind), float(index), 0.0, 0.0);
+        gCellStats = vec4(ro, t0);
+    } else if (gWantCell == 1) {
+        gCellColor = vec4(rd, t0);
+        gCellStats = vec4(0.0, float(gEvals), 0.0, 0.0);
+    }
+}
+
+void traceStep(float t, float d, float extra, float step) {
+    if (gTraceRay == gWantRay && gWantCell == TRACE_HEADER + gTraceStep) {
+        gCellColor = vec4(1.0, float(gEvals), extra, 0.0);
+        gCellStats = vec4(t, d, extra, step);
+    }
+    gTraceStep++;
+}
+
+void traceEnd(int stop, float endT, float result) {
+    if (gTraceRay != gWantRay) return;
+    if (gWantCell == 0) {
+        gCellColor.zw = vec2(float(stop), float(gTraceStep));
+    } else if (gWantCell == 1) {
+        gCellColor.w = endT;
+        gCellStats.x = result;
+    }
+}
+
+// The current ray's direction, set after the fact (the normal its taps give).
+void traceDirection(vec3 d) {
+    if (gTraceRay == gWantRay && gWantCell == 1) gCellColor.xyz = d;
+}
+
+// The material of the surface whose normal ray was traced last.
+void traceMaterial(Material m) {
+    if (gTraceRay == gWantRay && gWantCell == 2) {
+        gCellColor = vec4(m.color, m.reflectivity);
+        gCellStats = vec4(m.refractivity, m.ior, m.specular, m.shininess);
+    }
+}
+
+// After render(): every header also says how many rays there were.
+void traceFinish() {
+    if (gWantCell == 1) gCellStats.z = float(gTraceRay + 1);
+}
+#endif
