@@ -128,6 +128,7 @@ impl Session {
                 self.builds.diagnostics = warnings;
                 self.builds.stale = false;
                 self.builds.compile_ms = b.compile_ms;
+                self.inspector.numerics_due = self.inspector.numerics_after_reload;
                 if std::mem::take(&mut self.builds.prefetch_pending) {
                     self.prefetch_toggles();
                 }

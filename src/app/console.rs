@@ -55,6 +55,10 @@ pub enum Command {
     PathPlay(bool),
     /// `record FILE START END FPS [WxH] [SAMPLES]`: an animation rendered offscreen.
     Record(RecordSpec),
+    /// `inspect X Y`: replay window pixel (X, Y) (from the top-left) in the inspector.
+    Inspect(u32, u32),
+    /// `numerics`: the numerics check of the scene as it is now.
+    Numerics,
     /// `quit`
     Quit,
 }
@@ -181,8 +185,14 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             }
         }
         Some("record") => args::record(&words).map(Command::Record),
+        Some("inspect") => {
+            arity(2, "inspect X Y")?;
+            let px = |s: &str| s.parse::<u32>().map_err(|_| format!("`{s}` is not a pixel coordinate (X and Y from the window's top-left)"));
+            Ok(Command::Inspect(px(words[1])?, px(words[2])?))
+        }
+        Some("numerics") => arity(0, "numerics").map(|_| Command::Numerics),
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics quit").into()),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics path-key path-clear path-play record inspect numerics quit").into()),
     }
 }
 

@@ -37,6 +37,8 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
         // After the capture: a screenshot's sample count is the one its image holds.
         s.view.end_bands(plan, drew, Instant::now());
         s.view.scale = scale;
+        s.inspector.window_size = (w, h);
+        s.inspector_update();
         egui.run(&window.window, |ui| super::ui::overlay(ui, s));
         egui.paint(&window.window);
         window_screenshots(s, &gl, [w, h]);
@@ -53,6 +55,7 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
     s.check_resize((w, h), presented);
     s.check_frames(presented);
     s.record_step((w, h));
+    s.numerics_after_reload();
 }
 
 /// Advance the scene time (unless paused) and the fly camera; returns the frame's dt.

@@ -1,5 +1,5 @@
 //! Keys and the mouse as the session takes them: flying, Shadertoy's keyboard and
-//! `iMouse`, and the window's shortcuts (Esc, Tab, F12, R, P, T).
+//! `iMouse`, and the window's shortcuts (Esc, Tab, F12, R, P, T, I: inspect mode).
 
 use winit::keyboard::KeyCode;
 
@@ -29,6 +29,7 @@ impl Session {
             KeyCode::F12 => self.request_screenshot(None),
             KeyCode::KeyR => self.reset_camera(),
             KeyCode::KeyP => self.clock.paused = !self.clock.paused,
+            KeyCode::KeyI => self.inspector.mode = !self.inspector.mode,
             KeyCode::KeyT => {
                 self.clock.time = 0.0;
                 self.clock.frame_origin = self.clock.frame;
@@ -51,8 +52,20 @@ impl Session {
         }
     }
 
-    /// The left button went down or up over the image (Shadertoy's `iMouse` click).
+    /// The left button went down or up over the image: in inspect mode a press inspects
+    /// the pixel under the cursor, else it is Shadertoy's `iMouse` click.
     pub(super) fn left_button(&mut self, down: bool) {
+        if self.inspector.mode {
+            if down {
+                let h = self.inspector.window_size.1 as f32;
+                let x = self.input.cursor[0].max(0.0) as u32;
+                let y = (h - self.input.cursor[1]).max(0.0) as u32;
+                if let Err(e) = self.inspect_pixel((x, y)) {
+                    super::log::line(format_args!("error: inspect {x} {y}: {e}"));
+                }
+            }
+            return;
+        }
         self.input.mouse = keyboard::mouse_button(self.input.mouse, self.input.cursor, down);
     }
 }

@@ -57,6 +57,8 @@ pub struct Session {
     pub ui: UiState,
     /// Render passes over time: scale while changing, refinement, idling.
     pub view: crate::progressive::Progressive,
+    /// The ray inspector and the numerics check.
+    pub inspector: super::inspector::Inspector,
 }
 
 impl Session {
@@ -78,6 +80,7 @@ impl Session {
             input: Input::default(),
             stats: FrameStats::default(),
             ui: UiState::default(),
+            inspector: super::inspector::Inspector::default(),
             view: crate::progressive::Progressive::new(
                 crate::progressive::DEFAULT_BUDGET_MS,
                 crate::progressive::DEFAULT_SAMPLES,

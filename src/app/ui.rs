@@ -30,6 +30,7 @@ pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
     if s.ui.menu_open {
         scene_menu(&ctx, s);
     }
+    super::ui_inspect::inspector_window(&ctx, s);
 }
 
 fn controls(ui: &mut egui::Ui, s: &mut Session) {
@@ -94,6 +95,7 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
             }
         }
     });
+    ui.collapsing("Inspect and numerics", |ui| super::ui_inspect::controls_section(ui, s));
     ui.separator();
     sliders(ui, s);
 }

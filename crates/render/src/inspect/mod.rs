@@ -14,6 +14,7 @@ use crate::gpu::Target;
 use crate::scene::{SceneConfig, Source};
 
 mod record;
+pub mod numerics;
 pub mod slice;
 
 pub use record::{RayKind, Stop};
