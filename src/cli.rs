@@ -75,9 +75,10 @@ pub enum Command {
     /// What writing an animation adds to rendering it: frames rendered and discarded vs
     /// rendered into GIF, APNG and (with ffmpeg) MP4, interleaved; medians and ratios.
     BenchExport(BenchExportArgs),
-    /// One pixel's primary ray replayed on the GL driver with the scene's own program and
-    /// marcher: every step (t, d, step, omega, evaluations) and why it stopped, as
-    /// steps.csv and steps.json.
+    /// One pixel's rays replayed on the GL driver by the scene's own program: every step of
+    /// the primary ray, its shadow rays, AO samples and reflection / refraction segments and
+    /// why each stopped (steps.csv, steps.json), and the slice through the ray (slice.png,
+    /// slice.svg).
     Inspect(InspectArgs),
     /// Hot-reload soak on the real window and watcher: every editor save pattern and bursts
     /// of two saves; counts missed and stale reloads (needs a display; xvfb-run works).

@@ -29,7 +29,10 @@ fn console_inspect_records_what_the_headless_inspector_records() {
     assert_eq!(app.cmd("time 0"), "ok");
     assert_eq!(app.cmd("resize 200 150"), "ok");
     let answer = app.cmd("inspect 100 90");
-    assert!(answer.starts_with("ok inspect 100,90 of 200x150: "), "{answer}");
+    assert!(
+        answer.starts_with("ok inspect 100,90 of 200x150: "),
+        "{answer}"
+    );
     let preset = common::root()
         .join("presets/demo1.toml")
         .display()
@@ -42,14 +45,21 @@ fn console_inspect_records_what_the_headless_inspector_records() {
         .arg(tmp.path().join("o"))
         .output()
         .expect("inspect");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let json: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(tmp.path().join("o/steps.json")).expect("json"),
     )
     .expect("parse");
     let steps = json["steps"].as_array().expect("steps").len();
     assert_eq!(field(&answer, "steps"), steps.to_string(), "{answer}");
-    assert_eq!(field(&answer, "stop"), json["stop"].as_str().expect("stop").replace(' ', "_"));
+    assert_eq!(
+        field(&answer, "stop"),
+        json["stop"].as_str().expect("stop").replace(' ', "_")
+    );
     let t: f64 = field(&answer, "t").parse().expect("t");
     let want = json["end_t"].as_f64().expect("end_t");
     assert!((t - want).abs() < 1e-5, "window t {t}, headless {want}");
@@ -61,9 +71,17 @@ fn console_inspect_records_what_the_headless_inspector_records() {
         bad,
         "error: inspect 200 10: outside the 200x150 window; use X 0..199 and Y 0..149 (from the top-left)"
     );
-    assert!(app.cmd("inspect 1").starts_with("error: usage: inspect X Y"));
+    assert!(app
+        .cmd("inspect 1")
+        .starts_with("error: usage: inspect X Y"));
     let numerics = app.cmd("numerics");
-    assert!(numerics.starts_with("ok numerics: max slope "), "{numerics}");
-    assert!(numerics.contains(" 0 overshoot pixels"), "demo1 is safe: {numerics}");
+    assert!(
+        numerics.starts_with("ok numerics: max slope "),
+        "{numerics}"
+    );
+    assert!(
+        numerics.contains(" 0 overshoot pixels"),
+        "demo1 is safe: {numerics}"
+    );
     app.cmd("quit");
 }

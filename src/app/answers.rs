@@ -222,18 +222,8 @@ impl Session {
                 let deadline = Instant::now() + std::time::Duration::from_secs_f64(secs);
                 self.console.wait_frames = Some((target, deadline));
             }
-            Command::Inspect(x, y) => {
-                let answer = self.inspect_answer(x, y);
-                self.reply(&answer);
-            }
-            Command::Numerics => match self.check_numerics() {
-                Ok(f) => {
-                    let line = f.summary();
-                    self.inspector.numerics = Some(Ok(f));
-                    self.reply(&format!("ok {line}"));
-                }
-                Err(e) => self.reply(&format!("error: numerics: {e}")),
-            },
+            Command::Inspect(x, y) => self.answer_inspect(x, y),
+            Command::Numerics => self.answer_numerics(),
             Command::Quit => {
                 self.reply("ok");
                 self.console.quit = true;

@@ -68,7 +68,7 @@ impl Session {
         let size = self.inspector.window_size;
         let config = inspect::inspect_config(&self.config)?;
         let engine = self.inspector.engine_on(self.engine.gl.clone())?;
-        engine.load(&self.project, &config)?;
+        engine.ensure_loaded(&self.project, &config)?;
         let found = inspect::record(engine, &config, (x, y), size)?;
         let up = config.render_camera().world_from_view().col(1);
         let plane = SlicePlane::through(&found, Plane::Up, up, SLICE);
@@ -96,10 +96,10 @@ impl Session {
         }))
     }
 
-    /// The console's `inspect X Y` answer.
-    pub(super) fn inspect_answer(&mut self, x: u32, y: u32) -> String {
+    /// Answer the console's `inspect X Y`.
+    pub(super) fn answer_inspect(&mut self, x: u32, y: u32) {
         let (w, h) = self.inspector.window_size;
-        match self.inspect_pixel((x, y)) {
+        let answer = match self.inspect_pixel((x, y)) {
             Ok(i) => {
                 let p = i.found.primary();
                 format!(
@@ -117,6 +117,19 @@ impl Session {
                 h.saturating_sub(1)
             ),
             Err(e) => format!("error: inspect: {e}"),
+        };
+        self.reply(&answer);
+    }
+
+    /// Answer the console's `numerics`.
+    pub(super) fn answer_numerics(&mut self) {
+        match self.check_numerics() {
+            Ok(f) => {
+                let line = f.summary();
+                self.inspector.numerics = Some(Ok(f));
+                self.reply(&format!("ok {line}"));
+            }
+            Err(e) => self.reply(&format!("error: numerics: {e}")),
         }
     }
 
@@ -156,7 +169,7 @@ impl Session {
     pub fn check_numerics(&mut self) -> Result<Figures, InspectError> {
         let config = numerics::numerics_config(&self.config)?;
         let engine = self.inspector.engine_on(self.engine.gl.clone())?;
-        engine.load(&self.project, &config)?;
+        engine.ensure_loaded(&self.project, &config)?;
         numerics::measure(engine, &config, NUMERICS_SIZE)
     }
 
@@ -172,7 +185,6 @@ impl Session {
         }
         self.inspector.numerics = Some(result);
     }
-
 }
 
 impl Inspector {

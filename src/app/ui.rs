@@ -95,7 +95,9 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
             }
         }
     });
-    ui.collapsing("Inspect and numerics", |ui| super::ui_inspect::controls_section(ui, s));
+    ui.collapsing("Inspect and numerics", |ui| {
+        super::ui_inspect::controls_section(ui, s)
+    });
     ui.separator();
     sliders(ui, s);
 }

@@ -21,6 +21,7 @@ pub fn inspector_window(ctx: &egui::Context, s: &mut Session) {
     egui::Window::new("Inspector")
         .open(&mut open)
         .default_width(500.0)
+        .vscroll(true)
         .show(ctx, |ui| {
             let Some(i) = s.inspector.open.as_mut() else {
                 return;
@@ -69,11 +70,7 @@ fn summary(ui: &mut egui::Ui, i: &Inspected) {
     ui.label(RichText::new(head).strong());
     if let Some(h) = f.hit() {
         let v = |a: [f64; 3]| format!("({:.4}, {:.4}, {:.4})", a[0], a[1], a[2]);
-        ui.label(format!(
-            "hit {}  normal {}",
-            v(h.origin),
-            v(h.direction)
-        ));
+        ui.label(format!("hit {}  normal {}", v(h.origin), v(h.direction)));
         if let Some(m) = &h.material {
             ui.label(format!(
                 "material colour {}, reflectivity {:.2}, refractivity {:.2}, ior {:.2}",
@@ -180,6 +177,45 @@ fn slice_view(ui: &mut egui::Ui, i: &mut Inspected) {
         Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)),
         Color32::WHITE,
     );
+    if let Some(k) = overlay(&painter, rect, i, response.hover_pos()) {
+        i.hovered = Some(k);
+    }
+    zoom_and_pan(ui, &response, rect, i);
+    ui.label("scroll: zoom, drag: pan; hover a step");
+}
+
+/// Scroll zooms about the pointer, a drag pans; either draws the slice again.
+fn zoom_and_pan(ui: &egui::Ui, response: &egui::Response, rect: Rect, i: &mut Inspected) {
+    let scroll = ui.input(|inp| inp.smooth_scroll_delta.y);
+    if let (Some(p), true) = (response.hover_pos(), scroll != 0.0) {
+        let f = (
+            (p.x - rect.left()) / rect.width(),
+            (p.y - rect.top()) / rect.height(),
+        );
+        i.plane.zoom(
+            (f64::from(scroll) / 200.0).exp(),
+            (f64::from(f.0), f64::from(f.1)),
+        );
+        i.image = None;
+    }
+    if response.dragged() {
+        let dv = response.drag_delta();
+        i.plane.pan((
+            f64::from(dv.x / rect.width()),
+            f64::from(dv.y / rect.height()),
+        ));
+        i.image = None;
+    }
+}
+
+/// The rays, the selected ray's circles and its hit over the slice in `rect`; returns the
+/// step under `pointer`.
+fn overlay(
+    painter: &egui::Painter,
+    rect: Rect,
+    i: &Inspected,
+    pointer: Option<egui::Pos2>,
+) -> Option<usize> {
     let size = (f64::from(rect.width()), f64::from(rect.height()));
     let plane = i.plane;
     let to_screen = |p: DVec3| {
@@ -192,18 +228,27 @@ fn slice_view(ui: &mut egui::Ui, i: &mut Inspected) {
             continue;
         }
         let (o, d) = (DVec3::from_array(r.origin), DVec3::from_array(r.direction));
-        let end = if r.end_t > 0.0 { r.end_t } else { r.steps.last().map_or(0.0, |s| s.t) };
+        let end = if r.end_t > 0.0 {
+            r.end_t
+        } else {
+            r.steps.last().map_or(0.0, |s| s.t)
+        };
         let colour = match r.kind {
             RayKind::Primary => Color32::BLACK,
             RayKind::Shadow => Color32::from_rgb(200, 130, 0),
             _ => Color32::from_rgb(0, 100, 200),
         };
-        painter.line_segment([to_screen(o + d * r.start_t), to_screen(o + d * end)], Stroke::new(1.0, colour));
+        painter.line_segment(
+            [to_screen(o + d * r.start_t), to_screen(o + d * end)],
+            Stroke::new(1.0, colour),
+        );
     }
     let mut hovered = None;
     if let Some(ray) = i.found.rays.get(i.ray).filter(|r| r.kind.is_marched()) {
-        let (o, d) = (DVec3::from_array(ray.origin), DVec3::from_array(ray.direction));
-        let pointer = response.hover_pos();
+        let (o, d) = (
+            DVec3::from_array(ray.origin),
+            DVec3::from_array(ray.direction),
+        );
         for s in &ray.steps {
             let c = to_screen(o + d * s.t);
             let on = i.hovered == Some(s.k as usize);
@@ -222,21 +267,7 @@ fn slice_view(ui: &mut egui::Ui, i: &mut Inspected) {
             painter.circle_filled(to_screen(o + d * ray.end_t), 4.0, Color32::RED);
         }
     }
-    if hovered.is_some() {
-        i.hovered = hovered;
-    }
-    let scroll = ui.input(|inp| inp.smooth_scroll_delta.y);
-    if let (Some(p), true) = (response.hover_pos(), scroll != 0.0) {
-        let f = ((p.x - rect.left()) / rect.width(), (p.y - rect.top()) / rect.height());
-        i.plane.zoom((f64::from(scroll) / 200.0).exp(), (f64::from(f.0), f64::from(f.1)));
-        i.image = None;
-    }
-    if response.dragged() {
-        let dv = response.drag_delta();
-        i.plane.pan((f64::from(dv.x / rect.width()), f64::from(dv.y / rect.height())));
-        i.image = None;
-    }
-    ui.label("scroll: zoom, drag: pan; hover a step");
+    hovered
 }
 
 fn table(ui: &mut egui::Ui, i: &mut Inspected) {
@@ -244,30 +275,38 @@ fn table(ui: &mut egui::Ui, i: &mut Inspected) {
         return;
     };
     let mut hovered = None;
-    egui::ScrollArea::vertical().max_height(220.0).show(ui, |ui| {
-        egui::Grid::new("inspector-steps").striped(true).show(ui, |ui| {
-            for h in ["k", "t", "d", "step", "omega / extra", "evals"] {
-                ui.label(RichText::new(h).strong());
-            }
-            ui.end_row();
-            for s in &ray.steps {
-                let on = i.hovered == Some(s.k as usize);
-                let cell = |ui: &mut egui::Ui, text: String| {
-                    let t = RichText::new(text).monospace();
-                    ui.label(if on { t.color(Color32::WHITE).strong() } else { t })
-                };
-                let mut row_hovered = cell(ui, s.k.to_string()).hovered();
-                for v in [s.t, s.d, s.step, s.omega] {
-                    row_hovered |= cell(ui, format!("{v:.6}")).hovered();
-                }
-                row_hovered |= cell(ui, s.evals.to_string()).hovered();
-                if row_hovered {
-                    hovered = Some(s.k as usize);
-                }
-                ui.end_row();
-            }
+    egui::ScrollArea::vertical()
+        .max_height(220.0)
+        .show(ui, |ui| {
+            egui::Grid::new("inspector-steps")
+                .striped(true)
+                .show(ui, |ui| {
+                    for h in ["k", "t", "d", "step", "omega / extra", "evals"] {
+                        ui.label(RichText::new(h).strong());
+                    }
+                    ui.end_row();
+                    for s in &ray.steps {
+                        let on = i.hovered == Some(s.k as usize);
+                        let cell = |ui: &mut egui::Ui, text: String| {
+                            let t = RichText::new(text).monospace();
+                            ui.label(if on {
+                                t.color(Color32::WHITE).strong()
+                            } else {
+                                t
+                            })
+                        };
+                        let mut row_hovered = cell(ui, s.k.to_string()).hovered();
+                        for v in [s.t, s.d, s.step, s.omega] {
+                            row_hovered |= cell(ui, format!("{v:.6}")).hovered();
+                        }
+                        row_hovered |= cell(ui, s.evals.to_string()).hovered();
+                        if row_hovered {
+                            hovered = Some(s.k as usize);
+                        }
+                        ui.end_row();
+                    }
+                });
         });
-    });
     if hovered.is_some() {
         i.hovered = hovered;
     }
@@ -301,7 +340,9 @@ pub fn controls_section(ui: &mut egui::Ui, s: &mut Session) {
             ui.label(RichText::new(f.summary()).color(colour));
         }
         Some(Err(e)) => {
-            ui.label(RichText::new(format!("numerics: {e}")).color(Color32::from_rgb(255, 120, 120)));
+            ui.label(
+                RichText::new(format!("numerics: {e}")).color(Color32::from_rgb(255, 120, 120)),
+            );
         }
         None => {}
     }

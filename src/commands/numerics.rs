@@ -11,7 +11,6 @@ use marchlab::report::{num, Format, Table};
 use marchlab::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
 
-
 pub fn run(
     project: &Project,
     items: &[String],

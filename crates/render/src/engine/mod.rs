@@ -16,11 +16,13 @@ mod error;
 mod frame;
 pub mod multipass;
 pub mod passes;
+mod raw;
 mod warning;
 
 pub use error::BuildError;
 pub use frame::{build_programs, camera_uniforms};
 use frame::{cone_prepass, frame_inputs, paste};
+pub use raw::RawUniform;
 pub use warning::RenderWarning;
 
 /// A compiled scene.
@@ -39,17 +41,6 @@ pub struct Loaded {
     pub multipass: Option<crate::engine::multipass::Multipass>,
     /// The cone pre-pass's target (1/8 resolution start distances), made at first draw.
     pub cone: Option<crate::gpu::pingpong::PingPong>,
-}
-
-/// A uniform value set by [`Engine::draw_uniforms`].
-#[derive(Clone, Copy, Debug)]
-pub enum RawUniform {
-    /// `int`.
-    Int(i32),
-    /// `vec3`.
-    Vec3([f32; 3]),
-    /// `vec4`.
-    Vec4([f32; 4]),
 }
 
 /// Programs an engine keeps for reuse (see [`ProgramCache`]).
@@ -174,6 +165,30 @@ impl Engine {
             None => build_programs(&self.gl, &assembly)?,
         };
         self.install(program, assembly, start.elapsed().as_secs_f64() * 1e3)
+    }
+
+    /// Like [`Self::load`], but keeps the program in use when `config` assembles to the
+    /// same source (its buffers and textures too): a second inspection of one scene.
+    pub fn ensure_loaded(
+        &mut self,
+        project: &Project,
+        config: &SceneConfig,
+    ) -> Result<(), BuildError> {
+        let start = Instant::now();
+        let assembly = config.assemble(project)?;
+        if self
+            .loaded
+            .as_ref()
+            .is_some_and(|l| l.key == assembly.program_key())
+        {
+            return Ok(());
+        }
+        let program = match self.take_cached(&assembly) {
+            Some(p) => p,
+            None => build_programs(&self.gl, &assembly)?,
+        };
+        self.install(program, assembly, start.elapsed().as_secs_f64() * 1e3)?;
+        Ok(())
     }
 
     /// The cached program built from exactly this assembled source, taken out of the cache.
@@ -460,55 +475,6 @@ impl Engine {
     pub fn read_buffer(&self, i: usize) -> Option<Vec<f32>> {
         let mp = self.loaded.as_ref()?.multipass.as_ref()?;
         mp.read_buffer(&self.gl, i)
-    }
-
-    /// Draw like [`Self::draw`] and also set plain int uniforms (probe selectors without an
-    /// initializer, so not in the annotated set).
-    pub fn draw_raw(
-        &mut self,
-        target: &Target,
-        config: &SceneConfig,
-        clock: FrameClock,
-        resolution: [u32; 2],
-        ints: &[(&str, i32)],
-    ) {
-        let raw: Vec<(&str, RawUniform)> = ints
-            .iter()
-            .map(|(n, v)| (*n, RawUniform::Int(*v)))
-            .collect();
-        self.draw_uniforms(target, config, clock, resolution, &raw);
-    }
-
-    /// Draw like [`Self::draw`] with extra uniforms outside the annotated set (the
-    /// inspector's pixel and slice plane); names the program lacks are skipped.
-    pub fn draw_uniforms(
-        &mut self,
-        target: &Target,
-        config: &SceneConfig,
-        clock: FrameClock,
-        resolution: [u32; 2],
-        raw: &[(&str, RawUniform)],
-    ) {
-        use glow::HasContext;
-        let gl = self.gl.clone();
-        if let Some(l) = self.loaded.as_mut() {
-            // SAFETY: the program belongs to the current context.
-            unsafe { gl.use_program(Some(l.program.raw)) };
-            for (name, v) in raw {
-                let Some(loc) = l.program.location(&gl, name) else {
-                    continue;
-                };
-                // SAFETY: as above; location from this program.
-                unsafe {
-                    match *v {
-                        RawUniform::Int(i) => gl.uniform_1_i32(Some(&loc), i),
-                        RawUniform::Vec3(a) => gl.uniform_3_f32(Some(&loc), a[0], a[1], a[2]),
-                        RawUniform::Vec4(a) => gl.uniform_4_f32(Some(&loc), a[0], a[1], a[2], a[3]),
-                    }
-                }
-            }
-        }
-        self.draw(target, config, clock, resolution, [0, 0]);
     }
 
     /// Render one whole image as `request` says: its size, drawn in tiles (each a separate

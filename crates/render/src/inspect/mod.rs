@@ -13,8 +13,8 @@ use crate::gpu::target::{ColorFormat, TargetError};
 use crate::gpu::Target;
 use crate::scene::{SceneConfig, Source};
 
-mod record;
 pub mod numerics;
+mod record;
 pub mod slice;
 
 pub use record::{RayKind, Stop};

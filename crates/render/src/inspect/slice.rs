@@ -173,3 +173,57 @@ pub fn slice(
         field: stats.chunks_exact(4).map(|s| s[0]).collect(),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plane() -> SlicePlane {
+        SlicePlane {
+            origin: [0.0, 1.0, 5.0],
+            u_axis: [0.0, 0.0, -1.0],
+            v_axis: [0.0, 1.0, 0.0],
+            window: [-1.0, -2.5, 11.0, 2.5],
+            plane: Plane::Up,
+        }
+    }
+
+    #[test]
+    fn world_points_map_to_slice_pixels_and_zoom_and_pan_move_the_window() {
+        let p = plane();
+        let size = (640.0, 400.0);
+        // The origin is 1/12 across and half way down; a point 1 above it is 80 px up.
+        let o = p.pixel(p.uv(DVec3::new(0.0, 1.0, 5.0)), size);
+        assert!(
+            (o.0 - 640.0 / 12.0).abs() < 1e-9 && (o.1 - 200.0).abs() < 1e-9,
+            "{o:?}"
+        );
+        let (_, y) = p.pixel(p.uv(DVec3::new(0.0, 2.0, 5.0)), size);
+        assert!((y - 120.0).abs() < 1e-9);
+        // Points off the plane project onto it.
+        assert_eq!(p.uv(DVec3::new(3.0, 1.0, 4.0)), (1.0, 0.0));
+        let mut z = p;
+        z.zoom(2.0, (0.5, 0.5));
+        let close = |a: [f64; 4], b: [f64; 4]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9);
+        assert!(close(z.window, [2.0, -1.25, 8.0, 1.25]), "{:?}", z.window);
+        // Zooming about a point keeps it where it was on screen.
+        let mut a = p;
+        let at = (0.25, 0.75);
+        let before = (-1.0 + 0.25 * 12.0, 2.5 - 0.75 * 5.0);
+        a.zoom(3.0, at);
+        let after = a.pixel(before, size);
+        assert!((after.0 - 160.0).abs() < 1e-9 && (after.1 - 300.0).abs() < 1e-9);
+        let mut m = p;
+        m.pan((0.5, 0.0));
+        assert!(
+            close(m.window, [-7.0, -2.5, 5.0, 2.5]),
+            "dragging right shows what lies left"
+        );
+        m.pan((0.0, 0.2));
+        assert!(
+            close(m.window, [-7.0, -1.5, 5.0, 3.5]),
+            "dragging down shows what lies above"
+        );
+        assert!((p.scale(640.0) - 12.0 / 640.0).abs() < 1e-12);
+    }
+}
