@@ -273,12 +273,14 @@ float ambientOcclusion(vec3 p, vec3 n) {
 #endif
     for (int i = 1; i <= uAoSamples; i++) {
 #ifdef INSPECT_PASS
+        // The sample read once more for the record (recorded as the one evaluation the
+        // line below makes; not counted twice).
+        int evals = gEvals;
         float d = map(p + n * aoDist(i));
-        ao += aoTerm(i, d);
         traceStep(aoDist(i), d, aoTerm(i, d), 0.0);
-#else
-        ao += aoTerm(i, map(p + n * aoDist(i)));
+        gEvals = evals;
 #endif
+        ao += aoTerm(i, map(p + n * aoDist(i)));
 #ifdef MARCH_AO_EXIT
         // Fully occluded already: more samples only add to a term clamped at 0.
         if (aoResult(ao) <= 0.0) break;
