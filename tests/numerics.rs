@@ -37,7 +37,7 @@ fn check(dir: &std::path::Path, name: &str, body: &str) -> (Option<i32>, serde_j
 #[test]
 fn a_strong_bend_without_its_factor_is_caught_and_the_corrected_one_passes() {
     let dir = tempfile::tempdir().expect("tmp");
-    let (code, raw) = check(dir.path(), "raw.glsl", "return Hit(sdBox(bend(p - vec3(0.0, 1.0, 0.0), 3.0), vec3(1.2, 0.15, 0.5)), mat(vec3(0.8)));");
+    let (code, raw) = check(dir.path(), "raw.glsl", "return Hit(sdBox(opCheapBend(p - vec3(0.0, 1.0, 0.0), 3.0), vec3(1.2, 0.15, 0.5)), mat(vec3(0.8)));");
     assert_eq!(code, Some(1), "an overshoot is proven: exit 1; {raw}");
     assert!(raw["max_slope"].as_f64().expect("slope") > 1.2, "{raw}");
     assert!(
@@ -56,7 +56,7 @@ fn a_strong_bend_without_its_factor_is_caught_and_the_corrected_one_passes() {
     let (code, fixed) = check(
         dir.path(),
         "fixed.glsl",
-        "vec3 q = p - vec3(0.0, 1.0, 0.0); return Hit(opLipschitzBounded(sdBox(bend(q, 3.0), vec3(1.2, 0.15, 0.5)), bendLipschitz(q, 3.0), q, 1.4), mat(vec3(0.8)));",
+        "vec3 q = p - vec3(0.0, 1.0, 0.0); return Hit(opLipschitzBounded(sdBox(opCheapBend(q, 3.0), vec3(1.2, 0.15, 0.5)), bendLipschitz(q, 3.0), q, 1.4), mat(vec3(0.8)));",
     );
     assert_eq!(code, Some(0), "{fixed}");
     assert!(

@@ -18,8 +18,9 @@ Light dirLight(vec3 dir, vec3 color, float intensity) {
     return Light(1, vec3(0.0), normalize(dir), color, intensity, 1.0, 1.0);
 }
 
-Light spotLight(vec3 pos, vec3 dir, vec3 color, float intensity, float innerDeg, float outerDeg) {
-    return Light(2, pos, normalize(dir), color, intensity, cos(radians(innerDeg)), cos(radians(outerDeg)));
+// Spot light: full inside `inner`, none outside `outer` (half angles in radians).
+Light spotLight(vec3 pos, vec3 dir, vec3 color, float intensity, float inner, float outer) {
+    return Light(2, pos, normalize(dir), color, intensity, cos(inner), cos(outer));
 }
 
 // What a pixel shows; scenes may change it per pixel (split-screen figures).

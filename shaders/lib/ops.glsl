@@ -1,46 +1,70 @@
-// ops.glsl — combining SDFs (thesis 3.1.4, 4.2.6): union, intersection, difference and
-// their smooth versions with smoothness k, on distances and on Hits (materials blend).
-// The smooth versions are iq's polynomial smin; they keep the field a bound.
+// ops.glsl — combining and changing distances (thesis 3.1.4, 4.2.6), iq's operators with his
+// names and argument order: opSubtraction(d1, d2) removes d1 from d2, as on his page. The
+// Hit versions (distance + material) keep the material of the shape that wins (the smooth
+// ones blend it). The smooth versions are his quadratic smin; they keep the field a bound.
 
-float opUnion(float a, float b) { return min(a, b); }
-float opIntersect(float a, float b) { return max(a, b); }
-float opSubtract(float a, float b) { return max(a, -b); }   // a minus b
+float opUnion(float d1, float d2) { return min(d1, d2); }
+float opSubtraction(float d1, float d2) { return max(-d1, d2); }   // d2 minus d1
+float opIntersection(float d1, float d2) { return max(d1, d2); }
+float opXor(float d1, float d2) { return max(min(d1, d2), -max(d1, d2)); }
 
-float opSmoothUnion(float a, float b, float k) {
-    float h = clamp(0.5 + 0.5 * (b - a) / k, 0.0, 1.0);
-    return mix(b, a, h) - k * h * (1.0 - h);
+float opSmoothUnion(float d1, float d2, float k) {
+    float h = max(k - abs(d1 - d2), 0.0);
+    return min(d1, d2) - h * h * 0.25 / k;
 }
 
-float opSmoothIntersect(float a, float b, float k) {
-    float h = clamp(0.5 - 0.5 * (b - a) / k, 0.0, 1.0);
-    return mix(b, a, h) + k * h * (1.0 - h);
+float opSmoothSubtraction(float d1, float d2, float k) {
+    return -opSmoothUnion(d1, -d2, k);
 }
 
-float opSmoothSubtract(float a, float b, float k) {
-    float h = clamp(0.5 - 0.5 * (a + b) / k, 0.0, 1.0);
-    return mix(a, -b, h) + k * h * (1.0 - h);
+float opSmoothIntersection(float d1, float d2, float k) {
+    return -opSmoothUnion(-d1, -d2, k);
 }
 
 Hit hit(float d, Material m) { return Hit(d, m); }
 
 Hit opUnion(Hit a, Hit b) { return a.d < b.d ? a : b; }
-Hit opIntersect(Hit a, Hit b) { return a.d > b.d ? a : b; }
-Hit opSubtract(Hit a, Hit b) { return a.d > -b.d ? a : Hit(-b.d, a.m); }
+Hit opIntersection(Hit a, Hit b) { return a.d > b.d ? a : b; }
+Hit opSubtraction(Hit a, Hit b) { return b.d > -a.d ? b : Hit(-a.d, b.m); }   // b minus a
+
+// The share of a's material in a smooth union's blend.
+float smoothShare(float a, float b, float k) { return clamp(0.5 + 0.5 * (b - a) / k, 0.0, 1.0); }
 
 Hit opSmoothUnion(Hit a, Hit b, float k) {
-    float h = clamp(0.5 + 0.5 * (b.d - a.d) / k, 0.0, 1.0);
-    return Hit(mix(b.d, a.d, h) - k * h * (1.0 - h), mixMaterial(b.m, a.m, h));
+    return Hit(opSmoothUnion(a.d, b.d, k), mixMaterial(b.m, a.m, smoothShare(a.d, b.d, k)));
 }
 
-Hit opSmoothIntersect(Hit a, Hit b, float k) {
-    float h = clamp(0.5 - 0.5 * (b.d - a.d) / k, 0.0, 1.0);
-    return Hit(mix(b.d, a.d, h) + k * h * (1.0 - h), mixMaterial(b.m, a.m, h));
+Hit opSmoothIntersection(Hit a, Hit b, float k) {
+    return Hit(opSmoothIntersection(a.d, b.d, k), mixMaterial(b.m, a.m, smoothShare(-a.d, -b.d, k)));
 }
 
-Hit opSmoothSubtract(Hit a, Hit b, float k) {
-    float h = clamp(0.5 - 0.5 * (a.d + b.d) / k, 0.0, 1.0);
-    return Hit(mix(a.d, -b.d, h) + k * h * (1.0 - h), a.m);
+Hit opSmoothSubtraction(Hit a, Hit b, float k) {
+    return Hit(opSmoothSubtraction(a.d, b.d, k), b.m);
 }
+
+// Round a shape by r (its distance minus r: iq's opRound).
+float opRound(float d, float r) { return d - r; }
+
+// A shell of thickness t around the surface (iq's opOnion).
+float opOnion(float d, float t) { return abs(d) - t; }
+
+// Elongate by h (iq's exact version): w = opElongate(p, h); then sd(w.xyz) + w.w.
+vec4 opElongate(vec3 p, vec3 h) {
+    vec3 q = abs(p) - h;
+    return vec4(max(q, 0.0), min(max(q.x, max(q.y, q.z)), 0.0));
+}
+
+// Revolve a 2D shape around y at distance o: sd2d(opRevolution(p, o)).
+vec2 opRevolution(vec3 p, float o) { return vec2(length(p.xz) - o, p.y); }
+
+// Extrude a 2D distance d (of p.xy) along z to half length h.
+float opExtrusion(vec3 p, float d, float h) {
+    vec2 w = vec2(d, abs(p.z) - h);
+    return min(max(w.x, w.y), 0.0) + length(max(w, 0.0));
+}
+
+// Add a displacement (BOUND only when divided by 1 + its gradient's largest norm).
+float opDisplace(float d, float displacement) { return d + displacement; }
 
 // Bounding volume (thesis 3.4.1) inside map(): when p is farther than `margin` from the
 // cheap bound `dBound`, return the bound instead of evaluating the expensive shape.

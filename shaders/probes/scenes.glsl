@@ -18,12 +18,12 @@ Hit sceneObjects(vec3 p) {
     Material m = mat(vec3(0.8));
     if (uScene == 0) return Hit(sdSphere(p - uSphere.xyz, uSphere.w), matGlass(vec3(1.0), 1.0, 1.5));
     if (uScene == 1) return Hit(opLipschitzBounded(sdBox(twist(p, uTwistK), vec3(0.5, 2.0, 0.5)), twistLipschitz(p, uTwistK), p, 2.13), m);
-    if (uScene == 2) return Hit(opLipschitzBounded(sdBox(bend(p, uBendK), vec3(2.0, 0.1, 0.5)), bendLipschitz(p, uBendK), p, 2.07), m);
+    if (uScene == 2) return Hit(opLipschitzBounded(sdBox(opCheapBend(p, uBendK), vec3(2.0, 0.1, 0.5)), bendLipschitz(p, uBendK), p, 2.07), m);
     if (uScene == 3) return Hit(sdBox(p - vec3(0.0, 0.0, -5.0), vec3(2.0, 2.0, uPlateHalf)), m);
     if (uScene == 4) return Hit(sdBox(p, vec3(1.0)), m);
     if (uScene == 5) return Hit(min(p.x, min(p.y, p.z)), m);
-    if (uScene == 6) return Hit(sdMenger(repeated(p, vec3(3.0)), 8), m);
-    if (uScene == 7) return Hit(sdCone(p, 0.5, 1.0), m);
+    if (uScene == 6) return Hit(sdMenger(opRepetition(p, vec3(3.0)), 8), m);
+    if (uScene == 7) return Hit(sdCone(p, normalize(vec2(0.5, 1.0)), 1.0), m);
     if (uScene == 8) return Hit(sdOctahedron(p, 1.0), m);
     if (uScene == 10) return Hit(sdSphere(p - uSphere.xyz, uSphere.w), matMirror(vec3(1.0), 1.0));
     if (uScene == 11) {
@@ -36,7 +36,7 @@ Hit sceneObjects(vec3 p) {
         float slab = sdBox(p - vec3(0.0, 1.3, -4.0), vec3(1.5, 0.002, 1.0));
         return Hit(min(pole, min(bead, slab)), m);
     }
-    if (uScene == 9) return Hit(opLipschitzBounded(sdBox(bend(p, uBendK), vec3(1.0, 0.8, 0.3)), bendLipschitz(p, uBendK), p, 1.5), m);
+    if (uScene == 9) return Hit(opLipschitzBounded(sdBox(opCheapBend(p, uBendK), vec3(1.0, 0.8, 0.3)), bendLipschitz(p, uBendK), p, 1.5), m);
     return Hit(1e9, m);
 }
 

@@ -11,7 +11,7 @@ Material scenePlaneMaterial(vec3 p) {
 
 Hit sceneObjects(vec3 p) {
     Hit s = Hit(sdSphere(translate(p, vec3(-0.8, 0.0, 0.0)), 1.0), mat(vec3(0.9, 0.3, 0.2)));
-    Hit b = Hit(sdBox(rotateY(translate(p, vec3(1.3, -0.4, 0.0)), 30.0), vec3(0.6)), mat(vec3(0.2, 0.5, 0.9)));
+    Hit b = Hit(sdBox(rotateY(translate(p, vec3(1.3, -0.4, 0.0)), radians(30.0)), vec3(0.6)), mat(vec3(0.2, 0.5, 0.9)));
     return opUnion(s, b);
 }
 

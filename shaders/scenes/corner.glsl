@@ -15,12 +15,12 @@ Material scenePlaneMaterial(vec3 p) {
 
 Hit sceneObjects(vec3 p) {
     Material wall = mat(vec3(0.62, 0.6, 0.58));
-    Hit h = Hit(sdPlane(p, vec3(0.0, 0.0, 1.0), -2.5), wall);
-    h = opUnion(h, Hit(sdPlane(p, vec3(1.0, 0.0, 0.0), -3.0), wall));
+    Hit h = Hit(sdPlane(p, vec3(0.0, 0.0, 1.0), 2.5), wall);
+    h = opUnion(h, Hit(sdPlane(p, vec3(1.0, 0.0, 0.0), 3.0), wall));
     h = opUnion(h, Hit(sdSphere(translate(p, vec3(-1.2, -0.2, -0.5)), 0.8), mat(vec3(0.9, 0.45, 0.35))));
     h = opUnion(h, Hit(sdBox(translate(p, vec3(1.2, -0.4, -1.4)), vec3(0.6)), mat(vec3(0.35, 0.55, 0.9))));
     h = opUnion(h, Hit(sdTorus(translate(p, vec3(0.3, -0.8, 0.8)), vec2(0.5, 0.2)), mat(vec3(0.5, 0.85, 0.4))));
-    h = opUnion(h, Hit(sdCylinder(translate(p, vec3(-2.4, 0.0, -1.9)), 0.3, 1.0), mat(vec3(0.9, 0.8, 0.4))));
+    h = opUnion(h, Hit(sdCappedCylinder(translate(p, vec3(-2.4, 0.0, -1.9)), 1.0, 0.3), mat(vec3(0.9, 0.8, 0.4))));
     return h;
 }
 

@@ -37,7 +37,7 @@ vec3 sceneTexture(int id, vec3 p, vec3 n, vec3 base) {
 float sdLens(vec3 p, float R, float r, float halfThick) {
     float c = R - halfThick;
     float lens = max(sdSphere(p - vec3(0.0, 0.0, c), R), sdSphere(p + vec3(0.0, 0.0, c), R));
-    return max(lens, sdCylinder(p.xzy, r, 1.0));
+    return max(lens, sdCappedCylinder(p.xzy, 1.0, r));
 }
 
 Hit glasses(vec3 p) {
@@ -62,11 +62,11 @@ Hit phone(vec3 p) {
 }
 
 float sdSubtractFrame(vec3 q) {
-    return opSubtract(sdBox(q, vec3(1.1, 1.5, 0.06)), sdBox(q, vec3(1.0, 1.4, 1.0)));
+    return opSubtraction(sdBox(q, vec3(1.0, 1.4, 1.0)), sdBox(q, vec3(1.1, 1.5, 0.06)));
 }
 
 Hit mirror(vec3 p) {
-    vec3 q = rotateY(translate(p, vec3(-2.4, 0.4, -1.8)), 35.0);
+    vec3 q = rotateY(translate(p, vec3(-2.4, 0.4, -1.8)), radians(35.0));
     Hit glass = Hit(sdBox(q, vec3(1.0, 1.4, 0.03)), matMirror(vec3(0.9, 0.92, 0.95), 0.9));
     Hit frame = Hit(sdSubtractFrame(q), mat(vec3(0.45, 0.3, 0.15)));
     return opUnion(glass, frame);

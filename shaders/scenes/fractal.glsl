@@ -12,7 +12,7 @@ vec3 sceneBackground(vec3 rd) {
 }
 
 Hit sceneObjects(vec3 p) {
-    vec3 q = repeated(p, vec3(uPeriod));
+    vec3 q = opRepetition(p, vec3(uPeriod));
 #ifdef MARCH_BOUNDING
     // Bounding box of the sponge in its cell: skip the iterations far from it.
     float bound = sdBox(q, vec3(1.0));

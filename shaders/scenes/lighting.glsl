@@ -12,7 +12,7 @@ Material scenePlaneMaterial(vec3 p) {
 
 Hit sceneObjects(vec3 p) {
     Hit h = Hit(sdSphere(translate(p, vec3(-1.1, 0.0, 0.0)), 1.0), Material(vec3(0.9, 0.3, 0.25), 0.0, 0.0, 1.5, 0.8, 48.0, 0));
-    h = opUnion(h, Hit(sdTorus(rotate(translate(p, vec3(1.3, 0.0, 0.2)), vec3(1.0, 0.0, 0.0), 60.0), vec2(0.7, 0.25)),
+    h = opUnion(h, Hit(sdTorus(rotate(translate(p, vec3(1.3, 0.0, 0.2)), vec3(1.0, 0.0, 0.0), radians(60.0)), vec2(0.7, 0.25)),
                        Material(vec3(0.3, 0.6, 0.95), 0.0, 0.0, 1.5, 0.8, 48.0, 0)));
     return h;
 }
