@@ -20,6 +20,7 @@ pub mod export;
 pub mod frame_pattern;
 pub mod golden;
 pub mod image_diff;
+pub mod library;
 pub mod located;
 pub mod measure;
 pub mod metric;

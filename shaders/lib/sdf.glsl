@@ -278,21 +278,6 @@ float sdOctahedronBound(vec3 p, float s) {
     return (p.x + p.y + p.z - s) * 0.57735027;
 }
 
-// Square pyramid of height h on the unit square base at y = 0.
-float sdPyramid(vec3 p, float h) {
-    float m2 = h * h + 0.25;
-    p.xz = abs(p.xz);
-    p.xz = (p.z > p.x) ? p.zx : p.xz;
-    p.xz -= 0.5;
-    vec3 q = vec3(p.z, h * p.y - 0.5 * p.x, h * p.x + 0.5 * p.y);
-    float s = max(-q.x, 0.0);
-    float t = clamp((q.y - 0.5 * p.z) / (m2 + 0.25), 0.0, 1.0);
-    float a = m2 * (q.x + s) * (q.x + s) + q.y * q.y;
-    float b = m2 * (q.x + 0.5 * t) * (q.x + 0.5 * t) + (q.y - m2 * t) * (q.y - m2 * t);
-    float d2 = min(q.y, -q.x * m2 - q.y * 0.5) > 0.0 ? 0.0 : min(a, b);
-    return sqrt((d2 + q.z * q.z) / m2) * sign(max(q.z, -p.y));
-}
-
 // Unsigned distance to triangle abc.
 float udTriangle(vec3 p, vec3 a, vec3 b, vec3 c) {
     vec3 ba = b - a; vec3 pa = p - a;

@@ -12,7 +12,7 @@ use serde_json::{Map, Value};
 /// `selftest --guards`: the catalogue table (feature, cases, mutants of the shipped list).
 pub fn guards(project: &Project) -> Result<ExitCode> {
     use marchlab::selftest::{catalogue, guards, mutants};
-    let list = mutants::load(&mutants::default_list(project))?;
+    let list = mutants::full_list(&mutants::default_list(project))?;
     print!("{}", guards::markdown(&guards::table(&catalogue(), &list)));
     Ok(ExitCode::SUCCESS)
 }
@@ -25,6 +25,7 @@ pub fn run(project: &Project, case: Option<&str>, format: Format) -> Result<Exit
         &mut Ctx {
             engine: &mut engine,
             project,
+            focus: None,
         },
         case,
     );
@@ -74,12 +75,14 @@ pub fn run(project: &Project, case: Option<&str>, format: Format) -> Result<Exit
 /// `marchlab selftest --mutants [FILE]`: the mutation table.
 pub fn run_mutants(project: &Project, list: &std::path::Path) -> Result<ExitCode> {
     use marchlab::selftest::mutants::{self, Fate};
-    let list = if list.as_os_str() == "@library" {
-        mutants::default_list(project)
+    // The shipped list comes with the library table's generated mutants.
+    let (list, all) = if list.as_os_str() == "@library" {
+        let list = mutants::default_list(project);
+        let all = mutants::full_list(&list)?;
+        (list, all)
     } else {
-        list.to_path_buf()
+        (list.to_path_buf(), mutants::load(list)?)
     };
-    let all = mutants::load(&list)?;
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     let scratch = std::env::temp_dir().join(format!("marchlab-mutants-{}", std::process::id()));

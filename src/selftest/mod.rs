@@ -5,6 +5,7 @@
 
 mod cases_ao;
 mod cases_geometry;
+mod cases_library;
 mod cases_limits;
 mod cases_march;
 mod cases_planes;
@@ -73,6 +74,8 @@ pub struct Ctx<'a> {
     pub engine: &'a mut Engine,
     /// Shader roots and presets.
     pub project: &'a Project,
+    /// The library function a mutant edits (`name(types)`): the library cases check it first.
+    pub focus: Option<String>,
 }
 
 impl Ctx<'_> {
@@ -130,6 +133,7 @@ pub fn catalogue() -> Vec<Case> {
     all.extend(cases_ao::cases());
     all.extend(cases_limits::cases());
     all.extend(cases_render::cases());
+    all.extend(cases_library::cases());
     all
 }
 

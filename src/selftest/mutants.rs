@@ -26,12 +26,84 @@ pub struct Mutant {
     pub replace: String,
     /// What it breaks.
     pub breaks: String,
+    /// The library function it edits (`name(types)`), for the library cases to check first.
+    #[serde(default)]
+    pub function: Option<String>,
 }
 
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MutantFile {
     mutant: Vec<Mutant>,
+}
+
+/// The shipped list and the two mutants every primitive, 2D shape and polyhedron of the
+/// library table gets: its distance made unsigned (`abs`: the inside reads positive;
+/// unsigned functions are negated instead) and its dimensions off by 1e-3 (the point scaled
+/// by 1.001). Each wraps the function: its definition is renamed and a new one calls it.
+pub fn full_list(path: &Path) -> Result<Vec<Mutant>, MutantListError> {
+    let mut list = load(path)?;
+    list.extend(generated());
+    Ok(list)
+}
+
+/// The table's generated mutants (see [`full_list`]).
+pub fn generated() -> Vec<Mutant> {
+    use crate::library::Kind;
+    let mut out = Vec::new();
+    for f in crate::library::table() {
+        if !matches!(f.kind, Kind::Primitive | Kind::Shape2d | Kind::Polyhedron) {
+            continue;
+        }
+        let Some((head, params)) = f.signature.split_once('(') else {
+            continue;
+        };
+        let params = params.trim_end_matches(')');
+        let names: Vec<&str> = params
+            .split(',')
+            .filter_map(|p| p.split_whitespace().last())
+            .collect();
+        let Some((point, rest)) = names.split_first() else {
+            continue;
+        };
+        let renamed = format!("{head}_mutated({params})");
+        let call = |first: String| {
+            let mut args = vec![first];
+            args.extend(rest.iter().map(|s| s.to_string()));
+            format!("{}_mutated({})", f.name, args.join(", "))
+        };
+        let wrap = |body: String| {
+            format!("{renamed};\n{} {{ return {body}; }}\n{renamed} {{", f.signature)
+        };
+        let sign = if f.name.starts_with("ud") || f.name == "sdSegment" {
+            format!("-{}", call(point.to_string()))
+        } else {
+            format!("abs({})", call(point.to_string()))
+        };
+        for (what, body, breaks) in [
+            ("sign", sign, "the sign of its distance"),
+            ("size", call(format!("{point} * 1.001")), "its dimensions, off by 1e-3"),
+        ] {
+            out.push(Mutant {
+                name: format!("{}_{what}", mutant_stem(&f.id())),
+                guards: vec!["library".into()],
+                file: f.file.into(),
+                find: format!("{} {{", f.signature),
+                replace: wrap(body),
+                breaks: format!("{}: {breaks}", f.id()),
+                function: Some(f.id()),
+            });
+        }
+    }
+    out
+}
+
+/// `sdBox(vec3, vec3)` as `sdBox_vec3_vec3`.
+fn mutant_stem(id: &str) -> String {
+    id.split(|c: char| !c.is_ascii_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .collect::<Vec<_>>()
+        .join("_")
 }
 
 /// The list shipped with the library.
@@ -141,6 +213,7 @@ pub fn run_one(engine: &mut Engine, project: &Project, m: &Mutant, scratch: &Pat
     let mut ctx = Ctx {
         engine,
         project: &mutated,
+        focus: m.function.clone(),
     };
     // The cases guarding the mutant's features first: the same verdict, sooner.
     let mut cases = catalogue();
