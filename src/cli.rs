@@ -63,6 +63,13 @@ pub enum Command {
     },
     /// List presets: name, title, thesis figure.
     Presets,
+    /// The shader library's table: every function, its kind, what it promises (exact, a
+    /// bound, or its Lipschitz factor), its signature and file. No GL needed.
+    Library {
+        /// Output format (md or json).
+        #[arg(long, value_enum, default_value = "md")]
+        format: marchlab::report::Format,
+    },
     /// Frame time, FPS and SDF evaluations per preset and size (the thesis's Tables 2 and 3).
     Bench(BenchArgs),
     /// Hot-reload latency on the real window (needs a display; xvfb-run works).

@@ -12,6 +12,7 @@ fn check(name: &str) {
         &mut Ctx {
             engine: &mut engine,
             project: &project,
+            focus: None,
         },
         Some(name),
     );
@@ -87,6 +88,8 @@ cases!(
     ao_exit_full_sum,
     ao_exit_f64,
     cone_prepass_jittered,
+    library_exact,
+    library_bounds_and_fields,
 );
 
 /// Mutation testing: every mutant of the shipped list must make some case fail (the cases
@@ -94,14 +97,30 @@ cases!(
 /// runs in `cargo test`).
 #[test]
 fn every_mutant_of_the_library_is_killed() {
-    use marchlab::selftest::mutants::{default_list, load, run_one, Fate};
+    let project = common::project();
+    let list =
+        marchlab::selftest::mutants::load(&marchlab::selftest::mutants::default_list(&project))
+            .expect("mutant list");
+    assert!(list.len() >= 70, "{} mutants", list.len());
+    all_killed(&list);
+}
+
+/// The two mutants the library table generates for every primitive, 2D shape and
+/// polyhedron (a test of its own, so it runs beside the shipped list).
+#[test]
+fn every_generated_mutant_of_the_library_table_is_killed() {
+    let list = marchlab::selftest::mutants::generated();
+    assert!(list.len() >= 80, "{} mutants", list.len());
+    all_killed(&list);
+}
+
+fn all_killed(list: &[marchlab::selftest::mutants::Mutant]) {
+    use marchlab::selftest::mutants::{run_one, Fate};
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
-    let list = load(&default_list(&project)).expect("mutant list");
-    assert!(list.len() >= 70, "{} mutants", list.len());
     let scratch = tempfile::tempdir().expect("tmp");
     let mut bad = Vec::new();
-    for m in &list {
+    for m in list {
         match run_one(&mut engine, &project, m, scratch.path()) {
             Fate::Killed(case) => eprintln!("{}: killed by {case}", m.name),
             other => bad.push(format!("{}: {other:?}", m.name)),

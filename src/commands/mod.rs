@@ -122,6 +122,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Diff { a, b, out }) => diff(&a, &b, out.as_deref()),
         Some(Command::Golden { update }) => golden::run(&project, update),
         Some(Command::Init { dir, name }) => init::run(&dir, &name),
+        Some(Command::Library { format }) => library_table(format),
         Some(Command::Presets) => {
             for (name, file) in project.preset_files() {
                 match marchlab::preset::Preset::load(&file) {
@@ -313,4 +314,22 @@ fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode>
 pub(crate) fn copy_dir(from: &std::path::Path, to: &std::path::Path) -> Result<()> {
     marchlab::selftest::mutants::copy_dir(from, to)
         .with_context(|| format!("copy {} to {}", from.display(), to.display()))
+}
+
+/// `marchlab library`.
+fn library_table(format: marchlab::report::Format) -> Result<ExitCode> {
+    let rows = marchlab::library::table();
+    match format {
+        marchlab::report::Format::Json => {
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&marchlab::library::json(&rows))?
+            )
+        }
+        marchlab::report::Format::Md => print!("{}", marchlab::library::markdown(&rows)),
+        marchlab::report::Format::Csv => {
+            bail!("--format csv: the library table comes as md or json")
+        }
+    }
+    Ok(ExitCode::SUCCESS)
 }

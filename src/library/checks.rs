@@ -120,11 +120,17 @@ pub fn prove(f: &Func) -> Result<String, String> {
         Class::Bound(_) => f64::INFINITY,
     };
     if slope > stated + LIPSCHITZ_TOLERANCE {
-        return Err(format!("{}: sampled Lipschitz constant {slope:.6} above the stated {stated} (at {at:.4})", f.id()));
+        return Err(format!(
+            "{}: sampled Lipschitz constant {slope:.6} above the stated {stated} (at {at:.4})",
+            f.id()
+        ));
     }
     match f.class {
-        Class::Exact => exact(f).map(|n| format!("slope {slope:.6}; {n} closest points on the surface")),
-        Class::Bound(truth) => bound(f, truth).map(|n| format!("slope {slope:.6}; {n} points never above the true distance")),
+        Class::Exact => {
+            exact(f).map(|n| format!("slope {slope:.6}; {n} closest points on the surface"))
+        }
+        Class::Bound(truth) => bound(f, truth)
+            .map(|n| format!("slope {slope:.6}; {n} points never above the true distance")),
         Class::Field { .. } => Ok(format!("slope {slope:.6}")),
     }
 }
@@ -148,7 +154,11 @@ fn exact(f: &Func) -> Result<usize, String> {
         tested += 1;
     }
     if tested * 2 < pts.len() {
-        return Err(format!("{}: only {tested} of {} points had a usable gradient", f.id(), pts.len()));
+        return Err(format!(
+            "{}: only {tested} of {} points had a usable gradient",
+            f.id(),
+            pts.len()
+        ));
     }
     Ok(tested)
 }
@@ -160,10 +170,16 @@ fn bound(f: &Func, truth: fn(V3) -> f64) -> Result<usize, String> {
     for p in &pts {
         let (d, t) = ((f.reference)(*p), truth(*p));
         if t > 0.0 && d > t + 1e-6 * f.size {
-            return Err(format!("{}: at {p:.4} the bound {d:.6} is above the true distance {t:.6}", f.id()));
+            return Err(format!(
+                "{}: at {p:.4} the bound {d:.6} is above the true distance {t:.6}",
+                f.id()
+            ));
         }
         if t > 1e-3 * f.size && d <= 0.0 || t < -1e-3 * f.size && d >= 0.0 {
-            return Err(format!("{}: at {p:.4} the bound {d:.6} has the wrong sign (true {t:.6})", f.id()));
+            return Err(format!(
+                "{}: at {p:.4} the bound {d:.6} has the wrong sign (true {t:.6})",
+                f.id()
+            ));
         }
     }
     Ok(pts.len())
@@ -192,9 +208,25 @@ mod tests {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
         for f in &rows {
             let text = std::fs::read_to_string(root.join(f.file)).expect("library file");
-            assert!(text.contains(&format!("{} {{", f.signature)) || text.contains(&format!("{} {{ ", f.signature)), "{}: `{}` is not declared in {}", f.id(), f.signature, f.file);
-            assert!(f.probe.contains(&format!("{}(", f.name)), "{}: its probe does not call it", f.id());
-            assert!(points(f).len() >= 200, "{}: {} points", f.id(), points(f).len());
+            assert!(
+                text.contains(&format!("{} {{", f.signature))
+                    || text.contains(&format!("{} {{ ", f.signature)),
+                "{}: `{}` is not declared in {}",
+                f.id(),
+                f.signature,
+                f.file
+            );
+            assert!(
+                f.probe.contains(&format!("{}(", f.name)),
+                "{}: its probe does not call it",
+                f.id()
+            );
+            assert!(
+                points(f).len() >= 200,
+                "{}: {} points",
+                f.id(),
+                points(f).len()
+            );
         }
     }
 

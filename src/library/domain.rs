@@ -4,7 +4,12 @@
 use super::glsl::*;
 use super::{Class, Func, Kind};
 
-fn row(name: &'static str, signature: &'static str, probe: &'static str, reference: fn(V3) -> f64) -> Func {
+fn row(
+    name: &'static str,
+    signature: &'static str,
+    probe: &'static str,
+    reference: fn(V3) -> f64,
+) -> Func {
     Func {
         name,
         kind: Kind::Domain,
@@ -12,7 +17,10 @@ fn row(name: &'static str, signature: &'static str, probe: &'static str, referen
         signature,
         probe,
         reference,
-        class: Class::Field { lipschitz: 1.0, note: "on a shape that fits its cell" },
+        class: Class::Field {
+            lipschitz: 1.0,
+            note: "on a shape that fits its cell",
+        },
         size: 1.0,
     }
 }

@@ -136,9 +136,14 @@ pub fn table() -> Vec<Func> {
 
 /// The table as Markdown (the README's library section).
 pub fn markdown(rows: &[Func]) -> String {
-    let mut out = String::from("| function | kind | promise | signature | file |\n|---|---|---|---|---|\n");
+    let mut out =
+        String::from("| function | kind | promise | signature | file |\n|---|---|---|---|---|\n");
     for f in rows {
-        let note = if f.note().is_empty() { String::new() } else { format!(" ({})", f.note()) };
+        let note = if f.note().is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", f.note())
+        };
         out.push_str(&format!(
             "| `{}` | {} | {}{} | `{}` | {} |\n",
             f.name,
@@ -168,4 +173,29 @@ pub fn json(rows: &[Func]) -> Value {
             })
             .collect(),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_readme_library_section_is_the_table() {
+        let readme = std::fs::read_to_string(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"),
+        )
+        .expect("README");
+        let (begin, end) = (
+            "<!-- library table: marchlab library -->\n",
+            "<!-- end of the library table -->",
+        );
+        let start = readme
+            .find(begin)
+            .expect("the README's library table marker")
+            + begin.len();
+        let stop = readme[start..].find(end).expect("its end marker") + start;
+        assert_eq!(
+            &readme[start..stop],
+            super::markdown(&super::table()),
+            "regenerate the README's library section with `marchlab library`"
+        );
+    }
 }

@@ -13,7 +13,16 @@ fn row(
     reference: fn(V3) -> f64,
     class: Class,
 ) -> Func {
-    Func { name, kind, file, signature, probe, reference, class, size: 1.0 }
+    Func {
+        name,
+        kind,
+        file,
+        signature,
+        probe,
+        reference,
+        class,
+        size: 1.0,
+    }
 }
 
 const fn lip(lipschitz: f64, note: &'static str) -> Class {
@@ -41,7 +50,10 @@ fn hexagon(p: V2, r: f64) -> f64 {
 
 /// The two shapes every boolean row combines.
 fn pair(p: V3) -> (f64, f64) {
-    (sd_sphere(p - V3::new(0.4, 0.0, 0.0), 0.5), sd_box(p + V3::new(0.3, 0.1, 0.0), V3::splat(0.4)))
+    (
+        sd_sphere(p - V3::new(0.4, 0.0, 0.0), 0.5),
+        sd_box(p + V3::new(0.3, 0.1, 0.0), V3::splat(0.4)),
+    )
 }
 
 fn smin(a: f64, b: f64, k: f64) -> f64 {

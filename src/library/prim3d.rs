@@ -13,7 +13,16 @@ fn row(
     class: Class,
     size: f64,
 ) -> Func {
-    Func { name, kind: Kind::Primitive, file: "lib/sdf.glsl", signature, probe, reference, class, size }
+    Func {
+        name,
+        kind: Kind::Primitive,
+        file: "lib/sdf.glsl",
+        signature,
+        probe,
+        reference,
+        class,
+        size,
+    }
 }
 
 fn cone_q(p: V3, q: V2) -> f64 {
@@ -45,7 +54,10 @@ fn capped_cone(p: V3, h: f64, r1: f64, r2: f64) -> f64 {
     let q = V2::new(xz(p).length(), p.y);
     let k1 = V2::new(r2, h);
     let k2 = V2::new(r2 - r1, 2.0 * h);
-    let ca = V2::new(q.x - q.x.min(if q.y < 0.0 { r1 } else { r2 }), q.y.abs() - h);
+    let ca = V2::new(
+        q.x - q.x.min(if q.y < 0.0 { r1 } else { r2 }),
+        q.y.abs() - h,
+    );
     let cb = q - k1 + k2 * clamp((k1 - q).dot(k2) / dot2(k2), 0.0, 1.0);
     let s = if cb.x < 0.0 && ca.y < 0.0 { -1.0 } else { 1.0 };
     s * dot2(ca).min(dot2(cb)).sqrt()
@@ -64,7 +76,9 @@ fn capped_cone_ab(p: V3, a: V3, b: V3, ra: f64, rb: f64) -> f64 {
     let cbx = x - ra - f * rba;
     let cby = paba - f;
     let s = if cbx < 0.0 && cay < 0.0 { -1.0 } else { 1.0 };
-    s * (cax * cax + cay * cay * baba).min(cbx * cbx + cby * cby * baba).sqrt()
+    s * (cax * cax + cay * cay * baba)
+        .min(cbx * cbx + cby * cby * baba)
+        .sqrt()
 }
 
 fn round_cone(p: V3, r1: f64, r2: f64, h: f64) -> f64 {
@@ -111,7 +125,11 @@ fn vesica(p: V3, a: V3, b: V3, w: f64) -> f64 {
     let q = V2::new((p - c - v * y).length(), y.abs());
     let r = 0.5 * l;
     let d = 0.5 * (r * r - w * w) / w;
-    let h = if r * q.x < d * (q.y - r) { V3::new(0.0, r, 0.0) } else { V3::new(-d, 0.0, d + w) };
+    let h = if r * q.x < d * (q.y - r) {
+        V3::new(0.0, r, 0.0)
+    } else {
+        V3::new(-d, 0.0, d + w)
+    };
     (q - V2::new(h.x, h.y)).length() - h.z
 }
 
@@ -120,7 +138,9 @@ fn rhombus(p: V3, la: f64, lb: f64, h: f64, ra: f64) -> f64 {
     let b = V2::new(la, lb);
     let f = clamp(ndot(b, b - 2.0 * xz(p)) / b.dot(b), -1.0, 1.0);
     let q = V2::new(
-        (xz(p) - 0.5 * b * V2::new(1.0 - f, 1.0 + f)).length() * sign(p.x * b.y + p.z * b.x - b.x * b.y) - ra,
+        (xz(p) - 0.5 * b * V2::new(1.0 - f, 1.0 + f)).length()
+            * sign(p.x * b.y + p.z * b.x - b.x * b.y)
+            - ra,
         p.y - h,
     );
     box_term(q)

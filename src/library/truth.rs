@@ -8,7 +8,10 @@ use super::glsl::*;
 /// nearest face plane; outside, the closest point, which lies on the affine hull of at most
 /// three of the planes, so the nearest feasible projection onto 1, 2 or 3 of them is it.
 pub fn convex_distance(p: V3, planes: &[(V3, f64)]) -> f64 {
-    let outside = planes.iter().map(|(n, d)| n.dot(p) - d).fold(f64::MIN, f64::max);
+    let outside = planes
+        .iter()
+        .map(|(n, d)| n.dot(p) - d)
+        .fold(f64::MIN, f64::max);
     if outside <= 0.0 {
         return outside;
     }
@@ -60,13 +63,14 @@ fn solve(mut g: [[f64; 3]; 3], mut r: [f64; 3], m: usize) -> Option<[f64; 3]> {
         }
         g.swap(c, pivot);
         r.swap(c, pivot);
-        for row in 0..m {
+        let (pivot_row, pivot_r) = (g[c], r[c]);
+        for (row, (g_row, r_row)) in g.iter_mut().zip(r.iter_mut()).enumerate().take(m) {
             if row != c {
-                let f = g[row][c] / g[c][c];
-                for k in c..m {
-                    g[row][k] -= f * g[c][k];
+                let f = g_row[c] / pivot_row[c];
+                for (x, p) in g_row.iter_mut().zip(pivot_row).take(m).skip(c) {
+                    *x -= f * p;
                 }
-                r[row] -= f * r[c];
+                *r_row -= f * pivot_r;
             }
         }
     }

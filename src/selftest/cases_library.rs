@@ -29,11 +29,25 @@ fn rows(ctx: &Ctx, want: fn(&Func) -> bool) -> Vec<Func> {
 
 /// The row's function on the driver at `pts`: (value, NaN/Inf).
 fn probe(ctx: &mut Ctx, f: &Func, pts: &[glam::DVec3]) -> Result<Vec<(f64, bool)>, CaseError> {
-    let inputs: Vec<[[f64; 4]; 2]> = pts.iter().map(|p| [[p.x, p.y, p.z, 0.0], [0.0; 4]]).collect();
+    let inputs: Vec<[[f64; 4]; 2]> = pts
+        .iter()
+        .map(|p| [[p.x, p.y, p.z, 0.0], [0.0; 4]])
+        .collect();
     let define = format!("LIBRARY_CALL={}", f.probe);
-    let spec = ProbeSpec { file: "library.glsl", effects: &[], marcher: &[], defines: &[&define], values: &[] };
-    let out = ctx.probe(&spec, &inputs, 1).map_err(|e| CaseError(format!("{}: {}", f.id(), e.0)))?;
-    Ok(out.iter().map(|o| (f64::from(o[0][0]), o[0][1] > 0.5)).collect())
+    let spec = ProbeSpec {
+        file: "library.glsl",
+        effects: &[],
+        marcher: &[],
+        defines: &[&define],
+        values: &[],
+    };
+    let out = ctx
+        .probe(&spec, &inputs, 1)
+        .map_err(|e| CaseError(format!("{}: {}", f.id(), e.0)))?;
+    Ok(out
+        .iter()
+        .map(|o| (f64::from(o[0][0]), o[0][1] > 0.5))
+        .collect())
 }
 
 /// The worst of one row: (error / size, where).
@@ -45,7 +59,11 @@ fn row_error(ctx: &mut Ctx, f: &Func) -> Result<(f64, String), CaseError> {
         // The point the GPU saw.
         let p32 = p.as_vec3().as_dvec3();
         let want = (f.reference)(p32);
-        let mut err = if bad { f64::INFINITY } else { (d - want).abs() / f.size };
+        let mut err = if bad {
+            f64::INFINITY
+        } else {
+            (d - want).abs() / f.size
+        };
         if let Class::Bound(truth) = f.class {
             let t = truth(p32);
             let s = 1e-3 * f.size;
@@ -75,7 +93,11 @@ fn run_rows(ctx: &mut Ctx, want: fn(&Func) -> bool) -> Result<Outcome, CaseError
             break;
         }
     }
-    Ok(Outcome::new(worst.0, TOLERANCE, format!("{} functions; worst {}", rows.len(), worst.1)))
+    Ok(Outcome::new(
+        worst.0,
+        TOLERANCE,
+        format!("{} functions; worst {}", rows.len(), worst.1),
+    ))
 }
 
 fn exact(ctx: &mut Ctx) -> Result<Outcome, CaseError> {

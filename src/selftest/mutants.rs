@@ -73,7 +73,10 @@ pub fn generated() -> Vec<Mutant> {
             format!("{}_mutated({})", f.name, args.join(", "))
         };
         let wrap = |body: String| {
-            format!("{renamed};\n{} {{ return {body}; }}\n{renamed} {{", f.signature)
+            format!(
+                "{renamed};\n{} {{ return {body}; }}\n{renamed} {{",
+                f.signature
+            )
         };
         let sign = if f.name.starts_with("ud") || f.name == "sdSegment" {
             format!("-{}", call(point.to_string()))
@@ -82,7 +85,11 @@ pub fn generated() -> Vec<Mutant> {
         };
         for (what, body, breaks) in [
             ("sign", sign, "the sign of its distance"),
-            ("size", call(format!("{point} * 1.001")), "its dimensions, off by 1e-3"),
+            (
+                "size",
+                call(format!("{point} * 1.001")),
+                "its dimensions, off by 1e-3",
+            ),
         ] {
             out.push(Mutant {
                 name: format!("{}_{what}", mutant_stem(&f.id())),
