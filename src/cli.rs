@@ -518,6 +518,12 @@ pub struct BenchInteractiveArgs {
     /// Samples to converge to.
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: u32,
+    /// Temporal reprojection while moving: a row per mode (on, off).
+    #[arg(long, value_delimiter = ',', value_parser = ["on", "off"], default_value = "on,off")]
+    pub taa: Vec<String>,
+    /// Screenshots of moving frames compared with a 16-sample render (0: none).
+    #[arg(long, default_value_t = 12, value_parser = clap::value_parser!(u32).range(0..=200))]
+    pub psnr_frames: u32,
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
     pub format: marchlab::report::Format,

@@ -8,7 +8,7 @@
 // layer can reach one above it.
 pub use marchlab_gpu as gpu;
 pub use marchlab_live::{build_queue, live, save_patterns, watch};
-pub use marchlab_render::{engine, inspect, progressive, refine};
+pub use marchlab_render::{engine, inspect, progressive, refine, temporal};
 pub use marchlab_scene::{camera, camera_path, embedded, names, preset, scene, shadertoy};
 pub use marchlab_shader as shader;
 

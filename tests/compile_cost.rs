@@ -29,9 +29,15 @@ fn the_restructured_library_keeps_every_image_and_evaluation_count() {
     for (name, file) in now.preset_files() {
         let config = SceneConfig::from_preset(&file).expect("preset");
         // Presets added after the frozen library (the library preset) have no scene there.
-        let scene = config.preset().map(|(_, p)| p.scene.clone()).expect("a preset");
+        let scene = config
+            .preset()
+            .map(|(_, p)| p.scene.clone())
+            .expect("a preset");
         if !before.shader_roots[0].join(&scene).is_file() {
-            report.push(format!("{name}: not in the library before ({})", scene.display()));
+            report.push(format!(
+                "{name}: not in the library before ({})",
+                scene.display()
+            ));
             continue;
         }
         let mut draw = |p: &Project| {

@@ -224,6 +224,7 @@ impl Session {
             }
             Command::Inspect(x, y) => self.answer_inspect(x, y),
             Command::Numerics => self.answer_numerics(),
+            Command::Taa(mode) => self.answer_taa(mode),
             Command::Quit => {
                 self.reply("ok");
                 self.console.quit = true;
@@ -276,7 +277,7 @@ impl Session {
         let (evals, steps) = self.stats.evals_steps.unwrap_or((0.0, 0.0));
         let (evals, steps) = (z(evals), z(steps));
         format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={}",
+            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={} taa={}",
             if span.is_finite() && span > 0.0 { 1.0 / span } else { 0.0 },
             z(recent.last().copied().unwrap_or(0.0)),
             z(s.median_ms),
@@ -290,7 +291,8 @@ impl Session {
             self.view.scale,
             self.view.samples(),
             self.view.bands,
-            self.view.idle()
+            self.view.idle(),
+            if self.view.taa { "on" } else { "off" }
         )
     }
 }

@@ -59,8 +59,22 @@ pub enum Command {
     Inspect(u32, u32),
     /// `numerics`: the numerics check of the scene as it is now.
     Numerics,
+    /// `taa on|off|weight`: temporal reprojection while moving (weight: show the history's
+    /// weight instead of the image).
+    Taa(TaaMode),
     /// `quit`
     Quit,
+}
+
+/// `taa`'s argument.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TaaMode {
+    /// Reproject the history while moving.
+    On,
+    /// Plain upscaled frames while moving.
+    Off,
+    /// On, showing the history's weight.
+    Weight,
 }
 
 impl Command {
@@ -78,6 +92,7 @@ impl Command {
                 | Self::Pause
                 | Self::Play
                 | Self::PathPlay(_)
+                | Self::Taa(_)
         )
     }
 }
@@ -191,8 +206,17 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             Ok(Command::Inspect(px(words[1])?, px(words[2])?))
         }
         Some("numerics") => arity(0, "numerics").map(|_| Command::Numerics),
+        Some("taa") => {
+            arity(1, "taa on|off|weight")?;
+            match words[1] {
+                "on" => Ok(Command::Taa(TaaMode::On)),
+                "off" => Ok(Command::Taa(TaaMode::Off)),
+                "weight" => Ok(Command::Taa(TaaMode::Weight)),
+                other => Err(format!("`{other}`: use on, off or weight").into()),
+            }
+        }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics path-key path-clear path-play record inspect numerics quit").into()),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics path-key path-clear path-play record inspect numerics taa quit").into()),
     }
 }
 

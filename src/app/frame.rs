@@ -106,10 +106,32 @@ fn draw_scene(
         ..FrameClock::default()
     };
     let band = s.view.begin_bands(gl, plan, h);
-    let (passes, stats_from) = progressive::passes(plan, scale, band);
+    let temporal = s.view.taa
+        && plan == FramePlan::Changing
+        && !s.engine.is_multipass()
+        && s.config.view == crate::scene::View::Color;
+    let (mut passes, stats_from) = if temporal {
+        (Vec::new(), Some("scene"))
+    } else {
+        progressive::passes(plan, scale, band)
+    };
+    let blend = super::frame_temporal::blends_refinement(s, plan);
+    if blend == Some(false) {
+        // A band of a refinement sample the history is shown over: the screen keeps the
+        // last blend until the whole sample is in.
+        passes.retain(|p| !matches!(p.kind, passes::PassKind::Copy { .. }));
+    }
     let scene_start = Instant::now();
-    let drew = !passes.is_empty()
-        && passes::run(&mut s.engine, &s.view.targets, &passes, &s.config, clock);
+    let drew = if temporal {
+        super::frame_temporal::moving(s, gl, clock, [w, h])
+    } else {
+        let drew = !passes.is_empty()
+            && passes::run(&mut s.engine, &s.view.targets, &passes, &s.config, clock);
+        if drew && blend == Some(true) {
+            super::frame_temporal::refining(s, gl, plan);
+        }
+        drew
+    };
     if drew {
         // Wait for the scene pass so its own cost is known (the scale controller needs
         // it apart from the overlay and present).
@@ -250,6 +272,15 @@ fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
         .then_some("time is playing and the scene reads it: pause (P) to refine");
     let key = progressive::frame_key(&s.config, Some(program), size, time);
     let mut plan = s.view.refinement.plan(key, now);
+    // Everything but time: when only time moved on while a build compiles, the frame is
+    // held (the compile gets the CPU; a camera that moves is still drawn).
+    let still_key = progressive::frame_key(&s.config, Some(program), size, None);
+    let only_time = s.view.still_key == Some(still_key);
+    s.view.still_key = Some(still_key);
+    if s.live.building() && only_time && plan == FramePlan::Changing {
+        s.view.plan = FramePlan::Done;
+        return s.view.plan;
+    }
     // Debug views stay one sample at pixel centres: they show counts, not colours to blend.
     if s.config.view != crate::scene::View::Color
         && matches!(plan, FramePlan::Refine { index } if index > 0)

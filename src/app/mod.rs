@@ -10,6 +10,7 @@ mod console_args;
 mod controls;
 pub mod errors;
 mod frame;
+mod frame_temporal;
 mod gl_window;
 mod input_events;
 mod inspector;

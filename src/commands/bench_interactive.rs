@@ -47,10 +47,12 @@ pub fn run(project: &Project, args: &BenchInteractiveArgs) -> Result<ExitCode> {
     };
     for preset in &args.presets {
         for &(w, h) in &args.sizes {
-            eprintln!("{preset} {w}x{h} ...");
-            let row =
-                one(project, args, preset, (w, h)).with_context(|| format!("{preset} {w}x{h}"))?;
-            table.rows.push(row);
+            for taa in &args.taa {
+                eprintln!("{preset} {w}x{h} taa {taa} ...");
+                let row = one(project, args, preset, (w, h), taa)
+                    .with_context(|| format!("{preset} {w}x{h}"))?;
+                table.rows.push(row);
+            }
         }
     }
     print!("{}", table.render(args.format));
@@ -62,6 +64,7 @@ fn one(
     args: &BenchInteractiveArgs,
     preset: &str,
     (w, h): (u32, u32),
+    taa: &str,
 ) -> Result<Map<String, Value>> {
     let config = SceneConfig::from_preset(&project.preset_path(preset))?;
     let scene_rel = config
@@ -72,7 +75,41 @@ fn one(
     let tmp =
         std::env::temp_dir().join(format!("marchlab-bench-interactive-{}", std::process::id()));
     super::copy_dir(library, &tmp)?;
-    let result = drive(args, preset, &config, &tmp, &tmp.join(&scene_rel), (w, h));
+    let shots = tmp.join("moving-frames");
+    std::fs::create_dir_all(&shots)?;
+    let ghost = ghost_run(project, args, &tmp, (w, h), taa);
+    let result = drive(
+        args,
+        preset,
+        &config,
+        &tmp,
+        &tmp.join(&scene_rel),
+        (w, h),
+        taa,
+    )
+    .and_then(|(mut row, pngs)| {
+        let psnr = super::bench_moving::psnr(project, &pngs)?;
+        let mut sorted = psnr.clone();
+        sorted.sort_by(f64::total_cmp);
+        row.insert("taa".into(), Value::String(taa.to_string()));
+        row.insert("psnr_frames".into(), psnr.len().into());
+        row.insert(
+            "moving_psnr_db".into(),
+            num(marchlab::stats::percentile(&sorted, 0.5), 1),
+        );
+        row.insert(
+            "moving_psnr_p10_db".into(),
+            num(marchlab::stats::percentile(&sorted, 0.1), 1),
+        );
+        let (frames, by_age) = ghost?;
+        row.insert(
+            "ghost_frames".into(),
+            frames.map_or(Value::String("> 8".into()), Value::from),
+        );
+        let ages: Vec<String> = by_age.iter().map(|p| format!("{p:.1}")).collect();
+        row.insert("ghost_psnr_by_age_db".into(), Value::String(ages.join(" ")));
+        Ok(row)
+    });
     let _ = std::fs::remove_dir_all(&tmp);
     result
 }
@@ -94,7 +131,8 @@ fn drive(
     shaders: &Path,
     scene: &Path,
     (w, h): (u32, u32),
-) -> Result<Map<String, Value>> {
+    taa: &str,
+) -> Result<(Map<String, Value>, Vec<std::path::PathBuf>)> {
     let mut command = Command::new(std::env::current_exe()?);
     command
         .arg("--shaders")
@@ -110,8 +148,15 @@ fn drive(
     let mut win = ConsoleClient::spawn(command)?;
     let pid = win.child().id();
     win.ask("pause")?;
+    win.ask(&format!("taa {taa}"))?;
     win.ask("wait-converged 120")?;
-    let scales = orbit(&mut win, args, config, scene)?;
+    let (scales, shots) = orbit(
+        &mut win,
+        args,
+        config,
+        scene,
+        &shaders.join("moving-frames"),
+    )?;
     let (moving, during_compile) = frame_log(&win.ask("frame-log")?);
     let stopped = Instant::now();
     let conv = win.ask("wait-converged 120")?;
@@ -129,22 +174,28 @@ fn drive(
         refine_ms: field(&conv, "ms").unwrap_or(f64::NAN),
         idle_cpu_s: cpu1 - cpu0,
     };
-    Ok(row(args, preset, (w, h), &figures))
+    Ok((row(args, preset, (w, h), &figures), shots))
 }
 
-/// Fly the orbit for `args.seconds`, saving `scene` half way; the scale of each moment.
+/// Fly the orbit for `args.seconds`, saving `scene` half way; the scale of each moment and
+/// screenshots of moving frames (`args.psnr_frames`, spread over the second half of the
+/// orbit's first half and its end, away from the start where no history exists yet).
 fn orbit(
     win: &mut ConsoleClient,
     args: &BenchInteractiveArgs,
     config: &SceneConfig,
     scene: &Path,
-) -> Result<Vec<f64>> {
+    shots_dir: &Path,
+) -> Result<(Vec<f64>, Vec<std::path::PathBuf>)> {
     let original = std::fs::read_to_string(scene)?;
     let cam = config.camera;
     let start = Instant::now();
     let total = Duration::from_secs_f64(args.seconds);
     let mut saved = false;
     let mut scales = Vec::new();
+    let mut shots = Vec::new();
+    let every = total.div_f64(f64::from(args.psnr_frames.max(1)) + 1.0);
+    let mut next_shot = every;
     while start.elapsed() < total {
         let f = start.elapsed().as_secs_f64() / args.seconds;
         let a = f * std::f64::consts::TAU;
@@ -171,9 +222,19 @@ fn orbit(
         if let Some(s) = field(&win.ask("fps")?, "scale") {
             scales.push(s);
         }
+        if args.psnr_frames > 0
+            && start.elapsed() >= next_shot
+            && shots.len() < args.psnr_frames as usize
+        {
+            // The frame after the camera moved: a moving frame (the answer waits for it).
+            let path = shots_dir.join(format!("moving-{:03}.png", shots.len()));
+            win.ask(&format!("screenshot {}", path.display()))?;
+            shots.push(path);
+            next_shot += every;
+        }
         std::thread::sleep(Duration::from_millis(33));
     }
-    Ok(scales)
+    Ok((scales, shots))
 }
 
 /// The `frame-log` answer (`ok MS:C, …`): every frame's ms, and those drawn during a compile.
@@ -233,4 +294,46 @@ fn row(
         num(m.idle_cpu_s / args.idle_seconds * 100.0, 2),
     );
     row
+}
+
+/// The ghosting run: a sphere crossing a still background ([`super::bench_moving::GHOST_SCENE`])
+/// in its own window with time playing, 24 consecutive frames captured after 20 to settle.
+fn ghost_run(
+    project: &Project,
+    args: &BenchInteractiveArgs,
+    shaders: &Path,
+    (w, h): (u32, u32),
+    taa: &str,
+) -> Result<(Option<usize>, Vec<f64>)> {
+    let shader = shaders.join("ghost.glsl");
+    std::fs::write(&shader, super::bench_moving::GHOST_SCENE)?;
+    let mut command = Command::new(std::env::current_exe()?);
+    command
+        .arg("--shaders")
+        .arg(shaders)
+        .arg("run")
+        .arg("--shader")
+        .arg(&shader)
+        .args([
+            "--size",
+            &format!("{w}x{h}"),
+            "--budget-ms",
+            &args.budget_ms.to_string(),
+        ])
+        .stderr(Stdio::null());
+    let mut win = ConsoleClient::spawn(command)?;
+    win.ask(&format!("taa {taa}"))?;
+    win.ask("time 0")?;
+    win.ask("wait-frames 20")?;
+    let dir = shaders.join("ghost-frames");
+    std::fs::create_dir_all(&dir)?;
+    let mut shots = Vec::new();
+    for k in 0..24 {
+        let path = dir.join(format!("ghost-{k:03}.png"));
+        win.ask(&format!("screenshot {}", path.display()))?;
+        shots.push(path);
+    }
+    let _ = win.ask("quit");
+    let _ = win.child().wait();
+    super::bench_moving::ghosting(project, &shader, &shots)
 }

@@ -4,6 +4,7 @@ mod bench;
 mod bench_compile;
 mod bench_export;
 mod bench_interactive;
+mod bench_moving;
 mod bench_reload;
 mod check;
 mod cost;

@@ -52,8 +52,14 @@ impl GlInfo {
 
     /// Whether GL timer queries measure real GPU time here (not on software rasterisers).
     pub fn timer_queries_real(&self) -> bool {
+        !self.software()
+    }
+
+    /// A software rasteriser (llvmpipe, softpipe, SwiftShader): every full-screen pass
+    /// costs CPU time per pixel.
+    pub fn software(&self) -> bool {
         let r = self.renderer.to_ascii_lowercase();
-        !(r.contains("llvmpipe") || r.contains("softpipe") || r.contains("swiftshader"))
+        r.contains("llvmpipe") || r.contains("softpipe") || r.contains("swiftshader")
     }
 }
 

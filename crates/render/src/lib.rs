@@ -12,3 +12,4 @@ pub mod engine;
 pub mod inspect;
 pub mod progressive;
 pub mod refine;
+pub mod temporal;

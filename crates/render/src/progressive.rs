@@ -40,6 +40,16 @@ pub struct Progressive {
     pub blocked: Option<&'static str>,
     /// A `wait-converged` deadline.
     pub wait_converged: Option<Instant>,
+    /// Temporal reprojection while the image changes (on by default; `taa off`).
+    pub taa: bool,
+    /// Show the history's weight instead of the image (`taa weight`).
+    pub taa_weight: bool,
+    /// Its resolve program and history, made at the first moving frame.
+    pub temporal: Option<crate::temporal::Temporal>,
+    /// What the history was built for (program, output size): another restarts it.
+    pub temporal_key: Option<(u64, [u32; 2])>,
+    /// The last frame's [`frame_key`] without time: equal again, only time moved on.
+    pub still_key: Option<u64>,
 }
 
 impl Progressive {
@@ -102,6 +112,11 @@ impl Progressive {
             sample_ms: None,
             blocked: None,
             wait_converged: None,
+            taa: true,
+            taa_weight: false,
+            temporal: None,
+            temporal_key: None,
+            still_key: None,
         }
     }
 
