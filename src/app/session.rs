@@ -87,14 +87,6 @@ impl Session {
             ),
         };
         s.remove_stale_temps();
-        if s.engine.info.software() {
-            // Measured here: the resolve's full-screen pass halves the moving frame rate on
-            // llvmpipe for +1.5 dB (README, bench-interactive); `taa on` turns it on.
-            s.view.taa = false;
-            super::log::line(format_args!(
-                "temporal reprojection off on a software rasteriser (taa on turns it on)"
-            ));
-        }
         let start = s.live.start();
         s.apply(start, &mut None);
         s
