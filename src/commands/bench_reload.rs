@@ -64,6 +64,14 @@ fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Sa
         .stderr(Stdio::null());
     let mut win = ConsoleClient::spawn(command)?;
     win.ask("wait-converged 120")?;
+    // The opening preset's effect toggles compile in the background first; a save while one
+    // of those compiles runs would measure the two sharing the cores, not a reload.
+    let start = std::time::Instant::now();
+    while field(&win.ask("fps")?, "prefetch_pending").is_some_and(|v| v != "0")
+        && start.elapsed() < Duration::from_secs(120)
+    {
+        std::thread::sleep(Duration::from_millis(200));
+    }
     let mut out = Samples::default();
     let bar = super::progress(args.saves as u64, "saves");
     for i in 0..args.saves {
