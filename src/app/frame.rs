@@ -138,9 +138,25 @@ fn draw_scene(
         s.engine.finish();
     }
     s.view.scene_ms = scene_start.elapsed().as_secs_f64() * 1e3;
+    if let Some(q) = query {
+        s.stats.gpu_ms = Some(timing::end(gl, q));
+    }
+    present(s, gl, [w, h], drew, stats_from)?;
+    Some((drew, plan, scale))
+}
+
+/// Put the output on the window's framebuffer (a dark screen before the first build), and
+/// sample the per-pixel cost figures (as bench/cost count them) twice a second or so.
+fn present(
+    s: &mut Session,
+    gl: &glow::Context,
+    [w, h]: [u32; 2],
+    drew: bool,
+    stats_from: Option<&'static str>,
+) -> Option<()> {
     let output = s.view.targets.get("output")?;
     if !drew && s.engine.loaded().is_none() {
-        // Nothing built yet (the first build runs on the worker): a dark screen.
+        // Nothing built yet (the first build runs on the worker).
         // SAFETY: our target's FBO on the current context.
         unsafe {
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(output.framebuffer()));
@@ -149,20 +165,16 @@ fn draw_scene(
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
         }
     }
-    if let Some(q) = query {
-        s.stats.gpu_ms = Some(timing::end(gl, q));
-    }
     output.blit_to_framebuffer(gl, None, w, h, false);
     // SAFETY: back to the window's framebuffer for egui.
     unsafe { gl.viewport(0, 0, w as i32, h as i32) };
-    // The same per-pixel cost figures as bench/cost, sampled twice a second or so.
     if drew && s.clock.frame % 30 == 0 {
         if let Some(t) = stats_from.and_then(|n| s.view.targets.get(n)) {
             let rb = t.read(gl);
             s.stats.evals_steps = Some((rb.stat_mean(0), rb.stat_mean(1)));
         }
     }
-    Some((drew, plan, scale))
+    Some(())
 }
 
 /// The output image and its parameters, for the screenshots this frame answers.

@@ -52,6 +52,17 @@ pub fn ghosting(
     shader: &Path,
     shots: &[PathBuf],
 ) -> Result<(Option<usize>, Vec<f64>)> {
+    let (frames, masks, bg) = ghost_frames(project, shader, shots)?;
+    score(shots, &frames, &masks, &bg)
+}
+
+/// Each shot's pixels and where its reference shows the object; the background reference.
+#[allow(clippy::type_complexity)]
+fn ghost_frames(
+    project: &Project,
+    shader: &Path,
+    shots: &[PathBuf],
+) -> Result<(Vec<Vec<u8>>, Vec<Vec<bool>>, Vec<u8>)> {
     let ctx = marchlab::gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     let mut frames = Vec::new();
@@ -91,7 +102,16 @@ pub fn ghosting(
         );
         frames.push(image.into_raw());
     }
-    let bg = background.context("no frames")?;
+    Ok((frames, masks, background.context("no frames")?))
+}
+
+/// The ghosting figures of [`ghosting`] from the frames, masks and background.
+fn score(
+    shots: &[PathBuf],
+    frames: &[Vec<u8>],
+    masks: &[Vec<bool>],
+    bg: &[u8],
+) -> Result<(Option<usize>, Vec<f64>)> {
     let psnr_over = |pick: &dyn Fn(usize, usize) -> bool| {
         let (mut sq, mut n) = (0.0f64, 0usize);
         for (k, f) in frames.iter().enumerate() {
