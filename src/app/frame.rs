@@ -284,26 +284,18 @@ fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
         .then_some("time is playing and the scene reads it: pause (P) to refine");
     let key = progressive::frame_key(&s.config, Some(program), size, time);
     let mut plan = s.view.refinement.plan(key, now);
-    // Everything but time: when only time moved on while a build compiles, the frame is
-    // held (the compile gets the CPU; a camera that moves is still drawn).
+    // Everything but time: equal to the last frame's, only time moved on.
     let still_key = progressive::frame_key(&s.config, Some(program), size, None);
     let only_time = s.view.still_key == Some(still_key);
     s.view.still_key = Some(still_key);
-    if s.live.building() && only_time && plan == FramePlan::Changing {
-        s.view.plan = FramePlan::Done;
-        return s.view.plan;
-    }
     // Debug views stay one sample at pixel centres: they show counts, not colours to blend.
     if s.config.view != crate::scene::View::Color
         && matches!(plan, FramePlan::Refine { index } if index > 0)
     {
         plan = FramePlan::Done;
     }
-    // No full-resolution samples while a build runs: the compile gets the CPU, and the new
-    // program's first frame does not wait behind a slow sample (it restarts refinement
-    // anyway). The image on screen stays as it is.
-    if s.live.building() && matches!(plan, FramePlan::Refine { index } if index > 0) {
-        plan = FramePlan::Done;
+    if s.live.building() {
+        plan = progressive::while_building(plan, only_time);
     }
     s.view.plan = plan;
     plan

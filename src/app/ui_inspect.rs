@@ -228,11 +228,7 @@ fn overlay(
             continue;
         }
         let (o, d) = (DVec3::from_array(r.origin), DVec3::from_array(r.direction));
-        let end = if r.end_t > 0.0 {
-            r.end_t
-        } else {
-            r.steps.last().map_or(0.0, |s| s.t)
-        };
+        let end = r.drawn_end();
         let colour = match r.kind {
             RayKind::Primary => Color32::BLACK,
             RayKind::Shadow => Color32::from_rgb(200, 130, 0),

@@ -30,11 +30,7 @@ pub fn write_svg(
     {
         let o = glam::DVec3::from_array(ray.origin);
         let d = glam::DVec3::from_array(ray.direction);
-        let end = if ray.end_t.is_finite() && ray.end_t > 0.0 {
-            ray.end_t
-        } else {
-            ray.steps.last().map_or(0.0, |s| s.t)
-        };
+        let end = ray.drawn_end();
         let (a, b) = (at(o + d * ray.start_t), at(o + d * end));
         let (colour, dash) = match ray.kind {
             RayKind::Primary => ("black", "6 4"),

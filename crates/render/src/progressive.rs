@@ -212,6 +212,19 @@ pub fn passes(
     }
 }
 
+/// What a frame planned as `plan` does while a build compiles: it gets the CPU, so no
+/// refinement samples are drawn (the new program's first frame would wait behind a slow
+/// one, and it restarts refinement anyway) and a frame whose only change is time
+/// (`only_time`: the scene reads iTime, nothing else moved) is held; a camera that moves is
+/// still drawn. The image on screen stays as it is.
+pub fn while_building(plan: FramePlan, only_time: bool) -> FramePlan {
+    match plan {
+        FramePlan::Refine { index } if index > 0 => FramePlan::Done,
+        FramePlan::Changing if only_time => FramePlan::Done,
+        other => other,
+    }
+}
+
 /// The part of the clock that enters [`frame_key`]: nothing when the program reads no time;
 /// the time alone while paused (a `time` command then restarts refinement; the frame
 /// counter that runs on does not); time and frame while playing.
@@ -259,6 +272,25 @@ pub fn frame_key(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_build_holds_refinement_and_time_only_frames_but_not_a_moving_camera() {
+        use FramePlan::{Changing, Done, Refine};
+        let cases = [
+            (Changing, true, Done),
+            (Changing, false, Changing),
+            (Refine { index: 0 }, true, Refine { index: 0 }),
+            (Refine { index: 3 }, false, Done),
+            (Done, true, Done),
+        ];
+        for (plan, only_time, want) in cases {
+            assert_eq!(
+                while_building(plan, only_time),
+                want,
+                "{plan:?}, only time {only_time}"
+            );
+        }
+    }
 
     #[test]
     fn a_new_time_restarts_refinement_paused_or_not() {

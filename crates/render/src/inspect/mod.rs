@@ -114,6 +114,17 @@ pub struct Ray {
     pub material: Option<MaterialRow>,
 }
 
+impl Ray {
+    /// Where a drawing of the ray ends: its end, or its last step when it recorded none.
+    pub fn drawn_end(&self) -> f64 {
+        if self.end_t.is_finite() && self.end_t > 0.0 {
+            self.end_t
+        } else {
+            self.steps.last().map_or(0.0, |s| s.t)
+        }
+    }
+}
+
 /// Everything recorded for one pixel.
 #[derive(Clone, Debug, Serialize)]
 pub struct Inspection {
@@ -148,13 +159,19 @@ impl Inspection {
 
 /// The scene config `config` inspected: its own program plus the recorder, colour view.
 pub fn inspect_config(config: &SceneConfig) -> Result<SceneConfig, InspectError> {
+    pass_config(config, "INSPECT_PASS")
+}
+
+/// `config`'s colour program with `pass` defined (the inspector's and the numerics check's
+/// passes); a Shadertoy project has no marchlab marcher to run them.
+pub(crate) fn pass_config(config: &SceneConfig, pass: &str) -> Result<SceneConfig, InspectError> {
     if matches!(config.source, Source::Project { .. }) {
         return Err(InspectError::Project);
     }
     let mut c = config.clone();
     c.view = crate::scene::View::Color;
-    c.defines.retain(|(n, _)| n != "INSPECT_PASS");
-    c.defines.push(("INSPECT_PASS".into(), "1".into()));
+    c.defines.retain(|(n, _)| n != pass);
+    c.defines.push((pass.into(), "1".into()));
     Ok(c)
 }
 

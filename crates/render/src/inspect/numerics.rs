@@ -11,7 +11,7 @@ use super::InspectError;
 use crate::engine::{Engine, FrameClock};
 use crate::gpu::target::ColorFormat;
 use crate::gpu::Target;
-use crate::scene::{SceneConfig, Source};
+use crate::scene::SceneConfig;
 
 /// Above 1 by more than this, a slope proves the field is not 1-Lipschitz (f32 noise aside).
 pub const SLOPE_TOLERANCE: f64 = 1e-3;
@@ -62,14 +62,7 @@ impl Figures {
 
 /// The scene config `config` checked: its own program with the numerics pass, colour view.
 pub fn numerics_config(config: &SceneConfig) -> Result<SceneConfig, InspectError> {
-    if matches!(config.source, Source::Project { .. }) {
-        return Err(InspectError::Project);
-    }
-    let mut c = config.clone();
-    c.view = crate::scene::View::Color;
-    c.defines.retain(|(n, _)| n != "NUMERICS_PASS");
-    c.defines.push(("NUMERICS_PASS".into(), "1".into()));
-    Ok(c)
+    super::pass_config(config, "NUMERICS_PASS")
 }
 
 /// Check a `w`x`h` image with the loaded numerics program (built from [`numerics_config`]).

@@ -156,23 +156,12 @@ impl Temporal {
         let (low_color, low_depth) = (low_t.color, low_t.second);
         let nb = ensure(gl, &mut self.neighbourhood, low, Attachments::TwoFloat)?;
         let (nb_fbo, nb_lo, nb_hi) = (nb.fbo, nb.color, nb.second);
-        // SAFETY: our program and targets on the current context.
-        unsafe {
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(nb_fbo));
-            gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::COLOR_ATTACHMENT1]);
-            gl.viewport(0, 0, low[0] as i32, low[1] as i32);
-            gl.disable(glow::BLEND);
-            gl.disable(glow::SCISSOR_TEST);
-            gl.use_program(Some(self.program));
-            self.bind(gl, "uCurColor", 0, low_color);
-            self.bind(gl, "uCurDepth", 1, low_depth);
-            self.i(gl, "uMode", 3);
-            gl.bind_vertex_array(Some(self.vao));
-            gl.draw_arrays(glow::TRIANGLES, 0, 3);
-            gl.bind_vertex_array(None);
-        }
+        self.pass(gl, nb_fbo, 2, low, 3, |t| {
+            t.bind(gl, "uCurColor", 0, low_color);
+            t.bind(gl, "uCurDepth", 1, low_depth);
+        });
         for h in &mut self.history {
-            if ensure(gl, h, out, Attachments::ColorAndDepth)?.fresh {
+            if ensure(gl, h, out, Attachments::TwoFloat)?.fresh {
                 self.valid = false;
             }
         }
@@ -185,39 +174,27 @@ impl Temporal {
         ) else {
             return Ok(());
         };
-        // SAFETY: our program, textures and framebuffers on the current context.
-        unsafe {
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(back.fbo));
-            gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::COLOR_ATTACHMENT1]);
-            gl.viewport(0, 0, out[0] as i32, out[1] as i32);
-            gl.disable(glow::BLEND);
-            gl.disable(glow::SCISSOR_TEST);
-            gl.disable(glow::DEPTH_TEST);
-            gl.use_program(Some(self.program));
-            self.bind(gl, "uCurColor", 0, low_t.color);
-            self.bind(gl, "uCurDepth", 1, low_t.second);
-            self.bind(gl, "uHistColor", 2, front.color);
-            self.bind(gl, "uHistDepth", 3, front.second);
-            self.bind(gl, "uNbLo", 5, nb_lo);
-            self.bind(gl, "uNbHi", 6, nb_hi);
-            let jitter = self.jitter();
-            self.f(gl, "uOut", &[out[0] as f32, out[1] as f32]);
-            self.f(gl, "uLow", &[low[0] as f32, low[1] as f32]);
-            self.f(gl, "uJitter", &jitter);
-            self.f(gl, "uCamPos", &view.pos);
-            self.m3(gl, "uCamRot", &view.rot);
-            self.f(gl, "uCamTan", &[view.tan]);
-            self.f(gl, "uPrevPos", &prev.pos);
-            self.m3(gl, "uPrevRot", &prev.rot);
-            self.f(gl, "uPrevTan", &[prev.tan]);
-            self.f(gl, "uMaxSamples", &[MAX_SAMPLES]);
-            self.i(gl, "uReset", i32::from(!self.valid));
-            self.i(gl, "uMode", 0);
-            gl.bind_vertex_array(Some(self.vao));
-            gl.draw_arrays(glow::TRIANGLES, 0, 3);
-            gl.bind_vertex_array(None);
-            gl.active_texture(glow::TEXTURE0);
-        }
+        let jitter = self.jitter();
+        let reset = i32::from(!self.valid);
+        self.pass(gl, back.fbo, 2, out, 0, |t| {
+            t.bind(gl, "uCurColor", 0, low_t.color);
+            t.bind(gl, "uCurDepth", 1, low_t.second);
+            t.bind(gl, "uHistColor", 2, front.color);
+            t.bind(gl, "uHistDepth", 3, front.second);
+            t.bind(gl, "uNbLo", 5, nb_lo);
+            t.bind(gl, "uNbHi", 6, nb_hi);
+            t.f(gl, "uOut", &[out[0] as f32, out[1] as f32]);
+            t.f(gl, "uLow", &[low[0] as f32, low[1] as f32]);
+            t.f(gl, "uJitter", &jitter);
+            t.f(gl, "uCamPos", &view.pos);
+            t.m3(gl, "uCamRot", &view.rot);
+            t.f(gl, "uCamTan", &[view.tan]);
+            t.f(gl, "uPrevPos", &prev.pos);
+            t.m3(gl, "uPrevRot", &prev.rot);
+            t.f(gl, "uPrevTan", &[prev.tan]);
+            t.f(gl, "uMaxSamples", &[MAX_SAMPLES]);
+            t.i(gl, "uReset", reset);
+        });
         if self.show_weight {
             self.draw_weight(gl, out, back.second)?;
             if let Some(w) = self.accum.as_ref() {
@@ -259,26 +236,14 @@ impl Temporal {
         let (front_color, front_depth, acc_color) = (front.color, front.second, acc.color);
         let blend = ensure(gl, &mut self.blend, out, Attachments::Color)?;
         let blend_fbo = blend.fbo;
-        // SAFETY: as in resolve.
-        unsafe {
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(blend_fbo));
-            gl.draw_buffers(&[glow::COLOR_ATTACHMENT0]);
-            gl.viewport(0, 0, out[0] as i32, out[1] as i32);
-            gl.disable(glow::BLEND);
-            gl.disable(glow::SCISSOR_TEST);
-            gl.use_program(Some(self.program));
-            self.bind(gl, "uHistColor", 2, front_color);
-            self.bind(gl, "uHistDepth", 3, front_depth);
-            self.bind(gl, "uAccum", 4, acc_color);
-            self.f(gl, "uOut", &[out[0] as f32, out[1] as f32]);
-            self.f(gl, "uHist", &[hist[0] as f32, hist[1] as f32]);
-            self.f(gl, "uRefined", &[samples as f32]);
-            self.i(gl, "uMode", 1);
-            gl.bind_vertex_array(Some(self.vao));
-            gl.draw_arrays(glow::TRIANGLES, 0, 3);
-            gl.bind_vertex_array(None);
-            gl.active_texture(glow::TEXTURE0);
-        }
+        self.pass(gl, blend_fbo, 1, out, 1, |t| {
+            t.bind(gl, "uHistColor", 2, front_color);
+            t.bind(gl, "uHistDepth", 3, front_depth);
+            t.bind(gl, "uAccum", 4, acc_color);
+            t.f(gl, "uOut", &[out[0] as f32, out[1] as f32]);
+            t.f(gl, "uHist", &[hist[0] as f32, hist[1] as f32]);
+            t.f(gl, "uRefined", &[samples as f32]);
+        });
         if let Some(b) = self.blend.as_ref() {
             b.blit_color_to(gl, output);
         }
@@ -293,19 +258,10 @@ impl Temporal {
         depth: glow::Texture,
     ) -> Result<(), GlError> {
         let fbo = ensure(gl, &mut self.accum, out, Attachments::Color)?.fbo;
-        // SAFETY: as in resolve.
-        unsafe {
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(fbo));
-            gl.draw_buffers(&[glow::COLOR_ATTACHMENT0]);
-            gl.viewport(0, 0, out[0] as i32, out[1] as i32);
-            gl.use_program(Some(self.program));
-            self.bind(gl, "uHistDepth", 3, depth);
-            self.f(gl, "uMaxSamples", &[MAX_SAMPLES]);
-            self.i(gl, "uMode", 2);
-            gl.bind_vertex_array(Some(self.vao));
-            gl.draw_arrays(glow::TRIANGLES, 0, 3);
-            gl.bind_vertex_array(None);
-        }
+        self.pass(gl, fbo, 1, out, 2, |t| {
+            t.bind(gl, "uHistDepth", 3, depth);
+            t.f(gl, "uMaxSamples", &[MAX_SAMPLES]);
+        });
         Ok(())
     }
 

@@ -13,9 +13,8 @@ pub enum Attachments {
     Color,
     /// RGBA8 colour and RGBA32F stats (a scene frame).
     ColorAndStats,
-    /// RGBA16F colour and RGBA32F depth + sample count (the history).
-    ColorAndDepth,
-    /// Two RGBA32F (the neighbourhood's box and depth range).
+    /// Two RGBA32F: the history's colour and its depth + sample count, or the
+    /// neighbourhood's box and depth range.
     TwoFloat,
 }
 
@@ -80,7 +79,6 @@ impl TexTarget {
                 Attachments::ColorAndStats => {
                     ((glow::RGBA8, glow::UNSIGNED_BYTE), Some(glow::RGBA32F))
                 }
-                Attachments::ColorAndDepth => ((glow::RGBA32F, glow::FLOAT), Some(glow::RGBA32F)),
                 Attachments::TwoFloat => ((glow::RGBA32F, glow::FLOAT), Some(glow::RGBA32F)),
             };
             let color = texture(gl, size, c.0, c.1)?;
