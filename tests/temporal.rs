@@ -1,8 +1,9 @@
 //! Temporal reprojection with upsampling (the window's moving frames): through the real
-//! engine and resolve program, a camera flying past Demo 1 at 1/4 resolution per axis stays
-//! closer to the full-resolution 16-sample image of the same camera than the plain upscaled
-//! frame does, a still camera converges towards it, and an object that moves (iTime, no
-//! motion vectors) leaves no ghost behind.
+//! engine and resolve programs, a camera flying past Demo 1 at 1/4 and 1/8 resolution per
+//! axis stays closer to the full-resolution 16-sample image of the same camera than the
+//! plain upscaled frame does, a still camera converges towards it, pixels an object that
+//! moves (iTime, no motion vectors) left are no worse than the plain frame's, and the
+//! upscale pass equals the driver's linear blit.
 
 mod common;
 
@@ -30,9 +31,10 @@ fn upscaled(
     engine: &mut marchlab::engine::Engine,
     targets: &Targets,
     config: &SceneConfig,
+    scale: f64,
 ) -> Vec<u8> {
     let passes =
-        marchlab::progressive::passes(marchlab::refine::FramePlan::Changing, SCALE, None).0;
+        marchlab::progressive::passes(marchlab::refine::FramePlan::Changing, scale, None).0;
     assert!(marchlab::engine::passes::run(
         engine,
         targets,
@@ -49,6 +51,23 @@ fn upscaled(
 
 #[test]
 fn a_moving_camera_stays_sharper_than_the_upscaled_frame_and_a_still_one_converges() {
+    // 1/4: the history has the output's resolution.
+    fly_past_demo1(SCALE);
+}
+
+#[test]
+fn with_a_half_resolution_history_too() {
+    // 1/8: the history holds 4x the frame per axis (half the output's), shown upscaled.
+    assert_eq!(
+        marchlab::temporal::history_size([20, 15], [common::W, common::H]),
+        [80, 60]
+    );
+    fly_past_demo1(SCALE / 2.0);
+}
+
+/// Fly sideways past Demo 1 at `scale`: the temporal frames beat the upscaled ones by 2 dB
+/// against the 16-sample image of the same camera; then, still, they converge further.
+fn fly_past_demo1(scale: f64) {
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
     let mut config = SceneConfig::from_preset(&project.preset_path("demo1")).expect("demo1");
@@ -57,7 +76,7 @@ fn a_moving_camera_stays_sharper_than_the_upscaled_frame_and_a_still_one_converg
     let gl = engine.gl.clone();
     let mut targets = Targets::default();
     targets
-        .ensure(&gl, &specs(SCALE), [common::W, common::H])
+        .ensure(&gl, &specs(scale), [common::W, common::H])
         .expect("targets");
     let mut temporal = Temporal::new(&gl).expect("resolve program");
     let start = config.camera;
@@ -78,11 +97,13 @@ fn a_moving_camera_stays_sharper_than_the_upscaled_frame_and_a_still_one_converg
         if k >= 20 && k % 5 == 0 {
             let want = reference(&mut engine, &config);
             taa_db.push(compare_rgba(&taa, &want).psnr_db);
-            plain_db.push(compare_rgba(&upscaled(&mut engine, &targets, &config), &want).psnr_db);
+            plain_db.push(
+                compare_rgba(&upscaled(&mut engine, &targets, &config, scale), &want).psnr_db,
+            );
         }
     }
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    eprintln!("moving: temporal {taa_db:.1?} dB, upscaled {plain_db:.1?} dB");
+    eprintln!("{scale}: moving: temporal {taa_db:.1?} dB, upscaled {plain_db:.1?} dB");
     assert!(
         mean(&taa_db) > mean(&plain_db) + 2.0,
         "temporal {taa_db:?} vs upscaled {plain_db:?}"
@@ -104,11 +125,166 @@ fn a_moving_camera_stays_sharper_than_the_upscaled_frame_and_a_still_one_converg
         &want,
     )
     .psnr_db;
-    eprintln!("still after 64 frames: {still:.1} dB");
+    eprintln!("{scale}: still after 64 frames: {still:.1} dB");
     assert!(
         still > mean(&taa_db) + 1.0,
         "still {still} dB vs moving {taa_db:?}"
     );
     temporal.delete(&gl);
     targets.delete(&gl);
+}
+
+/// Paint `t` with a few coloured rectangles (scissored clears): edges in both axes.
+fn paint_pattern(gl: &glow::Context, t: &marchlab::gpu::Target) {
+    use glow::HasContext;
+    t.bind(gl);
+    let (w, h) = (t.width as i32, t.height as i32);
+    // SAFETY: our target's framebuffer on the current context.
+    unsafe {
+        gl.clear_color(0.1, 0.2, 0.3, 1.0);
+        gl.clear(glow::COLOR_BUFFER_BIT);
+        gl.enable(glow::SCISSOR_TEST);
+        for (i, (x, y, rw, rh)) in [(1, 1, 3, 2), (w / 2, 0, w / 2, h / 2), (2, h - 2, w - 3, 2)]
+            .into_iter()
+            .enumerate()
+        {
+            gl.scissor(x, y, rw, rh);
+            let c = [0.9, 0.5 + 0.2 * i as f32, 0.05 * i as f32];
+            gl.clear_color(c[0], c[1], c[2], 1.0);
+            gl.clear(glow::COLOR_BUFFER_BIT);
+        }
+        gl.disable(glow::SCISSOR_TEST);
+        gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+    }
+}
+
+#[test]
+fn the_scaled_copy_is_the_drivers_bilinear_blit() {
+    // The moving frame's upscale is a fragment pass (a scaled blit is slow on llvmpipe);
+    // it must give what the driver's own linear blit gives, pixel centres and all.
+    use marchlab::gpu::target::ColorFormat;
+    use marchlab::gpu::Target;
+    let (_ctx, engine) = common::engine();
+    let gl = engine.gl.clone();
+    let small = Target::with(&gl, 13, 9, ColorFormat::Rgba8, true).expect("small");
+    paint_pattern(&gl, &small);
+    for (w, h) in [(104, 72), (160, 120), (13, 9)] {
+        let by_pass = Target::with(&gl, w, h, ColorFormat::Rgba8, false).expect("target");
+        let by_blit = Target::with(&gl, w, h, ColorFormat::Rgba8, false).expect("target");
+        engine.copy(&small, &by_pass, true);
+        small.blit_to(&gl, &by_blit, true);
+        let (a, b) = (by_pass.read(&gl).color, by_blit.read(&gl).color);
+        let worst = a.iter().zip(&b).map(|(x, y)| x.abs_diff(*y)).max();
+        assert!(worst <= Some(1), "{w}x{h}: off by {worst:?} of 255");
+        let flat = a.chunks_exact(4).all(|p| p == &a[..4]);
+        assert!(!flat, "{w}x{h}: the pattern came through");
+        by_pass.delete(&gl);
+        by_blit.delete(&gl);
+    }
+    small.delete(&gl);
+}
+
+/// A sphere crossing a checkered ground at 2 units a second (iTime, so no motion vectors),
+/// a still camera; with NO_SPHERE the background alone (bench-interactive's ghost scene).
+const GHOST_SCENE: &str = "#include \"lib/prelude.glsl\"\n#define SCENE_PLANE_Y 0.0\nMaterial scenePlaneMaterial(vec3 p) { return mat(mix(vec3(0.25), vec3(0.75), checker(p, 0.5))); }\nHit sceneObjects(vec3 p) {\n#ifdef NO_SPHERE\n    return Hit(INF, mat(vec3(1.0)));\n#else\n    return Hit(sdSphere(p - vec3(-3.0 + 2.0 * iTime, 0.6, 0.0), 0.6), mat(vec3(0.9, 0.3, 0.2)));\n#endif\n}\nint sceneLightCount() { return 1; }\nLight sceneLight(int i) { return pointLight(vec3(2.0, 6.0, 4.0), vec3(1.0), 1.0); }\n#include \"lib/main.glsl\"\n";
+
+/// Squared error against `want` over the pixels `pick` chooses: (sum, channel count).
+fn error_over(got: &[u8], want: &[u8], pick: &[bool]) -> (f64, usize) {
+    let mut sum = (0.0, 0);
+    for ((a, b), _) in got
+        .chunks_exact(4)
+        .zip(want.chunks_exact(4))
+        .zip(pick)
+        .filter(|(_, p)| **p)
+    {
+        for c in 0..3 {
+            let d = (f64::from(a[c]) - f64::from(b[c])) / 255.0;
+            sum.0 += d * d;
+        }
+        sum.1 += 3;
+    }
+    sum
+}
+
+#[test]
+fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let dir = tempfile::tempdir().expect("tmp");
+    let shader = dir.path().join("ghost.glsl");
+    std::fs::write(&shader, GHOST_SCENE).expect("write");
+    let mut config = SceneConfig::from_shader(&shader);
+    let mut background = config.clone();
+    background.defines.push(("NO_SPHERE".into(), "1".into()));
+    engine.load(&project, &background).expect("background");
+    let bg = reference(&mut engine, &background);
+    engine.load(&project, &config).expect("load");
+    let gl = engine.gl.clone();
+    let mut targets = Targets::default();
+    targets
+        .ensure(&gl, &specs(SCALE), [common::W, common::H])
+        .expect("targets");
+    let mut temporal = Temporal::new(&gl).expect("resolve program");
+    let (mut masks, mut taa_err, mut plain_err) = (Vec::new(), (0.0, 0), (0.0, 0));
+    for k in 0..44 {
+        config.time = 0.6 + k as f64 / 30.0;
+        assert!(moving_frame(
+            &mut engine,
+            &targets,
+            &mut temporal,
+            &config,
+            FrameClock::default()
+        )
+        .expect("frame"));
+        let taa = targets.get("output").expect("output").read(&gl).color;
+        let with = reference(&mut engine, &config);
+        let mask: Vec<bool> = with
+            .chunks_exact(4)
+            .zip(bg.chunks_exact(4))
+            .map(|(a, b)| a.iter().zip(b).take(3).any(|(x, y)| x.abs_diff(*y) > 8))
+            .collect();
+        masks.push(mask);
+        if k < 20 {
+            continue;
+        }
+        // Pixels the sphere covered 4 to 12 frames ago and not since, 8 px or more from
+        // where it is now (an upscaled frame smears it over its low-resolution pixel).
+        let near = dilate(&masks[k], common::W as usize, 8);
+        let left: Vec<bool> = (0..bg.len() / 4)
+            .map(|i| {
+                (k - 12..=k - 4).any(|j| masks[j][i])
+                    && (k - 3..=k).all(|j| !masks[j][i])
+                    && !near[i]
+            })
+            .collect();
+        let e = error_over(&taa, &bg, &left);
+        taa_err = (taa_err.0 + e.0, taa_err.1 + e.1);
+        let e = error_over(&upscaled(&mut engine, &targets, &config, SCALE), &bg, &left);
+        plain_err = (plain_err.0 + e.0, plain_err.1 + e.1);
+    }
+    let db = |(sq, n): (f64, usize)| 10.0 * (n as f64 / sq.max(1e-12)).log10();
+    let (taa_db, plain_db) = (db(taa_err), db(plain_err));
+    eprintln!(
+        "where the sphere was 4+ frames ago: temporal {taa_db:.1} dB, upscaled {plain_db:.1} dB ({} px)",
+        taa_err.1 / 3
+    );
+    assert!(taa_err.1 > 3 * 200, "enough pixels the sphere left");
+    assert!(
+        taa_db >= plain_db - 1.0,
+        "a ghost: temporal {taa_db:.1} dB against {plain_db:.1} dB for the plain frame"
+    );
+    temporal.delete(&gl);
+    targets.delete(&gl);
+}
+
+/// `mask` (rows of `w`) grown by `r` pixels (a square).
+fn dilate(mask: &[bool], w: usize, r: usize) -> Vec<bool> {
+    let h = mask.len() / w;
+    (0..mask.len())
+        .map(|i| {
+            let (x, y) = (i % w, i / w);
+            (y.saturating_sub(r)..=(y + r).min(h - 1))
+                .any(|yy| (x.saturating_sub(r)..=(x + r).min(w - 1)).any(|xx| mask[yy * w + xx]))
+        })
+        .collect()
 }

@@ -1,6 +1,6 @@
 //! One window frame: advance time and camera, plan it (changing: one sample at the scale
 //! that holds the budget; still: the next jittered sample; converged: nothing), run the
-//! pass list through the engine, blit the output to the window, draw the overlay, present,
+//! pass list through the engine, put the output with the overlay on the window, present,
 //! then screenshots (from the output: no overlay) and reload bookkeeping.
 
 use std::time::Instant;
@@ -18,7 +18,7 @@ use crate::progressive;
 use crate::refine::FramePlan;
 
 /// Draw and present one frame.
-pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Session) {
+pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &mut Session) {
     let start = Instant::now();
     let dt = advance_clock(s, start);
     let size = window.window.inner_size();
@@ -39,8 +39,12 @@ pub fn redraw(window: &mut GlWindow, egui: &mut egui_glow::EguiGlow, s: &mut Ses
         s.view.scale = scale;
         s.inspector.window_size = (w, h);
         s.inspector_update();
-        egui.run(&window.window, |ui| super::ui::overlay(ui, s));
-        egui.paint(&window.window);
+        overlay.run(&window.window, |ui| super::ui::overlay(ui, s));
+        if let Some(output) = s.view.targets.get("output") {
+            if let Err(e) = overlay.paint(&gl, output, [w, h]) {
+                super::log::line(format_args!("warning: the overlay: {e}"));
+            }
+        }
         window_screenshots(s, &gl, [w, h]);
         if let Err(e) = window.swap() {
             super::log::line(format_args!("warning: swap failed: {e}"));
@@ -141,16 +145,16 @@ fn draw_scene(
     if let Some(q) = query {
         s.stats.gpu_ms = Some(timing::end(gl, q));
     }
-    present(s, gl, [w, h], drew, stats_from)?;
+    finish_output(s, gl, drew, stats_from)?;
     Some((drew, plan, scale))
 }
 
-/// Put the output on the window's framebuffer (a dark screen before the first build), and
-/// sample the per-pixel cost figures (as bench/cost count them) twice a second or so.
-fn present(
+/// A dark output before the first build (the overlay's pass puts the output on the
+/// window), and sample the per-pixel cost figures (as bench/cost count them) twice a second
+/// or so.
+fn finish_output(
     s: &mut Session,
     gl: &glow::Context,
-    [w, h]: [u32; 2],
     drew: bool,
     stats_from: Option<&'static str>,
 ) -> Option<()> {
@@ -165,9 +169,6 @@ fn present(
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
         }
     }
-    output.blit_to_framebuffer(gl, None, w, h, false);
-    // SAFETY: back to the window's framebuffer for egui.
-    unsafe { gl.viewport(0, 0, w as i32, h as i32) };
     if drew && s.clock.frame % 30 == 0 {
         if let Some(t) = stats_from.and_then(|n| s.view.targets.get(n)) {
             let rb = t.read(gl);

@@ -18,6 +18,7 @@ mod keyboard;
 mod log;
 mod motion;
 mod motion_state;
+mod overlay;
 mod session;
 mod state;
 mod ui;
@@ -99,7 +100,7 @@ pub fn run(opts: RunOptions) -> anyhow::Result<()> {
 /// window's context they draw with.
 struct Gfx {
     session: Session,
-    egui: egui_glow::EguiGlow,
+    overlay: overlay::Overlay,
     window: gl_window::GlWindow,
 }
 
@@ -118,7 +119,13 @@ impl App {
         let (window, shared, prefetch) =
             gl_window::GlWindow::new(event_loop, "marchlab", opts.size)?;
         let engine = Engine::new(window.gl.clone())?;
-        let egui = egui_glow::EguiGlow::new(event_loop, window.gl.clone(), None, None, true);
+        let egui = overlay::Overlay::new(egui_glow::EguiGlow::new(
+            event_loop,
+            window.gl.clone(),
+            None,
+            None,
+            true,
+        ));
         let proxy = self.proxy.clone();
         let worker = worker::Worker::start(shared, prefetch, move |reply| {
             let _ = proxy.send_event(UserEvent::Built(Box::new(reply)));
@@ -147,7 +154,7 @@ impl App {
         window.window.request_redraw();
         self.gfx = Some(Gfx {
             window,
-            egui,
+            overlay: egui,
             session,
         });
         Ok(())
@@ -187,7 +194,7 @@ impl ApplicationHandler<UserEvent> for App {
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
         let Some(gfx) = self.gfx.as_mut() else { return };
-        let response = gfx.egui.on_window_event(&gfx.window.window, &event);
+        let response = gfx.overlay.egui.on_window_event(&gfx.window.window, &event);
         let s = &mut gfx.session;
         match &event {
             WindowEvent::CloseRequested => {
@@ -199,7 +206,7 @@ impl ApplicationHandler<UserEvent> for App {
                 s.check_resize((size.width, size.height), Instant::now());
             }
             WindowEvent::RedrawRequested => {
-                frame::redraw(&mut gfx.window, &mut gfx.egui, s);
+                frame::redraw(&mut gfx.window, &mut gfx.overlay, s);
                 after_redraw(event_loop, gfx);
                 return;
             }
@@ -215,7 +222,7 @@ impl ApplicationHandler<UserEvent> for App {
                 ..
             } => {
                 let pressed = *state == ElementState::Pressed;
-                if !pressed || !gfx.egui.egui_ctx.egui_wants_pointer_input() {
+                if !pressed || !gfx.overlay.egui.egui_ctx.egui_wants_pointer_input() {
                     s.input.controls.look_button(pressed);
                 }
             }
@@ -223,7 +230,7 @@ impl ApplicationHandler<UserEvent> for App {
                 state,
                 button: MouseButton::Left,
                 ..
-            } if !gfx.egui.egui_ctx.egui_wants_pointer_input() => {
+            } if !gfx.overlay.egui.egui_ctx.egui_wants_pointer_input() => {
                 s.left_button(*state == ElementState::Pressed);
             }
             WindowEvent::CursorMoved { position, .. } => {
@@ -268,7 +275,7 @@ impl ApplicationHandler<UserEvent> for App {
 
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
         if let Some(gfx) = self.gfx.as_mut() {
-            gfx.egui.destroy();
+            gfx.overlay.destroy(&gfx.window.gl);
         }
     }
 }

@@ -28,6 +28,8 @@ pub struct UiState {
     pub message: String,
     /// Slider values reset by a reload, and why.
     pub notes: Vec<String>,
+    /// Frame times and scene time as shown (refreshed a few times a second).
+    pub live: super::state::LiveFigures,
 }
 
 /// Everything between frames: the scene, the engine and the reload loop, and the parts

@@ -119,3 +119,66 @@ impl Builds {
         }
     }
 }
+
+/// The overlay's figures that change every frame (frame times, the scene's time), as a
+/// snapshot refreshed every [`LiveFigures::EVERY_MS`]: between refreshes an unchanged
+/// overlay is composited from its cache instead of repainted (`overlay.rs`).
+#[derive(Default)]
+pub struct LiveFigures {
+    /// When the snapshot was taken.
+    pub at: Option<Instant>,
+    /// CPU ms of the recent frames.
+    pub frame_ms: Vec<f64>,
+    /// The scene time, seconds.
+    pub time: f64,
+}
+
+impl LiveFigures {
+    /// Refresh period, ms: four times a second.
+    pub const EVERY_MS: u128 = 250;
+
+    /// Take a new snapshot when the last is older than the period (or there is none).
+    pub fn refresh(&mut self, now: Instant, stats: &FrameStats, time: f64) {
+        if self
+            .at
+            .is_some_and(|at| now.duration_since(at).as_millis() < Self::EVERY_MS)
+        {
+            return;
+        }
+        self.at = Some(now);
+        self.frame_ms = stats.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
+        self.time = time;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::Duration;
+
+    #[test]
+    fn live_figures_refresh_four_times_a_second_not_every_frame() {
+        let t0 = Instant::now();
+        let mut stats = FrameStats::default();
+        let mut live = LiveFigures::default();
+        let frame = |stats: &mut FrameStats, ms: f64| stats.frame_ms.push_back((t0, ms, false));
+        frame(&mut stats, 30.0);
+        live.refresh(t0, &stats, 1.0);
+        assert_eq!(
+            (live.frame_ms.clone(), live.time),
+            (vec![30.0], 1.0),
+            "first"
+        );
+        for (after_ms, time, shown) in [
+            (100, 1.1, vec![30.0]),
+            (249, 1.2, vec![30.0]),
+            (250, 1.3, vec![30.0, 31.0, 31.0, 31.0]),
+            (400, 1.4, vec![30.0, 31.0, 31.0, 31.0]),
+        ] {
+            frame(&mut stats, 31.0);
+            live.refresh(t0 + Duration::from_millis(after_ms), &stats, time);
+            assert_eq!(live.frame_ms, shown, "at {after_ms} ms");
+        }
+        assert_eq!(live.time, 1.3, "the time of the last snapshot");
+    }
+}

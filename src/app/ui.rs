@@ -11,6 +11,8 @@ use crate::shader::uniforms::{UniformType, UniformValue, Widget};
 /// Draw the overlay for this frame.
 pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
     let ctx = ui.ctx().clone();
+    s.ui.live
+        .refresh(std::time::Instant::now(), &s.stats, s.clock.time);
     if s.ui.hidden {
         if s.builds.stale {
             diagnostics_window(&ctx, s);
@@ -67,7 +69,7 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
             s.reset_camera();
         }
     });
-    ui.label(format!("time {:.2} s", s.clock.time));
+    ui.label(format!("time {:.2} s", s.ui.live.time));
     super::ui_path::timeline(ui, s);
     save_row(ui, s);
     if !s.ui.message.is_empty() {

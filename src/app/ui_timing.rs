@@ -12,7 +12,7 @@ pub(super) fn timing_window(ctx: &egui::Context, s: &mut Session) {
         .resizable(false)
         .collapsible(true)
         .show(ctx, |ui| {
-            let recent: Vec<f64> = s.stats.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
+            let recent = s.ui.live.frame_ms.clone();
             times(ui, s, &recent);
             ui.label(refinement(s));
             if let Some(why) = s.view.blocked {

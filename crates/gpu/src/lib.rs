@@ -18,12 +18,14 @@ pub mod renderer;
 pub mod target;
 pub mod texture;
 pub mod timing;
+pub mod upscale;
 
 pub use error::GlError;
 pub use headless::HeadlessContext;
 pub use program::{CompileError, Program};
 pub use renderer::{CameraUniforms, FrameInputs, Renderer};
 pub use target::{Readback, Target};
+pub use upscale::Upscaler;
 
 /// GL vendor, renderer and version strings, for reports.
 #[derive(Clone, Debug, serde::Serialize)]

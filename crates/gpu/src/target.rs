@@ -1,4 +1,5 @@
-//! Offscreen render target: colour (RGBA8, or float for accumulation) at location 0 and,
+//! Offscreen render target of textures (later passes may sample them): colour (RGBA8, or
+//! float for accumulation) at location 0 and,
 //! unless made colour-only, per-pixel statistics (RGBA32F: SDF evaluations, steps,
 //! distance travelled, NaN/Inf flag) at location 1. Readback flips rows so row 0 is the
 //! top of the image; float colour reads back converted to 8 bits by the driver.
@@ -9,7 +10,7 @@ use glow::HasContext;
 #[derive(Debug, thiserror::Error)]
 pub enum TargetError {
     /// Larger than the driver allows in one piece.
-    #[error("size {width}x{height} exceeds this driver's limit of {max}x{max} pixels (GL_MAX_VIEWPORT_DIMS / GL_MAX_RENDERBUFFER_SIZE); render it in tiles with --tiles CxR")]
+    #[error("size {width}x{height} exceeds this driver's limit of {max}x{max} pixels (GL_MAX_VIEWPORT_DIMS / GL_MAX_TEXTURE_SIZE); render it in tiles with --tiles CxR")]
     TooLarge {
         /// Requested width.
         width: u32,
@@ -59,8 +60,8 @@ impl ColorFormat {
 /// A framebuffer with colour and (optionally) stats attachments.
 pub struct Target {
     fbo: glow::Framebuffer,
-    color: glow::Renderbuffer,
-    stats: Option<glow::Renderbuffer>,
+    color: glow::Texture,
+    stats: Option<glow::Texture>,
     /// Colour storage.
     pub format: ColorFormat,
     /// Width in pixels.
@@ -88,8 +89,8 @@ pub fn max_size(gl: &glow::Context) -> u32 {
     unsafe {
         let mut dims = [0i32; 2];
         gl.get_parameter_i32_slice(glow::MAX_VIEWPORT_DIMS, &mut dims);
-        let rb = gl.get_parameter_i32(glow::MAX_RENDERBUFFER_SIZE);
-        dims[0].min(dims[1]).min(rb).max(1) as u32
+        let tex = gl.get_parameter_i32(glow::MAX_TEXTURE_SIZE);
+        dims[0].min(dims[1]).min(tex).max(1) as u32
     }
 }
 
@@ -119,23 +120,33 @@ impl Target {
                 .create_framebuffer()
                 .map_err(|e| TargetError::Gl(size.clone(), e))?;
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(fbo));
-            let rb = |format: u32, attachment: u32| -> Result<glow::Renderbuffer, TargetError> {
-                let r = gl
-                    .create_renderbuffer()
+            let tex = |format: u32, attachment: u32| -> Result<glow::Texture, TargetError> {
+                let t = gl
+                    .create_texture()
                     .map_err(|e| TargetError::Gl(size.clone(), e))?;
-                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(r));
-                gl.renderbuffer_storage(glow::RENDERBUFFER, format, w, h);
-                gl.framebuffer_renderbuffer(
+                gl.bind_texture(glow::TEXTURE_2D, Some(t));
+                gl.tex_storage_2d(glow::TEXTURE_2D, 1, format, w, h);
+                for (p, v) in [
+                    (glow::TEXTURE_MIN_FILTER, glow::LINEAR),
+                    (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+                    (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
+                    (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+                ] {
+                    gl.tex_parameter_i32(glow::TEXTURE_2D, p, v as i32);
+                }
+                gl.bind_texture(glow::TEXTURE_2D, None);
+                gl.framebuffer_texture_2d(
                     glow::FRAMEBUFFER,
                     attachment,
-                    glow::RENDERBUFFER,
-                    Some(r),
+                    glow::TEXTURE_2D,
+                    Some(t),
+                    0,
                 );
-                Ok(r)
+                Ok(t)
             };
-            let color = rb(format.gl(), glow::COLOR_ATTACHMENT0)?;
+            let color = tex(format.gl(), glow::COLOR_ATTACHMENT0)?;
             let stats = if with_stats {
-                let s = rb(glow::RGBA32F, glow::COLOR_ATTACHMENT1)?;
+                let s = tex(glow::RGBA32F, glow::COLOR_ATTACHMENT1)?;
                 gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::COLOR_ATTACHMENT1]);
                 Some(s)
             } else {
@@ -147,9 +158,9 @@ impl Target {
             let gl_error = gl.get_error();
             if status != glow::FRAMEBUFFER_COMPLETE || gl_error == glow::OUT_OF_MEMORY {
                 gl.delete_framebuffer(fbo);
-                gl.delete_renderbuffer(color);
+                gl.delete_texture(color);
                 if let Some(s) = stats {
-                    gl.delete_renderbuffer(s);
+                    gl.delete_texture(s);
                 }
                 let per_pixel = match format {
                     ColorFormat::Rgba8 => 4,
@@ -186,6 +197,16 @@ impl Target {
     /// The framebuffer, for blits.
     pub fn framebuffer(&self) -> glow::Framebuffer {
         self.fbo
+    }
+
+    /// The colour texture (bilinear, clamped), for passes that sample it.
+    pub fn color_texture(&self) -> glow::Texture {
+        self.color
+    }
+
+    /// The stats texture, when the target has one.
+    pub fn stats_texture(&self) -> Option<glow::Texture> {
+        self.stats
     }
 
     /// Whether the stats attachment exists.
@@ -283,9 +304,9 @@ impl Target {
         // SAFETY: our objects, no longer bound.
         unsafe {
             gl.delete_framebuffer(self.fbo);
-            gl.delete_renderbuffer(self.color);
+            gl.delete_texture(self.color);
             if let Some(s) = self.stats {
-                gl.delete_renderbuffer(s);
+                gl.delete_texture(s);
             }
         }
     }

@@ -231,7 +231,7 @@ pub fn run(
                 let Some(src) = targets.get(from) else {
                     return false;
                 };
-                src.blit_to(&engine.gl, target, *linear);
+                engine.copy(src, target, *linear);
             }
         }
     }

@@ -18,13 +18,16 @@ mod textures;
 mod uniforms;
 
 use textures::{Attachments, TexTarget};
+use uniforms::Inputs;
 
 /// The history's weight stops growing here while moving (a new sample still counts 1/16).
 pub const MAX_SAMPLES: f32 = 16.0;
 
-/// The history holds this many times the frame's samples per axis (at most the output's
-/// resolution): a full-screen pass costs ~50 ns a pixel on llvmpipe here, so a history at
-/// 1024x700 alone would take ~35 ms; at 4x a 1/8 frame it is 1/2 per axis, ~9 ms.
+/// The history holds up to this many times the frame's samples per axis (at most the
+/// output's resolution: 1/2 of it at the 1/8 floor scale, all of it from 1/4). Measured by
+/// `examples/resolvecost.rs` (Demo 1, 1024x700, 1/8): a full-resolution history adds 17 ms
+/// to an 11 ms frame for 28.8 dB, half resolution 8 ms for 28.0 dB (plain: 24.4 dB; at the
+/// same cost, plain at 3/16 scale: 26.0 dB), quarter 3 ms for 26.2 dB.
 pub const HISTORY_FACTOR: f64 = 4.0;
 
 /// The history's size for frames of `low` pixels shown at `out`.
@@ -34,6 +37,33 @@ pub fn history_size(low: [u32; 2], out: [u32; 2]) -> [u32; 2] {
 }
 
 const VERTEX: &str = "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
+
+/// The passes of `resolve.glsl`, each its own program (one uber-shader with a mode uniform
+/// ran twice as slow on llvmpipe: it pays for the branches it skips).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Mode {
+    /// At low resolution: each sample's colour box, motion and depth.
+    Analysis,
+    /// The history update, at the history's resolution.
+    Resolve,
+    /// Refinement's mean over the history.
+    Blend,
+    /// The history's weight as a colour.
+    Weight,
+}
+
+impl Mode {
+    const ALL: [Mode; 4] = [Mode::Analysis, Mode::Resolve, Mode::Blend, Mode::Weight];
+
+    fn define(self) -> &'static str {
+        match self {
+            Mode::Analysis => "MODE_ANALYSIS",
+            Mode::Resolve => "MODE_RESOLVE",
+            Mode::Blend => "MODE_BLEND",
+            Mode::Weight => "MODE_WEIGHT",
+        }
+    }
+}
 
 /// A camera as the resolve sees it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,72 +86,92 @@ impl View {
 
 /// The window's temporal state.
 pub struct Temporal {
-    program: glow::Program,
+    programs: [glow::Program; 4],
     vao: glow::VertexArray,
-    low: Option<TexTarget>,
-    neighbourhood: Option<TexTarget>,
+    analysis: [Option<TexTarget>; 2],
     history: [Option<TexTarget>; 2],
-    accum: Option<TexTarget>,
-    blend: Option<TexTarget>,
     front: usize,
-    previous: Option<View>,
+    previous: Option<(View, [f32; 2])>,
     frame: u32,
     valid: bool,
     /// Show the history's sample count instead of the colour (the weight debug view).
     pub show_weight: bool,
+    upscale: crate::gpu::Upscaler,
+}
+
+/// One of the resolve's programs.
+fn program(gl: &glow::Context, mode: Mode) -> Result<glow::Program, GlError> {
+    let source = format!(
+        "#version 330 core\n#define {}\n{}",
+        mode.define(),
+        include_str!("resolve.glsl")
+    );
+    // SAFETY: objects created and used on the current context.
+    unsafe {
+        let program = gl
+            .create_program()
+            .map_err(|e| GlError::new("the resolve program", e))?;
+        for (kind, src) in [
+            (glow::VERTEX_SHADER, VERTEX),
+            (glow::FRAGMENT_SHADER, source.as_str()),
+        ] {
+            let s = gl
+                .create_shader(kind)
+                .map_err(|e| GlError::new("the resolve shader", e))?;
+            gl.shader_source(s, src);
+            gl.compile_shader(s);
+            let (ok, log) = (gl.get_shader_compile_status(s), gl.get_shader_info_log(s));
+            gl.attach_shader(program, s);
+            gl.delete_shader(s);
+            if !ok {
+                gl.delete_program(program);
+                return Err(GlError::new("the temporal resolve shader", log));
+            }
+        }
+        gl.link_program(program);
+        if !gl.get_program_link_status(program) {
+            let log = gl.get_program_info_log(program);
+            gl.delete_program(program);
+            return Err(GlError::new("the temporal resolve program", log));
+        }
+        Ok(program)
+    }
 }
 
 impl Temporal {
-    /// Compile the resolve program on the current context.
+    /// Compile the resolve's programs on the current context.
     pub fn new(gl: &glow::Context) -> Result<Self, GlError> {
-        // SAFETY: objects created and used on the current context.
-        unsafe {
-            let compile = |kind, src: &str| -> Result<glow::Shader, GlError> {
-                let s = gl
-                    .create_shader(kind)
-                    .map_err(|e| GlError::new("the resolve shader", e))?;
-                gl.shader_source(s, src);
-                gl.compile_shader(s);
-                if !gl.get_shader_compile_status(s) {
-                    let log = gl.get_shader_info_log(s);
-                    gl.delete_shader(s);
-                    return Err(GlError::new("the temporal resolve shader", log));
+        let mut programs = Vec::new();
+        for mode in Mode::ALL {
+            match program(gl, mode) {
+                Ok(p) => programs.push(p),
+                Err(e) => {
+                    // SAFETY: ours, unused.
+                    programs
+                        .into_iter()
+                        .for_each(|p| unsafe { gl.delete_program(p) });
+                    return Err(e);
                 }
-                Ok(s)
-            };
-            let vs = compile(glow::VERTEX_SHADER, VERTEX)?;
-            let fs = compile(glow::FRAGMENT_SHADER, include_str!("resolve.glsl"))?;
-            let program = gl
-                .create_program()
-                .map_err(|e| GlError::new("the resolve program", e))?;
-            gl.attach_shader(program, vs);
-            gl.attach_shader(program, fs);
-            gl.link_program(program);
-            gl.delete_shader(vs);
-            gl.delete_shader(fs);
-            if !gl.get_program_link_status(program) {
-                let log = gl.get_program_info_log(program);
-                gl.delete_program(program);
-                return Err(GlError::new("the temporal resolve program", log));
             }
-            let vao = gl
-                .create_vertex_array()
-                .map_err(|e| GlError::new("a vertex array", e))?;
-            Ok(Self {
-                program,
-                vao,
-                low: None,
-                neighbourhood: None,
-                history: [None, None],
-                accum: None,
-                blend: None,
-                front: 0,
-                previous: None,
-                frame: 0,
-                valid: false,
-                show_weight: false,
-            })
         }
+        let programs: [glow::Program; 4] = programs
+            .try_into()
+            .map_err(|_| GlError::new("the resolve programs", "not four"))?;
+        // SAFETY: a vertex array on the current context.
+        let vao =
+            unsafe { gl.create_vertex_array() }.map_err(|e| GlError::new("a vertex array", e))?;
+        Ok(Self {
+            programs,
+            vao,
+            analysis: [None, None],
+            history: [None, None],
+            front: 0,
+            previous: None,
+            frame: 0,
+            valid: false,
+            show_weight: false,
+            upscale: crate::gpu::Upscaler::new(gl)?,
+        })
     }
 
     /// This frame's sample offset in low-resolution pixels, in [-0.5, 0.5)^2.
@@ -141,7 +191,7 @@ impl Temporal {
     }
 
     /// Fold the low-resolution `scene` (colour and stats, drawn with [`Self::jitter`]) into
-    /// the history seen by `camera`, and put the result in `output` (full resolution).
+    /// the history ([`history_size`]) seen by `camera`, and show it in `output`.
     pub fn resolve(
         &mut self,
         gl: &glow::Context,
@@ -151,60 +201,85 @@ impl Temporal {
     ) -> Result<(), GlError> {
         let low = [scene.width, scene.height];
         let out = history_size(low, [output.width, output.height]);
-        let low_t = ensure(gl, &mut self.low, low, Attachments::ColorAndStats)?;
-        low_t.copy_from(gl, scene);
-        let (low_color, low_depth) = (low_t.color, low_t.second);
-        let nb = ensure(gl, &mut self.neighbourhood, low, Attachments::TwoFloat)?;
-        let (nb_fbo, nb_lo, nb_hi) = (nb.fbo, nb.color, nb.second);
-        self.pass(gl, nb_fbo, 2, low, 3, |t| {
-            t.bind(gl, "uCurColor", 0, low_color);
-            t.bind(gl, "uCurDepth", 1, low_depth);
-        });
+        let (low_color, Some(low_stats)) = (scene.color_texture(), scene.stats_texture()) else {
+            return Err(GlError::new(
+                "the temporal resolve",
+                "the scene has no stats",
+            ));
+        };
         for h in &mut self.history {
-            if ensure(gl, h, out, Attachments::TwoFloat)?.fresh {
+            if ensure(gl, h, out, Attachments::History)?.fresh {
                 self.valid = false;
             }
         }
         let view = View::of(camera);
-        let prev = self.previous.unwrap_or(view);
-        let (Some(front), Some(back), Some(low_t)) = (
+        let jitter = self.jitter();
+        let (prev, prev_jitter) = self.previous.unwrap_or((view, jitter));
+        let reset = i32::from(!self.valid);
+        let (cur, old) = (self.front, 1 - self.front);
+        ensure(gl, &mut self.analysis[cur], low, Attachments::Analysis)?;
+        let (Some(analysis), Some(last), Some(front), Some(back)) = (
+            self.analysis[cur].as_ref(),
+            self.analysis[old].as_ref().or(self.analysis[cur].as_ref()),
             self.history[self.front].as_ref(),
             self.history[1 - self.front].as_ref(),
-            self.low.as_ref(),
         ) else {
             return Ok(());
         };
-        let jitter = self.jitter();
-        let reset = i32::from(!self.valid);
-        self.pass(gl, back.fbo, 2, out, 0, |t| {
-            t.bind(gl, "uCurColor", 0, low_t.color);
-            t.bind(gl, "uCurDepth", 1, low_t.second);
-            t.bind(gl, "uHistColor", 2, front.color);
-            t.bind(gl, "uHistDepth", 3, front.second);
-            t.bind(gl, "uNbLo", 5, nb_lo);
-            t.bind(gl, "uNbHi", 6, nb_hi);
-            t.f(gl, "uOut", &[out[0] as f32, out[1] as f32]);
-            t.f(gl, "uLow", &[low[0] as f32, low[1] as f32]);
-            t.f(gl, "uJitter", &jitter);
-            t.f(gl, "uCamPos", &view.pos);
-            t.m3(gl, "uCamRot", &view.rot);
-            t.f(gl, "uCamTan", &[view.tan]);
-            t.f(gl, "uPrevPos", &prev.pos);
-            t.m3(gl, "uPrevRot", &prev.rot);
-            t.f(gl, "uPrevTan", &[prev.tan]);
-            t.f(gl, "uMaxSamples", &[MAX_SAMPLES]);
-            t.i(gl, "uReset", reset);
+        let camera_inputs = |t: &Inputs| {
+            t.f("uOut", &[out[0] as f32, out[1] as f32]);
+            t.f("uLow", &[low[0] as f32, low[1] as f32]);
+            t.f("uJitter", &jitter);
+            t.f("uCamPos", &view.pos);
+            t.m3("uCamRot", &view.rot);
+            t.f("uCamTan", &[view.tan]);
+            t.f("uMaxSamples", &[MAX_SAMPLES]);
+            t.i("uReset", reset);
+        };
+        self.pass(gl, analysis.fbo, 3, low, Mode::Analysis, |t| {
+            t.bind("uCurColor", 0, low_color);
+            t.bind("uCurDepth", 1, low_stats);
+            t.bind("uPrevDepth", 2, last.texture(2));
+            t.f("uPrevLow", &[last.size[0] as f32, last.size[1] as f32]);
+            t.f("uPrevJitter", &prev_jitter);
+            t.f("uPrevPos", &prev.pos);
+            t.m3("uPrevRot", &prev.rot);
+            t.f("uPrevTan", &[prev.tan]);
+            camera_inputs(t);
         });
+        let full = out == [output.width, output.height];
+        if full {
+            back.attach_shown(gl, output.color_texture());
+        }
+        self.pass(
+            gl,
+            back.fbo,
+            1 + usize::from(full),
+            out,
+            Mode::Resolve,
+            |t| {
+                t.bind("uCurColor", 0, low_color);
+                t.bind("uHistColor", 2, front.texture(0));
+                t.bind("uNbLo", 5, analysis.texture(0));
+                t.bind("uNbHi", 6, analysis.texture(1));
+                camera_inputs(t);
+            },
+        );
+        let shown = [output.width, output.height];
+        if !full {
+            self.upscale
+                .draw_onto(gl, back.texture(0), Some(output.framebuffer()), shown);
+        }
         if self.show_weight {
-            self.draw_weight(gl, out, back.second)?;
-            if let Some(w) = self.accum.as_ref() {
-                w.blit_color_to(gl, output);
-            }
-        } else {
-            back.blit_color_to(gl, output);
+            let back_color = back.texture(0);
+            self.pass(gl, output.framebuffer(), 1, shown, Mode::Weight, |t| {
+                t.bind("uHistColor", 2, back_color);
+                t.f("uOut", &[shown[0] as f32, shown[1] as f32]);
+                t.f("uMaxSamples", &[MAX_SAMPLES]);
+            });
         }
         self.front = 1 - self.front;
-        self.previous = Some(view);
+        self.previous = Some((view, jitter));
         self.frame = self.frame.wrapping_add(1);
         self.valid = true;
         Ok(())
@@ -222,63 +297,34 @@ impl Temporal {
         samples: u32,
         total: u32,
     ) -> Result<bool, GlError> {
-        if !self.valid || samples >= total {
-            return Ok(false);
-        }
         let out = [output.width, output.height];
-        let acc = ensure(gl, &mut self.accum, out, Attachments::Color)?;
-        acc.copy_from(gl, accum);
-        let hist = self.history[self.front].as_ref().map_or(out, |h| h.size);
-        let (Some(front), Some(acc)) = (self.history[self.front].as_ref(), self.accum.as_ref())
-        else {
-            return Ok(false);
+        let front = match self.history[self.front].as_ref() {
+            Some(f) if self.valid && samples < total => f,
+            _ => return Ok(false),
         };
-        let (front_color, front_depth, acc_color) = (front.color, front.second, acc.color);
-        let blend = ensure(gl, &mut self.blend, out, Attachments::Color)?;
-        let blend_fbo = blend.fbo;
-        self.pass(gl, blend_fbo, 1, out, 1, |t| {
-            t.bind(gl, "uHistColor", 2, front_color);
-            t.bind(gl, "uHistDepth", 3, front_depth);
-            t.bind(gl, "uAccum", 4, acc_color);
-            t.f(gl, "uOut", &[out[0] as f32, out[1] as f32]);
-            t.f(gl, "uHist", &[hist[0] as f32, hist[1] as f32]);
-            t.f(gl, "uRefined", &[samples as f32]);
+        let (front_color, acc_color) = (front.texture(0), accum.color_texture());
+        self.pass(gl, output.framebuffer(), 1, out, Mode::Blend, |t| {
+            t.bind("uHistColor", 2, front_color);
+            t.bind("uAccum", 4, acc_color);
+            t.f("uOut", &[out[0] as f32, out[1] as f32]);
+            t.f("uRefined", &[samples as f32]);
         });
-        if let Some(b) = self.blend.as_ref() {
-            b.blit_color_to(gl, output);
-        }
         Ok(true)
-    }
-
-    /// The weight view of the history depth texture `depth` into the scratch target.
-    fn draw_weight(
-        &mut self,
-        gl: &glow::Context,
-        out: [u32; 2],
-        depth: glow::Texture,
-    ) -> Result<(), GlError> {
-        let fbo = ensure(gl, &mut self.accum, out, Attachments::Color)?.fbo;
-        self.pass(gl, fbo, 1, out, 2, |t| {
-            t.bind(gl, "uHistDepth", 3, depth);
-            t.f(gl, "uMaxSamples", &[MAX_SAMPLES]);
-        });
-        Ok(())
     }
 
     /// Free every GL object.
     pub fn delete(self, gl: &glow::Context) {
         // SAFETY: ours, unbound.
         unsafe {
-            gl.delete_program(self.program);
+            for p in self.programs {
+                gl.delete_program(p);
+            }
             gl.delete_vertex_array(self.vao);
         }
-        for t in [self.low, self.neighbourhood, self.accum, self.blend]
-            .into_iter()
-            .chain(self.history)
-            .flatten()
-        {
+        for t in self.analysis.into_iter().chain(self.history).flatten() {
             t.delete(gl);
         }
+        self.upscale.delete(gl);
     }
 }
 

@@ -1,25 +1,29 @@
-#version 330 core
-// The temporal resolve (temporal/mod.rs): one full-resolution history kept across frames,
-// fed by each low-resolution jittered frame. Per output pixel: reproject the history through
-// the previous and current camera using this frame's depth, reject it where the surface
-// there is another (disocclusion), clip it to the current neighbourhood's YCoCg box (Karis
-// 2014; Playdead's INSIDE TAA 2016; variance clipping, Salvi 2016), then blend in the one low-resolution sample whose
-// jittered position falls in this pixel with weight 1 / (n + 1), n the history's samples.
-// Pixels no sample reached keep the clipped history, or the upsampled frame without one.
+// The temporal resolve's passes (temporal/mod.rs compiles one program per MODE_*).
+// MODE_ANALYSIS, at the scene's low resolution: per scene sample its 3x3 YCoCg box
+// (variance clipped: Salvi 2016), its motion (the sample's world point from its depth,
+// projected into the previous camera; Karis 2014) and whether the surface there was seen
+// last frame (disocclusion: the previous frame's depth nearest that point, seen from here,
+// leaves this neighbourhood's disparity range). MODE_RESOLVE, per history pixel: the
+// history fetched along its block's motion, clipped to the box (Playdead's INSIDE TAA 2016)
+// and trusted less the further outside it was; the one low-resolution sample whose
+// jittered position falls in this pixel is blended in with weight 1 / (n + 1), n the
+// history's samples; pixels without a history show the upsampled frame. All per-pixel
+// geometry is in the low-resolution pass: on llvmpipe the full-resolution pass's ALU is
+// what costs (the one-pass design with per-pixel reprojection took 26 ms at 1024x700).
 
 uniform sampler2D uCurColor;   // low resolution, gamma-encoded colour
 uniform sampler2D uCurDepth;   // low resolution stats: z = distance to the hit, -1 a miss
-uniform sampler2D uHistColor;  // previous history's colour
-uniform sampler2D uHistDepth;  // previous history: x = depth (-1 a miss), y = its samples
-uniform sampler2D uAccum;      // uMode 1: refinement's mean
-uniform float uRefined;        // uMode 1: samples in it
-uniform vec2 uHist;            // uMode 1: the history's size
-uniform int uMode;             // 0 resolve, 1 blend refinement, 2 weight view, 3 neighbourhood
-uniform sampler2D uNbLo;       // low resolution, per pixel: its 3x3 YCoCg minimum, disparity min
-uniform sampler2D uNbHi;       // and maximum (uMode 3 writes them)
-uniform vec2 uOut;             // the history's size (uMode 1: the output's)
+uniform sampler2D uPrevDepth;  // MODE_ANALYSIS: last frame's low-resolution depth
+uniform sampler2D uHistColor;  // history: rgb colour, a = its samples
+uniform sampler2D uAccum;      // MODE_BLEND: refinement's mean
+uniform float uRefined;        // MODE_BLEND: samples in it
+uniform sampler2D uNbLo;       // MODE_RESOLVE: the analysis: box minimum, motion x
+uniform sampler2D uNbHi;       // and box maximum, motion y (1e9: no history)
+uniform vec2 uOut;             // the history's size (MODE_BLEND, MODE_WEIGHT: the output's)
 uniform vec2 uLow;             // low-resolution size
+uniform vec2 uPrevLow;         // last frame's low-resolution size
 uniform vec2 uJitter;          // this frame's sample offset, low-resolution pixels
+uniform vec2 uPrevJitter;      // and last frame's
 uniform vec3 uCamPos;
 uniform mat3 uCamRot;
 uniform float uCamTan;
@@ -29,9 +33,9 @@ uniform float uPrevTan;
 uniform float uMaxSamples;     // the history's weight stops growing here
 uniform int uReset;            // 1: no usable history
 
-
-layout(location = 0) out vec4 oColor;
-layout(location = 1) out vec4 oDepth;
+layout(location = 0) out vec4 out0;
+layout(location = 1) out vec4 out1;
+layout(location = 2) out vec4 out2;
 
 vec3 rayDir(vec2 fc, vec2 res, mat3 rot, float tanHalf) {
     vec2 uv = (2.0 * fc - res) / res.y;
@@ -46,6 +50,10 @@ vec2 project(vec3 p, vec3 pos, mat3 rot, float tanHalf, vec2 res) {
     return (uv * res.y + res) * 0.5;
 }
 
+bool inside(vec2 p, vec2 size) {
+    return all(greaterThanEqual(p, vec2(0.0))) && all(lessThan(p, size));
+}
+
 vec3 toYCoCg(vec3 c) {
     return vec3(0.25 * c.r + 0.5 * c.g + 0.25 * c.b, 0.5 * c.r - 0.5 * c.b, -0.25 * c.r + 0.5 * c.g - 0.25 * c.b);
 }
@@ -54,41 +62,78 @@ vec3 fromYCoCg(vec3 c) {
     return vec3(c.x + c.y - c.z, c.x + c.z, c.x - c.y - c.z);
 }
 
-// Clip c towards the box centre until it is inside [lo, hi] (Playdead's clip, not a clamp:
-// the colour keeps its hue).
-vec3 clipToBox(vec3 c, vec3 lo, vec3 hi) {
+// Clip c towards the box centre until it is inside [lo, hi] widened (Playdead's clip, not a
+// clamp: the colour keeps its hue); `outside` is how many half-widths out it was (<= 1:
+// inside). Nine samples 1/scale apart miss detail the pixel's history holds (its own
+// samples): the box is widened to twice its half-width plus 0.02, which keeps that detail
+// (still: 28 -> 32 dB in tests/temporal.rs) while a moved object's colour stays far outside.
+vec3 clipToBox(vec3 c, vec3 lo, vec3 hi, out float outside) {
     vec3 centre = 0.5 * (hi + lo);
-    vec3 half_ = 0.5 * (hi - lo) + 1e-4;
+    vec3 half_ = (hi - lo) + 0.02;
     vec3 v = c - centre;
     vec3 a = abs(v / half_);
-    float m = max(a.x, max(a.y, a.z));
-    return m > 1.0 ? centre + v / m : c;
+    outside = max(a.x, max(a.y, a.z));
+    return outside > 1.0 ? centre + v / outside : c;
 }
 
-// uMode 1, at the output's resolution: refinement's mean and the history (uHist pixels,
-// sampled bilinearly), each weighted by its samples.
-void blendRefinement() {
-    vec2 f = gl_FragCoord.xy / uOut;
-    vec3 h = texture(uHistColor, f).rgb;
-    float n = texelFetch(uHistDepth, ivec2(f * uHist), 0).y;
+
+// Catmull-Rom from five bilinear taps (the four corner taps dropped, weights renormalised).
+vec4 catmullRom(sampler2D tex, vec2 at, vec2 size) {
+    vec2 p1 = floor(at - 0.5) + 0.5;
+    vec2 f = at - p1;
+    vec2 w0 = f * (-0.5 + f * (1.0 - 0.5 * f));
+    vec2 w1 = 1.0 + f * f * (-2.5 + 1.5 * f);
+    vec2 w2 = f * (0.5 + f * (2.0 - 1.5 * f));
+    vec2 w3 = f * f * (-0.5 + 0.5 * f);
+    vec2 w12 = w1 + w2;
+    vec2 p0 = (p1 - 1.0) / size;
+    vec2 p3 = (p1 + 2.0) / size;
+    vec2 p12 = (p1 + w2 / w12) / size;
+    vec4 r = texture(tex, vec2(p12.x, p0.y)) * (w12.x * w0.y)
+           + texture(tex, vec2(p0.x, p12.y)) * (w0.x * w12.y)
+           + texture(tex, p12) * (w12.x * w12.y)
+           + texture(tex, vec2(p3.x, p12.y)) * (w3.x * w12.y)
+           + texture(tex, vec2(p12.x, p3.y)) * (w12.x * w3.y);
+    float w = w12.x * w0.y + w0.x * w12.y + w12.x * w12.y + w3.x * w12.y + w12.x * w3.y;
+    return max(r / w, vec4(0.0));
+}
+
+float disparity(float depth) {
+    return depth > 0.0 ? 1.0 / depth : 0.0;
+}
+
+#if defined(MODE_BLEND)
+// Refinement's mean and the history (bilinear: it may be smaller), each weighted by its
+// samples; uOut is the output's size here.
+void main() {
+    vec4 h = texture(uHistColor, gl_FragCoord.xy / uOut);
     vec3 a = texelFetch(uAccum, ivec2(gl_FragCoord.xy), 0).rgb;
-    oColor = vec4((n * h + uRefined * a) / (n + uRefined), 1.0);
-    oDepth = vec4(0.0);
+    out0 = vec4((h.a * h.rgb + uRefined * a) / (h.a + uRefined), 1.0);
+}
+#elif defined(MODE_WEIGHT)
+// The history's weight (its samples over the cap), dark blue (none) to yellow; uOut is the
+// output's size here.
+void main() {
+    float w = texture(uHistColor, gl_FragCoord.xy / uOut).a / uMaxSamples;
+    out0 = vec4(w, w * w, 0.25 + 0.5 * (1.0 - w), 1.0);
+}
+#elif defined(MODE_ANALYSIS)
+// The disparity (1 / depth; a miss is 0: far surfaces and the sky count alike, as the
+// horizon flickers between them) of the surface last frame saw nearest `prev` (output
+// pixels), as seen from this frame's camera.
+float previousDisparity(vec2 prev) {
+    vec2 at = prev * uPrevLow / uOut - uPrevJitter;
+    ivec2 j = clamp(ivec2(floor(at)), ivec2(0), ivec2(uPrevLow) - 1);
+    float th = texelFetch(uPrevDepth, j, 0).x;
+    if (th <= 0.0) return 0.0;
+    vec2 sj = (vec2(j) + 0.5 + uPrevJitter) * uOut / uPrevLow;
+    vec3 ph = uPrevPos + rayDir(sj, uOut, uPrevRot, uPrevTan) * th;
+    return 1.0 / length(ph - uCamPos);
 }
 
-// uMode 2: the history's weight (its samples over the cap), dark blue (none) to yellow.
-void showWeight() {
-    float w = texelFetch(uHistDepth, ivec2(gl_FragCoord.xy), 0).y / uMaxSamples;
-    oColor = vec4(w, w * w, 0.25 + 0.5 * (1.0 - w), 1.0);
-    oDepth = vec4(0.0);
-}
-
-// uMode 3, at low resolution: each pixel's 3x3 neighbourhood, once for the 64 (at 1/8)
-// output pixels that read it: the YCoCg box and the range of disparity (1 / depth; a miss
-// is 0, so far surfaces and the sky count alike: the horizon flickers between them).
-void neighbourhood() {
+void main() {
     ivec2 k = ivec2(gl_FragCoord.xy);
-    ivec2 lowSize = textureSize(uCurColor, 0);
+    ivec2 lowSize = ivec2(uLow);
     vec3 lo = vec3(1e9), hi = vec3(-1e9);
     vec3 m1 = vec3(0.0), m2 = vec3(0.0);
     float dLo = 1e30, dHi = -1.0;
@@ -100,86 +145,61 @@ void neighbourhood() {
             hi = max(hi, c);
             m1 += c;
             m2 += c * c;
-            float d = texelFetch(uCurDepth, q, 0).z;
-            float disparity = d > 0.0 ? 1.0 / d : 0.0;
-            dLo = min(dLo, disparity);
-            dHi = max(dHi, disparity);
+            float d = disparity(texelFetch(uCurDepth, q, 0).z);
+            dLo = min(dLo, d);
+            dHi = max(dHi, d);
         }
     }
-    // Variance clipping (Salvi 2016): the box is also no wider than the mean +- 2 sigma,
-    // so a colour only a corner of the neighbourhood shows (an object that moved on) is
-    // clipped away sooner.
+    // Variance clipping: the box is also no wider than the mean +- 2 sigma, so a colour
+    // only a corner of the neighbourhood shows (an object that moved on) is clipped sooner.
     vec3 mean = m1 / 9.0;
     vec3 sigma = sqrt(max(m2 / 9.0 - mean * mean, 0.0));
-    oColor = vec4(max(lo, mean - 2.0 * sigma), dLo);
-    oDepth = vec4(min(hi, mean + 2.0 * sigma), dHi);
-}
-
-void main() {
-    if (uMode == 3) {
-        neighbourhood();
-        return;
-    }
-    if (uMode == 1) {
-        blendRefinement();
-        return;
-    }
-    if (uMode == 2) {
-        showWeight();
-        return;
-    }
-    vec2 fc = gl_FragCoord.xy;
-    ivec2 lowSize = ivec2(uLow);
-    // The low-resolution pixel whose block holds this one, and where its texels' samples
-    // were taken: texel k holds the scene at low-resolution position k + 0.5 + jitter.
-    vec2 lowPos = fc * uLow / uOut;
-    ivec2 k = clamp(ivec2(floor(lowPos)), ivec2(0), lowSize - 1);
-    // Does sample k land in this pixel?
-    vec2 samplePos = (vec2(k) + 0.5 + uJitter) * uOut / uLow;
-    bool own = all(equal(ivec2(floor(samplePos)), ivec2(floor(fc))));
-    vec4 nbLo = texelFetch(uNbLo, k, 0);
-    vec4 nbHi = texelFetch(uNbHi, k, 0);
-    vec3 lo = nbLo.xyz, hi = nbHi.xyz;
-    float dLo = nbLo.w, dHi = nbHi.w;
-    vec3 current = texelFetch(uCurColor, k, 0).rgb;
-    vec3 upsampled = texture(uCurColor, (lowPos - uJitter) / uLow).rgb;
-    // The depth of this pixel's block, for reprojection and for the history to compare
-    // with next frame (the same kind of depth on both sides of the test).
     float t = texelFetch(uCurDepth, k, 0).z;
-    bool miss = t <= 0.0;
-    vec3 rd = rayDir(fc, uOut, uCamRot, uCamTan);
-    // A miss reprojects as a direction (the sky moves with the view only).
-    vec3 p = miss ? uCamPos + rd * 1e6 : uCamPos + rd * t;
+    // The sample's position in output pixels, its world point (a miss: a direction, the
+    // sky moves with the view only) and where last frame's camera saw it.
+    vec2 s = (vec2(k) + 0.5 + uJitter) * uOut / uLow;
+    vec3 rd = rayDir(s, uOut, uCamRot, uCamTan);
+    vec3 p = uCamPos + rd * (t > 0.0 ? t : 1e6);
     vec2 prev = project(p, uPrevPos, uPrevRot, uPrevTan, uOut);
-    bool valid = uReset == 0 && all(greaterThanEqual(prev, vec2(0.0))) && all(lessThan(prev, uOut));
-    vec4 hist = vec4(0.0);
-    float histSamples = 0.0;
+    bool valid = uReset == 0 && inside(prev, uOut);
     if (valid) {
-        // Catmull-Rom (9 taps folded into 5 bilinear ones would do; 16 direct taps here):
-        // a bilinear history blurs a little more every frame it is carried.
-        hist = texture(uHistColor, prev / uOut);
-        vec2 hd = texelFetch(uHistDepth, ivec2(prev), 0).xy;
-        float th = hd.x;
-        histSamples = hd.y;
-        float dh = 0.0;
-        if (th > 0.0) {
-            vec3 ph = uPrevPos + rayDir(floor(prev) + 0.5, uOut, uPrevRot, uPrevTan) * th;
-            dh = 1.0 / length(ph - uCamPos);
-        }
+        float dh = previousDisparity(prev);
         valid = dh >= dLo * 0.95 - 0.01 && dh <= dHi * 1.05 + 0.01;
     }
-    float n = valid ? min(histSamples, uMaxSamples) : 0.0;
-    vec3 h = fromYCoCg(clipToBox(toYCoCg(hist.rgb), lo, hi));
-    vec3 color;
-    if (own) {
-        color = n > 0.0 ? mix(h, current, 1.0 / (n + 1.0)) : current;
-        n = min(n + 1.0, uMaxSamples);
-    } else if (n > 0.0) {
-        color = h;
-    } else {
-        color = upsampled;
-    }
-    float depthOut = miss ? -1.0 : t;
-    oColor = vec4(color, 1.0);
-    oDepth = vec4(depthOut, n, 0.0, 1.0);
+    vec2 motion = valid ? prev - s : vec2(1e9);
+    out0 = vec4(max(lo, mean - 2.0 * sigma), motion.x);
+    out1 = vec4(min(hi, mean + 2.0 * sigma), motion.y);
+    out2 = vec4(t, 0.0, 0.0, 1.0);
 }
+#else
+// MODE_RESOLVE, per history pixel: out0 the new history, out1 what is shown (when the
+// history has the output's size; else it is upscaled).
+void main() {
+    vec2 fc = gl_FragCoord.xy;
+    // The low-resolution sample whose block holds this pixel: texel k holds the scene at
+    // low-resolution position k + 0.5 + jitter.
+    vec2 lowPos = fc * uLow / uOut;
+    ivec2 k = clamp(ivec2(floor(lowPos)), ivec2(0), ivec2(uLow) - 1);
+    vec4 a = texelFetch(uNbLo, k, 0);
+    vec4 b = texelFetch(uNbHi, k, 0);
+    vec2 prev = fc + vec2(a.w, b.w);
+    bool valid = a.w < 1e8 && inside(prev, uOut);
+    // Catmull-Rom: a bilinear history blurs a little more each frame it is carried (0.8 dB
+    // less while moving in tests/temporal.rs).
+    vec4 hist = catmullRom(uHistColor, prev, uOut);
+    float outside;
+    vec3 h = fromYCoCg(clipToBox(toYCoCg(hist.rgb), a.xyz, b.xyz, outside));
+    // The further outside the box the history was, the less it is trusted: at twice the
+    // box's half-width (an object that moved on) it is gone, so it cannot ghost in pixels
+    // whose own sample comes only every (1 / scale)^2 frames.
+    float n = valid ? min(hist.a, uMaxSamples) * clamp(2.0 - outside, 0.0, 1.0) : 0.0;
+    vec2 samplePos = (vec2(k) + 0.5 + uJitter) * uOut / uLow;
+    bool own = all(equal(floor(samplePos), floor(fc)));
+    // The own sample exactly (its texel's centre), else the upsampled frame.
+    vec2 uv = own ? (vec2(k) + 0.5) / uLow : (lowPos - uJitter) / uLow;
+    vec3 current = texture(uCurColor, uv).rgb;
+    vec3 color = own ? mix(h, current, 1.0 / (n + 1.0)) : (n > 0.0 ? h : current);
+    out0 = vec4(color, own ? min(n + 1.0, uMaxSamples) : n);
+    out1 = vec4(color, 1.0);
+}
+#endif

@@ -1,36 +1,46 @@
-//! Texture-backed framebuffers for the temporal resolve: the scene's targets are
-//! renderbuffers, so each frame's low-resolution colour and stats are blitted into textures
-//! it can sample, and the history is a colour + depth pair of float textures.
+//! Texture-backed framebuffers of the temporal resolve: the low-resolution analysis (the
+//! colour box, motion and depth of each scene pixel) and the full-resolution history
+//! (half-float colour with its sample count in alpha). The scene's and the output's
+//! targets are textures already (`Target`).
 
 use glow::HasContext;
 
-use crate::gpu::{GlError, Target};
+use crate::gpu::GlError;
 
-/// What a [`TexTarget`] holds besides its colour.
+/// What a [`TexTarget`] holds.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Attachments {
-    /// Colour only (RGBA32F: a refined mean).
-    Color,
-    /// RGBA8 colour and RGBA32F stats (a scene frame).
-    ColorAndStats,
-    /// Two RGBA32F: the history's colour and its depth + sample count, or the
-    /// neighbourhood's box and depth range.
-    TwoFloat,
+    /// RGBA32F box minimum + motion x, RGBA32F box maximum + motion y, R32F depth.
+    Analysis,
+    /// RGBA16F colour with the sample count in alpha (attachment 1: what is shown, bound
+    /// per frame by [`TexTarget::attach_shown`]).
+    History,
 }
 
-/// A framebuffer of one or two textures.
+impl Attachments {
+    /// (internal format, upload type) per attachment.
+    fn formats(self) -> &'static [(u32, u32)] {
+        match self {
+            Attachments::Analysis => &[
+                (glow::RGBA32F, glow::FLOAT),
+                (glow::RGBA32F, glow::FLOAT),
+                (glow::R32F, glow::FLOAT),
+            ],
+            Attachments::History => &[(glow::RGBA16F, glow::HALF_FLOAT)],
+        }
+    }
+}
+
+/// A framebuffer of textures.
 pub struct TexTarget {
-    /// Its framebuffer (both attachments).
+    /// Its framebuffer.
     pub fbo: glow::Framebuffer,
-    /// Attachment 0.
-    pub color: glow::Texture,
-    /// Attachment 1 (the colour texture again for [`Attachments::Color`]).
-    pub second: glow::Texture,
+    /// Its textures, attachment 0 first.
+    pub textures: Vec<glow::Texture>,
     /// Width, height.
     pub size: [u32; 2],
     /// Made this frame (its content is not a history yet).
     pub fresh: bool,
-    two: bool,
 }
 
 /// (GL calls on the current context.)
@@ -40,7 +50,7 @@ fn texture(
     internal: u32,
     ty: u32,
 ) -> Result<glow::Texture, GlError> {
-    // SAFETY: the program or texture is ours, on the current context.
+    // SAFETY: the texture is ours, on the current context.
     unsafe {
         let t = gl
             .create_texture()
@@ -70,125 +80,82 @@ fn texture(
 }
 
 impl TexTarget {
-    /// Textures of `size` with `kind`'s attachments, cleared.
+    /// Textures of `size` with `kind`'s attachments, cleared to zero (a depth of 0 is no
+    /// surface; a sample count of 0 no history).
     pub fn new(gl: &glow::Context, size: [u32; 2], kind: Attachments) -> Result<Self, GlError> {
+        let mut textures = Vec::new();
+        for &(internal, ty) in kind.formats() {
+            match texture(gl, size, internal, ty) {
+                Ok(t) => textures.push(t),
+                Err(e) => {
+                    // SAFETY: ours, unbound.
+                    textures
+                        .into_iter()
+                        .for_each(|t| unsafe { gl.delete_texture(t) });
+                    return Err(e);
+                }
+            }
+        }
         // SAFETY: new objects on the current context.
         unsafe {
-            let (c, s) = match kind {
-                Attachments::Color => ((glow::RGBA32F, glow::FLOAT), None),
-                Attachments::ColorAndStats => {
-                    ((glow::RGBA8, glow::UNSIGNED_BYTE), Some(glow::RGBA32F))
-                }
-                Attachments::TwoFloat => ((glow::RGBA32F, glow::FLOAT), Some(glow::RGBA32F)),
-            };
-            let color = texture(gl, size, c.0, c.1)?;
-            let second = match s {
-                Some(f) => texture(gl, size, f, glow::FLOAT)?,
-                None => color,
-            };
             let fbo = gl
                 .create_framebuffer()
                 .map_err(|e| GlError::new("a temporal framebuffer", e))?;
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(fbo));
-            gl.framebuffer_texture_2d(
-                glow::FRAMEBUFFER,
-                glow::COLOR_ATTACHMENT0,
-                glow::TEXTURE_2D,
-                Some(color),
-                0,
-            );
-            if s.is_some() {
+            let mut buffers = Vec::new();
+            for (i, t) in textures.iter().enumerate() {
+                let attachment = glow::COLOR_ATTACHMENT0 + i as u32;
                 gl.framebuffer_texture_2d(
                     glow::FRAMEBUFFER,
-                    glow::COLOR_ATTACHMENT1,
+                    attachment,
                     glow::TEXTURE_2D,
-                    Some(second),
+                    Some(*t),
                     0,
                 );
+                buffers.push(attachment);
             }
             let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
-            if s.is_some() {
-                gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::COLOR_ATTACHMENT1]);
-                gl.clear_buffer_f32_slice(glow::COLOR, 1, &[-1.0, 0.0, 0.0, 0.0]);
-            } else {
-                gl.draw_buffers(&[glow::COLOR_ATTACHMENT0]);
+            gl.draw_buffers(&buffers);
+            for i in 0..buffers.len() {
+                gl.clear_buffer_f32_slice(glow::COLOR, i as u32, &[0.0; 4]);
             }
-            gl.clear_buffer_f32_slice(glow::COLOR, 0, &[0.0, 0.0, 0.0, 1.0]);
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+            let target = Self {
+                fbo,
+                textures,
+                size,
+                fresh: true,
+            };
             if status != glow::FRAMEBUFFER_COMPLETE {
+                target.delete(gl);
                 return Err(GlError::new(
                     format!("a {}x{} temporal target", size[0], size[1]),
                     "the framebuffer is incomplete",
                 ));
             }
-            Ok(Self {
-                fbo,
-                color,
-                second,
-                size,
-                fresh: true,
-                two: s.is_some(),
-            })
+            Ok(target)
         }
     }
 
-    /// Copy `from`'s colour (and its stats, when both have them) in, same size.
-    pub fn copy_from(&self, gl: &glow::Context, from: &Target) {
-        let [w, h] = [self.size[0] as i32, self.size[1] as i32];
-        // SAFETY: framebuffers of the current context, sizes equal.
-        unsafe {
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(from.framebuffer()));
-            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(self.fbo));
-            let mut copies = vec![(
-                glow::COLOR_ATTACHMENT0,
-                [glow::COLOR_ATTACHMENT0, glow::NONE],
-            )];
-            if self.two && from.has_stats() {
-                copies.push((
-                    glow::COLOR_ATTACHMENT1,
-                    [glow::NONE, glow::COLOR_ATTACHMENT1],
-                ));
-            }
-            for (read, draw) in copies {
-                gl.read_buffer(read);
-                gl.draw_buffers(if self.two { &draw[..] } else { &draw[..1] });
-                gl.blit_framebuffer(
-                    0,
-                    0,
-                    w,
-                    h,
-                    0,
-                    0,
-                    w,
-                    h,
-                    glow::COLOR_BUFFER_BIT,
-                    glow::NEAREST,
-                );
-            }
-            gl.read_buffer(glow::COLOR_ATTACHMENT0);
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
-            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, None);
-        }
+    /// Attachment `i`'s texture.
+    pub fn texture(&self, i: usize) -> glow::Texture {
+        self.textures[i]
     }
 
-    /// Copy the colour out into `to`, scaled bilinearly to its size.
-    pub fn blit_color_to(&self, gl: &glow::Context, to: &Target) {
-        let [w, h] = [self.size[0] as i32, self.size[1] as i32];
-        let [tw, th] = [to.width as i32, to.height as i32];
-        let filter = if [w, h] == [tw, th] {
-            glow::NEAREST
-        } else {
-            glow::LINEAR
-        };
-        // SAFETY: framebuffers of the current context.
+    /// Attach `shown` (a texture of this size) as colour attachment 1: the resolve writes
+    /// what the window shows there.
+    pub fn attach_shown(&self, gl: &glow::Context, shown: glow::Texture) {
+        // SAFETY: our framebuffer and a texture of the current context.
         unsafe {
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbo));
-            gl.read_buffer(glow::COLOR_ATTACHMENT0);
-            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(to.framebuffer()));
-            gl.draw_buffers(&[glow::COLOR_ATTACHMENT0]);
-            gl.blit_framebuffer(0, 0, w, h, 0, 0, tw, th, glow::COLOR_BUFFER_BIT, filter);
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
-            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, None);
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.fbo));
+            gl.framebuffer_texture_2d(
+                glow::FRAMEBUFFER,
+                glow::COLOR_ATTACHMENT1,
+                glow::TEXTURE_2D,
+                Some(shown),
+                0,
+            );
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
         }
     }
 
@@ -197,9 +164,8 @@ impl TexTarget {
         // SAFETY: ours, unbound.
         unsafe {
             gl.delete_framebuffer(self.fbo);
-            gl.delete_texture(self.color);
-            if self.two {
-                gl.delete_texture(self.second);
+            for t in self.textures {
+                gl.delete_texture(t);
             }
         }
     }

@@ -1,0 +1,256 @@
+//! The egui overlay, painted into a cached texture and put over every frame with it in one
+//! pass. Painting egui's panels onto the window costs llvmpipe 6–10 ms a frame at 1024x700
+//! (measured), about as much as the scene at the floor scale; the cache is repainted only
+//! when its shapes, textures, size or scale change, and the pass that writes the frame to
+//! the window composes it. The figures that change every frame (frame times, scene time) are shown from
+//! a snapshot refreshed a few times a second ([`super::state::LiveFigures`]), so a moving
+//! view does not repaint the overlay each frame.
+
+use egui::epaint::ClippedShape;
+use glow::HasContext;
+
+use crate::gpu::target::ColorFormat;
+use crate::gpu::{GlError, Target};
+
+/// egui and its cached picture.
+pub struct Overlay {
+    /// egui's context, winit state and painter.
+    pub egui: egui_glow::EguiGlow,
+    viewport: egui::ViewportInfo,
+    shapes: Vec<ClippedShape>,
+    textures: egui::TexturesDelta,
+    pixels_per_point: f32,
+    /// What the cache holds: its shapes and points-per-pixel.
+    cached: Option<(Vec<ClippedShape>, f32)>,
+    cache: Option<Target>,
+    compose: Option<Compose>,
+    /// Overlay repaints since start (other frames reused the cache).
+    pub repaints: u64,
+}
+
+impl Overlay {
+    /// Over egui as made for the window.
+    pub fn new(egui: egui_glow::EguiGlow) -> Self {
+        Self {
+            egui,
+            viewport: egui::ViewportInfo::default(),
+            shapes: Vec::new(),
+            textures: egui::TexturesDelta::default(),
+            pixels_per_point: 1.0,
+            cached: None,
+            cache: None,
+            compose: None,
+            repaints: 0,
+        }
+    }
+
+    /// Run the UI (input in, shapes out); [`Self::paint`] draws them.
+    pub fn run(&mut self, window: &winit::window::Window, ui: impl FnMut(&mut egui::Ui)) {
+        let raw = self.egui.egui_winit.take_egui_input(window);
+        let out = self.egui.egui_ctx.run_ui(raw, ui);
+        for (_, v) in out.viewport_output {
+            let mut actions = Vec::new();
+            egui_winit::process_viewport_commands(
+                &self.egui.egui_ctx,
+                &mut self.viewport,
+                v.commands,
+                window,
+                &mut actions,
+            );
+        }
+        self.egui
+            .egui_winit
+            .handle_platform_output(window, out.platform_output);
+        self.shapes = out.shapes;
+        self.pixels_per_point = out.pixels_per_point;
+        self.textures.append(out.textures_delta);
+    }
+
+    /// Put `image` (the frame, `size` pixels) with the overlay over it on the window's
+    /// framebuffer: repaint the cache if anything in it changed, then compose.
+    pub fn paint(
+        &mut self,
+        gl: &glow::Context,
+        image: &Target,
+        size: [u32; 2],
+    ) -> Result<(), GlError> {
+        let shapes = std::mem::take(&mut self.shapes);
+        let mut textures = std::mem::take(&mut self.textures);
+        let textures_changed = !textures.set.is_empty() || !textures.free.is_empty();
+        for (id, deltas) in textures.set.drain() {
+            for delta in deltas {
+                self.egui.painter.set_texture(id, &delta);
+            }
+        }
+        let cache = self.cache_of(gl, size)?;
+        let fresh = cache.is_none();
+        let same = !fresh
+            && !textures_changed
+            && self
+                .cached
+                .as_ref()
+                .is_some_and(|(s, p)| *s == shapes && *p == self.pixels_per_point);
+        if !same {
+            self.repaint(gl, size, &shapes)?;
+        }
+        for id in textures.free.drain() {
+            self.egui.painter.free_texture(id);
+        }
+        self.compose(gl, image, size)?;
+        self.cached = Some((shapes, self.pixels_per_point));
+        Ok(())
+    }
+
+    /// The cache target when it exists at `size` (None: made anew, empty).
+    fn cache_of(&mut self, gl: &glow::Context, size: [u32; 2]) -> Result<Option<()>, GlError> {
+        if let Some(c) = &self.cache {
+            if [c.width, c.height] == size {
+                return Ok(Some(()));
+            }
+        }
+        if let Some(old) = self.cache.take() {
+            old.delete(gl);
+        }
+        let t = Target::with(gl, size[0], size[1], ColorFormat::Rgba8, false)
+            .map_err(|e| GlError::new("the overlay's texture", e.to_string()))?;
+        self.cache = Some(t);
+        Ok(None)
+    }
+
+    /// Paint `shapes` into the cache, cleared to transparent (egui blends premultiplied
+    /// colour and "over" alpha, so compositing the cache equals painting directly).
+    fn repaint(
+        &mut self,
+        gl: &glow::Context,
+        size: [u32; 2],
+        shapes: &[ClippedShape],
+    ) -> Result<(), GlError> {
+        let Some(cache) = &self.cache else {
+            return Ok(());
+        };
+        cache.bind(gl);
+        // SAFETY: our target's framebuffer on the current context.
+        unsafe {
+            gl.disable(glow::SCISSOR_TEST);
+            gl.clear_color(0.0, 0.0, 0.0, 0.0);
+            gl.clear(glow::COLOR_BUFFER_BIT);
+        }
+        let ppp = self.pixels_per_point;
+        let primitives = self.egui.egui_ctx.tessellate(shapes.to_vec(), ppp);
+        self.egui.painter.paint_primitives(size, ppp, &primitives);
+        // SAFETY: back to the window's framebuffer.
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
+        self.repaints += 1;
+        Ok(())
+    }
+
+    /// Draw `image` with the cache over it into the window's framebuffer, one pass (the
+    /// window's framebuffer is the slow one to write: a blit and a blend into it cost
+    /// 3 + 6 ms at 1024x700 here, this pass about one of them).
+    fn compose(
+        &mut self,
+        gl: &glow::Context,
+        image: &Target,
+        size: [u32; 2],
+    ) -> Result<(), GlError> {
+        if self.compose.is_none() {
+            self.compose = Some(Compose::new(gl)?);
+        }
+        if let (Some(pass), Some(cache)) = (&self.compose, &self.cache) {
+            pass.draw(gl, image, cache, size);
+        }
+        Ok(())
+    }
+
+    /// Free the painter and the cache.
+    pub fn destroy(&mut self, gl: &glow::Context) {
+        if let Some(c) = self.cache.take() {
+            c.delete(gl);
+        }
+        if let Some(p) = self.compose.take() {
+            p.delete(gl);
+        }
+        self.egui.destroy();
+    }
+}
+
+const COMPOSE_VERTEX: &str = "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
+
+// The overlay is premultiplied: over = o + (1 - o.a) * image.
+const COMPOSE_FRAGMENT: &str = "#version 330 core\nuniform sampler2D uImage;\nuniform sampler2D uOverlay;\nout vec4 oColor;\nvoid main() { ivec2 p = ivec2(gl_FragCoord.xy); vec4 o = texelFetch(uOverlay, p, 0); oColor = vec4(o.rgb + (1.0 - o.a) * texelFetch(uImage, p, 0).rgb, 1.0); }\n";
+
+/// The pass that puts the frame and the overlay on the window.
+struct Compose {
+    program: glow::Program,
+    vao: glow::VertexArray,
+}
+
+impl Compose {
+    fn new(gl: &glow::Context) -> Result<Self, GlError> {
+        // SAFETY: objects created and used on the current context.
+        unsafe {
+            let program = gl
+                .create_program()
+                .map_err(|e| GlError::new("the overlay's program", e))?;
+            for (kind, src) in [
+                (glow::VERTEX_SHADER, COMPOSE_VERTEX),
+                (glow::FRAGMENT_SHADER, COMPOSE_FRAGMENT),
+            ] {
+                let s = gl
+                    .create_shader(kind)
+                    .map_err(|e| GlError::new("the overlay's shader", e))?;
+                gl.shader_source(s, src);
+                gl.compile_shader(s);
+                let (ok, log) = (gl.get_shader_compile_status(s), gl.get_shader_info_log(s));
+                gl.attach_shader(program, s);
+                gl.delete_shader(s);
+                if !ok {
+                    gl.delete_program(program);
+                    return Err(GlError::new("the overlay's shader", log));
+                }
+            }
+            gl.link_program(program);
+            if !gl.get_program_link_status(program) {
+                let log = gl.get_program_info_log(program);
+                gl.delete_program(program);
+                return Err(GlError::new("the overlay's program", log));
+            }
+            let vao = gl
+                .create_vertex_array()
+                .map_err(|e| GlError::new("a vertex array", e))?;
+            Ok(Self { program, vao })
+        }
+    }
+
+    fn draw(&self, gl: &glow::Context, image: &Target, overlay: &Target, size: [u32; 2]) {
+        // SAFETY: our program and VAO, the targets' textures, the window's framebuffer.
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+            gl.viewport(0, 0, size[0] as i32, size[1] as i32);
+            gl.disable(glow::BLEND);
+            gl.disable(glow::SCISSOR_TEST);
+            gl.use_program(Some(self.program));
+            for (unit, name, t) in [(0, "uImage", image), (1, "uOverlay", overlay)] {
+                gl.active_texture(glow::TEXTURE0 + unit);
+                gl.bind_texture(glow::TEXTURE_2D, Some(t.color_texture()));
+                let loc = gl.get_uniform_location(self.program, name);
+                gl.uniform_1_i32(loc.as_ref(), unit as i32);
+            }
+            gl.bind_vertex_array(Some(self.vao));
+            gl.draw_arrays(glow::TRIANGLES, 0, 3);
+            gl.bind_vertex_array(None);
+            gl.bind_texture(glow::TEXTURE_2D, None);
+            gl.active_texture(glow::TEXTURE0);
+            gl.bind_texture(glow::TEXTURE_2D, None);
+            gl.use_program(None);
+        }
+    }
+
+    fn delete(self, gl: &glow::Context) {
+        // SAFETY: ours, unbound.
+        unsafe {
+            gl.delete_program(self.program);
+            gl.delete_vertex_array(self.vao);
+        }
+    }
+}
