@@ -17,11 +17,10 @@ fn taa_switches_from_the_console_and_shows_its_weight() {
     let x = xvfb::Xvfb::start();
     let tmp = tempfile::tempdir().expect("tmp");
     let mut app = App::start(&x.display, &common::root().join("shaders"), "basic");
-    // Off by default on a software rasteriser (llvmpipe here).
-    assert!(
-        app.cmd("fps").ends_with("taa=off"),
-        "llvmpipe starts without it"
-    );
+    // On by default, llvmpipe included (it gains 3.5 dB there for ~10 % of the frame rate).
+    assert!(app.cmd("fps").ends_with("taa=on"), "starts with it");
+    assert_eq!(app.cmd("taa off"), "ok");
+    assert!(app.cmd("fps").ends_with("taa=off"));
     assert_eq!(app.cmd("taa on"), "ok");
     assert!(app.cmd("fps").ends_with("taa=on"));
     assert_eq!(app.cmd("pause"), "ok");

@@ -78,18 +78,6 @@ pub fn refining(s: &mut Session, gl: &glow::Context, plan: FramePlan) {
 }
 
 impl Session {
-    /// Temporal reprojection starts off on a software rasteriser: measured here, its
-    /// full-screen pass halves the moving frame rate on llvmpipe for about 1.5 dB (README,
-    /// bench-interactive); `taa on` turns it on.
-    pub(super) fn default_taa(&mut self) {
-        if self.engine.info.software() {
-            self.view.taa = false;
-            super::log::line(format_args!(
-                "temporal reprojection off on a software rasteriser (taa on turns it on)"
-            ));
-        }
-    }
-
     /// `taa on|off|weight`.
     pub(super) fn answer_taa(&mut self, mode: super::console::TaaMode) {
         use super::console::TaaMode;

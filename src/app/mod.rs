@@ -132,7 +132,6 @@ impl App {
         });
         let mut session = Session::new(opts.project, opts.config, engine, worker);
         session.view = crate::progressive::Progressive::new(opts.budget_ms, opts.samples);
-        session.default_taa();
         let proxy = self.proxy.clone();
         session.start_watching(move |paths, when| {
             let _ = proxy.send_event(UserEvent::Files(paths, when));
