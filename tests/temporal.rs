@@ -3,7 +3,7 @@
 //! axis stays closer to the full-resolution 16-sample image of the same camera than the
 //! plain upscaled frame does, a still camera converges towards it, pixels an object that
 //! moves (iTime, no motion vectors) left are no worse than the plain frame's, and the
-//! upscale pass equals the driver's linear blit.
+//! upscale pass that shows the history equals the driver's linear blit.
 
 mod common;
 
@@ -159,19 +159,20 @@ fn paint_pattern(gl: &glow::Context, t: &marchlab::gpu::Target) {
 }
 
 #[test]
-fn the_scaled_copy_is_the_drivers_bilinear_blit() {
-    // The moving frame's upscale is a fragment pass (a scaled blit is slow on llvmpipe);
-    // it must give what the driver's own linear blit gives, pixel centres and all.
+fn the_upscale_pass_is_the_drivers_bilinear_blit() {
+    // The history is shown through a fragment pass (its alpha holds the sample count); it
+    // must give what the driver's own linear blit gives, pixel centres and all.
     use marchlab::gpu::target::ColorFormat;
     use marchlab::gpu::Target;
     let (_ctx, engine) = common::engine();
     let gl = engine.gl.clone();
+    let upscale = marchlab::gpu::Upscaler::new(&gl).expect("upscale pass");
     let small = Target::with(&gl, 13, 9, ColorFormat::Rgba8, true).expect("small");
     paint_pattern(&gl, &small);
     for (w, h) in [(104, 72), (160, 120), (13, 9)] {
         let by_pass = Target::with(&gl, w, h, ColorFormat::Rgba8, false).expect("target");
         let by_blit = Target::with(&gl, w, h, ColorFormat::Rgba8, false).expect("target");
-        engine.copy(&small, &by_pass, true);
+        upscale.draw(&gl, &small, &by_pass);
         small.blit_to(&gl, &by_blit, true);
         let (a, b) = (by_pass.read(&gl).color, by_blit.read(&gl).color);
         let worst = a.iter().zip(&b).map(|(x, y)| x.abs_diff(*y)).max();
@@ -182,6 +183,7 @@ fn the_scaled_copy_is_the_drivers_bilinear_blit() {
         by_blit.delete(&gl);
     }
     small.delete(&gl);
+    upscale.delete(&gl);
 }
 
 /// A sphere crossing a checkered ground at 2 units a second (iTime, so no motion vectors),

@@ -174,8 +174,6 @@ impl Overlay {
     }
 }
 
-const COMPOSE_VERTEX: &str = "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
-
 // The overlay is premultiplied: over = o + (1 - o.a) * image.
 const COMPOSE_FRAGMENT: &str = "#version 330 core\nuniform sampler2D uImage;\nuniform sampler2D uOverlay;\nout vec4 oColor;\nvoid main() { ivec2 p = ivec2(gl_FragCoord.xy); vec4 o = texelFetch(uOverlay, p, 0); oColor = vec4(o.rgb + (1.0 - o.a) * texelFetch(uImage, p, 0).rgb, 1.0); }\n";
 
@@ -187,37 +185,14 @@ struct Compose {
 
 impl Compose {
     fn new(gl: &glow::Context) -> Result<Self, GlError> {
-        // SAFETY: objects created and used on the current context.
+        let program =
+            crate::gpu::program::fullscreen_program(gl, COMPOSE_FRAGMENT, "the overlay's pass")?;
+        // SAFETY: our program; a vertex array on the current context.
         unsafe {
-            let program = gl
-                .create_program()
-                .map_err(|e| GlError::new("the overlay's program", e))?;
-            for (kind, src) in [
-                (glow::VERTEX_SHADER, COMPOSE_VERTEX),
-                (glow::FRAGMENT_SHADER, COMPOSE_FRAGMENT),
-            ] {
-                let s = gl
-                    .create_shader(kind)
-                    .map_err(|e| GlError::new("the overlay's shader", e))?;
-                gl.shader_source(s, src);
-                gl.compile_shader(s);
-                let (ok, log) = (gl.get_shader_compile_status(s), gl.get_shader_info_log(s));
-                gl.attach_shader(program, s);
-                gl.delete_shader(s);
-                if !ok {
-                    gl.delete_program(program);
-                    return Err(GlError::new("the overlay's shader", log));
-                }
-            }
-            gl.link_program(program);
-            if !gl.get_program_link_status(program) {
-                let log = gl.get_program_info_log(program);
+            let vao = gl.create_vertex_array().map_err(|e| {
                 gl.delete_program(program);
-                return Err(GlError::new("the overlay's program", log));
-            }
-            let vao = gl
-                .create_vertex_array()
-                .map_err(|e| GlError::new("a vertex array", e))?;
+                GlError::new("a vertex array", e)
+            })?;
             Ok(Self { program, vao })
         }
     }

@@ -1,13 +1,11 @@
 //! What a full-screen pass costs this driver, by kind and format: a constant colour, a
 //! texel copy, a bilinear fetch, a scaled (1/8 -> full) linear blit and a same-size blit.
 //! `cargo run --release -p marchlab-gpu --example passcost [WxH]`; medians of 15 passes,
-//! each waited for. On llvmpipe a scaled blit takes a slow path (why the moving frame's
-//! upscale is a fragment pass, `upscale.rs`).
+//! each waited for, after one that is not counted (the driver compiles a pass's shader at
+//! its first use: timing that one made a scaled blit look 3x slower than it is).
 
 use glow::HasContext;
 use std::time::Instant;
-
-const VERTEX: &str = "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
 
 fn texture(gl: &glow::Context, [w, h]: [i32; 2], internal: u32) -> glow::Texture {
     // SAFETY: a new texture on the current context.
@@ -30,27 +28,7 @@ fn texture(gl: &glow::Context, [w, h]: [i32; 2], internal: u32) -> glow::Texture
 }
 
 fn program(gl: &glow::Context, fragment: &str) -> glow::Program {
-    // SAFETY: objects on the current context.
-    unsafe {
-        let p = gl.create_program().expect("program");
-        for (kind, src) in [
-            (glow::VERTEX_SHADER, VERTEX),
-            (glow::FRAGMENT_SHADER, fragment),
-        ] {
-            let s = gl.create_shader(kind).expect("shader");
-            gl.shader_source(s, src);
-            gl.compile_shader(s);
-            assert!(
-                gl.get_shader_compile_status(s),
-                "{}",
-                gl.get_shader_info_log(s)
-            );
-            gl.attach_shader(p, s);
-        }
-        gl.link_program(p);
-        assert!(gl.get_program_link_status(p));
-        p
-    }
+    marchlab_gpu::program::fullscreen_program(gl, fragment, "a measured pass").expect("compiles")
 }
 
 /// Median ms of `run` (waited for), after one warm-up.

@@ -148,3 +148,42 @@ unsafe fn compile(gl: &glow::Context, kind: u32, source: &str) -> Result<glow::S
         }
     }
 }
+
+/// A program of the host's own (a copy, blend or resolve pass, not a user's scene): the
+/// full-screen triangle and `fragment`, linked; the driver's log names `what` on failure.
+pub fn fullscreen_program(
+    gl: &glow::Context,
+    fragment: &str,
+    what: &str,
+) -> Result<glow::Program, crate::GlError> {
+    // SAFETY: objects created and used on the current context.
+    unsafe {
+        let vs = compile(gl, glow::VERTEX_SHADER, VERTEX).map_err(|DriverLog(log)| {
+            crate::GlError::new(format!("{what}'s vertex shader"), log)
+        })?;
+        let fs = match compile(gl, glow::FRAGMENT_SHADER, fragment) {
+            Ok(fs) => fs,
+            Err(DriverLog(log)) => {
+                gl.delete_shader(vs);
+                return Err(crate::GlError::new(format!("{what}'s shader"), log));
+            }
+        };
+        let program = gl
+            .create_program()
+            .map_err(|e| crate::GlError::new(what, e));
+        if let Ok(p) = program {
+            gl.attach_shader(p, vs);
+            gl.attach_shader(p, fs);
+            gl.link_program(p);
+        }
+        gl.delete_shader(vs);
+        gl.delete_shader(fs);
+        let program = program?;
+        if !gl.get_program_link_status(program) {
+            let log = gl.get_program_info_log(program);
+            gl.delete_program(program);
+            return Err(crate::GlError::new(what, log));
+        }
+        Ok(program)
+    }
+}

@@ -83,6 +83,37 @@ pub struct Readback {
     pub stats: Vec<f32>,
 }
 
+/// A texture to render into and sample: `internal` storage of `size`, bilinear, clamped
+/// to its edges. Left unbound.
+pub fn render_texture(
+    gl: &glow::Context,
+    size: [u32; 2],
+    internal: u32,
+) -> Result<glow::Texture, String> {
+    // SAFETY: a new texture on the current context.
+    unsafe {
+        let t = gl.create_texture()?;
+        gl.bind_texture(glow::TEXTURE_2D, Some(t));
+        gl.tex_storage_2d(
+            glow::TEXTURE_2D,
+            1,
+            internal,
+            size[0].max(1) as i32,
+            size[1].max(1) as i32,
+        );
+        for (p, v) in [
+            (glow::TEXTURE_MIN_FILTER, glow::LINEAR),
+            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+        ] {
+            gl.tex_parameter_i32(glow::TEXTURE_2D, p, v as i32);
+        }
+        gl.bind_texture(glow::TEXTURE_2D, None);
+        Ok(t)
+    }
+}
+
 /// Largest side length a single target may have on this driver.
 pub fn max_size(gl: &glow::Context) -> u32 {
     // SAFETY: integer queries on the current context.
@@ -121,20 +152,8 @@ impl Target {
                 .map_err(|e| TargetError::Gl(size.clone(), e))?;
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(fbo));
             let tex = |format: u32, attachment: u32| -> Result<glow::Texture, TargetError> {
-                let t = gl
-                    .create_texture()
+                let t = render_texture(gl, [w as u32, h as u32], format)
                     .map_err(|e| TargetError::Gl(size.clone(), e))?;
-                gl.bind_texture(glow::TEXTURE_2D, Some(t));
-                gl.tex_storage_2d(glow::TEXTURE_2D, 1, format, w, h);
-                for (p, v) in [
-                    (glow::TEXTURE_MIN_FILTER, glow::LINEAR),
-                    (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
-                    (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
-                    (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
-                ] {
-                    gl.tex_parameter_i32(glow::TEXTURE_2D, p, v as i32);
-                }
-                gl.bind_texture(glow::TEXTURE_2D, None);
                 gl.framebuffer_texture_2d(
                     glow::FRAMEBUFFER,
                     attachment,

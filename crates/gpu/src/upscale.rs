@@ -1,13 +1,11 @@
-//! A scaled copy between [`Target`]s (or onto the window) by a bilinear fragment pass. `glBlitFramebuffer` with
-//! scaling runs a slow generic path on llvmpipe (1024x700 from 128x88: 8–11 ms measured),
-//! while this pass costs ~1 ms: a moving frame is upscaled every frame, so it matters.
+//! A scaled, opaque copy of a texture by a bilinear fragment pass: what a linear
+//! `glBlitFramebuffer` gives (tested), but alpha is 1 whatever the source keeps there (the
+//! temporal history keeps its sample count in alpha), and any texture can be the source.
 
 use glow::HasContext;
 
 use super::target::Target;
 use super::GlError;
-
-const VERTEX: &str = "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
 
 // Pixel centres map as glBlitFramebuffer maps them: destination centre x + 0.5 samples the
 // source at (x + 0.5) * src / dst, with the texture's bilinear filter. Opaque (alpha 1):
@@ -25,38 +23,13 @@ pub struct Upscaler {
 impl Upscaler {
     /// Compile on the current context.
     pub fn new(gl: &glow::Context) -> Result<Self, GlError> {
-        // SAFETY: objects created and used on the current context.
+        let program = super::program::fullscreen_program(gl, FRAGMENT, "the upscale pass")?;
+        // SAFETY: our program; a vertex array on the current context.
         unsafe {
-            let program = gl
-                .create_program()
-                .map_err(|e| GlError::new("the upscale program", e))?;
-            for (kind, src) in [
-                (glow::VERTEX_SHADER, VERTEX),
-                (glow::FRAGMENT_SHADER, FRAGMENT),
-            ] {
-                let s = gl
-                    .create_shader(kind)
-                    .map_err(|e| GlError::new("the upscale shader", e))?;
-                gl.shader_source(s, src);
-                gl.compile_shader(s);
-                let ok = gl.get_shader_compile_status(s);
-                let log = gl.get_shader_info_log(s);
-                gl.attach_shader(program, s);
-                gl.delete_shader(s);
-                if !ok {
-                    gl.delete_program(program);
-                    return Err(GlError::new("the upscale shader", log));
-                }
-            }
-            gl.link_program(program);
-            if !gl.get_program_link_status(program) {
-                let log = gl.get_program_info_log(program);
+            let vao = gl.create_vertex_array().map_err(|e| {
                 gl.delete_program(program);
-                return Err(GlError::new("the upscale program", log));
-            }
-            let vao = gl
-                .create_vertex_array()
-                .map_err(|e| GlError::new("a vertex array", e))?;
+                GlError::new("a vertex array", e)
+            })?;
             Ok(Self {
                 dest: gl.get_uniform_location(program, "uDest"),
                 source: gl.get_uniform_location(program, "uSource"),

@@ -53,7 +53,6 @@ pub struct Engine {
     /// Driver strings.
     pub info: GlInfo,
     renderer: Renderer,
-    upscaler: crate::gpu::Upscaler,
     loaded: Option<Loaded>,
     cache: ProgramCache,
     warnings: Vec<RenderWarning>,
@@ -135,13 +134,11 @@ impl Engine {
     /// Wrap a current context.
     pub fn new(gl: Arc<glow::Context>) -> Result<Self, BuildError> {
         let renderer = Renderer::new(&gl)?;
-        let upscaler = crate::gpu::Upscaler::new(&gl)?;
         let info = GlInfo::query(&gl);
         Ok(Self {
             gl,
             info,
             renderer,
-            upscaler,
             warnings: Vec::new(),
             loaded: None,
             cache: ProgramCache::new(CACHE_PROGRAMS),
@@ -529,16 +526,6 @@ impl Engine {
         }
         target.delete(&self.gl);
         Ok(out)
-    }
-
-    /// Copy `src`'s colour over all of `dst`'s: bilinear when the sizes differ and `linear`
-    /// (a fragment pass: a scaled blit is slow on llvmpipe), else a blit.
-    pub fn copy(&self, src: &crate::gpu::Target, dst: &crate::gpu::Target, linear: bool) {
-        if linear && (src.width, src.height) != (dst.width, dst.height) {
-            self.upscaler.draw(&self.gl, src, dst);
-        } else {
-            src.blit_to(&self.gl, dst, linear);
-        }
     }
 
     /// Block until the GPU has finished (for wall-clock timing).

@@ -231,7 +231,7 @@ pub fn run(
                 let Some(src) = targets.get(from) else {
                     return false;
                 };
-                engine.copy(src, target, *linear);
+                src.blit_to(&engine.gl, target, *linear);
             }
         }
     }

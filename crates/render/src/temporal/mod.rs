@@ -14,9 +14,11 @@ use glow::HasContext;
 use crate::camera::Camera;
 use crate::gpu::{GlError, Target};
 
+mod programs;
 mod textures;
 mod uniforms;
 
+use programs::{program, Mode};
 use textures::{Attachments, TexTarget};
 use uniforms::Inputs;
 
@@ -34,35 +36,6 @@ pub const HISTORY_FACTOR: f64 = 4.0;
 pub fn history_size(low: [u32; 2], out: [u32; 2]) -> [u32; 2] {
     let f = (HISTORY_FACTOR * f64::from(low[0]) / f64::from(out[0].max(1))).min(1.0);
     out.map(|v| ((f64::from(v) * f).ceil() as u32).clamp(1, v.max(1)))
-}
-
-const VERTEX: &str = "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
-
-/// The passes of `resolve.glsl`, each its own program (one uber-shader with a mode uniform
-/// ran twice as slow on llvmpipe: it pays for the branches it skips).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Mode {
-    /// At low resolution: each sample's colour box, motion and depth.
-    Analysis,
-    /// The history update, at the history's resolution.
-    Resolve,
-    /// Refinement's mean over the history.
-    Blend,
-    /// The history's weight as a colour.
-    Weight,
-}
-
-impl Mode {
-    const ALL: [Mode; 4] = [Mode::Analysis, Mode::Resolve, Mode::Blend, Mode::Weight];
-
-    fn define(self) -> &'static str {
-        match self {
-            Mode::Analysis => "MODE_ANALYSIS",
-            Mode::Resolve => "MODE_RESOLVE",
-            Mode::Blend => "MODE_BLEND",
-            Mode::Weight => "MODE_WEIGHT",
-        }
-    }
 }
 
 /// A camera as the resolve sees it.
@@ -84,6 +57,28 @@ impl View {
     }
 }
 
+/// What the analysis and the resolve both read of this frame.
+struct FrameInputs {
+    out: [u32; 2],
+    low: [u32; 2],
+    jitter: [f32; 2],
+    view: View,
+    reset: i32,
+}
+
+impl FrameInputs {
+    fn set(&self, t: &Inputs) {
+        t.f("uOut", &[self.out[0] as f32, self.out[1] as f32]);
+        t.f("uLow", &[self.low[0] as f32, self.low[1] as f32]);
+        t.f("uJitter", &self.jitter);
+        t.f("uCamPos", &self.view.pos);
+        t.m3("uCamRot", &self.view.rot);
+        t.f("uCamTan", &[self.view.tan]);
+        t.f("uMaxSamples", &[MAX_SAMPLES]);
+        t.i("uReset", self.reset);
+    }
+}
+
 /// The window's temporal state.
 pub struct Temporal {
     programs: [glow::Program; 4],
@@ -97,45 +92,6 @@ pub struct Temporal {
     /// Show the history's sample count instead of the colour (the weight debug view).
     pub show_weight: bool,
     upscale: crate::gpu::Upscaler,
-}
-
-/// One of the resolve's programs.
-fn program(gl: &glow::Context, mode: Mode) -> Result<glow::Program, GlError> {
-    let source = format!(
-        "#version 330 core\n#define {}\n{}",
-        mode.define(),
-        include_str!("resolve.glsl")
-    );
-    // SAFETY: objects created and used on the current context.
-    unsafe {
-        let program = gl
-            .create_program()
-            .map_err(|e| GlError::new("the resolve program", e))?;
-        for (kind, src) in [
-            (glow::VERTEX_SHADER, VERTEX),
-            (glow::FRAGMENT_SHADER, source.as_str()),
-        ] {
-            let s = gl
-                .create_shader(kind)
-                .map_err(|e| GlError::new("the resolve shader", e))?;
-            gl.shader_source(s, src);
-            gl.compile_shader(s);
-            let (ok, log) = (gl.get_shader_compile_status(s), gl.get_shader_info_log(s));
-            gl.attach_shader(program, s);
-            gl.delete_shader(s);
-            if !ok {
-                gl.delete_program(program);
-                return Err(GlError::new("the temporal resolve shader", log));
-            }
-        }
-        gl.link_program(program);
-        if !gl.get_program_link_status(program) {
-            let log = gl.get_program_info_log(program);
-            gl.delete_program(program);
-            return Err(GlError::new("the temporal resolve program", log));
-        }
-        Ok(program)
-    }
 }
 
 impl Temporal {
@@ -226,16 +182,14 @@ impl Temporal {
         ) else {
             return Ok(());
         };
-        let camera_inputs = |t: &Inputs| {
-            t.f("uOut", &[out[0] as f32, out[1] as f32]);
-            t.f("uLow", &[low[0] as f32, low[1] as f32]);
-            t.f("uJitter", &jitter);
-            t.f("uCamPos", &view.pos);
-            t.m3("uCamRot", &view.rot);
-            t.f("uCamTan", &[view.tan]);
-            t.f("uMaxSamples", &[MAX_SAMPLES]);
-            t.i("uReset", reset);
+        let frame = FrameInputs {
+            out,
+            low,
+            jitter,
+            view,
+            reset,
         };
+        let camera_inputs = |t: &Inputs| frame.set(t);
         self.pass(gl, analysis.fbo, 3, low, Mode::Analysis, |t| {
             t.bind("uCurColor", 0, low_color);
             t.bind("uCurDepth", 1, low_stats);
@@ -265,24 +219,29 @@ impl Temporal {
                 camera_inputs(t);
             },
         );
-        let shown = [output.width, output.height];
-        if !full {
-            self.upscale
-                .draw_onto(gl, back.texture(0), Some(output.framebuffer()), shown);
-        }
-        if self.show_weight {
-            let back_color = back.texture(0);
-            self.pass(gl, output.framebuffer(), 1, shown, Mode::Weight, |t| {
-                t.bind("uHistColor", 2, back_color);
-                t.f("uOut", &[shown[0] as f32, shown[1] as f32]);
-                t.f("uMaxSamples", &[MAX_SAMPLES]);
-            });
-        }
+        self.show(gl, back.texture(0), output, full);
         self.front = 1 - self.front;
         self.previous = Some((view, jitter));
         self.frame = self.frame.wrapping_add(1);
         self.valid = true;
         Ok(())
+    }
+
+    /// Put the new history `history` in `output`: upscaled unless the resolve wrote it there
+    /// already (`full`), or as its weight (the debug view).
+    fn show(&self, gl: &glow::Context, history: glow::Texture, output: &Target, full: bool) {
+        let shown = [output.width, output.height];
+        if !full {
+            self.upscale
+                .draw_onto(gl, history, Some(output.framebuffer()), shown);
+        }
+        if self.show_weight {
+            self.pass(gl, output.framebuffer(), 1, shown, Mode::Weight, |t| {
+                t.bind("uHistColor", 2, history);
+                t.f("uOut", &[shown[0] as f32, shown[1] as f32]);
+                t.f("uMaxSamples", &[MAX_SAMPLES]);
+            });
+        }
     }
 
     /// While refinement has drawn `samples` of `total`: `output` shows the refined mean

@@ -18,15 +18,11 @@ pub enum Attachments {
 }
 
 impl Attachments {
-    /// (internal format, upload type) per attachment.
-    fn formats(self) -> &'static [(u32, u32)] {
+    /// The internal format of each attachment.
+    fn formats(self) -> &'static [u32] {
         match self {
-            Attachments::Analysis => &[
-                (glow::RGBA32F, glow::FLOAT),
-                (glow::RGBA32F, glow::FLOAT),
-                (glow::R32F, glow::FLOAT),
-            ],
-            Attachments::History => &[(glow::RGBA16F, glow::HALF_FLOAT)],
+            Attachments::Analysis => &[glow::RGBA32F, glow::RGBA32F, glow::R32F],
+            Attachments::History => &[glow::RGBA16F],
         }
     }
 }
@@ -43,49 +39,15 @@ pub struct TexTarget {
     pub fresh: bool,
 }
 
-/// (GL calls on the current context.)
-fn texture(
-    gl: &glow::Context,
-    size: [u32; 2],
-    internal: u32,
-    ty: u32,
-) -> Result<glow::Texture, GlError> {
-    // SAFETY: the texture is ours, on the current context.
-    unsafe {
-        let t = gl
-            .create_texture()
-            .map_err(|e| GlError::new("a temporal texture", e))?;
-        gl.bind_texture(glow::TEXTURE_2D, Some(t));
-        gl.tex_image_2d(
-            glow::TEXTURE_2D,
-            0,
-            internal as i32,
-            size[0] as i32,
-            size[1] as i32,
-            0,
-            glow::RGBA,
-            ty,
-            glow::PixelUnpackData::Slice(None),
-        );
-        for (p, v) in [
-            (glow::TEXTURE_MIN_FILTER, glow::LINEAR),
-            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
-            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
-            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
-        ] {
-            gl.tex_parameter_i32(glow::TEXTURE_2D, p, v as i32);
-        }
-        Ok(t)
-    }
-}
-
 impl TexTarget {
     /// Textures of `size` with `kind`'s attachments, cleared to zero (a depth of 0 is no
     /// surface; a sample count of 0 no history).
     pub fn new(gl: &glow::Context, size: [u32; 2], kind: Attachments) -> Result<Self, GlError> {
         let mut textures = Vec::new();
-        for &(internal, ty) in kind.formats() {
-            match texture(gl, size, internal, ty) {
+        for &internal in kind.formats() {
+            match crate::gpu::target::render_texture(gl, size, internal)
+                .map_err(|e| GlError::new("a temporal texture", e))
+            {
                 Ok(t) => textures.push(t),
                 Err(e) => {
                     // SAFETY: ours, unbound.
