@@ -26,6 +26,9 @@ pub fn write_png(
     let mut enc = png::Encoder::new(std::io::BufWriter::new(file), width, height);
     enc.set_color(png::ColorType::Rgba);
     enc.set_depth(png::BitDepth::Eight);
+    // Fast: the window writes screenshots on its own thread; the default compression took
+    // 270-370 ms for a sharp 1024x700 frame.
+    enc.set_compression(png::Compression::Fast);
     for (k, v) in text {
         enc.add_itxt_chunk(k.clone(), v.clone())
             .with_context(|| format!("PNG text chunk {k}"))?;
