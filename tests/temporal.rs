@@ -49,6 +49,21 @@ fn upscaled(
         .color
 }
 
+/// One moving frame through the history, as the window draws it; the output's pixels.
+fn temporal_frame(
+    engine: &mut marchlab::engine::Engine,
+    targets: &Targets,
+    temporal: &mut Temporal,
+    config: &SceneConfig,
+) -> Vec<u8> {
+    assert!(moving_frame(engine, targets, temporal, config, FrameClock::default()).expect("frame"));
+    targets
+        .get("output")
+        .expect("output")
+        .read(&engine.gl)
+        .color
+}
+
 #[test]
 fn a_moving_camera_stays_sharper_than_the_upscaled_frame_and_a_still_one_converges() {
     // 1/4: the history has the output's resolution.
@@ -85,15 +100,7 @@ fn fly_past_demo1(scale: f64) {
         // A slow sideways fly: a few pixels a frame.
         config.camera.position = start.position + glam::DVec3::new(0.01 * f64::from(k), 0.0, 0.0);
         config.camera.yaw = start.yaw + 0.05 * f64::from(k);
-        assert!(moving_frame(
-            &mut engine,
-            &targets,
-            &mut temporal,
-            &config,
-            FrameClock::default()
-        )
-        .expect("frame"));
-        let taa = targets.get("output").expect("output").read(&gl).color;
+        let taa = temporal_frame(&mut engine, &targets, &mut temporal, &config);
         if k >= 20 && k % 5 == 0 {
             let want = reference(&mut engine, &config);
             taa_db.push(compare_rgba(&taa, &want).psnr_db);
@@ -111,14 +118,7 @@ fn fly_past_demo1(scale: f64) {
     // Still: every pixel gets its own samples; the history converges towards the reference.
     let want = reference(&mut engine, &config);
     for _ in 0..64 {
-        moving_frame(
-            &mut engine,
-            &targets,
-            &mut temporal,
-            &config,
-            FrameClock::default(),
-        )
-        .expect("frame");
+        temporal_frame(&mut engine, &targets, &mut temporal, &config);
     }
     let still = compare_rgba(
         &targets.get("output").expect("output").read(&gl).color,
@@ -186,10 +186,6 @@ fn the_upscale_pass_is_the_drivers_bilinear_blit() {
     upscale.delete(&gl);
 }
 
-/// A sphere crossing a checkered ground at 2 units a second (iTime, so no motion vectors),
-/// a still camera; with NO_SPHERE the background alone (bench-interactive's ghost scene).
-const GHOST_SCENE: &str = "#include \"lib/prelude.glsl\"\n#define SCENE_PLANE_Y 0.0\nMaterial scenePlaneMaterial(vec3 p) { return mat(mix(vec3(0.25), vec3(0.75), checker(p, 0.5))); }\nHit sceneObjects(vec3 p) {\n#ifdef NO_SPHERE\n    return Hit(INF, mat(vec3(1.0)));\n#else\n    return Hit(sdSphere(p - vec3(-3.0 + 2.0 * iTime, 0.6, 0.0), 0.6), mat(vec3(0.9, 0.3, 0.2)));\n#endif\n}\nint sceneLightCount() { return 1; }\nLight sceneLight(int i) { return pointLight(vec3(2.0, 6.0, 4.0), vec3(1.0), 1.0); }\n#include \"lib/main.glsl\"\n";
-
 /// Squared error against `want` over the pixels `pick` chooses: (sum, channel count).
 fn error_over(got: &[u8], want: &[u8], pick: &[bool]) -> (f64, usize) {
     let mut sum = (0.0, 0);
@@ -212,9 +208,9 @@ fn error_over(got: &[u8], want: &[u8], pick: &[bool]) -> (f64, usize) {
 fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
-    let dir = tempfile::tempdir().expect("tmp");
-    let shader = dir.path().join("ghost.glsl");
-    std::fs::write(&shader, GHOST_SCENE).expect("write");
+    // A sphere crossing a checkered ground (iTime: no motion vectors), a still camera; with
+    // NO_SPHERE the background alone (bench-interactive's ghost scene).
+    let shader = common::root().join("shaders/probes/ghost.glsl");
     let mut config = SceneConfig::from_shader(&shader);
     let mut background = config.clone();
     background.defines.push(("NO_SPHERE".into(), "1".into()));
@@ -230,15 +226,7 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
     let (mut masks, mut taa_err, mut plain_err) = (Vec::new(), (0.0, 0), (0.0, 0));
     for k in 0..44 {
         config.time = 0.6 + k as f64 / 30.0;
-        assert!(moving_frame(
-            &mut engine,
-            &targets,
-            &mut temporal,
-            &config,
-            FrameClock::default()
-        )
-        .expect("frame"));
-        let taa = targets.get("output").expect("output").read(&gl).color;
+        let taa = temporal_frame(&mut engine, &targets, &mut temporal, &config);
         let with = reference(&mut engine, &config);
         let mask: Vec<bool> = with
             .chunks_exact(4)

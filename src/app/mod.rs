@@ -119,7 +119,7 @@ impl App {
         let (window, shared, prefetch) =
             gl_window::GlWindow::new(event_loop, "marchlab", opts.size)?;
         let engine = Engine::new(window.gl.clone())?;
-        let egui = overlay::Overlay::new(egui_glow::EguiGlow::new(
+        let overlay = overlay::Overlay::new(egui_glow::EguiGlow::new(
             event_loop,
             window.gl.clone(),
             None,
@@ -153,7 +153,7 @@ impl App {
         window.window.request_redraw();
         self.gfx = Some(Gfx {
             window,
-            overlay: egui,
+            overlay,
             session,
         });
         Ok(())

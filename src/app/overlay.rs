@@ -24,8 +24,6 @@ pub struct Overlay {
     cached: Option<(Vec<ClippedShape>, f32)>,
     cache: Option<Target>,
     compose: Option<Compose>,
-    /// Overlay repaints since start (other frames reused the cache).
-    pub repaints: u64,
 }
 
 impl Overlay {
@@ -40,7 +38,6 @@ impl Overlay {
             cached: None,
             cache: None,
             compose: None,
-            repaints: 0,
         }
     }
 
@@ -82,10 +79,8 @@ impl Overlay {
                 self.egui.painter.set_texture(id, &delta);
             }
         }
-        let cache = self.cache_of(gl, size)?;
-        let fresh = cache.is_none();
-        let same = !fresh
-            && !textures_changed
+        self.ensure_cache(gl, size)?;
+        let same = !textures_changed
             && self
                 .cached
                 .as_ref()
@@ -101,20 +96,23 @@ impl Overlay {
         Ok(())
     }
 
-    /// The cache target when it exists at `size` (None: made anew, empty).
-    fn cache_of(&mut self, gl: &glow::Context, size: [u32; 2]) -> Result<Option<()>, GlError> {
-        if let Some(c) = &self.cache {
-            if [c.width, c.height] == size {
-                return Ok(Some(()));
-            }
+    /// A cache target of `size`; a new one holds nothing yet (`cached` is cleared).
+    fn ensure_cache(&mut self, gl: &glow::Context, size: [u32; 2]) -> Result<(), GlError> {
+        if self
+            .cache
+            .as_ref()
+            .is_some_and(|c| [c.width, c.height] == size)
+        {
+            return Ok(());
         }
         if let Some(old) = self.cache.take() {
             old.delete(gl);
         }
+        self.cached = None;
         let t = Target::with(gl, size[0], size[1], ColorFormat::Rgba8, false)
             .map_err(|e| GlError::new("the overlay's texture", e.to_string()))?;
         self.cache = Some(t);
-        Ok(None)
+        Ok(())
     }
 
     /// Paint `shapes` into the cache, cleared to transparent (egui blends premultiplied
@@ -140,7 +138,6 @@ impl Overlay {
         self.egui.painter.paint_primitives(size, ppp, &primitives);
         // SAFETY: back to the window's framebuffer.
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
-        self.repaints += 1;
         Ok(())
     }
 

@@ -40,7 +40,7 @@ fn one(project: &Project, engine: &mut Engine, shot: &Path) -> Result<f64> {
 
 /// The ghosting scene: a sphere crossing a checkered ground at 2 units a second (iTime),
 /// a still camera. With NO_SPHERE, the background alone.
-pub const GHOST_SCENE: &str = "#include \"lib/prelude.glsl\"\n#define SCENE_PLANE_Y 0.0\nMaterial scenePlaneMaterial(vec3 p) { return mat(mix(vec3(0.25), vec3(0.75), checker(p, 0.5))); }\nHit sceneObjects(vec3 p) {\n#ifdef NO_SPHERE\n    return Hit(INF, mat(vec3(1.0)));\n#else\n    return Hit(sdSphere(p - vec3(-3.0 + 2.0 * iTime, 0.6, 0.0), 0.6), mat(vec3(0.9, 0.3, 0.2)));\n#endif\n}\nint sceneLightCount() { return 1; }\nLight sceneLight(int i) { return pointLight(vec3(2.0, 6.0, 4.0), vec3(1.0), 1.0); }\n#include \"lib/main.glsl\"\n";
+pub const GHOST_SCENE: &str = include_str!("../../shaders/probes/ghost.glsl");
 
 /// Frames until the pixels a moving object left look like the background again: `shots`
 /// are consecutive window frames of [`GHOST_SCENE`] at `shader`; each is compared with the
