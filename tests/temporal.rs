@@ -2,8 +2,9 @@
 //! engine and resolve programs, a camera flying past Demo 1 at 1/4 and 1/8 resolution per
 //! axis stays closer to the full-resolution 16-sample image of the same camera than the
 //! plain upscaled frame does, a still camera converges towards it, pixels an object that
-//! moves (iTime, no motion vectors) left are no worse than the plain frame's, and the
-//! upscale pass that shows the history equals the driver's linear blit.
+//! moves (iTime, no motion vectors) left look like the background alone within four frames
+//! (with the fill of pixels new to the history; without it they do not), and the upscale
+//! pass that shows the history equals the driver's linear blit.
 
 mod common;
 
@@ -186,22 +187,23 @@ fn the_upscale_pass_is_the_drivers_bilinear_blit() {
     upscale.delete(&gl);
 }
 
-/// Squared error against `want` over the pixels `pick` chooses: (sum, channel count).
-fn error_over(got: &[u8], want: &[u8], pick: &[bool]) -> (f64, usize) {
-    let mut sum = (0.0, 0);
-    for ((a, b), _) in got
-        .chunks_exact(4)
-        .zip(want.chunks_exact(4))
-        .zip(pick)
-        .filter(|(_, p)| **p)
-    {
-        for c in 0..3 {
-            let d = (f64::from(a[c]) - f64::from(b[c])) / 255.0;
-            sum.0 += d * d;
-        }
-        sum.1 += 3;
-    }
-    sum
+/// The output of each of `configs` as consecutive moving frames through a new history
+/// (`fill`: with the fill of pixels new to it).
+fn history_frames(
+    engine: &mut marchlab::engine::Engine,
+    targets: &Targets,
+    configs: &[SceneConfig],
+    fill: bool,
+) -> Vec<Vec<u8>> {
+    let gl = engine.gl.clone();
+    let mut temporal = Temporal::new(&gl).expect("resolve program");
+    temporal.fill_new_pixels = fill;
+    let frames = configs
+        .iter()
+        .map(|c| temporal_frame(engine, targets, &mut temporal, c))
+        .collect();
+    temporal.delete(&gl);
+    frames
 }
 
 #[test]
@@ -211,70 +213,53 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
     // A sphere crossing a checkered ground (iTime: no motion vectors), a still camera; with
     // NO_SPHERE the background alone (bench-interactive's ghost scene).
     let shader = common::root().join("shaders/probes/ghost.glsl");
-    let mut config = SceneConfig::from_shader(&shader);
-    let mut background = config.clone();
-    background.defines.push(("NO_SPHERE".into(), "1".into()));
-    engine.load(&project, &background).expect("background");
-    let bg = reference(&mut engine, &background);
-    engine.load(&project, &config).expect("load");
+    // 0.2 units a frame: at 160x120 the pixels it left are 16 px away from it (the ones
+    // the score counts) within a few frames.
+    let configs: Vec<SceneConfig> = (0..36)
+        .map(|k| {
+            let mut c = SceneConfig::from_shader(&shader);
+            c.time = 0.3 + 0.1 * f64::from(k);
+            c
+        })
+        .collect();
+    let alone: Vec<SceneConfig> = configs
+        .iter()
+        .map(|c| {
+            let mut c = c.clone();
+            c.defines.push(("NO_SPHERE".into(), "1".into()));
+            c
+        })
+        .collect();
+    let size = (common::W, common::H);
+    let (masks, bg) =
+        marchlab::ghosting::references(&mut engine, &project, &configs, &alone[0], size)
+            .expect("references");
     let gl = engine.gl.clone();
     let mut targets = Targets::default();
     targets
         .ensure(&gl, &specs(SCALE), [common::W, common::H])
         .expect("targets");
-    let mut temporal = Temporal::new(&gl).expect("resolve program");
-    let (mut masks, mut taa_err, mut plain_err) = (Vec::new(), (0.0, 0), (0.0, 0));
-    for k in 0..44 {
-        config.time = 0.6 + k as f64 / 30.0;
-        let taa = temporal_frame(&mut engine, &targets, &mut temporal, &config);
-        let with = reference(&mut engine, &config);
-        let mask: Vec<bool> = with
-            .chunks_exact(4)
-            .zip(bg.chunks_exact(4))
-            .map(|(a, b)| a.iter().zip(b).take(3).any(|(x, y)| x.abs_diff(*y) > 8))
-            .collect();
-        masks.push(mask);
-        if k < 20 {
-            continue;
-        }
-        // Pixels the sphere covered 4 to 12 frames ago and not since, 8 px or more from
-        // where it is now (an upscaled frame smears it over its low-resolution pixel).
-        let near = dilate(&masks[k], common::W as usize, 8);
-        let left: Vec<bool> = (0..bg.len() / 4)
-            .map(|i| {
-                (k - 12..=k - 4).any(|j| masks[j][i])
-                    && (k - 3..=k).all(|j| !masks[j][i])
-                    && !near[i]
-            })
-            .collect();
-        let e = error_over(&taa, &bg, &left);
-        taa_err = (taa_err.0 + e.0, taa_err.1 + e.1);
-        let e = error_over(&upscaled(&mut engine, &targets, &config, SCALE), &bg, &left);
-        plain_err = (plain_err.0 + e.0, plain_err.1 + e.1);
-    }
-    let db = |(sq, n): (f64, usize)| 10.0 * (n as f64 / sq.max(1e-12)).log10();
-    let (taa_db, plain_db) = (db(taa_err), db(plain_err));
-    eprintln!(
-        "where the sphere was 4+ frames ago: temporal {taa_db:.1} dB, upscaled {plain_db:.1} dB ({} px)",
-        taa_err.1 / 3
-    );
-    assert!(taa_err.1 > 3 * 200, "enough pixels the sphere left");
+    let mut score = |fill: bool| {
+        let mut run = |configs: &[SceneConfig]| {
+            engine.load(&project, &configs[0]).expect("load");
+            history_frames(&mut engine, &targets, configs, fill)
+        };
+        let (with, without) = (run(&configs), run(&alone));
+        marchlab::ghosting::score(&with, &without, &masks, &bg, common::W as usize)
+    };
+    let filled = score(true);
+    let waiting = score(false);
+    eprintln!("filled {filled:?}\nwaiting {waiting:?}");
+    let scored = filled.by_age_db.iter().filter(|p| !p.is_nan()).count();
+    assert!(scored >= 6, "pixels left at most ages: {filled:?}");
     assert!(
-        taa_db >= plain_db - 1.0,
-        "a ghost: temporal {taa_db:.1} dB against {plain_db:.1} dB for the plain frame"
+        matches!(filled.frames, Some(f) if f <= 4),
+        "pixels the sphere left: {filled:?}"
     );
-    temporal.delete(&gl);
+    // Without the fill those pixels wait for their own samples: the figure can fail.
+    assert!(
+        !matches!(waiting.frames, Some(f) if f <= 4),
+        "the fill made no difference: {waiting:?}"
+    );
     targets.delete(&gl);
-}
-
-/// `mask` (rows of `w`) grown by `r` pixels (a square).
-fn dilate(mask: &[bool], w: usize, r: usize) -> Vec<bool> {
-    let h = mask.len() / w;
-    (0..mask.len())
-        .map(|i| {
-            let (x, y) = (i % w, i / w);
-            (y.saturating_sub(r)..=(y + r).min(h - 1))
-                .any(|yy| (x.saturating_sub(r)..=(x + r).min(w - 1)).any(|xx| mask[yy * w + xx]))
-        })
-        .collect()
 }

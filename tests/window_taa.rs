@@ -1,4 +1,4 @@
-//! The window's temporal reprojection from the console: `taa on|off|weight` switch it (the
+//! The window's temporal reprojection from the console: `taa on|off|weight|nofill` switch it (the
 //! fps line says which), the weight view shows the history's weight instead of the scene,
 //! and a bad mode is named.
 
@@ -21,6 +21,8 @@ fn taa_switches_from_the_console_and_shows_its_weight() {
     assert!(app.cmd("fps").ends_with("taa=on"), "starts with it");
     assert_eq!(app.cmd("taa off"), "ok");
     assert!(app.cmd("fps").ends_with("taa=off"));
+    assert_eq!(app.cmd("taa nofill"), "ok");
+    assert!(app.cmd("fps").ends_with("taa=nofill"));
     assert_eq!(app.cmd("taa on"), "ok");
     assert!(app.cmd("fps").ends_with("taa=on"));
     assert_eq!(app.cmd("pause"), "ok");
@@ -54,7 +56,7 @@ fn taa_switches_from_the_console_and_shows_its_weight() {
     );
     assert!(app
         .cmd("taa sometimes")
-        .starts_with("error: `sometimes`: use on, off or weight"));
+        .starts_with("error: `sometimes`: use on, off, weight or nofill"));
     assert_eq!(app.cmd("taa off"), "ok");
     assert!(app.cmd("fps").ends_with("taa=off"));
     app.cmd("quit");

@@ -292,7 +292,11 @@ impl Session {
             self.view.samples(),
             self.view.bands,
             self.view.idle(),
-            if self.view.taa { "on" } else { "off" }
+            match (self.view.taa, self.view.taa_fill) {
+                (false, _) => "off",
+                (true, true) => "on",
+                (true, false) => "nofill",
+            }
         )
     }
 }

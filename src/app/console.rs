@@ -59,8 +59,8 @@ pub enum Command {
     Inspect(u32, u32),
     /// `numerics`: the numerics check of the scene as it is now.
     Numerics,
-    /// `taa on|off|weight`: temporal reprojection while moving (weight: show the history's
-    /// weight instead of the image).
+    /// `taa on|off|weight|nofill`: temporal reprojection while moving (weight: show the
+    /// history's weight instead of the image; nofill: without the fill of new pixels).
     Taa(TaaMode),
     /// `quit`
     Quit,
@@ -75,6 +75,8 @@ pub enum TaaMode {
     Off,
     /// On, showing the history's weight.
     Weight,
+    /// On, without the fill of pixels new to the history (they wait for their own samples).
+    NoFill,
 }
 
 impl Command {
@@ -207,12 +209,13 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
         }
         Some("numerics") => arity(0, "numerics").map(|_| Command::Numerics),
         Some("taa") => {
-            arity(1, "taa on|off|weight")?;
+            arity(1, "taa on|off|weight|nofill")?;
             match words[1] {
                 "on" => Ok(Command::Taa(TaaMode::On)),
                 "off" => Ok(Command::Taa(TaaMode::Off)),
                 "weight" => Ok(Command::Taa(TaaMode::Weight)),
-                other => Err(format!("`{other}`: use on, off or weight").into()),
+                "nofill" => Ok(Command::Taa(TaaMode::NoFill)),
+                other => Err(format!("`{other}`: use on, off, weight or nofill").into()),
             }
         }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),

@@ -27,6 +27,7 @@ pub fn moving(s: &mut Session, gl: &glow::Context, clock: FrameClock, size: [u32
         return false;
     };
     temporal.show_weight = s.view.taa_weight;
+    temporal.fill_new_pixels = s.view.taa_fill;
     if s.view.temporal_key != Some((program, size)) {
         temporal.reset();
         s.view.temporal_key = Some((program, size));
@@ -78,11 +79,12 @@ pub fn refining(s: &mut Session, gl: &glow::Context, plan: FramePlan) {
 }
 
 impl Session {
-    /// `taa on|off|weight`.
+    /// `taa on|off|weight|nofill`.
     pub(super) fn answer_taa(&mut self, mode: super::console::TaaMode) {
         use super::console::TaaMode;
         self.view.taa = mode != TaaMode::Off;
         self.view.taa_weight = mode == TaaMode::Weight;
+        self.view.taa_fill = mode != TaaMode::NoFill;
         if let Some(t) = self.view.temporal.as_mut() {
             t.reset();
         }

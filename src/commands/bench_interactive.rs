@@ -101,13 +101,22 @@ fn one(
             "moving_psnr_p10_db".into(),
             num(marchlab::stats::percentile(&sorted, 0.1), 1),
         );
-        let (frames, by_age) = ghost?;
+        let ghost = ghost?;
         row.insert(
             "ghost_frames".into(),
-            frames.map_or(Value::String("> 8".into()), Value::from),
+            ghost
+                .frames
+                .map_or(Value::String("> 8".into()), Value::from),
         );
-        let ages: Vec<String> = by_age.iter().map(|p| format!("{p:.1}")).collect();
-        row.insert("ghost_psnr_by_age_db".into(), Value::String(ages.join(" ")));
+        let line = |v: &[f64]| {
+            let ages: Vec<String> = v.iter().map(|p| format!("{p:.1}")).collect();
+            Value::String(ages.join(" "))
+        };
+        row.insert("ghost_psnr_by_age_db".into(), line(&ghost.by_age_db));
+        row.insert(
+            "ghost_alone_psnr_by_age_db".into(),
+            line(&ghost.alone_by_age_db),
+        );
         Ok(row)
     });
     let _ = std::fs::remove_dir_all(&tmp);
@@ -296,24 +305,43 @@ fn row(
     row
 }
 
-/// The ghosting run: a sphere crossing a still background ([`super::bench_moving::GHOST_SCENE`])
-/// in its own window with time playing, 24 consecutive frames captured after 20 to settle.
+/// The ghosting run: a sphere crossing a still background ([`marchlab::ghosting::GHOST_SCENE`])
+/// in its own window with time playing, 24 consecutive frames captured after 20 to settle;
+/// then the same of the background alone (the baseline).
 fn ghost_run(
     project: &Project,
     args: &BenchInteractiveArgs,
     shaders: &Path,
+    size: (u32, u32),
+    taa: &str,
+) -> Result<marchlab::ghosting::GhostScore> {
+    let shader = shaders.join("ghost.glsl");
+    std::fs::write(&shader, marchlab::ghosting::GHOST_SCENE)?;
+    let alone = shaders.join("ghost-alone.glsl");
+    std::fs::write(
+        &alone,
+        format!("#define NO_SPHERE 1\n{}", marchlab::ghosting::GHOST_SCENE),
+    )?;
+    let with_shots = ghost_shots(args, shaders, &shader, size, taa)?;
+    let alone_shots = ghost_shots(args, shaders, &alone, size, taa)?;
+    super::bench_moving::ghosting(project, &shader, &with_shots, &alone_shots)
+}
+
+/// 24 consecutive window frames of `shader` (time playing from 0, after 20 frames).
+fn ghost_shots(
+    args: &BenchInteractiveArgs,
+    shaders: &Path,
+    shader: &Path,
     (w, h): (u32, u32),
     taa: &str,
-) -> Result<(Option<usize>, Vec<f64>)> {
-    let shader = shaders.join("ghost.glsl");
-    std::fs::write(&shader, super::bench_moving::GHOST_SCENE)?;
+) -> Result<Vec<std::path::PathBuf>> {
     let mut command = Command::new(std::env::current_exe()?);
     command
         .arg("--shaders")
         .arg(shaders)
         .arg("run")
         .arg("--shader")
-        .arg(&shader)
+        .arg(shader)
         .args([
             "--size",
             &format!("{w}x{h}"),
@@ -325,15 +353,19 @@ fn ghost_run(
     win.ask(&format!("taa {taa}"))?;
     win.ask("time 0")?;
     win.ask("wait-frames 20")?;
-    let dir = shaders.join("ghost-frames");
+    let stem = shader
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("ghost");
+    let dir = shaders.join(format!("{stem}-frames"));
     std::fs::create_dir_all(&dir)?;
     let mut shots = Vec::new();
     for k in 0..24 {
-        let path = dir.join(format!("ghost-{k:03}.png"));
+        let path = dir.join(format!("{stem}-{k:03}.png"));
         win.ask(&format!("screenshot {}", path.display()))?;
         shots.push(path);
     }
     let _ = win.ask("quit");
     let _ = win.child().wait();
-    super::bench_moving::ghosting(project, &shader, &shots)
+    Ok(shots)
 }

@@ -9,11 +9,41 @@ use glow::HasContext;
 use crate::shader::diagnostics::{parse_log, Diagnostic, Severity};
 use crate::shader::Assembled;
 
-/// The vertex stage: one triangle covering the viewport, no buffers.
+/// Rectangles one draw may cover instead of the viewport ([`crate::FrameInputs::quads`]).
+pub const MAX_QUADS: usize = 256;
+
+/// `rects` (pixels of a `size` viewport: x0, y0, x1, y1) in clip space, for `uQuadRects`.
+pub fn clip_rects(rects: &[[u32; 4]], size: [u32; 2]) -> Vec<[f32; 4]> {
+    let (w, h) = (size[0].max(1) as f32, size[1].max(1) as f32);
+    rects
+        .iter()
+        .map(|r| {
+            let [x0, y0, x1, y1] = r.map(|v| v as f32);
+            [
+                x0 / w * 2.0 - 1.0,
+                y0 / h * 2.0 - 1.0,
+                x1 / w * 2.0 - 1.0,
+                y1 / h * 2.0 - 1.0,
+            ]
+        })
+        .collect()
+}
+
+/// The vertex stage, no buffers: one triangle covering the viewport, or with `uQuads` set,
+/// instance i covers rectangle `uQuadRects[i]` (x0, y0, x1, y1 in clip space) with two.
 const VERTEX: &str = "#version 330 core
+uniform int uQuads;
+uniform vec4 uQuadRects[256];
 void main() {
-    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+    if (uQuads == 0) {
+        vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+        gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+    } else {
+        int v = gl_VertexID < 3 ? gl_VertexID : 6 - gl_VertexID;
+        vec2 c = vec2(float(v & 1), float(v >> 1));
+        vec4 r = uQuadRects[gl_InstanceID];
+        gl_Position = vec4(mix(r.xy, r.zw, c), 0.0, 1.0);
+    }
 }
 ";
 

@@ -3,7 +3,7 @@
 
 use glow::HasContext;
 
-use super::program::Program;
+use super::program::{Program, MAX_QUADS};
 use super::target::Target;
 use crate::shader::uniforms::{UniformType, UniformValue};
 
@@ -31,6 +31,9 @@ pub struct FrameInputs<'a> {
     pub accumulate: Option<f32>,
     /// Draw only target rows `[y0, y1)` (counted from the bottom): a band of a sample.
     pub band: Option<[u32; 2]>,
+    /// Cover only these rectangles (x0, y0, x1, y1 in clip space; empty: the viewport). The
+    /// target is not cleared first then: pixels outside keep what they held.
+    pub quads: &'a [[f32; 4]],
     /// Seconds since start.
     pub time: f32,
     /// Seconds since the last frame.
@@ -105,14 +108,17 @@ impl Renderer {
             set_shadertoy_uniforms(gl, program, f);
             set_user_uniforms(gl, program, f.uniforms);
             bind_textures(gl, program, f);
-            if f.accumulate.is_none() {
+            // A draw over some rectangles leaves the rest as it was: clearing a whole
+            // target costs llvmpipe ~1 ms at 512x350, more than a few tiles of the scene.
+            let whole = f.quads.is_empty();
+            if f.accumulate.is_none() && whole {
                 gl.clear_buffer_f32_slice(glow::COLOR, 0, &[0.0, 0.0, 0.0, 1.0]);
             }
-            if target.has_stats() {
+            if target.has_stats() && whole {
                 gl.clear_buffer_f32_slice(glow::COLOR, 1, &[0.0; 4]);
             }
             gl.bind_vertex_array(Some(self.vao));
-            gl.draw_arrays(glow::TRIANGLES, 0, 3);
+            draw_geometry(gl, program, f.quads);
             gl.bind_vertex_array(None);
             gl.disable(glow::BLEND);
             gl.disable(glow::SCISSOR_TEST);
@@ -157,6 +163,27 @@ fn set_state(gl: &glow::Context, target: &dyn DrawTarget, f: &FrameInputs) {
                 y1.saturating_sub(y0) as i32,
             );
         }
+    }
+}
+
+/// The full-screen triangle, or each of `quads` (instanced, [`MAX_QUADS`] a draw).
+fn draw_geometry(gl: &glow::Context, program: &mut Program, quads: &[[f32; 4]]) {
+    let count = program.location(gl, "uQuads");
+    let rects = program.location(gl, "uQuadRects");
+    // SAFETY: the program is in use on the current context, its VAO bound.
+    unsafe {
+        gl.uniform_1_i32(count.as_ref(), 0);
+        if quads.is_empty() {
+            gl.draw_arrays(glow::TRIANGLES, 0, 3);
+            return;
+        }
+        gl.uniform_1_i32(count.as_ref(), 1);
+        for chunk in quads.chunks(MAX_QUADS) {
+            let flat: Vec<f32> = chunk.iter().flatten().copied().collect();
+            gl.uniform_4_f32_slice(rects.as_ref(), &flat);
+            gl.draw_arrays_instanced(glow::TRIANGLES, 0, 6, chunk.len() as i32);
+        }
+        gl.uniform_1_i32(count.as_ref(), 0);
     }
 }
 

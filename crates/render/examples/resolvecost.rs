@@ -1,7 +1,8 @@
 //! What temporal reprojection adds to a moving frame and what it gives, headless: Demo 1 at
 //! WxH (default 1024x700) and SCALE (default 1/8) panning slowly for 120 frames, the plain
 //! moving frame (scene + bilinear upscale) against the temporal one (scene + analysis +
-//! resolve), interleaved, each waited for: median ms, and the PSNR of the last of each
+//! resolve + the fill of pixels new to the history) and the temporal one without the fill,
+//! interleaved, each waited for: median ms, and the PSNR of the last of each
 //! against a 16-sample render of that camera.
 //! `cargo run --release -p marchlab-render --example resolvecost [WxH] [SCALE]`, from the
 //! repository root (it reads `shaders/` and `presets/`).
@@ -39,10 +40,13 @@ fn main() {
         .ensure(&ctx.gl, &specs(scale), [size[0], size[1]])
         .expect("targets");
     let mut temporal = Temporal::new(&ctx.gl).expect("resolve");
+    let mut unfilled = Temporal::new(&ctx.gl).expect("resolve");
+    unfilled.fill_new_pixels = false;
     let plain = plan_passes(FramePlan::Changing, scale, None).0;
-    let (mut a, mut b) = (Vec::new(), Vec::new());
+    let (mut a, mut b, mut c) = (Vec::new(), Vec::new(), Vec::new());
     let start = config.camera;
-    let (mut plain_image, mut temporal_image) = (Vec::new(), Vec::new());
+    let (mut plain_image, mut temporal_image, mut unfilled_image) =
+        (Vec::new(), Vec::new(), Vec::new());
     for k in 0..120 {
         config.camera.yaw = start.yaw + 0.05 * f64::from(k);
         let t = Instant::now();
@@ -63,6 +67,11 @@ fn main() {
         engine.finish();
         b.push(t.elapsed().as_secs_f64() * 1e3);
         temporal_image = targets.get("output").expect("output").read(&ctx.gl).color;
+        let t = Instant::now();
+        assert!(moving_frame(&mut engine, &targets, &mut unfilled, &config, clock).expect("frame"));
+        engine.finish();
+        c.push(t.elapsed().as_secs_f64() * 1e3);
+        unfilled_image = targets.get("output").expect("output").read(&ctx.gl).color;
     }
     let want = engine
         .render(&config, &RenderRequest::new(size[0], size[1]).samples(16))
@@ -73,14 +82,15 @@ fn main() {
         v.sort_by(f64::total_cmp);
         v[v.len() / 2]
     };
-    let (pa, pb) = (median(&mut a), median(&mut b));
+    let (pa, pb, pc) = (median(&mut a), median(&mut b), median(&mut c));
     println!(
-        "Demo 1 {}x{} at scale {scale}: plain moving frame {pa:.1} ms {:.1} dB, temporal {pb:.1} ms (+{:.1} ms) {:.1} dB",
+        "Demo 1 {}x{} at scale {scale}: plain moving frame {pa:.1} ms {:.1} dB, temporal {pb:.1} ms (+{:.1} ms) {:.1} dB, without the fill of new pixels {pc:.1} ms {:.1} dB",
         size[0],
         size[1],
         psnr(&plain_image, &want),
         pb - pa,
-        psnr(&temporal_image, &want)
+        psnr(&temporal_image, &want),
+        psnr(&unfilled_image, &want)
     );
 }
 

@@ -44,6 +44,8 @@ pub struct Progressive {
     pub taa: bool,
     /// Show the history's weight instead of the image (`taa weight`).
     pub taa_weight: bool,
+    /// Draw the scene for pixels new to the history (on; `taa nofill` turns it off).
+    pub taa_fill: bool,
     /// Its resolve program and history, made at the first moving frame.
     pub temporal: Option<crate::temporal::Temporal>,
     /// What the history was built for (program, output size): another restarts it.
@@ -114,6 +116,7 @@ impl Progressive {
             wait_converged: None,
             taa: true,
             taa_weight: false,
+            taa_fill: true,
             temporal: None,
             temporal_key: None,
             still_key: None,

@@ -49,6 +49,7 @@ pub(super) fn cone_prepass(
         jitter: [0.0, 0.0],
         accumulate: None,
         band: None,
+        quads: &[],
         ..*base
     };
     renderer.draw(gl, program, &cone.back(), &f);
@@ -108,6 +109,7 @@ pub(super) fn frame_inputs<'a>(
         jitter: clock.jitter,
         accumulate: clock.accumulate,
         band: clock.band,
+        quads: &[],
         time: config.time as f32,
         time_delta: clock.delta,
         frame: clock.frame,

@@ -383,6 +383,18 @@ impl Engine {
         resolution: [u32; 2],
         tile_offset: [u32; 2],
     ) -> bool {
+        self.draw_covering(target, config, clock, [resolution, tile_offset], &[])
+    }
+
+    /// [`Self::draw`] covering only `quads` (clip space; empty: all of `target`).
+    pub(crate) fn draw_covering(
+        &mut self,
+        target: &Target,
+        config: &SceneConfig,
+        clock: FrameClock,
+        [resolution, tile_offset]: [[u32; 2]; 2],
+        quads: &[[f32; 4]],
+    ) -> bool {
         let values = self.values(config);
         let camera = config.render_camera();
         let Some(loaded) = self.loaded.as_mut() else {
@@ -419,6 +431,7 @@ impl Engine {
             textures: &textures,
             samplers: &samplers,
             channel_resolution,
+            quads,
             ..frame_inputs(
                 config,
                 clock,
@@ -432,6 +445,14 @@ impl Engine {
         self.renderer
             .draw(&self.gl, &mut loaded.program, target, &inputs);
         true
+    }
+
+    /// Whether the program in use starts its rays from a cone-marching prepass (drawn again
+    /// with every draw, at that draw's resolution).
+    pub fn has_cone_prepass(&self) -> bool {
+        self.loaded
+            .as_ref()
+            .is_some_and(|l| l.assembly.prepass.is_some())
     }
 
     /// Whether the program in use is a Shadertoy project with buffers or channels.

@@ -299,6 +299,7 @@ pub fn run_buffer_passes(
             jitter: [0.0, 0.0],
             accumulate: None,
             band: None,
+            quads: &[],
             textures: &inputs.textures,
             samplers: &inputs.samplers,
             channel_resolution: inputs.resolution,

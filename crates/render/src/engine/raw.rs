@@ -1,5 +1,6 @@
-//! Draws with uniforms outside a scene's annotated set: the selftest probes' selectors and
-//! the inspector's pixel and slice plane.
+//! Draws with uniforms outside a scene's annotated set (the selftest probes' selectors and
+//! the inspector's pixel and slice plane), and draws over some rectangles of the image only
+//! (the temporal fill).
 
 use super::{Engine, FrameClock};
 use crate::gpu::Target;
@@ -32,6 +33,20 @@ impl Engine {
             .map(|(n, v)| (*n, RawUniform::Int(*v)))
             .collect();
         self.draw_uniforms(target, config, clock, resolution, &raw);
+    }
+
+    /// Draw like [`Self::draw`] (a whole `target`-sized image) over only `rects` of it
+    /// (pixels: x0, y0, x1, y1): the temporal fill's tiles.
+    pub fn draw_rects(
+        &mut self,
+        target: &Target,
+        config: &SceneConfig,
+        clock: FrameClock,
+        rects: &[[u32; 4]],
+    ) -> bool {
+        let size = [target.width, target.height];
+        let quads = crate::gpu::program::clip_rects(rects, size);
+        self.draw_covering(target, config, clock, [size, [0, 0]], &quads)
     }
 
     /// Draw like [`Self::draw`] with extra uniforms outside the annotated set (the

@@ -4,7 +4,8 @@
 //! the previous and current camera with the frame's depth, rejected where the surface
 //! differs, clipped to the current neighbourhood (scenes that read iTime have no motion
 //! vectors for their moving objects: the clip keeps them from ghosting) and blended with a
-//! weight that falls as its sample count grows. When the camera stops, refinement's first
+//! weight that falls as its sample count grows. Pixels new to the history get a sample of
+//! their own at once (`fill.rs`). When the camera stops, refinement's first
 //! samples are shown blended with the history ([`Temporal::blend_refinement`]) until the
 //! refined mean alone is shown once complete.
 
@@ -14,6 +15,8 @@ use glow::HasContext;
 use crate::camera::Camera;
 use crate::gpu::{GlError, Target};
 
+mod fill;
+pub use fill::{fill_samples, regions, FillDraw, FILL_BUDGET, FILL_SAMPLES, FILL_TILE};
 mod programs;
 mod textures;
 mod uniforms;
@@ -81,7 +84,7 @@ impl FrameInputs {
 
 /// The window's temporal state.
 pub struct Temporal {
-    programs: [glow::Program; 4],
+    programs: [glow::Program; 5],
     vao: glow::VertexArray,
     analysis: [Option<TexTarget>; 2],
     history: [Option<TexTarget>; 2],
@@ -91,6 +94,9 @@ pub struct Temporal {
     valid: bool,
     /// Show the history's sample count instead of the colour (the weight debug view).
     pub show_weight: bool,
+    /// Draw the scene for pixels new to the history (`fill.rs`; on unless measuring it).
+    pub fill_new_pixels: bool,
+    fill: Option<fill::Fill>,
     upscale: crate::gpu::Upscaler,
 }
 
@@ -110,9 +116,9 @@ impl Temporal {
                 }
             }
         }
-        let programs: [glow::Program; 4] = programs
+        let programs: [glow::Program; 5] = programs
             .try_into()
-            .map_err(|_| GlError::new("the resolve programs", "not four"))?;
+            .map_err(|_| GlError::new("the resolve programs", "not five"))?;
         // SAFETY: a vertex array on the current context.
         let vao =
             unsafe { gl.create_vertex_array() }.map_err(|e| GlError::new("a vertex array", e))?;
@@ -126,6 +132,8 @@ impl Temporal {
             frame: 0,
             valid: false,
             show_weight: false,
+            fill_new_pixels: true,
+            fill: None,
             upscale: crate::gpu::Upscaler::new(gl)?,
         })
     }
@@ -147,13 +155,16 @@ impl Temporal {
     }
 
     /// Fold the low-resolution `scene` (colour and stats, drawn with [`Self::jitter`]) into
-    /// the history ([`history_size`]) seen by `camera`, and show it in `output`.
+    /// the history ([`history_size`]) seen by `camera`, and show it in `output`. `fill`
+    /// draws the scene for pixels new to the history (`fill.rs`; None: they wait for their
+    /// own samples).
     pub fn resolve(
         &mut self,
         gl: &glow::Context,
         scene: &Target,
         output: &Target,
         camera: &Camera,
+        fill: Option<FillDraw>,
     ) -> Result<(), GlError> {
         let low = [scene.width, scene.height];
         let out = history_size(low, [output.width, output.height]);
@@ -163,10 +174,14 @@ impl Temporal {
                 "the scene has no stats",
             ));
         };
+        let mut fresh = false;
         for h in &mut self.history {
-            if ensure(gl, h, out, Attachments::History)?.fresh {
-                self.valid = false;
-            }
+            fresh |= ensure(gl, h, out, Attachments::History)?.fresh;
+        }
+        self.valid &= !fresh;
+        let fill = fill.filter(|_| self.fill_new_pixels);
+        if fill.is_some() {
+            self.ensure_fill(gl, out)?;
         }
         let view = View::of(camera);
         let jitter = self.jitter();
@@ -189,6 +204,7 @@ impl Temporal {
             view,
             reset,
         };
+        let fill_on = i32::from(fill.is_some());
         let camera_inputs = |t: &Inputs| frame.set(t);
         self.pass(gl, analysis.fbo, 3, low, Mode::Analysis, |t| {
             t.bind("uCurColor", 0, low_color);
@@ -208,7 +224,7 @@ impl Temporal {
         self.pass(
             gl,
             back.fbo,
-            1 + usize::from(full),
+            2 + usize::from(full),
             out,
             Mode::Resolve,
             |t| {
@@ -216,9 +232,13 @@ impl Temporal {
                 t.bind("uHistColor", 2, front.texture(0));
                 t.bind("uNbLo", 5, analysis.texture(0));
                 t.bind("uNbHi", 6, analysis.texture(1));
+                t.i("uFill", fill_on);
                 camera_inputs(t);
             },
         );
+        if let Some(draw) = fill {
+            self.fill_marked(gl, (back, full), low, draw)?;
+        }
         self.show(gl, back.texture(0), output, full);
         self.front = 1 - self.front;
         self.previous = Some((view, jitter));
@@ -283,6 +303,9 @@ impl Temporal {
         for t in self.analysis.into_iter().chain(self.history).flatten() {
             t.delete(gl);
         }
+        if let Some(f) = self.fill {
+            f.delete(gl);
+        }
         self.upscale.delete(gl);
     }
 }
@@ -311,7 +334,9 @@ fn ensure<'a>(
 
 /// One moving frame with the temporal resolve, as the window draws it (and the tests): the
 /// scene's jittered sample into `targets`' "scene" (already sized for the frame's scale),
-/// resolved into "output". False when no program is loaded or a target is missing.
+/// resolved into "output", pixels new to the history drawn at its resolution (`fill.rs`;
+/// not for Shadertoy projects or cone prepasses). False when no program is loaded or a
+/// target is missing.
 pub fn moving_frame(
     engine: &mut crate::engine::Engine,
     targets: &crate::engine::passes::Targets,
@@ -331,6 +356,15 @@ pub fn moving_frame(
     if !engine.draw(scene, config, clock, [scene.width, scene.height], [0, 0]) {
         return Ok(false);
     }
-    temporal.resolve(&engine.gl, scene, output, &config.render_camera())?;
+    let gl = engine.gl.clone();
+    // A second draw would step a Shadertoy project's buffers twice, and redraw a cone
+    // prepass (at another resolution) with each region.
+    let fill_allowed = !engine.is_multipass() && !engine.has_cone_prepass();
+    let mut draw_fill = |target: &Target, rects: &[[u32; 4]], jitter: [f32; 2]| {
+        let clock = crate::engine::FrameClock { jitter, ..clock };
+        engine.draw_rects(target, config, clock, rects)
+    };
+    let fill: Option<FillDraw> = fill_allowed.then_some(&mut draw_fill);
+    temporal.resolve(&gl, scene, output, &config.render_camera(), fill)?;
     Ok(true)
 }

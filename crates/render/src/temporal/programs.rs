@@ -14,10 +14,18 @@ pub(crate) enum Mode {
     Blend,
     /// The history's weight as a colour.
     Weight,
+    /// The fill's samples into the history.
+    Merge,
 }
 
 impl Mode {
-    pub(super) const ALL: [Mode; 4] = [Mode::Analysis, Mode::Resolve, Mode::Blend, Mode::Weight];
+    pub(super) const ALL: [Mode; 5] = [
+        Mode::Analysis,
+        Mode::Resolve,
+        Mode::Blend,
+        Mode::Weight,
+        Mode::Merge,
+    ];
 
     fn define(self) -> &'static str {
         match self {
@@ -25,6 +33,7 @@ impl Mode {
             Mode::Resolve => "MODE_RESOLVE",
             Mode::Blend => "MODE_BLEND",
             Mode::Weight => "MODE_WEIGHT",
+            Mode::Merge => "MODE_MERGE",
         }
     }
 }
@@ -32,8 +41,9 @@ impl Mode {
 /// One of the resolve's programs.
 pub(super) fn program(gl: &glow::Context, mode: Mode) -> Result<glow::Program, GlError> {
     let source = format!(
-        "#version 330 core\n#define {}\n{}",
+        "#version 330 core\n#define {}\n#define FILL_SAMPLES {}\n{}",
         mode.define(),
+        super::FILL_SAMPLES,
         include_str!("resolve.glsl")
     );
     crate::gpu::program::fullscreen_program(gl, &source, "the temporal resolve")

@@ -32,6 +32,13 @@ uniform mat3 uPrevRot;
 uniform float uPrevTan;
 uniform float uMaxSamples;     // the history's weight stops growing here
 uniform int uReset;            // 1: no usable history
+uniform int uFill;             // MODE_RESOLVE: 1: mark pixels new to the history for the fill
+uniform sampler2D uMarks;      // MODE_MERGE: the resolve's marks
+uniform float uFillSamples;    // MODE_MERGE: how many the fill drew (1..FILL_SAMPLES)
+uniform sampler2D uFill0;      // MODE_MERGE: the fill's scene samples
+uniform sampler2D uFill1;
+uniform sampler2D uFill2;
+uniform sampler2D uFill3;
 
 layout(location = 0) out vec4 out0;
 layout(location = 1) out vec4 out1;
@@ -117,6 +124,26 @@ void main() {
     float w = texture(uHistColor, gl_FragCoord.xy / uOut).a / uMaxSamples;
     out0 = vec4(w, w * w, 0.25 + 0.5 * (1.0 - w), 1.0);
 }
+#elif defined(MODE_MERGE)
+// The mean of the fill's samples where the resolve marked (fill.rs): the history there; out1
+// the marks, done; out2 what is shown.
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    if (texelFetch(uMarks, p, 0).r < 0.5) discard;
+#if FILL_SAMPLES != 4
+#error "fill.rs FILL_SAMPLES must match the samplers here"
+#endif
+    // Fewer samples than targets: the spare samplers repeat the last one drawn.
+    vec3 c = vec3(0.0);
+    c += texelFetch(uFill0, p, 0).rgb;
+    c += uFillSamples > 1.0 ? texelFetch(uFill1, p, 0).rgb : vec3(0.0);
+    c += uFillSamples > 2.0 ? texelFetch(uFill2, p, 0).rgb : vec3(0.0);
+    c += uFillSamples > 3.0 ? texelFetch(uFill3, p, 0).rgb : vec3(0.0);
+    c /= uFillSamples;
+    out0 = vec4(c, uFillSamples);
+    out1 = vec4(0.0);
+    out2 = vec4(c, 1.0);
+}
 #elif defined(MODE_ANALYSIS)
 // The disparity (1 / depth; a miss is 0: far surfaces and the sky count alike, as the
 // horizon flickers between them) of the surface last frame saw nearest `prev` (output
@@ -172,8 +199,9 @@ void main() {
     out2 = vec4(t, 0.0, 0.0, 1.0);
 }
 #else
-// MODE_RESOLVE, per history pixel: out0 the new history, out1 what is shown (when the
-// history has the output's size; else it is upscaled).
+// MODE_RESOLVE, per history pixel: out0 the new history, out1 whether the disocclusion
+// fill should draw it, out2 what is shown (when the history has the output's size; else it
+// is upscaled).
 void main() {
     vec2 fc = gl_FragCoord.xy;
     // The low-resolution sample whose block holds this pixel: texel k holds the scene at
@@ -200,6 +228,11 @@ void main() {
     vec3 current = texture(uCurColor, uv).rgb;
     vec3 color = own ? mix(h, current, 1.0 / (n + 1.0)) : (n > 0.0 ? h : current);
     out0 = vec4(color, own ? min(n + 1.0, uMaxSamples) : n);
-    out1 = vec4(color, 1.0);
+    // New to the history: disoccluded, entering at the edge, or its history rejected (an
+    // object moved on). Pixels without one since a reset wait for their own samples: a
+    // fill of the whole history would cost (1 / scale)^2 / 4 frames at once.
+    bool fresh = !own && uReset == 0 && (!valid || (hist.a >= 0.5 && n < 0.5));
+    out1 = vec4(uFill == 1 && fresh ? 1.0 : 0.0);
+    out2 = vec4(color, 1.0);
 }
 #endif

@@ -1,7 +1,7 @@
 //! Texture-backed framebuffers of the temporal resolve: the low-resolution analysis (the
 //! colour box, motion and depth of each scene pixel) and the full-resolution history
-//! (half-float colour with its sample count in alpha). The scene's and the output's
-//! targets are textures already (`Target`).
+//! (half-float colour with its sample count in alpha, and the fill's marks). The scene's
+//! and the output's targets are textures already (`Target`).
 
 use glow::HasContext;
 
@@ -12,8 +12,8 @@ use crate::gpu::GlError;
 pub enum Attachments {
     /// RGBA32F box minimum + motion x, RGBA32F box maximum + motion y, R32F depth.
     Analysis,
-    /// RGBA16F colour with the sample count in alpha (attachment 1: what is shown, bound
-    /// per frame by [`TexTarget::attach_shown`]).
+    /// RGBA16F colour with the sample count in alpha, R8 the disocclusion fill's marks
+    /// (attachment 2: what is shown, bound per frame by [`TexTarget::attach_shown`]).
     History,
 }
 
@@ -22,7 +22,7 @@ impl Attachments {
     fn formats(self) -> &'static [u32] {
         match self {
             Attachments::Analysis => &[glow::RGBA32F, glow::RGBA32F, glow::R32F],
-            Attachments::History => &[glow::RGBA16F],
+            Attachments::History => &[glow::RGBA16F, glow::R8],
         }
     }
 }
@@ -104,7 +104,7 @@ impl TexTarget {
         self.textures[i]
     }
 
-    /// Attach `shown` (a texture of this size) as colour attachment 1: the resolve writes
+    /// Attach `shown` (a texture of this size) as colour attachment 2: the resolve writes
     /// what the window shows there.
     pub fn attach_shown(&self, gl: &glow::Context, shown: glow::Texture) {
         // SAFETY: our framebuffer and a texture of the current context.
@@ -112,7 +112,7 @@ impl TexTarget {
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.fbo));
             gl.framebuffer_texture_2d(
                 glow::FRAMEBUFFER,
-                glow::COLOR_ATTACHMENT1,
+                glow::COLOR_ATTACHMENT2,
                 glow::TEXTURE_2D,
                 Some(shown),
                 0,

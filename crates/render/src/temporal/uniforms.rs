@@ -23,6 +23,19 @@ impl Temporal {
         mode: Mode,
         set: impl FnOnce(&Inputs),
     ) {
+        self.pass_over(gl, (fbo, attachments), size, &[], mode, set);
+    }
+
+    /// [`Self::pass`] over `rects` of `size` only (pixels: x0, y0, x1, y1; empty: all).
+    pub(super) fn pass_over(
+        &self,
+        gl: &glow::Context,
+        (fbo, attachments): (glow::Framebuffer, usize),
+        size: [u32; 2],
+        rects: &[[u32; 4]],
+        mode: Mode,
+        set: impl FnOnce(&Inputs),
+    ) {
         let program = self.programs[mode as usize];
         let all = [
             glow::COLOR_ATTACHMENT0,
@@ -39,11 +52,23 @@ impl Temporal {
             gl.disable(glow::DEPTH_TEST);
             gl.use_program(Some(program));
         }
-        set(&Inputs { gl, program });
+        let inputs = Inputs { gl, program };
+        set(&inputs);
         // SAFETY: as above.
         unsafe {
             gl.bind_vertex_array(Some(self.vao));
-            gl.draw_arrays(glow::TRIANGLES, 0, 3);
+            if rects.is_empty() {
+                gl.draw_arrays(glow::TRIANGLES, 0, 3);
+            }
+            let quads = crate::gpu::program::clip_rects(rects, size);
+            for chunk in quads.chunks(crate::gpu::program::MAX_QUADS) {
+                let flat: Vec<f32> = chunk.iter().flatten().copied().collect();
+                inputs.i("uQuads", 1);
+                let rects = inputs.location("uQuadRects");
+                gl.uniform_4_f32_slice(rects.as_ref(), &flat);
+                gl.draw_arrays_instanced(glow::TRIANGLES, 0, 6, chunk.len() as i32);
+            }
+            inputs.i("uQuads", 0);
             gl.bind_vertex_array(None);
             gl.active_texture(glow::TEXTURE0);
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);

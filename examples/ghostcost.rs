@@ -1,0 +1,126 @@
+//! How the temporal resolve ghosts, headless: the ghost scene (a sphere crossing a still
+//! checkered ground, iTime) at WxH (default 1024x700) and SCALE (default 1/8), time stepping
+//! DT seconds a frame (default 1/30), 40 frames through the history (with the fill of pixels
+//! new to it and without) and as plain upscaled frames, each also run on the background
+//! alone, scored by `marchlab::ghosting::score` (bench-interactive's ghost figure). With a
+//! fourth argument DIR, the filled frames are written there as PNGs.
+//! `cargo run --release --example ghostcost [WxH] [SCALE] [DT] [DIR]`, from the repository root.
+
+use marchlab::engine::passes::{self, Targets};
+use marchlab::engine::{Engine, FrameClock};
+use marchlab::ghosting::{references, score};
+use marchlab::progressive::{passes as plan_passes, specs};
+use marchlab::refine::FramePlan;
+use marchlab::scene::{Project, SceneConfig};
+use marchlab::temporal::{moving_frame, Temporal};
+
+/// How the moving frames are made.
+#[derive(Clone, Copy)]
+enum Pipeline {
+    Filled,
+    Waiting,
+    Plain,
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let size: Vec<u32> = args
+        .next()
+        .unwrap_or_else(|| "1024x700".into())
+        .split('x')
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    let (w, h) = (size[0], size[1]);
+    let scale: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(0.125);
+    let dt: f64 = args
+        .next()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1.0 / 30.0);
+    let dir = args.next().map(std::path::PathBuf::from);
+    let root = std::env::current_dir().expect("cwd");
+    let project = Project {
+        shader_roots: vec![root.join("shaders")],
+        presets_dir: root.join("presets"),
+        fallback_presets: None,
+    };
+    let ctx = marchlab::gpu::HeadlessContext::new().expect("headless GL");
+    let mut engine = Engine::new(ctx.gl.clone()).expect("engine");
+    let shader = root.join("shaders/probes/ghost.glsl");
+    let configs: Vec<SceneConfig> = (0..40)
+        .map(|k| {
+            let mut c = SceneConfig::from_shader(&shader);
+            c.time = 0.3 + dt * f64::from(k);
+            c
+        })
+        .collect();
+    let alone_configs: Vec<SceneConfig> = configs
+        .iter()
+        .map(|c| {
+            let mut c = c.clone();
+            c.defines.push(("NO_SPHERE".into(), "1".into()));
+            c
+        })
+        .collect();
+    let (masks, bg) =
+        references(&mut engine, &project, &configs, &alone_configs[0], (w, h)).expect("references");
+    let mut targets = Targets::default();
+    targets
+        .ensure(&ctx.gl, &specs(scale), [w, h])
+        .expect("targets");
+    println!("ghost scene {w}x{h} at scale {scale}, {dt:.4} s a frame; PSNR by age 1..8, with the sphere / the background alone");
+    for (name, pipeline) in [
+        ("temporal, new pixels filled ", Pipeline::Filled),
+        ("temporal, new pixels waiting", Pipeline::Waiting),
+        ("plain upscaled frame        ", Pipeline::Plain),
+    ] {
+        let mut run = |configs: &[SceneConfig]| {
+            engine.load(&project, &configs[0]).expect("ghost scene");
+            frames(&mut engine, &targets, configs, pipeline, scale)
+        };
+        let with = run(&configs);
+        let alone = run(&alone_configs);
+        if let (Some(dir), Pipeline::Filled) = (&dir, pipeline) {
+            std::fs::create_dir_all(dir).expect("DIR");
+            for (k, f) in with.iter().enumerate() {
+                let path = dir.join(format!("ghost-{k:03}.png"));
+                image::save_buffer(path, f, w, h, image::ColorType::Rgba8).expect("png");
+            }
+        }
+        let s = score(&with, &alone, &masks, &bg, w as usize);
+        let ages: Vec<String> = s
+            .by_age_db
+            .iter()
+            .zip(&s.alone_by_age_db)
+            .map(|(a, b)| format!("{a:.1}/{b:.1}"))
+            .collect();
+        println!("{name}: ghost frames {:?}; {}", s.frames, ages.join(" "));
+    }
+}
+
+/// The output of each of `configs` as one moving frame after another through `pipeline`.
+fn frames(
+    engine: &mut Engine,
+    targets: &Targets,
+    configs: &[SceneConfig],
+    pipeline: Pipeline,
+    scale: f64,
+) -> Vec<Vec<u8>> {
+    let gl = engine.gl.clone();
+    let mut temporal = Temporal::new(&gl).expect("resolve");
+    temporal.fill_new_pixels = matches!(pipeline, Pipeline::Filled);
+    let plain = plan_passes(FramePlan::Changing, scale, None).0;
+    let out = configs
+        .iter()
+        .map(|config| {
+            let clock = FrameClock::default();
+            let drew = match pipeline {
+                Pipeline::Plain => passes::run(engine, targets, &plain, config, clock),
+                _ => moving_frame(engine, targets, &mut temporal, config, clock).expect("frame"),
+            };
+            assert!(drew);
+            targets.get("output").expect("output").read(&gl).color
+        })
+        .collect();
+    temporal.delete(&gl);
+    out
+}
