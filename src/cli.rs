@@ -389,6 +389,11 @@ pub struct BenchReloadArgs {
     /// Window size.
     #[arg(long, default_value = "600x400", value_parser = parse_size)]
     pub size: (u32, u32),
+    /// What each save changes: `code` (the scene's last float literal, by a millionth: the
+    /// compiled program differs, so no shader cache can answer) or `comment` (a comment
+    /// line: the driver's cache may hold the compiled code).
+    #[arg(long, value_parser = ["code", "comment"], default_value = "code")]
+    pub edit: String,
 }
 
 /// `marchlab soak-reload`.
@@ -518,8 +523,9 @@ pub struct BenchInteractiveArgs {
     /// Samples to converge to.
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: u32,
-    /// Temporal reprojection while moving: a row per mode (on, off).
-    #[arg(long, value_delimiter = ',', value_parser = ["on", "off"], default_value = "on,off")]
+    /// Temporal reprojection while moving: a row per mode (on, off, nofill: on without the
+    /// fill of pixels new to the history).
+    #[arg(long, value_delimiter = ',', value_parser = ["on", "off", "nofill"], default_value = "on,off")]
     pub taa: Vec<String>,
     /// Screenshots of moving frames compared with a 16-sample render (0: none).
     #[arg(long, default_value_t = 12, value_parser = clap::value_parser!(u32).range(0..=200))]

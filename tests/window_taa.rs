@@ -1,6 +1,6 @@
-//! The window's temporal reprojection from the console: `taa on|off|weight|nofill` switch it (the
-//! fps line says which), the weight view shows the history's weight instead of the scene,
-//! and a bad mode is named.
+//! The window's temporal reprojection from the console: `taa on|off|weight|nofill` switch
+//! it (the fps line says which), the weight view shows the history's weight instead of the
+//! scene, and a bad mode is named.
 
 mod common;
 

@@ -1,7 +1,9 @@
 //! `marchlab bench-reload`: hot-reload latency measured on the real window. Starts
 //! `marchlab run` on a private copy of the shaders, saves the scene file N times (each
-//! save changes the source, so every compile is real), and reports save-to-frame against
-//! the compile itself and the longest frame during compiles against the median frame.
+//! save changes a constant of the scene, so every compile is real; `--edit comment` appends
+//! a comment instead; the window has an empty Mesa shader cache of its own), and reports
+//! save-to-frame against the compile itself and the longest frame during compiles against
+//! the median frame.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
@@ -61,6 +63,9 @@ fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Sa
             "--size",
             &format!("{w}x{h}"),
         ])
+        // An empty shader cache of the run's own: only what this run compiled can be in
+        // it (a cache from earlier runs would answer their saves' programs).
+        .env("MESA_SHADER_CACHE_DIR", shaders.join(".mesa-shader-cache"))
         .stderr(Stdio::null());
     let mut win = ConsoleClient::spawn(command)?;
     win.ask("wait-converged 120")?;
@@ -75,13 +80,19 @@ fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Sa
     let mut out = Samples::default();
     let bar = super::progress(args.saves as u64, "saves");
     for i in 0..args.saves {
-        std::fs::write(
-            scene,
-            format!(
+        let saved = match args.edit.as_str() {
+            "comment" => format!(
                 "{original}\n// bench-reload save {i} {}\n",
                 std::process::id()
             ),
-        )?;
+            _ => perturb_last_float(&original, i + 1).with_context(|| {
+                format!(
+                    "{}: no float literal to change (use --edit comment)",
+                    scene.display()
+                )
+            })?,
+        };
+        std::fs::write(scene, saved)?;
         let r = win.ask("wait-reload 30")?;
         let num = |key: &str| {
             r.split(key)
@@ -112,6 +123,44 @@ fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Sa
     Ok(out)
 }
 
+/// `source` with its last float literal outside comments and preprocessor lines scaled by
+/// 1 + n * 1e-6 (the image stays the same to the eye; the program's constants do not).
+fn perturb_last_float(source: &str, n: usize) -> Option<String> {
+    let mut last = None;
+    let mut offset = 0;
+    for line in source.split_inclusive('\n') {
+        let code = line.split("//").next().unwrap_or("");
+        if !code.trim_start().starts_with('#') {
+            let bytes = code.as_bytes();
+            let mut i = 0;
+            while i < bytes.len() {
+                let start = i;
+                let boundary = start == 0
+                    || !(bytes[start - 1].is_ascii_alphanumeric() || bytes[start - 1] == b'_');
+                while i < bytes.len() && bytes[i].is_ascii_digit() {
+                    i += 1;
+                }
+                let int_end = i;
+                if boundary && int_end > start && bytes.get(i) == Some(&b'.') {
+                    i += 1;
+                    while i < bytes.len() && bytes[i].is_ascii_digit() {
+                        i += 1;
+                    }
+                    if i > int_end + 1 {
+                        last = Some((offset + start, offset + i));
+                    }
+                }
+                i = i.max(start + 1);
+            }
+        }
+        offset += line.len();
+    }
+    let (a, b) = last?;
+    let value: f64 = source[a..b].parse().ok()?;
+    let changed = value * (1.0 + n as f64 * 1e-6);
+    Some(format!("{}{changed:.9}{}", &source[..a], &source[b..]))
+}
+
 /// The table of figures.
 fn report(args: &BenchReloadArgs, m: &Samples) {
     let (w, h) = args.size;
@@ -122,8 +171,10 @@ fn report(args: &BenchReloadArgs, m: &Samples) {
     );
     let (median_frame, max_compile_frame) = (m.median_frame, m.max_compile_frame);
     println!(
-        "GL: see `marchlab bench`; window {w}x{h}, preset {}, {} saves (each a real compile)\n",
-        args.preset, args.saves
+        "GL: see `marchlab bench`; window {w}x{h}, preset {}, {} saves (each a real compile; each changes the scene's {})\n",
+        args.preset,
+        args.saves,
+        if args.edit == "comment" { "comments" } else { "last float constant" }
     );
     println!("| figure | median | max |\n|---|---|---|");
     println!(
@@ -140,4 +191,20 @@ fn report(args: &BenchReloadArgs, m: &Samples) {
     );
     println!("| frame ms (all frames, last 5 s) | {median_frame:.1} | - |");
     println!("| longest frame during a compile ms (goal <= 2x median) | - | {max_compile_frame:.1} ({:.2}x median) |", max_compile_frame / median_frame);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::perturb_last_float;
+
+    #[test]
+    fn the_last_float_literal_of_the_code_changes() {
+        let src = "#define K 2.5\nfloat f() { return 0.25 + 1.5 * x2.0; } // 9.75\nvec2 v;\n";
+        let out = perturb_last_float(src, 2).expect("a literal");
+        assert_eq!(
+            out,
+            "#define K 2.5\nfloat f() { return 0.25 + 1.500003000 * x2.0; } // 9.75\nvec2 v;\n"
+        );
+        assert!(perturb_last_float("int i = 3;\n// 1.5\n", 1).is_none());
+    }
 }

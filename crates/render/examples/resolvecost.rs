@@ -1,11 +1,11 @@
 //! What temporal reprojection adds to a moving frame and what it gives, headless: Demo 1 at
-//! WxH (default 1024x700) and SCALE (default 1/8) panning slowly for 120 frames, the plain
-//! moving frame (scene + bilinear upscale) against the temporal one (scene + analysis +
-//! resolve + the fill of pixels new to the history) and the temporal one without the fill,
-//! interleaved, each waited for: median ms, and the PSNR of the last of each
-//! against a 16-sample render of that camera.
-//! `cargo run --release -p marchlab-render --example resolvecost [WxH] [SCALE]`, from the
-//! repository root (it reads `shaders/` and `presets/`).
+//! WxH (default 1024x700) and SCALE (default 1/8) panning DEGREES a frame (default 0.05) for
+//! 120 frames, the plain moving frame (scene + bilinear upscale) against the temporal one
+//! (scene + analysis + resolve + the fill of pixels new to the history) and the temporal one
+//! without the fill, interleaved, each waited for: median ms, and the PSNR of the last of
+//! each against a 16-sample render of that camera.
+//! `cargo run --release -p marchlab-render --example resolvecost [WxH] [SCALE] [DEGREES]`,
+//! from the repository root (it reads `shaders/` and `presets/`).
 
 use std::time::Instant;
 
@@ -25,6 +25,7 @@ fn main() {
         .filter_map(|v| v.parse().ok())
         .collect();
     let scale: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(0.125);
+    let degrees: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(0.05);
     let root = std::env::current_dir().expect("cwd");
     let project = Project {
         shader_roots: vec![root.join("shaders")],
@@ -48,7 +49,7 @@ fn main() {
     let (mut plain_image, mut temporal_image, mut unfilled_image) =
         (Vec::new(), Vec::new(), Vec::new());
     for k in 0..120 {
-        config.camera.yaw = start.yaw + 0.05 * f64::from(k);
+        config.camera.yaw = start.yaw + degrees * f64::from(k);
         let t = Instant::now();
         assert!(passes::run(
             &mut engine,
