@@ -211,6 +211,10 @@ impl Session {
                 self.view.scaler = crate::refine::ScaleController::new(ms);
                 self.reply("ok");
             }
+            Command::Scale(s) => {
+                self.view.scaler.pin(s);
+                self.reply("ok");
+            }
             Command::WaitConverged(secs) => {
                 // `secs` is 0..MAX_WAIT_S (console::parse refuses anything else).
                 self.view.wait_converged =

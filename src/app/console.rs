@@ -43,6 +43,9 @@ pub enum Command {
     FrameLog,
     /// `budget MS`: the frame budget while the image changes (0: full resolution).
     Budget(f64),
+    /// `scale S|auto`: hold changing frames at scale S per axis (1/8..1), or let the budget
+    /// pick it again.
+    Scale(Option<f64>),
     /// `wait-converged [SECONDS]` (default 30 s): until refinement is done.
     WaitConverged(f64),
     /// `wait-frames N [SECONDS]` (default 30 s): until N more frames have been drawn.
@@ -176,6 +179,17 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             }
             Ok(Command::Budget(ms))
         }
+        Some("scale") => {
+            arity(1, "scale S|auto")?;
+            if words[1] == "auto" {
+                return Ok(Command::Scale(None));
+            }
+            let s = num(words[1])?;
+            if !(0.125..=1.0).contains(&s) {
+                return Err(format!("{s}: use a scale from 0.125 to 1, or auto").into());
+            }
+            Ok(Command::Scale(Some(s)))
+        }
         Some("wait-converged") => Ok(Command::WaitConverged(wait("wait-converged [SECONDS]", 30.0)?)),
         Some("wait-frames") => {
             let usage = "wait-frames N [SECONDS]";
@@ -219,7 +233,7 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             }
         }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget fps frame-log diagnostics path-key path-clear path-play record inspect numerics taa quit").into()),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget scale fps frame-log diagnostics path-key path-clear path-play record inspect numerics taa quit").into()),
     }
 }
 
@@ -306,6 +320,8 @@ mod tests {
                 Command::SavePreset("my shots/a b.toml".into()),
             ),
             ("wait-converged 0", Command::WaitConverged(0.0)),
+            ("scale 0.25", Command::Scale(Some(0.25))),
+            ("scale auto", Command::Scale(None)),
             ("wait-reload 3600", Command::WaitReload(3600.0)),
             ("wait-frames 30", Command::WaitFrames(30, 30.0)),
             ("wait-frames 1 2", Command::WaitFrames(1, 2.0)),
@@ -343,6 +359,9 @@ mod tests {
             "wait-reload a",
             "budget -1",
             "budget fast",
+            "scale 2",
+            "scale 0.01",
+            "scale",
             "quit 1",
             "camera nan nan nan 0 0",
             "camera 1 2 3 inf 0",

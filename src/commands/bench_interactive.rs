@@ -322,19 +322,22 @@ fn ghost_run(
         &alone,
         format!("#define NO_SPHERE 1\n{}", marchlab::ghosting::GHOST_SCENE),
     )?;
-    let with_shots = ghost_shots(args, shaders, &shader, size, taa)?;
-    let alone_shots = ghost_shots(args, shaders, &alone, size, taa)?;
+    // Both windows at the scale the first one settles on: a different scale is another
+    // history resolution, not a ghost.
+    let (with_shots, scale) = ghost_shots(args, shaders, &shader, size, (taa, None))?;
+    let (alone_shots, _) = ghost_shots(args, shaders, &alone, size, (taa, Some(scale)))?;
     super::bench_moving::ghosting(project, &shader, &with_shots, &alone_shots)
 }
 
-/// 24 consecutive window frames of `shader` (time playing from 0, after 20 frames).
+/// 24 consecutive window frames of `shader` (time playing from 0, after 20 frames), taken
+/// at `scale` (None: the one the budget settles on in those 20, then held); and that scale.
 fn ghost_shots(
     args: &BenchInteractiveArgs,
     shaders: &Path,
     shader: &Path,
     (w, h): (u32, u32),
-    taa: &str,
-) -> Result<Vec<std::path::PathBuf>> {
+    (taa, scale): (&str, Option<f64>),
+) -> Result<(Vec<std::path::PathBuf>, f64)> {
     let mut command = Command::new(std::env::current_exe()?);
     command
         .arg("--shaders")
@@ -351,8 +354,19 @@ fn ghost_shots(
         .stderr(Stdio::null());
     let mut win = ConsoleClient::spawn(command)?;
     win.ask(&format!("taa {taa}"))?;
+    if let Some(s) = scale {
+        win.ask(&format!("scale {s}"))?;
+    }
     win.ask("time 0")?;
     win.ask("wait-frames 20")?;
+    let settled = match scale {
+        Some(s) => s,
+        None => {
+            let s = field(&win.ask("fps")?, "scale").context("the fps line's scale")?;
+            win.ask(&format!("scale {s}"))?;
+            s
+        }
+    };
     let stem = shader
         .file_stem()
         .and_then(|s| s.to_str())
@@ -367,5 +381,5 @@ fn ghost_shots(
     }
     let _ = win.ask("quit");
     let _ = win.child().wait();
-    Ok(shots)
+    Ok((shots, settled))
 }

@@ -35,6 +35,7 @@ pub struct ScaleController {
     scale: f64,
     full_ms: Option<f64>,
     overhead_ms: f64,
+    pinned: Option<f64>,
 }
 
 impl ScaleController {
@@ -50,12 +51,21 @@ impl ScaleController {
             scale: 0.25,
             full_ms: None,
             overhead_ms: 0.0,
+            pinned: None,
         }
+    }
+
+    /// Hold changing frames at `scale` (clamped to [`MIN_SCALE`], 1) whatever they cost, or
+    /// (None) let the budget pick again; frames are still timed meanwhile.
+    pub fn pin(&mut self, scale: Option<f64>) {
+        self.pinned = scale.map(|s| s.clamp(MIN_SCALE, 1.0));
     }
 
     /// The scale to render the next changing frame at.
     pub fn scale(&self) -> f64 {
-        if self.budget_ms <= 0.0 {
+        if let Some(s) = self.pinned {
+            s
+        } else if self.budget_ms <= 0.0 {
             1.0
         } else {
             self.scale
@@ -200,6 +210,30 @@ impl Refinement {
     /// Forget the image (a reload, a resize): the next plan restarts.
     pub fn restart(&mut self) {
         self.key = None;
+    }
+}
+
+#[cfg(test)]
+mod pin_tests {
+    use super::*;
+
+    #[test]
+    fn a_pinned_scale_holds_whatever_frames_cost_and_unpinning_restores_the_budget() {
+        let mut c = ScaleController::new(33.0);
+        for _ in 0..50 {
+            c.frame(c.scale(), 200.0, 220.0);
+        }
+        let chosen = c.scale();
+        assert!(chosen < 0.25, "slow frames lower the scale: {chosen}");
+        c.pin(Some(0.5));
+        for _ in 0..50 {
+            c.frame(c.scale(), 200.0, 220.0);
+            assert_eq!(c.scale(), 0.5);
+        }
+        c.pin(Some(0.01));
+        assert_eq!(c.scale(), MIN_SCALE);
+        c.pin(None);
+        assert!(c.scale() < 0.25, "the budget picks again: {}", c.scale());
     }
 }
 
