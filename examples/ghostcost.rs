@@ -4,7 +4,7 @@
 //! new to it and without) and as plain upscaled frames, each also run on the background
 //! alone, scored by `marchlab::ghosting::score` (bench-interactive's ghost figure). With a
 //! fourth argument DIR, the filled frames are written there as PNGs.
-//! `cargo run --release --example ghostcost [WxH] [SCALE] [DT] [DIR]`, from the repository root.
+//! `cargo run --release --example ghostcost [WxH] [SCALE] [DT] [DIR]`, inside the checkout.
 
 use marchlab::engine::passes::{self, Targets};
 use marchlab::engine::{Engine, FrameClock};
@@ -37,15 +37,10 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(1.0 / 30.0);
     let dir = args.next().map(std::path::PathBuf::from);
-    let root = std::env::current_dir().expect("cwd");
-    let project = Project {
-        shader_roots: vec![root.join("shaders")],
-        presets_dir: root.join("presets"),
-        fallback_presets: None,
-    };
+    let (project, _, _) = Project::discover(&[]).expect("the checkout's shaders");
     let ctx = marchlab::gpu::HeadlessContext::new().expect("headless GL");
     let mut engine = Engine::new(ctx.gl.clone()).expect("engine");
-    let shader = root.join("shaders/probes/ghost.glsl");
+    let shader = project.shader_roots[0].join("probes/ghost.glsl");
     let configs: Vec<SceneConfig> = (0..40)
         .map(|k| {
             let mut c = SceneConfig::from_shader(&shader);

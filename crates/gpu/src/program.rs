@@ -29,6 +29,31 @@ pub fn clip_rects(rects: &[[u32; 4]], size: [u32; 2]) -> Vec<[f32; 4]> {
         .collect()
 }
 
+/// Draw with [`VERTEX`] (the program in use, a vertex array bound): the full-screen
+/// triangle, or each of `quads` (clip space; instanced, [`MAX_QUADS`] a draw). `locations`
+/// are the program's `uQuads` and `uQuadRects`; `uQuads` is left at 0.
+pub fn draw_covering(
+    gl: &glow::Context,
+    locations: [Option<glow::UniformLocation>; 2],
+    quads: &[[f32; 4]],
+) {
+    let [count, rects] = locations;
+    // SAFETY: the caller's program is in use on the current context, a vertex array bound.
+    unsafe {
+        if quads.is_empty() {
+            gl.draw_arrays(glow::TRIANGLES, 0, 3);
+            return;
+        }
+        gl.uniform_1_i32(count.as_ref(), 1);
+        for chunk in quads.chunks(MAX_QUADS) {
+            let flat: Vec<f32> = chunk.iter().flatten().copied().collect();
+            gl.uniform_4_f32_slice(rects.as_ref(), &flat);
+            gl.draw_arrays_instanced(glow::TRIANGLES, 0, 6, chunk.len() as i32);
+        }
+        gl.uniform_1_i32(count.as_ref(), 0);
+    }
+}
+
 /// The vertex stage, no buffers: one triangle covering the viewport, or with `uQuads` set,
 /// instance i covers rectangle `uQuadRects[i]` (x0, y0, x1, y1 in clip space) with two.
 const VERTEX: &str = "#version 330 core

@@ -3,7 +3,7 @@
 
 use glow::HasContext;
 
-use super::program::{Program, MAX_QUADS};
+use super::program::Program;
 use super::target::Target;
 use crate::shader::uniforms::{UniformType, UniformValue};
 
@@ -118,7 +118,11 @@ impl Renderer {
                 gl.clear_buffer_f32_slice(glow::COLOR, 1, &[0.0; 4]);
             }
             gl.bind_vertex_array(Some(self.vao));
-            draw_geometry(gl, program, f.quads);
+            let locations = [
+                program.location(gl, "uQuads"),
+                program.location(gl, "uQuadRects"),
+            ];
+            super::program::draw_covering(gl, locations, f.quads);
             gl.bind_vertex_array(None);
             gl.disable(glow::BLEND);
             gl.disable(glow::SCISSOR_TEST);
@@ -163,27 +167,6 @@ fn set_state(gl: &glow::Context, target: &dyn DrawTarget, f: &FrameInputs) {
                 y1.saturating_sub(y0) as i32,
             );
         }
-    }
-}
-
-/// The full-screen triangle, or each of `quads` (instanced, [`MAX_QUADS`] a draw).
-fn draw_geometry(gl: &glow::Context, program: &mut Program, quads: &[[f32; 4]]) {
-    let count = program.location(gl, "uQuads");
-    let rects = program.location(gl, "uQuadRects");
-    // SAFETY: the program is in use on the current context, its VAO bound.
-    unsafe {
-        gl.uniform_1_i32(count.as_ref(), 0);
-        if quads.is_empty() {
-            gl.draw_arrays(glow::TRIANGLES, 0, 3);
-            return;
-        }
-        gl.uniform_1_i32(count.as_ref(), 1);
-        for chunk in quads.chunks(MAX_QUADS) {
-            let flat: Vec<f32> = chunk.iter().flatten().copied().collect();
-            gl.uniform_4_f32_slice(rects.as_ref(), &flat);
-            gl.draw_arrays_instanced(glow::TRIANGLES, 0, 6, chunk.len() as i32);
-        }
-        gl.uniform_1_i32(count.as_ref(), 0);
     }
 }
 

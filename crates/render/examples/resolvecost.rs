@@ -5,7 +5,7 @@
 //! without the fill, interleaved, each waited for: median ms, and the PSNR of the last of
 //! each against a 16-sample render of that camera.
 //! `cargo run --release -p marchlab-render --example resolvecost [WxH] [SCALE] [DEGREES]`,
-//! from the repository root (it reads `shaders/` and `presets/`).
+//! inside the checkout (it reads its `shaders/` and `presets/`).
 
 use std::time::Instant;
 
@@ -26,12 +26,7 @@ fn main() {
         .collect();
     let scale: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(0.125);
     let degrees: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(0.05);
-    let root = std::env::current_dir().expect("cwd");
-    let project = Project {
-        shader_roots: vec![root.join("shaders")],
-        presets_dir: root.join("presets"),
-        fallback_presets: None,
-    };
+    let (project, _, _) = Project::discover(&[]).expect("the checkout's shaders");
     let ctx = marchlab_gpu::HeadlessContext::new().expect("headless GL");
     let mut engine = Engine::new(ctx.gl.clone()).expect("engine");
     let mut config = SceneConfig::from_preset(&project.preset_path("demo1")).expect("demo1");

@@ -16,7 +16,8 @@ use crate::camera::Camera;
 use crate::gpu::{GlError, Target};
 
 mod fill;
-pub use fill::{fill_samples, regions, FillDraw, FILL_BUDGET, FILL_SAMPLES, FILL_TILE};
+pub use fill::FillDraw;
+use fill::FILL_SAMPLES;
 mod programs;
 mod textures;
 mod uniforms;

@@ -57,18 +57,9 @@ impl Temporal {
         // SAFETY: as above.
         unsafe {
             gl.bind_vertex_array(Some(self.vao));
-            if rects.is_empty() {
-                gl.draw_arrays(glow::TRIANGLES, 0, 3);
-            }
             let quads = crate::gpu::program::clip_rects(rects, size);
-            for chunk in quads.chunks(crate::gpu::program::MAX_QUADS) {
-                let flat: Vec<f32> = chunk.iter().flatten().copied().collect();
-                inputs.i("uQuads", 1);
-                let rects = inputs.location("uQuadRects");
-                gl.uniform_4_f32_slice(rects.as_ref(), &flat);
-                gl.draw_arrays_instanced(glow::TRIANGLES, 0, 6, chunk.len() as i32);
-            }
-            inputs.i("uQuads", 0);
+            let locations = [inputs.location("uQuads"), inputs.location("uQuadRects")];
+            crate::gpu::program::draw_covering(gl, locations, &quads);
             gl.bind_vertex_array(None);
             gl.active_texture(glow::TEXTURE0);
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
