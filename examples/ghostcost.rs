@@ -1,10 +1,15 @@
 //! How the temporal resolve ghosts, headless: the ghost scene (a sphere crossing a still
 //! checkered ground, iTime) at WxH (default 1024x700) and SCALE (default 1/8), time stepping
-//! DT seconds a frame (default 1/30), 40 frames through the history (with the fill of pixels
-//! new to it and without) and as plain upscaled frames, each also run on the background
-//! alone, scored by `marchlab::ghosting::score` (bench-interactive's ghost figure). With a
-//! fourth argument DIR, the filled frames are written there as PNGs.
-//! `cargo run --release --example ghostcost [WxH] [SCALE] [DT] [DIR]`, inside the checkout.
+//! DT seconds a frame (default 1/30), 40 frames through the history (new pixels filled and
+//! topped up, filled only, waiting) and as plain upscaled frames, each also run on the
+//! background alone, scored by `marchlab::ghosting::score` (bench-interactive's ghost
+//! figure). With a fourth argument DIR (`-`: none), the topped-up frames are written there
+//! as PNGs. SETTLE and STRIDE: SETTLE frames first, then 24 scored frames STRIDE apart, ages
+//! counted in those (bench-interactive's ghost window: 21 and 1, DT about 0.042, one frame a
+//! screenshot). TOPUP (default 1) is how much filled pixels are topped up a frame
+//! (`Temporal::top_up`; the window sets it from its spare time).
+//! `cargo run --release --example ghostcost [WxH] [SCALE] [DT] [DIR] [SETTLE] [STRIDE] [TOPUP]`,
+//! inside the checkout.
 
 use marchlab::engine::passes::{self, Targets};
 use marchlab::engine::{Engine, FrameClock};
@@ -17,6 +22,8 @@ use marchlab::temporal::{moving_frame, Temporal};
 /// How the moving frames are made.
 #[derive(Clone, Copy)]
 enum Pipeline {
+    /// New pixels filled, and those filled topped up by this many frames' pixels a frame.
+    TopUp(f64),
     Filled,
     Waiting,
     Plain,
@@ -36,15 +43,24 @@ fn main() {
         .next()
         .and_then(|s| s.parse().ok())
         .unwrap_or(1.0 / 30.0);
-    let dir = args.next().map(std::path::PathBuf::from);
+    let dir = args
+        .next()
+        .filter(|d| d != "-")
+        .map(std::path::PathBuf::from);
+    let settle: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(0);
+    let stride: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(1).max(1);
+    let top_up: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(1.0);
+    let scored = if settle == 0 && stride == 1 { 40 } else { 24 };
+    let kept: Vec<usize> = (0..scored).map(|k| settle + k * stride).collect();
+    let total = settle + (scored - 1) * stride + 1;
     let (project, _, _) = Project::discover(&[]).expect("the checkout's shaders");
     let ctx = marchlab::gpu::HeadlessContext::new().expect("headless GL");
     let mut engine = Engine::new(ctx.gl.clone()).expect("engine");
     let shader = project.shader_roots[0].join("probes/ghost.glsl");
-    let configs: Vec<SceneConfig> = (0..40)
+    let configs: Vec<SceneConfig> = (0..total)
         .map(|k| {
             let mut c = SceneConfig::from_shader(&shader);
-            c.time = 0.3 + dt * f64::from(k);
+            c.time = 0.3 + dt * k as f64;
             c
         })
         .collect();
@@ -56,25 +72,35 @@ fn main() {
             c
         })
         .collect();
-    let (masks, bg) =
-        references(&mut engine, &project, &configs, &alone_configs[0], (w, h)).expect("references");
+    let scored_configs: Vec<SceneConfig> = kept.iter().map(|k| configs[*k].clone()).collect();
+    let (masks, bg) = references(
+        &mut engine,
+        &project,
+        &scored_configs,
+        &alone_configs[0],
+        (w, h),
+    )
+    .expect("references");
     let mut targets = Targets::default();
     targets
         .ensure(&ctx.gl, &specs(scale), [w, h])
         .expect("targets");
-    println!("ghost scene {w}x{h} at scale {scale}, {dt:.4} s a frame; PSNR by age 1..8, with the sphere / the background alone");
+    println!("ghost scene {w}x{h} at scale {scale}, {dt:.4} s a frame, {total} frames, scored from {settle} every {stride}; PSNR by age 1..8, with the sphere / the background alone");
+    let topped = format!("temporal, filled, top-up {top_up:<4}");
     for (name, pipeline) in [
+        (topped.as_str(), Pipeline::TopUp(top_up)),
         ("temporal, new pixels filled ", Pipeline::Filled),
         ("temporal, new pixels waiting", Pipeline::Waiting),
         ("plain upscaled frame        ", Pipeline::Plain),
     ] {
         let mut run = |configs: &[SceneConfig]| {
             engine.load(&project, &configs[0]).expect("ghost scene");
-            frames(&mut engine, &targets, configs, pipeline, scale)
+            let all = frames(&mut engine, &targets, configs, pipeline, scale);
+            kept.iter().map(|k| all[*k].clone()).collect::<Vec<_>>()
         };
         let with = run(&configs);
         let alone = run(&alone_configs);
-        if let (Some(dir), Pipeline::Filled) = (&dir, pipeline) {
+        if let (Some(dir), Pipeline::TopUp(_)) = (&dir, pipeline) {
             std::fs::create_dir_all(dir).expect("DIR");
             for (k, f) in with.iter().enumerate() {
                 let path = dir.join(format!("ghost-{k:03}.png"));
@@ -102,7 +128,10 @@ fn frames(
 ) -> Vec<Vec<u8>> {
     let gl = engine.gl.clone();
     let mut temporal = Temporal::new(&gl).expect("resolve");
-    temporal.fill_new_pixels = matches!(pipeline, Pipeline::Filled);
+    temporal.fill_new_pixels = matches!(pipeline, Pipeline::Filled | Pipeline::TopUp(_));
+    if let Pipeline::TopUp(units) = pipeline {
+        temporal.top_up = units;
+    }
     let plain = plan_passes(FramePlan::Changing, scale, None).0;
     let out = configs
         .iter()

@@ -187,17 +187,17 @@ fn the_upscale_pass_is_the_drivers_bilinear_blit() {
     upscale.delete(&gl);
 }
 
-/// The output of each of `configs` as consecutive moving frames through a new history
-/// (`fill`: with the fill of pixels new to it).
+/// The output of each of `configs` as consecutive moving frames through a new history set
+/// up by `setup` (the fill, its top-ups, the weight view).
 fn history_frames(
     engine: &mut marchlab::engine::Engine,
     targets: &Targets,
     configs: &[SceneConfig],
-    fill: bool,
+    setup: &dyn Fn(&mut Temporal),
 ) -> Vec<Vec<u8>> {
     let gl = engine.gl.clone();
     let mut temporal = Temporal::new(&gl).expect("resolve program");
-    temporal.fill_new_pixels = fill;
+    setup(&mut temporal);
     let frames = configs
         .iter()
         .map(|c| temporal_frame(engine, targets, &mut temporal, c))
@@ -242,7 +242,9 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
     let mut score = |fill: bool| {
         let mut run = |configs: &[SceneConfig]| {
             engine.load(&project, &configs[0]).expect("load");
-            history_frames(&mut engine, &targets, configs, fill)
+            history_frames(&mut engine, &targets, configs, &|t| {
+                t.fill_new_pixels = fill
+            })
         };
         let (with, without) = (run(&configs), run(&alone));
         marchlab::ghosting::score(&with, &without, &masks, &bg, common::W as usize)
@@ -260,6 +262,77 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
     assert!(
         !matches!(waiting.frames, Some(f) if f <= 4),
         "the fill made no difference: {waiting:?}"
+    );
+    targets.delete(&gl);
+}
+
+/// The history's samples in each pixel of a weight-view frame (red: samples / MAX_SAMPLES).
+fn samples_of(weights: &[u8]) -> Vec<f32> {
+    weights
+        .chunks_exact(4)
+        .map(|p| f32::from(p[0]) / 255.0 * marchlab::temporal::MAX_SAMPLES)
+        .collect()
+}
+
+#[test]
+fn pixels_the_fill_drew_are_topped_up_with_the_time_the_window_spares() {
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let shader = common::root().join("shaders/probes/ghost.glsl");
+    let configs: Vec<SceneConfig> = (0..24)
+        .map(|k| {
+            let mut c = SceneConfig::from_shader(&shader);
+            c.time = 0.3 + 0.1 * f64::from(k);
+            c
+        })
+        .collect();
+    let size = (common::W, common::H);
+    let mut alone = configs[0].clone();
+    alone.defines.push(("NO_SPHERE".into(), "1".into()));
+    let (masks, _) = marchlab::ghosting::references(&mut engine, &project, &configs, &alone, size)
+        .expect("references");
+    let gl = engine.gl.clone();
+    let mut targets = Targets::default();
+    targets
+        .ensure(&gl, &specs(SCALE), [common::W, common::H])
+        .expect("targets");
+    engine.load(&project, &configs[0]).expect("load");
+    let mut weights = |top_up: f64| -> Vec<Vec<f32>> {
+        let setup = |t: &mut Temporal| {
+            t.show_weight = true;
+            t.top_up = top_up;
+        };
+        let frames = history_frames(&mut engine, &targets, &configs, &setup);
+        frames.iter().map(|f| samples_of(f)).collect()
+    };
+    let (filled, topped) = (weights(0.0), weights(marchlab::temporal::TOP_UP_MAX));
+    // The pixels the sphere left 2 to 8 frames before, away from it now.
+    let w = common::W as usize;
+    let (mut sums, mut n) = ([0.0f64; 2], 0usize);
+    let mut last_covered = vec![None; masks[0].len()];
+    for k in 0..configs.len() {
+        let near = marchlab::ghosting::dilate(&masks[k], w, 16);
+        for i in 0..masks[k].len() {
+            if masks[k][i] {
+                last_covered[i] = Some(k);
+            }
+            let age = last_covered[i].map(|c| k - c);
+            if matches!(age, Some(2..=8)) && !near[i] {
+                sums[0] += f64::from(filled[k][i]);
+                sums[1] += f64::from(topped[k][i]);
+                n += 1;
+            }
+        }
+    }
+    assert!(n > 200, "pixels left: {n}");
+    let [filled_mean, topped_mean] = sums.map(|v| v / n as f64);
+    eprintln!("samples 2 to 8 frames after the sphere left: filled {filled_mean:.2}, topped up {topped_mean:.2} ({n} px)");
+    // Filled only: the fill's samples (2 or 4), one own sample every 16 frames at 1/4.
+    assert!(filled_mean < 5.0, "filled only: {filled_mean}");
+    // Topped up towards FILL_TARGET (8) samples.
+    assert!(
+        topped_mean > filled_mean + 1.5,
+        "topped up {topped_mean} against {filled_mean}"
     );
     targets.delete(&gl);
 }

@@ -281,7 +281,7 @@ impl Session {
         let (evals, steps) = self.stats.evals_steps.unwrap_or((0.0, 0.0));
         let (evals, steps) = (z(evals), z(steps));
         format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={} taa={}",
+            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={} top_up={:.2} taa={}",
             if span.is_finite() && span > 0.0 { 1.0 / span } else { 0.0 },
             z(recent.last().copied().unwrap_or(0.0)),
             z(s.median_ms),
@@ -296,6 +296,7 @@ impl Session {
             self.view.samples(),
             self.view.bands,
             self.view.idle(),
+            self.view.top_up.units(),
             match (self.view.taa, self.view.taa_fill) {
                 (false, _) => "off",
                 (true, true) => "on",

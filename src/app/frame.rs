@@ -142,6 +142,11 @@ fn draw_scene(
         s.engine.finish();
     }
     s.view.scene_ms = scene_start.elapsed().as_secs_f64() * 1e3;
+    s.view.top_up_spent = if drew && temporal {
+        super::frame_temporal::top_up_spent(s)
+    } else {
+        None
+    };
     if let Some(q) = query {
         s.stats.gpu_ms = Some(timing::end(gl, q));
     }
@@ -235,7 +240,13 @@ fn record_frame(s: &mut Session, drew: bool, presented: Instant, ms: f64) {
             .frame_ms
             .push_back((presented, ms, s.live.building()));
         if s.view.plan == FramePlan::Changing {
-            s.view.scaler.frame(s.view.scale, s.view.scene_ms, ms);
+            // The scale is picked on the frame without its top-ups, which only take what
+            // the budget leaves at that scale.
+            let topping = s.view.top_up_spent.map_or(0.0, |(t, _)| t);
+            let scene_ms = s.view.scene_ms - topping;
+            s.view.scaler.frame(s.view.scale, scene_ms, ms - topping);
+            let spare = s.view.scaler.spare_ms();
+            s.view.top_up.frame(spare, s.view.top_up_spent, scene_ms);
         }
         if s.live.building() {
             s.stats.max_compile_frame_ms = s.stats.max_compile_frame_ms.max(ms);

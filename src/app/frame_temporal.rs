@@ -28,6 +28,7 @@ pub fn moving(s: &mut Session, gl: &glow::Context, clock: FrameClock, size: [u32
     };
     temporal.show_weight = s.view.taa_weight;
     temporal.fill_new_pixels = s.view.taa_fill;
+    temporal.top_up = s.view.top_up.units();
     if s.view.temporal_key != Some((program, size)) {
         temporal.reset();
         s.view.temporal_key = Some((program, size));
@@ -40,6 +41,17 @@ pub fn moving(s: &mut Session, gl: &glow::Context, clock: FrameClock, size: [u32
             false
         }
     }
+}
+
+/// After a moving frame: what its fill spent topping up, ms (the top-ups' share of the
+/// fill's time) and units; None when it drew none.
+pub fn top_up_spent(s: &mut Session) -> Option<(f64, f64)> {
+    let spent = s.view.temporal.as_mut()?.last_fill.take()?;
+    if spent.top_up_units <= 0.0 {
+        return None;
+    }
+    let share = spent.top_up_units / (spent.top_up_units + spent.new_units);
+    Some((spent.ms * share, spent.top_up_units))
 }
 
 /// For a refinement frame shown over the history: `Some(true)` when this frame completes

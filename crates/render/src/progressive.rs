@@ -46,6 +46,10 @@ pub struct Progressive {
     pub taa_weight: bool,
     /// Draw the scene for pixels new to the history (on; `taa nofill` turns it off).
     pub taa_fill: bool,
+    /// How much the fill may top up the next moving frame (from the budget's spare time).
+    pub top_up: crate::temporal::TopUpBudget,
+    /// The last moving frame's top-ups: ms (a share of the fill's time) and units drawn.
+    pub top_up_spent: Option<(f64, f64)>,
     /// Its resolve program and history, made at the first moving frame.
     pub temporal: Option<crate::temporal::Temporal>,
     /// What the history was built for (program, output size): another restarts it.
@@ -117,6 +121,8 @@ impl Progressive {
             taa: true,
             taa_weight: false,
             taa_fill: true,
+            top_up: Default::default(),
+            top_up_spent: None,
             temporal: None,
             temporal_key: None,
             still_key: None,

@@ -72,6 +72,21 @@ impl ScaleController {
         }
     }
 
+    /// What the budget leaves a changing frame's scene passes at the scale in use: their
+    /// room (the budget less the frame's overhead) less their estimated cost; 0 before
+    /// frames were timed, without a budget, or over it.
+    pub fn spare_ms(&self) -> f64 {
+        let Some(full) = self.full_ms else {
+            return 0.0;
+        };
+        if self.budget_ms <= 0.0 {
+            return 0.0;
+        }
+        let room = (self.budget_ms - self.overhead_ms).max(self.budget_ms * 0.25);
+        let s = self.scale();
+        (room - full * s * s).max(0.0)
+    }
+
     /// Estimated cost of one full-resolution scene pass, once frames were timed.
     pub fn full_ms(&self) -> Option<f64> {
         self.full_ms
@@ -234,6 +249,25 @@ mod pin_tests {
         assert_eq!(c.scale(), MIN_SCALE);
         c.pin(None);
         assert!(c.scale() < 0.25, "the budget picks again: {}", c.scale());
+    }
+
+    #[test]
+    fn spare_time_is_the_room_the_scene_passes_leave_at_the_scale_in_use() {
+        let mut c = ScaleController::new(33.0);
+        assert_eq!(c.spare_ms(), 0.0, "untimed");
+        c.pin(Some(0.5));
+        // Scene passes 10 ms at 1/2 (40 ms full), 3 ms of overhead: room 30, spare 20.
+        for _ in 0..60 {
+            c.frame(0.5, 10.0, 13.0);
+        }
+        assert!((c.spare_ms() - 20.0).abs() < 1e-6, "{}", c.spare_ms());
+        // Held at 1 the same scene costs 40 ms: nothing to spare.
+        c.pin(Some(1.0));
+        assert_eq!(c.spare_ms(), 0.0);
+        // No budget, no spare time.
+        let mut free = ScaleController::new(0.0);
+        free.frame(1.0, 10.0, 13.0);
+        assert_eq!(free.spare_ms(), 0.0);
     }
 }
 

@@ -3,8 +3,12 @@
 //! screen's edge) would show the upsampled low-resolution frame until its own samples came,
 //! one every (1 / scale)^2 frames. Instead the resolve marks it; the marks are read back,
 //! the scene is drawn up to [`FILL_SAMPLES`] times at the history's resolution over the
-//! [`FILL_TILE`] tiles holding marks only ([`regions`]; instanced quads, one draw a
-//! sample), and a merge pass writes the mean into the marked pixels as their history.
+//! [`FILL_TILE`] tiles holding marks only (`tiles.rs`; instanced quads, one draw a
+//! sample), and a merge pass writes the mean into the marked pixels as their history. A
+//! pixel the fill drew stays marked (as topping up) while its history holds fewer than
+//! [`FILL_TARGET`] samples, and the budget the new pixels leave draws it again: two or four
+//! samples make it less noisy than its own samples would for dozens of frames, but still
+//! worse than the converged background around it (the ghost figure measures that).
 //!
 //! Why not a stencil: llvmpipe compiles a shader variant per stencil and blend state (about
 //! as long as the scene's own compile: 600 ms of hitch on the first fill after each build
@@ -15,6 +19,7 @@
 use glow::HasContext;
 
 use super::textures::TexTarget;
+use super::tiles::{choose, runs, tile_area, tiles, Tile};
 use crate::gpu::target::ColorFormat;
 use crate::gpu::{GlError, Target};
 
@@ -22,6 +27,10 @@ use crate::gpu::{GlError, Target};
 /// holds after a few dozen frames at 1/8 scale (one own sample per 16 frames), so a pixel an
 /// object left looks like the background around it (`examples/ghostcost.rs`).
 pub const FILL_SAMPLES: usize = 4;
+
+/// A pixel the fill drew is topped up while its history holds fewer samples than this: the
+/// background around it, converged while still, holds up to [`super::MAX_SAMPLES`].
+pub const FILL_TARGET: f32 = 8.0;
 
 /// The side of the square tiles the fill draws, history pixels.
 pub const FILL_TILE: u32 = 4;
@@ -34,6 +43,19 @@ pub const FILL_BUDGET: f64 = 0.5;
 /// One of the fill's draws: into `target`, over `rects` only ([x0, y0, x1, y1] each, its
 /// pixels), the sample `jitter` in its pixels; false when nothing was drawn.
 pub type FillDraw<'a> = &'a mut dyn FnMut(&Target, &[[u32; 4]], [f32; 2]) -> bool;
+
+/// What the last frame's fill drew, in its low-resolution pixels (tiles times samples
+/// over the frame's pixels), and how long it took when it topped up.
+#[derive(Clone, Copy, Debug)]
+pub struct FillSpent {
+    /// From the marks' readback to the merge's end (waited for only when topping up: the
+    /// window times top-ups; else 0).
+    pub ms: f64,
+    /// For pixels new to the history.
+    pub new_units: f64,
+    /// For pixels topping up.
+    pub top_up_units: f64,
+}
 
 /// One target per fill sample, the scene target's formats, the history's size.
 pub(super) struct Fill {
@@ -67,45 +89,6 @@ impl Fill {
     }
 }
 
-/// The scissor regions ([x0, y0, x1, y1], pixels) covering every set byte of `marks` (rows of
-/// `size[0]`, bottom first): the [`FILL_TILE`] tiles holding one, as runs along each tile row,
-/// runs of the same columns in consecutive rows merged.
-pub fn regions(marks: &[u8], size: [u32; 2]) -> Vec<[u32; 4]> {
-    let [w, h] = size;
-    let (tw, th) = (w.div_ceil(FILL_TILE), h.div_ceil(FILL_TILE));
-    let mut tiles = vec![false; (tw * th) as usize];
-    for (i, m) in marks.iter().enumerate().take((w * h) as usize) {
-        if *m != 0 {
-            let (x, y) = (i as u32 % w, i as u32 / w);
-            tiles[((y / FILL_TILE) * tw + x / FILL_TILE) as usize] = true;
-        }
-    }
-    let mut out: Vec<[u32; 4]> = Vec::new();
-    for ty in 0..th {
-        let mut tx = 0;
-        while tx < tw {
-            if !tiles[(ty * tw + tx) as usize] {
-                tx += 1;
-                continue;
-            }
-            let start = tx;
-            while tx < tw && tiles[(ty * tw + tx) as usize] {
-                tx += 1;
-            }
-            let (x0, x1) = (start * FILL_TILE, (tx * FILL_TILE).min(w));
-            let (y0, y1) = (ty * FILL_TILE, ((ty + 1) * FILL_TILE).min(h));
-            match out
-                .iter_mut()
-                .find(|r| r[0] == x0 && r[2] == x1 && r[3] == y0)
-            {
-                Some(r) => r[3] = y1,
-                None => out.push([x0, y0, x1, y1]),
-            }
-        }
-    }
-    out
-}
-
 impl super::Temporal {
     /// The fill's targets for histories of `size`.
     pub(super) fn ensure_fill(
@@ -125,57 +108,69 @@ impl super::Temporal {
 
     /// After the resolve wrote history `back` (and, when `full`, what is shown) for a frame
     /// of `low` pixels: the pixels it marked get up to [`FILL_SAMPLES`] scene samples drawn
-    /// by `draw` ([`fill_samples`] within [`FILL_BUDGET`]), their mean merged in as their
-    /// history. Nothing changes when nothing is marked, the budget allows no sample, or
-    /// `draw` draws nothing.
+    /// by `draw` (new pixels: `tiles::fill_samples` within [`FILL_BUDGET`]; pixels topping up:
+    /// within [`super::Temporal::top_up`]), their mean merged into their history. None when
+    /// nothing is marked, the budget allows no sample, or `draw` draws nothing.
     pub(super) fn fill_marked(
         &self,
         gl: &glow::Context,
         (back, full): (&TexTarget, bool),
         low: [u32; 2],
         draw: FillDraw,
-    ) -> Result<(), GlError> {
+    ) -> Result<Option<FillSpent>, GlError> {
         let Some(fill) = self.fill.as_ref() else {
-            return Ok(());
+            return Ok(None);
         };
         let size = fill.size();
-        let found = regions(&read_marks(gl, back, size)?, size);
-        let area: u64 = found
-            .iter()
-            .map(|r| u64::from(r[2] - r[0]) * u64::from(r[3] - r[1]))
-            .sum();
-        let samples = fill_samples(area, u64::from(low[0]) * u64::from(low[1]));
-        if samples == 0 {
-            return Ok(());
+        let (tiles, tw) = tiles(&read_marks(gl, back, size)?, size);
+        let marks_read = std::time::Instant::now();
+        let start = (self.frame as usize).wrapping_mul(7919) % tiles.len().max(1);
+        let low = u64::from(low[0]) * u64::from(low[1]);
+        let top_up = (self.top_up.max(0.0) * low as f64) as u64;
+        let (chosen, samples) = choose((&tiles, tw), size, (low, top_up), start);
+        let found = runs(&chosen, tw, size);
+        if samples == 0 || found.is_empty() {
+            return Ok(None);
         }
         for (s, target) in fill.targets.iter().take(samples).enumerate() {
             let index = self.frame.wrapping_mul(FILL_SAMPLES as u32) + s as u32 + 1;
             if !draw(target, &found, crate::refine::jitter(index)) {
-                return Ok(());
+                return Ok(None);
             }
         }
         let buffers = if full { 3 } else { 2 };
         let merge = super::Mode::Merge;
         self.pass_over(gl, (back.fbo, buffers), size, &found, merge, |t| {
             t.bind("uMarks", 1, back.texture(1));
+            t.bind("uHistColor", 2, back.texture(0));
+            t.f("uMaxSamples", &[super::MAX_SAMPLES]);
             for s in 0..FILL_SAMPLES {
                 let drawn = &fill.targets[s.min(samples - 1)];
                 t.bind(&format!("uFill{s}"), 3 + s as u32, drawn.color_texture());
             }
             t.f("uFillSamples", &[samples as f32]);
         });
-        Ok(())
+        let units = |pick: Tile| -> f64 {
+            let area: u64 = (0..tiles.len())
+                .filter(|i| chosen[*i] && tiles[*i] == pick)
+                .map(|i| tile_area(i, tw, size))
+                .sum();
+            (area * samples as u64) as f64 / low.max(1) as f64
+        };
+        let top_up_units = units(Tile::TopUp);
+        let ms = if top_up_units > 0.0 {
+            // SAFETY: the current context.
+            unsafe { gl.finish() };
+            marks_read.elapsed().as_secs_f64() * 1e3
+        } else {
+            0.0
+        };
+        Ok(Some(FillSpent {
+            ms,
+            new_units: units(Tile::New),
+            top_up_units,
+        }))
     }
-}
-
-/// How many samples the fill draws over `area` pixels for a frame of `low` pixels: the
-/// most of [`FILL_SAMPLES`], 2 and 1 within [`FILL_BUDGET`], else none.
-pub fn fill_samples(area: u64, low: u64) -> usize {
-    let budget = FILL_BUDGET * low as f64;
-    [FILL_SAMPLES, 2, 1]
-        .into_iter()
-        .find(|s| area > 0 && (area * *s as u64) as f64 <= budget)
-        .unwrap_or(0)
 }
 
 /// History `back`'s marks (attachment 1, R8), `size`, bottom row first.
@@ -204,47 +199,6 @@ fn read_marks(gl: &glow::Context, back: &TexTarget, size: [u32; 2]) -> Result<Ve
                 "the fill's marks",
                 format!("GL error 0x{e:x}"),
             )),
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn regions_cover_the_tiles_with_marks_and_nothing_else() {
-        // 4 x 3 tiles, the last column and row one pixel.
-        let t = FILL_TILE;
-        let (w, h) = (3 * t + 1, 2 * t + 1);
-        let mut marks = vec![0u8; (w * h) as usize];
-        let mut set = |x: u32, y: u32| marks[(y * w + x) as usize] = 255;
-        set(1, 1); // tile (0, 0)
-        set(t + 1, 1); // tile (1, 0): one run with (0, 0)
-        set(t + 1, t + 1); // tile (1, 1)
-        set(t + 2, 2 * t); // tile (1, 2): merged with (1, 1)
-        set(3 * t, 2 * t); // tile (3, 2)
-        assert_eq!(
-            regions(&marks, [w, h]),
-            vec![[0, 0, 2 * t, t], [t, t, 2 * t, h], [3 * t, 2 * t, w, h]]
-        );
-        assert!(regions(&vec![0; (w * h) as usize], [w, h]).is_empty());
-    }
-
-    #[test]
-    fn the_fill_draws_the_most_samples_its_budget_allows() {
-        let low = 1000;
-        for (area, want) in [
-            (0, 0),
-            (100, 4),
-            (125, 4),
-            (126, 2),
-            (250, 2),
-            (251, 1),
-            (500, 1),
-            (501, 0),
-        ] {
-            assert_eq!(fill_samples(area, low), want, "{area} px");
         }
     }
 }

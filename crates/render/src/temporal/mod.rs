@@ -4,8 +4,9 @@
 //! the previous and current camera with the frame's depth, rejected where the surface
 //! differs, clipped to the current neighbourhood (scenes that read iTime have no motion
 //! vectors for their moving objects: the clip keeps them from ghosting) and blended with a
-//! weight that falls as its sample count grows. Pixels new to the history get a sample of
-//! their own at once (`fill.rs`). When the camera stops, refinement's first
+//! weight that falls as its sample count grows. Pixels new to the history get samples of
+//! their own at once (`fill.rs`), topped up later with the time the frame budget leaves
+//! (`top_up.rs`). When the camera stops, refinement's first
 //! samples are shown blended with the history ([`Temporal::blend_refinement`]) until the
 //! refined mean alone is shown once complete.
 
@@ -16,11 +17,14 @@ use crate::camera::Camera;
 use crate::gpu::{GlError, Target};
 
 mod fill;
-pub use fill::FillDraw;
-use fill::FILL_SAMPLES;
+pub use fill::{FillDraw, FillSpent};
+use fill::{FILL_SAMPLES, FILL_TARGET};
 mod programs;
 mod textures;
+mod tiles;
+mod top_up;
 mod uniforms;
+pub use top_up::{TopUpBudget, TOP_UP_MAX};
 
 use programs::{program, Mode};
 use textures::{Attachments, TexTarget};
@@ -97,6 +101,12 @@ pub struct Temporal {
     pub show_weight: bool,
     /// Draw the scene for pixels new to the history (`fill.rs`; on unless measuring it).
     pub fill_new_pixels: bool,
+    /// How much the fill tops up pixels it drew before, in the frame's low-resolution
+    /// pixels (tiles times samples; 0: none). The window sets it from its spare time
+    /// ([`TopUpBudget`]).
+    pub top_up: f64,
+    /// What the last frame's fill drew (taken by the window to time it).
+    pub last_fill: Option<FillSpent>,
     fill: Option<fill::Fill>,
     upscale: crate::gpu::Upscaler,
 }
@@ -134,6 +144,8 @@ impl Temporal {
             valid: false,
             show_weight: false,
             fill_new_pixels: true,
+            top_up: 0.0,
+            last_fill: None,
             fill: None,
             upscale: crate::gpu::Upscaler::new(gl)?,
         })
@@ -234,13 +246,17 @@ impl Temporal {
                 t.bind("uNbLo", 5, analysis.texture(0));
                 t.bind("uNbHi", 6, analysis.texture(1));
                 t.i("uFill", fill_on);
+                t.bind("uPrevMarks", 7, front.texture(1));
+                t.f("uFillTarget", &[FILL_TARGET]);
                 camera_inputs(t);
             },
         );
-        if let Some(draw) = fill {
-            self.fill_marked(gl, (back, full), low, draw)?;
-        }
+        let spent = match fill {
+            Some(draw) => self.fill_marked(gl, (back, full), low, draw)?,
+            None => None,
+        };
         self.show(gl, back.texture(0), output, full);
+        self.last_fill = spent;
         self.front = 1 - self.front;
         self.previous = Some((view, jitter));
         self.frame = self.frame.wrapping_add(1);

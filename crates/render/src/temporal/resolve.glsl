@@ -32,8 +32,10 @@ uniform mat3 uPrevRot;
 uniform float uPrevTan;
 uniform float uMaxSamples;     // the history's weight stops growing here
 uniform int uReset;            // 1: no usable history
-uniform int uFill;             // MODE_RESOLVE: 1: mark pixels new to the history for the fill
-uniform sampler2D uMarks;      // MODE_MERGE: the resolve's marks
+uniform int uFill;             // MODE_RESOLVE: 1: mark pixels for the fill (fill.rs)
+uniform sampler2D uPrevMarks;  // MODE_RESOLVE: last frame's marks (0.5: filled, topping up)
+uniform float uFillTarget;     // MODE_RESOLVE: a filled pixel is topped up below these samples
+uniform sampler2D uMarks;      // MODE_MERGE: the resolve's marks (1: new, 0.5: topping up)
 uniform float uFillSamples;    // MODE_MERGE: how many the fill drew (1..FILL_SAMPLES)
 uniform sampler2D uFill0;      // MODE_MERGE: the fill's scene samples
 uniform sampler2D uFill1;
@@ -125,11 +127,15 @@ void main() {
     out0 = vec4(w, w * w, 0.25 + 0.5 * (1.0 - w), 1.0);
 }
 #elif defined(MODE_MERGE)
-// The mean of the fill's samples where the resolve marked (fill.rs): the history there; out1
-// the marks, done; out2 what is shown.
+// The mean of the fill's samples where the resolve marked (fill.rs): a pixel new to the
+// history (mark 1) takes it as its history, one topping up (0.5) adds it to its history by
+// sample count. The history read is the texel this fragment writes (llvmpipe writes its
+// tiles back after the draw's fragments have run). out1: the pixel was filled (it is topped
+// up until it holds uFillTarget samples); out2 what is shown.
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
-    if (texelFetch(uMarks, p, 0).r < 0.5) discard;
+    float mark = texelFetch(uMarks, p, 0).r;
+    if (mark < 0.25) discard;
 #if FILL_SAMPLES != 4
 #error "fill.rs FILL_SAMPLES must match the samplers here"
 #endif
@@ -140,9 +146,12 @@ void main() {
     c += uFillSamples > 2.0 ? texelFetch(uFill2, p, 0).rgb : vec3(0.0);
     c += uFillSamples > 3.0 ? texelFetch(uFill3, p, 0).rgb : vec3(0.0);
     c /= uFillSamples;
-    out0 = vec4(c, uFillSamples);
-    out1 = vec4(0.0);
-    out2 = vec4(c, 1.0);
+    vec4 h = texelFetch(uHistColor, p, 0);
+    float n = mark > 0.75 ? 0.0 : h.a;
+    vec3 merged = (n * h.rgb + uFillSamples * c) / (n + uFillSamples);
+    out0 = vec4(merged, min(n + uFillSamples, uMaxSamples));
+    out1 = vec4(0.5);
+    out2 = vec4(merged, 1.0);
 }
 #elif defined(MODE_ANALYSIS)
 // The disparity (1 / depth; a miss is 0: far surfaces and the sky count alike, as the
@@ -227,12 +236,17 @@ void main() {
     vec2 uv = own ? (vec2(k) + 0.5) / uLow : (lowPos - uJitter) / uLow;
     vec3 current = texture(uCurColor, uv).rgb;
     vec3 color = own ? mix(h, current, 1.0 / (n + 1.0)) : (n > 0.0 ? h : current);
-    out0 = vec4(color, own ? min(n + 1.0, uMaxSamples) : n);
+    float samples = own ? min(n + 1.0, uMaxSamples) : n;
+    out0 = vec4(color, samples);
     // New to the history: disoccluded, entering at the edge, or its history rejected (an
     // object moved on). Pixels without one since a reset wait for their own samples: a
-    // fill of the whole history would cost (1 / scale)^2 / 4 frames at once.
+    // fill of the whole history would cost (1 / scale)^2 / 4 frames at once. A pixel the
+    // fill drew is topped up while it holds fewer than uFillTarget samples: the background
+    // around it has had many more.
     bool fresh = !own && uReset == 0 && (!valid || (hist.a >= 0.5 && n < 0.5));
-    out1 = vec4(uFill == 1 && fresh ? 1.0 : 0.0);
+    bool filled = valid && texelFetch(uPrevMarks, ivec2(prev), 0).r > 0.25;
+    bool topUp = !fresh && uReset == 0 && filled && samples >= 0.5 && samples < uFillTarget;
+    out1 = vec4(uFill == 1 ? (fresh ? 1.0 : (topUp ? 0.5 : 0.0)) : 0.0);
     out2 = vec4(color, 1.0);
 }
 #endif
