@@ -128,6 +128,7 @@ struct Figures {
     moving: Vec<f64>,
     during_compile: Vec<f64>,
     scales: Vec<f64>,
+    top_ups: Vec<f64>,
     stop_to_converged_ms: f64,
     refine_ms: f64,
     idle_cpu_s: f64,
@@ -159,7 +160,7 @@ fn drive(
     win.ask("pause")?;
     win.ask(&format!("taa {taa}"))?;
     win.ask("wait-converged 120")?;
-    let (scales, shots) = orbit(
+    let (scales, top_ups, shots) = orbit(
         &mut win,
         args,
         config,
@@ -179,6 +180,7 @@ fn drive(
         moving,
         during_compile,
         scales,
+        top_ups,
         stop_to_converged_ms,
         refine_ms: field(&conv, "ms").unwrap_or(f64::NAN),
         idle_cpu_s: cpu1 - cpu0,
@@ -186,8 +188,8 @@ fn drive(
     Ok((row(args, preset, (w, h), &figures), shots))
 }
 
-/// Fly the orbit for `args.seconds`, saving `scene` half way; the scale of each moment and
-/// screenshots of moving frames (`args.psnr_frames`, spread over the second half of the
+/// Fly the orbit for `args.seconds`, saving `scene` half way; the scale and top-up
+/// allowance of each moment and screenshots of moving frames (`args.psnr_frames`, spread over the second half of the
 /// orbit's first half and its end, away from the start where no history exists yet).
 fn orbit(
     win: &mut ConsoleClient,
@@ -195,13 +197,13 @@ fn orbit(
     config: &SceneConfig,
     scene: &Path,
     shots_dir: &Path,
-) -> Result<(Vec<f64>, Vec<std::path::PathBuf>)> {
+) -> Result<(Vec<f64>, Vec<f64>, Vec<std::path::PathBuf>)> {
     let original = std::fs::read_to_string(scene)?;
     let cam = config.camera;
     let start = Instant::now();
     let total = Duration::from_secs_f64(args.seconds);
     let mut saved = false;
-    let mut scales = Vec::new();
+    let (mut scales, mut top_ups) = (Vec::new(), Vec::new());
     let mut shots = Vec::new();
     let every = total.div_f64(f64::from(args.psnr_frames.max(1)) + 1.0);
     let mut next_shot = every;
@@ -228,9 +230,9 @@ fn orbit(
             )?;
             saved = true;
         }
-        if let Some(s) = field(&win.ask("fps")?, "scale") {
-            scales.push(s);
-        }
+        let fps = win.ask("fps")?;
+        scales.extend(field(&fps, "scale"));
+        top_ups.extend(field(&fps, "top_up"));
         if args.psnr_frames > 0
             && start.elapsed() >= next_shot
             && shots.len() < args.psnr_frames as usize
@@ -243,7 +245,7 @@ fn orbit(
         }
         std::thread::sleep(Duration::from_millis(33));
     }
-    Ok((scales, shots))
+    Ok((scales, top_ups, shots))
 }
 
 /// The `frame-log` answer (`ok MS:C, …`): every frame's ms, and those drawn during a compile.
@@ -287,6 +289,8 @@ fn row(
     row.insert("moving_fps".into(), num(1000.0 / s.median_ms, 1));
     row.insert("moving_max_ms".into(), num(s.max_ms, 1));
     row.insert("scale_median".into(), num(scale.median_ms, 3));
+    let top_up = Summary::of(&m.top_ups);
+    row.insert("top_up_median".into(), num(top_up.median_ms, 2));
     row.insert("compile_frames".into(), m.during_compile.len().into());
     row.insert("compile_frames_over_2x_median".into(), over.into());
     row.insert(
