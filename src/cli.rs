@@ -394,6 +394,11 @@ pub struct BenchReloadArgs {
     /// line: the driver's cache may hold the compiled code).
     #[arg(long, value_parser = ["code", "comment"], default_value = "code")]
     pub edit: String,
+    /// Before each save, once the window is idle, time one uncached compile of the scene in
+    /// a process of its own (`bench-compile --repeat 1`): each save's ratio save-to-frame /
+    /// (that compile + the save's first frame), interleaved so the machine's drift is shared.
+    #[arg(long)]
+    pub idle_compile: bool,
 }
 
 /// `marchlab soak-reload`.

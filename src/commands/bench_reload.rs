@@ -3,7 +3,8 @@
 //! save changes a constant of the scene, so every compile is real; `--edit comment` appends
 //! a comment instead; the window has an empty Mesa shader cache of its own), and reports
 //! save-to-frame against the compile itself and the longest frame during compiles against
-//! the median frame.
+//! the median frame; with `--idle-compile`, each save against an uncached compile timed just
+//! before it in a process of its own while the window is idle.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
@@ -27,6 +28,11 @@ struct Samples {
     overhead: Vec<f64>,
     median_frame: f64,
     max_compile_frame: f64,
+    /// With `--idle-compile`: the uncached compile timed before each save, the save's
+    /// first frame, and save-to-frame / (compile + first frame).
+    idle: Vec<f64>,
+    first_frame: Vec<f64>,
+    ratio: Vec<f64>,
 }
 
 pub fn run(project: &Project, args: &BenchReloadArgs) -> Result<ExitCode> {
@@ -80,6 +86,17 @@ fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Sa
     let mut out = Samples::default();
     let bar = super::progress(args.saves as u64, "saves");
     for i in 0..args.saves {
+        let idle = if args.idle_compile {
+            // Paused and converged, the window draws nothing while the compile is timed;
+            // time plays again for the save, as a user has it.
+            win.ask("pause")?;
+            win.ask("wait-converged 120")?;
+            let ms = idle_compile(shaders, &args.preset)?;
+            win.ask("play")?;
+            Some(ms)
+        } else {
+            None
+        };
         let saved = match args.edit.as_str() {
             "comment" => format!(
                 "{original}\n// bench-reload save {i} {}\n",
@@ -106,6 +123,11 @@ fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Sa
         out.compile.push(c);
         out.save_to_frame.push(s);
         out.overhead.push(s - c);
+        if let (Some(idle), Some(f)) = (idle, num("first frame ")) {
+            out.idle.push(idle);
+            out.first_frame.push(f);
+            out.ratio.push(s / (idle + f));
+        }
         std::thread::sleep(BETWEEN_SAVES);
         bar.inc(1);
     }
@@ -121,6 +143,25 @@ fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Sa
     out.median_frame = value("median_ms");
     out.max_compile_frame = value("max_compile_frame_ms");
     Ok(out)
+}
+
+/// One uncached compile of `preset`'s scene on `shaders` (assemble, compile, link, warm
+/// draw; Mesa's disk cache off), in a `bench-compile` process of its own, ms.
+fn idle_compile(shaders: &Path, preset: &str) -> Result<f64> {
+    let out = Command::new(std::env::current_exe()?)
+        .arg("--shaders")
+        .arg(shaders)
+        .args(["bench-compile", "--presets", preset, "--repeat", "1"])
+        .args(["--format", "json"])
+        .stderr(Stdio::null())
+        .output()
+        .context("bench-compile for the idle compile")?;
+    let rows: serde_json::Value =
+        serde_json::from_slice(&out.stdout).context("bench-compile's JSON")?;
+    rows.get(0)
+        .and_then(|r| r.get("total_ms"))
+        .and_then(serde_json::Value::as_f64)
+        .context("bench-compile's total_ms")
 }
 
 /// `source` with its last float literal outside comments and preprocessor lines scaled by
@@ -191,6 +232,34 @@ fn report(args: &BenchReloadArgs, m: &Samples) {
     );
     println!("| frame ms (all frames, last 5 s) | {median_frame:.1} | - |");
     println!("| longest frame during a compile ms (goal <= 2x median) | - | {max_compile_frame:.1} ({:.2}x median) |", max_compile_frame / median_frame);
+    if !m.ratio.is_empty() {
+        let (i, f, r) = (
+            Summary::of(&m.idle),
+            Summary::of(&m.first_frame),
+            Summary::of(&m.ratio),
+        );
+        println!(
+            "| idle uncached compile before each save (bench-compile) ms | {:.1} | {:.1} |",
+            i.median_ms, i.max_ms
+        );
+        println!(
+            "| the save's first frame ms | {:.1} | {:.1} |",
+            f.median_ms, f.max_ms
+        );
+        println!(
+            "| save-to-frame / (idle compile + first frame) (goal <= 1.15) | {:.2} | {:.2} |",
+            r.median_ms, r.max_ms
+        );
+        let each: Vec<String> = (0..m.ratio.len())
+            .map(|k| {
+                format!(
+                    "{:.2} ({:.0} / ({:.0} + {:.0}); worker compile {:.0})",
+                    m.ratio[k], m.save_to_frame[k], m.idle[k], m.first_frame[k], m.compile[k]
+                )
+            })
+            .collect();
+        println!("\nper save: ratio (save-to-frame / (idle compile + first frame); worker compile), ms:\n{}", each.join("\n"));
+    }
 }
 
 #[cfg(test)]

@@ -10,7 +10,7 @@ use notify_debouncer_full::notify::{RecommendedWatcher, RecursiveMode};
 use notify_debouncer_full::{new_debouncer, DebounceEventResult, Debouncer, RecommendedCache};
 
 /// Debounce window: merges the several events of one save (write + rename + chmod).
-pub const DEBOUNCE: Duration = Duration::from_millis(15);
+pub const DEBOUNCE: Duration = Duration::from_millis(5);
 
 /// Why a folder cannot be watched.
 #[derive(Debug, thiserror::Error)]
@@ -69,7 +69,7 @@ pub fn watch(
 ) -> Result<Watcher, WatchError> {
     let mut debouncer = new_debouncer(
         DEBOUNCE,
-        Some(Duration::from_millis(3)),
+        Some(Duration::from_millis(1)),
         move |res: DebounceEventResult| {
             if let Ok(events) = res {
                 let first = events
