@@ -206,22 +206,26 @@ fn history_frames(
     frames
 }
 
+/// `n` consecutive frames of the ghost scene, the sphere 0.2 units further each: at 160x120
+/// the pixels it left are 16 px away from it (the ones the score counts) within a few frames.
+fn ghost_frames(n: u32) -> Vec<SceneConfig> {
+    let shader = common::root().join("shaders/probes/ghost.glsl");
+    (0..n)
+        .map(|k| {
+            let mut c = SceneConfig::from_shader(&shader);
+            c.time = 0.3 + 0.1 * f64::from(k);
+            c
+        })
+        .collect()
+}
+
 #[test]
 fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
     // A sphere crossing a checkered ground (iTime: no motion vectors), a still camera; with
     // NO_SPHERE the background alone (bench-interactive's ghost scene).
-    let shader = common::root().join("shaders/probes/ghost.glsl");
-    // 0.2 units a frame: at 160x120 the pixels it left are 16 px away from it (the ones
-    // the score counts) within a few frames.
-    let configs: Vec<SceneConfig> = (0..36)
-        .map(|k| {
-            let mut c = SceneConfig::from_shader(&shader);
-            c.time = 0.3 + 0.1 * f64::from(k);
-            c
-        })
-        .collect();
+    let configs = ghost_frames(36);
     let alone: Vec<SceneConfig> = configs
         .iter()
         .map(|c| {
@@ -278,14 +282,7 @@ fn samples_of(weights: &[u8]) -> Vec<f32> {
 fn pixels_the_fill_drew_are_topped_up_with_the_time_the_window_spares() {
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
-    let shader = common::root().join("shaders/probes/ghost.glsl");
-    let configs: Vec<SceneConfig> = (0..24)
-        .map(|k| {
-            let mut c = SceneConfig::from_shader(&shader);
-            c.time = 0.3 + 0.1 * f64::from(k);
-            c
-        })
-        .collect();
+    let configs = ghost_frames(24);
     let size = (common::W, common::H);
     let mut alone = configs[0].clone();
     alone.defines.push(("NO_SPHERE".into(), "1".into()));
