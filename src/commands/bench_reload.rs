@@ -92,7 +92,10 @@ fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Sa
             win.ask("pause")?;
             win.ask("wait-converged 120")?;
             let ms = idle_compile(shaders, &args.preset)?;
+            // Back to the moving frames a user's window draws before the save lands (the
+            // first after the pause sets up the moving frame's targets again).
             win.ask("play")?;
+            win.ask("wait-frames 10")?;
             Some(ms)
         } else {
             None
