@@ -13,7 +13,7 @@
 
 use marchlab::engine::passes::{self, Targets};
 use marchlab::engine::{Engine, FrameClock};
-use marchlab::ghosting::{references, score};
+use marchlab::ghosting::{alone, references, score};
 use marchlab::progressive::{passes as plan_passes, specs};
 use marchlab::refine::FramePlan;
 use marchlab::scene::{Project, SceneConfig};
@@ -64,14 +64,7 @@ fn main() {
             c
         })
         .collect();
-    let alone_configs: Vec<SceneConfig> = configs
-        .iter()
-        .map(|c| {
-            let mut c = c.clone();
-            c.defines.push(("NO_SPHERE".into(), "1".into()));
-            c
-        })
-        .collect();
+    let alone_configs: Vec<SceneConfig> = configs.iter().map(alone).collect();
     let scored_configs: Vec<SceneConfig> = kept.iter().map(|k| configs[*k].clone()).collect();
     let (masks, bg) = references(
         &mut engine,

@@ -12,6 +12,16 @@ use crate::scene::{Project, SceneConfig};
 /// a still camera. With NO_SPHERE, the background alone.
 pub const GHOST_SCENE: &str = include_str!("../shaders/probes/ghost.glsl");
 
+/// The define that hides the ghost scene's sphere (out of every ray's way, time still read).
+pub const NO_SPHERE: &str = "NO_SPHERE";
+
+/// `config` (the ghost scene) with the background alone: [`NO_SPHERE`] defined.
+pub fn alone(config: &SceneConfig) -> SceneConfig {
+    let mut c = config.clone();
+    c.defines.push((NO_SPHERE.into(), "1".into()));
+    c
+}
+
 /// Samples of the references.
 pub const REFERENCE_SAMPLES: u32 = 16;
 

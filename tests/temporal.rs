@@ -27,6 +27,15 @@ fn reference(engine: &mut marchlab::engine::Engine, config: &SceneConfig) -> Vec
         .color
 }
 
+/// The window's pass targets at `scale` for a W x H output.
+fn window_targets(gl: &glow::Context, scale: f64) -> Targets {
+    let mut targets = Targets::default();
+    targets
+        .ensure(gl, &specs(scale), [common::W, common::H])
+        .expect("targets");
+    targets
+}
+
 /// The plain moving frame: one sample at pixel centres, upscaled bilinearly.
 fn upscaled(
     engine: &mut marchlab::engine::Engine,
@@ -90,10 +99,7 @@ fn fly_past_demo1(scale: f64) {
     config.time = 1.0;
     engine.load(&project, &config).expect("load");
     let gl = engine.gl.clone();
-    let mut targets = Targets::default();
-    targets
-        .ensure(&gl, &specs(scale), [common::W, common::H])
-        .expect("targets");
+    let targets = window_targets(&gl, scale);
     let mut temporal = Temporal::new(&gl).expect("resolve program");
     let start = config.camera;
     let (mut taa_db, mut plain_db) = (Vec::new(), Vec::new());
@@ -226,23 +232,13 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
     // A sphere crossing a checkered ground (iTime: no motion vectors), a still camera; with
     // NO_SPHERE the background alone (bench-interactive's ghost scene).
     let configs = ghost_frames(36);
-    let alone: Vec<SceneConfig> = configs
-        .iter()
-        .map(|c| {
-            let mut c = c.clone();
-            c.defines.push(("NO_SPHERE".into(), "1".into()));
-            c
-        })
-        .collect();
+    let alone: Vec<SceneConfig> = configs.iter().map(marchlab::ghosting::alone).collect();
     let size = (common::W, common::H);
     let (masks, bg) =
         marchlab::ghosting::references(&mut engine, &project, &configs, &alone[0], size)
             .expect("references");
     let gl = engine.gl.clone();
-    let mut targets = Targets::default();
-    targets
-        .ensure(&gl, &specs(SCALE), [common::W, common::H])
-        .expect("targets");
+    let targets = window_targets(&gl, SCALE);
     let mut score = |fill: bool| {
         let mut run = |configs: &[SceneConfig]| {
             engine.load(&project, &configs[0]).expect("load");
@@ -284,15 +280,11 @@ fn pixels_the_fill_drew_are_topped_up_with_the_time_the_window_spares() {
     let project = common::project();
     let configs = ghost_frames(24);
     let size = (common::W, common::H);
-    let mut alone = configs[0].clone();
-    alone.defines.push(("NO_SPHERE".into(), "1".into()));
+    let alone = marchlab::ghosting::alone(&configs[0]);
     let (masks, _) = marchlab::ghosting::references(&mut engine, &project, &configs, &alone, size)
         .expect("references");
     let gl = engine.gl.clone();
-    let mut targets = Targets::default();
-    targets
-        .ensure(&gl, &specs(SCALE), [common::W, common::H])
-        .expect("targets");
+    let targets = window_targets(&gl, SCALE);
     engine.load(&project, &configs[0]).expect("load");
     let mut weights = |top_up: f64| -> Vec<Vec<f32>> {
         let setup = |t: &mut Temporal| {

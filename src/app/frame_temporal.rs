@@ -46,12 +46,7 @@ pub fn moving(s: &mut Session, gl: &glow::Context, clock: FrameClock, size: [u32
 /// After a moving frame: what its fill spent topping up, ms (the top-ups' share of the
 /// fill's time) and units; None when it drew none.
 pub fn top_up_spent(s: &mut Session) -> Option<(f64, f64)> {
-    let spent = s.view.temporal.as_mut()?.last_fill.take()?;
-    if spent.top_up_units <= 0.0 {
-        return None;
-    }
-    let share = spent.top_up_units / (spent.top_up_units + spent.new_units);
-    Some((spent.ms * share, spent.top_up_units))
+    s.view.temporal.as_mut()?.last_fill.take()?.top_up()
 }
 
 /// For a refinement frame shown over the history: `Some(true)` when this frame completes

@@ -189,8 +189,9 @@ fn drive(
 }
 
 /// Fly the orbit for `args.seconds`, saving `scene` half way; the scale and top-up
-/// allowance of each moment and screenshots of moving frames (`args.psnr_frames`, spread over the second half of the
-/// orbit's first half and its end, away from the start where no history exists yet).
+/// allowance of each moment and screenshots of moving frames (`args.psnr_frames`, spread
+/// over the second half of the orbit's first half and its end, away from the start where
+/// no history exists yet).
 fn orbit(
     win: &mut ConsoleClient,
     args: &BenchInteractiveArgs,
@@ -324,7 +325,11 @@ fn ghost_run(
     let alone = shaders.join("ghost-alone.glsl");
     std::fs::write(
         &alone,
-        format!("#define NO_SPHERE 1\n{}", marchlab::ghosting::GHOST_SCENE),
+        format!(
+            "#define {} 1\n{}",
+            marchlab::ghosting::NO_SPHERE,
+            marchlab::ghosting::GHOST_SCENE
+        ),
     )?;
     // Both windows at the scale the first one settles on: a different scale is another
     // history resolution, not a ghost.

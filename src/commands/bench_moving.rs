@@ -55,9 +55,9 @@ pub fn ghosting(
     let (frames, size) = pixels(shots)?;
     let (alone, _) = pixels(alone)?;
     let first = configs.first().context("no ghost frames")?;
-    let mut background = marchlab::scene::SceneConfig::from_shader(shader);
+    let mut background =
+        marchlab::ghosting::alone(&marchlab::scene::SceneConfig::from_shader(shader));
     background.camera = first.camera;
-    background.defines.push(("NO_SPHERE".into(), "1".into()));
     let (masks, bg) =
         marchlab::ghosting::references(&mut engine, project, &configs, &background, size)?;
     Ok(marchlab::ghosting::score(

@@ -159,6 +159,9 @@ fn idle_compile(shaders: &Path, preset: &str) -> Result<f64> {
         .stderr(Stdio::null())
         .output()
         .context("bench-compile for the idle compile")?;
+    if !out.status.success() {
+        bail!("bench-compile for the idle compile failed ({})", out.status);
+    }
     let rows: serde_json::Value =
         serde_json::from_slice(&out.stdout).context("bench-compile's JSON")?;
     rows.get(0)

@@ -192,6 +192,44 @@ fn two_saves_in_one_debounce_window_build_once() {
     assert!(h.live.shown.changed_on_disk().is_empty());
 }
 
+/// With a short debounce, one save written in two steps (a first part, then the rest a few
+/// ms later) can arrive as two batches of events: the first builds the half file (its
+/// include cut off: a failure, shown as such), and the second must build again and end on
+/// the whole file, not stay on the half one's error.
+#[test]
+fn a_save_split_over_two_event_batches_ends_on_the_whole_file() {
+    let mut h = Harness::new(&[("scene.glsl", &scene("A;")), ("lib.glsl", LIB)], false);
+    h.settle();
+    assert_eq!(h.installed, 1);
+    let whole = scene("B;");
+    h.write("scene.glsl", &whole[..whole.len() / 2]);
+    h.event(&["scene.glsl"]);
+    assert_eq!(h.queued.len(), 1, "the first batch builds what is on disk");
+    h.settle();
+    assert_eq!(h.installed, 1, "the half file fails: A stays on screen");
+    assert!(!h.diagnostics.is_empty(), "and its error is shown");
+    h.write("scene.glsl", &whole);
+    h.event(&["scene.glsl"]);
+    assert_eq!(h.queued.len(), 1, "the second batch builds again");
+    h.settle();
+    assert_eq!(h.installed, 2, "the whole file is installed");
+    assert!(
+        h.live.shown.changed_on_disk().is_empty(),
+        "on screen: the whole file"
+    );
+    let last = h.logs.last().cloned().unwrap_or_default();
+    assert!(
+        last.starts_with("reload ok:"),
+        "the last outcome: {:?}",
+        h.logs
+    );
+    assert!(
+        h.logs.iter().any(|l| l.starts_with("reload failed:")),
+        "the half file's outcome: {:?}",
+        h.logs
+    );
+}
+
 #[test]
 fn a_file_the_failed_build_never_reached_does_not_rebuild() {
     let mut h = Harness::new(

@@ -82,9 +82,15 @@ impl ScaleController {
         if self.budget_ms <= 0.0 {
             return 0.0;
         }
-        let room = (self.budget_ms - self.overhead_ms).max(self.budget_ms * 0.25);
+        let room = self.room_ms();
         let s = self.scale();
         (room - full * s * s).max(0.0)
+    }
+
+    /// What the scene passes may take: the budget less the frame's overhead, at least a
+    /// quarter of the budget.
+    fn room_ms(&self) -> f64 {
+        (self.budget_ms - self.overhead_ms).max(self.budget_ms * 0.25)
     }
 
     /// Estimated cost of one full-resolution scene pass, once frames were timed.
@@ -98,7 +104,7 @@ impl ScaleController {
         if self.budget_ms <= 0.0 || !sample_ms.is_finite() || sample_ms <= 0.0 {
             return 1;
         }
-        let room = (self.budget_ms - self.overhead_ms).max(self.budget_ms * 0.25);
+        let room = self.room_ms();
         ((sample_ms / room).ceil() as u32).clamp(1, 16)
     }
 
@@ -115,8 +121,7 @@ impl ScaleController {
         };
         self.full_ms = Some(avg);
         self.overhead_ms += 0.3 * ((frame_ms - scene_ms).max(0.0) - self.overhead_ms);
-        // What the scene pass may take; at least a quarter of the budget.
-        let room = (self.budget_ms - self.overhead_ms).max(self.budget_ms * 0.25);
+        let room = self.room_ms();
         let at_current = avg * self.scale * self.scale;
         let ideal = (room / avg).sqrt().clamp(MIN_SCALE, 1.0);
         // Hysteresis: move only when over budget, or well under it.

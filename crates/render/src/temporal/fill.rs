@@ -6,9 +6,10 @@
 //! [`FILL_TILE`] tiles holding marks only (`tiles.rs`; instanced quads, one draw a
 //! sample), and a merge pass writes the mean into the marked pixels as their history. A
 //! pixel the fill drew stays marked (as topping up) while its history holds fewer than
-//! [`FILL_TARGET`] samples, and the budget the new pixels leave draws it again: two or four
-//! samples make it less noisy than its own samples would for dozens of frames, but still
-//! worse than the converged background around it (the ghost figure measures that).
+//! [`FILL_TARGET`] samples and is drawn again within [`super::Temporal::top_up`] (the time
+//! the window's budget leaves, `top_up.rs`): two or four samples at once are less noisy than
+//! its own samples would be for dozens of frames, but worse than the converged background
+//! around it (the ghost figure measures that).
 //!
 //! Why not a stencil: llvmpipe compiles a shader variant per stencil and blend state (about
 //! as long as the scene's own compile: 600 ms of hitch on the first fill after each build
@@ -55,6 +56,16 @@ pub struct FillSpent {
     pub new_units: f64,
     /// For pixels topping up.
     pub top_up_units: f64,
+}
+
+impl FillSpent {
+    /// What topping up took: its share of [`Self::ms`] and its units; None when it drew none.
+    pub fn top_up(&self) -> Option<(f64, f64)> {
+        (self.top_up_units > 0.0).then(|| {
+            let share = self.top_up_units / (self.top_up_units + self.new_units);
+            (self.ms * share, self.top_up_units)
+        })
+    }
 }
 
 /// One target per fill sample, the scene target's formats, the history's size.
