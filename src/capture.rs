@@ -3,7 +3,68 @@
 
 use std::path::Path;
 
-/// Write an RGBA8 image (top row first) with `(key, value)` text chunks.
+/// The still-image formats `--out` may name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StillFormat {
+    /// PNG, carrying the render parameters.
+    Png,
+    /// JPEG (quality 92; no parameters: `render --from-png` needs a PNG).
+    Jpeg,
+}
+
+impl StillFormat {
+    /// The format `path`'s extension names; the error says which ones there are.
+    pub fn of(path: &Path) -> anyhow::Result<Self> {
+        let ext = path
+            .extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase())
+            .unwrap_or_default();
+        match ext.as_str() {
+            "png" => Ok(Self::Png),
+            "jpg" | "jpeg" => Ok(Self::Jpeg),
+            _ => anyhow::bail!(
+                "{}: `.{ext}` is not an image format marchlab writes; use .png (keeps the render parameters) or .jpg",
+                path.display()
+            ),
+        }
+    }
+}
+
+/// Write an RGBA8 image (top row first) in the format its extension names: a PNG with
+/// `(key, value)` text chunks, or a JPEG. Written whole or not at all.
+pub fn write_still(
+    path: &Path,
+    (width, height): (u32, u32),
+    rgba: &[u8],
+    text: &[(String, String)],
+) -> anyhow::Result<()> {
+    match StillFormat::of(path)? {
+        StillFormat::Png => write_png(path, width, height, rgba, text),
+        StillFormat::Jpeg => write_jpeg(path, width, height, rgba),
+    }
+}
+
+/// Write an RGBA8 image as a JPEG (alpha dropped), whole or not at all.
+pub fn write_jpeg(path: &Path, width: u32, height: u32, rgba: &[u8]) -> anyhow::Result<()> {
+    let rgb: Vec<u8> = rgba
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    let mut staged = marchlab_output::Staged::create(path)?;
+    staged.write_with(|w| {
+        image::codecs::jpeg::JpegEncoder::new_with_quality(w, 92).encode(
+            &rgb,
+            width,
+            height,
+            image::ExtendedColorType::Rgb8,
+        )
+    })?;
+    staged.commit()?;
+    Ok(())
+}
+
+/// Write an RGBA8 image (top row first) with `(key, value)` text chunks, whole or not at
+/// all (staged and renamed by [`marchlab_output::Staged`]; its folder is made if missing).
 pub fn write_png(
     path: &Path,
     width: u32,
@@ -11,36 +72,31 @@ pub fn write_png(
     rgba: &[u8],
     text: &[(String, String)],
 ) -> anyhow::Result<()> {
-    use anyhow::Context;
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).with_context(|| {
-            format!(
-                "{}: cannot create its folder {}; choose a writable --out",
-                path.display(),
-                dir.display()
-            )
-        })?;
-    }
-    let file = std::fs::File::create(path)
-        .with_context(|| format!("{}: cannot create the PNG; check the path", path.display()))?;
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), width, height);
+    let mut staged = marchlab_output::Staged::create(path)?;
+    staged.write_with(|w| encode_png(w, (width, height), rgba, text))?;
+    staged.commit()?;
+    Ok(())
+}
+
+/// Encode a PNG with text chunks into `w`.
+pub fn encode_png(
+    w: impl std::io::Write,
+    (width, height): (u32, u32),
+    rgba: &[u8],
+    text: &[(String, String)],
+) -> Result<(), png::EncodingError> {
+    let mut enc = png::Encoder::new(w, width, height);
     enc.set_color(png::ColorType::Rgba);
     enc.set_depth(png::BitDepth::Eight);
     // Fast: the window writes screenshots on its own thread; the default compression took
     // 270-370 ms for a sharp 1024x700 frame.
     enc.set_compression(png::Compression::Fast);
     for (k, v) in text {
-        enc.add_itxt_chunk(k.clone(), v.clone())
-            .with_context(|| format!("PNG text chunk {k}"))?;
+        enc.add_itxt_chunk(k.clone(), v.clone())?;
     }
-    let mut w = enc
-        .write_header()
-        .with_context(|| format!("{}: writing PNG header", path.display()))?;
-    w.write_image_data(rgba)
-        .with_context(|| format!("{}: writing PNG data", path.display()))?;
+    let mut w = enc.write_header()?;
+    w.write_image_data(rgba)?;
     w.finish()
-        .with_context(|| format!("{}: finishing PNG", path.display()))?;
-    Ok(())
 }
 
 /// Read the text chunks of a PNG.

@@ -152,8 +152,8 @@ pub struct SceneArgs {
     /// Override a uniform: NAME=VALUE (vectors as 1,2,3); repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
-    /// Scene time in seconds.
-    #[arg(long, value_parser = parse_time)]
+    /// Scene time in seconds (negative times too).
+    #[arg(long, value_parser = parse_time, allow_hyphen_values = true)]
     pub time: Option<f64>,
 }
 
@@ -219,7 +219,8 @@ pub struct RenderArgs {
     /// The scene.
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// Output PNG; with --frames a pattern like out/frame_%04d.png.
+    /// Output file: .png (keeps the render parameters) or .jpg; with --frames an animation
+    /// (.gif, .png as APNG, .mp4, .webm, .mkv) or a pattern like out/frame_%04d.png.
     #[arg(long)]
     pub out: PathBuf,
     /// Image size WxH (default 600x400, or the size stored in --from-png).
@@ -234,9 +235,9 @@ pub struct RenderArgs {
     /// Render a sequence of N frames (time advances by 1/--fps).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub frames: Option<u32>,
-    /// Frames per second of a sequence.
-    #[arg(long, default_value_t = 30.0, value_parser = parse_fps)]
-    pub fps: f64,
+    /// Frames per second of a sequence (default 30, or the rate stored in --from-png).
+    #[arg(long, value_parser = parse_fps, allow_hyphen_values = true)]
+    pub fps: Option<f64>,
     /// Re-render from the parameters stored in a marchlab PNG.
     #[arg(long, value_name = "FILE")]
     pub from_png: Option<PathBuf>,
@@ -446,7 +447,7 @@ pub struct InspectArgs {
     #[command(flatten)]
     pub scene: SceneArgs,
     /// The pixel X,Y (from the top-left, as in the image).
-    #[arg(long, value_parser = parse_pixel)]
+    #[arg(long, value_parser = parse_pixel, allow_hyphen_values = true)]
     pub pixel: (u32, u32),
     /// Image size WxH the pixel belongs to.
     #[arg(long, value_parser = parse_size, default_value = "600x400")]
@@ -479,13 +480,22 @@ impl From<SlicePlaneArg> for marchlab::inspect::slice::Plane {
 
 /// `X,Y` pixel coordinates.
 pub fn parse_pixel(s: &str) -> Result<(u32, u32), String> {
-    let (x, y) = s
-        .split_once(',')
-        .ok_or_else(|| format!("`{s}` is not X,Y (e.g. 300,200)"))?;
+    let parts: Vec<&str> = s.split(',').collect();
+    let [x, y] = parts[..] else {
+        return Err(format!(
+            "`{s}` is not X,Y: give two numbers (e.g. 300,200), not {}",
+            parts.len()
+        ));
+    };
     let n = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("`{v}` is not a pixel coordinate"))
+        let v = v.trim();
+        if v.starts_with('-') && v[1..].parse::<f64>().is_ok() {
+            return Err(format!(
+                "`{v}` is negative; pixels count from 0 at the image's top-left"
+            ));
+        }
+        v.parse::<u32>()
+            .map_err(|_| format!("`{v}` is not a pixel coordinate (a whole number from 0)"))
     };
     Ok((n(x)?, n(y)?))
 }

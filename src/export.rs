@@ -1,9 +1,9 @@
 //! Animation files from rendered frames: GIF (the image crate's encoder, NeuQuant palettes,
 //! looping forever), APNG (the png crate) and MP4 / WebM / MKV through an `ffmpeg` process
 //! (raw RGBA frames on its stdin); GIF and APNG encode on a thread while the next frame
-//! renders. Every file is written under a temporary name beside the
-//! asked one and renamed into place only when complete, so a failed or interrupted render
-//! never leaves a half-written file under the asked name.
+//! renders. Every file is staged by [`marchlab_output::Staged`] (a hidden part file beside
+//! the asked one, renamed into place only when complete; removed on error, drop or
+//! interrupt), so a failed or interrupted render never leaves a half-written file.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -58,6 +58,9 @@ pub enum ExportError {
         /// The OS's reason.
         cause: std::io::Error,
     },
+    /// Staging or moving the file into place failed.
+    #[error(transparent)]
+    Output(#[from] marchlab_output::OutputError),
 }
 
 /// The container a path asks for.
@@ -87,8 +90,9 @@ impl Container {
 /// Frames going into one file.
 pub struct AnimationWriter {
     path: PathBuf,
-    tmp: PathBuf,
+    staged: Option<marchlab_output::Staged>,
     sink: Option<Sink>,
+    warnings: Vec<String>,
 }
 
 enum Sink {
@@ -109,13 +113,16 @@ trait Encoder: Send {
 struct Gif {
     enc: image::codecs::gif::GifEncoder<std::fs::File>,
     size: (u32, u32),
-    delay_cs: u32,
+    fps: f64,
+    next: u32,
 }
 
 impl Encoder for Gif {
     fn frame(&mut self, rgba: Vec<u8>) -> Result<(), Failure> {
         let img = image::RgbaImage::from_raw(self.size.0, self.size.1, rgba).ok_or("frame size")?;
-        let delay = image::Delay::from_numer_denom_ms(self.delay_cs * 10, 1);
+        let delay_cs = gif_delay_cs(self.fps, self.next);
+        self.next += 1;
+        let delay = image::Delay::from_numer_denom_ms(delay_cs * 10, 1);
         self.enc
             .encode_frame(image::Frame::from_parts(img, 0, 0, delay))
             .map_err(Into::into)
@@ -198,28 +205,26 @@ impl Drop for Ffmpeg {
 }
 
 impl AnimationWriter {
-    /// Start `path` for `frames` frames of `size` at `fps`.
+    /// Start `path` for `frames` frames of `size` at `fps`; an APNG carries `text` as its
+    /// text chunks (GIF and video have no place for them: [`Self::warnings`] says so).
     pub fn create(
         path: &Path,
         size: (u32, u32),
         fps: f64,
         frames: u32,
+        text: &[(String, String)],
     ) -> Result<Self, ExportError> {
         if path.is_dir() {
             return Err(ExportError::Folder { path: path.into() });
         }
         let container =
             Container::of(path, frames).ok_or_else(|| ExportError::Format { path: path.into() })?;
-        let name = path
-            .file_name()
-            .map(|n| n.to_string_lossy().to_string())
-            .unwrap_or_default();
         let ext = path
             .extension()
             .map(|e| e.to_string_lossy().to_string())
             .unwrap_or_default();
-        // The same extension, so ffmpeg picks the muxer; hidden, so it is not mistaken.
-        let tmp = path.with_file_name(format!(".{name}.{}.part.{ext}", std::process::id()));
+        let staged = marchlab_output::Staged::reserve(path)?;
+        let tmp = staged.part().to_path_buf();
         let io = |cause| ExportError::Io {
             path: path.into(),
             cause,
@@ -228,6 +233,7 @@ impl AnimationWriter {
             path: path.into(),
             message,
         };
+        let mut warnings = delay_warnings(container, fps);
         let sink = match container {
             Container::Gif => {
                 let file = std::fs::File::create(&tmp).map_err(io)?;
@@ -237,7 +243,8 @@ impl AnimationWriter {
                 let gif = Gif {
                     enc,
                     size,
-                    delay_cs: gif_delay_cs(fps),
+                    fps,
+                    next: 0,
                 };
                 Sink::Thread(Encoding::start(Box::new(gif)).map_err(|e| encode(e.to_string()))?)
             }
@@ -251,6 +258,10 @@ impl AnimationWriter {
                     .set_animated(frames, 0)
                     .and_then(|()| enc.set_frame_delay(num, den));
                 setup.map_err(|e| encode(e.to_string()))?;
+                for (k, v) in text {
+                    enc.add_itxt_chunk(k.clone(), v.clone())
+                        .map_err(|e| encode(e.to_string()))?;
+                }
                 let writer = enc.write_header().map_err(|e| encode(e.to_string()))?;
                 Sink::Thread(
                     Encoding::start(Box::new(Apng(writer))).map_err(|e| encode(e.to_string()))?,
@@ -260,11 +271,23 @@ impl AnimationWriter {
                 Sink::Video(Ffmpeg(Some(spawn_ffmpeg(path, &tmp, &ext, size, fps)?)))
             }
         };
+        if container != Container::Apng && !text.is_empty() {
+            warnings.push(format!(
+                "note: {}: .{ext} has no place for the render parameters; write .png (APNG) to keep them",
+                path.display()
+            ));
+        }
         Ok(Self {
             path: path.into(),
-            tmp,
+            staged: Some(staged),
             sink: Some(sink),
+            warnings,
         })
+    }
+
+    /// What the file cannot show as asked (a clamped frame delay, parameters left out).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// Add one frame: RGBA8, top row first, `size` as created.
@@ -324,37 +347,88 @@ impl AnimationWriter {
             },
         };
         done?;
-        std::fs::rename(&self.tmp, &path).map_err(|cause| ExportError::Io {
-            path: path.clone(),
-            cause,
-        })?;
-        Ok(path)
+        let staged = self
+            .staged
+            .take()
+            .ok_or_else(|| encode("the file is finished".into()))?;
+        Ok(staged.commit()?)
     }
 }
 
-/// A writer dropped before [`AnimationWriter::finish`] (or failing in it) leaves no file.
+/// A writer dropped before [`AnimationWriter::finish`] (or failing in it) leaves no file:
+/// the encoder or ffmpeg stops first, then the staged part file goes with `staged`.
 impl Drop for AnimationWriter {
     fn drop(&mut self) {
         drop(self.sink.take());
-        let _ = std::fs::remove_file(&self.tmp);
+        drop(self.staged.take());
     }
 }
 
-/// GIF delays are hundredths of a second: the nearest to 1 / fps (at least 2, the
-/// shortest browsers honour).
-pub fn gif_delay_cs(fps: f64) -> u32 {
-    ((100.0 / fps).round() as u32).max(2)
+/// The shortest GIF delay browsers honour, in hundredths of a second (50 fps).
+pub const GIF_MIN_DELAY_CS: u32 = 2;
+
+/// GIF frame `k`'s delay in hundredths of a second: the ends of frames fall at the nearest
+/// hundredth to k / fps, so the clip keeps `fps` on average (30 fps: 3, 3, 4, 3, 3, 4, …);
+/// at least [`GIF_MIN_DELAY_CS`].
+pub fn gif_delay_cs(fps: f64, k: u32) -> u32 {
+    let end = |k: u32| (100.0 * f64::from(k) / fps).round();
+    ((end(k + 1) - end(k)) as u32).max(GIF_MIN_DELAY_CS)
 }
 
-/// 1 / fps as an APNG delay fraction (numerator, denominator).
+/// 1 / fps as an APNG delay fraction (numerator, denominator of seconds, each at most
+/// 65535): exact where such a fraction exists (29.97 fps: 100/2997), else the nearest
+/// (continued fractions), clamped to 1/65535 .. 65535 s.
 pub fn delay_fraction(fps: f64) -> (u16, u16) {
-    if fps.fract() == 0.0 && fps <= f64::from(u16::MAX) {
-        (1, fps as u16)
-    } else {
-        (
-            (1000.0 / fps).round().clamp(1.0, f64::from(u16::MAX)) as u16,
-            1000,
-        )
+    let max = f64::from(u16::MAX);
+    let delay = 1.0 / fps;
+    if delay >= max {
+        return (u16::MAX, 1);
+    }
+    if delay <= 1.0 / max {
+        return (1, u16::MAX);
+    }
+    // Best rational approximation with both terms within u16 (convergents of delay).
+    let (mut p0, mut q0, mut p1, mut q1) = (0.0f64, 1.0f64, 1.0f64, 0.0f64);
+    let mut x = delay;
+    let mut best = ((delay.round()).max(1.0), 1.0);
+    for _ in 0..40 {
+        let a = x.floor();
+        let (p2, q2) = (a * p1 + p0, a * q1 + q0);
+        if p2 > max || q2 > max {
+            break;
+        }
+        if p2 > 0.0 {
+            best = (p2, q2);
+        }
+        (p0, q0, p1, q1) = (p1, q1, p2, q2);
+        let frac = x - a;
+        if frac < 1e-12 || (p2 / q2 - delay).abs() < 1e-15 {
+            break;
+        }
+        x = 1.0 / frac;
+    }
+    (best.0 as u16, best.1 as u16)
+}
+
+/// What `container` cannot show of `fps` exactly: a warning per clamped delay.
+fn delay_warnings(container: Container, fps: f64) -> Vec<String> {
+    match container {
+        Container::Gif if 100.0 / fps < f64::from(GIF_MIN_DELAY_CS) => vec![format!(
+            "warning: GIF delays are at least {GIF_MIN_DELAY_CS}/100 s: {fps} fps plays at {} fps (slower than asked); write .png (APNG) or .mp4 for that rate",
+            100 / GIF_MIN_DELAY_CS
+        )],
+        Container::Apng => {
+            let (n, d) = delay_fraction(fps);
+            let shown = f64::from(d) / f64::from(n);
+            if (shown - fps).abs() > 1e-9 * fps.max(1.0) {
+                vec![format!(
+                    "warning: APNG delays are fractions of at most 65535: {fps} fps is written as {n}/{d} s a frame ({shown:.6} fps)"
+                )]
+            } else {
+                Vec::new()
+            }
+        }
+        _ => Vec::new(),
     }
 }
 
@@ -420,10 +494,39 @@ mod tests {
             Some(Container::Video)
         );
         assert_eq!(Container::of(Path::new("a.avi"), 3), None);
-        assert_eq!(gif_delay_cs(25.0), 4);
-        assert_eq!(gif_delay_cs(30.0), 3);
-        assert_eq!(gif_delay_cs(100.0), 2);
-        assert_eq!(delay_fraction(24.0), (1, 24));
-        assert_eq!(delay_fraction(29.97), (33, 1000));
+        assert_eq!(gif_delay_cs(25.0, 0), 4);
+        assert_eq!(gif_delay_cs(100.0, 5), 2);
+    }
+
+    #[test]
+    fn apng_delays_are_exact_fractions() {
+        for (fps, want) in [
+            (24.0, (1, 24)),
+            (29.97, (100, 2997)),
+            (23.976, (125, 2997)),
+            (0.001, (1000, 1)),
+            (0.5, (2, 1)),
+            (10_000.0, (1, 10_000)),
+        ] {
+            assert_eq!(delay_fraction(fps), want, "{fps} fps");
+        }
+        assert!(delay_warnings(Container::Apng, 29.97).is_empty());
+        assert_eq!(delay_fraction(1e-6), (u16::MAX, 1));
+        assert_eq!(delay_warnings(Container::Apng, 1e-6).len(), 1);
+    }
+
+    #[test]
+    fn gif_delays_keep_the_rate_on_average_and_warn_when_clamped() {
+        for fps in [30.0, 24.0, 29.97, 12.5, 7.0] {
+            let total: u32 = (0..300).map(|k| gif_delay_cs(fps, k)).sum();
+            let want = 300.0 * 100.0 / fps;
+            assert!(
+                (f64::from(total) - want).abs() <= 1.0,
+                "{fps}: {total} vs {want}"
+            );
+        }
+        assert!(delay_warnings(Container::Gif, 50.0).is_empty());
+        let w = delay_warnings(Container::Gif, 67.0);
+        assert!(w.len() == 1 && w[0].contains("plays at 50 fps"), "{w:?}");
     }
 }

@@ -65,6 +65,16 @@ impl FramePattern {
         })
     }
 
+    /// The pattern as written.
+    pub fn text(&self) -> String {
+        let digits = if self.width > 0 {
+            format!("0{}", self.width)
+        } else {
+            String::new()
+        };
+        format!("{}%{digits}d{}", self.prefix, self.suffix)
+    }
+
     /// The file of frame `frame`.
     pub fn path(&self, frame: u32) -> PathBuf {
         PathBuf::from(format!(

@@ -18,6 +18,7 @@ pub mod baseline;
 pub mod capture;
 pub mod export;
 pub mod frame_pattern;
+pub mod frames_out;
 pub mod ghosting;
 pub mod golden;
 pub mod image_diff;

@@ -14,6 +14,8 @@ fn main() -> std::process::ExitCode {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
     let cli = cli::Cli::parse();
+    // SIGINT / SIGTERM remove the part files of outputs being written, then exit.
+    marchlab_output::install_interrupt_cleanup();
     // Every thread that calls the driver's compiler gets a large stack (GLSL front ends
     // recurse on long expressions). The window must stay on the main thread; its compiles
     // run on the worker, which has the same stack.

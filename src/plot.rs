@@ -89,10 +89,18 @@ type Chart<'a, 'b> = ChartContext<
     Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
 >;
 
-/// Write the SVG plot; `x_label` names the cost axis.
+/// Write the SVG plot (whole or not at all); `x_label` names the cost axis.
 pub fn write_svg(path: &Path, title: &str, x_label: &str, points: &[Point]) -> anyhow::Result<()> {
+    let mut svg = String::new();
+    draw_svg(&mut svg, title, x_label, points)?;
+    marchlab_output::write(path, svg.as_bytes())?;
+    Ok(())
+}
+
+/// Draw the SVG plot into `svg`.
+fn draw_svg(svg: &mut String, title: &str, x_label: &str, points: &[Point]) -> anyhow::Result<()> {
     let axes = Axes::of(points);
-    let root = SVGBackend::new(path, (900, 560)).into_drawing_area();
+    let root = SVGBackend::with_string(svg, (900, 560)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 20))

@@ -37,6 +37,16 @@ pub fn num(v: f64, digits: i32) -> Value {
     }
 }
 
+/// `v` rounded to `digits` decimals as a JSON number, or null when it is not finite (for
+/// figures where NaN and Inf mean "no value", never a string).
+pub fn finite(v: f64, digits: i32) -> Value {
+    if v.is_finite() {
+        num(v, digits)
+    } else {
+        Value::Null
+    }
+}
+
 fn cell(v: &Value) -> String {
     match v {
         Value::String(s) => s.clone(),

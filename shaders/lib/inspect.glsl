@@ -8,7 +8,8 @@
 //
 // Header, three cells (colour, stats):
 //   0: (kind, index, stop, steps)             (origin xyz, start t)
-//   1: (direction xyz, end t)                 (result, evaluations at begin, rays in all, 0)
+//   1: (direction xyz, end t)                 (result, evaluations at begin, rays in all,
+//                                              1 when cell 2 holds a material the shading read)
 //   2: (material colour rgb, reflectivity)    (refractivity, ior, specular, shininess)
 // Step cell: (1, evaluations so far, extra, 0)  (t, d, omega or penumbra, step length)
 // kind: 0 primary, 1 bounce (reflected or leaving a refraction), 2 Fresnel reflection,
@@ -73,6 +74,7 @@ void traceDirection(vec3 d) {
 
 // The material of the surface whose normal ray was traced last.
 void traceMaterial(Material m) {
+    if (gTraceRay == gWantRay && gWantCell == 1) gCellStats.w = 1.0;
     if (gTraceRay == gWantRay && gWantCell == 2) {
         gCellColor = vec4(m.color, m.reflectivity);
         gCellStats = vec4(m.refractivity, m.ior, m.specular, m.shininess);

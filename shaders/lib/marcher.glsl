@@ -219,6 +219,11 @@ March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
 #endif
     }
 #ifdef INSPECT_PASS
+#if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
+    // The analytic plane hit is the ray's last row: t where it meets the plane and the
+    // plane's signed distance there (no field evaluation, no step).
+    if (s.r.plane) traceStep(s.r.t, ro.y + rd.y * s.r.t - SCENE_PLANE_Y, s.omega, 0.0);
+#endif
     traceEnd(s.r.hit ? (s.r.stalled ? 4 : s.r.plane ? 5 : 1) : s.r.exhausted ? 3 : 2, s.r.t,
              s.r.hit ? 1.0 : 0.0);
 #endif

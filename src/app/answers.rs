@@ -1,6 +1,7 @@
 //! The console side of a session: queueing command lines, answering each with exactly one
 //! `ok` / `error:` line on stdout, and holding answers back while a screenshot, a reload or a
-//! `wait-reload` is pending.
+//! `wait-reload` is pending (a `record`'s answer comes when its file is written, while later
+//! commands are answered).
 
 use crate::app::console::ConsoleError;
 use std::time::Instant;
@@ -25,7 +26,8 @@ impl Session {
             || !self.console.window_shots.is_empty()
             || self.console.resize_ack.is_some()
             || self.console.wait_frames.is_some()
-            || self.motion.recording.is_some()
+            // A recording answers when its file is written; the console keeps answering
+            // meanwhile. Only its start (the next frame) holds the queue.
             || self.motion.pending.is_some()
     }
 
@@ -229,7 +231,15 @@ impl Session {
             Command::Inspect(x, y) => self.answer_inspect(x, y),
             Command::Numerics => self.answer_numerics(),
             Command::Taa(mode) => self.answer_taa(mode),
+            Command::RecordCancel => {
+                if self.cancel_recording("cancelled") {
+                    self.reply("ok");
+                } else {
+                    self.reply("error: record-cancel: no recording is running");
+                }
+            }
             Command::Quit => {
+                self.cancel_recording("cancelled by quit");
                 self.reply("ok");
                 self.console.quit = true;
             }

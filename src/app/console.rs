@@ -58,6 +58,8 @@ pub enum Command {
     PathPlay(bool),
     /// `record FILE START END FPS [WxH] [SAMPLES]`: an animation rendered offscreen.
     Record(RecordSpec),
+    /// `record-cancel`: stop the recording; its part file is removed.
+    RecordCancel,
     /// `inspect X Y`: replay window pixel (X, Y) (from the top-left) in the inspector.
     Inspect(u32, u32),
     /// `numerics`: the numerics check of the scene as it is now.
@@ -215,7 +217,8 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
                 other => Err(format!("`{other}`: use on or off").into()),
             }
         }
-        Some("record") => args::record(&words).map(Command::Record),
+        Some("record") => args::record(line).map(Command::Record),
+        Some("record-cancel") => arity(0, "record-cancel").map(|_| Command::RecordCancel),
         Some("inspect") => {
             arity(2, "inspect X Y")?;
             let px = |s: &str| s.parse::<u32>().map_err(|_| format!("`{s}` is not a pixel coordinate (X and Y from the window's top-left)"));
@@ -233,7 +236,7 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             }
         }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget scale fps frame-log diagnostics path-key path-clear path-play record inspect numerics taa quit").into()),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget scale fps frame-log diagnostics path-key path-clear path-play record record-cancel inspect numerics taa quit").into()),
     }
 }
 
@@ -339,6 +342,22 @@ mod tests {
                     samples: 4,
                 }),
             ),
+            (
+                "record \"/tmp/a dir/rec.gif\" 0 1 10",
+                Command::Record(RecordSpec {
+                    file: "/tmp/a dir/rec.gif".into(),
+                    start: 0.0,
+                    end: 1.0,
+                    fps: 10.0,
+                    size: None,
+                    samples: 1,
+                }),
+            ),
+            (
+                "screenshot \"/tmp/a dir/s.png\"",
+                Command::Screenshot("/tmp/a dir/s.png".into()),
+            ),
+            ("record-cancel", Command::RecordCancel),
         ];
         for (line, want) in cases {
             assert_eq!(parse(line), Ok(want), "{line}");

@@ -1,5 +1,5 @@
-//! The arguments console commands share: finite numbers, bounded waits, and paths that are
-//! the rest of the line.
+//! The arguments console commands share: finite numbers, bounded waits, and paths (one rule
+//! for every command: quoted when they hold spaces, else a word or the rest of the line).
 
 use std::path::PathBuf;
 
@@ -31,26 +31,56 @@ pub fn num(s: &str) -> Result<f64, ConsoleError> {
         .ok_or_else(|| format!("`{s}` is not a finite number").into())
 }
 
-/// A path: the rest of `line` after the command (spaces kept), optionally in double
-/// quotes; a folder is refused with the file name to give instead.
-pub fn path(line: &str, usage: &str) -> Result<PathBuf, ConsoleError> {
-    let rest = line
-        .trim()
+/// The text after the command word of `line`, trimmed.
+fn after_command(line: &str) -> &str {
+    line.trim()
         .split_once(char::is_whitespace)
         .map_or("", |(_, r)| r)
-        .trim();
-    let p = match rest.strip_prefix('"') {
-        Some(q) => q
-            .strip_suffix('"')
-            .ok_or_else(|| format!("unclosed quote; usage: {usage}"))?,
-        None => rest,
-    };
+        .trim()
+}
+
+/// The one path rule of every console command: a path in double quotes may hold spaces;
+/// without quotes a path that is the last argument is the rest of the line, one followed by
+/// more arguments is one word. `(path, the text after it)`.
+fn split_path<'a>(
+    rest: &'a str,
+    last: bool,
+    usage: &str,
+) -> Result<(&'a str, &'a str), ConsoleError> {
+    if let Some(q) = rest.strip_prefix('"') {
+        let end = q
+            .find('"')
+            .ok_or_else(|| format!("unclosed quote; usage: {usage}"))?;
+        return Ok((&q[..end], q[end + 1..].trim()));
+    }
+    if last {
+        return Ok((rest, ""));
+    }
+    Ok(rest
+        .split_once(char::is_whitespace)
+        .map_or((rest, ""), |(p, r)| (p, r.trim())))
+}
+
+/// A path that is a command's only argument (quoted or the rest of the line); a folder
+/// is refused with the file name to give instead.
+pub fn path(line: &str, usage: &str) -> Result<PathBuf, ConsoleError> {
+    let (p, after) = split_path(after_command(line), true, usage)?;
+    if !after.is_empty() {
+        return Err(format!("`{after}` after the quoted path; usage: {usage}").into());
+    }
+    checked_file(p, usage)
+}
+
+/// `p` as an output file: not empty, not a folder.
+fn checked_file(p: &str, usage: &str) -> Result<PathBuf, ConsoleError> {
     if p.is_empty() {
         return Err(format!("usage: {usage}").into());
     }
     if p.ends_with('/') || std::path::Path::new(p).is_dir() {
         let ext = if usage.starts_with("save-preset") {
             ".toml"
+        } else if usage.starts_with("record") {
+            ".gif"
         } else {
             ".png"
         };
@@ -107,9 +137,13 @@ impl RecordSpec {
     }
 }
 
-/// `record FILE START END FPS [WxH] [SAMPLES]`.
-pub fn record(words: &[&str]) -> Result<RecordSpec, ConsoleError> {
+/// `record FILE START END FPS [WxH] [SAMPLES]` (FILE quoted when it holds spaces).
+pub fn record(line: &str) -> Result<RecordSpec, ConsoleError> {
     let usage = "usage: record FILE START END FPS [WxH] [SAMPLES]";
+    let (file, rest) = split_path(after_command(line), false, usage)?;
+    let file = checked_file(file, usage)?;
+    let mut words = vec!["record", ""];
+    words.extend(rest.split_whitespace());
     if !(5..=7).contains(&words.len()) {
         return Err(usage.into());
     }
@@ -121,7 +155,7 @@ pub fn record(words: &[&str]) -> Result<RecordSpec, ConsoleError> {
         return Err(format!("record: FPS {fps}: use 0.1 to 240").into());
     }
     let mut spec = RecordSpec {
-        file: PathBuf::from(words[1]),
+        file,
         start,
         end,
         fps,

@@ -10,7 +10,7 @@ use glow::HasContext;
 use super::errors::ScreenshotError;
 use super::gl_window::GlWindow;
 use super::session::Session;
-use crate::capture::{write_png, RenderParams};
+use crate::capture::{write_still, RenderParams};
 use crate::engine::passes;
 use crate::engine::FrameClock;
 use crate::gpu::timing;
@@ -226,7 +226,7 @@ fn window_screenshots(s: &mut Session, gl: &glow::Context, [w, h]: [u32; 2]) {
             .flatten()
             .copied()
             .collect();
-        let result = write_png(&path, w, h, &rows, &[]).map_err(ScreenshotError::Write);
+        let result = write_still(&path, (w, h), &rows, &[]).map_err(ScreenshotError::Write);
         s.screenshot_done(&path, true, result);
     }
 }
@@ -270,8 +270,13 @@ fn finish_screenshots(
 ) {
     if let Some((rb, params)) = shot {
         for (path, console) in std::mem::take(&mut s.console.screenshots) {
-            let result = write_png(&path, rb.width, rb.height, &rb.color, &params.text_chunks())
-                .map_err(ScreenshotError::Write);
+            let result = write_still(
+                &path,
+                (rb.width, rb.height),
+                &rb.color,
+                &params.text_chunks(),
+            )
+            .map_err(ScreenshotError::Write);
             s.screenshot_done(&path, console, result);
         }
     } else if w == 0 || h == 0 {

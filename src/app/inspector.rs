@@ -103,10 +103,11 @@ impl Session {
             Ok(i) => {
                 let p = i.found.primary();
                 format!(
-                    "ok inspect {x},{y} of {w}x{h}: steps={} stop={} t={:.6} rays={} ms={:.0}",
+                    "ok inspect {x},{y} of {w}x{h}: steps={} stop={} t={} rays={} ms={:.0}",
                     p.map_or(0, |r| r.steps.len()),
                     p.map_or("none", |r| r.stop.words()).replace(' ', "_"),
-                    p.map_or(f64::NAN, |r| r.end_t),
+                    p.and_then(|r| r.end())
+                        .map_or("none".to_string(), |t| format!("{t:.6}")),
                     i.found.rays_traced,
                     i.ms
                 )

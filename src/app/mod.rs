@@ -166,7 +166,7 @@ fn after_redraw(event_loop: &ActiveEventLoop, gfx: &mut Gfx) {
     let s = &gfx.session;
     if s.console.quit {
         event_loop.exit();
-    } else if !s.view.idle() || s.wants_frame() {
+    } else if !s.view.idle() || s.wants_frame() || gfx.overlay.wants_repaint() {
         event_loop.set_control_flow(ControlFlow::Poll);
         gfx.window.window.request_redraw();
     } else {

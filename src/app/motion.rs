@@ -7,7 +7,8 @@ use super::console::{ConsoleError, RecordSpec};
 use super::motion_state::Recording;
 use super::session::Session;
 use crate::camera_path::{CameraKey, CameraPath};
-use crate::export::AnimationWriter;
+use crate::capture::RenderParams;
+use crate::frames_out::{frames_word, FrameWriter};
 
 impl Session {
     /// `path-key`: a key at the current camera and time (replacing one at that time);
@@ -72,7 +73,8 @@ impl Session {
     }
 
     /// `record`: start rendering `spec` offscreen (frames follow the path when there is
-    /// one, as `render --frames` does); the answer comes when the file is written.
+    /// one, as `render --frames` does); the answer comes when the file is written, and the
+    /// console keeps answering other commands meanwhile.
     fn start_recording(
         &mut self,
         spec: RecordSpec,
@@ -92,10 +94,14 @@ impl Session {
         if size.0 == 0 || size.1 == 0 {
             return Err("record: the window is minimised; restore it or give WxH".into());
         }
-        let writer = AnimationWriter::create(&spec.file, size, spec.fps, frames)
-            .map_err(|e| ConsoleError(format!("record: {e}")))?;
         let mut config = self.config.clone();
         config.follow_path = config.path.is_some();
+        let text = self.record_params(&config, size, spec.samples, spec.fps, 0);
+        let writer = FrameWriter::create(&spec.file, size, spec.fps, frames, &text.text_chunks())
+            .map_err(|e| ConsoleError(format!("record: {e:#}")))?;
+        for w in writer.warnings() {
+            super::log::line(format_args!("record: {w}"));
+        }
         let look = crate::sequence::FrameSequence {
             start_time: spec.start,
             fps: spec.fps,
@@ -126,30 +132,96 @@ impl Session {
         let Some(rec) = self.motion.recording.as_mut() else {
             return;
         };
-        let pushed = rec
-            .look
-            .frame(&mut self.engine, &mut rec.config, rec.next)
-            .map_err(|e| e.to_string())
-            .and_then(|image| rec.writer.push(&image.color).map_err(|e| e.to_string()));
+        let image = rec.look.frame(&mut self.engine, &mut rec.config, rec.next);
+        let pushed = match image {
+            Err(e) => Err(e.to_string()),
+            Ok(image) => {
+                let (k, look) = (rec.next, rec.look);
+                let config = rec.config.clone();
+                let params = self.record_params(&config, look.size, look.samples, look.fps, k);
+                self.motion
+                    .recording
+                    .as_mut()
+                    .map_or(Ok(None), |rec| {
+                        rec.writer
+                            .push(&image.color, look.size, &params.text_chunks())
+                    })
+                    .map_err(|e| format!("{e:#}"))
+            }
+        };
+        let Some(rec) = self.motion.recording.as_mut() else {
+            return;
+        };
         rec.next += 1;
         let done = rec.next >= rec.spec.frames();
         let answer = match pushed {
             Err(e) => Some(format!("error: record: {e}")),
-            Ok(()) if done => self.motion.recording.take().map(|rec| {
+            Ok(_) if done => self.motion.recording.take().map(|rec| {
                 let frames = rec.spec.frames();
+                let warnings: Vec<String> = rec.writer.warnings().to_vec();
                 match rec.writer.finish() {
-                    Ok(path) => format!("ok {} frames={frames}", path.display()),
-                    Err(e) => format!("error: record: {e}"),
+                    Ok(path) if warnings.is_empty() => {
+                        format!("ok {} frames={frames}", path.display())
+                    }
+                    Ok(path) => format!(
+                        "ok {} frames={frames} {}",
+                        path.display(),
+                        warnings.join("; ")
+                    ),
+                    Err(e) => format!("error: record: {e:#}"),
                 }
             }),
-            Ok(()) => None,
+            Ok(_) => None,
         };
         if let Some(answer) = answer {
-            self.motion.recording = None;
-            super::log::line(format_args!("record: {answer}"));
-            self.ui.message = answer.clone();
-            self.reply(&answer);
-            self.pump();
+            self.end_recording(&answer);
         }
+    }
+
+    /// `record-cancel` (or `quit` during a recording): stop it; its part file goes with it
+    /// (frames of a %d pattern already written stay, each whole). Whether one was running.
+    pub(super) fn cancel_recording(&mut self, why: &str) -> bool {
+        match self.motion.recording.take() {
+            Some(rec) => {
+                let (done, all) = rec.progress();
+                drop(rec);
+                self.end_recording(&format!(
+                    "error: record: {why} after {done} of {}",
+                    frames_word(all)
+                ));
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// A recording ended with `answer`: log it, show it, and answer its `record` line.
+    fn end_recording(&mut self, answer: &str) {
+        self.motion.recording = None;
+        super::log::line(format_args!("record: {answer}"));
+        self.ui.message = answer.to_string();
+        self.reply(answer);
+        self.pump();
+    }
+
+    /// The parameters frame `k` of a recording is stored with.
+    fn record_params(
+        &self,
+        config: &crate::scene::SceneConfig,
+        size: (u32, u32),
+        samples: u32,
+        fps: f64,
+        k: u32,
+    ) -> RenderParams {
+        let mut params = RenderParams::from_config(
+            config,
+            &self.engine.values(config),
+            size,
+            self.engine.info.to_string(),
+        );
+        params.samples = samples;
+        params.sequence.frame = k;
+        params.sequence.fps = Some(fps);
+        params
     }
 }

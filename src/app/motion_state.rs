@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use super::console::RecordSpec;
 use crate::camera::Camera;
 use crate::camera_path::{CameraKey, Easing};
-use crate::export::AnimationWriter;
+use crate::frames_out::FrameWriter;
 use crate::scene::SceneConfig;
 
 /// The camera's path and an animation being recorded.
@@ -46,7 +46,7 @@ pub struct Recording {
     pub(super) look: crate::sequence::FrameSequence,
     pub(super) config: SceneConfig,
     pub(super) next: u32,
-    pub(super) writer: AnimationWriter,
+    pub(super) writer: FrameWriter,
 }
 
 impl Recording {

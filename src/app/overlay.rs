@@ -24,6 +24,7 @@ pub struct Overlay {
     cached: Option<(Vec<ClippedShape>, f32)>,
     cache: Option<Target>,
     compose: Option<Compose>,
+    wants_repaint: bool,
 }
 
 impl Overlay {
@@ -38,13 +39,26 @@ impl Overlay {
             cached: None,
             cache: None,
             compose: None,
+            wants_repaint: false,
         }
+    }
+
+    /// Whether egui asked for another pass at once (a window it just laid out).
+    pub fn wants_repaint(&self) -> bool {
+        self.wants_repaint
     }
 
     /// Run the UI (input in, shapes out); [`Self::paint`] draws them.
     pub fn run(&mut self, window: &winit::window::Window, ui: impl FnMut(&mut egui::Ui)) {
         let raw = self.egui.egui_winit.take_egui_input(window);
         let out = self.egui.egui_ctx.run_ui(raw, ui);
+        // egui lays out a newly shown window (the inspector's panel) in one pass and shows
+        // it in the next, which it asks for with a zero repaint delay: honour that even when
+        // the scene is idle, or the panel waits for the next event.
+        self.wants_repaint = out
+            .viewport_output
+            .values()
+            .any(|v| v.repaint_delay.is_zero());
         for (_, v) in out.viewport_output {
             let mut actions = Vec::new();
             egui_winit::process_viewport_commands(

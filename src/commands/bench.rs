@@ -2,7 +2,7 @@
 
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use marchlab::measure::{measure_samples, Measurement};
 use marchlab::report::{gl_header, num, Format, Table};
 use marchlab::scene::{Project, SceneConfig};
@@ -104,8 +104,7 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
     let text = table.render(args.format);
     match &args.out {
         Some(path) => {
-            std::fs::write(path, &text)
-                .with_context(|| format!("{}: cannot write the report", path.display()))?;
+            marchlab_output::write(path, text.as_bytes())?;
             eprintln!("wrote {}", path.display());
         }
         None => print!("{text}"),

@@ -63,7 +63,13 @@ fn animate(
     let fps = 30.0;
     let start = Instant::now();
     let mut writer = match out {
-        Some(p) => Some(AnimationWriter::create(p, args.size, fps, args.frames)?),
+        Some(p) => Some(AnimationWriter::create(
+            p,
+            args.size,
+            fps,
+            args.frames,
+            &[],
+        )?),
         None => None,
     };
     let look = FrameSequence {

@@ -4,7 +4,6 @@
 //! refraction segments) and the slice through the ray (`inspect_slice.rs`: `slice.png`,
 //! `slice.svg`).
 
-use std::path::Path;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
@@ -26,7 +25,8 @@ struct Report<'a> {
     direction_note: &'static str,
     steps: &'a [Step],
     stop: &'static str,
-    end_t: f64,
+    /// None (null) when the ray has no end point (the far plane's sentinel, NaN).
+    end_t: Option<f64>,
     hit: Option<&'a Ray>,
     rays: &'a [Ray],
     rays_traced: u32,
@@ -44,36 +44,50 @@ pub fn run(project: &marchlab::scene::Project, args: &InspectArgs) -> Result<Exi
     let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
     let found = inspect::record(&mut engine, &config, args.pixel, args.size)?;
     let up = config.render_camera().world_from_view().col(1);
-    let plane = SlicePlane::through(&found, args.plane.into(), up, SLICE);
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("{}: cannot create the folder", args.out.display()))?;
-    write(&args.out, &found, plane.as_ref())?;
+    let asked = marchlab::inspect::slice::Plane::from(args.plane);
+    let plane = SlicePlane::through(&found, asked, up, SLICE);
+    if plane.as_ref().is_some_and(|p| p.fell_back(asked)) {
+        eprintln!("note: --plane normal: the ray hit nothing, so the slice is through the camera's up instead");
+    }
+    let mut files = vec![
+        (args.out.join("steps.csv"), steps_csv(&found).into_bytes()),
+        (
+            args.out.join("steps.json"),
+            steps_json(&found, plane.as_ref())?.into_bytes(),
+        ),
+    ];
     if let Some(plane) = &plane {
         let image = slice(&mut engine, &config, plane, SLICE)?;
-        marchlab::capture::write_png(
-            &args.out.join("slice.png"),
-            SLICE.0,
-            SLICE.1,
-            &image.rgba,
-            &[],
-        )?;
-        super::inspect_slice::write_svg(&args.out, &found, plane, SLICE)?;
+        let mut png = Vec::new();
+        marchlab::capture::encode_png(&mut png, SLICE, &image.rgba, &[])
+            .context("encoding slice.png")?;
+        files.push((args.out.join("slice.png"), png));
+        files.push((
+            args.out.join("slice.svg"),
+            super::inspect_slice::svg(&found, plane, SLICE).into_bytes(),
+        ));
     }
+    // All of them or none: a failed write leaves the folder as it was.
+    let replaced = marchlab_output::write_set(&files)?;
     let primary = found.primary();
+    let names: Vec<String> = files.iter().map(|(p, _)| p.display().to_string()).collect();
     eprintln!(
-        "wrote {0}/steps.csv, {0}/steps.json, {0}/slice.png, {0}/slice.svg ({1} steps, {2} at t = {3}; {4} rays)",
-        args.out.display(),
+        "wrote {} ({} steps, {}; {} rays)",
+        names.join(", "),
         primary.map_or(0, |r| r.steps.len()),
-        primary.map_or("no primary ray", |r| r.stop.words()),
-        primary.map_or(f64::NAN, |r| r.end_t),
+        primary.map_or("no primary ray".to_string(), |r| r.end_words()),
         found.rays_traced
     );
+    if !replaced.0.is_empty() {
+        let names: Vec<String> = replaced.0.iter().map(|p| p.display().to_string()).collect();
+        eprintln!("replaced existing {}", names.join(", "));
+    }
     Ok(ExitCode::SUCCESS)
 }
 
-fn write(dir: &Path, found: &Inspection, plane: Option<&SlicePlane>) -> Result<()> {
-    let primary = found.primary();
-    let steps = primary.map_or(&[][..], |r| &r.steps);
+/// `steps.csv`: the primary ray's steps.
+fn steps_csv(found: &Inspection) -> String {
+    let steps = found.primary().map_or(&[][..], |r| &r.steps);
     let mut csv = String::from("k,t,d,step,omega,evals\n");
     for s in steps {
         csv.push_str(&format!(
@@ -81,25 +95,26 @@ fn write(dir: &Path, found: &Inspection, plane: Option<&SlicePlane>) -> Result<(
             s.k, s.t, s.d, s.step, s.omega, s.evals
         ));
     }
-    std::fs::write(dir.join("steps.csv"), csv)
-        .with_context(|| format!("{}: cannot write steps.csv", dir.display()))?;
+    csv
+}
+
+/// `steps.json`: the primary ray's steps at the top, then every ray.
+fn steps_json(found: &Inspection, plane: Option<&SlicePlane>) -> Result<String> {
+    let primary = found.primary();
     let report = Report {
         pixel: found.pixel,
         size: found.size,
         camera: found.camera,
         direction_note: "the pixel's centre, no jitter; a cone pre-pass start is not applied",
-        steps,
+        steps: primary.map_or(&[][..], |r| &r.steps),
         stop: primary.map_or("no step: the ray left the scene's bound at once", |r| {
             r.stop.words()
         }),
-        end_t: primary.map_or(f64::NAN, |r| r.end_t),
+        end_t: primary.and_then(|r| r.end()),
         hit: found.hit(),
         rays: &found.rays,
         rays_traced: found.rays_traced,
         slice: plane,
     };
-    let json = serde_json::to_string_pretty(&report)?;
-    std::fs::write(dir.join("steps.json"), json)
-        .with_context(|| format!("{}: cannot write steps.json", dir.display()))?;
-    Ok(())
+    Ok(serde_json::to_string_pretty(&report)?)
 }

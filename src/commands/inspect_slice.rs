@@ -4,25 +4,20 @@
 //! (red), and the other rays (shadow rays, reflection and refraction segments) projected
 //! onto the plane.
 
-use std::path::Path;
-
-use anyhow::{Context, Result};
 use marchlab::inspect::slice::SlicePlane;
 use marchlab::inspect::{Inspection, RayKind};
 
-/// Write `slice.svg` for a `size` slice of `plane` into `dir`.
-pub fn write_svg(
-    dir: &Path,
-    found: &Inspection,
-    plane: &SlicePlane,
-    size: (u32, u32),
-) -> Result<()> {
+/// `slice.svg` for a `size` slice of `plane`.
+pub fn svg(found: &Inspection, plane: &SlicePlane, size: (u32, u32)) -> String {
     let (sw, sh) = (f64::from(size.0), f64::from(size.1));
     let scale = 1.0 / plane.scale(sw);
     let at = |p: glam::DVec3| plane.pixel(plane.uv(p), (sw, sh));
     let mut svg = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{sw}\" height=\"{sh}\" viewBox=\"0 0 {sw} {sh}\">\n<image href=\"slice.png\" width=\"{sw}\" height=\"{sh}\"/>\n"
     );
+    // Circles at most a few slices wide; NaN or unbounded values drawn not at all.
+    let max_r = 4.0 * sw;
+    let drawable = |v: &[f64]| v.iter().all(|x| x.is_finite() && x.abs() < 1e7);
     for ray in found
         .rays
         .iter()
@@ -32,6 +27,9 @@ pub fn write_svg(
         let d = glam::DVec3::from_array(ray.direction);
         let end = ray.drawn_end();
         let (a, b) = (at(o + d * ray.start_t), at(o + d * end));
+        if !drawable(&[a.0, a.1, b.0, b.1]) {
+            continue;
+        }
         let (colour, dash) = match ray.kind {
             RayKind::Primary => ("black", "6 4"),
             RayKind::Shadow => ("#c80", "2 3"),
@@ -47,6 +45,10 @@ pub fn write_svg(
         let d = glam::DVec3::from_array(ray.direction);
         for s in &ray.steps {
             let (cx, cy) = at(o + d * s.t);
+            let r = (s.d.abs() * scale).min(max_r);
+            if !drawable(&[cx, cy, r]) {
+                continue;
+            }
             svg.push_str(&format!(
                 "<g id=\"step-{k}\"><title>step {k}: t {t:.5}, d {dd:.5}, step {st:.5}, omega {om:.3}</title><circle cx=\"{cx:.2}\" cy=\"{cy:.2}\" r=\"{r:.2}\" fill=\"none\" stroke=\"#222\"/><circle cx=\"{cx:.2}\" cy=\"{cy:.2}\" r=\"2\" fill=\"#222\"/></g>\n",
                 k = s.k,
@@ -54,11 +56,13 @@ pub fn write_svg(
                 dd = s.d,
                 st = s.step,
                 om = s.omega,
-                r = s.d.abs() * scale
             ));
         }
-        if ray.end_t.is_finite() {
-            let (cx, cy) = at(o + d * ray.end_t);
+        if let Some((cx, cy)) = ray
+            .end()
+            .map(|t| at(o + d * t))
+            .filter(|p| drawable(&[p.0, p.1]))
+        {
             svg.push_str(&format!(
                 "<circle cx=\"{cx:.2}\" cy=\"{cy:.2}\" r=\"4\" fill=\"red\"><title>{} at t = {:.5}</title></circle>\n",
                 ray.stop.words(),
@@ -67,6 +71,5 @@ pub fn write_svg(
         }
     }
     svg.push_str("</svg>\n");
-    std::fs::write(dir.join("slice.svg"), svg)
-        .with_context(|| format!("{}: cannot write slice.svg", dir.display()))
+    svg
 }

@@ -1,13 +1,14 @@
 //! `marchlab check --numerics`: is the scene's field safe to sphere-trace? The measurement is
 //! [`marchlab::inspect::numerics`] (shared with the window's diagnostics); this prints its
-//! figures per scene and exits 1 when an overshoot is proven.
+//! figures per scene and exits 1 when an overshoot is proven, the field reads NaN / Inf, or a target cannot be
+//! checked (every target still gets its row).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{bail, Result};
 use marchlab::inspect::numerics::{self, numerics_config, Figures, SLOPE_TOLERANCE};
-use marchlab::report::{num, Format, Table};
+use marchlab::report::{finite, Format, Table};
 use marchlab::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
 
@@ -26,19 +27,29 @@ pub fn run(
         header: vec![format!("numerics along every primary and shadow ray at {}x{}; slope = the largest |Δd|/|Δt| between consecutive samples (above 1 + {SLOPE_TOLERANCE}: not a distance there); safe factor = 1 / slope", size.0, size.1)],
         rows: Vec::new(),
     };
-    let mut overshoots = false;
+    let mut unsafe_or_failed = false;
     for (name, path) in &targets {
-        let mut config = if path.extension().is_some_and(|x| x == "glsl") {
-            SceneConfig::from_shader(path)
+        // Every target gets its row: one that cannot be checked says why in its row.
+        let checked = if path.extension().is_some_and(|x| x == "glsl") {
+            Ok(SceneConfig::from_shader(path))
         } else {
-            SceneConfig::from_preset(path)?
-        };
-        let figures = measure(project, &mut config, size)?;
-        overshoots |= figures.overshoot_pixels > 0;
-        table.rows.push(row(name, &figures));
+            SceneConfig::from_preset(path).map_err(anyhow::Error::from)
+        }
+        .and_then(|mut config| measure(project, &mut config, size));
+        match checked {
+            Ok(figures) => {
+                unsafe_or_failed |= figures.unsafe_field();
+                table.rows.push(row(name, &figures));
+            }
+            Err(e) => {
+                eprintln!("error: {name}: {e:#}");
+                unsafe_or_failed = true;
+                table.rows.push(failed_row(name, &format!("{e:#}")));
+            }
+        }
     }
     print!("{}", table.render(format));
-    Ok(if overshoots {
+    Ok(if unsafe_or_failed {
         ExitCode::FAILURE
     } else {
         ExitCode::SUCCESS
@@ -54,12 +65,12 @@ fn measure(project: &Project, config: &mut SceneConfig, size: (u32, u32)) -> Res
 fn row(name: &str, f: &Figures) -> Map<String, Value> {
     let mut row = Map::new();
     row.insert("scene".into(), Value::String(name.to_string()));
-    row.insert("max_slope".into(), num(f.max_slope, 4));
+    row.insert("max_slope".into(), finite(f.max_slope, 4));
     row.insert(
         "rays_over_1_pct".into(),
-        num(100.0 * f.over_one as f64 / f.pixels as f64, 2),
+        finite(100.0 * f.over_one as f64 / f.pixels as f64, 2),
     );
-    row.insert("safe_factor".into(), num(f.safe_factor(), 4));
+    row.insert("safe_factor".into(), finite(f.safe_factor(), 4));
     row.insert("overshoot_pixels".into(), f.overshoot_pixels.into());
     row.insert("nan_pixels".into(), f.bad_pixels.into());
     row.insert("step_limit_pixels".into(), f.exhausted.into());
@@ -72,5 +83,25 @@ fn row(name: &str, f: &Figures) -> Map<String, Value> {
         })
         .collect();
     row.insert("worst".into(), Value::String(worst.join("; ")));
+    row.insert("error".into(), Value::Null);
+    row
+}
+
+/// The row of a target that could not be checked: no figures, the reason.
+fn failed_row(name: &str, why: &str) -> Map<String, Value> {
+    let mut row = Map::new();
+    row.insert("scene".into(), Value::String(name.to_string()));
+    for key in [
+        "max_slope",
+        "rays_over_1_pct",
+        "safe_factor",
+        "overshoot_pixels",
+        "nan_pixels",
+        "step_limit_pixels",
+        "worst",
+    ] {
+        row.insert(key.into(), Value::Null);
+    }
+    row.insert("error".into(), Value::String(why.replace('\n', " ")));
     row
 }

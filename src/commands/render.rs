@@ -6,10 +6,9 @@ use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Result};
-use marchlab::capture::{write_png, RenderParams};
+use marchlab::capture::RenderParams;
 use marchlab::engine::Engine;
-use marchlab::export::{AnimationWriter, Container};
-use marchlab::frame_pattern::FramePattern;
+use marchlab::frames_out::{frames_word, FrameWriter, FramesOut};
 use marchlab::gpu::target::Readback;
 use marchlab::preset::parse_list;
 use marchlab::scene::{Named, View};
@@ -27,17 +26,10 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
         None => (super::scene_config(project, &args.scene)?, None),
     };
     apply_overrides(&mut config, args)?;
-    let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
     let seq = sequence(args, &config, stored.as_ref());
-    check_output(args, seq.frames)?;
-    let animated =
-        !args.out.to_string_lossy().contains('%') && Container::of(&args.out, seq.frames).is_some();
-    let pattern = if animated {
-        None
-    } else {
-        output_pattern(args, seq.frames)?
-    };
-    let (w, h) = seq.look.size;
+    // Refused before the compile: a name it cannot write costs nothing.
+    FramesOut::of(&args.out, seq.frames)?;
+    let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
     if engine.is_multipass() {
         // The buffers step through the frames before the first, one sample each.
         let steps = FrameSequence {
@@ -48,32 +40,53 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
             steps.frame(&mut engine, &mut config, i)?;
         }
     }
-    if animated {
-        return render_animation(&mut engine, &mut config, &args.out, &seq);
+    let first = frame_params(&engine, &config, &seq, seq.first);
+    let mut writer = FrameWriter::create(
+        &args.out,
+        seq.look.size,
+        seq.look.fps,
+        seq.frames,
+        &first.text_chunks(),
+    )?;
+    for w in writer.warnings() {
+        eprintln!("{w}");
+    }
+    if matches!(writer.out(), FramesOut::Animation(_)) {
+        return render_animation(&mut engine, &mut config, writer, &seq);
     }
     for i in seq.first..seq.first + seq.frames {
         let image = seq.look.frame(&mut engine, &mut config, i)?;
-        let out = match &pattern {
-            Some(p) => p.path(i - seq.first),
-            None => args.out.clone(),
-        };
-        let mut params = RenderParams::from_config(
-            &config,
-            &engine.values(&config),
-            (w, h),
-            engine.info.to_string(),
+        let params = frame_params(&engine, &config, &seq, i);
+        let file = writer.push(&image.color, seq.look.size, &params.text_chunks())?;
+        report_frame(
+            &mut engine,
+            file.as_deref().unwrap_or(&args.out),
+            &image,
+            &params,
         );
-        params.samples = seq.look.samples;
-        params.sequence.frame = i;
-        params.sequence.fps = Some(seq.look.fps);
-        write_frame(&mut engine, &out, &image, &params)?;
     }
+    writer.finish()?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// The parameters frame `i` of `seq` is stored with.
+fn frame_params(engine: &Engine, config: &SceneConfig, seq: &Sequence, i: u32) -> RenderParams {
+    let mut params = RenderParams::from_config(
+        config,
+        &engine.values(config),
+        seq.look.size,
+        engine.info.to_string(),
+    );
+    params.samples = seq.look.samples;
+    params.sequence.frame = i;
+    params.sequence.fps = Some(seq.look.fps);
+    params
 }
 
 /// The frames to render: size, tiles, samples, and where in its sequence the first is
 /// (a PNG of frame N of a sequence is re-rendered as frame N: a project's buffers step
-/// through frames 0..N first, as they did when it was made).
+/// through frames 0..N first, as they did when it was made). Flags given win over the
+/// values the PNG stored.
 fn sequence(args: &RenderArgs, config: &SceneConfig, stored: Option<&RenderParams>) -> Sequence {
     let size = args.size.or(stored.map(|p| p.size)).unwrap_or((600, 400));
     let mut samples = args.samples.or(stored.map(|p| p.samples)).unwrap_or(1);
@@ -81,11 +94,11 @@ fn sequence(args: &RenderArgs, config: &SceneConfig, stored: Option<&RenderParam
         eprintln!("note: --samples {samples} ignored for the {} view: debug views show one sample at pixel centres", config.view);
         samples = 1;
     }
-    let (first, fps) = match stored {
-        Some(p) if args.scene.time.is_none() => {
-            (p.sequence.frame, p.sequence.fps.unwrap_or(args.fps))
-        }
-        _ => (0, args.fps),
+    let stored_fps = stored.and_then(|p| p.sequence.fps);
+    let fps = args.fps.or(stored_fps).unwrap_or(DEFAULT_FPS);
+    let first = match stored {
+        Some(p) if args.scene.time.is_none() => p.sequence.frame,
+        _ => 0,
     };
     Sequence {
         first,
@@ -100,22 +113,8 @@ fn sequence(args: &RenderArgs, config: &SceneConfig, stored: Option<&RenderParam
     }
 }
 
-/// `--out` is a file it can write: not a folder; for more than one frame an animation
-/// format or a frame pattern.
-fn check_output(args: &RenderArgs, frames: u32) -> Result<()> {
-    let out = &args.out;
-    let text = out.to_string_lossy();
-    if out.is_dir() || text.ends_with('/') {
-        bail!(
-            "--out {text}: is a folder; give a file in it, e.g. {}/out.png",
-            text.trim_end_matches('/')
-        );
-    }
-    if frames > 1 && !text.contains('%') && Container::of(out, frames).is_none() {
-        bail!("--out {text}: not an animation format for --frames {frames}; write .gif, .png (APNG), .mp4, .webm, .mkv or a pattern like out/frame_%04d.png");
-    }
-    Ok(())
-}
+/// Frames per second when neither `--fps` nor a stored PNG gives one.
+pub const DEFAULT_FPS: f64 = 30.0;
 
 /// Which frames to render: frames `first..first + frames` of `look`.
 struct Sequence {
@@ -129,26 +128,27 @@ struct Sequence {
 fn render_animation(
     engine: &mut Engine,
     config: &mut SceneConfig,
-    out: &Path,
+    mut writer: FrameWriter,
     seq: &Sequence,
 ) -> Result<ExitCode> {
     let (w, h) = seq.look.size;
     let fps = seq.look.fps;
-    let mut writer = AnimationWriter::create(out, seq.look.size, fps, seq.frames)?;
     let bar = indicatif::ProgressBar::new(u64::from(seq.frames));
     if let Ok(style) = indicatif::ProgressStyle::with_template(
         "{msg} [{bar:30}] {pos}/{len} frames, {per_sec}, {eta} left",
     ) {
         bar.set_style(style.progress_chars("=> "));
     }
-    bar.set_message(out.display().to_string());
+    if let FramesOut::Animation(p) = writer.out() {
+        bar.set_message(p.display().to_string());
+    }
     let (mut evals, mut steps) = (0.0, 0.0);
     let (mut rendering, mut encoding) = (Duration::ZERO, Duration::ZERO);
     for i in seq.first..seq.first + seq.frames {
         let started = Instant::now();
         let image = seq.look.frame(engine, config, i)?;
         let rendered = Instant::now();
-        writer.push(&image.color)?;
+        writer.push(&image.color, seq.look.size, &[])?;
         rendering += rendered - started;
         encoding += rendered.elapsed();
         evals += image.stat_mean(0);
@@ -167,9 +167,9 @@ fn render_animation(
     encoding += finishing.elapsed();
     let n = f64::from(seq.frames);
     eprintln!(
-        "wrote {} ({} frames of {w}x{h} at {} fps; {:.1} SDF evaluations, {:.1} steps per pixel; render {:.2} s, encoding {:.2} s = {:.0} % of the render)",
+        "wrote {} ({} of {w}x{h} at {} fps; {:.1} SDF evaluations, {:.1} steps per pixel; render {:.2} s, encoding {:.2} s = {:.0} % of the render)",
         path.display(),
-        seq.frames,
+        frames_word(seq.frames),
         fps,
         evals / n,
         steps / n,
@@ -180,31 +180,9 @@ fn render_animation(
     Ok(ExitCode::SUCCESS)
 }
 
-/// The frame pattern `--out` names, when it is one (or must be: `--frames N`).
-fn output_pattern(args: &RenderArgs, frames: u32) -> Result<Option<FramePattern>> {
-    if frames <= 1 && !args.out.to_string_lossy().contains('%') {
-        return Ok(None);
-    }
-    let pattern = FramePattern::parse(&args.out).map_err(|e| {
-        let why = if frames > 1 {
-            format!(" (--frames {frames}: --out must be a pattern)")
-        } else {
-            String::new()
-        };
-        anyhow::anyhow!("{e}{why}")
-    })?;
-    Ok(Some(pattern))
-}
-
-/// Write one rendered frame as a PNG that carries `params`, then say what it holds.
-fn write_frame(
-    engine: &mut Engine,
-    out: &Path,
-    image: &Readback,
-    params: &RenderParams,
-) -> Result<()> {
+/// Say what a written frame holds (and warn about NaN pixels).
+fn report_frame(engine: &mut Engine, out: &Path, image: &Readback, params: &RenderParams) {
     let (w, h) = params.size;
-    write_png(out, w, h, &image.color, &params.text_chunks())?;
     if image.nan_pixels() > 0 {
         let hint = if engine.is_multipass() {
             " in the image pass"
@@ -225,7 +203,6 @@ fn write_frame(
         image.stat_mean(0),
         image.stat_mean(1)
     );
-    Ok(())
 }
 
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {

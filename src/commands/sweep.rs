@@ -103,9 +103,9 @@ fn report(
         &[],
     )?;
     let ref_json = serde_json::json!({ "preset": args.preset, "size": [w, h], "renderer": info.to_string(), "settings": m.applied });
-    std::fs::write(
-        out_dir.join("reference.json"),
-        serde_json::to_string_pretty(&ref_json)?,
+    marchlab_output::write(
+        &out_dir.join("reference.json"),
+        serde_json::to_string_pretty(&ref_json)?.as_bytes(),
     )?;
     let mut table = Table {
         header: vec![

@@ -92,10 +92,12 @@ pub fn write_reports(
     title: &str,
     (time_points, eval_points): (Vec<Point>, Vec<Point>),
 ) -> Result<String> {
-    std::fs::write(out_dir.join("sweep.csv"), table.render(Format::Csv))?;
-    std::fs::write(out_dir.join("sweep.json"), table.to_json_document())?;
+    let write =
+        |name: &str, text: &str| marchlab_output::write(&out_dir.join(name), text.as_bytes());
+    write("sweep.csv", &table.render(Format::Csv))?;
+    write("sweep.json", &table.to_json_document())?;
     let md = table.render(Format::Md);
-    std::fs::write(out_dir.join("sweep.md"), &md)?;
+    write("sweep.md", &md)?;
     write_svg(
         &out_dir.join("sweep.svg"),
         &format!("{title} — error against time"),

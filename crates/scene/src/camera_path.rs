@@ -15,11 +15,9 @@ pub struct CameraKey {
     pub time: f64,
     /// World position.
     pub position: [f64; 3],
-    /// Degrees.
-    #[serde(default)]
+    /// Degrees (required: a key without one would silently look along 0).
     pub yaw: f64,
-    /// Degrees.
-    #[serde(default)]
+    /// Degrees (required, as `yaw`).
     pub pitch: f64,
     /// Vertical field of view in degrees (on every key or on none: then the camera's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -33,7 +31,8 @@ pub enum Easing {
     /// Keys' times as given.
     #[default]
     None,
-    /// Ease in at the first key and out at the last (smoothstep over the whole path).
+    /// Ease in at the first key and out at the last (the time map's end slopes are 0); every
+    /// key is still reached at its time.
     Ends,
     /// Come to rest at every key (smoothstep within each segment).
     Keys,
@@ -131,7 +130,14 @@ impl CameraPath {
             knots.push(last + step.max(1e-3));
         }
         let times: Vec<f64> = keys.iter().map(|k| k.time).collect();
-        let slopes = monotone_slopes(&times, &knots);
+        let mut slopes = monotone_slopes(&times, &knots);
+        if easing == Easing::Ends {
+            // At rest at the first and last key, each key still at its time: the end
+            // slopes of the time-to-knot map are 0 (0 keeps the cubic monotone).
+            let n = slopes.len();
+            slopes[0] = 0.0;
+            slopes[n - 1] = 0.0;
+        }
         Ok(Self {
             keys,
             easing,
@@ -160,10 +166,6 @@ impl CameraPath {
     pub fn at(&self, time: f64) -> PathPose {
         let (t0, t1) = self.span();
         let time = time.clamp(t0, t1);
-        let time = match self.easing {
-            Easing::Ends => t0 + (t1 - t0) * smoothstep((time - t0) / (t1 - t0)),
-            Easing::None | Easing::Keys => time,
-        };
         let i = self.segment(time);
         let (a, b) = (self.keys[i].time, self.keys[i + 1].time);
         let mut s = (time - a) / (b - a);

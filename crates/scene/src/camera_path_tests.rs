@@ -98,6 +98,77 @@ fn easing_rests_at_the_ends_or_at_every_key() {
 }
 
 #[test]
+fn every_key_is_exact_for_every_easing_with_uneven_times() {
+    let uneven = vec![
+        key(0.0, [0.0, 1.0, 5.0], 0.0, 0.0),
+        key(0.5, [2.0, 1.5, 4.0], 20.0, -5.0),
+        key(3.0, [3.5, 0.5, -4.0], 120.0, 5.0),
+    ];
+    let many: Vec<CameraKey> = (0..1000)
+        .map(|i| {
+            let t = f64::from(i) * 0.01 + if i > 500 { 2.0 } else { 0.0 };
+            let a = f64::from(i) * 0.1;
+            key(
+                t,
+                [a.cos() * 3.0, 1.0 + a.sin(), f64::from(i) * 0.05],
+                f64::from(i),
+                0.0,
+            )
+        })
+        .collect();
+    for keys in [uneven, many] {
+        for easing in [Easing::None, Easing::Ends, Easing::Keys] {
+            let path = CameraPath::new(keys.clone(), easing).expect("path");
+            for k in &keys {
+                let p = path.at(k.time);
+                let off = (p.position - DVec3::from(k.position)).length();
+                assert!(
+                    off < 1e-9,
+                    "{easing:?} key at t={}: {p:?} is {off} off",
+                    k.time
+                );
+                assert!(
+                    (p.yaw - k.yaw).abs() < 1e-9,
+                    "{easing:?} t={}: yaw {}",
+                    k.time,
+                    p.yaw
+                );
+                assert!((p.pitch - k.pitch).abs() < 1e-9);
+            }
+        }
+    }
+}
+
+#[test]
+fn ends_easing_rests_only_at_the_ends() {
+    let path = CameraPath::new(three().keys().to_vec(), Easing::Ends).expect("path");
+    let speed = |t: f64| (path.at(t + 1e-6).position - path.at(t).position).length() / 1e-6;
+    assert!(speed(0.0) < 1e-3 && speed(3.0 - 1e-6) < 1e-2);
+    assert!(
+        speed(1.0) > 0.5,
+        "moving through the middle key: {}",
+        speed(1.0)
+    );
+}
+
+#[test]
+fn a_key_without_yaw_or_pitch_is_refused() {
+    for (missing, text) in [
+        (
+            "yaw",
+            "time = 0.0\nposition = [0.0, 1.0, 2.0]\npitch = 0.0\n",
+        ),
+        (
+            "pitch",
+            "time = 0.0\nposition = [0.0, 1.0, 2.0]\nyaw = 10.0\n",
+        ),
+    ] {
+        let e = toml::from_str::<CameraKey>(text).expect_err(missing);
+        assert!(e.to_string().contains(missing), "{missing}: {e}");
+    }
+}
+
+#[test]
 fn bad_keys_are_refused_by_index() {
     assert_eq!(
         CameraPath::new(Vec::new(), Easing::None),

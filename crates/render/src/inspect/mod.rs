@@ -44,6 +44,15 @@ pub enum InspectError {
     /// A Shadertoy project has no marchlab marcher.
     #[error("--project: a Shadertoy project's passes have no marchlab marcher to replay; inspect a preset or a marchlab shader")]
     Project,
+    /// The program has no marchlab marcher (its own `main`, or a Shadertoy `mainImage`):
+    /// the inspector and the numerics check would read targets it never wrote.
+    #[error("{}: has no marchlab marcher ({why}); the inspector and the numerics check replay marchlab's marcher only: use a preset, or a scene that includes lib/prelude.glsl and defines sceneObjects", entry.display())]
+    NoMarcher {
+        /// The program's entry file.
+        entry: std::path::PathBuf,
+        /// What it has instead.
+        why: &'static str,
+    },
     /// The inspect program did not build.
     #[error(transparent)]
     Build(#[from] BuildError),
@@ -101,7 +110,8 @@ pub struct Ray {
     pub direction: [f64; 3],
     /// Where the march started along it.
     pub start_t: f64,
-    /// Where it ended.
+    /// Where it ended (JSON: null when it has no end point, see [`Ray::end`]).
+    #[serde(serialize_with = "end_or_null")]
     pub end_t: f64,
     /// Why it ended.
     pub stop: Stop,
@@ -114,13 +124,42 @@ pub struct Ray {
     pub material: Option<MaterialRow>,
 }
 
+fn end_or_null<S: serde::Serializer>(t: &f64, s: S) -> Result<S::Ok, S::Error> {
+    if t.is_finite() && t.abs() < NO_END {
+        s.serialize_some(t)
+    } else {
+        s.serialize_none()
+    }
+}
+
+/// The marcher's "no end" (its `INF`, 1e30): an end t at or beyond this is not a distance.
+pub const NO_END: f64 = 1e29;
+
 impl Ray {
+    /// Where it ended, when that is a distance (not NaN, not the far plane's sentinel).
+    pub fn end(&self) -> Option<f64> {
+        (self.end_t.is_finite() && self.end_t.abs() < NO_END).then_some(self.end_t)
+    }
+
     /// Where a drawing of the ray ends: its end, or its last step when it recorded none.
     pub fn drawn_end(&self) -> f64 {
-        if self.end_t.is_finite() && self.end_t > 0.0 {
-            self.end_t
-        } else {
-            self.steps.last().map_or(0.0, |s| s.t)
+        match self.end() {
+            Some(t) if t > 0.0 => t,
+            _ => self
+                .steps
+                .iter()
+                .rev()
+                .map(|s| s.t)
+                .find(|t| t.is_finite() && t.abs() < NO_END)
+                .unwrap_or(0.0),
+        }
+    }
+
+    /// How it ended, in words: "hit at t = 3.689000", "far plane or bound (no end point)".
+    pub fn end_words(&self) -> String {
+        match self.end() {
+            Some(t) => format!("{} at t = {t:.6}", self.stop.words()),
+            None => format!("{} (no end point)", self.stop.words()),
         }
     }
 }
@@ -175,6 +214,32 @@ pub(crate) fn pass_config(config: &SceneConfig, pass: &str) -> Result<SceneConfi
     Ok(c)
 }
 
+/// The loaded program runs marchlab's marcher (lib/main.glsl is its `main`), so a pass
+/// define makes it write the records and figures the host reads back.
+pub fn require_marcher(engine: &Engine) -> Result<(), InspectError> {
+    let Some(loaded) = engine.loaded() else {
+        return Ok(());
+    };
+    let assembled = &loaded.assembly.assembled;
+    let has_main = assembled.deps.iter().any(|p| {
+        p.file_name().is_some_and(|n| n == "main.glsl")
+            && p.parent()
+                .and_then(|d| d.file_name())
+                .is_some_and(|d| d == "lib")
+    });
+    let why = if assembled.shadertoy {
+        "a Shadertoy mainImage"
+    } else if !has_main {
+        "it defines its own main"
+    } else {
+        return Ok(());
+    };
+    Err(InspectError::NoMarcher {
+        entry: loaded.assembly.entry.clone(),
+        why,
+    })
+}
+
 /// Replay pixel `pixel` of a `size` image with the loaded inspect program (built from
 /// [`inspect_config`]): one draw sizes the record (headers only), a second records it.
 pub fn record(
@@ -187,6 +252,7 @@ pub fn record(
     if x >= w || y >= h {
         return Err(InspectError::PixelOutside { x, y, w, h });
     }
+    require_marcher(engine)?;
     let heads = draw_cells(engine, config, pixel, size, HEADER, MAX_RAYS)?;
     let traced = record::rays_traced(&heads, HEADER);
     let rows = traced.clamp(1, MAX_RAYS);

@@ -37,13 +37,21 @@ pub struct Figures {
 }
 
 impl Figures {
-    /// The factor that makes the field safe: 1 / the largest slope (1 when it is safe).
+    /// The factor that makes the field safe: 1 / the largest slope (1 when it is safe; NaN
+    /// when the field read NaN: no factor makes it safe).
     pub fn safe_factor(&self) -> f64 {
-        if self.max_slope > 1.0 + SLOPE_TOLERANCE {
+        if self.max_slope.is_nan() || self.bad_pixels > 0 {
+            f64::NAN
+        } else if self.max_slope > 1.0 + SLOPE_TOLERANCE {
             1.0 / self.max_slope
         } else {
             1.0
         }
+    }
+
+    /// Whether the field is unsafe to sphere-trace: a proven overshoot, or NaN / Inf in it.
+    pub fn unsafe_field(&self) -> bool {
+        self.overshoot_pixels > 0 || self.bad_pixels > 0 || self.max_slope.is_nan()
     }
 
     /// The figures on one line (the window's diagnostics).
@@ -71,6 +79,7 @@ pub fn measure(
     config: &SceneConfig,
     (w, h): (u32, u32),
 ) -> Result<Figures, InspectError> {
+    super::require_marcher(engine)?;
     let target = Target::with(&engine.gl, w, h, ColorFormat::Rgba32F, true)?;
     engine.draw(&target, config, FrameClock::default(), [w, h], [0, 0]);
     let color = target.read_color_f32(&engine.gl);
@@ -89,7 +98,12 @@ pub fn measure(
     let mut all = Vec::new();
     for (i, (c, s)) in color.chunks_exact(4).zip(stats.chunks_exact(4)).enumerate() {
         let slope = f64::from(s[0]);
-        f.max_slope = f.max_slope.max(slope);
+        // NaN wins: a field that reads NaN anywhere has no slope bound (f64::max drops NaN).
+        if slope.is_nan() || f.max_slope.is_nan() {
+            f.max_slope = f64::NAN;
+        } else {
+            f.max_slope = f.max_slope.max(slope);
+        }
         f.over_one += usize::from(slope > 1.0 + SLOPE_TOLERANCE);
         f.overshoot_pixels += usize::from(s[1] > 0.5);
         f.bad_pixels += usize::from(s[2] > 0.5);

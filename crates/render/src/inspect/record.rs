@@ -197,7 +197,8 @@ pub fn ray(cells: &Cells, width: u32, rows: u32, r: u32) -> Ray {
         stop: Stop::from_code(c0[2]),
         result: f(s1[0]),
         steps,
-        material: (kind == RayKind::Normal).then(|| MaterialRow {
+        // A refraction's exit reads the normal only: no material (inspect.glsl's flag).
+        material: (kind == RayKind::Normal && s1[3] > 0.5).then(|| MaterialRow {
             color: [f(c2[0]), f(c2[1]), f(c2[2])],
             reflectivity: f(c2[3]),
             refractivity: f(s2[0]),

@@ -39,9 +39,30 @@ pub struct SlicePlane {
     pub plane: Plane,
 }
 
+/// How much of the ray the slice spans: to the hit, or for a miss to the farthest point it
+/// reached; one world unit when the ray went nowhere (a hit at t = 0, NaN steps).
+fn window_length(ray: &super::Ray) -> f64 {
+    let reached = ray
+        .steps
+        .iter()
+        .map(|s| s.t)
+        .chain(ray.end())
+        .filter(|t| t.is_finite() && t.abs() < super::NO_END)
+        .fold(0.0, f64::max);
+    let length = match ray.end() {
+        Some(t) if ray.stop.is_hit() => t,
+        _ => reached,
+    };
+    if length > 1e-3 {
+        length
+    } else {
+        1.0
+    }
+}
+
 impl SlicePlane {
     /// The plane through `inspection`'s primary ray, showing from 0.1 L before its origin to
-    /// 1.1 L, L its length to the hit (a miss: 1.5 x its closest approach), at the aspect
+    /// 1.1 L, L its length to the hit (a miss: to the farthest point it reached), at the aspect
     /// `size`. `camera_up` is the camera's world up.
     pub fn through(
         inspection: &Inspection,
@@ -60,15 +81,7 @@ impl SlicePlane {
             (Plane::Normal, Some(n)) => (n, Plane::Normal),
             _ => (along(camera_up).unwrap_or(DVec3::Z), Plane::Up),
         };
-        let length = if ray.stop.is_hit() {
-            ray.end_t
-        } else {
-            ray.steps
-                .iter()
-                .min_by(|a, b| a.d.abs().total_cmp(&b.d.abs()))
-                .map_or(1.0, |s| s.t * 1.5)
-        }
-        .max(1e-3);
+        let length = window_length(ray);
         let half = 0.6 * length * f64::from(size.1) / f64::from(size.0);
         Some(Self {
             origin: ray.origin,
@@ -77,6 +90,11 @@ impl SlicePlane {
             window: [-0.1 * length, -half, 1.1 * length, half],
             plane,
         })
+    }
+
+    /// Whether the slice fell back to the camera's up (asked for the normal, no hit).
+    pub fn fell_back(&self, asked: Plane) -> bool {
+        asked == Plane::Normal && self.plane == Plane::Up
     }
 
     /// World point `p` in this plane's (u, v) (projected onto it).

@@ -23,9 +23,10 @@ use crate::camera_path::{CameraKey, CameraPath, Easing};
 pub use crate::names::{parse_list, UnknownName};
 use crate::names::{Effect, Marcher, View};
 
-/// The camera a preset opens with.
+/// The camera a preset opens with (`position` may be left out when `[[camera.keys]]` give
+/// a path: the camera then opens at the first key).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(try_from = "CameraText")]
 pub struct CameraSpec {
     /// World position.
     pub position: [f64; 3],
@@ -44,6 +45,40 @@ pub struct CameraSpec {
     /// How time runs along the path.
     #[serde(default, skip_serializing_if = "is_default_easing")]
     pub easing: Easing,
+}
+
+/// `[camera]` as written: the position optional when keys are given.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CameraText {
+    position: Option<[f64; 3]>,
+    yaw: Option<f64>,
+    pitch: Option<f64>,
+    #[serde(default = "default_fov")]
+    fov: f64,
+    #[serde(default)]
+    keys: Vec<CameraKey>,
+    #[serde(default)]
+    easing: Easing,
+}
+
+impl TryFrom<CameraText> for CameraSpec {
+    type Error = String;
+
+    fn try_from(c: CameraText) -> Result<Self, String> {
+        let first = c.keys.first();
+        let position = c.position.or(first.map(|k| k.position)).ok_or(
+            "missing field `position`: give [camera] position = [x, y, z], or [[camera.keys]] (the camera opens at the first key)",
+        )?;
+        Ok(Self {
+            position,
+            yaw: c.yaw.or(first.map(|k| k.yaw)).unwrap_or(0.0),
+            pitch: c.pitch.or(first.map(|k| k.pitch)).unwrap_or(0.0),
+            fov: c.fov,
+            keys: c.keys,
+            easing: c.easing,
+        })
+    }
 }
 
 fn is_default_easing(e: &Easing) -> bool {

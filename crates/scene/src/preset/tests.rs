@@ -284,24 +284,42 @@ fn non_finite_numbers_are_refused() {
 fn camera_keys_make_a_path_and_bad_keys_name_their_line() {
     let keys = |body: &str| GOOD.replacen("[uniforms]", &format!("{body}[uniforms]"), 1);
     let two = keys(
-        "[[camera.keys]]\ntime = 0.0\nposition = [0.0, 1.0, 4.0]\n[[camera.keys]]\ntime = 2.0\nposition = [1.0, 1.0, 2.0]\nyaw = 30.0\n",
+        "[[camera.keys]]\ntime = 0.0\nposition = [0.0, 1.0, 4.0]\nyaw = 0.0\npitch = 0.0\n[[camera.keys]]\ntime = 2.0\nposition = [1.0, 1.0, 2.0]\npitch = 0.0\nyaw = 30.0\n",
     );
     let p = Preset::parse(&two, Path::new("p.toml")).expect("two keys");
     let path = p.camera_path().expect("a path");
     assert_eq!(path.keys().len(), 2);
     assert_eq!(path.at(2.0).yaw, 30.0);
+    // The keys are enough: without [camera] position the camera opens at the first key.
+    let keys_only = "title = \"t\"\nscene = \"scenes/basic.glsl\"\n[camera]\nfov = 55\n[[camera.keys]]\ntime = 0.0\nposition = [2.0, 1.5, 4.0]\nyaw = 20.0\npitch = -5.0\n[[camera.keys]]\ntime = 3.0\nposition = [1.0, 1.0, 2.0]\nyaw = 0.0\npitch = 0.0\n";
+    let p = Preset::parse(keys_only, Path::new("p.toml")).expect("keys without a position");
+    assert_eq!(p.camera.position, [2.0, 1.5, 4.0]);
+    assert_eq!(
+        (p.camera.yaw, p.camera.pitch, p.camera.fov),
+        (20.0, -5.0, 55.0)
+    );
+    let none = Preset::parse(
+        "title = \"t\"\nscene = \"scenes/basic.glsl\"\n[camera]\nfov = 55\n",
+        Path::new("p.toml"),
+    )
+    .expect_err("no position, no keys")
+    .to_string();
+    assert!(
+        none.contains("missing field `position`") && none.contains("[[camera.keys]]"),
+        "{none}"
+    );
     let cases = [
-        ("one key", "[[camera.keys]]\ntime = 0.0\nposition = [0.0, 1.0, 4.0]\n", 10, "at least two keys"),
+        ("one key", "[[camera.keys]]\ntime = 0.0\nposition = [0.0, 1.0, 4.0]\nyaw = 0.0\npitch = 0.0\n", 10, "at least two keys"),
         (
             "out of order",
-            "[[camera.keys]]\ntime = 1.0\nposition = [0.0, 1.0, 4.0]\n[[camera.keys]]\ntime = 0.5\nposition = [1.0, 1.0, 2.0]\n",
-            13,
+            "[[camera.keys]]\ntime = 1.0\nposition = [0.0, 1.0, 4.0]\nyaw = 0.0\npitch = 0.0\n[[camera.keys]]\ntime = 0.5\nposition = [1.0, 1.0, 2.0]\nyaw = 0.0\npitch = 0.0\n",
+            15,
             "key 1: time 0.5 is not after the previous key's 1",
         ),
         (
             "nan",
-            "[[camera.keys]]\ntime = 0.0\nposition = [0.0, 1.0, 4.0]\n[[camera.keys]]\ntime = 1.0\nposition = [1.0, nan, 2.0]\n",
-            13,
+            "[[camera.keys]]\ntime = 0.0\nposition = [0.0, 1.0, 4.0]\nyaw = 0.0\npitch = 0.0\n[[camera.keys]]\ntime = 1.0\nposition = [1.0, nan, 2.0]\nyaw = 0.0\npitch = 0.0\n",
+            15,
             "key 1: position is not a finite number",
         ),
     ];
