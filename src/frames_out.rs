@@ -23,9 +23,19 @@ pub enum FramesOut {
 }
 
 impl FramesOut {
-    /// Decide what `out` names; the error says what to write instead.
-    pub fn of(out: &Path, frames: u32) -> Result<Self> {
-        let text = out.to_string_lossy();
+    /// Decide what `out` names; the error says what to write instead, naming `--out` and
+    /// `--frames` for the CLI (`cli`), the file and its frame count for the console.
+    pub fn of(out: &Path, frames: u32, cli: bool) -> Result<Self> {
+        let text = if cli {
+            format!("--out {}", out.display())
+        } else {
+            out.display().to_string()
+        };
+        let count = if cli {
+            format!("--frames {frames}")
+        } else {
+            format!("{frames} frames")
+        };
         if out.is_dir() || text.ends_with('/') {
             bail!(
                 "{text}: is a folder; give a file in it, e.g. {}/out.png",
@@ -41,7 +51,7 @@ impl FramesOut {
         }
         match Container::of(out, frames) {
             Some(_) => Ok(Self::Animation(out.into())),
-            None if frames > 1 => bail!("{text}: not an animation format for {frames} frames; write .gif, .png (APNG), .mp4, .webm, .mkv or a pattern like out/frame_%04d.png"),
+            None if frames > 1 => bail!("{text}: not an animation format for {count}; write .gif, .png (APNG), .mp4, .webm, .mkv or a pattern like out/frame_%04d.png"),
             None => {
                 StillFormat::of(out)?;
                 Ok(Self::Still(out.into()))
@@ -59,15 +69,14 @@ pub struct FrameWriter {
 
 impl FrameWriter {
     /// Start writing `frames` frames of `size` at `fps` to `out` (`text`: the parameters an
-    /// APNG carries; stills get theirs per frame).
+    /// APNG carries; stills get theirs per frame; `cli`: as for [`FramesOut::of`]).
     pub fn create(
         out: &Path,
-        size: (u32, u32),
-        fps: f64,
-        frames: u32,
+        (size, fps, frames): ((u32, u32), f64, u32),
         text: &[(String, String)],
+        cli: bool,
     ) -> Result<Self> {
-        let out = FramesOut::of(out, frames)?;
+        let out = FramesOut::of(out, frames, cli)?;
         let animation = match &out {
             FramesOut::Animation(p) => Some(AnimationWriter::create(p, size, fps, frames, text)?),
             _ => None,
@@ -152,7 +161,7 @@ mod tests {
             ("a.jpg", 5, Err("not an animation format")),
             ("a_%i.png", 5, Err("not a frame number")),
         ] {
-            let got = FramesOut::of(Path::new(out), frames).map_err(|e| e.to_string());
+            let got = FramesOut::of(Path::new(out), frames, true).map_err(|e| e.to_string());
             match (got, want) {
                 (Ok(FramesOut::Still(_)), Ok("still"))
                 | (Ok(FramesOut::Animation(_)), Ok("animation"))

@@ -38,11 +38,9 @@ fn a_shader_broken_at_start_up_reloads_when_fixed() {
     let d = app.cmd("diagnostics");
     assert!(d.starts_with("ok count=") && d.contains("toy.glsl:"), "{d}");
     std::fs::write(&file, toy("0.9", "")).expect("fix");
-    let r = app.cmd("wait-reload 20");
-    assert!(
-        r.starts_with("ok reload ok: ") && r.contains("toy.glsl"),
-        "{r}"
-    );
+    app.wait_build(20, |r| {
+        r.starts_with("ok reload ok: ") && r.contains("toy.glsl")
+    });
     assert!(blue(&mut app, &tmp.path().join("a.png")) > 220);
     assert_eq!(app.cmd("diagnostics"), "ok count=0 stale=false");
     assert_eq!(app.cmd("quit"), "ok");
@@ -65,11 +63,9 @@ fn a_preset_whose_scene_is_broken_at_start_up_reloads_when_fixed() {
     let d = app.cmd("diagnostics");
     assert!(d.contains("basic.glsl:"), "{d}");
     std::fs::write(&scene, &good).expect("fix");
-    let r = app.cmd("wait-reload 30");
-    assert!(
-        r.starts_with("ok reload ok: ") && r.contains("basic.glsl"),
-        "{r}"
-    );
+    app.wait_build(30, |r| {
+        r.starts_with("ok reload ok: ") && r.contains("basic.glsl")
+    });
     assert_eq!(app.cmd("quit"), "ok");
 }
 
@@ -89,14 +85,11 @@ fn a_missing_or_broken_include_is_watched_after_the_failure() {
     let inc = tmp.path().join("inc/colour.glsl");
     std::fs::create_dir_all(inc.parent().expect("dir")).expect("mkdir");
     std::fs::write(&inc, "#define B 0.9 +\n").expect("broken include");
-    let r = app.cmd("wait-reload 20");
-    assert!(r.starts_with("ok reload failed: "), "{r}");
+    app.wait_build(20, |r| r.starts_with("ok reload failed: "));
     std::fs::write(&inc, "#define B 0.9\n").expect("fixed include");
-    let r = app.cmd("wait-reload 20");
-    assert!(
-        r.starts_with("ok reload ok: ") && r.contains("colour.glsl"),
-        "{r}"
-    );
+    app.wait_build(20, |r| {
+        r.starts_with("ok reload ok: ") && r.contains("colour.glsl")
+    });
     assert!(blue(&mut app, &tmp.path().join("a.png")) > 220);
     assert_eq!(app.cmd("quit"), "ok");
 }
@@ -118,11 +111,9 @@ fn a_broken_preset_is_a_failure_and_the_last_image_stays() {
     );
     let before = app.converged_screenshot(&tmp.path().join("before.png"));
     std::fs::write(&preset, "title = \"P\"\ndescription = \"d\"\nscene = [\n").expect("break");
-    let r = app.cmd("wait-reload 20");
-    assert!(
-        r.starts_with("ok reload failed: ") && r.contains("p.toml:"),
-        "{r}"
-    );
+    app.wait_build(20, |r| {
+        r.starts_with("ok reload failed: ") && r.contains("p.toml:")
+    });
     let d = app.cmd("diagnostics");
     assert!(d.contains("stale=true") && d.contains("p.toml:"), "{d}");
     assert!(
@@ -130,8 +121,7 @@ fn a_broken_preset_is_a_failure_and_the_last_image_stays() {
         "last good image kept"
     );
     std::fs::write(&preset, format!("{good}effects = [\"ao\"]\n")).expect("fix");
-    let r = app.cmd("wait-reload 30");
-    assert!(r.starts_with("ok reload ok: "), "{r}");
+    app.wait_build(30, |r| r.starts_with("ok reload ok: "));
     assert_eq!(app.cmd("quit"), "ok");
     let _ = app.client.child().wait();
     let log = std::fs::read_to_string(&log).expect("log");
@@ -230,16 +220,12 @@ fn effect_toggles_and_undone_edits_come_from_the_program_cache() {
     let scene = shaders.join("scenes/basic.glsl");
     let original = std::fs::read_to_string(&scene).expect("scene");
     std::fs::write(&scene, format!("{original}\n// an edit\n")).expect("edit");
-    let r = app.cmd("wait-reload 30");
-    assert!(
-        r.starts_with("ok reload ok") && !r.contains("(cached)"),
-        "{r}"
-    );
+    app.wait_build(30, |r| {
+        r.starts_with("ok reload ok") && !r.contains("(cached)")
+    });
     std::fs::write(&scene, &original).expect("undo");
-    let r = app.cmd("wait-reload 30");
-    assert!(
-        r.starts_with("ok reload ok") && r.contains("(cached)"),
-        "undo: {r}"
-    );
+    app.wait_build(30, |r| {
+        r.starts_with("ok reload ok") && r.contains("(cached)")
+    });
     assert_eq!(app.cmd("quit"), "ok");
 }

@@ -308,22 +308,18 @@ fn a_broken_pass_reports_its_file_and_line_and_reloads_when_fixed() {
     assert_eq!(app.cmd("diagnostics"), "ok count=0 stale=false");
     let broken = LIFE.replace("int n = 0;", "int n = 0\n;;; nope");
     std::fs::write(p.join("buffer_a.glsl"), broken).expect("break");
-    let r = app.cmd("wait-reload 30");
-    assert!(
-        r.contains("reload failed") && r.contains("buffer_a.glsl:10"),
-        "{r}"
-    );
+    // Each wait is for the build of the bytes just written (wait_build says why).
+    app.wait_build(30, |r| {
+        r.contains("reload failed") && r.contains("buffer_a.glsl:10")
+    });
     std::fs::write(p.join("common.glsl"), b"float helper() { return 2.0 }\n")
         .expect("break common");
     std::fs::write(p.join("buffer_a.glsl"), LIFE).expect("fix");
-    let r = app.cmd("wait-reload 30");
-    assert!(
-        r.contains("reload failed") && r.contains("common.glsl:1"),
-        "{r}"
-    );
+    app.wait_build(30, |r| {
+        r.contains("reload failed") && r.contains("common.glsl:1")
+    });
     std::fs::write(p.join("common.glsl"), b"float helper() { return 2.0; }\n").expect("fix common");
-    let r = app.cmd("wait-reload 30");
-    assert!(r.starts_with("ok reload ok"), "{r}");
+    app.wait_build(30, |r| r.starts_with("ok reload ok"));
     assert_eq!(app.cmd("key 65 down"), "ok");
     assert_eq!(app.cmd("quit"), "ok");
 }

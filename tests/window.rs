@@ -50,13 +50,11 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         let text = original.replace("mat(vec3(0.95, 0.4, 0.3))", &format!("mat(vec3({colour}))"));
         assert_ne!(text, original);
         save(&scene, &text).expect("save");
-        let r = app.cmd("wait-reload 10");
-        assert!(
+        app.wait_build(10, |r| {
             r.starts_with("ok reload ok: ")
                 && r.contains("smooth_blend.glsl")
-                && r.contains("save-to-frame"),
-            "{name}: {r}"
-        );
+                && r.contains("save-to-frame")
+        });
         let img = app.converged_screenshot(&tmp.path().join(format!("save{i}.png")));
         assert!(img != last, "{name}: the image did not change");
         last = img;
@@ -78,24 +76,20 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         good.replace("return length(p) - r;", "return length(p) - rr;"),
     )
     .expect("break");
-    let r = app.cmd("wait-reload 10");
-    assert!(
+    app.wait_build(10, |r| {
         r.starts_with("ok reload failed: ")
             && r.contains(&format!("lib/sdf.glsl:{line}:"))
-            && r.contains("rr"),
-        "{r}"
-    );
+            && r.contains("rr")
+    });
     let broken = app.converged_screenshot(&tmp.path().join("broken.png"));
     assert!(
         broken == last,
         "a failed build must keep the last good image"
     );
     std::fs::write(&sdf, &good).expect("fix");
-    let r = app.cmd("wait-reload 10");
-    assert!(
-        r.starts_with("ok reload ok: ") && r.contains("sdf.glsl"),
-        "{r}"
-    );
+    app.wait_build(10, |r| {
+        r.starts_with("ok reload ok: ") && r.contains("sdf.glsl")
+    });
     let fixed = app.converged_screenshot(&tmp.path().join("fixed.png"));
     assert!(
         fixed == last,
@@ -118,7 +112,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         format!("{fitted}\n// a comment-only save still rebuilds\n"),
     )
     .expect("save");
-    assert!(app.cmd("wait-reload 10").starts_with("ok reload ok"));
+    app.wait_build(10, |r| r.starts_with("ok reload ok"));
     assert!(
         app.converged_screenshot(&tmp.path().join("k15_again.png")) == k15,
         "the value survived the reload"
@@ -129,7 +123,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     );
     assert_ne!(narrowed, fitted, "annotation found");
     std::fs::write(&scene, narrowed).expect("save");
-    assert!(app.cmd("wait-reload 10").starts_with("ok reload ok"));
+    app.wait_build(10, |r| r.starts_with("ok reload ok"));
     assert!(
         app.converged_screenshot(&tmp.path().join("k_reset.png")) == default_look,
         "1.5 no longer fits @slider(0.001, 1.0): reset to the default"
@@ -188,11 +182,9 @@ fn a_users_shadertoy_file_is_watched_and_reloaded() {
     );
     let a = app.screenshot(&tmp.path().join("a.png"));
     std::fs::write(&toy, body("0.9")).expect("write");
-    let r = app.cmd("wait-reload 10");
-    assert!(
-        r.starts_with("ok reload ok: ") && r.contains("toy.glsl"),
-        "{r}"
-    );
+    app.wait_build(10, |r| {
+        r.starts_with("ok reload ok: ") && r.contains("toy.glsl")
+    });
     let b = app.screenshot(&tmp.path().join("b.png"));
     assert!(a != b);
     // Blue went from 0.2 to 0.9 everywhere.

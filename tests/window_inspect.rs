@@ -85,3 +85,67 @@ fn console_inspect_records_what_the_headless_inspector_records() {
     );
     app.cmd("quit");
 }
+
+#[test]
+fn a_program_without_marchlabs_marcher_is_refused_and_the_window_keeps_running() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let st = tmp.path().join("st.glsl");
+    std::fs::write(
+        &st,
+        "void mainImage(out vec4 o, in vec2 p) { o = vec4(p.x / iResolution.x, 0.0, 0.0, 1.0); }\n",
+    )
+    .expect("st");
+    let file = st.display().to_string();
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--shader", &file, "--size", "64x48"],
+        &[],
+    );
+    let inspect = app.cmd("inspect 5 5");
+    assert!(
+        inspect.starts_with("error: inspect: ")
+            && inspect.contains("has no marchlab marcher (a Shadertoy mainImage)"),
+        "{inspect}"
+    );
+    let numerics = app.cmd("numerics");
+    assert!(numerics.contains("has no marchlab marcher"), "{numerics}");
+    assert!(
+        app.cmd("wait-frames 2").starts_with("ok frames="),
+        "still drawing"
+    );
+    let fps = app.cmd("fps");
+    assert!(
+        !fps.contains("=-"),
+        "no figure from a target the program did not write: {fps}"
+    );
+    assert_eq!(app.cmd("quit"), "ok");
+}
+
+#[test]
+fn an_inspect_answer_comes_with_its_panel_on_screen_while_idle() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let mut app = App::start(&x.display, &common::root().join("shaders"), "basic");
+    assert_eq!(app.cmd("pause"), "ok");
+    assert!(app.cmd("wait-converged 60").starts_with("ok"));
+    let before = tmp.path().join("before.png");
+    assert!(app
+        .cmd(&format!("screenshot-window {}", before.display()))
+        .starts_with("ok"));
+    assert!(app.cmd("inspect 120 90").starts_with("ok inspect 120,90"));
+    let after = tmp.path().join("after.png");
+    assert!(app
+        .cmd(&format!("screenshot-window {}", after.display()))
+        .starts_with("ok"));
+    let (a, b) = (
+        image::open(&before).expect("before").to_rgba8(),
+        image::open(&after).expect("after").to_rgba8(),
+    );
+    let changed = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
+    assert!(
+        changed > 1000,
+        "the Inspector panel is on the first frame after the answer ({changed} pixels changed)"
+    );
+    assert_eq!(app.cmd("quit"), "ok");
+}

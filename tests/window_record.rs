@@ -104,3 +104,60 @@ fn path_keys_from_the_console_make_a_path_that_is_saved() {
     assert_eq!(app.cmd("path-clear"), "ok keys=0");
     app.cmd("quit");
 }
+
+/// Names in `dir`, hidden ones too, sorted.
+fn names(dir: &std::path::Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .expect("ls")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().to_string())
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn record_takes_quoted_paths_and_patterns_and_the_console_answers_while_it_runs() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let dir = tmp.path().join("a dir");
+    std::fs::create_dir(&dir).expect("mkdir");
+    let mut app = App::start(&x.display, &common::root().join("shaders"), "basic");
+    // A %d pattern writes numbered stills, as `render --out` does for the same name.
+    let pattern = dir.join("s_%03d.png");
+    let answer = app.cmd(&format!("record \"{}\" 0 0.3 10 32x24", pattern.display()));
+    assert_eq!(answer, format!("ok {} frames=3", pattern.display()));
+    assert_eq!(names(&dir), ["s_000.png", "s_001.png", "s_002.png"]);
+    let p = marchlab::capture::RenderParams::from_png(&dir.join("s_002.png")).expect("params");
+    assert_eq!((p.sequence.frame, p.size), (2, (32, 24)));
+    // A long recording: the console keeps answering, record-cancel stops it.
+    let long = dir.join("long.gif");
+    app.send(&format!("record \"{}\" 0 1000 10 32x24", long.display()));
+    assert!(app.cmd("fps").starts_with("ok fps="));
+    let pid = app.client.child().id();
+    let part = dir.join(format!(".long.gif.{pid}.part.gif"));
+    assert!(
+        part.exists(),
+        "the recording's part file: {:?}",
+        names(&dir)
+    );
+    app.send("record-cancel");
+    let cancelled = app.answer();
+    assert!(
+        cancelled.starts_with("error: record: cancelled after "),
+        "{cancelled}"
+    );
+    assert_eq!(app.answer(), "ok");
+    assert_eq!(
+        app.cmd("record-cancel"),
+        "error: record-cancel: no recording is running"
+    );
+    assert!(!part.exists() && !long.exists(), "{:?}", names(&dir));
+    // `quit` during a recording ends it the same way.
+    app.send(&format!("record \"{}\" 0 1000 10 32x24", long.display()));
+    assert!(app.cmd("fps").starts_with("ok fps="));
+    app.send("quit");
+    assert!(app.answer().starts_with("error: record: cancelled by quit"));
+    assert_eq!(app.answer(), "ok");
+    let _ = app.client.child().wait();
+    assert_eq!(names(&dir), ["s_000.png", "s_001.png", "s_002.png"]);
+}

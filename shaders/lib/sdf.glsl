@@ -272,6 +272,30 @@ float sdOctahedron(vec3 p, float s) {
     return length(vec3(q.x, q.y - s + k, q.z - k));
 }
 
+// Pyramid of height h over the unit square base [-0.5, 0.5]^2 at y = 0 (EXACT). iq's
+// formula is exact outside above the base plane only: below it and inside it overstates
+// the distance (by 0.39 at h = 0.9 against the six-triangle definition), so below the
+// base this is the distance to the base square, and inside the nearer of sides and base.
+float sdPyramid(vec3 p, float h) {
+    if (p.y < 0.0) {
+        vec2 e = max(abs(p.xz) - 0.5, 0.0);
+        return length(vec3(e.x, p.y, e.y));
+    }
+    float m2 = h * h + 0.25;
+    vec3 r = p;
+    r.xz = abs(r.xz);
+    r.xz = (r.z > r.x) ? r.zx : r.xz;
+    r.xz -= 0.5;
+    vec3 q = vec3(r.z, h * r.y - 0.5 * r.x, h * r.x + 0.5 * r.y);
+    float s = max(-q.x, 0.0);
+    float t = clamp((q.y - 0.5 * r.z) / (m2 + 0.25), 0.0, 1.0);
+    float a = m2 * (q.x + s) * (q.x + s) + q.y * q.y;
+    float b = m2 * (q.x + 0.5 * t) * (q.x + 0.5 * t) + (q.y - m2 * t) * (q.y - m2 * t);
+    float d2 = min(q.y, -q.x * m2 - q.y * 0.5) > 0.0 ? 0.0 : min(a, b);
+    float d = sqrt((d2 + q.z * q.z) / m2) * sign(max(q.z, -r.y));
+    return d < 0.0 ? max(d, -p.y) : d;
+}
+
 // The octahedron above, cheaper (BOUND: iq's one-line version).
 float sdOctahedronBound(vec3 p, float s) {
     p = abs(p);

@@ -29,6 +29,7 @@ impl Session {
             // A recording answers when its file is written; the console keeps answering
             // meanwhile. Only its start (the next frame) holds the queue.
             || self.motion.pending.is_some()
+            || self.inspector.shown_answer.is_some()
     }
 
     /// Answer a pending `wait-frames` once its frames are drawn (or its time is up).

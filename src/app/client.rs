@@ -80,6 +80,40 @@ impl ConsoleClient {
         Ok(answer.trim().to_string())
     }
 
+    /// Send `line` and read nothing (its answer comes later: [`Self::read_answer`]).
+    pub fn send_only(&mut self, line: &str) -> Result<(), ClientError> {
+        let pipe = |cause| ClientError::Pipe {
+            line: line.to_string(),
+            cause,
+        };
+        let stdin = self
+            .stdin
+            .as_mut()
+            .ok_or_else(|| pipe(std::io::Error::other("stdin was closed")))?;
+        stdin
+            .write_all(format!("{line}\n").as_bytes())
+            .map_err(pipe)?;
+        stdin.flush().map_err(pipe)
+    }
+
+    /// Read the next answer line (trimmed).
+    pub fn read_answer(&mut self) -> Result<String, ClientError> {
+        let mut answer = String::new();
+        let read = self
+            .stdout
+            .read_line(&mut answer)
+            .map_err(|cause| ClientError::Pipe {
+                line: String::new(),
+                cause,
+            })?;
+        if read == 0 {
+            return Err(ClientError::Exited {
+                line: String::new(),
+            });
+        }
+        Ok(answer.trim().to_string())
+    }
+
     /// Close the console (the window keeps running).
     pub fn close_stdin(&mut self) {
         self.stdin = None;

@@ -45,10 +45,15 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
                 super::log::line(format_args!("warning: the overlay: {e}"));
             }
         }
+        s.answer_when_shown(overlay.wants_repaint());
         window_screenshots(s, &gl, [w, h]);
         if let Err(e) = window.swap() {
             super::log::line(format_args!("warning: swap failed: {e}"));
         }
+    }
+    if w == 0 || h == 0 {
+        // Minimised: no panel to wait for.
+        s.answer_when_shown(false);
     }
     let presented = Instant::now();
     let ms = (presented - start).as_secs_f64() * 1e3;

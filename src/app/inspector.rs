@@ -59,6 +59,8 @@ pub struct Inspector {
     pub numerics_due: bool,
     /// The last numerics figures, for the diagnostics.
     pub numerics: Option<Result<Figures, String>>,
+    /// An `inspect` answer held until a frame shows its panel.
+    pub shown_answer: Option<String>,
 }
 
 impl Session {
@@ -119,7 +121,25 @@ impl Session {
             ),
             Err(e) => format!("error: inspect: {e}"),
         };
-        self.reply(&answer);
+        if answer.starts_with("ok") {
+            // Answered once a frame shows the panel (`answer_when_shown`).
+            self.inspector.shown_answer = Some(answer);
+        } else {
+            self.reply(&answer);
+        }
+    }
+
+    /// After a frame's UI pass: answer a held `inspect` once the panel is on screen (egui
+    /// lays out a new window in one pass, shown in the next, which it asks for with
+    /// `laying_out`).
+    pub fn answer_when_shown(&mut self, laying_out: bool) {
+        if laying_out {
+            return;
+        }
+        if let Some(answer) = self.inspector.shown_answer.take() {
+            self.reply(&answer);
+            self.pump();
+        }
     }
 
     /// Answer the console's `numerics`.

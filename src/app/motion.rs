@@ -97,8 +97,13 @@ impl Session {
         let mut config = self.config.clone();
         config.follow_path = config.path.is_some();
         let text = self.record_params(&config, size, spec.samples, spec.fps, 0);
-        let writer = FrameWriter::create(&spec.file, size, spec.fps, frames, &text.text_chunks())
-            .map_err(|e| ConsoleError(format!("record: {e:#}")))?;
+        let writer = FrameWriter::create(
+            &spec.file,
+            (size, spec.fps, frames),
+            &text.text_chunks(),
+            false,
+        )
+        .map_err(|e| ConsoleError(format!("record: {e:#}")))?;
         for w in writer.warnings() {
             super::log::line(format_args!("record: {w}"));
         }
@@ -123,9 +128,13 @@ impl Session {
     /// the next frame of the recording (one a window frame); answer when done.
     pub(super) fn record_step(&mut self, size: (u32, u32)) {
         if let Some(spec) = self.motion.pending.take() {
-            if let Err(e) = self.start_recording(spec, size) {
+            let started = self.start_recording(spec, size);
+            if let Err(e) = &started {
                 self.reply(&format!("error: {e}"));
-                self.pump();
+            }
+            // Lines queued behind the start are answered now, while it records.
+            self.pump();
+            if started.is_err() {
                 return;
             }
         }

@@ -268,6 +268,7 @@ impl Session {
             || self.input.controls.active()
             || self.motion.recording.is_some()
             || self.motion.pending.is_some()
+            || self.inspector.shown_answer.is_some()
     }
 
     /// The earliest console deadline (`wait-reload`, `wait-converged`): an idle window

@@ -42,7 +42,7 @@ pub fn run(
                 table.rows.push(row(name, &figures));
             }
             Err(e) => {
-                eprintln!("error: {name}: {e:#}");
+                eprintln!("error: {e:#}");
                 unsafe_or_failed = true;
                 table.rows.push(failed_row(name, &format!("{e:#}")));
             }

@@ -28,7 +28,7 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     apply_overrides(&mut config, args)?;
     let seq = sequence(args, &config, stored.as_ref());
     // Refused before the compile: a name it cannot write costs nothing.
-    FramesOut::of(&args.out, seq.frames)?;
+    FramesOut::of(&args.out, seq.frames, true)?;
     let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
     if engine.is_multipass() {
         // The buffers step through the frames before the first, one sample each.
@@ -43,10 +43,9 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     let first = frame_params(&engine, &config, &seq, seq.first);
     let mut writer = FrameWriter::create(
         &args.out,
-        seq.look.size,
-        seq.look.fps,
-        seq.frames,
+        (seq.look.size, seq.look.fps, seq.frames),
         &first.text_chunks(),
+        true,
     )?;
     for w in writer.warnings() {
         eprintln!("{w}");

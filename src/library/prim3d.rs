@@ -25,6 +25,30 @@ fn row(
     }
 }
 
+/// The pyramid over [-0.5, 0.5]^2 at y = 0 with apex (0, h, 0) by its definition: the
+/// nearest of its six triangles (four sides, the base as two), negative inside.
+fn pyramid(p: V3, h: f64) -> f64 {
+    let t = crate::selftest::exact::triangle;
+    let apex = V3::new(0.0, h, 0.0);
+    let c = [
+        V3::new(-0.5, 0.0, -0.5),
+        V3::new(0.5, 0.0, -0.5),
+        V3::new(0.5, 0.0, 0.5),
+        V3::new(-0.5, 0.0, 0.5),
+    ];
+    let sides = (0..4).map(|i| t(p, c[i], c[(i + 1) % 4], apex));
+    let d = sides
+        .chain([t(p, c[0], c[1], c[2]), t(p, c[0], c[2], c[3])])
+        .fold(f64::INFINITY, f64::min);
+    let half = 0.5 * (1.0 - p.y / h);
+    let inside = p.y > 0.0 && p.y < h && p.x.abs() < half && p.z.abs() < half;
+    if inside {
+        -d
+    } else {
+        d
+    }
+}
+
 fn cone_q(p: V3, q: V2) -> f64 {
     let w = V2::new(xz(p).length(), p.y);
     let a = w - q * clamp(w.dot(q) / q.dot(q), 0.0, 1.0);
@@ -246,6 +270,7 @@ pub fn rows() -> Vec<Func> {
         row("sdVesicaSegment", "float sdVesicaSegment(vec3 p, vec3 a, vec3 b, float w)", "return sdVesicaSegment(p, vec3(-0.6, -0.3, 0.0), vec3(0.6, 0.4, 0.1), 0.3);", |p| vesica(p, V3::new(-0.6, -0.3, 0.0), V3::new(0.6, 0.4, 0.1), 0.3), Exact, 0.8),
         row("sdRhombus", "float sdRhombus(vec3 p, float la, float lb, float h, float ra)", "return sdRhombus(p, 0.8, 0.5, 0.15, 0.05);", |p| rhombus(p, 0.8, 0.5, 0.15, 0.05), Exact, 0.8),
         row("sdOctahedron", "float sdOctahedron(vec3 p, float s)", "return sdOctahedron(p, 1.0);", |p| crate::selftest::exact::octahedron(p, 1.0), Exact, 1.0),
+        row("sdPyramid", "float sdPyramid(vec3 p, float h)", "return sdPyramid(p, 0.9);", |p| pyramid(p, 0.9), Exact, 0.9),
         row("sdOctahedronBound", "float sdOctahedronBound(vec3 p, float s)", "return sdOctahedronBound(p, 1.0);", |p| (p.x.abs() + p.y.abs() + p.z.abs() - 1.0) * 0.57735027, Bound(|p| crate::selftest::exact::octahedron(p, 1.0)), 1.0),
         row("udTriangle", "float udTriangle(vec3 p, vec3 a, vec3 b, vec3 c)", "return udTriangle(p, vec3(-0.6, -0.3, 0.1), vec3(0.7, -0.2, -0.2), vec3(0.0, 0.6, 0.3));", |p| crate::selftest::exact::triangle(p, V3::new(-0.6, -0.3, 0.1), V3::new(0.7, -0.2, -0.2), V3::new(0.0, 0.6, 0.3)), Exact, 0.8),
         row("udQuad", "float udQuad(vec3 p, vec3 a, vec3 b, vec3 c, vec3 d)", "return udQuad(p, vec3(-0.6, -0.3, -0.15), vec3(0.5, -0.4, 0.06), vec3(0.6, 0.5, 0.17), vec3(-0.5, 0.6, -0.04));", |p| {

@@ -58,6 +58,39 @@ impl App {
         }
     }
 
+    /// Wait for the build of the bytes a test just wrote: `wait-reload` until an answer
+    /// `is_it` accepts. One `std::fs::write` can reach the watcher as two event batches (a
+    /// 5 ms debounce), so the first answer may be the half-written file's build; the loop
+    /// builds again, and its answer for the whole file follows. A few answers at most.
+    pub fn wait_build(&mut self, secs: u32, is_it: impl Fn(&str) -> bool) -> String {
+        let mut seen = Vec::new();
+        for _ in 0..4 {
+            let r = self.cmd(&format!("wait-reload {secs}"));
+            if is_it(&r) {
+                return r;
+            }
+            assert!(
+                !r.starts_with("error: timeout"),
+                "no build of the bytes written; answers: {seen:?}, then {r}"
+            );
+            seen.push(r);
+        }
+        panic!("no build of the bytes written in 4 reloads: {seen:?}");
+    }
+
+    /// Send a line without reading its answer (a `record` answers when its file is done).
+    pub fn send(&mut self, line: &str) {
+        self.client.send_only(line).expect("console line");
+        eprintln!("> {line}");
+    }
+
+    /// Read the next answer line.
+    pub fn answer(&mut self) -> String {
+        let a = self.client.read_answer().expect("console answer");
+        eprintln!("< {a}");
+        a
+    }
+
     pub fn cmd(&mut self, line: &str) -> String {
         self.send_raw(format!("{line}\n").as_bytes())
     }

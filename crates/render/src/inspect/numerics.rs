@@ -96,19 +96,27 @@ pub fn measure(
         worst: Vec::new(),
     };
     let mut all = Vec::new();
+    let mut measured = 0usize;
     for (i, (c, s)) in color.chunks_exact(4).zip(stats.chunks_exact(4)).enumerate() {
         let slope = f64::from(s[0]);
-        // NaN wins: a field that reads NaN anywhere has no slope bound (f64::max drops NaN).
-        if slope.is_nan() || f.max_slope.is_nan() {
+        let bad = s[2] > 0.5;
+        // A pixel whose field read NaN / Inf has no slope (GLSL's max drops NaN, so its
+        // figure would read as a safe 0); NaN here wins over any slope.
+        if slope.is_nan() {
             f.max_slope = f64::NAN;
-        } else {
+        } else if !bad && !f.max_slope.is_nan() {
             f.max_slope = f.max_slope.max(slope);
+            measured += 1;
         }
         f.over_one += usize::from(slope > 1.0 + SLOPE_TOLERANCE);
         f.overshoot_pixels += usize::from(s[1] > 0.5);
         f.bad_pixels += usize::from(s[2] > 0.5);
         f.exhausted += usize::from(c[2] > 0.5);
         all.push((slope, i, f64::from(c[0])));
+    }
+    if measured == 0 {
+        // No pixel had a usable field: there is no slope to report.
+        f.max_slope = f64::NAN;
     }
     all.sort_by(|a, b| b.0.total_cmp(&a.0));
     for (slope, i, t) in all

@@ -181,13 +181,13 @@ pub enum PresetError {
         /// What is wrong and what to do.
         message: String,
     },
-    /// Could not write.
-    #[error("{}: error: cannot save preset: {source}", file.display())]
+    /// Could not write (the old file, if any, is untouched).
+    #[error("cannot save the preset: {source}")]
     Save {
         /// The target file.
         file: PathBuf,
-        /// The cause.
-        source: std::io::Error,
+        /// The cause (it names the file and what to do).
+        source: marchlab_output::OutputError,
     },
 }
 
@@ -352,33 +352,21 @@ impl Preset {
         Ok(())
     }
 
-    /// Write atomically: temp file in the same folder, then rename over `file`.
+    /// Write whole or not at all ([`marchlab_output::write`]: a part file beside it, then a
+    /// rename over `file`).
     pub fn save(&self, file: &Path) -> Result<(), PresetError> {
         let err = |source| PresetError::Save {
             file: file.to_path_buf(),
             source,
         };
-        let text = toml::to_string_pretty(self).map_err(|e| err(std::io::Error::other(e)))?;
-        let dir = file
-            .parent()
-            .filter(|d| !d.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        let name = file
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-        let write = || -> std::io::Result<()> {
-            use std::io::Write;
-            let mut f = std::fs::File::create(&tmp)?;
-            f.write_all(text.as_bytes())?;
-            f.sync_all()?;
-            std::fs::rename(&tmp, file)
-        };
-        write().map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            err(e)
-        })
+        let text = toml::to_string_pretty(self).map_err(|e| {
+            err(marchlab_output::OutputError::Write {
+                path: file.to_path_buf(),
+                cause: std::io::Error::other(e),
+            })
+        })?;
+        marchlab_output::write(file, text.as_bytes()).map_err(err)?;
+        Ok(())
     }
 }
 
