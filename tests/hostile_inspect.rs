@@ -43,7 +43,7 @@ fn programs_without_marchlabs_marcher_are_refused_by_name_and_write_nothing() {
     std::fs::write(d.join("own.glsl"), OWN_MAIN).expect("own");
     for (file, why) in [
         ("st.glsl", "a Shadertoy mainImage"),
-        ("own.glsl", "its own main"),
+        ("own.glsl", "it defines its own main"),
     ] {
         let (code, text) = run(
             d,

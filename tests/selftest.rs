@@ -79,6 +79,8 @@ cases!(
     overrelax_before_plane,
     relax_thin_features,
     relax_steps_safe,
+    relax_hits_on_surface,
+    cone_prepass_starts_outside,
     analytic_planes_field,
     shadow_occluders_f64,
     shadow_step_floor,

@@ -44,6 +44,10 @@ uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations
 // pixels plus a pixel of jitter. At a point t on the centre ray with free radius d every
 // ray of the cone is free within d - t tan(a); stepping (d - r) / (1 + tan(a)) keeps the
 // spheres covering the whole cone, so each ray of the tile may start at the t reached.
+// The 1 / (1 + tan(a)) is a margin no scene can tell: a step of the whole d - t tan(a)
+// also keeps the cone in the sphere it was measured in while d <= 2 t and tan(a) < 1/2
+// (true after the first step, the field being 1-Lipschitz), and the first step ends in the
+// camera's own sphere. A step past the sphere is caught (selftest cone_prepass_starts_outside).
 void main() {
 #ifdef SCENE_GRID
     // Side-by-side cells have cameras of their own: no cone, every ray starts at 0.

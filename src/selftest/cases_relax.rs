@@ -19,7 +19,7 @@ pub fn cases() -> Vec<Case> {
 
 /// Rays at the thin features of probe scene 11 (poles x = -1..1 step 0.2 at z = -3, a bead
 /// on each at y = -0.5, z = -2.7, a slab at y = 1.3) and grazing the plane y = 0.
-fn rays() -> Vec<(DVec3, DVec3, f64)> {
+pub(super) fn rays() -> Vec<(DVec3, DVec3, f64)> {
     let o = DVec3::new(0.05, 0.2, 1.0);
     let mut rays = Vec::new();
     for i in 0..11 {

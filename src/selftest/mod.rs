@@ -14,6 +14,7 @@ mod cases_render;
 mod cases_shading;
 mod cases_shadow;
 mod cases_shapes;
+mod cases_surface;
 pub mod exact;
 pub mod guards;
 pub mod mutants;
@@ -127,6 +128,7 @@ pub fn catalogue() -> Vec<Case> {
     all.extend(cases_shapes::cases());
     all.extend(cases_march::cases());
     all.extend(cases_relax::cases());
+    all.extend(cases_surface::cases());
     all.extend(cases_planes::cases());
     all.extend(cases_shading::cases());
     all.extend(cases_shadow::cases());
