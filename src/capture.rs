@@ -22,6 +22,10 @@ impl StillFormat {
         match ext.as_str() {
             "png" => Ok(Self::Png),
             "jpg" | "jpeg" => Ok(Self::Jpeg),
+            "" => anyhow::bail!(
+                "{}: has no image extension; name a .png (keeps the render parameters) or .jpg file",
+                path.display()
+            ),
             _ => anyhow::bail!(
                 "{}: `.{ext}` is not an image format marchlab writes; use .png (keeps the render parameters) or .jpg",
                 path.display()
@@ -107,7 +111,7 @@ pub fn read_png_text(path: &Path) -> anyhow::Result<Vec<(String, String)>> {
     let dec = png::Decoder::new(std::io::BufReader::new(file));
     let reader = dec
         .read_info()
-        .with_context(|| format!("{}: not a readable PNG", path.display()))?;
+        .with_context(|| format!("{}: not a readable PNG (--from-png needs a PNG marchlab wrote; JPEGs carry no parameters)", path.display()))?;
     let info = reader.info();
     let mut out: Vec<(String, String)> = info
         .uncompressed_latin1_text

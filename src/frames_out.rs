@@ -156,7 +156,7 @@ mod tests {
             ("f_%d.jpg", 1, Ok("pattern")),
             ("y.webp", 1, Err("not an image format")),
             ("y.txt", 1, Err("not an image format")),
-            ("y", 1, Err("not an image format")),
+            ("y", 1, Err("has no image extension")),
             ("x_%d.gif", 2, Err("one image per frame")),
             ("a.jpg", 5, Err("not an animation format")),
             ("a_%i.png", 5, Err("not a frame number")),

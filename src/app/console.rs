@@ -410,6 +410,10 @@ mod tests {
             ),
             ("screenshot /tmp", "/tmp is a folder"),
             ("save-preset \"a b.toml", "unclosed quote"),
+            (
+                "record \"a b.gif 0 1 10",
+                "unclosed quote; usage: record FILE START END FPS",
+            ),
             ("wait-frames 0", "N from 1 to 100000"),
             ("wait-frames 5 1e9", "use 0 to 3600 seconds"),
             ("path-play maybe", "use on or off"),

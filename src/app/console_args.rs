@@ -140,8 +140,9 @@ impl RecordSpec {
 /// `record FILE START END FPS [WxH] [SAMPLES]` (FILE quoted when it holds spaces).
 pub fn record(line: &str) -> Result<RecordSpec, ConsoleError> {
     let usage = "usage: record FILE START END FPS [WxH] [SAMPLES]";
-    let (file, rest) = split_path(after_command(line), false, usage)?;
-    let file = checked_file(file, usage)?;
+    let form = "record FILE START END FPS [WxH] [SAMPLES]";
+    let (file, rest) = split_path(after_command(line), false, form)?;
+    let file = checked_file(file, form)?;
     let mut words = vec!["record", ""];
     words.extend(rest.split_whitespace());
     if !(5..=7).contains(&words.len()) {

@@ -12,6 +12,12 @@ pub enum OutputError {
         /// The asked file.
         path: PathBuf,
     },
+    /// The asked name is a device, a pipe or a socket: a staged write would replace it.
+    #[error("{}: is not a regular file (a device, pipe or socket); marchlab writes whole files by renaming them into place: give a file name", path.display())]
+    NotAFile {
+        /// The asked file.
+        path: PathBuf,
+    },
     /// Its folder does not exist and cannot be made.
     #[error("{}: cannot create its folder {}: {cause}; choose a writable --out", path.display(), folder.display())]
     Folder {
@@ -45,6 +51,7 @@ impl OutputError {
     pub fn path(&self) -> &std::path::Path {
         match self {
             Self::IsFolder { path }
+            | Self::NotAFile { path }
             | Self::Folder { path, .. }
             | Self::Write { path, .. }
             | Self::Rename { path, .. } => path,

@@ -11,6 +11,8 @@ use crate::parts;
 /// the asked name; dropped uncommitted, the part file is removed and the old file stays.
 pub struct Staged {
     path: PathBuf,
+    /// Where the rename goes: `path`, or the file a link at `path` names.
+    target: PathBuf,
     tmp: PathBuf,
     file: Option<BufWriter<File>>,
 }
@@ -34,7 +36,15 @@ impl Staged {
         if path.is_dir() || path.to_string_lossy().ends_with('/') {
             return Err(OutputError::IsFolder { path: path.into() });
         }
-        let folder = path
+        // A link is written through (the file it names is replaced, the link kept).
+        let target = match std::fs::canonicalize(path) {
+            Ok(real) if real != path => real,
+            _ => path.to_path_buf(),
+        };
+        if target.exists() && !target.is_file() {
+            return Err(OutputError::NotAFile { path: path.into() });
+        }
+        let folder = target
             .parent()
             .filter(|d| !d.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
@@ -44,10 +54,11 @@ impl Staged {
             cause,
         })?;
         parts::remove_stale_parts(folder);
-        let tmp = parts::part_path(path);
+        let tmp = parts::part_path(&target);
         parts::register(&tmp);
         Ok(Self {
             path: path.into(),
+            target,
             tmp,
             file: None,
         })
@@ -108,7 +119,7 @@ impl Staged {
 
     /// Rename the finished part file over the asked name (the only step that touches it).
     pub(crate) fn rename(&mut self) -> Result<(), OutputError> {
-        std::fs::rename(&self.tmp, &self.path).map_err(|cause| OutputError::Rename {
+        std::fs::rename(&self.tmp, &self.target).map_err(|cause| OutputError::Rename {
             path: self.path.clone(),
             cause,
         })?;
@@ -173,6 +184,24 @@ mod tests {
             .map(|e| e.expect("entry").file_name())
             .collect();
         assert_eq!(names.len(), 1, "{names:?}");
+    }
+
+    #[test]
+    fn a_link_is_written_through_and_a_device_refused() {
+        let tmp = tempfile::tempdir().expect("tmp");
+        let real = tmp.path().join("real.png");
+        std::fs::write(&real, b"old").expect("old");
+        let link = tmp.path().join("link.png");
+        std::os::unix::fs::symlink(&real, &link).expect("link");
+        write(&link, b"new").expect("write");
+        assert!(link
+            .symlink_metadata()
+            .expect("meta")
+            .file_type()
+            .is_symlink());
+        assert_eq!(std::fs::read(&real).expect("real"), b"new");
+        let e = write(Path::new("/dev/null"), b"x").expect_err("device");
+        assert!(matches!(e, OutputError::NotAFile { .. }), "{e}");
     }
 
     #[test]

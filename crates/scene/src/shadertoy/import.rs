@@ -403,7 +403,8 @@ fn write_files(
     for (name, bytes) in files {
         let path = out.join(&name);
         if !path.exists() {
-            std::fs::write(&path, bytes)
+            // Each file whole or not at all (marchlab_output: a part file, then a rename).
+            marchlab_output::write(&path, &bytes)
                 .map_err(|e| out_err(format!("cannot write {name}: {e}")))?;
         }
         imported.files.push(name);
