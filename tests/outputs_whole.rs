@@ -207,6 +207,12 @@ fn an_output_name_is_written_in_its_format_or_refused() {
         assert!(text.contains(want), "{out}: {text}");
     }
     assert_eq!(names(d), ["y.jpg"], "refused names wrote nothing");
+    // An APNG carries the render parameters, as a still does.
+    let (code, text) = run(&["--out", "anim.png", "--frames", "2"]);
+    assert_eq!(code, Some(0), "{text}");
+    let p = marchlab::capture::RenderParams::from_png(&d.join("anim.png")).expect("APNG params");
+    assert_eq!(p.size, (32, 24));
+    std::fs::remove_file(d.join("anim.png")).expect("rm");
     // Animations and video make their folder, as stills and sequences do.
     let (code, text) = run(&["--out", "new/dir/a.gif", "--frames", "2"]);
     assert_eq!(code, Some(0), "{text}");

@@ -244,4 +244,61 @@ mod tests {
         );
         assert!((p.scale(640.0) - 12.0 / 640.0).abs() < 1e-12);
     }
+
+    fn ray(steps: &[(f64, f64)], end_t: f64, stop: super::super::Stop) -> super::super::Ray {
+        super::super::Ray {
+            kind: super::super::RayKind::Primary,
+            index: 0,
+            origin: [0.0; 3],
+            direction: [0.0, 0.0, -1.0],
+            start_t: 0.0,
+            end_t,
+            stop,
+            result: 0.0,
+            steps: steps
+                .iter()
+                .enumerate()
+                .map(|(k, (t, d))| super::super::Step {
+                    k: k as u32,
+                    t: *t,
+                    d: *d,
+                    step: *d,
+                    omega: 1.0,
+                    evals: 1,
+                })
+                .collect(),
+            material: None,
+        }
+    }
+
+    #[test]
+    fn the_window_spans_the_ray_whatever_it_did() {
+        use super::super::Stop;
+        for (what, r, want) in [
+            (
+                "hit",
+                ray(&[(0.0, 2.0), (2.0, 0.5), (2.5, 0.0005)], 2.5, Stop::Hit),
+                2.5,
+            ),
+            // A sky ray: its closest approach is near the camera, its last step far away.
+            (
+                "sky",
+                ray(
+                    &[(0.0, 0.0006), (0.0006, 1.0), (117.0, 40.0)],
+                    1e30,
+                    Stop::FarPlaneOrBound,
+                ),
+                117.0,
+            ),
+            ("hit at 0", ray(&[(0.0, -0.1)], 0.0, Stop::Hit), 1.0),
+            (
+                "NaN",
+                ray(&[(f64::NAN, f64::NAN)], f64::NAN, Stop::Hit),
+                1.0,
+            ),
+        ] {
+            let got = window_length(&r);
+            assert!((got - want).abs() < 1e-12, "{what}: {got}, want {want}");
+        }
+    }
 }
