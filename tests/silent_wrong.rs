@@ -354,3 +354,33 @@ fn a_debug_view_of_a_project_is_refused_by_the_build_itself() {
     let e = config.assemble(&project).expect_err("refused").to_string();
     assert!(e.contains("effects [ao] / marcher []"), "{e}");
 }
+
+#[test]
+fn hw_performance_is_1_so_a_pass_takes_its_desktop_branch() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let d = tmp.path();
+    // iq's idiom: the mobile branch of a pass is compiled only where HW_PERFORMANCE is 0.
+    let pass = "#if HW_PERFORMANCE==0\n#error mobile branch taken\n#endif\nvoid mainImage(out vec4 o, in vec2 p) { o = vec4(float(HW_PERFORMANCE), 0.0, 0.0, 1.0); }\n";
+    write(d, &[("st.glsl", pass)]);
+    ok(
+        d,
+        &[
+            "render", "--shader", "st.glsl", "--size", "8x8", "--out", "st.png",
+        ],
+    );
+    assert_eq!(pixel(&d.join("st.png"), 3, 3), [255, 0, 0, 255]);
+    write(&d.join("p"), &[("image.glsl", pass)]);
+    ok(
+        d,
+        &[
+            "render",
+            "--project",
+            "p",
+            "--size",
+            "8x8",
+            "--out",
+            "p.png",
+        ],
+    );
+    assert_eq!(pixel(&d.join("p.png"), 3, 3), [255, 0, 0, 255]);
+}

@@ -242,3 +242,31 @@ fn a_nul_byte_is_named_at_its_line_and_column() {
         .to_string();
     assert!(e.contains("n.glsl:2: error: a NUL byte at column 8"), "{e}");
 }
+
+#[test]
+fn a_shadertoy_pass_sees_hw_performance_as_on_desktop() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let file = dir.path().join("st.glsl");
+    std::fs::write(
+        &file,
+        "void mainImage(out vec4 o, in vec2 p) { o = vec4(float(HW_PERFORMANCE)); }\n",
+    )
+    .expect("write");
+    let out = assemble(&file, &AssembleOptions::default()).expect("assemble");
+    assert!(
+        out.source.contains("#define HW_PERFORMANCE 1\n"),
+        "{}",
+        out.source
+    );
+    let own = dir.path().join("own.glsl");
+    std::fs::write(
+        &own,
+        "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n",
+    )
+    .expect("write");
+    let out = assemble(&own, &AssembleOptions::default()).expect("assemble");
+    assert!(
+        !out.source.contains("HW_PERFORMANCE"),
+        "only Shadertoy passes get it"
+    );
+}

@@ -6,7 +6,10 @@ use std::fmt::Write as _;
 use crate::glsl_scan::declared_uniforms;
 use crate::source_map::Loc;
 
-const PREAMBLE: &str = "uniform vec3 iResolution;
+// HW_PERFORMANCE 1, as Shadertoy defines it on desktop: `#if HW_PERFORMANCE==0` picks a
+// pass's mobile branch only where Shadertoy would.
+const PREAMBLE: &str = "#define HW_PERFORMANCE 1
+uniform vec3 iResolution;
 uniform float iTime;
 uniform float iTimeDelta;
 uniform int iFrame;
