@@ -384,3 +384,51 @@ fn hw_performance_is_1_so_a_pass_takes_its_desktop_branch() {
     );
     assert_eq!(pixel(&d.join("p.png"), 3, 3), [255, 0, 0, 255]);
 }
+
+#[test]
+fn an_input_of_a_pass_the_json_lacks_reads_black_with_a_warning_and_so_does_an_unbound_one() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let d = tmp.path();
+    // A white texture on iChannel0 sits on texture unit 0: a channel left unbound must not
+    // read it.
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([255, 255, 255, 255]))
+        .save(d.join("white.png"))
+        .expect("white");
+    let code = "void mainImage(out vec4 o, in vec2 p) { vec2 uv = p / iResolution.xy; o = vec4(texture(iChannel0, uv).r, texture(iChannel1, uv).g + iChannelResolution[1].x, texture(iChannel2, uv).b, 1.0); }";
+    let json = serde_json::json!({"Shader": {"renderpass": [
+        {"type": "image", "name": "Image", "code": code, "outputs": [], "inputs": [
+            {"id": "t", "src": "/media/a/white.png", "ctype": "texture", "channel": 0},
+            {"id": "gone", "src": "/media/previz/buffer02.png", "ctype": "buffer", "channel": 1},
+        ]},
+    ]}});
+    std::fs::write(d.join("s.json"), json.to_string()).expect("json");
+    let text = ok(d, &["import-shadertoy", "s.json", "--out", "p"]);
+    assert!(
+        text.contains("warning: Image iChannel1 reads Buffer C, which this JSON has no pass for"),
+        "{text}"
+    );
+    ok(
+        d,
+        &[
+            "render",
+            "--project",
+            "p",
+            "--size",
+            "8x8",
+            "--out",
+            "p.png",
+        ],
+    );
+    assert_eq!(
+        pixel(&d.join("p.png"), 3, 3),
+        [255, 0, 0, 255],
+        "white from iChannel0; iChannel1 (empty) and iChannel2 (unbound) black, size 0"
+    );
+    let check = ok(d, &["check", "--project", "p"]);
+    assert!(
+        check.contains(
+            "warning: [image] iChannel1 is empty (Buffer C was not in the imported JSON)"
+        ),
+        "{check}"
+    );
+}

@@ -80,6 +80,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             for s in &done.substituted {
                 eprintln!("note: substituted {s}");
             }
+            for w in &done.warnings {
+                eprintln!("warning: {w}");
+            }
             println!(
                 "wrote {} ({}); run it: marchlab run --project {}",
                 out.display(),

@@ -21,6 +21,8 @@ pub struct Multipass {
     last_frame: Option<i32>,
     images: Vec<(PathBuf, bool, glow::Texture, [u32; 2])>,
     keyboard_texture: glow::Texture,
+    /// 1x1 (0, 0, 0, 1): what an empty or unbound channel reads (WebGL's incomplete texture).
+    black_texture: glow::Texture,
     /// Key state fed to the keyboard texture.
     pub keyboard: Keyboard,
     samplers: HashMap<(Filter, Wrap, bool), glow::Sampler>,
@@ -76,6 +78,30 @@ impl Multipass {
             gl.bind_texture(glow::TEXTURE_2D, None);
             t
         };
+        // SAFETY: a new texture on the current context.
+        let black_texture = unsafe {
+            let t = gl
+                .create_texture()
+                .map_err(|cause| crate::gpu::texture::TextureError::Gl {
+                    file: "empty channel".into(),
+                    cause,
+                })?;
+            gl.bind_texture(glow::TEXTURE_2D, Some(t));
+            gl.tex_image_2d(
+                glow::TEXTURE_2D,
+                0,
+                glow::RGBA8 as i32,
+                1,
+                1,
+                0,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelUnpackData::Slice(Some(&[0u8, 0, 0, 255])),
+            );
+            crate::gpu::texture::set_nearest(gl);
+            gl.bind_texture(glow::TEXTURE_2D, None);
+            t
+        };
         Ok(Self {
             buffers: Default::default(),
             needed,
@@ -83,6 +109,7 @@ impl Multipass {
             last_frame: None,
             images,
             keyboard_texture,
+            black_texture,
             keyboard: Keyboard::default(),
             samplers: HashMap::new(),
         })
@@ -168,7 +195,11 @@ impl Multipass {
         for (n, c) in channels.iter().enumerate() {
             let name = format!("iChannel{n}");
             let (tex, size, filter, wrap, mips) = match c {
-                None => continue,
+                // Bound to black, so the sampler does not read whatever unit 0 holds.
+                None | Some(Channel::Empty { .. }) => {
+                    out.textures.push((name, self.black_texture));
+                    continue;
+                }
                 Some(Channel::Buffer {
                     index,
                     filter,
@@ -255,6 +286,7 @@ impl Multipass {
                 gl.delete_texture(*t);
             }
             gl.delete_texture(self.keyboard_texture);
+            gl.delete_texture(self.black_texture);
             for s in self.samplers.values() {
                 gl.delete_sampler(*s);
             }

@@ -383,13 +383,14 @@ impl SceneConfig {
             .last()
             .map(|p| p.channels.clone())
             .unwrap_or_default();
+        let warnings = empty_channel_warnings(&spec);
         Ok(Assembly {
             assembled,
             entry: image,
             specs,
             textures: Vec::new(),
             compiled_out,
-            warnings: Vec::new(),
+            warnings,
             passes,
             image_channels,
             prepass: None,
@@ -483,4 +484,25 @@ pub fn resolve_values(
             (s.name.clone(), s.ty, v)
         })
         .collect()
+}
+
+/// A warning per empty channel (`{ missing = … }`): which pass and channel read black, and
+/// what the imported JSON named there.
+fn empty_channel_warnings(spec: &crate::shadertoy::ProjectSpec) -> Vec<String> {
+    let settings = spec.dir.join(crate::shadertoy::project::SETTINGS);
+    let mut out = Vec::new();
+    for pass in &spec.passes {
+        let section = pass
+            .buffer
+            .map_or("image", |i| crate::shadertoy::project::BUFFERS[i]);
+        for (n, c) in pass.channels.iter().enumerate() {
+            if let Some(crate::shadertoy::Channel::Empty { was }) = c {
+                out.push(format!(
+                    "{}: warning: [{section}] iChannel{n} is empty ({was} was not in the imported JSON): it reads black, as on Shadertoy; bind an input to fill it",
+                    settings.display()
+                ));
+            }
+        }
+    }
+    out
 }

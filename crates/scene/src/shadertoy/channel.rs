@@ -53,6 +53,12 @@ pub enum Channel {
     },
     /// Shadertoy's keyboard texture (256x3: down, pressed this frame, toggled).
     Keyboard,
+    /// Nothing (`{ missing = "Buffer C" }`): the imported JSON's input named a pass the JSON
+    /// does not have; it reads black, as Shadertoy shows such a channel.
+    Empty {
+        /// What the JSON named.
+        was: String,
+    },
 }
 
 /// Why a project folder is unusable; each names the file (and line where there is one).

@@ -63,6 +63,8 @@ pub struct Imported {
     pub files: Vec<String>,
     /// Inputs replaced by generated noise.
     pub substituted: Vec<String>,
+    /// What was imported differently from the JSON (an input to a pass it lacks).
+    pub warnings: Vec<String>,
 }
 
 /// What a pass becomes.
@@ -296,10 +298,13 @@ fn binding(
                     ))
                 })?;
             if !roles.contains(&Role::Buffer(index)) {
-                return Err(err(format!(
-                    "reads {}, which this JSON has no pass for; add the pass or remove the input",
-                    BUFFERS[index]
-                )));
+                // Shadertoy shows such a channel black: import it empty, and say so.
+                let was = format!("Buffer {}", ["A", "B", "C", "D"][index]);
+                imported.warnings.push(format!(
+                    "{} iChannel{channel} reads {was}, which this JSON has no pass for: imported as an empty channel (black, as Shadertoy shows it)",
+                    if pass.name.is_empty() { &pass.kind } else { &pass.name }
+                ));
+                return Ok(format!("{{ missing = \"{was}\" }}"));
             }
             Ok(format!(
                 "{{ buffer = \"{}\", filter = \"{filter}\", wrap = \"{wrap}\" }}",

@@ -151,16 +151,6 @@ fn json_that_would_import_wrong_is_refused_by_name() {
             "output id same is buffer_a's too",
         ),
         (
-            "an input of a missing buffer",
-            json!([
-                image(
-                    json!([{"id": "nope", "src": "/media/previz/buffer01.png", "ctype": "buffer", "channel": 0}])
-                ),
-                buffer("Buffer A", CODE, json!("a1"), json!([]))
-            ]),
-            "reads buffer_b, which this JSON has no pass for",
-        ),
-        (
             "a NUL in the code",
             json!([{"type": "image", "name": "Image", "code": "void mainImage(out vec4 c, in vec2 p) {\n c = vec4(1.0);\u{0} }"}]),
             "NUL byte at line 2, column 16",
@@ -251,4 +241,38 @@ fn a_byte_order_mark_is_not_an_error() {
     std::fs::write(&json_file, text).expect("w");
     import(&json_file, &d.path().join("out"), false).expect("import");
     assert!(d.path().join("out/image.glsl").is_file());
+}
+
+#[test]
+fn an_input_of_a_pass_the_json_lacks_is_an_empty_channel_with_a_warning() {
+    let (d, r) = run(
+        json!([
+            image(
+                json!([{"id": "nope", "src": "/media/previz/buffer01.png", "ctype": "buffer", "channel": 1}])
+            ),
+            buffer("Buffer A", CODE, json!("a1"), json!([]))
+        ]),
+        &[],
+    );
+    let done = r.expect("imports");
+    assert_eq!(done.warnings.len(), 1, "{:?}", done.warnings);
+    assert!(
+        done.warnings[0].contains("Image iChannel1 reads Buffer B, which this JSON has no pass for: imported as an empty channel"),
+        "{}",
+        done.warnings[0]
+    );
+    let toml = std::fs::read_to_string(d.path().join("out/shadertoy.toml")).expect("toml");
+    assert!(
+        toml.contains("iChannel1 = { missing = \"Buffer B\" }"),
+        "{toml}"
+    );
+    let spec =
+        crate::shadertoy::ProjectSpec::parse(&d.path().join("out"), Some(&toml)).expect("parses");
+    let image = spec.passes.last().expect("image");
+    assert_eq!(
+        image.channels[1],
+        Some(crate::shadertoy::Channel::Empty {
+            was: "Buffer B".into()
+        })
+    );
 }

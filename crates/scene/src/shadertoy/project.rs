@@ -9,6 +9,7 @@
 //! [image]
 //! iChannel0 = { buffer = "a" }                  # this frame's result (A runs first)
 //! iChannel1 = { keyboard = true }               # Shadertoy's 256x3 keyboard texture
+//! iChannel2 = { missing = "Buffer C" }           # the JSON's input had no pass: black
 //! ```
 //!
 //! Passes run A, B, C, D, Image; a buffer read by itself or by an earlier pass gives its

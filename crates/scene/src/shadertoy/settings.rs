@@ -20,6 +20,7 @@ struct ChannelToml {
     buffer: Option<String>,
     texture: Option<PathBuf>,
     keyboard: Option<bool>,
+    missing: Option<String>,
     filter: Option<String>,
     wrap: Option<String>,
     vflip: Option<bool>,
@@ -163,11 +164,15 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         c.buffer.is_some(),
         c.texture.is_some(),
         c.keyboard == Some(true),
+        c.missing.is_some(),
     ];
     if kinds.iter().filter(|k| **k).count() != 1 {
         return Err(
-            "give exactly one of buffer = \"a\", texture = \"file.png\" or keyboard = true".into(),
+            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true or missing = \"what it was\"".into(),
         );
+    }
+    if let Some(was) = &c.missing {
+        return Ok(Channel::Empty { was: was.clone() });
     }
     if let Some(b) = &c.buffer {
         let index = buffer_index(b)
