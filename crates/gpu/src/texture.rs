@@ -172,6 +172,45 @@ pub fn upload_f32(
     }
 }
 
+/// A small 8-bit texture of `data` (`format`: `glow::RED` or `glow::RGBA`), read texel for
+/// texel (nearest filtering); `what` names it in an error.
+pub fn nearest_texture(
+    gl: &glow::Context,
+    what: &str,
+    format: u32,
+    (w, h): (u32, u32),
+    data: &[u8],
+) -> Result<glow::Texture, TextureError> {
+    let internal = if format == glow::RED {
+        glow::R8
+    } else {
+        glow::RGBA8
+    };
+    // SAFETY: a new texture on the current context, `data` sized by the caller.
+    unsafe {
+        let t = gl.create_texture().map_err(|cause| TextureError::Gl {
+            file: what.into(),
+            cause,
+        })?;
+        gl.bind_texture(glow::TEXTURE_2D, Some(t));
+        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+        gl.tex_image_2d(
+            glow::TEXTURE_2D,
+            0,
+            internal as i32,
+            w as i32,
+            h as i32,
+            0,
+            format,
+            glow::UNSIGNED_BYTE,
+            glow::PixelUnpackData::Slice(Some(data)),
+        );
+        set_nearest(gl);
+        gl.bind_texture(glow::TEXTURE_2D, None);
+        Ok(t)
+    }
+}
+
 /// Nearest-texel filtering for the bound 2D texture (raw data read texel for texel).
 ///
 /// # Safety

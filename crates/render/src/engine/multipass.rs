@@ -54,54 +54,10 @@ impl Multipass {
                 }
             }
         }
-        // SAFETY: a new texture on the current context.
-        let keyboard_texture = unsafe {
-            let t = gl
-                .create_texture()
-                .map_err(|cause| crate::gpu::texture::TextureError::Gl {
-                    file: "keyboard".into(),
-                    cause,
-                })?;
-            gl.bind_texture(glow::TEXTURE_2D, Some(t));
-            gl.tex_image_2d(
-                glow::TEXTURE_2D,
-                0,
-                glow::R8 as i32,
-                256,
-                3,
-                0,
-                glow::RED,
-                glow::UNSIGNED_BYTE,
-                glow::PixelUnpackData::Slice(Some(&[0u8; 768])),
-            );
-            crate::gpu::texture::set_nearest(gl);
-            gl.bind_texture(glow::TEXTURE_2D, None);
-            t
-        };
-        // SAFETY: a new texture on the current context.
-        let black_texture = unsafe {
-            let t = gl
-                .create_texture()
-                .map_err(|cause| crate::gpu::texture::TextureError::Gl {
-                    file: "empty channel".into(),
-                    cause,
-                })?;
-            gl.bind_texture(glow::TEXTURE_2D, Some(t));
-            gl.tex_image_2d(
-                glow::TEXTURE_2D,
-                0,
-                glow::RGBA8 as i32,
-                1,
-                1,
-                0,
-                glow::RGBA,
-                glow::UNSIGNED_BYTE,
-                glow::PixelUnpackData::Slice(Some(&[0u8, 0, 0, 255])),
-            );
-            crate::gpu::texture::set_nearest(gl);
-            gl.bind_texture(glow::TEXTURE_2D, None);
-            t
-        };
+        let texture = crate::gpu::texture::nearest_texture;
+        let keyboard_texture = texture(gl, "keyboard", glow::RED, (256, 3), &[0u8; 768])?;
+        // What an empty or unbound channel reads: (0, 0, 0, 1), WebGL's incomplete texture.
+        let black_texture = texture(gl, "empty channel", glow::RGBA, (1, 1), &[0, 0, 0, 255])?;
         Ok(Self {
             buffers: Default::default(),
             needed,
