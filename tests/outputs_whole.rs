@@ -39,24 +39,7 @@ fn limited(dir: &Path, args: &[&str], limit: u64) -> (Option<i32>, String) {
             Ok(())
         });
     }
-    let out = command.output().expect("spawn");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(!text.contains("panicked"), "{text}");
-    (out.status.code(), text)
-}
-
-/// Names in `dir` (hidden ones too), sorted.
-fn names(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .expect("ls")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().to_string())
-        .collect();
-    v.sort();
-    v
+    cli::outcome(&command.output().expect("spawn"))
 }
 
 #[test]
@@ -94,7 +77,7 @@ fn a_failed_write_leaves_the_old_file_whole_for_stills_tiles_and_frames() {
         );
     }
     assert_eq!(
-        names(d),
+        common::names(d),
         ["f_000.png", "still.png", "tiled.png"],
         "no part files left"
     );
@@ -113,7 +96,7 @@ fn inspect_writes_all_four_files_or_none_and_says_what_it_replaced() {
     // slice.png is far over 4 kB: it fails after steps.csv and steps.json were staged.
     let (code, text) = limited(tmp.path(), &args, 4096);
     assert_eq!(code, Some(1), "{text}");
-    assert_eq!(names(&out), ["steps.csv"], "{text}");
+    assert_eq!(common::names(&out), ["steps.csv"], "{text}");
     assert_eq!(
         std::fs::read_to_string(out.join("steps.csv")).expect("csv"),
         "mine\n"
@@ -121,7 +104,7 @@ fn inspect_writes_all_four_files_or_none_and_says_what_it_replaced() {
     let (code, text) = marchlab_in(tmp.path(), &args, &[]);
     assert_eq!(code, Some(0), "{text}");
     assert_eq!(
-        names(&out),
+        common::names(&out),
         ["slice.png", "slice.svg", "steps.csv", "steps.json"]
     );
     assert!(text.contains("replaced existing o/steps.csv"), "{text}");
@@ -171,7 +154,11 @@ fn an_interrupted_render_leaves_no_part_file_and_stale_ones_are_removed() {
     }
     let status = child.wait().expect("wait");
     assert_eq!(status.code(), Some(130), "{status:?}");
-    assert_eq!(names(d), Vec::<String>::new(), "nothing left behind");
+    assert_eq!(
+        common::names(d),
+        Vec::<String>::new(),
+        "nothing left behind"
+    );
 }
 
 #[test]
@@ -206,7 +193,7 @@ fn an_output_name_is_written_in_its_format_or_refused() {
         assert_eq!(code, Some(1), "{out}: {text}");
         assert!(text.contains(want), "{out}: {text}");
     }
-    assert_eq!(names(d), ["y.jpg"], "refused names wrote nothing");
+    assert_eq!(common::names(d), ["y.jpg"], "refused names wrote nothing");
     // An APNG carries the render parameters, as a still does.
     let (code, text) = run(&["--out", "anim.png", "--frames", "2"]);
     assert_eq!(code, Some(0), "{text}");

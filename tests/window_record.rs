@@ -105,16 +105,6 @@ fn path_keys_from_the_console_make_a_path_that_is_saved() {
     app.cmd("quit");
 }
 
-/// Names in `dir`, hidden ones too, sorted.
-fn names(dir: &std::path::Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .expect("ls")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().to_string())
-        .collect();
-    v.sort();
-    v
-}
-
 #[test]
 fn record_takes_quoted_paths_and_patterns_and_the_console_answers_while_it_runs() {
     let x = xvfb::Xvfb::start();
@@ -126,7 +116,7 @@ fn record_takes_quoted_paths_and_patterns_and_the_console_answers_while_it_runs(
     let pattern = dir.join("s_%03d.png");
     let answer = app.cmd(&format!("record \"{}\" 0 0.3 10 32x24", pattern.display()));
     assert_eq!(answer, format!("ok {} frames=3", pattern.display()));
-    assert_eq!(names(&dir), ["s_000.png", "s_001.png", "s_002.png"]);
+    assert_eq!(common::names(&dir), ["s_000.png", "s_001.png", "s_002.png"]);
     let p = marchlab::capture::RenderParams::from_png(&dir.join("s_002.png")).expect("params");
     assert_eq!((p.sequence.frame, p.size), (2, (32, 24)));
     // A long recording: the console keeps answering, record-cancel stops it.
@@ -138,7 +128,7 @@ fn record_takes_quoted_paths_and_patterns_and_the_console_answers_while_it_runs(
     assert!(
         part.exists(),
         "the recording's part file: {:?}",
-        names(&dir)
+        common::names(&dir)
     );
     app.send("record-cancel");
     let cancelled = app.answer();
@@ -151,7 +141,11 @@ fn record_takes_quoted_paths_and_patterns_and_the_console_answers_while_it_runs(
         app.cmd("record-cancel"),
         "error: record-cancel: no recording is running"
     );
-    assert!(!part.exists() && !long.exists(), "{:?}", names(&dir));
+    assert!(
+        !part.exists() && !long.exists(),
+        "{:?}",
+        common::names(&dir)
+    );
     // `quit` during a recording ends it the same way.
     app.send(&format!("record \"{}\" 0 1000 10 32x24", long.display()));
     assert!(app.cmd("fps").starts_with("ok fps="));
@@ -159,5 +153,5 @@ fn record_takes_quoted_paths_and_patterns_and_the_console_answers_while_it_runs(
     assert!(app.answer().starts_with("error: record: cancelled by quit"));
     assert_eq!(app.answer(), "ok");
     let _ = app.client.child().wait();
-    assert_eq!(names(&dir), ["s_000.png", "s_001.png", "s_002.png"]);
+    assert_eq!(common::names(&dir), ["s_000.png", "s_001.png", "s_002.png"]);
 }

@@ -63,25 +63,22 @@ impl ConsoleClient {
     /// Send raw bytes (a line, newline included: not necessarily UTF-8) and read the answer.
     pub fn send_raw(&mut self, bytes: &[u8]) -> Result<String, ClientError> {
         let line = String::from_utf8_lossy(bytes).trim_end().to_string();
-        let pipe = |cause| ClientError::Pipe {
-            line: line.clone(),
-            cause,
-        };
-        let stdin = self
-            .stdin
-            .as_mut()
-            .ok_or_else(|| pipe(std::io::Error::other("stdin was closed")))?;
-        stdin.write_all(bytes).map_err(pipe)?;
-        stdin.flush().map_err(pipe)?;
-        let mut answer = String::new();
-        if self.stdout.read_line(&mut answer).map_err(pipe)? == 0 {
-            return Err(ClientError::Exited { line });
-        }
-        Ok(answer.trim().to_string())
+        self.write(bytes, &line)?;
+        self.read(&line)
     }
 
     /// Send `line` and read nothing (its answer comes later: [`Self::read_answer`]).
     pub fn send_only(&mut self, line: &str) -> Result<(), ClientError> {
+        self.write(format!("{line}\n").as_bytes(), line)
+    }
+
+    /// Read the next answer line (trimmed).
+    pub fn read_answer(&mut self) -> Result<String, ClientError> {
+        self.read("")
+    }
+
+    /// Write `bytes` (the line `line`, for errors) to the console.
+    fn write(&mut self, bytes: &[u8], line: &str) -> Result<(), ClientError> {
         let pipe = |cause| ClientError::Pipe {
             line: line.to_string(),
             cause,
@@ -90,25 +87,23 @@ impl ConsoleClient {
             .stdin
             .as_mut()
             .ok_or_else(|| pipe(std::io::Error::other("stdin was closed")))?;
-        stdin
-            .write_all(format!("{line}\n").as_bytes())
-            .map_err(pipe)?;
+        stdin.write_all(bytes).map_err(pipe)?;
         stdin.flush().map_err(pipe)
     }
 
-    /// Read the next answer line (trimmed).
-    pub fn read_answer(&mut self) -> Result<String, ClientError> {
+    /// Read one answer line (to `line`, for errors).
+    fn read(&mut self, line: &str) -> Result<String, ClientError> {
         let mut answer = String::new();
         let read = self
             .stdout
             .read_line(&mut answer)
             .map_err(|cause| ClientError::Pipe {
-                line: String::new(),
+                line: line.to_string(),
                 cause,
             })?;
         if read == 0 {
             return Err(ClientError::Exited {
-                line: String::new(),
+                line: line.to_string(),
             });
         }
         Ok(answer.trim().to_string())

@@ -40,7 +40,7 @@ pub(super) fn rays() -> Vec<(DVec3, DVec3, f64)> {
 const SCENE: &[(&str, &str)] = &[("uScene", "11"), ("uOmega", "1.9"), ("uMaxSteps", "1024")];
 
 /// The relaxed configurations checked, under the same defines as presets use them.
-const RELAXED: &[&[Marcher]] = &[
+pub(super) const RELAXED: &[&[Marcher]] = &[
     &[Marcher::Overrelax],
     &[Marcher::RelativeEps, Marcher::Overrelax],
     &[Marcher::AutoRelax],
@@ -48,7 +48,7 @@ const RELAXED: &[&[Marcher]] = &[
 ];
 
 /// The hit threshold of `marcher` at t (marcher.glsl hitThreshold with the defaults).
-fn threshold(marcher: &[Marcher], t: f64) -> f64 {
+pub(super) fn threshold(marcher: &[Marcher], t: f64) -> f64 {
     if marcher.contains(&Marcher::RelativeEps) {
         1e-4 * t.max(1e-3)
     } else {

@@ -6,6 +6,7 @@
 
 use glam::DVec3;
 
+use super::cases_relax::{threshold, RELAXED};
 use super::{Case, CaseError, Ctx, Outcome};
 use crate::scene::Marcher;
 
@@ -42,27 +43,11 @@ fn oblique_rays() -> Vec<(DVec3, DVec3, f64)> {
     rays
 }
 
-/// The hit threshold of `marcher` at t (marcher.glsl hitThreshold with the defaults).
-fn threshold(marcher: &[Marcher], t: f64) -> f64 {
-    if marcher.contains(&Marcher::RelativeEps) {
-        1e-4 * t.max(1e-3)
-    } else {
-        1e-3
-    }
-}
-
 /// Whether a hit with f64 distance `d` at `t` lies outside within `thr`.
 fn on_surface(d: f64, t: f64, thr: f64) -> bool {
     let tol = 4e-6 * (1.0 + t);
     d >= -tol && d <= thr + tol
 }
-
-const RELAXED: &[&[Marcher]] = &[
-    &[Marcher::Overrelax],
-    &[Marcher::RelativeEps, Marcher::Overrelax],
-    &[Marcher::AutoRelax],
-    &[Marcher::RelativeEps, Marcher::AutoRelax],
-];
 
 fn relax_hits_on_surface(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let mut rays = super::cases_relax::rays();

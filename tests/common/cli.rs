@@ -15,6 +15,11 @@ pub fn marchlab_in(cwd: &Path, args: &[&str], env: &[(&str, &OsStr)]) -> (Option
         .envs(env.iter().copied())
         .output()
         .expect("spawn");
+    outcome(&out)
+}
+
+/// A finished run's exit code and stdout + stderr; it must not have panicked.
+pub fn outcome(out: &std::process::Output) -> (Option<i32>, String) {
     let text = format!(
         "{}{}",
         String::from_utf8_lossy(&out.stdout),

@@ -75,3 +75,13 @@ pub fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
 pub fn scene_shader(body: &str) -> String {
     format!("#include \"lib/prelude.glsl\"\nHit sceneObjects(vec3 p) {{ {body} }}\nint sceneLightCount() {{ return 1; }}\nLight sceneLight(int i) {{ return pointLight(vec3(3.0, 5.0, 4.0), vec3(1.0), 1.0); }}\n#include \"lib/main.glsl\"\n")
 }
+
+/// Names in `dir`, hidden ones too, sorted.
+pub fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .expect("ls")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().to_string())
+        .collect();
+    v.sort();
+    v
+}

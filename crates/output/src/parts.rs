@@ -90,7 +90,10 @@ pub fn install_interrupt_cleanup() {
                     for tmp in open {
                         let _ = std::fs::remove_file(tmp);
                     }
-                    std::process::exit(128 + signal);
+                    // _exit, not exit: atexit handlers (the GL driver's among them) would
+                    // run while other threads still draw, and can crash the exit.
+                    // SAFETY: ends the process at once; nothing runs after it.
+                    unsafe { libc::_exit(128 + signal) };
                 }
             });
     });
