@@ -11,13 +11,13 @@
 //! `cargo run --release --example ghostcost [WxH] [SCALE] [DT] [DIR] [SETTLE] [STRIDE] [TOPUP]`,
 //! inside the checkout.
 
-use marchlab::engine::passes::{self, Targets};
-use marchlab::engine::{Engine, FrameClock};
 use marchlab::ghosting::{alone, references, score};
-use marchlab::progressive::{passes as plan_passes, specs};
-use marchlab::refine::FramePlan;
-use marchlab::scene::{Project, SceneConfig};
-use marchlab::temporal::{moving_frame, Temporal};
+use marchlab_render::engine::passes::{self, Targets};
+use marchlab_render::engine::{Engine, FrameClock};
+use marchlab_render::progressive::{pass_list, specs};
+use marchlab_render::refine::FramePlan;
+use marchlab_render::temporal::{moving_frame, Temporal};
+use marchlab_scene::scene::{Project, SceneConfig};
 
 /// How the moving frames are made.
 #[derive(Clone, Copy)]
@@ -54,7 +54,7 @@ fn main() {
     let kept: Vec<usize> = (0..scored).map(|k| settle + k * stride).collect();
     let total = settle + (scored - 1) * stride + 1;
     let (project, _, _) = Project::discover(&[]).expect("the checkout's shaders");
-    let ctx = marchlab::gpu::HeadlessContext::new().expect("headless GL");
+    let ctx = marchlab_gpu::HeadlessContext::new().expect("headless GL");
     let mut engine = Engine::new(ctx.gl.clone()).expect("engine");
     let shader = project.shader_roots[0].join("probes/ghost.glsl");
     let configs: Vec<SceneConfig> = (0..total)
@@ -125,7 +125,7 @@ fn frames(
     if let Pipeline::TopUp(units) = pipeline {
         temporal.top_up = units;
     }
-    let plain = plan_passes(FramePlan::Changing, scale, None).0;
+    let plain = pass_list(FramePlan::Changing, scale, None).0;
     let out = configs
         .iter()
         .map(|config| {

@@ -1,6 +1,6 @@
 //! The accuracy knobs of the library and the value of each that gives the most accurate
 //! image: what `sweep` and `cost` render their reference with.
-use crate::scene::Marcher;
+use marchlab_scene::scene::Marcher;
 
 /// The marcher's own knobs at their most accurate: what `cost` compares the variants with.
 pub const MARCHER_REFERENCE: &[(&str, &str)] = &[

@@ -132,17 +132,17 @@ pub struct RenderParams {
     #[serde(flatten)]
     pub source: ParamsSource,
     /// Camera.
-    pub camera: crate::preset::CameraSpec,
+    pub camera: marchlab_scene::preset::CameraSpec,
     /// Scene time.
     pub time: f64,
     /// Every uniform value in force.
-    pub uniforms: std::collections::BTreeMap<String, crate::shader::UniformValue>,
+    pub uniforms: std::collections::BTreeMap<String, marchlab_shader::UniformValue>,
     /// Effects compiled in.
-    pub effects: Vec<crate::scene::Effect>,
+    pub effects: Vec<marchlab_scene::scene::Effect>,
     /// Marcher features compiled in.
-    pub marcher: Vec<crate::scene::Marcher>,
+    pub marcher: Vec<marchlab_scene::scene::Marcher>,
     /// Debug view.
-    pub view: crate::scene::View,
+    pub view: marchlab_scene::scene::View,
     /// Image size.
     pub size: (u32, u32),
     /// GL vendor / renderer / version it was made with.
@@ -188,20 +188,20 @@ pub const PARAMS_KEY: &str = "marchlab:params";
 impl RenderParams {
     /// Capture `config` as rendered with `values` on `renderer`.
     pub fn from_config(
-        config: &crate::scene::SceneConfig,
+        config: &marchlab_scene::scene::SceneConfig,
         values: &[(
             String,
-            crate::shader::UniformType,
-            crate::shader::UniformValue,
+            marchlab_shader::UniformType,
+            marchlab_shader::UniformValue,
         )],
         size: (u32, u32),
         renderer: String,
     ) -> Self {
         let real = |f: &std::path::PathBuf| Some(f.canonicalize().unwrap_or(f.clone()));
         let (preset, shader, project) = match &config.source {
-            crate::scene::Source::Preset { file, .. } => (real(file), None, None),
-            crate::scene::Source::Shader { file } => (None, real(file), None),
-            crate::scene::Source::Project { dir } => (None, None, real(dir)),
+            marchlab_scene::scene::Source::Preset { file, .. } => (real(file), None, None),
+            marchlab_scene::scene::Source::Shader { file } => (None, real(file), None),
+            marchlab_scene::scene::Source::Project { dir } => (None, None, real(dir)),
         };
         Self {
             source: ParamsSource {
@@ -258,7 +258,7 @@ impl RenderParams {
             "marchlab:effects".into(),
             self.effects
                 .iter()
-                .map(|e| crate::scene::Named::name(*e))
+                .map(|e| marchlab_scene::scene::Named::name(*e))
                 .collect::<Vec<_>>()
                 .join(","),
         ));
@@ -303,17 +303,17 @@ impl RenderParams {
     }
 
     /// Rebuild the scene it describes.
-    pub fn to_config(&self) -> anyhow::Result<crate::scene::SceneConfig> {
+    pub fn to_config(&self) -> anyhow::Result<marchlab_scene::scene::SceneConfig> {
         let source = &self.source;
         let mut config = match (&source.preset, &source.shader) {
-            (Some(p), _) => crate::scene::SceneConfig::from_preset(p)?,
-            (None, Some(s)) => crate::scene::SceneConfig::from_shader(s),
+            (Some(p), _) => marchlab_scene::scene::SceneConfig::from_preset(p)?,
+            (None, Some(s)) => marchlab_scene::scene::SceneConfig::from_shader(s),
             (None, None) => match &source.project {
-                Some(d) => crate::scene::SceneConfig::from_project(d),
+                Some(d) => marchlab_scene::scene::SceneConfig::from_project(d),
                 None => anyhow::bail!("the PNG names neither a preset nor a shader"),
             },
         };
-        config.camera = crate::camera::Camera::from(&self.camera);
+        config.camera = marchlab_scene::camera::Camera::from(&self.camera);
         config.time = self.time;
         config.values = self.uniforms.clone();
         config.effects = self.effects.clone();

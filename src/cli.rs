@@ -265,13 +265,13 @@ pub struct RenderArgs {
 
 /// `--view`'s help: every view, from the one list of them.
 fn view_help() -> String {
-    use marchlab::scene::{Named, View};
+    use marchlab_scene::scene::{Named, View};
     format!("Debug view: {}", View::known())
 }
 
 /// `--marcher`'s help: every feature, from the one list of them.
 fn marcher_help() -> String {
-    use marchlab::scene::{Marcher, Named};
+    use marchlab_scene::scene::{Marcher, Named};
     format!(
         "Override the marcher features: comma list of {} (empty = the plain sphere tracer)",
         Marcher::known()
@@ -280,7 +280,7 @@ fn marcher_help() -> String {
 
 /// `--effects`' help: every effect, from the one list of them.
 fn effects_help() -> String {
-    use marchlab::scene::{Effect, Named};
+    use marchlab_scene::scene::{Effect, Named};
     format!(
         "Override the effects: comma list of {} (empty = none)",
         Effect::known()
@@ -516,7 +516,7 @@ pub enum SlicePlaneArg {
     Normal,
 }
 
-impl From<SlicePlaneArg> for marchlab::inspect::slice::Plane {
+impl From<SlicePlaneArg> for marchlab_render::inspect::slice::Plane {
     fn from(p: SlicePlaneArg) -> Self {
         match p {
             SlicePlaneArg::Up => Self::Up,

@@ -5,8 +5,8 @@
 
 use anyhow::{Context, Result};
 
-use crate::engine::{Engine, RenderRequest};
-use crate::scene::{Project, SceneConfig};
+use marchlab_render::engine::{Engine, RenderRequest};
+use marchlab_scene::scene::{Project, SceneConfig};
 
 /// The ghosting scene: a sphere crossing a checkered ground at 2 units a second (iTime),
 /// a still camera. With NO_SPHERE, the background alone.

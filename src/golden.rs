@@ -3,10 +3,10 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::engine::BuildError;
-use crate::engine::Engine;
 use crate::image_diff::{compare_rgba, ImageError};
-use crate::scene::{Project, SceneConfig};
+use marchlab_render::engine::BuildError;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
 
 /// Size of the golden renders.
 pub const SIZE: (u32, u32) = (160, 120);
@@ -29,7 +29,10 @@ pub fn render(
     let config = SceneConfig::from_preset(preset_file)?;
     engine.load(project, &config)?;
     Ok(engine
-        .render(&config, &crate::engine::RenderRequest::new(SIZE.0, SIZE.1))?
+        .render(
+            &config,
+            &marchlab_render::engine::RenderRequest::new(SIZE.0, SIZE.1),
+        )?
         .color)
 }
 

@@ -1,7 +1,7 @@
 //! Image error against a reference: RMSE, PSNR, share of pixels off by more than 1/255, and
 //! pixels whose hit/miss differs (from the stats channel).
 
-use crate::gpu::Readback;
+use marchlab_gpu::Readback;
 
 /// How far an image is from a reference.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]

@@ -1,7 +1,7 @@
 //! Finding a [`Located`] error in an error chain: the one place that knows which library
 //! types implement it (anyhow erases the type, so the chain is asked for each).
 
-use crate::shader::Located;
+use marchlab_shader::Located;
 
 /// Whether a cause in `e`'s chain names its file and line (the edge prints it as it is).
 pub fn in_chain(e: &anyhow::Error) -> bool {
@@ -18,13 +18,13 @@ fn as_located<'a>(c: &'a (dyn std::error::Error + 'static)) -> Option<&'a dyn Lo
         };
     }
     first_of!(
-        crate::engine::BuildError,
-        crate::scene::SceneError,
-        crate::shader::AssembleError,
-        crate::preset::PresetError,
-        crate::gpu::texture::TextureError,
-        crate::shadertoy::ProjectError,
-        crate::shadertoy::import::ImportError,
+        marchlab_render::engine::BuildError,
+        marchlab_scene::scene::SceneError,
+        marchlab_shader::AssembleError,
+        marchlab_scene::preset::PresetError,
+        marchlab_gpu::texture::TextureError,
+        marchlab_scene::shadertoy::ProjectError,
+        marchlab_scene::shadertoy::import::ImportError,
     );
     None
 }

@@ -40,7 +40,7 @@ fn main() -> std::process::ExitCode {
         Err(e) => {
             if std::env::var_os("MARCHLAB_DRIVER_LOG").is_some() {
                 let logs = e.chain().filter_map(|c| {
-                    c.downcast_ref::<marchlab::engine::BuildError>()
+                    c.downcast_ref::<marchlab_render::engine::BuildError>()
                         .and_then(|b| b.driver_log())
                 });
                 for log in logs {

@@ -5,13 +5,13 @@
 
 use std::time::Instant;
 
-use crate::engine::passes::sample_clock;
-use crate::engine::BuildError;
-use crate::engine::{Engine, FrameClock};
-use crate::gpu::target::ColorFormat;
-use crate::gpu::{timing, Readback, Target};
-use crate::scene::SceneConfig;
 use crate::stats::Summary;
+use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::{timing, Readback, Target};
+use marchlab_render::engine::passes::sample_clock;
+use marchlab_render::engine::BuildError;
+use marchlab_render::engine::{Engine, FrameClock};
+use marchlab_scene::scene::SceneConfig;
 
 /// One scene at one size.
 #[derive(Clone, Debug, serde::Serialize)]

@@ -5,11 +5,11 @@
 //! compares identical rays (pixel centres): the share of hit/miss disagreements, |t - t_ref|
 //! in pixel footprints at t, and the normal's angle error.
 
-use crate::engine::BuildError;
-use crate::engine::{Engine, FrameClock};
-use crate::gpu::target::{ColorFormat, Readback, Target};
 use crate::image_diff::compare_rgba;
-use crate::scene::{Project, SceneConfig};
+use marchlab_gpu::target::{ColorFormat, Readback, Target};
+use marchlab_render::engine::BuildError;
+use marchlab_render::engine::{Engine, FrameClock};
+use marchlab_scene::scene::{Project, SceneConfig};
 
 /// What one ray found: distance (negative: missed) and unit normal, per pixel.
 #[derive(Clone, Debug)]
@@ -92,7 +92,7 @@ pub fn resolved(
     };
     engine.render(
         config,
-        &crate::engine::RenderRequest::new(size.0, size.1)
+        &marchlab_render::engine::RenderRequest::new(size.0, size.1)
             .samples(samples)
             .clock(clock),
     )
@@ -131,7 +131,7 @@ pub fn rays_at(
     jitter: [f32; 2],
 ) -> Result<RayMap, BuildError> {
     let mut view = config.clone();
-    view.view = crate::scene::View::Normals;
+    view.view = marchlab_scene::scene::View::Normals;
     engine.load(project, &view)?;
     let target = Target::with(&engine.gl, size.0, size.1, ColorFormat::Rgba32F, true)?;
     let clock = FrameClock {

@@ -122,7 +122,7 @@ impl Table {
 }
 
 /// The standard first header line.
-pub fn gl_header(info: &crate::gpu::GlInfo) -> String {
+pub fn gl_header(info: &marchlab_gpu::GlInfo) -> String {
     let timer = if info.timer_queries_real() {
         "GL timer queries reported beside CPU times"
     } else {

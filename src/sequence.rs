@@ -2,9 +2,9 @@
 //! `render --frames`, the window's `record` and `bench-export` all render their frames here,
 //! so they give the same images.
 
-use crate::engine::{BuildError, Engine, FrameClock, RenderRequest};
-use crate::gpu::Readback;
-use crate::scene::SceneConfig;
+use marchlab_gpu::Readback;
+use marchlab_render::engine::{BuildError, Engine, FrameClock, RenderRequest};
+use marchlab_scene::scene::SceneConfig;
 
 /// How every frame of a sequence is rendered.
 #[derive(Clone, Copy, Debug)]

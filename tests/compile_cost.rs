@@ -6,7 +6,7 @@
 mod common;
 
 use common::*;
-use marchlab::scene::{Project, SceneConfig};
+use marchlab_scene::scene::{Project, SceneConfig};
 
 /// The frozen library, unpacked for as long as the returned guard lives.
 fn baseline() -> (Project, marchlab::baseline::Baseline) {
@@ -45,7 +45,7 @@ fn the_restructured_library_keeps_every_image_and_evaluation_count() {
                 .load(p, &config)
                 .unwrap_or_else(|e| panic!("{name}: {e}"));
             engine
-                .render(&config, &marchlab::engine::RenderRequest::new(W, H))
+                .render(&config, &marchlab_render::engine::RenderRequest::new(W, H))
                 .expect("render")
         };
         let (a, b) = (draw(&now), draw(&before));
@@ -81,7 +81,7 @@ fn the_scene_is_inlined_once_per_kind_of_query() {
     let now = config.assemble(&project()).expect("assemble");
     let (lib, _unpacked) = baseline();
     let before = config.assemble(&lib).expect("assemble");
-    let copies = |s: &str| marchlab::shader::callgraph::CallGraph::of(s).copies("sceneObjects");
+    let copies = |s: &str| marchlab_shader::callgraph::CallGraph::of(s).copies("sceneObjects");
     assert_eq!(copies(&before.assembled.source), 45);
     assert_eq!(copies(&now.assembled.source), 5);
 }
@@ -96,7 +96,7 @@ fn the_program_cache_reuses_programs_and_frees_what_it_evicts() {
         format!("void mainImage(out vec4 c, in vec2 f) {{ c = vec4({i}.0 / 255.0); }}\n")
     };
     let config = SceneConfig::from_shader(&file);
-    let load = |engine: &mut marchlab::engine::Engine, i: usize| {
+    let load = |engine: &mut marchlab_render::engine::Engine, i: usize| {
         std::fs::write(&file, toy(i)).expect("write");
         engine.load(&project(), &config).expect("load").program.raw
     };
@@ -111,17 +111,20 @@ fn the_program_cache_reuses_programs_and_frees_what_it_evicts() {
     assert_eq!(load(&mut engine, 1), second);
     // Fill the cache past its bound: the least recently used programs are deleted.
     let mut raws = vec![first, second];
-    for i in 2..(marchlab::engine::CACHE_PROGRAMS + 4) {
+    for i in 2..(marchlab_render::engine::CACHE_PROGRAMS + 4) {
         raws.push(load(&mut engine, i));
     }
-    assert_eq!(engine.cached_programs(), marchlab::engine::CACHE_PROGRAMS);
+    assert_eq!(
+        engine.cached_programs(),
+        marchlab_render::engine::CACHE_PROGRAMS
+    );
     let gl = engine.gl.clone();
     // SAFETY: querying program names on the current context.
     let live = |r: &glow::Program| unsafe { gl.is_program(*r) };
     let alive = raws.iter().filter(|r| live(r)).count();
     assert_eq!(
         alive,
-        marchlab::engine::CACHE_PROGRAMS + 1,
+        marchlab_render::engine::CACHE_PROGRAMS + 1,
         "cache + the one in use"
     );
     assert!(!live(&first), "the oldest was evicted and deleted");

@@ -9,7 +9,7 @@ mod common;
 use std::path::Path;
 
 use cli::marchlab_in;
-use marchlab::scene::SceneConfig;
+use marchlab_scene::scene::SceneConfig;
 
 fn render(dir: &Path, args: &[&str]) -> String {
     let (code, out) = marchlab_in(dir, args, &[]);

@@ -10,7 +10,7 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use marchlab::scene::SceneConfig;
+use marchlab_scene::scene::SceneConfig;
 
 fn marchlab(cwd: &Path, args: &[&str]) -> String {
     let (code, text) = cli::marchlab_in(cwd, args, &[]);
@@ -184,7 +184,7 @@ fn a_projects_passes_and_bindings_survive_the_round_trip() {
     }
     let spec = |d: &Path| {
         let s = std::fs::read_to_string(d.join("shadertoy.toml")).ok();
-        marchlab::shadertoy::ProjectSpec::parse(d, s.as_deref()).expect("parses")
+        marchlab_scene::shadertoy::ProjectSpec::parse(d, s.as_deref()).expect("parses")
     };
     let (a, b) = (spec(&project), spec(&back));
     for (pa, pb) in a.passes.iter().zip(&b.passes) {

@@ -135,7 +135,7 @@ fn the_exported_demo1_keeps_only_the_code_it_reaches() {
     let export = std::fs::read_to_string(&out).expect("read");
     let assembled = marchlab(&common::root(), &["assemble", "--preset", "demo1"]);
     let code_bytes = |t: &str| -> usize {
-        marchlab::shader::uniforms::strip_comments(t)
+        marchlab_shader::uniforms::strip_comments(t)
             .lines()
             .map(str::trim)
             .filter(|l| !l.is_empty() && !l.starts_with("#line"))
@@ -143,7 +143,7 @@ fn the_exported_demo1_keeps_only_the_code_it_reaches() {
             .sum()
     };
     // Code alone (comments, blank lines and indentation aside) and the text as written.
-    let reachable = reachable_code(&marchlab::shader::uniforms::strip_comments(&assembled));
+    let reachable = reachable_code(&marchlab_shader::uniforms::strip_comments(&assembled));
     let ratio = code_bytes(&export) as f64 / reachable as f64;
     let reachable_text = reachable_code(&assembled);
     let text_ratio = export.len() as f64 / reachable_text as f64;
@@ -163,7 +163,7 @@ fn the_exported_demo1_keeps_only_the_code_it_reaches() {
 /// Bytes of the lines (trimmed, blank ones aside) of the functions `main` reaches in an
 /// assembled program and of everything outside functions (types, constants, defines).
 fn reachable_code(assembled: &str) -> usize {
-    let code = marchlab::shader::preprocess::resolve_conditionals(assembled);
+    let code = marchlab_shader::preprocess::resolve_conditionals(assembled);
     let lines: Vec<&str> = code.lines().collect();
     let header = regex::Regex::new(r"^\s*\w+\s+(\w+)\s*\(").expect("re");
     let calls = regex::Regex::new(r"\b(\w+)\s*\(").expect("re");

@@ -7,10 +7,10 @@
 
 use std::path::{Path, PathBuf};
 
-use marchlab::preset::Preset;
-use marchlab::shader::diagnostics::{map_location, parse_log};
-use marchlab::shader::source_map::{SourceMap, LINE_STRIDE};
-use marchlab::shader::{assemble, parse_uniforms, AssembleOptions};
+use marchlab_scene::preset::Preset;
+use marchlab_shader::diagnostics::{map_location, parse_log};
+use marchlab_shader::source_map::{SourceMap, LINE_STRIDE};
+use marchlab_shader::{assemble, parse_uniforms, AssembleOptions};
 use proptest::prelude::*;
 
 /// Lines that look like GLSL, includes of the other fuzzed files and directives among them.

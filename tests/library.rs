@@ -48,7 +48,7 @@ fn every_preset_compiles_under_the_khronos_reference_compiler() {
     let project = project();
     let dir = tempfile::tempdir().expect("tmp");
     for (name, file) in project.preset_files() {
-        let config = marchlab::scene::SceneConfig::from_preset(&file).expect("preset");
+        let config = marchlab_scene::scene::SceneConfig::from_preset(&file).expect("preset");
         let asm = config.assemble(&project).expect("assemble");
         let path = dir.path().join(format!("{name}.frag"));
         std::fs::write(&path, &asm.assembled.source).expect("write");
@@ -180,7 +180,7 @@ fn the_nan_flag_catches_a_nan_scene() {
     let toml = format!("title = \"nan\"\ndescription = \"nan\"\nscene = \"{}\"\n[camera]\nposition = [0.0, 0.0, 4.0]\n", scene.display());
     let preset_file = write(dir.path(), "nan.toml", &toml);
     let (_ctx, mut engine) = engine();
-    let config = marchlab::scene::SceneConfig::from_preset(&preset_file).expect("preset");
+    let config = marchlab_scene::scene::SceneConfig::from_preset(&preset_file).expect("preset");
     let mut project = project();
     project
         .shader_roots
@@ -189,7 +189,7 @@ fn the_nan_flag_catches_a_nan_scene() {
         .load(&project, &config)
         .unwrap_or_else(|e| panic!("{e}"));
     let img = engine
-        .render(&config, &marchlab::engine::RenderRequest::new(W, H))
+        .render(&config, &marchlab_render::engine::RenderRequest::new(W, H))
         .expect("render");
     let n = img.nan_pixels();
     assert!(n > 100, "only {n} NaN pixels flagged");
@@ -200,7 +200,7 @@ fn the_nan_flag_catches_a_nan_scene() {
 /// a shipped scene.
 #[test]
 fn every_effect_gates_some_shader_code() {
-    use marchlab::scene::{Effect, Named};
+    use marchlab_scene::scene::{Effect, Named};
     let mut text = String::new();
     for dir in ["shaders/lib", "shaders/scenes"] {
         for e in std::fs::read_dir(common::root().join(dir))
@@ -224,14 +224,14 @@ fn every_effect_gates_some_shader_code() {
 /// out, no texture is bound, and the image changes only in its materials.
 #[test]
 fn demo2_without_textures_compiles_its_samplers_out() {
-    use marchlab::scene::Effect;
+    use marchlab_scene::scene::Effect;
     let project = project();
     let with = preset("demo2");
     let mut without = with.clone();
     without.effects.retain(|e| *e != Effect::Textures);
     let a = with.assemble(&project).expect("with");
     let b = without.assemble(&project).expect("without");
-    let active = |s: &str| marchlab::shader::preprocess::active_lines(s);
+    let active = |s: &str| marchlab_shader::preprocess::active_lines(s);
     assert!(active(&a.assembled.source).contains("uniform sampler2D uPhoneTexture"));
     assert!(!active(&b.assembled.source).contains("uPhoneTexture"));
     assert!(!active(&b.assembled.source).contains("triplanar(uPhoneTexture"));

@@ -7,7 +7,7 @@ use std::process::Command;
 
 use common::*;
 use marchlab::capture::RenderParams;
-use marchlab::scene::{Named, View};
+use marchlab_scene::scene::{Named, View};
 
 fn marchlab(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_marchlab"))
@@ -197,12 +197,12 @@ fn tiled_render_is_bit_identical_to_untiled() {
     engine.load(&project(), &config).expect("load");
     let (w, h) = (161, 121);
     let whole = engine
-        .render(&config, &marchlab::engine::RenderRequest::new(w, h))
+        .render(&config, &marchlab_render::engine::RenderRequest::new(w, h))
         .expect("whole");
     let tiled = engine
         .render(
             &config,
-            &marchlab::engine::RenderRequest::new(w, h).tiles((3, 2)),
+            &marchlab_render::engine::RenderRequest::new(w, h).tiles((3, 2)),
         )
         .expect("tiled");
     assert!(
@@ -215,7 +215,7 @@ fn tiled_render_is_bit_identical_to_untiled() {
 #[test]
 fn sizes_beyond_the_driver_limit_need_tiles() {
     let (_ctx, engine) = engine();
-    let max = marchlab::gpu::target::max_size(&engine.gl);
+    let max = marchlab_gpu::target::max_size(&engine.gl);
     drop(engine);
     let dir = tempfile::tempdir().expect("tmp");
     let png = dir.path().join("wide.png").to_string_lossy().into_owned();

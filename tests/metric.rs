@@ -7,7 +7,7 @@ use std::path::Path;
 
 use marchlab::image_diff::compare_rgba;
 use marchlab::metric::{agreement, aliasing_floor, rays, resolved};
-use marchlab::scene::{Project, SceneConfig};
+use marchlab_scene::scene::{Project, SceneConfig};
 
 const SIZE: (u32, u32) = (80, 60);
 
@@ -78,7 +78,7 @@ fn depth_error_in_pixel_footprints_matches_the_analytic_value() {
     let mut variant = reference.clone();
     variant
         .values
-        .insert("uR".into(), marchlab::shader::UniformValue::Float(5.05));
+        .insert("uR".into(), marchlab_shader::UniformValue::Float(5.05));
     let v = rays(&mut engine, &project, &variant, SIZE).expect("variant rays");
     let a = agreement(&v, &r);
     // |t - t_ref| = 0.05; footprint at t = 5: 5 * 2 tan(30 deg) / 60.
@@ -171,7 +171,8 @@ fn the_cone_prepass_keeps_every_preset_within_the_aliasing_floor() {
     for name in common::preset_names() {
         let without = common::preset(&name);
         let mut with = without.clone();
-        with.marcher.push(marchlab::scene::Marcher::ConePrepass);
+        with.marcher
+            .push(marchlab_scene::scene::Marcher::ConePrepass);
         engine.load(&project, &without).expect("load");
         let floor = aliasing_floor(&mut engine, &without, size, samples).expect("floor");
         let a = resolved(&mut engine, &without, size, samples, 0).expect("without");

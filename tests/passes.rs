@@ -12,7 +12,7 @@ mod app;
 
 use app::App;
 use image::GenericImageView;
-use marchlab::engine::RenderRequest;
+use marchlab_render::engine::RenderRequest;
 use std::process::Command;
 
 fn field(answer: &str, key: &str) -> String {
@@ -44,7 +44,7 @@ fn one_sample_is_todays_image_bit_for_bit() {
     let project = common::project();
     for name in ["basic", "demo1", "fractal", "shadows", "smooth_blend"] {
         let file = project.preset_path(name);
-        let config = marchlab::scene::SceneConfig::from_preset(&file).expect("preset");
+        let config = marchlab_scene::scene::SceneConfig::from_preset(&file).expect("preset");
         engine.load(&project, &config).expect("load");
         let img = engine
             .render(&config, &RenderRequest::new(common::W, common::H))
@@ -214,8 +214,8 @@ fn a_tiny_budget_lowers_the_scale_and_budget_zero_keeps_full_resolution() {
 #[test]
 fn a_history_target_keeps_the_previous_frame() {
     use glow::HasContext;
-    use marchlab::engine::passes::{TargetSpec, Targets};
-    use marchlab::gpu::target::ColorFormat;
+    use marchlab_gpu::target::ColorFormat;
+    use marchlab_render::engine::passes::{TargetSpec, Targets};
     let (_ctx, engine) = common::engine();
     let gl = engine.gl.clone();
     let spec = TargetSpec {
@@ -229,7 +229,7 @@ fn a_history_target_keeps_the_previous_frame() {
     targets
         .ensure(&gl, std::slice::from_ref(&spec), [8, 8])
         .expect("targets");
-    let fill = |t: &marchlab::gpu::Target, v: f32| {
+    let fill = |t: &marchlab_gpu::Target, v: f32| {
         // SAFETY: our target's framebuffer on the current context.
         unsafe {
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(t.framebuffer()));

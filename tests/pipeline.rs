@@ -4,9 +4,9 @@
 mod common;
 
 use common::*;
-use marchlab::engine::BuildError;
-use marchlab::scene::SceneConfig;
-use marchlab::shader::AssembleOptions;
+use marchlab_render::engine::BuildError;
+use marchlab_scene::scene::SceneConfig;
+use marchlab_shader::AssembleOptions;
 
 #[test]
 fn every_preset_renders_a_non_constant_image() {
@@ -136,7 +136,7 @@ fn check_exits_nonzero_on_a_broken_preset() {
 fn assembled_effects_are_compiled_in_only_when_listed() {
     let project = project();
     let mut config = preset("basic");
-    config.effects = vec![marchlab::scene::Effect::Ao];
+    config.effects = vec![marchlab_scene::scene::Effect::Ao];
     let asm = config.assemble(&project).expect("assemble");
     assert!(asm.assembled.source.contains("#define FX_AO"));
     assert!(!asm.assembled.source.contains("#define FX_SOFT_SHADOWS"));

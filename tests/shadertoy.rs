@@ -160,19 +160,19 @@ fn the_keyboard_texture_follows_key_events() {
         ],
     );
     let (_ctx, mut engine) = common::engine();
-    let config = marchlab::scene::SceneConfig::from_project(&p);
+    let config = marchlab_scene::scene::SceneConfig::from_project(&p);
     engine
         .load(&common::project(), &config)
         .unwrap_or_else(|e| panic!("{e}"));
-    let frame = |engine: &mut marchlab::engine::Engine, n: i32| {
-        let clock = marchlab::engine::FrameClock {
+    let frame = |engine: &mut marchlab_render::engine::Engine, n: i32| {
+        let clock = marchlab_render::engine::FrameClock {
             frame: n,
             ..Default::default()
         };
         let rb = engine
             .render(
                 &config,
-                &marchlab::engine::RenderRequest::new(4, 4).clock(clock),
+                &marchlab_render::engine::RenderRequest::new(4, 4).clock(clock),
             )
             .expect("render");
         [rb.color[0], rb.color[1]]

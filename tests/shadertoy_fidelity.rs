@@ -7,7 +7,7 @@
 mod browser;
 mod common;
 
-use marchlab::scene::SceneConfig;
+use marchlab_scene::scene::SceneConfig;
 
 #[test]
 fn shadertoy_semantics_give_the_browsers_picture() {

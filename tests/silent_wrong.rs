@@ -7,7 +7,7 @@ mod cli;
 use std::path::Path;
 
 use cli::marchlab_in;
-use marchlab::engine::RenderRequest;
+use marchlab_render::engine::RenderRequest;
 
 fn write(dir: &Path, files: &[(&str, &str)]) {
     std::fs::create_dir_all(dir).expect("mkdir");
@@ -298,14 +298,14 @@ fn buffers_that_cannot_be_made_are_a_warning_not_silence() {
             ),
         ],
     );
-    let ctx = marchlab::gpu::HeadlessContext::new().expect("context");
-    let mut engine = marchlab::engine::Engine::new(ctx.gl.clone()).expect("engine");
-    let project = marchlab::scene::Project {
+    let ctx = marchlab_gpu::HeadlessContext::new().expect("context");
+    let mut engine = marchlab_render::engine::Engine::new(ctx.gl.clone()).expect("engine");
+    let project = marchlab_scene::scene::Project {
         shader_roots: vec![],
         presets_dir: tmp.path().to_path_buf(),
         fallback_presets: None,
     };
-    let config = marchlab::scene::SceneConfig::from_project(&p);
+    let config = marchlab_scene::scene::SceneConfig::from_project(&p);
     engine.load(&project, &config).expect("load");
     use glow::HasContext;
     // SAFETY: an integer query on the current context.
@@ -336,21 +336,21 @@ fn a_debug_view_of_a_project_is_refused_by_the_build_itself() {
     let tmp = tempfile::tempdir().expect("tmp");
     let p = tmp.path().join("p");
     write(&p, &[("image.glsl", COPY0)]);
-    let project = marchlab::scene::Project {
+    let project = marchlab_scene::scene::Project {
         shader_roots: vec![],
         presets_dir: tmp.path().to_path_buf(),
         fallback_presets: None,
     };
-    let mut config = marchlab::scene::SceneConfig::from_project(&p);
+    let mut config = marchlab_scene::scene::SceneConfig::from_project(&p);
     assert!(config.assemble(&project).is_ok());
-    config.view = marchlab::scene::View::Steps;
+    config.view = marchlab_scene::scene::View::Steps;
     let e = config.assemble(&project).expect_err("refused").to_string();
     assert!(
         e.contains("p: error: view `steps`: a Shadertoy project shows its image pass"),
         "{e}"
     );
-    config.view = marchlab::scene::View::Color;
-    config.effects = vec![marchlab::scene::Effect::Ao];
+    config.view = marchlab_scene::scene::View::Color;
+    config.effects = vec![marchlab_scene::scene::Effect::Ao];
     let e = config.assemble(&project).expect_err("refused").to_string();
     assert!(e.contains("effects [ao] / marcher []"), "{e}");
 }

@@ -8,16 +8,16 @@
 
 mod common;
 
-use marchlab::engine::passes::Targets;
-use marchlab::engine::{FrameClock, RenderRequest};
 use marchlab::image_diff::compare_rgba;
-use marchlab::progressive::specs;
-use marchlab::scene::SceneConfig;
-use marchlab::temporal::{moving_frame, Temporal};
+use marchlab_render::engine::passes::Targets;
+use marchlab_render::engine::{FrameClock, RenderRequest};
+use marchlab_render::progressive::specs;
+use marchlab_render::temporal::{moving_frame, Temporal};
+use marchlab_scene::scene::SceneConfig;
 
 const SCALE: f64 = 0.25;
 
-fn reference(engine: &mut marchlab::engine::Engine, config: &SceneConfig) -> Vec<u8> {
+fn reference(engine: &mut marchlab_render::engine::Engine, config: &SceneConfig) -> Vec<u8> {
     engine
         .render(
             config,
@@ -38,14 +38,18 @@ fn window_targets(gl: &glow::Context, scale: f64) -> Targets {
 
 /// The plain moving frame: one sample at pixel centres, upscaled bilinearly.
 fn upscaled(
-    engine: &mut marchlab::engine::Engine,
+    engine: &mut marchlab_render::engine::Engine,
     targets: &Targets,
     config: &SceneConfig,
     scale: f64,
 ) -> Vec<u8> {
-    let passes =
-        marchlab::progressive::passes(marchlab::refine::FramePlan::Changing, scale, None).0;
-    assert!(marchlab::engine::passes::run(
+    let passes = marchlab_render::progressive::pass_list(
+        marchlab_render::refine::FramePlan::Changing,
+        scale,
+        None,
+    )
+    .0;
+    assert!(marchlab_render::engine::passes::run(
         engine,
         targets,
         &passes,
@@ -61,7 +65,7 @@ fn upscaled(
 
 /// One moving frame through the history, as the window draws it; the output's pixels.
 fn temporal_frame(
-    engine: &mut marchlab::engine::Engine,
+    engine: &mut marchlab_render::engine::Engine,
     targets: &Targets,
     temporal: &mut Temporal,
     config: &SceneConfig,
@@ -84,7 +88,7 @@ fn a_moving_camera_stays_sharper_than_the_upscaled_frame_and_a_still_one_converg
 fn with_a_half_resolution_history_too() {
     // 1/8: the history holds 4x the frame per axis (half the output's), shown upscaled.
     assert_eq!(
-        marchlab::temporal::history_size([20, 15], [common::W, common::H]),
+        marchlab_render::temporal::history_size([20, 15], [common::W, common::H]),
         [80, 60]
     );
     fly_past_demo1(SCALE / 2.0);
@@ -142,7 +146,7 @@ fn fly_past_demo1(scale: f64) {
 }
 
 /// Paint `t` with a few coloured rectangles (scissored clears): edges in both axes.
-fn paint_pattern(gl: &glow::Context, t: &marchlab::gpu::Target) {
+fn paint_pattern(gl: &glow::Context, t: &marchlab_gpu::Target) {
     use glow::HasContext;
     t.bind(gl);
     let (w, h) = (t.width as i32, t.height as i32);
@@ -169,11 +173,11 @@ fn paint_pattern(gl: &glow::Context, t: &marchlab::gpu::Target) {
 fn the_upscale_pass_is_the_drivers_bilinear_blit() {
     // The history is shown through a fragment pass (its alpha holds the sample count); it
     // must give what the driver's own linear blit gives, pixel centres and all.
-    use marchlab::gpu::target::ColorFormat;
-    use marchlab::gpu::Target;
+    use marchlab_gpu::target::ColorFormat;
+    use marchlab_gpu::Target;
     let (_ctx, engine) = common::engine();
     let gl = engine.gl.clone();
-    let upscale = marchlab::gpu::Upscaler::new(&gl).expect("upscale pass");
+    let upscale = marchlab_gpu::Upscaler::new(&gl).expect("upscale pass");
     let small = Target::with(&gl, 13, 9, ColorFormat::Rgba8, true).expect("small");
     paint_pattern(&gl, &small);
     for (w, h) in [(104, 72), (160, 120), (13, 9)] {
@@ -196,7 +200,7 @@ fn the_upscale_pass_is_the_drivers_bilinear_blit() {
 /// The output of each of `configs` as consecutive moving frames through a new history set
 /// up by `setup` (the fill, its top-ups, the weight view).
 fn history_frames(
-    engine: &mut marchlab::engine::Engine,
+    engine: &mut marchlab_render::engine::Engine,
     targets: &Targets,
     configs: &[SceneConfig],
     setup: &dyn Fn(&mut Temporal),
@@ -270,7 +274,7 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
 fn samples_of(weights: &[u8]) -> Vec<f32> {
     weights
         .chunks_exact(4)
-        .map(|p| f32::from(p[0]) / 255.0 * marchlab::temporal::MAX_SAMPLES)
+        .map(|p| f32::from(p[0]) / 255.0 * marchlab_render::temporal::MAX_SAMPLES)
         .collect()
 }
 
@@ -294,7 +298,7 @@ fn pixels_the_fill_drew_are_topped_up_with_the_time_the_window_spares() {
         let frames = history_frames(&mut engine, &targets, &configs, &setup);
         frames.iter().map(|f| samples_of(f)).collect()
     };
-    let (filled, topped) = (weights(0.0), weights(marchlab::temporal::TOP_UP_MAX));
+    let (filled, topped) = (weights(0.0), weights(marchlab_render::temporal::TOP_UP_MAX));
     // The pixels the sphere left 2 to 8 frames before, away from it now.
     let w = common::W as usize;
     let (mut sums, mut n) = ([0.0f64; 2], 0usize);

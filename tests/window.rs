@@ -43,7 +43,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         "0.7, 0.7, 0.7",
         "0.3, 0.8, 0.5",
     ];
-    let patterns = marchlab::save_patterns::all();
+    let patterns = marchlab_live::save_patterns::all();
     assert_eq!(patterns.len(), colours.len());
     for (i, ((name, save), colour)) in patterns.into_iter().zip(colours).enumerate() {
         // The scene file is watched the first time the sphere's colour (a dependency) changes.
@@ -134,13 +134,14 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     assert!(app
         .cmd(&format!("save-preset {}", saved.display()))
         .starts_with("ok"));
-    let p = marchlab::preset::Preset::load(&saved).expect("saved preset loads");
+    let p = marchlab_scene::preset::Preset::load(&saved).expect("saved preset loads");
     assert_eq!(
         (p.camera.position, p.camera.yaw, p.camera.pitch),
         ([0.5, 1.5, 4.0], 10.0, -15.0)
     );
     assert!(
-        !p.effects.contains(&marchlab::scene::Effect::SoftShadows),
+        !p.effects
+            .contains(&marchlab_scene::scene::Effect::SoftShadows),
         "effect state saved"
     );
     // Resizing re-creates the target at the new size: the image is never stretched.

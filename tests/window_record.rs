@@ -96,7 +96,7 @@ fn path_keys_from_the_console_make_a_path_that_is_saved() {
     );
     let text = std::fs::read_to_string(&saved).expect("saved preset");
     assert_eq!(text.matches("[[camera.keys]]").count(), 2, "{text}");
-    let preset = marchlab::preset::Preset::load(&saved).expect("the saved preset loads");
+    let preset = marchlab_scene::preset::Preset::load(&saved).expect("the saved preset loads");
     let path = preset.camera_path().expect("a path");
     let end = path.at(2.0);
     assert_eq!(end.position, glam::DVec3::new(1.0, 2.0, 3.0));

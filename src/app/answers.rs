@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use super::console::{self, Command};
 use super::session::Session;
-use crate::scene::SceneConfig;
+use marchlab_scene::scene::SceneConfig;
 
 impl Session {
     pub(super) fn reply(&mut self, line: &str) {
@@ -105,7 +105,7 @@ impl Session {
         if cmd.may_change_image() {
             // Not converged until a frame has looked at the new state (a `wait-converged`
             // right after must not answer for the image before the change).
-            self.view.plan = crate::refine::FramePlan::Changing;
+            self.view.plan = marchlab_render::refine::FramePlan::Changing;
         }
         self.dispatch(cmd);
     }
@@ -215,7 +215,7 @@ impl Session {
                 self.reply(&line);
             }
             Command::Budget(ms) => {
-                self.view.scaler = crate::refine::ScaleController::new(ms);
+                self.view.scaler = marchlab_render::refine::ScaleController::new(ms);
                 self.reply("ok");
             }
             Command::Scale(s) => {

@@ -1,13 +1,13 @@
 //! The build side of a session: carrying out the live loop's actions (worker requests,
 //! cache hits, installs, diagnostics, logs, answers), prefetching effect toggles, and
-//! routing the worker's replies. Decisions are [`crate::live::LiveLoop`]'s; this only executes them.
+//! routing the worker's replies. Decisions are [`marchlab_live::live::LiveLoop`]'s; this only executes them.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
 use super::session::Session;
 use super::worker::{BuildReply, BuildRequest, Built};
-use crate::live::{Action, Outcome};
+use marchlab_live::live::{Action, Outcome};
 
 impl Session {
     /// Make sure the watcher sees every folder the newest build read from or looked in.
@@ -91,7 +91,7 @@ impl Session {
     /// scene (each known effect flipped), so that the first toggle is a cache hit.
     fn prefetch_toggles(&mut self) {
         let mut reqs = Vec::new();
-        for fx in <crate::scene::Effect as crate::scene::Named>::ALL {
+        for fx in <marchlab_scene::scene::Effect as marchlab_scene::scene::Named>::ALL {
             let mut config = self.config.clone();
             let on = !config.effects.contains(fx);
             config.effects.retain(|e| e != fx);

@@ -18,7 +18,7 @@ pub enum Command {
     /// `preset NAME`
     Preset(String),
     /// `effect NAME on|off`
-    Effect(crate::scene::Effect, bool),
+    Effect(marchlab_scene::scene::Effect, bool),
     /// `camera X Y Z YAW PITCH`
     Camera([f64; 3], f64, f64),
     /// `time SECONDS`
@@ -140,7 +140,7 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
                 "off" => false,
                 other => return Err(format!("`{other}`: use on or off").into()),
             };
-            let effect = <crate::scene::Effect as crate::scene::Named>::parse_name(words[1])
+            let effect = <marchlab_scene::scene::Effect as marchlab_scene::scene::Named>::parse_name(words[1])
                 .map_err(|e| e.to_string())?;
             Ok(Command::Effect(effect, on))
         }
@@ -297,7 +297,7 @@ mod tests {
             ("preset fractal", Command::Preset("fractal".into())),
             (
                 "effect ao off",
-                Command::Effect(crate::scene::Effect::Ao, false),
+                Command::Effect(marchlab_scene::scene::Effect::Ao, false),
             ),
             (
                 "camera 1 2 3 45 -10",

@@ -6,7 +6,7 @@ use std::collections::HashSet;
 use glam::DVec3;
 use winit::keyboard::KeyCode;
 
-use crate::camera::Camera;
+use marchlab_scene::camera::Camera;
 
 /// Held keys and mouse-look state.
 #[derive(Default)]

@@ -1,8 +1,8 @@
 //! The window's errors, typed until they are shown: in the overlay, a console answer or
 //! (opening the window) `main`'s message.
 
-use crate::engine::BuildError;
-use crate::preset::PresetError;
+use marchlab_render::engine::BuildError;
+use marchlab_scene::preset::PresetError;
 
 /// A step of opening the window and its GL contexts failed.
 #[derive(Debug, thiserror::Error)]

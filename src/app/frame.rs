@@ -11,11 +11,11 @@ use super::errors::ScreenshotError;
 use super::gl_window::GlWindow;
 use super::session::Session;
 use crate::capture::{write_still, RenderParams};
-use crate::engine::passes;
-use crate::engine::FrameClock;
-use crate::gpu::timing;
-use crate::progressive;
-use crate::refine::FramePlan;
+use marchlab_gpu::timing;
+use marchlab_render::engine::passes;
+use marchlab_render::engine::FrameClock;
+use marchlab_render::progressive;
+use marchlab_render::refine::FramePlan;
 
 /// Draw and present one frame.
 pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &mut Session) {
@@ -118,11 +118,11 @@ fn draw_scene(
     let temporal = s.view.taa
         && plan == FramePlan::Changing
         && s.engine.drives_camera()
-        && s.config.view == crate::scene::View::Color;
+        && s.config.view == marchlab_scene::scene::View::Color;
     let (mut passes, stats_from) = if temporal {
         (Vec::new(), Some("scene"))
     } else {
-        progressive::passes(plan, scale, band)
+        progressive::pass_list(plan, scale, band)
     };
     let blend = super::frame_temporal::blends_refinement(s, plan);
     if blend == Some(false) {
@@ -193,7 +193,7 @@ fn capture_params(
     s: &Session,
     gl: &glow::Context,
     [w, h]: [u32; 2],
-) -> Option<(crate::gpu::Readback, RenderParams)> {
+) -> Option<(marchlab_gpu::Readback, RenderParams)> {
     let output = s.view.targets.get("output")?;
     let rb = output.read(gl);
     let mut params = RenderParams::from_config(
@@ -270,7 +270,7 @@ fn record_frame(s: &mut Session, drew: bool, presented: Instant, ms: f64) {
 /// Write the screenshots this frame captured (or refuse them while minimised).
 fn finish_screenshots(
     s: &mut Session,
-    shot: Option<(crate::gpu::Readback, RenderParams)>,
+    shot: Option<(marchlab_gpu::Readback, RenderParams)>,
     [w, h]: [u32; 2],
 ) {
     if let Some((rb, params)) = shot {
@@ -311,7 +311,7 @@ fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
     let only_time = s.view.still_key == Some(still_key);
     s.view.still_key = Some(still_key);
     // Debug views stay one sample at pixel centres: they show counts, not colours to blend.
-    if s.config.view != crate::scene::View::Color
+    if s.config.view != marchlab_scene::scene::View::Color
         && matches!(plan, FramePlan::Refine { index } if index > 0)
     {
         plan = FramePlan::Done;

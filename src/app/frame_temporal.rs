@@ -1,12 +1,12 @@
-//! The window's temporal frames ([`crate::temporal`]): a moving frame resolves its jittered
+//! The window's temporal frames ([`marchlab_render::temporal`]): a moving frame resolves its jittered
 //! low-resolution sample into the history; while refinement's first samples come in, the
 //! output shows them blended with that history. The history restarts with a new program or
 //! output size.
 
 use super::session::Session;
-use crate::engine::FrameClock;
-use crate::refine::FramePlan;
-use crate::temporal::{moving_frame, Temporal};
+use marchlab_render::engine::FrameClock;
+use marchlab_render::refine::FramePlan;
+use marchlab_render::temporal::{moving_frame, Temporal};
 
 /// Draw one moving frame through the history; false when nothing could be drawn.
 pub fn moving(s: &mut Session, gl: &glow::Context, clock: FrameClock, size: [u32; 2]) -> bool {

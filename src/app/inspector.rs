@@ -1,5 +1,5 @@
 //! The window's ray inspector: a click in inspect mode (I) or console `inspect X Y` replays
-//! that pixel's rays with [`crate::inspect`] (the same recorder `marchlab inspect` uses), on
+//! that pixel's rays with [`marchlab_render::inspect`] (the same recorder `marchlab inspect` uses), on
 //! an engine of its own over the window's GL context, so the window's program, cache and
 //! refinement are untouched. Its program is built on the render thread at the click (the
 //! inspect variant of the scene, cached for the next click). The panel (`ui_inspect.rs`)
@@ -10,11 +10,11 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use crate::engine::Engine;
-use crate::inspect::numerics::{self, Figures};
-use crate::inspect::slice::{slice, Plane, SliceImage, SlicePlane};
-use crate::inspect::{self, InspectError, Inspection};
-use crate::scene::SceneConfig;
+use marchlab_render::engine::Engine;
+use marchlab_render::inspect::numerics::{self, Figures};
+use marchlab_render::inspect::slice::{slice, Plane, SliceImage, SlicePlane};
+use marchlab_render::inspect::{self, InspectError, Inspection};
+use marchlab_scene::scene::SceneConfig;
 
 use super::session::Session;
 

@@ -37,9 +37,9 @@ use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy}
 use winit::keyboard::PhysicalKey;
 use winit::window::WindowId;
 
-use crate::engine::Engine;
-pub use crate::progressive::{DEFAULT_BUDGET_MS, DEFAULT_SAMPLES};
-use crate::scene::{Project, SceneConfig};
+use marchlab_render::engine::Engine;
+pub use marchlab_render::progressive::{DEFAULT_BUDGET_MS, DEFAULT_SAMPLES};
+use marchlab_scene::scene::{Project, SceneConfig};
 use session::Session;
 pub use worker::COMPILER_STACK;
 
@@ -131,7 +131,7 @@ impl App {
             let _ = proxy.send_event(UserEvent::Built(Box::new(reply)));
         });
         let mut session = Session::new(opts.project, opts.config, engine, worker);
-        session.view = crate::progressive::Progressive::new(opts.budget_ms, opts.samples);
+        session.view = marchlab_render::progressive::Progressive::new(opts.budget_ms, opts.samples);
         let proxy = self.proxy.clone();
         session.start_watching(move |paths, when| {
             let _ = proxy.send_event(UserEvent::Files(paths, when));

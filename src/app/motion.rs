@@ -6,9 +6,9 @@
 use super::console::{ConsoleError, RecordSpec};
 use super::motion_state::Recording;
 use super::session::Session;
-use crate::camera_path::{CameraKey, CameraPath};
 use crate::capture::RenderParams;
 use crate::frames_out::{frames_word, FrameWriter};
+use marchlab_scene::camera_path::{CameraKey, CameraPath};
 
 impl Session {
     /// `path-key`: a key at the current camera and time (replacing one at that time);
@@ -216,7 +216,7 @@ impl Session {
     /// The parameters frame `k` of a recording is stored with.
     fn record_params(
         &self,
-        config: &crate::scene::SceneConfig,
+        config: &marchlab_scene::scene::SceneConfig,
         size: (u32, u32),
         samples: u32,
         fps: f64,

@@ -4,10 +4,10 @@
 use std::path::PathBuf;
 
 use super::console::RecordSpec;
-use crate::camera::Camera;
-use crate::camera_path::{CameraKey, Easing};
 use crate::frames_out::FrameWriter;
-use crate::scene::SceneConfig;
+use marchlab_scene::camera::Camera;
+use marchlab_scene::camera_path::{CameraKey, Easing};
+use marchlab_scene::scene::SceneConfig;
 
 /// The camera's path and an animation being recorded.
 pub struct Motion {

@@ -9,8 +9,8 @@
 use egui::epaint::ClippedShape;
 use glow::HasContext;
 
-use crate::gpu::target::ColorFormat;
-use crate::gpu::{GlError, Target};
+use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::{GlError, Target};
 
 /// egui and its cached picture.
 pub struct Overlay {
@@ -197,7 +197,7 @@ struct Compose {
 impl Compose {
     fn new(gl: &glow::Context) -> Result<Self, GlError> {
         let program =
-            crate::gpu::program::fullscreen_program(gl, COMPOSE_FRAGMENT, "the overlay's pass")?;
+            marchlab_gpu::program::fullscreen_program(gl, COMPOSE_FRAGMENT, "the overlay's pass")?;
         // SAFETY: our program; a vertex array on the current context.
         unsafe {
             let vao = gl.create_vertex_array().map_err(|e| {

@@ -7,11 +7,11 @@ use std::time::Instant;
 
 use super::state::{Builds, Clock, ConsoleIo, FrameStats, Input};
 use super::worker::Worker;
-use crate::engine::Engine;
-use crate::live::LiveLoop;
-use crate::scene::{Project, SceneConfig};
-use crate::shader::uniforms::Widget;
-use crate::shader::UniformSpec;
+use marchlab_live::live::LiveLoop;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
+use marchlab_shader::uniforms::Widget;
+use marchlab_shader::UniformSpec;
 
 /// Overlay state.
 #[derive(Default)]
@@ -21,7 +21,7 @@ pub struct UiState {
     /// Overlay hidden (Tab).
     pub hidden: bool,
     /// Presets listed by the open scene menu (read when it opens, not every frame).
-    pub menu_presets: Option<Vec<(String, PathBuf, crate::preset::Preset)>>,
+    pub menu_presets: Option<Vec<(String, PathBuf, marchlab_scene::preset::Preset)>>,
     /// "Save as" name field.
     pub save_as: String,
     /// Last screenshot / save message.
@@ -58,7 +58,7 @@ pub struct Session {
     /// Overlay state.
     pub ui: UiState,
     /// Render passes over time: scale while changing, refinement, idling.
-    pub view: crate::progressive::Progressive,
+    pub view: marchlab_render::progressive::Progressive,
     /// The ray inspector and the numerics check.
     pub inspector: super::inspector::Inspector,
 }
@@ -83,9 +83,9 @@ impl Session {
             stats: FrameStats::default(),
             ui: UiState::default(),
             inspector: super::inspector::Inspector::default(),
-            view: crate::progressive::Progressive::new(
-                crate::progressive::DEFAULT_BUDGET_MS,
-                crate::progressive::DEFAULT_SAMPLES,
+            view: marchlab_render::progressive::Progressive::new(
+                marchlab_render::progressive::DEFAULT_BUDGET_MS,
+                marchlab_render::progressive::DEFAULT_SAMPLES,
             ),
         };
         s.remove_stale_temps();
@@ -103,7 +103,7 @@ impl Session {
         dirs.dedup();
         for d in dirs {
             let age = std::time::Duration::from_secs(60);
-            for p in crate::preset::remove_stale_temps(&d, age) {
+            for p in marchlab_scene::preset::remove_stale_temps(&d, age) {
                 super::log::line(format_args!(
                     "removed {}: left by an interrupted preset save",
                     p.display()
@@ -129,7 +129,7 @@ impl Session {
                 dirs.push(d);
             }
         }
-        if let crate::scene::Source::Shader { file } = &self.config.source {
+        if let marchlab_scene::scene::Source::Shader { file } = &self.config.source {
             if let Some(d) = file
                 .canonicalize()
                 .ok()
@@ -138,14 +138,14 @@ impl Session {
                 dirs.push(d);
             }
         }
-        if let crate::scene::Source::Project { dir } = &self.config.source {
+        if let marchlab_scene::scene::Source::Project { dir } = &self.config.source {
             if let Ok(d) = dir.canonicalize() {
                 dirs.push(d);
             }
         }
         dirs.sort();
         dirs.dedup_by(|a, b| a.starts_with(&*b));
-        match crate::watch::watch(&dirs, on_change) {
+        match marchlab_live::watch::watch(&dirs, on_change) {
             Ok(w) => self.builds.watcher = Some(w),
             Err(e) => super::log::line(format_args!("warning: {e}; hot reload is off")),
         }
@@ -221,7 +221,7 @@ impl Session {
     }
 
     /// Compile an effect in or out (takes effect with the next build).
-    pub fn set_effect(&mut self, effect: crate::scene::Effect, on: bool) {
+    pub fn set_effect(&mut self, effect: marchlab_scene::scene::Effect, on: bool) {
         self.config.effects.retain(|e| *e != effect);
         if on {
             self.config.effects.push(effect);
@@ -357,10 +357,9 @@ impl Session {
     /// The scene's file name without extension (an export's default name).
     pub fn scene_stem(&self) -> String {
         let path = match &self.config.source {
-            crate::scene::Source::Preset { file, .. } | crate::scene::Source::Shader { file } => {
-                file
-            }
-            crate::scene::Source::Project { dir } => dir,
+            marchlab_scene::scene::Source::Preset { file, .. }
+            | marchlab_scene::scene::Source::Shader { file } => file,
+            marchlab_scene::scene::Source::Project { dir } => dir,
         };
         path.file_stem()
             .map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned())
@@ -372,9 +371,9 @@ fn title_of(config: &SceneConfig) -> String {
     match config.preset() {
         Some((_, p)) => p.title.clone(),
         None => match &config.source {
-            crate::scene::Source::Shader { file } => file.display().to_string(),
-            crate::scene::Source::Preset { file, .. } => file.display().to_string(),
-            crate::scene::Source::Project { dir } => dir.display().to_string(),
+            marchlab_scene::scene::Source::Shader { file } => file.display().to_string(),
+            marchlab_scene::scene::Source::Preset { file, .. } => file.display().to_string(),
+            marchlab_scene::scene::Source::Project { dir } => dir.display().to_string(),
         },
     }
 }

@@ -7,8 +7,8 @@ use std::time::Instant;
 
 use super::controls::Controls;
 use super::worker::Worker;
-use crate::shader::UniformSpec;
-use crate::watch::Watcher;
+use marchlab_live::watch::Watcher;
+use marchlab_shader::UniformSpec;
 
 /// Scene time and the frame counter.
 pub struct Clock {

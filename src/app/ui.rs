@@ -5,8 +5,8 @@
 use egui::{Color32, RichText};
 
 use super::session::Session;
-use crate::scene::{Effect, Named, SceneConfig, View};
-use crate::shader::uniforms::{UniformType, UniformValue, Widget};
+use marchlab_scene::scene::{Effect, Named, SceneConfig, View};
+use marchlab_shader::uniforms::{UniformType, UniformValue, Widget};
 
 /// Draw the overlay for this frame.
 pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
@@ -321,7 +321,7 @@ fn scene_menu(ctx: &egui::Context, s: &mut Session) {
             .preset_files()
             .into_iter()
             .filter_map(|(name, file)| {
-                crate::preset::Preset::load(&file)
+                marchlab_scene::preset::Preset::load(&file)
                     .ok()
                     .map(|p| (name, file, p))
             })
@@ -363,16 +363,17 @@ fn scene_menu(ctx: &egui::Context, s: &mut Session) {
 /// library's folder, which is never written: then the working directory.
 fn save_as_folder(s: &Session) -> std::path::PathBuf {
     let open = match &s.config.source {
-        crate::scene::Source::Preset { file, .. } | crate::scene::Source::Shader { file } => {
+        marchlab_scene::scene::Source::Preset { file, .. }
+        | marchlab_scene::scene::Source::Shader { file } => {
             file.canonicalize().unwrap_or_else(|_| file.clone())
         }
-        crate::scene::Source::Project { dir } => dir.join("preset.toml"),
+        marchlab_scene::scene::Source::Project { dir } => dir.join("preset.toml"),
     };
     let folder = open
         .parent()
         .map(std::path::Path::to_path_buf)
         .unwrap_or_default();
-    let embedded = crate::embedded::installed_path();
+    let embedded = marchlab_scene::embedded::installed_path();
     if embedded.is_some_and(|lib| folder.starts_with(lib)) || folder.as_os_str().is_empty() {
         std::path::PathBuf::from(".")
     } else {

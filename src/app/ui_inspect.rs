@@ -8,8 +8,8 @@ use glam::DVec3;
 
 use super::inspector::Inspected;
 use super::session::Session;
-use crate::inspect::slice::Plane;
-use crate::inspect::RayKind;
+use marchlab_render::inspect::slice::Plane;
+use marchlab_render::inspect::RayKind;
 
 /// Draw the panel while a pixel is inspected.
 pub fn inspector_window(ctx: &egui::Context, s: &mut Session) {

@@ -4,7 +4,7 @@
 use egui::Color32;
 
 use super::session::Session;
-use crate::refine::FramePlan;
+use marchlab_render::refine::FramePlan;
 
 pub(super) fn timing_window(ctx: &egui::Context, s: &mut Session) {
     egui::Window::new("Timing")
@@ -22,7 +22,7 @@ pub(super) fn timing_window(ctx: &egui::Context, s: &mut Session) {
             let slider = egui::Slider::new(&mut budget, 0.0..=200.0)
                 .text("frame budget ms (0: full resolution)");
             if ui.add(slider).changed() {
-                s.view.scaler = crate::refine::ScaleController::new(budget);
+                s.view.scaler = marchlab_render::refine::ScaleController::new(budget);
             }
             frame_graph(ui, &recent);
         });

@@ -11,12 +11,12 @@ use std::sync::Arc;
 use glutin::prelude::*;
 
 use super::gl_window::SharedContext;
-use crate::build_queue::{BuildQueue, SharedQueue};
-use crate::engine::BuildError;
-use crate::engine::Engine;
-use crate::gpu::{Program, Target};
-use crate::scene::{Assembly, Project, SceneConfig};
-use crate::shader::Reads;
+use marchlab_gpu::{Program, Target};
+use marchlab_live::build_queue::{BuildQueue, SharedQueue};
+use marchlab_render::engine::BuildError;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Assembly, Project, SceneConfig};
+use marchlab_shader::Reads;
 
 /// What to build.
 pub struct BuildRequest {
@@ -165,7 +165,10 @@ impl Service<'_> {
     fn refuse(&self, why: String) {
         super::log::line(format_args!("compile worker: {why}"));
         while let Some(req) = self.next() {
-            let error = BuildError::Gl(crate::gpu::GlError::new("the compile worker", why.clone()));
+            let error = BuildError::Gl(marchlab_gpu::GlError::new(
+                "the compile worker",
+                why.clone(),
+            ));
             (self.reply)(BuildReply {
                 generation: req.generation,
                 reads: Reads::default(),

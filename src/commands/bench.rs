@@ -5,7 +5,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 use marchlab::measure::{measure_samples, Measurement};
 use marchlab::report::{gl_header, num, Format, Table};
-use marchlab::scene::{Project, SceneConfig};
+use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
 
 use crate::cli::BenchArgs;
@@ -59,8 +59,8 @@ fn row(
 
 pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
     let presets = scenes(args);
-    let ctx = marchlab::gpu::HeadlessContext::new()?;
-    let mut engine = marchlab::engine::Engine::new(ctx.gl.clone())?;
+    let ctx = marchlab_gpu::HeadlessContext::new()?;
+    let mut engine = marchlab_render::engine::Engine::new(ctx.gl.clone())?;
     let sizes: Vec<String> = args.sizes.iter().map(|(w, h)| format!("{w}x{h}")).collect();
     let mut table = Table {
         header: vec![

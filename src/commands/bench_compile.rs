@@ -9,12 +9,12 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use marchlab::engine::Engine;
-use marchlab::gpu::{Program, Target};
 use marchlab::report::{gl_header, num, Format, Table};
-use marchlab::scene::{Project, SceneConfig};
-use marchlab::shader::callgraph::CallGraph;
 use marchlab::stats::Summary;
+use marchlab_gpu::{Program, Target};
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
+use marchlab_shader::callgraph::CallGraph;
 use serde_json::{Map, Value};
 
 use crate::cli::BenchCompileArgs;
@@ -90,7 +90,7 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
             },
         ));
     }
-    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let ctx = marchlab_gpu::HeadlessContext::new()?;
     let engine = Engine::new(ctx.gl.clone())?;
     let runs = args.repeat as usize;
     let samples = measure(&engine, &libraries, &presets, runs)?;

@@ -6,11 +6,11 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::Result;
-use marchlab::engine::Engine;
 use marchlab::export::AnimationWriter;
-use marchlab::scene::{Project, SceneConfig};
 use marchlab::sequence::FrameSequence;
 use marchlab::stats::Summary;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
 
 use crate::cli::BenchExportArgs;
 

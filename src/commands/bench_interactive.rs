@@ -11,8 +11,8 @@ use std::time::{Duration, Instant};
 use anyhow::{bail, Context, Result};
 use marchlab::app::client::ConsoleClient;
 use marchlab::report::{num, Table};
-use marchlab::scene::{Project, SceneConfig};
 use marchlab::stats::Summary;
+use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
 
 use crate::cli::BenchInteractiveArgs;

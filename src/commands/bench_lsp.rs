@@ -11,11 +11,11 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
 use lsp_server::{Message, Notification, Request, RequestId};
-use marchlab::engine::Engine;
-use marchlab::gpu::Program;
 use marchlab::report::{gl_header, num, Table};
-use marchlab::scene::{Project, SceneConfig};
 use marchlab::stats::Summary;
+use marchlab_gpu::Program;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{json, Map, Value};
 
 use crate::cli::BenchLspArgs;
@@ -151,7 +151,7 @@ pub fn run(project: &Project, args: &BenchLspArgs) -> Result<std::process::ExitC
     let text = std::fs::read_to_string(&scene).with_context(|| format!("{}", scene.display()))?;
     let uri = lsp_types::Url::from_file_path(&scene)
         .map_err(|()| anyhow::anyhow!("{}: not absolute", scene.display()))?;
-    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let ctx = marchlab_gpu::HeadlessContext::new()?;
     let engine = Engine::new(ctx.gl.clone())?;
     let cwd = preset_file
         .parent()

@@ -7,14 +7,14 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use marchlab::capture::RenderParams;
-use marchlab::engine::{Engine, RenderRequest};
 use marchlab::ghosting::{GhostScore, REFERENCE_SAMPLES};
 use marchlab::image_diff::compare_rgba;
-use marchlab::scene::Project;
+use marchlab_render::engine::{Engine, RenderRequest};
+use marchlab_scene::scene::Project;
 
 /// PSNR of every screenshot in `shots` against its reference.
 pub fn psnr(project: &Project, shots: &[PathBuf]) -> Result<Vec<f64>> {
-    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let ctx = marchlab_gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     shots.iter().map(|p| one(project, &mut engine, p)).collect()
 }
@@ -46,7 +46,7 @@ pub fn ghosting(
     shots: &[PathBuf],
     alone: &[PathBuf],
 ) -> Result<GhostScore> {
-    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let ctx = marchlab_gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     let mut configs = Vec::new();
     for shot in shots {
@@ -56,7 +56,7 @@ pub fn ghosting(
     let (alone, _) = pixels(alone)?;
     let first = configs.first().context("no ghost frames")?;
     let mut background =
-        marchlab::ghosting::alone(&marchlab::scene::SceneConfig::from_shader(shader));
+        marchlab::ghosting::alone(&marchlab_scene::scene::SceneConfig::from_shader(shader));
     background.camera = first.camera;
     let (masks, bg) =
         marchlab::ghosting::references(&mut engine, project, &configs, &background, size)?;

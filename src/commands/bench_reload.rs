@@ -12,8 +12,8 @@ use std::time::Duration;
 
 use anyhow::{bail, Context, Result};
 use marchlab::app::client::{field, ConsoleClient};
-use marchlab::scene::{Project, SceneConfig};
 use marchlab::stats::Summary;
+use marchlab_scene::scene::{Project, SceneConfig};
 
 use crate::cli::BenchReloadArgs;
 

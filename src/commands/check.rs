@@ -4,9 +4,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Result;
-use marchlab::engine::Engine;
-use marchlab::gpu::HeadlessContext;
-use marchlab::scene::{Project, SceneConfig};
+use marchlab_gpu::HeadlessContext;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
 
 /// What `check ITEMS...` names: preset names or files, and shader files; every preset when
 /// none is given.

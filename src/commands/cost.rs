@@ -4,19 +4,19 @@
 //! sequence for all), next to the aliasing floor and per-ray agreement (`metric`); frames
 //! are timed round-robin over all rows so machine drift hits every row alike.
 
-use marchlab::scene::Marcher;
+use marchlab_scene::scene::Marcher;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use marchlab::accuracy::MARCHER_REFERENCE;
-use marchlab::engine::Engine;
-use marchlab::gpu::Readback;
 use marchlab::image_diff::compare_rgba;
 use marchlab::measure::{measure_samples, Measurement};
 use marchlab::metric::{agreement, aliasing_floor, rays, resolved, RayAgreement};
 use marchlab::report::{gl_header, num, Table};
-use marchlab::scene::{Project, SceneConfig};
 use marchlab::stats::Summary;
+use marchlab_gpu::Readback;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
 
 use crate::cli::CostArgs;
@@ -102,7 +102,7 @@ struct Measured {
 
 pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
     let base = SceneConfig::from_preset(&project.preset_path(&args.preset))?;
-    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let ctx = marchlab_gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     let (size, n) = (args.size, args.samples);
     // Reference: the plain marcher with an exact ground plane at the most accurate settings.
@@ -126,7 +126,7 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
             gl_header(&engine.info),
             format!(
                 "preset {}, size {}x{}, {n} samples per pixel (same jitter sequence for every image); median of {} frames timed round-robin over all rows; PSNR against the marcher [{}] at {}",
-                args.preset, size.0, size.1, args.frames, marchlab::names::join(&reference.marcher, ", "), applied.join(" ")
+                args.preset, size.0, size.1, args.frames, marchlab_scene::names::join(&reference.marcher, ", "), applied.join(" ")
             ),
             format!("aliasing floor: {floor:.2} dB (the reference against itself along another jitter sequence; within 0.5 dB of it is as good as {n} samples can show)"),
             "effect rows: the preset as it is, then with one effect compiled out (share = time it saves); variant rows: the preset's effects with each marcher, cumulative; per-ray columns compare pixel-centre rays with the reference's (depth error in pixel footprints at t)".into(),

@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use anyhow::{bail, Result};
-use marchlab::scene::Project;
+use marchlab_scene::scene::Project;
 use marchlab_scene::shadertoy::export::{export_scene, ExportOptions, Exported};
 
 use crate::cli::ExportShadertoyArgs;

@@ -5,10 +5,10 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use anyhow::Result;
-use marchlab::engine::Engine;
 use marchlab::golden;
-use marchlab::gpu::HeadlessContext;
-use marchlab::scene::Project;
+use marchlab_gpu::HeadlessContext;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::Project;
 
 pub fn run(project: &Project, update: bool) -> Result<ExitCode> {
     let root = project

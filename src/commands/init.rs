@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
-use marchlab::embedded::FILES;
+use marchlab_scene::embedded::FILES;
 
 /// The scene a new workspace starts from.
 const TEMPLATE_SCENE: &str = "shaders/scenes/basic.glsl";
@@ -108,7 +108,7 @@ fn write_workspace(dir: &Path, name: &str) -> Result<String> {
     }
     let scene_rel = format!("shaders/scenes/{name}.glsl");
     write(&scene_rel, file(TEMPLATE_SCENE)?)?;
-    let mut preset: marchlab::preset::Preset =
+    let mut preset: marchlab_scene::preset::Preset =
         toml::from_str(std::str::from_utf8(file(TEMPLATE_PRESET)?)?)
             .context("the template preset")?;
     preset.title = name.to_string();

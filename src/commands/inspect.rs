@@ -1,5 +1,5 @@
 //! `marchlab inspect`: one pixel's rays replayed on the GL driver by the scene's own program
-//! ([`marchlab::inspect`], shared with the window). Writes `steps.csv` (the primary ray),
+//! ([`marchlab_render::inspect`], shared with the window). Writes `steps.csv` (the primary ray),
 //! `steps.json` (every ray: primary, shadow rays, AO samples, normal taps, reflection and
 //! refraction segments) and the slice through the ray (`inspect_slice.rs`: `slice.png`,
 //! `slice.svg`).
@@ -7,8 +7,8 @@
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use marchlab::inspect::slice::{slice, SlicePlane};
-use marchlab::inspect::{self, Inspection, Ray, Step};
+use marchlab_render::inspect::slice::{slice, SlicePlane};
+use marchlab_render::inspect::{self, Inspection, Ray, Step};
 use serde::Serialize;
 
 use crate::cli::InspectArgs;
@@ -33,7 +33,7 @@ struct Report<'a> {
     slice: Option<&'a SlicePlane>,
 }
 
-pub fn run(project: &marchlab::scene::Project, args: &InspectArgs) -> Result<ExitCode> {
+pub fn run(project: &marchlab_scene::scene::Project, args: &InspectArgs) -> Result<ExitCode> {
     let (w, h) = args.size;
     let (x, y) = args.pixel;
     if x >= w || y >= h {
@@ -44,7 +44,7 @@ pub fn run(project: &marchlab::scene::Project, args: &InspectArgs) -> Result<Exi
     let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
     let found = inspect::record(&mut engine, &config, args.pixel, args.size)?;
     let up = config.render_camera().world_from_view().col(1);
-    let asked = marchlab::inspect::slice::Plane::from(args.plane);
+    let asked = marchlab_render::inspect::slice::Plane::from(args.plane);
     let plane = SlicePlane::through(&found, asked, up, SLICE);
     if plane.as_ref().is_some_and(|p| p.fell_back(asked)) {
         eprintln!("note: --plane normal: the ray hit nothing, so the slice is through the camera's up instead");

@@ -1,11 +1,11 @@
 //! `slice.svg`, drawn over `slice.png` (the field on the plane through the ray, rendered by
-//! [`marchlab::inspect::slice`]): the primary ray (dashed), each step's unbounding circle of
+//! [`marchlab_render::inspect::slice`]): the primary ray (dashed), each step's unbounding circle of
 //! radius |d| (a `<g>` per step whose title is its row; hovering shows it), where it ended
 //! (red), and the other rays (shadow rays, reflection and refraction segments) projected
 //! onto the plane.
 
-use marchlab::inspect::slice::SlicePlane;
-use marchlab::inspect::{Inspection, RayKind};
+use marchlab_render::inspect::slice::SlicePlane;
+use marchlab_render::inspect::{Inspection, RayKind};
 
 /// `slice.svg` for a `size` slice of `plane`.
 pub fn svg(found: &Inspection, plane: &SlicePlane, size: (u32, u32)) -> String {

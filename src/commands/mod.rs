@@ -24,9 +24,9 @@ mod sweep_report;
 use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
-use marchlab::engine::Engine;
-use marchlab::gpu::HeadlessContext;
-use marchlab::scene::{Project, SceneConfig};
+use marchlab_gpu::HeadlessContext;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
 
 use crate::cli::{Cli, Command, SceneArgs};
 
@@ -78,7 +78,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             ..
         }) => check::run(&project, &items, &dirs),
         Some(Command::ImportShadertoy { file, out, noise }) => {
-            let done = marchlab::shadertoy::import::import(&file, &out, noise)?;
+            let done = marchlab_scene::shadertoy::import::import(&file, &out, noise)?;
             for s in &done.substituted {
                 eprintln!("note: substituted {s}");
             }
@@ -134,7 +134,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Lsp) => crate::lsp::serve().map(|()| ExitCode::SUCCESS),
         Some(Command::Presets) => {
             for (name, file) in project.preset_files() {
-                match marchlab::preset::Preset::load(&file) {
+                match marchlab_scene::preset::Preset::load(&file) {
                     Ok(p) => println!(
                         "{name:<18} {}{}",
                         p.title,
@@ -203,7 +203,7 @@ pub fn headless_engine(
 /// range and uniforms the enabled effects compile out (those are not applied).
 pub fn apply_sets(
     config: &mut SceneConfig,
-    assembly: &marchlab::scene::Assembly,
+    assembly: &marchlab_scene::scene::Assembly,
     sets: &[String],
 ) -> Result<()> {
     for s in sets {
@@ -242,7 +242,7 @@ pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
 /// Apply `NAME=VALUE` settings that the program declares; returns those applied.
 pub fn apply_settings(
     config: &mut SceneConfig,
-    specs: &[marchlab::shader::UniformSpec],
+    specs: &[marchlab_shader::UniformSpec],
     settings: &[(String, String)],
 ) -> Result<Vec<String>> {
     let mut applied = Vec::new();

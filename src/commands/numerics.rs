@@ -1,5 +1,5 @@
 //! `marchlab check --numerics`: is the scene's field safe to sphere-trace? The measurement is
-//! [`marchlab::inspect::numerics`] (shared with the window's diagnostics); this prints its
+//! [`marchlab_render::inspect::numerics`] (shared with the window's diagnostics); this prints its
 //! figures per scene and exits 1 when an overshoot is proven, the field reads NaN / Inf, or a target cannot be
 //! checked (every target still gets its row).
 
@@ -7,9 +7,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{bail, Result};
-use marchlab::inspect::numerics::{self, numerics_config, Figures, SLOPE_TOLERANCE};
 use marchlab::report::{finite, Format, Table};
-use marchlab::scene::{Project, SceneConfig};
+use marchlab_render::inspect::numerics::{self, numerics_config, Figures, SLOPE_TOLERANCE};
+use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
 
 pub fn run(

@@ -7,13 +7,13 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Result};
 use marchlab::capture::RenderParams;
-use marchlab::engine::Engine;
 use marchlab::frames_out::{frames_word, FrameWriter, FramesOut};
-use marchlab::gpu::target::Readback;
-use marchlab::preset::parse_list;
-use marchlab::scene::{Named, View};
-use marchlab::scene::{Project, SceneConfig};
 use marchlab::sequence::FrameSequence;
+use marchlab_gpu::target::Readback;
+use marchlab_render::engine::Engine;
+use marchlab_scene::preset::parse_list;
+use marchlab_scene::scene::{Named, View};
+use marchlab_scene::scene::{Project, SceneConfig};
 
 use crate::cli::RenderArgs;
 

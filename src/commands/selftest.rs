@@ -3,10 +3,10 @@
 use std::process::ExitCode;
 
 use anyhow::Result;
-use marchlab::engine::Engine;
 use marchlab::report::{gl_header, Format, Table};
-use marchlab::scene::Project;
 use marchlab::selftest::{run as run_cases, Ctx};
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::Project;
 use serde_json::{Map, Value};
 
 /// `selftest --guards`: the catalogue table (feature, cases, mutants of the shipped list).
@@ -18,7 +18,7 @@ pub fn guards(project: &Project) -> Result<ExitCode> {
 }
 
 pub fn run(project: &Project, case: Option<&str>, format: Format) -> Result<ExitCode> {
-    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let ctx = marchlab_gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     let header = gl_header(&engine.info);
     let results = run_cases(
@@ -83,7 +83,7 @@ pub fn run_mutants(project: &Project, list: &std::path::Path) -> Result<ExitCode
     } else {
         (list.to_path_buf(), mutants::load(list)?)
     };
-    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let ctx = marchlab_gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     let scratch = std::env::temp_dir().join(format!("marchlab-mutants-{}", std::process::id()));
     println!(

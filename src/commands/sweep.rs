@@ -7,12 +7,12 @@ use std::process::ExitCode;
 use anyhow::{bail, Context, Result};
 use marchlab::accuracy::REFERENCE;
 use marchlab::capture::write_png;
-use marchlab::engine::Engine;
 use marchlab::measure::{measure_samples, Measurement};
 use marchlab::metric::{agreement, aliasing_floor, rays};
 use marchlab::report::{gl_header, Table};
-use marchlab::scene::{Project, SceneConfig};
-use marchlab::shader::{UniformSpec, UniformType};
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
+use marchlab_shader::{UniformSpec, UniformType};
 
 use super::sweep_report::{tabulate, write_images, write_reports, Reference, SweepRow};
 use crate::cli::SweepArgs;
@@ -22,9 +22,9 @@ const WARMUP: usize = 2;
 pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let mut base = SceneConfig::from_preset(&project.preset_path(&args.preset))?;
     if let Some(m) = &args.marcher {
-        base.marcher = marchlab::preset::parse_list("--marcher", m)?;
+        base.marcher = marchlab_scene::preset::parse_list("--marcher", m)?;
     }
-    let ctx = marchlab::gpu::HeadlessContext::new()?;
+    let ctx = marchlab_gpu::HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     let specs = engine.load(project, &base)?.assembly.specs.clone();
     check_params(&mut engine, &specs, args)?;
@@ -34,7 +34,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
         super::apply_settings(&mut reference, &specs, &reference_settings(&specs, args)?)?;
     applied.push(format!(
         "marcher=[{}]",
-        marchlab::names::join(&reference.marcher, ",")
+        marchlab_scene::names::join(&reference.marcher, ",")
     ));
     eprintln!("reference: {}", applied.join(" "));
     let out_dir = args
@@ -79,7 +79,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
 /// floor, and the reference's settings as applied.
 struct Measured {
     rows: Vec<SweepRow>,
-    reference: marchlab::gpu::Readback,
+    reference: marchlab_gpu::Readback,
     floor: f64,
     applied: Vec<String>,
 }
@@ -88,7 +88,7 @@ struct Measured {
 /// print the markdown table.
 fn report(
     args: &SweepArgs,
-    info: &marchlab::gpu::GlInfo,
+    info: &marchlab_gpu::GlInfo,
     base: &SceneConfig,
     out_dir: &std::path::Path,
     m: &Measured,
@@ -113,7 +113,7 @@ fn report(
             format!(
                 "preset {}, marcher [{}], size {w}x{h}, median of {} frames after {WARMUP} warm-up",
                 args.preset,
-                marchlab::names::join(&base.marcher, ", "),
+                marchlab_scene::names::join(&base.marcher, ", "),
                 args.frames
             ),
             format!("reference: {}", m.applied.join(" ")),

@@ -5,12 +5,12 @@ use std::path::Path;
 
 use anyhow::Result;
 use marchlab::capture::write_png;
-use marchlab::gpu::Readback;
 use marchlab::image_diff::compare;
 use marchlab::measure::Measurement;
 use marchlab::metric::RayAgreement;
 use marchlab::plot::{write_svg, Point};
 use marchlab::report::{num, Format, Table};
+use marchlab_gpu::Readback;
 use serde_json::{Map, Value};
 
 /// One measured setting: the reference again, or one swept value.

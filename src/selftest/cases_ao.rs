@@ -6,7 +6,7 @@ use glam::DVec3;
 
 use super::probe::ProbeSpec;
 use super::{Case, CaseError, Ctx, Outcome};
-use crate::scene::{Effect, Marcher};
+use marchlab_scene::scene::{Effect, Marcher};
 
 pub fn cases() -> Vec<Case> {
     vec![

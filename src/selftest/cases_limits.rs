@@ -3,8 +3,8 @@
 //! bent thick shape (the k*y term of bend's Lipschitz factor).
 
 use super::CaseError;
-use crate::scene::{Effect, Marcher};
 use glam::DVec3;
+use marchlab_scene::scene::{Effect, Marcher};
 
 use super::exact::{self, Lcg};
 use super::probe::ProbeSpec;

@@ -2,8 +2,8 @@
 //! float resolution, normals, bend/twist Lipschitz correction, over-relaxation past plates.
 
 use super::CaseError;
-use crate::scene::{Effect, Marcher};
 use glam::DVec3;
+use marchlab_scene::scene::{Effect, Marcher};
 
 use super::probe::ProbeSpec;
 use super::{Case, Ctx, Outcome};

@@ -5,7 +5,7 @@
 use glam::DVec3;
 
 use super::{Case, CaseError, Ctx, Outcome};
-use crate::scene::Marcher;
+use marchlab_scene::scene::Marcher;
 
 pub fn cases() -> Vec<Case> {
     vec![Case { name: "analytic_planes_field", description: "rays at the ground just in front of and beside poles that stand in it (and below it), grazing rays and rays whose far plane ends before the ground, with analytic_planes (and with relative_eps) vs the plain marcher with the plane in its field: the same hit within 3 hit thresholds, flagged as the plane exactly when it is one; error = rays that differ", guards: &["analytic_planes"], run: plane_vs_field }]

@@ -8,7 +8,7 @@ use glam::DVec3;
 
 use super::steps::{self, TraceSpec};
 use super::{Case, CaseError, Ctx, Outcome};
-use crate::scene::Marcher;
+use marchlab_scene::scene::Marcher;
 
 pub fn cases() -> Vec<Case> {
     vec![
@@ -77,7 +77,7 @@ fn thin_features(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
             if r[0][1] < 0.5 || tr > tp + 3.0 * threshold(relaxed, tp) + 1e-5 * tp {
                 bad.push(format!(
                     "{} ray {i}: plain {tp:.5}, relaxed {tr:.5}",
-                    crate::names::join(relaxed, "+")
+                    marchlab_scene::names::join(relaxed, "+")
                 ));
             }
         }
@@ -114,7 +114,7 @@ fn steps_safe(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
             values: &[("uScene", "11"), ("uOmega", "1.9"), ("uMaxSteps", "512")],
             max_steps: 512,
         };
-        let name = crate::names::join(relaxed, "+");
+        let name = marchlab_scene::names::join(relaxed, "+");
         let traces = steps::primary(ctx, &spec, &rays)?;
         for (i, tr) in traces.iter().enumerate() {
             if let Some(why) = check_trace(relaxed, tr) {

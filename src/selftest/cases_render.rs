@@ -6,7 +6,7 @@ use glam::DVec3;
 
 use super::{Case, Ctx, Outcome};
 use crate::image_diff::compare_rgba;
-use crate::scene::{Marcher, SceneConfig};
+use marchlab_scene::scene::{Marcher, SceneConfig};
 
 pub fn cases() -> Vec<Case> {
     vec![
@@ -25,12 +25,15 @@ fn preset(ctx: &Ctx, name: &str) -> Result<SceneConfig, CaseError> {
     SceneConfig::from_preset(&ctx.project.preset_path(name)).map_err(|e| CaseError(e.to_string()))
 }
 
-fn render(ctx: &mut Ctx, config: &SceneConfig) -> Result<crate::gpu::Readback, CaseError> {
+fn render(ctx: &mut Ctx, config: &SceneConfig) -> Result<marchlab_gpu::Readback, CaseError> {
     ctx.engine
         .load(ctx.project, config)
         .map_err(|e| CaseError(e.to_string()))?;
     ctx.engine
-        .render(config, &crate::engine::RenderRequest::new(SIZE.0, SIZE.1))
+        .render(
+            config,
+            &marchlab_render::engine::RenderRequest::new(SIZE.0, SIZE.1),
+        )
         .map_err(|e| CaseError(e.to_string()))
 }
 
@@ -105,7 +108,10 @@ fn presets_no_nan(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
                 c.time = time;
                 let img = ctx
                     .engine
-                    .render(&c, &crate::engine::RenderRequest::new(SIZE.0, SIZE.1))
+                    .render(
+                        &c,
+                        &marchlab_render::engine::RenderRequest::new(SIZE.0, SIZE.1),
+                    )
                     .map_err(|e| CaseError(e.to_string()))?;
                 frames += 1;
                 let n = img.nan_pixels();
@@ -202,7 +208,7 @@ fn cone_skips(
     for (name, v) in [("uHitEps", 0.0005), ("uRelEps", 0.00005)] {
         tight
             .values
-            .insert(name.into(), crate::shader::UniformValue::Float(v));
+            .insert(name.into(), marchlab_shader::UniformValue::Float(v));
     }
     let mut rays = |config: &SceneConfig| {
         crate::metric::rays_at(ctx.engine, ctx.project, config, size, jitter)
@@ -278,7 +284,7 @@ const CONE_VIEWS: [(&str, DVec3, f64, bool); 7] = [
 fn cone_prepass_jittered(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     // The window's first jitter samples and the pixel's corners, where a ray lies farthest
     // from its tile's cone axis; silhouettes of poles, a grazing plane and relative_eps.
-    let mut jitters: Vec<[f32; 2]> = (0..6).map(crate::refine::jitter).collect();
+    let mut jitters: Vec<[f32; 2]> = (0..6).map(marchlab_render::refine::jitter).collect();
     jitters.extend([[0.49, 0.49], [-0.49, 0.49], [0.49, -0.49], [-0.49, -0.49]]);
     let views = CONE_VIEWS;
     let mut notes = Vec::new();

@@ -2,8 +2,8 @@
 //! refraction around the critical angle and through a sphere, Fresnel.
 
 use super::CaseError;
-use crate::scene::{Effect, Marcher};
 use glam::DVec3;
+use marchlab_scene::scene::{Effect, Marcher};
 
 use super::exact;
 use super::probe::ProbeSpec;

@@ -8,7 +8,7 @@ use glam::DVec3;
 use super::exact;
 use super::steps::{self, TraceSpec};
 use super::{Case, CaseError, Ctx, Outcome};
-use crate::scene::{Effect, Marcher};
+use marchlab_scene::scene::{Effect, Marcher};
 
 pub fn cases() -> Vec<Case> {
     vec![
@@ -31,7 +31,7 @@ fn name(marcher: &[Marcher]) -> String {
     if marcher.is_empty() {
         "plain".into()
     } else {
-        crate::names::join(marcher, "+")
+        marchlab_scene::names::join(marcher, "+")
     }
 }
 

@@ -3,8 +3,8 @@
 //! repetition cells — and normals at cusps.
 
 use super::CaseError;
-use crate::scene::Effect;
 use glam::DVec3;
+use marchlab_scene::scene::Effect;
 
 use super::exact::{self, Lcg};
 use super::probe::ProbeSpec;

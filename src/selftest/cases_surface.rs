@@ -8,7 +8,7 @@ use glam::DVec3;
 
 use super::cases_relax::{threshold, RELAXED};
 use super::{Case, CaseError, Ctx, Outcome};
-use crate::scene::Marcher;
+use marchlab_scene::scene::Marcher;
 
 pub fn cases() -> Vec<Case> {
     vec![
@@ -68,7 +68,7 @@ fn relax_hits_on_surface(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
             if !on_surface(d, t, threshold(relaxed, t)) {
                 bad.push(format!(
                     "{} ray {i}: d = {d:.3e} at t = {t:.5}",
-                    crate::names::join(relaxed, "+")
+                    marchlab_scene::names::join(relaxed, "+")
                 ));
             }
         }
@@ -87,7 +87,7 @@ fn relax_hits_on_surface(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
 
 fn cone_starts_outside(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let file = crate::selftest::mutants::library_root(ctx.project).join("probes/tilted_scene.glsl");
-    let mut config = crate::scene::SceneConfig::from_shader(&file);
+    let mut config = marchlab_scene::scene::SceneConfig::from_shader(&file);
     // Looking almost straight at the plane: the tiles near the middle meet it within
     // 2 tan(a) of its normal, where a cone start past its sphere reaches behind it.
     config.camera.position = DVec3::new(0.0, 3.0, 0.0);

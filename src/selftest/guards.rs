@@ -4,7 +4,7 @@
 
 use super::mutants::Mutant;
 use super::Case;
-use crate::scene::{Marcher, Named};
+use marchlab_scene::scene::{Marcher, Named};
 
 /// The features that must be guarded: every marcher feature and the lighting terms.
 pub fn required() -> Vec<&'static str> {

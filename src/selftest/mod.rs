@@ -21,8 +21,8 @@ pub mod mutants;
 pub mod probe;
 pub mod steps;
 
-use crate::engine::Engine;
-use crate::scene::Project;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::Project;
 
 /// Why a case could not run (it then fails with this reason): a probe that did not build, a
 /// preset that did not load, an output that was missing.

@@ -7,8 +7,8 @@
 use std::path::{Path, PathBuf};
 
 use super::{catalogue, Ctx};
-use crate::engine::Engine;
-use crate::scene::Project;
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::Project;
 
 /// One mutation.
 #[derive(Clone, Debug, serde::Deserialize)]

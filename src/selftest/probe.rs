@@ -5,10 +5,10 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use super::CaseError;
-use crate::engine::{Engine, FrameClock};
-use crate::gpu::{texture, Target};
-use crate::scene::{Project, SceneConfig};
-use crate::shader::{UniformSpec, UniformValue};
+use marchlab_gpu::{texture, Target};
+use marchlab_render::engine::{Engine, FrameClock};
+use marchlab_scene::scene::{Project, SceneConfig};
+use marchlab_shader::{UniformSpec, UniformValue};
 
 /// Samples per probe row.
 const ROW: usize = 64;
@@ -18,9 +18,9 @@ pub struct ProbeSpec<'a> {
     /// Probe file under `shaders/probes/`.
     pub file: &'a str,
     /// Effects compiled in.
-    pub effects: &'a [crate::scene::Effect],
+    pub effects: &'a [marchlab_scene::scene::Effect],
     /// Marcher features compiled in.
-    pub marcher: &'a [crate::scene::Marcher],
+    pub marcher: &'a [marchlab_scene::scene::Marcher],
     /// Extra defines: `NAME` (defined as 1, e.g. `PROBE_PLANE`) or `NAME=VALUE`.
     pub defines: &'a [&'a str],
     /// Uniform values as text, `(name, value)`.

@@ -6,7 +6,7 @@ use glam::DVec3;
 
 use super::probe::ProbeSpec;
 use super::{CaseError, Ctx};
-use crate::scene::{Effect, Marcher};
+use marchlab_scene::scene::{Effect, Marcher};
 
 /// One evaluation of the field along a ray.
 #[derive(Clone, Copy, Debug)]

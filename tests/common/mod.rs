@@ -4,9 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
-use marchlab::engine::Engine;
-use marchlab::gpu::{HeadlessContext, Readback};
-use marchlab::scene::{Project, SceneConfig};
+use marchlab_gpu::{HeadlessContext, Readback};
+use marchlab_render::engine::Engine;
+use marchlab_scene::scene::{Project, SceneConfig};
 
 /// Test image size: small, llvmpipe is slow.
 pub const W: u32 = 160;
@@ -36,7 +36,7 @@ pub fn render(engine: &mut Engine, config: &SceneConfig, w: u32, h: u32) -> Read
         .load(&project(), config)
         .unwrap_or_else(|e| panic!("build failed:\n{e}"));
     engine
-        .render(config, &marchlab::engine::RenderRequest::new(w, h))
+        .render(config, &marchlab_render::engine::RenderRequest::new(w, h))
         .unwrap_or_else(|e| panic!("render failed: {e}"))
 }
 

@@ -7,8 +7,6 @@
 
 #![warn(missing_docs)]
 
-pub(crate) use marchlab_shader as shader;
-
 pub mod cache;
 mod error;
 pub mod headless;

@@ -43,7 +43,7 @@ pub enum TextureError {
     },
 }
 
-impl crate::shader::Located for TextureError {
+impl marchlab_shader::Located for TextureError {
     fn is_located(&self) -> bool {
         true
     }

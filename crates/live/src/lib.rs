@@ -4,9 +4,6 @@
 
 #![warn(missing_docs)]
 
-pub(crate) use marchlab_scene::scene;
-pub(crate) use marchlab_shader as shader;
-
 pub mod build_queue;
 pub mod live;
 pub mod save_patterns;

@@ -10,8 +10,8 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::scene::SceneConfig;
-use crate::shader::reads::{Reads, Seen};
+use marchlab_scene::scene::SceneConfig;
+use marchlab_shader::reads::{Reads, Seen};
 
 /// What the host must do, in order.
 #[derive(Debug)]
@@ -493,7 +493,7 @@ impl LiveLoop {
 fn names(files: &[PathBuf]) -> String {
     files
         .iter()
-        .map(|f| crate::shader::diagnostics::display_path(f))
+        .map(|f| marchlab_shader::diagnostics::display_path(f))
         .collect::<Vec<_>>()
         .join(", ")
 }

@@ -2,7 +2,7 @@
 //! "worker" here assembles, which reads exactly what a real build reads.
 
 use super::*;
-use crate::scene::{Project, Source};
+use marchlab_scene::scene::{Project, Source};
 use std::fs;
 
 struct Harness {
@@ -358,7 +358,7 @@ fn a_broken_preset_is_a_failure_until_fixed() {
     assert_eq!(h.queued.len(), 1);
     assert_eq!(
         h.config.effects,
-        vec![crate::scene::Effect::Ao],
+        vec![marchlab_scene::scene::Effect::Ao],
         "the fixed preset is applied"
     );
     h.settle();

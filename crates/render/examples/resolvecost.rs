@@ -11,7 +11,7 @@ use std::time::Instant;
 
 use marchlab_render::engine::passes::{self, Targets};
 use marchlab_render::engine::{Engine, FrameClock, RenderRequest};
-use marchlab_render::progressive::{passes as plan_passes, specs};
+use marchlab_render::progressive::{pass_list, specs};
 use marchlab_render::refine::FramePlan;
 use marchlab_render::temporal::{moving_frame, Temporal};
 use marchlab_scene::scene::{Project, SceneConfig};
@@ -38,7 +38,7 @@ fn main() {
     let mut temporal = Temporal::new(&ctx.gl).expect("resolve");
     let mut unfilled = Temporal::new(&ctx.gl).expect("resolve");
     unfilled.fill_new_pixels = false;
-    let plain = plan_passes(FramePlan::Changing, scale, None).0;
+    let plain = pass_list(FramePlan::Changing, scale, None).0;
     let (mut a, mut b, mut c) = (Vec::new(), Vec::new(), Vec::new());
     let start = config.camera;
     let (mut plain_image, mut temporal_image, mut unfilled_image) =

@@ -4,10 +4,6 @@
 
 #![warn(missing_docs)]
 
-pub(crate) use marchlab_gpu as gpu;
-pub(crate) use marchlab_scene::{camera, scene, shadertoy};
-pub(crate) use marchlab_shader as shader;
-
 pub mod engine;
 pub mod inspect;
 pub mod progressive;

@@ -7,9 +7,9 @@ use std::hash::{Hash, Hasher};
 use std::time::Instant;
 
 use crate::engine::passes::{sample_pass, Pass, PassKind, TargetSpec, Targets};
-use crate::gpu::target::ColorFormat;
 use crate::refine::{FramePlan, Refinement, ScaleController};
-use crate::scene::SceneConfig;
+use marchlab_gpu::target::ColorFormat;
+use marchlab_scene::scene::SceneConfig;
 
 /// Default frame budget while the image changes.
 pub const DEFAULT_BUDGET_MS: f64 = 33.0;
@@ -172,7 +172,7 @@ pub fn specs(scale: f64) -> [TargetSpec; 3] {
 
 /// The pass list of a plan: what ends up in `output` and which target holds the stats.
 /// `band`: the rows of the refinement sample this frame draws (None: all of it).
-pub fn passes(
+pub fn pass_list(
     plan: FramePlan,
     scale: f64,
     band: Option<[u32; 2]>,
@@ -344,14 +344,14 @@ mod tests {
         ] {
             assert_ne!(base, other);
         }
-        let (changing, stats) = passes(FramePlan::Changing, 0.5, None);
+        let (changing, stats) = pass_list(FramePlan::Changing, 0.5, None);
         assert_eq!(stats, Some("scene"));
         assert!(matches!(
             changing[1].kind,
             PassKind::Copy { linear: true, .. }
         ));
-        assert!(passes(FramePlan::Done, 1.0, None).0.is_empty());
-        let (refine, _) = passes(FramePlan::Refine { index: 2 }, 1.0, Some([0, 10]));
+        assert!(pass_list(FramePlan::Done, 1.0, None).0.is_empty());
+        let (refine, _) = pass_list(FramePlan::Refine { index: 2 }, 1.0, Some([0, 10]));
         assert!(matches!(
             refine[0].kind,
             PassKind::Scene {

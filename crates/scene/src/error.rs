@@ -1,8 +1,8 @@
 //! Why a scene did not build, and why a value could not be set.
 
 use crate::preset::PresetError;
-use crate::shader::diagnostics::Diagnostic;
-use crate::shader::AssembleError;
+use marchlab_shader::diagnostics::Diagnostic;
+use marchlab_shader::AssembleError;
 
 /// Why a scene could not be assembled (GL-free); each names the file and line. The render
 /// layer's `SceneError` adds what only a GL driver can say.
@@ -33,7 +33,7 @@ pub enum SceneError {
     Many(Vec<SceneError>),
 }
 
-impl crate::shader::Located for SceneError {
+impl marchlab_shader::Located for SceneError {
     fn is_located(&self) -> bool {
         match self {
             Self::Many(all) => all.iter().all(|e| e.is_located()),
@@ -42,9 +42,9 @@ impl crate::shader::Located for SceneError {
     }
 }
 
-impl crate::shader::Located for PresetError {}
-impl crate::shader::Located for crate::shadertoy::ProjectError {}
-impl crate::shader::Located for crate::shadertoy::import::ImportError {}
+impl marchlab_shader::Located for PresetError {}
+impl marchlab_shader::Located for crate::shadertoy::ProjectError {}
+impl marchlab_shader::Located for crate::shadertoy::import::ImportError {}
 
 impl SceneError {
     /// The diagnostics, one per message, for panels and `reload failed:` lines.
@@ -74,7 +74,7 @@ pub enum SetError {
         /// The uniform.
         name: String,
         /// What is wrong with the text.
-        cause: crate::shader::uniforms::ValueError,
+        cause: marchlab_shader::uniforms::ValueError,
     },
 }
 

@@ -5,8 +5,6 @@
 
 #![warn(missing_docs)]
 
-pub(crate) use marchlab_shader as shader;
-
 pub mod camera;
 pub mod camera_path;
 pub mod embedded;

@@ -1,8 +1,8 @@
 //! Why a scene did not build into programs: what the scene model says, and what only the
 //! GL driver can (compile errors, textures, targets, the context itself).
 
-use crate::scene::SceneError;
-use crate::shader::AssembleError;
+use marchlab_scene::scene::SceneError;
+use marchlab_shader::AssembleError;
 
 /// Any reason a scene did not build; each names the file and line where there is one.
 #[derive(Debug, thiserror::Error)]
@@ -12,16 +12,16 @@ pub enum BuildError {
     Scene(#[from] SceneError),
     /// Driver compile/link errors (every pass's, for a project).
     #[error(transparent)]
-    Compile(#[from] crate::gpu::CompileError),
+    Compile(#[from] marchlab_gpu::CompileError),
     /// A texture could not be loaded.
     #[error(transparent)]
-    Texture(#[from] crate::gpu::texture::TextureError),
+    Texture(#[from] marchlab_gpu::texture::TextureError),
     /// A render target could not be made.
     #[error(transparent)]
-    Target(#[from] crate::gpu::target::TargetError),
+    Target(#[from] marchlab_gpu::target::TargetError),
     /// The GL context cannot do what marchlab needs (no worker context, no vertex array).
     #[error("{0}; restart marchlab (or check the GL driver with `marchlab selftest`)")]
-    Gl(#[from] crate::gpu::GlError),
+    Gl(#[from] marchlab_gpu::GlError),
 }
 
 impl From<AssembleError> for BuildError {
@@ -30,13 +30,13 @@ impl From<AssembleError> for BuildError {
     }
 }
 
-impl From<crate::shadertoy::ProjectError> for BuildError {
-    fn from(e: crate::shadertoy::ProjectError) -> Self {
+impl From<marchlab_scene::shadertoy::ProjectError> for BuildError {
+    fn from(e: marchlab_scene::shadertoy::ProjectError) -> Self {
         Self::Scene(e.into())
     }
 }
 
-impl crate::shader::Located for BuildError {
+impl marchlab_shader::Located for BuildError {
     fn is_located(&self) -> bool {
         match self {
             Self::Scene(e) => e.is_located(),

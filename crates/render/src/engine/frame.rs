@@ -2,10 +2,10 @@
 //! pre-pass before the main pass, and tiles pasted into the full image.
 
 use super::BuildError;
-use crate::gpu::target::Readback;
-use crate::gpu::{FrameInputs, Program, Renderer};
-use crate::scene::{Assembly, SceneConfig};
-use crate::shader::uniforms::{UniformType, UniformValue};
+use marchlab_gpu::target::Readback;
+use marchlab_gpu::{FrameInputs, Program, Renderer};
+use marchlab_scene::scene::{Assembly, SceneConfig};
+use marchlab_shader::uniforms::{UniformType, UniformValue};
 
 use super::{FrameClock, Loaded};
 
@@ -21,8 +21,8 @@ pub(super) fn cone_prepass(
         return Ok(None);
     }
     let size = [
-        base.resolution[0].div_ceil(crate::scene::CONE_TILE),
-        base.resolution[1].div_ceil(crate::scene::CONE_TILE),
+        base.resolution[0].div_ceil(marchlab_scene::scene::CONE_TILE),
+        base.resolution[1].div_ceil(marchlab_scene::scene::CONE_TILE),
     ];
     if loaded.cone.as_ref().is_some_and(|c| c.size() != size) {
         if let Some(c) = loaded.cone.take() {
@@ -34,7 +34,7 @@ pub(super) fn cone_prepass(
         cause,
     };
     if loaded.cone.is_none() {
-        let target = crate::gpu::pingpong::PingPong::new(gl, size[0], size[1])
+        let target = marchlab_gpu::pingpong::PingPong::new(gl, size[0], size[1])
             .map_err(|e| warn(e.to_string()))?;
         loaded.cone = Some(target);
     }
@@ -79,7 +79,7 @@ pub fn build_programs(gl: &glow::Context, assembly: &Assembly) -> Result<Program
         for p in built {
             p.delete(gl);
         }
-        return Err(crate::gpu::CompileError {
+        return Err(marchlab_gpu::CompileError {
             diagnostics,
             driver_log,
         }
@@ -88,7 +88,7 @@ pub fn build_programs(gl: &glow::Context, assembly: &Assembly) -> Result<Program
     let mut built = built.into_iter();
     let mut program = built
         .next()
-        .ok_or_else(|| crate::gpu::GlError::new("the programs", "none was built"))?;
+        .ok_or_else(|| marchlab_gpu::GlError::new("the programs", "none was built"))?;
     program.passes.extend(built);
     Ok(program)
 }
@@ -99,7 +99,7 @@ pub(super) fn frame_inputs<'a>(
     clock: FrameClock,
     resolution: [u32; 2],
     tile_offset: [u32; 2],
-    camera: &'a crate::camera::Camera,
+    camera: &'a marchlab_scene::camera::Camera,
     uniforms: &'a [(String, UniformType, UniformValue)],
     textures: &'a [(String, glow::Texture)],
 ) -> FrameInputs<'a> {
@@ -119,13 +119,13 @@ pub(super) fn frame_inputs<'a>(
         textures,
         samplers: &[],
         channel_resolution: [[0.0; 3]; 4],
-        date: crate::shadertoy::date::date_now(),
+        date: marchlab_scene::shadertoy::date::date_now(),
     }
 }
 
 /// The camera as the shader's uniforms.
-pub fn camera_uniforms(camera: &crate::camera::Camera) -> crate::gpu::CameraUniforms {
-    crate::gpu::CameraUniforms {
+pub fn camera_uniforms(camera: &marchlab_scene::camera::Camera) -> marchlab_gpu::CameraUniforms {
+    marchlab_gpu::CameraUniforms {
         position: camera.position.as_vec3().to_array(),
         world_from_view: camera.world_from_view().as_mat3().to_cols_array(),
         tan_half_fov: (camera.fov.to_radians() * 0.5).tan() as f32,

@@ -6,11 +6,11 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use crate::engine::passes::sample_clock;
-use crate::gpu::cache::ProgramCache;
-use crate::gpu::target::{ColorFormat, Readback, Target};
-use crate::gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
-use crate::scene::{resolve_values, Assembly, Project, SceneConfig};
-use crate::shader::uniforms::{UniformType, UniformValue};
+use marchlab_gpu::cache::ProgramCache;
+use marchlab_gpu::target::{ColorFormat, Readback, Target};
+use marchlab_gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
+use marchlab_scene::scene::{resolve_values, Assembly, Project, SceneConfig};
+use marchlab_shader::uniforms::{UniformType, UniformValue};
 
 mod error;
 mod frame;
@@ -40,7 +40,7 @@ pub struct Loaded {
     /// A Shadertoy project's buffers and channel inputs.
     pub multipass: Option<crate::engine::multipass::Multipass>,
     /// The cone pre-pass's target (1/8 resolution start distances), made at first draw.
-    pub cone: Option<crate::gpu::pingpong::PingPong>,
+    pub cone: Option<marchlab_gpu::pingpong::PingPong>,
 }
 
 /// Programs an engine keeps for reuse (see [`ProgramCache`]).
@@ -234,7 +234,7 @@ impl Engine {
         config: &SceneConfig,
     ) -> (
         Result<(Program, Assembly, f64), BuildError>,
-        crate::shader::Reads,
+        marchlab_shader::Reads,
     ) {
         let start = Instant::now();
         let (assembly, reads) = config.assemble_traced(project);
@@ -252,7 +252,7 @@ impl Engine {
         program: &mut Program,
         target: &Target,
         config: &SceneConfig,
-        specs: &[crate::shader::UniformSpec],
+        specs: &[marchlab_shader::UniformSpec],
     ) {
         let values = resolve_values(specs, &config.values);
         let camera = config.render_camera();
@@ -293,7 +293,7 @@ impl Engine {
             for p in &assembly.passes {
                 needed[p.buffer] = true;
             }
-            let channels: Vec<&[Option<crate::shadertoy::Channel>; 4]> = assembly
+            let channels: Vec<&[Option<marchlab_scene::shadertoy::Channel>; 4]> = assembly
                 .passes
                 .iter()
                 .map(|p| &p.channels)

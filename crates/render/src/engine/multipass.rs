@@ -9,9 +9,9 @@ use std::path::PathBuf;
 
 use glow::HasContext;
 
-use crate::gpu::pingpong::PingPong;
-use crate::shadertoy::keyboard::Keyboard;
-use crate::shadertoy::{Channel, Filter, Wrap};
+use marchlab_gpu::pingpong::PingPong;
+use marchlab_scene::shadertoy::keyboard::Keyboard;
+use marchlab_scene::shadertoy::{Channel, Filter, Wrap};
 
 /// Everything a project's passes read and write besides their programs.
 pub struct Multipass {
@@ -44,17 +44,17 @@ impl Multipass {
         gl: &glow::Context,
         needed: [bool; 4],
         channels: &[&[Option<Channel>; 4]],
-    ) -> Result<Self, crate::gpu::texture::TextureError> {
+    ) -> Result<Self, marchlab_gpu::texture::TextureError> {
         let mut images = Vec::new();
         for c in channels.iter().flat_map(|c| c.iter().flatten()) {
             if let Channel::Texture { file, vflip, .. } = c {
                 if !images.iter().any(|(f, v, _, _)| f == file && v == vflip) {
-                    let (t, size) = crate::gpu::texture::load_with(gl, file, *vflip)?;
+                    let (t, size) = marchlab_gpu::texture::load_with(gl, file, *vflip)?;
                     images.push((file.clone(), *vflip, t, size));
                 }
             }
         }
-        let texture = crate::gpu::texture::nearest_texture;
+        let texture = marchlab_gpu::texture::nearest_texture;
         let keyboard_texture = texture(gl, "keyboard", glow::RED, (256, 3), &[0u8; 768])?;
         // What an empty or unbound channel reads: (0, 0, 0, 1), WebGL's incomplete texture.
         let black_texture = texture(gl, "empty channel", glow::RGBA, (1, 1), &[0, 0, 0, 255])?;
@@ -78,7 +78,7 @@ impl Multipass {
         gl: &glow::Context,
         size: [u32; 2],
         frame: i32,
-    ) -> Result<bool, crate::gpu::GlError> {
+    ) -> Result<bool, marchlab_gpu::GlError> {
         let restart = self.last_frame.is_some_and(|l| frame < l);
         if size != self.size || restart {
             for b in self.buffers.iter_mut() {
@@ -125,7 +125,7 @@ impl Multipass {
     }
 
     /// The back half of buffer `i`, to draw into.
-    pub fn back(&self, i: usize) -> Option<crate::gpu::pingpong::Back<'_>> {
+    pub fn back(&self, i: usize) -> Option<marchlab_gpu::pingpong::Back<'_>> {
         self.buffers[i].as_ref().map(PingPong::back)
     }
 
@@ -255,9 +255,9 @@ impl Multipass {
 /// frame, another sample or tile, reuses them).
 pub fn run_buffer_passes(
     gl: &glow::Context,
-    renderer: &crate::gpu::Renderer,
+    renderer: &marchlab_gpu::Renderer,
     loaded: &mut crate::engine::Loaded,
-    base: &crate::gpu::FrameInputs,
+    base: &marchlab_gpu::FrameInputs,
 ) -> Result<(), super::RenderWarning> {
     let Some(mp) = loaded.multipass.as_mut() else {
         return Ok(());
@@ -283,7 +283,7 @@ pub fn run_buffer_passes(
         let Some(back) = mp.back(pass.buffer) else {
             continue;
         };
-        let f = crate::gpu::FrameInputs {
+        let f = marchlab_gpu::FrameInputs {
             tile_offset: [0, 0],
             jitter: [0.0, 0.0],
             accumulate: None,

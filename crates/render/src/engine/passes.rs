@@ -6,9 +6,9 @@
 //! lists; a headless render at one sample is the one-pass case.
 
 use crate::engine::{Engine, FrameClock};
-use crate::gpu::target::{ColorFormat, Target, TargetError};
 use crate::refine::jitter;
-use crate::scene::SceneConfig;
+use marchlab_gpu::target::{ColorFormat, Target, TargetError};
+use marchlab_scene::scene::SceneConfig;
 
 /// A target a pass draws into.
 #[derive(Clone, Debug, PartialEq)]

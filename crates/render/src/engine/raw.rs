@@ -3,8 +3,8 @@
 //! (the temporal fill).
 
 use super::{Engine, FrameClock};
-use crate::gpu::Target;
-use crate::scene::SceneConfig;
+use marchlab_gpu::Target;
+use marchlab_scene::scene::SceneConfig;
 
 /// A uniform value set by [`Engine::draw_uniforms`].
 #[derive(Clone, Copy, Debug)]
@@ -45,7 +45,7 @@ impl Engine {
         rects: &[[u32; 4]],
     ) -> bool {
         let size = [target.width, target.height];
-        let quads = crate::gpu::program::clip_rects(rects, size);
+        let quads = marchlab_gpu::program::clip_rects(rects, size);
         self.draw_covering(target, config, clock, [size, [0, 0]], &quads)
     }
 

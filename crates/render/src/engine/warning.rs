@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use crate::gpu::GlError;
+use marchlab_gpu::GlError;
 
 /// A part of a frame that was skipped.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -9,9 +9,9 @@ use glam::DVec3;
 use serde::Serialize;
 
 use crate::engine::{BuildError, Engine, FrameClock, RawUniform};
-use crate::gpu::target::{ColorFormat, TargetError};
-use crate::gpu::Target;
-use crate::scene::{SceneConfig, Source};
+use marchlab_gpu::target::{ColorFormat, TargetError};
+use marchlab_gpu::Target;
+use marchlab_scene::scene::{SceneConfig, Source};
 
 pub mod numerics;
 mod record;
@@ -208,7 +208,7 @@ pub(crate) fn pass_config(config: &SceneConfig, pass: &str) -> Result<SceneConfi
         return Err(InspectError::Project);
     }
     let mut c = config.clone();
-    c.view = crate::scene::View::Color;
+    c.view = marchlab_scene::scene::View::Color;
     c.defines.retain(|(n, _)| n != pass);
     c.defines.push((pass.into(), "1".into()));
     Ok(c)

@@ -9,9 +9,9 @@ use glam::DVec3;
 
 use super::InspectError;
 use crate::engine::{Engine, FrameClock};
-use crate::gpu::target::ColorFormat;
-use crate::gpu::Target;
-use crate::scene::SceneConfig;
+use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::Target;
+use marchlab_scene::scene::SceneConfig;
 
 /// Above 1 by more than this, a slope proves the field is not 1-Lipschitz (f32 noise aside).
 pub const SLOPE_TOLERANCE: f64 = 1e-3;

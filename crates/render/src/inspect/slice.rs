@@ -9,9 +9,9 @@ use serde::Serialize;
 
 use super::{vec3, InspectError, Inspection};
 use crate::engine::{Engine, FrameClock, RawUniform};
-use crate::gpu::target::ColorFormat;
-use crate::gpu::Target;
-use crate::scene::SceneConfig;
+use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::Target;
+use marchlab_scene::scene::SceneConfig;
 
 /// Which second axis spans the plane with the ray.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]

@@ -21,8 +21,8 @@ use glow::HasContext;
 
 use super::textures::TexTarget;
 use super::tiles::{choose, runs, tile_area, tiles, Tile};
-use crate::gpu::target::ColorFormat;
-use crate::gpu::{GlError, Target};
+use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::{GlError, Target};
 
 /// Scene samples a filled pixel gets at once: about what a pixel that kept its history
 /// holds after a few dozen frames at 1/8 scale (one own sample per 16 frames), so a pixel an

@@ -13,8 +13,8 @@
 use glam::DMat3;
 use glow::HasContext;
 
-use crate::camera::Camera;
-use crate::gpu::{GlError, Target};
+use marchlab_gpu::{GlError, Target};
+use marchlab_scene::camera::Camera;
 
 mod fill;
 pub use fill::{FillDraw, FillSpent};
@@ -108,7 +108,7 @@ pub struct Temporal {
     /// What the last frame's fill drew (taken by the window to time it).
     pub last_fill: Option<FillSpent>,
     fill: Option<fill::Fill>,
-    upscale: crate::gpu::Upscaler,
+    upscale: marchlab_gpu::Upscaler,
 }
 
 impl Temporal {
@@ -147,7 +147,7 @@ impl Temporal {
             top_up: 0.0,
             last_fill: None,
             fill: None,
-            upscale: crate::gpu::Upscaler::new(gl)?,
+            upscale: marchlab_gpu::Upscaler::new(gl)?,
         })
     }
 
@@ -358,7 +358,7 @@ pub fn moving_frame(
     engine: &mut crate::engine::Engine,
     targets: &crate::engine::passes::Targets,
     temporal: &mut Temporal,
-    config: &crate::scene::SceneConfig,
+    config: &marchlab_scene::scene::SceneConfig,
     clock: crate::engine::FrameClock,
 ) -> Result<bool, GlError> {
     let (Some(scene), Some(output)) = (targets.get("scene"), targets.get("output")) else {

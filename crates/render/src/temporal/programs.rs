@@ -1,6 +1,6 @@
 //! The resolve's programs: `resolve.glsl` compiled once per pass with its `MODE_*` define.
 
-use crate::gpu::GlError;
+use marchlab_gpu::GlError;
 
 /// The passes of `resolve.glsl`, each its own program (one uber-shader with a mode uniform
 /// ran twice as slow on llvmpipe: it pays for the branches it skips).
@@ -46,5 +46,5 @@ pub(super) fn program(gl: &glow::Context, mode: Mode) -> Result<glow::Program, G
         super::FILL_SAMPLES,
         include_str!("resolve.glsl")
     );
-    crate::gpu::program::fullscreen_program(gl, &source, "the temporal resolve")
+    marchlab_gpu::program::fullscreen_program(gl, &source, "the temporal resolve")
 }

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::shader::uniforms::{UniformSpec, UniformValue};
+use marchlab_shader::uniforms::{UniformSpec, UniformValue};
 
 mod files;
 pub(crate) mod text;
@@ -222,7 +222,7 @@ impl Preset {
     /// Like [`Self::load_hashed`], from the editor's unsaved text when it holds one.
     pub fn load_unsaved(
         file: &Path,
-        unsaved: &crate::shader::Unsaved,
+        unsaved: &marchlab_shader::Unsaved,
     ) -> Result<(Self, u64), PresetError> {
         let io = |source| PresetError::Io {
             file: file.to_path_buf(),
@@ -231,7 +231,7 @@ impl Preset {
         // Unsaved texts are held by canonical path; errors name the path as given.
         let held = file.canonicalize().unwrap_or_else(|_| file.to_path_buf());
         let bytes = unsaved.read(&held).map_err(io)?;
-        let hash = crate::shader::reads::content_hash(&bytes);
+        let hash = marchlab_shader::reads::content_hash(&bytes);
         let text = String::from_utf8(bytes).map_err(|_| {
             io(std::io::Error::new(
                 std::io::ErrorKind::InvalidData,

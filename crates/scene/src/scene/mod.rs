@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 
 use crate::camera::Camera;
 use crate::preset::Preset;
-use crate::shader::uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue};
-use crate::shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads};
+use marchlab_shader::uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue};
+use marchlab_shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads};
 
 mod project;
 
@@ -73,7 +73,7 @@ pub struct SceneConfig {
     /// playing along it).
     pub follow_path: bool,
     /// Texts an editor holds unsaved (the language server), read in place of those files.
-    pub unsaved: crate::shader::Unsaved,
+    pub unsaved: marchlab_shader::Unsaved,
 }
 
 /// An assembled scene, ready to compile.
@@ -102,13 +102,13 @@ pub struct Assembly {
 impl Assembly {
     /// Identity of the programs this assembly compiles to (cache key).
     pub fn program_key(&self) -> u64 {
-        let mut key = crate::shader::reads::content_hash(self.assembled.source.as_bytes());
+        let mut key = marchlab_shader::reads::content_hash(self.assembled.source.as_bytes());
         for p in &self.passes {
             key = key.rotate_left(7)
-                ^ crate::shader::reads::content_hash(p.assembled.source.as_bytes());
+                ^ marchlab_shader::reads::content_hash(p.assembled.source.as_bytes());
         }
         if let Some(p) = &self.prepass {
-            key = key.rotate_left(11) ^ crate::shader::reads::content_hash(p.source.as_bytes());
+            key = key.rotate_left(11) ^ marchlab_shader::reads::content_hash(p.source.as_bytes());
         }
         key
     }
@@ -129,7 +129,7 @@ impl SceneConfig {
     /// texts where it holds them (the language server).
     pub fn from_preset_unsaved(
         file: &Path,
-        unsaved: &crate::shader::Unsaved,
+        unsaved: &marchlab_shader::Unsaved,
     ) -> Result<Self, SceneError> {
         let (preset, hash) = Preset::load_unsaved(file, unsaved)?;
         Ok(Self {
@@ -229,7 +229,7 @@ impl SceneConfig {
             let file = file.canonicalize().unwrap_or_else(|_| file.clone());
             reads
                 .files
-                .insert(file.clone(), crate::shader::Seen::Content(*hash));
+                .insert(file.clone(), marchlab_shader::Seen::Content(*hash));
             for r in &self.roots(project) {
                 let scene = r.join(&preset.scene);
                 match scene.canonicalize() {
@@ -240,7 +240,9 @@ impl SceneConfig {
             for tex in preset.textures.values() {
                 let p = preset.texture_path(&file, tex);
                 let p = p.canonicalize().unwrap_or(p);
-                reads.files.insert(p.clone(), crate::shader::Seen::now(&p));
+                reads
+                    .files
+                    .insert(p.clone(), marchlab_shader::Seen::now(&p));
             }
         }
         let result = self.assemble_into(project, &mut reads);
@@ -286,31 +288,31 @@ impl SceneConfig {
         let prepass = if cone {
             let mut pre = opts.clone();
             pre.defines.push(("CONE_PREPASS_PASS".into(), "1".into()));
-            Some(crate::shader::assemble(&entry, &pre)?)
+            Some(marchlab_shader::assemble(&entry, &pre)?)
         } else {
             None
         };
-        if !crate::shader::glsl_scan::defines_fn(&assembled.source, "main") {
+        if !marchlab_shader::glsl_scan::defines_fn(&assembled.source, "main") {
             return Err(AssembleError::NoEntry { file: entry }.into());
         }
         let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
         let compiled_out =
-            crate::shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);
+            marchlab_shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);
         if !diags.is_empty() {
             return Err(SceneError::Annotations(diags));
         }
         if let Some((file, preset)) = self.preset() {
             preset.check_uniforms(file, &specs, &compiled_out)?;
         }
-        let active = crate::shader::preprocess::active_lines(&assembled.source);
+        let active = marchlab_shader::preprocess::active_lines(&assembled.source);
         let mut warnings = Vec::new();
         // A wrapped Shadertoy program's `main` is marchlab's own.
         if !assembled.shadertoy
-            && crate::shader::glsl_scan::defines_fn(&assembled.source, "mainImage")
+            && marchlab_shader::glsl_scan::defines_fn(&assembled.source, "mainImage")
         {
             warnings.push(format!(
                 "{}: warning: defines both `main` and `mainImage`; marchlab runs `main` and ignores `mainImage` (delete one)",
-                crate::shader::diagnostics::display_path(&entry)
+                marchlab_shader::diagnostics::display_path(&entry)
             ));
         }
         // A sampler the enabled effects compile out (`textures` off) is neither bound nor a
@@ -387,7 +389,7 @@ impl SceneConfig {
             return Err(SceneError::Annotations(diags));
         }
         let compiled_out =
-            crate::shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);
+            marchlab_shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);
         let image = spec
             .passes
             .last()
@@ -459,7 +461,7 @@ impl SceneConfig {
             cause,
         })?;
         let note = match spec.widget {
-            crate::shader::Widget::Slider { min, max, .. }
+            marchlab_shader::Widget::Slider { min, max, .. }
                 if v.as_f32s()
                     .iter()
                     .any(|x| f64::from(*x) < min || f64::from(*x) > max) =>

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use super::project::{Channel, PassSpec, ProjectSpec, BUFFERS, SETTINGS};
 use crate::error::SceneError;
-use crate::shader::{
+use marchlab_shader::{
     assemble_traced, AssembleError, AssembleOptions, Assembled, Reads, Seen, Unsaved,
 };
 
@@ -146,12 +146,12 @@ fn entry_of_pass(assembled: Assembled, file: &Path) -> Result<Assembled, Assembl
     if assembled.shadertoy {
         return Ok(assembled);
     }
-    if crate::shader::glsl_scan::defines_fn(&assembled.source, "main") {
+    if marchlab_shader::glsl_scan::defines_fn(&assembled.source, "main") {
         let line = std::fs::read_to_string(file)
             .ok()
             .and_then(|t| {
                 t.lines()
-                    .position(|l| crate::shader::glsl_scan::defines_fn(l, "main"))
+                    .position(|l| marchlab_shader::glsl_scan::defines_fn(l, "main"))
             })
             .map_or(1, |i| i as u32 + 1);
         return Err(AssembleError::PassMain {

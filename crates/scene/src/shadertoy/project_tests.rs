@@ -145,7 +145,7 @@ fn errors_point_at_the_line_however_the_toml_is_written() {
 
 /// Assemble a project folder the way every command does.
 fn assemble(d: &Path) -> Result<(), String> {
-    let mut reads = crate::shader::Reads::default();
+    let mut reads = marchlab_shader::Reads::default();
     super::super::assemble::assemble_project(d, &[], &[], &Default::default(), &mut reads)
         .map(|_| ())
         .map_err(|e| e.to_string())

@@ -16,7 +16,7 @@ pub use out::{Exported, Input, InputKind, Pass};
 use rewrite::{float, Bake, Line};
 
 use crate::scene::{Marcher, Project, SceneConfig, Source};
-use crate::shader::preprocess::resolve_conditionals;
+use marchlab_shader::preprocess::resolve_conditionals;
 
 /// How to export.
 #[derive(Clone, Copy, Debug, Default)]

@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 
 use regex::Regex;
 
-use crate::shader::{UniformSpec, UniformType, UniformValue, Widget};
+use marchlab_shader::{UniformSpec, UniformType, UniformValue, Widget};
 
 use super::ExportError;
 
