@@ -2,7 +2,7 @@
 //! checkered ground, iTime) at WxH (default 1024x700) and SCALE (default 1/8), time stepping
 //! DT seconds a frame (default 1/30), 40 frames through the history (new pixels filled and
 //! topped up, filled only, waiting) and as plain upscaled frames, each also run on the
-//! background alone, scored by `marchlab::ghosting::score` (bench-interactive's ghost
+//! background alone, scored by `marchlab_lab::ghosting::score` (bench-interactive's ghost
 //! figure). With a fourth argument DIR (`-`: none), the topped-up frames are written there
 //! as PNGs. SETTLE and STRIDE: SETTLE frames first, then 24 scored frames STRIDE apart, ages
 //! counted in those (bench-interactive's ghost window: 21 and 1, DT about 0.042, one frame a
@@ -11,7 +11,7 @@
 //! `cargo run --release --example ghostcost [WxH] [SCALE] [DT] [DIR] [SETTLE] [STRIDE] [TOPUP]`,
 //! inside the checkout.
 
-use marchlab::ghosting::{alone, references, score};
+use marchlab_lab::ghosting::{alone, references, score};
 use marchlab_render::engine::passes::{self, Targets};
 use marchlab_render::engine::{Engine, FrameClock};
 use marchlab_render::progressive::{pass_list, specs};

@@ -40,7 +40,7 @@ pub enum Command {
         size: (u32, u32),
         /// Output format of the numerics check.
         #[arg(long, value_enum, default_value = "md")]
-        format: marchlab::report::Format,
+        format: marchlab_lab::report::Format,
     },
     /// Turn Shadertoy's JSON (API or export) into a project folder.
     ImportShadertoy {
@@ -75,7 +75,7 @@ pub enum Command {
     Library {
         /// Output format (md or json).
         #[arg(long, value_enum, default_value = "md")]
-        format: marchlab::report::Format,
+        format: marchlab_lab::report::Format,
     },
     /// Frame time, FPS and SDF evaluations per preset and size (the thesis's Tables 2 and 3).
     Bench(BenchArgs),
@@ -88,7 +88,7 @@ pub enum Command {
     BenchCompile(BenchCompileArgs),
     /// What `marchlab lsp` costs: keystroke to diagnostics against the uncached compile of the
     /// same program (interleaved), a cached keystroke against the assembly, idle memory and CPU.
-    BenchLsp(BenchLspArgs),
+    BenchLsp(marchlab_lsp::bench::BenchLspArgs),
     /// What writing an animation adds to rendering it: frames rendered and discarded vs
     /// rendered into GIF, APNG and (with ffmpeg) MP4, interleaved; medians and ratios.
     BenchExport(BenchExportArgs),
@@ -111,7 +111,7 @@ pub enum Command {
         case: Option<String>,
         /// Output format.
         #[arg(long, value_enum, default_value = "md")]
-        format: marchlab::report::Format,
+        format: marchlab_lab::report::Format,
         /// Mutation testing: apply each mutant of FILE (default shaders/probes/mutants.toml)
         /// to a copy of the library and run the catalogue on it; exit 1 if one survives.
         #[arg(long, value_name = "FILE", num_args = 0..=1, default_missing_value = "@library")]
@@ -333,7 +333,7 @@ pub struct BenchArgs {
     pub samples: u32,
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
-    pub format: marchlab::report::Format,
+    pub format: marchlab_lab::report::Format,
     /// Write the report to a file instead of stdout.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -347,7 +347,7 @@ pub struct SweepArgs {
     pub preset: String,
     /// NAME=FROM..TO[:log][:COUNT]; repeatable (each swept on its own).
     #[arg(long = "param", required = true)]
-    pub params: Vec<marchlab::accuracy::SweepParam>,
+    pub params: Vec<marchlab_lab::accuracy::SweepParam>,
     /// Reference settings NAME=VALUE beyond the built-in most-accurate values; repeatable.
     #[arg(long = "reference")]
     pub reference: Vec<String>,
@@ -385,7 +385,7 @@ pub struct CostArgs {
     pub samples: u32,
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
-    pub format: marchlab::report::Format,
+    pub format: marchlab_lab::report::Format,
 }
 
 /// `marchlab bench-reload`.
@@ -443,7 +443,7 @@ pub struct BenchCompileArgs {
     pub repeat: u32,
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
-    pub format: marchlab::report::Format,
+    pub format: marchlab_lab::report::Format,
     /// A second shader library (e.g. bench/shaders-v0.tar.gz, the library before the call-site
     /// restructuring) measured in the same run, interleaved; rows for both and the ratio.
     #[arg(long)]
@@ -468,23 +468,6 @@ pub struct ExportShadertoyArgs {
     /// Replace an existing file.
     #[arg(long)]
     pub force: bool,
-}
-
-/// `marchlab bench-lsp`.
-#[derive(Args, Debug, Clone)]
-pub struct BenchLspArgs {
-    /// The preset whose scene file is edited (in the editor's buffer only; nothing is written).
-    #[arg(long, default_value = "demo1")]
-    pub preset: String,
-    /// Keystrokes (medians are reported).
-    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=1000))]
-    pub repeat: u32,
-    /// Seconds the idle server is watched for memory and CPU.
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=600))]
-    pub idle_seconds: u32,
-    /// Output format.
-    #[arg(long, value_enum, default_value = "md")]
-    pub format: marchlab::report::Format,
 }
 
 /// `marchlab inspect`.
@@ -594,7 +577,7 @@ pub struct BenchInteractiveArgs {
     pub psnr_frames: u32,
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
-    pub format: marchlab::report::Format,
+    pub format: marchlab_lab::report::Format,
 }
 
 /// A count of timed frames (or saves): 1..=100000.

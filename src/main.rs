@@ -2,7 +2,6 @@
 
 mod cli;
 mod commands;
-mod lsp;
 
 use clap::Parser;
 
@@ -26,7 +25,7 @@ fn main() -> std::process::ExitCode {
     } else {
         match std::thread::Builder::new()
             .name("marchlab".into())
-            .stack_size(marchlab::app::COMPILER_STACK)
+            .stack_size(marchlab_gpu::COMPILER_STACK)
             .spawn(move || commands::dispatch(cli))
         {
             Ok(handle) => handle

@@ -121,7 +121,7 @@ fn an_exported_multipass_project_runs_in_the_browser_as_in_marchlab() {
     let pixels = got["pixels"]
         .as_str()
         .unwrap_or_else(|| panic!("{}", got["error"]));
-    let e = marchlab::image_diff::compare_rgba(&unhex(pixels), &want);
+    let e = marchlab_lab::image_diff::compare_rgba(&unhex(pixels), &want);
     eprintln!("feedback project, frame 3 of {last}: {:.1} dB", e.psnr_db);
     assert!(e.psnr_db >= 40.0, "{:.2} dB", e.psnr_db);
 }

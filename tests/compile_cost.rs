@@ -9,8 +9,8 @@ use common::*;
 use marchlab_scene::scene::{Project, SceneConfig};
 
 /// The frozen library, unpacked for as long as the returned guard lives.
-fn baseline() -> (Project, marchlab::baseline::Baseline) {
-    let b = marchlab::baseline::Baseline::open(&root().join("bench/shaders-v0.tar.gz"))
+fn baseline() -> (Project, marchlab_lab::baseline::Baseline) {
+    let b = marchlab_lab::baseline::Baseline::open(&root().join("bench/shaders-v0.tar.gz"))
         .expect("bench/shaders-v0.tar.gz");
     let project = Project {
         shader_roots: vec![b.root().to_path_buf()],
@@ -49,7 +49,7 @@ fn the_restructured_library_keeps_every_image_and_evaluation_count() {
                 .expect("render")
         };
         let (a, b) = (draw(&now), draw(&before));
-        let e = marchlab::image_diff::compare(&a, &b);
+        let e = marchlab_lab::image_diff::compare(&a, &b);
         let (evals, evals_before) = (a.stat_mean(0), b.stat_mean(0));
         let (steps, steps_before) = (a.stat_mean(1), b.stat_mean(1));
         report.push(format!(

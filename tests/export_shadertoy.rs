@@ -61,7 +61,7 @@ fn every_preset_round_trips_through_shadertoy_json_to_the_same_picture() {
         let mut imported = SceneConfig::from_project(&project);
         imported.time = preset.time;
         let got = common::render(&mut engine, &imported, common::W, common::H);
-        let e = marchlab::image_diff::compare_rgba(&got.color, &want.color);
+        let e = marchlab_lab::image_diff::compare_rgba(&got.color, &want.color);
         report.push(format!("{name}: {:.1} dB", e.psnr_db));
         assert!(
             e.psnr_db >= 40.0,
@@ -273,7 +273,7 @@ fn an_orbit_camera_and_kept_uniforms_render_the_preset_until_the_mouse_moves() {
         let mut config = SceneConfig::from_shader(&out);
         config.time = preset.time;
         let got = common::render(&mut engine, &config, 64, 48);
-        let e = marchlab::image_diff::compare_rgba(&got.color, &want.color);
+        let e = marchlab_lab::image_diff::compare_rgba(&got.color, &want.color);
         assert!(e.psnr_db >= 40.0, "{flag}: {:.2} dB", e.psnr_db);
     }
 }

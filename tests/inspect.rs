@@ -101,7 +101,7 @@ fn a_sphere_straight_ahead_steps_as_sphere_tracing_does_and_ends_at_the_rendered
     let mut project = common::project();
     project.shader_roots = vec![common::root().join("shaders").canonicalize().expect("root")];
     let config = marchlab_scene::scene::SceneConfig::from_shader(&shader);
-    let rays = marchlab::metric::rays(&mut engine, &project, &config, (w, h)).expect("rays");
+    let rays = marchlab_lab::metric::rays(&mut engine, &project, &config, (w, h)).expect("rays");
     let rendered = f64::from(rays.t[(y * w + x) as usize]);
     let end = json["end_t"].as_f64().expect("end");
     assert!(

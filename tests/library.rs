@@ -6,7 +6,7 @@ mod common;
 use std::process::Command;
 
 use common::*;
-use marchlab::golden;
+use marchlab_lab::golden;
 
 #[test]
 fn every_preset_matches_its_golden_image() {

@@ -5,8 +5,8 @@ mod common;
 
 use std::path::Path;
 
-use marchlab::image_diff::compare_rgba;
-use marchlab::metric::{agreement, aliasing_floor, rays, resolved};
+use marchlab_lab::image_diff::compare_rgba;
+use marchlab_lab::metric::{agreement, aliasing_floor, rays, resolved};
 use marchlab_scene::scene::{Project, SceneConfig};
 
 const SIZE: (u32, u32) = (80, 60);

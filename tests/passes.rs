@@ -49,7 +49,7 @@ fn one_sample_is_todays_image_bit_for_bit() {
         let img = engine
             .render(&config, &RenderRequest::new(common::W, common::H))
             .expect("render");
-        let e = marchlab::golden::compare_with_reference(&common::root(), name, &img.color)
+        let e = marchlab_lab::golden::compare_with_reference(&common::root(), name, &img.color)
             .expect("golden");
         assert!(e.psnr_db.is_infinite(), "{name}: {} dB", e.psnr_db);
         let many = engine
@@ -103,7 +103,7 @@ fn headless_samples_equal_the_windows_converged_image() {
         assert_eq!(samples_in_png(&shot), 16);
         assert_eq!(app.cmd("quit"), "ok");
         let a = image::open(&shot).expect("png").to_rgba8().into_raw();
-        let e = marchlab::image_diff::compare_rgba(&a, &b);
+        let e = marchlab_lab::image_diff::compare_rgba(&a, &b);
         assert!(e.psnr_db >= 50.0, "budget {budget}: {} dB", e.psnr_db);
     }
 }

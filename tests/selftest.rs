@@ -3,7 +3,7 @@
 
 mod common;
 
-use marchlab::selftest::{catalogue, run, Ctx};
+use marchlab_lab::selftest::{catalogue, run, Ctx};
 
 fn check(name: &str) {
     let (_ctx, mut engine) = common::engine();
@@ -100,9 +100,10 @@ cases!(
 #[test]
 fn every_mutant_of_the_library_is_killed() {
     let project = common::project();
-    let list =
-        marchlab::selftest::mutants::load(&marchlab::selftest::mutants::default_list(&project))
-            .expect("mutant list");
+    let list = marchlab_lab::selftest::mutants::load(
+        &marchlab_lab::selftest::mutants::default_list(&project),
+    )
+    .expect("mutant list");
     assert!(list.len() >= 70, "{} mutants", list.len());
     all_killed(&list);
 }
@@ -111,13 +112,13 @@ fn every_mutant_of_the_library_is_killed() {
 /// polyhedron (a test of its own, so it runs beside the shipped list).
 #[test]
 fn every_generated_mutant_of_the_library_table_is_killed() {
-    let list = marchlab::selftest::mutants::generated();
+    let list = marchlab_lab::selftest::mutants::generated();
     assert!(list.len() >= 80, "{} mutants", list.len());
     all_killed(&list);
 }
 
-fn all_killed(list: &[marchlab::selftest::mutants::Mutant]) {
-    use marchlab::selftest::mutants::{run_one, Fate};
+fn all_killed(list: &[marchlab_lab::selftest::mutants::Mutant]) {
+    use marchlab_lab::selftest::mutants::{run_one, Fate};
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
     let scratch = tempfile::tempdir().expect("tmp");

@@ -8,7 +8,7 @@
 
 mod common;
 
-use marchlab::image_diff::compare_rgba;
+use marchlab_lab::image_diff::compare_rgba;
 use marchlab_render::engine::passes::Targets;
 use marchlab_render::engine::{FrameClock, RenderRequest};
 use marchlab_render::progressive::specs;
@@ -236,10 +236,10 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
     // A sphere crossing a checkered ground (iTime: no motion vectors), a still camera; with
     // NO_SPHERE the background alone (bench-interactive's ghost scene).
     let configs = ghost_frames(36);
-    let alone: Vec<SceneConfig> = configs.iter().map(marchlab::ghosting::alone).collect();
+    let alone: Vec<SceneConfig> = configs.iter().map(marchlab_lab::ghosting::alone).collect();
     let size = (common::W, common::H);
     let (masks, bg) =
-        marchlab::ghosting::references(&mut engine, &project, &configs, &alone[0], size)
+        marchlab_lab::ghosting::references(&mut engine, &project, &configs, &alone[0], size)
             .expect("references");
     let gl = engine.gl.clone();
     let targets = window_targets(&gl, SCALE);
@@ -251,7 +251,7 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
             })
         };
         let (with, without) = (run(&configs), run(&alone));
-        marchlab::ghosting::score(&with, &without, &masks, &bg, common::W as usize)
+        marchlab_lab::ghosting::score(&with, &without, &masks, &bg, common::W as usize)
     };
     let filled = score(true);
     let waiting = score(false);
@@ -284,9 +284,10 @@ fn pixels_the_fill_drew_are_topped_up_with_the_time_the_window_spares() {
     let project = common::project();
     let configs = ghost_frames(24);
     let size = (common::W, common::H);
-    let alone = marchlab::ghosting::alone(&configs[0]);
-    let (masks, _) = marchlab::ghosting::references(&mut engine, &project, &configs, &alone, size)
-        .expect("references");
+    let alone = marchlab_lab::ghosting::alone(&configs[0]);
+    let (masks, _) =
+        marchlab_lab::ghosting::references(&mut engine, &project, &configs, &alone, size)
+            .expect("references");
     let gl = engine.gl.clone();
     let targets = window_targets(&gl, SCALE);
     engine.load(&project, &configs[0]).expect("load");
@@ -304,7 +305,7 @@ fn pixels_the_fill_drew_are_topped_up_with_the_time_the_window_spares() {
     let (mut sums, mut n) = ([0.0f64; 2], 0usize);
     let mut last_covered = vec![None; masks[0].len()];
     for k in 0..configs.len() {
-        let near = marchlab::ghosting::dilate(&masks[k], w, 16);
+        let near = marchlab_lab::ghosting::dilate(&masks[k], w, 16);
         for i in 0..masks[k].len() {
             if masks[k][i] {
                 last_covered[i] = Some(k);

@@ -43,7 +43,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         "0.7, 0.7, 0.7",
         "0.3, 0.8, 0.5",
     ];
-    let patterns = marchlab_live::save_patterns::all();
+    let patterns = marchlab_lab::save_patterns::all();
     assert_eq!(patterns.len(), colours.len());
     for (i, ((name, save), colour)) in patterns.into_iter().zip(colours).enumerate() {
         // The scene file is watched the first time the sphere's colour (a dependency) changes.

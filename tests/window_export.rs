@@ -92,6 +92,6 @@ fn the_console_exports_the_scene_as_shown_and_it_round_trips() {
             .to_rgba8()
             .into_raw()
     };
-    let e = marchlab::image_diff::compare_rgba(&load("got.png"), &load("want.png"));
+    let e = marchlab_lab::image_diff::compare_rgba(&load("got.png"), &load("want.png"));
     assert!(e.psnr_db >= 40.0, "{:.2} dB", e.psnr_db);
 }

@@ -279,7 +279,7 @@ impl Session {
     /// Median and latest frame figures as one `ok` line.
     pub fn fps_line(&self) -> String {
         let recent: Vec<f64> = self.stats.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
-        let s = crate::stats::Summary::of(&recent);
+        let s = marchlab_lab::stats::Summary::of(&recent);
         let span = match (self.stats.frame_ms.front(), self.stats.frame_ms.back()) {
             (Some(a), Some(b)) if self.stats.frame_ms.len() > 1 => {
                 (b.0 - a.0).as_secs_f64() / (self.stats.frame_ms.len() - 1) as f64

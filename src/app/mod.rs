@@ -41,7 +41,6 @@ use marchlab_render::engine::Engine;
 pub use marchlab_render::progressive::{DEFAULT_BUDGET_MS, DEFAULT_SAMPLES};
 use marchlab_scene::scene::{Project, SceneConfig};
 use session::Session;
-pub use worker::COMPILER_STACK;
 
 /// What the window is opened with.
 pub struct RunOptions {

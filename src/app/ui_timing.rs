@@ -30,7 +30,7 @@ pub(super) fn timing_window(ctx: &egui::Context, s: &mut Session) {
 
 /// FPS, CPU and GPU frame time, the last compile and the cost per pixel.
 fn times(ui: &mut egui::Ui, s: &Session, recent: &[f64]) {
-    let sum = crate::stats::Summary::of(recent);
+    let sum = marchlab_lab::stats::Summary::of(recent);
     ui.label(format!(
         "FPS {:.1}   CPU frame {:.1} ms (median {:.1})",
         1000.0 / sum.median_ms,

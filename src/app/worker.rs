@@ -54,10 +54,6 @@ pub struct BuildReply {
     pub background: Option<String>,
 }
 
-/// Stack of every thread that calls the driver's compiler: GLSL front ends recurse on
-/// long expressions. Reserved address space, not memory.
-pub const COMPILER_STACK: usize = 256 << 20;
-
 /// Handle to the worker threads; dropping it stops them and waits for them, so no thread is
 /// inside the driver when the window's context and the process are torn down (a compile
 /// still running at exit corrupted Mesa's heap: "double free or corruption" after `quit`).
@@ -86,7 +82,7 @@ impl Worker {
             };
             let spawned = std::thread::Builder::new()
                 .name(name.into())
-                .stack_size(COMPILER_STACK)
+                .stack_size(marchlab_gpu::COMPILER_STACK)
                 .spawn(move || run(shared, &queue, bg, &*reply));
             match spawned {
                 Ok(t) => threads.push(t),

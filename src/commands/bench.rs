@@ -3,8 +3,8 @@
 use std::process::ExitCode;
 
 use anyhow::Result;
-use marchlab::measure::{measure_samples, Measurement};
-use marchlab::report::{gl_header, num, Format, Table};
+use marchlab_lab::measure::{measure_samples, Measurement};
+use marchlab_lab::report::{gl_header, num, Format, Table};
 use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
 

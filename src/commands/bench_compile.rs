@@ -9,9 +9,9 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use marchlab::report::{gl_header, num, Format, Table};
-use marchlab::stats::Summary;
 use marchlab_gpu::{Program, Target};
+use marchlab_lab::report::{gl_header, num, Format, Table};
+use marchlab_lab::stats::Summary;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 use marchlab_shader::callgraph::CallGraph;
@@ -77,7 +77,7 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
     let baseline = args
         .baseline
         .as_deref()
-        .map(marchlab::baseline::Baseline::open)
+        .map(marchlab_lab::baseline::Baseline::open)
         .transpose()?;
     let mut libraries: Vec<(String, Project)> = vec![("current".into(), project.clone())];
     if let Some(b) = &baseline {

@@ -8,7 +8,7 @@ use std::time::Instant;
 use anyhow::Result;
 use marchlab::export::AnimationWriter;
 use marchlab::sequence::FrameSequence;
-use marchlab::stats::Summary;
+use marchlab_lab::stats::Summary;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 

@@ -10,8 +10,8 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
 use marchlab::app::client::ConsoleClient;
-use marchlab::report::{num, Table};
-use marchlab::stats::Summary;
+use marchlab_lab::report::{num, Table};
+use marchlab_lab::stats::Summary;
 use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
 
@@ -95,11 +95,11 @@ fn one(
         row.insert("psnr_frames".into(), psnr.len().into());
         row.insert(
             "moving_psnr_db".into(),
-            num(marchlab::stats::percentile(&sorted, 0.5), 1),
+            num(marchlab_lab::stats::percentile(&sorted, 0.5), 1),
         );
         row.insert(
             "moving_psnr_p10_db".into(),
-            num(marchlab::stats::percentile(&sorted, 0.1), 1),
+            num(marchlab_lab::stats::percentile(&sorted, 0.1), 1),
         );
         let ghost = ghost?;
         row.insert(
@@ -310,7 +310,7 @@ fn row(
     row
 }
 
-/// The ghosting run: a sphere crossing a still background ([`marchlab::ghosting::GHOST_SCENE`])
+/// The ghosting run: a sphere crossing a still background ([`marchlab_lab::ghosting::GHOST_SCENE`])
 /// in its own window with time playing, 24 consecutive frames captured after 20 to settle;
 /// then the same of the background alone (the baseline).
 fn ghost_run(
@@ -319,16 +319,16 @@ fn ghost_run(
     shaders: &Path,
     size: (u32, u32),
     taa: &str,
-) -> Result<marchlab::ghosting::GhostScore> {
+) -> Result<marchlab_lab::ghosting::GhostScore> {
     let shader = shaders.join("ghost.glsl");
-    std::fs::write(&shader, marchlab::ghosting::GHOST_SCENE)?;
+    std::fs::write(&shader, marchlab_lab::ghosting::GHOST_SCENE)?;
     let alone = shaders.join("ghost-alone.glsl");
     std::fs::write(
         &alone,
         format!(
             "#define {} 1\n{}",
-            marchlab::ghosting::NO_SPHERE,
-            marchlab::ghosting::GHOST_SCENE
+            marchlab_lab::ghosting::NO_SPHERE,
+            marchlab_lab::ghosting::GHOST_SCENE
         ),
     )?;
     // Both windows at the scale the first one settles on: a different scale is another

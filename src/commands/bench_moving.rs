@@ -7,8 +7,8 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use marchlab::capture::RenderParams;
-use marchlab::ghosting::{GhostScore, REFERENCE_SAMPLES};
-use marchlab::image_diff::compare_rgba;
+use marchlab_lab::ghosting::{GhostScore, REFERENCE_SAMPLES};
+use marchlab_lab::image_diff::compare_rgba;
 use marchlab_render::engine::{Engine, RenderRequest};
 use marchlab_scene::scene::Project;
 
@@ -37,7 +37,7 @@ fn one(project: &Project, engine: &mut Engine, shot: &Path) -> Result<f64> {
 }
 
 /// Frames until the pixels a moving object left look like the background again
-/// ([`marchlab::ghosting::score`]): `shots` are consecutive window frames of the ghost scene
+/// ([`marchlab_lab::ghosting::score`]): `shots` are consecutive window frames of the ghost scene
 /// at `shader`, each PNG carrying its camera and time; `alone` the same of the background
 /// alone (the scene with NO_SPHERE).
 pub fn ghosting(
@@ -56,11 +56,11 @@ pub fn ghosting(
     let (alone, _) = pixels(alone)?;
     let first = configs.first().context("no ghost frames")?;
     let mut background =
-        marchlab::ghosting::alone(&marchlab_scene::scene::SceneConfig::from_shader(shader));
+        marchlab_lab::ghosting::alone(&marchlab_scene::scene::SceneConfig::from_shader(shader));
     background.camera = first.camera;
     let (masks, bg) =
-        marchlab::ghosting::references(&mut engine, project, &configs, &background, size)?;
-    Ok(marchlab::ghosting::score(
+        marchlab_lab::ghosting::references(&mut engine, project, &configs, &background, size)?;
+    Ok(marchlab_lab::ghosting::score(
         &frames,
         &alone,
         &masks,

@@ -12,7 +12,7 @@ use std::time::Duration;
 
 use anyhow::{bail, Context, Result};
 use marchlab::app::client::{field, ConsoleClient};
-use marchlab::stats::Summary;
+use marchlab_lab::stats::Summary;
 use marchlab_scene::scene::{Project, SceneConfig};
 
 use crate::cli::BenchReloadArgs;

@@ -8,13 +8,13 @@ use marchlab_scene::scene::Marcher;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use marchlab::accuracy::MARCHER_REFERENCE;
-use marchlab::image_diff::compare_rgba;
-use marchlab::measure::{measure_samples, Measurement};
-use marchlab::metric::{agreement, aliasing_floor, rays, resolved, RayAgreement};
-use marchlab::report::{gl_header, num, Table};
-use marchlab::stats::Summary;
 use marchlab_gpu::Readback;
+use marchlab_lab::accuracy::MARCHER_REFERENCE;
+use marchlab_lab::image_diff::compare_rgba;
+use marchlab_lab::measure::{measure_samples, Measurement};
+use marchlab_lab::metric::{agreement, aliasing_floor, rays, resolved, RayAgreement};
+use marchlab_lab::report::{gl_header, num, Table};
+use marchlab_lab::stats::Summary;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
@@ -107,7 +107,7 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
     let (size, n) = (args.size, args.samples);
     // Reference: the plain marcher with an exact ground plane at the most accurate settings.
     let mut reference = base.clone();
-    reference.marcher = marchlab::accuracy::reference_marcher(&[]);
+    reference.marcher = marchlab_lab::accuracy::reference_marcher(&[]);
     let specs = engine.load(project, &reference)?.assembly.specs.clone();
     let settings: Vec<(String, String)> = MARCHER_REFERENCE
         .iter()
@@ -168,7 +168,7 @@ fn measure(
     project: &Project,
     args: &CostArgs,
     rows: &mut [Row],
-    ref_rays: &marchlab::metric::RayMap,
+    ref_rays: &marchlab_lab::metric::RayMap,
     bar: &indicatif::ProgressBar,
 ) -> Result<Vec<Measured>> {
     let (size, n) = (args.size, args.samples);

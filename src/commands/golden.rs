@@ -5,8 +5,8 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use anyhow::Result;
-use marchlab::golden;
 use marchlab_gpu::HeadlessContext;
+use marchlab_lab::golden;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::Project;
 

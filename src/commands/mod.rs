@@ -4,7 +4,6 @@ mod bench;
 mod bench_compile;
 mod bench_export;
 mod bench_interactive;
-mod bench_lsp;
 mod bench_moving;
 mod bench_reload;
 mod check;
@@ -111,7 +110,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Bench(args)) => bench::run(&project, &args),
         Some(Command::BenchReload(args)) => bench_reload::run(&project, &args),
         Some(Command::BenchCompile(args)) => bench_compile::run(&project, &args),
-        Some(Command::BenchLsp(args)) => bench_lsp::run(&project, &args),
+        Some(Command::BenchLsp(args)) => marchlab_lsp::bench::run(&project, &args),
         Some(Command::BenchExport(args)) => bench_export::run(&project, &args),
         Some(Command::Inspect(args)) => inspect::run(&project, &args),
         Some(Command::BenchInteractive(args)) => bench_interactive::run(&project, &args),
@@ -131,7 +130,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Init { dir, name }) => init::run(&dir, &name),
         Some(Command::Library { format }) => library_table(format),
         Some(Command::ExportShadertoy(args)) => export_shadertoy::run(&project, &args),
-        Some(Command::Lsp) => crate::lsp::serve().map(|()| ExitCode::SUCCESS),
+        Some(Command::Lsp) => marchlab_lsp::serve().map(|()| ExitCode::SUCCESS),
         Some(Command::Presets) => {
             for (name, file) in project.preset_files() {
                 match marchlab_scene::preset::Preset::load(&file) {
@@ -275,7 +274,7 @@ fn diff(
             y.dimensions()
         );
     }
-    let e = marchlab::image_diff::compare_rgba(x.as_raw(), y.as_raw());
+    let e = marchlab_lab::image_diff::compare_rgba(x.as_raw(), y.as_raw());
     println!(
         "psnr_db {:.2} rmse {:.5} frac_off {:.4}",
         e.psnr_db, e.rmse, e.frac_off
@@ -321,22 +320,22 @@ fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode>
 
 /// Copy a folder tree (a private copy of the shaders a benchmark may edit).
 pub(crate) fn copy_dir(from: &std::path::Path, to: &std::path::Path) -> Result<()> {
-    marchlab::selftest::mutants::copy_dir(from, to)
+    marchlab_lab::selftest::mutants::copy_dir(from, to)
         .with_context(|| format!("copy {} to {}", from.display(), to.display()))
 }
 
 /// `marchlab library`.
-fn library_table(format: marchlab::report::Format) -> Result<ExitCode> {
-    let rows = marchlab::library::table();
+fn library_table(format: marchlab_lab::report::Format) -> Result<ExitCode> {
+    let rows = marchlab_lab::sdf_table::table();
     match format {
-        marchlab::report::Format::Json => {
+        marchlab_lab::report::Format::Json => {
             println!(
                 "{}",
-                serde_json::to_string_pretty(&marchlab::library::json(&rows))?
+                serde_json::to_string_pretty(&marchlab_lab::sdf_table::json(&rows))?
             )
         }
-        marchlab::report::Format::Md => print!("{}", marchlab::library::markdown(&rows)),
-        marchlab::report::Format::Csv => {
+        marchlab_lab::report::Format::Md => print!("{}", marchlab_lab::sdf_table::markdown(&rows)),
+        marchlab_lab::report::Format::Csv => {
             bail!("--format csv: the library table comes as md or json")
         }
     }

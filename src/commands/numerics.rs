@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{bail, Result};
-use marchlab::report::{finite, Format, Table};
+use marchlab_lab::report::{finite, Format, Table};
 use marchlab_render::inspect::numerics::{self, numerics_config, Figures, SLOPE_TOLERANCE};
 use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};

@@ -3,15 +3,15 @@
 use std::process::ExitCode;
 
 use anyhow::Result;
-use marchlab::report::{gl_header, Format, Table};
-use marchlab::selftest::{run as run_cases, Ctx};
+use marchlab_lab::report::{gl_header, Format, Table};
+use marchlab_lab::selftest::{run as run_cases, Ctx};
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::Project;
 use serde_json::{Map, Value};
 
 /// `selftest --guards`: the catalogue table (feature, cases, mutants of the shipped list).
 pub fn guards(project: &Project) -> Result<ExitCode> {
-    use marchlab::selftest::{catalogue, guards, mutants};
+    use marchlab_lab::selftest::{catalogue, guards, mutants};
     let list = mutants::full_list(&mutants::default_list(project))?;
     print!("{}", guards::markdown(&guards::table(&catalogue(), &list)));
     Ok(ExitCode::SUCCESS)
@@ -74,7 +74,7 @@ pub fn run(project: &Project, case: Option<&str>, format: Format) -> Result<Exit
 
 /// `marchlab selftest --mutants [FILE]`: the mutation table.
 pub fn run_mutants(project: &Project, list: &std::path::Path) -> Result<ExitCode> {
-    use marchlab::selftest::mutants::{self, Fate};
+    use marchlab_lab::selftest::mutants::{self, Fate};
     // The shipped list comes with the library table's generated mutants.
     let (list, all) = if list.as_os_str() == "@library" {
         let list = mutants::default_list(project);

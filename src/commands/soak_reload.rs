@@ -10,8 +10,8 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
 use marchlab::app::client::ConsoleClient;
-use marchlab::stats::Summary;
-use marchlab_live::save_patterns::{self, Save};
+use marchlab_lab::save_patterns::{self, Save};
+use marchlab_lab::stats::Summary;
 
 use crate::cli::SoakReloadArgs;
 

@@ -5,11 +5,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
-use marchlab::accuracy::REFERENCE;
 use marchlab::capture::write_png;
-use marchlab::measure::{measure_samples, Measurement};
-use marchlab::metric::{agreement, aliasing_floor, rays};
-use marchlab::report::{gl_header, Table};
+use marchlab_lab::accuracy::REFERENCE;
+use marchlab_lab::measure::{measure_samples, Measurement};
+use marchlab_lab::metric::{agreement, aliasing_floor, rays};
+use marchlab_lab::report::{gl_header, Table};
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 use marchlab_shader::{UniformSpec, UniformType};
@@ -29,7 +29,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let specs = engine.load(project, &base)?.assembly.specs.clone();
     check_params(&mut engine, &specs, args)?;
     let mut reference = base.clone();
-    reference.marcher = marchlab::accuracy::reference_marcher(&base.marcher);
+    reference.marcher = marchlab_lab::accuracy::reference_marcher(&base.marcher);
     let mut applied =
         super::apply_settings(&mut reference, &specs, &reference_settings(&specs, args)?)?;
     applied.push(format!(
@@ -217,7 +217,7 @@ impl Sweep<'_> {
         &mut self,
         base: &SceneConfig,
         specs: &[UniformSpec],
-        ref_rays: &marchlab::metric::RayMap,
+        ref_rays: &marchlab_lab::metric::RayMap,
     ) -> Result<Vec<SweepRow>> {
         let mut rows = Vec::new();
         for p in &self.args.params {

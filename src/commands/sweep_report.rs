@@ -5,12 +5,12 @@ use std::path::Path;
 
 use anyhow::Result;
 use marchlab::capture::write_png;
-use marchlab::image_diff::compare;
-use marchlab::measure::Measurement;
-use marchlab::metric::RayAgreement;
-use marchlab::plot::{write_svg, Point};
-use marchlab::report::{num, Format, Table};
 use marchlab_gpu::Readback;
+use marchlab_lab::image_diff::compare;
+use marchlab_lab::measure::Measurement;
+use marchlab_lab::metric::RayAgreement;
+use marchlab_lab::plot::{write_svg, Point};
+use marchlab_lab::report::{num, Format, Table};
 use serde_json::{Map, Value};
 
 /// One measured setting: the reference again, or one swept value.

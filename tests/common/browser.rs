@@ -97,7 +97,7 @@ pub fn psnrs(result: &Value, wants: &[(String, Vec<u8>)]) -> Vec<(String, f64)> 
             let pixels = got["pixels"]
                 .as_str()
                 .unwrap_or_else(|| panic!("{name}: {}", got["error"]));
-            let e = marchlab::image_diff::compare_rgba(&unhex(pixels), want);
+            let e = marchlab_lab::image_diff::compare_rgba(&unhex(pixels), want);
             (name.clone(), e.psnr_db)
         })
         .collect()

@@ -26,6 +26,10 @@ pub use renderer::{CameraUniforms, FrameInputs, Renderer};
 pub use target::{Readback, Target};
 pub use upscale::Upscaler;
 
+/// Stack of every thread that calls the driver's compiler: GLSL front ends recurse on
+/// long expressions. Reserved address space, not memory.
+pub const COMPILER_STACK: usize = 256 << 20;
+
 /// GL vendor, renderer and version strings, for reports.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct GlInfo {

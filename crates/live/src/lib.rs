@@ -6,5 +6,4 @@
 
 pub mod build_queue;
 pub mod live;
-pub mod save_patterns;
 pub mod watch;

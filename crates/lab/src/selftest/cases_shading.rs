@@ -5,9 +5,9 @@ use super::CaseError;
 use glam::DVec3;
 use marchlab_scene::scene::{Effect, Marcher};
 
-use super::exact;
 use super::probe::ProbeSpec;
 use super::{Case, Ctx, Outcome};
+use crate::exact;
 
 pub fn cases() -> Vec<Case> {
     vec![

@@ -4,6 +4,7 @@
 //! go-to-definition and completion read the include tree ([`symbols`]) and the SDF library
 //! table. The protocol is `lsp-server` and `lsp-types`; nothing here writes a user's file.
 
+pub mod bench;
 mod checker;
 mod documents;
 mod handlers;

@@ -54,7 +54,7 @@ pub fn box_term(d: V2) -> f64 {
 }
 
 /// The 3D box distance (the selftest's exact one).
-pub use crate::selftest::exact::boxd as sd_box;
+pub use crate::exact::boxd as sd_box;
 
 /// The 2D box distance.
 pub fn sd_box2(p: V2, b: V2) -> f64 {

@@ -15,7 +15,6 @@ mod cases_shading;
 mod cases_shadow;
 mod cases_shapes;
 mod cases_surface;
-pub mod exact;
 pub mod guards;
 pub mod mutants;
 pub mod probe;

@@ -64,7 +64,7 @@ impl Checker {
         let worker_shared = shared.clone();
         let thread = std::thread::Builder::new()
             .name("marchlab-lsp-check".into())
-            .stack_size(marchlab::app::COMPILER_STACK)
+            .stack_size(marchlab_gpu::COMPILER_STACK)
             .spawn(move || Worker::new(worker_shared, send).run())?;
         Ok(Self {
             shared,

@@ -6,9 +6,9 @@ use super::CaseError;
 use glam::DVec3;
 use marchlab_scene::scene::Effect;
 
-use super::exact::{self, Lcg};
 use super::probe::ProbeSpec;
 use super::{Case, Ctx, Outcome};
+use crate::exact::{self, Lcg};
 
 pub fn cases() -> Vec<Case> {
     vec![

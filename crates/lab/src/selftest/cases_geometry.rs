@@ -4,9 +4,9 @@
 use super::CaseError;
 use glam::DVec3;
 
-use super::exact::{self, Lcg};
 use super::probe::ProbeSpec;
 use super::{Case, Ctx, Outcome};
+use crate::exact::{self, Lcg};
 
 pub fn cases() -> Vec<Case> {
     vec![

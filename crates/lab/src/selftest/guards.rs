@@ -79,7 +79,7 @@ mod tests {
 
     #[test]
     fn every_feature_has_two_cases_and_three_mutants_and_every_guard_is_known() {
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shaders");
         let mutants =
             super::super::mutants::full_list(&root.join("probes/mutants.toml")).expect("list");
         let cases = super::super::catalogue();

@@ -10,7 +10,7 @@ use lsp_types::{
     GotoDefinitionParams, GotoDefinitionResponse, Hover, HoverContents, HoverParams, Location,
     MarkupContent, MarkupKind, Position, Range, TextDocumentPositionParams,
 };
-use marchlab::library::{self, Func};
+use marchlab_lab::sdf_table::{self, Func};
 use serde_json::Value;
 
 use super::documents::{path_of, uri_of, Documents};
@@ -145,7 +145,7 @@ impl At {
     }
 
     fn completions(&self) -> Vec<CompletionItem> {
-        let rows = library::table();
+        let rows = sdf_table::table();
         let mut items: Vec<CompletionItem> = rows
             .iter()
             .map(|f| CompletionItem {
@@ -196,7 +196,7 @@ impl At {
 
 /// What the library table says of every overload named `word`.
 fn library_words(word: &str) -> Option<String> {
-    let rows: Vec<Func> = library::table()
+    let rows: Vec<Func> = sdf_table::table()
         .into_iter()
         .filter(|f| f.name == word)
         .collect();
@@ -213,17 +213,17 @@ fn library_words(word: &str) -> Option<String> {
 /// A row's promise in words: exact, bound or its Lipschitz factor, its kind and file.
 fn promise(f: &Func) -> String {
     let what = match f.class {
-        library::Class::Exact => "exact: the true distance".to_string(),
-        library::Class::Bound(_) => {
+        sdf_table::Class::Exact => "exact: the true distance".to_string(),
+        sdf_table::Class::Bound(_) => {
             "bound: never above the true distance (safe to march)".to_string()
         }
-        library::Class::Field { lipschitz, .. } if lipschitz <= 1.0 => {
+        sdf_table::Class::Field { lipschitz, .. } if lipschitz <= 1.0 => {
             format!(
                 "{}: a bound of the distance (safe to march)",
                 f.class.words()
             )
         }
-        library::Class::Field { .. } => format!(
+        sdf_table::Class::Field { .. } => format!(
             "{}: not a distance; march it with a step factor of 1 / the factor",
             f.class.words()
         ),

@@ -237,7 +237,7 @@ fn far_distance(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
                 wrong += usize::from(o[0][1] > 0.5);
                 continue;
             }
-            match super::exact::ray_sphere(*ro, *rd, DVec3::new(0.0, 0.0, -d), d / 10.0) {
+            match crate::exact::ray_sphere(*ro, *rd, DVec3::new(0.0, 0.0, -d), d / 10.0) {
                 Some(t) if o[0][1] > 0.5 => worst = worst.max((f64::from(o[0][0]) - t).abs() / t),
                 _ => wrong += 1,
             }
@@ -272,7 +272,7 @@ fn eps_below_resolution(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let max_steps = out.iter().map(|o| f64::from(o[0][3])).fold(0.0, f64::max);
     let stalled = out.iter().filter(|o| o[1][0] > 0.5).count();
     let accurate = rays.iter().zip(&out).all(|((ro, rd, _), o)| {
-        super::exact::ray_sphere(*ro, *rd, DVec3::new(0.0, 0.0, -1000.0), 100.0)
+        crate::exact::ray_sphere(*ro, *rd, DVec3::new(0.0, 0.0, -1000.0), 100.0)
             .is_some_and(|t| (f64::from(o[0][0]) - t).abs() / t < 1e-5)
     });
     // Each ray stops either because float rounding drove d to <= 0 (a hit) or because |d|

@@ -10,7 +10,7 @@ use marchlab_scene::scene::{Project, SceneConfig};
 
 /// The ghosting scene: a sphere crossing a checkered ground at 2 units a second (iTime),
 /// a still camera. With NO_SPHERE, the background alone.
-pub const GHOST_SCENE: &str = include_str!("../shaders/probes/ghost.glsl");
+pub const GHOST_SCENE: &str = include_str!("../../../shaders/probes/ghost.glsl");
 
 /// The define that hides the ghost scene's sphere (out of every ray's way, time still read).
 pub const NO_SPHERE: &str = "NO_SPHERE";

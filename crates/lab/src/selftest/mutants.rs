@@ -49,9 +49,9 @@ pub fn full_list(path: &Path) -> Result<Vec<Mutant>, MutantListError> {
 
 /// The table's generated mutants (see [`full_list`]).
 pub fn generated() -> Vec<Mutant> {
-    use crate::library::Kind;
+    use crate::sdf_table::Kind;
     let mut out = Vec::new();
-    for f in crate::library::table() {
+    for f in crate::sdf_table::table() {
         if !matches!(f.kind, Kind::Primitive | Kind::Shape2d | Kind::Polyhedron) {
             continue;
         }
@@ -194,7 +194,7 @@ pub fn copy_dir(from: &Path, to: &Path) -> std::io::Result<()> {
 /// Apply `m` to a copy of the library under `scratch` and run the catalogue on it, stopping
 /// at the first failing case.
 pub fn run_one(engine: &mut Engine, project: &Project, m: &Mutant, scratch: &Path) -> Fate {
-    let root = scratch.join("shaders");
+    let root = scratch.join("../../shaders");
     let _ = std::fs::remove_dir_all(&root);
     if let Err(e) = copy_dir(&library_root(project), &root) {
         return Fate::Stale(format!("cannot copy the library: {e}"));
@@ -243,7 +243,7 @@ mod tests {
 
     #[test]
     fn the_shipped_list_parses_and_every_text_is_in_the_library() {
-        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shaders");
         let list = load(&root.join("probes/mutants.toml")).expect("mutants.toml");
         assert!(list.len() >= 30, "{} mutants", list.len());
         for m in &list {

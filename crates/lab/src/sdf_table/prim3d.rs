@@ -28,7 +28,7 @@ fn row(
 /// The pyramid over [-0.5, 0.5]^2 at y = 0 with apex (0, h, 0) by its definition: the
 /// nearest of its six triangles (four sides, the base as two), negative inside.
 fn pyramid(p: V3, h: f64) -> f64 {
-    let t = crate::selftest::exact::triangle;
+    let t = crate::exact::triangle;
     let apex = V3::new(0.0, h, 0.0);
     let c = [
         V3::new(-0.5, 0.0, -0.5),
@@ -222,7 +222,7 @@ pub fn rows() -> Vec<Func> {
             let q = p.abs();
             (q.z - 0.5).max((q.x * 0.866025 + p.y * 0.5).max(-p.y) - 0.4)
         }, Bound(|p| truth::tri_prism(p, 0.8, 0.5)), 0.8),
-        row("sdCapsule", "float sdCapsule(vec3 p, vec3 a, vec3 b, float r)", "return sdCapsule(p, vec3(-0.5, 0.0, 0.0), vec3(0.5, 0.2, 0.0), 0.3);", |p| crate::selftest::exact::segment(p, V3::new(-0.5, 0.0, 0.0), V3::new(0.5, 0.2, 0.0)) - 0.3, Exact, 0.8),
+        row("sdCapsule", "float sdCapsule(vec3 p, vec3 a, vec3 b, float r)", "return sdCapsule(p, vec3(-0.5, 0.0, 0.0), vec3(0.5, 0.2, 0.0), 0.3);", |p| crate::exact::segment(p, V3::new(-0.5, 0.0, 0.0), V3::new(0.5, 0.2, 0.0)) - 0.3, Exact, 0.8),
         row("sdVerticalCapsule", "float sdVerticalCapsule(vec3 p, float h, float r)", "return sdVerticalCapsule(p, 1.0, 0.3);", |p| V3::new(p.x, p.y - clamp(p.y, 0.0, 1.0), p.z).length() - 0.3, Exact, 1.0),
         row("sdCappedCylinder", "float sdCappedCylinder(vec3 p, float h, float r)", "return sdCappedCylinder(p, 1.0, 0.5);", |p| box_term(V2::new(xz(p).length(), p.y).abs() - V2::new(0.5, 1.0)), Exact, 1.0),
         row("sdCappedCylinder", "float sdCappedCylinder(vec3 p, vec3 a, vec3 b, float r)", "return sdCappedCylinder(p, vec3(-0.3, -0.5, 0.1), vec3(0.4, 0.6, -0.2), 0.35);", |p| capped_cylinder_ab(p, V3::new(-0.3, -0.5, 0.1), V3::new(0.4, 0.6, -0.2), 0.35), Exact, 1.0),
@@ -266,15 +266,15 @@ pub fn rows() -> Vec<Func> {
             let r = V3::new(1.0, 0.5, 0.25);
             let (k0, k1) = ((p / r).length(), (p / (r * r)).length());
             if k1 > 0.0 { k0 * (k0 - 1.0) / k1 } else { -0.25 }
-        }, Bound(|p| crate::selftest::exact::ellipsoid(p, V3::new(1.0, 0.5, 0.25))), 1.0),
+        }, Bound(|p| crate::exact::ellipsoid(p, V3::new(1.0, 0.5, 0.25))), 1.0),
         row("sdVesicaSegment", "float sdVesicaSegment(vec3 p, vec3 a, vec3 b, float w)", "return sdVesicaSegment(p, vec3(-0.6, -0.3, 0.0), vec3(0.6, 0.4, 0.1), 0.3);", |p| vesica(p, V3::new(-0.6, -0.3, 0.0), V3::new(0.6, 0.4, 0.1), 0.3), Exact, 0.8),
         row("sdRhombus", "float sdRhombus(vec3 p, float la, float lb, float h, float ra)", "return sdRhombus(p, 0.8, 0.5, 0.15, 0.05);", |p| rhombus(p, 0.8, 0.5, 0.15, 0.05), Exact, 0.8),
-        row("sdOctahedron", "float sdOctahedron(vec3 p, float s)", "return sdOctahedron(p, 1.0);", |p| crate::selftest::exact::octahedron(p, 1.0), Exact, 1.0),
+        row("sdOctahedron", "float sdOctahedron(vec3 p, float s)", "return sdOctahedron(p, 1.0);", |p| crate::exact::octahedron(p, 1.0), Exact, 1.0),
         row("sdPyramid", "float sdPyramid(vec3 p, float h)", "return sdPyramid(p, 0.9);", |p| pyramid(p, 0.9), Exact, 0.9),
-        row("sdOctahedronBound", "float sdOctahedronBound(vec3 p, float s)", "return sdOctahedronBound(p, 1.0);", |p| (p.x.abs() + p.y.abs() + p.z.abs() - 1.0) * 0.57735027, Bound(|p| crate::selftest::exact::octahedron(p, 1.0)), 1.0),
-        row("udTriangle", "float udTriangle(vec3 p, vec3 a, vec3 b, vec3 c)", "return udTriangle(p, vec3(-0.6, -0.3, 0.1), vec3(0.7, -0.2, -0.2), vec3(0.0, 0.6, 0.3));", |p| crate::selftest::exact::triangle(p, V3::new(-0.6, -0.3, 0.1), V3::new(0.7, -0.2, -0.2), V3::new(0.0, 0.6, 0.3)), Exact, 0.8),
+        row("sdOctahedronBound", "float sdOctahedronBound(vec3 p, float s)", "return sdOctahedronBound(p, 1.0);", |p| (p.x.abs() + p.y.abs() + p.z.abs() - 1.0) * 0.57735027, Bound(|p| crate::exact::octahedron(p, 1.0)), 1.0),
+        row("udTriangle", "float udTriangle(vec3 p, vec3 a, vec3 b, vec3 c)", "return udTriangle(p, vec3(-0.6, -0.3, 0.1), vec3(0.7, -0.2, -0.2), vec3(0.0, 0.6, 0.3));", |p| crate::exact::triangle(p, V3::new(-0.6, -0.3, 0.1), V3::new(0.7, -0.2, -0.2), V3::new(0.0, 0.6, 0.3)), Exact, 0.8),
         row("udQuad", "float udQuad(vec3 p, vec3 a, vec3 b, vec3 c, vec3 d)", "return udQuad(p, vec3(-0.6, -0.3, -0.15), vec3(0.5, -0.4, 0.06), vec3(0.6, 0.5, 0.17), vec3(-0.5, 0.6, -0.04));", |p| {
-            let t = crate::selftest::exact::triangle;
+            let t = crate::exact::triangle;
             t(p, QUAD[0], QUAD[1], QUAD[2]).min(t(p, QUAD[0], QUAD[2], QUAD[3]))
         }, Exact, 0.8),
         row("sdCross", "float sdCross(vec3 p, float w)", "return sdCross(p, 0.3);", |p| {

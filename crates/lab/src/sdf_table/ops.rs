@@ -151,7 +151,7 @@ pub fn rows() -> Vec<Func> {
             sd_box(V3::new(c * q.x + s * q.y, -s * q.x + c * q.y, q.z), V3::new(0.5, 0.3, 0.2))
         }, Exact),
         row("opScaled", Transform, tf, "float opScaled(float d, float s)", "return opScaled(sdBox(scaleUniform(p, 0.5), vec3(1.0, 0.5, 0.25)), 0.5);", |p| sd_box(p / 0.5, V3::new(1.0, 0.5, 0.25)) * 0.5, Exact),
-        row("opScaledNonUniform", Transform, tf, "float opScaledNonUniform(float d, vec3 s)", "return opScaledNonUniform(sdSphere(scaleNonUniform(p, vec3(1.0, 0.5, 0.25)), 1.0), vec3(1.0, 0.5, 0.25));", |p| (p / V3::new(1.0, 0.5, 0.25)).length() * 0.25 - 0.25, Class::Bound(|p| crate::selftest::exact::ellipsoid(p, V3::new(1.0, 0.5, 0.25)))),
+        row("opScaledNonUniform", Transform, tf, "float opScaledNonUniform(float d, vec3 s)", "return opScaledNonUniform(sdSphere(scaleNonUniform(p, vec3(1.0, 0.5, 0.25)), 1.0), vec3(1.0, 0.5, 0.25));", |p| (p / V3::new(1.0, 0.5, 0.25)).length() * 0.25 - 0.25, Class::Bound(|p| crate::exact::ellipsoid(p, V3::new(1.0, 0.5, 0.25)))),
         row("opTwist", Transform, tf, "vec3 opTwist(vec3 p, float k)", "return sdBox(opTwist(p, 1.0), vec3(0.3, 0.3, 0.8));", |p| {
             let (c, s) = (p.y.cos(), p.y.sin());
             sd_box(V3::new(c * p.x + s * p.z, -s * p.x + c * p.z, p.y), V3::new(0.3, 0.3, 0.8))

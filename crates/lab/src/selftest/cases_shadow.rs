@@ -5,9 +5,9 @@
 
 use glam::DVec3;
 
-use super::exact;
 use super::steps::{self, TraceSpec};
 use super::{Case, CaseError, Ctx, Outcome};
+use crate::exact;
 use marchlab_scene::scene::{Effect, Marcher};
 
 pub fn cases() -> Vec<Case> {

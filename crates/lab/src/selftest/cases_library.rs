@@ -2,11 +2,11 @@
 //! row's probe body) at its sample points against its f64 reference. Exact rows must agree
 //! within 1e-5 of their size; bounds must also stay at or below the true distance and keep
 //! its sign; field rows must agree with the reference whose Lipschitz constant
-//! `library::checks` proves. A mutant of one function checks that row first.
+//! `sdf_table::checks` proves. A mutant of one function checks that row first.
 
 use super::probe::ProbeSpec;
 use super::{Case, CaseError, Ctx, Outcome};
-use crate::library::{self, checks, Class, Func};
+use crate::sdf_table::{self, checks, Class, Func};
 
 /// Agreement with the reference, relative to the row's size.
 pub const TOLERANCE: f64 = 1e-5;
@@ -20,7 +20,7 @@ pub fn cases() -> Vec<Case> {
 
 /// The rows `want` selects, the mutant's focus first.
 fn rows(ctx: &Ctx, want: fn(&Func) -> bool) -> Vec<Func> {
-    let mut rows: Vec<Func> = library::table().into_iter().filter(want).collect();
+    let mut rows: Vec<Func> = sdf_table::table().into_iter().filter(want).collect();
     if let Some(focus) = &ctx.focus {
         rows.sort_by_key(|f| f.id() != *focus);
     }

@@ -6,7 +6,7 @@
 
 use super::glsl::V3;
 use super::{Class, Func};
-use crate::selftest::exact::Lcg;
+use crate::exact::Lcg;
 
 /// Slopes above the stated factor by more than this fail.
 pub const LIPSCHITZ_TOLERANCE: f64 = 1e-4;
@@ -205,7 +205,7 @@ mod tests {
         let n = ids.len();
         ids.dedup();
         assert_eq!(ids.len(), n, "one row per function");
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shaders");
         for f in &rows {
             let text = std::fs::read_to_string(root.join(f.file)).expect("library file");
             assert!(

@@ -11,14 +11,12 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
 use lsp_server::{Message, Notification, Request, RequestId};
-use marchlab::report::{gl_header, num, Table};
-use marchlab::stats::Summary;
 use marchlab_gpu::Program;
+use marchlab_lab::report::{gl_header, num, Table};
+use marchlab_lab::stats::Summary;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{json, Map, Value};
-
-use crate::cli::BenchLspArgs;
 
 /// The server under test, with its messages on a channel.
 struct Server {
@@ -217,4 +215,21 @@ pub fn run(project: &Project, args: &BenchLspArgs) -> Result<std::process::ExitC
     }
     print!("{}", table.render(args.format));
     Ok(std::process::ExitCode::SUCCESS)
+}
+
+/// `marchlab bench-lsp`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct BenchLspArgs {
+    /// The preset whose scene file is edited (in the editor's buffer only; nothing is written).
+    #[arg(long, default_value = "demo1")]
+    pub preset: String,
+    /// Keystrokes (medians are reported).
+    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub repeat: u32,
+    /// Seconds the idle server is watched for memory and CPU.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=600))]
+    pub idle_seconds: u32,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "md")]
+    pub format: marchlab_lab::report::Format,
 }

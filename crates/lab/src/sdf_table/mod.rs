@@ -180,7 +180,7 @@ mod tests {
     #[test]
     fn the_library_page_is_the_table() {
         let readme = std::fs::read_to_string(
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/library.md"),
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/library.md"),
         )
         .expect("docs/library.md");
         let (begin, end) = (
