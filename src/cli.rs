@@ -4,6 +4,9 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
+use marchlab_lab::args::{
+    frame_count, marcher_help, parse_budget, parse_fps, parse_seconds, parse_size, parse_time,
+};
 
 /// marchlab — live-coding playground for ray-marched (sphere-traced) GLSL scenes.
 #[derive(Parser, Debug)]
@@ -78,14 +81,14 @@ pub enum Command {
         format: marchlab_lab::report::Format,
     },
     /// Frame time, FPS and SDF evaluations per preset and size (the thesis's Tables 2 and 3).
-    Bench(BenchArgs),
+    Bench(marchlab_lab::commands::bench::BenchArgs),
     /// Hot-reload latency on the real window (needs a display; xvfb-run works).
     BenchReload(BenchReloadArgs),
     /// The window driven along a camera path: frame times while moving, scale, frames during
     /// a compile, time to converge, idle CPU (needs a display; xvfb-run works).
     BenchInteractive(BenchInteractiveArgs),
     /// The uncached cost of a program: assemble, compile + link, first draw (headless).
-    BenchCompile(BenchCompileArgs),
+    BenchCompile(marchlab_lab::commands::bench_compile::BenchCompileArgs),
     /// What `marchlab lsp` costs: keystroke to diagnostics against the uncached compile of the
     /// same program (interleaved), a cached keystroke against the assembly, idle memory and CPU.
     BenchLsp(marchlab_lsp::bench::BenchLspArgs),
@@ -101,9 +104,9 @@ pub enum Command {
     /// of two saves; counts missed and stale reloads (needs a display; xvfb-run works).
     SoakReload(SoakReloadArgs),
     /// Accuracy against time: sweep uniforms, compare each image with a high-accuracy reference.
-    Sweep(SweepArgs),
+    Sweep(marchlab_lab::commands::sweep::SweepArgs),
     /// What each effect and each marcher variant costs.
-    Cost(CostArgs),
+    Cost(marchlab_lab::commands::cost::CostArgs),
     /// Run the catalogue of numerically hard cases on this GL driver; non-zero exit on failure.
     Selftest {
         /// Only cases whose name contains this.
@@ -167,31 +170,6 @@ pub struct SceneArgs {
     pub time: Option<f64>,
 }
 
-/// A scene time: finite seconds within ±1e7 (float32 still resolves frames there).
-pub fn parse_time(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .parse()
-        .map_err(|_| format!("`{s}` is not a number of seconds"))?;
-    if !v.is_finite() || v.abs() > 1e7 {
-        return Err(format!("{s}: use a finite time within ±1e7 seconds"));
-    }
-    Ok(v)
-}
-
-/// Frames per second of a sequence: finite, 0.001..=10000.
-pub fn parse_fps(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .parse()
-        .map_err(|_| format!("`{s}` is not a number of frames per second"))?;
-    if !(0.001..=10_000.0).contains(&v) {
-        return Err(format!("{s}: use 0.001 to 10000 frames per second"));
-    }
-    Ok(v)
-}
-
-/// Most pixels one image may have (16384x16384), tiled or not.
-pub const MAX_IMAGE_PIXELS: u64 = 16384 * 16384;
-
 /// `marchlab run`.
 #[derive(Args, Debug, Clone)]
 pub struct RunArgs {
@@ -208,19 +186,6 @@ pub struct RunArgs {
     /// Jittered samples a still image refines to (default: the preset's `samples`, else 16).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: Option<u32>,
-}
-
-/// A frame budget: finite, 0..=10000 ms.
-pub fn parse_budget(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .parse()
-        .map_err(|_| format!("`{s}` is not a number of milliseconds"))?;
-    if !(0.0..=10_000.0).contains(&v) {
-        return Err(format!(
-            "{v} ms: use 0 (always full resolution) up to 10000"
-        ));
-    }
-    Ok(v)
 }
 
 /// `marchlab render`.
@@ -269,15 +234,6 @@ fn view_help() -> String {
     format!("Debug view: {}", View::known())
 }
 
-/// `--marcher`'s help: every feature, from the one list of them.
-fn marcher_help() -> String {
-    use marchlab_scene::scene::{Marcher, Named};
-    format!(
-        "Override the marcher features: comma list of {} (empty = the plain sphere tracer)",
-        Marcher::known()
-    )
-}
-
 /// `--effects`' help: every effect, from the one list of them.
 fn effects_help() -> String {
     use marchlab_scene::scene::{Effect, Named};
@@ -285,107 +241,6 @@ fn effects_help() -> String {
         "Override the effects: comma list of {} (empty = none)",
         Effect::known()
     )
-}
-
-/// Parse `WxH`.
-pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or_else(|| format!("`{s}` is not WxH (e.g. 600x400)"))?;
-    let w: u32 = w
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{w}` is not a width"))?;
-    let h: u32 = h
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{h}` is not a height"))?;
-    if w == 0 || h == 0 {
-        return Err(format!("`{s}`: width and height must be at least 1"));
-    }
-    if u64::from(w) * u64::from(h) > MAX_IMAGE_PIXELS {
-        return Err(format!(
-            "`{s}` is {} megapixels; marchlab renders at most {} (16384x16384)",
-            u64::from(w) * u64::from(h) / 1_000_000,
-            MAX_IMAGE_PIXELS / 1_000_000
-        ));
-    }
-    Ok((w, h))
-}
-
-/// `marchlab bench`.
-#[derive(Args, Debug, Clone)]
-pub struct BenchArgs {
-    /// Comma list of presets (default: the thesis's fractal, demo1, demo2).
-    #[arg(long, value_delimiter = ',')]
-    pub presets: Vec<String>,
-    /// Shadertoy project folders to bench (instead of presets); repeatable.
-    #[arg(long, value_name = "DIR")]
-    pub project: Vec<PathBuf>,
-    /// Comma list of sizes WxH.
-    #[arg(long, value_delimiter = ',', value_parser = parse_size, default_value = "600x400,1680x1050")]
-    pub sizes: Vec<(u32, u32)>,
-    /// Timed frames per row (after 3 warm-up frames).
-    #[arg(long, default_value_t = 30, value_parser = frame_count)]
-    pub frames: usize,
-    /// Jittered samples per frame, accumulated as the window refines (1: one plain draw).
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=4096))]
-    pub samples: u32,
-    /// Output format.
-    #[arg(long, value_enum, default_value = "md")]
-    pub format: marchlab_lab::report::Format,
-    /// Write the report to a file instead of stdout.
-    #[arg(long)]
-    pub out: Option<PathBuf>,
-}
-
-/// `marchlab sweep`.
-#[derive(Args, Debug, Clone)]
-pub struct SweepArgs {
-    /// Preset name or path.
-    #[arg(long)]
-    pub preset: String,
-    /// NAME=FROM..TO[:log][:COUNT]; repeatable (each swept on its own).
-    #[arg(long = "param", required = true)]
-    pub params: Vec<marchlab_lab::accuracy::SweepParam>,
-    /// Reference settings NAME=VALUE beyond the built-in most-accurate values; repeatable.
-    #[arg(long = "reference")]
-    pub reference: Vec<String>,
-    /// Marcher features for the sweep (comma list; default: the preset's).
-    #[arg(long, help = marcher_help())]
-    pub marcher: Option<String>,
-    /// Image size.
-    #[arg(long, default_value = "320x240", value_parser = parse_size)]
-    pub size: (u32, u32),
-    /// Timed frames per value.
-    #[arg(long, default_value_t = 5, value_parser = frame_count)]
-    pub frames: usize,
-    /// Jittered samples per pixel for every image compared (the same sequence for all).
-    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
-    pub samples: u32,
-    /// Output folder (default sweep-out/PRESET).
-    #[arg(long)]
-    pub out: Option<PathBuf>,
-}
-
-/// `marchlab cost`.
-#[derive(Args, Debug, Clone)]
-pub struct CostArgs {
-    /// Preset name or path.
-    #[arg(long)]
-    pub preset: String,
-    /// Image size.
-    #[arg(long, default_value = "320x240", value_parser = parse_size)]
-    pub size: (u32, u32),
-    /// Timed frames per row.
-    #[arg(long, default_value_t = 5, value_parser = frame_count)]
-    pub frames: usize,
-    /// Jittered samples per pixel for every image compared (the same sequence for all).
-    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
-    pub samples: u32,
-    /// Output format.
-    #[arg(long, value_enum, default_value = "md")]
-    pub format: marchlab_lab::report::Format,
 }
 
 /// `marchlab bench-reload`.
@@ -430,24 +285,6 @@ pub struct SoakReloadArgs {
     /// Window size.
     #[arg(long, default_value = "64x48", value_parser = parse_size)]
     pub size: (u32, u32),
-}
-
-/// `marchlab bench-compile`.
-#[derive(Args, Debug, Clone)]
-pub struct BenchCompileArgs {
-    /// Comma list of presets (default: every shipped preset).
-    #[arg(long, value_delimiter = ',')]
-    pub presets: Vec<String>,
-    /// Runs per preset (medians are reported); each compiles a source never seen before.
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=1000))]
-    pub repeat: u32,
-    /// Output format.
-    #[arg(long, value_enum, default_value = "md")]
-    pub format: marchlab_lab::report::Format,
-    /// A second shader library (e.g. bench/shaders-v0.tar.gz, the library before the call-site
-    /// restructuring) measured in the same run, interleaved; rows for both and the ratio.
-    #[arg(long)]
-    pub baseline: Option<PathBuf>,
 }
 
 /// `marchlab export-shadertoy`.
@@ -578,26 +415,4 @@ pub struct BenchInteractiveArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
     pub format: marchlab_lab::report::Format,
-}
-
-/// A count of timed frames (or saves): 1..=100000.
-pub fn frame_count(s: &str) -> Result<usize, String> {
-    let v: usize = s
-        .parse()
-        .map_err(|_| format!("`{s}` is not a whole number"))?;
-    if !(1..=100_000).contains(&v) {
-        return Err(format!("{v}: use 1 to 100000"));
-    }
-    Ok(v)
-}
-
-/// A duration in seconds: finite, 0.1..=3600.
-pub fn parse_seconds(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .parse()
-        .map_err(|_| format!("`{s}` is not a number of seconds"))?;
-    if !(0.1..=3600.0).contains(&v) {
-        return Err(format!("{v} s: use 0.1 to 3600"));
-    }
-    Ok(v)
 }

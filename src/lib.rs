@@ -5,9 +5,4 @@
 //! engine; the CLI never re-implements it.
 
 pub mod app;
-pub mod capture;
-pub mod export;
-pub mod frame_pattern;
-pub mod frames_out;
 pub mod located;
-pub mod sequence;

@@ -6,7 +6,7 @@ mod common;
 use std::process::Command;
 
 use common::*;
-use marchlab::capture::RenderParams;
+use marchlab_capture::capture::RenderParams;
 use marchlab_scene::scene::{Named, View};
 
 fn marchlab(args: &[&str]) -> (bool, String, String) {
@@ -277,7 +277,8 @@ fn png_parameters_round_trip_through_from_png() {
     assert_eq!(params.uniforms["uTwist"].to_string(), "-2");
     assert_eq!(params.uniforms["uMaxSteps"].to_string(), "100");
     assert!(!params.renderer.is_empty(), "the GL renderer is recorded");
-    let chunks = marchlab::capture::read_png_text(std::path::Path::new(&a)).expect("chunks");
+    let chunks =
+        marchlab_capture::capture::read_png_text(std::path::Path::new(&a)).expect("chunks");
     for key in [
         "marchlab:preset",
         "marchlab:camera",

@@ -197,7 +197,8 @@ fn an_output_name_is_written_in_its_format_or_refused() {
     // An APNG carries the render parameters, as a still does.
     let (code, text) = run(&["--out", "anim.png", "--frames", "2"]);
     assert_eq!(code, Some(0), "{text}");
-    let p = marchlab::capture::RenderParams::from_png(&d.join("anim.png")).expect("APNG params");
+    let p = marchlab_capture::capture::RenderParams::from_png(&d.join("anim.png"))
+        .expect("APNG params");
     assert_eq!(p.size, (32, 24));
     std::fs::remove_file(d.join("anim.png")).expect("rm");
     // Animations and video make their folder, as stills and sequences do.
@@ -234,7 +235,8 @@ fn an_explicit_fps_wins_over_the_stored_one_and_the_counts_read_right() {
     ];
     let (code, text) = marchlab_in(d, &args, &[]);
     assert_eq!(code, Some(0), "{text}");
-    let stored = marchlab::capture::RenderParams::from_png(&d.join("g_0.png")).expect("params");
+    let stored =
+        marchlab_capture::capture::RenderParams::from_png(&d.join("g_0.png")).expect("params");
     assert_eq!(
         stored.sequence.fps,
         Some(2.0),

@@ -31,7 +31,7 @@ fn basic(display: &str, extra: &[&str]) -> App {
 }
 
 fn samples_in_png(path: &std::path::Path) -> u32 {
-    marchlab::capture::RenderParams::from_png(path)
+    marchlab_capture::capture::RenderParams::from_png(path)
         .expect("params")
         .samples
 }

@@ -117,7 +117,8 @@ fn record_takes_quoted_paths_and_patterns_and_the_console_answers_while_it_runs(
     let answer = app.cmd(&format!("record \"{}\" 0 0.3 10 32x24", pattern.display()));
     assert_eq!(answer, format!("ok {} frames=3", pattern.display()));
     assert_eq!(common::names(&dir), ["s_000.png", "s_001.png", "s_002.png"]);
-    let p = marchlab::capture::RenderParams::from_png(&dir.join("s_002.png")).expect("params");
+    let p =
+        marchlab_capture::capture::RenderParams::from_png(&dir.join("s_002.png")).expect("params");
     assert_eq!((p.sequence.frame, p.size), (2, (32, 24)));
     // A long recording: the console keeps answering, record-cancel stops it.
     let long = dir.join("long.gif");

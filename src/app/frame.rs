@@ -10,7 +10,7 @@ use glow::HasContext;
 use super::errors::ScreenshotError;
 use super::gl_window::GlWindow;
 use super::session::Session;
-use crate::capture::{write_still, RenderParams};
+use marchlab_capture::capture::{write_still, RenderParams};
 use marchlab_gpu::timing;
 use marchlab_render::engine::passes;
 use marchlab_render::engine::FrameClock;

@@ -6,8 +6,8 @@
 use super::console::{ConsoleError, RecordSpec};
 use super::motion_state::Recording;
 use super::session::Session;
-use crate::capture::RenderParams;
-use crate::frames_out::{frames_word, FrameWriter};
+use marchlab_capture::capture::RenderParams;
+use marchlab_capture::frames_out::{frames_word, FrameWriter};
 use marchlab_scene::camera_path::{CameraKey, CameraPath};
 
 impl Session {
@@ -107,7 +107,7 @@ impl Session {
         for w in writer.warnings() {
             super::log::line(format_args!("record: {w}"));
         }
-        let look = crate::sequence::FrameSequence {
+        let look = marchlab_capture::sequence::FrameSequence {
             start_time: spec.start,
             fps: spec.fps,
             size,

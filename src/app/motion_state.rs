@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use super::console::RecordSpec;
-use crate::frames_out::FrameWriter;
+use marchlab_capture::frames_out::FrameWriter;
 use marchlab_scene::camera::Camera;
 use marchlab_scene::camera_path::{CameraKey, Easing};
 use marchlab_scene::scene::SceneConfig;
@@ -43,7 +43,7 @@ impl Motion {
 /// `record` in progress: a snapshot of the scene, the next frame, the file.
 pub struct Recording {
     pub(super) spec: RecordSpec,
-    pub(super) look: crate::sequence::FrameSequence,
+    pub(super) look: marchlab_capture::sequence::FrameSequence,
     pub(super) config: SceneConfig,
     pub(super) next: u32,
     pub(super) writer: FrameWriter,

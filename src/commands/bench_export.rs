@@ -6,8 +6,8 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::Result;
-use marchlab::export::AnimationWriter;
-use marchlab::sequence::FrameSequence;
+use marchlab_capture::export::AnimationWriter;
+use marchlab_capture::sequence::FrameSequence;
 use marchlab_lab::stats::Summary;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use marchlab::capture::RenderParams;
+use marchlab_capture::capture::RenderParams;
 use marchlab_lab::ghosting::{GhostScore, REFERENCE_SAMPLES};
 use marchlab_lab::image_diff::compare_rgba;
 use marchlab_render::engine::{Engine, RenderRequest};

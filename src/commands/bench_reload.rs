@@ -84,7 +84,7 @@ fn measure(args: &BenchReloadArgs, shaders: &Path, scene: &PathBuf) -> Result<Sa
         std::thread::sleep(Duration::from_millis(200));
     }
     let mut out = Samples::default();
-    let bar = super::progress(args.saves as u64, "saves");
+    let bar = marchlab_lab::commands::progress(args.saves as u64, "saves");
     for i in 0..args.saves {
         let idle = if args.idle_compile {
             // Paused and converged, the window draws nothing while the compile is timed;

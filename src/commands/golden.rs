@@ -24,7 +24,7 @@ pub fn run(project: &Project, update: bool) -> Result<ExitCode> {
         let rgba = golden::render(&mut engine, project, &file)?;
         if update {
             let out = golden::dir(&root).join(format!("{name}.png"));
-            marchlab::capture::write_png(&out, w, h, &rgba, &[])?;
+            marchlab_capture::capture::write_png(&out, w, h, &rgba, &[])?;
             println!("wrote {}", out.display());
             continue;
         }

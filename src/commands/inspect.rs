@@ -59,7 +59,7 @@ pub fn run(project: &marchlab_scene::scene::Project, args: &InspectArgs) -> Resu
     if let Some(plane) = &plane {
         let image = slice(&mut engine, &config, plane, SLICE)?;
         let mut png = Vec::new();
-        marchlab::capture::encode_png(&mut png, SLICE, &image.rgba, &[])
+        marchlab_capture::capture::encode_png(&mut png, SLICE, &image.rgba, &[])
             .context("encoding slice.png")?;
         files.push((args.out.join("slice.png"), png));
         files.push((

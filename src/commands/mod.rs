@@ -1,13 +1,10 @@
 //! The CLI's commands: thin edges over the library, errors with context here.
 
-mod bench;
-mod bench_compile;
 mod bench_export;
 mod bench_interactive;
 mod bench_moving;
 mod bench_reload;
 mod check;
-mod cost;
 pub mod export_shadertoy;
 mod golden;
 mod init;
@@ -17,8 +14,6 @@ mod numerics;
 mod render;
 mod selftest;
 mod soak_reload;
-mod sweep;
-mod sweep_report;
 
 use std::process::ExitCode;
 
@@ -107,16 +102,18 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             print!("{}", asm.assembled.source);
             Ok(ExitCode::SUCCESS)
         }
-        Some(Command::Bench(args)) => bench::run(&project, &args),
+        Some(Command::Bench(args)) => marchlab_lab::commands::bench::run(&project, &args),
         Some(Command::BenchReload(args)) => bench_reload::run(&project, &args),
-        Some(Command::BenchCompile(args)) => bench_compile::run(&project, &args),
+        Some(Command::BenchCompile(args)) => {
+            marchlab_lab::commands::bench_compile::run(&project, &args)
+        }
         Some(Command::BenchLsp(args)) => marchlab_lsp::bench::run(&project, &args),
         Some(Command::BenchExport(args)) => bench_export::run(&project, &args),
         Some(Command::Inspect(args)) => inspect::run(&project, &args),
         Some(Command::BenchInteractive(args)) => bench_interactive::run(&project, &args),
         Some(Command::SoakReload(args)) => soak_reload::run(&args),
-        Some(Command::Sweep(args)) => sweep::run(&project, &args),
-        Some(Command::Cost(args)) => cost::run(&project, &args),
+        Some(Command::Sweep(args)) => marchlab_lab::commands::sweep::run(&project, &args),
+        Some(Command::Cost(args)) => marchlab_lab::commands::cost::run(&project, &args),
         Some(Command::Selftest { guards: true, .. }) => selftest::guards(&project),
         Some(Command::Selftest {
             mutants: Some(list),
@@ -226,34 +223,6 @@ pub fn apply_sets(
     Ok(())
 }
 
-/// A progress bar on stderr (hidden when stderr is not a terminal).
-pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
-    let bar = indicatif::ProgressBar::new(len);
-    if let Ok(style) =
-        indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed}")
-    {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message(what.to_string());
-    bar
-}
-
-/// Apply `NAME=VALUE` settings that the program declares; returns those applied.
-pub fn apply_settings(
-    config: &mut SceneConfig,
-    specs: &[marchlab_shader::UniformSpec],
-    settings: &[(String, String)],
-) -> Result<Vec<String>> {
-    let mut applied = Vec::new();
-    for (name, value) in settings {
-        if specs.iter().any(|s| &s.name == name) {
-            config.set_value(specs, name, value)?;
-            applied.push(format!("{name}={value}"));
-        }
-    }
-    Ok(applied)
-}
-
 fn diff(
     a: &std::path::Path,
     b: &std::path::Path,
@@ -293,7 +262,7 @@ fn diff(
                 [m, m, m, 255]
             })
             .collect();
-        marchlab::capture::write_png(out, x.width(), x.height(), &d, &[])?;
+        marchlab_capture::capture::write_png(out, x.width(), x.height(), &d, &[])?;
     }
     Ok(ExitCode::SUCCESS)
 }

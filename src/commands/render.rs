@@ -6,9 +6,9 @@ use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Result};
-use marchlab::capture::RenderParams;
-use marchlab::frames_out::{frames_word, FrameWriter, FramesOut};
-use marchlab::sequence::FrameSequence;
+use marchlab_capture::capture::RenderParams;
+use marchlab_capture::frames_out::{frames_word, FrameWriter, FramesOut};
+use marchlab_capture::sequence::FrameSequence;
 use marchlab_gpu::target::Readback;
 use marchlab_render::engine::Engine;
 use marchlab_scene::preset::parse_list;
@@ -122,7 +122,7 @@ struct Sequence {
     look: FrameSequence,
 }
 
-/// Render the frames into one GIF, APNG or video (see [`marchlab::export`]), with
+/// Render the frames into one GIF, APNG or video (see [`marchlab_capture::export`]), with
 /// frames/s and the time left on a bar.
 fn render_animation(
     engine: &mut Engine,

@@ -108,7 +108,7 @@ fn soak(
     }
     let timeout = Duration::from_secs_f64(args.timeout.clamp(0.1, 3600.0));
     let total = patterns.len() as u64 * u64::from(args.saves) + u64::from(args.doubles);
-    let bar = super::progress(total, "saves");
+    let bar = marchlab_lab::commands::progress(total, "saves");
     let mut rows: Vec<(String, Row)> = Vec::new();
     for (name, save) in &patterns {
         let mut row = Row::default();

@@ -11,7 +11,9 @@
 //!   (how editors write a file, for the reload soak and tests).
 
 pub mod accuracy;
+pub mod args;
 pub mod baseline;
+pub mod commands;
 pub mod exact;
 pub mod ghosting;
 pub mod golden;

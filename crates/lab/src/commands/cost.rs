@@ -7,19 +7,17 @@
 use marchlab_scene::scene::Marcher;
 use std::process::ExitCode;
 
+use crate::accuracy::MARCHER_REFERENCE;
+use crate::image_diff::compare_rgba;
+use crate::measure::{measure_samples, Measurement};
+use crate::metric::{agreement, aliasing_floor, rays, resolved, RayAgreement};
+use crate::report::{gl_header, num, Table};
+use crate::stats::Summary;
 use anyhow::{Context, Result};
 use marchlab_gpu::Readback;
-use marchlab_lab::accuracy::MARCHER_REFERENCE;
-use marchlab_lab::image_diff::compare_rgba;
-use marchlab_lab::measure::{measure_samples, Measurement};
-use marchlab_lab::metric::{agreement, aliasing_floor, rays, resolved, RayAgreement};
-use marchlab_lab::report::{gl_header, num, Table};
-use marchlab_lab::stats::Summary;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
-
-use crate::cli::CostArgs;
 
 /// The marcher variants, cumulative, the thesis's plain marcher first; `auto_relax`
 /// replaces the fixed-omega over-relaxation by the automatic one.
@@ -107,18 +105,18 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
     let (size, n) = (args.size, args.samples);
     // Reference: the plain marcher with an exact ground plane at the most accurate settings.
     let mut reference = base.clone();
-    reference.marcher = marchlab_lab::accuracy::reference_marcher(&[]);
+    reference.marcher = crate::accuracy::reference_marcher(&[]);
     let specs = engine.load(project, &reference)?.assembly.specs.clone();
     let settings: Vec<(String, String)> = MARCHER_REFERENCE
         .iter()
         .map(|(k, v)| (k.to_string(), v.to_string()))
         .collect();
-    let applied = super::apply_settings(&mut reference, &specs, &settings)?;
+    let applied = crate::commands::apply_settings(&mut reference, &specs, &settings)?;
     let ref_img = resolved(&mut engine, &reference, size, n, 0)?;
     let floor = aliasing_floor(&mut engine, &reference, size, n)?;
     let ref_rays = rays(&mut engine, project, &reference, size)?;
     let mut rows = row_list(&base);
-    let bar = super::progress((rows.len() * (args.frames + 3)) as u64, "cost");
+    let bar = crate::commands::progress((rows.len() * (args.frames + 3)) as u64, "cost");
     let measured = measure(&mut engine, project, args, &mut rows, &ref_rays, &bar)?;
     bar.finish_and_clear();
     let mut table = Table {
@@ -168,7 +166,7 @@ fn measure(
     project: &Project,
     args: &CostArgs,
     rows: &mut [Row],
-    ref_rays: &marchlab_lab::metric::RayMap,
+    ref_rays: &crate::metric::RayMap,
     bar: &indicatif::ProgressBar,
 ) -> Result<Vec<Measured>> {
     let (size, n) = (args.size, args.samples);
@@ -263,4 +261,24 @@ fn tabulate(
         );
         table.rows.push(r);
     }
+}
+
+/// `marchlab cost`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct CostArgs {
+    /// Preset name or path.
+    #[arg(long)]
+    pub preset: String,
+    /// Image size.
+    #[arg(long, default_value = "320x240", value_parser = crate::args::parse_size)]
+    pub size: (u32, u32),
+    /// Timed frames per row.
+    #[arg(long, default_value_t = 5, value_parser = crate::args::frame_count)]
+    pub frames: usize,
+    /// Jittered samples per pixel for every image compared (the same sequence for all).
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "md")]
+    pub format: crate::report::Format,
 }

@@ -3,14 +3,14 @@
 
 use std::path::Path;
 
+use crate::image_diff::compare;
+use crate::measure::Measurement;
+use crate::metric::RayAgreement;
+use crate::plot::{write_svg, Point};
+use crate::report::{num, Format, Table};
 use anyhow::Result;
-use marchlab::capture::write_png;
+use marchlab_capture::capture::write_png;
 use marchlab_gpu::Readback;
-use marchlab_lab::image_diff::compare;
-use marchlab_lab::measure::Measurement;
-use marchlab_lab::metric::RayAgreement;
-use marchlab_lab::plot::{write_svg, Point};
-use marchlab_lab::report::{num, Format, Table};
 use serde_json::{Map, Value};
 
 /// One measured setting: the reference again, or one swept value.

@@ -2,13 +2,11 @@
 
 use std::process::ExitCode;
 
+use crate::measure::{measure_samples, Measurement};
+use crate::report::{gl_header, num, Format, Table};
 use anyhow::Result;
-use marchlab_lab::measure::{measure_samples, Measurement};
-use marchlab_lab::report::{gl_header, num, Format, Table};
 use marchlab_scene::scene::{Project, SceneConfig};
 use serde_json::{Map, Value};
-
-use crate::cli::BenchArgs;
 
 const WARMUP: usize = 3;
 
@@ -73,7 +71,7 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
     if args.format != Format::Json {
         eprintln!("{}", table.header[0]);
     }
-    let bar = super::progress(
+    let bar = crate::commands::progress(
         (presets.len() * args.sizes.len() * args.frames) as u64,
         "bench",
     );
@@ -110,4 +108,30 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
         None => print!("{text}"),
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// `marchlab bench`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct BenchArgs {
+    /// Comma list of presets (default: the thesis's fractal, demo1, demo2).
+    #[arg(long, value_delimiter = ',')]
+    pub presets: Vec<String>,
+    /// Shadertoy project folders to bench (instead of presets); repeatable.
+    #[arg(long, value_name = "DIR")]
+    pub project: Vec<std::path::PathBuf>,
+    /// Comma list of sizes WxH.
+    #[arg(long, value_delimiter = ',', value_parser = crate::args::parse_size, default_value = "600x400,1680x1050")]
+    pub sizes: Vec<(u32, u32)>,
+    /// Timed frames per row (after 3 warm-up frames).
+    #[arg(long, default_value_t = 30, value_parser = crate::args::frame_count)]
+    pub frames: usize,
+    /// Jittered samples per frame, accumulated as the window refines (1: one plain draw).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "md")]
+    pub format: crate::report::Format,
+    /// Write the report to a file instead of stdout.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
 }

@@ -4,18 +4,17 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use crate::accuracy::REFERENCE;
+use crate::measure::{measure_samples, Measurement};
+use crate::metric::{agreement, aliasing_floor, rays};
+use crate::report::{gl_header, Table};
 use anyhow::{bail, Context, Result};
-use marchlab::capture::write_png;
-use marchlab_lab::accuracy::REFERENCE;
-use marchlab_lab::measure::{measure_samples, Measurement};
-use marchlab_lab::metric::{agreement, aliasing_floor, rays};
-use marchlab_lab::report::{gl_header, Table};
+use marchlab_capture::capture::write_png;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 use marchlab_shader::{UniformSpec, UniformType};
 
 use super::sweep_report::{tabulate, write_images, write_reports, Reference, SweepRow};
-use crate::cli::SweepArgs;
 
 const WARMUP: usize = 2;
 
@@ -29,9 +28,12 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     let specs = engine.load(project, &base)?.assembly.specs.clone();
     check_params(&mut engine, &specs, args)?;
     let mut reference = base.clone();
-    reference.marcher = marchlab_lab::accuracy::reference_marcher(&base.marcher);
-    let mut applied =
-        super::apply_settings(&mut reference, &specs, &reference_settings(&specs, args)?)?;
+    reference.marcher = crate::accuracy::reference_marcher(&base.marcher);
+    let mut applied = crate::commands::apply_settings(
+        &mut reference,
+        &specs,
+        &reference_settings(&specs, args)?,
+    )?;
     applied.push(format!(
         "marcher=[{}]",
         marchlab_scene::names::join(&reference.marcher, ",")
@@ -49,7 +51,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
         project,
         args,
         engine: &mut engine,
-        bar: super::progress(total as u64, "sweep"),
+        bar: crate::commands::progress(total as u64, "sweep"),
     };
     // Measuring: the reference, its aliasing floor and rays, then every swept value.
     let ref_m = sweep.measure(&reference)?;
@@ -217,7 +219,7 @@ impl Sweep<'_> {
         &mut self,
         base: &SceneConfig,
         specs: &[UniformSpec],
-        ref_rays: &marchlab_lab::metric::RayMap,
+        ref_rays: &crate::metric::RayMap,
     ) -> Result<Vec<SweepRow>> {
         let mut rows = Vec::new();
         for p in &self.args.params {
@@ -245,4 +247,33 @@ impl Sweep<'_> {
         }
         Ok(rows)
     }
+}
+
+/// `marchlab sweep`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct SweepArgs {
+    /// Preset name or path.
+    #[arg(long)]
+    pub preset: String,
+    /// NAME=FROM..TO[:log][:COUNT]; repeatable (each swept on its own).
+    #[arg(long = "param", required = true)]
+    pub params: Vec<crate::accuracy::SweepParam>,
+    /// Reference settings NAME=VALUE beyond the built-in most-accurate values; repeatable.
+    #[arg(long = "reference")]
+    pub reference: Vec<String>,
+    /// Marcher features for the sweep (comma list; default: the preset's).
+    #[arg(long, help = crate::args::marcher_help())]
+    pub marcher: Option<String>,
+    /// Image size.
+    #[arg(long, default_value = "320x240", value_parser = crate::args::parse_size)]
+    pub size: (u32, u32),
+    /// Timed frames per value.
+    #[arg(long, default_value_t = 5, value_parser = crate::args::frame_count)]
+    pub frames: usize,
+    /// Jittered samples per pixel for every image compared (the same sequence for all).
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
+    /// Output folder (default sweep-out/PRESET).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }

@@ -8,16 +8,14 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+use crate::report::{gl_header, num, Format, Table};
+use crate::stats::Summary;
 use anyhow::{Context, Result};
 use marchlab_gpu::{Program, Target};
-use marchlab_lab::report::{gl_header, num, Format, Table};
-use marchlab_lab::stats::Summary;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 use marchlab_shader::callgraph::CallGraph;
 use serde_json::{Map, Value};
-
-use crate::cli::BenchCompileArgs;
 
 /// One uncached build, timed in parts.
 struct Sample {
@@ -77,7 +75,7 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
     let baseline = args
         .baseline
         .as_deref()
-        .map(marchlab_lab::baseline::Baseline::open)
+        .map(crate::baseline::Baseline::open)
         .transpose()?;
     let mut libraries: Vec<(String, Project)> = vec![("current".into(), project.clone())];
     if let Some(b) = &baseline {
@@ -121,7 +119,8 @@ fn measure(
     runs: usize,
 ) -> Result<Vec<Vec<Vec<Sample>>>> {
     let target = Target::new(&engine.gl, 16, 16)?;
-    let bar = super::progress((runs * presets.len() * libraries.len()) as u64, "compiles");
+    let bar =
+        crate::commands::progress((runs * presets.len() * libraries.len()) as u64, "compiles");
     let mut samples: Vec<Vec<Vec<Sample>>> = libraries
         .iter()
         .map(|_| presets.iter().map(|_| Vec::new()).collect())
@@ -204,4 +203,22 @@ fn tabulate(
                 .push(format!("{name}: total_ms current / baseline = {ratio:.3}"));
         }
     }
+}
+
+/// `marchlab bench-compile`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct BenchCompileArgs {
+    /// Comma list of presets (default: every shipped preset).
+    #[arg(long, value_delimiter = ',')]
+    pub presets: Vec<String>,
+    /// Runs per preset (medians are reported); each compiles a source never seen before.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub repeat: u32,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "md")]
+    pub format: crate::report::Format,
+    /// A second shader library (e.g. bench/shaders-v0.tar.gz, the library before the call-site
+    /// restructuring) measured in the same run, interleaved; rows for both and the ratio.
+    #[arg(long)]
+    pub baseline: Option<PathBuf>,
 }
