@@ -121,9 +121,12 @@ fn frames(
 ) -> Vec<Vec<u8>> {
     let gl = engine.gl.clone();
     let mut temporal = Temporal::new(&gl).expect("resolve");
-    temporal.fill_new_pixels = matches!(pipeline, Pipeline::Filled | Pipeline::TopUp(_));
+    temporal.set_mode(
+        false,
+        matches!(pipeline, Pipeline::Filled | Pipeline::TopUp(_)),
+    );
     if let Pipeline::TopUp(units) = pipeline {
-        temporal.top_up = units;
+        temporal.set_top_up(units);
     }
     let plain = pass_list(FramePlan::Changing, scale, None).0;
     let out = configs

@@ -246,9 +246,7 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
     let mut score = |fill: bool| {
         let mut run = |configs: &[SceneConfig]| {
             engine.load(&project, &configs[0]).expect("load");
-            history_frames(&mut engine, &targets, configs, &|t| {
-                t.fill_new_pixels = fill
-            })
+            history_frames(&mut engine, &targets, configs, &|t| t.set_mode(false, fill))
         };
         let (with, without) = (run(&configs), run(&alone));
         marchlab_lab::ghosting::score(&with, &without, &masks, &bg, common::W as usize)
@@ -293,8 +291,8 @@ fn pixels_the_fill_drew_are_topped_up_with_the_time_the_window_spares() {
     engine.load(&project, &configs[0]).expect("load");
     let mut weights = |top_up: f64| -> Vec<Vec<f32>> {
         let setup = |t: &mut Temporal| {
-            t.show_weight = true;
-            t.top_up = top_up;
+            t.set_mode(true, true);
+            t.set_top_up(top_up);
         };
         let frames = history_frames(&mut engine, &targets, &configs, &setup);
         frames.iter().map(|f| samples_of(f)).collect()

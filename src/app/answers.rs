@@ -8,6 +8,7 @@ use std::time::Instant;
 
 use super::console::{self, Command};
 use super::session::Session;
+use marchlab_render::progressive::TaaMode;
 use marchlab_scene::scene::SceneConfig;
 
 impl Session {
@@ -21,7 +22,7 @@ impl Session {
 
     fn blocked(&self) -> bool {
         self.live.blocks_console()
-            || self.view.wait_converged.is_some()
+            || self.frames.converged_deadline().is_some()
             || self.console.screenshots.iter().any(|(_, console)| *console)
             || !self.console.window_shots.is_empty()
             || self.console.resize_ack.is_some()
@@ -42,7 +43,7 @@ impl Session {
             self.reply(&format!("ok frames={}", self.clock.frame));
         } else if now >= deadline {
             self.console.wait_frames = None;
-            let why = if self.view.idle() {
+            let why = if self.frames.idle() {
                 "the window is idle: nothing changes"
             } else {
                 "frames are slow"
@@ -105,7 +106,7 @@ impl Session {
         if cmd.may_change_image() {
             // Not converged until a frame has looked at the new state (a `wait-converged`
             // right after must not answer for the image before the change).
-            self.view.plan = marchlab_render::refine::FramePlan::Changing;
+            self.frames.restart();
         }
         self.dispatch(cmd);
     }
@@ -215,17 +216,17 @@ impl Session {
                 self.reply(&line);
             }
             Command::Budget(ms) => {
-                self.view.scaler = marchlab_render::refine::ScaleController::new(ms);
+                self.frames.set_budget(ms);
                 self.reply("ok");
             }
             Command::Scale(s) => {
-                self.view.scaler.pin(s);
+                self.frames.pin_scale(s);
                 self.reply("ok");
             }
             Command::WaitConverged(secs) => {
                 // `secs` is 0..MAX_WAIT_S (console::parse refuses anything else).
-                self.view.wait_converged =
-                    Some(Instant::now() + std::time::Duration::from_secs_f64(secs));
+                self.frames
+                    .wait_converged(Instant::now() + std::time::Duration::from_secs_f64(secs));
                 self.check_converged(Instant::now());
             }
             Command::WaitFrames(n, secs) => {
@@ -235,7 +236,10 @@ impl Session {
             }
             Command::Inspect(x, y) => self.answer_inspect(x, y),
             Command::Numerics => self.answer_numerics(),
-            Command::Taa(mode) => self.answer_taa(mode),
+            Command::Taa(mode) => {
+                self.frames.set_taa(mode);
+                self.reply("ok");
+            }
             Command::RecordCancel => {
                 if self.cancel_recording("cancelled") {
                     self.reply("ok");
@@ -280,6 +284,7 @@ impl Session {
     pub fn fps_line(&self) -> String {
         let recent: Vec<f64> = self.stats.frame_ms.iter().map(|(_, ms, _)| *ms).collect();
         let s = marchlab_lab::stats::Summary::of(&recent);
+        let f = self.frames.status();
         let span = match (self.stats.frame_ms.front(), self.stats.frame_ms.back()) {
             (Some(a), Some(b)) if self.stats.frame_ms.len() > 1 => {
                 (b.0 - a.0).as_secs_f64() / (self.stats.frame_ms.len() - 1) as f64
@@ -307,15 +312,15 @@ impl Session {
             self.live.outcomes(),
             self.engine.cached_programs(),
             self.builds.worker.prefetch_pending(),
-            self.view.scale,
-            self.view.samples(),
-            self.view.bands,
-            self.view.idle(),
-            self.view.top_up.units(),
-            match (self.view.taa, self.view.taa_fill) {
-                (false, _) => "off",
-                (true, true) => "on",
-                (true, false) => "nofill",
+            f.scale,
+            f.samples,
+            f.bands,
+            self.frames.idle(),
+            f.top_up,
+            match f.taa {
+                TaaMode::Off => "off",
+                TaaMode::NoFill => "nofill",
+                TaaMode::On | TaaMode::Weight => "on",
             }
         )
     }

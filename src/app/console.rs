@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use super::console_args::{self as args, num};
 pub use super::console_args::{ConsoleError, RecordSpec, MAX_WAIT_S};
+pub use marchlab_render::progressive::TaaMode;
 
 /// A parsed console command.
 #[derive(Clone, Debug, PartialEq)]
@@ -71,19 +72,6 @@ pub enum Command {
     Taa(TaaMode),
     /// `quit`
     Quit,
-}
-
-/// `taa`'s argument.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TaaMode {
-    /// Reproject the history while moving.
-    On,
-    /// Plain upscaled frames while moving.
-    Off,
-    /// On, showing the history's weight.
-    Weight,
-    /// On, without the fill of pixels new to the history (they wait for their own samples).
-    NoFill,
 }
 
 impl Command {

@@ -1,7 +1,7 @@
-//! One window frame: advance time and camera, plan it (changing: one sample at the scale
-//! that holds the budget; still: the next jittered sample; converged: nothing), run the
-//! pass list through the engine, put the output with the overlay on the window, present,
-//! then screenshots (from the output: no overlay) and reload bookkeeping.
+//! One window frame: advance time and camera, have [`marchlab_render::progressive`] plan and
+//! draw it (changing: one sample at the scale that holds the budget; still: the next
+//! jittered sample; converged: nothing), put the output with the overlay on the window,
+//! present, then screenshots (from the output: no overlay) and reload bookkeeping.
 
 use std::time::Instant;
 
@@ -12,10 +12,8 @@ use super::gl_window::GlWindow;
 use super::session::Session;
 use marchlab_capture::capture::{write_still, RenderParams};
 use marchlab_gpu::timing;
-use marchlab_render::engine::passes;
 use marchlab_render::engine::FrameClock;
-use marchlab_render::progressive;
-use marchlab_render::refine::FramePlan;
+use marchlab_render::progressive::FrameState;
 
 /// Draw and present one frame.
 pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &mut Session) {
@@ -27,7 +25,7 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
     let mut shot_params = None;
     let mut drew = false;
     if w > 0 && h > 0 {
-        let Some((d, plan, scale)) = draw_scene(s, &gl, [w, h], dt, start) else {
+        let Some(d) = draw_scene(s, &gl, [w, h], dt, start) else {
             return;
         };
         drew = d;
@@ -35,12 +33,11 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
             shot_params = capture_params(s, &gl, [w, h]);
         }
         // After the capture: a screenshot's sample count is the one its image holds.
-        s.view.end_bands(plan, drew, Instant::now());
-        s.view.scale = scale;
+        s.frames.finish_frame(Instant::now());
         s.inspector.window_size = (w, h);
         s.inspector_update();
         overlay.run(&window.window, |ui| super::ui::overlay(ui, s));
-        if let Some(output) = s.view.targets.get("output") {
+        if let Some(output) = s.frames.output() {
             if let Err(e) = overlay.paint(&gl, output, [w, h]) {
                 super::log::line(format_args!("warning: the overlay: {e}"));
             }
@@ -74,101 +71,62 @@ fn advance_clock(s: &mut Session, start: Instant) -> f64 {
     if !s.clock.paused {
         s.clock.time += dt;
     }
-    s.input.controls.fly(&mut s.config.camera, dt);
+    s.motion.input.controls.fly(&mut s.config.camera, dt);
     s.config.time = s.clock.time;
     dt
 }
 
-/// Plan the frame, run its passes and put the output on the window's framebuffer; `None`
-/// when the targets could not be made. Returns whether the scene was drawn, the plan and
-/// the scale it was drawn at.
+/// Plan and draw the frame (with its GPU time where timer queries are real) and sample the
+/// per-pixel figures; `None` when the targets could not be made. Returns whether the scene
+/// was drawn.
 fn draw_scene(
     s: &mut Session,
     gl: &glow::Context,
-    [w, h]: [u32; 2],
+    size: [u32; 2],
     dt: f64,
     start: Instant,
-) -> Option<(bool, FramePlan, f64)> {
-    let plan = plan_frame(s, [w, h], start);
-    // A project's buffers live at the output size: scaling would clear them.
-    let scale = match plan {
-        FramePlan::Changing if !s.engine.is_multipass() => s.view.scaler.scale(),
-        _ => 1.0,
-    };
-    if let Err(e) = s
-        .view
-        .targets
-        .ensure(gl, &progressive::specs(scale), [w, h])
-    {
-        s.ui.message = e.to_string();
-        return None;
-    }
+) -> Option<bool> {
     let query = if s.engine.info.timer_queries_real() {
         timing::begin(gl)
     } else {
         None
     };
-    let clock = FrameClock {
-        frame: s.clock.frame - s.clock.frame_origin,
-        delta: dt as f32,
-        mouse: s.input.mouse,
-        ..FrameClock::default()
+    let frame = FrameState {
+        config: &s.config,
+        size,
+        paused: s.clock.paused,
+        time: s.clock.time,
+        frame: s.clock.frame,
+        building: s.live.building(),
+        clock: FrameClock {
+            frame: s.clock.frame - s.clock.frame_origin,
+            delta: dt as f32,
+            mouse: s.motion.input.mouse,
+            ..FrameClock::default()
+        },
     };
-    let band = s.view.begin_bands(gl, plan, h);
-    let temporal = s.view.taa
-        && plan == FramePlan::Changing
-        && s.engine.drives_camera()
-        && s.config.view == marchlab_scene::scene::View::Color;
-    let (mut passes, stats_from) = if temporal {
-        (Vec::new(), Some("scene"))
-    } else {
-        progressive::pass_list(plan, scale, band)
-    };
-    let blend = super::frame_temporal::blends_refinement(s, plan);
-    if blend == Some(false) {
-        // A band of a refinement sample the history is shown over: the screen keeps the
-        // last blend until the whole sample is in.
-        passes.retain(|p| !matches!(p.kind, passes::PassKind::Copy { .. }));
-    }
-    let scene_start = Instant::now();
-    let drew = if temporal {
-        super::frame_temporal::moving(s, gl, clock, [w, h])
-    } else {
-        let drew = !passes.is_empty()
-            && passes::run(&mut s.engine, &s.view.targets, &passes, &s.config, clock);
-        if drew && blend == Some(true) {
-            super::frame_temporal::refining(s, gl, plan);
+    let drawn = match s.frames.draw(gl, &mut s.engine, &frame, start) {
+        Ok(d) => d,
+        Err(e) => {
+            s.ui.message = e.to_string();
+            return None;
         }
-        drew
     };
-    if drew {
-        // Wait for the scene pass so its own cost is known (the scale controller needs
-        // it apart from the overlay and present).
-        s.engine.finish();
+    for w in &drawn.warnings {
+        super::log::line(format_args!("{w}"));
     }
-    s.view.scene_ms = scene_start.elapsed().as_secs_f64() * 1e3;
-    s.view.top_up_spent = if drew && temporal {
-        super::frame_temporal::top_up_spent(s)
-    } else {
-        None
-    };
     if let Some(q) = query {
         s.stats.gpu_ms = Some(timing::end(gl, q));
     }
-    finish_output(s, gl, drew, stats_from)?;
-    Some((drew, plan, scale))
+    finish_output(s, gl, drawn.drew)?;
+    Some(drawn.drew)
 }
 
 /// A dark output before the first build (the overlay's pass puts the output on the
 /// window), and sample the per-pixel cost figures (as bench/cost count them) twice a second
 /// or so.
-fn finish_output(
-    s: &mut Session,
-    gl: &glow::Context,
-    drew: bool,
-    stats_from: Option<&'static str>,
-) -> Option<()> {
-    let output = s.view.targets.get("output")?;
+fn finish_output(s: &mut Session, gl: &glow::Context, drew: bool) -> Option<()> {
+    let output = s.frames.output()?;
     if !drew && s.engine.loaded().is_none() {
         // Nothing built yet (the first build runs on the worker).
         // SAFETY: our target's FBO on the current context.
@@ -180,7 +138,7 @@ fn finish_output(
         }
     }
     if drew && s.clock.frame % 30 == 0 {
-        if let Some(t) = stats_from.and_then(|n| s.view.targets.get(n)) {
+        if let Some(t) = s.frames.stats_target() {
             let rb = t.read(gl);
             s.stats.evals_steps = Some((rb.stat_mean(0), rb.stat_mean(1)));
         }
@@ -194,7 +152,7 @@ fn capture_params(
     gl: &glow::Context,
     [w, h]: [u32; 2],
 ) -> Option<(marchlab_gpu::Readback, RenderParams)> {
-    let output = s.view.targets.get("output")?;
+    let output = s.frames.output()?;
     let rb = output.read(gl);
     let mut params = RenderParams::from_config(
         &s.config,
@@ -202,7 +160,7 @@ fn capture_params(
         (w, h),
         s.engine.info.to_string(),
     );
-    params.samples = s.view.samples();
+    params.samples = s.frames.samples();
     Some((rb, params))
 }
 
@@ -244,15 +202,7 @@ fn record_frame(s: &mut Session, drew: bool, presented: Instant, ms: f64) {
         s.stats
             .frame_ms
             .push_back((presented, ms, s.live.building()));
-        if s.view.plan == FramePlan::Changing {
-            // The scale is picked on the frame without its top-ups, which only take what
-            // the budget leaves at that scale.
-            let topping = s.view.top_up_spent.map_or(0.0, |(t, _)| t);
-            let scene_ms = s.view.scene_ms - topping;
-            s.view.scaler.frame(s.view.scale, scene_ms, ms - topping);
-            let spare = s.view.scaler.spare_ms();
-            s.view.top_up.frame(spare, s.view.top_up_spent, scene_ms);
-        }
+        s.frames.presented(ms);
         if s.live.building() {
             s.stats.max_compile_frame_ms = s.stats.max_compile_frame_ms.max(ms);
         }
@@ -289,36 +239,4 @@ fn finish_screenshots(
             s.screenshot_done(&path, console, Err(ScreenshotError::Minimised));
         }
     }
-}
-
-/// What this frame draws: changing (scaled), the next refinement sample, or nothing.
-fn plan_frame(s: &mut Session, size: [u32; 2], now: Instant) -> FramePlan {
-    let Some(program) = s.engine.loaded().map(|l| l.key) else {
-        s.view.plan = FramePlan::Changing;
-        return s.view.plan;
-    };
-    let animated = s.engine.is_multipass()
-        || ["iTime", "iTimeDelta", "iFrame"]
-            .iter()
-            .any(|u| s.engine.uniform_active(u));
-    let time = progressive::time_key(animated, s.clock.paused, s.clock.time, s.clock.frame);
-    s.view.blocked = (animated && !s.clock.paused)
-        .then_some("time is playing and the scene reads it: pause (P) to refine");
-    let key = progressive::frame_key(&s.config, Some(program), size, time);
-    let mut plan = s.view.refinement.plan(key, now);
-    // Everything but time: equal to the last frame's, only time moved on.
-    let still_key = progressive::frame_key(&s.config, Some(program), size, None);
-    let only_time = s.view.still_key == Some(still_key);
-    s.view.still_key = Some(still_key);
-    // Debug views stay one sample at pixel centres: they show counts, not colours to blend.
-    if s.config.view != marchlab_scene::scene::View::Color
-        && matches!(plan, FramePlan::Refine { index } if index > 0)
-    {
-        plan = FramePlan::Done;
-    }
-    if s.live.building() {
-        plan = progressive::while_building(plan, only_time);
-    }
-    s.view.plan = plan;
-    plan
 }

@@ -9,7 +9,7 @@ use super::session::Session;
 impl Session {
     /// A key went down or up (not one egui took).
     pub(super) fn key_event(&mut self, code: KeyCode, pressed: bool, repeat: bool) {
-        self.input.controls.key(code, pressed);
+        self.motion.input.controls.key(code, pressed);
         if let Some(js) = keyboard::js_key_code(code) {
             self.engine.key(js, pressed);
         }
@@ -41,13 +41,13 @@ impl Session {
     /// The cursor moved to window pixel (`x`, `y`) of a window `height` pixels high
     /// (`iMouse` counts from the bottom); mouse look turns the camera.
     pub(super) fn cursor_moved(&mut self, x: f64, y: f64, height: f32) {
-        self.input.cursor = [x as f32, height - y as f32];
-        if self.input.mouse[2] > 0.0 {
-            self.input.mouse[0] = self.input.cursor[0];
-            self.input.mouse[1] = self.input.cursor[1];
+        self.motion.input.cursor = [x as f32, height - y as f32];
+        if self.motion.input.mouse[2] > 0.0 {
+            self.motion.input.mouse[0] = self.motion.input.cursor[0];
+            self.motion.input.mouse[1] = self.motion.input.cursor[1];
         }
         let mut cam = self.config.camera;
-        if self.input.controls.cursor(&mut cam, x, y) {
+        if self.motion.input.controls.cursor(&mut cam, x, y) {
             self.config.camera = cam;
         }
     }
@@ -58,14 +58,15 @@ impl Session {
         if self.inspector.mode {
             if down {
                 let h = self.inspector.window_size.1 as f32;
-                let x = self.input.cursor[0].max(0.0) as u32;
-                let y = (h - self.input.cursor[1]).max(0.0) as u32;
+                let x = self.motion.input.cursor[0].max(0.0) as u32;
+                let y = (h - self.motion.input.cursor[1]).max(0.0) as u32;
                 if let Err(e) = self.inspect_pixel((x, y)) {
                     super::log::line(format_args!("error: inspect {x} {y}: {e}"));
                 }
             }
             return;
         }
-        self.input.mouse = keyboard::mouse_button(self.input.mouse, self.input.cursor, down);
+        self.motion.input.mouse =
+            keyboard::mouse_button(self.motion.input.mouse, self.motion.input.cursor, down);
     }
 }

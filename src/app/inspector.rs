@@ -196,7 +196,7 @@ impl Session {
 
     /// After a frame: run a numerics check a reload asked for, once the camera is still.
     pub fn numerics_after_reload(&mut self) {
-        if !self.inspector.numerics_due || !self.view.idle() {
+        if !self.inspector.numerics_due || !self.frames.idle() {
             return;
         }
         self.inspector.numerics_due = false;

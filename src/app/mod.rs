@@ -10,7 +10,6 @@ mod console_args;
 mod controls;
 pub mod errors;
 mod frame;
-mod frame_temporal;
 mod gl_window;
 mod input_events;
 mod inspector;
@@ -130,7 +129,8 @@ impl App {
             let _ = proxy.send_event(UserEvent::Built(Box::new(reply)));
         });
         let mut session = Session::new(opts.project, opts.config, engine, worker);
-        session.view = marchlab_render::progressive::Progressive::new(opts.budget_ms, opts.samples);
+        session.frames =
+            marchlab_render::progressive::Progressive::new(opts.budget_ms, opts.samples);
         let proxy = self.proxy.clone();
         session.start_watching(move |paths, when| {
             let _ = proxy.send_event(UserEvent::Files(paths, when));
@@ -165,7 +165,7 @@ fn after_redraw(event_loop: &ActiveEventLoop, gfx: &mut Gfx) {
     let s = &gfx.session;
     if s.console.quit {
         event_loop.exit();
-    } else if !s.view.idle() || s.wants_frame() || gfx.overlay.wants_repaint() {
+    } else if !s.frames.idle() || s.wants_frame() || gfx.overlay.wants_repaint() {
         event_loop.set_control_flow(ControlFlow::Poll);
         gfx.window.window.request_redraw();
     } else {
@@ -208,7 +208,7 @@ impl ApplicationHandler<UserEvent> for App {
                 after_redraw(event_loop, gfx);
                 return;
             }
-            WindowEvent::Focused(false) => s.input.controls.release_all(),
+            WindowEvent::Focused(false) => s.motion.input.controls.release_all(),
             WindowEvent::KeyboardInput { event: key, .. } if !response.consumed => {
                 if let PhysicalKey::Code(code) = key.physical_key {
                     s.key_event(code, key.state == ElementState::Pressed, key.repeat);
@@ -221,7 +221,7 @@ impl ApplicationHandler<UserEvent> for App {
             } => {
                 let pressed = *state == ElementState::Pressed;
                 if !pressed || !gfx.overlay.egui.egui_ctx.egui_wants_pointer_input() {
-                    s.input.controls.look_button(pressed);
+                    s.motion.input.controls.look_button(pressed);
                 }
             }
             WindowEvent::MouseInput {

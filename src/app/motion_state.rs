@@ -21,6 +21,8 @@ pub struct Motion {
     pub pending: Option<RecordSpec>,
     /// The animation being recorded.
     pub recording: Option<Recording>,
+    /// Keys and mouse: the fly camera and `iMouse`.
+    pub input: super::state::Input,
 }
 
 impl Motion {
@@ -36,6 +38,7 @@ impl Motion {
             easing: config.path.as_ref().map(|p| p.easing()).unwrap_or_default(),
             pending: None,
             recording: None,
+            input: super::state::Input::default(),
         }
     }
 }

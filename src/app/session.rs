@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use super::state::{Builds, Clock, ConsoleIo, FrameStats, Input};
+use super::state::{Builds, Clock, ConsoleIo, FrameStats};
 use super::worker::Worker;
 use marchlab_live::live::LiveLoop;
 use marchlab_render::engine::Engine;
@@ -36,31 +36,29 @@ pub struct UiState {
 /// in [`super::state`] each with one job.
 pub struct Session {
     /// Where shaders and presets are found.
-    pub project: Project,
+    pub(super) project: Project,
     /// The scene as the user has it now.
-    pub config: SceneConfig,
+    pub(super) config: SceneConfig,
     /// The camera it opened with, its path and an animation being recorded.
-    pub motion: super::motion_state::Motion,
+    pub(super) motion: super::motion_state::Motion,
     /// The renderer.
-    pub engine: Engine,
+    pub(super) engine: Engine,
     /// Reload decisions: what to build, install, report and answer.
-    pub live: LiveLoop,
+    pub(super) live: LiveLoop,
     /// The worker, the watcher and the newest builds' results.
-    pub builds: Builds,
+    pub(super) builds: Builds,
     /// Console lines and the requests that hold answers back.
-    pub console: ConsoleIo,
+    pub(super) console: ConsoleIo,
     /// Scene time and frames.
-    pub clock: Clock,
-    /// Keys and mouse.
-    pub input: Input,
+    pub(super) clock: Clock,
     /// Recent frames' figures.
-    pub stats: FrameStats,
+    pub(super) stats: FrameStats,
     /// Overlay state.
-    pub ui: UiState,
-    /// Render passes over time: scale while changing, refinement, idling.
-    pub view: marchlab_render::progressive::Progressive,
+    pub(super) ui: UiState,
+    /// The frame rules: scale while changing, refinement, idling.
+    pub(super) frames: marchlab_render::progressive::Progressive,
     /// The ray inspector and the numerics check.
-    pub inspector: super::inspector::Inspector,
+    pub(super) inspector: super::inspector::Inspector,
 }
 
 impl Session {
@@ -79,11 +77,10 @@ impl Session {
             engine,
             live,
             console: ConsoleIo::default(),
-            input: Input::default(),
             stats: FrameStats::default(),
             ui: UiState::default(),
             inspector: super::inspector::Inspector::default(),
-            view: marchlab_render::progressive::Progressive::new(
+            frames: marchlab_render::progressive::Progressive::new(
                 marchlab_render::progressive::DEFAULT_BUDGET_MS,
                 marchlab_render::progressive::DEFAULT_SAMPLES,
             ),
@@ -211,7 +208,10 @@ impl Session {
     /// Switch scene, keeping nothing of the old one but the view mode.
     pub fn load_config(&mut self, mut c: SceneConfig) {
         c.follow_path = false;
+        // Held keys and the mouse stay with the window, not the scene.
+        let input = std::mem::take(&mut self.motion.input);
         self.motion = super::motion_state::Motion::of(&c);
+        self.motion.input = input;
         self.clock.time = c.time;
         self.config = c;
         self.builds.specs.clear();
@@ -265,7 +265,7 @@ impl Session {
         !self.console.screenshots.is_empty()
             || !self.console.window_shots.is_empty()
             || self.live.presenting()
-            || self.input.controls.active()
+            || self.motion.input.controls.active()
             || self.motion.recording.is_some()
             || self.motion.pending.is_some()
             || self.inspector.shown_answer.is_some()
@@ -276,7 +276,7 @@ impl Session {
     pub fn next_deadline(&self) -> Option<Instant> {
         [
             self.live.waiting_until(),
-            self.view.wait_converged,
+            self.frames.converged_deadline(),
             self.console.resize_ack.map(|(_, t)| t),
             self.console.wait_frames.map(|(_, t)| t),
         ]
@@ -287,26 +287,11 @@ impl Session {
 
     /// Answer a pending `wait-converged` once refinement is done (or its time is up).
     pub fn check_converged(&mut self, now: Instant) {
-        let Some(deadline) = self.view.wait_converged else {
-            return;
-        };
-        let settled = self.view.idle() && !self.live.building() && !self.live.presenting();
-        if let Some(took) = self.view.refinement.converged().filter(|_| settled) {
-            self.view.wait_converged = None;
-            let line = format!(
-                "ok samples={} ms={:.0}",
-                self.view.refinement.samples(),
-                took.as_secs_f64() * 1e3
-            );
+        let settled = !self.live.building() && !self.live.presenting();
+        if let Some(line) = self.frames.converged_answer(now, settled) {
             self.reply(&line);
-        } else if now >= deadline {
-            self.view.wait_converged = None;
-            let why = self.view.blocked.unwrap_or("still refining");
-            self.reply(&format!("error: timeout ({why})"));
-        } else {
-            return;
+            self.pump();
         }
-        self.pump();
     }
 
     /// Back to the preset's camera.

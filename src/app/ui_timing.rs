@@ -15,14 +15,15 @@ pub(super) fn timing_window(ctx: &egui::Context, s: &mut Session) {
             let recent = s.ui.live.frame_ms.clone();
             times(ui, s, &recent);
             ui.label(refinement(s));
-            if let Some(why) = s.view.blocked {
+            let status = s.frames.status();
+            if let Some(why) = status.blocked {
                 ui.label(format!("no refinement: {why}"));
             }
-            let mut budget = s.view.scaler.budget_ms;
+            let mut budget = status.budget_ms;
             let slider = egui::Slider::new(&mut budget, 0.0..=200.0)
                 .text("frame budget ms (0: full resolution)");
             if ui.add(slider).changed() {
-                s.view.scaler = marchlab_render::refine::ScaleController::new(budget);
+                s.frames.set_budget(budget);
             }
             frame_graph(ui, &recent);
         });
@@ -59,17 +60,13 @@ fn times(ui: &mut egui::Ui, s: &Session, recent: &[f64]) {
 
 /// Changing (at what scale), refining (how far) or converged.
 fn refinement(s: &Session) -> String {
-    match s.view.plan {
-        FramePlan::Changing => format!("changing: scale {:.0} % per axis", s.view.scale * 100.0),
-        FramePlan::Refine { .. } => format!(
-            "refining: {} / {} samples",
-            s.view.refinement.samples(),
-            s.view.refinement.max_samples
-        ),
-        FramePlan::Done => format!(
-            "converged: {} samples, idle",
-            s.view.refinement.samples().max(1)
-        ),
+    let f = s.frames.status();
+    match f.plan {
+        FramePlan::Changing => format!("changing: scale {:.0} % per axis", f.scale * 100.0),
+        FramePlan::Refine { .. } => {
+            format!("refining: {} / {} samples", f.refined, f.max_samples)
+        }
+        FramePlan::Done => format!("converged: {} samples, idle", f.refined.max(1)),
     }
 }
 

@@ -37,7 +37,7 @@ fn main() {
         .expect("targets");
     let mut temporal = Temporal::new(&ctx.gl).expect("resolve");
     let mut unfilled = Temporal::new(&ctx.gl).expect("resolve");
-    unfilled.fill_new_pixels = false;
+    unfilled.set_mode(false, false);
     let plain = pass_list(FramePlan::Changing, scale, None).0;
     let (mut a, mut b, mut c) = (Vec::new(), Vec::new(), Vec::new());
     let start = config.camera;

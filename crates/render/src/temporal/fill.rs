@@ -137,7 +137,7 @@ impl super::Temporal {
         let marks_read = std::time::Instant::now();
         let start = (self.frame as usize).wrapping_mul(7919) % tiles.len().max(1);
         let low = u64::from(low[0]) * u64::from(low[1]);
-        let top_up = (self.top_up.max(0.0) * low as f64) as u64;
+        let top_up = (self.settings.top_up.max(0.0) * low as f64) as u64;
         let (chosen, samples) = choose((&tiles, tw), size, (low, top_up), start);
         let found = runs(&chosen, tw, size);
         if samples == 0 || found.is_empty() {

@@ -87,6 +87,18 @@ impl FrameInputs {
     }
 }
 
+/// What the window asks of the resolve and the fill.
+#[derive(Clone, Copy, Debug)]
+struct Settings {
+    /// Show the history's sample count instead of the colour (the weight debug view).
+    show_weight: bool,
+    /// Draw the scene for pixels new to the history (`fill.rs`; on unless measuring it).
+    fill_new_pixels: bool,
+    /// How much the fill tops up pixels it drew before, in the frame's low-resolution
+    /// pixels (tiles times samples; 0: none), from the budget's spare time ([`TopUpBudget`]).
+    top_up: f64,
+}
+
 /// The window's temporal state.
 pub struct Temporal {
     programs: [glow::Program; 5],
@@ -97,16 +109,9 @@ pub struct Temporal {
     previous: Option<(View, [f32; 2])>,
     frame: u32,
     valid: bool,
-    /// Show the history's sample count instead of the colour (the weight debug view).
-    pub show_weight: bool,
-    /// Draw the scene for pixels new to the history (`fill.rs`; on unless measuring it).
-    pub fill_new_pixels: bool,
-    /// How much the fill tops up pixels it drew before, in the frame's low-resolution
-    /// pixels (tiles times samples; 0: none). The window sets it from its spare time
-    /// ([`TopUpBudget`]).
-    pub top_up: f64,
-    /// What the last frame's fill drew (taken by the window to time it).
-    pub last_fill: Option<FillSpent>,
+    settings: Settings,
+    /// What the last frame's fill drew (taken to time it).
+    last_fill: Option<FillSpent>,
     fill: Option<fill::Fill>,
     upscale: marchlab_gpu::Upscaler,
 }
@@ -142,9 +147,11 @@ impl Temporal {
             previous: None,
             frame: 0,
             valid: false,
-            show_weight: false,
-            fill_new_pixels: true,
-            top_up: 0.0,
+            settings: Settings {
+                show_weight: false,
+                fill_new_pixels: true,
+                top_up: 0.0,
+            },
             last_fill: None,
             fill: None,
             upscale: marchlab_gpu::Upscaler::new(gl)?,
@@ -155,6 +162,25 @@ impl Temporal {
     pub fn jitter(&self) -> [f32; 2] {
         let [x, y] = crate::refine::jitter(self.frame + 1);
         [x, y]
+    }
+
+    /// What the output shows and what the fill draws: the history's weight instead of the
+    /// colour (`taa weight`), and whether pixels new to the history get samples of their
+    /// own at once (off only to measure what the fill buys).
+    pub fn set_mode(&mut self, show_weight: bool, fill_new_pixels: bool) {
+        self.settings.show_weight = show_weight;
+        self.settings.fill_new_pixels = fill_new_pixels;
+    }
+
+    /// How much the next fills top up pixels they drew before, in low-resolution pixels
+    /// (tiles times samples; 0: none).
+    pub fn set_top_up(&mut self, units: f64) {
+        self.settings.top_up = units;
+    }
+
+    /// What the last frame's fill drew, once (None when it drew nothing).
+    pub fn take_fill_spent(&mut self) -> Option<FillSpent> {
+        self.last_fill.take()
     }
 
     /// Forget the history (a new program, size or view).
@@ -192,7 +218,7 @@ impl Temporal {
             fresh |= ensure(gl, h, out, Attachments::History)?.fresh;
         }
         self.valid &= !fresh;
-        let fill = fill.filter(|_| self.fill_new_pixels);
+        let fill = fill.filter(|_| self.settings.fill_new_pixels);
         if fill.is_some() {
             self.ensure_fill(gl, out)?;
         }
@@ -272,7 +298,7 @@ impl Temporal {
             self.upscale
                 .draw_onto(gl, history, Some(output.framebuffer()), shown);
         }
-        if self.show_weight {
+        if self.settings.show_weight {
             self.pass(gl, output.framebuffer(), 1, shown, Mode::Weight, |t| {
                 t.bind("uHistColor", 2, history);
                 t.f("uOut", &[shown[0] as f32, shown[1] as f32]);
