@@ -5,4 +5,4 @@
 //! engine; the CLI never re-implements it.
 
 pub mod app;
-pub mod located;
+pub mod error_chain;

@@ -59,5 +59,5 @@ fn main() -> std::process::ExitCode {
 
 /// Whether the error's cause is a library error that names its file and severity.
 fn located(e: &anyhow::Error) -> bool {
-    marchlab::located::in_chain(e)
+    marchlab::error_chain::in_chain(e)
 }

@@ -12,17 +12,13 @@ use std::process::Command;
 
 use marchlab_scene::scene::SceneConfig;
 
-fn marchlab(cwd: &Path, args: &[&str]) -> String {
-    let (code, text) = cli::marchlab_in(cwd, args, &[]);
-    assert_eq!(code, Some(0), "marchlab {args:?}:\n{text}");
-    text
-}
+use cli::marchlab_ok;
 
 /// Export `preset` as JSON into `dir`, with its textures beside it as a publisher would
 /// fill the channels, and import it back: the project folder.
 fn round_trip(dir: &Path, preset: &str) -> PathBuf {
     let json = dir.join(format!("{preset}.json"));
-    marchlab(
+    marchlab_ok(
         &common::root(),
         &[
             "export-shadertoy",
@@ -37,7 +33,7 @@ fn round_trip(dir: &Path, preset: &str) -> PathBuf {
         std::fs::copy(&tex, dir.join(tex.file_name().expect("name"))).expect("copy");
     }
     let project = dir.join(format!("{preset}_project"));
-    marchlab(
+    marchlab_ok(
         dir,
         &[
             "import-shadertoy",
@@ -86,7 +82,7 @@ fn every_export_passes_the_khronos_reference_compiler_as_glsl_es_300() {
     let dir = tempfile::tempdir().expect("dir");
     for name in common::preset_names() {
         let glsl = dir.path().join(format!("{name}.glsl"));
-        marchlab(
+        marchlab_ok(
             &common::root(),
             &[
                 "export-shadertoy",
@@ -110,7 +106,7 @@ fn every_export_passes_the_khronos_reference_compiler_as_glsl_es_300() {
                 out.to_str().expect("utf-8"),
             ];
             args.extend(extra);
-            marchlab(&common::root(), &args);
+            marchlab_ok(&common::root(), &args);
             let frag = dir.path().join(format!("{name}-{variant}.frag"));
             std::fs::write(
                 &frag,
@@ -143,7 +139,7 @@ fn a_projects_passes_and_bindings_survive_the_round_trip() {
     let settings = "[buffer_a]\niChannel0 = { buffer = \"a\", filter = \"nearest\" }\n[buffer_b]\niChannel0 = { buffer = \"a\", filter = \"nearest\" }\niChannel1 = { keyboard = true }\n[image]\niChannel0 = { buffer = \"a\" }\niChannel1 = { buffer = \"b\", wrap = \"repeat\" }\n";
     common::write(&project, "shadertoy.toml", settings);
     let json = dir.path().join("life.json");
-    marchlab(
+    marchlab_ok(
         dir.path(),
         &[
             "export-shadertoy",
@@ -153,7 +149,7 @@ fn a_projects_passes_and_bindings_survive_the_round_trip() {
             json.to_str().expect("utf-8"),
         ],
     );
-    marchlab(
+    marchlab_ok(
         dir.path(),
         &[
             "import-shadertoy",
@@ -207,7 +203,7 @@ fn a_shadertoy_shader_exports_with_its_includes_flattened_and_renders_the_same()
     common::write(dir.path(), "palette.glsl", "vec3 palette(float t) { return 0.5 + 0.5 * cos(6.28318 * (t + vec3(0.0, 0.33, 0.67))); }\n");
     let shader = common::write(dir.path(), "toy.glsl", "#include \"palette.glsl\"\nvoid mainImage(out vec4 o, in vec2 f) {\n    vec2 uv = f / iResolution.xy;\n    o = vec4(palette(uv.x + iTime * 0.1), 1.0);\n}\n");
     let out = dir.path().join("toy_export.glsl");
-    marchlab(
+    marchlab_ok(
         dir.path(),
         &[
             "export-shadertoy",
@@ -248,7 +244,7 @@ fn an_orbit_camera_and_kept_uniforms_render_the_preset_until_the_mouse_moves() {
     let want = common::render(&mut engine, &preset, 64, 48);
     for flag in ["--mouse-orbit", "--keep-uniforms"] {
         let out = dir.path().join(format!("demo1{flag}.glsl"));
-        marchlab(
+        marchlab_ok(
             &common::root(),
             &[
                 "export-shadertoy",

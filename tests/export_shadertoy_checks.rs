@@ -6,11 +6,7 @@
 mod cli;
 mod common;
 
-fn marchlab(cwd: &std::path::Path, args: &[&str]) -> String {
-    let (code, text) = cli::marchlab_in(cwd, args, &[]);
-    assert_eq!(code, Some(0), "marchlab {args:?}:\n{text}");
-    text
-}
+use cli::marchlab_ok;
 
 /// A marchlab scene whose `sceneObjects` body is `body` (its first line is line 3).
 fn scene_with(body: &str) -> String {
@@ -45,7 +41,7 @@ fn what_shadertoy_cannot_compile_is_refused_at_its_file_and_line() {
 fn a_preset_with_a_texture_lists_the_channel_to_fill_and_still_compiles() {
     let dir = tempfile::tempdir().expect("dir");
     let out = dir.path().join("demo2.glsl");
-    let text = marchlab(
+    let text = marchlab_ok(
         &common::root(),
         &[
             "export-shadertoy",
@@ -76,7 +72,7 @@ fn export_is_deterministic_and_replaces_a_file_only_with_force() {
     let dir = tempfile::tempdir().expect("dir");
     let out = dir.path().join("demo1.glsl");
     let out_s = out.to_str().expect("utf-8");
-    marchlab(
+    marchlab_ok(
         &common::root(),
         &["export-shadertoy", "--preset", "demo1", "--out", out_s],
     );
@@ -93,7 +89,7 @@ fn export_is_deterministic_and_replaces_a_file_only_with_force() {
         first,
         "untouched without --force"
     );
-    marchlab(
+    marchlab_ok(
         &common::root(),
         &[
             "export-shadertoy",
@@ -122,7 +118,7 @@ fn export_is_deterministic_and_replaces_a_file_only_with_force() {
 fn the_exported_demo1_keeps_only_the_code_it_reaches() {
     let dir = tempfile::tempdir().expect("dir");
     let out = dir.path().join("demo1.glsl");
-    marchlab(
+    marchlab_ok(
         &common::root(),
         &[
             "export-shadertoy",
@@ -133,7 +129,7 @@ fn the_exported_demo1_keeps_only_the_code_it_reaches() {
         ],
     );
     let export = std::fs::read_to_string(&out).expect("read");
-    let assembled = marchlab(&common::root(), &["assemble", "--preset", "demo1"]);
+    let assembled = marchlab_ok(&common::root(), &["assemble", "--preset", "demo1"]);
     let code_bytes = |t: &str| -> usize {
         marchlab_shader::uniforms::strip_comments(t)
             .lines()

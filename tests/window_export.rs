@@ -3,6 +3,9 @@
 
 mod common;
 
+#[path = "common/cli.rs"]
+mod cli;
+
 #[path = "common/xvfb.rs"]
 mod xvfb;
 
@@ -10,19 +13,6 @@ mod xvfb;
 mod app;
 
 use app::App;
-
-fn run(args: &[&str], cwd: &std::path::Path) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_marchlab"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .expect("marchlab");
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
 
 #[test]
 fn the_console_exports_the_scene_as_shown_and_it_round_trips() {
@@ -46,16 +36,17 @@ fn the_console_exports_the_scene_as_shown_and_it_round_trips() {
         refused.starts_with("error: ") && refused.contains("FILE.json"),
         "{refused}"
     );
-    run(
+    cli::marchlab_ok(
+        tmp.path(),
         &[
             "import-shadertoy",
             json.to_str().expect("utf-8"),
             "--out",
             "back",
         ],
-        tmp.path(),
     );
-    run(
+    cli::marchlab_ok(
+        tmp.path(),
         &[
             "render",
             "--project",
@@ -67,10 +58,10 @@ fn the_console_exports_the_scene_as_shown_and_it_round_trips() {
             "--out",
             "got.png",
         ],
-        tmp.path(),
     );
     let preset = common::root().join("presets/demo1.toml");
-    run(
+    cli::marchlab_ok(
+        tmp.path(),
         &[
             "render",
             "--preset",
@@ -84,7 +75,6 @@ fn the_console_exports_the_scene_as_shown_and_it_round_trips() {
             "--out",
             "want.png",
         ],
-        tmp.path(),
     );
     let load = |n: &str| {
         image::open(tmp.path().join(n))

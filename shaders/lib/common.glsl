@@ -69,7 +69,7 @@ float gConeStart = 0.0;
 float gEvalsShared = 0.0;
 
 #if defined(VIEW_MODE) && !defined(NUMERICS_PASS)
-#if VIEW_MODE == 6 || VIEW_MODE == 7
+#if VIEW_MODE == VIEW_LIPSCHITZ || VIEW_MODE == VIEW_OVERSHOOT
 #define NUMERICS_VIEW
 #endif
 #endif

@@ -11,20 +11,12 @@
 // the view repeated in cols x rows cells; sceneOptions then gets each cell's centre).
 
 #ifndef VIEW_MODE
-#define VIEW_MODE 0   // 0 color, 1 steps, 2 evals, 3 distance, 4 normals, 5 nan
+#define VIEW_MODE VIEW_COLOR   // the host defines VIEW_<NAME> for each debug view
 #endif
 
 #ifdef FX_FOG
 uniform float uFogDensity = 0.02;   // @slider(0, 0.5)
 #endif
-
-Hit sceneHit(vec3 p) {
-#ifdef SCENE_PLANE_Y
-    return opUnion(sceneObjects(p), Hit(p.y - SCENE_PLANE_Y, scenePlaneMaterial(p)));
-#else
-    return sceneObjects(p);
-#endif
-}
 
 // The one function that evaluates the scene's distance: every ray query (march, normal
 // taps, shadow rays, AO) calls it from a single site of its own, so the driver compiles the

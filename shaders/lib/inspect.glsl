@@ -12,20 +12,12 @@
 //                                              1 when cell 2 holds a material the shading read)
 //   2: (material colour rgb, reflectivity)    (refractivity, ior, specular, shininess)
 // Step cell: (1, evaluations so far, extra, 0)  (t, d, omega or penumbra, step length)
-// kind: 0 primary, 1 bounce (reflected or leaving a refraction), 2 Fresnel reflection,
-// 3 inside a refractive object, 4 shadow ray (index: light), 5 AO samples, 6 normal taps.
-// stop: 1 hit, 2 far plane or bound, 3 step limit, 4 stall, 5 analytic plane, 6 occluded,
-// 7 reached the light or the shadow range, 8 no ray needed (bound or no caster),
-// 9 light behind the surface, 10 done (AO, normal).
-
-#define TRACE_HEADER 3
-#define TRACE_PRIMARY 0
-#define TRACE_BOUNCE 1
-#define TRACE_FRESNEL 2
-#define TRACE_INSIDE 3
-#define TRACE_SHADOW 4
-#define TRACE_AO 5
-#define TRACE_NORMAL 6
+// kind: TRACE_PRIMARY, TRACE_BOUNCE (reflected or leaving a refraction), TRACE_FRESNEL,
+// TRACE_INSIDE (a refractive object), TRACE_SHADOW (index: light), TRACE_AO, TRACE_NORMAL.
+// stop: STOP_HIT, STOP_FAR (far plane or bound), STOP_STEP_LIMIT, STOP_STALL, STOP_PLANE
+// (analytic), STOP_OCCLUDED, STOP_REACHED_LIGHT (or the shadow range), STOP_NOT_NEEDED (bound
+// or no caster), STOP_LIGHT_BEHIND, STOP_DONE (AO, normal). The host defines these numbers
+// and TRACE_HEADER (marchlab_scene::codes), and reads the records back with the same table.
 
 #ifdef INSPECT_PASS
 int gTraceRay = -1;      // the ray being traced (its row)

@@ -64,18 +64,10 @@ vec3 normalTaps(vec3 p, float t, bool tetra) {
 #endif
     }
 #ifdef INSPECT_PASS
-    traceEnd(10, 0.0, 0.0);
+    traceEnd(STOP_DONE, 0.0, 0.0);
     traceDirection(safeNormalize(n));
 #endif
     return safeNormalize(n);
-}
-
-vec3 normalCentral(vec3 p, float t) {
-    return normalTaps(p, t, false);
-}
-
-vec3 normalTetra(vec3 p, float t) {
-    return normalTaps(p, t, true);
 }
 
 vec3 calcNormal(vec3 p, float t) {
@@ -287,7 +279,7 @@ float ambientOcclusion(vec3 p, vec3 n) {
 #endif
     }
 #ifdef INSPECT_PASS
-    traceEnd(10, 0.0, aoResult(ao));
+    traceEnd(STOP_DONE, 0.0, aoResult(ao));
 #endif
     return aoResult(ao);
 }

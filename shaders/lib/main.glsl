@@ -131,21 +131,21 @@ void main() {
     bool bad = any(isnan(color)) || any(isinf(color)) || isnan(first.t) || isinf(first.t);
     color = pow(max(color, 0.0), vec3(1.0 / 2.2));
     float legend = fragCoord.y < iResolution.y * 0.04 ? fragCoord.x / iResolution.x : -1.0;
-#if VIEW_MODE == 1
+#if VIEW_MODE == VIEW_STEPS
     color = heat(legend >= 0.0 ? legend : float(gSteps) / float(uMaxSteps));
-#elif VIEW_MODE == 2
+#elif VIEW_MODE == VIEW_EVALS
     color = heat(legend >= 0.0 ? legend : float(gEvals) / float(2 * uMaxSteps));
-#elif VIEW_MODE == 3
+#elif VIEW_MODE == VIEW_DISTANCE
     // Thesis Obr. 11: distance travelled as greyscale (near dark, far bright).
     color = vec3(first.hit ? clamp(first.t / min(uMaxDist, 30.0), 0.0, 1.0) : 1.0);
-#elif VIEW_MODE == 4
+#elif VIEW_MODE == VIEW_NORMALS
     color = first.hit ? n * 0.5 + 0.5 : vec3(0.0);
-#elif VIEW_MODE == 5
+#elif VIEW_MODE == VIEW_NAN
     color = bad ? vec3(1.0, 0.0, 1.0) : vec3(0.5);
-#elif VIEW_MODE == 6
+#elif VIEW_MODE == VIEW_LIPSCHITZ
     // The largest secant slope on the heat scale: 1 (a distance's bound) sits at the middle.
     color = heat(legend >= 0.0 ? legend : gMaxSlope / 2.0);
-#elif VIEW_MODE == 7
+#elif VIEW_MODE == VIEW_OVERSHOOT
     // Red: a proven overshoot; magenta: NaN/Inf in the field; else the image, greyed.
     color = gOvershoot ? vec3(1.0, 0.0, 0.0) : gBadField ? vec3(1.0, 0.0, 1.0)
         : vec3(dot(color, vec3(0.3, 0.5, 0.2)) * 0.6);

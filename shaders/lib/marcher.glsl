@@ -224,7 +224,8 @@ March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
     // plane's signed distance there (no field evaluation, no step).
     if (s.r.plane) traceStep(s.r.t, ro.y + rd.y * s.r.t - SCENE_PLANE_Y, s.omega, 0.0);
 #endif
-    traceEnd(s.r.hit ? (s.r.stalled ? 4 : s.r.plane ? 5 : 1) : s.r.exhausted ? 3 : 2, s.r.t,
+    traceEnd(s.r.hit ? (s.r.stalled ? STOP_STALL : s.r.plane ? STOP_PLANE : STOP_HIT)
+        : s.r.exhausted ? STOP_STEP_LIMIT : STOP_FAR, s.r.t,
              s.r.hit ? 1.0 : 0.0);
 #endif
     return s.r;

@@ -66,7 +66,7 @@ Trace traceShade(vec3 ro, vec3 rd, float sgn, bool normalOnly, float tBase, Shad
 #if defined(INSPECT_PASS) && (defined(FX_SHADOWS) || defined(FX_SOFT_SHADOWS))
         if (diff <= 0.0) {
             traceBegin(TRACE_SHADOW, j, p, L, 0.0);
-            traceEnd(9, 0.0, 0.0);
+            traceEnd(STOP_LIGHT_BEHIND, 0.0, 0.0);
         }
 #endif
         if (diff <= 0.0 && !o.specular) continue;
@@ -90,7 +90,8 @@ Trace traceShade(vec3 ro, vec3 rd, float sgn, bool normalOnly, float tBase, Shad
             }
             sh = sr.lit;
 #ifdef INSPECT_PASS
-            traceEnd(!needed ? 8 : sr.lit <= 0.0 ? 6 : sr.t < sr.maxt ? 3 : 7, sr.t, sr.lit);
+            traceEnd(!needed ? STOP_NOT_NEEDED : sr.lit <= 0.0 ? STOP_OCCLUDED
+                : sr.t < sr.maxt ? STOP_STEP_LIMIT : STOP_REACHED_LIGHT, sr.t, sr.lit);
 #endif
         }
 #endif

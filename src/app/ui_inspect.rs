@@ -9,7 +9,7 @@ use glam::DVec3;
 use super::inspector::Inspected;
 use super::session::Session;
 use marchlab_render::inspect::slice::Plane;
-use marchlab_render::inspect::RayKind;
+use marchlab_scene::codes::RayKind;
 
 /// Draw the panel while a pixel is inspected.
 pub fn inspector_window(ctx: &egui::Context, s: &mut Session) {

@@ -189,9 +189,9 @@ fn drive(
 }
 
 /// Fly the orbit for `args.seconds`, saving `scene` half way; the scale and top-up
-/// allowance of each moment and screenshots of moving frames (`args.psnr_frames`, spread
-/// over the second half of the orbit's first half and its end, away from the start where
-/// no history exists yet).
+/// allowance of each moment and screenshots of moving frames (`args.psnr_frames` of them,
+/// evenly spaced at k / (N + 1) of the orbit for k = 1..N: none at its start, where no
+/// history exists yet).
 fn orbit(
     win: &mut ConsoleClient,
     args: &BenchInteractiveArgs,

@@ -5,7 +5,8 @@
 //! onto the plane.
 
 use marchlab_render::inspect::slice::SlicePlane;
-use marchlab_render::inspect::{Inspection, RayKind};
+use marchlab_render::inspect::Inspection;
+use marchlab_scene::codes::RayKind;
 
 /// `slice.svg` for a `size` slice of `plane`.
 pub fn svg(found: &Inspection, plane: &SlicePlane, size: (u32, u32)) -> String {

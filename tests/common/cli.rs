@@ -18,6 +18,13 @@ pub fn marchlab_in(cwd: &Path, args: &[&str], env: &[(&str, &OsStr)]) -> (Option
     outcome(&out)
 }
 
+/// Run `marchlab ARGS` in `cwd`, which must succeed; its stdout + stderr.
+pub fn marchlab_ok(cwd: &Path, args: &[&str]) -> String {
+    let (code, text) = marchlab_in(cwd, args, &[]);
+    assert_eq!(code, Some(0), "marchlab {args:?}:\n{text}");
+    text
+}
+
 /// A finished run's exit code and stdout + stderr; it must not have panicked.
 pub fn outcome(out: &std::process::Output) -> (Option<i32>, String) {
     let text = format!(

@@ -1,132 +1,101 @@
-//! Image textures for samplers a preset names: RGBA8, mipmapped, repeating.
-//!
-//! The size is read from the header first, so a huge image is refused with its size and
-//! the limit before anything is decoded.
-
-use std::path::{Path, PathBuf};
+//! Textures from pixels in memory, one upload path for every kind: RGBA8 images (mipmapped,
+//! repeating), small 8-bit lookup textures and raw RGBA32F probe inputs (nearest texels).
+//! Decoding image files is the caller's (the render crate): this crate speaks glow only.
 
 use glow::HasContext;
+
+use super::GlError;
 
 /// Most pixels a texture may have (8192x8192: 256 MiB as RGBA8).
 pub const MAX_TEXTURE_PIXELS: u64 = 8192 * 8192;
 
-/// Why a texture could not be loaded; each names the file.
-#[derive(Debug, thiserror::Error)]
-pub enum TextureError {
-    /// Not readable or not an image this build decodes.
-    #[error("{}: error: cannot load texture: {cause}; save it again as a PNG or JPEG file", file.display())]
-    Decode {
-        /// The image file.
-        file: PathBuf,
-        /// The decoder's message.
-        cause: String,
-    },
-    /// Larger than the driver or marchlab allows.
-    #[error("{}: error: texture is {width}x{height}; the limit is {max_side} pixels per side and {} megapixels; scale it down", file.display(), MAX_TEXTURE_PIXELS / 1_000_000)]
-    TooLarge {
-        /// The image file.
-        file: PathBuf,
-        /// Its width.
-        width: u32,
-        /// Its height.
-        height: u32,
-        /// GL_MAX_TEXTURE_SIZE.
-        max_side: u32,
-    },
-    /// The driver refused.
-    #[error("{}: error: cannot upload texture: {cause}", file.display())]
-    Gl {
-        /// The image file.
-        file: PathBuf,
-        /// The driver's message.
-        cause: String,
-    },
+/// How a texture is sampled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Sampling {
+    /// Trilinear with mipmaps, repeating: an image a scene samples.
+    MipmappedRepeat,
+    /// The nearest texel: data read texel for texel.
+    Nearest,
 }
 
-impl marchlab_shader::Located for TextureError {
-    fn is_located(&self) -> bool {
-        true
-    }
+/// Texels for one upload: GL's internal format, pixel format and type, the size, the
+/// bytes (rows bottom first) and their row alignment.
+struct Texels<'a> {
+    internal: u32,
+    format: u32,
+    kind: u32,
+    size: [u32; 2],
+    bytes: &'a [u8],
+    alignment: i32,
 }
 
-/// Load `path` and upload it (mipmapped, repeating); errors name the file.
-pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
-    load_with(gl, path, false).map(|(t, _)| t)
-}
-
-/// Like [`load`]; `vflip` puts the image's top row at v = 1 (Shadertoy's `vflip`). Also
-/// returns the size.
-pub fn load_with(
+/// The one upload: a new 2D texture holding `t`, sampled as `sampling`.
+fn upload(
     gl: &glow::Context,
-    path: &Path,
-    vflip: bool,
-) -> Result<(glow::Texture, [u32; 2]), TextureError> {
-    let decode = |cause: String| TextureError::Decode {
-        file: path.to_path_buf(),
-        cause,
-    };
-    let reader = image::ImageReader::open(path)
-        .and_then(|r| r.with_guessed_format())
-        .map_err(|e| decode(e.to_string()))?;
-    let (w, h) = reader
-        .into_dimensions()
-        .map_err(|e| decode(e.to_string()))?;
-    // SAFETY: an integer query on the current context.
-    let max_side = unsafe { gl.get_parameter_i32(glow::MAX_TEXTURE_SIZE) }.max(1) as u32;
-    if w > max_side || h > max_side || u64::from(w) * u64::from(h) > MAX_TEXTURE_PIXELS {
-        return Err(TextureError::TooLarge {
-            file: path.to_path_buf(),
-            width: w,
-            height: h,
-            max_side,
-        });
-    }
-    let mut reader = image::ImageReader::open(path)
-        .and_then(|r| r.with_guessed_format())
-        .map_err(|e| decode(e.to_string()))?;
-    reader.no_limits();
-    let mut img = reader
-        .decode()
-        .map_err(|e| decode(e.to_string()))?
-        .to_rgba8();
-    if vflip {
-        image::imageops::flip_vertical_in_place(&mut img);
-    }
-    // SAFETY: a new texture on the current context, data sized w*h*4.
+    what: &str,
+    t: &Texels,
+    sampling: Sampling,
+) -> Result<glow::Texture, GlError> {
+    // SAFETY: a new texture on the current context; `bytes` is sized by the callers.
     unsafe {
-        let tex = gl.create_texture().map_err(|cause| TextureError::Gl {
-            file: path.to_path_buf(),
-            cause,
-        })?;
+        let tex = gl.create_texture().map_err(|e| GlError::new(what, e))?;
         gl.bind_texture(glow::TEXTURE_2D, Some(tex));
-        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, t.alignment);
         gl.tex_image_2d(
             glow::TEXTURE_2D,
             0,
-            glow::RGBA8 as i32,
-            w as i32,
-            h as i32,
+            t.internal as i32,
+            t.size[0] as i32,
+            t.size[1] as i32,
             0,
-            glow::RGBA,
-            glow::UNSIGNED_BYTE,
-            glow::PixelUnpackData::Slice(Some(img.as_raw())),
+            t.format,
+            t.kind,
+            glow::PixelUnpackData::Slice(Some(t.bytes)),
         );
-        gl.generate_mipmap(glow::TEXTURE_2D);
-        gl.tex_parameter_i32(
-            glow::TEXTURE_2D,
-            glow::TEXTURE_MIN_FILTER,
-            glow::LINEAR_MIPMAP_LINEAR as i32,
-        );
-        gl.tex_parameter_i32(
-            glow::TEXTURE_2D,
-            glow::TEXTURE_MAG_FILTER,
-            glow::LINEAR as i32,
-        );
-        gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_S, glow::REPEAT as i32);
-        gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_T, glow::REPEAT as i32);
+        match sampling {
+            Sampling::Nearest => set_nearest(gl),
+            Sampling::MipmappedRepeat => {
+                gl.generate_mipmap(glow::TEXTURE_2D);
+                let params = [
+                    (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
+                    (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+                    (glow::TEXTURE_WRAP_S, glow::REPEAT),
+                    (glow::TEXTURE_WRAP_T, glow::REPEAT),
+                ];
+                for (name, value) in params {
+                    gl.tex_parameter_i32(glow::TEXTURE_2D, name, value as i32);
+                }
+            }
+        }
         gl.bind_texture(glow::TEXTURE_2D, None);
-        Ok((tex, [w, h]))
+        Ok(tex)
     }
+}
+
+/// The largest side the driver takes (GL_MAX_TEXTURE_SIZE).
+pub fn max_side(gl: &glow::Context) -> u32 {
+    // SAFETY: an integer query on the current context.
+    unsafe { gl.get_parameter_i32(glow::MAX_TEXTURE_SIZE) }.max(1) as u32
+}
+
+/// An RGBA8 image (`size[0] * size[1] * 4` bytes), mipmapped and repeating; `what` names
+/// it in an error.
+pub fn rgba8_mipmapped(
+    gl: &glow::Context,
+    what: &str,
+    size: [u32; 2],
+    rgba: &[u8],
+) -> Result<glow::Texture, GlError> {
+    check_len(what, rgba.len(), size, 4)?;
+    let t = Texels {
+        internal: glow::RGBA8,
+        format: glow::RGBA,
+        kind: glow::UNSIGNED_BYTE,
+        size,
+        bytes: rgba,
+        alignment: 1,
+    };
+    upload(gl, what, &t, Sampling::MipmappedRepeat)
 }
 
 /// Upload raw RGBA32F data (`width * height * 4` floats, row 0 at the bottom) as a
@@ -136,10 +105,11 @@ pub fn upload_f32(
     width: u32,
     height: u32,
     data: &[f32],
-) -> Result<glow::Texture, super::GlError> {
+) -> Result<glow::Texture, GlError> {
+    let what = "a float texture";
     if data.len() != (width * height * 4) as usize {
-        return Err(super::GlError::new(
-            "a float texture",
+        return Err(GlError::new(
+            what,
             format!(
                 "{} floats given, {} expected",
                 data.len(),
@@ -148,28 +118,15 @@ pub fn upload_f32(
         ));
     }
     let bytes: Vec<u8> = data.iter().flat_map(|f| f.to_ne_bytes()).collect();
-    // SAFETY: a new texture on the current context, data sized w*h*16 bytes.
-    unsafe {
-        let tex = gl
-            .create_texture()
-            .map_err(|e| super::GlError::new("a float texture", e))?;
-        gl.bind_texture(glow::TEXTURE_2D, Some(tex));
-        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 4);
-        gl.tex_image_2d(
-            glow::TEXTURE_2D,
-            0,
-            glow::RGBA32F as i32,
-            width as i32,
-            height as i32,
-            0,
-            glow::RGBA,
-            glow::FLOAT,
-            glow::PixelUnpackData::Slice(Some(&bytes)),
-        );
-        set_nearest(gl);
-        gl.bind_texture(glow::TEXTURE_2D, None);
-        Ok(tex)
-    }
+    let t = Texels {
+        internal: glow::RGBA32F,
+        format: glow::RGBA,
+        kind: glow::FLOAT,
+        size: [width, height],
+        bytes: &bytes,
+        alignment: 4,
+    };
+    upload(gl, what, &t, Sampling::Nearest)
 }
 
 /// A small 8-bit texture of `data` (`format`: `glow::RED` or `glow::RGBA`), read texel for
@@ -180,35 +137,33 @@ pub fn nearest_texture(
     format: u32,
     (w, h): (u32, u32),
     data: &[u8],
-) -> Result<glow::Texture, TextureError> {
-    let internal = if format == glow::RED {
-        glow::R8
+) -> Result<glow::Texture, GlError> {
+    let (internal, channels) = if format == glow::RED {
+        (glow::R8, 1)
     } else {
-        glow::RGBA8
+        (glow::RGBA8, 4)
     };
-    // SAFETY: a new texture on the current context, `data` sized by the caller.
-    unsafe {
-        let t = gl.create_texture().map_err(|cause| TextureError::Gl {
-            file: what.into(),
-            cause,
-        })?;
-        gl.bind_texture(glow::TEXTURE_2D, Some(t));
-        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
-        gl.tex_image_2d(
-            glow::TEXTURE_2D,
-            0,
-            internal as i32,
-            w as i32,
-            h as i32,
-            0,
-            format,
-            glow::UNSIGNED_BYTE,
-            glow::PixelUnpackData::Slice(Some(data)),
-        );
-        set_nearest(gl);
-        gl.bind_texture(glow::TEXTURE_2D, None);
-        Ok(t)
+    check_len(what, data.len(), [w, h], channels)?;
+    let t = Texels {
+        internal,
+        format,
+        kind: glow::UNSIGNED_BYTE,
+        size: [w, h],
+        bytes: data,
+        alignment: 1,
+    };
+    upload(gl, what, &t, Sampling::Nearest)
+}
+
+fn check_len(what: &str, len: usize, [w, h]: [u32; 2], channels: u64) -> Result<(), GlError> {
+    let want = u64::from(w) * u64::from(h) * channels;
+    if len as u64 != want {
+        return Err(GlError::new(
+            what,
+            format!("{len} bytes given, {want} expected"),
+        ));
     }
+    Ok(())
 }
 
 /// Nearest-texel filtering for the bound 2D texture (raw data read texel for texel).

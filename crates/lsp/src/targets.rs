@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use marchlab_scene::scene::{Library, Project, SceneConfig};
+use marchlab_scene::scene::{LibraryCopy, Project, SceneConfig};
 use marchlab_scene::shadertoy::project::SETTINGS;
 use marchlab_shader::glsl_scan::{defines_fn, mentions_ident};
 use marchlab_shader::reads::content_hash;
@@ -74,7 +74,7 @@ pub fn place_of(file: &Path) -> Result<Place, String> {
     let (project, library, _) = Project::discover_from(dir, &[]).map_err(|e| e.to_string())?;
     Ok(Place {
         project,
-        in_workspace: !matches!(library, Library::Embedded(_)),
+        in_workspace: !matches!(library, LibraryCopy::Embedded(_)),
     })
 }
 

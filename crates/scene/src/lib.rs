@@ -7,6 +7,7 @@
 
 pub mod camera;
 pub mod camera_path;
+pub mod codes;
 pub mod embedded;
 pub mod error;
 pub mod names;

@@ -29,6 +29,9 @@ pub struct AssembleOptions {
     pub effects: Vec<String>,
     /// Extra `#define NAME VALUE` lines (marcher variants, debug views).
     pub defines: Vec<(String, String)>,
+    /// The numbers the library and the host share (`VIEW_LIPSCHITZ`, `STOP_HIT`, …), as
+    /// `#define`s before `defines`; left out of a Shadertoy pass, whose names are its own.
+    pub shared_defines: Vec<(String, String)>,
     /// A file walked before the entry (a Shadertoy project's `common.glsl`).
     pub prelude: Option<PathBuf>,
     /// Texts an editor has not saved, read in place of those files.
@@ -157,7 +160,8 @@ fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool) -> String {
     for fx in &opts.effects {
         let _ = writeln!(header, "#define FX_{}", fx.to_ascii_uppercase());
     }
-    for (name, value) in &opts.defines {
+    let shared = opts.shared_defines.iter().filter(|_| !shadertoy);
+    for (name, value) in shared.chain(&opts.defines) {
         let _ = writeln!(header, "#define {name} {value}");
     }
     if shadertoy {

@@ -146,6 +146,22 @@ pub fn eval(expr: &str, defines: &HashMap<String, String>) -> i64 {
     p.or()
 }
 
+/// A define's integer value, following a define whose value is another name
+/// (`#define VIEW_MODE VIEW_COLOR`); 0 for an undefined name, as the C preprocessor has it.
+fn value_of(name: &str, defines: &HashMap<String, String>) -> i64 {
+    let mut name = name;
+    for _ in 0..16 {
+        let Some(v) = defines.get(name).map(|v| v.trim()) else {
+            return 0;
+        };
+        if let Ok(n) = v.parse::<i64>() {
+            return n;
+        }
+        name = v;
+    }
+    0
+}
+
 struct Parser<'a> {
     toks: &'a [Tok],
     pos: usize,
@@ -237,10 +253,7 @@ impl Parser<'_> {
                 }
                 Some(Tok::Ident(id)) => {
                     self.pos += 1;
-                    self.defines
-                        .get(&id)
-                        .and_then(|v| v.trim().parse::<i64>().ok())
-                        .unwrap_or(0)
+                    value_of(&id, self.defines)
                 }
                 _ => {
                     self.pos += 1;
@@ -293,5 +306,16 @@ mod tests {
             .map(String::from)
             .collect();
         assert_eq!(kept, vec!["z"]);
+    }
+
+    #[test]
+    fn a_define_whose_value_is_a_name_compares_as_that_names_value() {
+        let src = "#define VIEW_STEPS 1\n#define VIEW_NAN 5\n#define VIEW_MODE VIEW_NAN\n#if VIEW_MODE == VIEW_STEPS\nsteps\n#elif VIEW_MODE == VIEW_NAN\nnan\n#endif\n#define LOOP LOOP\n#if LOOP == 0\nundefined_is_0\n#endif\n";
+        let kept: Vec<String> = active_lines(src)
+            .lines()
+            .filter(|l| !l.is_empty() && !l.starts_with('#'))
+            .map(String::from)
+            .collect();
+        assert_eq!(kept, vec!["nan", "undefined_is_0"]);
     }
 }

@@ -4,6 +4,7 @@
 use super::CaseError;
 use glam::DVec3;
 
+use super::primitives::{Exact, PRIMITIVES};
 use super::probe::ProbeSpec;
 use super::{Case, Ctx, Outcome};
 use crate::exact::{self, Lcg};
@@ -15,29 +16,10 @@ pub fn cases() -> Vec<Case> {
     ]
 }
 
-/// (uPrim, name, exact distance).
-type Exact = (u32, &'static str, fn(DVec3) -> f64);
-
-const PRIMS: &[Exact] = &[
-    (0, "sphere", |p| p.length() - 1.0),
-    (1, "box", |p| exact::boxd(p, DVec3::new(1.0, 0.5, 0.25))),
-    (2, "round box", |p| {
-        exact::boxd(p, DVec3::new(0.8, 0.3, 0.3)) - 0.2
-    }),
-    (3, "torus", |p| {
-        (glam::DVec2::new(glam::DVec2::new(p.x, p.z).length() - 1.0, p.y)).length() - 0.25
-    }),
-    (4, "capsule", |p| {
-        exact::segment(p, DVec3::new(-0.5, 0.0, 0.0), DVec3::new(0.5, 0.2, 0.0)) - 0.3
-    }),
-    (5, "cylinder", |p| {
-        let d = glam::DVec2::new(glam::DVec2::new(p.x, p.z).length() - 0.5, p.y.abs() - 1.0);
-        d.max_element().min(0.0) + d.max(glam::DVec2::ZERO).length()
-    }),
-    (6, "octahedron", |p| exact::octahedron(p, 1.0)),
-    (7, "plane", |p| p.dot(DVec3::new(1.0, 2.0, 2.0) / 3.0) - 0.5),
-    (8, "cone", |p| exact::cone(p, 0.5, 1.0)),
-];
+/// The probe's primitives but the hex prism, which has a case of its own (`hex_prism`).
+fn prims() -> &'static [Exact] {
+    &PRIMITIVES[..PRIMITIVES.len() - 1]
+}
 
 fn sample_points(rng: &mut Lcg) -> Vec<DVec3> {
     let mut pts: Vec<DVec3> = (0..160).map(|_| rng.point(2.0)).collect();
@@ -64,7 +46,7 @@ fn primitives(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
         .collect();
     let (mut worst, mut worst_rel, mut at) = (0.0f64, 0.0f64, String::new());
     let mut bad = 0;
-    for (id, name, f) in PRIMS {
+    for (id, name, f) in prims() {
         let prim = id.to_string();
         let spec = ProbeSpec {
             file: "primitives.glsl",
@@ -91,7 +73,7 @@ fn primitives(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
         }
     }
     let error = if bad > 0 { f64::INFINITY } else { worst };
-    Ok(Outcome::new(error, 2e-6, format!("{} primitives x {} points; worst {at}; max relative error {worst_rel:.2e}; NaN/Inf: {bad}", PRIMS.len(), pts.len())))
+    Ok(Outcome::new(error, 2e-6, format!("{} primitives x {} points; worst {at}; max relative error {worst_rel:.2e}; NaN/Inf: {bad}", prims().len(), pts.len())))
 }
 
 fn nonuniform_scale(ctx: &mut Ctx) -> Result<Outcome, CaseError> {

@@ -6,6 +6,7 @@ use super::CaseError;
 use glam::DVec3;
 use marchlab_scene::scene::Effect;
 
+use super::primitives::PRIMITIVES;
 use super::probe::ProbeSpec;
 use super::{Case, Ctx, Outcome};
 use crate::exact::{self, Lcg};
@@ -52,33 +53,9 @@ fn f32p(p: DVec3) -> DVec3 {
     p.as_vec3().as_dvec3()
 }
 
-type Exact = (u32, &'static str, fn(DVec3) -> f64);
-
-const EXACT: &[Exact] = &[
-    (0, "sphere", |p| p.length() - 1.0),
-    (1, "box", |p| exact::boxd(p, DVec3::new(1.0, 0.5, 0.25))),
-    (2, "round box", |p| {
-        exact::boxd(p, DVec3::new(0.8, 0.3, 0.3)) - 0.2
-    }),
-    (3, "torus", |p| {
-        glam::DVec2::new(glam::DVec2::new(p.x, p.z).length() - 1.0, p.y).length() - 0.25
-    }),
-    (4, "capsule", |p| {
-        exact::segment(p, DVec3::new(-0.5, 0.0, 0.0), DVec3::new(0.5, 0.2, 0.0)) - 0.3
-    }),
-    (5, "cylinder", |p| {
-        let d = glam::DVec2::new(glam::DVec2::new(p.x, p.z).length() - 0.5, p.y.abs() - 1.0);
-        d.max_element().min(0.0) + d.max(glam::DVec2::ZERO).length()
-    }),
-    (6, "octahedron", |p| exact::octahedron(p, 1.0)),
-    (7, "plane", |p| p.dot(DVec3::new(1.0, 2.0, 2.0) / 3.0) - 0.5),
-    (8, "cone", |p| exact::cone(p, 0.5, 1.0)),
-    (10, "hex prism", |p| exact::hexprism(p, 0.6, 0.4)),
-];
-
 fn interiors(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
     let (mut worst, mut at, mut sign_errors, mut total) = (0.0f64, String::new(), 0, 0);
-    for (id, name, f) in EXACT {
+    for (id, name, f) in PRIMITIVES {
         let mut rng = Lcg(100 + u64::from(*id));
         let pts: Vec<DVec3> = (0..4000)
             .map(|_| f32p(rng.point(1.5)))
@@ -109,7 +86,7 @@ fn interiors(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
         2e-6,
         format!(
             "{} primitives, {total} interior points; sign errors {sign_errors}; worst {at}",
-            EXACT.len()
+            PRIMITIVES.len()
         ),
     ))
 }

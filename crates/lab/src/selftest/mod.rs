@@ -17,6 +17,7 @@ mod cases_shapes;
 mod cases_surface;
 pub mod guards;
 pub mod mutants;
+mod primitives;
 pub mod probe;
 pub mod steps;
 

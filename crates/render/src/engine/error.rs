@@ -15,7 +15,7 @@ pub enum BuildError {
     Compile(#[from] marchlab_gpu::CompileError),
     /// A texture could not be loaded.
     #[error(transparent)]
-    Texture(#[from] marchlab_gpu::texture::TextureError),
+    Texture(#[from] crate::engine::image_file::TextureError),
     /// A render target could not be made.
     #[error(transparent)]
     Target(#[from] marchlab_gpu::target::TargetError),

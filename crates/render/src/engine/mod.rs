@@ -8,12 +8,13 @@ use std::time::Instant;
 use crate::engine::passes::sample_clock;
 use marchlab_gpu::cache::ProgramCache;
 use marchlab_gpu::target::{ColorFormat, Readback, Target};
-use marchlab_gpu::{texture, FrameInputs, GlInfo, Program, Renderer};
+use marchlab_gpu::{FrameInputs, GlInfo, Program, Renderer};
 use marchlab_scene::scene::{resolve_values, Assembly, Project, SceneConfig};
 use marchlab_shader::uniforms::{UniformType, UniformValue};
 
 mod error;
 mod frame;
+pub mod image_file;
 pub mod multipass;
 pub mod passes;
 mod raw;
@@ -279,7 +280,7 @@ impl Engine {
     ) -> Result<&Loaded, BuildError> {
         let mut textures = Vec::new();
         for (name, path) in &assembly.textures {
-            match texture::load(&self.gl, path) {
+            match image_file::load(&self.gl, path) {
                 Ok(t) => textures.push((name.clone(), t)),
                 Err(e) => {
                     program.delete(&self.gl);

@@ -9,6 +9,7 @@ use std::path::PathBuf;
 
 use glow::HasContext;
 
+use crate::engine::image_file::TextureError;
 use marchlab_gpu::pingpong::PingPong;
 use marchlab_scene::shadertoy::keyboard::Keyboard;
 use marchlab_scene::shadertoy::{Channel, Filter, Wrap};
@@ -44,20 +45,23 @@ impl Multipass {
         gl: &glow::Context,
         needed: [bool; 4],
         channels: &[&[Option<Channel>; 4]],
-    ) -> Result<Self, marchlab_gpu::texture::TextureError> {
+    ) -> Result<Self, TextureError> {
         let mut images = Vec::new();
         for c in channels.iter().flat_map(|c| c.iter().flatten()) {
             if let Channel::Texture { file, vflip, .. } = c {
                 if !images.iter().any(|(f, v, _, _)| f == file && v == vflip) {
-                    let (t, size) = marchlab_gpu::texture::load_with(gl, file, *vflip)?;
+                    let (t, size) = crate::engine::image_file::load_with(gl, file, *vflip)?;
                     images.push((file.clone(), *vflip, t, size));
                 }
             }
         }
-        let texture = marchlab_gpu::texture::nearest_texture;
-        let keyboard_texture = texture(gl, "keyboard", glow::RED, (256, 3), &[0u8; 768])?;
+        let texture = |what: &str, format, size, data: &[u8]| {
+            marchlab_gpu::texture::nearest_texture(gl, what, format, size, data)
+                .map_err(|e| TextureError::gl(what, e))
+        };
+        let keyboard_texture = texture("keyboard", glow::RED, (256, 3), &[0u8; 768])?;
         // What an empty or unbound channel reads: (0, 0, 0, 1), WebGL's incomplete texture.
-        let black_texture = texture(gl, "empty channel", glow::RGBA, (1, 1), &[0, 0, 0, 255])?;
+        let black_texture = texture("empty channel", glow::RGBA, (1, 1), &[0, 0, 0, 255])?;
         Ok(Self {
             buffers: Default::default(),
             needed,

@@ -17,10 +17,7 @@ pub mod numerics;
 mod record;
 pub mod slice;
 
-pub use record::{RayKind, Stop};
-
-/// Cells of a ray's header before its steps (inspect.glsl `TRACE_HEADER`).
-pub const HEADER: u32 = 3;
+use marchlab_scene::codes::{RayKind, Stop, TRACE_HEADER};
 /// The most rays recorded (rows of the record target).
 pub const MAX_RAYS: u32 = 32;
 /// The most steps recorded per ray.
@@ -253,15 +250,15 @@ pub fn record(
         return Err(InspectError::PixelOutside { x, y, w, h });
     }
     require_marcher(engine)?;
-    let heads = draw_cells(engine, config, pixel, size, HEADER, MAX_RAYS)?;
-    let traced = record::rays_traced(&heads, HEADER);
+    let heads = draw_cells(engine, config, pixel, size, TRACE_HEADER, MAX_RAYS)?;
+    let traced = record::rays_traced(&heads, TRACE_HEADER);
     let rows = traced.clamp(1, MAX_RAYS);
     let longest = (0..rows)
-        .map(|r| record::header(&heads, HEADER, MAX_RAYS, r).steps)
+        .map(|r| record::header(&heads, TRACE_HEADER, MAX_RAYS, r).steps)
         .max()
         .unwrap_or(0)
         .min(MAX_STEPS);
-    let width = HEADER + longest.max(1);
+    let width = TRACE_HEADER + longest.max(1);
     let cells = draw_cells(engine, config, pixel, size, width, rows)?;
     let rays = (0..traced.min(rows))
         .map(|r| record::ray(&cells, width, rows, r))

@@ -273,7 +273,7 @@ mod tests {
 
     #[test]
     fn the_window_spans_the_ray_whatever_it_did() {
-        use super::super::Stop;
+        use marchlab_scene::codes::Stop;
         for (what, r, want) in [
             (
                 "hit",

@@ -16,7 +16,7 @@ mod project;
 pub const CONE_TILE: u32 = 8;
 
 pub use crate::error::{SceneError, SetError, SetNote};
-pub use project::{find_checkout, Library, Project};
+pub use project::{find_checkout, LibraryCopy, Project};
 
 use crate::camera_path::CameraPath;
 pub use crate::names::{Effect, Marcher, Named, View};
@@ -279,6 +279,7 @@ impl SceneConfig {
             roots: self.roots(project),
             effects: self.effects.iter().map(|e| e.name().to_string()).collect(),
             defines,
+            shared_defines: crate::codes::shared_defines(),
             prelude: None,
             unsaved: self.unsaved.clone(),
         };

@@ -17,7 +17,7 @@ pub struct Project {
 
 /// Which copy of the library a [`Project`] uses (said in the start-up log).
 #[derive(Clone, Debug, PartialEq)]
-pub enum Library {
+pub enum LibraryCopy {
     /// A checkout's `shaders/` (the working directory or one of its ancestors).
     Checkout(PathBuf),
     /// The copy embedded in the binary, written out to this folder.
@@ -27,7 +27,7 @@ pub enum Library {
     Workspace(PathBuf, PathBuf),
 }
 
-impl std::fmt::Display for Library {
+impl std::fmt::Display for LibraryCopy {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Self::Checkout(d) => write!(f, "the checkout's library in {}", d.display()),
@@ -65,8 +65,10 @@ impl Project {
     /// and written again).
     pub fn discover(
         extra: &[PathBuf],
-    ) -> Result<(Self, Library, Option<crate::embedded::LibraryNote>), crate::embedded::LibraryError>
-    {
+    ) -> Result<
+        (Self, LibraryCopy, Option<crate::embedded::LibraryNote>),
+        crate::embedded::LibraryError,
+    > {
         Self::discover_from(Path::new("."), extra)
     }
 
@@ -75,23 +77,30 @@ impl Project {
     pub fn discover_from(
         start: &Path,
         extra: &[PathBuf],
-    ) -> Result<(Self, Library, Option<crate::embedded::LibraryNote>), crate::embedded::LibraryError>
-    {
+    ) -> Result<
+        (Self, LibraryCopy, Option<crate::embedded::LibraryNote>),
+        crate::embedded::LibraryError,
+    > {
         let (base, library, fallback, note) = match find_checkout(start) {
             Some(dir) if is_source_tree(&dir) => (
                 dir.clone(),
-                Library::Checkout(dir.join("shaders")),
+                LibraryCopy::Checkout(dir.join("shaders")),
                 None,
                 None,
             ),
             Some(ws) => {
                 let (lib, note) = crate::embedded::installed_dir()?;
                 let presets = lib.join("presets");
-                (ws.clone(), Library::Workspace(ws, lib), Some(presets), note)
+                (
+                    ws.clone(),
+                    LibraryCopy::Workspace(ws, lib),
+                    Some(presets),
+                    note,
+                )
             }
             None => {
                 let (dir, note) = crate::embedded::installed_dir()?;
-                (dir.clone(), Library::Embedded(dir), None, note)
+                (dir.clone(), LibraryCopy::Embedded(dir), None, note)
             }
         };
         let mut shader_roots: Vec<PathBuf> = extra.to_vec();

@@ -132,6 +132,7 @@ fn assemble_pass(
             .collect(),
         effects: Vec::new(),
         defines,
+        shared_defines: Vec::new(),
         prelude: spec.common.clone(),
         unsaved: unsaved.clone(),
     };

@@ -1,5 +1,6 @@
-//! Finding a [`Located`] error in an error chain: the one place that knows which library
-//! types implement it (anyhow erases the type, so the chain is asked for each).
+//! Finding an error that names its file and line ([`Located`], from `marchlab_shader`) in
+//! an anyhow chain: the one place that knows which library types implement it (anyhow
+//! erases the type, so the chain is asked for each).
 
 use marchlab_shader::Located;
 
@@ -22,7 +23,7 @@ fn as_located<'a>(c: &'a (dyn std::error::Error + 'static)) -> Option<&'a dyn Lo
         marchlab_scene::scene::SceneError,
         marchlab_shader::AssembleError,
         marchlab_scene::preset::PresetError,
-        marchlab_gpu::texture::TextureError,
+        marchlab_render::engine::image_file::TextureError,
         marchlab_scene::shadertoy::ProjectError,
         marchlab_scene::shadertoy::import::ImportError,
     );

@@ -1,0 +1,104 @@
+//! Image files as textures: a preset's samplers and a Shadertoy project's image channels.
+//! The size is read from the header first, so a huge image is refused with its size and
+//! the limit before anything is decoded; the pixels go up through `marchlab_gpu::texture`.
+
+use std::path::{Path, PathBuf};
+
+use marchlab_gpu::texture::{max_side, rgba8_mipmapped, MAX_TEXTURE_PIXELS};
+
+/// Why a texture could not be loaded; each names the file.
+#[derive(Debug, thiserror::Error)]
+pub enum TextureError {
+    /// Not readable or not an image this build decodes.
+    #[error("{}: error: cannot load texture: {cause}; save it again as a PNG or JPEG file", file.display())]
+    Decode {
+        /// The image file.
+        file: PathBuf,
+        /// The decoder's message.
+        cause: String,
+    },
+    /// Larger than the driver or marchlab allows.
+    #[error("{}: error: texture is {width}x{height}; the limit is {max_side} pixels per side and {} megapixels; scale it down", file.display(), MAX_TEXTURE_PIXELS / 1_000_000)]
+    TooLarge {
+        /// The image file.
+        file: PathBuf,
+        /// Its width.
+        width: u32,
+        /// Its height.
+        height: u32,
+        /// GL_MAX_TEXTURE_SIZE.
+        max_side: u32,
+    },
+    /// The driver refused.
+    #[error("{}: error: cannot upload texture: {cause}", file.display())]
+    Gl {
+        /// The image file (or what the texture is).
+        file: PathBuf,
+        /// The driver's message.
+        cause: String,
+    },
+}
+
+impl marchlab_shader::Located for TextureError {
+    fn is_located(&self) -> bool {
+        true
+    }
+}
+
+impl TextureError {
+    /// The driver refused the texture `what`.
+    pub fn gl(what: impl Into<PathBuf>, e: marchlab_gpu::GlError) -> Self {
+        Self::Gl {
+            file: what.into(),
+            cause: e.cause,
+        }
+    }
+}
+
+/// Load `path` and upload it (mipmapped, repeating); errors name the file.
+pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
+    load_with(gl, path, false).map(|(t, _)| t)
+}
+
+/// Like [`load`]; `vflip` puts the image's top row at v = 1 (Shadertoy's `vflip`). Also
+/// returns the size.
+pub fn load_with(
+    gl: &glow::Context,
+    path: &Path,
+    vflip: bool,
+) -> Result<(glow::Texture, [u32; 2]), TextureError> {
+    let decode = |cause: String| TextureError::Decode {
+        file: path.to_path_buf(),
+        cause,
+    };
+    let open = || {
+        image::ImageReader::open(path)
+            .and_then(|r| r.with_guessed_format())
+            .map_err(|e| decode(e.to_string()))
+    };
+    let (w, h) = open()?
+        .into_dimensions()
+        .map_err(|e| decode(e.to_string()))?;
+    let max_side = max_side(gl);
+    if w > max_side || h > max_side || u64::from(w) * u64::from(h) > MAX_TEXTURE_PIXELS {
+        return Err(TextureError::TooLarge {
+            file: path.to_path_buf(),
+            width: w,
+            height: h,
+            max_side,
+        });
+    }
+    let mut reader = open()?;
+    reader.no_limits();
+    let mut img = reader
+        .decode()
+        .map_err(|e| decode(e.to_string()))?
+        .to_rgba8();
+    if vflip {
+        image::imageops::flip_vertical_in_place(&mut img);
+    }
+    let what = path.display().to_string();
+    let tex =
+        rgba8_mipmapped(gl, &what, [w, h], img.as_raw()).map_err(|e| TextureError::gl(path, e))?;
+    Ok((tex, [w, h]))
+}
