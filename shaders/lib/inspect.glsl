@@ -22,7 +22,7 @@
 #ifdef INSPECT_PASS
 int gTraceRay = -1;      // the ray being traced (its row)
 int gTraceStep = 0;      // its steps so far
-int gTraceKind = 0;      // what render() traces next (TRACE_PRIMARY ...)
+int gTraceKind = TRACE_PRIMARY;   // what render() traces next
 int gWantRay = 0;        // this fragment's row
 int gWantCell = 0;       // and column
 vec4 gCellColor = vec4(0.0);

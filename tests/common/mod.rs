@@ -8,25 +8,19 @@ use marchlab_gpu::{HeadlessContext, Readback};
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 
-/// Test image size: small, llvmpipe is slow.
-pub const W: u32 = 160;
-/// Test image height.
-pub const H: u32 = 120;
+#[allow(unused_imports)] // not every test binary draws at the test size
+pub use marchlab_testgl::{H, W};
 
 pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 pub fn project() -> Project {
-    Project {
-        shader_roots: vec![root().join("shaders").canonicalize().expect("shaders dir")],
-        presets_dir: root().join("presets"),
-        fallback_presets: None,
-    }
+    marchlab_testgl::project()
 }
 
 pub fn engine() -> (HeadlessContext, Engine) {
-    let ctx = HeadlessContext::new().expect("headless GL context (Mesa EGL)");
+    let ctx = marchlab_testgl::context();
     let engine = Engine::new(ctx.gl.clone()).expect("engine");
     (ctx, engine)
 }
