@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use super::console_args::{self as args, num};
 pub use super::console_args::{ConsoleError, RecordSpec, MAX_WAIT_S};
-pub use marchlab_render::progressive::TaaMode;
+use marchlab_render::progressive::TaaMode;
 
 /// A parsed console command.
 #[derive(Clone, Debug, PartialEq)]

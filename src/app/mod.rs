@@ -37,7 +37,6 @@ use winit::keyboard::PhysicalKey;
 use winit::window::WindowId;
 
 use marchlab_render::engine::Engine;
-pub use marchlab_render::progressive::{DEFAULT_BUDGET_MS, DEFAULT_SAMPLES};
 use marchlab_scene::scene::{Project, SceneConfig};
 use session::Session;
 

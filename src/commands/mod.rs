@@ -53,7 +53,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     time: None,
                 },
                 size: (960, 640),
-                budget_ms: marchlab::app::DEFAULT_BUDGET_MS,
+                budget_ms: marchlab_render::progressive::DEFAULT_BUDGET_MS,
                 samples: None,
             },
         ),
@@ -282,7 +282,7 @@ fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode>
         samples: args
             .samples
             .or(preset_samples)
-            .unwrap_or(marchlab::app::DEFAULT_SAMPLES),
+            .unwrap_or(marchlab_render::progressive::DEFAULT_SAMPLES),
     })?;
     Ok(ExitCode::SUCCESS)
 }
