@@ -131,7 +131,7 @@ fn the_exported_demo1_keeps_only_the_code_it_reaches() {
     let export = std::fs::read_to_string(&out).expect("read");
     let assembled = marchlab_ok(&common::root(), &["assemble", "--preset", "demo1"]);
     let code_bytes = |t: &str| -> usize {
-        marchlab_shader::uniforms::strip_comments(t)
+        marchlab_shader::strip_comments(t)
             .lines()
             .map(str::trim)
             .filter(|l| !l.is_empty() && !l.starts_with("#line"))
@@ -139,7 +139,7 @@ fn the_exported_demo1_keeps_only_the_code_it_reaches() {
             .sum()
     };
     // Code alone (comments, blank lines and indentation aside) and the text as written.
-    let reachable = reachable_code(&marchlab_shader::uniforms::strip_comments(&assembled));
+    let reachable = reachable_code(&marchlab_shader::strip_comments(&assembled));
     let ratio = code_bytes(&export) as f64 / reachable as f64;
     let reachable_text = reachable_code(&assembled);
     let text_ratio = export.len() as f64 / reachable_text as f64;

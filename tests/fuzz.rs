@@ -8,9 +8,9 @@
 use std::path::{Path, PathBuf};
 
 use marchlab_scene::preset::Preset;
-use marchlab_shader::diagnostics::{map_location, parse_log};
-use marchlab_shader::source_map::{SourceMap, LINE_STRIDE};
 use marchlab_shader::{assemble, parse_uniforms, AssembleOptions};
+use marchlab_shader::{map_location, parse_log};
+use marchlab_shader::{SourceMap, LINE_STRIDE};
 use proptest::prelude::*;
 
 /// Lines that look like GLSL, includes of the other fuzzed files and directives among them.

@@ -215,7 +215,7 @@ fn tiled_render_is_bit_identical_to_untiled() {
 #[test]
 fn sizes_beyond_the_driver_limit_need_tiles() {
     let (_ctx, engine) = engine();
-    let max = marchlab_gpu::target::max_size(&engine.gl);
+    let max = marchlab_gpu::max_size(&engine.gl);
     drop(engine);
     let dir = tempfile::tempdir().expect("tmp");
     let png = dir.path().join("wide.png").to_string_lossy().into_owned();

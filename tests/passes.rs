@@ -214,7 +214,7 @@ fn a_tiny_budget_lowers_the_scale_and_budget_zero_keeps_full_resolution() {
 #[test]
 fn a_history_target_keeps_the_previous_frame() {
     use glow::HasContext;
-    use marchlab_gpu::target::ColorFormat;
+    use marchlab_gpu::ColorFormat;
     use marchlab_render::engine::passes::{TargetSpec, Targets};
     let (_ctx, engine) = common::engine();
     let gl = engine.gl.clone();

@@ -173,7 +173,7 @@ fn paint_pattern(gl: &glow::Context, t: &marchlab_gpu::Target) {
 fn the_upscale_pass_is_the_drivers_bilinear_blit() {
     // The history is shown through a fragment pass (its alpha holds the sample count); it
     // must give what the driver's own linear blit gives, pixel centres and all.
-    use marchlab_gpu::target::ColorFormat;
+    use marchlab_gpu::ColorFormat;
     use marchlab_gpu::Target;
     let (_ctx, engine) = common::engine();
     let gl = engine.gl.clone();

@@ -9,7 +9,7 @@
 use egui::epaint::ClippedShape;
 use glow::HasContext;
 
-use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::ColorFormat;
 use marchlab_gpu::{GlError, Target};
 
 /// egui and its cached picture.
@@ -196,8 +196,7 @@ struct Compose {
 
 impl Compose {
     fn new(gl: &glow::Context) -> Result<Self, GlError> {
-        let program =
-            marchlab_gpu::program::fullscreen_program(gl, COMPOSE_FRAGMENT, "the overlay's pass")?;
+        let program = marchlab_gpu::fullscreen_program(gl, COMPOSE_FRAGMENT, "the overlay's pass")?;
         // SAFETY: our program; a vertex array on the current context.
         unsafe {
             let vao = gl.create_vertex_array().map_err(|e| {

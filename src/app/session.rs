@@ -10,8 +10,8 @@ use super::worker::Worker;
 use marchlab_live::live::LiveLoop;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
-use marchlab_shader::uniforms::Widget;
 use marchlab_shader::UniformSpec;
+use marchlab_shader::Widget;
 
 /// Overlay state.
 #[derive(Default)]

@@ -6,7 +6,7 @@ use egui::{Color32, RichText};
 
 use super::session::Session;
 use marchlab_scene::scene::{Effect, Named, SceneConfig, View};
-use marchlab_shader::uniforms::{UniformType, UniformValue, Widget};
+use marchlab_shader::{UniformType, UniformValue, Widget};
 
 /// Draw the overlay for this frame.
 pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {

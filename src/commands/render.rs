@@ -9,7 +9,7 @@ use anyhow::{bail, Result};
 use marchlab_capture::capture::RenderParams;
 use marchlab_capture::frames_out::{frames_word, FrameWriter, FramesOut};
 use marchlab_capture::sequence::FrameSequence;
-use marchlab_gpu::target::Readback;
+use marchlab_gpu::Readback;
 use marchlab_render::engine::Engine;
 use marchlab_scene::preset::parse_list;
 use marchlab_scene::scene::{Named, View};

@@ -28,7 +28,7 @@ fn texture(gl: &glow::Context, [w, h]: [i32; 2], internal: u32) -> glow::Texture
 }
 
 fn program(gl: &glow::Context, fragment: &str) -> glow::Program {
-    marchlab_gpu::program::fullscreen_program(gl, fragment, "a measured pass").expect("compiles")
+    marchlab_gpu::fullscreen_program(gl, fragment, "a measured pass").expect("compiles")
 }
 
 /// Median ms of `run` (waited for), after one warm-up.

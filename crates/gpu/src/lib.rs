@@ -9,21 +9,21 @@
 
 pub mod cache;
 mod error;
-pub mod headless;
+mod headless;
 pub mod pingpong;
-pub mod program;
-pub mod renderer;
+mod program;
+mod renderer;
 pub mod semantics;
-pub mod target;
+mod target;
 pub mod texture;
 pub mod timing;
-pub mod upscale;
+mod upscale;
 
 pub use error::GlError;
 pub use headless::HeadlessContext;
-pub use program::{CompileError, Program};
+pub use program::{clip_rects, draw_covering, fullscreen_program, CompileError, Program};
 pub use renderer::{CameraUniforms, FrameInputs, Renderer};
-pub use target::{Readback, Target};
+pub use target::{max_size, render_texture, ColorFormat, Readback, Target, TargetError};
 pub use upscale::Upscaler;
 
 /// Stack of every thread that calls the driver's compiler: GLSL front ends recurse on

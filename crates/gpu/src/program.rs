@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 
 use glow::HasContext;
 
-use marchlab_shader::diagnostics::{parse_log, Diagnostic, Severity};
 use marchlab_shader::Assembled;
+use marchlab_shader::{parse_log, Diagnostic, Severity};
 
 /// Rectangles one draw may cover instead of the viewport ([`crate::FrameInputs::quads`]).
 pub const MAX_QUADS: usize = 256;

@@ -5,7 +5,7 @@ use glow::HasContext;
 
 use super::program::Program;
 use super::target::Target;
-use marchlab_shader::uniforms::{UniformType, UniformValue};
+use marchlab_shader::{UniformType, UniformValue};
 
 /// The camera as the shader reads it (`uCamPos`, `uCamRot`, `uCamTanHalfFov`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -1,8 +1,8 @@
 //! The gpu crate on the real driver: uploads read back texel for texel, a driver error
 //! names the user's file and line, sizes the driver cannot take are refused by name.
 
-use marchlab_gpu::target::{ColorFormat, Target, TargetError};
 use marchlab_gpu::texture::{nearest_texture, rgba8_mipmapped, upload_f32};
+use marchlab_gpu::{ColorFormat, Target, TargetError};
 use marchlab_gpu::{Program, Upscaler};
 use marchlab_shader::{assemble, AssembleOptions};
 
@@ -87,7 +87,7 @@ fn a_driver_error_names_the_users_file_and_line() {
 #[test]
 fn a_target_larger_than_the_driver_takes_is_refused_with_both_sizes() {
     let ctx = marchlab_testgl::context();
-    let max = marchlab_gpu::target::max_size(&ctx.gl);
+    let max = marchlab_gpu::max_size(&ctx.gl);
     match Target::new(&ctx.gl, max + 1, 4) {
         Err(TargetError::TooLarge { width, max: m, .. }) => {
             assert_eq!((width, m), (max + 1, max));

@@ -6,7 +6,7 @@
 use std::time::Instant;
 
 use crate::stats::Summary;
-use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::ColorFormat;
 use marchlab_gpu::{timing, Readback, Target};
 use marchlab_render::engine::passes::sample_clock;
 use marchlab_render::engine::BuildError;

@@ -6,7 +6,7 @@
 //! in pixel footprints at t, and the normal's angle error.
 
 use crate::image_diff::compare_rgba;
-use marchlab_gpu::target::{ColorFormat, Readback, Target};
+use marchlab_gpu::{ColorFormat, Readback, Target};
 use marchlab_render::engine::BuildError;
 use marchlab_render::engine::{Engine, FrameClock};
 use marchlab_scene::scene::{Project, SceneConfig};

@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use marchlab_scene::scene::SceneConfig;
-use marchlab_shader::reads::{Reads, Seen};
+use marchlab_shader::{Reads, Seen};
 
 /// What the host must do, in order.
 #[derive(Debug)]
@@ -493,7 +493,7 @@ impl LiveLoop {
 fn names(files: &[PathBuf]) -> String {
     files
         .iter()
-        .map(|f| marchlab_shader::diagnostics::display_path(f))
+        .map(|f| marchlab_shader::display_path(f))
         .collect::<Vec<_>>()
         .join(", ")
 }

@@ -354,8 +354,8 @@ impl Worker {
 fn program_identity(assembly: &marchlab_scene::scene::Assembly) -> u64 {
     let mut key = assembly.program_key();
     for dep in &assembly.assembled.deps {
-        key = key.rotate_left(5)
-            ^ marchlab_shader::reads::content_hash(dep.as_os_str().as_encoded_bytes());
+        key =
+            key.rotate_left(5) ^ marchlab_shader::content_hash(dep.as_os_str().as_encoded_bytes());
     }
     key
 }

@@ -8,7 +8,7 @@ use lsp_types::Url;
 use marchlab_shader::Unsaved;
 
 /// Texts larger than the assembler reads are refused before they are held.
-pub const MAX_TEXT_BYTES: usize = marchlab_shader::source_map::MAX_FILE_BYTES as usize;
+pub const MAX_TEXT_BYTES: usize = marchlab_shader::MAX_FILE_BYTES as usize;
 
 /// One open file.
 #[derive(Clone, Debug)]

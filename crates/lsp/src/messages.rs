@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use marchlab_render::engine::BuildError;
-use marchlab_scene::error::SceneError;
+use marchlab_scene::scene::SceneError;
 use marchlab_shader::{Diagnostic, Severity};
 use regex::Regex;
 

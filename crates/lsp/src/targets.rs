@@ -6,9 +6,9 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use marchlab_scene::scene::{LibraryCopy, Project, SceneConfig};
-use marchlab_scene::shadertoy::project::SETTINGS;
+use marchlab_scene::shadertoy::SETTINGS;
+use marchlab_shader::content_hash;
 use marchlab_shader::glsl_scan::{defines_fn, mentions_ident};
-use marchlab_shader::reads::content_hash;
 use marchlab_shader::{Reads, Seen, Unsaved};
 
 /// One program to build.
@@ -48,7 +48,7 @@ impl Target {
     pub fn config(
         &self,
         unsaved: &Unsaved,
-    ) -> Result<SceneConfig, marchlab_scene::error::SceneError> {
+    ) -> Result<SceneConfig, marchlab_scene::scene::SceneError> {
         let mut config = match self {
             Self::Preset(_, file) => return SceneConfig::from_preset_unsaved(file, unsaved),
             Self::Project(dir) => SceneConfig::from_project(dir),

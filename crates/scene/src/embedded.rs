@@ -15,7 +15,7 @@ pub fn content_hash() -> u64 {
         bytes.push(0);
         bytes.extend_from_slice(data);
     }
-    marchlab_shader::reads::content_hash(&bytes)
+    marchlab_shader::content_hash(&bytes)
 }
 
 /// Write every embedded file under `dir` (`dir/shaders/...`, `dir/presets/...`).

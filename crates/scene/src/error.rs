@@ -1,8 +1,8 @@
 //! Why a scene did not build, and why a value could not be set.
 
 use crate::preset::PresetError;
-use marchlab_shader::diagnostics::Diagnostic;
 use marchlab_shader::AssembleError;
+use marchlab_shader::Diagnostic;
 
 /// Why a scene could not be assembled (GL-free); each names the file and line. The render
 /// layer's `SceneError` adds what only a GL driver can say.
@@ -74,7 +74,7 @@ pub enum SetError {
         /// The uniform.
         name: String,
         /// What is wrong with the text.
-        cause: marchlab_shader::uniforms::ValueError,
+        cause: marchlab_shader::ValueError,
     },
 }
 

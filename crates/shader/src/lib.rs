@@ -5,24 +5,27 @@
 
 #![warn(missing_docs)]
 
-pub mod assemble;
+mod assemble;
 mod assemble_error;
 pub mod callgraph;
-pub mod diagnostics;
+mod diagnostics;
 pub mod glsl_scan;
 mod located;
 pub mod preprocess;
-pub mod reads;
+mod reads;
 mod shadertoy_wrap;
-pub mod source_map;
-pub mod uniforms;
+mod source_map;
+mod uniforms;
 mod unsaved;
 pub mod zero_init;
 
 pub use assemble::{assemble, assemble_traced, AssembleError, AssembleOptions, Assembled};
-pub use diagnostics::{Diagnostic, Severity};
+pub use diagnostics::{display_path, map_location, parse_log, Diagnostic, Severity};
 pub use located::Located;
-pub use reads::{Reads, Seen};
-pub use source_map::SourceMap;
-pub use uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue, Widget};
+pub use reads::{content_hash, Reads, Seen};
+pub use source_map::{SourceMap, LINE_STRIDE, MAX_FILE_BYTES};
+pub use uniforms::{
+    compiled_out, parse_uniforms, strip_comments, UniformSpec, UniformType, UniformValue,
+    ValueError, Widget,
+};
 pub use unsaved::Unsaved;

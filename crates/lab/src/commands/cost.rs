@@ -124,7 +124,7 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
             gl_header(&engine.info),
             format!(
                 "preset {}, size {}x{}, {n} samples per pixel (same jitter sequence for every image); median of {} frames timed round-robin over all rows; PSNR against the marcher [{}] at {}",
-                args.preset, size.0, size.1, args.frames, marchlab_scene::names::join(&reference.marcher, ", "), applied.join(" ")
+                args.preset, size.0, size.1, args.frames, marchlab_scene::scene::join(&reference.marcher, ", "), applied.join(" ")
             ),
             format!("aliasing floor: {floor:.2} dB (the reference against itself along another jitter sequence; within 0.5 dB of it is as good as {n} samples can show)"),
             "effect rows: the preset as it is, then with one effect compiled out (share = time it saves); variant rows: the preset's effects with each marcher, cumulative; per-ray columns compare pixel-centre rays with the reference's (depth error in pixel footprints at t)".into(),

@@ -36,7 +36,7 @@ pub fn run(project: &Project, args: &SweepArgs) -> Result<ExitCode> {
     )?;
     applied.push(format!(
         "marcher=[{}]",
-        marchlab_scene::names::join(&reference.marcher, ",")
+        marchlab_scene::scene::join(&reference.marcher, ",")
     ));
     eprintln!("reference: {}", applied.join(" "));
     let out_dir = args
@@ -115,7 +115,7 @@ fn report(
             format!(
                 "preset {}, marcher [{}], size {w}x{h}, median of {} frames after {WARMUP} warm-up",
                 args.preset,
-                marchlab_scene::names::join(&base.marcher, ", "),
+                marchlab_scene::scene::join(&base.marcher, ", "),
                 args.frames
             ),
             format!("reference: {}", m.applied.join(" ")),

@@ -77,7 +77,7 @@ fn thin_features(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
             if r[0][1] < 0.5 || tr > tp + 3.0 * threshold(relaxed, tp) + 1e-5 * tp {
                 bad.push(format!(
                     "{} ray {i}: plain {tp:.5}, relaxed {tr:.5}",
-                    marchlab_scene::names::join(relaxed, "+")
+                    marchlab_scene::scene::join(relaxed, "+")
                 ));
             }
         }
@@ -114,7 +114,7 @@ fn steps_safe(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
             values: &[("uScene", "11"), ("uOmega", "1.9"), ("uMaxSteps", "512")],
             max_steps: 512,
         };
-        let name = marchlab_scene::names::join(relaxed, "+");
+        let name = marchlab_scene::scene::join(relaxed, "+");
         let traces = steps::primary(ctx, &spec, &rays)?;
         for (i, tr) in traces.iter().enumerate() {
             if let Some(why) = check_trace(relaxed, tr) {

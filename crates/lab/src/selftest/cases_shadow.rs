@@ -31,7 +31,7 @@ fn name(marcher: &[Marcher]) -> String {
     if marcher.is_empty() {
         "plain".into()
     } else {
-        marchlab_scene::names::join(marcher, "+")
+        marchlab_scene::scene::join(marcher, "+")
     }
 }
 

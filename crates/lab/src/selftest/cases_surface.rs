@@ -68,7 +68,7 @@ fn relax_hits_on_surface(ctx: &mut Ctx) -> Result<Outcome, CaseError> {
             if !on_surface(d, t, threshold(relaxed, t)) {
                 bad.push(format!(
                     "{} ray {i}: d = {d:.3e} at t = {t:.5}",
-                    marchlab_scene::names::join(relaxed, "+")
+                    marchlab_scene::scene::join(relaxed, "+")
                 ));
             }
         }

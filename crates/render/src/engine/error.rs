@@ -18,7 +18,7 @@ pub enum BuildError {
     Texture(#[from] crate::engine::image_file::TextureError),
     /// A render target could not be made.
     #[error(transparent)]
-    Target(#[from] marchlab_gpu::target::TargetError),
+    Target(#[from] marchlab_gpu::TargetError),
     /// The GL context cannot do what marchlab needs (no worker context, no vertex array).
     #[error("{0}; restart marchlab (or check the GL driver with `marchlab selftest`)")]
     Gl(#[from] marchlab_gpu::GlError),

@@ -2,10 +2,10 @@
 //! pre-pass before the main pass, and tiles pasted into the full image.
 
 use super::BuildError;
-use marchlab_gpu::target::Readback;
+use marchlab_gpu::Readback;
 use marchlab_gpu::{FrameInputs, Program, Renderer};
 use marchlab_scene::scene::{Assembly, SceneConfig};
-use marchlab_shader::uniforms::{UniformType, UniformValue};
+use marchlab_shader::{UniformType, UniformValue};
 
 use super::{FrameClock, Loaded};
 

@@ -7,10 +7,10 @@ use std::time::Instant;
 
 use crate::engine::passes::sample_clock;
 use marchlab_gpu::cache::ProgramCache;
-use marchlab_gpu::target::{ColorFormat, Readback, Target};
+use marchlab_gpu::{ColorFormat, Readback, Target};
 use marchlab_gpu::{FrameInputs, GlInfo, Program, Renderer};
 use marchlab_scene::scene::{resolve_values, Assembly, Project, SceneConfig};
-use marchlab_shader::uniforms::{UniformType, UniformValue};
+use marchlab_shader::{UniformType, UniformValue};
 
 mod error;
 mod frame;

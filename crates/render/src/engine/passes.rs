@@ -7,7 +7,7 @@
 
 use crate::engine::{Engine, FrameClock};
 use crate::refine::jitter;
-use marchlab_gpu::target::{ColorFormat, Target, TargetError};
+use marchlab_gpu::{ColorFormat, Target, TargetError};
 use marchlab_scene::scene::SceneConfig;
 
 /// A target a pass draws into.

@@ -45,7 +45,7 @@ impl Engine {
         rects: &[[u32; 4]],
     ) -> bool {
         let size = [target.width, target.height];
-        let quads = marchlab_gpu::program::clip_rects(rects, size);
+        let quads = marchlab_gpu::clip_rects(rects, size);
         self.draw_covering(target, config, clock, [size, [0, 0]], &quads)
     }
 

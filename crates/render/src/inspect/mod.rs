@@ -9,8 +9,8 @@ use glam::DVec3;
 use serde::Serialize;
 
 use crate::engine::{BuildError, Engine, FrameClock, RawUniform};
-use marchlab_gpu::target::{ColorFormat, TargetError};
 use marchlab_gpu::Target;
+use marchlab_gpu::{ColorFormat, TargetError};
 use marchlab_scene::scene::{SceneConfig, Source};
 
 pub mod numerics;

@@ -9,7 +9,7 @@ use glam::DVec3;
 
 use super::InspectError;
 use crate::engine::{Engine, FrameClock};
-use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::ColorFormat;
 use marchlab_gpu::Target;
 use marchlab_scene::scene::SceneConfig;
 

@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use super::{vec3, InspectError, Inspection};
 use crate::engine::{Engine, FrameClock, RawUniform};
-use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::ColorFormat;
 use marchlab_gpu::Target;
 use marchlab_scene::scene::SceneConfig;
 

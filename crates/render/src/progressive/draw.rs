@@ -9,7 +9,7 @@ use crate::engine::passes::{self, band_rows, PassKind};
 use crate::engine::{Engine, FrameClock};
 use crate::refine::FramePlan;
 use crate::temporal::{moving_frame, Temporal};
-use marchlab_gpu::target::TargetError;
+use marchlab_gpu::TargetError;
 use marchlab_scene::scene::{SceneConfig, View};
 
 /// What the window knows of a frame before it is drawn.

@@ -5,7 +5,7 @@ use std::hash::{Hash, Hasher};
 
 use crate::engine::passes::{sample_pass, Pass, PassKind, TargetSpec};
 use crate::refine::FramePlan;
-use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::ColorFormat;
 use marchlab_scene::scene::SceneConfig;
 
 /// The targets the window's passes use at `scale`.

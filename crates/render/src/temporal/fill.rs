@@ -21,7 +21,7 @@ use glow::HasContext;
 
 use super::textures::TexTarget;
 use super::tiles::{choose, runs, tile_area, tiles, Tile};
-use marchlab_gpu::target::ColorFormat;
+use marchlab_gpu::ColorFormat;
 use marchlab_gpu::{GlError, Target};
 
 /// Scene samples a filled pixel gets at once: about what a pixel that kept its history

@@ -46,5 +46,5 @@ pub(super) fn program(gl: &glow::Context, mode: Mode) -> Result<glow::Program, G
         super::FILL_SAMPLES,
         include_str!("resolve.glsl")
     );
-    marchlab_gpu::program::fullscreen_program(gl, &source, "the temporal resolve")
+    marchlab_gpu::fullscreen_program(gl, &source, "the temporal resolve")
 }

@@ -45,7 +45,7 @@ impl TexTarget {
     pub fn new(gl: &glow::Context, size: [u32; 2], kind: Attachments) -> Result<Self, GlError> {
         let mut textures = Vec::new();
         for &internal in kind.formats() {
-            match marchlab_gpu::target::render_texture(gl, size, internal)
+            match marchlab_gpu::render_texture(gl, size, internal)
                 .map_err(|e| GlError::new("a temporal texture", e))
             {
                 Ok(t) => textures.push(t),

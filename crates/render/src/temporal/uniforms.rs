@@ -57,9 +57,9 @@ impl Temporal {
         // SAFETY: as above.
         unsafe {
             gl.bind_vertex_array(Some(self.vao));
-            let quads = marchlab_gpu::program::clip_rects(rects, size);
+            let quads = marchlab_gpu::clip_rects(rects, size);
             let locations = [inputs.location("uQuads"), inputs.location("uQuadRects")];
-            marchlab_gpu::program::draw_covering(gl, locations, &quads);
+            marchlab_gpu::draw_covering(gl, locations, &quads);
             gl.bind_vertex_array(None);
             gl.active_texture(glow::TEXTURE0);
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use marchlab_shader::uniforms::{UniformSpec, UniformValue};
+use marchlab_shader::{UniformSpec, UniformValue};
 
 mod files;
 pub(crate) mod text;
@@ -231,7 +231,7 @@ impl Preset {
         // Unsaved texts are held by canonical path; errors name the path as given.
         let held = file.canonicalize().unwrap_or_else(|_| file.to_path_buf());
         let bytes = unsaved.read(&held).map_err(io)?;
-        let hash = marchlab_shader::reads::content_hash(&bytes);
+        let hash = marchlab_shader::content_hash(&bytes);
         let text = String::from_utf8(bytes).map_err(|_| {
             io(std::io::Error::new(
                 std::io::ErrorKind::InvalidData,

@@ -1,5 +1,5 @@
 use super::*;
-use marchlab_shader::uniforms::{UniformType, Widget};
+use marchlab_shader::{UniformType, Widget};
 
 const GOOD: &str = r#"title = "T"
 description = "D"

@@ -7,7 +7,7 @@ use std::path::Path;
 use super::text::{key_line, line_col, unclosed_bracket};
 use super::{Preset, PresetError};
 use crate::camera_path::{CameraPath, PathError};
-use marchlab_shader::uniforms::UniformValue;
+use marchlab_shader::UniformValue;
 
 /// toml's error `e` in `text`, at the line and column of the mistake, with what to do.
 pub(super) fn syntax_error(text: &str, file: &Path, e: &toml::de::Error) -> PresetError {

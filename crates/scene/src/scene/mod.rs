@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 
 use crate::camera::Camera;
 use crate::preset::Preset;
-use marchlab_shader::uniforms::{parse_uniforms, UniformSpec, UniformType, UniformValue};
 use marchlab_shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads};
+use marchlab_shader::{parse_uniforms, UniformSpec, UniformType, UniformValue};
 
 mod project;
 
@@ -19,7 +19,7 @@ pub use crate::error::{SceneError, SetError, SetNote};
 pub use project::{find_checkout, LibraryCopy, Project};
 
 use crate::camera_path::CameraPath;
-pub use crate::names::{Effect, Marcher, Named, View};
+pub use crate::names::{join, Effect, Marcher, Named, View};
 
 /// Where the program comes from.
 #[derive(Clone, Debug)]
@@ -102,13 +102,12 @@ pub struct Assembly {
 impl Assembly {
     /// Identity of the programs this assembly compiles to (cache key).
     pub fn program_key(&self) -> u64 {
-        let mut key = marchlab_shader::reads::content_hash(self.assembled.source.as_bytes());
+        let mut key = marchlab_shader::content_hash(self.assembled.source.as_bytes());
         for p in &self.passes {
-            key = key.rotate_left(7)
-                ^ marchlab_shader::reads::content_hash(p.assembled.source.as_bytes());
+            key = key.rotate_left(7) ^ marchlab_shader::content_hash(p.assembled.source.as_bytes());
         }
         if let Some(p) = &self.prepass {
-            key = key.rotate_left(11) ^ marchlab_shader::reads::content_hash(p.source.as_bytes());
+            key = key.rotate_left(11) ^ marchlab_shader::content_hash(p.source.as_bytes());
         }
         key
     }
@@ -297,8 +296,7 @@ impl SceneConfig {
             return Err(AssembleError::NoEntry { file: entry }.into());
         }
         let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
-        let compiled_out =
-            marchlab_shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);
+        let compiled_out = marchlab_shader::compiled_out(&assembled.source, &assembled.source_map);
         if !diags.is_empty() {
             return Err(SceneError::Annotations(diags));
         }
@@ -313,7 +311,7 @@ impl SceneConfig {
         {
             warnings.push(format!(
                 "{}: warning: defines both `main` and `mainImage`; marchlab runs `main` and ignores `mainImage` (delete one)",
-                marchlab_shader::diagnostics::display_path(&entry)
+                marchlab_shader::display_path(&entry)
             ));
         }
         // A sampler the enabled effects compile out (`textures` off) is neither bound nor a
@@ -389,8 +387,7 @@ impl SceneConfig {
         if !diags.is_empty() {
             return Err(SceneError::Annotations(diags));
         }
-        let compiled_out =
-            marchlab_shader::uniforms::compiled_out(&assembled.source, &assembled.source_map);
+        let compiled_out = marchlab_shader::compiled_out(&assembled.source, &assembled.source_map);
         let image = spec
             .passes
             .last()

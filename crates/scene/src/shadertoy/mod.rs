@@ -1,15 +1,15 @@
 //! Shadertoy projects: a folder of passes (Buffer A–D feeding Image, `common.glsl`
 //! prepended to each) with channel bindings, and the import of Shadertoy's JSON.
 
-pub mod assemble;
+pub(crate) mod assemble;
 mod channel;
 pub mod date;
 pub mod export;
 pub mod import;
 pub mod import_json;
 pub mod keyboard;
-pub mod project;
+pub(crate) mod project;
 mod settings;
 
 pub use assemble::PassAssembly;
-pub use project::{Channel, Filter, PassSpec, ProjectError, ProjectSpec, Wrap};
+pub use project::{Channel, Filter, PassSpec, ProjectError, ProjectSpec, Wrap, SETTINGS};
