@@ -64,8 +64,11 @@ fn console_inspect_records_what_the_headless_inspector_records() {
     let want = json["end_t"].as_f64().expect("end_t");
     assert!((t - want).abs() < 1e-5, "window t {t}, headless {want}");
     assert_eq!(field(&answer, "rays"), json["rays_traced"].to_string());
-    // The window's own program is untouched: it keeps drawing frames.
-    assert!(app.cmd("wait-frames 2").starts_with("ok frames="));
+    // The window's own program is untouched: it keeps drawing frames. A paused scene may
+    // have converged (and idled) meanwhile, so give it a change to draw first.
+    assert_eq!(app.cmd("time 0.25"), "ok");
+    let frames = app.cmd("wait-frames 2");
+    assert!(frames.starts_with("ok frames="), "{frames}");
     let bad = app.cmd("inspect 200 10");
     assert_eq!(
         bad,

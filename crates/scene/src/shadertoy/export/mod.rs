@@ -136,6 +136,7 @@ pub fn export_scene(
         at: None,
     }));
     prune::prune(&mut lines, &["mainImage"]);
+    prune::drop_unused_shared_defines(&mut lines);
     let code: Vec<String> = lines.into_iter().map(|l| l.text).collect();
     Ok(Exported::single(
         title(&config),

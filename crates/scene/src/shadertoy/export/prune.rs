@@ -168,9 +168,72 @@ pub fn prune(lines: &mut [Line], roots: &[&str]) -> BTreeSet<String> {
     kept
 }
 
+/// Blank the host's shared `#define`s (`VIEW_*`, `STOP_*`, `TRACE_*`, `VIEW_MODE`) that no
+/// other line names: an exported pass keeps only the numbers its code still compares.
+pub fn drop_unused_shared_defines(lines: &mut [Line]) {
+    let mut names: BTreeSet<String> = crate::codes::shared_defines()
+        .into_iter()
+        .map(|(n, _)| n)
+        .collect();
+    names.insert("VIEW_MODE".into());
+    let defined = |text: &str| -> Option<String> {
+        let rest = text.trim_start().strip_prefix('#')?.trim_start();
+        let name = rest.strip_prefix("define")?.split_whitespace().next()?;
+        Some(name.to_string())
+    };
+    let word = |text: &str, name: &str| {
+        text.match_indices(name).any(|(i, _)| {
+            let before = text[..i].chars().next_back();
+            let after = text[i + name.len()..].chars().next();
+            let ident = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_');
+            !ident(before) && !ident(after)
+        })
+    };
+    // A define may only be named by another (`VIEW_MODE VIEW_COLOR`): repeat until none goes.
+    loop {
+        let unused: Vec<usize> = (0..lines.len())
+            .filter(|&i| {
+                defined(&lines[i].text).is_some_and(|n| {
+                    names.contains(&n)
+                        && !lines.iter().enumerate().any(|(j, l)| {
+                            let code = l.text.split("//").next().unwrap_or("");
+                            j != i && word(code, &n)
+                        })
+                })
+            })
+            .collect();
+        if unused.is_empty() {
+            return;
+        }
+        for i in unused {
+            lines[i].text.clear();
+            lines[i].at = None;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_hosts_defines_go_unless_the_code_still_names_them() {
+        let mut l = lines("#define VIEW_COLOR 0\n#define VIEW_MODE VIEW_COLOR\n#define STOP_HIT 1\n#define STOP_FAR 2\n#define MINE 3\nint f() { return STOP_HIT + MINE; }\n");
+        drop_unused_shared_defines(&mut l);
+        let kept: Vec<&str> = l
+            .iter()
+            .map(|l| l.text.as_str())
+            .filter(|t| !t.is_empty())
+            .collect();
+        assert_eq!(
+            kept,
+            [
+                "#define STOP_HIT 1",
+                "#define MINE 3",
+                "int f() { return STOP_HIT + MINE; }"
+            ]
+        );
+    }
 
     fn lines(text: &str) -> Vec<Line> {
         text.lines()
