@@ -46,8 +46,8 @@ pub struct FrameInputs<'a> {
     pub camera: CameraUniforms,
     /// Slider values by name.
     pub uniforms: &'a [(String, UniformType, UniformValue)],
-    /// Sampler name → texture.
-    pub textures: &'a [(String, glow::Texture)],
+    /// Sampler name → texture and its GL target (`TEXTURE_2D`, `TEXTURE_3D`, …).
+    pub textures: &'a [(String, glow::Texture, u32)],
     /// Sampler name → sampler object (filter and wrap of a Shadertoy channel).
     pub samplers: &'a [(String, glow::Sampler)],
     /// Shadertoy `iChannelResolution`.
@@ -246,11 +246,11 @@ fn set_user_uniforms(
 
 /// Each texture on its own unit, with its channel's sampler object when it has one.
 fn bind_textures(gl: &glow::Context, program: &mut Program, f: &FrameInputs) {
-    for (unit, (name, tex)) in f.textures.iter().enumerate() {
+    for (unit, (name, tex, target)) in f.textures.iter().enumerate() {
         // SAFETY: textures and samplers belong to the current context.
         unsafe {
             gl.active_texture(glow::TEXTURE0 + unit as u32);
-            gl.bind_texture(glow::TEXTURE_2D, Some(*tex));
+            gl.bind_texture(*target, Some(*tex));
             let sampler = f.samplers.iter().find(|(n, _)| n == name).map(|(_, s)| *s);
             gl.bind_sampler(unit as u32, sampler);
             if let Some(loc) = program.location(gl, name) {

@@ -98,6 +98,54 @@ pub fn rgba8_mipmapped(
     upload(gl, what, &t, Sampling::MipmappedRepeat)
 }
 
+/// A volume (`size` texels of `channels` bytes, 1 or 4, x fastest) as a mipmapped 3D
+/// texture; a channel's sampler object sets its filter and wrap.
+pub fn volume(
+    gl: &glow::Context,
+    what: &str,
+    size: [u32; 3],
+    channels: u8,
+    bytes: &[u8],
+) -> Result<glow::Texture, GlError> {
+    let [w, h, d] = size;
+    let want = u64::from(w) * u64::from(h) * u64::from(d) * u64::from(channels);
+    if bytes.len() as u64 != want || !matches!(channels, 1 | 4) {
+        return Err(GlError::new(
+            what,
+            format!(
+                "{} bytes given, {want} expected ({channels} channels)",
+                bytes.len()
+            ),
+        ));
+    }
+    let (internal, format) = if channels == 1 {
+        (glow::R8, glow::RED)
+    } else {
+        (glow::RGBA8, glow::RGBA)
+    };
+    // SAFETY: a new texture on the current context; `bytes` sized above.
+    unsafe {
+        let tex = gl.create_texture().map_err(|e| GlError::new(what, e))?;
+        gl.bind_texture(glow::TEXTURE_3D, Some(tex));
+        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+        gl.tex_image_3d(
+            glow::TEXTURE_3D,
+            0,
+            internal as i32,
+            w as i32,
+            h as i32,
+            d as i32,
+            0,
+            format,
+            glow::UNSIGNED_BYTE,
+            glow::PixelUnpackData::Slice(Some(bytes)),
+        );
+        gl.generate_mipmap(glow::TEXTURE_3D);
+        gl.bind_texture(glow::TEXTURE_3D, None);
+        Ok(tex)
+    }
+}
+
 /// Upload raw RGBA32F data (`width * height * 4` floats, row 0 at the bottom) as a
 /// nearest-filtered texture: probe inputs read with `texelFetch`.
 pub fn upload_f32(

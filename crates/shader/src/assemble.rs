@@ -36,6 +36,8 @@ pub struct AssembleOptions {
     pub prelude: Option<PathBuf>,
     /// Texts an editor has not saved, read in place of those files.
     pub unsaved: super::Unsaved,
+    /// A Shadertoy pass's `iChannel0..3` sampler types (from its bindings).
+    pub channel_samplers: [super::ChannelSampler; 4],
 }
 
 /// One fragment program, ready for the driver.
@@ -165,7 +167,7 @@ fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool) -> String {
         let _ = writeln!(header, "#define {name} {value}");
     }
     if shadertoy {
-        header.push_str(&shadertoy_wrap::preamble(&w.body));
+        header.push_str(&shadertoy_wrap::preamble(&w.body, &opts.channel_samplers));
     }
     header
 }

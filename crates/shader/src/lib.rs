@@ -23,6 +23,7 @@ pub use assemble::{assemble, assemble_traced, AssembleError, AssembleOptions, As
 pub use diagnostics::{display_path, map_location, parse_log, Diagnostic, Severity};
 pub use located::Located;
 pub use reads::{content_hash, Reads, Seen};
+pub use shadertoy_wrap::ChannelSampler;
 pub use source_map::{SourceMap, LINE_STRIDE, MAX_FILE_BYTES};
 pub use uniforms::{
     compiled_out, parse_uniforms, strip_comments, UniformSpec, UniformType, UniformValue,

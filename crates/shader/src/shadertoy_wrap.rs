@@ -42,9 +42,33 @@ const MAIN: &str = "void main() {
 #endif
 }";
 
-/// The preamble's lines a pass of `body` does not declare itself, one per line: a shader that
-/// declares `iChannel0` itself runs on Shadertoy too.
-pub(crate) fn preamble(body: &str) -> String {
+/// The sampler type a channel is declared with, from what it is bound to.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ChannelSampler {
+    /// Buffers, images, the keyboard, an empty channel.
+    #[default]
+    Flat,
+    /// A volume.
+    Volume,
+    /// A cubemap.
+    Cube,
+}
+
+impl ChannelSampler {
+    /// The GLSL type.
+    pub fn glsl(self) -> &'static str {
+        match self {
+            Self::Flat => "sampler2D",
+            Self::Volume => "sampler3D",
+            Self::Cube => "samplerCube",
+        }
+    }
+}
+
+/// The preamble's lines a pass of `body` does not declare itself, one per line, each
+/// channel declared as `samplers` says: a shader that declares `iChannel0` itself runs on
+/// Shadertoy too.
+pub(crate) fn preamble(body: &str, samplers: &[ChannelSampler; 4]) -> String {
     let own = declared_uniforms(body);
     let mut out = String::new();
     for l in PREAMBLE.lines() {
@@ -54,9 +78,21 @@ pub(crate) fn preamble(body: &str) -> String {
             .last()
             .unwrap_or("");
         let name = name.split('[').next().unwrap_or(name);
-        if !(l.starts_with("uniform ") && own.contains(name)) {
-            out.push_str(l);
-            out.push('\n');
+        if l.starts_with("uniform ") && own.contains(name) {
+            continue;
+        }
+        let channel = name
+            .strip_prefix("iChannel")
+            .and_then(|n| n.parse::<usize>().ok())
+            .filter(|_| l.starts_with("uniform sampler2D"));
+        match channel {
+            Some(n) => {
+                let _ = writeln!(out, "uniform {} iChannel{n};", samplers[n].glsl());
+            }
+            None => {
+                out.push_str(l);
+                out.push('\n');
+            }
         }
     }
     out

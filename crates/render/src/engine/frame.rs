@@ -101,7 +101,7 @@ pub(super) fn frame_inputs<'a>(
     tile_offset: [u32; 2],
     camera: &'a marchlab_scene::camera::Camera,
     uniforms: &'a [(String, UniformType, UniformValue)],
-    textures: &'a [(String, glow::Texture)],
+    textures: &'a [(String, glow::Texture, u32)],
 ) -> FrameInputs<'a> {
     FrameInputs {
         resolution,

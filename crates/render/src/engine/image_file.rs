@@ -29,6 +29,9 @@ pub enum TextureError {
         /// GL_MAX_TEXTURE_SIZE.
         max_side: u32,
     },
+    /// A volume file that cannot be read.
+    #[error(transparent)]
+    Volume(#[from] marchlab_scene::shadertoy::volume::VolumeError),
     /// The driver refused.
     #[error("{}: error: cannot upload texture: {cause}", file.display())]
     Gl {

@@ -415,9 +415,13 @@ impl Engine {
         {
             warnings.push(w);
         }
-        let mut textures = loaded.textures.clone();
+        let mut textures: Vec<(String, glow::Texture, u32)> = loaded
+            .textures
+            .iter()
+            .map(|(n, t)| (n.clone(), *t, glow::TEXTURE_2D))
+            .collect();
         match cone_prepass(&self.gl, &self.renderer, loaded, &base) {
-            Ok(Some(cone)) => textures.push(("uConeStart".into(), cone)),
+            Ok(Some(cone)) => textures.push(("uConeStart".into(), cone, glow::TEXTURE_2D)),
             Ok(None) => {}
             Err(w) => warnings.push(w),
         }

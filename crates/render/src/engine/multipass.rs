@@ -12,6 +12,7 @@ use glow::HasContext;
 use crate::engine::image_file::TextureError;
 use marchlab_gpu::pingpong::PingPong;
 use marchlab_scene::shadertoy::keyboard::Keyboard;
+use marchlab_scene::shadertoy::volume::{Volume, VolumeSource};
 use marchlab_scene::shadertoy::{Channel, Filter, Wrap};
 
 /// Everything a project's passes read and write besides their programs.
@@ -21,6 +22,7 @@ pub struct Multipass {
     size: [u32; 2],
     last_frame: Option<i32>,
     images: Vec<(PathBuf, bool, glow::Texture, [u32; 2])>,
+    volumes: Vec<(VolumeSource, glow::Texture, [u32; 3])>,
     keyboard_texture: glow::Texture,
     /// 1x1 (0, 0, 0, 1): what an empty or unbound channel reads (WebGL's incomplete texture).
     black_texture: glow::Texture,
@@ -31,8 +33,8 @@ pub struct Multipass {
 
 /// What one pass binds: sampler names → textures and sampler objects, and the resolutions.
 pub struct Inputs {
-    /// `iChannelN` → texture.
-    pub textures: Vec<(String, glow::Texture)>,
+    /// `iChannelN` → texture and its GL target.
+    pub textures: Vec<(String, glow::Texture, u32)>,
     /// `iChannelN` → sampler object.
     pub samplers: Vec<(String, glow::Sampler)>,
     /// `iChannelResolution`.
@@ -47,12 +49,23 @@ impl Multipass {
         channels: &[&[Option<Channel>; 4]],
     ) -> Result<Self, TextureError> {
         let mut images = Vec::new();
+        let mut volumes = Vec::new();
         for c in channels.iter().flat_map(|c| c.iter().flatten()) {
-            if let Channel::Texture { file, vflip, .. } = c {
-                if !images.iter().any(|(f, v, _, _)| f == file && v == vflip) {
+            match c {
+                Channel::Texture { file, vflip, .. }
+                    if !images.iter().any(|(f, v, _, _)| f == file && v == vflip) =>
+                {
                     let (t, size) = crate::engine::image_file::load_with(gl, file, *vflip)?;
                     images.push((file.clone(), *vflip, t, size));
                 }
+                Channel::Volume { source, .. } if !volumes.iter().any(|(s, _, _)| s == source) => {
+                    let v = Volume::load(source)?;
+                    let what = source.to_string();
+                    let t = marchlab_gpu::texture::volume(gl, &what, v.size, v.channels, &v.bytes)
+                        .map_err(|e| TextureError::gl(what.as_str(), e))?;
+                    volumes.push((source.clone(), t, v.size));
+                }
+                _ => {}
             }
         }
         let texture = |what: &str, format, size, data: &[u8]| {
@@ -68,6 +81,7 @@ impl Multipass {
             size: [0, 0],
             last_frame: None,
             images,
+            volumes,
             keyboard_texture,
             black_texture,
             keyboard: Keyboard::default(),
@@ -154,10 +168,11 @@ impl Multipass {
         };
         for (n, c) in channels.iter().enumerate() {
             let name = format!("iChannel{n}");
-            let (tex, size, filter, wrap, mips) = match c {
+            let (tex, size, filter, wrap, mips, target) = match c {
                 // Bound to black, so the sampler does not read whatever unit 0 holds.
                 None | Some(Channel::Empty { .. }) => {
-                    out.textures.push((name, self.black_texture));
+                    out.textures
+                        .push((name, self.black_texture, glow::TEXTURE_2D));
                     continue;
                 }
                 Some(Channel::Buffer {
@@ -168,7 +183,15 @@ impl Multipass {
                     let Some(b) = self.buffers[*index].as_ref() else {
                         continue;
                     };
-                    (b.front_texture(), b.size(), *filter, *wrap, false)
+                    let [w, h] = b.size();
+                    (
+                        b.front_texture(),
+                        [w, h, 1],
+                        *filter,
+                        *wrap,
+                        false,
+                        glow::TEXTURE_2D,
+                    )
                 }
                 Some(Channel::Texture {
                     file,
@@ -184,21 +207,34 @@ impl Multipass {
                     else {
                         continue;
                     };
-                    (*t, *size, *filter, *wrap, true)
+                    let [w, h] = *size;
+                    (*t, [w, h, 1], *filter, *wrap, true, glow::TEXTURE_2D)
+                }
+                Some(Channel::Volume {
+                    source,
+                    filter,
+                    wrap,
+                }) => {
+                    let Some((_, t, size)) = self.volumes.iter().find(|(s, _, _)| s == source)
+                    else {
+                        continue;
+                    };
+                    (*t, *size, *filter, *wrap, true, glow::TEXTURE_3D)
                 }
                 Some(Channel::Keyboard) => (
                     self.keyboard_texture,
-                    [256, 3],
+                    [256, 3, 1],
                     Filter::Nearest,
                     Wrap::Clamp,
                     false,
+                    glow::TEXTURE_2D,
                 ),
             };
-            out.resolution[n] = [size[0] as f32, size[1] as f32, 1.0];
+            out.resolution[n] = size.map(|v| v as f32);
             if let Some(s) = self.sampler(gl, filter, wrap, mips) {
                 out.samplers.push((name.clone(), s));
             }
-            out.textures.push((name, tex));
+            out.textures.push((name, tex, target));
         }
         out
     }
@@ -230,6 +266,7 @@ impl Multipass {
             gl.sampler_parameter_i32(s, glow::TEXTURE_MAG_FILTER, mag as i32);
             gl.sampler_parameter_i32(s, glow::TEXTURE_WRAP_S, wrap as i32);
             gl.sampler_parameter_i32(s, glow::TEXTURE_WRAP_T, wrap as i32);
+            gl.sampler_parameter_i32(s, glow::TEXTURE_WRAP_R, wrap as i32);
             s
         };
         self.samplers.insert(key, s);
@@ -244,6 +281,9 @@ impl Multipass {
                 b.delete(gl);
             }
             for (_, _, t, _) in &self.images {
+                gl.delete_texture(*t);
+            }
+            for (_, t, _) in &self.volumes {
                 gl.delete_texture(*t);
             }
             gl.delete_texture(self.keyboard_texture);

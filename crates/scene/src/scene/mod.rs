@@ -279,6 +279,7 @@ impl SceneConfig {
             effects: self.effects.iter().map(|e| e.name().to_string()).collect(),
             defines,
             shared_defines: crate::codes::shared_defines(),
+            channel_samplers: Default::default(),
             prelude: None,
             unsaved: self.unsaved.clone(),
         };
@@ -398,7 +399,7 @@ impl SceneConfig {
             .last()
             .map(|p| p.channels.clone())
             .unwrap_or_default();
-        let warnings = empty_channel_warnings(&spec);
+        let warnings = stand_in_warnings(&spec);
         Ok(Assembly {
             assembled,
             entry: image,
@@ -501,9 +502,9 @@ pub fn resolve_values(
         .collect()
 }
 
-/// A warning per empty channel (`{ missing = … }`): which pass and channel read black, and
-/// what the imported JSON named there.
-fn empty_channel_warnings(spec: &crate::shadertoy::ProjectSpec) -> Vec<String> {
+/// A warning per channel that does not read what Shadertoy would: an empty one (`{ missing
+/// = … }`, black), a generated stand-in texture, a generated noise volume.
+fn stand_in_warnings(spec: &crate::shadertoy::ProjectSpec) -> Vec<String> {
     let settings = spec.dir.join(crate::shadertoy::project::SETTINGS);
     let mut out = Vec::new();
     for pass in &spec.passes {
@@ -521,6 +522,14 @@ fn empty_channel_warnings(spec: &crate::shadertoy::ProjectSpec) -> Vec<String> {
                     settings.display(),
                     file.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned())
                 )),
+                Some(crate::shadertoy::Channel::Volume { source, .. })
+                    if !matches!(source, crate::shadertoy::volume::VolumeSource::File(_)) =>
+                {
+                    out.push(format!(
+                        "{}: warning: [{section}] iChannel{n} reads {source}, generated in place of Shadertoy's file: noise-driven detail differs from Shadertoy's; bind the real .bin (volume = \"file.bin\") to match it",
+                        settings.display()
+                    ))
+                }
                 _ => {}
             }
         }

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use super::project::{Channel, PassSpec, ProjectSpec, BUFFERS, SETTINGS};
 use crate::error::SceneError;
 use marchlab_shader::{
-    assemble_traced, AssembleError, AssembleOptions, Assembled, Reads, Seen, Unsaved,
+    assemble_traced, AssembleError, AssembleOptions, Assembled, ChannelSampler, Reads, Seen,
+    Unsaved,
 };
 
 /// One buffer pass, ready to compile.
@@ -133,6 +134,10 @@ fn assemble_pass(
         effects: Vec::new(),
         defines,
         shared_defines: Vec::new(),
+        channel_samplers: pass.channels.clone().map(|c| match c {
+            Some(Channel::Volume { .. }) => ChannelSampler::Volume,
+            _ => ChannelSampler::Flat,
+        }),
         prelude: spec.common.clone(),
         unsaved: unsaved.clone(),
     };

@@ -55,6 +55,15 @@ pub enum Channel {
     },
     /// Shadertoy's keyboard texture (256x3: down, pressed this frame, toggled).
     Keyboard,
+    /// A volume (`sampler3D`): one of Shadertoy's noise volumes, or a `.bin` file.
+    Volume {
+        /// Which volume.
+        source: super::volume::VolumeSource,
+        /// Filtering.
+        filter: Filter,
+        /// Wrapping (all three axes).
+        wrap: Wrap,
+    },
     /// Nothing (`{ missing = "Buffer C" }`): the imported JSON's input named a pass the JSON
     /// does not have; it reads black, as Shadertoy shows such a channel.
     Empty {

@@ -312,6 +312,18 @@ fn binding(
             ))
         }
         "keyboard" => Ok("{ keyboard = true }".to_string()),
+        "volume" => {
+            let name = volume_of_src(src).unwrap_or_else(|| {
+                imported.warnings.push(format!(
+                    "{} iChannel{channel} reads the volume {src}, which is neither of Shadertoy's noise volumes: RGBA Noise 3D stands in",
+                    if pass.name.is_empty() { &pass.kind } else { &pass.name }
+                ));
+                "noise_rgba"
+            });
+            Ok(format!(
+                "{{ volume = \"{name}\", filter = \"{filter}\", wrap = \"{wrap}\" }}"
+            ))
+        }
         "texture" => {
             let before = imported.substituted.len();
             let name = texture(ctx, pass, channel, src, files, imported)?;
@@ -324,8 +336,22 @@ fn binding(
             Ok(format!("{{ texture = \"{name}\", filter = \"{filter}\", wrap = \"{wrap}\", vflip = {vflip}{stand_in} }}"))
         }
         other => Err(err(format!(
-            "`{other}` inputs are not supported; use a buffer, a texture or the keyboard"
+            "`{other}` inputs are not supported; use a buffer, a texture, a volume or the keyboard"
         ))),
+    }
+}
+
+/// Which of Shadertoy's two volumes a media path names (its file's hash), as
+/// `shadertoy.toml` spells it.
+fn volume_of_src(src: &str) -> Option<&'static str> {
+    const GRAY: &str = "27012b4eadd0c3ce12498b867058e4f717ce79e460c92fb3a5ab4ffb20e9dd34";
+    const RGBA: &str = "aea6b99da1d53055107966b59ac5444fc8bc7b3ce2d0bbb6a4a3cbae1d97f3aa";
+    if src.contains(GRAY) {
+        Some("noise_gray")
+    } else if src.contains(RGBA) {
+        Some("noise_rgba")
+    } else {
+        None
     }
 }
 

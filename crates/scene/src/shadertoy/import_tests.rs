@@ -276,3 +276,51 @@ fn an_input_of_a_pass_the_json_lacks_is_an_empty_channel_with_a_warning() {
         })
     );
 }
+
+#[test]
+fn shadertoys_volumes_import_as_the_generated_noise_without_noise_and_others_with_a_warning() {
+    let vol = |src: &str, channel: u32| json!({"id": 30 + channel, "src": src, "ctype": "volume", "channel": channel, "sampler": {"filter": "mipmap", "wrap": "repeat"}});
+    let passes = json!([image(json!([
+        vol(
+            "/media/a/27012b4eadd0c3ce12498b867058e4f717ce79e460c92fb3a5ab4ffb20e9dd34.bin",
+            0
+        ),
+        vol(
+            "/media/a/aea6b99da1d53055107966b59ac5444fc8bc7b3ce2d0bbb6a4a3cbae1d97f3aa.bin",
+            1
+        ),
+        vol("/media/a/someone-elses.bin", 2),
+    ]))]);
+    let d = tempfile::tempdir().expect("dir");
+    let json_file = d.path().join("s.json");
+    std::fs::write(
+        &json_file,
+        json!({"Shader": {"renderpass": passes}}).to_string(),
+    )
+    .expect("w");
+    // Without --noise: the volumes are generated anyway.
+    let imported = import(&json_file, &d.path().join("out"), false).expect("import");
+    let toml = std::fs::read_to_string(d.path().join("out/shadertoy.toml")).expect("toml");
+    for want in [
+        "iChannel0 = { volume = \"noise_gray\", filter = \"mipmap\", wrap = \"repeat\" }",
+        "iChannel1 = { volume = \"noise_rgba\", filter = \"mipmap\", wrap = \"repeat\" }",
+        "iChannel2 = { volume = \"noise_rgba\"",
+    ] {
+        assert!(toml.contains(want), "{want} in\n{toml}");
+    }
+    assert_eq!(imported.warnings.len(), 1, "{:?}", imported.warnings);
+    assert!(
+        imported.warnings[0].contains("someone-elses.bin"),
+        "{:?}",
+        imported.warnings
+    );
+    let spec = crate::shadertoy::ProjectSpec::parse(
+        &d.path().join("out").canonicalize().expect("dir"),
+        Some(&toml),
+    )
+    .expect("parses");
+    assert!(matches!(
+        spec.passes[0].channels[1],
+        Some(crate::shadertoy::Channel::Volume { .. })
+    ));
+}

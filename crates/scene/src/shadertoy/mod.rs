@@ -10,6 +10,7 @@ pub mod import_json;
 pub mod keyboard;
 pub(crate) mod project;
 mod settings;
+pub mod volume;
 
 pub use assemble::PassAssembly;
 pub use project::{Channel, Filter, PassSpec, ProjectError, ProjectSpec, Wrap, SETTINGS};

@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::channel::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS};
+use super::volume::VolumeSource;
 use crate::preset::text::line_col;
 
 /// A section (`[image]`, `[buffer_a]`): keys with where their values are written (toml
@@ -21,6 +22,7 @@ struct ChannelToml {
     texture: Option<PathBuf>,
     stand_in_for: Option<String>,
     keyboard: Option<bool>,
+    volume: Option<String>,
     missing: Option<String>,
     filter: Option<String>,
     wrap: Option<String>,
@@ -156,7 +158,7 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
     ];
     if let Some((kind, _)) = unsupported.iter().find(|(_, on)| *on) {
         return Err(format!(
-            "{kind} inputs are not supported; use a buffer, a texture (PNG/JPEG) or the keyboard"
+            "{kind} inputs are not supported; use a buffer, a texture (PNG/JPEG), a volume or the keyboard"
         )
         .into());
     }
@@ -165,12 +167,20 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         c.buffer.is_some(),
         c.texture.is_some(),
         c.keyboard == Some(true),
+        c.volume.is_some(),
         c.missing.is_some(),
     ];
     if kinds.iter().filter(|k| **k).count() != 1 {
         return Err(
-            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true or missing = \"what it was\"".into(),
+            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\") or missing = \"what it was\"".into(),
         );
+    }
+    if let Some(v) = &c.volume {
+        return Ok(Channel::Volume {
+            source: volume_source(dir, v)?,
+            filter,
+            wrap,
+        });
     }
     if let Some(was) = &c.missing {
         return Ok(Channel::Empty { was: was.clone() });
@@ -217,6 +227,24 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         });
     }
     Ok(Channel::Keyboard)
+}
+
+/// `volume = "…"`: Shadertoy's noise volumes by name, else a `.bin` file in the project.
+fn volume_source(dir: &Path, v: &str) -> Result<VolumeSource, Problem> {
+    match v {
+        "noise_gray" => return Ok(VolumeSource::GrayNoise),
+        "noise_rgba" => return Ok(VolumeSource::RgbaNoise),
+        _ => {}
+    }
+    let real = dir.join(v).canonicalize().map_err(|e| {
+        Problem(format!(
+            "volume {v}: {e}; use noise_gray, noise_rgba or a .bin file (relative to the project)"
+        ))
+    })?;
+    if !real.starts_with(dir) {
+        return Err(format!("volume {v} lies outside the project folder; copy it in").into());
+    }
+    Ok(VolumeSource::File(real))
 }
 
 /// A channel's filter and wrap (linear and clamp when not given).

@@ -217,6 +217,13 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
                     }
                 }
                 Some(Channel::Keyboard) => InputKind::Keyboard,
+                Some(Channel::Volume { source, .. }) => {
+                    notes.push(format!("{} iChannel{channel}: bind {} from Shadertoy's media (marchlab reads {source})", pass_name(pass.buffer), match source {
+                        crate::shadertoy::volume::VolumeSource::GrayNoise => "Gray Noise 3D",
+                        _ => "RGBA Noise 3D",
+                    }));
+                    continue;
+                }
                 Some(Channel::Empty { was }) => {
                     notes.push(format!("{} iChannel{channel}: empty (the imported JSON named {was}, which it had no pass for)", pass_name(pass.buffer)));
                     continue;
