@@ -98,6 +98,42 @@ pub fn rgba8_mipmapped(
     upload(gl, what, &t, Sampling::MipmappedRepeat)
 }
 
+/// A cubemap of six RGBA8 faces (`side` square, GL's order +X, -X, +Y, -Y, +Z, -Z, each
+/// top row first), mipmapped; filtering across face edges is seamless, as in WebGL 2.
+pub fn cubemap(
+    gl: &glow::Context,
+    what: &str,
+    side: u32,
+    faces: [&[u8]; 6],
+) -> Result<glow::Texture, GlError> {
+    for f in faces {
+        check_len(what, f.len(), [side, side], 4)?;
+    }
+    // SAFETY: a new texture on the current context; every face sized above.
+    unsafe {
+        gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
+        let tex = gl.create_texture().map_err(|e| GlError::new(what, e))?;
+        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(tex));
+        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+        for (i, f) in faces.iter().enumerate() {
+            gl.tex_image_2d(
+                glow::TEXTURE_CUBE_MAP_POSITIVE_X + i as u32,
+                0,
+                glow::RGBA8 as i32,
+                side as i32,
+                side as i32,
+                0,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelUnpackData::Slice(Some(f)),
+            );
+        }
+        gl.generate_mipmap(glow::TEXTURE_CUBE_MAP);
+        gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+        Ok(tex)
+    }
+}
+
 /// A volume (`size` texels of `channels` bytes, 1 or 4, x fastest) as a mipmapped 3D
 /// texture; a channel's sampler object sets its filter and wrap.
 pub fn volume(

@@ -194,7 +194,7 @@ pub fn copy_dir(from: &Path, to: &Path) -> std::io::Result<()> {
 /// Apply `m` to a copy of the library under `scratch` and run the catalogue on it, stopping
 /// at the first failing case.
 pub fn run_one(engine: &mut Engine, project: &Project, m: &Mutant, scratch: &Path) -> Fate {
-    let root = scratch.join("../../shaders");
+    let root = scratch.join("shaders");
     let _ = std::fs::remove_dir_all(&root);
     if let Err(e) = copy_dir(&library_root(project), &root) {
         return Fate::Stale(format!("cannot copy the library: {e}"));

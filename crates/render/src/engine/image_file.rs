@@ -29,6 +29,14 @@ pub enum TextureError {
         /// GL_MAX_TEXTURE_SIZE.
         max_side: u32,
     },
+    /// Six cubemap faces that do not make a cube.
+    #[error("{}: error: cubemap face {what}; give six square faces of one size", file.display())]
+    Cube {
+        /// The face.
+        file: PathBuf,
+        /// What is wrong with it.
+        what: String,
+    },
     /// A volume file that cannot be read.
     #[error(transparent)]
     Volume(#[from] marchlab_scene::shadertoy::volume::VolumeError),
@@ -58,18 +66,8 @@ impl TextureError {
     }
 }
 
-/// Load `path` and upload it (mipmapped, repeating); errors name the file.
-pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
-    load_with(gl, path, false).map(|(t, _)| t)
-}
-
-/// Like [`load`]; `vflip` puts the image's top row at v = 1 (Shadertoy's `vflip`). Also
-/// returns the size.
-pub fn load_with(
-    gl: &glow::Context,
-    path: &Path,
-    vflip: bool,
-) -> Result<(glow::Texture, [u32; 2]), TextureError> {
+/// `path` decoded to RGBA8, its size checked from the header before anything is decoded.
+fn decode(gl: &glow::Context, path: &Path) -> Result<image::RgbaImage, TextureError> {
     let decode = |cause: String| TextureError::Decode {
         file: path.to_path_buf(),
         cause,
@@ -93,10 +91,26 @@ pub fn load_with(
     }
     let mut reader = open()?;
     reader.no_limits();
-    let mut img = reader
+    Ok(reader
         .decode()
         .map_err(|e| decode(e.to_string()))?
-        .to_rgba8();
+        .to_rgba8())
+}
+
+/// Load `path` and upload it (mipmapped, repeating); errors name the file.
+pub fn load(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
+    load_with(gl, path, false).map(|(t, _)| t)
+}
+
+/// Like [`load`]; `vflip` puts the image's top row at v = 1 (Shadertoy's `vflip`). Also
+/// returns the size.
+pub fn load_with(
+    gl: &glow::Context,
+    path: &Path,
+    vflip: bool,
+) -> Result<(glow::Texture, [u32; 2]), TextureError> {
+    let mut img = decode(gl, path)?;
+    let (w, h) = img.dimensions();
     if vflip {
         image::imageops::flip_vertical_in_place(&mut img);
     }
@@ -104,4 +118,50 @@ pub fn load_with(
     let tex =
         rgba8_mipmapped(gl, &what, [w, h], img.as_raw()).map_err(|e| TextureError::gl(path, e))?;
     Ok((tex, [w, h]))
+}
+
+/// A cubemap channel's faces as a texture, and the side of a face.
+pub fn load_cube(
+    gl: &glow::Context,
+    source: &marchlab_scene::shadertoy::cubemap::CubeSource,
+) -> Result<(glow::Texture, u32), TextureError> {
+    use marchlab_scene::shadertoy::cubemap::{sky_faces, CubeSource, FACES, SKY_SIDE};
+    let (side, faces, what) = match source {
+        CubeSource::Sky => (
+            SKY_SIDE,
+            sky_faces(SKY_SIDE),
+            PathBuf::from("the generated sky"),
+        ),
+        CubeSource::Faces(files) => {
+            let mut faces: [Vec<u8>; 6] = Default::default();
+            let mut side = None;
+            for (i, file) in files.iter().enumerate() {
+                let img = decode(gl, file)?;
+                let (w, h) = img.dimensions();
+                let cube = |what: String| TextureError::Cube {
+                    file: file.clone(),
+                    what: format!("{} ({what})", FACES[i]),
+                };
+                if w != h {
+                    return Err(cube(format!("{w}x{h} is not square")));
+                }
+                match side {
+                    Some(s) if s != w => {
+                        return Err(cube(format!(
+                            "{w}x{h}, where {} is {s}x{s}",
+                            files[0].display()
+                        )))
+                    }
+                    _ => side = Some(w),
+                }
+                faces[i] = img.into_raw();
+            }
+            (side.unwrap_or(1), faces, files[0].clone())
+        }
+    };
+    let refs: [&[u8]; 6] = std::array::from_fn(|i| faces[i].as_slice());
+    let name = what.display().to_string();
+    let tex = marchlab_gpu::texture::cubemap(gl, &name, side, refs)
+        .map_err(|e| TextureError::gl(what, e))?;
+    Ok((tex, side))
 }

@@ -11,6 +11,7 @@ use glow::HasContext;
 
 use crate::engine::image_file::TextureError;
 use marchlab_gpu::pingpong::PingPong;
+use marchlab_scene::shadertoy::cubemap::CubeSource;
 use marchlab_scene::shadertoy::keyboard::Keyboard;
 use marchlab_scene::shadertoy::volume::{Volume, VolumeSource};
 use marchlab_scene::shadertoy::{Channel, Filter, Wrap};
@@ -23,6 +24,7 @@ pub struct Multipass {
     last_frame: Option<i32>,
     images: Vec<(PathBuf, bool, glow::Texture, [u32; 2])>,
     volumes: Vec<(VolumeSource, glow::Texture, [u32; 3])>,
+    cubes: Vec<(CubeSource, glow::Texture, u32)>,
     keyboard_texture: glow::Texture,
     /// 1x1 (0, 0, 0, 1): what an empty or unbound channel reads (WebGL's incomplete texture).
     black_texture: glow::Texture,
@@ -50,6 +52,7 @@ impl Multipass {
     ) -> Result<Self, TextureError> {
         let mut images = Vec::new();
         let mut volumes = Vec::new();
+        let mut cubes = Vec::new();
         for c in channels.iter().flat_map(|c| c.iter().flatten()) {
             match c {
                 Channel::Texture { file, vflip, .. }
@@ -57,6 +60,10 @@ impl Multipass {
                 {
                     let (t, size) = crate::engine::image_file::load_with(gl, file, *vflip)?;
                     images.push((file.clone(), *vflip, t, size));
+                }
+                Channel::Cubemap { source, .. } if !cubes.iter().any(|(s, _, _)| s == source) => {
+                    let (t, side) = crate::engine::image_file::load_cube(gl, source)?;
+                    cubes.push((source.clone(), t, side));
                 }
                 Channel::Volume { source, .. } if !volumes.iter().any(|(s, _, _)| s == source) => {
                     let v = Volume::load(source)?;
@@ -82,6 +89,7 @@ impl Multipass {
             last_frame: None,
             images,
             volumes,
+            cubes,
             keyboard_texture,
             black_texture,
             keyboard: Keyboard::default(),
@@ -210,6 +218,14 @@ impl Multipass {
                     let [w, h] = *size;
                     (*t, [w, h, 1], *filter, *wrap, true, glow::TEXTURE_2D)
                 }
+                Some(Channel::Cubemap { source, filter, .. }) => {
+                    let Some((_, t, side)) = self.cubes.iter().find(|(s, _, _)| s == source) else {
+                        continue;
+                    };
+                    let face = [*side, *side, 1];
+                    // Shadertoy's cubemaps clamp (a direction never leaves the cube).
+                    (*t, face, *filter, Wrap::Clamp, true, glow::TEXTURE_CUBE_MAP)
+                }
                 Some(Channel::Volume {
                     source,
                     filter,
@@ -283,7 +299,8 @@ impl Multipass {
             for (_, _, t, _) in &self.images {
                 gl.delete_texture(*t);
             }
-            for (_, t, _) in &self.volumes {
+            let volumes = self.volumes.iter().map(|(_, t, _)| t);
+            for t in volumes.chain(self.cubes.iter().map(|(_, t, _)| t)) {
                 gl.delete_texture(*t);
             }
             gl.delete_texture(self.keyboard_texture);

@@ -136,6 +136,7 @@ fn assemble_pass(
         shared_defines: Vec::new(),
         channel_samplers: pass.channels.clone().map(|c| match c {
             Some(Channel::Volume { .. }) => ChannelSampler::Volume,
+            Some(Channel::Cubemap { .. }) => ChannelSampler::Cube,
             _ => ChannelSampler::Flat,
         }),
         prelude: spec.common.clone(),

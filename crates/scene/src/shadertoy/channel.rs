@@ -55,6 +55,15 @@ pub enum Channel {
     },
     /// Shadertoy's keyboard texture (256x3: down, pressed this frame, toggled).
     Keyboard,
+    /// A cubemap (`samplerCube`): the generated sky or six face images.
+    Cubemap {
+        /// Which faces.
+        source: super::cubemap::CubeSource,
+        /// Filtering.
+        filter: Filter,
+        /// The Shadertoy media the generated sky stands in for (`import-shadertoy --noise`).
+        stand_in_for: Option<String>,
+    },
     /// A volume (`sampler3D`): one of Shadertoy's noise volumes, or a `.bin` file.
     Volume {
         /// Which volume.

@@ -312,6 +312,23 @@ fn binding(
             ))
         }
         "keyboard" => Ok("{ keyboard = true }".to_string()),
+        "cubemap" => {
+            if !ctx.noise {
+                return Err(ctx.input_err(pass, Some(channel), format!("cubemap {src} is Shadertoy media, not available offline; bind its six faces in shadertoy.toml after importing, or pass --noise to substitute the generated sky")));
+            }
+            imported.substituted.push(format!(
+                "{} iChannel{channel}: {src} -> the generated sky (cubemap)",
+                if pass.name.is_empty() {
+                    &pass.kind
+                } else {
+                    &pass.name
+                }
+            ));
+            Ok(format!(
+                "{{ cubemap = \"sky\", filter = \"{filter}\", stand_in_for = {} }}",
+                toml_string(src)
+            ))
+        }
         "volume" => {
             let name = volume_of_src(src).unwrap_or_else(|| {
                 imported.warnings.push(format!(

@@ -324,3 +324,38 @@ fn shadertoys_volumes_import_as_the_generated_noise_without_noise_and_others_wit
         Some(crate::shadertoy::Channel::Volume { .. })
     ));
 }
+
+#[test]
+fn a_cubemap_input_needs_noise_and_then_reads_the_generated_sky_said_as_a_stand_in() {
+    let cube = json!({"id": 41, "src": "/media/a/0681c014f6c88c356cf9c0394ffe015acc94ec1474924855f45d22c3e70b5785.png", "ctype": "cubemap", "channel": 0, "sampler": {"filter": "mipmap", "wrap": "clamp"}});
+    let (d, r) = run(json!([image(json!([cube.clone()]))]), &[]);
+    drop(r);
+    let json_file = d.path().join("s.json");
+    let refused = import(&json_file, &d.path().join("out2"), false).expect_err("no --noise");
+    assert!(
+        refused
+            .to_string()
+            .contains("pass --noise to substitute the generated sky"),
+        "{refused}"
+    );
+    let toml = std::fs::read_to_string(d.path().join("out/shadertoy.toml")).expect("toml");
+    assert!(toml.contains("iChannel0 = { cubemap = \"sky\", filter = \"mipmap\", stand_in_for = \"/media/a/0681c0"), "{toml}");
+    let spec = crate::shadertoy::ProjectSpec::parse(
+        &d.path().join("out").canonicalize().expect("dir"),
+        Some(&toml),
+    )
+    .expect("parses");
+    let warnings =
+        crate::scene::SceneConfig::from_project(&spec.dir).assemble(&crate::scene::Project {
+            shader_roots: Vec::new(),
+            presets_dir: d.path().to_path_buf(),
+            fallback_presets: None,
+        });
+    let warnings = warnings.expect("assembles").warnings;
+    assert!(
+        warnings.iter().any(|w| w.contains(
+            "iChannel0 reads the generated sky, a stand-in for Shadertoy's cubemap /media/a/0681c0"
+        )),
+        "{warnings:?}"
+    );
+}

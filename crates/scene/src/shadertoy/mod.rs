@@ -3,6 +3,7 @@
 
 pub(crate) mod assemble;
 mod channel;
+pub mod cubemap;
 pub mod date;
 pub mod export;
 pub mod import;

@@ -61,7 +61,17 @@ fn each_bad_binding_names_the_line() {
         (
             "[image]\niChannel0 = { cubemap = \"x\" }\n",
             2,
-            "cubemap inputs are not supported",
+            "cubemap \"x\": use cubemap = \"sky\" or six face images",
+        ),
+        (
+            "[image]\niChannel0 = { volume = \"noise\" }\n",
+            2,
+            "volume noise: No such file or directory (os error 2); use noise_gray, noise_rgba",
+        ),
+        (
+            "[image]\niChannel0 = { video = \"x\" }\n",
+            2,
+            "video inputs are not supported",
         ),
         (
             "[image]\niChannel0 = { texture = \"gone.png\" }\n",

@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::channel::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS};
+use super::cubemap::CubeSource;
 use super::volume::VolumeSource;
 use crate::preset::text::line_col;
 
@@ -151,7 +152,6 @@ impl From<&str> for Problem {
 /// One `iChannelN = { … }` value as a channel.
 fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Problem> {
     let unsupported = [
-        ("cubemap", c.cubemap.is_some()),
         ("video", c.video.is_some()),
         ("music", c.music.is_some()),
         ("webcam", c.webcam.is_some()),
@@ -168,12 +168,20 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         c.texture.is_some(),
         c.keyboard == Some(true),
         c.volume.is_some(),
+        c.cubemap.is_some(),
         c.missing.is_some(),
     ];
     if kinds.iter().filter(|k| **k).count() != 1 {
         return Err(
-            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\") or missing = \"what it was\"".into(),
+            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\"), cubemap = \"sky\" (or six face images) or missing = \"what it was\"".into(),
         );
+    }
+    if let Some(v) = &c.cubemap {
+        return Ok(Channel::Cubemap {
+            source: cube_source(dir, v)?,
+            filter,
+            stand_in_for: c.stand_in_for.clone(),
+        });
     }
     if let Some(v) = &c.volume {
         return Ok(Channel::Volume {
@@ -245,6 +253,36 @@ fn volume_source(dir: &Path, v: &str) -> Result<VolumeSource, Problem> {
         return Err(format!("volume {v} lies outside the project folder; copy it in").into());
     }
     Ok(VolumeSource::File(real))
+}
+
+/// `cubemap = "sky"` or six face images in GL's order (+x, -x, +y, -y, +z, -z).
+fn cube_source(dir: &Path, v: &toml::Value) -> Result<CubeSource, Problem> {
+    const USE: &str = "use cubemap = \"sky\" or six face images [\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"] (+x, -x, +y, -y, +z, -z)";
+    if v.as_str() == Some("sky") {
+        return Ok(CubeSource::Sky);
+    }
+    let Some(list) = v.as_array() else {
+        return Err(format!("cubemap {v}: {USE}").into());
+    };
+    let names: Vec<&str> = list.iter().filter_map(toml::Value::as_str).collect();
+    if names.len() != 6 || list.len() != 6 {
+        return Err(format!("cubemap: {} faces given; {USE}", list.len()).into());
+    }
+    let mut faces: [PathBuf; 6] = Default::default();
+    for (face, name) in faces.iter_mut().zip(names) {
+        let real = dir.join(name).canonicalize().map_err(|e| {
+            Problem(format!(
+                "cubemap face {name}: {e}; fix the path (relative to the project)"
+            ))
+        })?;
+        if !real.starts_with(dir) {
+            return Err(
+                format!("cubemap face {name} lies outside the project folder; copy it in").into(),
+            );
+        }
+        *face = real;
+    }
+    Ok(CubeSource::Faces(Box::new(faces)))
 }
 
 /// A channel's filter and wrap (linear and clamp when not given).

@@ -217,6 +217,10 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
                     }
                 }
                 Some(Channel::Keyboard) => InputKind::Keyboard,
+                Some(Channel::Cubemap { source, .. }) => {
+                    notes.push(format!("{} iChannel{channel}: bind a cubemap from Shadertoy's media (marchlab reads {source})", pass_name(pass.buffer)));
+                    continue;
+                }
                 Some(Channel::Volume { source, .. }) => {
                     notes.push(format!("{} iChannel{channel}: bind {} from Shadertoy's media (marchlab reads {source})", pass_name(pass.buffer), match source {
                         crate::shadertoy::volume::VolumeSource::GrayNoise => "Gray Noise 3D",

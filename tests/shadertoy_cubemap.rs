@@ -1,0 +1,209 @@
+//! Cubemap channels (`samplerCube`) on the real driver: six face images read back along the
+//! directions GL's face layout gives each texel (the host's `face_direction`, ported to the
+//! pass), the generated sky is deterministic and bright above, and faces that do not make a
+//! cube are refused with the file and the fix.
+
+mod common;
+
+#[path = "common/cli.rs"]
+mod cli;
+
+use std::path::Path;
+
+use marchlab_scene::scene::SceneConfig;
+use marchlab_scene::shadertoy::cubemap::{sky_faces, SKY_SIDE};
+
+/// N texels a face: pixel (x, y) of a (6N)xN image samples face x / N at texel
+/// (x mod N, y) along the direction GL maps to it.
+const N: u32 = 8;
+
+const PROBE: &str = "vec3 faceDirection(int face, vec2 st) {
+    vec2 c = st * 2.0 - 1.0;
+    float s = c.x, t = c.y;
+    if (face == 0) return vec3(1.0, -t, -s);
+    if (face == 1) return vec3(-1.0, -t, s);
+    if (face == 2) return vec3(s, 1.0, t);
+    if (face == 3) return vec3(s, -1.0, -t);
+    if (face == 4) return vec3(s, -t, 1.0);
+    return vec3(-s, -t, -1.0);
+}
+void mainImage(out vec4 o, in vec2 f) {
+    float n = iResolution.y;
+    int face = int(f.x / n);
+    vec2 st = vec2(mod(f.x, n), f.y) / n;
+    o = vec4(texture(iChannel0, faceDirection(face, st)).rgb, 1.0);
+}
+";
+
+/// Face `face`'s texel (i, j): a colour no other texel of the cube has.
+fn texel(face: u32, i: u32, j: u32) -> [u8; 4] {
+    [
+        (face * 40) as u8,
+        (i * 30 + 5) as u8,
+        (j * 30 + 5) as u8,
+        255,
+    ]
+}
+
+fn write_face(file: &Path, face: u32, side: u32) {
+    let mut img = image::RgbaImage::new(side, side);
+    for j in 0..side {
+        for i in 0..side {
+            img.put_pixel(i, j, image::Rgba(texel(face, i.min(N - 1), j.min(N - 1))));
+        }
+    }
+    img.save(file).expect("png");
+}
+
+const FACES: &str = "[\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"]";
+
+fn project(dir: &Path, cubemap: &str) {
+    std::fs::create_dir_all(dir).expect("mkdir");
+    std::fs::write(dir.join("image.glsl"), PROBE).expect("write");
+    let toml = format!("[image]\niChannel0 = {{ cubemap = {cubemap}, filter = \"nearest\" }}\n");
+    std::fs::write(dir.join("shadertoy.toml"), toml).expect("write");
+}
+
+/// The (6N)xN image, RGBA, rows bottom first (as GL counts y).
+fn probe(engine: &mut marchlab_render::engine::Engine, dir: &Path) -> Vec<u8> {
+    let config = SceneConfig::from_project(dir);
+    let rb = common::render(engine, &config, 6 * N, N);
+    rb.color
+        .chunks_exact((6 * N * 4) as usize)
+        .rev()
+        .flatten()
+        .copied()
+        .collect()
+}
+
+#[test]
+fn six_faces_read_back_along_the_directions_gl_gives_their_texels() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let dir = tmp.path().join("cube");
+    project(&dir, FACES);
+    for (face, name) in ["px", "nx", "py", "ny", "pz", "nz"].iter().enumerate() {
+        write_face(&dir.join(format!("{name}.png")), face as u32, N);
+    }
+    let (_ctx, mut engine) = common::engine();
+    let img = probe(&mut engine, &dir);
+    let mut wrong = Vec::new();
+    for face in 0..6 {
+        for j in 0..N {
+            for i in 0..N {
+                let at = (((j * 6 * N) + face * N + i) * 4) as usize;
+                let got = &img[at..at + 4];
+                if got != texel(face, i, j) {
+                    wrong.push(format!("face {face} ({i}, {j}): {got:?}"));
+                }
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{} of 384 texels: {:?}",
+        wrong.len(),
+        &wrong[..wrong.len().min(6)]
+    );
+}
+
+#[test]
+fn the_generated_sky_is_the_same_every_run_and_its_faces_are_what_the_host_made() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let dir = tmp.path().join("sky");
+    project(&dir, "\"sky\"");
+    let (_ctx, mut engine) = common::engine();
+    let (a, b) = (probe(&mut engine, &dir), probe(&mut engine, &dir));
+    assert_eq!(a, b, "two runs");
+    // Each probe texel's direction is the centre of a block of SKY_SIDE / N sky texels; the
+    // nearest filter picks one of the four around it: the probe's value is one of them.
+    let faces = sky_faces(SKY_SIDE);
+    let k = SKY_SIDE / N;
+    for face in 0..6u32 {
+        for (i, j) in [(0, 0), (3, 5), (7, 7)] {
+            let at = (((j * 6 * N) + face * N + i) * 4) as usize;
+            let got = &a[at..at + 3];
+            let near: Vec<&[u8]> = [(0, 0), (1, 0), (0, 1), (1, 1)]
+                .iter()
+                .map(|(di, dj)| {
+                    let (si, sj) = (i * k + k / 2 - 1 + di, j * k + k / 2 - 1 + dj);
+                    let t = ((sj * SKY_SIDE + si) * 4) as usize;
+                    &faces[face as usize][t..t + 3]
+                })
+                .collect();
+            assert!(
+                near.contains(&got),
+                "face {face} ({i}, {j}): {got:?} not in {near:?}"
+            );
+        }
+    }
+    let lum = |face: usize| -> u32 {
+        let at = ((4 * 6 * N + face as u32 * N + 4) * 4) as usize;
+        a[at..at + 3].iter().map(|&v| u32::from(v)).sum()
+    };
+    // sRGB bytes: the sky straight up is half as bright again as the ground straight down.
+    assert!(2 * lum(2) > 3 * lum(3), "up {} down {}", lum(2), lum(3));
+}
+
+#[test]
+fn faces_that_do_not_make_a_cube_are_refused_with_the_file_and_the_fix() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    // (case, the cubemap value, faces written at another side (0: not written), the message)
+    type Case<'a> = (&'a str, &'a str, &'a [(&'a str, u32)], &'a str);
+    let cases: [Case; 4] = [
+        (
+            "five",
+            "[\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\"]",
+            &[],
+            "cubemap: 5 faces given; use cubemap = \"sky\" or six face images",
+        ),
+        (
+            "missing",
+            FACES,
+            &[("nz", 0)],
+            "cubemap face nz.png: No such file",
+        ),
+        (
+            "sizes",
+            FACES,
+            &[("nx", 16)],
+            "nx.png: error: cubemap face -x (16x16, where",
+        ),
+        (
+            "word",
+            "\"photo\"",
+            &[],
+            "cubemap \"photo\": use cubemap = \"sky\"",
+        ),
+    ];
+    for (name, cubemap, faces, want) in cases {
+        let dir = tmp.path().join(name);
+        project(&dir, cubemap);
+        for (face, file) in ["px", "nx", "py", "ny", "pz", "nz"].iter().enumerate() {
+            let side = faces.iter().find(|(f, _)| f == file).map_or(N, |(_, s)| *s);
+            if side > 0 {
+                write_face(&dir.join(format!("{file}.png")), face as u32, side);
+            }
+        }
+        let out = tmp.path().join("x.png");
+        let (code, text) = cli::marchlab_in(
+            tmp.path(),
+            &[
+                "render",
+                "--project",
+                dir.to_str().expect("utf-8"),
+                "--size",
+                "8x8",
+                "--out",
+                out.to_str().expect("utf-8"),
+            ],
+            &[],
+        );
+        assert_ne!(code, Some(0), "{name}: {text}");
+        assert!(text.contains(want), "{name}: want `{want}` in:\n{text}");
+        assert!(
+            text.contains("shadertoy.toml:2") || text.contains(".png: error"),
+            "{name}: where:\n{text}"
+        );
+        assert!(!out.exists(), "{name}: an image was written");
+    }
+}
