@@ -154,7 +154,7 @@ fn faces_that_do_not_make_a_cube_are_refused_with_the_file_and_the_fix() {
             "five",
             "[\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\"]",
             &[],
-            "cubemap: 5 faces given; use cubemap = \"sky\" or six face images",
+            "cubemap: 5 faces given; use cubemap = \"sky\", \"cube_a\" (the Cube A pass) or six face images",
         ),
         (
             "missing",

@@ -8,6 +8,7 @@
 #![warn(missing_docs)]
 
 pub mod cache;
+pub mod cube_pingpong;
 mod error;
 mod headless;
 pub mod pingpong;

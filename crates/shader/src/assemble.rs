@@ -122,7 +122,8 @@ fn assemble_into(
     reads.merge(std::mem::take(&mut w.reads));
     walked?;
     // Shadertoy wraps every pass without `main`; golfed ones define `mainImage` as a macro.
-    let shadertoy = !defines_fn(&w.body, "main") && mentions_ident(&w.body, "mainImage");
+    let shadertoy = !defines_fn(&w.body, "main")
+        && (mentions_ident(&w.body, "mainImage") || mentions_ident(&w.body, "mainCubemap"));
     if shadertoy {
         // WebGL's semantics: what GLSL leaves undefined starts at zero.
         w.body = super::zero_init::zero_undefined(&w.body);

@@ -28,11 +28,30 @@ uniform vec2 uJitter;
 layout(location = 0) out vec4 marchlab_FragColor;
 layout(location = 1) out vec4 marchlab_Stats;";
 
-const MAIN: &str = "void main() {
+// A cube pass draws each face in turn (`uCubeFace`, GL's order +X, -X, +Y, -Y, +Z, -Z);
+// each texel looks along the direction GL maps to it (`cubemap.rs`'s face_direction).
+const MAIN: &str = "#ifdef MARCHLAB_CUBE_PASS
+uniform int uCubeFace;
+vec3 marchlab_CubeDir(vec2 fc) {
+    vec2 c = fc / iResolution.xy * 2.0 - 1.0;
+    float s = c.x, t = c.y;
+    if (uCubeFace == 0) return vec3(1.0, -t, -s);
+    if (uCubeFace == 1) return vec3(-1.0, -t, s);
+    if (uCubeFace == 2) return vec3(s, 1.0, t);
+    if (uCubeFace == 3) return vec3(s, -1.0, -t);
+    if (uCubeFace == 4) return vec3(s, -t, 1.0);
+    return vec3(-s, -t, -1.0);
+}
+#endif
+void main() {
     vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
     // One name, not an expression: a macro `mainImage(O, u)` may use `u` unparenthesised.
     vec2 marchlab_FragCoord = gl_FragCoord.xy + uTileOffset + uJitter;
+#ifdef MARCHLAB_CUBE_PASS
+    mainCubemap(color, marchlab_FragCoord, vec3(0.0), normalize(marchlab_CubeDir(marchlab_FragCoord)));
+#else
     mainImage(color, marchlab_FragCoord);
+#endif
     // Alpha flags NaN/Inf, as marchlab's own scenes do, so a broken pass is counted.
     marchlab_Stats = vec4(0.0, 0.0, 0.0, any(isnan(color)) || any(isinf(color)) ? 1.0 : 0.0);
 #ifdef MARCHLAB_BUFFER_PASS

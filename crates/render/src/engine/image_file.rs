@@ -127,6 +127,12 @@ pub fn load_cube(
 ) -> Result<(glow::Texture, u32), TextureError> {
     use marchlab_scene::shadertoy::cubemap::{sky_faces, CubeSource, FACES, SKY_SIDE};
     let (side, faces, what) = match source {
+        // Drawn by the project's own pass, not loaded (Multipass keeps its faces).
+        CubeSource::Pass => (
+            1,
+            std::array::from_fn(|_| vec![0; 4]),
+            PathBuf::from("cube_a"),
+        ),
         CubeSource::Sky => (
             SKY_SIDE,
             sky_faces(SKY_SIDE),

@@ -290,9 +290,9 @@ impl Engine {
             }
         }
         let multipass = if assembly.is_multipass() {
-            let mut needed = [false; 4];
+            let mut needed = [false; 5];
             for p in &assembly.passes {
-                needed[p.buffer] = true;
+                needed[p.buffer.min(4)] = true;
             }
             let channels: Vec<&[Option<marchlab_scene::shadertoy::Channel>; 4]> = assembly
                 .passes

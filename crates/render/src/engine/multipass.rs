@@ -10,16 +10,20 @@ use std::path::PathBuf;
 use glow::HasContext;
 
 use crate::engine::image_file::TextureError;
+use marchlab_gpu::cube_pingpong::CubePingPong;
 use marchlab_gpu::pingpong::PingPong;
 use marchlab_scene::shadertoy::cubemap::CubeSource;
 use marchlab_scene::shadertoy::keyboard::Keyboard;
 use marchlab_scene::shadertoy::volume::{Volume, VolumeSource};
-use marchlab_scene::shadertoy::{Channel, Filter, Wrap};
+use marchlab_scene::shadertoy::{Channel, Filter, Wrap, CUBE_A};
 
 /// Everything a project's passes read and write besides their programs.
 pub struct Multipass {
     buffers: [Option<PingPong>; 4],
-    needed: [bool; 4],
+    /// Cube A's faces, when the project has the pass.
+    cube: Option<CubePingPong>,
+    /// Buffers A..D and Cube A ([`CUBE_A`]): which passes the project has.
+    needed: [bool; 5],
     size: [u32; 2],
     last_frame: Option<i32>,
     images: Vec<(PathBuf, bool, glow::Texture, [u32; 2])>,
@@ -44,10 +48,11 @@ pub struct Inputs {
 }
 
 impl Multipass {
-    /// Load the images the channels name; `needed` marks the buffers the project has.
+    /// Load the images the channels name; `needed` marks the buffers and the cube pass the
+    /// project has.
     pub fn new(
         gl: &glow::Context,
-        needed: [bool; 4],
+        needed: [bool; 5],
         channels: &[&[Option<Channel>; 4]],
     ) -> Result<Self, TextureError> {
         let mut images = Vec::new();
@@ -61,7 +66,10 @@ impl Multipass {
                     let (t, size) = crate::engine::image_file::load_with(gl, file, *vflip)?;
                     images.push((file.clone(), *vflip, t, size));
                 }
-                Channel::Cubemap { source, .. } if !cubes.iter().any(|(s, _, _)| s == source) => {
+                Channel::Cubemap { source, .. }
+                    if *source != CubeSource::Pass
+                        && !cubes.iter().any(|(s, _, _)| s == source) =>
+                {
                     let (t, side) = crate::engine::image_file::load_cube(gl, source)?;
                     cubes.push((source.clone(), t, side));
                 }
@@ -84,6 +92,7 @@ impl Multipass {
         let black_texture = texture("empty channel", glow::RGBA, (1, 1), &[0, 0, 0, 255])?;
         Ok(Self {
             buffers: Default::default(),
+            cube: None,
             needed,
             size: [0, 0],
             last_frame: None,
@@ -112,10 +121,16 @@ impl Multipass {
                     b.delete(gl);
                 }
             }
+            if let Some(c) = self.cube.take() {
+                c.delete(gl);
+            }
             for i in 0..4 {
                 if self.needed[i] {
                     self.buffers[i] = Some(PingPong::new(gl, size[0].max(1), size[1].max(1))?);
                 }
+            }
+            if self.needed[CUBE_A] {
+                self.cube = Some(CubePingPong::new(gl, cube_side(size))?);
             }
             self.size = size;
             self.last_frame = None;
@@ -150,14 +165,24 @@ impl Multipass {
         self.keyboard.frame_done();
     }
 
-    /// The back half of buffer `i`, to draw into.
-    pub fn back(&self, i: usize) -> Option<marchlab_gpu::pingpong::Back<'_>> {
-        self.buffers[i].as_ref().map(PingPong::back)
+    /// Cube A's faces, when the project has the pass.
+    pub fn cube(&self) -> Option<&CubePingPong> {
+        self.cube.as_ref()
     }
 
-    /// Buffer `i` finished this frame: its result becomes what readers see.
+    /// The back half of buffer `i`, to draw into.
+    pub fn back(&self, i: usize) -> Option<marchlab_gpu::pingpong::Back<'_>> {
+        self.buffers.get(i)?.as_ref().map(PingPong::back)
+    }
+
+    /// Pass `i` (a buffer, or Cube A) finished this frame: its result becomes what readers
+    /// see.
     pub fn swap(&mut self, i: usize) {
-        if let Some(b) = self.buffers[i].as_mut() {
+        if i == CUBE_A {
+            if let Some(c) = self.cube.as_mut() {
+                c.swap();
+            }
+        } else if let Some(b) = self.buffers.get_mut(i).and_then(Option::as_mut) {
             b.swap();
         }
     }
@@ -219,12 +244,19 @@ impl Multipass {
                     (*t, [w, h, 1], *filter, *wrap, true, glow::TEXTURE_2D)
                 }
                 Some(Channel::Cubemap { source, filter, .. }) => {
-                    let Some((_, t, side)) = self.cubes.iter().find(|(s, _, _)| s == source) else {
+                    let pass = self.cube.as_ref().filter(|_| *source == CubeSource::Pass);
+                    let found = pass.map(|c| (c.front_texture(), c.side())).or_else(|| {
+                        let (_, t, side) = self.cubes.iter().find(|(s, _, _)| s == source)?;
+                        Some((*t, *side))
+                    });
+                    let Some((t, side)) = found else {
                         continue;
                     };
-                    let face = [*side, *side, 1];
-                    // Shadertoy's cubemaps clamp (a direction never leaves the cube).
-                    (*t, face, *filter, Wrap::Clamp, true, glow::TEXTURE_CUBE_MAP)
+                    let face = [side, side, 1];
+                    // Shadertoy's cubemaps clamp (a direction never leaves the cube); a pass's
+                    // faces have no mipmaps.
+                    let mips = *source != CubeSource::Pass;
+                    (t, face, *filter, Wrap::Clamp, mips, glow::TEXTURE_CUBE_MAP)
                 }
                 Some(Channel::Volume {
                     source,
@@ -296,6 +328,9 @@ impl Multipass {
             for b in self.buffers.iter().flatten() {
                 b.delete(gl);
             }
+            if let Some(c) = &self.cube {
+                c.delete(gl);
+            }
             for (_, _, t, _) in &self.images {
                 gl.delete_texture(*t);
             }
@@ -341,6 +376,11 @@ pub fn run_buffer_passes(
         let Some(program) = loaded.program.passes.get_mut(i) else {
             continue;
         };
+        if pass.buffer == CUBE_A {
+            draw_cube_faces(gl, renderer, program, mp, &inputs, base);
+            mp.swap(CUBE_A);
+            continue;
+        }
         let Some(back) = mp.back(pass.buffer) else {
             continue;
         };
@@ -360,4 +400,46 @@ pub fn run_buffer_passes(
     }
     mp.end();
     Ok(())
+}
+
+/// The side of Cube A's faces for output `size`: Shadertoy's 1024, or the output's longer
+/// side when smaller (faces scale with the project, as buffers do).
+pub fn cube_side(size: [u32; 2]) -> u32 {
+    size[0].max(size[1]).clamp(1, 1024)
+}
+
+/// Draw Cube A's six faces into its back half, each with `uCubeFace` set.
+fn draw_cube_faces(
+    gl: &glow::Context,
+    renderer: &marchlab_gpu::Renderer,
+    program: &mut marchlab_gpu::Program,
+    mp: &Multipass,
+    inputs: &Inputs,
+    base: &marchlab_gpu::FrameInputs,
+) {
+    use marchlab_shader::{UniformType, UniformValue};
+    let Some(cube) = mp.cube() else {
+        return;
+    };
+    for face in 0..6 {
+        let uniforms = [(
+            "uCubeFace".to_string(),
+            UniformType::Int,
+            UniformValue::Int(face as i64),
+        )];
+        let f = marchlab_gpu::FrameInputs {
+            resolution: [cube.side(), cube.side()],
+            tile_offset: [0, 0],
+            jitter: [0.0, 0.0],
+            accumulate: None,
+            band: None,
+            quads: &[],
+            uniforms: &uniforms,
+            textures: &inputs.textures,
+            samplers: &inputs.samplers,
+            channel_resolution: inputs.resolution,
+            ..*base
+        };
+        renderer.draw(gl, program, &cube.back(face), &f);
+    }
 }

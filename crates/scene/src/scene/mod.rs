@@ -510,7 +510,7 @@ fn stand_in_warnings(spec: &crate::shadertoy::ProjectSpec) -> Vec<String> {
     for pass in &spec.passes {
         let section = pass
             .buffer
-            .map_or("image", |i| crate::shadertoy::project::BUFFERS[i]);
+            .map_or("image", |i| crate::shadertoy::project::PASSES[i]);
         for (n, c) in pass.channels.iter().enumerate() {
             match c {
                 Some(crate::shadertoy::Channel::Empty { was }) => out.push(format!(

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::project::{Channel, PassSpec, ProjectSpec, BUFFERS, SETTINGS};
+use super::project::{Channel, PassSpec, ProjectSpec, CUBE_A, PASSES, SETTINGS};
 use crate::error::SceneError;
 use marchlab_shader::{
     assemble_traced, AssembleError, AssembleOptions, Assembled, ChannelSampler, Reads, Seen,
@@ -13,7 +13,7 @@ use marchlab_shader::{
 /// One buffer pass, ready to compile.
 #[derive(Clone, Debug)]
 pub struct PassAssembly {
-    /// Buffer index (0..3 = A..D).
+    /// Index in `PASSES` (0..3 = A..D, `CUBE_A` the cube pass).
     pub buffer: usize,
     /// Its file.
     pub file: PathBuf,
@@ -81,7 +81,7 @@ fn read_settings(
     for name in ["image.glsl", "common.glsl"]
         .iter()
         .map(|s| s.to_string())
-        .chain(BUFFERS.iter().map(|b| format!("{b}.glsl")))
+        .chain(PASSES.iter().map(|b| format!("{b}.glsl")))
     {
         let p = base.join(name);
         if !p.is_file() {
@@ -126,6 +126,9 @@ fn assemble_pass(
     let mut defines = defines.to_vec();
     if pass.buffer.is_some() {
         defines.push(("MARCHLAB_BUFFER_PASS".into(), "1".into()));
+    }
+    if pass.buffer == Some(CUBE_A) {
+        defines.push(("MARCHLAB_CUBE_PASS".into(), "1".into()));
     }
     let opts = AssembleOptions {
         roots: std::iter::once(spec.dir.clone())

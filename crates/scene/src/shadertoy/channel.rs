@@ -6,6 +6,12 @@ use std::path::PathBuf;
 /// Buffer pass names in run order.
 pub const BUFFERS: [&str; 4] = ["buffer_a", "buffer_b", "buffer_c", "buffer_d"];
 
+/// Every pass before the image, in run order: the buffers, then Cube A (Shadertoy's order).
+pub const PASSES: [&str; 5] = ["buffer_a", "buffer_b", "buffer_c", "buffer_d", "cube_a"];
+
+/// The Cube A pass's index in [`PASSES`] (a pass's `buffer` field holds it).
+pub const CUBE_A: usize = 4;
+
 /// Texture filtering of a channel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Filter {

@@ -18,6 +18,8 @@ pub enum CubeSource {
     /// A generated environment: a sky gradient with clouds, a sun and a darker ground
     /// (`cubemap = "sky"`).
     Sky,
+    /// The Cube A pass's latest frame (`cubemap = "cube_a"`).
+    Pass,
     /// Six square images of one size in the project, in GL's order +X, -X, +Y, -Y, +Z, -Z,
     /// each top row first.
     Faces(Box<[PathBuf; 6]>),
@@ -27,6 +29,7 @@ impl std::fmt::Display for CubeSource {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Self::Sky => write!(f, "the generated sky"),
+            Self::Pass => write!(f, "the Cube A pass"),
             Self::Faces(files) => write!(f, "the faces {}", files[0].display()),
         }
     }

@@ -17,7 +17,7 @@ use super::import_json::{
     buffer_of_known_id, buffer_of_src, channel_of, flag, id_text, nul_at, InputJson, PassJson,
     ShaderJson,
 };
-use super::project::{buffer_index, BUFFERS, SETTINGS};
+use super::project::{buffer_index, CUBE_A, PASSES, SETTINGS};
 
 /// Side of the noise texture that stands in for unavailable media (Shadertoy's own media
 /// sizes are not in the JSON).
@@ -80,7 +80,7 @@ impl Role {
         match self {
             Self::Image => "image",
             Self::Common => "common",
-            Self::Buffer(b) => BUFFERS[b],
+            Self::Buffer(b) => PASSES[b],
         }
     }
 }
@@ -204,11 +204,15 @@ fn assign_roles(ctx: &Ctx, passes: &[PassJson]) -> Result<Vec<Role>, ImportError
                 })?;
                 Role::Buffer(b)
             }
+            // Shadertoy's one cube pass, `Cube A`.
+            "cubemap" => Role::Buffer(CUBE_A),
             other => {
                 return Err(ctx.input_err(
                     p,
                     None,
-                    format!("`{other}` passes are not supported (only image, buffer and common)"),
+                    format!(
+                    "`{other}` passes are not supported (only image, buffer, cubemap and common)"
+                ),
                 ))
             }
         };
@@ -241,7 +245,7 @@ fn output_ids(
                         None,
                         format!(
                             "output id {id} is {}'s too; each buffer needs its own id",
-                            BUFFERS[other]
+                            PASSES[other]
                         ),
                     ));
                 }
@@ -291,6 +295,7 @@ fn binding(
                         .or_else(|| buffer_of_known_id(id))
                 })
                 .or_else(|| buffer_of_src(src))
+                .filter(|b| *b < CUBE_A)
                 .ok_or_else(|| {
                     err(format!(
                         "buffer input {} matches no buffer's output",
@@ -313,6 +318,10 @@ fn binding(
         }
         "keyboard" => Ok("{ keyboard = true }".to_string()),
         "cubemap" => {
+            let id = id_text(input.id.as_ref());
+            if id.and_then(|id| buffer_of_id.get(&id).copied()) == Some(CUBE_A) {
+                return Ok("{ cubemap = \"cube_a\" }".to_string());
+            }
             if !ctx.noise {
                 return Err(ctx.input_err(pass, Some(channel), format!("cubemap {src} is Shadertoy media, not available offline; bind its six faces in shadertoy.toml after importing, or pass --noise to substitute the generated sky")));
             }

@@ -359,3 +359,35 @@ fn a_cubemap_input_needs_noise_and_then_reads_the_generated_sky_said_as_a_stand_
         "{warnings:?}"
     );
 }
+
+#[test]
+fn a_cube_a_pass_imports_as_cube_a_glsl_and_its_readers_bind_it() {
+    let cube_code =
+        "void mainCubemap(out vec4 o, in vec2 f, in vec3 ro, in vec3 rd) { o = vec4(rd, 1.0); }";
+    let cube = json!({"type": "cubemap", "name": "Cube A", "code": cube_code, "inputs": [], "outputs": [{"id": "4sXGR8", "channel": 0}]});
+    let reader = json!({"id": "4sXGR8", "src": "/media/previz/cubemap00.png", "ctype": "cubemap", "channel": 0});
+    // No --noise needed: the cube is the project's own pass.
+    let d = tempfile::tempdir().expect("dir");
+    let json_file = d.path().join("s.json");
+    let passes = json!([cube, image(json!([reader]))]);
+    std::fs::write(
+        &json_file,
+        json!({"Shader": {"renderpass": passes}}).to_string(),
+    )
+    .expect("w");
+    import(&json_file, &d.path().join("out"), false).expect("import");
+    let out = d.path().join("out");
+    assert_eq!(
+        std::fs::read_to_string(out.join("cube_a.glsl")).expect("cube_a.glsl"),
+        cube_code
+    );
+    let toml = std::fs::read_to_string(out.join("shadertoy.toml")).expect("toml");
+    assert!(
+        toml.contains("[image]\niChannel0 = { cubemap = \"cube_a\" }"),
+        "{toml}"
+    );
+    let spec = crate::shadertoy::ProjectSpec::parse(&out.canonicalize().expect("dir"), Some(&toml))
+        .expect("parses");
+    assert_eq!(spec.passes.len(), 2, "Cube A, then the image");
+    assert_eq!(spec.passes[0].buffer, Some(crate::shadertoy::CUBE_A));
+}

@@ -14,4 +14,6 @@ mod settings;
 pub mod volume;
 
 pub use assemble::PassAssembly;
-pub use project::{Channel, Filter, PassSpec, ProjectError, ProjectSpec, Wrap, SETTINGS};
+pub use project::{
+    Channel, Filter, PassSpec, ProjectError, ProjectSpec, Wrap, CUBE_A, PASSES, SETTINGS,
+};

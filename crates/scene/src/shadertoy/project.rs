@@ -17,7 +17,7 @@
 
 use std::path::{Path, PathBuf};
 
-pub use super::channel::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS};
+pub use super::channel::{buffer_index, Channel, Filter, ProjectError, Wrap, CUBE_A, PASSES};
 use super::settings::SettingsFile;
 
 /// The project's settings file.
@@ -25,7 +25,8 @@ pub const SETTINGS: &str = "shadertoy.toml";
 /// One pass: buffer `Some(i)` or the image (`None`), its file and channels.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PassSpec {
-    /// Buffer index, or `None` for the image pass.
+    /// Index in [`PASSES`] (0..3 the buffers, [`CUBE_A`] the cube pass), or `None` for the
+    /// image pass.
     pub buffer: Option<usize>,
     /// Its GLSL file.
     pub file: PathBuf,
@@ -48,13 +49,13 @@ impl ProjectSpec {
     /// Parse the folder; `settings` is the text of `shadertoy.toml` when it exists.
     pub fn parse(dir: &Path, settings: Option<&str>) -> Result<Self, ProjectError> {
         let dir = project_folder(dir)?;
-        let present: Vec<bool> = BUFFERS
+        let present: Vec<bool> = PASSES
             .iter()
             .map(|b| dir.join(format!("{b}.glsl")).is_file())
             .collect();
         let settings = SettingsFile::parse(dir.join(SETTINGS), settings.unwrap_or(""), &present)?;
         let mut passes = Vec::new();
-        for (i, name) in BUFFERS.iter().enumerate().filter(|(i, _)| present[*i]) {
+        for (i, name) in PASSES.iter().enumerate().filter(|(i, _)| present[*i]) {
             passes.push(PassSpec {
                 buffer: Some(i),
                 file: dir.join(format!("{name}.glsl")),

@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use super::channel::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS};
+use super::channel::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS, CUBE_A, PASSES};
 use super::cubemap::CubeSource;
 use super::volume::VolumeSource;
 use crate::preset::text::line_col;
@@ -66,13 +66,13 @@ impl<'a> SettingsFile<'a> {
         let names: BTreeMap<String, serde::de::IgnoredAny> =
             toml::from_str(text).map_err(syntax)?;
         for section in names.keys() {
-            if section != "image" && !BUFFERS.contains(&section.as_str()) {
-                return Err(section_error(section, "unknown pass; use [image] or [buffer_a] … [buffer_d] (a channel key belongs under one of them)".into()));
+            if section != "image" && !PASSES.contains(&section.as_str()) {
+                return Err(section_error(section, "unknown pass; use [image], [buffer_a] … [buffer_d] or [cube_a] (a channel key belongs under one of them)".into()));
             }
         }
         let table: Settings = toml::from_str(text).map_err(syntax)?;
         for section in table.keys() {
-            if let Some(i) = BUFFERS.iter().position(|b| b == section) {
+            if let Some(i) = PASSES.iter().position(|b| b == section) {
                 if !present[i] {
                     return Err(section_error(
                         section,
@@ -177,8 +177,14 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         );
     }
     if let Some(v) = &c.cubemap {
+        let source = cube_source(dir, v)?;
+        if source == CubeSource::Pass && !present.get(CUBE_A).copied().unwrap_or(false) {
+            return Err(
+                "cubemap \"cube_a\" has no cube_a.glsl; create it or bind another input".into(),
+            );
+        }
         return Ok(Channel::Cubemap {
-            source: cube_source(dir, v)?,
+            source,
             filter,
             stand_in_for: c.stand_in_for.clone(),
         });
@@ -257,9 +263,11 @@ fn volume_source(dir: &Path, v: &str) -> Result<VolumeSource, Problem> {
 
 /// `cubemap = "sky"` or six face images in GL's order (+x, -x, +y, -y, +z, -z).
 fn cube_source(dir: &Path, v: &toml::Value) -> Result<CubeSource, Problem> {
-    const USE: &str = "use cubemap = \"sky\" or six face images [\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"] (+x, -x, +y, -y, +z, -z)";
-    if v.as_str() == Some("sky") {
-        return Ok(CubeSource::Sky);
+    const USE: &str = "use cubemap = \"sky\", \"cube_a\" (the Cube A pass) or six face images [\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"] (+x, -x, +y, -y, +z, -z)";
+    match v.as_str() {
+        Some("sky") => return Ok(CubeSource::Sky),
+        Some("cube_a") => return Ok(CubeSource::Pass),
+        _ => {}
     }
     let Some(list) = v.as_array() else {
         return Err(format!("cubemap {v}: {USE}").into());
