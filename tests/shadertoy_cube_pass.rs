@@ -14,17 +14,7 @@ use marchlab_scene::scene::SceneConfig;
 /// (x mod N, y), along the direction GL maps to it.
 const N: u32 = 8;
 
-const LOOK_UP: &str = "vec3 faceDirection(int face, vec2 st) {
-    vec2 c = st * 2.0 - 1.0;
-    float s = c.x, t = c.y;
-    if (face == 0) return vec3(1.0, -t, -s);
-    if (face == 1) return vec3(-1.0, -t, s);
-    if (face == 2) return vec3(s, 1.0, t);
-    if (face == 3) return vec3(s, -1.0, -t);
-    if (face == 4) return vec3(s, -t, 1.0);
-    return vec3(-s, -t, -1.0);
-}
-vec3 probeDirection(vec2 f) {
+const LOOK_UP: &str = "vec3 probeDirection(vec2 f) {
     float n = iResolution.y;
     return faceDirection(int(f.x / n), vec2(mod(f.x, n), f.y) / n);
 }
@@ -33,7 +23,12 @@ vec3 probeDirection(vec2 f) {
 fn project(dir: &Path, cube: &str, image: &str, bindings: &str) {
     std::fs::create_dir_all(dir).expect("mkdir");
     std::fs::write(dir.join("cube_a.glsl"), cube).expect("write");
-    std::fs::write(dir.join("image.glsl"), format!("{LOOK_UP}{image}")).expect("write");
+    let face_direction = include_str!("common/face_direction.glsl");
+    std::fs::write(
+        dir.join("image.glsl"),
+        format!("{face_direction}{LOOK_UP}{image}"),
+    )
+    .expect("write");
     std::fs::write(dir.join("shadertoy.toml"), bindings).expect("write");
 }
 

@@ -17,17 +17,7 @@ use marchlab_scene::shadertoy::cubemap::{sky_faces, SKY_SIDE};
 /// (x mod N, y) along the direction GL maps to it.
 const N: u32 = 8;
 
-const PROBE: &str = "vec3 faceDirection(int face, vec2 st) {
-    vec2 c = st * 2.0 - 1.0;
-    float s = c.x, t = c.y;
-    if (face == 0) return vec3(1.0, -t, -s);
-    if (face == 1) return vec3(-1.0, -t, s);
-    if (face == 2) return vec3(s, 1.0, t);
-    if (face == 3) return vec3(s, -1.0, -t);
-    if (face == 4) return vec3(s, -t, 1.0);
-    return vec3(-s, -t, -1.0);
-}
-void mainImage(out vec4 o, in vec2 f) {
+const PROBE: &str = "void mainImage(out vec4 o, in vec2 f) {
     float n = iResolution.y;
     int face = int(f.x / n);
     vec2 st = vec2(mod(f.x, n), f.y) / n;
@@ -59,7 +49,8 @@ const FACES: &str = "[\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\"
 
 fn project(dir: &Path, cubemap: &str) {
     std::fs::create_dir_all(dir).expect("mkdir");
-    std::fs::write(dir.join("image.glsl"), PROBE).expect("write");
+    let face_direction = include_str!("common/face_direction.glsl");
+    std::fs::write(dir.join("image.glsl"), format!("{face_direction}{PROBE}")).expect("write");
     let toml = format!("[image]\niChannel0 = {{ cubemap = {cubemap}, filter = \"nearest\" }}\n");
     std::fs::write(dir.join("shadertoy.toml"), toml).expect("write");
 }
@@ -184,26 +175,10 @@ fn faces_that_do_not_make_a_cube_are_refused_with_the_file_and_the_fix() {
                 write_face(&dir.join(format!("{file}.png")), face as u32, side);
             }
         }
-        let out = tmp.path().join("x.png");
-        let (code, text) = cli::marchlab_in(
-            tmp.path(),
-            &[
-                "render",
-                "--project",
-                dir.to_str().expect("utf-8"),
-                "--size",
-                "8x8",
-                "--out",
-                out.to_str().expect("utf-8"),
-            ],
-            &[],
-        );
-        assert_ne!(code, Some(0), "{name}: {text}");
-        assert!(text.contains(want), "{name}: want `{want}` in:\n{text}");
+        let text = cli::project_refused(tmp.path(), &dir, want);
         assert!(
             text.contains("shadertoy.toml:2") || text.contains(".png: error"),
             "{name}: where:\n{text}"
         );
-        assert!(!out.exists(), "{name}: an image was written");
     }
 }

@@ -136,22 +136,6 @@ fn a_users_bin_volume_reads_back_and_bad_ones_name_the_file_and_the_fix() {
         if !bytes.is_empty() {
             std::fs::write(bad.join(name), bytes).expect("write");
         }
-        let out = tmp.path().join("x.png");
-        let (code, text) = cli::marchlab_in(
-            tmp.path(),
-            &[
-                "render",
-                "--project",
-                bad.to_str().expect("utf-8"),
-                "--size",
-                "8x8",
-                "--out",
-                out.to_str().expect("utf-8"),
-            ],
-            &[],
-        );
-        assert_ne!(code, Some(0), "{name}: {text}");
-        assert!(text.contains(want), "{name}: want `{want}` in:\n{text}");
-        assert!(!out.exists(), "{name}: an image was written");
+        cli::project_refused(tmp.path(), &bad, want);
     }
 }

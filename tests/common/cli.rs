@@ -25,6 +25,31 @@ pub fn marchlab_ok(cwd: &Path, args: &[&str]) -> String {
     text
 }
 
+/// `marchlab render --project DIR` at 8x8, which must fail, write no image and say `want`;
+/// its stdout + stderr.
+pub fn project_refused(cwd: &Path, dir: &Path, want: &str) -> String {
+    let out = cwd.join("refused.png");
+    let (dir_s, out_s) = (dir.to_string_lossy(), out.to_string_lossy());
+    let args = [
+        "render",
+        "--project",
+        &dir_s,
+        "--size",
+        "8x8",
+        "--out",
+        &out_s,
+    ];
+    let (code, text) = marchlab_in(cwd, &args, &[]);
+    assert_ne!(code, Some(0), "{}: {text}", dir.display());
+    assert!(
+        text.contains(want),
+        "{}: want `{want}` in:\n{text}",
+        dir.display()
+    );
+    assert!(!out.exists(), "{}: an image was written", dir.display());
+    text
+}
+
 /// A finished run's exit code and stdout + stderr; it must not have panicked.
 pub fn outcome(out: &std::process::Output) -> (Option<i32>, String) {
     let text = format!(
