@@ -11,7 +11,6 @@ mod common;
 use marchlab_lab::image_diff::compare_rgba;
 use marchlab_render::engine::passes::Targets;
 use marchlab_render::engine::{FrameClock, RenderRequest};
-use marchlab_render::progressive::specs;
 use marchlab_render::temporal::{moving_frame, Temporal};
 use marchlab_scene::scene::SceneConfig;
 
@@ -24,42 +23,6 @@ fn reference(engine: &mut marchlab_render::engine::Engine, config: &SceneConfig)
             &RenderRequest::new(common::W, common::H).samples(16),
         )
         .expect("reference")
-        .color
-}
-
-/// The window's pass targets at `scale` for a W x H output.
-fn window_targets(gl: &glow::Context, scale: f64) -> Targets {
-    let mut targets = Targets::default();
-    targets
-        .ensure(gl, &specs(scale), [common::W, common::H])
-        .expect("targets");
-    targets
-}
-
-/// The plain moving frame: one sample at pixel centres, upscaled bilinearly.
-fn upscaled(
-    engine: &mut marchlab_render::engine::Engine,
-    targets: &Targets,
-    config: &SceneConfig,
-    scale: f64,
-) -> Vec<u8> {
-    let passes = marchlab_render::progressive::pass_list(
-        marchlab_render::refine::FramePlan::Changing,
-        scale,
-        None,
-    )
-    .0;
-    assert!(marchlab_render::engine::passes::run(
-        engine,
-        targets,
-        &passes,
-        config,
-        FrameClock::default()
-    ));
-    targets
-        .get("output")
-        .expect("output")
-        .read(&engine.gl)
         .color
 }
 
@@ -103,7 +66,7 @@ fn fly_past_demo1(scale: f64) {
     config.time = 1.0;
     engine.load(&project, &config).expect("load");
     let gl = engine.gl.clone();
-    let targets = window_targets(&gl, scale);
+    let targets = common::window_targets(&gl, scale);
     let mut temporal = Temporal::new(&gl).expect("resolve program");
     let start = config.camera;
     let (mut taa_db, mut plain_db) = (Vec::new(), Vec::new());
@@ -116,7 +79,11 @@ fn fly_past_demo1(scale: f64) {
             let want = reference(&mut engine, &config);
             taa_db.push(compare_rgba(&taa, &want).psnr_db);
             plain_db.push(
-                compare_rgba(&upscaled(&mut engine, &targets, &config, scale), &want).psnr_db,
+                compare_rgba(
+                    &common::upscaled(&mut engine, &targets, &config, scale),
+                    &want,
+                )
+                .psnr_db,
             );
         }
     }
@@ -242,7 +209,7 @@ fn pixels_a_moving_object_left_are_background_again_within_four_frames() {
         marchlab_lab::ghosting::references(&mut engine, &project, &configs, &alone[0], size)
             .expect("references");
     let gl = engine.gl.clone();
-    let targets = window_targets(&gl, SCALE);
+    let targets = common::window_targets(&gl, SCALE);
     let mut score = |fill: bool| {
         let mut run = |configs: &[SceneConfig]| {
             engine.load(&project, &configs[0]).expect("load");
@@ -287,7 +254,7 @@ fn pixels_the_fill_drew_are_topped_up_with_the_time_the_window_spares() {
         marchlab_lab::ghosting::references(&mut engine, &project, &configs, &alone, size)
             .expect("references");
     let gl = engine.gl.clone();
-    let targets = window_targets(&gl, SCALE);
+    let targets = common::window_targets(&gl, SCALE);
     engine.load(&project, &configs[0]).expect("load");
     let mut weights = |top_up: f64| -> Vec<Vec<f32>> {
         let setup = |t: &mut Temporal| {

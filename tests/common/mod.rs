@@ -79,3 +79,39 @@ pub fn names(dir: &Path) -> Vec<String> {
     v.sort();
     v
 }
+
+/// The window's pass targets at `scale` for a W x H output.
+pub fn window_targets(gl: &glow::Context, scale: f64) -> marchlab_render::engine::passes::Targets {
+    let mut targets = marchlab_render::engine::passes::Targets::default();
+    targets
+        .ensure(gl, &marchlab_render::progressive::specs(scale), [W, H])
+        .expect("targets");
+    targets
+}
+
+/// The plain moving frame: one sample at pixel centres, upscaled bilinearly.
+pub fn upscaled(
+    engine: &mut marchlab_render::engine::Engine,
+    targets: &marchlab_render::engine::passes::Targets,
+    config: &SceneConfig,
+    scale: f64,
+) -> Vec<u8> {
+    let passes = marchlab_render::progressive::pass_list(
+        marchlab_render::refine::FramePlan::Changing,
+        scale,
+        None,
+    )
+    .0;
+    assert!(marchlab_render::engine::passes::run(
+        engine,
+        targets,
+        &passes,
+        config,
+        marchlab_render::engine::FrameClock::default()
+    ));
+    targets
+        .get("output")
+        .expect("output")
+        .read(&engine.gl)
+        .color
+}
