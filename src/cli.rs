@@ -196,8 +196,14 @@ pub struct RenderArgs {
     pub scene: SceneArgs,
     /// Output file: .png (keeps the render parameters) or .jpg; with --frames an animation
     /// (.gif, .png as APNG, .mp4, .webm, .mkv) or a pattern like out/frame_%04d.png.
-    #[arg(long)]
-    pub out: PathBuf,
+    #[arg(long, required_unless_present = "sound")]
+    pub out: Option<PathBuf>,
+    /// A Shadertoy project's sound pass (sound.glsl) as a WAV: 44 100 Hz, stereo, 16-bit.
+    #[arg(long, value_name = "FILE.wav")]
+    pub sound: Option<PathBuf>,
+    /// Seconds of sound (default 10).
+    #[arg(long, value_parser = parse_seconds, requires = "sound")]
+    pub seconds: Option<f64>,
     /// Image size WxH (default 600x400, or the size stored in --from-png).
     #[arg(long, value_parser = parse_size)]
     pub size: Option<(u32, u32)>,

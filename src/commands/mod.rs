@@ -12,6 +12,7 @@ mod inspect;
 mod inspect_slice;
 mod numerics;
 mod render;
+mod render_sound;
 mod selftest;
 mod soak_reload;
 

@@ -18,6 +18,15 @@ use marchlab_scene::scene::{Project, SceneConfig};
 use crate::cli::RenderArgs;
 
 pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
+    if let Some(wav) = &args.sound {
+        let Some(dir) = &args.scene.project else {
+            bail!("--sound {}: a sound pass belongs to a Shadertoy project; give --project DIR (with sound.glsl)", wav.display());
+        };
+        super::render_sound::run(project, dir, wav, args.seconds.unwrap_or(10.0))?;
+    }
+    let Some(out) = &args.out else {
+        return Ok(ExitCode::SUCCESS);
+    };
     let (mut config, stored) = match &args.from_png {
         Some(png) => {
             let params = RenderParams::from_png(png)?;
@@ -28,7 +37,7 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     apply_overrides(&mut config, args)?;
     let seq = sequence(args, &config, stored.as_ref());
     // Refused before the compile: a name it cannot write costs nothing.
-    FramesOut::of(&args.out, seq.frames, true)?;
+    FramesOut::of(out, seq.frames, true)?;
     let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
     if engine.is_multipass() {
         // The buffers step through the frames before the first, one sample each.
@@ -42,7 +51,7 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
     }
     let first = frame_params(&engine, &config, &seq, seq.first);
     let mut writer = FrameWriter::create(
-        &args.out,
+        out,
         (seq.look.size, seq.look.fps, seq.frames),
         &first.text_chunks(),
         true,
@@ -57,12 +66,7 @@ pub fn run(project: &Project, args: &RenderArgs) -> Result<ExitCode> {
         let image = seq.look.frame(&mut engine, &mut config, i)?;
         let params = frame_params(&engine, &config, &seq, i);
         let file = writer.push(&image.color, seq.look.size, &params.text_chunks())?;
-        report_frame(
-            &mut engine,
-            file.as_deref().unwrap_or(&args.out),
-            &image,
-            &params,
-        );
+        report_frame(&mut engine, file.as_deref().unwrap_or(out), &image, &params);
     }
     writer.finish()?;
     Ok(ExitCode::SUCCESS)

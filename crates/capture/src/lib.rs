@@ -8,3 +8,4 @@ pub mod export;
 pub mod frame_pattern;
 pub mod frames_out;
 pub mod sequence;
+pub mod wav;

@@ -123,7 +123,9 @@ fn assemble_into(
     walked?;
     // Shadertoy wraps every pass without `main`; golfed ones define `mainImage` as a macro.
     let shadertoy = !defines_fn(&w.body, "main")
-        && (mentions_ident(&w.body, "mainImage") || mentions_ident(&w.body, "mainCubemap"));
+        && ["mainImage", "mainCubemap", "mainSound"]
+            .iter()
+            .any(|f| mentions_ident(&w.body, f));
     if shadertoy {
         // WebGL's semantics: what GLSL leaves undefined starts at zero.
         w.body = super::zero_init::zero_undefined(&w.body);

@@ -43,7 +43,23 @@ vec3 marchlab_CubeDir(vec2 fc) {
     return vec3(-s, -t, -1.0);
 }
 #endif
+#ifdef MARCHLAB_SOUND_PASS
+// Texel (x, y) of a block holds sample uSoundOffset + y * width + x: left and right.
+uniform int uSoundOffset;
+#endif
 void main() {
+#ifdef MARCHLAB_SOUND_PASS
+    ivec2 marchlab_Texel = ivec2(gl_FragCoord.xy);
+    int marchlab_Sample = uSoundOffset + marchlab_Texel.y * int(iResolution.x) + marchlab_Texel.x;
+    float marchlab_Time = float(marchlab_Sample) / iSampleRate;
+#ifdef MARCHLAB_SOUND_BY_TIME
+    vec2 marchlab_Lr = mainSound(marchlab_Time);
+#else
+    vec2 marchlab_Lr = mainSound(marchlab_Sample, marchlab_Time);
+#endif
+    marchlab_FragColor = vec4(marchlab_Lr, 0.0, 1.0);
+    marchlab_Stats = vec4(0.0);
+#else
     vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
     // One name, not an expression: a macro `mainImage(O, u)` may use `u` unparenthesised.
     vec2 marchlab_FragCoord = gl_FragCoord.xy + uTileOffset + uJitter;
@@ -58,6 +74,7 @@ void main() {
     marchlab_FragColor = color;
 #else
     marchlab_FragColor = vec4(color.rgb, 1.0);
+#endif
 #endif
 }";
 

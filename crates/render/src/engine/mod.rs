@@ -18,6 +18,7 @@ pub mod image_file;
 pub mod multipass;
 pub mod passes;
 mod raw;
+pub mod sound;
 mod warning;
 
 pub use error::BuildError;

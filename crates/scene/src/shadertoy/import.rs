@@ -73,6 +73,7 @@ enum Role {
     Image,
     Common,
     Buffer(usize),
+    Sound,
 }
 
 impl Role {
@@ -80,6 +81,7 @@ impl Role {
         match self {
             Self::Image => "image",
             Self::Common => "common",
+            Self::Sound => "sound",
             Self::Buffer(b) => PASSES[b],
         }
     }
@@ -206,12 +208,14 @@ fn assign_roles(ctx: &Ctx, passes: &[PassJson]) -> Result<Vec<Role>, ImportError
             }
             // Shadertoy's one cube pass, `Cube A`.
             "cubemap" => Role::Buffer(CUBE_A),
+            // Rendered to a WAV by `render --project DIR --sound out.wav`.
+            "sound" => Role::Sound,
             other => {
                 return Err(ctx.input_err(
                     p,
                     None,
                     format!(
-                    "`{other}` passes are not supported (only image, buffer, cubemap and common)"
+                    "`{other}` passes are not supported (only image, buffer, cubemap, sound and common)"
                 ),
                 ))
             }

@@ -391,3 +391,19 @@ fn a_cube_a_pass_imports_as_cube_a_glsl_and_its_readers_bind_it() {
     assert_eq!(spec.passes.len(), 2, "Cube A, then the image");
     assert_eq!(spec.passes[0].buffer, Some(crate::shadertoy::CUBE_A));
 }
+
+#[test]
+fn a_sound_pass_imports_as_sound_glsl_beside_the_image() {
+    let sound_code =
+        "vec2 mainSound(int samp, float time) { return vec2(sin(6.2831 * 440.0 * time)); }";
+    let sound =
+        json!({"type": "sound", "name": "Sound", "code": sound_code, "inputs": [], "outputs": []});
+    let (d, r) = run(json!([image(json!([])), sound]), &[]);
+    r.expect("import");
+    let out = d.path().join("out");
+    assert_eq!(
+        std::fs::read_to_string(out.join("sound.glsl")).expect("sound.glsl"),
+        sound_code
+    );
+    assert!(out.join("image.glsl").is_file());
+}

@@ -11,6 +11,7 @@ pub mod import_json;
 pub mod keyboard;
 pub(crate) mod project;
 mod settings;
+pub mod sound;
 pub mod volume;
 
 pub use assemble::PassAssembly;

@@ -1,0 +1,75 @@
+//! A project's sound pass, GL-free: `sound.glsl` with Shadertoy's `vec2 mainSound(int samp,
+//! float time)` (or the older `vec2 mainSound(float time)`), `common.glsl` before it, wrapped
+//! so that each texel of a block computes one stereo sample.
+
+use std::path::{Path, PathBuf};
+
+use marchlab_shader::{assemble, AssembleOptions, Assembled};
+
+use crate::error::SceneError;
+
+/// The sound pass's file in a project.
+pub const SOUND: &str = "sound.glsl";
+
+/// Samples per second, as Shadertoy renders sound.
+pub const SAMPLE_RATE: u32 = 44_100;
+
+/// The project's sound pass assembled, or `None` when it has no `sound.glsl`.
+pub fn assemble_sound(dir: &Path, roots: &[PathBuf]) -> Result<Option<Assembled>, SceneError> {
+    let file = dir.join(SOUND);
+    if !file.is_file() {
+        return Ok(None);
+    }
+    let text = std::fs::read_to_string(&file).unwrap_or_default();
+    let mut defines = vec![("MARCHLAB_SOUND_PASS".to_string(), "1".to_string())];
+    if by_time(&text) {
+        defines.push(("MARCHLAB_SOUND_BY_TIME".into(), "1".into()));
+    }
+    let common = dir.join("common.glsl");
+    let opts = AssembleOptions {
+        roots: std::iter::once(dir.to_path_buf())
+            .chain(roots.iter().cloned())
+            .collect(),
+        defines,
+        prelude: common.is_file().then_some(common),
+        ..Default::default()
+    };
+    Ok(Some(assemble(&file, &opts)?))
+}
+
+/// Whether the pass is the older `mainSound(float time)`.
+fn by_time(text: &str) -> bool {
+    let Some(at) = text.find("mainSound") else {
+        return false;
+    };
+    let args = text[at..].split_once('(').map_or("", |(_, rest)| rest);
+    let first = args.trim_start().trim_start_matches("in ").trim_start();
+    first.starts_with("float")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn both_of_shadertoys_signatures_are_told_apart() {
+        let cases = [
+            (
+                "vec2 mainSound(int samp, float time) { return vec2(0.0); }",
+                false,
+            ),
+            (
+                "vec2 mainSound( in int s, float t ) { return vec2(0.0); }",
+                false,
+            ),
+            (
+                "vec2 mainSound(float time) { return vec2(sin(time)); }",
+                true,
+            ),
+            ("vec2 mainSound( in float t ) { return vec2(0.0); }", true),
+        ];
+        for (text, want) in cases {
+            assert_eq!(by_time(text), want, "{text}");
+        }
+    }
+}
