@@ -37,6 +37,9 @@ pub enum TextureError {
         /// What is wrong with it.
         what: String,
     },
+    /// A music file that cannot be read.
+    #[error(transparent)]
+    Audio(#[from] marchlab_scene::shadertoy::audio::AudioError),
     /// A volume file that cannot be read.
     #[error(transparent)]
     Volume(#[from] marchlab_scene::shadertoy::volume::VolumeError),

@@ -12,6 +12,7 @@ use glow::HasContext;
 use crate::engine::image_file::TextureError;
 use marchlab_gpu::cube_pingpong::CubePingPong;
 use marchlab_gpu::pingpong::PingPong;
+use marchlab_scene::shadertoy::audio::{Audio, WIDTH};
 use marchlab_scene::shadertoy::cubemap::CubeSource;
 use marchlab_scene::shadertoy::keyboard::Keyboard;
 use marchlab_scene::shadertoy::volume::{Volume, VolumeSource};
@@ -29,6 +30,10 @@ pub struct Multipass {
     images: Vec<(PathBuf, bool, glow::Texture, [u32; 2])>,
     volumes: Vec<(VolumeSource, glow::Texture, [u32; 3])>,
     cubes: Vec<(CubeSource, glow::Texture, u32)>,
+    /// Music channels: the file, its samples, their 512x2 audio texture.
+    music: Vec<(PathBuf, Audio, glow::Texture)>,
+    /// The playback time the audio textures show.
+    music_time: Option<f32>,
     keyboard_texture: glow::Texture,
     /// 1x1 (0, 0, 0, 1): what an empty or unbound channel reads (WebGL's incomplete texture).
     black_texture: glow::Texture,
@@ -58,6 +63,7 @@ impl Multipass {
         let mut images = Vec::new();
         let mut volumes = Vec::new();
         let mut cubes = Vec::new();
+        let mut music = Vec::new();
         for c in channels.iter().flat_map(|c| c.iter().flatten()) {
             match c {
                 Channel::Texture { file, vflip, .. }
@@ -72,6 +78,19 @@ impl Multipass {
                 {
                     let (t, side) = crate::engine::image_file::load_cube(gl, source)?;
                     cubes.push((source.clone(), t, side));
+                }
+                Channel::Music { file, .. } if !music.iter().any(|(f, _, _)| f == file) => {
+                    let audio = Audio::read(file)?;
+                    let what = file.display().to_string();
+                    let t = marchlab_gpu::texture::nearest_texture(
+                        gl,
+                        &what,
+                        glow::RED,
+                        (WIDTH as u32, 2),
+                        &audio.texture(0.0),
+                    )
+                    .map_err(|e| TextureError::gl(file.clone(), e))?;
+                    music.push((file.clone(), audio, t));
                 }
                 Channel::Volume { source, .. } if !volumes.iter().any(|(s, _, _)| s == source) => {
                     let v = Volume::load(source)?;
@@ -99,6 +118,8 @@ impl Multipass {
             images,
             volumes,
             cubes,
+            music,
+            music_time: None,
             keyboard_texture,
             black_texture,
             keyboard: Keyboard::default(),
@@ -113,6 +134,7 @@ impl Multipass {
         gl: &glow::Context,
         size: [u32; 2],
         frame: i32,
+        time: f32,
     ) -> Result<bool, marchlab_gpu::GlError> {
         let restart = self.last_frame.is_some_and(|l| frame < l);
         if size != self.size || restart {
@@ -134,6 +156,28 @@ impl Multipass {
             }
             self.size = size;
             self.last_frame = None;
+        }
+        if self.music_time != Some(time) {
+            self.music_time = Some(time);
+            for (_, audio, t) in &self.music {
+                let texels = audio.texture(f64::from(time));
+                // SAFETY: our texture; data sized 512x2 R8.
+                unsafe {
+                    gl.bind_texture(glow::TEXTURE_2D, Some(*t));
+                    gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+                    gl.tex_sub_image_2d(
+                        glow::TEXTURE_2D,
+                        0,
+                        0,
+                        0,
+                        WIDTH as i32,
+                        2,
+                        glow::RED,
+                        glow::UNSIGNED_BYTE,
+                        glow::PixelUnpackData::Slice(Some(&texels)),
+                    );
+                }
+            }
         }
         if self.last_frame == Some(frame) {
             return Ok(false);
@@ -269,6 +313,20 @@ impl Multipass {
                     };
                     (*t, *size, *filter, *wrap, true, glow::TEXTURE_3D)
                 }
+                Some(Channel::Music { file, .. }) => {
+                    let Some((_, _, t)) = self.music.iter().find(|(f, _, _)| f == file) else {
+                        continue;
+                    };
+                    let size = [WIDTH as u32, 2, 1];
+                    (
+                        *t,
+                        size,
+                        Filter::Linear,
+                        Wrap::Clamp,
+                        false,
+                        glow::TEXTURE_2D,
+                    )
+                }
                 Some(Channel::Keyboard) => (
                     self.keyboard_texture,
                     [256, 3, 1],
@@ -334,6 +392,9 @@ impl Multipass {
             for (_, _, t, _) in &self.images {
                 gl.delete_texture(*t);
             }
+            for (_, _, t) in &self.music {
+                gl.delete_texture(*t);
+            }
             let volumes = self.volumes.iter().map(|(_, t, _)| t);
             for t in volumes.chain(self.cubes.iter().map(|(_, t, _)| t)) {
                 gl.delete_texture(*t);
@@ -358,7 +419,7 @@ pub fn run_buffer_passes(
     let Some(mp) = loaded.multipass.as_mut() else {
         return Ok(());
     };
-    match mp.begin(gl, base.resolution, base.frame) {
+    match mp.begin(gl, base.resolution, base.frame, base.time) {
         Ok(true) => {}
         Ok(false) => return Ok(()),
         Err(e) => {

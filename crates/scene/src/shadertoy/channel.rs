@@ -70,6 +70,13 @@ pub enum Channel {
         /// The Shadertoy media the generated sky stands in for (`import-shadertoy --noise`).
         stand_in_for: Option<String>,
     },
+    /// Shadertoy's 512x2 audio texture (spectrum, waveform) of a WAV file as it plays.
+    Music {
+        /// The WAV file (inside the project).
+        file: PathBuf,
+        /// The Shadertoy input a generated signal stands in for (`import-shadertoy --noise`).
+        stand_in_for: Option<String>,
+    },
     /// A volume (`sampler3D`): one of Shadertoy's noise volumes, or a `.bin` file.
     Volume {
         /// Which volume.

@@ -342,6 +342,27 @@ fn binding(
                 toml_string(src)
             ))
         }
+        "music" | "musicstream" | "mic" => {
+            if !ctx.noise {
+                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; bind a WAV in shadertoy.toml after importing (music = \"song.wav\"), or pass --noise to play a generated signal", kind = input.ctype.as_deref().unwrap_or("music"))));
+            }
+            let name = "noise_music.wav";
+            if !files.iter().any(|(f, _)| f == name) {
+                files.push((name.to_string(), generated_music()));
+            }
+            imported.substituted.push(format!(
+                "{} iChannel{channel}: {src} -> {name} (a generated signal)",
+                if pass.name.is_empty() {
+                    &pass.kind
+                } else {
+                    &pass.name
+                }
+            ));
+            Ok(format!(
+                "{{ music = \"{name}\", stand_in_for = {} }}",
+                toml_string(src)
+            ))
+        }
         "volume" => {
             let name = volume_of_src(src).unwrap_or_else(|| {
                 imported.warnings.push(format!(
@@ -508,3 +529,23 @@ fn noise_png(size: u32, seed: u32) -> Vec<u8> {
 #[cfg(test)]
 #[path = "import_tests.rs"]
 mod tests;
+
+/// The WAV of `Audio::generated` (30 s, 16-bit mono), written for a music input with
+/// `--noise`.
+fn generated_music() -> Vec<u8> {
+    let audio = super::audio::Audio::generated(30.0);
+    let spec = hound::WavSpec {
+        channels: 1,
+        sample_rate: audio.rate,
+        bits_per_sample: 16,
+        sample_format: hound::SampleFormat::Int,
+    };
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    if let Ok(mut w) = hound::WavWriter::new(&mut bytes, spec) {
+        for v in &audio.samples {
+            let _ = w.write_sample((v.clamp(-1.0, 1.0) * 32767.0) as i16);
+        }
+        let _ = w.finalize();
+    }
+    bytes.into_inner()
+}

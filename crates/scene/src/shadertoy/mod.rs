@@ -2,6 +2,7 @@
 //! prepended to each) with channel bindings, and the import of Shadertoy's JSON.
 
 pub(crate) mod assemble;
+pub mod audio;
 mod channel;
 pub mod cubemap;
 pub mod date;

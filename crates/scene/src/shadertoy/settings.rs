@@ -151,14 +151,10 @@ impl From<&str> for Problem {
 
 /// One `iChannelN = { … }` value as a channel.
 fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Problem> {
-    let unsupported = [
-        ("video", c.video.is_some()),
-        ("music", c.music.is_some()),
-        ("webcam", c.webcam.is_some()),
-    ];
+    let unsupported = [("video", c.video.is_some()), ("webcam", c.webcam.is_some())];
     if let Some((kind, _)) = unsupported.iter().find(|(_, on)| *on) {
         return Err(format!(
-            "{kind} inputs are not supported; use a buffer, a texture (PNG/JPEG), a volume or the keyboard"
+            "{kind} inputs are not supported; use a buffer, a texture (PNG/JPEG), a volume, a cubemap, music or the keyboard"
         )
         .into());
     }
@@ -169,12 +165,30 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         c.keyboard == Some(true),
         c.volume.is_some(),
         c.cubemap.is_some(),
+        c.music.is_some(),
         c.missing.is_some(),
     ];
     if kinds.iter().filter(|k| **k).count() != 1 {
         return Err(
-            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\"), cubemap = \"sky\" (or six face images) or missing = \"what it was\"".into(),
+            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\"), cubemap = \"sky\" (or six face images), music = \"song.wav\" or missing = \"what it was\"".into(),
         );
+    }
+    if let Some(m) = &c.music {
+        let Some(name) = m.as_str() else {
+            return Err(format!("music {m}: give a WAV file, music = \"song.wav\"").into());
+        };
+        let real = dir.join(name).canonicalize().map_err(|e| {
+            Problem(format!(
+                "music {name}: {e}; fix the path (relative to the project)"
+            ))
+        })?;
+        if !real.starts_with(dir) {
+            return Err(format!("music {name} lies outside the project folder; copy it in").into());
+        }
+        return Ok(Channel::Music {
+            file: real,
+            stand_in_for: c.stand_in_for.clone(),
+        });
     }
     if let Some(v) = &c.cubemap {
         let source = cube_source(dir, v)?;

@@ -217,6 +217,14 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
                     }
                 }
                 Some(Channel::Keyboard) => InputKind::Keyboard,
+                Some(Channel::Music { file, .. }) => {
+                    notes.push(format!(
+                        "{} iChannel{channel}: bind a music input on Shadertoy (marchlab plays {})",
+                        pass_name(pass.buffer),
+                        file.display()
+                    ));
+                    continue;
+                }
                 Some(Channel::Cubemap { source, .. }) => {
                     notes.push(format!("{} iChannel{channel}: bind a cubemap from Shadertoy's media (marchlab reads {source})", pass_name(pass.buffer)));
                     continue;

@@ -1,0 +1,135 @@
+//! Music channels on the real driver: a WAV bound with `music = "…"` fills Shadertoy's
+//! 512x2 audio texture as it plays — a 1 kHz tone's spectrum row peaks in the 1 kHz bin, the
+//! waveform row is the samples up to the playback time — `--noise` plays a generated signal
+//! said as a stand-in, and a file that is not audio, or is missing, is refused by name.
+
+mod common;
+
+#[path = "common/cli.rs"]
+mod cli;
+
+use std::path::Path;
+
+use marchlab_scene::scene::SceneConfig;
+use marchlab_scene::shadertoy::audio::{wave_byte, Audio, FFT_SIZE, WIDTH};
+
+const SHOW: &str = "void mainImage(out vec4 o, in vec2 f) {\n    o = vec4(texelFetch(iChannel0, ivec2(f), 0).r, 0.0, 0.0, 1.0);\n}\n";
+
+fn tone_wav(file: &Path, hz: f64, seconds: f64) {
+    let spec = hound::WavSpec {
+        channels: 1,
+        sample_rate: 44100,
+        bits_per_sample: 16,
+        sample_format: hound::SampleFormat::Int,
+    };
+    let mut w = hound::WavWriter::create(file, spec).expect("wav");
+    for i in 0..(seconds * 44100.0) as usize {
+        // Quiet enough that no bin saturates at -30 dB: the peak is one bin.
+        let v = 0.02 * (std::f64::consts::TAU * hz * i as f64 / 44100.0).sin();
+        w.write_sample((v * 32767.0) as i16).expect("sample");
+    }
+    w.finalize().expect("wav");
+}
+
+fn project(dir: &Path, music: &str) {
+    std::fs::create_dir_all(dir).expect("mkdir");
+    std::fs::write(dir.join("image.glsl"), SHOW).expect("write");
+    let toml = format!("[image]\niChannel0 = {{ music = \"{music}\" }}\n");
+    std::fs::write(dir.join("shadertoy.toml"), toml).expect("write");
+}
+
+#[test]
+fn a_tone_fills_the_spectrum_row_at_its_bin_and_the_waveform_row_with_its_samples() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let dir = tmp.path().join("tone");
+    project(&dir, "tone.wav");
+    tone_wav(&dir.join("tone.wav"), 1000.0, 2.0);
+    let audio = Audio::read(&dir.join("tone.wav")).expect("wav");
+    let (_ctx, mut engine) = common::engine();
+    for (frame, time) in [(0, 0.75), (1, 1.3)] {
+        let mut config = SceneConfig::from_project(&dir);
+        config.time = time;
+        engine.load(&common::project(), &config).expect("builds");
+        let rb = engine
+            .render(
+                &config,
+                &marchlab_render::engine::RenderRequest::new(WIDTH as u32, 2).clock(
+                    marchlab_render::engine::FrameClock {
+                        frame,
+                        ..Default::default()
+                    },
+                ),
+            )
+            .expect("render");
+        // Read back top row first: the waveform (GL row 1), then the spectrum (row 0).
+        let red: Vec<u8> = rb.color.chunks_exact(4).map(|p| p[0]).collect();
+        let (wave, spectrum) = red.split_at(WIDTH);
+        let peak = (0..WIDTH).max_by_key(|&k| spectrum[k]).expect("bins");
+        let bin = (1000.0 * FFT_SIZE as f64 / 44100.0).round() as usize;
+        assert!(
+            peak.abs_diff(bin) <= 1,
+            "t={time}: peak in bin {peak}, 1 kHz is bin {bin}"
+        );
+        // The playback time is iTime, a float32, as the host hands it to the pass.
+        let now = (f64::from(time as f32) * 44100.0) as usize;
+        let want: Vec<u8> = audio.samples[now + 1 - WIDTH..=now]
+            .iter()
+            .map(|v| wave_byte(*v))
+            .collect();
+        assert_eq!(wave, &want[..], "t={time}: the waveform row");
+        assert_eq!(
+            spectrum,
+            &audio.texture(f64::from(time as f32))[..WIDTH],
+            "t={time}: the spectrum row"
+        );
+    }
+}
+
+#[test]
+fn noise_plays_a_generated_signal_and_a_bad_music_file_is_refused_by_name() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let json = tmp.path().join("m.json");
+    let pass = serde_json::json!({"Shader": {"renderpass": [
+        {"type": "image", "name": "Image", "code": SHOW, "inputs": [{"id": 7, "src": "/media/a/song.mp3", "ctype": "music", "channel": 0}], "outputs": []}
+    ]}});
+    std::fs::write(&json, pass.to_string()).expect("json");
+    let (j, out) = (json.to_string_lossy(), tmp.path().join("imported"));
+    let (code, text) = cli::marchlab_in(
+        tmp.path(),
+        &["import-shadertoy", &j, "--out", &out.to_string_lossy()],
+        &[],
+    );
+    assert_ne!(code, Some(0));
+    assert!(
+        text.contains("music input /media/a/song.mp3 is not available offline")
+            && text.contains("--noise"),
+        "{text}"
+    );
+    cli::marchlab_ok(
+        tmp.path(),
+        &[
+            "import-shadertoy",
+            &j,
+            "--out",
+            &out.to_string_lossy(),
+            "--noise",
+        ],
+    );
+    let check = cli::marchlab_ok(tmp.path(), &["check", "--project", &out.to_string_lossy()]);
+    assert!(
+        check.contains("plays a generated signal in place of Shadertoy's /media/a/song.mp3"),
+        "{check}"
+    );
+
+    let bad = tmp.path().join("bad");
+    project(&bad, "picture.png");
+    std::fs::write(bad.join("picture.png"), b"\x89PNG\r\n\x1a\n").expect("write");
+    cli::project_refused(
+        tmp.path(),
+        &bad,
+        "picture.png: error: cannot read the music",
+    );
+    let gone = tmp.path().join("gone");
+    project(&gone, "gone.wav");
+    cli::project_refused(tmp.path(), &gone, "music gone.wav: No such file");
+}
