@@ -37,6 +37,9 @@ pub enum TextureError {
         /// What is wrong with it.
         what: String,
     },
+    /// A video that cannot be decoded.
+    #[error(transparent)]
+    Video(#[from] marchlab_scene::shadertoy::video::VideoError),
     /// A music file that cannot be read.
     #[error(transparent)]
     Audio(#[from] marchlab_scene::shadertoy::audio::AudioError),

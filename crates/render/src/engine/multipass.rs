@@ -15,6 +15,7 @@ use marchlab_gpu::pingpong::PingPong;
 use marchlab_scene::shadertoy::audio::{Audio, WIDTH};
 use marchlab_scene::shadertoy::cubemap::CubeSource;
 use marchlab_scene::shadertoy::keyboard::Keyboard;
+use marchlab_scene::shadertoy::video::{Video, VideoSource};
 use marchlab_scene::shadertoy::volume::{Volume, VolumeSource};
 use marchlab_scene::shadertoy::{Channel, Filter, Wrap, CUBE_A};
 
@@ -32,7 +33,9 @@ pub struct Multipass {
     cubes: Vec<(CubeSource, glow::Texture, u32)>,
     /// Music channels: the file, its samples, their 512x2 audio texture.
     music: Vec<(PathBuf, Audio, glow::Texture)>,
-    /// The playback time the audio textures show.
+    /// Video channels: the source, its frames, its texture, whether rows are flipped.
+    videos: Vec<(VideoSource, Video, glow::Texture, bool)>,
+    /// The playback time the audio and video textures show.
     music_time: Option<f32>,
     keyboard_texture: glow::Texture,
     /// 1x1 (0, 0, 0, 1): what an empty or unbound channel reads (WebGL's incomplete texture).
@@ -64,6 +67,7 @@ impl Multipass {
         let mut volumes = Vec::new();
         let mut cubes = Vec::new();
         let mut music = Vec::new();
+        let mut videos = Vec::new();
         for c in channels.iter().flat_map(|c| c.iter().flatten()) {
             match c {
                 Channel::Texture { file, vflip, .. }
@@ -78,6 +82,23 @@ impl Multipass {
                 {
                     let (t, side) = crate::engine::image_file::load_cube(gl, source)?;
                     cubes.push((source.clone(), t, side));
+                }
+                Channel::Video { source, vflip, .. }
+                    if !videos.iter().any(|(s, _, _, f)| s == source && f == vflip) =>
+                {
+                    let video = Video::load(source)?;
+                    let what = format!("{source:?}");
+                    let first = rows(&video.frame_at(0.0), video.size, *vflip);
+                    let [w, h] = video.size;
+                    let t = marchlab_gpu::texture::nearest_texture(
+                        gl,
+                        &what,
+                        glow::RGBA,
+                        (w, h),
+                        &first,
+                    )
+                    .map_err(|e| TextureError::gl(what.as_str(), e))?;
+                    videos.push((source.clone(), video, t, *vflip));
                 }
                 Channel::Music { file, .. } if !music.iter().any(|(f, _, _)| f == file) => {
                     let audio = Audio::read(file)?;
@@ -119,6 +140,7 @@ impl Multipass {
             volumes,
             cubes,
             music,
+            videos,
             music_time: None,
             keyboard_texture,
             black_texture,
@@ -159,6 +181,26 @@ impl Multipass {
         }
         if self.music_time != Some(time) {
             self.music_time = Some(time);
+            for (_, video, t, vflip) in &self.videos {
+                let [w, h] = video.size;
+                let texels = rows(&video.frame_at(f64::from(time)), video.size, *vflip);
+                // SAFETY: our texture; data sized w*h RGBA8.
+                unsafe {
+                    gl.bind_texture(glow::TEXTURE_2D, Some(*t));
+                    gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+                    gl.tex_sub_image_2d(
+                        glow::TEXTURE_2D,
+                        0,
+                        0,
+                        0,
+                        w as i32,
+                        h as i32,
+                        glow::RGBA,
+                        glow::UNSIGNED_BYTE,
+                        glow::PixelUnpackData::Slice(Some(&texels)),
+                    );
+                }
+            }
             for (_, audio, t) in &self.music {
                 let texels = audio.texture(f64::from(time));
                 // SAFETY: our texture; data sized 512x2 R8.
@@ -313,6 +355,23 @@ impl Multipass {
                     };
                     (*t, *size, *filter, *wrap, true, glow::TEXTURE_3D)
                 }
+                Some(Channel::Video {
+                    source,
+                    filter,
+                    wrap,
+                    vflip,
+                    ..
+                }) => {
+                    let found = self
+                        .videos
+                        .iter()
+                        .find(|(s, _, _, f)| s == source && f == vflip);
+                    let Some((_, video, t, _)) = found else {
+                        continue;
+                    };
+                    let [w, h] = video.size;
+                    (*t, [w, h, 1], *filter, *wrap, false, glow::TEXTURE_2D)
+                }
                 Some(Channel::Music { file, .. }) => {
                     let Some((_, _, t)) = self.music.iter().find(|(f, _, _)| f == file) else {
                         continue;
@@ -393,6 +452,9 @@ impl Multipass {
                 gl.delete_texture(*t);
             }
             for (_, _, t) in &self.music {
+                gl.delete_texture(*t);
+            }
+            for (_, _, t, _) in &self.videos {
                 gl.delete_texture(*t);
             }
             let volumes = self.volumes.iter().map(|(_, t, _)| t);
@@ -503,4 +565,17 @@ fn draw_cube_faces(
         };
         renderer.draw(gl, program, &cube.back(face), &f);
     }
+}
+
+/// A frame (top row first) as uploaded: rows reversed when `vflip` puts its top at v = 1.
+fn rows(frame: &[u8], [w, _]: [u32; 2], vflip: bool) -> Vec<u8> {
+    if !vflip {
+        return frame.to_vec();
+    }
+    frame
+        .chunks_exact((w * 4) as usize)
+        .rev()
+        .flatten()
+        .copied()
+        .collect()
 }

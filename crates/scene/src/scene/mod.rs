@@ -522,6 +522,10 @@ fn stand_in_warnings(spec: &crate::shadertoy::ProjectSpec) -> Vec<String> {
                     settings.display(),
                     file.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned())
                 )),
+                Some(crate::shadertoy::Channel::Video { stand_in_for: Some(media), .. }) => out.push(format!(
+                    "{}: warning: [{section}] iChannel{n} shows the generated pattern in place of Shadertoy's {media}: the picture differs from Shadertoy's there; bind a video file (video = \"clip.mp4\") to match it",
+                    settings.display()
+                )),
                 Some(crate::shadertoy::Channel::Music { stand_in_for: Some(media), .. }) => out.push(format!(
                     "{}: warning: [{section}] iChannel{n} plays a generated signal in place of Shadertoy's {media}: the audio texture differs from Shadertoy's; bind a WAV (music = \"song.wav\") to match it",
                     settings.display()

@@ -77,6 +77,19 @@ pub enum Channel {
         /// The Shadertoy input a generated signal stands in for (`import-shadertoy --noise`).
         stand_in_for: Option<String>,
     },
+    /// A video file decoded through ffmpeg, or the moving generated pattern.
+    Video {
+        /// Which video.
+        source: super::video::VideoSource,
+        /// Filtering (no mipmaps).
+        filter: Filter,
+        /// Wrapping.
+        wrap: Wrap,
+        /// Flip rows so the frame's top is at v = 1 (Shadertoy's `vflip`).
+        vflip: bool,
+        /// The Shadertoy input the pattern stands in for (`import-shadertoy --noise`).
+        stand_in_for: Option<String>,
+    },
     /// A volume (`sampler3D`): one of Shadertoy's noise volumes, or a `.bin` file.
     Volume {
         /// Which volume.

@@ -342,6 +342,20 @@ fn binding(
                 toml_string(src)
             ))
         }
+        "video" | "webcam" => {
+            if !ctx.noise {
+                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; bind a video file in shadertoy.toml after importing (video = \"clip.mp4\"), or pass --noise to show a moving generated pattern", kind = input.ctype.as_deref().unwrap_or("video"))));
+            }
+            imported.substituted.push(format!(
+                "{} iChannel{channel}: {src} -> the generated pattern (video)",
+                if pass.name.is_empty() {
+                    &pass.kind
+                } else {
+                    &pass.name
+                }
+            ));
+            Ok(format!("{{ video = \"pattern\", filter = \"{filter}\", wrap = \"{wrap}\", vflip = {vflip}, stand_in_for = {} }}", toml_string(src)))
+        }
         "music" | "musicstream" | "mic" => {
             if !ctx.noise {
                 return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; bind a WAV in shadertoy.toml after importing (music = \"song.wav\"), or pass --noise to play a generated signal", kind = input.ctype.as_deref().unwrap_or("music"))));

@@ -13,6 +13,7 @@ pub mod keyboard;
 pub(crate) mod project;
 mod settings;
 pub mod sound;
+pub mod video;
 pub mod volume;
 
 pub use assemble::PassAssembly;

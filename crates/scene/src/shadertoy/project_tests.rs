@@ -71,7 +71,12 @@ fn each_bad_binding_names_the_line() {
         (
             "[image]\niChannel0 = { video = \"x\" }\n",
             2,
-            "video inputs are not supported",
+            "video x: No such file or directory (os error 2); fix the path",
+        ),
+        (
+            "[image]\niChannel0 = { webcam = true }\n",
+            2,
+            "webcam inputs are not supported offline; bind a video file instead",
         ),
         (
             "[image]\niChannel0 = { texture = \"gone.png\" }\n",

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use super::channel::{buffer_index, Channel, Filter, ProjectError, Wrap, BUFFERS, CUBE_A, PASSES};
 use super::cubemap::CubeSource;
+use super::video::VideoSource;
 use super::volume::VolumeSource;
 use crate::preset::text::line_col;
 
@@ -151,10 +152,10 @@ impl From<&str> for Problem {
 
 /// One `iChannelN = { … }` value as a channel.
 fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Problem> {
-    let unsupported = [("video", c.video.is_some()), ("webcam", c.webcam.is_some())];
+    let unsupported = [("webcam", c.webcam.is_some())];
     if let Some((kind, _)) = unsupported.iter().find(|(_, on)| *on) {
         return Err(format!(
-            "{kind} inputs are not supported; use a buffer, a texture (PNG/JPEG), a volume, a cubemap, music or the keyboard"
+            "{kind} inputs are not supported offline; bind a video file instead (video = \"clip.mp4\") or video = \"pattern\""
         )
         .into());
     }
@@ -166,12 +167,41 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         c.volume.is_some(),
         c.cubemap.is_some(),
         c.music.is_some(),
+        c.video.is_some(),
         c.missing.is_some(),
     ];
     if kinds.iter().filter(|k| **k).count() != 1 {
         return Err(
-            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\"), cubemap = \"sky\" (or six face images), music = \"song.wav\" or missing = \"what it was\"".into(),
+            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\"), cubemap = \"sky\" (or six face images), music = \"song.wav\", video = \"clip.mp4\" (or \"pattern\") or missing = \"what it was\"".into(),
         );
+    }
+    if let Some(v) = &c.video {
+        let Some(name) = v.as_str() else {
+            return Err(format!(
+                "video {v}: give a file, video = \"clip.mp4\", or video = \"pattern\""
+            )
+            .into());
+        };
+        let source = if name == "pattern" {
+            VideoSource::Pattern
+        } else {
+            let real = dir.join(name).canonicalize().map_err(|e| {
+                Problem(format!("video {name}: {e}; fix the path (relative to the project) or use video = \"pattern\""))
+            })?;
+            if !real.starts_with(dir) {
+                return Err(
+                    format!("video {name} lies outside the project folder; copy it in").into(),
+                );
+            }
+            VideoSource::File(real)
+        };
+        return Ok(Channel::Video {
+            source,
+            filter,
+            wrap,
+            vflip: c.vflip.unwrap_or(true),
+            stand_in_for: c.stand_in_for.clone(),
+        });
     }
     if let Some(m) = &c.music {
         let Some(name) = m.as_str() else {

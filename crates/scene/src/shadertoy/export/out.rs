@@ -217,6 +217,10 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
                     }
                 }
                 Some(Channel::Keyboard) => InputKind::Keyboard,
+                Some(Channel::Video { source, .. }) => {
+                    notes.push(format!("{} iChannel{channel}: bind a video on Shadertoy (marchlab reads {source:?})", pass_name(pass.buffer)));
+                    continue;
+                }
                 Some(Channel::Music { file, .. }) => {
                     notes.push(format!(
                         "{} iChannel{channel}: bind a music input on Shadertoy (marchlab plays {})",
