@@ -69,7 +69,9 @@ const FLY: &str = "float map(vec3 p) {
 }
 void mainImage(out vec4 o, in vec2 f) {
     vec2 uv = (2.0 * f - iResolution.xy) / iResolution.y;
-    vec3 ro = vec3(0.3 * sin(iTime), 0.2, 2.0 * iTime);
+    // y = 1 lies midway between rows of spheres: the camera is never inside one (at
+    // iTime near 0, y = 0.2 was, and the image was one flat colour).
+    vec3 ro = vec3(0.3 * sin(iTime), 1.0, 2.0 * iTime);
     vec3 rd = normalize(vec3(uv, 1.6));
     float t = 0.0;
     for (int i = 0; i < 64; i++) {
