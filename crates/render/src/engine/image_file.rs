@@ -133,12 +133,13 @@ pub fn load_cube(
 ) -> Result<(glow::Texture, u32), TextureError> {
     use marchlab_scene::shadertoy::cubemap::{sky_faces, CubeSource, FACES, SKY_SIDE};
     let (side, faces, what) = match source {
-        // Drawn by the project's own pass, not loaded (Multipass keeps its faces).
-        CubeSource::Pass => (
-            1,
-            std::array::from_fn(|_| vec![0; 4]),
-            PathBuf::from("cube_a"),
-        ),
+        // Drawn by the project's own pass (Multipass keeps its faces), never loaded.
+        CubeSource::Pass => {
+            return Err(TextureError::Cube {
+                file: PathBuf::from("cube_a.glsl"),
+                what: "the Cube A pass draws its faces; there is no image to load".into(),
+            })
+        }
         CubeSource::Sky => (
             SKY_SIDE,
             sky_faces(SKY_SIDE),

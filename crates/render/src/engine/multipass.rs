@@ -88,7 +88,8 @@ impl Multipass {
                 {
                     let video = Video::load(source)?;
                     let what = format!("{source:?}");
-                    let first = rows(&video.frame_at(0.0), video.size, *vflip);
+                    let frame = video.frame_at(0.0);
+                    let first = rows(&frame, video.size, *vflip);
                     let [w, h] = video.size;
                     let t = marchlab_gpu::texture::nearest_texture(
                         gl,
@@ -183,7 +184,8 @@ impl Multipass {
             self.music_time = Some(time);
             for (_, video, t, vflip) in &self.videos {
                 let [w, h] = video.size;
-                let texels = rows(&video.frame_at(f64::from(time)), video.size, *vflip);
+                let frame = video.frame_at(f64::from(time));
+                let texels = rows(&frame, video.size, *vflip);
                 // SAFETY: our texture; data sized w*h RGBA8.
                 unsafe {
                     gl.bind_texture(glow::TEXTURE_2D, Some(*t));
@@ -568,14 +570,15 @@ fn draw_cube_faces(
 }
 
 /// A frame (top row first) as uploaded: rows reversed when `vflip` puts its top at v = 1.
-fn rows(frame: &[u8], [w, _]: [u32; 2], vflip: bool) -> Vec<u8> {
+fn rows(frame: &[u8], [w, _]: [u32; 2], vflip: bool) -> std::borrow::Cow<'_, [u8]> {
     if !vflip {
-        return frame.to_vec();
+        return frame.into();
     }
-    frame
+    let flipped: Vec<u8> = frame
         .chunks_exact((w * 4) as usize)
         .rev()
         .flatten()
         .copied()
-        .collect()
+        .collect();
+    flipped.into()
 }

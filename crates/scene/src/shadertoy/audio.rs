@@ -125,9 +125,7 @@ impl Audio {
                 Complex::new((f64::from(*v) * w) as f32, 0.0)
             })
             .collect();
-        rustfft::FftPlanner::new()
-            .plan_fft_forward(FFT_SIZE)
-            .process(&mut buf);
+        fft().process(&mut buf);
         let spectrum = buf[..WIDTH].iter().map(|c| {
             let mag = f64::from(c.norm()) / n;
             let db = 20.0 * mag.max(1e-12).log10();
@@ -136,6 +134,13 @@ impl Audio {
         let wave = self.window(time, WIDTH).into_iter().map(wave_byte);
         spectrum.chain(wave).collect()
     }
+}
+
+/// The 1024-point FFT, planned once (the texture is computed every frame that plays).
+fn fft() -> &'static std::sync::Arc<dyn rustfft::Fft<f32>> {
+    static FFT: std::sync::OnceLock<std::sync::Arc<dyn rustfft::Fft<f32>>> =
+        std::sync::OnceLock::new();
+    FFT.get_or_init(|| rustfft::FftPlanner::new().plan_fft_forward(FFT_SIZE))
 }
 
 /// A waveform sample as the texture holds it: -1..1 as 0..255.

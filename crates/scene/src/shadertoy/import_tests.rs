@@ -17,10 +17,19 @@ fn buf_in(id: Value, channel: Value) -> Value {
     json!({"id": id, "src": "/media/previz/buffer00.png", "ctype": "buffer", "channel": channel})
 }
 
-/// Import `passes` (written next to `extra` files) into a fresh `out`.
+/// Import `passes` (written next to `extra` files) into a fresh `out`, with `--noise`.
 fn run(
     passes: Value,
     extra: &[(&str, &[u8])],
+) -> (tempfile::TempDir, Result<Imported, ImportError>) {
+    run_noise(passes, extra, true)
+}
+
+/// [`run`], with or without `--noise`.
+fn run_noise(
+    passes: Value,
+    extra: &[(&str, &[u8])],
+    noise: bool,
 ) -> (tempfile::TempDir, Result<Imported, ImportError>) {
     let d = tempfile::tempdir().expect("dir");
     let json_file = d.path().join("s.json");
@@ -32,7 +41,7 @@ fn run(
     for (name, bytes) in extra {
         std::fs::write(d.path().join(name), bytes).expect("w");
     }
-    let r = import(&json_file, &d.path().join("out"), true);
+    let r = import(&json_file, &d.path().join("out"), noise);
     (d, r)
 }
 
@@ -291,15 +300,9 @@ fn shadertoys_volumes_import_as_the_generated_noise_without_noise_and_others_wit
         ),
         vol("/media/a/someone-elses.bin", 2),
     ]))]);
-    let d = tempfile::tempdir().expect("dir");
-    let json_file = d.path().join("s.json");
-    std::fs::write(
-        &json_file,
-        json!({"Shader": {"renderpass": passes}}).to_string(),
-    )
-    .expect("w");
     // Without --noise: the volumes are generated anyway.
-    let imported = import(&json_file, &d.path().join("out"), false).expect("import");
+    let (d, r) = run_noise(passes, &[], false);
+    let imported = r.expect("import");
     let toml = std::fs::read_to_string(d.path().join("out/shadertoy.toml")).expect("toml");
     for want in [
         "iChannel0 = { volume = \"noise_gray\", filter = \"mipmap\", wrap = \"repeat\" }",
@@ -367,15 +370,8 @@ fn a_cube_a_pass_imports_as_cube_a_glsl_and_its_readers_bind_it() {
     let cube = json!({"type": "cubemap", "name": "Cube A", "code": cube_code, "inputs": [], "outputs": [{"id": "4sXGR8", "channel": 0}]});
     let reader = json!({"id": "4sXGR8", "src": "/media/previz/cubemap00.png", "ctype": "cubemap", "channel": 0});
     // No --noise needed: the cube is the project's own pass.
-    let d = tempfile::tempdir().expect("dir");
-    let json_file = d.path().join("s.json");
-    let passes = json!([cube, image(json!([reader]))]);
-    std::fs::write(
-        &json_file,
-        json!({"Shader": {"renderpass": passes}}).to_string(),
-    )
-    .expect("w");
-    import(&json_file, &d.path().join("out"), false).expect("import");
+    let (d, r) = run_noise(json!([cube, image(json!([reader]))]), &[], false);
+    r.expect("import");
     let out = d.path().join("out");
     assert_eq!(
         std::fs::read_to_string(out.join("cube_a.glsl")).expect("cube_a.glsl"),

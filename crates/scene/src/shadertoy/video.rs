@@ -134,13 +134,14 @@ impl Video {
         self.frames.len()
     }
 
-    /// The frame shown at `time` (the video loops), RGBA, top row first.
-    pub fn frame_at(&self, time: f64) -> Vec<u8> {
+    /// The frame shown at `time` (the video loops), RGBA, top row first: a decoded frame
+    /// borrowed, or the pattern drawn for it.
+    pub fn frame_at(&self, time: f64) -> std::borrow::Cow<'_, [u8]> {
         let k = (time.max(0.0) * self.fps) as usize;
         if self.frames.is_empty() {
-            return pattern(self.size, k as f64 / self.fps);
+            return pattern(self.size, k as f64 / self.fps).into();
         }
-        self.frames[k % self.frames.len()].clone()
+        self.frames[k % self.frames.len()].as_slice().into()
     }
 }
 
