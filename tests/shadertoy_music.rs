@@ -1,4 +1,5 @@
-//! Music channels on the real driver: a WAV bound with `music = "…"` fills Shadertoy's
+//! Music channels on the real driver: a WAV (or MP3, OGG, FLAC, decoded as ffmpeg decodes
+//! them) bound with `music = "…"` fills Shadertoy's
 //! 512x2 audio texture as it plays — a 1 kHz tone's spectrum row peaks in the 1 kHz bin, the
 //! waveform row is the samples up to the playback time — `--noise` plays a generated signal
 //! said as a stand-in, and a file that is not audio, or is missing, is refused by name.
@@ -47,23 +48,7 @@ fn a_tone_fills_the_spectrum_row_at_its_bin_and_the_waveform_row_with_its_sample
     let audio = Audio::read(&dir.join("tone.wav")).expect("wav");
     let (_ctx, mut engine) = common::engine();
     for (frame, time) in [(0, 0.75), (1, 1.3)] {
-        let mut config = SceneConfig::from_project(&dir);
-        config.time = time;
-        engine.load(&common::project(), &config).expect("builds");
-        let rb = engine
-            .render(
-                &config,
-                &marchlab_render::engine::RenderRequest::new(WIDTH as u32, 2).clock(
-                    marchlab_render::engine::FrameClock {
-                        frame,
-                        ..Default::default()
-                    },
-                ),
-            )
-            .expect("render");
-        // Read back top row first: the waveform (GL row 1), then the spectrum (row 0).
-        let red: Vec<u8> = rb.color.chunks_exact(4).map(|p| p[0]).collect();
-        let (wave, spectrum) = red.split_at(WIDTH);
+        let (wave, spectrum) = audio_rows(&mut engine, &dir, frame, time);
         let peak = (0..WIDTH).max_by_key(|&k| spectrum[k]).expect("bins");
         let bin = (1000.0 * FFT_SIZE as f64 / 44100.0).round() as usize;
         assert!(
@@ -81,6 +66,103 @@ fn a_tone_fills_the_spectrum_row_at_its_bin_and_the_waveform_row_with_its_sample
             spectrum,
             &audio.texture(f64::from(time as f32))[..WIDTH],
             "t={time}: the spectrum row"
+        );
+    }
+}
+
+/// The audio texture the pass sees at `time`: the waveform row, then the spectrum row.
+fn audio_rows(
+    engine: &mut marchlab_render::engine::Engine,
+    dir: &Path,
+    frame: i32,
+    time: f64,
+) -> (Vec<u8>, Vec<u8>) {
+    let mut config = SceneConfig::from_project(dir);
+    config.time = time;
+    engine.load(&common::project(), &config).expect("builds");
+    let rb = engine
+        .render(
+            &config,
+            &marchlab_render::engine::RenderRequest::new(WIDTH as u32, 2).clock(
+                marchlab_render::engine::FrameClock {
+                    frame,
+                    ..Default::default()
+                },
+            ),
+        )
+        .expect("render");
+    // Read back top row first: the waveform (GL row 1), then the spectrum (row 0).
+    let mut red: Vec<u8> = rb.color.chunks_exact(4).map(|p| p[0]).collect();
+    let spectrum = red.split_off(WIDTH);
+    (red, spectrum)
+}
+
+/// ffmpeg's own decoding of `file`, mono f32 at 44 100 Hz: the reference the host's is
+/// held against.
+fn ffmpeg_samples(file: &Path) -> Vec<f32> {
+    let out = std::process::Command::new("ffmpeg")
+        .args(["-v", "error", "-i"])
+        .arg(file)
+        .args(["-ac", "1", "-ar", "44100", "-f", "f32le", "-"])
+        .output()
+        .expect("ffmpeg (.ci/run installs it)");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+        .chunks_exact(4)
+        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect()
+}
+
+#[test]
+fn mp3_ogg_and_flac_files_decode_as_ffmpeg_decodes_them_and_peak_at_their_tone() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let (_ctx, mut engine) = common::engine();
+    // (codec args, how close each sample is to ffmpeg's decode: decoders differ in their
+    // last bits of float rounding, no more)
+    let cases: [(&str, &[&str], f32); 3] = [
+        ("ogg", &["-c:a", "libvorbis", "-q:a", "6"], 1e-6),
+        ("flac", &["-c:a", "flac"], 1e-6),
+        ("mp3", &["-c:a", "libmp3lame", "-b:a", "192k"], 1e-6),
+    ];
+    for (ext, codec, close) in cases {
+        let dir = tmp.path().join(ext);
+        let name = format!("tone.{ext}");
+        project(&dir, &name);
+        let wav = dir.join("tone.wav");
+        tone_wav(&wav, 1000.0, 2.0);
+        let file = dir.join(&name);
+        let status = std::process::Command::new("ffmpeg")
+            .args(["-v", "error", "-y", "-i"])
+            .arg(&wav)
+            .args(codec)
+            .arg(&file)
+            .status()
+            .expect("ffmpeg");
+        assert!(status.success(), "ffmpeg made no {ext}");
+        let ours = Audio::read(&file).unwrap_or_else(|e| panic!("{e}"));
+        let theirs = ffmpeg_samples(&file);
+        assert_eq!(ours.rate, 44100, "{ext}");
+        // Sample for sample: an MP3's encoder delay and padding are trimmed, as ffmpeg and
+        // browsers trim them.
+        assert_eq!(ours.samples.len(), theirs.len(), "{ext}: the length");
+        let worst = ours
+            .samples
+            .iter()
+            .zip(&theirs)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0f32, f32::max);
+        eprintln!("{ext}: at most {worst} from ffmpeg's samples");
+        assert!(worst <= close, "{ext}: {worst} from ffmpeg's samples");
+        let (_, spectrum) = audio_rows(&mut engine, &dir, 0, 1.0);
+        let peak = (0..WIDTH).max_by_key(|&k| spectrum[k]).expect("bins");
+        let bin = (1000.0 * FFT_SIZE as f64 / 44100.0).round() as usize;
+        assert!(
+            peak.abs_diff(bin) <= 1,
+            "{ext}: peak in bin {peak}, 1 kHz is {bin}"
         );
     }
 }

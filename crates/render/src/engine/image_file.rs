@@ -37,6 +37,14 @@ pub enum TextureError {
         /// What is wrong with it.
         what: String,
     },
+    /// One cubemap image that is neither a panorama nor a cross.
+    #[error("{}: error: cubemap image {what}; give a 2:1 equirectangular panorama, a 4:3 or 3:4 cross, or six face images", file.display())]
+    CubeImage {
+        /// The image.
+        file: PathBuf,
+        /// What is wrong with it.
+        what: String,
+    },
     /// A video that cannot be decoded.
     #[error(transparent)]
     Video(#[from] marchlab_scene::shadertoy::video::VideoError),
@@ -170,6 +178,16 @@ pub fn load_cube(
                 faces[i] = img.into_raw();
             }
             (side.unwrap_or(1), faces, files[0].clone())
+        }
+        CubeSource::Image(file) => {
+            let img = decode(gl, file)?;
+            let (w, h) = img.dimensions();
+            let (side, faces) = marchlab_scene::shadertoy::cube_image::faces(img.as_raw(), w, h)
+                .map_err(|what| TextureError::CubeImage {
+                    file: file.clone(),
+                    what,
+                })?;
+            (side, faces, file.clone())
         }
     };
     let refs: [&[u8]; 6] = std::array::from_fn(|i| faces[i].as_slice());

@@ -1,5 +1,5 @@
-//! Music channels, GL-free: Shadertoy's 512x2 audio texture computed on the CPU from a WAV
-//! file as it plays — row 0 the spectrum (a Blackman-windowed 1024-point FFT of the samples up
+//! Music channels, GL-free: Shadertoy's 512x2 audio texture computed on the CPU from a music
+//! file (WAV, MP3, OGG Vorbis, FLAC; see `audio_decode`) as it plays — row 0 the spectrum (a Blackman-windowed 1024-point FFT of the samples up
 //! to the playback time, each of the 512 bins in dB mapped from [-100, -30] to 0..255, as
 //! WebAudio's analyser gives it, without its smoothing over frames), row 1 the waveform (the
 //! 512 samples up to the playback time, -1..1 as 0..255).
@@ -25,7 +25,7 @@ pub struct Audio {
 
 /// Why an audio file cannot be used; each names the file and what to do.
 #[derive(Debug, thiserror::Error)]
-#[error("{}: error: cannot read the music: {cause}; give a WAV file (PCM or float)", file.display())]
+#[error("{}: error: cannot read the music: {cause}; give a WAV, MP3, OGG Vorbis or FLAC file", file.display())]
 pub struct AudioError {
     /// The file.
     pub file: PathBuf,
@@ -40,35 +40,13 @@ impl marchlab_shader::Located for AudioError {
 }
 
 impl Audio {
-    /// A WAV file, its channels mixed.
+    /// A WAV, MP3, OGG Vorbis or FLAC file, its channels mixed.
     pub fn read(file: &Path) -> Result<Self, AudioError> {
-        let err = |cause: String| AudioError {
+        let (rate, samples) = super::audio_decode::decode(file).map_err(|cause| AudioError {
             file: file.to_path_buf(),
             cause,
-        };
-        let mut r = hound::WavReader::open(file).map_err(|e| err(e.to_string()))?;
-        let spec = r.spec();
-        let scale = match spec.sample_format {
-            hound::SampleFormat::Float => 1.0,
-            hound::SampleFormat::Int => 1.0 / (1u64 << (spec.bits_per_sample - 1)) as f32,
-        };
-        let values: Result<Vec<f32>, _> = match spec.sample_format {
-            hound::SampleFormat::Float => r.samples::<f32>().collect(),
-            hound::SampleFormat::Int => r
-                .samples::<i32>()
-                .map(|s| s.map(|v| v as f32 * scale))
-                .collect(),
-        };
-        let values = values.map_err(|e| err(e.to_string()))?;
-        let channels = usize::from(spec.channels.max(1));
-        let samples = values
-            .chunks(channels)
-            .map(|c| c.iter().sum::<f32>() / c.len() as f32)
-            .collect();
-        Ok(Self {
-            rate: spec.sample_rate,
-            samples,
-        })
+        })?;
+        Ok(Self { rate, samples })
     }
 
     /// The generated signal that stands in for Shadertoy's music with `--noise`: a bass

@@ -70,9 +70,9 @@ pub enum Channel {
         /// The Shadertoy media the generated sky stands in for (`import-shadertoy --noise`).
         stand_in_for: Option<String>,
     },
-    /// Shadertoy's 512x2 audio texture (spectrum, waveform) of a WAV file as it plays.
+    /// Shadertoy's 512x2 audio texture (spectrum, waveform) of a music file as it plays.
     Music {
-        /// The WAV file (inside the project).
+        /// The music file (WAV, MP3, OGG Vorbis, FLAC; inside the project).
         file: PathBuf,
         /// The Shadertoy input a generated signal stands in for (`import-shadertoy --noise`).
         stand_in_for: Option<String>,

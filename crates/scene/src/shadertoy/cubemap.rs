@@ -23,6 +23,9 @@ pub enum CubeSource {
     /// Six square images of one size in the project, in GL's order +X, -X, +Y, -Y, +Z, -Z,
     /// each top row first.
     Faces(Box<[PathBuf; 6]>),
+    /// One image in the project: a 2:1 equirectangular panorama or a 4:3 / 3:4 cross
+    /// (`cube_image`).
+    Image(PathBuf),
 }
 
 impl std::fmt::Display for CubeSource {
@@ -31,6 +34,7 @@ impl std::fmt::Display for CubeSource {
             Self::Sky => write!(f, "the generated sky"),
             Self::Pass => write!(f, "the Cube A pass"),
             Self::Faces(files) => write!(f, "the faces {}", files[0].display()),
+            Self::Image(file) => write!(f, "the cube image {}", file.display()),
         }
     }
 }

@@ -3,7 +3,9 @@
 
 pub(crate) mod assemble;
 pub mod audio;
+mod audio_decode;
 mod channel;
+pub mod cube_image;
 pub mod cubemap;
 pub mod date;
 pub mod export;

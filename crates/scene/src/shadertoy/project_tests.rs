@@ -61,7 +61,7 @@ fn each_bad_binding_names_the_line() {
         (
             "[image]\niChannel0 = { cubemap = \"x\" }\n",
             2,
-            "cubemap \"x\": use cubemap = \"sky\", \"cube_a\" (the Cube A pass) or six face images",
+            "cubemap \"x\": use cubemap = \"sky\", \"cube_a\" (the Cube A pass), one image \"env.png\" (a 2:1 panorama or a 4:3 / 3:4 cross) or six face images",
         ),
         (
             "[image]\niChannel0 = { volume = \"noise\" }\n",

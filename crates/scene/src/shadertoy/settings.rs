@@ -172,7 +172,7 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
     ];
     if kinds.iter().filter(|k| **k).count() != 1 {
         return Err(
-            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\"), cubemap = \"sky\" (or six face images), music = \"song.wav\", video = \"clip.mp4\" (or \"pattern\") or missing = \"what it was\"".into(),
+            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\"), cubemap = \"sky\" (or one image, or six face images), music = \"song.wav\", video = \"clip.mp4\" (or \"pattern\") or missing = \"what it was\"".into(),
         );
     }
     if let Some(v) = &c.video {
@@ -185,15 +185,12 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         let source = if name == "pattern" {
             VideoSource::Pattern
         } else {
-            let real = dir.join(name).canonicalize().map_err(|e| {
-                Problem(format!("video {name}: {e}; fix the path (relative to the project) or use video = \"pattern\""))
-            })?;
-            if !real.starts_with(dir) {
-                return Err(
-                    format!("video {name} lies outside the project folder; copy it in").into(),
-                );
-            }
-            VideoSource::File(real)
+            VideoSource::File(project_file(
+                dir,
+                name,
+                "video",
+                "fix the path (relative to the project) or use video = \"pattern\"",
+            )?)
         };
         return Ok(Channel::Video {
             source,
@@ -205,18 +202,13 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
     }
     if let Some(m) = &c.music {
         let Some(name) = m.as_str() else {
-            return Err(format!("music {m}: give a WAV file, music = \"song.wav\"").into());
+            return Err(format!(
+                "music {m}: give a music file (WAV, MP3, OGG, FLAC), music = \"song.wav\""
+            )
+            .into());
         };
-        let real = dir.join(name).canonicalize().map_err(|e| {
-            Problem(format!(
-                "music {name}: {e}; fix the path (relative to the project)"
-            ))
-        })?;
-        if !real.starts_with(dir) {
-            return Err(format!("music {name} lies outside the project folder; copy it in").into());
-        }
         return Ok(Channel::Music {
-            file: real,
+            file: project_file(dir, name, "music", FIX_PATH)?,
             stand_in_for: c.stand_in_for.clone(),
         });
     }
@@ -263,21 +255,8 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         });
     }
     if let Some(t) = &c.texture {
-        let real = dir.join(t).canonicalize().map_err(|e| {
-            Problem(format!(
-                "texture {}: {e}; fix the path (relative to the project)",
-                t.display()
-            ))
-        })?;
-        if !real.starts_with(dir) {
-            return Err(format!(
-                "texture {} lies outside the project folder; copy it in",
-                t.display()
-            )
-            .into());
-        }
         return Ok(Channel::Texture {
-            file: real,
+            file: project_file(dir, &t.to_string_lossy(), "texture", FIX_PATH)?,
             filter,
             wrap,
             vflip: c.vflip.unwrap_or(true),
@@ -294,23 +273,20 @@ fn volume_source(dir: &Path, v: &str) -> Result<VolumeSource, Problem> {
         "noise_rgba" => return Ok(VolumeSource::RgbaNoise),
         _ => {}
     }
-    let real = dir.join(v).canonicalize().map_err(|e| {
-        Problem(format!(
-            "volume {v}: {e}; use noise_gray, noise_rgba or a .bin file (relative to the project)"
-        ))
-    })?;
-    if !real.starts_with(dir) {
-        return Err(format!("volume {v} lies outside the project folder; copy it in").into());
-    }
-    Ok(VolumeSource::File(real))
+    let fix = "use noise_gray, noise_rgba or a .bin file (relative to the project)";
+    project_file(dir, v, "volume", fix).map(VolumeSource::File)
 }
 
-/// `cubemap = "sky"` or six face images in GL's order (+x, -x, +y, -y, +z, -z).
+/// `cubemap = "sky"`, `"cube_a"`, one image (a panorama or a cross) or six face images in
+/// GL's order (+x, -x, +y, -y, +z, -z).
 fn cube_source(dir: &Path, v: &toml::Value) -> Result<CubeSource, Problem> {
-    const USE: &str = "use cubemap = \"sky\", \"cube_a\" (the Cube A pass) or six face images [\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"] (+x, -x, +y, -y, +z, -z)";
+    const USE: &str = "use cubemap = \"sky\", \"cube_a\" (the Cube A pass), one image \"env.png\" (a 2:1 panorama or a 4:3 / 3:4 cross) or six face images [\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"] (+x, -x, +y, -y, +z, -z)";
     match v.as_str() {
         Some("sky") => return Ok(CubeSource::Sky),
         Some("cube_a") => return Ok(CubeSource::Pass),
+        Some(name) if Path::new(name).extension().is_some() => {
+            return project_file(dir, name, "cubemap image", FIX_PATH).map(CubeSource::Image)
+        }
         _ => {}
     }
     let Some(list) = v.as_array() else {
@@ -322,19 +298,25 @@ fn cube_source(dir: &Path, v: &toml::Value) -> Result<CubeSource, Problem> {
     }
     let mut faces: [PathBuf; 6] = Default::default();
     for (face, name) in faces.iter_mut().zip(names) {
-        let real = dir.join(name).canonicalize().map_err(|e| {
-            Problem(format!(
-                "cubemap face {name}: {e}; fix the path (relative to the project)"
-            ))
-        })?;
-        if !real.starts_with(dir) {
-            return Err(
-                format!("cubemap face {name} lies outside the project folder; copy it in").into(),
-            );
-        }
-        *face = real;
+        *face = project_file(dir, name, "cubemap face", FIX_PATH)?;
     }
     Ok(CubeSource::Faces(Box::new(faces)))
+}
+
+/// The fix for a path that does not resolve.
+const FIX_PATH: &str = "fix the path (relative to the project)";
+
+/// `name` inside the project folder `dir`, resolved; `what` names it in the errors and
+/// `fix` says what to do when it does not resolve.
+fn project_file(dir: &Path, name: &str, what: &str, fix: &str) -> Result<PathBuf, Problem> {
+    let real = dir
+        .join(name)
+        .canonicalize()
+        .map_err(|e| Problem(format!("{what} {name}: {e}; {fix}")))?;
+    if !real.starts_with(dir) {
+        return Err(format!("{what} {name} lies outside the project folder; copy it in").into());
+    }
+    Ok(real)
 }
 
 /// A channel's filter and wrap (linear and clamp when not given).
