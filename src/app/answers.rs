@@ -27,6 +27,7 @@ impl Session {
             || !self.console.window_shots.is_empty()
             || self.console.resize_ack.is_some()
             || self.console.wait_frames.is_some()
+            || self.console.wait_sound.is_some()
             // A recording answers when its file is written; the console keeps answering
             // meanwhile. Only its start (the next frame) holds the queue.
             || self.motion.pending.is_some()
@@ -55,6 +56,31 @@ impl Session {
         } else {
             return;
         }
+        self.pump();
+    }
+
+    /// Answer a pending `wait-sound` once that much sound has gone to the device (or its
+    /// time is up).
+    pub fn check_sound(&mut self, now: Instant) {
+        let Some((want, deadline)) = self.console.wait_sound else {
+            return;
+        };
+        let written = self.sound.written_s();
+        if written >= want {
+            self.reply(&format!("ok sound written={written:.2}"));
+        } else if now >= deadline {
+            let why = if self.clock.paused {
+                "time is paused"
+            } else {
+                "the device takes sound slowly"
+            };
+            self.reply(&format!(
+                "error: timeout (sound written={written:.2}; {why})"
+            ));
+        } else {
+            return;
+        }
+        self.console.wait_sound = None;
         self.pump();
     }
 
@@ -234,6 +260,21 @@ impl Session {
                 let deadline = Instant::now() + std::time::Duration::from_secs_f64(secs);
                 self.console.wait_frames = Some((target, deadline));
             }
+            Command::Sound => {
+                let line = self.sound.answer();
+                self.reply(&line);
+            }
+            Command::WaitSound(secs, timeout) => {
+                if self.sound.playing() {
+                    let deadline = Instant::now() + std::time::Duration::from_secs_f64(timeout);
+                    self.console.wait_sound = Some((secs, deadline));
+                } else {
+                    let why = self.sound.answer();
+                    let why = why.strip_prefix("ok ").unwrap_or(&why);
+                    let line = format!("error: no sound is playing ({why})");
+                    self.reply(&line);
+                }
+            }
             Command::Inspect(x, y) => self.answer_inspect(x, y),
             Command::Numerics => self.answer_numerics(),
             Command::Taa(mode) => {
@@ -257,12 +298,14 @@ impl Session {
 
     /// `diagnostics`: the count, whether the image is stale, then each message on the line.
     fn diagnostics_line(&self) -> String {
-        let mut line = format!(
-            "ok count={} stale={}",
-            self.builds.diagnostics.len(),
-            self.builds.stale
-        );
-        for d in &self.builds.diagnostics {
+        let shown: Vec<&String> = self
+            .builds
+            .diagnostics
+            .iter()
+            .chain(&self.sound.error)
+            .collect();
+        let mut line = format!("ok count={} stale={}", shown.len(), self.builds.stale);
+        for d in shown {
             line.push_str(" | ");
             line.push_str(&d.replace('\n', " "));
         }

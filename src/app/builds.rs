@@ -132,6 +132,7 @@ impl Session {
                 if std::mem::take(&mut self.builds.prefetch_pending) {
                     self.prefetch_toggles();
                 }
+                self.sound_refresh();
             }
             Err(e) => {
                 let more = self.live.install_failed(e.diagnostics());
@@ -150,6 +151,8 @@ impl Session {
     pub fn files_changed(&mut self, paths: &[PathBuf], when: Instant) {
         let a = self.live.files_changed(paths, when);
         self.apply(a, &mut None);
+        // The sound pass is no part of the image's build: it is read again on any change.
+        self.sound_refresh();
     }
 
     /// The worker finished a build.

@@ -53,6 +53,11 @@ pub enum Command {
     WaitConverged(f64),
     /// `wait-frames N [SECONDS]` (default 30 s): until N more frames have been drawn.
     WaitFrames(u32, f64),
+    /// `sound`: the sound pass and the audio device, on one line.
+    Sound,
+    /// `wait-sound S [SECONDS]` (default 30 s): until S seconds of sound have gone to the
+    /// audio device.
+    WaitSound(f64, f64),
     /// `path-key`: a camera-path key at the current camera and time.
     PathKey,
     /// `path-clear`: no camera path.
@@ -198,6 +203,20 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             };
             Ok(Command::WaitFrames(n, secs))
         }
+        Some("sound") => arity(0, "sound").map(|_| Command::Sound),
+        Some("wait-sound") => {
+            let usage = "wait-sound S [SECONDS]";
+            let s = match words.get(1) {
+                Some(s) => args::seconds(words[0], s)?,
+                None => return Err(format!("usage: {usage}").into()),
+            };
+            let secs = match &words[2..] {
+                [] => 30.0,
+                [t] => args::seconds(words[0], t)?,
+                _ => return Err(format!("usage: {usage}").into()),
+            };
+            Ok(Command::WaitSound(s, secs))
+        }
         Some("path-key") => arity(0, "path-key").map(|_| Command::PathKey),
         Some("path-clear") => arity(0, "path-clear").map(|_| Command::PathClear),
         Some("path-play") => {
@@ -227,7 +246,7 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             }
         }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames budget scale fps frame-log diagnostics path-key path-clear path-play record record-cancel inspect numerics taa quit").into()),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames sound wait-sound budget scale fps frame-log diagnostics path-key path-clear path-play record record-cancel inspect numerics taa quit").into()),
     }
 }
 
@@ -318,6 +337,9 @@ mod tests {
             ("scale auto", Command::Scale(None)),
             ("wait-reload 3600", Command::WaitReload(3600.0)),
             ("wait-frames 30", Command::WaitFrames(30, 30.0)),
+            ("sound", Command::Sound),
+            ("wait-sound 0.5", Command::WaitSound(0.5, 30.0)),
+            ("wait-sound 2 10", Command::WaitSound(2.0, 10.0)),
             ("wait-frames 1 2", Command::WaitFrames(1, 2.0)),
             ("path-key", Command::PathKey),
             ("path-clear", Command::PathClear),

@@ -19,6 +19,7 @@ use marchlab_render::progressive::FrameState;
 pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &mut Session) {
     let start = Instant::now();
     let dt = advance_clock(s, start);
+    s.sound_step();
     let size = window.window.inner_size();
     let gl = window.gl.clone();
     let (w, h) = (size.width, size.height);
@@ -60,6 +61,7 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
     s.check_converged(presented);
     s.check_resize((w, h), presented);
     s.check_frames(presented);
+    s.check_sound(presented);
     s.record_step((w, h));
     s.numerics_after_reload();
 }

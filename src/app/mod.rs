@@ -2,6 +2,7 @@
 //! headless commands (into an offscreen [`Target`], blitted to the window), an egui
 //! overlay, a compile worker on a shared context, file watching and a stdin console.
 
+mod alsa;
 mod answers;
 mod builds;
 pub mod client;
@@ -19,6 +20,7 @@ mod motion;
 mod motion_state;
 mod overlay;
 mod session;
+mod sound;
 mod state;
 mod ui;
 mod ui_inspect;

@@ -59,6 +59,8 @@ pub struct Session {
     pub(super) frames: marchlab_render::progressive::Progressive,
     /// The ray inspector and the numerics check.
     pub(super) inspector: super::inspector::Inspector,
+    /// The sound pass, played on the audio device.
+    pub(super) sound: super::sound::Sound,
 }
 
 impl Session {
@@ -80,6 +82,7 @@ impl Session {
             stats: FrameStats::default(),
             ui: UiState::default(),
             inspector: super::inspector::Inspector::default(),
+            sound: super::sound::Sound::default(),
             frames: marchlab_render::progressive::Progressive::new(
                 marchlab_render::progressive::DEFAULT_BUDGET_MS,
                 marchlab_render::progressive::DEFAULT_SAMPLES,
@@ -279,6 +282,10 @@ impl Session {
             self.frames.converged_deadline(),
             self.console.resize_ack.map(|(_, t)| t),
             self.console.wait_frames.map(|(_, t)| t),
+            self.console.wait_sound.map(|(_, t)| t),
+            // Playing sound: wake to draw the next block in time.
+            (self.sound.playing() && !self.clock.paused)
+                .then(|| Instant::now() + std::time::Duration::from_millis(500)),
         ]
         .into_iter()
         .flatten()

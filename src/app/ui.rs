@@ -26,7 +26,7 @@ pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
             egui::ScrollArea::vertical().show(ui, |ui| controls(ui, s));
         });
     super::ui_timing::timing_window(&ctx, s);
-    if !s.builds.diagnostics.is_empty() || s.builds.stale {
+    if !s.builds.diagnostics.is_empty() || s.builds.stale || s.sound.error.is_some() {
         diagnostics_window(&ctx, s);
     }
     if s.ui.menu_open {
@@ -303,7 +303,7 @@ fn diagnostics_window(ctx: &egui::Context, s: &Session) {
                     .strong(),
                 );
             }
-            for d in &s.builds.diagnostics {
+            for d in s.builds.diagnostics.iter().chain(&s.sound.error) {
                 let color = if d.contains(": warning: ") {
                     Color32::YELLOW
                 } else {

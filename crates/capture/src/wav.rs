@@ -18,12 +18,7 @@ pub fn write_wav(path: &Path, rate: u32, samples: &[[f32; 2]]) -> Result<()> {
     {
         let mut w = hound::WavWriter::new(&mut bytes, spec).with_context(what)?;
         for v in samples.iter().flatten() {
-            let v = if v.is_finite() {
-                v.clamp(-1.0, 1.0)
-            } else {
-                0.0
-            };
-            w.write_sample((v * 32767.0).round() as i16)
+            w.write_sample(marchlab_scene::shadertoy::sound::pcm16(*v))
                 .with_context(what)?;
         }
         w.finalize().with_context(what)?;

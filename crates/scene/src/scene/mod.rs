@@ -384,6 +384,16 @@ impl SceneConfig {
             &self.unsaved,
             reads,
         )?;
+        // The sound pass is drawn apart, but a save of it is a save of the project: the
+        // window builds again, and reads the sound pass afresh as it installs.
+        let sound = dir.join(crate::shadertoy::sound::SOUND);
+        match sound.canonicalize() {
+            Ok(p) => {
+                let seen = marchlab_shader::Seen::now(&p);
+                reads.files.insert(p, seen);
+            }
+            Err(_) => reads.missing(&sound),
+        }
         let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
         if !diags.is_empty() {
             return Err(SceneError::Annotations(diags));

@@ -12,6 +12,7 @@ pub mod export;
 pub mod import;
 pub mod import_json;
 pub mod keyboard;
+pub mod playhead;
 pub(crate) mod project;
 mod settings;
 pub mod sound;

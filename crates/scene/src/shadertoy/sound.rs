@@ -37,6 +37,17 @@ pub fn assemble_sound(dir: &Path, roots: &[PathBuf]) -> Result<Option<Assembled>
     Ok(Some(assemble(&file, &opts)?))
 }
 
+/// A sample as 16-bit PCM, as the WAV and the audio device get it: clipped to [-1, 1],
+/// NaN and Inf as silence.
+pub fn pcm16(v: f32) -> i16 {
+    let v = if v.is_finite() {
+        v.clamp(-1.0, 1.0)
+    } else {
+        0.0
+    };
+    (v * 32767.0).round() as i16
+}
+
 /// Whether the pass is the older `mainSound(float time)`.
 fn by_time(text: &str) -> bool {
     let Some(at) = text.find("mainSound") else {
@@ -70,6 +81,23 @@ mod tests {
         ];
         for (text, want) in cases {
             assert_eq!(by_time(text), want, "{text}");
+        }
+    }
+
+    #[test]
+    fn samples_clip_and_what_is_not_a_number_is_silence() {
+        let cases = [
+            (0.0, 0),
+            (0.5, 16384),
+            (-1.0, -32767),
+            (2.0, 32767),
+            (-7.0, -32767),
+            (f32::NAN, 0),
+            (f32::INFINITY, 0),
+            (f32::NEG_INFINITY, 0),
+        ];
+        for (v, want) in cases {
+            assert_eq!(pcm16(v), want, "{v}");
         }
     }
 }

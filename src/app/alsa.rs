@@ -1,0 +1,147 @@
+//! The audio device: ALSA's `default` PCM, loaded at run time (`libasound.so.2` through
+//! libloading), so the binary builds without ALSA's headers and starts on a machine
+//! without ALSA; a machine without either plays no sound and says so in one log line.
+
+use std::ffi::{c_char, c_int, c_long, c_uint, c_ulong, c_void, CStr, CString};
+
+/// Sample format S16_LE, interleaved read/write access, playback.
+const FORMAT_S16_LE: c_int = 2;
+const ACCESS_RW_INTERLEAVED: c_int = 3;
+const STREAM_PLAYBACK: c_int = 0;
+
+type Open = unsafe extern "C" fn(*mut *mut c_void, *const c_char, c_int, c_int) -> c_int;
+type SetParams =
+    unsafe extern "C" fn(*mut c_void, c_int, c_int, c_uint, c_uint, c_int, c_uint) -> c_int;
+type WriteI = unsafe extern "C" fn(*mut c_void, *const c_void, c_ulong) -> c_long;
+type Recover = unsafe extern "C" fn(*mut c_void, c_int, c_int) -> c_int;
+type Handle = unsafe extern "C" fn(*mut c_void) -> c_int;
+type StrError = unsafe extern "C" fn(c_int) -> *const c_char;
+
+/// An open playback device: 16-bit stereo at the rate it was opened with.
+pub struct Pcm {
+    pcm: *mut c_void,
+    writei: WriteI,
+    recover: Recover,
+    drop: Handle,
+    prepare: Handle,
+    close: Handle,
+    strerror: StrError,
+    // Last: the functions above live in it.
+    _lib: libloading::Library,
+}
+
+// The handle is used by one thread at a time (the feeder owns it).
+unsafe impl Send for Pcm {}
+
+impl Pcm {
+    /// ALSA's `name` PCM at `rate` Hz stereo, with about `latency_us` of buffering; the
+    /// error says why there is none.
+    pub fn open(name: &str, rate: u32, latency_us: u32) -> Result<Self, String> {
+        // SAFETY: loading libasound runs its initialisers, which have no preconditions.
+        let lib = unsafe { libloading::Library::new("libasound.so.2") }
+            .map_err(|e| format!("no ALSA library ({e})"))?;
+        // SAFETY: each symbol is declared with its C signature from alsa/pcm.h.
+        let (open, set_params, writei, recover, drop, prepare, close, strerror) = unsafe {
+            let sym = |name: &[u8]| -> Result<*mut c_void, String> {
+                lib.get::<*mut c_void>(name)
+                    .map(|s| *s)
+                    .map_err(|e| format!("ALSA lacks {}: {e}", String::from_utf8_lossy(name)))
+            };
+            (
+                std::mem::transmute::<*mut c_void, Open>(sym(b"snd_pcm_open\0")?),
+                std::mem::transmute::<*mut c_void, SetParams>(sym(b"snd_pcm_set_params\0")?),
+                std::mem::transmute::<*mut c_void, WriteI>(sym(b"snd_pcm_writei\0")?),
+                std::mem::transmute::<*mut c_void, Recover>(sym(b"snd_pcm_recover\0")?),
+                std::mem::transmute::<*mut c_void, Handle>(sym(b"snd_pcm_drop\0")?),
+                std::mem::transmute::<*mut c_void, Handle>(sym(b"snd_pcm_prepare\0")?),
+                std::mem::transmute::<*mut c_void, Handle>(sym(b"snd_pcm_close\0")?),
+                std::mem::transmute::<*mut c_void, StrError>(sym(b"snd_strerror\0")?),
+            )
+        };
+        let cname = CString::new(name).map_err(|e| e.to_string())?;
+        let mut pcm = std::ptr::null_mut();
+        let why = |code: c_int| {
+            // SAFETY: snd_strerror returns a static string for any code.
+            let text = unsafe { CStr::from_ptr(strerror(code)) };
+            text.to_string_lossy().into_owned()
+        };
+        // SAFETY: `pcm` receives the handle; the name outlives the call.
+        let code = unsafe { open(&mut pcm, cname.as_ptr(), STREAM_PLAYBACK, 0) };
+        if code < 0 || pcm.is_null() {
+            return Err(format!("cannot open ALSA {name}: {}", why(code)));
+        }
+        // SAFETY: `pcm` is the open handle.
+        let code = unsafe {
+            set_params(
+                pcm,
+                FORMAT_S16_LE,
+                ACCESS_RW_INTERLEAVED,
+                2,
+                rate,
+                1,
+                latency_us,
+            )
+        };
+        if code < 0 {
+            // SAFETY: closing the handle just opened.
+            unsafe { close(pcm) };
+            return Err(format!(
+                "ALSA {name} refuses {rate} Hz stereo: {}",
+                why(code)
+            ));
+        }
+        Ok(Self {
+            pcm,
+            writei,
+            recover,
+            drop,
+            prepare,
+            close,
+            strerror,
+            _lib: lib,
+        })
+    }
+
+    /// Queue interleaved stereo `frames` (blocks while the device's buffer is full); an
+    /// underrun is recovered from, as players do.
+    pub fn write(&mut self, frames: &[[i16; 2]]) -> Result<(), String> {
+        let mut rest = frames;
+        while !rest.is_empty() {
+            // SAFETY: `rest` holds rest.len() interleaved stereo frames.
+            let n = unsafe { (self.writei)(self.pcm, rest.as_ptr().cast(), rest.len() as c_ulong) };
+            if n < 0 {
+                // SAFETY: the handle is open; recover prepares it again after an underrun.
+                let code = unsafe { (self.recover)(self.pcm, n as c_int, 1) };
+                if code < 0 {
+                    return Err(self.why(code));
+                }
+                continue;
+            }
+            rest = &rest[(n as usize).min(rest.len())..];
+        }
+        Ok(())
+    }
+
+    /// Drop what the device still holds and make it ready for new samples.
+    pub fn restart(&mut self) {
+        // SAFETY: the handle is open.
+        unsafe {
+            (self.drop)(self.pcm);
+            (self.prepare)(self.pcm);
+        }
+    }
+
+    fn why(&self, code: c_int) -> String {
+        // SAFETY: snd_strerror returns a static string for any code.
+        unsafe { CStr::from_ptr((self.strerror)(code)) }
+            .to_string_lossy()
+            .into_owned()
+    }
+}
+
+impl Drop for Pcm {
+    fn drop(&mut self) {
+        // SAFETY: the handle is open and closed once, here.
+        unsafe { (self.close)(self.pcm) };
+    }
+}
