@@ -49,7 +49,7 @@ pub struct Sound {
     /// Why the sound pass does not build.
     pub error: Option<String>,
     /// The feeder thread, once a device opened.
-    feeder: Option<(Shared, std::thread::JoinHandle<()>)>,
+    feeder: Option<(Shared, std::sync::mpsc::Receiver<()>)>,
     /// The device could not be opened (said once).
     no_device: Option<String>,
 }
@@ -74,8 +74,13 @@ impl Sound {
             Ok(pcm) => {
                 let shared: Shared = Arc::default();
                 let theirs = shared.clone();
-                let thread = std::thread::spawn(move || feed(pcm, &theirs));
-                self.feeder = Some((shared, thread));
+                let (done, ended) = std::sync::mpsc::channel();
+                std::thread::spawn(move || {
+                    feed(pcm, &theirs);
+                    // Sent once the device is closed (the Pcm dropped in `feed`).
+                    let _ = done.send(());
+                });
+                self.feeder = Some((shared, ended));
                 super::log::line(format_args!(
                     "sound: playing {SOUND} on ALSA default ({SAMPLE_RATE} Hz stereo)"
                 ));
@@ -126,11 +131,12 @@ impl Sound {
 
 impl Drop for Sound {
     fn drop(&mut self) {
-        if let Some((shared, thread)) = self.feeder.take() {
+        if let Some((shared, ended)) = self.feeder.take() {
             shared.0.lock().unwrap_or_else(PoisonError::into_inner).quit = true;
             shared.1.notify_all();
-            // The feeder closes the device (flushing it) as it ends.
-            let _ = thread.join();
+            // The feeder closes the device (flushing it) as it ends; a device that hangs in a
+            // write does not keep the window from closing.
+            let _ = ended.recv_timeout(Duration::from_secs(1));
         }
     }
 }
