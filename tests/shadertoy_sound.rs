@@ -141,6 +141,14 @@ fn the_older_time_only_signature_runs_and_bad_sound_passes_are_refused_by_name()
         assert!(text.contains(want), "want `{want}` in:\n{text}");
         assert!(!out.exists(), "a WAV was written");
     }
+    // `check --project` compiles the sound pass too, and names its line.
+    let d = broken.to_string_lossy();
+    let (code, text) = cli::marchlab_in(tmp.path(), &["check", "--project", &d], &[]);
+    assert_ne!(code, Some(0), "{text}");
+    assert!(
+        text.contains("sound.glsl:2") && text.contains("FAILED"),
+        "{text}"
+    );
     let (code, text) = cli::marchlab_in(
         tmp.path(),
         &["render", "--preset", "basic", "--sound", &o],

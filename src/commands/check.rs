@@ -1,6 +1,6 @@
-//! `marchlab check`: compile presets or shader files, print diagnostics compiler-style.
+//! `marchlab check`: compile presets, shader files or Shadertoy projects (every pass, the sound pass too), print diagnostics compiler-style.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Result;
@@ -25,6 +25,20 @@ pub fn targets(project: &Project, items: &[String]) -> Vec<(String, PathBuf)> {
             (i.clone(), path)
         })
         .collect()
+}
+
+/// A project's sound pass compiled, as the window and `render --sound` build it (none: ok).
+fn check_sound(gl: &glow::Context, dir: &Path, project: &Project) -> Result<(), String> {
+    use marchlab_scene::shadertoy::sound::{assemble_sound, SOUND};
+    let assembled = match assemble_sound(dir, &project.shader_roots) {
+        Ok(Some(a)) => a,
+        Ok(None) => return Ok(()),
+        Err(e) => return Err(e.diagnostics().join("\n")),
+    };
+    let pass = marchlab_render::engine::sound::SoundPass::new(gl, &assembled, &dir.join(SOUND))
+        .map_err(|e| e.diagnostics().join("\n"))?;
+    pass.delete(gl);
+    Ok(())
 }
 
 pub fn run(project: &Project, items: &[String], dirs: &[PathBuf]) -> Result<ExitCode> {
@@ -60,7 +74,7 @@ pub fn run(project: &Project, items: &[String], dirs: &[PathBuf]) -> Result<Exit
             SceneConfig::from_preset(path).map_err(|e| e.to_string())
         };
         let result = config.and_then(|c| {
-            engine
+            let loaded = engine
                 .load(project, &c)
                 .map(|l| {
                     let mut warnings: Vec<String> =
@@ -68,7 +82,11 @@ pub fn run(project: &Project, items: &[String], dirs: &[PathBuf]) -> Result<Exit
                     warnings.extend(l.assembly.warnings.iter().cloned());
                     (l.compile_ms, warnings)
                 })
-                .map_err(|e| e.to_string())
+                .map_err(|e| e.to_string())?;
+            if dirs.contains(path) {
+                check_sound(&ctx.gl, path, project)?;
+            }
+            Ok(loaded)
         });
         match result {
             Ok((ms, warnings)) => {
