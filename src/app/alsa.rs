@@ -60,11 +60,7 @@ impl Pcm {
         };
         let cname = CString::new(name).map_err(|e| e.to_string())?;
         let mut pcm = std::ptr::null_mut();
-        let why = |code: c_int| {
-            // SAFETY: snd_strerror returns a static string for any code.
-            let text = unsafe { CStr::from_ptr(strerror(code)) };
-            text.to_string_lossy().into_owned()
-        };
+        let why = |code: c_int| error_text(strerror, code);
         // SAFETY: `pcm` receives the handle; the name outlives the call.
         let code = unsafe { open(&mut pcm, cname.as_ptr(), STREAM_PLAYBACK, 0) };
         if code < 0 || pcm.is_null() {
@@ -132,11 +128,16 @@ impl Pcm {
     }
 
     fn why(&self, code: c_int) -> String {
-        // SAFETY: snd_strerror returns a static string for any code.
-        unsafe { CStr::from_ptr((self.strerror)(code)) }
-            .to_string_lossy()
-            .into_owned()
+        error_text(self.strerror, code)
     }
+}
+
+/// ALSA's words for error `code`.
+fn error_text(strerror: StrError, code: c_int) -> String {
+    // SAFETY: snd_strerror returns a static string for any code.
+    unsafe { CStr::from_ptr(strerror(code)) }
+        .to_string_lossy()
+        .into_owned()
 }
 
 impl Drop for Pcm {

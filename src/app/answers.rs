@@ -261,7 +261,7 @@ impl Session {
                 self.console.wait_frames = Some((target, deadline));
             }
             Command::Sound => {
-                let line = self.sound.answer();
+                let line = format!("ok {}", self.sound.state());
                 self.reply(&line);
             }
             Command::WaitSound(secs, timeout) => {
@@ -269,9 +269,7 @@ impl Session {
                     let deadline = Instant::now() + std::time::Duration::from_secs_f64(timeout);
                     self.console.wait_sound = Some((secs, deadline));
                 } else {
-                    let why = self.sound.answer();
-                    let why = why.strip_prefix("ok ").unwrap_or(&why);
-                    let line = format!("error: no sound is playing ({why})");
+                    let line = format!("error: no sound is playing ({})", self.sound.state());
                     self.reply(&line);
                 }
             }

@@ -132,7 +132,6 @@ impl Session {
                 if std::mem::take(&mut self.builds.prefetch_pending) {
                     self.prefetch_toggles();
                 }
-                self.sound_refresh();
             }
             Err(e) => {
                 let more = self.live.install_failed(e.diagnostics());
@@ -151,8 +150,6 @@ impl Session {
     pub fn files_changed(&mut self, paths: &[PathBuf], when: Instant) {
         let a = self.live.files_changed(paths, when);
         self.apply(a, &mut None);
-        // The sound pass is no part of the image's build: it is read again on any change.
-        self.sound_refresh();
     }
 
     /// The worker finished a build.
@@ -173,6 +170,9 @@ impl Session {
             }
             return;
         }
+        // A save of sound.glsl is a read of the project's build: every build reads the sound
+        // pass afresh (a failed image build too), before the build is answered.
+        self.sound_refresh();
         let (outcome, mut built) = match reply.result {
             Ok(b) => (
                 Outcome::Ok {

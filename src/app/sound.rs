@@ -94,24 +94,24 @@ impl Sound {
         }
     }
 
-    /// What the `sound` console command answers: `ok sound=playing|silent|broken|none`
-    /// and the figures or the reason.
-    pub fn answer(&self) -> String {
+    /// What plays, as the `sound` console command answers it after `ok `:
+    /// `sound=playing|silent|broken|none` and the figures or the reason.
+    pub fn state(&self) -> String {
         if let Some(e) = &self.error {
-            return format!("ok sound=broken | {}", e.replace('\n', " "));
+            return format!("sound=broken | {}", e.replace('\n', " "));
         }
         if self.pass.is_none() {
-            return format!("ok sound=none (the scene has no {SOUND})");
+            return format!("sound=none (the scene has no {SOUND})");
         }
         if let Some(why) = &self.no_device {
-            return format!("ok sound=silent (no audio device: {why})");
+            return format!("sound=silent (no audio device: {why})");
         }
         let (rendered, written) = self
             .with(|st| (st.samples.len(), st.written))
             .unwrap_or_default();
         let s = |n: usize| n as f64 / f64::from(SAMPLE_RATE);
         format!(
-            "ok sound=playing device=default rendered={:.2} written={:.2}",
+            "sound=playing device=default rendered={:.2} written={:.2}",
             s(rendered),
             s(written)
         )
@@ -178,6 +178,9 @@ impl Session {
     }
 
     fn sound_replace(&mut self, pass: Option<(SoundPass, String)>) {
+        if pass.is_none() && self.sound.pass.is_none() {
+            return;
+        }
         let had = pass.is_some();
         if let Some((old, _)) = std::mem::replace(&mut self.sound.pass, pass) {
             old.delete(&self.engine.gl);
