@@ -6,3 +6,4 @@
 
 pub mod app;
 pub mod error_chain;
+pub mod export_write;

@@ -215,3 +215,46 @@ fn noise_plays_a_generated_signal_and_a_bad_music_file_is_refused_by_name() {
     project(&gone, "gone.wav");
     cli::project_refused(tmp.path(), &gone, "music gone.wav: No such file");
 }
+
+/// A 16-bit mono WAV header with `channels`, `rate` and `bits` as given, and 0.1 s of data.
+fn wav_with_header(file: &Path, channels: u16, rate: u32, bits: u16) {
+    let data = vec![0u8; 8820];
+    let mut b = Vec::new();
+    b.extend_from_slice(b"RIFF");
+    b.extend_from_slice(&(36 + data.len() as u32).to_le_bytes());
+    b.extend_from_slice(b"WAVEfmt ");
+    b.extend_from_slice(&16u32.to_le_bytes());
+    b.extend_from_slice(&1u16.to_le_bytes());
+    b.extend_from_slice(&channels.to_le_bytes());
+    b.extend_from_slice(&rate.to_le_bytes());
+    b.extend_from_slice(&(rate * 2).to_le_bytes());
+    b.extend_from_slice(&2u16.to_le_bytes());
+    b.extend_from_slice(&bits.to_le_bytes());
+    b.extend_from_slice(b"data");
+    b.extend_from_slice(&(data.len() as u32).to_le_bytes());
+    b.extend_from_slice(&data);
+    std::fs::write(file, b).expect("write");
+}
+
+#[test]
+fn a_wav_whose_header_has_a_zero_field_is_refused_by_name_in_render_and_check() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    for (name, channels, rate, bits, want) in [
+        ("rate0", 1, 0, 16, "its sample rate is 0"),
+        ("channels0", 0, 44100, 16, "its channel count is 0"),
+        ("bits0", 1, 44100, 0, "its bits per sample is 0"),
+    ] {
+        let dir = tmp.path().join(name);
+        project(&dir, &format!("{name}.wav"));
+        wav_with_header(&dir.join(format!("{name}.wav")), channels, rate, bits);
+        let text = cli::project_refused(tmp.path(), &dir, want);
+        assert!(text.contains(&format!("{name}.wav")), "{text}");
+        let (code, check) = cli::marchlab_in(
+            tmp.path(),
+            &["check", "--project", &dir.to_string_lossy()],
+            &[],
+        );
+        assert_ne!(code, Some(0), "{check}");
+        assert!(check.contains(want), "{check}");
+    }
+}

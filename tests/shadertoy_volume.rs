@@ -139,3 +139,25 @@ fn a_users_bin_volume_reads_back_and_bad_ones_name_the_file_and_the_fix() {
         cli::project_refused(tmp.path(), &bad, want);
     }
 }
+
+#[test]
+fn a_volume_side_past_the_drivers_3d_limit_is_refused_naming_the_limit() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    // Each is under the 16 M texel cap; each has a side past llvmpipe's 2048.
+    for size in [[2049, 8, 8], [16_777_216, 1, 1], [4096, 4096, 1]] {
+        let name = format!("v{}x{}x{}", size[0], size[1], size[2]);
+        let dir = tmp.path().join(&name);
+        project(&dir, &BOTH.replace("\"noise_gray\"", "\"big.bin\""));
+        let v = Volume {
+            size,
+            channels: 1,
+            bytes: vec![7; (size[0] * size[1] * size[2]) as usize],
+        };
+        std::fs::write(dir.join("big.bin"), v.to_bin()).expect("write");
+        let text = cli::project_refused(tmp.path(), &dir, "GL_MAX_3D_TEXTURE_SIZE");
+        assert!(
+            text.contains(&format!("a side of {}", size[0].max(size[1]))),
+            "{name}: {text}"
+        );
+    }
+}

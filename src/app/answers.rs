@@ -69,7 +69,9 @@ impl Session {
         if written >= want {
             self.reply(&format!("ok sound written={written:.2}"));
         } else if now >= deadline {
-            let why = if self.clock.paused {
+            let why = if self.clock.time >= super::sound::SECONDS as f64 {
+                "the sound ended at 180 s, Shadertoy's length; `time 0` plays it again"
+            } else if self.clock.paused {
                 "time is paused"
             } else {
                 "the device takes sound slowly"
@@ -134,7 +136,19 @@ impl Session {
             // right after must not answer for the image before the change).
             self.frames.restart();
         }
-        self.dispatch(cmd);
+        // A console command never ends the window: a bug inside one is its error answer.
+        let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.dispatch(cmd)));
+        if let Err(panic) = run {
+            let why = panic
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default();
+            let word = line.split_whitespace().next().unwrap_or("");
+            self.reply(&format!(
+                "error: `{word}` failed inside marchlab ({why}); the window goes on: please report it"
+            ));
+        }
     }
 
     /// The table from a console command to what it does (each answers, or holds its answer
@@ -193,7 +207,7 @@ impl Session {
             },
             // Started by the next frame, which knows the window's size.
             Command::Record(spec) => self.motion.pending = Some(spec),
-            Command::ExportShadertoy(path) => match self.export_shadertoy(&path) {
+            Command::ExportShadertoy(path, force) => match self.export_shadertoy(&path, force) {
                 Ok(done) => self.reply(&format!("ok {done}")),
                 Err(e) => self.reply(&format!("error: {}", format!("{e:#}").replace('\n', " "))),
             },

@@ -27,7 +27,7 @@ pub enum Command {
     /// `key CODE down|up`: a key (JavaScript keyCode) for Shadertoy's keyboard texture.
     Key(u8, bool),
     /// `export-shadertoy PATH`: the scene as shown, as Shadertoy runs it (.json or .glsl).
-    ExportShadertoy(PathBuf),
+    ExportShadertoy(PathBuf, bool),
     /// `save-preset PATH`: the current camera, values and effects, saved atomically.
     SavePreset(PathBuf),
     /// `resize W H`: the window's inner size in physical pixels.
@@ -99,6 +99,8 @@ impl Command {
     }
 }
 
+const EXPORT_USAGE: &str = "export-shadertoy FILE.json|FILE.glsl [--force]";
+
 /// Parse one line.
 pub fn parse(line: &str) -> Result<Command, ConsoleError> {
     let words: Vec<&str> = line.split_whitespace().collect();
@@ -114,7 +116,10 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
     match words.first().copied() {
         None => Err("empty command; try fps, screenshot PATH, set NAME VALUE, quit".into()),
         Some("screenshot") => Ok(Command::Screenshot(path("screenshot PATH")?)),
-        Some("export-shadertoy") => Ok(Command::ExportShadertoy(path("export-shadertoy PATH")?)),
+        Some("export-shadertoy") => {
+            let (p, force) = args::path_then_flag(line, "--force", EXPORT_USAGE)?;
+            Ok(Command::ExportShadertoy(p, force))
+        }
         Some("screenshot-window") => Ok(Command::ScreenshotWindow(path("screenshot-window PATH")?)),
         Some("set") => {
             if words.len() < 3 {
@@ -373,7 +378,15 @@ mod tests {
             ("record-cancel", Command::RecordCancel),
             (
                 "export-shadertoy out/a b.json",
-                Command::ExportShadertoy("out/a b.json".into()),
+                Command::ExportShadertoy("out/a b.json".into(), false),
+            ),
+            (
+                "export-shadertoy out/a b.json --force",
+                Command::ExportShadertoy("out/a b.json".into(), true),
+            ),
+            (
+                "export-shadertoy \"out/a --force.json\" --force",
+                Command::ExportShadertoy("out/a --force.json".into(), true),
             ),
         ];
         for (line, want) in cases {

@@ -71,12 +71,44 @@ pub fn path(line: &str, usage: &str) -> Result<PathBuf, ConsoleError> {
     checked_file(p, usage)
 }
 
+/// A path, then optionally `flag` (`export-shadertoy FILE --force`).
+pub fn path_then_flag(
+    line: &str,
+    flag: &str,
+    usage: &str,
+) -> Result<(PathBuf, bool), ConsoleError> {
+    let rest = after_command(line);
+    // Unquoted, the path is the rest of the line but a trailing flag.
+    let (rest, trailing) = match rest.strip_suffix(flag) {
+        Some(r) if !rest.starts_with('"') && r.ends_with(char::is_whitespace) => {
+            (r.trim_end(), true)
+        }
+        _ => (rest, false),
+    };
+    let (p, after) = split_path(rest, true, usage)?;
+    if trailing {
+        if !after.is_empty() {
+            return Err(format!("`{after}` after the quoted path; usage: {usage}").into());
+        }
+        return Ok((checked_file(p, usage)?, true));
+    }
+    let set = match after.trim() {
+        "" => false,
+        f if f == flag => true,
+        other => return Err(format!("`{other}` after the path; usage: {usage}").into()),
+    };
+    Ok((checked_file(p, usage)?, set))
+}
+
 /// `p` as an output file: not empty, not a folder.
 fn checked_file(p: &str, usage: &str) -> Result<PathBuf, ConsoleError> {
     if p.is_empty() {
         return Err(format!("usage: {usage}").into());
     }
     if p.ends_with('/') || std::path::Path::new(p).is_dir() {
+        if usage.starts_with("export-shadertoy") {
+            return Err(format!("{p} is a folder; give FILE.glsl or FILE.json").into());
+        }
         let ext = if usage.starts_with("save-preset") {
             ".toml"
         } else if usage.starts_with("record") {

@@ -327,18 +327,22 @@ impl Session {
 
 impl Session {
     /// Export what the window shows (camera, slider values, time) as Shadertoy runs it, to
-    /// `file` (`.json` or `.glsl`; replaced atomically). The answer names the file and size.
-    pub fn export_shadertoy(&self, file: &Path) -> anyhow::Result<String> {
+    /// `file` (`.json` or `.glsl`), compiled as Shadertoy compiles it first; an existing
+    /// file is replaced only with `force`. The answer names the file and size.
+    pub fn export_shadertoy(&self, file: &Path, force: bool) -> anyhow::Result<String> {
         let mut config = self.config.clone();
         config.time = self.clock.time;
         let opts = marchlab_scene::shadertoy::export::ExportOptions::default();
         let exported =
             marchlab_scene::shadertoy::export::export_scene(&config, &self.project, opts)?;
-        let text = exported
-            .text_for(file)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
-        marchlab_output::write(file, text.as_bytes())?;
-        let mut answer = format!("{} ({} bytes)", file.display(), text.len());
+        let written = crate::export_write::write(
+            &self.engine.gl,
+            &exported,
+            file,
+            force,
+            crate::export_write::Asked::Console,
+        )?;
+        let mut answer = format!("{} ({written} bytes)", file.display());
         for note in &exported.notes {
             answer.push_str("; ");
             answer.push_str(note);

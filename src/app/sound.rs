@@ -15,7 +15,7 @@ use super::alsa::Pcm;
 use super::session::Session;
 
 /// As long as Shadertoy's sound runs.
-const SECONDS: usize = 180;
+pub(super) const SECONDS: usize = 180;
 /// Rendered ahead of the clock before the next block is drawn.
 const AHEAD: usize = 3 * SAMPLE_RATE as usize;
 /// Written to the device ahead of the clock, and the drift that starts playback again.

@@ -110,8 +110,8 @@ fn save_row(ui: &mut egui::Ui, s: &mut Session) {
         .on_hover_text("the scene as shown (camera, sliders, time) as one Shadertoy pass")
         .clicked()
     {
-        let file = std::path::PathBuf::from(format!("{}.shadertoy.glsl", s.scene_stem()));
-        s.ui.message = match s.export_shadertoy(&file) {
+        let file = crate::export_write::fresh_name(&s.scene_stem());
+        s.ui.message = match s.export_shadertoy(&file, false) {
             Ok(done) => format!("exported {done}"),
             Err(e) => format!("{e:#}"),
         };

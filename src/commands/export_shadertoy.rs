@@ -1,12 +1,14 @@
-//! `marchlab export-shadertoy`: a preset, shader or project as Shadertoy runs it, written
-//! atomically; an existing file is replaced only with `--force`.
+//! `marchlab export-shadertoy`: a preset, shader or project as Shadertoy runs it, compiled
+//! as Shadertoy's WebGL2 compiles it before it is written (atomically); an existing file is
+//! replaced only with `--force`, through the writer the window's console and button use.
 
-use std::path::Path;
 use std::process::ExitCode;
 
-use anyhow::{bail, Result};
+use anyhow::Result;
+use marchlab::export_write::{write, Asked};
+use marchlab_gpu::HeadlessContext;
 use marchlab_scene::scene::Project;
-use marchlab_scene::shadertoy::export::{export_scene, ExportOptions, Exported};
+use marchlab_scene::shadertoy::export::{export_scene, ExportOptions};
 
 use crate::cli::ExportShadertoyArgs;
 
@@ -21,7 +23,8 @@ pub fn run(project: &Project, args: &ExportShadertoyArgs) -> Result<ExitCode> {
         keep_uniforms: args.keep_uniforms,
     };
     let exported = export_scene(&config, project, opts)?;
-    let written = write(&exported, &args.out, args.force)?;
+    let ctx = HeadlessContext::new()?;
+    let written = write(&ctx.gl, &exported, &args.out, args.force, Asked::Cli)?;
     for note in &exported.notes {
         println!("note: {note}");
     }
@@ -32,19 +35,4 @@ pub fn run(project: &Project, args: &ExportShadertoyArgs) -> Result<ExitCode> {
         if exported.passes.len() == 1 { "" } else { "es" }
     );
     Ok(ExitCode::SUCCESS)
-}
-
-/// The export's text for `out`'s extension, written whole (bytes written).
-pub fn write(exported: &Exported, out: &Path, force: bool) -> Result<usize> {
-    let text = exported
-        .text_for(out)
-        .map_err(|e| anyhow::anyhow!("{}: error: {e}", out.display()))?;
-    if out.exists() && !force {
-        bail!(
-            "{}: error: exists; pass --force to replace it (nothing was written)",
-            out.display()
-        );
-    }
-    marchlab_output::write(out, text.as_bytes())?;
-    Ok(text.len())
 }

@@ -10,6 +10,16 @@ use marchlab_scene::shadertoy::sound::{assemble_sound, SAMPLE_RATE, SOUND};
 
 /// Render `seconds` of `dir`'s sound pass into `wav`.
 pub fn run(project: &Project, dir: &Path, wav: &Path, seconds: f64) -> Result<()> {
+    let ext = wav
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    if ext.as_deref() != Some("wav") {
+        anyhow::bail!(
+            "{}: error: --sound writes a WAV (16-bit stereo PCM); give FILE.wav (convert it after, e.g. ffmpeg -i out.wav out.mp3)",
+            wav.display()
+        );
+    }
     let assembled = assemble_sound(dir, &project.shader_roots)?.with_context(|| {
         format!(
             "{}: error: no {SOUND}; write vec2 mainSound(int samp, float time) there to render sound",

@@ -22,7 +22,9 @@ mod upscale;
 
 pub use error::GlError;
 pub use headless::HeadlessContext;
-pub use program::{clip_rects, draw_covering, fullscreen_program, CompileError, Program};
+pub use program::{
+    check_es_fragment, clip_rects, draw_covering, fullscreen_program, CompileError, Program,
+};
 pub use renderer::{CameraUniforms, FrameInputs, Renderer};
 pub use target::{max_size, render_texture, ColorFormat, Readback, Target, TargetError};
 pub use upscale::Upscaler;

@@ -219,6 +219,43 @@ unsafe fn compile(gl: &glow::Context, kind: u32, source: &str) -> Result<glow::S
     }
 }
 
+/// Compile and link `fragment` (a whole GLSL ES 3.00 fragment shader, as a browser's WebGL2
+/// gets it) with a full-screen ES vertex stage; nothing is kept. The driver's log on failure.
+pub fn check_es_fragment(gl: &glow::Context, fragment: &str) -> Result<(), String> {
+    const ES_VERTEX: &str = "#version 300 es\nvoid main() {\n    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));\n    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n}\n";
+    // SAFETY: objects created, used and deleted on the current context.
+    unsafe {
+        let vs = compile(gl, glow::VERTEX_SHADER, ES_VERTEX)
+            .map_err(|DriverLog(log)| format!("internal vertex shader: {log}"))?;
+        let fs = match compile(gl, glow::FRAGMENT_SHADER, fragment) {
+            Ok(fs) => fs,
+            Err(DriverLog(log)) => {
+                gl.delete_shader(vs);
+                return Err(log);
+            }
+        };
+        let program = gl.create_program();
+        let linked = match program {
+            Ok(p) => {
+                gl.attach_shader(p, vs);
+                gl.attach_shader(p, fs);
+                gl.link_program(p);
+                let r = if gl.get_program_link_status(p) {
+                    Ok(())
+                } else {
+                    Err(gl.get_program_info_log(p))
+                };
+                gl.delete_program(p);
+                r
+            }
+            Err(e) => Err(e),
+        };
+        gl.delete_shader(vs);
+        gl.delete_shader(fs);
+        linked
+    }
+}
+
 /// A program of the host's own (a copy, blend or resolve pass, not a user's scene): the
 /// full-screen triangle and `fragment`, linked; the driver's log names `what` on failure.
 pub fn fullscreen_program(

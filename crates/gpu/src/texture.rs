@@ -154,6 +154,14 @@ pub fn volume(
             ),
         ));
     }
+    // SAFETY: a query on the current context.
+    let limit = unsafe { gl.get_parameter_i32(glow::MAX_3D_TEXTURE_SIZE) }.max(0) as u32;
+    if let Some(side) = size.iter().find(|s| **s > limit || **s == 0) {
+        return Err(GlError::new(
+            what,
+            format!("a side of {side} texels ({w}x{h}x{d}); this driver's 3D textures take sides of 1 to {limit} texels (GL_MAX_3D_TEXTURE_SIZE): make every side at most {limit}"),
+        ));
+    }
     let (internal, format) = if channels == 1 {
         (glow::R8, glow::RED)
     } else {

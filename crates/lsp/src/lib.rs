@@ -15,6 +15,7 @@ mod queue;
 mod settings;
 mod symbols;
 mod targets;
+mod transport;
 
 use anyhow::{Context, Result};
 use lsp_server::{Connection, Message, Notification, Request, Response};
@@ -40,13 +41,11 @@ pub fn serve() -> Result<()> {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_IGN);
     }
-    let (connection, io_threads) = Connection::stdio();
+    let (connection, transport) = transport::stdio();
     let served = serve_on(&connection);
     drop(connection);
-    // The reader ends with stdin; a writer to a closed pipe ends with an error.
-    if let Err(e) = io_threads.join() {
-        eprintln!("marchlab lsp: the editor's connection closed ({e}); stopping");
-    }
+    // Every reply sent is written before the process ends.
+    transport.join();
     served
 }
 

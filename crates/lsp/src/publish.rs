@@ -77,7 +77,9 @@ impl Board {
 /// in UTF-16 units as LSP counts them.
 pub fn range_of(text: &str, line: u32, column: Option<u32>) -> Range {
     let index = line.saturating_sub(1);
-    let content = text.lines().nth(index as usize).unwrap_or("");
+    let content = crate::symbols::lsp_lines(text)
+        .nth(index as usize)
+        .unwrap_or("");
     let end = content.encode_utf16().count() as u32;
     let start = column
         .map(|c| {

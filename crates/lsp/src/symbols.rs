@@ -34,7 +34,7 @@ pub struct Def {
     pub kind: DefKind,
     /// 1-based line.
     pub line: u32,
-    /// 0-based column of the name, in characters.
+    /// 0-based column of the name, in UTF-16 units (as LSP counts them).
     pub column: u32,
     /// The defining line, trimmed (a function's signature).
     pub detail: String,
@@ -59,7 +59,7 @@ pub fn definitions(text: &str) -> Vec<Def> {
         ]
     });
     let mut out = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
+    for (i, raw) in lsp_lines(text).enumerate() {
         let code = raw.split("//").next().unwrap_or("");
         for (kind, re) in patterns {
             let Some(c) = re.captures(code) else { continue };
@@ -73,7 +73,7 @@ pub fn definitions(text: &str) -> Vec<Def> {
                 name: name.as_str().to_string(),
                 kind: *kind,
                 line: i as u32 + 1,
-                column: code[..name.start()].chars().count() as u32,
+                column: code[..name.start()].encode_utf16().count() as u32,
                 detail: code.trim().trim_end_matches('{').trim().to_string(),
             });
             break;
@@ -139,22 +139,48 @@ pub fn scope(file: &Path, roots: &[PathBuf], unsaved: &Unsaved) -> Scope {
     }
 }
 
+/// The lines of `text` as LSP counts them: `\r\n`, `\n` and a lone `\r` each end one.
+pub fn lsp_lines(text: &str) -> impl Iterator<Item = &str> {
+    let mut rest = Some(text);
+    std::iter::from_fn(move || {
+        let t = rest?;
+        match t.find(['\r', '\n']) {
+            Some(i) => {
+                let skip = if t[i..].starts_with("\r\n") { 2 } else { 1 };
+                rest = Some(&t[i + skip..]).filter(|r| !r.is_empty());
+                Some(&t[..i])
+            }
+            None => {
+                rest = None;
+                (!t.is_empty()).then_some(t)
+            }
+        }
+    })
+}
+
+/// The byte offset in `line` of a UTF-16 column: the char boundary at or before it (a
+/// column inside a surrogate pair is the character's start), the line's end past it.
+pub fn byte_of_utf16(line: &str, utf16_col: u32) -> usize {
+    let mut units = 0u32;
+    for (i, ch) in line.char_indices() {
+        let next = units + ch.len_utf16() as u32;
+        if next > utf16_col {
+            return i;
+        }
+        units = next;
+    }
+    line.len()
+}
+
 /// The identifier under a 0-based line and UTF-16 column of `text`.
 pub fn word_at(text: &str, line: u32, utf16_col: u32) -> Option<String> {
-    let content = text.lines().nth(line as usize)?;
-    let mut units = 0u32;
-    let mut at = content.len();
-    for (i, ch) in content.char_indices() {
-        if units >= utf16_col {
-            at = i;
-            break;
-        }
-        units += ch.len_utf16() as u32;
-    }
+    let content = lsp_lines(text).nth(line as usize)?;
+    let at = byte_of_utf16(content, utf16_col);
     let is_ident = |c: char| c.is_ascii_alphanumeric() || c == '_';
     let start = content[..at]
-        .rfind(|c: char| !is_ident(c))
-        .map_or(0, |i| i + 1);
+        .char_indices()
+        .rfind(|(_, c)| !is_ident(*c))
+        .map_or(0, |(i, c)| i + c.len_utf8());
     let end = content[at..]
         .find(|c: char| !is_ident(c))
         .map_or(content.len(), |i| at + i);
@@ -227,5 +253,46 @@ mod tests {
         assert_eq!(word_at(text, 1, 17).as_deref(), Some("sdBox"));
         assert_eq!(word_at(text, 1, 0), None);
         assert_eq!(word_at(text, 9, 0), None);
+        let astral = "// 😀 sdSphere\r\nx\ry";
+        assert_eq!(word_at(astral, 0, 4), None);
+        assert_eq!(word_at(astral, 0, 7).as_deref(), Some("sdSphere"));
+        assert_eq!(word_at(astral, 2, 0).as_deref(), Some("y"));
+    }
+
+    #[test]
+    fn every_utf16_position_maps_to_a_char_boundary_in_text_with_astral_characters() {
+        // A deterministic sweep over mixed text stands in for random positions: every line,
+        // every column up to past the end, in text of 1-, 2-, 3- and 4-byte characters.
+        let pieces = [
+            "a", "_b1", " ", "é", "€", "😀", "𝄞x", "\t", "\r\n", "\r", "\n",
+        ];
+        let mut seed = 0x2545_f491_u32;
+        for _ in 0..200 {
+            let mut text = String::new();
+            for _ in 0..12 {
+                seed ^= seed << 13;
+                seed ^= seed >> 17;
+                seed ^= seed << 5;
+                text.push_str(pieces[seed as usize % pieces.len()]);
+            }
+            for (n, line) in lsp_lines(&text).enumerate() {
+                let units = line.encode_utf16().count() as u32;
+                for col in 0..units + 3 {
+                    let b = byte_of_utf16(line, col);
+                    assert!(line.is_char_boundary(b), "{text:?} line {n} col {col}");
+                    let w = word_at(&text, n as u32, col);
+                    assert!(w.is_none_or(|w| line.contains(&w)), "{text:?}");
+                }
+            }
+            let _ = definitions(&text);
+        }
+    }
+
+    #[test]
+    fn lines_end_at_crlf_lf_and_a_lone_cr() {
+        let got: Vec<&str> = lsp_lines("a\r\nb\rc\nd").collect();
+        assert_eq!(got, ["a", "b", "c", "d"]);
+        assert_eq!(lsp_lines("a\n").count(), 1);
+        assert_eq!(lsp_lines("").count(), 0);
     }
 }

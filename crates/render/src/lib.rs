@@ -5,6 +5,7 @@
 #![warn(missing_docs)]
 
 pub mod engine;
+pub mod export_check;
 pub mod inspect;
 pub mod progressive;
 pub mod refine;

@@ -11,6 +11,7 @@ pub mod callgraph;
 mod diagnostics;
 pub mod glsl_scan;
 mod located;
+pub mod macros;
 pub mod preprocess;
 mod reads;
 mod shadertoy_wrap;

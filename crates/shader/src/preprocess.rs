@@ -9,18 +9,27 @@ use std::collections::HashMap;
 
 /// `source` with the lines of inactive branches blanked (directives blanked too).
 pub fn active_lines(source: &str) -> String {
-    resolve(source, false)
+    resolve(source, false, &[])
 }
 
 /// `source` with its conditionals resolved: inactive branches and every directive blanked
 /// but the active `#define` / `#undef` lines (code still uses the macros). What an exported
 /// program keeps.
 pub fn resolve_conditionals(source: &str) -> String {
-    resolve(source, true)
+    resolve(source, true, &[])
 }
 
-fn resolve(source: &str, keep_defines: bool) -> String {
-    let mut defines: HashMap<String, String> = HashMap::new();
+/// Like [`resolve_conditionals`], with `predefined` macros defined before the first line
+/// (as a target compiler defines `GL_ES`).
+pub fn resolve_conditionals_with(source: &str, predefined: &[(&str, &str)]) -> String {
+    resolve(source, true, predefined)
+}
+
+fn resolve(source: &str, keep_defines: bool, predefined: &[(&str, &str)]) -> String {
+    let mut defines: HashMap<String, String> = predefined
+        .iter()
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect();
     // Per nesting level: (this branch active, some branch of the group was taken, parent active).
     let mut stack: Vec<(bool, bool, bool)> = Vec::new();
     let mut out = String::with_capacity(source.len());

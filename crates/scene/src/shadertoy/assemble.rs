@@ -3,11 +3,11 @@
 
 use std::path::{Path, PathBuf};
 
+use super::entry::{check_entry, EntryKind};
 use super::project::{Channel, PassSpec, ProjectSpec, CUBE_A, PASSES, SETTINGS};
 use crate::error::SceneError;
 use marchlab_shader::{
-    assemble_traced, AssembleError, AssembleOptions, Assembled, ChannelSampler, Reads, Seen,
-    Unsaved,
+    assemble_traced, AssembleOptions, Assembled, ChannelSampler, Reads, Seen, Unsaved,
 };
 
 /// One buffer pass, ready to compile.
@@ -44,7 +44,7 @@ pub fn assemble_project(
         let assembled = match assemble_pass(&spec, pass, roots, defines, unsaved, reads) {
             Ok(a) => a,
             Err(e) => {
-                errors.push(e.into());
+                errors.push(e);
                 continue;
             }
         };
@@ -122,7 +122,7 @@ fn assemble_pass(
     defines: &[(String, String)],
     unsaved: &Unsaved,
     reads: &mut Reads,
-) -> Result<Assembled, AssembleError> {
+) -> Result<Assembled, SceneError> {
     let mut defines = defines.to_vec();
     if pass.buffer.is_some() {
         defines.push(("MARCHLAB_BUFFER_PASS".into(), "1".into()));
@@ -147,29 +147,20 @@ fn assemble_pass(
     };
     let (assembled, r) = assemble_traced(&pass.file, &opts);
     reads.merge(r);
-    assembled.and_then(|a| entry_of_pass(a, &pass.file))
-}
-
-/// A pass must be Shadertoy's `mainImage` (the assembler wrapped it); one that defines
-/// `main()` is told so at its line.
-fn entry_of_pass(assembled: Assembled, file: &Path) -> Result<Assembled, AssembleError> {
-    if assembled.shadertoy {
-        return Ok(assembled);
+    let assembled = assembled?;
+    let cube = pass.buffer == Some(CUBE_A);
+    if cube || !assembled.shadertoy {
+        // The entry at the user's own line, before the driver could point into the wrapper.
+        let text = unsaved
+            .read(&pass.file)
+            .map(|b| String::from_utf8_lossy(&b).into_owned())
+            .unwrap_or_default();
+        let kind = if cube {
+            EntryKind::Cube
+        } else {
+            EntryKind::Image
+        };
+        check_entry(&pass.file, &text, kind)?;
     }
-    if marchlab_shader::glsl_scan::defines_fn(&assembled.source, "main") {
-        let line = std::fs::read_to_string(file)
-            .ok()
-            .and_then(|t| {
-                t.lines()
-                    .position(|l| marchlab_shader::glsl_scan::defines_fn(l, "main"))
-            })
-            .map_or(1, |i| i as u32 + 1);
-        return Err(AssembleError::PassMain {
-            file: file.to_path_buf(),
-            line,
-        });
-    }
-    Err(AssembleError::NoEntry {
-        file: file.to_path_buf(),
-    })
+    Ok(assembled)
 }

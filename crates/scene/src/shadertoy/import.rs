@@ -129,6 +129,9 @@ pub fn import(json_file: &Path, out: &Path, noise: bool) -> Result<Imported, Imp
         if let Some((line, col)) = nul_at(&pass.code) {
             return Err(ctx.input_err(pass, None, format!("the code holds a NUL byte at line {line}, column {col}; GLSL cannot contain one: remove it from the JSON")));
         }
+        if *role == Role::Sound && !pass.inputs.is_empty() {
+            return Err(ctx.input_err(pass, None, format!("the sound pass reads {} channel(s); marchlab's sound pass reads none (it would write a project that does not load): remove the sound pass's inputs from the JSON, or the sound pass itself", pass.inputs.len())));
+        }
         files.push((
             format!("{}.glsl", role.stem()),
             pass.code.clone().into_bytes(),
@@ -323,11 +326,22 @@ fn binding(
         "keyboard" => Ok("{ keyboard = true }".to_string()),
         "cubemap" => {
             let id = id_text(input.id.as_ref());
-            if id.and_then(|id| buffer_of_id.get(&id).copied()) == Some(CUBE_A) {
+            let by_id = id.as_ref().and_then(|id| buffer_of_id.get(id).copied()) == Some(CUBE_A);
+            // A cube pass whose outputs the JSON lost is still the cubemap its readers name
+            // by Shadertoy's Cube A id, or by no media at all.
+            let cube_pass = roles.contains(&Role::Buffer(CUBE_A))
+                && (id.as_deref() == Some(CUBE_A_ID) || src.is_empty());
+            if by_id || cube_pass {
                 return Ok("{ cubemap = \"cube_a\" }".to_string());
             }
+            if src.is_empty() {
+                return Err(err("a cubemap input with neither media (`src`) nor a Cube A pass to read: bind a cubemap in shadertoy.toml after importing, or add the Cube A pass to the JSON".into()));
+            }
+            if let Some(name) = local_copy(ctx, src, files)? {
+                return Ok(format!("{{ cubemap = \"{name}\", filter = \"{filter}\" }}"));
+            }
             if !ctx.noise {
-                return Err(ctx.input_err(pass, Some(channel), format!("cubemap {src} is Shadertoy media, not available offline; bind its six faces in shadertoy.toml after importing, or pass --noise to substitute the generated sky")));
+                return Err(ctx.input_err(pass, Some(channel), format!("cubemap {src} is Shadertoy media, not available offline; put {} (a 2:1 panorama or a 4:3 / 3:4 cross) next to the JSON, or import with --noise (the generated sky stands in) and then bind your own in shadertoy.toml (cubemap = \"env.png\")", media_name(src))));
             }
             imported.substituted.push(format!(
                 "{} iChannel{channel}: {src} -> the generated sky (cubemap)",
@@ -343,8 +357,11 @@ fn binding(
             ))
         }
         "video" | "webcam" => {
+            if let Some(name) = local_copy(ctx, src, files)? {
+                return Ok(format!("{{ video = \"{name}\", filter = \"{filter}\", wrap = \"{wrap}\", vflip = {vflip} }}"));
+            }
             if !ctx.noise {
-                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; bind a video file in shadertoy.toml after importing (video = \"clip.mp4\"), or pass --noise to show a moving generated pattern", kind = input.ctype.as_deref().unwrap_or("video"))));
+                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; put {} next to the JSON, or import with --noise (a moving generated pattern stands in) and then bind your own in shadertoy.toml (video = \"clip.mp4\")", media_name(src), kind = input.ctype.as_deref().unwrap_or("video"))));
             }
             imported.substituted.push(format!(
                 "{} iChannel{channel}: {src} -> the generated pattern (video)",
@@ -357,8 +374,11 @@ fn binding(
             Ok(format!("{{ video = \"pattern\", filter = \"{filter}\", wrap = \"{wrap}\", vflip = {vflip}, stand_in_for = {} }}", toml_string(src)))
         }
         "music" | "musicstream" | "mic" => {
+            if let Some(name) = local_copy(ctx, src, files)? {
+                return Ok(format!("{{ music = \"{name}\" }}"));
+            }
             if !ctx.noise {
-                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; bind a WAV in shadertoy.toml after importing (music = \"song.wav\"), or pass --noise to play a generated signal", kind = input.ctype.as_deref().unwrap_or("music"))));
+                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; put {} next to the JSON, or import with --noise (a generated signal stands in) and then bind your own in shadertoy.toml (music = \"song.wav\")", media_name(src), kind = input.ctype.as_deref().unwrap_or("music"))));
             }
             let name = "noise_music.wav";
             if !files.iter().any(|(f, _)| f == name) {
@@ -406,6 +426,9 @@ fn binding(
     }
 }
 
+/// Shadertoy's output id of the Cube A pass.
+const CUBE_A_ID: &str = "4dX3Rr";
+
 /// Which of Shadertoy's two volumes a media path names (its file's hash), as
 /// `shadertoy.toml` spells it.
 fn volume_of_src(src: &str) -> Option<&'static str> {
@@ -423,6 +446,35 @@ fn volume_of_src(src: &str) -> Option<&'static str> {
 /// `s` as a TOML basic string.
 fn toml_string(s: &str) -> String {
     toml::Value::String(s.to_string()).to_string()
+}
+
+/// The file name a media path ends in (`/media/a/x.mp3` → `x.mp3`).
+fn media_name(src: &str) -> String {
+    Path::new(src)
+        .file_name()
+        .and_then(|n| n.to_str())
+        .filter(|n| !n.is_empty())
+        .unwrap_or("the file")
+        .to_string()
+}
+
+/// A file of the media's name next to the JSON, copied into the project: its name there.
+fn local_copy(
+    ctx: &Ctx,
+    src: &str,
+    files: &mut Vec<(String, Vec<u8>)>,
+) -> Result<Option<String>, ImportError> {
+    let name = media_name(src);
+    let local = ctx.json_file.parent().unwrap_or(Path::new(".")).join(&name);
+    if src.is_empty() || !local.is_file() {
+        return Ok(None);
+    }
+    let bytes =
+        std::fs::read(&local).map_err(|e| ctx.read_err(format!("{}: {e}", local.display())))?;
+    if !files.iter().any(|(f, _)| *f == name) {
+        files.push((name.clone(), bytes));
+    }
+    Ok(Some(name))
 }
 
 /// The project file a texture input reads: the file next to the JSON, else generated noise.

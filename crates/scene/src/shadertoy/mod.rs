@@ -8,6 +8,7 @@ mod channel;
 pub mod cube_image;
 pub mod cubemap;
 pub mod date;
+pub mod entry;
 pub mod export;
 pub mod import;
 pub mod import_json;

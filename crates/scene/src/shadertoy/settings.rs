@@ -197,7 +197,7 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
             filter,
             wrap,
             vflip: c.vflip.unwrap_or(true),
-            stand_in_for: c.stand_in_for.clone(),
+            stand_in_for: c.stand_in_for.clone().filter(|s| !s.trim().is_empty()),
         });
     }
     if let Some(m) = &c.music {
@@ -209,7 +209,7 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         };
         return Ok(Channel::Music {
             file: project_file(dir, name, "music", FIX_PATH)?,
-            stand_in_for: c.stand_in_for.clone(),
+            stand_in_for: c.stand_in_for.clone().filter(|s| !s.trim().is_empty()),
         });
     }
     if let Some(v) = &c.cubemap {
@@ -222,7 +222,7 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         return Ok(Channel::Cubemap {
             source,
             filter,
-            stand_in_for: c.stand_in_for.clone(),
+            stand_in_for: c.stand_in_for.clone().filter(|s| !s.trim().is_empty()),
         });
     }
     if let Some(v) = &c.volume {
@@ -238,7 +238,11 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
     if let Some(b) = &c.buffer {
         let index = buffer_index(b)
             .ok_or_else(|| {
-                format!("buffer `{b}`: use a, b, c or d (the image pass cannot be read)")
+                if b.eq_ignore_ascii_case("cube_a") || b.eq_ignore_ascii_case("cube a") {
+                    "Cube A is read as a cubemap: write cubemap = \"cube_a\" (a samplerCube), not buffer = \"cube_a\"".to_string()
+                } else {
+                    format!("buffer `{b}`: use a, b, c or d (the image pass cannot be read)")
+                }
             })
             .map_err(Problem)?;
         if !present[index] {
@@ -260,7 +264,7 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
             filter,
             wrap,
             vflip: c.vflip.unwrap_or(true),
-            stand_in_for: c.stand_in_for.clone(),
+            stand_in_for: c.stand_in_for.clone().filter(|s| !s.trim().is_empty()),
         });
     }
     Ok(Channel::Keyboard)

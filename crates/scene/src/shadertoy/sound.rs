@@ -21,6 +21,7 @@ pub fn assemble_sound(dir: &Path, roots: &[PathBuf]) -> Result<Option<Assembled>
         return Ok(None);
     }
     let text = std::fs::read_to_string(&file).unwrap_or_default();
+    super::entry::check_entry(&file, &text, super::entry::EntryKind::Sound)?;
     let mut defines = vec![("MARCHLAB_SOUND_PASS".to_string(), "1".to_string())];
     if by_time(&text) {
         defines.push(("MARCHLAB_SOUND_BY_TIME".into(), "1".into()));
@@ -49,7 +50,7 @@ pub fn pcm16(v: f32) -> i16 {
 }
 
 /// Whether the pass is the older `mainSound(float time)`.
-fn by_time(text: &str) -> bool {
+pub fn by_time(text: &str) -> bool {
     let Some(at) = text.find("mainSound") else {
         return false;
     };

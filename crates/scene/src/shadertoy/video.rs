@@ -80,9 +80,14 @@ impl Video {
         let text = String::from_utf8_lossy(&probe.stdout);
         let fields: Vec<&str> = text.trim().split(',').collect();
         let [w, h, rate] = fields[..] else {
-            return Err(err(
-                "no video stream; give a video file ffmpeg reads (MP4, WebM, MKV, …)".into(),
-            ));
+            // ffprobe's own reason (invalid data, a truncated file) says more than ours.
+            let why = String::from_utf8_lossy(&probe.stderr).trim().to_string();
+            let why = why.lines().last().unwrap_or("").trim();
+            return Err(err(if why.is_empty() {
+                "no video stream; give a video file ffmpeg reads (MP4, WebM, MKV, …)".into()
+            } else {
+                format!("ffprobe cannot read it ({why}); give a whole video file ffmpeg reads (MP4, WebM, MKV, …)")
+            }));
         };
         let (w, h): (u32, u32) = match (w.parse(), h.parse()) {
             (Ok(w), Ok(h)) if w > 0 && h > 0 => (w, h),

@@ -37,8 +37,13 @@ pub fn desktop(lines: &[Line]) -> Result<(), ExportError> {
     Ok(())
 }
 
-/// Whether `expr` has a `?` outside every parenthesis: the whole value is a choice.
+/// Whether `expr` has a `?` outside every parenthesis but the ones around the whole of it
+/// (`(c ? a : b)`, as a macro writes it): the whole value is a choice.
 fn chooses(expr: &str) -> bool {
+    let mut expr = expr.trim().trim_end_matches(';').trim();
+    while let Some(inner) = enclosed(expr) {
+        expr = inner.trim();
+    }
     let mut depth = 0i32;
     for c in expr.chars() {
         match c {
@@ -49,6 +54,23 @@ fn chooses(expr: &str) -> bool {
         }
     }
     false
+}
+
+/// `inner` when `expr` is `(inner)` with those two parentheses a pair.
+fn enclosed(expr: &str) -> Option<&str> {
+    let inner = expr.strip_prefix('(')?.strip_suffix(')')?;
+    let mut depth = 0i32;
+    for c in inner.chars() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            _ => {}
+        }
+        if depth < 0 {
+            return None;
+        }
+    }
+    (depth == 0).then_some(inner)
 }
 
 /// Refuse `?:` whose value is a struct: `return c ? a : b;` in a function returning a

@@ -8,15 +8,17 @@ mod check;
 mod out;
 mod prune;
 mod rewrite;
+mod webgl;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-pub use out::{Exported, Input, InputKind, Pass};
+pub use out::{origins_of, Exported, Input, InputKind, Origin, Pass, PassRole};
 use rewrite::{float, Bake, Line};
+pub use webgl::{webgl_lint, webgl_source, WebglSource};
 
 use crate::scene::{Marcher, Project, SceneConfig, Source};
-use marchlab_shader::preprocess::resolve_conditionals;
+use marchlab_shader::preprocess::resolve_conditionals_with;
 
 /// How to export.
 #[derive(Clone, Copy, Debug, Default)]
@@ -75,21 +77,21 @@ pub fn export_scene(
                 .map(|(f, l)| (f.to_path_buf(), l)),
         })
         .collect();
+    // Shadertoy's compiler defines GL_ES: scan the branches it compiles, not the desktop's.
+    let lines = resolved(&lines);
     check::desktop(&lines)?;
     if assembled.shadertoy {
         // A Shadertoy pass already: its own lines, includes flattened.
         let own: Vec<Line> = lines.into_iter().filter(|l| l.at.is_some()).collect();
-        let own = resolved(&own);
         check::struct_choice(&own)?;
-        let code = own.into_iter().map(|l| l.text).collect::<Vec<_>>();
         return Ok(Exported::single(
             title(&config),
-            collapse(&code),
+            collapse(&own),
             Vec::new(),
             notes,
         ));
     }
-    let mut lines = resolved(&lines);
+    let mut lines = lines;
     check::struct_choice(&lines)?;
     let mut channels = BTreeMap::new();
     let mut inputs = Vec::new();
@@ -117,7 +119,7 @@ pub fn export_scene(
         keep_uniforms: opts.keep_uniforms,
         camera: &camera,
     };
-    rewrite::rewrite(&mut lines, &bake)?;
+    let colour = rewrite::rewrite(&mut lines, &bake)?;
     let coord =
         "vec4 mlFragCoord; // Shadertoy's fragCoord: what marchlab's main reads for its pixel";
     lines.insert(
@@ -131,25 +133,25 @@ pub fn export_scene(
         text: String::new(),
         at: None,
     });
-    lines.extend(entry(opts.mouse_orbit).lines().map(|t| Line {
+    lines.extend(entry(opts.mouse_orbit, &colour).lines().map(|t| Line {
         text: t.to_string(),
         at: None,
     }));
     prune::prune(&mut lines, &["mainImage"]);
     prune::drop_unused_shared_defines(&mut lines);
-    let code: Vec<String> = lines.into_iter().map(|l| l.text).collect();
     Ok(Exported::single(
         title(&config),
-        collapse(&code),
+        collapse(&lines),
         inputs,
         notes,
     ))
 }
 
-/// The lines with conditionals resolved (active defines kept) and `#line`s gone.
+/// The lines with conditionals resolved as Shadertoy's compiler sees them (`GL_ES`
+/// defined; active defines kept) and `#line`s gone.
 fn resolved(lines: &[Line]) -> Vec<Line> {
     let text: String = lines.iter().map(|l| format!("{}\n", l.text)).collect();
-    resolve_conditionals(&text)
+    resolve_conditionals_with(&text, &[("GL_ES", "1")])
         .lines()
         .zip(lines)
         .map(|(t, l)| Line {
@@ -176,20 +178,28 @@ fn stem(p: &Path) -> String {
         .unwrap_or_default()
 }
 
-/// The code with runs of blank lines made one and the trailing ones gone.
-fn collapse(lines: &[String]) -> String {
-    let mut out = String::new();
+/// The code with runs of blank lines made one and the trailing ones gone, and where each
+/// line came from.
+fn collapse(lines: &[Line]) -> (String, Vec<out::Origin>) {
+    let mut kept: Vec<&Line> = Vec::new();
     let mut blank = true;
     for l in lines {
-        let empty = l.trim().is_empty();
+        let empty = l.text.trim().is_empty();
         if empty && blank {
             continue;
         }
-        out.push_str(l.trim_end());
-        out.push('\n');
+        kept.push(l);
         blank = empty;
     }
-    out.trim_end().to_string() + "\n"
+    while kept.last().is_some_and(|l| l.text.trim().is_empty()) {
+        kept.pop();
+    }
+    let mut code = String::new();
+    for l in &kept {
+        code.push_str(l.text.trim_end());
+        code.push('\n');
+    }
+    (code, kept.into_iter().map(|l| l.at.clone()).collect())
 }
 
 /// The camera uniforms as the engine sends them (f32), as constants or an `iMouse` orbit.
@@ -234,13 +244,13 @@ void mlOrbit() {{
 }
 
 /// `mainImage`: marchlab's `main`, renamed `marchlabMain`, on Shadertoy's pixel.
-fn entry(orbit: bool) -> String {
+fn entry(orbit: bool, colour: &str) -> String {
     format!(
         "// Shadertoy's entry: marchlab's main for this pixel.
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {{
     mlFragCoord = vec4(fragCoord, 0.0, 1.0);{}
     marchlabMain();
-    fragColor = mlFragColor;
+    fragColor = {colour};
 }}",
         if orbit { "\n    mlOrbit();" } else { "" }
     )

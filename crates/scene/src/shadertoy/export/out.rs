@@ -8,12 +8,59 @@ use serde_json::{json, Value};
 
 use super::ExportError;
 use crate::scene::Project;
-use crate::shadertoy::project::{Channel, Filter, ProjectSpec, Wrap, SETTINGS};
+use crate::shadertoy::cubemap::CubeSource;
+use crate::shadertoy::project::{Channel, Filter, ProjectSpec, Wrap, CUBE_A, SETTINGS};
+use crate::shadertoy::sound::SOUND;
+use crate::shadertoy::volume::VolumeSource;
 
-/// Shadertoy's output ids of Buffer A–D and the Image pass.
+/// Shadertoy's output ids of Buffer A–D, Cube A and the Image pass.
 const BUFFER_IDS: [&str; 4] = ["4dXGR8", "XsXGR8", "4sXGR8", "XdfGR8"];
+const CUBE_A_ID: &str = "4dX3Rr";
 const IMAGE_ID: &str = "4dfGRr";
 const KEYBOARD_ID: &str = "4dXGRr";
+/// Shadertoy's "Forest" cubemap: what a marchlab sky is exported as (the picture differs).
+const FOREST_ID: &str = "XsX3zn";
+const FOREST_SRC: &str =
+    "/media/a/94284d43be78f00eb6b298e6d78656a1b34e2b91b34940d02f1ca8b22310e8a0.png";
+/// Shadertoy's two noise volumes, by their media files (as `import-shadertoy` knows them).
+const GRAY_NOISE_SRC: &str =
+    "/media/a/27012b4eadd0c3ce12498b867058e4f717ce79e460c92fb3a5ab4ffb20e9dd34.bin";
+const RGBA_NOISE_SRC: &str =
+    "/media/a/aea6b99da1d53055107966b59ac5444fc8bc7b3ce2d0bbb6a4a3cbae1d97f3aa.bin";
+
+/// Which of Shadertoy's passes a pass is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PassRole {
+    /// Buffer 0..3 (A..D).
+    Buffer(usize),
+    /// Cube A (`mainCubemap`).
+    Cube,
+    /// The sound pass (`mainSound`).
+    Sound,
+    /// The Image pass.
+    Image,
+}
+
+impl PassRole {
+    /// The role of a project pass's `buffer` field (`None`: the image).
+    pub fn of_buffer(buffer: Option<usize>) -> Self {
+        match buffer {
+            Some(CUBE_A) => Self::Cube,
+            Some(b) => Self::Buffer(b),
+            None => Self::Image,
+        }
+    }
+
+    /// Shadertoy's tab name.
+    pub fn name(self) -> String {
+        match self {
+            Self::Buffer(b) => format!("Buffer {}", ["A", "B", "C", "D"][b.min(3)]),
+            Self::Cube => "Cube A".into(),
+            Self::Sound => "Sound".into(),
+            Self::Image => "Image".into(),
+        }
+    }
+}
 
 /// What one channel reads.
 #[derive(Clone, Debug, PartialEq)]
@@ -33,6 +80,26 @@ pub enum InputKind {
     },
     /// Shadertoy's keyboard.
     Keyboard,
+    /// The Cube A pass's cubemap.
+    CubePass(String),
+    /// One of Shadertoy's cubemaps: its id and media path, and the filter.
+    Cubemap {
+        /// Shadertoy's media id (empty when only the path is known).
+        id: String,
+        /// Its media path.
+        src: String,
+        /// Filter.
+        filter: String,
+    },
+    /// One of Shadertoy's noise volumes by its media path.
+    Volume {
+        /// Its media path.
+        src: String,
+        /// Filter.
+        filter: String,
+        /// Wrap.
+        wrap: String,
+    },
 }
 
 /// One `iChannelN`.
@@ -44,15 +111,43 @@ pub struct Input {
     pub kind: InputKind,
 }
 
+/// Where a line of exported code came from: the user's file and 1-based line.
+pub type Origin = Option<(PathBuf, u32)>;
+
 /// One pass.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Pass {
-    /// `None`: the Image pass; else the buffer.
-    pub buffer: Option<usize>,
+    /// Which pass.
+    pub role: PassRole,
     /// Its GLSL.
     pub code: String,
+    /// Where each line of `code` came from (`None`: written by the exporter).
+    pub origins: Vec<Origin>,
     /// Its channels.
     pub inputs: Vec<Input>,
+}
+
+/// Each line of a file's `text` as coming from that line of `file`.
+pub fn origins_of(file: &Path, text: &str) -> Vec<Origin> {
+    (1..=text.lines().count() as u32)
+        .map(|l| Some((file.to_path_buf(), l)))
+        .collect()
+}
+
+impl Pass {
+    /// The sampler type Shadertoy declares `iChannelN` with for this pass's inputs.
+    pub fn sampler(&self, channel: usize) -> &'static str {
+        match self
+            .inputs
+            .iter()
+            .find(|i| i.channel == channel)
+            .map(|i| &i.kind)
+        {
+            Some(InputKind::CubePass(_) | InputKind::Cubemap { .. }) => "samplerCube",
+            Some(InputKind::Volume { .. }) => "sampler3D",
+            _ => "sampler2D",
+        }
+    }
 }
 
 /// An export: passes in run order (buffers, then Image), the Common code, the notes.
@@ -62,20 +157,26 @@ pub struct Exported {
     pub title: String,
     /// Passes, the Image pass last.
     pub passes: Vec<Pass>,
-    /// Code every pass starts with.
-    pub common: Option<String>,
+    /// Code every pass starts with, and where its lines came from.
+    pub common: Option<(String, Vec<Origin>)>,
     /// What the user must do when publishing (channels to fill), what was left out.
     pub notes: Vec<String>,
 }
 
 impl Exported {
     /// One Image pass.
-    pub fn single(title: String, code: String, inputs: Vec<Input>, notes: Vec<String>) -> Self {
+    pub fn single(
+        title: String,
+        (code, origins): (String, Vec<Origin>),
+        inputs: Vec<Input>,
+        notes: Vec<String>,
+    ) -> Self {
         Self {
             title,
             passes: vec![Pass {
-                buffer: None,
+                role: PassRole::Image,
                 code,
+                origins,
                 inputs,
             }],
             common: None,
@@ -103,7 +204,7 @@ impl Exported {
         }
         let image = self.passes.last().map_or("", |p| p.code.as_str());
         let mut text = self.header();
-        if let Some(common) = &self.common {
+        if let Some((common, _)) = &self.common {
             text.push_str("// ---- Common (paste into Shadertoy's Common tab) ----\n");
             text.push_str(common);
             text.push_str("// ---- Image ----\n");
@@ -127,25 +228,26 @@ impl Exported {
     pub fn json(&self) -> Value {
         let header = self.header();
         let mut passes: Vec<Value> = Vec::new();
-        if let Some(common) = &self.common {
+        if let Some((common, _)) = &self.common {
             passes.push(json!({"inputs": [], "outputs": [], "code": common, "name": "Common", "description": "", "type": "common"}));
         }
         for p in &self.passes {
-            let (name, kind, id) = match p.buffer {
-                Some(b) => (
-                    format!("Buffer {}", ["A", "B", "C", "D"][b]),
+            let (kind, outputs) = match p.role {
+                PassRole::Buffer(b) => (
                     "buffer",
-                    BUFFER_IDS[b],
+                    json!([{"id": BUFFER_IDS[b.min(3)], "channel": 0}]),
                 ),
-                None => ("Image".to_string(), "image", IMAGE_ID),
+                PassRole::Cube => ("cubemap", json!([{"id": CUBE_A_ID, "channel": 0}])),
+                PassRole::Sound => ("sound", json!([])),
+                PassRole::Image => ("image", json!([{"id": IMAGE_ID, "channel": 0}])),
             };
-            let code = if p.buffer.is_none() {
+            let code = if p.role == PassRole::Image {
                 format!("{header}{}", p.code)
             } else {
                 p.code.clone()
             };
             let inputs: Vec<Value> = p.inputs.iter().map(input_json).collect();
-            passes.push(json!({"inputs": inputs, "outputs": [{"id": id, "channel": 0}], "code": code, "name": name, "description": "", "type": kind}));
+            passes.push(json!({"inputs": inputs, "outputs": outputs, "code": code, "name": p.role.name(), "description": "", "type": kind}));
         }
         json!({"Shader": {"ver": "0.1", "info": {"id": "", "name": self.title, "description": self.notes.join("\n"), "tags": ["marchlab"]}, "renderpass": passes}})
     }
@@ -172,6 +274,15 @@ fn input_json(i: &Input) -> Value {
         InputKind::Keyboard => {
             json!({"id": KEYBOARD_ID, "channel": i.channel, "type": "keyboard", "src": "/presets/tex00.jpg", "sampler": sampler("nearest", "clamp", false)})
         }
+        InputKind::CubePass(filter) => {
+            json!({"id": CUBE_A_ID, "channel": i.channel, "type": "cubemap", "src": "/media/previz/cubemap00.png", "sampler": sampler(filter, "clamp", false)})
+        }
+        InputKind::Cubemap { id, src, filter } => {
+            json!({"id": id, "channel": i.channel, "type": "cubemap", "src": src, "sampler": sampler(filter, "clamp", false)})
+        }
+        InputKind::Volume { src, filter, wrap } => {
+            json!({"id": "", "channel": i.channel, "type": "volume", "src": src, "sampler": sampler(filter, wrap, false)})
+        }
     }
 }
 
@@ -190,6 +301,7 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
     let mut notes = Vec::new();
     let mut passes = Vec::new();
     for pass in &spec.passes {
+        let role = PassRole::of_buffer(pass.buffer);
         let mut inputs = Vec::new();
         for (channel, c) in pass.channels.iter().enumerate() {
             let kind = match c {
@@ -208,7 +320,7 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
                     vflip,
                     ..
                 }) => {
-                    notes.push(format!("{} iChannel{channel}: fill with a texture from Shadertoy's media (marchlab read {})", pass_name(pass.buffer), file.display()));
+                    notes.push(format!("{} iChannel{channel}: fill with a texture from Shadertoy's media (marchlab read {})", role.name(), file.display()));
                     InputKind::Texture {
                         file: file.clone(),
                         filter: filter_word(*filter).into(),
@@ -218,42 +330,84 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
                 }
                 Some(Channel::Keyboard) => InputKind::Keyboard,
                 Some(Channel::Video { source, .. }) => {
-                    notes.push(format!("{} iChannel{channel}: bind a video on Shadertoy (marchlab reads {source:?})", pass_name(pass.buffer)));
+                    notes.push(format!("{} iChannel{channel}: bind a video on Shadertoy (marchlab reads {source:?})", role.name()));
                     continue;
                 }
                 Some(Channel::Music { file, .. }) => {
                     notes.push(format!(
                         "{} iChannel{channel}: bind a music input on Shadertoy (marchlab plays {})",
-                        pass_name(pass.buffer),
+                        role.name(),
                         file.display()
                     ));
                     continue;
                 }
-                Some(Channel::Cubemap { source, .. }) => {
-                    notes.push(format!("{} iChannel{channel}: bind a cubemap from Shadertoy's media (marchlab reads {source})", pass_name(pass.buffer)));
-                    continue;
-                }
-                Some(Channel::Volume { source, .. }) => {
-                    notes.push(format!("{} iChannel{channel}: bind {} from Shadertoy's media (marchlab reads {source})", pass_name(pass.buffer), match source {
-                        crate::shadertoy::volume::VolumeSource::GrayNoise => "Gray Noise 3D",
-                        _ => "RGBA Noise 3D",
-                    }));
-                    continue;
+                Some(Channel::Cubemap {
+                    source,
+                    filter,
+                    stand_in_for,
+                }) => cube_input(
+                    role,
+                    channel,
+                    source,
+                    filter_word(*filter),
+                    stand_in_for.as_deref(),
+                    &mut notes,
+                ),
+                Some(Channel::Volume {
+                    source,
+                    filter,
+                    wrap,
+                }) => {
+                    let src = match source {
+                        VolumeSource::GrayNoise => GRAY_NOISE_SRC,
+                        VolumeSource::RgbaNoise => RGBA_NOISE_SRC,
+                        VolumeSource::File(f) => {
+                            notes.push(format!("{} iChannel{channel}: Shadertoy has no volume of your own; RGBA Noise 3D is bound in place of {} (the picture differs)", role.name(), f.display()));
+                            RGBA_NOISE_SRC
+                        }
+                    };
+                    InputKind::Volume {
+                        src: src.into(),
+                        filter: filter_word(*filter).into(),
+                        wrap: wrap_word(*wrap).into(),
+                    }
                 }
                 Some(Channel::Empty { was }) => {
-                    notes.push(format!("{} iChannel{channel}: empty (the imported JSON named {was}, which it had no pass for)", pass_name(pass.buffer)));
+                    notes.push(format!("{} iChannel{channel}: empty (the imported JSON named {was}, which it had no pass for)", role.name()));
                     continue;
                 }
             };
             inputs.push(Input { channel, kind });
         }
+        let code = read(&pass.file)?;
         passes.push(super::Pass {
-            buffer: pass.buffer,
-            code: read(&pass.file)?,
+            role,
+            origins: origins_of(&pass.file, &code),
+            code,
             inputs,
         });
     }
-    let common = spec.common.as_deref().map(read).transpose()?;
+    let sound = dir.join(SOUND);
+    if sound.is_file() {
+        // Shadertoy's sound pass reads no channel marchlab binds; it runs before the image.
+        let image = passes.len() - 1;
+        passes.insert(
+            image,
+            super::Pass {
+                role: PassRole::Sound,
+                origins: origins_of(&sound, &read(&sound)?),
+                code: read(&sound)?,
+                inputs: Vec::new(),
+            },
+        );
+    }
+    let common = match spec.common.as_deref() {
+        Some(f) => {
+            let text = read(f)?;
+            Some((text.clone(), origins_of(f, &text)))
+        }
+        None => None,
+    };
     let title = format!(
         "{} (marchlab project)",
         dir.file_name()
@@ -268,10 +422,32 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
     })
 }
 
-fn pass_name(buffer: Option<usize>) -> String {
-    buffer.map_or("Image".into(), |b| {
-        format!("Buffer {}", ["A", "B", "C", "D"][b])
-    })
+/// A cubemap channel as Shadertoy's input: Cube A's output, or one of its cubemaps.
+fn cube_input(
+    role: PassRole,
+    channel: usize,
+    source: &CubeSource,
+    filter: &str,
+    stand_in_for: Option<&str>,
+    notes: &mut Vec<String>,
+) -> InputKind {
+    if *source == CubeSource::Pass {
+        return InputKind::CubePass(filter.into());
+    }
+    if let Some(src) = stand_in_for.filter(|s| !s.is_empty()) {
+        // Imported with --noise: the media it stood in for goes back.
+        return InputKind::Cubemap {
+            id: String::new(),
+            src: src.into(),
+            filter: filter.into(),
+        };
+    }
+    notes.push(format!("{} iChannel{channel}: Shadertoy's Forest cubemap is bound in place of {source} (the picture differs; pick another in Shadertoy's media)", role.name()));
+    InputKind::Cubemap {
+        id: FOREST_ID.into(),
+        src: FOREST_SRC.into(),
+        filter: filter.into(),
+    }
 }
 
 fn filter_word(f: Filter) -> &'static str {

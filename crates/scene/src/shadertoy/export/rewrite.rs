@@ -71,15 +71,39 @@ fn patterns() -> &'static (Regex, Regex, Regex) {
         let re = |s: &str| Regex::new(s).expect("pattern");
         (
             re(r"^\s*uniform\s+(?:(?:highp|mediump|lowp)\s+)?(?P<ty>\w+)\s+(?P<name>\w+)\s*(?P<rest>[^;]*);"),
-            re(r"^\s*layout\s*\(\s*location\s*=\s*\d+\s*\)\s*out\s+(?P<ty>\w+)\s+(?P<name>\w+)\s*;"),
+            re(r"^\s*(?:layout\s*\(\s*location\s*=\s*(?P<loc>\d+)\s*\)\s*)?out\s+(?:(?:highp|mediump|lowp)\s+)?(?P<ty>\w+)\s+(?P<name>\w+)\s*;"),
             re(r"\bvoid\s+main\s*\(\s*\)"),
         )
     })
 }
 
-/// Rewrite `lines` in place; an error names the line that cannot be carried over.
-pub fn rewrite(lines: &mut [Line], bake: &Bake) -> Result<(), ExportError> {
+/// Names the export writes itself: a user's identifier of the same name would clash.
+const EXPORT_OWN: &[&str] = &[
+    "marchlabMain",
+    "mlFragCoord",
+    "mlFragColor",
+    "mlFragStats",
+    "mlOrbit",
+];
+
+/// Rewrite `lines` in place; the name of the colour output (location 0, or the one output
+/// without a location), which `mainImage` hands to Shadertoy. An error names the line
+/// that cannot be carried over.
+pub fn rewrite(lines: &mut [Line], bake: &Bake) -> Result<String, ExportError> {
     let (uniform, output, main) = patterns();
+    if let Some((l, name)) = lines.iter().find_map(|l| {
+        let code = l.text.split("//").next().unwrap_or("");
+        EXPORT_OWN
+            .iter()
+            .find(|n| replace_word(code, n, "") != code)
+            .map(|n| (l, n))
+    }) {
+        return Err(refusal(
+            l,
+            &format!("`{name}` is a name the Shadertoy export writes itself; rename yours"),
+        ));
+    }
+    let mut colour: Option<String> = None;
     let mut camera_done = false;
     let mut dropped = false;
     for line in lines.iter_mut() {
@@ -120,12 +144,26 @@ pub fn rewrite(lines: &mut [Line], bake: &Bake) -> Result<(), ExportError> {
             continue;
         }
         if let Some(c) = output.captures(&line.text) {
-            line.text = format!("{} {};", &c["ty"], &c["name"]);
+            // Shadertoy owns the pass's one output: marchlab's outputs become globals.
+            let first = c.name("loc").is_none_or(|l| l.as_str().parse() == Ok(0));
+            let name = replace_words(&c["name"]);
+            if first && colour.is_none() && c["ty"] == *"vec4" {
+                colour = Some(name.clone());
+            }
+            line.text = format!("{} {name};", &c["ty"]);
+            continue;
         }
         line.text = main.replace(&line.text, "void marchlabMain()").into_owned();
         line.text = replace_words(&line.text);
     }
-    Ok(())
+    colour.ok_or_else(|| ExportError::Construct {
+        file: lines
+            .iter()
+            .find_map(|l| l.at.as_ref().map(|(f, _)| f.clone()))
+            .unwrap_or_else(|| PathBuf::from("<marchlab generated>")),
+        line: 0,
+        what: "declares no `out vec4` colour for `main` to write; add `out vec4 fragColor;` and write the pixel's colour to it".into(),
+    })
 }
 
 fn refusal(line: &Line, what: &str) -> ExportError {
