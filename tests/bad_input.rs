@@ -4,6 +4,8 @@
 
 #[path = "bad_input/cases.rs"]
 mod bad_input_files;
+#[path = "bad_input/surfaces.rs"]
+mod surface_files;
 
 use std::path::Path;
 use std::process::Command;
@@ -102,6 +104,37 @@ fn every_bad_input_gets_a_clear_error_and_no_abort() {
         CASES.len(),
         failures.join("\n")
     );
+}
+
+#[test]
+fn every_bad_input_on_the_shadertoy_export_and_sound_surfaces_is_named() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    surface_files::setup(dir.path());
+    let failures: Vec<String> = surface_files::CASES
+        .iter()
+        .filter_map(|c| run_case(dir.path(), c).err())
+        .collect();
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases failed:\n{}",
+        failures.len(),
+        surface_files::CASES.len(),
+        failures.join("\n")
+    );
+    for dir_not_written in ["snd_imported", "cube_imported", "music_imported"] {
+        assert!(
+            !dir.path().join(dir_not_written).exists(),
+            "{dir_not_written}"
+        );
+    }
+    for file_not_written in ["s.wav", "out.mp3", "x.txt", "snd.glsl"] {
+        assert!(
+            !dir.path().join(file_not_written).exists(),
+            "{file_not_written}"
+        );
+    }
+    let toml = std::fs::read_to_string(dir.path().join("cube_lost/shadertoy.toml")).expect("toml");
+    assert!(toml.contains("cubemap = \"cube_a\""), "{toml}");
 }
 
 #[test]

@@ -273,3 +273,62 @@ fn an_orbit_camera_and_kept_uniforms_render_the_preset_until_the_mouse_moves() {
         assert!(e.psnr_db >= 40.0, "{flag}: {:.2} dB", e.psnr_db);
     }
 }
+
+#[test]
+fn cube_sound_volume_and_sky_channels_export_as_shadertoy_inputs_and_import_back() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let dir = tmp.path().join("all");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    for (name, text) in [
+        ("image.glsl", "void mainImage(out vec4 o, in vec2 u) {\n    vec2 p = u / iResolution.xy;\n    o = texture(iChannel0, vec3(p - 0.5, 1.0)) + texture(iChannel1, vec3(p, 0.5)) + texture(iChannel2, vec3(p, -1.0));\n}\n"),
+        ("cube_a.glsl", "void mainCubemap(out vec4 o, in vec2 u, in vec3 ro, in vec3 rd) {\n    o = 0.5 * texture(iChannel0, rd) + vec4(rd * 0.25, 0.5);\n}\n"),
+        ("sound.glsl", "vec2 mainSound(int samp, float time) {\n    return vec2(sin(6.2831 * 440.0 * time));\n}\n"),
+        ("shadertoy.toml", "[image]\niChannel0 = { cubemap = \"cube_a\" }\niChannel1 = { volume = \"noise_gray\" }\niChannel2 = { cubemap = \"sky\" }\n[cube_a]\niChannel0 = { cubemap = \"cube_a\" }\n"),
+    ] {
+        std::fs::write(dir.join(name), text).expect("write");
+    }
+    let json = tmp.path().join("all.json");
+    let said = marchlab_ok(
+        tmp.path(),
+        &["export-shadertoy", "--project", "all", "--out", "all.json"],
+    );
+    assert!(said.contains("3 passes"), "{said}");
+    assert!(
+        said.contains("Forest cubemap is bound in place of the generated sky"),
+        "{said}"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("read")).expect("json");
+    let passes = v["Shader"]["renderpass"].as_array().expect("passes");
+    let kinds: Vec<&str> = passes
+        .iter()
+        .map(|p| p["type"].as_str().expect("type"))
+        .collect();
+    assert_eq!(kinds, ["cubemap", "sound", "image"]);
+    assert_eq!(passes[0]["outputs"][0]["id"], "4dX3Rr");
+    assert_eq!(
+        passes[0]["inputs"][0]["id"], "4dX3Rr",
+        "Cube A reads itself"
+    );
+    let image = &passes[2]["inputs"];
+    assert_eq!(image[0]["type"], "cubemap");
+    assert_eq!(image[0]["id"], "4dX3Rr");
+    assert_eq!(image[1]["type"], "volume");
+    assert!(
+        image[1]["src"].as_str().expect("src").contains("27012b4e"),
+        "{image}"
+    );
+    assert_eq!(image[2]["id"], "XsX3zn");
+    marchlab_ok(
+        tmp.path(),
+        &["import-shadertoy", "all.json", "--out", "back", "--noise"],
+    );
+    for f in ["image.glsl", "cube_a.glsl", "sound.glsl", "shadertoy.toml"] {
+        assert!(tmp.path().join("back").join(f).is_file(), "{f}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(tmp.path().join("back/sound.glsl")).expect("sound"),
+        std::fs::read_to_string(dir.join("sound.glsl")).expect("sound")
+    );
+    marchlab_ok(tmp.path(), &["check", "--project", "back"]);
+}

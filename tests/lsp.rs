@@ -131,6 +131,84 @@ fn an_unsaved_buffer_is_checked_without_touching_the_disk() {
 }
 
 #[test]
+fn a_broken_sound_or_cube_pass_is_published_on_its_own_file_on_disk_and_in_memory() {
+    let dir = tempfile::tempdir().expect("dir");
+    let project = dir.path().join("tune");
+    std::fs::create_dir(&project).expect("mkdir");
+    common::write(
+        &project,
+        "image.glsl",
+        "void mainImage(out vec4 c, in vec2 f) {\n    c = vec4(1.0);\n}\n",
+    );
+    common::write(
+        &project,
+        "sound.glsl",
+        "vec2 mainSound(int s, float t) {\n    return vec2(undefinedInSound);\n}\n",
+    );
+    let mut client = Client::start(dir.path(), serde_json::Value::Null);
+    let image = project.join("image.glsl");
+    open(&mut client, &image, &read(&image));
+    let sound = uri(&project.join("sound.glsl"));
+    let shown = client.diagnostics(&sound, |p| !p.diagnostics.is_empty());
+    assert!(
+        shown
+            .diagnostics
+            .iter()
+            .any(|d| d.range.start.line == 1 && d.message.contains("undefinedInSound")),
+        "{shown:?}"
+    );
+    // Mended in the editor, then broken there without a save.
+    let opened = open(
+        &mut client,
+        &project.join("sound.glsl"),
+        "vec2 mainSound(int s, float t) {\n    return vec2(0.0);\n}\n",
+    );
+    client.diagnostics(&opened, |p| p.diagnostics.is_empty());
+    change(
+        &mut client,
+        &opened,
+        2,
+        "vec2 mainSond(int s, float t) {\n    return vec2(0.0);\n}\n",
+    );
+    let shown = client.diagnostics(&opened, |p| !p.diagnostics.is_empty());
+    assert!(
+        shown.diagnostics[0]
+            .message
+            .contains("`mainSond` is not `mainSound`"),
+        "{shown:?}"
+    );
+    // A Cube A pass with the wrong entry is told at its own line.
+    common::write(&project, "cube_a.glsl", "void mainCubemap(out vec4 c, in vec2 f, in vec3 o, in vec3 d) {\n    c = vec4(d, 1.0);\n}\n");
+    let cube = project.join("cube_a.glsl");
+    let cube_uri = open(
+        &mut client,
+        &cube,
+        "// cube\nvoid mainCubemap(out vec4 c, in vec2 f) {\n    c = vec4(1.0);\n}\n",
+    );
+    let shown = client.diagnostics(&cube_uri, |p| !p.diagnostics.is_empty());
+    assert_eq!(shown.diagnostics[0].range.start.line, 1, "{shown:?}");
+    // Hover names a cubemap channel's real type, and a position inside a surrogate pair
+    // is an answer, not the server's end.
+    common::write(
+        &project,
+        "shadertoy.toml",
+        "[image]\niChannel0 = { cubemap = \"sky\" }\n",
+    );
+    let text = "// 😀 iChannel0\nvoid mainImage(out vec4 c, in vec2 f) {\n    c = texture(iChannel0, vec3(f, 1.0));\n}\n";
+    let image_uri = uri(&image);
+    change(&mut client, &image_uri, 2, text);
+    let shown = hover_text(&mut client, &image_uri, 2, 19);
+    assert!(shown.contains("uniform samplerCube iChannel0;"), "{shown}");
+    for character in 0..8 {
+        let _ = client.request::<HoverRequest>(HoverParams {
+            text_document_position_params: at(&image_uri, 0, character),
+            work_done_progress_params: Default::default(),
+        });
+    }
+    assert!(client.shutdown().0.success());
+}
+
+#[test]
 fn a_shadertoy_pass_error_is_published_on_the_pass_file() {
     let dir = tempfile::tempdir().expect("dir");
     let project = dir.path().join("sky");

@@ -6,7 +6,7 @@
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::panic::AssertUnwindSafe;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 
 use lsp_server::Message;
@@ -276,7 +276,13 @@ impl Worker {
             Ok(a) => a,
             Err(e) => return failed(of_scene_error(&e, &fallback)),
         };
-        let key = program_identity(&assembly);
+        let mut key = program_identity(&assembly);
+        if let Target::Project(dir) = target {
+            // The sound pass is built beside the image: its text is part of the outcome.
+            let sound = dir.join(marchlab_scene::shadertoy::sound::SOUND);
+            let text = snapshot.unsaved.read(&sound).unwrap_or_default();
+            key = key.rotate_left(7) ^ marchlab_shader::content_hash(&text);
+        }
         if let Some(found) = self.outcomes.get(&key) {
             let built = !found.iter().any(|f| f.severity == Severity::Error);
             return Checked {
@@ -302,6 +308,9 @@ impl Worker {
                 false
             }
         };
+        if let Target::Project(dir) = target {
+            found.extend(sound_found(&engine.gl, dir, project, &snapshot.unsaved));
+        }
         if self.outcomes.len() >= 64 {
             self.outcomes.clear();
         }
@@ -367,5 +376,29 @@ fn internal(target: &Target) -> Found {
         column: None,
         severity: Severity::Error,
         message: "internal error: marchlab lsp failed while checking this; the server goes on (please report it with the file)".into(),
+    }
+}
+
+/// A project's sound pass, built as the window builds it: its errors on `sound.glsl`.
+fn sound_found(
+    gl: &glow::Context,
+    dir: &Path,
+    project: &marchlab_scene::scene::Project,
+    unsaved: &Unsaved,
+) -> Vec<Found> {
+    use marchlab_scene::shadertoy::sound::{assemble_sound_unsaved, SOUND};
+    let file = dir.join(SOUND);
+    match assemble_sound_unsaved(dir, &project.shader_roots, unsaved) {
+        Ok(None) => Vec::new(),
+        Ok(Some(assembled)) => {
+            match marchlab_render::engine::sound::SoundPass::new(gl, &assembled, &file) {
+                Ok(pass) => {
+                    pass.delete(gl);
+                    Vec::new()
+                }
+                Err(e) => of_build_error(&e, &file),
+            }
+        }
+        Err(e) => of_scene_error(&e, &file),
     }
 }

@@ -15,7 +15,9 @@ use serde_json::Value;
 
 use super::documents::{path_of, uri_of, Documents};
 use super::settings::Settings;
-use super::symbols::{scope, uniform_words, word_at, Def, DefKind, Scope, SHADERTOY_UNIFORMS};
+use super::symbols::{
+    channel_samplers, scope, uniform_words, word_at, Def, DefKind, Scope, SHADERTOY_UNIFORMS,
+};
 use super::targets::place_of;
 
 type Answer = Result<Value, (ErrorCode, String)>;
@@ -57,6 +59,8 @@ pub fn answer(docs: &Documents, _settings: &Settings, req: Request) -> Answer {
 struct At {
     word: Option<String>,
     scope: Scope,
+    /// Each channel's sampler type, as the project binds it.
+    samplers: [&'static str; 4],
 }
 
 impl At {
@@ -69,9 +73,11 @@ impl At {
         let roots = place_of(&path)
             .map(|p| p.project.shader_roots)
             .unwrap_or_default();
+        let unsaved = docs.unsaved();
         Some(Self {
             word: word_at(&text, pos.position.line, pos.position.character),
-            scope: scope(&path, &roots, &docs.unsaved()),
+            samplers: channel_samplers(&path, &unsaved),
+            scope: scope(&path, &roots, &unsaved),
         })
     }
 
@@ -111,6 +117,11 @@ impl At {
             return None;
         }
         let (name, ty, what) = SHADERTOY_UNIFORMS.iter().find(|(n, _, _)| *n == word)?;
+        let ty = name
+            .strip_prefix("iChannel")
+            .and_then(|n| n.parse::<usize>().ok())
+            .and_then(|n| self.samplers.get(n).copied())
+            .unwrap_or(ty);
         Some(format!(
             "```glsl\nuniform {ty} {name};\n```\nShadertoy: {what}"
         ))

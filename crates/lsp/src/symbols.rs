@@ -188,6 +188,35 @@ pub fn word_at(text: &str, line: u32, utf16_col: u32) -> Option<String> {
     (!word.is_empty() && !word.starts_with(|c: char| c.is_ascii_digit())).then(|| word.to_string())
 }
 
+/// The sampler type each `iChannelN` of `file` is declared with, from its project's
+/// `shadertoy.toml` (a cubemap is a `samplerCube`, a volume a `sampler3D`).
+pub fn channel_samplers(file: &Path, unsaved: &Unsaved) -> [&'static str; 4] {
+    use marchlab_scene::shadertoy::{Channel, ProjectSpec, SETTINGS};
+    let mut out = ["sampler2D"; 4];
+    let Some(dir) = file.parent().filter(|d| d.join("image.glsl").is_file()) else {
+        return out;
+    };
+    let settings = unsaved
+        .read(&dir.join(SETTINGS))
+        .ok()
+        .map(|b| String::from_utf8_lossy(&b).into_owned());
+    let Ok(spec) = ProjectSpec::parse(dir, settings.as_deref()) else {
+        return out;
+    };
+    let same = |a: &Path| a.canonicalize().ok() == file.canonicalize().ok();
+    let Some(pass) = spec.passes.iter().find(|p| same(&p.file)) else {
+        return out;
+    };
+    for (slot, c) in out.iter_mut().zip(&pass.channels) {
+        *slot = match c {
+            Some(Channel::Cubemap { .. }) => "samplerCube",
+            Some(Channel::Volume { .. }) => "sampler3D",
+            _ => "sampler2D",
+        };
+    }
+    out
+}
+
 /// Shadertoy's uniforms and what each holds.
 pub const SHADERTOY_UNIFORMS: &[(&str, &str, &str)] = &[
     ("iResolution", "vec3", "the viewport in pixels (z: pixel aspect ratio, 1)"),

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use marchlab_shader::{assemble, AssembleOptions, Assembled};
+use marchlab_shader::{assemble, AssembleOptions, Assembled, Unsaved};
 
 use crate::error::SceneError;
 
@@ -16,11 +16,21 @@ pub const SAMPLE_RATE: u32 = 44_100;
 
 /// The project's sound pass assembled, or `None` when it has no `sound.glsl`.
 pub fn assemble_sound(dir: &Path, roots: &[PathBuf]) -> Result<Option<Assembled>, SceneError> {
+    assemble_sound_unsaved(dir, roots, &Unsaved::default())
+}
+
+/// Like [`assemble_sound`], reading an editor's `unsaved` texts first (the LSP).
+pub fn assemble_sound_unsaved(
+    dir: &Path,
+    roots: &[PathBuf],
+    unsaved: &Unsaved,
+) -> Result<Option<Assembled>, SceneError> {
     let file = dir.join(SOUND);
-    if !file.is_file() {
-        return Ok(None);
-    }
-    let text = std::fs::read_to_string(&file).unwrap_or_default();
+    let text = match unsaved.read(&file) {
+        Ok(bytes) => String::from_utf8_lossy(&bytes).into_owned(),
+        Err(_) if !file.exists() => return Ok(None),
+        Err(_) => String::new(),
+    };
     super::entry::check_entry(&file, &text, super::entry::EntryKind::Sound)?;
     let mut defines = vec![("MARCHLAB_SOUND_PASS".to_string(), "1".to_string())];
     if by_time(&text) {
@@ -33,6 +43,7 @@ pub fn assemble_sound(dir: &Path, roots: &[PathBuf]) -> Result<Option<Assembled>
             .collect(),
         defines,
         prelude: common.is_file().then_some(common),
+        unsaved: unsaved.clone(),
         ..Default::default()
     };
     Ok(Some(assemble(&file, &opts)?))
