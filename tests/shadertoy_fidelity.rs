@@ -1,7 +1,8 @@
 //! The same pixels as Shadertoy: our own single-pass shaders that lean on GLSL ES 3.00 and
 //! WebGL semantics (uninitialised locals, an `out` parameter read before it is written, a
-//! division by zero inside `clamp`, a `fract(sin(x) * 43758.5)` hash) rendered by marchlab
-//! as a project and by headless Chromium wrapped as Shadertoy wraps a pass.
+//! division by zero inside `clamp`, a `fract(sin(x) * 43758.5)` hash, a function of its own
+//! named `textureCube`, `__LINE__`, NaN and Inf channels) rendered by marchlab as a project
+//! and by headless Chromium wrapped as Shadertoy wraps a pass.
 
 #[path = "common/browser.rs"]
 mod browser;

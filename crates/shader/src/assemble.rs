@@ -127,8 +127,12 @@ fn assemble_into(
             .iter()
             .any(|f| mentions_ident(&w.body, f));
     if shadertoy {
-        // WebGL's semantics: what GLSL leaves undefined starts at zero.
+        // WebGL's semantics: what GLSL leaves undefined starts at zero; ES 1.00's built-in
+        // names are free in ES 3.00.
         w.body = super::zero_init::zero_undefined(&w.body);
+        w.body = super::es1_names::rename_shadowing(&w.body);
+        let prelude = opts.prelude.as_deref().and_then(|p| canonical(p).ok());
+        w.body = shadertoy_line_numbers(&w.body, &w.map, prelude.as_deref(), &entry);
     }
     let header = header(&w, opts, shadertoy);
     let mut lines: Vec<Loc> = (1..=header.lines().count() as u32)
@@ -455,3 +459,44 @@ fn is_line_directive(trimmed: &str) -> bool {
 #[cfg(test)]
 #[path = "assemble_tests.rs"]
 mod tests;
+
+/// `__LINE__` in a Shadertoy pass as Shadertoy's WebGL2 compile numbers it: its header's
+/// lines, then Common's, then the pass's (marchlab's `#line`s number by file instead).
+fn shadertoy_line_numbers(
+    body: &str,
+    map: &SourceMap,
+    prelude: Option<&Path>,
+    entry: &Path,
+) -> String {
+    if !body.contains("__LINE__") {
+        return body.to_string();
+    }
+    let index = |f: &Path| map.files.iter().position(|g| g == f);
+    let (prelude, entry) = (prelude.and_then(index), index(entry));
+    let common_lines = map
+        .lines
+        .iter()
+        .filter(|l| Some(l.file as usize) == prelude)
+        .map(|l| l.line)
+        .max()
+        .unwrap_or(0);
+    let mut out = String::with_capacity(body.len());
+    for (text, loc) in body.lines().zip(&map.lines) {
+        let file = Some(loc.file as usize);
+        let number = if file == prelude {
+            Some(shadertoy_wrap::SHADERTOY_HEADER_LINES + loc.line)
+        } else if file == entry {
+            Some(shadertoy_wrap::SHADERTOY_HEADER_LINES + common_lines + loc.line)
+        } else {
+            None
+        };
+        match number {
+            Some(n) if !text.trim_start().starts_with('#') || text.contains("#if") => {
+                out.push_str(&text.replace("__LINE__", &n.to_string()));
+            }
+            _ => out.push_str(text),
+        }
+        out.push('\n');
+    }
+    out
+}

@@ -78,6 +78,11 @@ void main() {
 #endif
 }";
 
+/// Lines Shadertoy's WebGL2 header puts before Common and the pass (its version, precisions,
+/// `HW_PERFORMANCE`, uniforms and four channels, as tests/browser/pass_header.glsl and the
+/// exporter's wrapper write them): `__LINE__` counts from there.
+pub const SHADERTOY_HEADER_LINES: u32 = 21;
+
 /// The sampler type a channel is declared with, from what it is bound to.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ChannelSampler {
