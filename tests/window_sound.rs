@@ -237,3 +237,77 @@ fn without_a_device_the_window_says_so_once_and_a_broken_sound_pass_shows_its_li
     );
     assert!(text.contains("sound.glsl is not played"), "{text}");
 }
+
+/// Each frame's sample index, in the two channels: left `samp % 65535 - 32767`, right
+/// `samp / 65535`, each exact in 16 bits.
+const COUNTER: &str = "vec2 mainSound(int samp, float time) {
+    int lo = samp % 65535;
+    int hi = samp / 65535;
+    return vec2(float(lo - 32767) / 32767.0, float(hi) / 32767.0);
+}
+";
+
+fn index_of(frame: [i16; 2]) -> i64 {
+    i64::from(frame[1]) * 65535 + i64::from(frame[0]) + 32767
+}
+
+#[test]
+fn thirty_seconds_play_without_a_dropped_or_repeated_sample_and_a_late_seek_plays_at_once() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let dir = tmp.path().join("counter");
+    project(&dir);
+    save(&dir.join("sound.glsl"), COUNTER);
+    let raw = tmp.path().join("played.raw");
+    let conf = tmp.path().join("asound.conf");
+    std::fs::write(
+        &conf,
+        format!(
+            "pcm.!default {{\n    type file\n    slave {{ pcm {{ type null }} }}\n    file \"{}\"\n    format \"raw\"\n}}\n",
+            raw.display()
+        ),
+    )
+    .expect("conf");
+    let x = xvfb::Xvfb::start();
+    let mut app = spawn(&x.display, &dir, &conf, None);
+    let long = app.cmd("wait-sound 30 90");
+    assert!(long.starts_with("ok sound written="), "{long}");
+    let before = written(&app.cmd("sound"));
+    // Near Shadertoy's end: the block that holds 170 s is drawn first, so sound goes on
+    // within a frame or two, not after every block before it.
+    assert_eq!(app.cmd("time 170"), "ok");
+    let soon = app.cmd(&format!("wait-sound {:.2} 3", before + 0.5));
+    assert!(soon.starts_with("ok sound written="), "{soon}");
+    assert_eq!(app.cmd("quit"), "ok");
+    assert_eq!(app.client.child().wait().expect("wait").code(), Some(0));
+
+    let played: Vec<i64> = frames(&std::fs::read(&raw).expect("played"))
+        .into_iter()
+        .map(index_of)
+        .collect();
+    let jumps: Vec<(usize, i64, i64)> = played
+        .windows(2)
+        .enumerate()
+        .filter(|(_, w)| w[1] != w[0] + 1)
+        .map(|(i, w)| (i, w[0], w[1]))
+        .collect();
+    eprintln!(
+        "{} frames played; jumps (at, from, to): {jumps:?}",
+        played.len()
+    );
+    let seek = 170 * RATE as i64;
+    let before_seek: Vec<_> = jumps.iter().filter(|j| j.2 < seek).collect();
+    assert!(
+        before_seek.is_empty(),
+        "30 s of sound with no sample dropped or repeated: {before_seek:?}"
+    );
+    let after = jumps.iter().find(|j| j.2 >= seek).expect("the seek");
+    assert!(
+        after.2 < seek + RATE as i64 / 2,
+        "after `time 170` it plays from 170 s: {after:?}"
+    );
+    assert!(
+        played.len() - after.0 >= RATE / 2,
+        "and on from there: {} frames",
+        played.len() - after.0
+    );
+}

@@ -24,11 +24,71 @@ const SLACK: usize = SAMPLE_RATE as usize / 5;
 /// The feeder's step.
 const STEP: Duration = Duration::from_millis(10);
 
+/// The sound drawn so far, a block at a time: any block may be drawn first (a seek draws
+/// the block that holds the new time before the ones before it).
+#[derive(Default)]
+struct Blocks {
+    blocks: Vec<Option<Vec<[f32; 2]>>>,
+}
+
+impl Blocks {
+    fn clear(&mut self) {
+        self.blocks.clear();
+    }
+
+    fn has(&self, block: usize) -> bool {
+        self.blocks.get(block).is_some_and(Option::is_some)
+    }
+
+    fn put(&mut self, block: usize, samples: Vec<[f32; 2]>) {
+        if self.blocks.len() <= block {
+            self.blocks.resize(block + 1, None);
+        }
+        self.blocks[block] = Some(samples);
+    }
+
+    /// One past the last sample drawn without a gap from the block holding `from`.
+    fn drawn_until(&self, from: usize) -> usize {
+        let mut b = from / BLOCK_SAMPLES;
+        let mut end = b * BLOCK_SAMPLES;
+        while let Some(Some(block)) = self.blocks.get(b) {
+            end = b * BLOCK_SAMPLES + block.len();
+            if block.len() < BLOCK_SAMPLES {
+                break;
+            }
+            b += 1;
+        }
+        end
+    }
+
+    /// Samples `from..to` (all drawn: see [`Self::drawn_until`]).
+    fn copy(&self, from: usize, to: usize, out: &mut Vec<[i16; 2]>) {
+        let mut i = from;
+        while i < to {
+            let (b, at) = (i / BLOCK_SAMPLES, i % BLOCK_SAMPLES);
+            let Some(Some(block)) = self.blocks.get(b) else {
+                return;
+            };
+            let n = (block.len().saturating_sub(at)).min(to - i);
+            if n == 0 {
+                return;
+            }
+            out.extend(block[at..at + n].iter().map(|s| s.map(pcm16)));
+            i += n;
+        }
+    }
+
+    /// Samples drawn in all.
+    fn len(&self) -> usize {
+        self.blocks.iter().flatten().map(Vec::len).sum()
+    }
+}
+
 /// What the feeder and the window share.
 #[derive(Default)]
 struct Feeding {
-    /// The sound rendered so far.
-    samples: Vec<[f32; 2]>,
+    /// The sound drawn so far.
+    samples: Blocks,
     /// Playing since (when, at what scene time); `None` while paused.
     clock: Option<(Instant, f64)>,
     /// Bumped when the sound changes.
@@ -196,27 +256,33 @@ impl Session {
         self.sound_step();
     }
 
-    /// Each frame: tell the feeder the clock, and draw the next block when playback nears
-    /// the end of what is drawn.
+    /// Each frame: tell the feeder the clock, and draw the first block missing from the
+    /// one that holds the clock's time to a few seconds past it (after a seek, the block
+    /// of the new time comes first).
     pub(super) fn sound_step(&mut self) {
         let clock = (!self.clock.paused).then(|| (Instant::now(), self.clock.time));
-        let now = (self.clock.time.max(0.0) * f64::from(SAMPLE_RATE)) as usize;
-        let Some(rendered) = self.sound.with(|st| {
+        let total = SECONDS * SAMPLE_RATE as usize;
+        let now = ((self.clock.time.max(0.0) * f64::from(SAMPLE_RATE)) as usize).min(total);
+        let want = (now..(now + AHEAD).min(total))
+            .step_by(BLOCK_SAMPLES)
+            .chain(std::iter::once((now + AHEAD).min(total).saturating_sub(1)))
+            .map(|s| s / BLOCK_SAMPLES);
+        let Some(missing) = self.sound.with(|st| {
             st.clock = clock;
-            st.samples.len()
+            want.clone().find(|b| !st.samples.has(*b))
         }) else {
             return;
         };
-        let Some((pass, _)) = self.sound.pass.as_mut() else {
+        let (Some(block), Some((pass, _))) = (missing, self.sound.pass.as_mut()) else {
             return;
         };
-        let total = SECONDS * SAMPLE_RATE as usize;
-        if rendered >= total || rendered >= now + AHEAD {
+        let start = block * BLOCK_SAMPLES;
+        if start >= total {
             return;
         }
-        let mut block = pass.block(&self.engine.gl, rendered);
-        block.truncate(BLOCK_SAMPLES.min(total - rendered));
-        self.sound.with(|st| st.samples.extend(block));
+        let mut samples = pass.block(&self.engine.gl, start);
+        samples.truncate(BLOCK_SAMPLES.min(total - start));
+        self.sound.with(|st| st.samples.put(block, samples));
     }
 }
 
@@ -239,12 +305,12 @@ fn feed(mut pcm: Pcm, shared: &Shared) {
             let now = st.clock.map(|(at, time)| {
                 ((time + at.elapsed().as_secs_f64()).max(0.0) * f64::from(SAMPLE_RATE)) as usize
             });
-            let feed = head.step(now, st.samples.len());
+            let drawn = now.map_or(0, |n| st.samples.drawn_until(n));
+            let feed = head.step(now, drawn);
             frames.clear();
             if let Feed::Write { from, to, .. } = feed {
-                // Past what is rendered the write is empty (`from` may lie beyond it).
-                let part = st.samples.get(from..to).unwrap_or_default();
-                frames.extend(part.iter().map(|s| s.map(pcm16)));
+                // Past what is drawn the write is empty (`from` may lie beyond it).
+                st.samples.copy(from, to.min(drawn), &mut frames);
                 st.written += frames.len();
             }
             feed
@@ -266,5 +332,35 @@ fn feed(mut pcm: Pcm, shared: &Shared) {
         if !st.quit {
             let _ = shared.1.wait_timeout(st, STEP);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn blocks_drawn_out_of_order_play_from_the_one_that_holds_the_time() {
+        let mut b = Blocks::default();
+        let block = |v: f32| vec![[v, -v]; BLOCK_SAMPLES];
+        // A seek to block 3 draws it first: the time there plays, block 0 is not needed.
+        b.put(3, block(0.5));
+        assert_eq!(b.drawn_until(3 * BLOCK_SAMPLES + 10), 4 * BLOCK_SAMPLES);
+        assert_eq!(
+            b.drawn_until(10),
+            0,
+            "block 0 is not drawn: nothing to play"
+        );
+        b.put(4, vec![[0.25, 0.0]; 100]);
+        assert_eq!(b.drawn_until(3 * BLOCK_SAMPLES), 4 * BLOCK_SAMPLES + 100);
+        let mut out = Vec::new();
+        b.copy(4 * BLOCK_SAMPLES - 2, 4 * BLOCK_SAMPLES + 2, &mut out);
+        assert_eq!(
+            out,
+            [[16384, -16384], [16384, -16384], [8192, 0], [8192, 0]]
+        );
+        assert_eq!(b.len(), BLOCK_SAMPLES + 100);
+        b.clear();
+        assert!(!b.has(3));
     }
 }
