@@ -209,6 +209,131 @@ fn a_broken_sound_or_cube_pass_is_published_on_its_own_file_on_disk_and_in_memor
 }
 
 #[test]
+fn diagnostics_carry_the_version_for_a_client_that_reads_it_and_each_check_publishes_once() {
+    let dir = tempfile::tempdir().expect("dir");
+    let file = dir.path().join("whole.glsl");
+    std::fs::write(
+        &file,
+        "void mainImage(out vec4 c, in vec2 f) {\n    c = vec4(1.0);\n}\n",
+    )
+    .expect("write");
+    let caps =
+        serde_json::json!({"textDocument": {"publishDiagnostics": {"versionSupport": true}}});
+    let mut client = Client::start_full(dir.path(), serde_json::Value::Null, &[], caps);
+    let u = open(
+        &mut client,
+        &file,
+        "void mainImage(out vec4 c, in vec2 f) {\n    c = vec4(undefinedA);\n}\n",
+    );
+    let first = client.diagnostics(&u, |p| !p.diagnostics.is_empty());
+    assert_eq!(first.version, Some(1), "{first:?}");
+    change(
+        &mut client,
+        &u,
+        5,
+        "void mainImage(out vec4 c, in vec2 f) {\n    c = vec4(undefinedB);\n}\n",
+    );
+    let fifth = client.diagnostics(&u, |p| p.version == Some(5));
+    assert!(
+        fifth
+            .diagnostics
+            .iter()
+            .any(|d| d.message.contains("undefinedB")),
+        "{fifth:?}"
+    );
+    change(
+        &mut client,
+        &u,
+        6,
+        "void mainImage(out vec4 c, in vec2 f) {\n    c = vec4(1.0);\n}\n",
+    );
+    client.diagnostics(&u, |p| p.version == Some(6) && p.diagnostics.is_empty());
+    // Version 5's check ended before version 6's began: any second publication of it
+    // would be here by now.
+    let again = client
+        .pending
+        .iter()
+        .filter(|m| lsp_client::published(m).is_some_and(|p| p.uri == u && p.version == Some(5)))
+        .count();
+    assert_eq!(again, 0, "version 5 was published more than once");
+    assert!(client.shutdown().0.success());
+}
+
+#[test]
+fn a_new_unsaved_whole_shader_is_checked_from_the_editors_text() {
+    let dir = tempfile::tempdir().expect("dir");
+    let file = dir.path().canonicalize().expect("dir").join("new.glsl");
+    let mut client = Client::start(dir.path(), serde_json::Value::Null);
+    let u = Url::from_file_path(&file).expect("uri");
+    client.notify::<DidOpenTextDocument>(DidOpenTextDocumentParams {
+        text_document: TextDocumentItem::new(
+            u.clone(),
+            "glsl".into(),
+            1,
+            "void mainImage(out vec4 c, in vec2 f) {\n    c = vec4(notYetSaved);\n}\n".into(),
+        ),
+    });
+    let shown = client.diagnostics(&u, |p| !p.diagnostics.is_empty());
+    assert!(
+        shown
+            .diagnostics
+            .iter()
+            .any(|d| d.range.start.line == 1 && d.message.contains("notYetSaved")),
+        "{shown:?}"
+    );
+    assert!(!file.exists(), "nothing was written");
+    assert!(client.shutdown().0.success());
+}
+
+#[test]
+fn a_malformed_frame_gets_a_parse_error_and_the_server_answers_on() {
+    use std::io::{Read, Write};
+    let dir = tempfile::tempdir().expect("dir");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_marchlab"))
+        .arg("lsp")
+        .current_dir(dir.path())
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawn");
+    let frame = |body: &str| format!("Content-Length: {}\r\n\r\n{body}", body.len());
+    let mut stdin = child.stdin.take().expect("stdin");
+    let input = [
+        frame(r#"{"jsonrpc":"2.0","id":1,"method":"initialize","params":{"capabilities":{}}}"#),
+        frame(r#"{"jsonrpc":"2.0","method":"initialized","params":{}}"#),
+        frame(r#"{"jsonrpc":"2.0","id":2,"method":"#),
+        frame("[]"),
+        frame(r#"{"jsonrpc":"2.0","id":3,"method":"shutdown"}"#),
+        frame(r#"{"jsonrpc":"2.0","method":"exit"}"#),
+    ]
+    .concat();
+    stdin.write_all(input.as_bytes()).expect("write");
+    drop(stdin);
+    let mut out = String::new();
+    child
+        .stdout
+        .take()
+        .expect("stdout")
+        .read_to_string(&mut out)
+        .expect("read");
+    let status = child.wait().expect("wait");
+    assert!(status.success(), "{status:?}: {out}");
+    assert!(
+        out.contains(r#""code":-32700"#),
+        "a parse error reply: {out}"
+    );
+    assert!(
+        out.contains(r#""code":-32600"#),
+        "an invalid request reply: {out}"
+    );
+    assert!(
+        out.contains(r#""id":3"#),
+        "and the shutdown after them is answered: {out}"
+    );
+}
+
+#[test]
 fn a_shadertoy_pass_error_is_published_on_the_pass_file() {
     let dir = tempfile::tempdir().expect("dir");
     let project = dir.path().join("sky");

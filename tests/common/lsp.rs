@@ -22,7 +22,7 @@ pub struct Client {
     child: Option<Child>,
     stdin: Option<ChildStdin>,
     incoming: Receiver<Message>,
-    pending: Vec<Message>,
+    pub pending: Vec<Message>,
     next_id: i32,
 }
 
@@ -34,6 +34,16 @@ impl Client {
 
     /// Like [`Self::start`], with `env` set for the server.
     pub fn start_with(cwd: &Path, options: serde_json::Value, env: &[(&str, &str)]) -> Self {
+        Self::start_full(cwd, options, env, serde_json::json!({}))
+    }
+
+    /// Like [`Self::start_with`], declaring the client's `capabilities`.
+    pub fn start_full(
+        cwd: &Path,
+        options: serde_json::Value,
+        env: &[(&str, &str)],
+        capabilities: serde_json::Value,
+    ) -> Self {
         let mut child = Command::new(env!("CARGO_BIN_EXE_marchlab"))
             .arg("lsp")
             .envs(env.iter().copied())
@@ -64,7 +74,7 @@ impl Client {
         let params = serde_json::json!({
             "processId": null,
             "rootUri": null,
-            "capabilities": {},
+            "capabilities": capabilities,
             "initializationOptions": options,
         });
         let result = client.request_raw("initialize", params);

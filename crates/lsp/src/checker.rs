@@ -29,6 +29,8 @@ pub struct Snapshot {
     pub unsaved: Unsaved,
     /// Open files' URIs (messages go to the URI the editor used).
     pub uris: BTreeMap<PathBuf, Url>,
+    /// Open files' versions, when the client reads them in published diagnostics.
+    pub versions: BTreeMap<PathBuf, i32>,
     /// The client's settings (a workspace's file adds to them).
     pub settings: Settings,
 }
@@ -145,6 +147,7 @@ impl Worker {
         {
             let targets = self.targets(&files, &snapshot);
             let mut built = Vec::new();
+            let mut touched: BTreeSet<PathBuf> = files.clone();
             let mut superseded = false;
             for (target, project) in &targets {
                 if self.superseded(generation) {
@@ -180,17 +183,16 @@ impl Worker {
                 if checked.built {
                     built.push((target.clone(), project.clone()));
                 }
-                let touched = self.board.set(target, "build", checked.found);
-                self.publish(&touched, &snapshot);
+                touched.extend(self.board.set(target, "build", checked.found));
             }
             if superseded {
                 log(&self.send, "a newer edit came in: the rest of this check is dropped and done again with it");
                 self.shared.lock().give_back(files);
                 continue;
             }
-            // The changed files hear back even when clean: the editor clears old messages,
-            // and a client knows its edit has been checked.
-            self.publish(&files, &snapshot);
+            // Once a check, every file it touched: the changed files hear back even when
+            // clean (the editor clears old messages, and knows its edit has been checked).
+            self.publish(&touched, &snapshot);
             if snapshot.settings.numerics {
                 self.numerics(&built, &snapshot, generation);
             }
@@ -353,7 +355,12 @@ impl Worker {
                 .cloned()
                 .or_else(|| super::documents::uri_of(file));
             if let Some(uri) = uri {
-                (self.send)(notification(uri, self.board.on(file, &snapshot.unsaved)));
+                let version = snapshot.versions.get(file).copied();
+                (self.send)(notification(
+                    uri,
+                    self.board.on(file, &snapshot.unsaved),
+                    version,
+                ));
             }
         }
     }

@@ -17,6 +17,8 @@ pub struct Document {
     pub uri: Url,
     /// The editor's text, unsaved or not.
     pub text: String,
+    /// The editor's version of it (`didOpen` / `didChange`).
+    pub version: i32,
 }
 
 /// The open files by canonical path.
@@ -38,11 +40,12 @@ pub fn uri_of(path: &Path) -> Option<Url> {
 
 impl Documents {
     /// The editor opened or changed `uri` to `text`; its path.
-    pub fn set(&mut self, uri: &Url, text: String) -> Option<PathBuf> {
+    pub fn set(&mut self, uri: &Url, text: String, version: i32) -> Option<PathBuf> {
         let path = path_of(uri)?;
         let doc = Document {
             uri: uri.clone(),
             text,
+            version,
         };
         self.open.insert(path.clone(), doc);
         Some(path)
@@ -92,6 +95,14 @@ impl Documents {
         self.open
             .iter()
             .map(|(p, d)| (p.clone(), d.uri.clone()))
+            .collect()
+    }
+
+    /// Open files' versions.
+    pub fn versions(&self) -> BTreeMap<PathBuf, i32> {
+        self.open
+            .iter()
+            .map(|(p, d)| (p.clone(), d.version))
             .collect()
     }
 }

@@ -75,7 +75,16 @@ fn serve_on(connection: &Connection) -> Result<()> {
         let _ = worker_sender.send(m);
     }))
     .context("cannot start the compile worker")?;
+    // `version` goes with published diagnostics only to a client that says it reads it.
+    let versioned = params
+        .capabilities
+        .text_document
+        .as_ref()
+        .and_then(|t| t.publish_diagnostics.as_ref())
+        .and_then(|p| p.version_support)
+        .unwrap_or(false);
     let mut server = Server {
+        versioned,
         docs: Documents::default(),
         checker,
         settings,
@@ -125,6 +134,8 @@ fn capabilities() -> ServerCapabilities {
 
 /// The request loop's state.
 struct Server {
+    /// The client reads `version` in published diagnostics.
+    versioned: bool,
     docs: Documents,
     checker: Checker,
     settings: Settings,
@@ -149,13 +160,19 @@ impl Server {
             DidOpenTextDocument::METHOD => n
                 .extract::<lsp_types::DidOpenTextDocumentParams>(DidOpenTextDocument::METHOD)
                 .ok()
-                .and_then(|p| self.take_text(&p.text_document.uri, p.text_document.text)),
+                .and_then(|p| {
+                    self.take_text(
+                        &p.text_document.uri,
+                        p.text_document.text,
+                        p.text_document.version,
+                    )
+                }),
             DidChangeTextDocument::METHOD => n
                 .extract::<lsp_types::DidChangeTextDocumentParams>(DidChangeTextDocument::METHOD)
                 .ok()
                 .and_then(|p| {
                     let text = p.content_changes.into_iter().last()?.text;
-                    self.take_text(&p.text_document.uri, text)
+                    self.take_text(&p.text_document.uri, text, p.text_document.version)
                 }),
             DidSaveTextDocument::METHOD => n
                 .extract::<lsp_types::DidSaveTextDocumentParams>(DidSaveTextDocument::METHOD)
@@ -174,7 +191,12 @@ impl Server {
 
     /// Hold `text` as `uri`'s; the path to check, or `None` (and a message) for a text
     /// marchlab does not check.
-    fn take_text(&mut self, uri: &lsp_types::Url, text: String) -> Option<std::path::PathBuf> {
+    fn take_text(
+        &mut self,
+        uri: &lsp_types::Url,
+        text: String,
+        version: i32,
+    ) -> Option<std::path::PathBuf> {
         if documents::path_of(uri).is_none() {
             show(
                 &self.send,
@@ -192,13 +214,18 @@ impl Server {
             self.docs.close(uri);
             return None;
         }
-        self.docs.set(uri, text)
+        self.docs.set(uri, text, version)
     }
 
     fn snapshot(&self) -> Snapshot {
         Snapshot {
             unsaved: self.docs.unsaved(),
             uris: self.docs.uris(),
+            versions: if self.versioned {
+                self.docs.versions()
+            } else {
+                Default::default()
+            },
             settings: self.settings.clone(),
         }
     }

@@ -57,7 +57,8 @@ pub fn of_diagnostics(diags: &[Diagnostic], fallback: &Path) -> Vec<Found> {
                 message.push_str("\nnote: ");
                 message.push_str(note);
             }
-            let real = d.file.is_file();
+            // The target's own file is real even before it is first saved.
+            let real = d.file.is_file() || d.file == fallback;
             Found {
                 file: if real {
                     canonical(&d.file)

@@ -95,13 +95,13 @@ pub fn range_of(text: &str, line: u32, column: Option<u32>) -> Range {
 }
 
 /// The notification that shows `diagnostics` on `uri`.
-pub fn notification(uri: Url, diagnostics: Vec<Diagnostic>) -> Message {
+pub fn notification(uri: Url, diagnostics: Vec<Diagnostic>, version: Option<i32>) -> Message {
     Message::Notification(Notification::new(
         PublishDiagnostics::METHOD.to_string(),
         PublishDiagnosticsParams {
             uri,
             diagnostics,
-            version: None,
+            version,
         },
     ))
 }

@@ -90,10 +90,13 @@ fn assemble_into(
     let entry = match canonical(entry) {
         Ok(e) => e,
         Err(e) => {
-            reads.missing(&normalize(
-                &std::path::absolute(entry).unwrap_or(entry.into()),
-            ));
-            return Err(e);
+            let absolute = normalize(&std::path::absolute(entry).unwrap_or(entry.into()));
+            // A file an editor opened and has not saved yet is built from its text.
+            if opts.unsaved.get(&absolute).is_none() {
+                reads.missing(&absolute);
+                return Err(e);
+            }
+            absolute
         }
     };
     let mut w = Walker {
