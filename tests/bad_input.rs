@@ -127,7 +127,15 @@ fn every_bad_input_on_the_shadertoy_export_and_sound_surfaces_is_named() {
             "{dir_not_written}"
         );
     }
-    for file_not_written in ["s.wav", "out.mp3", "x.txt", "snd.glsl"] {
+    for file_not_written in [
+        "s.wav",
+        "out.mp3",
+        "x.txt",
+        "snd.glsl",
+        "golfed.json",
+        "define_main.json",
+        "both.json",
+    ] {
         assert!(
             !dir.path().join(file_not_written).exists(),
             "{file_not_written}"

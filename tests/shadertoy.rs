@@ -281,7 +281,7 @@ fn import_errors_name_pass_channel_and_file() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
         err.contains("pass `Image`, iChannel2: cubemap /media/a/cube.png is Shadertoy media, not available offline")
-            && err.contains("pass --noise to substitute the generated sky"),
+            && err.contains("import with --noise (the generated sky stands in)"),
         "{err}"
     );
 }

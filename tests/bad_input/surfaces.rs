@@ -72,6 +72,17 @@ pub fn setup(d: &Path) {
     );
     w("outdir.glsl/keep.txt", b"a folder named like a file");
     w("shader.glsl", IMAGE.as_bytes());
+    w("golfed.glsl", b"#define mainImage(O, u) void mainImage(out vec4 O, vec2 u)\nmainImage(O, u) { O = vec4(u.x / iResolution.x); }\n");
+    w(
+        "define_main.glsl",
+        format!("#define main mainImage\n{IMAGE}").as_bytes(),
+    );
+    w(
+        "both_mains.glsl",
+        format!("out vec4 c;\nvoid main() {{ c = vec4(1.0); }}\n{IMAGE}").as_bytes(),
+    );
+    w("snd_macro/image.glsl", IMAGE.as_bytes());
+    w("snd_macro/sound.glsl", b"// golfed\n#define mainSound(s, t) vec2 mainSound(int s, float t)\nmainSound(a, b) { return vec2(0.0); }\n");
     let json = |passes: serde_json::Value| {
         serde_json::json!({"Shader": {"renderpass": passes}}).to_string()
     };
@@ -94,6 +105,13 @@ pub fn setup(d: &Path) {
         "music_media.json",
         json(serde_json::json!([
             {"type": "image", "name": "Image", "code": IMAGE, "inputs": [{"id": "7", "src": "/media/a/song.mp3", "ctype": "music", "channel": 0}], "outputs": []}
+        ]))
+        .as_bytes(),
+    );
+    w(
+        "no_src.json",
+        json(serde_json::json!([
+            {"type": "image", "name": "Image", "code": IMAGE, "inputs": [{"id": "1", "src": null, "ctype": "texture", "channel": 0}], "outputs": []}
         ]))
         .as_bytes(),
     );
@@ -133,5 +151,10 @@ pub const CASES: &[Case] = &[
     case!("import of a sound pass with inputs", ["import-shadertoy", "snd_inputs.json", "--out", "snd_imported"], 1, ["the sound pass reads 1 channel(s); marchlab's sound pass reads none"]),
     case!("import of cubemap media", ["import-shadertoy", "cube_media.json", "--out", "cube_imported"], 1, ["put forest.png (a 2:1 panorama or a 4:3 / 3:4 cross) next to the JSON, or import with --noise"]),
     case!("import of music media", ["import-shadertoy", "music_media.json", "--out", "music_imported"], 1, ["put song.mp3 next to the JSON, or import with --noise"]),
+    case!("golfed mainImage macro exported", ["export-shadertoy", "--shader", "golfed.glsl", "--out", "golfed.json"], 1, ["golfed.glsl:1: error: a function-like macro named `mainImage`"]),
+    case!("#define main exported", ["export-shadertoy", "--shader", "define_main.glsl", "--out", "define_main.json"], 1, ["define_main.glsl:1: error: `#define main …`"]),
+    case!("main() beside mainImage exported", ["export-shadertoy", "--shader", "both_mains.glsl", "--out", "both.json"], 1, ["both_mains.glsl:3: error: `mainImage` is a name the Shadertoy export writes itself"]),
+    case!("golfed mainSound macro", ["check", "--project", "snd_macro"], 1, ["sound.glsl:2: error: a macro named `mainSound`"]),
+    case!("texture input without src", ["import-shadertoy", "no_src.json", "--out", "no_src"], 1, ["a texture input with no media path (`src`)"]),
     case!("import of a cube pass that lost its outputs", ["import-shadertoy", "cube_lost_outputs.json", "--out", "cube_lost"], 0, ["wrote cube_lost"]),
 ];

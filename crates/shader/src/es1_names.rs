@@ -35,13 +35,18 @@ pub const RENAMED_PREFIX: &str = "marchlab_es1_";
 pub fn rename_shadowing(body: &str) -> String {
     static DEF: OnceLock<Regex> = OnceLock::new();
     let def = DEF.get_or_init(|| {
-        Regex::new(r"(?m)^[ \t]*(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)\s*\(").expect("pattern")
+        Regex::new(r"(?m)^[ \t]*(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+(\w+)\s*\(").expect("pattern")
     });
     let code = crate::uniforms::strip_comments(body);
+    // `return texture2D(…)` is a call, not a definition.
+    let keyword = |w: &str| ["return", "else", "case", "in", "out", "inout", "const"].contains(&w);
     let defined: Vec<&str> = ES1_ONLY
         .iter()
         .copied()
-        .filter(|name| def.captures_iter(&code).any(|c| &c[1] == *name))
+        .filter(|name| {
+            def.captures_iter(&code)
+                .any(|c| &c[2] == *name && !keyword(&c[1]))
+        })
         .collect();
     let mut out = body.to_string();
     for name in defined {
@@ -88,7 +93,7 @@ mod tests {
             "{got}"
         );
         assert_eq!(got.lines().count(), body.lines().count());
-        let untouched = "void f() { texture2D(iChannel0, vec2(0.0)); }\n// vec4 textureCube(vec2 p) in a comment\n";
+        let untouched = "void f() { texture2D(iChannel0, vec2(0.0)); }\n// vec4 textureCube(vec2 p) in a comment\nvec4 g() {\n    return textureCube(iChannel1, vec3(1.0));\n}\n";
         assert_eq!(rename_shadowing(untouched), untouched);
     }
 }

@@ -59,11 +59,19 @@ pub fn check_entry(file: &Path, text: &str, kind: EntryKind) -> Result<(), Proje
         line,
         message,
     };
-    if Regex::new(&format!(r"#\s*define\s+{}\b", kind.name()))
-        .map(|r| r.is_match(&code))
-        .unwrap_or(false)
-    {
-        return Ok(());
+    let macro_at = Regex::new(&format!(r"(?m)^[ \t]*#\s*define\s+{}\b", kind.name()))
+        .ok()
+        .and_then(|r| {
+            r.find(&code)
+                .map(|m| code[..m.start()].matches('\n').count() + 1)
+        });
+    if let Some(line) = macro_at {
+        // marchlab's image wrapper calls a golfed `mainImage(O, u)` macro with plain names;
+        // the sound and cube wrappers pass expressions a macro cannot take.
+        if kind == EntryKind::Image {
+            return Ok(());
+        }
+        return Err(err(line, format!("a macro named `{}`: marchlab and Shadertoy call it after your code; define the function `{}` instead", kind.name(), kind.signature())));
     }
     let defs = functions(&code);
     if let Some(d) = defs.iter().find(|d| d.name == kind.name()) {
@@ -190,6 +198,7 @@ mod tests {
             (Image, "void mainImag(out vec4 c, in vec2 f) {}", Some("p.glsl:1: error: `mainImag` is not `mainImage`: did you mean `void mainImage(out vec4 fragColor, in vec2 fragCoord)`?")),
             (Image, "#define mainImage(o, u) void mainImage(out vec4 o, vec2 u)\nmainImage(O, U) { O = vec4(1); }", None),
             (Image, "float x;", Some("p.glsl:1: error: defines no `void mainImage(out vec4 fragColor, in vec2 fragCoord)`")),
+            (Sound, "// golfed\n#define mainSound(s, t) vec2 mainSound(int s, float t)\nmainSound(a, b) { return vec2(0.0); }", Some("p.glsl:2: error: a macro named `mainSound`")),
         ] {
             let got = check_entry(f, text, kind).err().map(|e| e.to_string());
             match (want, got) {

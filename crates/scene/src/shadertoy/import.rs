@@ -361,7 +361,7 @@ fn binding(
                 return Ok(format!("{{ video = \"{name}\", filter = \"{filter}\", wrap = \"{wrap}\", vflip = {vflip} }}"));
             }
             if !ctx.noise {
-                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; put {} next to the JSON, or import with --noise (a moving generated pattern stands in) and then bind your own in shadertoy.toml (video = \"clip.mp4\")", media_name(src), kind = input.ctype.as_deref().unwrap_or("video"))));
+                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; {}import with --noise (a moving generated pattern stands in) and then bind your own in shadertoy.toml (video = \"clip.mp4\")", put_next_to(src), kind = input.ctype.as_deref().unwrap_or("video"))));
             }
             imported.substituted.push(format!(
                 "{} iChannel{channel}: {src} -> the generated pattern (video)",
@@ -378,7 +378,7 @@ fn binding(
                 return Ok(format!("{{ music = \"{name}\" }}"));
             }
             if !ctx.noise {
-                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; put {} next to the JSON, or import with --noise (a generated signal stands in) and then bind your own in shadertoy.toml (music = \"song.wav\")", media_name(src), kind = input.ctype.as_deref().unwrap_or("music"))));
+                return Err(ctx.input_err(pass, Some(channel), format!("{kind} input {src} is not available offline; {}import with --noise (a generated signal stands in) and then bind your own in shadertoy.toml (music = \"song.wav\")", put_next_to(src), kind = input.ctype.as_deref().unwrap_or("music"))));
             }
             let name = "noise_music.wav";
             if !files.iter().any(|(f, _)| f == name) {
@@ -448,13 +448,21 @@ fn toml_string(s: &str) -> String {
     toml::Value::String(s.to_string()).to_string()
 }
 
+/// Where to put the media file an input names: `put x.mp3 next to the JSON, or ` (nothing
+/// for an input without a media path).
+fn put_next_to(src: &str) -> String {
+    match Path::new(src).file_name().and_then(|n| n.to_str()) {
+        Some(n) if !n.is_empty() => format!("put {n} next to the JSON, or "),
+        _ => String::new(),
+    }
+}
+
 /// The file name a media path ends in (`/media/a/x.mp3` → `x.mp3`).
 fn media_name(src: &str) -> String {
     Path::new(src)
         .file_name()
         .and_then(|n| n.to_str())
-        .filter(|n| !n.is_empty())
-        .unwrap_or("the file")
+        .unwrap_or("")
         .to_string()
 }
 
@@ -497,6 +505,9 @@ fn texture(
             std::fs::read(&local).map_err(|e| ctx.read_err(format!("{}: {e}", local.display())))?;
         files.push((base.clone(), bytes));
         return Ok(base);
+    }
+    if src.is_empty() && !ctx.noise {
+        return Err(ctx.input_err(pass, Some(channel), "a texture input with no media path (`src`): give it one, or pass --noise to substitute a generated noise texture".into()));
     }
     if !ctx.noise {
         return Err(ctx.input_err(pass, Some(channel), format!("texture {src} is Shadertoy media, not available offline; put {base} next to the JSON, or pass --noise to substitute a generated {NOISE_SIZE}x{NOISE_SIZE} noise texture")));

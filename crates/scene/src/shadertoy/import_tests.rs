@@ -338,7 +338,7 @@ fn a_cubemap_input_needs_noise_and_then_reads_the_generated_sky_said_as_a_stand_
     assert!(
         refused
             .to_string()
-            .contains("pass --noise to substitute the generated sky"),
+            .contains("import with --noise (the generated sky stands in)"),
         "{refused}"
     );
     let toml = std::fs::read_to_string(d.path().join("out/shadertoy.toml")).expect("toml");

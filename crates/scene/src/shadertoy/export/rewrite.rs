@@ -80,6 +80,7 @@ fn patterns() -> &'static (Regex, Regex, Regex) {
 /// Names the export writes itself: a user's identifier of the same name would clash.
 const EXPORT_OWN: &[&str] = &[
     "marchlabMain",
+    "mainImage",
     "mlFragCoord",
     "mlFragColor",
     "mlFragStats",

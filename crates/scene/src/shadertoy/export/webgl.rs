@@ -155,6 +155,18 @@ pub fn webgl_lint(source: &WebglSource) -> Result<(), ExportError> {
                 return Err(refused(l, format!("a pass may not declare its own output (`out {} {}`): Shadertoy declares the pass's one output and WebGL2 refuses a second without a location; write the colour to mainImage's `fragColor`", &m[1], &m[2])));
             }
         }
+        if let Some(name) = entry_macro()
+            .captures(code)
+            .and_then(|c| c.get(1).or_else(|| c.get(2)))
+        {
+            let name = name.as_str();
+            let what = if name == "main" {
+                "`#define main …` renames the `void main()` Shadertoy writes after your code, so the pass has no main: delete the define".to_string()
+            } else {
+                format!("a function-like macro named `{name}`: Shadertoy calls `{name}(…)` after your code, and the macro turns that call into a definition; define the function `{name}` instead")
+            };
+            return Err(refused(l, what));
+        }
         if let Some(m) = es1_builtin().captures(code) {
             if !defines_fn(&user, &m[1]) {
                 return Err(refused(l, format!("`{}` is a GLSL ES 1.00 built-in that GLSL ES 3.00 (WebGL2, Shadertoy) does not have: write `{}`", &m[1], es3_name(&m[1]))));
@@ -218,6 +230,18 @@ fn es1_builtin() -> &'static Regex {
     })
 }
 
+/// `#define mainImage(…)` (golfed), `#define mainSound(…)`, `#define mainCubemap(…)`,
+/// `#define main …`: each breaks the call Shadertoy's `main` makes.
+fn entry_macro() -> &'static Regex {
+    static R: OnceLock<Regex> = OnceLock::new();
+    R.get_or_init(|| {
+        Regex::new(
+            r"^\s*#\s*define\s+(mainImage|mainSound|mainCubemap)\(|^\s*#\s*define\s+(main)\b",
+        )
+        .expect("pattern")
+    })
+}
+
 fn global_out() -> &'static Regex {
     static R: OnceLock<Regex> = OnceLock::new();
     R.get_or_init(|| {
@@ -258,6 +282,8 @@ mod tests {
         for (code, want) in [
             ("out vec4 outColor;\n", "p.glsl:1: error: a pass may not declare its own output"),
             ("float g[2][3];\n", "p.glsl:1: error: arrays of arrays"),
+            ("#define mainImage(o, u) void mainImage(out vec4 o, vec2 u)\n", "p.glsl:1: error: a function-like macro named `mainImage`"),
+            ("#define main mainImage\n", "p.glsl:1: error: `#define main …`"),
             ("vec4 f() { return texture2D(iChannel0, vec2(0.0)); }\n", "p.glsl:1: error: `texture2D` is a GLSL ES 1.00 built-in"),
             ("vec4 f() {\n    return texture2D(iChannel0, vec2(0.0));\n}\n", "p.glsl:2: error: `texture2D` is a GLSL ES 1.00 built-in"),
             ("void f() {\n    vec3[2][2] a;\n}\n", "p.glsl:2: error: arrays of arrays"),
