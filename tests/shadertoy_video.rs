@@ -144,7 +144,26 @@ fn the_pattern_stands_in_with_noise_and_moves_and_bad_videos_are_refused_by_name
     cli::project_refused(
         tmp.path(),
         &bad,
-        "notes.mp4: error: cannot read the video: no video stream",
+        "notes.mp4: error: cannot read the video: ffprobe cannot read it (",
+    );
+    // A file ffprobe reads that holds no picture: sound only.
+    let sound_only = tmp.path().join("sound_only");
+    project(&sound_only, "tone.mp4");
+    let wav = hound::WavSpec {
+        channels: 1,
+        sample_rate: 8000,
+        bits_per_sample: 16,
+        sample_format: hound::SampleFormat::Int,
+    };
+    let mut w = hound::WavWriter::create(sound_only.join("tone.mp4"), wav).expect("wav");
+    for i in 0..800 {
+        w.write_sample((i % 100) as i16 * 100).expect("sample");
+    }
+    w.finalize().expect("wav");
+    cli::project_refused(
+        tmp.path(),
+        &sound_only,
+        "tone.mp4: error: cannot read the video: no video stream",
     );
     let gone = tmp.path().join("gone");
     project(&gone, "gone.mp4");
