@@ -72,6 +72,10 @@ pub fn setup(d: &Path) {
     );
     w("outdir.glsl/keep.txt", b"a folder named like a file");
     w("shader.glsl", IMAGE.as_bytes());
+    w(
+        "typo.glsl",
+        b"void mainImag(out vec4 c, in vec2 p) { c = vec4(1.0); }\n",
+    );
     w("golfed.glsl", b"#define mainImage(O, u) void mainImage(out vec4 O, vec2 u)\nmainImage(O, u) { O = vec4(u.x / iResolution.x); }\n");
     w(
         "define_main.glsl",
@@ -151,6 +155,7 @@ pub const CASES: &[Case] = &[
     case!("import of a sound pass with inputs", ["import-shadertoy", "snd_inputs.json", "--out", "snd_imported"], 1, ["the sound pass reads 1 channel(s); marchlab's sound pass reads none"]),
     case!("import of cubemap media", ["import-shadertoy", "cube_media.json", "--out", "cube_imported"], 1, ["put forest.png (a 2:1 panorama or a 4:3 / 3:4 cross) next to the JSON, or import with --noise"]),
     case!("import of music media", ["import-shadertoy", "music_media.json", "--out", "music_imported"], 1, ["put song.mp3 next to the JSON, or import with --noise"]),
+    case!("mainImage misspelt in a shader", ["check", "typo.glsl"], 1, ["typo.glsl:1: error: `mainImag` is not `mainImage`: did you mean `void mainImage(out vec4 fragColor, in vec2 fragCoord)`?"]),
     case!("golfed mainImage macro exported", ["export-shadertoy", "--shader", "golfed.glsl", "--out", "golfed.json"], 1, ["golfed.glsl:1: error: a function-like macro named `mainImage`"]),
     case!("#define main exported", ["export-shadertoy", "--shader", "define_main.glsl", "--out", "define_main.json"], 1, ["define_main.glsl:1: error: `#define main …`"]),
     case!("main() beside mainImage exported", ["export-shadertoy", "--shader", "both_mains.glsl", "--out", "both.json"], 1, ["both_mains.glsl:3: error: `mainImage` is a name the Shadertoy export writes itself"]),

@@ -294,6 +294,16 @@ impl SceneConfig {
             None
         };
         if !marchlab_shader::glsl_scan::defines_fn(&assembled.source, "main") {
+            // `mainImag`: ask about the name, rather than suggest a `main()`.
+            let text = opts
+                .unsaved
+                .read(&entry)
+                .map(|b| String::from_utf8_lossy(&b).into_owned())
+                .unwrap_or_default();
+            use crate::shadertoy::entry::{near_miss, EntryKind};
+            if let Some(e) = near_miss(&entry, &text, EntryKind::Image) {
+                return Err(e.into());
+            }
             return Err(AssembleError::NoEntry { file: entry }.into());
         }
         let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);

@@ -92,19 +92,8 @@ pub fn check_entry(file: &Path, text: &str, kind: EntryKind) -> Result<(), Proje
     if let Some(d) = defs.iter().find(|d| d.name == "main") {
         return Err(err(d.line, format!("a project pass defines `void main()`; marchlab calls each pass as Shadertoy does, so define `{}` instead", kind.signature())));
     }
-    let near = defs
-        .iter()
-        .find(|d| d.name != kind.name() && distance(&d.name, kind.name()) <= 2);
-    match near {
-        Some(d) => Err(err(
-            d.line,
-            format!(
-                "`{}` is not `{}`: did you mean `{}`?",
-                d.name,
-                kind.name(),
-                kind.signature()
-            ),
-        )),
+    match near_miss(file, &code, kind) {
+        Some(e) => Err(e),
         None => Err(err(
             1,
             format!(
@@ -113,6 +102,25 @@ pub fn check_entry(file: &Path, text: &str, kind: EntryKind) -> Result<(), Proje
             ),
         )),
     }
+}
+
+/// A function in `text` named nearly as `kind`'s entry (`mainImag`, `mainSond`): the
+/// question whether it was meant, at its line.
+pub fn near_miss(file: &Path, text: &str, kind: EntryKind) -> Option<ProjectError> {
+    let code = marchlab_shader::strip_comments(text);
+    let d = functions(&code).into_iter().find(|d| {
+        d.name != kind.name() && d.name != "main" && distance(&d.name, kind.name()) <= 2
+    })?;
+    Some(ProjectError::Syntax {
+        file: file.to_path_buf(),
+        line: d.line,
+        message: format!(
+            "`{}` is not `{}`: did you mean `{}`?",
+            d.name,
+            kind.name(),
+            kind.signature()
+        ),
+    })
 }
 
 struct FnDef {
