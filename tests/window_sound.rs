@@ -275,8 +275,24 @@ fn thirty_seconds_play_without_a_dropped_or_repeated_sample_and_a_late_seek_play
     // Near Shadertoy's end: the block that holds 170 s is drawn first, so sound goes on
     // within a frame or two, not after every block before it.
     assert_eq!(app.cmd("time 170"), "ok");
-    let soon = app.cmd(&format!("wait-sound {:.2} 3", before + 0.5));
+    let soon = app.cmd(&format!("wait-sound {:.2} 10", before + 1.0));
     assert!(soon.starts_with("ok sound written="), "{soon}");
+    // Only the blocks around 0–36 s and 170 s are drawn, not every block up to 170 s.
+    let state = app.cmd("sound");
+    let drawn: f64 = field(&state, "rendered")
+        .and_then(|r| r.parse().ok())
+        .unwrap_or_else(|| panic!("{state}"));
+    assert!(drawn < 60.0, "blocks drawn after the seek: {state}");
+    // Past Shadertoy's 180 s there is no more sound, and the answer says so.
+    assert_eq!(app.cmd("pause"), "ok");
+    let at_end = written(&app.cmd("sound"));
+    assert_eq!(app.cmd("time 181"), "ok");
+    assert_eq!(app.cmd("play"), "ok");
+    let ended = app.cmd(&format!("wait-sound {:.2} 1", at_end + 5.0));
+    assert!(
+        ended.starts_with("error: timeout") && ended.contains("the sound ended at 180 s"),
+        "{ended}"
+    );
     assert_eq!(app.cmd("quit"), "ok");
     assert_eq!(app.client.child().wait().expect("wait").code(), Some(0));
 
