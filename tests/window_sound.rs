@@ -40,6 +40,20 @@ fn project(dir: &Path) {
     save(&dir.join("sound.glsl"), SOUND);
 }
 
+/// An ALSA configuration whose default PCM writes what it plays into `raw`.
+fn file_plugin_conf(dir: &Path, raw: &Path) -> std::path::PathBuf {
+    let conf = dir.join("asound.conf");
+    std::fs::write(
+        &conf,
+        format!(
+            "pcm.!default {{\n    type file\n    slave {{ pcm {{ type null }} }}\n    file \"{}\"\n    format \"raw\"\n}}\n",
+            raw.display()
+        ),
+    )
+    .expect("conf");
+    conf
+}
+
 /// Save as editors do: a new file renamed over the old (one watcher event).
 fn save(file: &Path, text: &str) {
     let tmp = file.with_extension("tmp~");
@@ -111,15 +125,7 @@ fn the_window_plays_the_sound_pass_sample_for_sample_and_a_seek_moves_it() {
     let dir = tmp.path().join("song");
     project(&dir);
     let raw = tmp.path().join("played.raw");
-    let conf = tmp.path().join("asound.conf");
-    std::fs::write(
-        &conf,
-        format!(
-            "pcm.!default {{\n    type file\n    slave {{ pcm {{ type null }} }}\n    file \"{}\"\n    format \"raw\"\n}}\n",
-            raw.display()
-        ),
-    )
-    .expect("conf");
+    let conf = file_plugin_conf(tmp.path(), &raw);
     // The reference: the same pass through `render --sound`.
     let wav = tmp.path().join("sound.wav");
     cli::marchlab_ok(
@@ -258,15 +264,7 @@ fn thirty_seconds_play_without_a_dropped_or_repeated_sample_and_a_late_seek_play
     project(&dir);
     save(&dir.join("sound.glsl"), COUNTER);
     let raw = tmp.path().join("played.raw");
-    let conf = tmp.path().join("asound.conf");
-    std::fs::write(
-        &conf,
-        format!(
-            "pcm.!default {{\n    type file\n    slave {{ pcm {{ type null }} }}\n    file \"{}\"\n    format \"raw\"\n}}\n",
-            raw.display()
-        ),
-    )
-    .expect("conf");
+    let conf = file_plugin_conf(tmp.path(), &raw);
     let x = xvfb::Xvfb::start();
     let mut app = spawn(&x.display, &dir, &conf, None);
     let long = app.cmd("wait-sound 30 90");

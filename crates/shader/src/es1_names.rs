@@ -50,27 +50,8 @@ pub fn rename_shadowing(body: &str) -> String {
         .collect();
     let mut out = body.to_string();
     for name in defined {
-        out = replace_ident(&out, name, &format!("{RENAMED_PREFIX}{name}"));
+        out = crate::glsl_scan::replace_ident(&out, name, &format!("{RENAMED_PREFIX}{name}"));
     }
-    out
-}
-
-fn replace_ident(text: &str, from: &str, to: &str) -> String {
-    let ident = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
-    let b = text.as_bytes();
-    let mut out = String::with_capacity(text.len());
-    let mut last = 0;
-    for (at, _) in text.match_indices(from) {
-        let before = at.checked_sub(1).map(|i| b[i]);
-        let after = b.get(at + from.len()).copied();
-        if before.is_some_and(ident) || after.is_some_and(ident) {
-            continue;
-        }
-        out.push_str(&text[last..at]);
-        out.push_str(to);
-        last = at + from.len();
-    }
-    out.push_str(&text[last..]);
     out
 }
 

@@ -14,6 +14,25 @@ pub fn mentions_ident(src: &str, name: &str) -> bool {
     })
 }
 
+/// `text` with every whole-word `from` (not part of a longer identifier) replaced by `to`.
+pub fn replace_ident(text: &str, from: &str, to: &str) -> String {
+    let b = text.as_bytes();
+    let mut out = String::with_capacity(text.len());
+    let mut last = 0;
+    for (at, _) in text.match_indices(from) {
+        let before = at.checked_sub(1).map(|i| b[i]);
+        let after = b.get(at + from.len()).copied();
+        if before.is_some_and(is_ident) || after.is_some_and(is_ident) {
+            continue;
+        }
+        out.push_str(&text[last..at]);
+        out.push_str(to);
+        last = at + from.len();
+    }
+    out.push_str(&text[last..]);
+    out
+}
+
 /// Names of the uniforms `src` declares (`uniform TYPE a, b[2] = …;`).
 pub(crate) fn declared_uniforms(src: &str) -> BTreeSet<String> {
     let code = crate::uniforms::strip_comments(src);

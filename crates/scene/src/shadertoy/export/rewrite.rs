@@ -245,22 +245,7 @@ fn replace_words(text: &str) -> String {
 }
 
 fn replace_word(text: &str, from: &str, to: &str) -> String {
-    let b = text.as_bytes();
-    let ident = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
-    let mut out = String::with_capacity(text.len());
-    let mut last = 0;
-    for (at, _) in text.match_indices(from) {
-        let before = at.checked_sub(1).map(|i| b[i]);
-        let after = b.get(at + from.len()).copied();
-        if before.is_some_and(ident) || after.is_some_and(ident) {
-            continue;
-        }
-        out.push_str(&text[last..at]);
-        out.push_str(to);
-        last = at + from.len();
-    }
-    out.push_str(&text[last..]);
-    out
+    marchlab_shader::glsl_scan::replace_ident(text, from, to)
 }
 
 #[cfg(test)]
