@@ -391,12 +391,13 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
     if sound.is_file() {
         // Shadertoy's sound pass reads no channel marchlab binds; it runs before the image.
         let image = passes.len() - 1;
+        let code = read(&sound)?;
         passes.insert(
             image,
             super::Pass {
                 role: PassRole::Sound,
-                origins: origins_of(&sound, &read(&sound)?),
-                code: read(&sound)?,
+                origins: origins_of(&sound, &code),
+                code,
                 inputs: Vec::new(),
             },
         );
