@@ -39,6 +39,48 @@ void pixelRay(vec2 fragCoord, vec2 res, out vec3 rd, out ShadeOptions o) {
 uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations
 #endif
 
+// depth_reuse: a later sample of a refinement starts where the first sample's rays around
+// its pixel ended (uReuseDepth: that sample's stats, see reuseStart below).
+#if defined(MARCH_DEPTH_REUSE) && !defined(SCENE_GRID)
+#define REUSE_ON
+uniform sampler2D uReuseDepth;  // the first sample's stats: z = hit t, or -(1 + t reached)
+uniform int uReuseOn;           // 1: uReuseDepth is an earlier sample of this very image
+// Pixels each side of the pixel whose first-sample rays bound the start (1: a 3x3 window).
+const int REUSE_WINDOW = 1;
+// The margin, in pixel footprints at the start's distance.
+const float REUSE_FOOTPRINTS = 1.0;
+
+// Where the primary ray rd of this pixel may start, 0 when nothing is known. Sample 0 was
+// drawn at pixel centres: a later ray (jitter within half a pixel) lies inside the square
+// of the 3x3 centres around it, and a surface it meets nearer than every one of those
+// rays' ends would either be seen by one of them (then the min has it) or lie between them:
+// a surface sloping by less than REUSE_FOOTPRINTS / 2 footprints per pixel, or bulging by
+// less than the margin, is caught by it. What is not: a feature thinner than the window's
+// spacing that no centre ray met (a sub-pixel pole, the thin edge of a sheet seen nearly
+// edge-on); the refined image then lacks what later samples would have seen of it
+// (selftest depth_reuse_*). The start is checked: the field there must be at least the
+// margin (a start inside or at a surface falls back to the camera).
+float reuseStart(vec3 ro, vec3 rd) {
+    if (uReuseOn != 1) return 0.0;
+    ivec2 size = textureSize(uReuseDepth, 0);
+    // The centres around the ray: the 2x2 whose square holds it, widened by REUSE_WINDOW - 1.
+    ivec2 c = ivec2(floor(gl_FragCoord.xy + uJitter - 0.5));
+    float reached = INF;
+    for (int dy = 1 - REUSE_WINDOW; dy <= REUSE_WINDOW; dy++) {
+        for (int dx = 1 - REUSE_WINDOW; dx <= REUSE_WINDOW; dx++) {
+            ivec2 q = clamp(c + ivec2(dx, dy), ivec2(0), size - 1);
+            float z = texelFetch(uReuseDepth, q, 0).z;
+            reached = min(reached, z >= 0.0 ? z : -1.0 - z);
+        }
+    }
+    float pixel = 2.0 * uCamTanHalfFov / iResolution.y;
+    float margin = REUSE_FOOTPRINTS * pixel * reached + hitThreshold(reached);
+    float start = min(reached - margin, uMaxDist);
+    if (!(start > 0.0)) return 0.0;
+    return map(ro + rd * start) > hitThreshold(start) ? start : 0.0;
+}
+#endif
+
 #ifdef CONE_PREPASS_PASS
 // The pre-pass: one cone per CONE_TILE x CONE_TILE tile, its half-angle covering the tile's
 // pixels plus a pixel of jitter. At a point t on the centre ray with free radius d every
@@ -125,6 +167,9 @@ void main() {
     ShadeOptions o;
     pixelRay(fragCoord, iResolution.xy, rd, o);
     vec3 ro = uCamPos;
+#ifdef REUSE_ON
+    gConeStart = max(gConeStart, reuseStart(ro, rd));
+#endif
     March first;
     vec3 n;
     vec3 color = render(ro, rd, o, first, n);
@@ -156,6 +201,8 @@ void main() {
     fragStats = vec4(gMaxSlope, gOvershoot ? 1.0 : 0.0, gBadField ? 1.0 : 0.0, 0.0);
     return;
 #endif
-    fragStats = vec4(float(gEvals) + gEvalsShared, float(gSteps), first.hit ? first.t : -1.0, bad ? 1.0 : 0.0);
+    // z: the hit's distance, or for a miss -(1 + the distance it reached) (depth_reuse).
+    float reached = -1.0 - min(first.t, 2.0 * uMaxDist);
+    fragStats = vec4(float(gEvals) + gEvalsShared, float(gSteps), first.hit ? first.t : reached, bad ? 1.0 : 0.0);
 }
 #endif

@@ -12,6 +12,8 @@
 //   cone_prepass     a pass at 1/CONE_TILE resolution marches one cone per tile and each
 //                    primary ray starts where its tile's cone first came near a surface
 //                    (the pre-pass and the start lookup are in main.glsl)
+//   depth_reuse      refinement samples after the first start where the first sample's
+//                    rays around the pixel ended, less a margin (main.glsl, reuseStart)
 // Needs map() / mapMarch() (core.glsl defines them before including this file).
 
 uniform int uMaxSteps = 256;      // @slider(8, 2048)

@@ -233,6 +233,34 @@ impl Target {
         self.stats.is_some()
     }
 
+    /// Copy this target's stats (exactly, pixel for pixel) into `to`'s colour; `to` is as
+    /// large and float. Nothing happens without stats.
+    pub fn copy_stats_to(&self, gl: &glow::Context, to: &Target) {
+        if self.stats.is_none() {
+            return;
+        }
+        // SAFETY: both framebuffers belong to the current context.
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbo));
+            gl.read_buffer(glow::COLOR_ATTACHMENT1);
+            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(to.fbo));
+            gl.blit_framebuffer(
+                0,
+                0,
+                self.width as i32,
+                self.height as i32,
+                0,
+                0,
+                to.width as i32,
+                to.height as i32,
+                glow::COLOR_BUFFER_BIT,
+                glow::NEAREST,
+            );
+            gl.read_buffer(glow::COLOR_ATTACHMENT0);
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+        }
+    }
+
     /// Copy this target's colour over all of `to`'s (scaling, bilinear when `linear`).
     pub fn blit_to(&self, gl: &glow::Context, to: &Target, linear: bool) {
         self.blit_to_framebuffer(gl, Some(to.fbo), to.width, to.height, linear);
@@ -305,6 +333,20 @@ impl Target {
             color: flip_rows(&color, w * 4),
             stats,
         }
+    }
+
+    /// Read the stats back (RGBA floats, top row first; zeros without stats).
+    pub fn read_stats(&self, gl: &glow::Context) -> Vec<f32> {
+        if self.stats.is_none() {
+            return vec![0.0; self.width as usize * self.height as usize * 4];
+        }
+        read_rgba_f32(
+            gl,
+            self.fbo,
+            glow::COLOR_ATTACHMENT1,
+            self.width,
+            self.height,
+        )
     }
 
     /// Read colour back as floats, RGBA, top row first (exact for float targets).

@@ -22,9 +22,9 @@ pub struct Measurement {
     pub summary: Summary,
     /// GL timer-query medians, where the driver's are real.
     pub gpu_median_ms: Option<f64>,
-    /// Mean SDF evaluations per pixel.
+    /// Mean SDF evaluations per pixel (over the pixels and the samples of a frame).
     pub evals_per_pixel: f64,
-    /// Mean marching steps per pixel.
+    /// Mean marching steps per pixel (over the pixels and the samples of a frame).
     pub steps_per_pixel: f64,
     /// The last frame, read back.
     #[serde(skip)]
@@ -91,8 +91,21 @@ pub fn measure_samples(
             tick();
         }
     }
-    let image = target.read(&engine.gl);
+    let mut image = target.read(&engine.gl);
     target.delete(&engine.gl);
+    if samples > 1 {
+        // The target's stats are the last sample's; the work of the whole image is the mean
+        // over its samples (with depth_reuse the first costs more than the rest): the last
+        // frame once more, untimed, as `render` draws it.
+        let clock = FrameClock {
+            frame: (warmup + frames).saturating_sub(1) as i32,
+            ..Default::default()
+        };
+        let request = marchlab_render::engine::RenderRequest::new(width, height)
+            .samples(samples)
+            .clock(clock);
+        image = engine.render(config, &request)?;
+    }
     let gpu_median_ms = (!gpu_ms.is_empty()).then(|| Summary::of(&gpu_ms).median_ms);
     Ok(Measurement {
         summary: Summary::of(&frames_ms),

@@ -130,6 +130,9 @@ named_enum!(
         AoExit = "ao_exit",
         /// A low-resolution cone pass gives each primary ray its start.
         ConePrepass = "cone_prepass",
+        /// Refinement samples after the first start where the first sample's rays around
+        /// the pixel ended, less a margin.
+        DepthReuse = "depth_reuse",
     }
 );
 
@@ -232,7 +235,7 @@ mod tests {
         assert_eq!(Marcher::ConePrepass.define(), "MARCH_CONE_PREPASS");
         assert_eq!(View::Color.mode(), None);
         assert_eq!(View::Nan.mode(), Some(5));
-        assert_eq!(Marcher::ALL.len(), 8);
+        assert_eq!(Marcher::ALL.len(), 9);
     }
 
     #[test]

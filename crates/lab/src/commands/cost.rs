@@ -82,6 +82,19 @@ pub const VARIANTS: &[(&str, &[Marcher])] = &[
             Marcher::ConePrepass,
         ],
     ),
+    (
+        "depth_reuse",
+        &[
+            Marcher::RelativeEps,
+            Marcher::AutoRelax,
+            Marcher::Bounding,
+            Marcher::AnalyticPlanes,
+            Marcher::ShadowExit,
+            Marcher::AoExit,
+            Marcher::ConePrepass,
+            Marcher::DepthReuse,
+        ],
+    ),
 ];
 
 struct Row {

@@ -18,6 +18,7 @@ pub mod image_file;
 pub mod multipass;
 pub mod passes;
 mod raw;
+pub mod reuse;
 pub mod sound;
 mod warning;
 
@@ -58,6 +59,7 @@ pub struct Engine {
     loaded: Option<Loaded>,
     cache: ProgramCache,
     warnings: Vec<RenderWarning>,
+    reuse: reuse::DepthReuse,
 }
 
 /// One whole image to render headless: see [`Engine::render`].
@@ -142,6 +144,7 @@ impl Engine {
             info,
             renderer,
             warnings: Vec::new(),
+            reuse: reuse::DepthReuse::default(),
             loaded: None,
             cache: ProgramCache::new(CACHE_PROGRAMS),
         })
@@ -312,6 +315,7 @@ impl Engine {
         } else {
             None
         };
+        self.reuse.clear(&self.gl);
         if let Some(old) = self.loaded.take() {
             // Kept for an undo or a toggle back; the cache deletes what it evicts.
             self.cache.put(&self.gl, old.key, old.program);
@@ -404,8 +408,17 @@ impl Engine {
         [resolution, tile_offset]: [[u32; 2]; 2],
         quads: &[[f32; 4]],
     ) -> bool {
-        let values = self.values(config);
+        let mut values = self.values(config);
         let camera = config.render_camera();
+        let role = reuse::SampleRole::of(clock.accumulate);
+        let reuses = self.uniform_active("uReuseOn");
+        let kept = (reuses && role == reuse::SampleRole::Later)
+            .then(|| self.reuse.texture_for(target, resolution, tile_offset))
+            .flatten();
+        if reuses {
+            let on = i64::from(kept.is_some());
+            values.push(("uReuseOn".into(), UniformType::Int, UniformValue::Int(on)));
+        }
         let Some(loaded) = self.loaded.as_mut() else {
             return false;
         };
@@ -430,6 +443,9 @@ impl Engine {
             if !self.warnings.contains(&w) {
                 self.warnings.push(w);
             }
+        }
+        if let Some(t) = kept {
+            textures.push(("uReuseDepth".into(), t, glow::TEXTURE_2D));
         }
         let mut samplers = Vec::new();
         let mut channel_resolution = [[0.0; 3]; 4];
@@ -457,6 +473,16 @@ impl Engine {
         };
         self.renderer
             .draw(&self.gl, &mut loaded.program, target, &inputs);
+        if reuses && role == reuse::SampleRole::First {
+            if let Err(e) = self.reuse.keep(&self.gl, target, resolution, tile_offset) {
+                let w = RenderWarning::DepthReuse {
+                    cause: e.to_string(),
+                };
+                if !self.warnings.contains(&w) {
+                    self.warnings.push(w);
+                }
+            }
+        }
         true
     }
 
@@ -550,11 +576,24 @@ impl Engine {
                 if offset[0] >= width || offset[1] >= height {
                     continue;
                 }
+                // Each draw overwrites the stats: evaluations and steps are summed here so
+                // the image reports their mean over the samples (later samples cost less
+                // with depth_reuse).
+                let mut sums: Vec<[f64; 2]> = Vec::new();
                 for n in 0..samples {
                     let clock = sample_clock(base, n, samples);
                     self.draw(&target, config, clock, [width, height], offset);
+                    if samples > 1 {
+                        add_work(&mut sums, &target.read_stats(&self.gl));
+                    }
                 }
-                let tile = target.read(&self.gl);
+                let mut tile = target.read(&self.gl);
+                if samples > 1 {
+                    for (px, sum) in tile.stats.chunks_exact_mut(4).zip(&sums) {
+                        px[0] = (sum[0] / f64::from(samples)) as f32;
+                        px[1] = (sum[1] / f64::from(samples)) as f32;
+                    }
+                }
                 paste(&mut out, &tile, offset);
             }
         }
@@ -567,5 +606,17 @@ impl Engine {
         use glow::HasContext;
         // SAFETY: glFinish on the current context.
         unsafe { self.gl.finish() };
+    }
+}
+
+/// Add one sample's evaluations and steps per pixel (stats x and y) to `sums`.
+fn add_work(sums: &mut Vec<[f64; 2]>, stats: &[f32]) {
+    let pixels = stats.len() / 4;
+    if sums.len() != pixels {
+        *sums = vec![[0.0; 2]; pixels];
+    }
+    for (sum, px) in sums.iter_mut().zip(stats.chunks_exact(4)) {
+        sum[0] += f64::from(px[0]);
+        sum[1] += f64::from(px[1]);
     }
 }

@@ -36,6 +36,13 @@ pub enum RenderWarning {
         /// The driver's word.
         cause: String,
     },
+    /// The first refinement sample could not be kept for `depth_reuse`: later samples start
+    /// at the camera (the image is the same, the samples slower).
+    #[error("warning: depth_reuse off: cannot keep the first sample ({cause}); rays start at the camera")]
+    DepthReuse {
+        /// The driver's word.
+        cause: String,
+    },
 }
 
 impl RenderWarning {

@@ -62,6 +62,10 @@ pub fn export_scene(
         config.marcher.retain(|m| *m != Marcher::ConePrepass);
         notes.push("marcher feature cone_prepass left out: it needs a second pass; every ray starts at the camera".to_string());
     }
+    if config.marcher.contains(&Marcher::DepthReuse) {
+        config.marcher.retain(|m| *m != Marcher::DepthReuse);
+        notes.push("marcher feature depth_reuse left out: Shadertoy does not refine; every ray starts at the camera".to_string());
+    }
     let assembly = config.assemble(project)?;
     let assembled = &assembly.assembled;
     let lines: Vec<Line> = assembled
