@@ -184,3 +184,42 @@ fn the_cone_prepass_keeps_every_preset_within_the_aliasing_floor() {
     }
     eprintln!("{}", report.join("\n"));
 }
+
+#[test]
+fn depth_reuse_keeps_every_preset_within_the_aliasing_floor_and_costs_less() {
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let size = (80, 60);
+    let samples = 8;
+    let mut report = Vec::new();
+    let mut fractal_steps = None;
+    for name in common::preset_names() {
+        let without = common::preset(&name);
+        let mut with = without.clone();
+        with.marcher
+            .push(marchlab_scene::scene::Marcher::DepthReuse);
+        engine.load(&project, &without).expect("load");
+        let floor = aliasing_floor(&mut engine, &without, size, samples).expect("floor");
+        let a = resolved(&mut engine, &without, size, samples, 0).expect("without");
+        engine.load(&project, &with).expect("load with");
+        let b = resolved(&mut engine, &with, size, samples, 0).expect("with");
+        let psnr = compare_rgba(&b.color, &a.color).psnr_db;
+        let steps = (a.stat_mean(1), b.stat_mean(1));
+        report.push(format!(
+            "{name}: {psnr:.1} dB (floor {floor:.1}), steps per pixel {:.2} -> {:.2}",
+            steps.0, steps.1
+        ));
+        assert!(psnr >= floor - 0.5, "{}", report.join("; "));
+        // The first sample marches from the camera, the later ones start near their hits:
+        // never more steps (the start's check is an evaluation, not a step).
+        assert!(steps.1 <= steps.0 + 1e-3, "{}", report.join("; "));
+        if name == "fractal" {
+            fractal_steps = Some(steps);
+        }
+    }
+    eprintln!("{}", report.join("\n"));
+    // Primary rays that march far save most: the thesis's Fractal (80x60, 8 samples: the
+    // later seven save about a third of their steps).
+    let (plain, reused) = fractal_steps.expect("the fractal preset");
+    assert!(reused < 0.85 * plain, "{}", report.join("; "));
+}

@@ -17,6 +17,10 @@ uniform float uCamTanHalfFov;  // tan(vertical fov / 2)
 
 layout(location = 0) out vec4 fragColor;
 layout(location = 1) out vec4 fragStats;   // evals, steps, distance travelled, NaN/Inf flag
+#ifdef MARCH_DEPTH_REUSE
+// x: how far this pixel's cone is proven empty (depth_reuse; attached for a first sample only).
+layout(location = 2) out vec4 fragReuse;
+#endif
 
 const float INF = 1e30;
 const float PI = 3.14159265358979;
@@ -67,6 +71,13 @@ int gSteps = 0;
 // pre-pass's evaluations for its tile shared out per pixel.
 float gConeStart = 0.0;
 float gEvalsShared = 0.0;
+// depth_reuse: while gFreeTrack, the primary march extends gFreeTo, the distance up to which
+// the cone of half-angle atan(gFreeTan) around its ray is proven empty (marcher.glsl).
+bool gFreeTrack = false;
+float gFreeTan = 0.0;
+float gFreeTo = 0.0;
+int gFreeSteps = 0;      // the march's steps taken when gFreeTo was last extended
+int gStartStep = 0;      // the primary march resumes one: its step count starts here
 
 #if defined(VIEW_MODE) && !defined(NUMERICS_PASS)
 #if VIEW_MODE == VIEW_LIPSCHITZ || VIEW_MODE == VIEW_OVERSHOOT

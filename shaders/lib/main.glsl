@@ -39,45 +39,39 @@ void pixelRay(vec2 fragCoord, vec2 res, out vec3 rd, out ShadeOptions o) {
 uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations
 #endif
 
-// depth_reuse: a later sample of a refinement starts where the first sample's rays around
-// its pixel ended (uReuseDepth: that sample's stats, see reuseStart below).
+// depth_reuse: the first sample of a refinement writes, per pixel, how far its pixel's cone
+// is proven empty (fragReuse, marcher.glsl freeCone); the later samples of the same image
+// read it (uReuseDepth) and start there. The cone's half-angle covers every later ray of
+// the pixel (jitter within half a pixel: at most 0.7072 of a pixel from the centre) with
+// a margin: REUSE_CONE_PIXELS. So a surface no later ray may meet before its start is
+// there to meet: thin sheets, sub-pixel poles and edges any later ray could see stop the
+// proof before them (selftest depth_reuse_*). It holds for a 1-Lipschitz field: a scene
+// whose field over-estimates breaks this proof as it breaks sphere tracing itself.
 #if defined(MARCH_DEPTH_REUSE) && !defined(SCENE_GRID)
 #define REUSE_ON
-uniform sampler2D uReuseDepth;  // the first sample's stats: z = hit t, or -(1 + t reached)
-uniform int uReuseOn;           // 1: uReuseDepth is an earlier sample of this very image
-// Pixels each side of the pixel whose first-sample rays bound the start (1: a 3x3 window).
-const int REUSE_WINDOW = 1;
-// The margin, in pixel footprints at the start's distance.
-const float REUSE_FOOTPRINTS = 1.0;
+uniform sampler2D uReuseDepth;  // the first sample's fragReuse: x = the cone's free distance
+uniform int uReuseOn;           // 1: uReuseDepth belongs to this very image
+// The cone's half-angle in pixels (tan-space): the farthest later ray plus a margin.
+const float REUSE_CONE_PIXELS = 0.75;
 
-// Where the primary ray rd of this pixel may start, 0 when nothing is known. Sample 0 was
-// drawn at pixel centres: a later ray (jitter within half a pixel) lies inside the square
-// of the 3x3 centres around it, and a surface it meets nearer than every one of those
-// rays' ends would either be seen by one of them (then the min has it) or lie between them:
-// a surface sloping by less than REUSE_FOOTPRINTS / 2 footprints per pixel, or bulging by
-// less than the margin, is caught by it. What is not: a feature thinner than the window's
-// spacing that no centre ray met (a sub-pixel pole, the thin edge of a sheet seen nearly
-// edge-on); the refined image then lacks what later samples would have seen of it
-// (selftest depth_reuse_*). The start is checked: the field there must be at least the
-// margin (a start inside or at a surface falls back to the camera).
+// Where this pixel's primary ray rd may start, 0 when nothing is known (the first sample,
+// a frame of its own). Checked: the field there must be positive (a start inside a surface,
+// from a field that is not a bound, falls back to the camera). The march resumes the first
+// sample's: its step count starts at the steps that one took to get there (gStartStep), so
+// a grazing ray runs out of steps where it would have, and the image does not change.
 float reuseStart(vec3 ro, vec3 rd) {
     if (uReuseOn != 1) return 0.0;
     ivec2 size = textureSize(uReuseDepth, 0);
-    // The centres around the ray: the 2x2 whose square holds it, widened by REUSE_WINDOW - 1.
-    ivec2 c = ivec2(floor(gl_FragCoord.xy + uJitter - 0.5));
-    float reached = INF;
-    for (int dy = 1 - REUSE_WINDOW; dy <= REUSE_WINDOW; dy++) {
-        for (int dx = 1 - REUSE_WINDOW; dx <= REUSE_WINDOW; dx++) {
-            ivec2 q = clamp(c + ivec2(dx, dy), ivec2(0), size - 1);
-            float z = texelFetch(uReuseDepth, q, 0).z;
-            reached = min(reached, z >= 0.0 ? z : -1.0 - z);
-        }
-    }
-    float pixel = 2.0 * uCamTanHalfFov / iResolution.y;
-    float margin = REUSE_FOOTPRINTS * pixel * reached + hitThreshold(reached);
-    float start = min(reached - margin, uMaxDist);
-    if (!(start > 0.0)) return 0.0;
-    return map(ro + rd * start) > hitThreshold(start) ? start : 0.0;
+    vec4 kept = texelFetch(uReuseDepth, clamp(ivec2(gl_FragCoord.xy), ivec2(0), size - 1), 0);
+    float start = min(kept.x, uMaxDist);
+#if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
+    // The plane is not in the marched field: stay before this ray's own crossing.
+    float tp = (SCENE_PLANE_Y - ro.y) / rd.y;
+    if (tp > 0.0) start = min(start, tp * 0.999);
+#endif
+    if (!(start > 0.0) || map(ro + rd * start) < 0.0) return 0.0;
+    gStartStep = int(kept.y);
+    return start;
 }
 #endif
 
@@ -169,6 +163,8 @@ void main() {
     vec3 ro = uCamPos;
 #ifdef REUSE_ON
     gConeStart = max(gConeStart, reuseStart(ro, rd));
+    gFreeTan = REUSE_CONE_PIXELS * 2.0 * uCamTanHalfFov / iResolution.y;
+    gFreeTrack = true;
 #endif
     March first;
     vec3 n;
@@ -204,5 +200,8 @@ void main() {
     // z: the hit's distance, or for a miss -(1 + the distance it reached) (depth_reuse).
     float reached = -1.0 - min(first.t, 2.0 * uMaxDist);
     fragStats = vec4(float(gEvals) + gEvalsShared, float(gSteps), first.hit ? first.t : reached, bad ? 1.0 : 0.0);
+#ifdef REUSE_ON
+    fragReuse = vec4(gFreeTo, float(gFreeSteps), 0.0, 1.0);
+#endif
 }
 #endif

@@ -12,8 +12,8 @@
 //   cone_prepass     a pass at 1/CONE_TILE resolution marches one cone per tile and each
 //                    primary ray starts where its tile's cone first came near a surface
 //                    (the pre-pass and the start lookup are in main.glsl)
-//   depth_reuse      refinement samples after the first start where the first sample's
-//                    rays around the pixel ended, less a margin (main.glsl, reuseStart)
+//   depth_reuse      the first refinement sample proves how far each pixel's cone is
+//                    empty (freeCone below); the later samples start there (main.glsl)
 // Needs map() / mapMarch() (core.glsl defines them before including this file).
 
 uniform int uMaxSteps = 256;      // @slider(8, 2048)
@@ -91,8 +91,15 @@ void marchCheck(inout MarchState s) {
 
 // March from ro along unit rd. sgn = -1 marches the inverted field (inside objects).
 MarchState marchBegin(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
-    MarchState s = MarchState(ro, rd, sgn, tmin, tmax, INF, 0, false,
+    MarchState s = MarchState(ro, rd, sgn, tmin, tmax, INF, gStartStep, false,
                               March(tmin, false, false, false, 0, false), 1.0, 0.0, 0.0, -1.0);
+#ifdef MARCH_DEPTH_REUSE
+    // The march's start is free for the cone: the camera, or a start proven for it.
+    if (gFreeTrack) {
+        gFreeTo = tmin;
+        gFreeSteps = gStartStep;
+    }
+#endif
 #if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
     if (sgn > 0.0) {
         float tp = (SCENE_PLANE_Y - ro.y) / rd.y;
@@ -105,6 +112,15 @@ MarchState marchBegin(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
     // plane is intersected analytically (or there is none).
     if (sgn > 0.0) {
         vec2 span = sphereSpan(ro, rd, SCENE_BOUND);
+#ifdef MARCH_DEPTH_REUSE
+        // Outside the bound is empty: the cone is, while its ray is farther out than the
+        // cone's radius at the far end (the bound grown by it; missed: up to tmax).
+        if (gFreeTrack) {
+            float far = span.y < tmin ? s.tmax : min(span.y, s.tmax);
+            vec2 grown = sphereSpan(ro, rd, vec4(SCENE_BOUND.xyz, SCENE_BOUND.w + far * gFreeTan));
+            gFreeTo = max(gFreeTo, grown.y < tmin ? s.tmax : min(grown.x, s.tmax));
+        }
+#endif
         if (span.y < tmin || span.x > s.tmax) {
             s.r.t = s.planeT;
             s.r.hit = s.planeT < INF;
@@ -131,12 +147,38 @@ vec3 marchPoint(MarchState s) {
     return s.ro + s.rd * s.t;
 }
 
+#ifdef MARCH_DEPTH_REUSE
+// The primary ray's free sphere of radius d at t, for depth_reuse. The cone of half-angle
+// atan(gFreeTan) around this ray has at t' the cross-section of radius r = t' gFreeTan; the
+// sphere holds it while (t' - t)^2 + r^2 <= d^2 (the field is 1-Lipschitz, so nothing is
+// nearer p(t) than d), a quadratic in t' whose roots give the span. Spans that reach back
+// to the proven part [start, gFreeTo] extend it; one that does not (a relaxed step past
+// the last span, a sphere near a surface) is skipped, so what is proven stays one piece
+// from the march's start. No evaluation is added: the march's own are used.
+void freeCone(float t, float d, int i) {
+    if (!gFreeTrack || d <= 0.0) return;
+    float k = gFreeTan * gFreeTan;
+    float h = d * d * (1.0 + k) - t * t * k;
+    if (h <= 0.0) return;
+    h = sqrt(h);
+    float back = (t * k + h) / (1.0 + k);
+    float ahead = (h - t * k) / (1.0 + k);
+    if (ahead > 0.0 && t - back <= gFreeTo && t + ahead > gFreeTo) {
+        gFreeTo = t + ahead;
+        gFreeSteps = i + 1;
+    }
+}
+#endif
+
 // One step; field = the marched field (mapMarch) at marchPoint(s).
 void marchStep(inout MarchState s, float field) {
     int i = s.i;
     float t = s.t;
     s.r.steps++;
     float d = s.sgn * field;
+#ifdef MARCH_DEPTH_REUSE
+    freeCone(t, d, i);
+#endif
 #ifdef TRACK_NUMERICS
     // Inside objects (sgn < 0) the field is marched inverted: only outside rays count.
     if (s.sgn > 0.0) numericsSample(t, d, s.omega <= 1.0, true);

@@ -233,32 +233,50 @@ impl Target {
         self.stats.is_some()
     }
 
-    /// Copy this target's stats (exactly, pixel for pixel) into `to`'s colour; `to` is as
-    /// large and float. Nothing happens without stats.
-    pub fn copy_stats_to(&self, gl: &glow::Context, to: &Target) {
-        if self.stats.is_none() {
-            return;
-        }
-        // SAFETY: both framebuffers belong to the current context.
+    /// Attach `extra` (a texture as large as this target) at colour location 2 for the
+    /// draws until [`Self::detach_extra`], beside colour and stats.
+    pub fn attach_extra(&self, gl: &glow::Context, extra: glow::Texture) {
+        // SAFETY: our framebuffer and a texture of the current context.
         unsafe {
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbo));
-            gl.read_buffer(glow::COLOR_ATTACHMENT1);
-            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(to.fbo));
-            gl.blit_framebuffer(
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.fbo));
+            gl.framebuffer_texture_2d(
+                glow::FRAMEBUFFER,
+                glow::COLOR_ATTACHMENT2,
+                glow::TEXTURE_2D,
+                Some(extra),
                 0,
-                0,
-                self.width as i32,
-                self.height as i32,
-                0,
-                0,
-                to.width as i32,
-                to.height as i32,
-                glow::COLOR_BUFFER_BIT,
-                glow::NEAREST,
             );
-            gl.read_buffer(glow::COLOR_ATTACHMENT0);
+            gl.draw_buffers(&self.draw_buffers(true));
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
         }
+    }
+
+    /// Take location 2's texture off again (see [`Self::attach_extra`]).
+    pub fn detach_extra(&self, gl: &glow::Context) {
+        // SAFETY: our framebuffer on the current context.
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.fbo));
+            gl.framebuffer_texture_2d(
+                glow::FRAMEBUFFER,
+                glow::COLOR_ATTACHMENT2,
+                glow::TEXTURE_2D,
+                None,
+                0,
+            );
+            gl.draw_buffers(&self.draw_buffers(false));
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+        }
+    }
+
+    fn draw_buffers(&self, extra: bool) -> Vec<u32> {
+        let mut b = vec![glow::COLOR_ATTACHMENT0];
+        if self.stats.is_some() {
+            b.push(glow::COLOR_ATTACHMENT1);
+            if extra {
+                b.push(glow::COLOR_ATTACHMENT2);
+            }
+        }
+        b
     }
 
     /// Copy this target's colour over all of `to`'s (scaling, bilinear when `linear`).

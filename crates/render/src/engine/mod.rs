@@ -411,10 +411,34 @@ impl Engine {
         let mut values = self.values(config);
         let camera = config.render_camera();
         let role = reuse::SampleRole::of(clock.accumulate);
-        let reuses = self.uniform_active("uReuseOn");
+        let reuses = self.uniform_active("uReuseOn") && target.has_stats();
+        let key = reuse::ReuseKey {
+            framebuffer: target.framebuffer(),
+            size: [target.width, target.height],
+            resolution,
+            tile_offset,
+            camera: camera_uniforms(&camera),
+            time: config.time as f32,
+        };
         let kept = (reuses && role == reuse::SampleRole::Later)
-            .then(|| self.reuse.texture_for(target, resolution, tile_offset))
+            .then(|| self.reuse.texture_for(&key))
             .flatten();
+        let writes = if reuses && role == reuse::SampleRole::First {
+            match self.reuse.first_sample(&self.gl, key) {
+                Ok(t) => Some(t),
+                Err(e) => {
+                    let w = RenderWarning::DepthReuse {
+                        cause: e.to_string(),
+                    };
+                    if !self.warnings.contains(&w) {
+                        self.warnings.push(w);
+                    }
+                    None
+                }
+            }
+        } else {
+            None
+        };
         if reuses {
             let on = i64::from(kept.is_some());
             values.push(("uReuseOn".into(), UniformType::Int, UniformValue::Int(on)));
@@ -471,17 +495,13 @@ impl Engine {
                 &[],
             )
         };
+        if let Some(t) = writes {
+            target.attach_extra(&self.gl, t);
+        }
         self.renderer
             .draw(&self.gl, &mut loaded.program, target, &inputs);
-        if reuses && role == reuse::SampleRole::First {
-            if let Err(e) = self.reuse.keep(&self.gl, target, resolution, tile_offset) {
-                let w = RenderWarning::DepthReuse {
-                    cause: e.to_string(),
-                };
-                if !self.warnings.contains(&w) {
-                    self.warnings.push(w);
-                }
-            }
+        if writes.is_some() {
+            target.detach_extra(&self.gl);
         }
         true
     }

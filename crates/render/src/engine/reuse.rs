@@ -1,28 +1,37 @@
-//! Marcher feature `depth_reuse`: the first sample of a refinement is kept (its stats, whose
-//! z is where each ray ended), and the later samples drawn into the same target read it so
-//! that each ray starts where the first sample's rays around its pixel ended (the start rule
-//! and why it holds are in shaders/lib/main.glsl, `reuseStart`).
+//! Marcher feature `depth_reuse`: the first sample of a refinement writes, per pixel, how
+//! far its pixel's cone is proven empty (a third colour output, attached for that draw
+//! only), and the later samples drawn into the same target read it and start their rays
+//! there (the proof is in shaders/lib/marcher.glsl, `freeCone`; the start in main.glsl).
 //!
 //! A later sample is known by its weight: refinement blends sample n into the running mean
 //! with weight 1 / (n + 1), so a weight below 1 is a sample of the image whose first sample
-//! (weight 1) went into that target last. A draw that overwrites (a moving frame) never
-//! reads it.
+//! (weight 1) went into that target last. The kept distances are read only when the target,
+//! its place in the image, the camera and the time are those they were drawn for; a draw
+//! that overwrites (a frame on its own) never reads them.
 
 use marchlab_gpu::{ColorFormat, Target, TargetError};
 
-/// What the kept sample was drawn for: the target, and its place in the image.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-struct Key {
-    framebuffer: glow::Framebuffer,
-    size: [u32; 2],
-    resolution: [u32; 2],
-    tile_offset: [u32; 2],
+/// What the kept distances were drawn for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReuseKey {
+    /// The target's framebuffer.
+    pub framebuffer: glow::Framebuffer,
+    /// The target's size.
+    pub size: [u32; 2],
+    /// The whole image's size.
+    pub resolution: [u32; 2],
+    /// The target's place in it.
+    pub tile_offset: [u32; 2],
+    /// The camera as the shader sees it.
+    pub camera: marchlab_gpu::CameraUniforms,
+    /// Scene time.
+    pub time: f32,
 }
 
-/// The first sample's stats, kept for the samples after it.
+/// The first sample's free distances, kept for the samples after it.
 #[derive(Default)]
 pub struct DepthReuse {
-    kept: Option<(Key, Target)>,
+    kept: Option<(ReuseKey, Target)>,
 }
 
 /// What a draw is within a refinement.
@@ -30,9 +39,9 @@ pub struct DepthReuse {
 pub enum SampleRole {
     /// Not accumulated (a frame on its own): nothing kept, nothing read.
     Alone,
-    /// The first sample (weight 1): kept after it is drawn.
+    /// The first sample (weight 1): writes the distances.
     First,
-    /// A later sample (weight below 1): reads the first.
+    /// A later sample (weight below 1): reads them.
     Later,
 }
 
@@ -48,63 +57,41 @@ impl SampleRole {
 }
 
 impl DepthReuse {
-    /// The kept first sample's texture for a later sample drawn into `target` at
-    /// `tile_offset` of a `resolution`-sized image, if it is that image's.
-    pub fn texture_for(
-        &self,
-        target: &Target,
-        resolution: [u32; 2],
-        tile_offset: [u32; 2],
-    ) -> Option<glow::Texture> {
-        let key = key(target, resolution, tile_offset);
+    /// The kept distances, if they were drawn for `key`.
+    pub fn texture_for(&self, key: &ReuseKey) -> Option<glow::Texture> {
         self.kept
             .as_ref()
-            .filter(|(k, _)| *k == key)
+            .filter(|(k, _)| k == key)
             .map(|(_, t)| t.color_texture())
     }
 
-    /// Keep `target`'s stats: the first sample of an image just drawn into it.
-    pub fn keep(
+    /// The texture a first sample drawn for `key` writes its distances into (made or
+    /// re-made to its size); from now on they are `key`'s.
+    pub fn first_sample(
         &mut self,
         gl: &glow::Context,
-        target: &Target,
-        resolution: [u32; 2],
-        tile_offset: [u32; 2],
-    ) -> Result<(), TargetError> {
-        if !target.has_stats() {
-            return Ok(());
-        }
-        let key = key(target, resolution, tile_offset);
-        let fits = self
-            .kept
-            .as_ref()
-            .is_some_and(|(k, _)| k.size == key.size);
+        key: ReuseKey,
+    ) -> Result<glow::Texture, TargetError> {
+        let fits = self.kept.as_ref().is_some_and(|(k, _)| k.size == key.size);
         if !fits {
             self.clear(gl);
-            let copy = Target::with(gl, key.size[0], key.size[1], ColorFormat::Rgba32F, false)?;
-            self.kept = Some((key, copy));
+            let t = Target::with(gl, key.size[0], key.size[1], ColorFormat::Rgba32F, false)?;
+            self.kept = Some((key, t));
         }
-        if let Some((k, copy)) = self.kept.as_mut() {
-            *k = key;
-            target.copy_stats_to(gl, copy);
+        match self.kept.as_mut() {
+            Some((k, t)) => {
+                *k = key;
+                Ok(t.color_texture())
+            }
+            None => Err(TargetError::Gl("depth_reuse".into(), "no texture".into())),
         }
-        Ok(())
     }
 
-    /// Forget the kept sample (a new program, or the engine's end).
+    /// Forget the kept distances (a new program, or the engine's end).
     pub fn clear(&mut self, gl: &glow::Context) {
         if let Some((_, t)) = self.kept.take() {
             t.delete(gl);
         }
-    }
-}
-
-fn key(target: &Target, resolution: [u32; 2], tile_offset: [u32; 2]) -> Key {
-    Key {
-        framebuffer: target.framebuffer(),
-        size: [target.width, target.height],
-        resolution,
-        tile_offset,
     }
 }
 
