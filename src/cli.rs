@@ -331,6 +331,10 @@ pub struct InspectArgs {
     /// The slice's plane: through the ray and the camera's up, or the hit normal.
     #[arg(long, value_enum, default_value = "up")]
     pub plane: SlicePlaneArg,
+    /// The pixel's refinement sample to trace (its jitter; 0: the centre). With the marcher
+    /// feature depth_reuse, a later sample starts where the first one proved it may.
+    #[arg(long, default_value_t = 0)]
+    pub sample: u32,
 }
 
 /// `--plane`.

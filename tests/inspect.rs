@@ -51,7 +51,7 @@ fn a_sphere_straight_ahead_steps_as_sphere_tracing_does_and_ends_at_the_rendered
     assert_eq!(json["stop"], "hit");
     assert!(std::fs::read_to_string(dir.path().join("out/steps.csv"))
         .expect("csv")
-        .starts_with("k,t,d,step,omega,evals\n"));
+        .starts_with("k,t,d,step,omega,evals,start\n"));
     // The same ray in f64: camera (0, 1, 5) looking down -Z, fov 60, the pixel's centre.
     let tan = (30f64).to_radians().tan();
     let fc = (f64::from(x) + 0.5, f64::from(h - 1 - y) + 0.5);
@@ -347,4 +347,87 @@ fn a_mirror_sphere_records_its_reflected_segment_and_the_normal_plane_slice() {
         svg.contains("<title>bounce ray"),
         "the reflected segment is drawn"
     );
+}
+
+/// `steps.json` and `steps.csv` of `marchlab inspect` on the Fractal at 160x120, pixel
+/// (80, 60), refinement sample `sample`, with `marcher`.
+fn fractal_inspected(
+    dir: &std::path::Path,
+    name: &str,
+    marcher: &str,
+    sample: u32,
+) -> (serde_json::Value, String) {
+    let preset = std::fs::read_to_string(common::root().join("presets/fractal.toml"))
+        .expect("preset")
+        .replace("marcher = []", &format!("marcher = [{marcher}]"));
+    let file = dir.join(format!("{name}.toml"));
+    std::fs::write(&file, preset).expect("write");
+    let shaders = common::root().join("shaders").display().to_string();
+    let sample = sample.to_string();
+    let args = [
+        "--shaders",
+        &shaders,
+        "inspect",
+        "--preset",
+        &file.display().to_string(),
+        "--size",
+        "160x120",
+        "--pixel",
+        "80,60",
+        "--sample",
+        &sample,
+        "--out",
+        name,
+    ];
+    let (code, out) = marchlab_in(dir, &args, &[]);
+    assert_eq!(code, Some(0), "{out}");
+    let read = |f: &str| std::fs::read_to_string(dir.join(name).join(f)).expect(f);
+    (
+        serde_json::from_str(&read("steps.json")).expect("json"),
+        read("steps.csv"),
+    )
+}
+
+#[test]
+fn a_later_sample_with_depth_reuse_shows_its_start_and_ends_where_the_plain_ray_does() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let (plain, _) = fractal_inspected(dir.path(), "plain", "", 3);
+    let (reused, csv) = fractal_inspected(dir.path(), "later", "\"depth_reuse\"", 3);
+    let (first, first_csv) = fractal_inspected(dir.path(), "first", "\"depth_reuse\"", 0);
+    let start = reused["rays"][0]["start_t"].as_f64().expect("start");
+    let resumed = reused["rays"][0]["resumed_steps"]
+        .as_u64()
+        .expect("resumed");
+    let (end, plain_end) = (
+        reused["end_t"].as_f64().expect("end"),
+        plain["end_t"].as_f64().expect("end"),
+    );
+    assert!(
+        start > 0.5 * plain_end && start < plain_end,
+        "start {start}, plain hit {plain_end}"
+    );
+    assert!(
+        (end - plain_end).abs() < 1e-3 * plain_end,
+        "{end} vs {plain_end}"
+    );
+    let steps = |j: &serde_json::Value| j["steps"].as_array().expect("steps").len();
+    assert!(
+        steps(&reused) < steps(&plain),
+        "{} vs {}",
+        steps(&reused),
+        steps(&plain)
+    );
+    // The first row says where it started and what it resumed; the first sample starts at
+    // the camera.
+    let row = csv.lines().nth(1).expect("row");
+    assert!(
+        row.ends_with(&format!(",reuse after {resumed} steps")),
+        "{row}"
+    );
+    assert!(row.starts_with(&format!("0,{start}")), "{row} vs {start}");
+    assert!(first_csv.lines().nth(1).expect("row").ends_with(",camera"));
+    assert!(first["rays"][0]["resumed_steps"].is_null());
+    let svg = |s: &str| std::fs::read_to_string(dir.path().join(s).join("slice.svg")).expect("svg");
+    assert!(svg("later").contains("id=\"reuse-start\""));
+    assert!(!svg("first").contains("reuse-start"));
 }

@@ -92,6 +92,9 @@ cases!(
     cone_prepass_jittered,
     library_exact,
     library_bounds_and_fields,
+    depth_reuse_thin_features,
+    depth_reuse_appearing_surface,
+    depth_reuse_step_budget,
 );
 
 /// Mutation testing: every mutant of the shipped list must make some case fail (the cases

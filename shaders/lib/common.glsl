@@ -78,6 +78,7 @@ float gFreeTan = 0.0;
 float gFreeTo = 0.0;
 int gFreeSteps = 0;      // the march's steps taken when gFreeTo was last extended
 int gStartStep = 0;      // the primary march resumes one: its step count starts here
+int gStartFrom = 0;      // 1: the primary march starts where depth_reuse proved it may
 
 #if defined(VIEW_MODE) && !defined(NUMERICS_PASS)
 #if VIEW_MODE == VIEW_LIPSCHITZ || VIEW_MODE == VIEW_OVERSHOOT

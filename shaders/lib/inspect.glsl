@@ -38,6 +38,11 @@ void traceBegin(int kind, int index, vec3 ro, vec3 rd, float t0) {
     } else if (gWantCell == 1) {
         gCellColor = vec4(rd, t0);
         gCellStats = vec4(0.0, float(gEvals), 0.0, 0.0);
+    } else if (gWantCell == 2) {
+        // x: the steps a start from depth_reuse resumes (-1: the march starts afresh); a
+        // normal ray's material overwrites the cell later (traceMaterial).
+        gCellColor = vec4(0.0);
+        gCellStats = vec4(gStartFrom == 1 ? float(gStartStep) : -1.0, 0.0, 0.0, 0.0);
     }
 }
 

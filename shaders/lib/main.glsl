@@ -50,7 +50,11 @@ uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations
 #if defined(MARCH_DEPTH_REUSE) && !defined(SCENE_GRID)
 #define REUSE_ON
 uniform sampler2D uReuseDepth;  // the first sample's fragReuse: x = the cone's free distance
-uniform int uReuseOn;           // 1: uReuseDepth belongs to this very image
+uniform int uReuseOn;           // 1: uReuseDepth is the first sample drawn into this target
+uniform vec3 uReuseCamPos;      // that sample's camera (position, up and back) and time
+uniform vec3 uReuseCamUp;
+uniform vec3 uReuseCamBack;
+uniform float uReuseTime;
 // The cone's half-angle in pixels (tan-space): the farthest later ray plus a margin.
 const float REUSE_CONE_PIXELS = 0.75;
 
@@ -59,20 +63,57 @@ const float REUSE_CONE_PIXELS = 0.75;
 // from a field that is not a bound, falls back to the camera). The march resumes the first
 // sample's: its step count starts at the steps that one took to get there (gStartStep), so
 // a grazing ray runs out of steps where it would have, and the image does not change.
+float reuseChecked(vec3 ro, vec3 rd, float free, int steps);
+
 float reuseStart(vec3 ro, vec3 rd) {
-    if (uReuseOn != 1) return 0.0;
+    // Only for a later sample of that very image: not after the camera moved or time ran on.
+    bool same = uReuseCamPos == uCamPos && uReuseCamUp == uCamRot[1]
+        && uReuseCamBack == uCamRot[2] && uReuseTime == iTime;
+    if (uReuseOn != 1 || !same) return 0.0;
     ivec2 size = textureSize(uReuseDepth, 0);
     vec4 kept = texelFetch(uReuseDepth, clamp(ivec2(gl_FragCoord.xy), ivec2(0), size - 1), 0);
-    float start = min(kept.x, uMaxDist);
+    return reuseChecked(ro, rd, kept.x, int(kept.y));
+}
+
+// Start the primary ray rd at `free` (a proven free distance, `steps` marched to it):
+// before this ray's own analytic plane crossing, and only where the field is positive.
+float reuseChecked(vec3 ro, vec3 rd, float free, int steps) {
+    float start = min(free, uMaxDist);
 #if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
     // The plane is not in the marched field: stay before this ray's own crossing.
     float tp = (SCENE_PLANE_Y - ro.y) / rd.y;
     if (tp > 0.0) start = min(start, tp * 0.999);
 #endif
     if (!(start > 0.0) || map(ro + rd * start) < 0.0) return 0.0;
-    gStartStep = int(kept.y);
+    gStartStep = steps;
+    gStartFrom = 1;
     return start;
 }
+
+#ifdef INSPECT_PASS
+// The inspector's later sample (uJitter not 0): the pixel's first sample, its centre ray, is
+// marched here unrecorded for the distance it proves, as refinement keeps it; the recorded
+// ray then starts there.
+void inspectReuse(vec2 centre, vec3 rd) {
+    vec3 rd0;
+    ShadeOptions o0;
+    pixelRay(centre, iResolution.xy, rd0, o0);
+    int want = gWantRay;
+    int traced = gTraceRay;
+    int evals = gEvals;
+    int steps = gSteps;
+    gWantRay = -1;
+    gFreeTan = REUSE_CONE_PIXELS * 2.0 * uCamTanHalfFov / iResolution.y;
+    gFreeTrack = true;
+    march(uCamPos, rd0, 0.0, uMaxDist, 1.0);
+    gFreeTrack = false;
+    gWantRay = want;
+    gTraceRay = traced;
+    gEvals = evals;
+    gSteps = steps;
+    gConeStart = reuseChecked(uCamPos, rd, gFreeTo, gFreeSteps);
+}
+#endif
 #endif
 
 #ifdef CONE_PREPASS_PASS
@@ -140,7 +181,11 @@ void main() {
     gWantRay = int(gl_FragCoord.y);
     vec3 rd;
     ShadeOptions o;
-    pixelRay(vec2(float(uInspectX), float(uInspectY)) + 0.5, iResolution.xy, rd, o);
+    vec2 centre = vec2(float(uInspectX), float(uInspectY)) + 0.5;
+    pixelRay(centre + uJitter, iResolution.xy, rd, o);
+#ifdef REUSE_ON
+    if (uJitter != vec2(0.0)) inspectReuse(centre, rd);
+#endif
     March first;
     vec3 n;
     render(uCamPos, rd, o, first, n);

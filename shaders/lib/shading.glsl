@@ -44,6 +44,7 @@ Trace traceShade(vec3 ro, vec3 rd, float sgn, bool normalOnly, float tBase, Shad
     gConeStart = 0.0;
     gFreeTrack = false;
     gStartStep = 0;
+    gStartFrom = 0;
     tr.n = vec3(0.0, 1.0, 0.0);
     tr.m = mat(vec3(1.0));
     tr.local = vec3(0.0);

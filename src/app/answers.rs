@@ -187,6 +187,15 @@ impl Session {
                 }
                 self.request_build(true);
             }
+            Command::Marcher(feature, on) => {
+                let before = self.config.marcher.clone();
+                self.set_marcher(feature, on);
+                if let Some(e) = self.config.project_option_error() {
+                    self.config.marcher = before;
+                    return self.reply(&format!("error: {e}"));
+                }
+                self.request_build(true);
+            }
             Command::Camera(pos, yaw, pitch) => {
                 self.config.camera.position = glam::DVec3::from_array(pos);
                 self.config.camera.yaw = yaw;

@@ -20,6 +20,8 @@ pub enum Command {
     Preset(String),
     /// `effect NAME on|off`
     Effect(marchlab_scene::scene::Effect, bool),
+    /// `marcher NAME on|off`
+    Marcher(marchlab_scene::scene::Marcher, bool),
     /// `camera X Y Z YAW PITCH`
     Camera([f64; 3], f64, f64),
     /// `time SECONDS`
@@ -87,6 +89,7 @@ impl Command {
             Self::Set(..)
                 | Self::Preset(_)
                 | Self::Effect(..)
+                | Self::Marcher(..)
                 | Self::Camera(..)
                 | Self::Time(_)
                 | Self::Key(..)
@@ -141,6 +144,17 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             let effect = <marchlab_scene::scene::Effect as marchlab_scene::scene::Named>::parse_name(words[1])
                 .map_err(|e| e.to_string())?;
             Ok(Command::Effect(effect, on))
+        }
+        Some("marcher") => {
+            arity(2, "marcher NAME on|off")?;
+            let on = match words[2] {
+                "on" => true,
+                "off" => false,
+                other => return Err(format!("`{other}`: use on or off").into()),
+            };
+            let feature = <marchlab_scene::scene::Marcher as marchlab_scene::scene::Named>::parse_name(words[1])
+                .map_err(|e| e.to_string())?;
+            Ok(Command::Marcher(feature, on))
         }
         Some("camera") => {
             arity(5, "camera X Y Z YAW PITCH")?;
@@ -310,6 +324,10 @@ mod tests {
             (
                 "effect ao off",
                 Command::Effect(marchlab_scene::scene::Effect::Ao, false),
+            ),
+            (
+                "marcher depth_reuse on",
+                Command::Marcher(marchlab_scene::scene::Marcher::DepthReuse, true),
             ),
             (
                 "camera 1 2 3 45 -10",

@@ -231,6 +231,14 @@ impl Session {
         }
     }
 
+    /// Turn marcher feature `feature` on or off (rebuilt by the caller).
+    pub fn set_marcher(&mut self, feature: marchlab_scene::scene::Marcher, on: bool) {
+        self.config.marcher.retain(|m| *m != feature);
+        if on {
+            self.config.marcher.push(feature);
+        }
+    }
+
     /// Queue a screenshot of the next frame (no overlay); `None`: a timestamped file.
     pub fn request_screenshot(&mut self, path: Option<PathBuf>) {
         let console = path.is_some();

@@ -5,7 +5,7 @@
 use egui::{Color32, RichText};
 
 use super::session::Session;
-use marchlab_scene::scene::{Effect, Named, SceneConfig, View};
+use marchlab_scene::scene::{Effect, Marcher, Named, SceneConfig, View};
 use marchlab_shader::{UniformType, UniformValue, Widget};
 
 /// Draw the overlay for this frame.
@@ -93,6 +93,15 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
             let mut on = s.config.effects.contains(fx);
             if ui.checkbox(&mut on, fx.name()).changed() {
                 s.set_effect(*fx, on);
+                s.request_build(false);
+            }
+        }
+    });
+    ui.collapsing("Marcher", |ui| {
+        for m in Marcher::ALL {
+            let mut on = s.config.marcher.contains(m);
+            if ui.checkbox(&mut on, m.name()).changed() {
+                s.set_marcher(*m, on);
                 s.request_build(false);
             }
         }

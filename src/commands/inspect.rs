@@ -42,7 +42,7 @@ pub fn run(project: &marchlab_scene::scene::Project, args: &InspectArgs) -> Resu
     let config = super::scene_config(project, &args.scene)?;
     let mut config = inspect::inspect_config(&config)?;
     let (_ctx, mut engine) = super::headless_engine(project, &mut config, &args.scene.set)?;
-    let found = inspect::record(&mut engine, &config, args.pixel, args.size)?;
+    let found = inspect::record_sample(&mut engine, &config, args.pixel, args.size, args.sample)?;
     let up = config.render_camera().world_from_view().col(1);
     let asked = marchlab_render::inspect::slice::Plane::from(args.plane);
     let plane = SlicePlane::through(&found, asked, up, SLICE);
@@ -53,7 +53,7 @@ pub fn run(project: &marchlab_scene::scene::Project, args: &InspectArgs) -> Resu
         (args.out.join("steps.csv"), steps_csv(&found).into_bytes()),
         (
             args.out.join("steps.json"),
-            steps_json(&found, plane.as_ref())?.into_bytes(),
+            steps_json(&found, plane.as_ref(), args.sample)?.into_bytes(),
         ),
     ];
     if let Some(plane) = &plane {
@@ -87,11 +87,18 @@ pub fn run(project: &marchlab_scene::scene::Project, args: &InspectArgs) -> Resu
 
 /// `steps.csv`: the primary ray's steps.
 fn steps_csv(found: &Inspection) -> String {
-    let steps = found.primary().map_or(&[][..], |r| &r.steps);
-    let mut csv = String::from("k,t,d,step,omega,evals\n");
+    let primary = found.primary();
+    let steps = primary.map_or(&[][..], |r| &r.steps);
+    // Where the march started: the camera (or a cone pre-pass start), or where depth_reuse's
+    // first sample proved the ray may (the first row's t), resuming that sample's steps.
+    let start = match primary.and_then(|r| r.resumed_steps) {
+        Some(n) => format!("reuse after {n} steps"),
+        None => "camera".to_string(),
+    };
+    let mut csv = String::from("k,t,d,step,omega,evals,start\n");
     for s in steps {
         csv.push_str(&format!(
-            "{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{start}\n",
             s.k, s.t, s.d, s.step, s.omega, s.evals
         ));
     }
@@ -99,13 +106,17 @@ fn steps_csv(found: &Inspection) -> String {
 }
 
 /// `steps.json`: the primary ray's steps at the top, then every ray.
-fn steps_json(found: &Inspection, plane: Option<&SlicePlane>) -> Result<String> {
+fn steps_json(found: &Inspection, plane: Option<&SlicePlane>, sample: u32) -> Result<String> {
     let primary = found.primary();
     let report = Report {
         pixel: found.pixel,
         size: found.size,
         camera: found.camera,
-        direction_note: "the pixel's centre, no jitter; a cone pre-pass start is not applied",
+        direction_note: if sample == 0 {
+            "the pixel's centre, no jitter; a cone pre-pass start is not applied"
+        } else {
+            "refinement sample --sample of the pixel (its jitter); a depth_reuse start is applied, a cone pre-pass start is not"
+        },
         steps: primary.map_or(&[][..], |r| &r.steps),
         stop: primary.map_or("no step: the ray left the scene's bound at once", |r| {
             r.stop.words()

@@ -1,5 +1,6 @@
 //! `slice.svg`, drawn over `slice.png` (the field on the plane through the ray, rendered by
-//! [`marchlab_render::inspect::slice`]): the primary ray (dashed), each step's unbounding circle of
+//! [`marchlab_render::inspect::slice`]): the primary ray (dashed; green up to its start when
+//! depth_reuse started it there), each step's unbounding circle of
 //! radius |d| (a `<g>` per step whose title is its row; hovering shows it), where it ended
 //! (red), and the other rays (shadow rays, reflection and refraction segments) projected
 //! onto the plane.
@@ -44,6 +45,16 @@ pub fn svg(found: &Inspection, plane: &SlicePlane, size: (u32, u32)) -> String {
     if let Some(ray) = found.primary() {
         let o = glam::DVec3::from_array(ray.origin);
         let d = glam::DVec3::from_array(ray.direction);
+        if let Some(n) = ray.resumed_steps {
+            // A depth_reuse start: the stretch the first sample proved empty, skipped.
+            let (a, b) = (at(o), at(o + d * ray.start_t));
+            if drawable(&[a.0, a.1, b.0, b.1]) {
+                svg.push_str(&format!(
+                    "<g id=\"reuse-start\"><title>depth_reuse: starts at t = {t:.5}, where the first sample proved its pixel's cone empty ({n} steps resumed)</title><line x1=\"{:.2}\" y1=\"{:.2}\" x2=\"{:.2}\" y2=\"{:.2}\" stroke=\"#0a0\" stroke-width=\"3\" stroke-opacity=\"0.6\"/><circle cx=\"{:.2}\" cy=\"{:.2}\" r=\"4\" fill=\"#0a0\"/></g>\n",
+                    a.0, a.1, b.0, b.1, b.0, b.1, t = ray.start_t,
+                ));
+            }
+        }
         for s in &ray.steps {
             let (cx, cy) = at(o + d * s.t);
             let r = (s.d.abs() * scale).min(max_r);

@@ -14,9 +14,14 @@ pub const MARCHER_REFERENCE: &[(&str, &str)] = &[
 /// and the far plane would read as sky in the reference itself.
 pub const REFERENCE_MARCHER: &[Marcher] = &[Marcher::AnalyticPlanes];
 
-/// `marcher` plus [`REFERENCE_MARCHER`], without repeats.
+/// `marcher` without depth_reuse, plus [`REFERENCE_MARCHER`], without repeats.
 pub fn reference_marcher(marcher: &[Marcher]) -> Vec<Marcher> {
-    let mut out = marcher.to_vec();
+    // Every reference ray marches from the camera: depth_reuse is what is measured.
+    let mut out: Vec<Marcher> = marcher
+        .iter()
+        .copied()
+        .filter(|m| *m != Marcher::DepthReuse)
+        .collect();
     for m in REFERENCE_MARCHER {
         if !out.contains(m) {
             out.push(*m);

@@ -140,9 +140,58 @@ pub fn rays_at(
     };
     engine.draw(&target, &view, clock, [size.0, size.1], [0, 0]);
     let color = target.read_color_f32(&engine.gl);
-    let stats = target.read(&engine.gl).stats;
+    let stats = target.read_stats(&engine.gl);
     target.delete(&engine.gl);
-    Ok(RayMap {
+    Ok(ray_map(config, size, &stats, &color))
+}
+
+/// The rays of a later refinement sample at `jitter` (as [`rays_at`]), drawn into the
+/// target that `first`'s first sample (pixel centres) went into just before: what
+/// `depth_reuse` starts from. `later` is that sample's config (another time, to show a
+/// surface appearing between two samples); both are drawn with `later`'s program, in the
+/// normals view.
+pub fn later_sample_rays(
+    engine: &mut Engine,
+    project: &Project,
+    [first, later]: [&SceneConfig; 2],
+    size: (u32, u32),
+    jitter: [f32; 2],
+) -> Result<RayMap, BuildError> {
+    let view = |c: &SceneConfig| {
+        let mut c = c.clone();
+        c.view = marchlab_scene::scene::View::Normals;
+        c
+    };
+    let (first, later) = (view(first), view(later));
+    engine.load(project, &later)?;
+    let target = Target::with(&engine.gl, size.0, size.1, ColorFormat::Rgba32F, true)?;
+    let draw = |engine: &mut Engine, config: &SceneConfig, jitter, weight| {
+        let clock = FrameClock {
+            jitter,
+            accumulate: Some(weight),
+            ..FrameClock::default()
+        };
+        engine.draw(&target, config, clock, [size.0, size.1], [0, 0]);
+    };
+    draw(engine, &first, [0.0, 0.0], 1.0);
+    let first_color = target.read_color_f32(&engine.gl);
+    draw(engine, &later, jitter, 0.5);
+    // Stats are the last draw's own; colour is the mean of the two, so the later one's is
+    // twice the mean less the first (exact enough in floats).
+    let stats = target.read_stats(&engine.gl);
+    let mean = target.read_color_f32(&engine.gl);
+    target.delete(&engine.gl);
+    let color: Vec<f32> = mean
+        .iter()
+        .zip(&first_color)
+        .map(|(m, f)| 2.0 * m - f)
+        .collect();
+    Ok(ray_map(&later, size, &stats, &color))
+}
+
+/// A ray map from a normals view's stats and float colour (top row first).
+fn ray_map(config: &SceneConfig, size: (u32, u32), stats: &[f32], color: &[f32]) -> RayMap {
+    RayMap {
         width: size.0,
         height: size.1,
         t: stats.chunks_exact(4).map(|s| s[2]).collect(),
@@ -155,7 +204,7 @@ pub fn rays_at(
             })
             .collect(),
         footprint_per_t: 2.0 * (config.camera.fov.to_radians() * 0.5).tan() / f64::from(size.1),
-    })
+    }
 }
 
 #[cfg(test)]

@@ -10,7 +10,9 @@ use std::process::ExitCode;
 use crate::accuracy::MARCHER_REFERENCE;
 use crate::image_diff::compare_rgba;
 use crate::measure::{measure_samples, Measurement};
-use crate::metric::{agreement, aliasing_floor, rays, resolved, RayAgreement};
+use crate::metric::{
+    aliasing_floor, later_sample_rays, rays, rays_at, resolved, RayAgreement, RayMap,
+};
 use crate::report::{gl_header, num, Table};
 use crate::stats::Summary;
 use anyhow::{Context, Result};
@@ -97,6 +99,18 @@ pub const VARIANTS: &[(&str, &[Marcher])] = &[
     ),
 ];
 
+/// The reference's rays at pixel centres and at [`later_jitter`].
+struct RefRays {
+    centre: RayMap,
+    later: RayMap,
+}
+
+/// The jitter whose rays a `depth_reuse` row is compared at: the window's second sample
+/// (the first, at pixel centres, marches from the camera in every row).
+fn later_jitter() -> [f32; 2] {
+    marchlab_render::refine::jitter(1)
+}
+
 struct Row {
     kind: &'static str,
     name: String,
@@ -127,7 +141,10 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
     let applied = crate::commands::apply_settings(&mut reference, &specs, &settings)?;
     let ref_img = resolved(&mut engine, &reference, size, n, 0)?;
     let floor = aliasing_floor(&mut engine, &reference, size, n)?;
-    let ref_rays = rays(&mut engine, project, &reference, size)?;
+    let ref_rays = RefRays {
+        centre: rays(&mut engine, project, &reference, size)?,
+        later: rays_at(&mut engine, project, &reference, size, later_jitter())?,
+    };
     let mut rows = row_list(&base);
     let bar = crate::commands::progress((rows.len() * (args.frames + 3)) as u64, "cost");
     let measured = measure(&mut engine, project, args, &mut rows, &ref_rays, &bar)?;
@@ -140,7 +157,7 @@ pub fn run(project: &Project, args: &CostArgs) -> Result<ExitCode> {
                 args.preset, size.0, size.1, args.frames, marchlab_scene::scene::join(&reference.marcher, ", "), applied.join(" ")
             ),
             format!("aliasing floor: {floor:.2} dB (the reference against itself along another jitter sequence; within 0.5 dB of it is as good as {n} samples can show)"),
-            "effect rows: the preset as it is, then with one effect compiled out (share = time it saves); variant rows: the preset's effects with each marcher, cumulative; per-ray columns compare pixel-centre rays with the reference's (depth error in pixel footprints at t)".into(),
+            "effect rows: the preset as it is, then with one effect compiled out (share = time it saves); variant rows: the preset's effects with each marcher, cumulative; per-ray columns compare pixel-centre rays with the reference's (depth error in pixel footprints at t); a depth_reuse row's are a later sample's rays (the window's second jitter, started from the first sample at pixel centres) against the reference's at that jitter".into(),
             "time_ratio: median over rounds of (row frame / plain frame in the same round), with min and max".into(),
         ],
         rows: Vec::new(),
@@ -179,7 +196,7 @@ fn measure(
     project: &Project,
     args: &CostArgs,
     rows: &mut [Row],
-    ref_rays: &crate::metric::RayMap,
+    ref_rays: &RefRays,
     bar: &indicatif::ProgressBar,
 ) -> Result<Vec<Measured>> {
     let (size, n) = (args.size, args.samples);
@@ -198,11 +215,14 @@ fn measure(
     let mut out = Vec::new();
     for (row, m) in rows.iter().zip(last) {
         let m = m.context("a row was not measured")?;
-        let row_rays = rays(engine, project, &row.config, size)?;
-        out.push(Measured {
-            last: m,
-            agreement: agreement(&row_rays, ref_rays),
-        });
+        let agreement = if row.config.marcher.contains(&Marcher::DepthReuse) {
+            let c = &row.config;
+            let later = later_sample_rays(engine, project, [c, c], size, later_jitter())?;
+            crate::metric::agreement(&later, &ref_rays.later)
+        } else {
+            crate::metric::agreement(&rays(engine, project, &row.config, size)?, &ref_rays.centre)
+        };
+        out.push(Measured { last: m, agreement });
         bar.inc(2);
     }
     Ok(out)

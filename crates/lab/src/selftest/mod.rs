@@ -11,6 +11,7 @@ mod cases_march;
 mod cases_planes;
 mod cases_relax;
 mod cases_render;
+mod cases_reuse;
 mod cases_shading;
 mod cases_shadow;
 mod cases_shapes;
@@ -135,6 +136,7 @@ pub fn catalogue() -> Vec<Case> {
     all.extend(cases_ao::cases());
     all.extend(cases_limits::cases());
     all.extend(cases_render::cases());
+    all.extend(cases_reuse::cases());
     all.extend(cases_library::cases());
     all
 }

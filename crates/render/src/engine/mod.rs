@@ -442,6 +442,9 @@ impl Engine {
         if reuses {
             let on = i64::from(kept.is_some());
             values.push(("uReuseOn".into(), UniformType::Int, UniformValue::Int(on)));
+            if let Some((_, drawn)) = kept {
+                values.extend(drawn.uniforms());
+            }
         }
         let Some(loaded) = self.loaded.as_mut() else {
             return false;
@@ -468,7 +471,7 @@ impl Engine {
                 self.warnings.push(w);
             }
         }
-        if let Some(t) = kept {
+        if let Some((t, _)) = kept {
             textures.push(("uReuseDepth".into(), t, glow::TEXTURE_2D));
         }
         let mut samplers = Vec::new();

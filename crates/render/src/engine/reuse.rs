@@ -5,13 +5,16 @@
 //!
 //! A later sample is known by its weight: refinement blends sample n into the running mean
 //! with weight 1 / (n + 1), so a weight below 1 is a sample of the image whose first sample
-//! (weight 1) went into that target last. The kept distances are read only when the target,
-//! its place in the image, the camera and the time are those they were drawn for; a draw
-//! that overwrites (a frame on its own) never reads them.
+//! (weight 1) went into that target last. The kept distances are bound when the target and
+//! its place in the image are those they were drawn for, with the camera and time they were
+//! drawn at; the shader starts from them only when those are its own (a later sample of a
+//! refinement always matches; a frame whose camera moved or whose time ran on does not). A
+//! draw that overwrites (a frame on its own) never reads them.
 
 use marchlab_gpu::{ColorFormat, Target, TargetError};
+use marchlab_shader::{UniformType, UniformValue};
 
-/// What the kept distances were drawn for.
+/// Where the kept distances were drawn, and with what camera and time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReuseKey {
     /// The target's framebuffer.
@@ -57,12 +60,16 @@ impl SampleRole {
 }
 
 impl DepthReuse {
-    /// The kept distances, if they were drawn for `key`.
-    pub fn texture_for(&self, key: &ReuseKey) -> Option<glow::Texture> {
+    /// The kept distances, if they were drawn into `key`'s target at its place, and the
+    /// key (camera, time) they were drawn with.
+    pub fn texture_for(&self, key: &ReuseKey) -> Option<(glow::Texture, ReuseKey)> {
         self.kept
             .as_ref()
-            .filter(|(k, _)| k == key)
-            .map(|(_, t)| t.color_texture())
+            .filter(|(k, _)| {
+                (k.framebuffer, k.size, k.resolution, k.tile_offset)
+                    == (key.framebuffer, key.size, key.resolution, key.tile_offset)
+            })
+            .map(|(k, t)| (t.color_texture(), *k))
     }
 
     /// The texture a first sample drawn for `key` writes its distances into (made or
@@ -95,6 +102,32 @@ impl DepthReuse {
     }
 }
 
+impl ReuseKey {
+    /// The camera and time it was drawn with, as the shader's `uReuse*` uniforms.
+    pub fn uniforms(&self) -> Vec<(String, UniformType, UniformValue)> {
+        let c = &self.camera;
+        let v = |x: &[f32]| UniformValue::Vec(x.iter().map(|v| f64::from(*v)).collect());
+        vec![
+            ("uReuseCamPos".into(), UniformType::Vec3, v(&c.position)),
+            (
+                "uReuseCamUp".into(),
+                UniformType::Vec3,
+                v(&c.world_from_view[3..6]),
+            ),
+            (
+                "uReuseCamBack".into(),
+                UniformType::Vec3,
+                v(&c.world_from_view[6..9]),
+            ),
+            (
+                "uReuseTime".into(),
+                UniformType::Float,
+                UniformValue::Float(f64::from(self.time)),
+            ),
+        ]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -105,7 +138,10 @@ mod tests {
         assert_eq!(SampleRole::of(Some(1.0)), SampleRole::First);
         // Sample n of a running mean is blended with weight 1 / (n + 1).
         for n in 1..64u32 {
-            assert_eq!(SampleRole::of(Some(1.0 / (n as f32 + 1.0))), SampleRole::Later);
+            assert_eq!(
+                SampleRole::of(Some(1.0 / (n as f32 + 1.0))),
+                SampleRole::Later
+            );
         }
     }
 }

@@ -107,6 +107,9 @@ pub struct Ray {
     pub direction: [f64; 3],
     /// Where the march started along it.
     pub start_t: f64,
+    /// A primary ray of a later refinement sample that started where `depth_reuse` proved
+    /// it may: the steps of the first sample's march it resumes (None: it started afresh).
+    pub resumed_steps: Option<u32>,
     /// Where it ended (JSON: null when it has no end point, see [`Ray::end`]).
     #[serde(serialize_with = "end_or_null")]
     pub end_t: f64,
@@ -245,12 +248,32 @@ pub fn record(
     pixel: (u32, u32),
     size: (u32, u32),
 ) -> Result<Inspection, InspectError> {
+    record_sample(engine, config, pixel, size, 0)
+}
+
+/// [`record`] for refinement sample `sample` of the pixel (its jitter; 0: the centre). With
+/// `depth_reuse`, a later sample's primary ray starts where the first sample proved it may.
+pub fn record_sample(
+    engine: &mut Engine,
+    config: &SceneConfig,
+    pixel: (u32, u32),
+    size: (u32, u32),
+    sample: u32,
+) -> Result<Inspection, InspectError> {
     let ((x, y), (w, h)) = (pixel, size);
+    let jitter = crate::refine::jitter(sample);
     if x >= w || y >= h {
         return Err(InspectError::PixelOutside { x, y, w, h });
     }
     require_marcher(engine)?;
-    let heads = draw_cells(engine, config, pixel, size, TRACE_HEADER, MAX_RAYS)?;
+    let heads = draw_cells(
+        engine,
+        config,
+        (pixel, jitter),
+        size,
+        TRACE_HEADER,
+        MAX_RAYS,
+    )?;
     let traced = record::rays_traced(&heads, TRACE_HEADER);
     let rows = traced.clamp(1, MAX_RAYS);
     let longest = (0..rows)
@@ -259,7 +282,7 @@ pub fn record(
         .unwrap_or(0)
         .min(MAX_STEPS);
     let width = TRACE_HEADER + longest.max(1);
-    let cells = draw_cells(engine, config, pixel, size, width, rows)?;
+    let cells = draw_cells(engine, config, (pixel, jitter), size, width, rows)?;
     let rays = (0..traced.min(rows))
         .map(|r| record::ray(&cells, width, rows, r))
         .collect();
@@ -276,7 +299,7 @@ pub fn record(
 fn draw_cells(
     engine: &mut Engine,
     config: &SceneConfig,
-    (x, y): (u32, u32),
+    ((x, y), jitter): ((u32, u32), [f32; 2]),
     (w, h): (u32, u32),
     width: u32,
     rows: u32,
@@ -287,7 +310,11 @@ fn draw_cells(
         ("uInspectX", RawUniform::Int(x as i32)),
         ("uInspectY", RawUniform::Int((h - 1 - y) as i32)),
     ];
-    engine.draw_uniforms(&target, config, FrameClock::default(), [w, h], &raw);
+    let clock = FrameClock {
+        jitter,
+        ..FrameClock::default()
+    };
+    engine.draw_uniforms(&target, config, clock, [w, h], &raw);
     let color = target.read_color_f32(&engine.gl);
     let stats = target.read(&engine.gl).stats;
     target.delete(&engine.gl);

@@ -75,6 +75,7 @@ pub fn ray(cells: &Cells, width: u32, rows: u32, r: u32) -> Ray {
         origin: [f(s0[0]), f(s0[1]), f(s0[2])],
         direction: [f(c1[0]), f(c1[1]), f(c1[2])],
         start_t: f(s0[3]),
+        resumed_steps: (kind == RayKind::Primary && s2[0] >= 0.0).then_some(s2[0] as u32),
         end_t: f(c1[3]),
         stop: Stop::from_code(c0[2]),
         result: f(s1[0]),

@@ -252,6 +252,7 @@ mod tests {
             origin: [0.0; 3],
             direction: [0.0, 0.0, -1.0],
             start_t: 0.0,
+            resumed_steps: None,
             end_t,
             stop,
             result: 0.0,
