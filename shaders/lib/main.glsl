@@ -64,15 +64,37 @@ const float REUSE_CONE_PIXELS = 0.75;
 // sample's: its step count starts at the steps that one took to get there (gStartStep), so
 // a grazing ray runs out of steps where it would have, and the image does not change.
 float reuseChecked(vec3 ro, vec3 rd, float free, int steps);
+ivec2 reuseCentre(vec2 at, int i);
+bool reuseHolds(vec2 at, ivec2 q);
 
 float reuseStart(vec3 ro, vec3 rd) {
     // Only for a later sample of that very image: not after the camera moved or time ran on.
     bool same = uReuseCamPos == uCamPos && uReuseCamUp == uCamRot[1]
         && uReuseCamBack == uCamRot[2] && uReuseTime == iTime;
     if (uReuseOn != 1 || !same) return 0.0;
+    // Any first-sample cone that holds this ray proves its stretch empty: of the 2x2 pixel
+    // centres around it, those within the cone's half-angle (tan-space distances in pixels
+    // overstate the angle off the image's centre), the one that proved the most.
     ivec2 size = textureSize(uReuseDepth, 0);
-    vec4 kept = texelFetch(uReuseDepth, clamp(ivec2(gl_FragCoord.xy), ivec2(0), size - 1), 0);
-    return reuseChecked(ro, rd, kept.x, int(kept.y));
+    vec2 at = gl_FragCoord.xy - 0.5 + uJitter;
+    vec4 best = vec4(0.0);
+    for (int i = 0; i < 4; i++) {
+        ivec2 q = reuseCentre(at, i);
+        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size)) || !reuseHolds(at, q)) continue;
+        vec4 kept = texelFetch(uReuseDepth, q, 0);
+        if (kept.x > best.x) best = kept;
+    }
+    return reuseChecked(ro, rd, best.x, int(best.y));
+}
+
+// Centre i (0..3) of the 2x2 pixel centres around `at` (pixel units, centres at integers).
+ivec2 reuseCentre(vec2 at, int i) {
+    return ivec2(floor(at)) + ivec2(i & 1, i >> 1);
+}
+
+// Whether the first-sample cone of pixel q holds the ray through `at`.
+bool reuseHolds(vec2 at, ivec2 q) {
+    return length(at - vec2(q)) <= REUSE_CONE_PIXELS;
 }
 
 // Start the primary ray rd at `free` (a proven free distance, `steps` marched to it):
@@ -91,27 +113,34 @@ float reuseChecked(vec3 ro, vec3 rd, float free, int steps) {
 }
 
 #ifdef INSPECT_PASS
-// The inspector's later sample (uJitter not 0): the pixel's first sample, its centre ray, is
-// marched here unrecorded for the distance it proves, as refinement keeps it; the recorded
-// ray then starts there.
+// The inspector's later sample (uJitter not 0): the first sample's centre rays around it are
+// marched here unrecorded for the distances they prove, as refinement keeps them (the 2x2
+// of reuseStart); the recorded ray then starts where the best that holds it ends.
 void inspectReuse(vec2 centre, vec3 rd) {
-    vec3 rd0;
-    ShadeOptions o0;
-    pixelRay(centre, iResolution.xy, rd0, o0);
     int want = gWantRay;
     int traced = gTraceRay;
     int evals = gEvals;
     int steps = gSteps;
     gWantRay = -1;
     gFreeTan = REUSE_CONE_PIXELS * 2.0 * uCamTanHalfFov / iResolution.y;
-    gFreeTrack = true;
-    march(uCamPos, rd0, 0.0, uMaxDist, 1.0);
-    gFreeTrack = false;
+    vec2 at = centre - 0.5 + uJitter;
+    vec2 best = vec2(0.0);
+    for (int i = 0; i < 4; i++) {
+        ivec2 q = reuseCentre(at, i);
+        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, ivec2(iResolution.xy))) || !reuseHolds(at, q)) continue;
+        vec3 rd0;
+        ShadeOptions o0;
+        pixelRay(vec2(q) + 0.5, iResolution.xy, rd0, o0);
+        gFreeTrack = true;
+        march(uCamPos, rd0, 0.0, uMaxDist, 1.0);
+        gFreeTrack = false;
+        if (gFreeTo > best.x) best = vec2(gFreeTo, float(gFreeSteps));
+    }
     gWantRay = want;
     gTraceRay = traced;
     gEvals = evals;
     gSteps = steps;
-    gConeStart = reuseChecked(uCamPos, rd, gFreeTo, gFreeSteps);
+    gConeStart = reuseChecked(uCamPos, rd, best.x, int(best.y));
 }
 #endif
 #endif
