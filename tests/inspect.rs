@@ -51,7 +51,7 @@ fn a_sphere_straight_ahead_steps_as_sphere_tracing_does_and_ends_at_the_rendered
     assert_eq!(json["stop"], "hit");
     assert!(std::fs::read_to_string(dir.path().join("out/steps.csv"))
         .expect("csv")
-        .starts_with("k,t,d,step,omega,evals,start\n"));
+        .starts_with("k,t,d,step,omega,evals,resumed\n"));
     // The same ray in f64: camera (0, 1, 5) looking down -Z, fov 60, the pixel's centre.
     let tan = (30f64).to_radians().tan();
     let fc = (f64::from(x) + 0.5, f64::from(h - 1 - y) + 0.5);
@@ -421,11 +421,11 @@ fn a_later_sample_with_depth_reuse_shows_its_start_and_ends_where_the_plain_ray_
     // the camera.
     let row = csv.lines().nth(1).expect("row");
     assert!(
-        row.ends_with(&format!(",reuse after {resumed} steps")),
+        resumed > 0 && row.ends_with(&format!(",{resumed}")),
         "{row}"
     );
     assert!(row.starts_with(&format!("0,{start}")), "{row} vs {start}");
-    assert!(first_csv.lines().nth(1).expect("row").ends_with(",camera"));
+    assert!(first_csv.lines().nth(1).expect("row").ends_with(",0"));
     assert!(first["rays"][0]["resumed_steps"].is_null());
     let svg = |s: &str| std::fs::read_to_string(dir.path().join(s).join("slice.svg")).expect("svg");
     assert!(svg("later").contains("id=\"reuse-start\""));

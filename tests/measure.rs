@@ -169,7 +169,8 @@ fn cost_json_lists_effects_then_variants_plain_first() {
             "shadow_exit",
             "ao_exit",
             "auto_relax",
-            "cone_prepass"
+            "cone_prepass",
+            "depth_reuse"
         ]
     );
     for r in rows {

@@ -64,6 +64,11 @@ const float REUSE_CONE_PIXELS = 0.75;
 // sample's: its step count starts at the steps that one took to get there (gStartStep), so
 // a grazing ray runs out of steps where it would have, and the image does not change.
 float reuseChecked(vec3 ro, vec3 rd, float free, int steps);
+
+// tan of the first sample's cone's half-angle: REUSE_CONE_PIXELS at the image's centre.
+float reuseConeTan() {
+    return REUSE_CONE_PIXELS * 2.0 * uCamTanHalfFov / iResolution.y;
+}
 ivec2 reuseCentre(vec2 at, int i);
 bool reuseHolds(vec2 at, ivec2 q);
 
@@ -122,7 +127,7 @@ void inspectReuse(vec2 centre, vec3 rd) {
     int evals = gEvals;
     int steps = gSteps;
     gWantRay = -1;
-    gFreeTan = REUSE_CONE_PIXELS * 2.0 * uCamTanHalfFov / iResolution.y;
+    gFreeTan = reuseConeTan();
     vec2 at = centre - 0.5 + uJitter;
     vec2 best = vec2(0.0);
     for (int i = 0; i < 4; i++) {
@@ -237,7 +242,7 @@ void main() {
     vec3 ro = uCamPos;
 #ifdef REUSE_ON
     gConeStart = max(gConeStart, reuseStart(ro, rd));
-    gFreeTan = REUSE_CONE_PIXELS * 2.0 * uCamTanHalfFov / iResolution.y;
+    gFreeTan = reuseConeTan();
     gFreeTrack = true;
 #endif
     March first;

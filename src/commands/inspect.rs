@@ -89,16 +89,14 @@ pub fn run(project: &marchlab_scene::scene::Project, args: &InspectArgs) -> Resu
 fn steps_csv(found: &Inspection) -> String {
     let primary = found.primary();
     let steps = primary.map_or(&[][..], |r| &r.steps);
-    // Where the march started: the camera (or a cone pre-pass start), or where depth_reuse's
-    // first sample proved the ray may (the first row's t), resuming that sample's steps.
-    let start = match primary.and_then(|r| r.resumed_steps) {
-        Some(n) => format!("reuse after {n} steps"),
-        None => "camera".to_string(),
-    };
-    let mut csv = String::from("k,t,d,step,omega,evals,start\n");
+    // resumed: 0 when the march started at the camera; else depth_reuse started it where the
+    // first sample proved it may (the first row's t), resuming that many of its steps (at
+    // least one: a proof takes a step).
+    let resumed = primary.and_then(|r| r.resumed_steps).unwrap_or(0);
+    let mut csv = String::from("k,t,d,step,omega,evals,resumed\n");
     for s in steps {
         csv.push_str(&format!(
-            "{},{},{},{},{},{},{start}\n",
+            "{},{},{},{},{},{},{resumed}\n",
             s.k, s.t, s.d, s.step, s.omega, s.evals
         ));
     }
