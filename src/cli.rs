@@ -29,7 +29,7 @@ pub enum Command {
     Render(RenderArgs),
     /// Compile presets or shader files and print diagnostics; non-zero exit on any failure.
     Check {
-        /// Preset names, preset files (.toml) or shader files (.glsl); default: all presets.
+        /// Preset names, preset files (.toml) or shader files (.glsl, .frag, .fs, .fsh); default: all presets.
         items: Vec<String>,
         /// Shadertoy project folders to check (every pass); repeatable.
         #[arg(long, value_name = "DIR")]

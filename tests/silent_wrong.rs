@@ -432,3 +432,52 @@ fn an_input_of_a_pass_the_json_lacks_reads_black_with_a_warning_and_so_does_an_u
         "{check}"
     );
 }
+
+/// A file from another home (The Book of Shaders, GLSL Sandbox, ISF, VS Code Shader Toy)
+/// used to compile as marchlab's own and draw a NaN image with exit 0; `render` and `check`
+/// now refuse it at the line that shows its dialect, saying how to port it, and write nothing.
+#[test]
+fn a_shader_of_a_dialect_marchlab_does_not_run_is_refused_at_its_line() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let d = tmp.path();
+    let cases: [(&str, &str, &str, &str); 4] = [
+        (
+            "book.frag",
+            "#ifdef GL_ES\nprecision mediump float;\n#endif\n\nuniform vec2 u_resolution;\nuniform float u_time;\n\nvoid main() {\n    vec2 st = gl_FragCoord.xy / u_resolution.xy;\n    gl_FragColor = vec4(st.x, st.y, abs(sin(u_time)), 1.0);\n}\n",
+            "book.frag:5: error: `uniform vec2 u_resolution;`: a shader for glslCanvas / The Book of Shaders",
+            "iResolution.xy for u_resolution",
+        ),
+        (
+            "sandbox.frag",
+            "precision mediump float;\nuniform float time;\nuniform vec2 resolution;\nvoid main() { gl_FragColor = vec4(gl_FragCoord.xy / resolution, sin(time), 1.0); }\n",
+            "sandbox.frag:2: error: `uniform float time;`: a shader for GLSL Sandbox",
+            "iTime for time",
+        ),
+        (
+            "filter.fs",
+            "/*{\n  \"ISFVSN\": \"2\",\n  \"INPUTS\": [ { \"NAME\": \"level\", \"TYPE\": \"float\", \"DEFAULT\": 0.5 } ]\n}*/\nvoid main() { gl_FragColor = vec4(level); }\n",
+            "filter.fs:1: error: `/*{ … } (an ISF JSON header)`: a shader for ISF (Interactive Shader Format)",
+            "RENDERSIZE",
+        ),
+        (
+            "vscode.glsl",
+            "// from the VS Code extension\n#iChannel0 \"file://tex.png\"\nvoid mainImage(out vec4 c, in vec2 p) { c = texture(iChannel0, p / iResolution.xy); }\n",
+            "vscode.glsl:2: error: `#iChannel0 \"file://tex.png\"`: a shader for VS Code Shader Toy",
+            "shadertoy.toml",
+        ),
+    ];
+    for (name, text, said, hint) in cases {
+        write(d, &[(name, text)]);
+        for cmd in ["render", "check"] {
+            let args = if cmd == "render" {
+                vec![cmd, "--shader", name, "--size", "32x24", "--out", "out.png"]
+            } else {
+                vec![cmd, name]
+            };
+            let out = fails(d, &args);
+            assert!(out.contains(said), "{name} {cmd}: {out}");
+            assert!(out.contains(hint), "{name} {cmd}: {out}");
+            assert!(!d.join("out.png").exists(), "{name}: nothing written");
+        }
+    }
+}

@@ -61,7 +61,11 @@ pub fn run(project: &Project, items: &[String], dirs: &[PathBuf]) -> Result<Exit
                     path.display()
                 ))
             }
-        } else if path.extension().is_some_and(|x| x == "glsl") {
+        } else if path
+            .extension()
+            .and_then(|x| x.to_str())
+            .is_some_and(|x| SHADER_EXTENSIONS.contains(&x))
+        {
             if path.is_file() {
                 Ok(SceneConfig::from_shader(path))
             } else {
@@ -109,3 +113,7 @@ pub fn run(project: &Project, items: &[String], dirs: &[PathBuf]) -> Result<Exit
         ExitCode::FAILURE
     })
 }
+
+/// What `check` reads as a shader file, not a preset: marchlab's `.glsl` and the names other
+/// homes give fragment shaders (The Book of Shaders' `.frag`, ISF's `.fs`, `.fsh`).
+const SHADER_EXTENSIONS: &[&str] = &["glsl", "frag", "fs", "fsh"];

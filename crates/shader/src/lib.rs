@@ -9,6 +9,7 @@ mod assemble;
 mod assemble_error;
 pub mod callgraph;
 mod diagnostics;
+pub mod dialect;
 pub mod es1_names;
 pub mod glsl_scan;
 mod located;

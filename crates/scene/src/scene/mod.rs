@@ -9,6 +9,7 @@ use crate::preset::Preset;
 use marchlab_shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads};
 use marchlab_shader::{parse_uniforms, UniformSpec, UniformType, UniformValue};
 
+mod foreign;
 mod project;
 
 /// Pixels per side of a cone pre-pass tile: `#define CONE_TILE` for the shader, and the
@@ -286,6 +287,9 @@ impl SceneConfig {
         let (assembled, shader_reads) = assemble_traced(&entry, &opts);
         reads.merge(shader_reads);
         let assembled = assembled?;
+        if matches!(self.source, Source::Shader { .. }) {
+            foreign::refuse_foreign_dialect(&entry, &opts)?;
+        }
         let prepass = if cone {
             let mut pre = opts.clone();
             pre.defines.push(("CONE_PREPASS_PASS".into(), "1".into()));

@@ -1,0 +1,177 @@
+//! Which home a fragment shader was written for, read from its source: marchlab's own
+//! `main`, a Shadertoy pass (`mainImage`), glslCanvas / glslViewer / The Book of Shaders
+//! (`u_time`, `u_resolution`, `gl_FragColor`), GLSL Sandbox (`time`, `resolution`,
+//! `gl_FragColor`), ISF (a JSON header comment) or the VS Code "Shader Toy" extension (its
+//! `#iChannel0 "…"`, `#iUniform`, `#iKeyboard` directives). marchlab runs the first two; a
+//! file of another is refused at the line that shows it, with how to port it, instead of
+//! compiling as something it is not (GLSL ES 1.00's `gl_FragColor` goes nowhere in marchlab's
+//! GLSL 3.30 and its uniforms are never set: a NaN image that exits 0). GL-free.
+
+use std::sync::OnceLock;
+
+use regex::Regex;
+
+/// A shader's home.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dialect {
+    /// marchlab's own: a complete `main` writing `fragColor`.
+    Marchlab,
+    /// A Shadertoy pass: `mainImage` and no `main`.
+    Shadertoy,
+    /// glslCanvas, glslViewer and The Book of Shaders: `u_resolution`, `u_time`, `u_mouse`.
+    GlslCanvas,
+    /// GLSL Sandbox and twigl's classic mode: `resolution`, `time`, `mouse`.
+    GlslSandbox,
+    /// The Interactive Shader Format: a JSON header in the first comment.
+    Isf,
+    /// The VS Code "Shader Toy" extension: Shadertoy plus in-file directives.
+    VsCodeShaderToy,
+}
+
+impl Dialect {
+    /// What the user knows it as.
+    pub fn title(self) -> &'static str {
+        match self {
+            Self::Marchlab => "marchlab",
+            Self::Shadertoy => "Shadertoy",
+            Self::GlslCanvas => "glslCanvas / The Book of Shaders",
+            Self::GlslSandbox => "GLSL Sandbox",
+            Self::Isf => "ISF (Interactive Shader Format)",
+            Self::VsCodeShaderToy => "VS Code Shader Toy",
+        }
+    }
+
+    /// Whether marchlab runs it.
+    pub fn runs(self) -> bool {
+        matches!(self, Self::Marchlab | Self::Shadertoy)
+    }
+
+    /// How to port a file of this dialect to one marchlab runs.
+    pub fn port_hint(self) -> &'static str {
+        match self {
+            Self::GlslCanvas => "port it to a Shadertoy pass: `void mainImage(out vec4 fragColor, in vec2 fragCoord)` with fragCoord for gl_FragCoord.xy and fragColor for gl_FragColor, iResolution.xy for u_resolution, iTime for u_time, iMouse.xy for u_mouse (both in pixels), and delete those uniforms",
+            Self::GlslSandbox => "port it to a Shadertoy pass: `void mainImage(out vec4 fragColor, in vec2 fragCoord)` with fragCoord for gl_FragCoord.xy and fragColor for gl_FragColor, iResolution.xy for resolution, iTime for time, iMouse.xy / iResolution.xy for mouse (0..1), and delete those uniforms",
+            Self::Isf => "port it to a Shadertoy pass: `void mainImage(out vec4 fragColor, in vec2 fragCoord)` with fragCoord / iResolution.xy for isf_FragNormCoord, iResolution.xy for RENDERSIZE and TIME as iTime, each INPUT a uniform with a `// @slider(MIN, MAX)` annotation",
+            Self::VsCodeShaderToy => "delete the directive: bind channels with a Shadertoy project folder's shadertoy.toml (docs/shadertoy.md), and write an #iUniform as `uniform float NAME = DEFAULT; // @slider(MIN, MAX)`",
+            Self::Marchlab | Self::Shadertoy => "",
+        }
+    }
+}
+
+/// What [`recognise`] found: the dialect and the 1-based line and text that show it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Recognised {
+    /// The dialect.
+    pub dialect: Dialect,
+    /// The line that shows it (1-based; 1 when nothing in particular does).
+    pub line: usize,
+    /// What on that line shows it.
+    pub marker: String,
+}
+
+fn re(cell: &'static OnceLock<Regex>, pattern: &str) -> &'static Regex {
+    cell.get_or_init(|| Regex::new(pattern).unwrap_or_else(|e| panic!("{pattern}: {e}")))
+}
+
+/// The dialect of the fragment shader `text` (a file's own text, includes not followed).
+pub fn recognise(text: &str) -> Recognised {
+    static ISF: OnceLock<Regex> = OnceLock::new();
+    static DIRECTIVE: OnceLock<Regex> = OnceLock::new();
+    static CANVAS: OnceLock<Regex> = OnceLock::new();
+    static SANDBOX: OnceLock<Regex> = OnceLock::new();
+    static FRAG_COLOR: OnceLock<Regex> = OnceLock::new();
+    // `at` is a byte offset into `hay`: the text itself, or the text without comments (which
+    // keeps every newline where it was), whose matches are shown as the line was written.
+    let found = |dialect, hay: &str, at: usize, marker: &str| {
+        let line = hay[..at].matches('\n').count() + 1;
+        // The line as written (stripping comments also strips a `//` inside a string).
+        let written = text.lines().nth(line - 1).unwrap_or("").trim();
+        let marker = if marker.is_empty() || std::ptr::eq(hay, text) {
+            marker.trim()
+        } else {
+            written
+        };
+        Recognised {
+            dialect,
+            line,
+            marker: marker.to_string(),
+        }
+    };
+    // ISF: the file opens with a comment whose body is a JSON object naming ISF's keys.
+    let isf = re(
+        &ISF,
+        r#"^\s*/\*\s*\{[\s\S]*?"(ISFVSN|INPUTS|PASSES|CATEGORIES)"\s*:"#,
+    );
+    if let Some(m) = isf.find(text) {
+        return found(
+            Dialect::Isf,
+            text,
+            m.start(),
+            "/*{ … } (an ISF JSON header)",
+        );
+    }
+    let code = crate::strip_comments(text);
+    let directive = re(
+        &DIRECTIVE,
+        r#"(?m)^[ \t]*#[ \t]*(iChannel[0-9](::\w+)?|iUniform|iKeyboard)\b[^\n]*"#,
+    );
+    if let Some(m) = directive.find(&code) {
+        return found(Dialect::VsCodeShaderToy, &code, m.start(), m.as_str());
+    }
+    let has_main = crate::glsl_scan::defines_fn(&code, "main");
+    if !has_main && crate::glsl_scan::defines_fn(&code, "mainImage") {
+        return found(Dialect::Shadertoy, &code, 0, "");
+    }
+    let canvas = re(
+        &CANVAS,
+        r"(?m)^[ \t]*uniform\s+\w+\s+(u_time|u_resolution|u_mouse|u_delta|u_date|u_frame|u_tex[0-9])\b[^\n]*",
+    );
+    if let Some(m) = canvas.find(&code) {
+        return found(Dialect::GlslCanvas, &code, m.start(), m.as_str());
+    }
+    let writes_frag_color = re(&FRAG_COLOR, r"\bgl_FragColor\b").find(&code);
+    let sandbox = re(
+        &SANDBOX,
+        r"(?m)^[ \t]*uniform\s+\w+\s+(time|resolution|mouse|surfaceSize|backbuffer)\b[^\n]*",
+    );
+    if let (Some(m), Some(_)) = (sandbox.find(&code), writes_frag_color) {
+        return found(Dialect::GlslSandbox, &code, m.start(), m.as_str());
+    }
+    if let Some(m) = writes_frag_color.filter(|_| has_main) {
+        // GLSL ES 1.00's output with none of marchlab's: what glslCanvas runs.
+        return found(Dialect::GlslCanvas, &code, m.start(), "gl_FragColor");
+    }
+    found(Dialect::Marchlab, &code, 0, "")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_home_is_recognised_at_the_line_that_shows_it_and_near_misses_are_not() {
+        let table: &[(&str, Dialect, usize)] = &[
+            ("#include \"../lib/prelude.glsl\"\nvoid main() { fragColor = vec4(1.0); }", Dialect::Marchlab, 1),
+            ("void mainImage(out vec4 c, in vec2 p) { c = vec4(1.0); }", Dialect::Shadertoy, 1),
+            ("#ifdef GL_ES\nprecision mediump float;\n#endif\nuniform vec2 u_resolution;\nuniform float u_time;\nvoid main() { gl_FragColor = vec4(gl_FragCoord.xy / u_resolution, 0.0, 1.0); }", Dialect::GlslCanvas, 4),
+            ("precision highp float;\nvoid main() {\n  gl_FragColor = vec4(1.0, 0.0, 1.0, 1.0);\n}", Dialect::GlslCanvas, 3),
+            ("precision mediump float;\nuniform float time;\nuniform vec2 mouse;\nuniform vec2 resolution;\nvoid main() { gl_FragColor = vec4(mouse, sin(time), 1.0); }", Dialect::GlslSandbox, 2),
+            ("/*{\n  \"DESCRIPTION\": \"x\",\n  \"INPUTS\": [ { \"NAME\": \"level\", \"TYPE\": \"float\" } ]\n}*/\nvoid main() { gl_FragColor = vec4(level); }", Dialect::Isf, 1),
+            ("#iChannel0 \"file://tex.png\"\nvoid mainImage(out vec4 c, in vec2 p) { c = texture(iChannel0, p); }", Dialect::VsCodeShaderToy, 1),
+            ("#include \"common.glsl\"\n#iUniform float speed = 1.0 in { 0.0, 4.0 }\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(speed); }", Dialect::VsCodeShaderToy, 2),
+            // Near misses: a uniform named like a sandbox one in marchlab's own main (no
+            // gl_FragColor), a commented-out directive, a Shadertoy pass that mentions
+            // gl_FragColor in a comment, a JSON-looking comment that is not ISF.
+            ("uniform float time; // @slider(0, 1)\nvoid main() { fragColor = vec4(time); }", Dialect::Marchlab, 1),
+            ("// #iChannel0 \"file://a.png\"\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }", Dialect::Shadertoy, 1),
+            ("// was gl_FragColor\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }", Dialect::Shadertoy, 1),
+            ("/*{ \"note\": 1 }*/\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }", Dialect::Shadertoy, 1),
+        ];
+        for (text, dialect, line) in table {
+            let r = recognise(text);
+            assert_eq!((r.dialect, r.line), (*dialect, *line), "{text}: {r:?}");
+            assert_eq!(r.dialect.runs(), r.dialect.port_hint().is_empty(), "{text}");
+        }
+        assert_eq!(recognise(table[2].0).marker, "uniform vec2 u_resolution;");
+    }
+}
