@@ -433,20 +433,47 @@ fn an_input_of_a_pass_the_json_lacks_reads_black_with_a_warning_and_so_does_an_u
     );
 }
 
-/// A file from another home (The Book of Shaders, GLSL Sandbox, ISF, VS Code Shader Toy)
-/// used to compile as marchlab's own and draw a NaN image with exit 0; `render` and `check`
-/// now refuse it at the line that shows its dialect, saying how to port it, and write nothing.
+/// A file from another home used to compile as marchlab's own and draw a NaN image with
+/// exit 0. A glslCanvas file (The Book of Shaders) now runs as glslCanvas runs it (its
+/// picture: tests/glslcanvas.rs) and says so in one line; GLSL Sandbox, ISF and VS Code
+/// Shader Toy files are refused by `render` and `check` at the line that shows their
+/// dialect, saying how to port them, and nothing is written.
 #[test]
-fn a_shader_of_a_dialect_marchlab_does_not_run_is_refused_at_its_line() {
+fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
     let tmp = tempfile::tempdir().expect("tmp");
     let d = tmp.path();
-    let cases: [(&str, &str, &str, &str); 4] = [
-        (
+    write(d, &[("book.frag", "#ifdef GL_ES\nprecision mediump float;\n#endif\n\nuniform vec2 u_resolution;\nuniform float u_time;\n\nvoid main() {\n    vec2 st = gl_FragCoord.xy / u_resolution.xy;\n    gl_FragColor = vec4(st.x, st.y, abs(sin(u_time)), 1.0);\n}\n")]);
+    let out = ok(
+        d,
+        &[
+            "render",
+            "--shader",
             "book.frag",
-            "#ifdef GL_ES\nprecision mediump float;\n#endif\n\nuniform vec2 u_resolution;\nuniform float u_time;\n\nvoid main() {\n    vec2 st = gl_FragCoord.xy / u_resolution.xy;\n    gl_FragColor = vec4(st.x, st.y, abs(sin(u_time)), 1.0);\n}\n",
-            "book.frag:5: error: `uniform vec2 u_resolution;`: a shader for glslCanvas / The Book of Shaders",
-            "iResolution.xy for u_resolution",
-        ),
+            "--size",
+            "32x24",
+            "--time",
+            "0.5",
+            "--out",
+            "book.png",
+        ],
+    );
+    assert!(
+        out.contains("book.frag:5: note: read as glslCanvas / The Book of Shaders"),
+        "{out}"
+    );
+    assert!(!out.contains("NaN"), "{out}");
+    // Bottom-left dark, top-right red and green: st runs across the image; blue sin(0.5).
+    let (bl, tr) = (
+        pixel(&d.join("book.png"), 0, 23),
+        pixel(&d.join("book.png"), 31, 0),
+    );
+    assert!(
+        bl[0] < 8 && bl[1] < 8 && tr[0] > 245 && tr[1] > 235,
+        "{bl:?} {tr:?}"
+    );
+    assert!((i32::from(bl[2]) - 122).abs() <= 2, "{bl:?}");
+    assert!(ok(d, &["check", "book.frag"]).contains("ok book.frag"));
+    let cases: [(&str, &str, &str, &str); 3] = [
         (
             "sandbox.frag",
             "precision mediump float;\nuniform float time;\nuniform vec2 resolution;\nvoid main() { gl_FragColor = vec4(gl_FragCoord.xy / resolution, sin(time), 1.0); }\n",

@@ -46,6 +46,33 @@ pub fn run_page(dir: &Path, passes: &[Value]) -> Value {
             "/*PASSES*/[]",
             &serde_json::to_string(passes).expect("json"),
         );
+    run_html(dir, &page)
+}
+
+/// glslCanvas (from the checkout's node_modules, which `.ci/run` fills from npm) drawing
+/// each of `shaders` (`{name, code, width, height, time}`) in headless Chromium: its
+/// `#result`.
+pub fn run_glslcanvas(dir: &Path, shaders: &[Value]) -> Value {
+    let root = super::common::root();
+    let lib = root.join("node_modules/glslCanvas/dist/GlslCanvas.js");
+    let lib = std::fs::read_to_string(&lib).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e}; install The Book of Shaders' host with `npm install --no-save --no-package-lock glslCanvas@0.2.6` in the checkout (.ci/run does)",
+            lib.display()
+        )
+    });
+    let page = std::fs::read_to_string(root.join("tests/browser/glslcanvas.html"))
+        .expect("glslcanvas.html")
+        .replace("/*GLSLCANVAS*/", &lib.replace("</script>", "<\\/script>"))
+        .replace(
+            "/*SHADERS*/[]",
+            &serde_json::to_string(shaders).expect("json"),
+        );
+    run_html(dir, &page)
+}
+
+/// Load `page` in headless Chromium; what its `#result` says.
+fn run_html(dir: &Path, page: &str) -> Value {
     let file = dir.join("page.html");
     std::fs::write(&file, page).expect("write page");
     let out = Command::new("chromium")

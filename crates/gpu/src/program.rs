@@ -72,6 +72,22 @@ void main() {
 }
 ";
 
+/// The vertex stage of a GLSL ES 1.00 program (a glslCanvas shader: both stages must be in
+/// one language, and ES 1.00 has no `gl_VertexID`): the full-screen triangle from attribute
+/// [`POSITION_ATTRIBUTE`] ([`crate::Renderer`]'s buffer) and glslCanvas's `v_texcoord`, 0..1
+/// across the image.
+const ES1_VERTEX: &str = "#version 100
+attribute vec2 a_position;
+varying vec2 v_texcoord;
+void main() {
+    gl_Position = vec4(a_position, 0.0, 1.0);
+    v_texcoord = a_position * 0.5 + 0.5;
+}
+";
+
+/// The attribute location of [`ES1_VERTEX`]'s `a_position`.
+pub const POSITION_ATTRIBUTE: u32 = 0;
+
 /// A build that failed, with every diagnostic mapped to its original file:line.
 #[derive(Debug, thiserror::Error)]
 #[error("{}", .diagnostics.iter().filter(|d| d.severity == Severity::Error).map(|d| d.to_string()).collect::<Vec<_>>().join("\n"))]
@@ -94,6 +110,9 @@ pub struct Program {
     /// Further programs of the same scene: the cone pre-pass (when on), then a Shadertoy
     /// project's buffer passes in run order.
     pub passes: Vec<Program>,
+    /// GLSL ES 1.00 (a glslCanvas shader): one output, `gl_FragColor`, so it is drawn into
+    /// the colour attachment only (the stats stay 0: no evaluations are counted).
+    pub es1: bool,
     locations: HashMap<String, Option<glow::UniformLocation>>,
 }
 
@@ -119,8 +138,11 @@ impl Program {
         unsafe {
             let (source, fallback) = crate::semantics::for_driver(gl, &assembled.source);
             // Both stages in one language: an ES 3.00 pass gets the same vertex stage in ES.
+            let es1 = source.starts_with("#version 100");
             let vertex = if source.starts_with("#version 300 es") {
                 VERTEX.replacen("#version 330 core", "#version 300 es", 1)
+            } else if es1 {
+                ES1_VERTEX.to_string()
             } else {
                 VERTEX.to_string()
             };
@@ -144,6 +166,7 @@ impl Program {
             let program = gl.create_program().map_err(fail)?;
             gl.attach_shader(program, vs);
             gl.attach_shader(program, fs);
+            gl.bind_attrib_location(program, POSITION_ATTRIBUTE, "a_position");
             gl.link_program(program);
             gl.detach_shader(program, vs);
             gl.detach_shader(program, fs);
@@ -177,6 +200,7 @@ impl Program {
                 raw: program,
                 warnings,
                 passes: Vec::new(),
+                es1,
                 locations: HashMap::new(),
             })
         }

@@ -78,18 +78,34 @@ impl DrawTarget for Target {
     }
 }
 
-/// Owns the empty vertex array the full-screen triangle needs; stateless otherwise.
+/// Owns the vertex array the full-screen triangle needs (a GLSL 3.30 / ES 3.00 vertex stage
+/// makes it from `gl_VertexID`; an ES 1.00 one reads it from the array's one buffer);
+/// stateless otherwise.
 pub struct Renderer {
     vao: glow::VertexArray,
+    triangle: glow::Buffer,
 }
 
 impl Renderer {
     /// Create on the current context.
     pub fn new(gl: &glow::Context) -> Result<Self, super::GlError> {
-        // SAFETY: a vertex array on the current context.
-        let vao = unsafe { gl.create_vertex_array() }
-            .map_err(|e| super::GlError::new("the vertex array", e))?;
-        Ok(Self { vao })
+        let err = |e| super::GlError::new("the vertex array", e);
+        // SAFETY: a vertex array and its buffer on the current context.
+        unsafe {
+            let vao = gl.create_vertex_array().map_err(err)?;
+            let triangle = gl.create_buffer().map_err(err)?;
+            gl.bind_vertex_array(Some(vao));
+            gl.bind_buffer(glow::ARRAY_BUFFER, Some(triangle));
+            let corners: [f32; 6] = [-1.0, -1.0, 3.0, -1.0, -1.0, 3.0];
+            let bytes: Vec<u8> = corners.iter().flat_map(|v| v.to_ne_bytes()).collect();
+            gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
+            let at = super::program::POSITION_ATTRIBUTE;
+            gl.vertex_attrib_pointer_f32(at, 2, glow::FLOAT, false, 0, 0);
+            gl.enable_vertex_attrib_array(at);
+            gl.bind_vertex_array(None);
+            gl.bind_buffer(glow::ARRAY_BUFFER, None);
+            Ok(Self { vao, triangle })
+        }
     }
 
     /// Draw one frame into `target` (does not wait for the GPU).
@@ -117,12 +133,20 @@ impl Renderer {
             if target.has_stats() && whole {
                 gl.clear_buffer_f32_slice(glow::COLOR, 1, &[0.0; 4]);
             }
+            // gl_FragColor goes to every draw buffer: keep an ES 1.00 program's off the stats.
+            let colour_only = program.es1 && target.has_stats();
+            if colour_only {
+                gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::NONE]);
+            }
             gl.bind_vertex_array(Some(self.vao));
             let locations = [
                 program.location(gl, "uQuads"),
                 program.location(gl, "uQuadRects"),
             ];
             super::program::draw_covering(gl, locations, f.quads);
+            if colour_only {
+                gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::COLOR_ATTACHMENT1]);
+            }
             gl.bind_vertex_array(None);
             gl.disable(glow::BLEND);
             gl.disable(glow::SCISSOR_TEST);
@@ -136,7 +160,10 @@ impl Renderer {
     /// Free the vertex array.
     pub fn delete(self, gl: &glow::Context) {
         // SAFETY: ours, unbound.
-        unsafe { gl.delete_vertex_array(self.vao) };
+        unsafe {
+            gl.delete_vertex_array(self.vao);
+            gl.delete_buffer(self.triangle);
+        }
     }
 }
 
@@ -204,6 +231,12 @@ fn set_shadertoy_uniforms(gl: &glow::Context, program: &mut Program, f: &FrameIn
         60.0
     };
     set_f(gl, program, "iFrameRate", &[frame_rate]);
+    // glslCanvas's names (The Book of Shaders): the same values, its units.
+    set_f(gl, program, "u_resolution", &[w, h]);
+    set_f(gl, program, "u_time", &[f.time]);
+    set_f(gl, program, "u_delta", &[f.time_delta]);
+    set_f(gl, program, "u_mouse", &f.mouse[..2]);
+    set_f(gl, program, "u_date", &f.date);
     // SAFETY: the program is in use on the current context.
     unsafe {
         if let Some(loc) = program.location(gl, "iChannelTime") {

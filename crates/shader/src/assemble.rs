@@ -38,6 +38,9 @@ pub struct AssembleOptions {
     pub unsaved: super::Unsaved,
     /// A Shadertoy pass's `iChannel0..3` sampler types (from its bindings).
     pub channel_samplers: [super::ChannelSampler; 4],
+    /// The `#version` a program without one gets instead of marchlab's GLSL 3.30 (a
+    /// glslCanvas shader: GLSL ES 1.00, as WebGL 1 compiles it). Not for Shadertoy passes.
+    pub version: Option<String>,
 }
 
 /// One fragment program, ready for the driver.
@@ -162,10 +165,10 @@ fn assemble_into(
 fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool) -> String {
     // A Shadertoy pass is GLSL ES 3.00, as WebGL compiles it (`marchlab_gpu` falls back to
     // 3.30 core on a driver without GL_ARB_ES3_compatibility).
-    let default = if shadertoy {
-        SHADERTOY_VERSION
-    } else {
-        "#version 330 core"
+    let default = match &opts.version {
+        _ if shadertoy => SHADERTOY_VERSION,
+        Some(v) => v.as_str(),
+        None => "#version 330 core",
     };
     let mut header = w.version.clone().unwrap_or_else(|| default.into());
     header.push('\n');

@@ -275,6 +275,11 @@ impl SceneConfig {
         };
         let cone = self.marcher.contains(&Marcher::ConePrepass);
         let defines = self.program_defines();
+        // A `--shader` file is read for its home; one marchlab does not run is refused here.
+        let dialect = match self.source {
+            Source::Shader { .. } => Some(foreign::shader_dialect(&entry, &self.unsaved)?),
+            _ => None,
+        };
         let opts = AssembleOptions {
             roots: self.roots(project),
             effects: self.effects.iter().map(|e| e.name().to_string()).collect(),
@@ -283,13 +288,14 @@ impl SceneConfig {
             channel_samplers: Default::default(),
             prelude: None,
             unsaved: self.unsaved.clone(),
+            version: dialect
+                .as_ref()
+                .and_then(|d| d.dialect.version())
+                .map(str::to_string),
         };
         let (assembled, shader_reads) = assemble_traced(&entry, &opts);
         reads.merge(shader_reads);
         let assembled = assembled?;
-        if matches!(self.source, Source::Shader { .. }) {
-            foreign::refuse_foreign_dialect(&entry, &opts)?;
-        }
         let prepass = if cone {
             let mut pre = opts.clone();
             pre.defines.push(("CONE_PREPASS_PASS".into(), "1".into()));
@@ -319,7 +325,10 @@ impl SceneConfig {
             preset.check_uniforms(file, &specs, &compiled_out)?;
         }
         let active = marchlab_shader::preprocess::active_lines(&assembled.source);
-        let mut warnings = Vec::new();
+        let mut warnings: Vec<String> = dialect
+            .iter()
+            .filter_map(|d| foreign::dialect_note(&entry, d))
+            .collect();
         // A wrapped Shadertoy program's `main` is marchlab's own.
         if !assembled.shadertoy
             && marchlab_shader::glsl_scan::defines_fn(&assembled.source, "mainImage")

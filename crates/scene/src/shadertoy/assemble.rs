@@ -144,6 +144,7 @@ fn assemble_pass(
         }),
         prelude: spec.common.clone(),
         unsaved: unsaved.clone(),
+        version: None,
     };
     let (assembled, r) = assemble_traced(&pass.file, &opts);
     reads.merge(r);

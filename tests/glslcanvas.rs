@@ -1,0 +1,68 @@
+//! The Book of Shaders' picture: our own glslCanvas shaders (tests/browser/glslcanvas/) that
+//! lean on what differs from marchlab's own — GLSL ES 1.00 and its `GL_ES` branch,
+//! `gl_FragColor`, `u_resolution` and `u_time`, the `v_texcoord` varying, a hash, loops and
+//! `mod` — rendered by marchlab from the file as it is and by glslCanvas 0.2.6 (npm) in
+//! headless Chromium on the same driver, at two times.
+
+#[path = "common/browser.rs"]
+mod browser;
+mod common;
+
+use marchlab_scene::scene::SceneConfig;
+use serde_json::json;
+
+#[test]
+fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
+    let dir = tempfile::tempdir().expect("dir");
+    let folder = common::root().join("tests/browser/glslcanvas");
+    let mut files: Vec<_> = std::fs::read_dir(&folder)
+        .expect("glslcanvas shaders")
+        .map(|e| e.expect("entry").path())
+        .collect();
+    files.sort();
+    assert!(files.len() >= 4, "{files:?}");
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let (mut shaders, mut wants) = (Vec::new(), Vec::new());
+    for file in &files {
+        let stem = file
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .into_owned();
+        let code = std::fs::read_to_string(file).expect("read");
+        for time in [0.6, 2.3] {
+            let name = format!("{stem} at {time} s");
+            let mut config = SceneConfig::from_shader(file);
+            config.time = time;
+            let assembly = config.assemble(&project).expect("assemble");
+            assert!(
+                assembly
+                    .warnings
+                    .iter()
+                    .any(|w| w.contains("note: read as glslCanvas")),
+                "{name}: {:?}",
+                assembly.warnings
+            );
+            engine.load(&project, &config).expect("load");
+            let image = common::render(&mut engine, &config, common::W, common::H);
+            // A picture, not a blank both hosts could agree on.
+            assert!(
+                common::luminance_spread(&image) > 5.0,
+                "{name}: a flat image"
+            );
+            wants.push((name.clone(), image.color));
+            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time}));
+        }
+    }
+    let result = browser::run_glslcanvas(dir.path(), &shaders);
+    let psnrs = browser::psnrs(&result, &wants);
+    eprintln!("{}", browser::report(&psnrs));
+    for (name, db) in &psnrs {
+        assert!(
+            *db >= 40.0,
+            "{name}: {db:.1} dB\n{}",
+            browser::report(&psnrs)
+        );
+    }
+}
