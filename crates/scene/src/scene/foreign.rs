@@ -26,7 +26,7 @@ pub(super) fn shader_dialect(
         file: entry.to_path_buf(),
         line: found.line,
         message: format!(
-            "`{}`: a shader for {}; marchlab runs its own scenes, Shadertoy passes and glslCanvas shaders, not that dialect yet: {}",
+            "`{}`: a shader for {}, a dialect not run here yet (only marchlab's own scenes, Shadertoy passes and glslCanvas shaders are): {}",
             found.marker,
             found.dialect.title(),
             found.dialect.port_hint()
