@@ -1,8 +1,11 @@
-//! The Book of Shaders' picture: our own glslCanvas shaders (tests/browser/glslcanvas/) that
-//! lean on what differs from marchlab's own — GLSL ES 1.00 and its `GL_ES` branch,
-//! `gl_FragColor`, `u_resolution` and `u_time`, the `v_texcoord` varying, a hash, loops and
-//! `mod` — rendered by marchlab from the file as it is and by glslCanvas 0.2.6 (npm) in
-//! headless Chromium on the same driver, at two times.
+//! The homes' own pictures. The Book of Shaders: our own glslCanvas shaders
+//! (tests/browser/glslcanvas/) that lean on what differs from marchlab's own — GLSL ES 1.00
+//! and its `GL_ES` branch, `gl_FragColor`, `u_resolution` and `u_time`, the `v_texcoord`
+//! varying, a hash, loops and `mod` — rendered by marchlab from the file as it is and by
+//! glslCanvas 0.2.6 (npm) in headless Chromium on the same driver, at two times. GLSL
+//! Sandbox has no package: its shaders (tests/browser/glslsandbox/: `mouse` in 0..1 and in
+//! the middle until it moves, `surfacePosition`, `surfaceSize`) are compared with a page
+//! written from its documented conventions.
 
 #[path = "common/browser.rs"]
 mod browser;
@@ -14,17 +17,42 @@ use serde_json::json;
 #[test]
 fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
     let dir = tempfile::tempdir().expect("dir");
-    let folder = common::root().join("tests/browser/glslcanvas");
-    let mut files: Vec<_> = std::fs::read_dir(&folder)
-        .expect("glslcanvas shaders")
+    let files = shader_files("tests/browser/glslcanvas");
+    assert!(files.len() >= 4, "{files:?}");
+    let (shaders, wants) = rendered(&files, "note: read as glslCanvas");
+    let result = browser::run_glslcanvas(dir.path(), &shaders);
+    check(&result, &wants);
+}
+
+#[test]
+fn glsl_sandbox_shaders_give_the_sandboxs_picture_at_two_times() {
+    let dir = tempfile::tempdir().expect("dir");
+    let files = shader_files("tests/browser/glslsandbox");
+    assert!(files.len() >= 2, "{files:?}");
+    let (shaders, wants) = rendered(&files, "note: read as GLSL Sandbox");
+    let result = browser::run_glslsandbox(dir.path(), &shaders);
+    check(&result, &wants);
+}
+
+fn shader_files(folder: &str) -> Vec<std::path::PathBuf> {
+    let mut files: Vec<_> = std::fs::read_dir(common::root().join(folder))
+        .expect("shaders")
         .map(|e| e.expect("entry").path())
         .collect();
     files.sort();
-    assert!(files.len() >= 4, "{files:?}");
+    files
+}
+
+/// Each file rendered by marchlab at two times (and the page's list of the same), each
+/// assembled with the dialect's note.
+fn rendered(
+    files: &[std::path::PathBuf],
+    note: &str,
+) -> (Vec<serde_json::Value>, Vec<(String, Vec<u8>)>) {
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
     let (mut shaders, mut wants) = (Vec::new(), Vec::new());
-    for file in &files {
+    for file in files {
         let stem = file
             .file_stem()
             .expect("stem")
@@ -37,10 +65,7 @@ fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
             config.time = time;
             let assembly = config.assemble(&project).expect("assemble");
             assert!(
-                assembly
-                    .warnings
-                    .iter()
-                    .any(|w| w.contains("note: read as glslCanvas")),
+                assembly.warnings.iter().any(|w| w.contains(note)),
                 "{name}: {:?}",
                 assembly.warnings
             );
@@ -55,8 +80,12 @@ fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
             shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time}));
         }
     }
-    let result = browser::run_glslcanvas(dir.path(), &shaders);
-    let psnrs = browser::psnrs(&result, &wants);
+    (shaders, wants)
+}
+
+/// Every page image at least 40 dB from marchlab's of the same name.
+fn check(result: &serde_json::Value, wants: &[(String, Vec<u8>)]) {
+    let psnrs = browser::psnrs(result, wants);
     eprintln!("{}", browser::report(&psnrs));
     for (name, db) in &psnrs {
         assert!(

@@ -475,10 +475,10 @@ fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
     assert!(ok(d, &["check", "book.frag"]).contains("ok book.frag"));
     let cases: [(&str, &str, &str, &str); 3] = [
         (
-            "sandbox.frag",
-            "precision mediump float;\nuniform float time;\nuniform vec2 resolution;\nvoid main() { gl_FragColor = vec4(gl_FragCoord.xy / resolution, sin(time), 1.0); }\n",
-            "sandbox.frag:2: error: `uniform float time;`: a shader for GLSL Sandbox",
-            "iTime for time",
+            "feedback.frag",
+            "precision mediump float;\nuniform float time;\nuniform vec2 resolution;\nuniform sampler2D backbuffer;\nvoid main() { gl_FragColor = texture2D(backbuffer, gl_FragCoord.xy / resolution) * 0.9; }\n",
+            "feedback.frag:4: error: `backbuffer`: GLSL Sandbox's previous frame is not supported yet",
+            "Shadertoy buffer pass",
         ),
         (
             "filter.fs",

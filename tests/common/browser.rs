@@ -71,6 +71,19 @@ pub fn run_glslcanvas(dir: &Path, shaders: &[Value]) -> Value {
     run_html(dir, &page)
 }
 
+/// GLSL Sandbox's conventions (tests/browser/glslsandbox.html, written from its documented
+/// host: it has no package) drawing each of `shaders` in headless Chromium: its `#result`.
+pub fn run_glslsandbox(dir: &Path, shaders: &[Value]) -> Value {
+    let page =
+        std::fs::read_to_string(super::common::root().join("tests/browser/glslsandbox.html"))
+            .expect("glslsandbox.html")
+            .replace(
+                "/*SHADERS*/[]",
+                &serde_json::to_string(shaders).expect("json"),
+            );
+    run_html(dir, &page)
+}
+
 /// Load `page` in headless Chromium; what its `#result` says.
 fn run_html(dir: &Path, page: &str) -> Value {
     let file = dir.join("page.html");

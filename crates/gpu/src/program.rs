@@ -72,16 +72,21 @@ void main() {
 }
 ";
 
-/// The vertex stage of a GLSL ES 1.00 program (a glslCanvas shader: both stages must be in
-/// one language, and ES 1.00 has no `gl_VertexID`): the full-screen triangle from attribute
-/// [`POSITION_ATTRIBUTE`] ([`crate::Renderer`]'s buffer) and glslCanvas's `v_texcoord`, 0..1
-/// across the image.
+/// The vertex stage of a GLSL ES 1.00 program (a glslCanvas or GLSL Sandbox shader: both
+/// stages must be in one language, and ES 1.00 has no `gl_VertexID`): the full-screen
+/// triangle from attribute [`POSITION_ATTRIBUTE`] ([`crate::Renderer`]'s buffer),
+/// glslCanvas's `v_texcoord` (0..1 across the image) and GLSL Sandbox's `surfacePosition`
+/// (its surface: -aspect/2..aspect/2 by -1/2..1/2; `marchlab_Aspect`, a uniform of this
+/// stage only, is width / height).
 const ES1_VERTEX: &str = "#version 100
 attribute vec2 a_position;
+uniform float marchlab_Aspect;
 varying vec2 v_texcoord;
+varying vec2 surfacePosition;
 void main() {
     gl_Position = vec4(a_position, 0.0, 1.0);
     v_texcoord = a_position * 0.5 + 0.5;
+    surfacePosition = a_position * 0.5 * vec2(marchlab_Aspect, 1.0);
 }
 ";
 

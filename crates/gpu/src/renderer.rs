@@ -215,6 +215,29 @@ fn set_f(gl: &glow::Context, p: &mut Program, name: &str, v: &[f32]) {
 }
 
 /// Shadertoy's inputs (`iResolution`, `iTime`, …), the tile, the jitter and the camera.
+/// What glslCanvas (The Book of Shaders) and GLSL Sandbox set, in their units, for a GLSL
+/// ES 1.00 program (only there: `time` or `mouse` may be a marchlab slider's name).
+fn set_es1_uniforms(gl: &glow::Context, program: &mut Program, f: &FrameInputs) {
+    let [w, h] = f.resolution.map(|v| v as f32);
+    set_f(gl, program, "u_resolution", &[w, h]);
+    set_f(gl, program, "u_time", &[f.time]);
+    set_f(gl, program, "u_delta", &[f.time_delta]);
+    set_f(gl, program, "u_mouse", &f.mouse[..2]);
+    set_f(gl, program, "u_date", &f.date);
+    let aspect = w / h.max(1.0);
+    set_f(gl, program, "resolution", &[w, h]);
+    set_f(gl, program, "time", &[f.time]);
+    // The sandbox's mouse starts in the middle: (0.5, 0.5) until it moves.
+    let mouse = if f.mouse == [0.0; 4] {
+        [0.5, 0.5]
+    } else {
+        [f.mouse[0] / w.max(1.0), f.mouse[1] / h.max(1.0)]
+    };
+    set_f(gl, program, "mouse", &mouse);
+    set_f(gl, program, "surfaceSize", &[aspect, 1.0]);
+    set_f(gl, program, "marchlab_Aspect", &[aspect]);
+}
+
 fn set_shadertoy_uniforms(gl: &glow::Context, program: &mut Program, f: &FrameInputs) {
     let [w, h] = f.resolution.map(|v| v as f32);
     set_f(gl, program, "iResolution", &[w, h, 1.0]);
@@ -231,12 +254,9 @@ fn set_shadertoy_uniforms(gl: &glow::Context, program: &mut Program, f: &FrameIn
         60.0
     };
     set_f(gl, program, "iFrameRate", &[frame_rate]);
-    // glslCanvas's names (The Book of Shaders): the same values, its units.
-    set_f(gl, program, "u_resolution", &[w, h]);
-    set_f(gl, program, "u_time", &[f.time]);
-    set_f(gl, program, "u_delta", &[f.time_delta]);
-    set_f(gl, program, "u_mouse", &f.mouse[..2]);
-    set_f(gl, program, "u_date", &f.date);
+    if program.es1 {
+        set_es1_uniforms(gl, program, f);
+    }
     // SAFETY: the program is in use on the current context.
     unsafe {
         if let Some(loc) = program.location(gl, "iChannelTime") {

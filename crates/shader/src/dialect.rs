@@ -2,8 +2,8 @@
 //! `main`, a Shadertoy pass (`mainImage`), glslCanvas / glslViewer / The Book of Shaders
 //! (`u_time`, `u_resolution`, `gl_FragColor`), GLSL Sandbox (`time`, `resolution`,
 //! `gl_FragColor`), ISF (a JSON header comment) or the VS Code "Shader Toy" extension (its
-//! `#iChannel0 "…"`, `#iUniform`, `#iKeyboard` directives). marchlab runs the first three (a
-//! glslCanvas file as GLSL ES 1.00, as WebGL 1 compiles it); a file of another is refused at
+//! `#iChannel0 "…"`, `#iUniform`, `#iKeyboard` directives). marchlab runs the first four (a
+//! glslCanvas or GLSL Sandbox file as GLSL ES 1.00, as WebGL 1 compiles it); a file of another is refused at
 //! the line that shows it, with how to port it, instead of compiling as something it is not
 //! (in marchlab's GLSL 3.30, ES 1.00's `gl_FragColor` goes nowhere and its uniforms are never
 //! set: a NaN image that exits 0). GL-free.
@@ -44,22 +44,24 @@ impl Dialect {
 
     /// Whether marchlab runs it.
     pub fn runs(self) -> bool {
-        matches!(self, Self::Marchlab | Self::Shadertoy | Self::GlslCanvas)
+        matches!(
+            self,
+            Self::Marchlab | Self::Shadertoy | Self::GlslCanvas | Self::GlslSandbox
+        )
     }
 
     /// The `#version` a file of it without one is compiled with, where that is not marchlab's
-    /// or Shadertoy's: GLSL ES 1.00 for glslCanvas, as WebGL 1 compiles it.
+    /// or Shadertoy's: GLSL ES 1.00 for glslCanvas and GLSL Sandbox, as WebGL 1 compiles it.
     pub fn version(self) -> Option<&'static str> {
-        (self == Self::GlslCanvas).then_some("#version 100")
+        matches!(self, Self::GlslCanvas | Self::GlslSandbox).then_some("#version 100")
     }
 
     /// How to port a file of this dialect to one marchlab runs.
     pub fn port_hint(self) -> &'static str {
         match self {
-            Self::GlslSandbox => "port it to a Shadertoy pass: `void mainImage(out vec4 fragColor, in vec2 fragCoord)` with fragCoord for gl_FragCoord.xy and fragColor for gl_FragColor, iResolution.xy for resolution, iTime for time, iMouse.xy / iResolution.xy for mouse (0..1), and delete those uniforms",
             Self::Isf => "port it to a Shadertoy pass: `void mainImage(out vec4 fragColor, in vec2 fragCoord)` with fragCoord / iResolution.xy for isf_FragNormCoord, iResolution.xy for RENDERSIZE and TIME as iTime, each INPUT a uniform with a `// @slider(MIN, MAX)` annotation",
             Self::VsCodeShaderToy => "delete the directive: bind channels with a Shadertoy project folder's shadertoy.toml (docs/shadertoy.md), and write an #iUniform as `uniform float NAME = DEFAULT; // @slider(MIN, MAX)`",
-            Self::Marchlab | Self::Shadertoy | Self::GlslCanvas => "",
+            Self::Marchlab | Self::Shadertoy | Self::GlslCanvas | Self::GlslSandbox => "",
         }
     }
 }

@@ -19,6 +19,14 @@ pub(super) fn shader_dialect(
         .map(|b| String::from_utf8_lossy(&b).into_owned())
         .unwrap_or_default();
     let found = recognise(&text);
+    if let Some((line, what)) = unsupported_part(&text, found.dialect) {
+        return Err(crate::shadertoy::ProjectError::Syntax {
+            file: entry.to_path_buf(),
+            line,
+            message: what,
+        }
+        .into());
+    }
     if found.dialect.runs() {
         return Ok(found);
     }
@@ -26,7 +34,7 @@ pub(super) fn shader_dialect(
         file: entry.to_path_buf(),
         line: found.line,
         message: format!(
-            "`{}`: a shader for {}, a dialect not run here yet (only marchlab's own scenes, Shadertoy passes and glslCanvas shaders are): {}",
+            "`{}`: a shader for {}, a dialect not run here yet (only marchlab's own scenes, Shadertoy passes, glslCanvas and GLSL Sandbox shaders are): {}",
             found.marker,
             found.dialect.title(),
             found.dialect.port_hint()
@@ -35,16 +43,38 @@ pub(super) fn shader_dialect(
     .into())
 }
 
+/// A part of a dialect marchlab runs that it does not run yet: its line and what to do
+/// (compiled, its sampler would read whatever texture unit 0 holds).
+fn unsupported_part(text: &str, dialect: Dialect) -> Option<(usize, String)> {
+    if dialect != Dialect::GlslSandbox {
+        return None;
+    }
+    let code = marchlab_shader::strip_comments(text);
+    let line = code.lines().position(|l| {
+        let words: Vec<&str> = l
+            .split(|c: char| !c.is_alphanumeric() && c != '_')
+            .collect();
+        words.contains(&"uniform") && words.contains(&"sampler2D") && words.contains(&"backbuffer")
+    })?;
+    Some((
+        line + 1,
+        "`backbuffer`: GLSL Sandbox's previous frame is not supported yet; keep what the shader needs of the last frame in a Shadertoy buffer pass instead (a project folder: docs/shadertoy.md)".into(),
+    ))
+}
+
 /// The one line saying which home `entry` is read for, where that is not marchlab's own or
 /// Shadertoy's (which say so themselves).
 pub(super) fn dialect_note(entry: &Path, found: &Recognised) -> Option<String> {
-    (found.dialect == Dialect::GlslCanvas).then(|| {
-        format!(
-            "{}:{}: note: read as {} (`{}`): GLSL ES 1.00 as WebGL 1 compiles it, u_resolution, u_time, u_delta, u_mouse (pixels) and u_date set as glslCanvas sets them, v_texcoord across the image",
-            marchlab_shader::display_path(entry),
-            found.line,
-            found.dialect.title(),
-            found.marker
-        )
-    })
+    let what = match found.dialect {
+        Dialect::GlslCanvas => "GLSL ES 1.00 as WebGL 1 compiles it, u_resolution, u_time, u_delta, u_mouse (pixels) and u_date set as glslCanvas sets them, v_texcoord across the image",
+        Dialect::GlslSandbox => "GLSL ES 1.00 as WebGL 1 compiles it, resolution (pixels), time, mouse (0..1) and surfaceSize set as the sandbox sets them, surfacePosition across the surface",
+        _ => return None,
+    };
+    Some(format!(
+        "{}:{}: note: read as {} (`{}`): {what}",
+        marchlab_shader::display_path(entry),
+        found.line,
+        found.dialect.title(),
+        found.marker
+    ))
 }
