@@ -168,6 +168,10 @@ pub struct SceneArgs {
     /// Scene time in seconds (negative times too).
     #[arg(long, value_parser = parse_time, allow_hyphen_values = true)]
     pub time: Option<f64>,
+    /// Read the --shader file as this dialect instead of the one its source shows: marchlab,
+    /// shadertoy, glslcanvas, glslsandbox, isf, vscode.
+    #[arg(long, value_name = "NAME", value_parser = marchlab_shader::dialect::Dialect::parse)]
+    pub dialect: Option<marchlab_shader::dialect::Dialect>,
 }
 
 /// `marchlab run`.

@@ -508,3 +508,64 @@ fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
         }
     }
 }
+
+/// A file with two dialects' markers is read by the rule, which says so and names the other
+/// with how to override it; `--dialect` reads it the other way, and one the source does not
+/// fit is refused saying why.
+#[test]
+fn two_dialects_markers_are_named_and_dialect_overrides_where_the_source_fits() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let d = tmp.path();
+    write(d, &[("both.frag", "precision mediump float;\nuniform float u_time;\nuniform float time;\nuniform vec2 resolution;\nvoid main() { gl_FragColor = vec4(gl_FragCoord.xy / resolution, sin(time + u_time), 1.0); }\n")]);
+    let render = |extra: &[&str]| {
+        let mut args = vec![
+            "render",
+            "--shader",
+            "both.frag",
+            "--size",
+            "16x12",
+            "--out",
+            "b.png",
+        ];
+        args.extend(extra);
+        args.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let args = render(&[]);
+    let out = ok(d, &args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(
+        out.contains(
+            "both.frag:2: note: read as glslCanvas / The Book of Shaders (`uniform float u_time;`)"
+        ),
+        "{out}"
+    );
+    assert!(out.contains("it also looks like GLSL Sandbox (line 3: `uniform float time;`): --dialect glslsandbox reads it so"), "{out}");
+    let args = render(&["--dialect", "glslsandbox"]);
+    let out = ok(d, &args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(
+        out.contains("both.frag:3: note: read as GLSL Sandbox (--dialect)"),
+        "{out}"
+    );
+    std::fs::remove_file(d.join("b.png")).expect("rm");
+    let args = render(&["--dialect", "shadertoy"]);
+    let out = fails(d, &args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(
+        out.contains("both.frag:1: error: --dialect shadertoy: it defines no `mainImage`"),
+        "{out}"
+    );
+    assert!(!d.join("b.png").exists());
+    let (code, out) = marchlab_in(
+        d,
+        &[
+            "render",
+            "--preset",
+            "basic",
+            "--dialect",
+            "glslcanvas",
+            "--out",
+            "p.png",
+        ],
+        &[],
+    );
+    assert_eq!(code, Some(1), "{out}");
+    assert!(out.contains("--dialect: reads a --shader file"), "{out}");
+}

@@ -52,6 +52,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     project: None,
                     set: vec![],
                     time: None,
+                    dialect: None,
                 },
                 size: (960, 640),
                 budget_ms: marchlab_render::progressive::DEFAULT_BUDGET_MS,
@@ -97,6 +98,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     project: None,
                     set: vec![],
                     time: None,
+                    dialect: None,
                 },
             )?;
             let asm = config.assemble(&project)?;
@@ -173,6 +175,10 @@ pub fn scene_config(project: &Project, args: &SceneArgs) -> Result<SceneConfig> 
     if let Some(t) = args.time {
         config.time = t;
     }
+    if args.dialect.is_some() && args.shader.is_none() {
+        bail!("--dialect: reads a --shader file as that dialect; a preset or project has its own");
+    }
+    config.dialect = args.dialect;
     Ok(config)
 }
 

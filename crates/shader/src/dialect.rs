@@ -30,6 +30,39 @@ pub enum Dialect {
 }
 
 impl Dialect {
+    /// Every dialect, in the order the rule tries them.
+    pub const ALL: [Dialect; 6] = [
+        Self::Isf,
+        Self::VsCodeShaderToy,
+        Self::Shadertoy,
+        Self::GlslCanvas,
+        Self::GlslSandbox,
+        Self::Marchlab,
+    ];
+
+    /// Its `--dialect` name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Marchlab => "marchlab",
+            Self::Shadertoy => "shadertoy",
+            Self::GlslCanvas => "glslcanvas",
+            Self::GlslSandbox => "glslsandbox",
+            Self::Isf => "isf",
+            Self::VsCodeShaderToy => "vscode",
+        }
+    }
+
+    /// The dialect `--dialect NAME` names.
+    pub fn parse(name: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|d| d.name() == name)
+            .ok_or_else(|| {
+                let known: Vec<&str> = Self::ALL.iter().map(|d| d.name()).collect();
+                format!("--dialect {name}: unknown; use {}", known.join(", "))
+            })
+    }
+
     /// What the user knows it as.
     pub fn title(self) -> &'static str {
         match self {
@@ -75,6 +108,58 @@ pub struct Recognised {
     pub line: usize,
     /// What on that line shows it.
     pub marker: String,
+    /// Chosen by `--dialect`, not by the rule.
+    pub forced: bool,
+    /// Another dialect's marker in the same file (dialect, line, text): the rule's choice is
+    /// named with how to override it.
+    pub also: Option<(Dialect, usize, String)>,
+}
+
+/// The dialect of `text`: `forced` (`--dialect`) where the source fits it, else the rule's
+/// ([`recognise`]); a forced one the source does not fit is refused saying why.
+pub fn choose(text: &str, forced: Option<Dialect>) -> Result<Recognised, String> {
+    let found = candidates(text);
+    let rule = found.first().cloned().unwrap_or_else(|| marchlab(text));
+    let Some(want) = forced else {
+        return Ok(Recognised {
+            also: found
+                .iter()
+                .find(|c| c.dialect != rule.dialect && c.dialect != Dialect::Marchlab)
+                .map(|c| (c.dialect, c.line, c.marker.clone())),
+            ..rule
+        });
+    };
+    let code = crate::strip_comments(text);
+    let has = |f: &str| crate::glsl_scan::defines_fn(&code, f);
+    let fits = match want {
+        Dialect::Shadertoy | Dialect::VsCodeShaderToy => has("mainImage") && !has("main"),
+        Dialect::Isf => found.iter().any(|c| c.dialect == Dialect::Isf),
+        Dialect::Marchlab | Dialect::GlslCanvas | Dialect::GlslSandbox => has("main"),
+    };
+    if !fits {
+        let lacks = match want {
+            Dialect::Shadertoy | Dialect::VsCodeShaderToy => {
+                "it defines no `mainImage` (or also a `main`)"
+            }
+            Dialect::Isf => "it opens with no ISF JSON header",
+            _ => "it defines no `main`",
+        };
+        return Err(format!(
+            "--dialect {}: {lacks}; the file reads as {} (`{}`): drop --dialect, or use --dialect {}",
+            want.name(),
+            rule.dialect.title(),
+            rule.marker,
+            rule.dialect.name()
+        ));
+    }
+    let at = found.iter().find(|c| c.dialect == want);
+    Ok(Recognised {
+        dialect: want,
+        line: at.map_or(1, |c| c.line),
+        marker: at.map_or_else(String::new, |c| c.marker.clone()),
+        forced: true,
+        also: None,
+    })
 }
 
 fn re(cell: &'static OnceLock<Regex>, pattern: &str) -> &'static Regex {
@@ -83,6 +168,24 @@ fn re(cell: &'static OnceLock<Regex>, pattern: &str) -> &'static Regex {
 
 /// The dialect of the fragment shader `text` (a file's own text, includes not followed).
 pub fn recognise(text: &str) -> Recognised {
+    candidates(text)
+        .into_iter()
+        .next()
+        .unwrap_or_else(|| marchlab(text))
+}
+
+fn marchlab(_text: &str) -> Recognised {
+    Recognised {
+        dialect: Dialect::Marchlab,
+        line: 1,
+        marker: String::new(),
+        forced: false,
+        also: None,
+    }
+}
+
+/// Every dialect whose marker `text` shows, the rule's choice first.
+fn candidates(text: &str) -> Vec<Recognised> {
     static ISF: OnceLock<Regex> = OnceLock::new();
     static DIRECTIVE: OnceLock<Regex> = OnceLock::new();
     static CANVAS: OnceLock<Regex> = OnceLock::new();
@@ -103,20 +206,23 @@ pub fn recognise(text: &str) -> Recognised {
             dialect,
             line,
             marker: marker.to_string(),
+            forced: false,
+            also: None,
         }
     };
+    let mut out = Vec::new();
     // ISF: the file opens with a comment whose body is a JSON object naming ISF's keys.
     let isf = re(
         &ISF,
         r#"^\s*/\*\s*\{[\s\S]*?"(ISFVSN|INPUTS|PASSES|CATEGORIES)"\s*:"#,
     );
     if let Some(m) = isf.find(text) {
-        return found(
+        out.push(found(
             Dialect::Isf,
             text,
             m.start(),
             "/*{ … } (an ISF JSON header)",
-        );
+        ));
     }
     let code = crate::strip_comments(text);
     let directive = re(
@@ -124,32 +230,41 @@ pub fn recognise(text: &str) -> Recognised {
         r#"(?m)^[ \t]*#[ \t]*(iChannel[0-9](::\w+)?|iUniform|iKeyboard)\b[^\n]*"#,
     );
     if let Some(m) = directive.find(&code) {
-        return found(Dialect::VsCodeShaderToy, &code, m.start(), m.as_str());
+        out.push(found(
+            Dialect::VsCodeShaderToy,
+            &code,
+            m.start(),
+            m.as_str(),
+        ));
     }
     let has_main = crate::glsl_scan::defines_fn(&code, "main");
     if !has_main && crate::glsl_scan::defines_fn(&code, "mainImage") {
-        return found(Dialect::Shadertoy, &code, 0, "");
+        let at = code.find("mainImage").unwrap_or(0);
+        out.push(found(Dialect::Shadertoy, &code, at, "mainImage"));
     }
     let canvas = re(
         &CANVAS,
         r"(?m)^[ \t]*uniform\s+\w+\s+(u_time|u_resolution|u_mouse|u_delta|u_date|u_frame|u_tex[0-9])\b[^\n]*",
     );
-    if let Some(m) = canvas.find(&code) {
-        return found(Dialect::GlslCanvas, &code, m.start(), m.as_str());
+    let canvas = canvas.find(&code);
+    if let Some(m) = canvas {
+        out.push(found(Dialect::GlslCanvas, &code, m.start(), m.as_str()));
     }
     let writes_frag_color = re(&FRAG_COLOR, r"\bgl_FragColor\b").find(&code);
     let sandbox = re(
         &SANDBOX,
         r"(?m)^[ \t]*uniform\s+\w+\s+(time|resolution|mouse|surfaceSize|backbuffer)\b[^\n]*",
     );
-    if let (Some(m), Some(_)) = (sandbox.find(&code), writes_frag_color) {
-        return found(Dialect::GlslSandbox, &code, m.start(), m.as_str());
+    let sandbox = sandbox.find(&code).filter(|_| writes_frag_color.is_some());
+    if let Some(m) = sandbox {
+        out.push(found(Dialect::GlslSandbox, &code, m.start(), m.as_str()));
     }
-    if let Some(m) = writes_frag_color.filter(|_| has_main) {
+    if let Some(m) = writes_frag_color.filter(|_| has_main && canvas.is_none() && sandbox.is_none())
+    {
         // GLSL ES 1.00's output with none of marchlab's: what glslCanvas runs.
-        return found(Dialect::GlslCanvas, &code, m.start(), "gl_FragColor");
+        out.push(found(Dialect::GlslCanvas, &code, m.start(), "gl_FragColor"));
     }
-    found(Dialect::Marchlab, &code, 0, "")
+    out
 }
 
 #[cfg(test)]
@@ -171,9 +286,9 @@ mod tests {
             // gl_FragColor), a commented-out directive, a Shadertoy pass that mentions
             // gl_FragColor in a comment, a JSON-looking comment that is not ISF.
             ("uniform float time; // @slider(0, 1)\nvoid main() { fragColor = vec4(time); }", Dialect::Marchlab, 1),
-            ("// #iChannel0 \"file://a.png\"\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }", Dialect::Shadertoy, 1),
-            ("// was gl_FragColor\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }", Dialect::Shadertoy, 1),
-            ("/*{ \"note\": 1 }*/\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }", Dialect::Shadertoy, 1),
+            ("// #iChannel0 \"file://a.png\"\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }", Dialect::Shadertoy, 2),
+            ("// was gl_FragColor\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }", Dialect::Shadertoy, 2),
+            ("/*{ \"note\": 1 }*/\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }", Dialect::Shadertoy, 2),
         ];
         for (text, dialect, line) in table {
             let r = recognise(text);
@@ -181,5 +296,46 @@ mod tests {
             assert_eq!(r.dialect.runs(), r.dialect.port_hint().is_empty(), "{text}");
         }
         assert_eq!(recognise(table[2].0).marker, "uniform vec2 u_resolution;");
+    }
+
+    #[test]
+    fn a_forced_dialect_is_taken_where_the_source_fits_and_a_second_marker_is_named() {
+        let both = "precision mediump float;\nuniform float u_time;\nuniform float time;\nvoid main() { gl_FragColor = vec4(sin(time + u_time)); }";
+        let rule = choose(both, None).expect("rule");
+        assert_eq!(
+            (rule.dialect, rule.line, rule.forced),
+            (Dialect::GlslCanvas, 2, false)
+        );
+        assert_eq!(
+            rule.also,
+            Some((Dialect::GlslSandbox, 3, "uniform float time;".into()))
+        );
+        let forced = choose(both, Some(Dialect::GlslSandbox)).expect("fits");
+        assert_eq!(
+            (forced.dialect, forced.line, forced.forced),
+            (Dialect::GlslSandbox, 3, true)
+        );
+        assert_eq!(
+            choose(both, Some(Dialect::Marchlab)).expect("fits").dialect,
+            Dialect::Marchlab
+        );
+        let e = choose(both, Some(Dialect::Shadertoy)).expect_err("no mainImage");
+        assert!(
+            e.starts_with("--dialect shadertoy: it defines no `mainImage`"),
+            "{e}"
+        );
+        assert!(e.ends_with("or use --dialect glslcanvas"), "{e}");
+        let pass = "void mainImage(out vec4 c, in vec2 p) { c = vec4(0.0); }";
+        assert!(choose(pass, Some(Dialect::GlslCanvas))
+            .expect_err("no main")
+            .contains("defines no `main`"));
+        assert!(choose(pass, Some(Dialect::Isf)).is_err());
+        assert_eq!(choose(pass, None).expect("rule").also, None);
+        for d in Dialect::ALL {
+            assert_eq!(Dialect::parse(d.name()), Ok(d));
+        }
+        assert!(Dialect::parse("book")
+            .expect_err("unknown")
+            .contains("use isf, vscode"));
     }
 }

@@ -4,21 +4,28 @@
 
 use std::path::Path;
 
-use marchlab_shader::dialect::{recognise, Dialect, Recognised};
+use marchlab_shader::dialect::{choose, Dialect, Recognised};
 
 use super::SceneError;
 
-/// The dialect of `entry` (its unsaved text if an editor has one), or why marchlab refuses
-/// it: compiled as marchlab's own, a file of another home draws a NaN image.
+/// The dialect of `entry` (its unsaved text if an editor has one; `forced` by `--dialect`),
+/// or why marchlab refuses it: compiled as marchlab's own, a file of another home draws a
+/// NaN image.
 pub(super) fn shader_dialect(
     entry: &Path,
     unsaved: &marchlab_shader::Unsaved,
+    forced: Option<Dialect>,
 ) -> Result<Recognised, SceneError> {
     let text = unsaved
         .read(entry)
         .map(|b| String::from_utf8_lossy(&b).into_owned())
         .unwrap_or_default();
-    let found = recognise(&text);
+    let found =
+        choose(&text, forced).map_err(|message| crate::shadertoy::ProjectError::Syntax {
+            file: entry.to_path_buf(),
+            line: 1,
+            message,
+        })?;
     if let Some((line, what)) = unsupported_part(&text, found.dialect) {
         return Err(crate::shadertoy::ProjectError::Syntax {
             file: entry.to_path_buf(),
@@ -68,13 +75,30 @@ pub(super) fn dialect_note(entry: &Path, found: &Recognised) -> Option<String> {
     let what = match found.dialect {
         Dialect::GlslCanvas => "GLSL ES 1.00 as WebGL 1 compiles it, u_resolution, u_time, u_delta, u_mouse (pixels) and u_date set as glslCanvas sets them, v_texcoord across the image",
         Dialect::GlslSandbox => "GLSL ES 1.00 as WebGL 1 compiles it, resolution (pixels), time, mouse (0..1) and surfaceSize set as the sandbox sets them, surfacePosition across the surface",
-        _ => return None,
+        // marchlab's own and Shadertoy's say so themselves unless there is a choice to name.
+        _ if found.also.is_none() && !found.forced => return None,
+        Dialect::Shadertoy => "GLSL ES 3.00 with Shadertoy's uniforms",
+        _ => "marchlab's GLSL 3.30",
     };
-    Some(format!(
-        "{}:{}: note: read as {} (`{}`): {what}",
+    let how = if found.forced {
+        "--dialect".to_string()
+    } else {
+        format!("`{}`", found.marker)
+    };
+    let mut note = format!(
+        "{}:{}: note: read as {} ({how}): {what}",
         marchlab_shader::display_path(entry),
         found.line,
         found.dialect.title(),
-        found.marker
-    ))
+    );
+    if let Some(other) = &found.also {
+        note.push_str(&format!(
+            "; it also looks like {} (line {}: `{}`): --dialect {} reads it so",
+            other.0.title(),
+            other.1,
+            other.2,
+            other.0.name()
+        ));
+    }
+    Some(note)
 }

@@ -75,6 +75,8 @@ pub struct SceneConfig {
     pub follow_path: bool,
     /// Texts an editor holds unsaved (the language server), read in place of those files.
     pub unsaved: marchlab_shader::Unsaved,
+    /// A `--shader` file's dialect as `--dialect` gives it (None: recognised from the source).
+    pub dialect: Option<marchlab_shader::dialect::Dialect>,
 }
 
 /// An assembled scene, ready to compile.
@@ -143,6 +145,7 @@ impl SceneConfig {
             period: preset.period,
             path: preset.camera_path(),
             follow_path: true,
+            dialect: None,
             unsaved: unsaved.clone(),
             source: Source::Preset {
                 file: file.to_path_buf(),
@@ -178,6 +181,7 @@ impl SceneConfig {
             period: None,
             path: None,
             follow_path: true,
+            dialect: None,
             unsaved: Default::default(),
         }
     }
@@ -277,7 +281,11 @@ impl SceneConfig {
         let defines = self.program_defines();
         // A `--shader` file is read for its home; one marchlab does not run is refused here.
         let dialect = match self.source {
-            Source::Shader { .. } => Some(foreign::shader_dialect(&entry, &self.unsaved)?),
+            Source::Shader { .. } => Some(foreign::shader_dialect(
+                &entry,
+                &self.unsaved,
+                self.dialect,
+            )?),
             _ => None,
         };
         let opts = AssembleOptions {
