@@ -346,3 +346,40 @@ fn run_without_a_display_names_the_headless_commands() {
         "{err}"
     );
 }
+
+/// A Book of Shaders file (glslCanvas: GLSL ES 1.00, `u_resolution`, `gl_FragColor`) in the
+/// real window: drawn, watched and reloaded like any `--shader` file; the console's
+/// `marcher NAME on|off` is answered as `effect` is, and refuses a name it does not know.
+#[test]
+fn a_book_of_shaders_file_runs_in_the_window_and_reloads() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let book = tmp.path().join("book.frag");
+    let body = |c: &str| {
+        format!("#ifdef GL_ES\nprecision mediump float;\n#endif\nuniform vec2 u_resolution;\nvoid main() {{\n    vec2 st = gl_FragCoord.xy / u_resolution;\n    gl_FragColor = vec4(st, {c}, 1.0);\n}}\n")
+    };
+    std::fs::write(&book, body("0.2")).expect("write");
+    let path = book.to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--shader", &path, "--size", "160x120"],
+        &[],
+    );
+    let a = app.screenshot(&tmp.path().join("a.png"));
+    std::fs::write(&book, body("0.9")).expect("write");
+    app.wait_build(10, |r| {
+        r.starts_with("ok reload ok: ") && r.contains("book.frag")
+    });
+    let b = app.screenshot(&tmp.path().join("b.png"));
+    // Blue went from 0.2 to 0.9 everywhere; the top-left pixel is red 0, green 1 (st).
+    assert!(b[2] > 220 && a[2] < 60, "blue {} -> {}", a[2], b[2]);
+    assert!(a[0] < 8 && a[1] > 245, "{:?}", &a[..4]);
+    let on = app.cmd("marcher depth_reuse on");
+    assert!(on.starts_with("ok reload ok: "), "{on}");
+    let bad = app.cmd("marcher warp on");
+    assert!(
+        bad.starts_with("error: unknown marcher feature `warp`"),
+        "{bad}"
+    );
+    assert_eq!(app.cmd("quit"), "ok");
+}
