@@ -105,6 +105,15 @@ impl Command {
 const EXPORT_USAGE: &str = "export-shadertoy FILE.json|FILE.glsl [--force]";
 
 /// Parse one line.
+/// `on` or `off`, the switch of `effect` and `marcher`.
+fn on_off(word: &str) -> Result<bool, ConsoleError> {
+    match word {
+        "on" => Ok(true),
+        "off" => Ok(false),
+        other => Err(format!("`{other}`: use on or off").into()),
+    }
+}
+
 pub fn parse(line: &str) -> Result<Command, ConsoleError> {
     let words: Vec<&str> = line.split_whitespace().collect();
     let arity = |n: usize, usage: &str| {
@@ -136,22 +145,14 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
         }
         Some("effect") => {
             arity(2, "effect NAME on|off")?;
-            let on = match words[2] {
-                "on" => true,
-                "off" => false,
-                other => return Err(format!("`{other}`: use on or off").into()),
-            };
+            let on = on_off(words[2])?;
             let effect = <marchlab_scene::scene::Effect as marchlab_scene::scene::Named>::parse_name(words[1])
                 .map_err(|e| e.to_string())?;
             Ok(Command::Effect(effect, on))
         }
         Some("marcher") => {
             arity(2, "marcher NAME on|off")?;
-            let on = match words[2] {
-                "on" => true,
-                "off" => false,
-                other => return Err(format!("`{other}`: use on or off").into()),
-            };
+            let on = on_off(words[2])?;
             let feature = <marchlab_scene::scene::Marcher as marchlab_scene::scene::Named>::parse_name(words[1])
                 .map_err(|e| e.to_string())?;
             Ok(Command::Marcher(feature, on))

@@ -234,8 +234,8 @@ impl Target {
     }
 
     /// Attach `extra` (a texture as large as this target) at colour location 2 for the
-    /// draws until [`Self::detach_extra`], beside colour and stats.
-    pub fn attach_extra(&self, gl: &glow::Context, extra: glow::Texture) {
+    /// draws that follow, beside colour and stats; `None` takes it off again.
+    pub fn set_extra(&self, gl: &glow::Context, extra: Option<glow::Texture>) {
         // SAFETY: our framebuffer and a texture of the current context.
         unsafe {
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.fbo));
@@ -243,27 +243,10 @@ impl Target {
                 glow::FRAMEBUFFER,
                 glow::COLOR_ATTACHMENT2,
                 glow::TEXTURE_2D,
-                Some(extra),
+                extra,
                 0,
             );
-            gl.draw_buffers(&self.draw_buffers(true));
-            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
-        }
-    }
-
-    /// Take location 2's texture off again (see [`Self::attach_extra`]).
-    pub fn detach_extra(&self, gl: &glow::Context) {
-        // SAFETY: our framebuffer on the current context.
-        unsafe {
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.fbo));
-            gl.framebuffer_texture_2d(
-                glow::FRAMEBUFFER,
-                glow::COLOR_ATTACHMENT2,
-                glow::TEXTURE_2D,
-                None,
-                0,
-            );
-            gl.draw_buffers(&self.draw_buffers(false));
+            gl.draw_buffers(&self.draw_buffers(extra.is_some()));
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
         }
     }

@@ -499,12 +499,12 @@ impl Engine {
             )
         };
         if let Some(t) = writes {
-            target.attach_extra(&self.gl, t);
+            target.set_extra(&self.gl, Some(t));
         }
         self.renderer
             .draw(&self.gl, &mut loaded.program, target, &inputs);
         if writes.is_some() {
-            target.detach_extra(&self.gl);
+            target.set_extra(&self.gl, None);
         }
         true
     }
