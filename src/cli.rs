@@ -190,6 +190,31 @@ pub struct RunArgs {
     /// Jittered samples a still image refines to (default: the preset's `samples`, else 16).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: Option<u32>,
+    /// Tempo, OSC and sound in.
+    #[command(flatten)]
+    pub stage: StageArgs,
+}
+
+/// Playing live (`marchlab run`).
+#[derive(Args, Debug, Clone, Default)]
+pub struct StageArgs {
+    /// Tempo in beats per minute (`uBeat`, `uBeatPhase`, `uBar`; tap B to set it live).
+    #[arg(long, value_parser = parse_bpm)]
+    pub bpm: Option<f64>,
+    /// Listen for OSC on this UDP port (127.0.0.1), or ADDRESS:PORT for the network.
+    #[arg(long, value_name = "PORT", value_parser = marchlab_stage::osc::server::parse_addr)]
+    pub osc: Option<std::net::SocketAddr>,
+    /// The capture device for sound in (`marchlab devices` lists them; default: the
+    /// system's default device).
+    #[arg(long, value_name = "NAME")]
+    pub audio_in: Option<String>,
+}
+
+fn parse_bpm(s: &str) -> Result<f64, String> {
+    let bpm: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    marchlab_stage::tempo::Tempo::new(bpm)
+        .map(|_| bpm)
+        .map_err(|e| e.to_string())
 }
 
 /// `marchlab render`.

@@ -27,6 +27,7 @@ impl Session {
             || !self.console.window_shots.is_empty()
             || self.console.resize_ack.is_some()
             || self.console.wait_frames.is_some()
+            || self.console.wait_osc.is_some()
             || self.console.wait_sound.is_some()
             // A recording answers when its file is written; the console keeps answering
             // meanwhile. Only its start (the next frame) holds the queue.
@@ -233,8 +234,19 @@ impl Session {
             }
             Command::Time(t) => {
                 self.clock.time = t;
+                self.stage.tempo.time_set(t);
                 self.reply("ok");
             }
+            Command::WaitOsc(n, secs) => {
+                let deadline = Instant::now() + std::time::Duration::from_secs_f64(secs);
+                self.console.wait_osc = Some((n, deadline));
+                self.check_osc(Instant::now());
+            }
+            Command::Osc => {
+                let answer = self.stage.osc_answer();
+                self.reply(&answer);
+            }
+            Command::Tempo(t) => self.tempo_command(t),
             Command::Key(code, down) => {
                 self.engine.key(code, down);
                 self.reply("ok");

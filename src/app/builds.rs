@@ -34,10 +34,12 @@ impl Session {
                     fresh.values.extend(self.config.values.clone());
                     fresh.view = self.config.view;
                     self.config = fresh;
+                    self.stage_renames();
                 }
                 Action::Install => {
                     let Some(b) = built.take() else { continue };
                     self.install(b);
+                    self.stage_build(false);
                 }
                 Action::Discard => {
                     if let Some(b) = built.take() {
@@ -45,6 +47,9 @@ impl Session {
                     }
                 }
                 Action::Diagnostics { lines, stale } => {
+                    if !lines.is_empty() {
+                        self.stage_build(true);
+                    }
                     self.builds.diagnostics = lines;
                     self.builds.stale = stale;
                 }

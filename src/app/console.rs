@@ -77,8 +77,26 @@ pub enum Command {
     /// `taa on|off|weight|nofill`: temporal reprojection while moving (weight: show the
     /// history's weight instead of the image; nofill: without the fill of new pixels).
     Taa(TaaMode),
+    /// `osc`: the OSC listener and the last message, on one line.
+    Osc,
+    /// `wait-osc N [SECONDS]` (default 30 s): until N OSC messages in all have been handled
+    /// and the frame that applied the last of them is on screen.
+    WaitOsc(u64, f64),
+    /// `tempo [BPM|tap]`: show the tempo and beat, set the tempo, or tap.
+    Tempo(TempoCommand),
     /// `quit`
     Quit,
+}
+
+/// What `tempo` asks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TempoCommand {
+    /// `tempo`
+    Show,
+    /// `tempo BPM`
+    Set(f64),
+    /// `tempo tap`
+    Tap,
 }
 
 impl Command {
@@ -224,6 +242,27 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             Ok(Command::WaitFrames(n, secs))
         }
         Some("sound") => arity(0, "sound").map(|_| Command::Sound),
+        Some("osc") => arity(0, "osc").map(|_| Command::Osc),
+        Some("wait-osc") => {
+            let usage = "wait-osc N [SECONDS]";
+            let n = words
+                .get(1)
+                .and_then(|n| n.parse::<u64>().ok())
+                .filter(|n| *n >= 1)
+                .ok_or_else(|| format!("usage: {usage} (N: messages handled in all, from 1)"))?;
+            let secs = match &words[2..] {
+                [] => 30.0,
+                [s] => args::seconds(words[0], s)?,
+                _ => return Err(format!("usage: {usage}").into()),
+            };
+            Ok(Command::WaitOsc(n, secs))
+        }
+        Some("tempo") => match words.get(1..) {
+            Some([]) => Ok(Command::Tempo(TempoCommand::Show)),
+            Some(["tap"]) => Ok(Command::Tempo(TempoCommand::Tap)),
+            Some([bpm]) => num(bpm).map(|b| Command::Tempo(TempoCommand::Set(b))),
+            _ => Err("usage: tempo [BPM|tap]".into()),
+        },
         Some("wait-sound") => {
             let usage = "wait-sound S [SECONDS]";
             let s = match words.get(1) {
@@ -365,6 +404,12 @@ mod tests {
             ("wait-sound 0.5", Command::WaitSound(0.5, 30.0)),
             ("wait-sound 2 10", Command::WaitSound(2.0, 10.0)),
             ("wait-frames 1 2", Command::WaitFrames(1, 2.0)),
+            ("osc", Command::Osc),
+            ("wait-osc 3", Command::WaitOsc(3, 30.0)),
+            ("wait-osc 12 5", Command::WaitOsc(12, 5.0)),
+            ("tempo", Command::Tempo(TempoCommand::Show)),
+            ("tempo tap", Command::Tempo(TempoCommand::Tap)),
+            ("tempo 128.5", Command::Tempo(TempoCommand::Set(128.5))),
             ("path-key", Command::PathKey),
             ("path-clear", Command::PathClear),
             ("path-play on", Command::PathPlay(true)),
@@ -464,6 +509,11 @@ mod tests {
                 "unclosed quote; usage: record FILE START END FPS",
             ),
             ("wait-frames 0", "N from 1 to 100000"),
+            ("wait-osc 0", "N: messages handled in all"),
+            ("wait-osc", "usage: wait-osc N [SECONDS]"),
+            ("tempo fast", "is not a finite number"),
+            ("tempo 1 2", "usage: tempo [BPM|tap]"),
+            ("osc now", "usage: osc"),
             ("wait-frames 5 1e9", "use 0 to 3600 seconds"),
             ("path-play maybe", "use on or off"),
             (

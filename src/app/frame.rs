@@ -18,6 +18,7 @@ use marchlab_render::progressive::FrameState;
 /// Draw and present one frame.
 pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &mut Session) {
     let start = Instant::now();
+    s.stage_step(start);
     let dt = advance_clock(s, start);
     s.sound_step();
     let size = window.window.inner_size();
@@ -61,6 +62,7 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
     s.check_converged(presented);
     s.check_resize((w, h), presented);
     s.check_frames(presented);
+    s.check_osc(presented);
     s.check_sound(presented);
     s.record_step((w, h));
     s.numerics_after_reload();
@@ -104,6 +106,7 @@ fn draw_scene(
             frame: s.clock.frame - s.clock.frame_origin,
             delta: dt as f32,
             mouse: s.motion.input.mouse,
+            stage: Some(s.stage.uniforms(s.clock.time, start)),
             ..FrameClock::default()
         },
     };

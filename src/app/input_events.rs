@@ -29,6 +29,7 @@ impl Session {
             KeyCode::F12 => self.request_screenshot(None),
             KeyCode::KeyR => self.reset_camera(),
             KeyCode::KeyP => self.clock.paused = !self.clock.paused,
+            KeyCode::KeyB => self.tap(std::time::Instant::now()),
             KeyCode::KeyI => self.inspector.mode = !self.inspector.mode,
             KeyCode::KeyT => {
                 self.clock.time = 0.0;

@@ -2,7 +2,6 @@
 //! headless commands (into an offscreen [`Target`], blitted to the window), an egui
 //! overlay, a compile worker on a shared context, file watching and a stdin console.
 
-mod alsa;
 mod answers;
 mod builds;
 pub mod client;
@@ -21,6 +20,7 @@ mod motion_state;
 mod overlay;
 mod session;
 mod sound;
+mod stage;
 mod state;
 mod ui;
 mod ui_inspect;
@@ -41,6 +41,7 @@ use winit::window::WindowId;
 use marchlab_render::engine::Engine;
 use marchlab_scene::scene::{Project, SceneConfig};
 use session::Session;
+pub use stage::StageOptions;
 
 /// What the window is opened with.
 pub struct RunOptions {
@@ -54,6 +55,8 @@ pub struct RunOptions {
     pub budget_ms: f64,
     /// Samples a still image refines to.
     pub samples: u32,
+    /// Tempo, OSC and sound in.
+    pub stage: StageOptions,
 }
 
 /// Events other threads send to the event loop.
@@ -66,6 +69,8 @@ pub enum UserEvent {
     Files(Vec<PathBuf>, Instant),
     /// The compile worker finished.
     Built(Box<worker::BuildReply>),
+    /// An OSC packet arrived.
+    Osc(marchlab_stage::osc::codec::Packet),
 }
 
 /// Printed when there is no display to open.
@@ -130,6 +135,14 @@ impl App {
             let _ = proxy.send_event(UserEvent::Built(Box::new(reply)));
         });
         let mut session = Session::new(opts.project, opts.config, engine, worker);
+        session.stage = stage::Stage::new(&opts.stage);
+        if let Some(addr) = opts.stage.osc {
+            let proxy = self.proxy.clone();
+            session.stage.listen(addr, move |packet, _| {
+                let _ = proxy.send_event(UserEvent::Osc(packet));
+            });
+        }
+        session.stage_renames();
         session.frames =
             marchlab_render::progressive::Progressive::new(opts.budget_ms, opts.samples);
         let proxy = self.proxy.clone();
@@ -255,6 +268,7 @@ impl ApplicationHandler<UserEvent> for App {
             )),
             UserEvent::Files(paths, when) => s.files_changed(&paths, when),
             UserEvent::Built(reply) => s.built(*reply),
+            UserEvent::Osc(packet) => s.osc_received(packet),
         }
         if let Some((w, h)) = s.console.resize.take() {
             let applied = gfx

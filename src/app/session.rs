@@ -61,6 +61,8 @@ pub struct Session {
     pub(super) inspector: super::inspector::Inspector,
     /// The sound pass, played on the audio device.
     pub(super) sound: super::sound::Sound,
+    /// Tempo, OSC and the builds' state for the stage.
+    pub(super) stage: super::stage::Stage,
 }
 
 impl Session {
@@ -83,6 +85,7 @@ impl Session {
             ui: UiState::default(),
             inspector: super::inspector::Inspector::default(),
             sound: super::sound::Sound::default(),
+            stage: super::stage::Stage::new(&super::stage::StageOptions::default()),
             frames: marchlab_render::progressive::Progressive::new(
                 marchlab_render::progressive::DEFAULT_BUDGET_MS,
                 marchlab_render::progressive::DEFAULT_SAMPLES,
@@ -218,6 +221,7 @@ impl Session {
         self.clock.time = c.time;
         self.config = c;
         self.builds.specs.clear();
+        self.stage_renames();
         let title = self.title();
         self.live
             .switch(&title, self.config.preset().map(|(f, _)| f));
@@ -290,7 +294,9 @@ impl Session {
             self.frames.converged_deadline(),
             self.console.resize_ack.map(|(_, t)| t),
             self.console.wait_frames.map(|(_, t)| t),
+            self.console.wait_osc.map(|(_, t)| t),
             self.console.wait_sound.map(|(_, t)| t),
+            self.stage_deadline(),
             // Playing sound: wake to draw the next block in time.
             (self.sound.playing() && !self.clock.paused)
                 .then(|| Instant::now() + std::time::Duration::from_millis(500)),

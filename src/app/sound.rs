@@ -11,8 +11,8 @@ use marchlab_scene::scene::Source;
 use marchlab_scene::shadertoy::playhead::{Feed, Playhead};
 use marchlab_scene::shadertoy::sound::{assemble_sound, pcm16, SAMPLE_RATE, SOUND};
 
-use super::alsa::Pcm;
 use super::session::Session;
+use marchlab_stage::alsa::Pcm;
 
 /// As long as Shadertoy's sound runs.
 pub(super) const SECONDS: usize = 180;

@@ -57,6 +57,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 size: (960, 640),
                 budget_ms: marchlab_render::progressive::DEFAULT_BUDGET_MS,
                 samples: None,
+                stage: crate::cli::StageArgs::default(),
             },
         ),
         Some(Command::Run(args)) => run_window(&project, &args),
@@ -290,6 +291,11 @@ fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode>
             .samples
             .or(preset_samples)
             .unwrap_or(marchlab_render::progressive::DEFAULT_SAMPLES),
+        stage: marchlab::app::StageOptions {
+            bpm: args.stage.bpm.unwrap_or(marchlab_gpu::stage::DEFAULT_BPM),
+            osc: args.stage.osc,
+            audio_in: args.stage.audio_in.clone(),
+        },
     })?;
     Ok(ExitCode::SUCCESS)
 }

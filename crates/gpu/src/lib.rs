@@ -15,6 +15,7 @@ pub mod pingpong;
 mod program;
 mod renderer;
 pub mod semantics;
+pub mod stage;
 mod target;
 pub mod texture;
 pub mod timing;

@@ -54,6 +54,8 @@ pub struct FrameInputs<'a> {
     pub channel_resolution: [[f32; 3]; 4],
     /// Shadertoy `iDate`: year, month (0-based), day, seconds since midnight (UTC).
     pub date: [f32; 4],
+    /// The beat and the builds' state (`uBeat`, `uCompileFailures`, …).
+    pub stage: super::stage::StageUniforms,
 }
 
 /// What a frame can be drawn into.
@@ -122,6 +124,7 @@ impl Renderer {
         unsafe {
             gl.use_program(Some(program.raw));
             set_shadertoy_uniforms(gl, program, f);
+            f.stage.set(gl, program);
             set_user_uniforms(gl, program, f.uniforms);
             bind_textures(gl, program, f);
             // A draw over some rectangles leaves the rest as it was: clearing a whole

@@ -120,6 +120,9 @@ pub(super) fn frame_inputs<'a>(
         samplers: &[],
         channel_resolution: [[0.0; 3]; 4],
         date: marchlab_scene::shadertoy::date::date_now(),
+        stage: clock
+            .stage
+            .unwrap_or_else(|| marchlab_gpu::stage::StageUniforms::at_time(config.time)),
     }
 }
 

@@ -120,6 +120,8 @@ pub struct FrameClock {
     /// Which jitter sequence samples follow (0: the window's; others: independent ones,
     /// for the aliasing floor).
     pub sequence: u32,
+    /// The beat and the builds' state (`None`: the default tempo at the scene time).
+    pub stage: Option<marchlab_gpu::stage::StageUniforms>,
 }
 
 impl FrameClock {

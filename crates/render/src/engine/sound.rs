@@ -62,6 +62,7 @@ impl SoundPass {
             samplers: &[],
             channel_resolution: [[0.0; 3]; 4],
             date: marchlab_scene::shadertoy::date::date_now(),
+            stage: marchlab_gpu::stage::StageUniforms::default(),
         };
         self.renderer.draw(gl, &mut self.program, &self.target, &f);
         let texels = self.target.read_color_f32(gl);

@@ -53,6 +53,20 @@ pub(super) struct LastFrame {
     top_up_spent: Option<(f64, f64)>,
 }
 
+/// Uniforms that move on with the clock: a program reading one is animated (the stage's
+/// beat and build state among them, as they change without the scene config changing).
+const ANIMATED_BY: [&str; 9] = [
+    "iTime",
+    "iTimeDelta",
+    "iFrame",
+    "uBeat",
+    "uBeatPhase",
+    "uBar",
+    "uBpm",
+    "uCompileFailures",
+    "uSinceGoodBuild",
+];
+
 impl Default for LastFrame {
     fn default() -> Self {
         Self {
@@ -210,10 +224,8 @@ impl Progressive {
         let Some(program) = engine.loaded().map(|l| l.key) else {
             return FramePlan::Changing;
         };
-        let animated = engine.is_multipass()
-            || ["iTime", "iTimeDelta", "iFrame"]
-                .iter()
-                .any(|u| engine.uniform_active(u));
+        let animated =
+            engine.is_multipass() || ANIMATED_BY.iter().any(|u| engine.uniform_active(u));
         let time = time_key(animated, frame.paused, frame.time, frame.frame);
         self.blocked = (animated && !frame.paused)
             .then_some("time is playing and the scene reads it: pause (P) to refine");

@@ -144,6 +144,10 @@ pub struct Preset {
     /// Jittered samples the window refines a still image to (default 16).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub samples: Option<u32>,
+    /// OSC address → the uniform it sets (`"/fader/1" = "uBlend"`); every control also
+    /// answers to `/NAME`.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub osc: BTreeMap<String, String>,
 }
 
 /// Why a preset is unusable.
