@@ -232,3 +232,57 @@ fn every_osc_address_changes_what_it_names() {
     assert_eq!(app.cmd("quit"), "ok");
     assert_eq!(app.client.child().wait().expect("wait").code(), Some(0));
 }
+
+/// A save that fails to compile while playing: the clock runs on (the beat keeps rising,
+/// frames keep coming), the last good program keeps drawing and shows the failure count
+/// through `uCompileFailures`, and a good save sets it back to 0.
+#[test]
+fn a_failed_save_never_stops_the_clock_and_the_scene_can_show_it() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let toy = tmp.path().join("live.glsl");
+    let good = "uniform int uCompileFailures;\nuniform float uSinceGoodBuild;\nvoid mainImage(out vec4 o, in vec2 f) {\n    o = vec4(0.0, float(uCompileFailures) * 0.25, 0.0, 1.0);\n}\n";
+    std::fs::write(&toy, good).expect("write");
+    let toy_path = toy.to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--shader", &toy_path, "--size", "32x24"],
+        &[],
+    );
+    let beat = |app: &mut App| -> f64 {
+        field(&app.cmd("tempo"), "beat")
+            .and_then(|b| b.parse().ok())
+            .expect("beat=")
+    };
+    assert_eq!(pixel(&mut app, tmp.path(), "good.png")[1], 0);
+    let before = beat(&mut app);
+    std::fs::write(&toy, good.replace("o = vec4", "o = vec5")).expect("write");
+    let r = app.wait_build(20, |r| r.contains("failed") && r.contains("live.glsl"));
+    assert!(r.contains("vec5") || r.contains("live.glsl:4"), "{r}");
+    let frames = |app: &mut App| -> u64 {
+        field(&app.cmd("fps"), "frames")
+            .and_then(|f| f.parse().ok())
+            .expect("frames=")
+    };
+    let f0 = frames(&mut app);
+    assert!(app.cmd("wait-frames 5").starts_with("ok"));
+    let after = beat(&mut app);
+    assert!(after > before, "the beat went on: {before} -> {after}");
+    assert!(frames(&mut app) > f0);
+    assert_eq!(
+        pixel(&mut app, tmp.path(), "failed.png")[1],
+        64,
+        "one failure shown"
+    );
+    std::fs::write(&toy, good.replace("0.25", "0.5")).expect("write");
+    app.wait_build(20, |r| {
+        r.starts_with("ok reload ok") && r.contains("live.glsl")
+    });
+    assert_eq!(
+        pixel(&mut app, tmp.path(), "fixed.png")[1],
+        0,
+        "a good build: 0 failures"
+    );
+    assert!(beat(&mut app) > after);
+    assert_eq!(app.cmd("quit"), "ok");
+}

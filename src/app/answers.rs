@@ -28,6 +28,7 @@ impl Session {
             || self.console.resize_ack.is_some()
             || self.console.wait_frames.is_some()
             || self.console.wait_osc.is_some()
+            || self.console.wait_audio.is_some()
             || self.console.wait_sound.is_some()
             // A recording answers when its file is written; the console keeps answering
             // meanwhile. Only its start (the next frame) holds the queue.
@@ -241,6 +242,15 @@ impl Session {
                 let deadline = Instant::now() + std::time::Duration::from_secs_f64(secs);
                 self.console.wait_osc = Some((n, deadline));
                 self.check_osc(Instant::now());
+            }
+            Command::WaitAudio(secs, timeout) => {
+                let deadline = Instant::now() + std::time::Duration::from_secs_f64(timeout);
+                self.console.wait_audio = Some((secs, deadline));
+                self.check_audio(Instant::now());
+            }
+            Command::AudioIn => {
+                let answer = self.audio.answer();
+                self.reply(&answer);
             }
             Command::Osc => {
                 let answer = self.stage.osc_answer();

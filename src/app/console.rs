@@ -79,6 +79,11 @@ pub enum Command {
     Taa(TaaMode),
     /// `osc`: the OSC listener and the last message, on one line.
     Osc,
+    /// `audio-in`: the capture device, the level and the `@audio` uniforms, on one line.
+    AudioIn,
+    /// `wait-audio S [SECONDS]` (default 30 s): until S seconds of sound in were captured
+    /// and a frame drawn with them.
+    WaitAudio(f64, f64),
     /// `wait-osc N [SECONDS]` (default 30 s): until N OSC messages in all have been handled
     /// and the frame that applied the last of them is on screen.
     WaitOsc(u64, f64),
@@ -243,6 +248,21 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
         }
         Some("sound") => arity(0, "sound").map(|_| Command::Sound),
         Some("osc") => arity(0, "osc").map(|_| Command::Osc),
+        Some("audio-in") => arity(0, "audio-in").map(|_| Command::AudioIn),
+        Some("wait-audio") => {
+            let usage = "wait-audio S [SECONDS]";
+            let s = words
+                .get(1)
+                .and_then(|s| s.parse::<f64>().ok())
+                .filter(|s| s.is_finite() && *s >= 0.0 && *s <= MAX_WAIT_S)
+                .ok_or_else(|| format!("usage: {usage} (S: seconds of sound in, 0 to {MAX_WAIT_S})"))?;
+            let secs = match &words[2..] {
+                [] => 30.0,
+                [t] => args::seconds(words[0], t)?,
+                _ => return Err(format!("usage: {usage}").into()),
+            };
+            Ok(Command::WaitAudio(s, secs))
+        }
         Some("wait-osc") => {
             let usage = "wait-osc N [SECONDS]";
             let n = words

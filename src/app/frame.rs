@@ -20,6 +20,7 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
     let start = Instant::now();
     s.stage_step(start);
     let dt = advance_clock(s, start);
+    s.audio_step(dt);
     s.sound_step();
     let size = window.window.inner_size();
     let gl = window.gl.clone();
@@ -63,6 +64,7 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
     s.check_resize((w, h), presented);
     s.check_frames(presented);
     s.check_osc(presented);
+    s.check_audio(presented);
     s.check_sound(presented);
     s.record_step((w, h));
     s.numerics_after_reload();

@@ -21,6 +21,7 @@ mod overlay;
 mod session;
 mod sound;
 mod stage;
+mod stage_audio;
 mod state;
 mod ui;
 mod ui_inspect;
@@ -136,6 +137,7 @@ impl App {
         });
         let mut session = Session::new(opts.project, opts.config, engine, worker);
         session.stage = stage::Stage::new(&opts.stage);
+        session.audio.device = opts.stage.audio_in.clone();
         if let Some(addr) = opts.stage.osc {
             let proxy = self.proxy.clone();
             session.stage.listen(addr, move |packet, _| {

@@ -63,6 +63,8 @@ pub struct Session {
     pub(super) sound: super::sound::Sound,
     /// Tempo, OSC and the builds' state for the stage.
     pub(super) stage: super::stage::Stage,
+    /// Sound in.
+    pub(super) audio: super::stage_audio::AudioIn,
 }
 
 impl Session {
@@ -86,6 +88,7 @@ impl Session {
             inspector: super::inspector::Inspector::default(),
             sound: super::sound::Sound::default(),
             stage: super::stage::Stage::new(&super::stage::StageOptions::default()),
+            audio: super::stage_audio::AudioIn::default(),
             frames: marchlab_render::progressive::Progressive::new(
                 marchlab_render::progressive::DEFAULT_BUDGET_MS,
                 marchlab_render::progressive::DEFAULT_SAMPLES,
@@ -284,6 +287,8 @@ impl Session {
             || self.motion.recording.is_some()
             || self.motion.pending.is_some()
             || self.inspector.shown_answer.is_some()
+            // The sound in moves the @audio uniforms every frame.
+            || self.audio.capture.is_some()
     }
 
     /// The earliest console deadline (`wait-reload`, `wait-converged`): an idle window
@@ -295,6 +300,7 @@ impl Session {
             self.console.resize_ack.map(|(_, t)| t),
             self.console.wait_frames.map(|(_, t)| t),
             self.console.wait_osc.map(|(_, t)| t),
+            self.console.wait_audio.map(|(_, t)| t),
             self.console.wait_sound.map(|(_, t)| t),
             self.stage_deadline(),
             // Playing sound: wake to draw the next block in time.
@@ -334,6 +340,10 @@ impl Session {
         p.effects = self.config.effects.clone();
         p.marcher = self.config.marcher.clone();
         p.uniforms = self.config.values.clone();
+        // What the sound in sets changes every frame: not a value to keep.
+        for (name, _) in &self.audio.values {
+            p.uniforms.remove(name);
+        }
         p.time = self.clock.time;
         Ok(p.save(file)?)
     }

@@ -244,8 +244,27 @@ pub fn uniform_words(u: &UniformSpec) -> String {
         Widget::Color => "colour picker".into(),
         Widget::Checkbox => "checkbox".into(),
         Widget::Field => "number field".into(),
+        Widget::Audio(a) => format!(
+            "{}, attack {} s, release {} s",
+            audio_words(a.feature),
+            a.attack_s,
+            a.release_s
+        ),
     };
     format!("{widget}, default {}", u.default)
+}
+
+/// An `@audio` feature in words.
+fn audio_words(f: marchlab_shader::AudioFeature) -> String {
+    match f {
+        marchlab_shader::AudioFeature::Level => "follows the sound in's level".into(),
+        marchlab_shader::AudioFeature::Beat => {
+            "follows the sound in's beat (low-end onsets)".into()
+        }
+        marchlab_shader::AudioFeature::Band { low_hz, high_hz } => {
+            format!("follows the sound in's band {low_hz}–{high_hz} Hz")
+        }
+    }
 }
 
 #[cfg(test)]

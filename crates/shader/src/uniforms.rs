@@ -207,7 +207,42 @@ pub enum Widget {
     Checkbox,
     /// A plain number field (initializer, no annotation).
     Field,
+    /// Follows the sound in (`@audio(level)`, `@audio(band, 40, 120)`, `@audio(beat)`).
+    Audio(AudioBinding),
 }
+
+/// What an `@audio(…)` uniform follows, and how fast it rises and falls.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct AudioBinding {
+    /// The feature.
+    pub feature: AudioFeature,
+    /// Seconds to rise most of the way to a louder value (`attack=`).
+    pub attack_s: f64,
+    /// Seconds to fall most of the way to a quieter value (`release=`).
+    pub release_s: f64,
+}
+
+/// A feature of the sound in.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AudioFeature {
+    /// The RMS of the whole signal (0..1 for full scale).
+    Level,
+    /// The RMS of the part of the signal between two frequencies (Hz).
+    Band {
+        /// Lower edge, Hz.
+        low_hz: f64,
+        /// Upper edge, Hz.
+        high_hz: f64,
+    },
+    /// 1 at an onset of the low end (a kick), falling back to 0 with the release.
+    Beat,
+}
+
+/// Default `attack=` of `@audio`, seconds.
+pub const AUDIO_ATTACK_S: f64 = 0.01;
+/// Default `release=` of `@audio`, seconds.
+pub const AUDIO_RELEASE_S: f64 = 0.25;
 
 /// One annotated uniform.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -315,7 +350,8 @@ fn parse_decl(rest: &str) -> Result<Option<Decl>, AnnotationError> {
             None => Ok(None),
         };
     };
-    let Some(init) = init else {
+    let audio = annotation.is_some_and(|a| a.starts_with("audio"));
+    let Some(init) = init.or(audio.then_some("0.0")) else {
         return match annotation {
             Some(_) => Err(format!(
                 "annotated uniform `{name}` needs an initializer (`= value`) as its default"
@@ -384,14 +420,79 @@ fn parse_annotation(
             return Err(format!("default {default} lies outside @slider({min}, {max})").into());
         }
         Ok(Widget::Slider { min, max, log })
+    } else if let Some(args) = a.strip_prefix("audio") {
+        if ty != UniformType::Float {
+            return Err(format!("@audio needs a float, not {}", ty.glsl()).into());
+        }
+        parse_audio(args.trim()).map(Widget::Audio)
     } else if a == "color" {
         match ty {
             UniformType::Vec3 | UniformType::Vec4 => Ok(Widget::Color),
             _ => Err(format!("@color needs vec3 or vec4, not {}", ty.glsl()).into()),
         }
     } else {
-        Err(format!("unknown annotation `@{a}`; use @slider(min, max[, log]) or @color").into())
+        Err(format!("unknown annotation `@{a}`; use @slider(min, max[, log]), @color or @audio(level|beat|band, LOW, HIGH)").into())
     }
+}
+
+const AUDIO_USAGE: &str = "write @audio(level), @audio(beat) or @audio(band, LOW_HZ, HIGH_HZ), optionally with attack=SECONDS, release=SECONDS";
+
+/// `(level)`, `(beat)`, `(band, 40, 120)`, each optionally with `attack=…, release=…`.
+fn parse_audio(args: &str) -> Result<AudioBinding, AnnotationError> {
+    let inner = args
+        .strip_prefix('(')
+        .and_then(|s| s.strip_suffix(')'))
+        .ok_or(AUDIO_USAGE)?;
+    let parts: Vec<&str> = inner.split(',').map(str::trim).collect();
+    let (mut attack_s, mut release_s) = (AUDIO_ATTACK_S, AUDIO_RELEASE_S);
+    let mut plain = Vec::new();
+    for p in &parts {
+        match p.split_once('=') {
+            Some((key, v)) => {
+                let v = parse_num(v.trim())
+                    .filter(|v| (0.0..=60.0).contains(v))
+                    .ok_or_else(|| format!("@audio {p}: give seconds from 0 to 60"))?;
+                match key.trim() {
+                    "attack" => attack_s = v,
+                    "release" => release_s = v,
+                    other => {
+                        return Err(format!(
+                            "@audio option `{other}` is unknown; use attack= or release="
+                        )
+                        .into())
+                    }
+                }
+            }
+            None => plain.push(*p),
+        }
+    }
+    let feature = match plain.as_slice() {
+        ["level"] => AudioFeature::Level,
+        ["beat"] => AudioFeature::Beat,
+        ["band", low, high] => {
+            let hz = |t: &str| {
+                parse_num(t)
+                    .filter(|v| (0.0..=96_000.0).contains(v))
+                    .ok_or_else(|| {
+                        format!("@audio band edge `{t}` is not a frequency in Hz (0 to 96000)")
+                    })
+            };
+            let (low_hz, high_hz) = (hz(low)?, hz(high)?);
+            if low_hz >= high_hz {
+                return Err(format!(
+                    "@audio band {low_hz}..{high_hz} Hz: the low edge must be below the high one"
+                )
+                .into());
+            }
+            AudioFeature::Band { low_hz, high_hz }
+        }
+        _ => return Err(AUDIO_USAGE.into()),
+    };
+    Ok(AudioBinding {
+        feature,
+        attack_s,
+        release_s,
+    })
 }
 
 fn parse_num(s: &str) -> Option<f64> {

@@ -1,6 +1,7 @@
-//! The audio device: ALSA's `default` PCM, loaded at run time (`libasound.so.2` through
-//! libloading), so the binary builds without ALSA's headers and starts on a machine
-//! without ALSA; a machine without either plays no sound and says so in one log line.
+//! Audio devices: ALSA PCMs (`default` or one named), for playback and capture, loaded at
+//! run time (`libasound.so.2` through libloading), so the binary builds without ALSA's
+//! headers and starts on a machine without ALSA; a machine without either plays and hears
+//! no sound and says so in one log line.
 
 use std::ffi::{c_char, c_int, c_long, c_uint, c_ulong, c_void, CStr, CString};
 
@@ -8,19 +9,22 @@ use std::ffi::{c_char, c_int, c_long, c_uint, c_ulong, c_void, CStr, CString};
 const FORMAT_S16_LE: c_int = 2;
 const ACCESS_RW_INTERLEAVED: c_int = 3;
 const STREAM_PLAYBACK: c_int = 0;
+const STREAM_CAPTURE: c_int = 1;
 
 type Open = unsafe extern "C" fn(*mut *mut c_void, *const c_char, c_int, c_int) -> c_int;
 type SetParams =
     unsafe extern "C" fn(*mut c_void, c_int, c_int, c_uint, c_uint, c_int, c_uint) -> c_int;
 type WriteI = unsafe extern "C" fn(*mut c_void, *const c_void, c_ulong) -> c_long;
+type ReadI = unsafe extern "C" fn(*mut c_void, *mut c_void, c_ulong) -> c_long;
 type Recover = unsafe extern "C" fn(*mut c_void, c_int, c_int) -> c_int;
 type Handle = unsafe extern "C" fn(*mut c_void) -> c_int;
 type StrError = unsafe extern "C" fn(c_int) -> *const c_char;
 
-/// An open playback device: 16-bit stereo at the rate it was opened with.
+/// An open device: 16-bit stereo at the rate it was opened with, for playback or capture.
 pub struct Pcm {
     pcm: *mut c_void,
     writei: WriteI,
+    readi: ReadI,
     recover: Recover,
     drop: Handle,
     prepare: Handle,
@@ -34,14 +38,23 @@ pub struct Pcm {
 unsafe impl Send for Pcm {}
 
 impl Pcm {
-    /// ALSA's `name` PCM at `rate` Hz stereo, with about `latency_us` of buffering; the
-    /// error says why there is none.
+    /// ALSA's `name` PCM for playback at `rate` Hz stereo, with about `latency_us` of
+    /// buffering; the error says why there is none.
     pub fn open(name: &str, rate: u32, latency_us: u32) -> Result<Self, String> {
+        Self::open_stream(name, STREAM_PLAYBACK, rate, latency_us)
+    }
+
+    /// ALSA's `name` PCM for capture at `rate` Hz stereo.
+    pub fn open_capture(name: &str, rate: u32, latency_us: u32) -> Result<Self, String> {
+        Self::open_stream(name, STREAM_CAPTURE, rate, latency_us)
+    }
+
+    fn open_stream(name: &str, stream: c_int, rate: u32, latency_us: u32) -> Result<Self, String> {
         // SAFETY: loading libasound runs its initialisers, which have no preconditions.
         let lib = unsafe { libloading::Library::new("libasound.so.2") }
             .map_err(|e| format!("no ALSA library ({e})"))?;
         // SAFETY: each symbol is declared with its C signature from alsa/pcm.h.
-        let (open, set_params, writei, recover, drop, prepare, close, strerror) = unsafe {
+        let (open, set_params, writei, readi, recover, drop, prepare, close, strerror) = unsafe {
             let sym = |name: &[u8]| -> Result<*mut c_void, String> {
                 lib.get::<*mut c_void>(name)
                     .map(|s| *s)
@@ -51,6 +64,7 @@ impl Pcm {
                 std::mem::transmute::<*mut c_void, Open>(sym(b"snd_pcm_open\0")?),
                 std::mem::transmute::<*mut c_void, SetParams>(sym(b"snd_pcm_set_params\0")?),
                 std::mem::transmute::<*mut c_void, WriteI>(sym(b"snd_pcm_writei\0")?),
+                std::mem::transmute::<*mut c_void, ReadI>(sym(b"snd_pcm_readi\0")?),
                 std::mem::transmute::<*mut c_void, Recover>(sym(b"snd_pcm_recover\0")?),
                 std::mem::transmute::<*mut c_void, Handle>(sym(b"snd_pcm_drop\0")?),
                 std::mem::transmute::<*mut c_void, Handle>(sym(b"snd_pcm_prepare\0")?),
@@ -62,7 +76,7 @@ impl Pcm {
         let mut pcm = std::ptr::null_mut();
         let why = |code: c_int| error_text(strerror, code);
         // SAFETY: `pcm` receives the handle; the name outlives the call.
-        let code = unsafe { open(&mut pcm, cname.as_ptr(), STREAM_PLAYBACK, 0) };
+        let code = unsafe { open(&mut pcm, cname.as_ptr(), stream, 0) };
         if code < 0 || pcm.is_null() {
             return Err(format!("cannot open ALSA {name}: {}", why(code)));
         }
@@ -89,6 +103,7 @@ impl Pcm {
         Ok(Self {
             pcm,
             writei,
+            readi,
             recover,
             drop,
             prepare,
@@ -116,6 +131,29 @@ impl Pcm {
             rest = &rest[(n as usize).min(rest.len())..];
         }
         Ok(())
+    }
+
+    /// Read up to `frames.len()` interleaved stereo frames (blocks until some arrive); an
+    /// overrun is recovered from. Returns how many were read.
+    pub fn read(&mut self, frames: &mut [[i16; 2]]) -> Result<usize, String> {
+        loop {
+            // SAFETY: `frames` has room for frames.len() interleaved stereo frames.
+            let n = unsafe {
+                (self.readi)(
+                    self.pcm,
+                    frames.as_mut_ptr().cast(),
+                    frames.len() as c_ulong,
+                )
+            };
+            if n >= 0 {
+                return Ok((n as usize).min(frames.len()));
+            }
+            // SAFETY: the handle is open; recover prepares it again after an overrun.
+            let code = unsafe { (self.recover)(self.pcm, n as c_int, 1) };
+            if code < 0 {
+                return Err(self.why(code));
+            }
+        }
     }
 
     /// Drop what the device still holds and make it ready for new samples.

@@ -92,26 +92,42 @@ impl Audio {
 
     /// The audio texture at `time`: 512 bytes of spectrum, then 512 of waveform.
     pub fn texture(&self, time: f64) -> Vec<u8> {
-        let x = self.window(time, FFT_SIZE);
-        let n = FFT_SIZE as f64;
-        let mut buf: Vec<Complex<f32>> = x
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                let a = std::f64::consts::TAU * i as f64 / n;
-                let w = 0.42 - 0.5 * a.cos() + 0.08 * (2.0 * a).cos();
-                Complex::new((f64::from(*v) * w) as f32, 0.0)
-            })
-            .collect();
-        fft().process(&mut buf);
-        let spectrum = buf[..WIDTH].iter().map(|c| {
-            let mag = f64::from(c.norm()) / n;
-            let db = 20.0 * mag.max(1e-12).log10();
-            (255.0 * (db + 100.0) / 70.0).clamp(0.0, 255.0) as u8
-        });
-        let wave = self.window(time, WIDTH).into_iter().map(wave_byte);
-        spectrum.chain(wave).collect()
+        texture_of(&self.window(time, FFT_SIZE))
     }
+}
+
+/// The Blackman-windowed FFT of the last [`FFT_SIZE`] samples `x` (unnormalised).
+pub fn spectrum(x: &[f32]) -> Vec<Complex<f32>> {
+    let n = FFT_SIZE as f64;
+    let start = x.len().saturating_sub(FFT_SIZE);
+    let mut buf: Vec<Complex<f32>> = (0..FFT_SIZE)
+        .map(|i| {
+            let v = x.get(start + i).copied().unwrap_or(0.0);
+            let a = std::f64::consts::TAU * i as f64 / n;
+            let w = 0.42 - 0.5 * a.cos() + 0.08 * (2.0 * a).cos();
+            Complex::new((f64::from(v) * w) as f32, 0.0)
+        })
+        .collect();
+    fft().process(&mut buf);
+    buf
+}
+
+/// Shadertoy's audio texture of the last [`FFT_SIZE`] samples `x` (a music file's up to its
+/// playback time, or the sound in's latest): 512 bytes of spectrum, then the last 512
+/// samples as waveform.
+pub fn texture_of(x: &[f32]) -> Vec<u8> {
+    let n = FFT_SIZE as f64;
+    let bins = spectrum(x);
+    let spectrum = bins[..WIDTH].iter().map(|c| {
+        let mag = f64::from(c.norm()) / n;
+        let db = 20.0 * mag.max(1e-12).log10();
+        (255.0 * (db + 100.0) / 70.0).clamp(0.0, 255.0) as u8
+    });
+    let wave = (0..WIDTH).map(|i| {
+        let k = (x.len() + i).checked_sub(WIDTH);
+        wave_byte(k.and_then(|k| x.get(k)).copied().unwrap_or(0.0))
+    });
+    spectrum.chain(wave).collect()
 }
 
 /// The 1024-point FFT, planned once (the texture is computed every frame that plays).

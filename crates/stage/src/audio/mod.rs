@@ -1,1 +1,5 @@
-//! Sound in.
+//! Sound in: a capture device read on its own thread ([`capture`]) and analysed once a
+//! frame ([`analysis`]).
+
+pub mod analysis;
+pub mod capture;

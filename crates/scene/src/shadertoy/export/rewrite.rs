@@ -196,6 +196,7 @@ fn baked(spec: &UniformSpec, bake: &Bake) -> String {
             Widget::Color => "colour".into(),
             Widget::Checkbox => "checkbox".into(),
             Widget::Field => "number".into(),
+            Widget::Audio(_) => "sound in (marchlab only; Shadertoy has none)".into(),
         };
         format!(
             "#define {name} {text} // {} {range}, marchlab default {}",

@@ -1,0 +1,165 @@
+//! A capture device read on its own thread into a ring of its latest samples (mixed to
+//! mono). A device that cannot be opened, or stops answering, is one log line and the ring
+//! reads silence; the thread tries to open it again every second, so a device that comes
+//! back is heard again.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use crate::alsa::Pcm;
+
+/// Samples per second the device is opened at.
+pub const RATE: u32 = 44_100;
+
+/// Samples kept (more than one FFT window).
+const KEPT: usize = 4096;
+
+/// Frames read at a time (about 6 ms).
+const BLOCK: usize = 256;
+
+/// What the capture thread shares with the window.
+#[derive(Debug, Default)]
+pub struct Shared {
+    /// The latest samples, oldest first.
+    pub samples: Vec<f32>,
+    /// Samples captured in all.
+    pub total: u64,
+    /// Whether the device is open now.
+    pub open: bool,
+    /// Lines for the log (opened, lost, why), taken by the window.
+    pub log: Vec<String>,
+}
+
+/// A running capture.
+pub struct Capture {
+    /// The device's name.
+    pub device: String,
+    /// Shared with the thread.
+    pub shared: Arc<Mutex<Shared>>,
+    stop: Arc<AtomicBool>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Capture {
+    /// Capture from ALSA's `device` (`default`: the system's).
+    pub fn start(device: &str) -> Self {
+        let shared = Arc::new(Mutex::new(Shared::default()));
+        let stop = Arc::new(AtomicBool::new(false));
+        let thread = {
+            let (shared, stop, device) = (shared.clone(), stop.clone(), device.to_string());
+            std::thread::Builder::new()
+                .name("audio-in".into())
+                .spawn(move || run(&device, &shared, &stop))
+                .ok()
+        };
+        Self {
+            device: device.to_string(),
+            shared,
+            stop,
+            thread,
+        }
+    }
+
+    /// The latest samples (up to 4096, oldest first) and the count captured in all.
+    pub fn latest(&self) -> (Vec<f32>, u64, bool) {
+        match self.shared.lock() {
+            Ok(s) => (s.samples.clone(), s.total, s.open),
+            Err(_) => (Vec::new(), 0, false),
+        }
+    }
+
+    /// Log lines the thread left.
+    pub fn take_log(&self) -> Vec<String> {
+        self.shared
+            .lock()
+            .map(|mut s| std::mem::take(&mut s.log))
+            .unwrap_or_default()
+    }
+}
+
+impl Drop for Capture {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+fn say(shared: &Mutex<Shared>, line: String) {
+    if let Ok(mut s) = shared.lock() {
+        s.log.push(line);
+    }
+}
+
+fn run(device: &str, shared: &Mutex<Shared>, stop: &AtomicBool) {
+    let mut said_missing = false;
+    while !stop.load(Ordering::Relaxed) {
+        match Pcm::open_capture(device, RATE, 50_000) {
+            Ok(mut pcm) => {
+                say(
+                    shared,
+                    format!("audio-in: capturing from ALSA {device} at {RATE} Hz"),
+                );
+                said_missing = false;
+                if let Ok(mut s) = shared.lock() {
+                    s.open = true;
+                }
+                let why = read_until_stopped(&mut pcm, shared, stop);
+                if let Ok(mut s) = shared.lock() {
+                    s.open = false;
+                    s.samples.clear();
+                }
+                if let Some(why) = why {
+                    say(shared, format!("audio-in: ALSA {device} went away ({why}); the sound in reads silence until it returns"));
+                }
+            }
+            Err(e) if !said_missing => {
+                say(shared, format!("audio-in: {e}; the sound in reads silence (give another with --audio-in NAME; `marchlab devices` lists them)"));
+                said_missing = true;
+            }
+            Err(_) => {}
+        }
+        // Try again in a second (the device may be plugged in later).
+        for _ in 0..10 {
+            if stop.load(Ordering::Relaxed) {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+}
+
+/// Read blocks until stopped (`None`) or the device fails (why). A device that hands
+/// samples out faster than real time (ALSA's file plugin) is paced to real time, as a
+/// microphone is.
+fn read_until_stopped(pcm: &mut Pcm, shared: &Mutex<Shared>, stop: &AtomicBool) -> Option<String> {
+    let mut block = vec![[0i16; 2]; BLOCK];
+    let started = Instant::now();
+    let mut read: u64 = 0;
+    while !stop.load(Ordering::Relaxed) {
+        let n = match pcm.read(&mut block) {
+            Ok(0) => return Some("no more samples".into()),
+            Ok(n) => n,
+            Err(e) => return Some(e),
+        };
+        read += n as u64;
+        let due = Duration::from_secs_f64(read as f64 / f64::from(RATE));
+        if let Some(wait) = due.checked_sub(started.elapsed()) {
+            std::thread::sleep(wait);
+        }
+        let Ok(mut s) = shared.lock() else {
+            return None;
+        };
+        s.samples.extend(
+            block[..n]
+                .iter()
+                .map(|[l, r]| (f32::from(*l) + f32::from(*r)) / 65_536.0),
+        );
+        let excess = s.samples.len().saturating_sub(KEPT);
+        s.samples.drain(..excess);
+        s.total += n as u64;
+    }
+    None
+}
