@@ -70,6 +70,8 @@ pub enum Command {
     },
     /// List presets: name, title, thesis figure.
     Presets,
+    /// List the sound devices (capture and playback) that `run --audio-in NAME` can name.
+    Devices,
     /// A language server on stdin/stdout: errors from the real compile at their file and
     /// line in your editor, hover, go to definition and completion (docs/lsp.md).
     Lsp,

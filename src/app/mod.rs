@@ -26,6 +26,7 @@ mod state;
 mod ui;
 mod ui_inspect;
 mod ui_path;
+mod ui_stage;
 mod ui_timing;
 mod worker;
 

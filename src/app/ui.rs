@@ -106,6 +106,7 @@ fn controls(ui: &mut egui::Ui, s: &mut Session) {
             }
         }
     });
+    ui.collapsing("Stage", |ui| super::ui_stage::section(ui, s));
     ui.collapsing("Inspect and numerics", |ui| {
         super::ui_inspect::controls_section(ui, s)
     });
@@ -182,7 +183,8 @@ fn sliders(ui: &mut egui::Ui, s: &mut Session) {
                     .builds
                     .specs
                     .iter()
-                    .filter(|u| u.file == file)
+                    // The sound in moves these: shown as meters in the Stage panel.
+                    .filter(|u| u.file == file && !matches!(u.widget, Widget::Audio(_)))
                     .cloned()
                     .collect();
                 for spec in specs {

@@ -132,6 +132,23 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Library { format }) => library_table(format),
         Some(Command::ExportShadertoy(args)) => export_shadertoy::run(&project, &args),
         Some(Command::Lsp) => marchlab_lsp::serve().map(|()| ExitCode::SUCCESS),
+        Some(Command::Devices) => {
+            match marchlab_stage::devices::pcm_devices() {
+                Ok(list) => {
+                    println!("{:<28} {:<7} description", "name", "in/out");
+                    for d in list {
+                        let io = match (d.input, d.output) {
+                            (true, true) => "in+out",
+                            (true, false) => "in",
+                            _ => "out",
+                        };
+                        println!("{:<28} {io:<7} {}", d.name, d.description);
+                    }
+                }
+                Err(e) => println!("no sound devices: {e}; marchlab runs without sound in or out"),
+            }
+            Ok(ExitCode::SUCCESS)
+        }
         Some(Command::Presets) => {
             for (name, file) in project.preset_files() {
                 match marchlab_scene::preset::Preset::load(&file) {

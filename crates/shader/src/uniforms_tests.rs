@@ -151,3 +151,59 @@ fn comments_are_stripped_keeping_lines() {
     let s = strip_comments("a // x\nb /* y\nz */ c\n");
     assert_eq!(s, "a \nb \n c\n");
 }
+
+#[test]
+fn audio_annotations_parse_with_their_times_and_need_no_initializer() {
+    let src = "uniform float uKick; // @audio(band, 40, 120)
+uniform float uLevel = 0.0; // @audio(level, attack=0.05, release=1)
+uniform float uBeat2; // @audio(beat, release=0.3)
+";
+    let (specs, diags) = parse(src);
+    assert!(diags.is_empty(), "{diags:?}");
+    let w: Vec<Widget> = specs.iter().map(|s| s.widget.clone()).collect();
+    assert_eq!(
+        w,
+        vec![
+            Widget::Audio(AudioBinding {
+                feature: AudioFeature::Band {
+                    low_hz: 40.0,
+                    high_hz: 120.0
+                },
+                attack_s: AUDIO_ATTACK_S,
+                release_s: AUDIO_RELEASE_S,
+            }),
+            Widget::Audio(AudioBinding {
+                feature: AudioFeature::Level,
+                attack_s: 0.05,
+                release_s: 1.0,
+            }),
+            Widget::Audio(AudioBinding {
+                feature: AudioFeature::Beat,
+                attack_s: AUDIO_ATTACK_S,
+                release_s: 0.3,
+            }),
+        ]
+    );
+    assert_eq!(specs[0].default, UniformValue::Float(0.0));
+}
+
+#[test]
+fn malformed_audio_annotations_say_what_to_write() {
+    let cases = [
+        ("uniform vec3 uK; // @audio(level)", "@audio needs a float"),
+        ("uniform float uK; // @audio", "write @audio(level)"),
+        ("uniform float uK; // @audio(band, 120, 40)", "low edge must be below"),
+        ("uniform float uK; // @audio(band, 40)", "write @audio(level)"),
+        ("uniform float uK; // @audio(band, lo, 40)", "not a frequency"),
+        ("uniform float uK; // @audio(level, decay=1)", "use attack= or release="),
+        ("uniform float uK; // @audio(level, attack=-1)", "seconds from 0 to 60"),
+        ("uniform float uK; // @audio(pitch)", "write @audio(level)"),
+    ];
+    for (src, want) in cases {
+        let (_, diags) = parse(src);
+        assert!(
+            diags.first().is_some_and(|d| d.message.contains(want)),
+            "{src}: {diags:?}"
+        );
+    }
+}

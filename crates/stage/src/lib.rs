@@ -8,6 +8,7 @@
 pub mod alsa;
 pub mod audio;
 pub mod control;
+pub mod devices;
 pub mod midi;
 pub mod osc;
 pub mod tempo;

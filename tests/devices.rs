@@ -1,0 +1,29 @@
+//! `marchlab devices` lists the PCMs ALSA knows (its name hints, read through the library
+//! loaded at run time): a device defined in the ALSA configuration shows with its
+//! description, and `default` always.
+
+use std::process::Command;
+
+#[test]
+fn devices_lists_alsas_pcms_with_default_first() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let conf = tmp.path().join("asound.conf");
+    std::fs::write(
+        &conf,
+        "pcm.stagemic {\n    type file\n    slave { pcm { type null } }\n    file \"/dev/null\"\n    infile \"/dev/zero\"\n    format \"raw\"\n    hint { show on description \"Stage microphone\" }\n}\n",
+    )
+    .expect("conf");
+    let out = Command::new(env!("CARGO_BIN_EXE_marchlab"))
+        .arg("devices")
+        .env("ALSA_CONFIG_PATH", &conf)
+        .output()
+        .expect("run");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{text}");
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert!(rows.first().is_some_and(|r| r.starts_with("default ")), "{text}");
+    assert!(
+        rows.iter().any(|r| r.starts_with("stagemic ") && r.contains("Stage microphone")),
+        "{text}"
+    );
+}
