@@ -21,9 +21,13 @@ fn devices_lists_alsas_pcms_with_default_first() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(0), "{text}");
     let rows: Vec<&str> = text.lines().skip(1).collect();
-    assert!(rows.first().is_some_and(|r| r.starts_with("default ")), "{text}");
     assert!(
-        rows.iter().any(|r| r.starts_with("stagemic ") && r.contains("Stage microphone")),
+        rows.first().is_some_and(|r| r.starts_with("default ")),
+        "{text}"
+    );
+    assert!(
+        rows.iter()
+            .any(|r| r.starts_with("stagemic ") && r.contains("Stage microphone")),
         "{text}"
     );
 }

@@ -7,7 +7,12 @@ use super::session::Session;
 pub fn section(ui: &mut egui::Ui, s: &mut Session) {
     let b = s.stage.tempo.beat_at(s.clock.time);
     ui.horizontal(|ui| {
-        ui.label(format!("{:.1} BPM  beat {:.0}  bar {}", b.bpm, b.beats.floor(), b.bar));
+        ui.label(format!(
+            "{:.1} BPM  beat {:.0}  bar {}",
+            b.bpm,
+            b.beats.floor(),
+            b.bar
+        ));
         if ui.button("Tap (B)").clicked() {
             s.tap(std::time::Instant::now());
         }

@@ -192,11 +192,26 @@ fn malformed_audio_annotations_say_what_to_write() {
     let cases = [
         ("uniform vec3 uK; // @audio(level)", "@audio needs a float"),
         ("uniform float uK; // @audio", "write @audio(level)"),
-        ("uniform float uK; // @audio(band, 120, 40)", "low edge must be below"),
-        ("uniform float uK; // @audio(band, 40)", "write @audio(level)"),
-        ("uniform float uK; // @audio(band, lo, 40)", "not a frequency"),
-        ("uniform float uK; // @audio(level, decay=1)", "use attack= or release="),
-        ("uniform float uK; // @audio(level, attack=-1)", "seconds from 0 to 60"),
+        (
+            "uniform float uK; // @audio(band, 120, 40)",
+            "low edge must be below",
+        ),
+        (
+            "uniform float uK; // @audio(band, 40)",
+            "write @audio(level)",
+        ),
+        (
+            "uniform float uK; // @audio(band, lo, 40)",
+            "not a frequency",
+        ),
+        (
+            "uniform float uK; // @audio(level, decay=1)",
+            "use attack= or release=",
+        ),
+        (
+            "uniform float uK; // @audio(level, attack=-1)",
+            "seconds from 0 to 60",
+        ),
         ("uniform float uK; // @audio(pitch)", "write @audio(level)"),
     ];
     for (src, want) in cases {
