@@ -179,3 +179,52 @@ fn the_sound_in_is_analysed_as_it_is_heard() {
         said[0]
     );
 }
+
+/// A Shadertoy project's `mic` channel reads the sound in in Shadertoy's 512x2 layout: a
+/// window 512 pixels wide drawing the spectrum row shows the 1 kHz tone's bin brightest.
+#[test]
+fn a_mic_channel_shows_the_tone_in_its_bin() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let dir = tmp.path();
+    let project = dir.join("toy");
+    std::fs::create_dir_all(&project).expect("mkdir");
+    std::fs::write(
+        project.join("image.glsl"),
+        "void mainImage(out vec4 o, in vec2 f) {\n    o = vec4(texture(iChannel0, vec2(f.x / iResolution.x, 0.25)).r, 0.0, 0.0, 1.0);\n}\n",
+    )
+    .expect("image");
+    std::fs::write(
+        project.join("shadertoy.toml"),
+        "[image]\niChannel0 = { mic = true }\n",
+    )
+    .expect("toml");
+    let tone = dir.join("tone.raw");
+    raw(&tone, 20.0, |t| {
+        0.5 * (std::f64::consts::TAU * 1000.0 * t).sin()
+    });
+    let conf = alsa_conf(dir, &tone);
+    let p = project.to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--project", &p, "--size", "512x4"],
+        &[("ALSA_CONFIG_PATH", &conf.to_string_lossy())],
+    );
+    let a = app.cmd("wait-audio 1 30");
+    assert!(a.contains("open=true"), "{a}");
+    let px = app.screenshot(&dir.join("mic.png"));
+    let red: Vec<u8> = px.chunks_exact(4).take(512).map(|p| p[0]).collect();
+    let peak = (0..512).max_by_key(|i| red[*i]).expect("a row");
+    // 1 kHz at 44.1 kHz with 1024 samples is bin 23.2; sampling at pixel centres, linear.
+    assert!(
+        (22..=24).contains(&peak),
+        "peak at column {peak}: {:?}",
+        &red[..40]
+    );
+    assert!(
+        red[peak] > 200 && red[200] < red[peak] / 2,
+        "{:?}",
+        &red[..40]
+    );
+    assert_eq!(app.cmd("quit"), "ok");
+}

@@ -1,6 +1,7 @@
 //! Sound in for the window: the capture starts when the scene asks for it (an `@audio`
-//! uniform) or `--audio-in` names a device; each frame analyses its latest samples and sets
-//! the `@audio` uniforms. No device: one log line, and silence.
+//! uniform, a Shadertoy `mic` channel) or `--audio-in` names a device; each frame analyses
+//! its latest samples, sets the `@audio` uniforms and fills the `mic` channels' texture. No
+//! device: one log line, and silence.
 
 use std::time::Instant;
 
@@ -38,7 +39,7 @@ impl AudioIn {
     /// The console's `audio-in` answer.
     pub fn answer(&self) -> String {
         let Some(c) = &self.capture else {
-            return "ok audio-in off (no @audio uniform in the scene; start with --audio-in NAME)"
+            return "ok audio-in off (no @audio uniform or mic channel in the scene; start with --audio-in NAME)"
                 .into();
         };
         let (_, _, open) = c.latest();
@@ -68,7 +69,8 @@ impl Session {
             .builds
             .specs
             .iter()
-            .any(|s| matches!(s.widget, Widget::Audio(_)));
+            .any(|s| matches!(s.widget, Widget::Audio(_)))
+            || self.engine.wants_mic();
         if wants || self.audio.device.is_some() {
             self.audio.start();
         }
@@ -85,6 +87,7 @@ impl Session {
                 .insert(name.clone(), UniformValue::Float(*v));
         }
         self.audio.values = values;
+        self.engine.set_mic(&a.texture);
         self.audio.last = Some(a);
         self.audio.captured_s = total as f64 / f64::from(RATE);
     }

@@ -524,6 +524,22 @@ impl Engine {
         self.loaded.as_ref().is_some_and(|l| l.multipass.is_some())
     }
 
+    /// Whether a channel of the program in use reads the sound in (`mic = true`).
+    pub fn wants_mic(&self) -> bool {
+        self.loaded
+            .as_ref()
+            .and_then(|l| l.multipass.as_ref())
+            .is_some_and(|m| m.wants_mic())
+    }
+
+    /// The sound in's 512x2 audio texture for the next frames (spectrum, then waveform).
+    pub fn set_mic(&mut self, texels: &[u8]) {
+        let gl = self.gl.clone();
+        if let Some(mp) = self.loaded.as_mut().and_then(|l| l.multipass.as_mut()) {
+            mp.set_mic(&gl, texels);
+        }
+    }
+
     /// Key `code` (JavaScript keyCode) went down or up: Shadertoy's keyboard texture.
     pub fn key(&mut self, code: u8, down: bool) {
         if let Some(mp) = self.loaded.as_mut().and_then(|l| l.multipass.as_mut()) {

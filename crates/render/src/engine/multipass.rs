@@ -37,6 +37,8 @@ pub struct Multipass {
     videos: Vec<(VideoSource, Video, glow::Texture, bool)>,
     /// The playback time the audio and video textures show.
     music_time: Option<f32>,
+    /// The sound in's 512x2 texture, when a channel reads `mic`.
+    mic: Option<glow::Texture>,
     keyboard_texture: glow::Texture,
     /// 1x1 (0, 0, 0, 1): what an empty or unbound channel reads (WebGL's incomplete texture).
     black_texture: glow::Texture,
@@ -129,6 +131,20 @@ impl Multipass {
                 .map_err(|e| TextureError::gl(what, e))
         };
         let keyboard_texture = texture("keyboard", glow::RED, (256, 3), &[0u8; 768])?;
+        let wants_mic = channels
+            .iter()
+            .flat_map(|c| c.iter().flatten())
+            .any(|c| *c == Channel::Mic);
+        let mic = if wants_mic {
+            Some(texture(
+                "mic",
+                glow::RED,
+                (WIDTH as u32, 2),
+                &marchlab_scene::shadertoy::audio::texture_of(&[]),
+            )?)
+        } else {
+            None
+        };
         // What an empty or unbound channel reads: (0, 0, 0, 1), WebGL's incomplete texture.
         let black_texture = texture("empty channel", glow::RGBA, (1, 1), &[0, 0, 0, 255])?;
         Ok(Self {
@@ -143,6 +159,7 @@ impl Multipass {
             music,
             videos,
             music_time: None,
+            mic,
             keyboard_texture,
             black_texture,
             keyboard: Keyboard::default(),
@@ -388,6 +405,17 @@ impl Multipass {
                         glow::TEXTURE_2D,
                     )
                 }
+                Some(Channel::Mic) => {
+                    let Some(t) = self.mic else { continue };
+                    (
+                        t,
+                        [WIDTH as u32, 2, 1],
+                        Filter::Linear,
+                        Wrap::Clamp,
+                        false,
+                        glow::TEXTURE_2D,
+                    )
+                }
                 Some(Channel::Keyboard) => (
                     self.keyboard_texture,
                     [256, 3, 1],
@@ -440,6 +468,35 @@ impl Multipass {
         Some(s)
     }
 
+    /// Whether a channel reads the sound in.
+    pub fn wants_mic(&self) -> bool {
+        self.mic.is_some()
+    }
+
+    /// The sound in's texture for the next frames: 512 bytes of spectrum, 512 of waveform.
+    pub fn set_mic(&mut self, gl: &glow::Context, texels: &[u8]) {
+        let Some(t) = self.mic else { return };
+        if texels.len() != 2 * WIDTH {
+            return;
+        }
+        // SAFETY: our texture; data sized 512x2 R8.
+        unsafe {
+            gl.bind_texture(glow::TEXTURE_2D, Some(t));
+            gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+            gl.tex_sub_image_2d(
+                glow::TEXTURE_2D,
+                0,
+                0,
+                0,
+                WIDTH as i32,
+                2,
+                glow::RED,
+                glow::UNSIGNED_BYTE,
+                glow::PixelUnpackData::Slice(Some(texels)),
+            );
+        }
+    }
+
     /// Free every GL object.
     pub fn delete(self, gl: &glow::Context) {
         // SAFETY: ours, no longer bound.
@@ -464,6 +521,9 @@ impl Multipass {
                 gl.delete_texture(*t);
             }
             gl.delete_texture(self.keyboard_texture);
+            if let Some(t) = self.mic {
+                gl.delete_texture(t);
+            }
             gl.delete_texture(self.black_texture);
             for s in self.samplers.values() {
                 gl.delete_sampler(*s);

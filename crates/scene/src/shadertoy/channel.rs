@@ -77,6 +77,9 @@ pub enum Channel {
         /// The Shadertoy input a generated signal stands in for (`import-shadertoy --noise`).
         stand_in_for: Option<String>,
     },
+    /// The sound in (Shadertoy's microphone input, `mic = true`): the same 512x2 layout as
+    /// music, from the capture device as it is heard; silence without one.
+    Mic,
     /// A video file decoded through ffmpeg, or the moving generated pattern.
     Video {
         /// Which video.

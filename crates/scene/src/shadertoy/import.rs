@@ -373,7 +373,9 @@ fn binding(
             ));
             Ok(format!("{{ video = \"pattern\", filter = \"{filter}\", wrap = \"{wrap}\", vflip = {vflip}, stand_in_for = {} }}", toml_string(src)))
         }
-        "music" | "musicstream" | "mic" => {
+        // The microphone is the sound in, live (silence without a device).
+        "mic" => Ok("{ mic = true }".to_string()),
+        "music" | "musicstream" => {
             if let Some(name) = local_copy(ctx, src, files)? {
                 return Ok(format!("{{ music = \"{name}\" }}"));
             }

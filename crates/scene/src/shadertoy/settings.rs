@@ -24,6 +24,9 @@ struct ChannelToml {
     texture: Option<PathBuf>,
     stand_in_for: Option<String>,
     keyboard: Option<bool>,
+    /// `mic = true`: the sound in.
+    #[serde(default)]
+    mic: Option<bool>,
     volume: Option<String>,
     missing: Option<String>,
     filter: Option<String>,
@@ -164,6 +167,7 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
         c.buffer.is_some(),
         c.texture.is_some(),
         c.keyboard == Some(true),
+        c.mic == Some(true),
         c.volume.is_some(),
         c.cubemap.is_some(),
         c.music.is_some(),
@@ -172,7 +176,7 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
     ];
     if kinds.iter().filter(|k| **k).count() != 1 {
         return Err(
-            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\"), cubemap = \"sky\" (or one image, or six face images), music = \"song.wav\", video = \"clip.mp4\" (or \"pattern\") or missing = \"what it was\"".into(),
+            "give exactly one of buffer = \"a\", texture = \"file.png\", keyboard = true, mic = true, volume = \"noise_rgba\" (or \"noise_gray\", or \"file.bin\"), cubemap = \"sky\" (or one image, or six face images), music = \"song.wav\", video = \"clip.mp4\" (or \"pattern\") or missing = \"what it was\"".into(),
         );
     }
     if let Some(v) = &c.video {
@@ -199,6 +203,9 @@ fn channel(dir: &Path, c: &ChannelToml, present: &[bool]) -> Result<Channel, Pro
             vflip: c.vflip.unwrap_or(true),
             stand_in_for: c.stand_in_for.clone().filter(|s| !s.trim().is_empty()),
         });
+    }
+    if c.mic == Some(true) {
+        return Ok(Channel::Mic);
     }
     if let Some(m) = &c.music {
         let Some(name) = m.as_str() else {

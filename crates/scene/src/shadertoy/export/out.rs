@@ -333,6 +333,13 @@ pub fn export_project(dir: &Path, _project: &Project) -> Result<Exported, Export
                     notes.push(format!("{} iChannel{channel}: bind a video on Shadertoy (marchlab reads {source:?})", role.name()));
                     continue;
                 }
+                Some(Channel::Mic) => {
+                    notes.push(format!(
+                        "{} iChannel{channel}: bind Shadertoy's microphone input (marchlab reads the sound in)",
+                        role.name()
+                    ));
+                    continue;
+                }
                 Some(Channel::Music { file, .. }) => {
                     notes.push(format!(
                         "{} iChannel{channel}: bind a music input on Shadertoy (marchlab plays {})",
