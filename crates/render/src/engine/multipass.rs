@@ -221,23 +221,7 @@ impl Multipass {
                 }
             }
             for (_, audio, t) in &self.music {
-                let texels = audio.texture(f64::from(time));
-                // SAFETY: our texture; data sized 512x2 R8.
-                unsafe {
-                    gl.bind_texture(glow::TEXTURE_2D, Some(*t));
-                    gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
-                    gl.tex_sub_image_2d(
-                        glow::TEXTURE_2D,
-                        0,
-                        0,
-                        0,
-                        WIDTH as i32,
-                        2,
-                        glow::RED,
-                        glow::UNSIGNED_BYTE,
-                        glow::PixelUnpackData::Slice(Some(&texels)),
-                    );
-                }
+                upload_audio(gl, *t, &audio.texture(f64::from(time)));
             }
         }
         if self.last_frame == Some(frame) {
@@ -475,25 +459,8 @@ impl Multipass {
 
     /// The sound in's texture for the next frames: 512 bytes of spectrum, 512 of waveform.
     pub fn set_mic(&mut self, gl: &glow::Context, texels: &[u8]) {
-        let Some(t) = self.mic else { return };
-        if texels.len() != 2 * WIDTH {
-            return;
-        }
-        // SAFETY: our texture; data sized 512x2 R8.
-        unsafe {
-            gl.bind_texture(glow::TEXTURE_2D, Some(t));
-            gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
-            gl.tex_sub_image_2d(
-                glow::TEXTURE_2D,
-                0,
-                0,
-                0,
-                WIDTH as i32,
-                2,
-                glow::RED,
-                glow::UNSIGNED_BYTE,
-                glow::PixelUnpackData::Slice(Some(texels)),
-            );
+        if let Some(t) = self.mic {
+            upload_audio(gl, t, texels);
         }
     }
 
@@ -641,4 +608,27 @@ fn rows(frame: &[u8], [w, _]: [u32; 2], vflip: bool) -> std::borrow::Cow<'_, [u8
         .copied()
         .collect();
     flipped.into()
+}
+
+/// Put a 512x2 audio texture's texels (spectrum, then waveform) into `t`.
+fn upload_audio(gl: &glow::Context, t: glow::Texture, texels: &[u8]) {
+    if texels.len() != 2 * WIDTH {
+        return;
+    }
+    // SAFETY: our texture; data sized 512x2 R8.
+    unsafe {
+        gl.bind_texture(glow::TEXTURE_2D, Some(t));
+        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+        gl.tex_sub_image_2d(
+            glow::TEXTURE_2D,
+            0,
+            0,
+            0,
+            WIDTH as i32,
+            2,
+            glow::RED,
+            glow::UNSIGNED_BYTE,
+            glow::PixelUnpackData::Slice(Some(texels)),
+        );
+    }
 }
