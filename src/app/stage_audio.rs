@@ -65,13 +65,7 @@ impl AudioIn {
 impl Session {
     /// At the start of a frame: analyse the sound in and set the `@audio` uniforms.
     pub fn audio_step(&mut self, dt: f64) {
-        let wants = self
-            .builds
-            .specs
-            .iter()
-            .any(|s| matches!(s.widget, Widget::Audio(_)))
-            || self.engine.wants_mic();
-        if wants || self.audio.device.is_some() {
+        if self.wants_audio() {
             self.audio.start();
         }
         let Some(c) = &self.audio.capture else { return };
@@ -92,13 +86,28 @@ impl Session {
         self.audio.captured_s = total as f64 / f64::from(RATE);
     }
 
+    /// Whether the scene (an `@audio` uniform, a `mic` channel) or `--audio-in` asks for the
+    /// sound in.
+    fn wants_audio(&self) -> bool {
+        self.audio.device.is_some()
+            || self.engine.wants_mic()
+            || self
+                .builds
+                .specs
+                .iter()
+                .any(|s| matches!(s.widget, Widget::Audio(_)))
+    }
+
     /// Answer a pending `wait-audio` once that many seconds were captured and a frame was
     /// drawn with them (called after a frame is presented), or when its time is up.
     pub fn check_audio(&mut self, now: Instant) {
         let Some((seconds, deadline)) = self.console.wait_audio else {
             return;
         };
-        if self.audio.captured_s >= seconds {
+        if self.audio.capture.is_none() && !self.wants_audio() {
+            self.console.wait_audio = None;
+            self.reply("error: no sound in: the scene has no @audio uniform or mic channel (or start with --audio-in NAME)");
+        } else if self.audio.captured_s >= seconds {
             self.console.wait_audio = None;
             let answer = self.audio.answer();
             self.reply(&answer);
