@@ -116,8 +116,12 @@ pub fn spectrum(x: &[f32]) -> Vec<Complex<f32>> {
 /// playback time, or the sound in's latest): 512 bytes of spectrum, then the last 512
 /// samples as waveform.
 pub fn texture_of(x: &[f32]) -> Vec<u8> {
+    texture_from(&spectrum(x), x)
+}
+
+/// [`texture_of`] from the [`spectrum`] of `x` already computed (one FFT a frame).
+pub fn texture_from(bins: &[Complex<f32>], x: &[f32]) -> Vec<u8> {
     let n = FFT_SIZE as f64;
-    let bins = spectrum(x);
     let spectrum = bins[..WIDTH].iter().map(|c| {
         let mag = f64::from(c.norm()) / n;
         let db = 20.0 * mag.max(1e-12).log10();

@@ -2,7 +2,7 @@
 //! texture (the `mic` channel's layout, as a music channel fills it), the level, band
 //! energies and a beat, and the smoothing `@audio(…, attack=, release=)` asks for.
 
-use marchlab_scene::shadertoy::audio::{spectrum, texture_of, FFT_SIZE, WIDTH};
+use marchlab_scene::shadertoy::audio::{spectrum, texture_from, FFT_SIZE, WIDTH};
 use marchlab_shader::{AudioFeature, UniformSpec, Widget};
 
 /// One frame's view of the sound.
@@ -29,12 +29,7 @@ impl Analysis {
         // Parseval with the Blackman window: a bin's share of the mean square is
         // 2|X|² / (N Σw²) (the factor 2 folds in the negative frequencies).
         let n = FFT_SIZE as f64;
-        let sum_w2: f64 = (0..FFT_SIZE)
-            .map(|i| {
-                let a = std::f64::consts::TAU * i as f64 / n;
-                (0.42 - 0.5 * a.cos() + 0.08 * (2.0 * a).cos()).powi(2)
-            })
-            .sum();
+        let sum_w2 = blackman_sum_of_squares();
         let power: Vec<f64> = bins[..WIDTH]
             .iter()
             .map(|c| 2.0 * f64::from(c.norm_sqr()) / (n * sum_w2))
@@ -49,7 +44,7 @@ impl Analysis {
                 |best, (i, p)| if *p > best.1 { (i, *p) } else { best },
             );
         Self {
-            texture: texture_of(x),
+            texture: texture_from(&bins, x),
             power,
             level,
             peak_hz: peak.0 as f64 * rate / n,
@@ -77,6 +72,20 @@ impl Analysis {
             .sum();
         sum.sqrt()
     }
+}
+
+/// Σw² of the 1024-point Blackman window, computed once.
+fn blackman_sum_of_squares() -> f64 {
+    static SUM: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
+    *SUM.get_or_init(|| {
+        let n = FFT_SIZE as f64;
+        (0..FFT_SIZE)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n;
+                (0.42 - 0.5 * a.cos() + 0.08 * (2.0 * a).cos()).powi(2)
+            })
+            .sum()
+    })
 }
 
 /// A value that rises with `attack` and falls with `release` (time constants, seconds).
