@@ -210,6 +210,10 @@ pub struct StageArgs {
     /// system's default device).
     #[arg(long, value_name = "NAME")]
     pub audio_in: Option<String>,
+    /// MIDI in through JACK: connect every MIDI source, or those whose name contains PORT
+    /// (`marchlab devices` lists them).
+    #[arg(long, value_name = "PORT", num_args = 0..=1, default_missing_value = "")]
+    pub midi: Option<String>,
 }
 
 fn parse_bpm(s: &str) -> Result<f64, String> {

@@ -29,6 +29,7 @@ impl Session {
             || self.console.wait_frames.is_some()
             || self.console.wait_osc.is_some()
             || self.console.wait_audio.is_some()
+            || self.console.wait_midi.is_some()
             || self.console.wait_sound.is_some()
             // A recording answers when its file is written; the console keeps answering
             // meanwhile. Only its start (the next frame) holds the queue.
@@ -252,6 +253,12 @@ impl Session {
                 let answer = self.audio.answer();
                 self.reply(&answer);
             }
+            Command::WaitMidi(n, secs) => {
+                let deadline = Instant::now() + std::time::Duration::from_secs_f64(secs);
+                self.console.wait_midi = Some((n, deadline));
+                self.check_midi(Instant::now());
+            }
+            Command::Midi(m) => self.midi_command(m),
             Command::Osc => {
                 let answer = self.stage.osc_answer();
                 self.reply(&answer);

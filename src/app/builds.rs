@@ -34,7 +34,7 @@ impl Session {
                     fresh.values.extend(self.config.values.clone());
                     fresh.view = self.config.view;
                     self.config = fresh;
-                    self.stage_renames();
+                    self.stage_from_preset();
                 }
                 Action::Install => {
                     let Some(b) = built.take() else { continue };

@@ -89,8 +89,23 @@ pub enum Command {
     WaitOsc(u64, f64),
     /// `tempo [BPM|tap]`: show the tempo and beat, set the tempo, or tap.
     Tempo(TempoCommand),
+    /// `midi`, `midi learn NAME`, `midi learn off`
+    Midi(MidiCommand),
+    /// `wait-midi N [SECONDS]`: answers once N MIDI messages in all are handled and shown.
+    WaitMidi(u64, f64),
     /// `quit`
     Quit,
+}
+
+/// What `midi` asks.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MidiCommand {
+    /// `midi`
+    Show,
+    /// `midi learn NAME`
+    Learn(String),
+    /// `midi learn off`
+    LearnOff,
 }
 
 /// What `tempo` asks.
@@ -263,6 +278,26 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             };
             Ok(Command::WaitAudio(s, secs))
         }
+        Some("midi") => match words.get(1..) {
+            Some([]) => Ok(Command::Midi(MidiCommand::Show)),
+            Some(["learn", "off"]) => Ok(Command::Midi(MidiCommand::LearnOff)),
+            Some(["learn", name]) => Ok(Command::Midi(MidiCommand::Learn(name.to_string()))),
+            _ => Err("usage: midi [learn NAME|learn off]".into()),
+        },
+        Some("wait-midi") => {
+            let usage = "wait-midi N [SECONDS]";
+            let n = words
+                .get(1)
+                .and_then(|n| n.parse::<u64>().ok())
+                .filter(|n| *n >= 1)
+                .ok_or_else(|| format!("usage: {usage} (N: messages handled in all, from 1)"))?;
+            let secs = match &words[2..] {
+                [] => 30.0,
+                [s] => args::seconds(words[0], s)?,
+                _ => return Err(format!("usage: {usage}").into()),
+            };
+            Ok(Command::WaitMidi(n, secs))
+        }
         Some("wait-osc") => {
             let usage = "wait-osc N [SECONDS]";
             let n = words
@@ -428,6 +463,14 @@ mod tests {
             ("wait-osc 3", Command::WaitOsc(3, 30.0)),
             ("wait-osc 12 5", Command::WaitOsc(12, 5.0)),
             ("tempo", Command::Tempo(TempoCommand::Show)),
+            ("midi", Command::Midi(MidiCommand::Show)),
+            (
+                "midi learn uBlend",
+                Command::Midi(MidiCommand::Learn("uBlend".into())),
+            ),
+            ("midi learn off", Command::Midi(MidiCommand::LearnOff)),
+            ("wait-midi 4", Command::WaitMidi(4, 30.0)),
+            ("wait-midi 4 2.5", Command::WaitMidi(4, 2.5)),
             ("tempo tap", Command::Tempo(TempoCommand::Tap)),
             ("tempo 128.5", Command::Tempo(TempoCommand::Set(128.5))),
             ("path-key", Command::PathKey),
@@ -534,6 +577,9 @@ mod tests {
             ("tempo fast", "is not a finite number"),
             ("tempo 1 2", "usage: tempo [BPM|tap]"),
             ("osc now", "usage: osc"),
+            ("midi learn", "usage: midi [learn NAME|learn off]"),
+            ("midi forget uBlend", "usage: midi [learn NAME|learn off]"),
+            ("wait-midi 0", "N: messages handled in all"),
             ("wait-frames 5 1e9", "use 0 to 3600 seconds"),
             ("path-play maybe", "use on or off"),
             (

@@ -19,6 +19,7 @@ use marchlab_render::progressive::FrameState;
 pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &mut Session) {
     let start = Instant::now();
     s.stage_step(start);
+    s.midi_step();
     let dt = advance_clock(s, start);
     s.audio_step(dt);
     s.sound_step();
@@ -64,6 +65,7 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
     s.check_resize((w, h), presented);
     s.check_frames(presented);
     s.check_osc(presented);
+    s.check_midi(presented);
     s.check_audio(presented);
     s.check_sound(presented);
     s.record_step((w, h));

@@ -22,6 +22,7 @@ mod session;
 mod sound;
 mod stage;
 mod stage_audio;
+mod stage_midi;
 mod state;
 mod ui;
 mod ui_inspect;
@@ -73,6 +74,8 @@ pub enum UserEvent {
     Built(Box<worker::BuildReply>),
     /// An OSC packet arrived.
     Osc(marchlab_stage::osc::codec::Packet),
+    /// MIDI bytes arrived, and when.
+    Midi(Vec<u8>, Instant),
 }
 
 /// Printed when there is no display to open.
@@ -145,7 +148,12 @@ impl App {
                 let _ = proxy.send_event(UserEvent::Osc(packet));
             });
         }
-        session.stage_renames();
+        session.midi.wanted = opts.stage.midi.clone();
+        let proxy = self.proxy.clone();
+        session.midi.notify = Some(std::sync::Arc::new(move |bytes, at| {
+            let _ = proxy.send_event(UserEvent::Midi(bytes, at));
+        }));
+        session.stage_from_preset();
         session.frames =
             marchlab_render::progressive::Progressive::new(opts.budget_ms, opts.samples);
         let proxy = self.proxy.clone();
@@ -272,6 +280,7 @@ impl ApplicationHandler<UserEvent> for App {
             UserEvent::Files(paths, when) => s.files_changed(&paths, when),
             UserEvent::Built(reply) => s.built(*reply),
             UserEvent::Osc(packet) => s.osc_received(packet),
+            UserEvent::Midi(bytes, at) => s.midi_received(bytes, at),
         }
         if let Some((w, h)) = s.console.resize.take() {
             let applied = gfx

@@ -65,6 +65,8 @@ pub struct Session {
     pub(super) stage: super::stage::Stage,
     /// Sound in.
     pub(super) audio: super::stage_audio::AudioIn,
+    /// MIDI in.
+    pub(super) midi: super::stage_midi::MidiIn,
 }
 
 impl Session {
@@ -89,6 +91,7 @@ impl Session {
             sound: super::sound::Sound::default(),
             stage: super::stage::Stage::new(&super::stage::StageOptions::default()),
             audio: super::stage_audio::AudioIn::default(),
+            midi: super::stage_midi::MidiIn::default(),
             frames: marchlab_render::progressive::Progressive::new(
                 marchlab_render::progressive::DEFAULT_BUDGET_MS,
                 marchlab_render::progressive::DEFAULT_SAMPLES,
@@ -224,7 +227,7 @@ impl Session {
         self.clock.time = c.time;
         self.config = c;
         self.builds.specs.clear();
-        self.stage_renames();
+        self.stage_from_preset();
         let title = self.title();
         self.live
             .switch(&title, self.config.preset().map(|(f, _)| f));
@@ -301,6 +304,7 @@ impl Session {
             self.console.wait_frames.map(|(_, t)| t),
             self.console.wait_osc.map(|(_, t)| t),
             self.console.wait_audio.map(|(_, t)| t),
+            self.console.wait_midi.map(|(_, t)| t),
             self.console.wait_sound.map(|(_, t)| t),
             self.stage_deadline(),
             // Playing sound: wake to draw the next block in time.
@@ -340,6 +344,7 @@ impl Session {
         p.effects = self.config.effects.clone();
         p.marcher = self.config.marcher.clone();
         p.uniforms = self.config.values.clone();
+        p.midi = self.midi.mapper.bindings.clone();
         // What the sound in sets changes every frame: not a value to keep.
         for (name, _) in &self.audio.values {
             p.uniforms.remove(name);

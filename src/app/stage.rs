@@ -21,6 +21,8 @@ pub struct StageOptions {
     pub osc: Option<std::net::SocketAddr>,
     /// The capture device (`--audio-in`; `None`: the system's default).
     pub audio_in: Option<String>,
+    /// `--midi [PORT]`: `Some(None)` every MIDI source, `Some(Some(name))` those named like it.
+    pub midi: Option<Option<String>>,
 }
 
 impl Default for StageOptions {
@@ -29,6 +31,7 @@ impl Default for StageOptions {
             bpm: marchlab_gpu::stage::DEFAULT_BPM,
             osc: None,
             audio_in: None,
+            midi: None,
         }
     }
 }
@@ -355,13 +358,14 @@ impl Session {
         self.pump();
     }
 
-    /// The preset's `[osc]` renames (none for a shader or project).
-    pub fn stage_renames(&mut self) {
+    /// The preset's `[osc]` renames and `[midi]` bindings (none for a shader or project).
+    pub fn stage_from_preset(&mut self) {
         self.stage.renames = self
             .config
             .preset()
             .map(|(_, p)| p.osc.clone())
             .unwrap_or_default();
+        self.midi_bindings();
     }
 
     /// A build finished: count a failure, or start the clock of the good build.

@@ -68,6 +68,8 @@ pub struct ConsoleIo {
     pub wait_frames: Option<(i32, Instant)>,
     /// `wait-osc`: messages handled in all to wait for, and until when.
     pub wait_osc: Option<(u64, Instant)>,
+    /// `wait-midi`: MIDI messages handled in all to wait for, and until when.
+    pub wait_midi: Option<(u64, Instant)>,
     /// `wait-audio`: seconds of sound in to wait for, and until when.
     pub wait_audio: Option<(f64, Instant)>,
     /// A `wait-sound`: the seconds of sound to reach, and its deadline.

@@ -202,6 +202,7 @@ fn sliders(ui: &mut egui::Ui, s: &mut Session) {
                         if ui.small_button("reset").clicked() {
                             s.config.values.remove(&spec.name);
                         }
+                        super::ui_stage::learn_button(ui, s, &spec.name);
                     });
                 }
             });

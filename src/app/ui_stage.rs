@@ -1,5 +1,6 @@
-//! The Stage panel: tempo (with a tap button), the OSC listener's counts, and the sound in's
-//! level meter and `@audio` bands.
+//! The Stage panel: tempo (with a tap button), the OSC listener's counts, MIDI (its input,
+//! bindings and learn), and the sound in's level meter and `@audio` bands; and each
+//! control's MIDI learn button.
 
 use super::session::Session;
 
@@ -26,6 +27,7 @@ pub fn section(ui: &mut egui::Ui, s: &mut Session) {
         )),
         None => ui.label("OSC off (--osc PORT)"),
     };
+    midi_section(ui, s);
     if s.stage.compile_failures > 0 {
         ui.label(format!(
             "{} failed save(s); playing the last good build",
@@ -46,5 +48,53 @@ pub fn section(ui: &mut egui::Ui, s: &mut Session) {
     );
     for (name, v) in &s.audio.values {
         ui.add(egui::ProgressBar::new(v.clamp(0.0, 1.0) as f32).text(format!("{name} {v:.3}")));
+    }
+}
+
+fn midi_section(ui: &mut egui::Ui, s: &mut Session) {
+    let Some(input) = &s.midi.input else {
+        ui.label("MIDI off (--midi, a preset's [midi], or a control's MIDI button)");
+        return;
+    };
+    let st = input.status();
+    let line = match (&st.port, st.connected.is_empty()) {
+        (None, _) => format!(
+            "MIDI: {}",
+            st.problem.as_deref().unwrap_or("no JACK server")
+        ),
+        (Some(_), true) => "MIDI: waiting for a source".to_string(),
+        (Some(_), false) => format!("MIDI: {}", st.connected.join(", ")),
+    };
+    ui.label(line);
+    if let Some(last) = &s.midi.last {
+        ui.label(format!("last: {last}"));
+    }
+    if let Some(name) = s.midi.mapper.learn.clone() {
+        ui.horizontal(|ui| {
+            ui.label(format!("learning {name}: move a knob or press a key"));
+            if ui.small_button("cancel").clicked() {
+                let _ = s.midi_learn(None);
+            }
+        });
+    }
+}
+
+/// A control's MIDI button: shows its binding; a click arms learning for it (a second click
+/// cancels).
+pub fn learn_button(ui: &mut egui::Ui, s: &mut Session, name: &str) {
+    let learning = s.midi.mapper.learn.as_deref() == Some(name);
+    let text = match (learning, s.midi.mapper.bindings.get(name)) {
+        (true, _) => "learning…".to_string(),
+        (false, Some(source)) => source.to_string(),
+        (false, None) => "MIDI".to_string(),
+    };
+    let button = ui
+        .small_button(text)
+        .on_hover_text("MIDI learn: click, then move a knob or press a key");
+    if button.clicked() {
+        let target = (!learning).then(|| name.to_string());
+        if let Err(e) = s.midi_learn(target) {
+            super::log::line(format_args!("midi: {e}"));
+        }
     }
 }

@@ -5,6 +5,7 @@ mod bench_interactive;
 mod bench_moving;
 mod bench_reload;
 mod check;
+mod devices;
 pub mod export_shadertoy;
 mod golden;
 mod init;
@@ -133,20 +134,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::ExportShadertoy(args)) => export_shadertoy::run(&project, &args),
         Some(Command::Lsp) => marchlab_lsp::serve().map(|()| ExitCode::SUCCESS),
         Some(Command::Devices) => {
-            match marchlab_stage::devices::pcm_devices() {
-                Ok(list) => {
-                    println!("{:<28} {:<7} description", "name", "in/out");
-                    for d in list {
-                        let io = match (d.input, d.output) {
-                            (true, true) => "in+out",
-                            (true, false) => "in",
-                            _ => "out",
-                        };
-                        println!("{:<28} {io:<7} {}", d.name, d.description);
-                    }
-                }
-                Err(e) => println!("no sound devices: {e}; marchlab runs without sound in or out"),
-            }
+            devices::print();
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Presets) => {
@@ -312,6 +300,11 @@ fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode>
             bpm: args.stage.bpm.unwrap_or(marchlab_gpu::stage::DEFAULT_BPM),
             osc: args.stage.osc,
             audio_in: args.stage.audio_in.clone(),
+            midi: args
+                .stage
+                .midi
+                .clone()
+                .map(|p| Some(p).filter(|p| !p.is_empty())),
         },
     })?;
     Ok(ExitCode::SUCCESS)

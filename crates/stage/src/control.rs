@@ -56,6 +56,29 @@ pub fn set_from_numbers(
     Ok(warning)
 }
 
+/// Set `name` to the point `unit` (0..1) of its range, as a MIDI knob moves it: a slider's
+/// `min..max` (geometric on a log slider), a checkbox on from the middle up, a control
+/// without a range 0..1.
+pub fn set_from_unit(
+    config: &mut SceneConfig,
+    specs: &[UniformSpec],
+    name: &str,
+    unit: f64,
+) -> Result<(), String> {
+    let spec = specs
+        .iter()
+        .find(|s| s.name == name)
+        .ok_or_else(|| format!("unknown uniform `{name}` (bound in the preset's [midi])"))?;
+    let unit = unit.clamp(0.0, 1.0);
+    let value = match spec.widget {
+        Widget::Audio(_) => return Err(format!("{name} follows the sound in (@audio)")),
+        Widget::Slider { min, max, log } if log && min > 0.0 => min * (max / min).powf(unit),
+        Widget::Slider { min, max, .. } => min + unit * (max - min),
+        _ => unit,
+    };
+    set_from_numbers(config, specs, name, &[value]).map(|_| ())
+}
+
 fn join(v: &[f64]) -> String {
     v.iter()
         .map(|x| x.to_string())
@@ -97,6 +120,31 @@ mod tests {
             assert_eq!(set_from_numbers(&mut c, &specs, name, numbers), Ok(None));
             assert_eq!(c.values[name], want, "{name}");
         }
+    }
+
+    #[test]
+    fn a_knob_maps_onto_each_controls_range() {
+        let src = "uniform float uBlend = 0.5; // @slider(-1, 3)\n\
+                   uniform float uZoom = 1.0; // @slider(0.1, 10, log)\n\
+                   uniform int uSteps = 4; // @slider(1, 8)\n\
+                   uniform bool uFog = true;\n\
+                   uniform float uFree = 2.0;\n";
+        let specs = marchlab_shader::parse_uniforms(src, &marchlab_shader::SourceMap::new()).0;
+        let mut c = config();
+        let cases = [
+            ("uBlend", 0.5, UniformValue::Float(1.0)),
+            ("uBlend", 2.0, UniformValue::Float(3.0)),
+            ("uZoom", 0.5, UniformValue::Float(1.0)),
+            ("uSteps", 1.0, UniformValue::Int(8)),
+            ("uFog", 0.4, UniformValue::Bool(false)),
+            ("uFog", 1.0, UniformValue::Bool(true)),
+            ("uFree", 0.25, UniformValue::Float(0.25)),
+        ];
+        for (name, unit, want) in cases {
+            set_from_unit(&mut c, &specs, name, unit).unwrap();
+            assert_eq!(c.values[name], want, "{name} {unit}");
+        }
+        assert!(set_from_unit(&mut c, &specs, "uNone", 0.5).is_err());
     }
 
     #[test]

@@ -163,9 +163,18 @@ impl Tempo {
         changed.then_some(bpm)
     }
 
-    /// MIDI start/stop (0xFA/0xFC): the clock's ticks count afresh.
+    /// MIDI continue/stop (0xFB/0xFC): the clock's ticks count afresh from the beat they
+    /// find.
     pub fn clock_reset(&mut self) {
         self.clock = MidiClock::default();
+    }
+
+    /// MIDI start (0xFA): the song starts over, so the next tick is beat 0.
+    pub fn clock_start(&mut self) {
+        self.clock = MidiClock {
+            counted: Some((0.0, 0)),
+            ..MidiClock::default()
+        };
     }
 }
 
@@ -254,6 +263,24 @@ mod tests {
         assert_eq!(t.tap(110.0, 13.3), None);
         assert_eq!(t.tap(110.25, 13.55), Some(240.0));
         assert_eq!(t.source, TempoSource::Tap);
+    }
+
+    #[test]
+    fn midi_start_counts_the_beat_from_zero() {
+        let mut t = Tempo::new(90.0).unwrap();
+        t.clock_start();
+        let mut last = None;
+        for i in 0..=48 {
+            let now = 10.0 + f64::from(i) * 0.5 / 24.0;
+            last = t.clock_tick(now, now).or(last);
+        }
+        assert!((t.bpm() - 120.0).abs() < 1e-6, "{}", t.bpm());
+        assert!(
+            (t.beats_at(12.0) - 4.0).abs() < 1e-9,
+            "{}",
+            t.beats_at(12.0)
+        );
+        assert_eq!(last, Some(t.bpm()));
     }
 
     #[test]

@@ -148,6 +148,9 @@ pub struct Preset {
     /// answers to `/NAME`.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub osc: BTreeMap<String, String>,
+    /// Control → the MIDI source that moves it (`uBlend = "cc 1"`), learnt or written.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub midi: BTreeMap<String, crate::midi_source::Source>,
 }
 
 /// Why a preset is unusable.

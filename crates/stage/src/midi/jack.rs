@@ -1,0 +1,438 @@
+//! JACK's MIDI, loaded at run time (`libjack.so.0` through libloading): the build needs no
+//! JACK headers and a machine without JACK runs without MIDI. A [`Client`] has one MIDI
+//! port: an input handing each event to a callback on JACK's process thread, or an output
+//! that writes queued messages and, for tests and benchmarks, a MIDI clock at exact frames.
+
+use std::collections::VecDeque;
+use std::ffi::{c_char, c_int, c_ulong, c_void, CStr, CString};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+const NO_START_SERVER: c_int = 0x01;
+const SERVER_NAME: c_int = 0x04;
+const PORT_IS_INPUT: c_ulong = 0x1;
+const PORT_IS_OUTPUT: c_ulong = 0x2;
+const MIDI_TYPE: &CStr = c"8 bit raw midi";
+
+type ClientOpen = unsafe extern "C" fn(*const c_char, c_int, *mut c_int, ...) -> *mut c_void;
+type ClientFn = unsafe extern "C" fn(*mut c_void) -> c_int;
+type Process = unsafe extern "C" fn(u32, *mut c_void) -> c_int;
+type Shutdown = unsafe extern "C" fn(*mut c_void);
+type SetProcess = unsafe extern "C" fn(*mut c_void, Process, *mut c_void) -> c_int;
+type OnShutdown = unsafe extern "C" fn(*mut c_void, Shutdown, *mut c_void);
+type PortRegister = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    *const c_char,
+    c_ulong,
+    c_ulong,
+) -> *mut c_void;
+type PortGetBuffer = unsafe extern "C" fn(*mut c_void, u32) -> *mut c_void;
+type GetPorts =
+    unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char, c_ulong) -> *mut *const c_char;
+type Free = unsafe extern "C" fn(*mut c_void);
+type Connect = unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char) -> c_int;
+type PortName = unsafe extern "C" fn(*mut c_void) -> *const c_char;
+type EventCount = unsafe extern "C" fn(*mut c_void) -> u32;
+type EventGet = unsafe extern "C" fn(*mut MidiEvent, *mut c_void, u32) -> c_int;
+type ClearBuffer = unsafe extern "C" fn(*mut c_void);
+type EventWrite = unsafe extern "C" fn(*mut c_void, u32, *const u8, usize) -> c_int;
+type SampleRate = unsafe extern "C" fn(*mut c_void) -> u32;
+type ErrorFunction = unsafe extern "C" fn(*const c_char);
+type SetErrorFunction = unsafe extern "C" fn(ErrorFunction);
+
+/// `jack_midi_event_t`.
+#[repr(C)]
+struct MidiEvent {
+    time: u32,
+    size: usize,
+    buffer: *mut u8,
+}
+
+/// The functions of libjack marchlab calls.
+struct Api {
+    client_open: ClientOpen,
+    client_close: ClientFn,
+    activate: ClientFn,
+    set_process: SetProcess,
+    on_shutdown: OnShutdown,
+    port_register: PortRegister,
+    port_get_buffer: PortGetBuffer,
+    get_ports: GetPorts,
+    free: Free,
+    connect: Connect,
+    port_name: PortName,
+    event_count: EventCount,
+    event_get: EventGet,
+    clear_buffer: ClearBuffer,
+    event_write: EventWrite,
+    sample_rate: SampleRate,
+    // Last: the functions above live in it.
+    _lib: libloading::Library,
+}
+
+/// libjack's own messages ("cannot connect to server socket") would go to stderr on every
+/// retry; the errors marchlab reports are its own.
+unsafe extern "C" fn quiet(_: *const c_char) {}
+
+/// libjack, loaded once and never unloaded: it keeps threads and global state of its own
+/// that outlive any one client (unloading it under them crashes).
+fn api() -> Result<Arc<Api>, String> {
+    static API: std::sync::OnceLock<Result<Arc<Api>, String>> = std::sync::OnceLock::new();
+    API.get_or_init(|| Api::load().map(Arc::new)).clone()
+}
+
+impl Api {
+    fn load() -> Result<Self, String> {
+        // SAFETY: loading libjack runs its initialisers, which have no preconditions.
+        let lib = unsafe { libloading::Library::new("libjack.so.0") }.map_err(|e| {
+            format!("no JACK library ({e}); install JACK (Debian: jackd2) for MIDI")
+        })?;
+        // SAFETY: each symbol is declared with its C signature from jack/jack.h and
+        // jack/midiport.h.
+        unsafe {
+            let set_error: SetErrorFunction = sym(&lib, b"jack_set_error_function\0")?;
+            set_error(quiet);
+            let set_info: SetErrorFunction = sym(&lib, b"jack_set_info_function\0")?;
+            set_info(quiet);
+            Ok(Self {
+                client_open: sym(&lib, b"jack_client_open\0")?,
+                client_close: sym(&lib, b"jack_client_close\0")?,
+                activate: sym(&lib, b"jack_activate\0")?,
+                set_process: sym(&lib, b"jack_set_process_callback\0")?,
+                on_shutdown: sym(&lib, b"jack_on_shutdown\0")?,
+                port_register: sym(&lib, b"jack_port_register\0")?,
+                port_get_buffer: sym(&lib, b"jack_port_get_buffer\0")?,
+                get_ports: sym(&lib, b"jack_get_ports\0")?,
+                free: sym(&lib, b"jack_free\0")?,
+                connect: sym(&lib, b"jack_connect\0")?,
+                port_name: sym(&lib, b"jack_port_name\0")?,
+                event_count: sym(&lib, b"jack_midi_get_event_count\0")?,
+                event_get: sym(&lib, b"jack_midi_event_get\0")?,
+                clear_buffer: sym(&lib, b"jack_midi_clear_buffer\0")?,
+                event_write: sym(&lib, b"jack_midi_event_write\0")?,
+                sample_rate: sym(&lib, b"jack_get_sample_rate\0")?,
+                _lib: lib,
+            })
+        }
+    }
+}
+
+/// # Safety
+/// `T` is the C signature of the symbol `name`.
+unsafe fn sym<T: Copy>(lib: &libloading::Library, name: &[u8]) -> Result<T, String> {
+    // SAFETY: the caller's promise.
+    unsafe { lib.get::<T>(name) }
+        .map(|s| *s)
+        .map_err(|e| format!("JACK lacks {}: {e}", String::from_utf8_lossy(name)))
+}
+
+/// What an input hands on: the bytes of one event and when it came.
+pub type OnEvent = Box<dyn FnMut(&[u8], Instant) + Send>;
+
+/// Messages an output writes at its next cycle, and a clock it generates.
+#[derive(Default)]
+struct OutQueue {
+    pending: VecDeque<Vec<u8>>,
+    /// Frames between clock ticks, the frame of the next tick, and the ticks left.
+    clock: Option<(f64, f64, u64)>,
+}
+
+enum Role {
+    In(OnEvent),
+    Out(Arc<Mutex<OutQueue>>),
+}
+
+/// What the process callback reads: shared with JACK's thread for the client's life.
+struct Callback {
+    api: Arc<Api>,
+    port: *mut c_void,
+    rate: f64,
+    role: Mutex<Role>,
+    dead: Arc<AtomicBool>,
+}
+
+/// An open JACK client with one MIDI port.
+pub struct Client {
+    api: Arc<Api>,
+    client: *mut c_void,
+    /// The port's full name (`client:port`).
+    pub port_name: String,
+    queue: Option<Arc<Mutex<OutQueue>>>,
+    dead: Arc<AtomicBool>,
+    // Freed after the client is closed (JACK's thread reads it until then).
+    callback: *mut Callback,
+}
+
+// The handle is JACK's: its calls are thread-safe; the callback's state is behind a mutex.
+unsafe impl Send for Client {}
+
+impl Client {
+    /// A client named `name` on the server `server` (`None`: JACK's default, or
+    /// `$JACK_DEFAULT_SERVER`) with a MIDI input; each event goes to `on_event`.
+    pub fn input(name: &str, server: Option<&str>, on_event: OnEvent) -> Result<Self, String> {
+        Self::open(name, server, Role::In(on_event))
+    }
+
+    /// A client with a MIDI output (for tests and benchmarks: what a controller sends).
+    pub fn output(name: &str, server: Option<&str>) -> Result<Self, String> {
+        Self::open(name, server, Role::Out(Arc::default()))
+    }
+
+    fn open(name: &str, server: Option<&str>, role: Role) -> Result<Self, String> {
+        let api = api()?;
+        let cname = CString::new(name).map_err(|e| e.to_string())?;
+        let cserver = server
+            .map(CString::new)
+            .transpose()
+            .map_err(|e| e.to_string())?;
+        let mut status: c_int = 0;
+        // SAFETY: names outlive the call; the server name is passed only with its option.
+        let client = unsafe {
+            match &cserver {
+                Some(s) => (api.client_open)(
+                    cname.as_ptr(),
+                    NO_START_SERVER | SERVER_NAME,
+                    &mut status,
+                    s.as_ptr(),
+                ),
+                None => (api.client_open)(cname.as_ptr(), NO_START_SERVER, &mut status),
+            }
+        };
+        if client.is_null() {
+            return Err(format!(
+                "no JACK server running{} (status {status:#x}); start one (jackd -d alsa, or jackd -d dummy without sound hardware)",
+                server.map(|s| format!(" named `{s}`")).unwrap_or_default()
+            ));
+        }
+        let (flags, port) = match role {
+            Role::In(_) => (PORT_IS_INPUT, c"midi_in"),
+            Role::Out(_) => (PORT_IS_OUTPUT, c"midi_out"),
+        };
+        let close = |why: String| {
+            // SAFETY: the client was opened above and is not used after this.
+            unsafe { (api.client_close)(client) };
+            Err(why)
+        };
+        // SAFETY: the client is open; the names are NUL-terminated.
+        let port =
+            unsafe { (api.port_register)(client, port.as_ptr(), MIDI_TYPE.as_ptr(), flags, 0) };
+        if port.is_null() {
+            return close("JACK refused a MIDI port".into());
+        }
+        // SAFETY: the port belongs to the open client.
+        let port_name = unsafe { text((api.port_name)(port)) };
+        let queue = match &role {
+            Role::Out(q) => Some(q.clone()),
+            Role::In(_) => None,
+        };
+        let dead = Arc::new(AtomicBool::new(false));
+        let callback = Box::into_raw(Box::new(Callback {
+            api: api.clone(),
+            port,
+            // SAFETY: the client is open.
+            rate: f64::from(unsafe { (api.sample_rate)(client) }.max(1)),
+            role: Mutex::new(role),
+            dead: dead.clone(),
+        }));
+        // SAFETY: `callback` stays valid until the client is closed (Drop closes first).
+        let code = unsafe {
+            (api.on_shutdown)(client, on_shutdown, callback.cast());
+            let code = (api.set_process)(client, process, callback.cast());
+            if code == 0 {
+                (api.activate)(client)
+            } else {
+                code
+            }
+        };
+        let this = Self {
+            api,
+            client,
+            port_name,
+            queue,
+            dead,
+            callback,
+        };
+        if code != 0 {
+            return Err(format!("JACK would not start the client (code {code})"));
+        }
+        Ok(this)
+    }
+
+    /// Whether the server has gone away (the client is then useless).
+    pub fn is_dead(&self) -> bool {
+        self.dead.load(Ordering::Relaxed)
+    }
+
+    /// The server's MIDI ports that send (`outputs`) or receive, by full name.
+    pub fn ports(&self, outputs: bool) -> Vec<String> {
+        let flags = if outputs {
+            PORT_IS_OUTPUT
+        } else {
+            PORT_IS_INPUT
+        };
+        // SAFETY: the client is open; the list is freed with jack_free as documented.
+        unsafe {
+            let list =
+                (self.api.get_ports)(self.client, std::ptr::null(), MIDI_TYPE.as_ptr(), flags);
+            if list.is_null() {
+                return Vec::new();
+            }
+            let mut out = Vec::new();
+            let mut i = 0;
+            while !(*list.add(i)).is_null() {
+                out.push(text(*list.add(i)));
+                i += 1;
+            }
+            (self.api.free)(list.cast());
+            out
+        }
+    }
+
+    /// Connect `from` to `to` (full port names); connected already counts as done.
+    pub fn connect(&self, from: &str, to: &str) -> Result<(), String> {
+        let (a, b) = (
+            CString::new(from).map_err(|e| e.to_string())?,
+            CString::new(to).map_err(|e| e.to_string())?,
+        );
+        // SAFETY: the client is open; the names outlive the call.
+        let code = unsafe { (self.api.connect)(self.client, a.as_ptr(), b.as_ptr()) };
+        const EEXIST: c_int = 17;
+        match code {
+            0 | EEXIST => Ok(()),
+            c => Err(format!("JACK could not connect {from} to {to} (code {c})")),
+        }
+    }
+
+    /// An output's messages for its next cycle.
+    pub fn send(&self, bytes: &[u8]) {
+        if let Some(q) = &self.queue {
+            if let Ok(mut q) = q.lock() {
+                q.pending.push_back(bytes.to_vec());
+            }
+        }
+    }
+
+    /// An output sends `ticks` MIDI clock ticks at `bpm` (24 a quarter), each at its exact
+    /// frame, starting at its next cycle.
+    pub fn send_clock(&self, bpm: f64, ticks: u64) {
+        // SAFETY: the callback lives as long as the client.
+        let rate = unsafe { (*self.callback).rate };
+        if let Some(q) = &self.queue {
+            if let Ok(mut q) = q.lock() {
+                q.clock = Some((rate * 60.0 / (bpm * 24.0), 0.0, ticks));
+            }
+        }
+    }
+
+    /// Whether an output has written everything it was given.
+    pub fn sent(&self) -> bool {
+        self.queue.as_ref().is_none_or(|q| {
+            q.lock()
+                .map(|q| q.pending.is_empty() && q.clock.is_none())
+                .unwrap_or(true)
+        })
+    }
+
+    /// Wait until an output has written what it was given (at most `limit`).
+    pub fn flush(&self, limit: Duration) -> bool {
+        let until = Instant::now() + limit;
+        while !self.sent() {
+            if Instant::now() > until || self.is_dead() {
+                return false;
+            }
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        true
+    }
+}
+
+/// The MIDI sources (ports that send) on the server (`None`: the default), for
+/// `marchlab devices`; the error says why there are none.
+pub fn midi_sources(server: Option<&str>) -> Result<Vec<String>, String> {
+    let probe = Client::input("marchlab-devices", server, Box::new(|_, _| {}))?;
+    Ok(probe.ports(true))
+}
+
+impl Drop for Client {
+    fn drop(&mut self) {
+        // SAFETY: closing stops JACK's thread; only then is the callback's state freed.
+        unsafe {
+            (self.api.client_close)(self.client);
+            drop(Box::from_raw(self.callback));
+        }
+    }
+}
+
+/// # Safety
+/// `p` is null or a NUL-terminated string.
+unsafe fn text(p: *const c_char) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        // SAFETY: the caller's promise.
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    }
+}
+
+unsafe extern "C" fn on_shutdown(arg: *mut c_void) {
+    // SAFETY: `arg` is the client's Callback, alive until the client is closed.
+    let cb = unsafe { &*(arg as *const Callback) };
+    cb.dead.store(true, Ordering::Relaxed);
+}
+
+unsafe extern "C" fn process(nframes: u32, arg: *mut c_void) -> c_int {
+    // SAFETY: `arg` is the client's Callback, alive until the client is closed; the
+    // buffer and events are JACK's for this cycle.
+    unsafe {
+        // SAFETY: `arg` is the client's Callback, alive until the client is closed.
+        let cb = &*(arg as *const Callback);
+        let buffer = (cb.api.port_get_buffer)(cb.port, nframes);
+        if buffer.is_null() {
+            return 0;
+        }
+        let Ok(mut role) = cb.role.lock() else {
+            return 0;
+        };
+        match &mut *role {
+            Role::In(on_event) => {
+                let now = Instant::now();
+                for i in 0..(cb.api.event_count)(buffer) {
+                    let mut ev = MidiEvent {
+                        time: 0,
+                        size: 0,
+                        buffer: std::ptr::null_mut(),
+                    };
+                    if (cb.api.event_get)(&mut ev, buffer, i) != 0 || ev.buffer.is_null() {
+                        continue;
+                    }
+                    let bytes = std::slice::from_raw_parts(ev.buffer, ev.size);
+                    // The event's frame in this cycle, from the cycle's end (about now).
+                    let ago = f64::from(nframes.saturating_sub(ev.time)) / cb.rate;
+                    let at = now.checked_sub(Duration::from_secs_f64(ago)).unwrap_or(now);
+                    on_event(bytes, at);
+                }
+            }
+            Role::Out(queue) => {
+                (cb.api.clear_buffer)(buffer);
+                let Ok(mut q) = queue.lock() else { return 0 };
+                while let Some(bytes) = q.pending.pop_front() {
+                    (cb.api.event_write)(buffer, 0, bytes.as_ptr(), bytes.len());
+                }
+                if let Some((every, mut next, mut left)) = q.clock.take() {
+                    let end = f64::from(nframes);
+                    while left > 0 && next < end {
+                        (cb.api.event_write)(buffer, next as u32, [0xF8u8].as_ptr(), 1);
+                        next += every;
+                        left -= 1;
+                    }
+                    if left > 0 {
+                        q.clock = Some((every, next - end, left));
+                    }
+                }
+            }
+        }
+        0
+    }
+}

@@ -1,0 +1,196 @@
+//! MIDI through a real MIDI system in userspace (JACK's dummy backend, no hardware) drives
+//! the window: a bound knob moves its slider through its range on the next frame, a key
+//! presses a checkbox, learn binds a knob, the binding survives a save and a reload of the
+//! preset, program changes switch presets, and MIDI clock at 120 BPM gives the tempo and
+//! the beat within 1 % after 4 s.
+
+#[path = "common/xvfb.rs"]
+mod xvfb;
+
+#[path = "common/app.rs"]
+mod app;
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use app::App;
+use marchlab::app::client::field;
+use marchlab_stage::midi::jack::Client;
+use marchlab_stage::midi::server::DummyServer;
+
+/// Red from `uBlend`, green from `uGlow` (range 0..2, so the knob's middle is 1), blue
+/// while `uFlash` is held.
+const TOY: &str = "uniform float uBlend = 0.0; // @slider(0, 1)
+uniform float uGlow = 0.0; // @slider(0, 2)
+uniform bool uFlash = false;
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+    fragColor = vec4(uBlend, uGlow * 0.5, uFlash ? 1.0 : 0.0, 1.0);
+}
+";
+
+fn scene(dir: &Path) {
+    std::fs::write(dir.join("toy.glsl"), TOY).expect("toy");
+    std::fs::write(
+        dir.join("white.glsl"),
+        "void mainImage(out vec4 c, in vec2 p) { c = vec4(1.0); }\n",
+    )
+    .expect("white");
+    std::fs::write(
+        dir.join("a_toy.toml"),
+        "title = \"midi\"\nscene = \"toy.glsl\"\n[midi]\nuBlend = \"cc 1\"\nuFlash = \"note 60\"\n",
+    )
+    .expect("preset");
+    std::fs::write(
+        dir.join("b_white.toml"),
+        "title = \"white\"\nscene = \"white.glsl\"\n",
+    )
+    .expect("preset");
+}
+
+struct Knobs {
+    out: Client,
+    sent: u64,
+}
+
+impl Knobs {
+    /// Send one message (it counts towards `wait-midi`).
+    fn send(&mut self, bytes: &[u8]) {
+        self.out.send(bytes);
+        self.sent += 1;
+    }
+}
+
+fn pixel(app: &mut App, dir: &Path, name: &str) -> [u8; 3] {
+    let px = app.screenshot(&dir.join(name));
+    [px[0], px[1], px[2]]
+}
+
+fn near(got: u8, want: f64) -> bool {
+    (f64::from(got) - want * 255.0).abs() <= 1.5
+}
+
+/// The window's answer once its input has connected our source (it looks 4 times a second).
+fn connected(app: &mut App) -> String {
+    let until = Instant::now() + Duration::from_secs(20);
+    loop {
+        let a = app.cmd("midi");
+        if field(&a, "connected").is_some_and(|c| c.contains("knobs:midi_out")) {
+            return a;
+        }
+        assert!(Instant::now() < until, "never connected: {a}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+#[test]
+fn midi_moves_controls_learns_switches_presets_and_drives_the_tempo() {
+    let jack_name = format!("marchlab-window-{}", std::process::id());
+    let jack =
+        DummyServer::start(&jack_name).unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    scene(tmp.path());
+    let dir = tmp.path().to_string_lossy().into_owned();
+    let preset = tmp.path().join("a_toy.toml");
+    let preset_arg = preset.to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &[
+            "--shaders",
+            &dir,
+            "run",
+            "--preset",
+            &preset_arg,
+            "--size",
+            "64x48",
+            "--midi",
+            "knobs",
+        ],
+        &[("JACK_DEFAULT_SERVER", jack.name.as_str())],
+    );
+    let mut knobs = Knobs {
+        out: Client::output("knobs", Some(&jack.name)).expect("knobs"),
+        sent: 0,
+    };
+    let first = connected(&mut app);
+    assert!(
+        first.contains("bindings=uBlend=cc1,uFlash=note60"),
+        "{first}"
+    );
+    assert_eq!(app.cmd("pause"), "ok");
+
+    // CC 1 = 64: the middle of uBlend's range, on the next frame.
+    knobs.send(&[0xB0, 1, 64]);
+    let a = app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    assert!(a.contains("last=cc1=64@ch1:ok"), "{a}");
+    let px = pixel(&mut app, tmp.path(), "cc.png");
+    assert!(near(px[0], 64.0 / 127.0), "{px:?}");
+
+    // A key held presses uFlash; released, it lets go.
+    knobs.send(&[0x90, 60, 100]);
+    app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    assert!(near(pixel(&mut app, tmp.path(), "on.png")[2], 1.0));
+    knobs.send(&[0x80, 60, 0]);
+    app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    assert!(near(pixel(&mut app, tmp.path(), "off.png")[2], 0.0));
+
+    // Learn: arm uGlow, move CC 7 on channel 2.
+    let a = app.cmd("midi learn uGlow");
+    assert!(a.contains("learn=uGlow"), "{a}");
+    knobs.send(&[0xB1, 7, 127]);
+    let a = app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    assert!(
+        a.contains("uGlow=cc7@ch2") && a.contains("learn=none"),
+        "{a}"
+    );
+    assert!(near(pixel(&mut app, tmp.path(), "learnt.png")[1], 1.0));
+    assert!(app
+        .cmd("midi learn uNope")
+        .starts_with("error: unknown uniform `uNope`"));
+
+    // Saved with the preset, atomically like every preset.
+    let a = app.cmd(&format!("save-preset {preset_arg}"));
+    assert!(a.starts_with("ok"), "{a}");
+    let saved = std::fs::read_to_string(&preset).expect("saved");
+    assert!(
+        saved.contains("[midi]") && saved.contains("uGlow = \"cc 7 ch 2\""),
+        "{saved}"
+    );
+
+    // Program 1 opens the second preset of the folder; program 0 the first again, read
+    // from the file: the learnt binding came back from it.
+    knobs.send(&[0xC0, 1]);
+    app.cmd(&format!("wait-midi {} 30", knobs.sent));
+    assert_eq!(pixel(&mut app, tmp.path(), "white.png"), [255, 255, 255]);
+    knobs.send(&[0xC0, 0]);
+    app.cmd(&format!("wait-midi {} 30", knobs.sent));
+    knobs.send(&[0xB1, 7, 0]);
+    let a = app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    assert!(a.contains("uGlow=cc7@ch2"), "{a}");
+    assert!(near(pixel(&mut app, tmp.path(), "reloaded.png")[1], 0.0));
+    // A program with no preset is refused, nothing changes.
+    knobs.send(&[0xC0, 9]);
+    let a = app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    assert!(a.contains("last=program:9@ch1:refused"), "{a}");
+
+    // MIDI clock: start, then 4 s of ticks at 120 BPM (193 ticks: beat 8 on the last).
+    // Scene time stands still, so the beat is what the ticks count.
+    knobs.send(&[0xFA]);
+    knobs.out.send_clock(120.0, 193);
+    knobs.sent += 193;
+    assert!(
+        knobs.out.flush(Duration::from_secs(20)),
+        "the clock was not sent"
+    );
+    app.cmd(&format!("wait-midi {} 30", knobs.sent));
+    let t = app.cmd("tempo");
+    let bpm: f64 = field(&t, "bpm").and_then(|b| b.parse().ok()).expect("bpm");
+    let beat: f64 = field(&t, "beat")
+        .and_then(|b| b.parse().ok())
+        .expect("beat");
+    assert_eq!(field(&t, "source"), Some("midi-clock"), "{t}");
+    assert!((bpm - 120.0).abs() <= 1.2, "{t}");
+    assert!((beat - 8.0).abs() <= 0.08, "{t}");
+    drop(knobs);
+    assert_eq!(app.cmd("quit"), "ok");
+}
