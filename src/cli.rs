@@ -214,6 +214,11 @@ pub struct StageArgs {
     /// (`marchlab devices` lists them).
     #[arg(long, value_name = "PORT", num_args = 0..=1, default_missing_value = "")]
     pub midi: Option<String>,
+    /// A second, borderless window for the audience showing only the image, fullscreen on
+    /// MONITOR (a number from 1, or part of its name; default: the second monitor, else a
+    /// window). F11 toggles fullscreen, Tab hides the control window's panels.
+    #[arg(long, value_name = "MONITOR", num_args = 0..=1, default_missing_value = "")]
+    pub output_window: Option<String>,
 }
 
 fn parse_bpm(s: &str) -> Result<f64, String> {

@@ -31,3 +31,26 @@ fn devices_lists_alsas_pcms_with_default_first() {
         "{text}"
     );
 }
+
+#[test]
+fn devices_lists_the_midi_sources_on_the_jack_server_or_says_there_is_none() {
+    let name = format!("marchlab-devices-{}", std::process::id());
+    let jack = marchlab_stage::midi::server::DummyServer::start(&name)
+        .unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
+    let _knobs =
+        marchlab_stage::midi::jack::Client::output("knobs", Some(&jack.name)).expect("knobs");
+    let run = |server: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_marchlab"))
+            .arg("devices")
+            .env("JACK_DEFAULT_SERVER", server)
+            .output()
+            .expect("run");
+        assert_eq!(out.status.code(), Some(0));
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let text = run(&jack.name);
+    assert!(text.lines().any(|l| l == "knobs:midi_out"), "{text}");
+    let text = run("marchlab-no-such-server");
+    assert!(text.contains("midi: no JACK server running"), "{text}");
+    assert!(text.contains("marchlab runs without MIDI"), "{text}");
+}

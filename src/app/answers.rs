@@ -25,6 +25,7 @@ impl Session {
             || self.frames.converged_deadline().is_some()
             || self.console.screenshots.iter().any(|(_, console)| *console)
             || !self.console.window_shots.is_empty()
+            || !self.console.output_shots.is_empty()
             || self.console.resize_ack.is_some()
             || self.console.wait_frames.is_some()
             || self.console.wait_osc.is_some()
@@ -160,6 +161,17 @@ impl Session {
         match cmd {
             Command::Screenshot(path) => self.request_screenshot(Some(path)),
             Command::ScreenshotWindow(path) => self.console.window_shots.push(path),
+            Command::ScreenshotOutput(_, _) if !self.ui.output_window => {
+                self.reply("error: no output window; start with run --output-window [MONITOR]")
+            }
+            Command::ScreenshotOutput(path, control) => {
+                self.console.output_shots.push(path);
+                self.console.window_shots.extend(control);
+            }
+            Command::Overlay(on) => {
+                self.ui.hidden = !on;
+                self.reply("ok");
+            }
             Command::Set(name, _) if self.builds.compiled_out.contains(&name) => self.reply(&format!(
                 "error: {name} is compiled out by the enabled effects; turn its effect on first (effect NAME on)"
             )),

@@ -14,6 +14,12 @@ pub enum Command {
     Screenshot(PathBuf),
     /// `screenshot-window PATH`: the whole window, overlay included.
     ScreenshotWindow(PathBuf),
+    /// `screenshot-output PATH [CONTROL_PATH]`: the output window as the audience sees it;
+    /// with CONTROL_PATH the control window too, from the same frame (one answer a file,
+    /// the control window's first).
+    ScreenshotOutput(PathBuf, Option<PathBuf>),
+    /// `overlay on|off`: the control window's panels shown or hidden (Tab).
+    Overlay(bool),
     /// `set NAME VALUE`
     Set(String, String),
     /// `preset NAME`
@@ -171,6 +177,14 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             Ok(Command::ExportShadertoy(p, force))
         }
         Some("screenshot-window") => Ok(Command::ScreenshotWindow(path("screenshot-window PATH")?)),
+        Some("screenshot-output") => {
+            let (a, b) = args::one_or_two_paths(line, "screenshot-output PATH [CONTROL_PATH]")?;
+            Ok(Command::ScreenshotOutput(a, b))
+        }
+        Some("overlay") => match words.get(1..) {
+            Some([w]) => on_off(w).map(Command::Overlay),
+            _ => Err("usage: overlay on|off".into()),
+        },
         Some("set") => {
             if words.len() < 3 {
                 return Err("usage: set NAME VALUE".into());
@@ -360,7 +374,7 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             }
         }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window set preset effect camera time key resize save-preset pause play wait-reload wait-converged wait-frames sound wait-sound budget scale fps frame-log diagnostics path-key path-clear path-play record record-cancel inspect numerics taa quit").into()),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window screenshot-output overlay set preset effect marcher camera time key resize save-preset pause play wait-reload wait-converged wait-frames sound wait-sound budget scale fps frame-log diagnostics path-key path-clear path-play record record-cancel inspect numerics taa osc wait-osc midi wait-midi tempo audio-in wait-audio export-shadertoy quit").into()),
     }
 }
 
@@ -469,6 +483,15 @@ mod tests {
                 Command::Midi(MidiCommand::Learn("uBlend".into())),
             ),
             ("midi learn off", Command::Midi(MidiCommand::LearnOff)),
+            (
+                "screenshot-output out.png",
+                Command::ScreenshotOutput("out.png".into(), None),
+            ),
+            (
+                "screenshot-output out.png \"my shots/c.png\"",
+                Command::ScreenshotOutput("out.png".into(), Some("my shots/c.png".into())),
+            ),
+            ("overlay off", Command::Overlay(false)),
             ("wait-midi 4", Command::WaitMidi(4, 30.0)),
             ("wait-midi 4 2.5", Command::WaitMidi(4, 2.5)),
             ("tempo tap", Command::Tempo(TempoCommand::Tap)),
@@ -580,6 +603,15 @@ mod tests {
             ("midi learn", "usage: midi [learn NAME|learn off]"),
             ("midi forget uBlend", "usage: midi [learn NAME|learn off]"),
             ("wait-midi 0", "N: messages handled in all"),
+            (
+                "screenshot-output",
+                "usage: screenshot-output PATH [CONTROL_PATH]",
+            ),
+            (
+                "screenshot-output a.png b.png c.png",
+                "`c.png` after the second path",
+            ),
+            ("overlay maybe", "use on or off"),
             ("wait-frames 5 1e9", "use 0 to 3600 seconds"),
             ("path-play maybe", "use on or off"),
             (

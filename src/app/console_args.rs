@@ -71,6 +71,24 @@ pub fn path(line: &str, usage: &str) -> Result<PathBuf, ConsoleError> {
     checked_file(p, usage)
 }
 
+/// One path, or two (`screenshot-output FILE [CONTROL_FILE]`), each quoted or one word
+/// (the last may be the rest of the line).
+pub fn one_or_two_paths(
+    line: &str,
+    usage: &str,
+) -> Result<(PathBuf, Option<PathBuf>), ConsoleError> {
+    let (first, after) = split_path(after_command(line), false, usage)?;
+    let first = checked_file(first, usage)?;
+    if after.is_empty() {
+        return Ok((first, None));
+    }
+    let (second, rest) = split_path(after, true, usage)?;
+    if !rest.is_empty() {
+        return Err(format!("`{rest}` after the second path; usage: {usage}").into());
+    }
+    Ok((first, Some(checked_file(second, usage)?)))
+}
+
 /// A path, then optionally `flag` (`export-shadertoy FILE --force`).
 pub fn path_then_flag(
     line: &str,

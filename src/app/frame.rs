@@ -9,14 +9,21 @@ use glow::HasContext;
 
 use super::errors::ScreenshotError;
 use super::gl_window::GlWindow;
+use super::output_window::OutputWindow;
 use super::session::Session;
 use marchlab_capture::capture::{write_still, RenderParams};
 use marchlab_gpu::timing;
 use marchlab_render::engine::FrameClock;
 use marchlab_render::progressive::FrameState;
 
-/// Draw and present one frame.
-pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &mut Session) {
+/// Draw and present one frame: the image at the output window's size when there is one
+/// (else the control window's), the control window with its overlay, then the output.
+pub fn redraw(
+    window: &mut GlWindow,
+    overlay: &mut super::overlay::Overlay,
+    output: Option<&OutputWindow>,
+    s: &mut Session,
+) {
     let start = Instant::now();
     s.stage_step(start);
     s.midi_step();
@@ -26,40 +33,51 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
     let size = window.window.inner_size();
     let gl = window.gl.clone();
     let (w, h) = (size.width, size.height);
+    let [rw, rh] = output
+        .map(OutputWindow::size)
+        .filter(|[a, b]| *a > 0 && *b > 0)
+        .unwrap_or([w, h]);
     let mut shot_params = None;
     let mut drew = false;
-    if w > 0 && h > 0 {
-        let Some(d) = draw_scene(s, &gl, [w, h], dt, start) else {
+    let mut shown = false;
+    if rw > 0 && rh > 0 {
+        let Some(d) = draw_scene(s, &gl, [rw, rh], dt, start) else {
             return;
         };
         drew = d;
         if !s.console.screenshots.is_empty() {
-            shot_params = capture_params(s, &gl, [w, h]);
+            shot_params = capture_params(s, &gl, [rw, rh]);
         }
         // After the capture: a screenshot's sample count is the one its image holds.
         s.frames.finish_frame(Instant::now());
-        s.inspector.window_size = (w, h);
+        s.inspector.window_size = (rw, rh);
         s.inspector_update();
-        overlay.run(&window.window, |ui| super::ui::overlay(ui, s));
-        if let Some(output) = s.frames.output() {
-            if let Err(e) = overlay.paint(&gl, output, [w, h]) {
-                super::log::line(format_args!("warning: the overlay: {e}"));
+        if w > 0 && h > 0 {
+            overlay.run(&window.window, |ui| super::ui::overlay(ui, s));
+            if let Some(image) = s.frames.output() {
+                if let Err(e) = overlay.paint(&gl, image, [w, h]) {
+                    super::log::line(format_args!("warning: the overlay: {e}"));
+                }
+            }
+            s.answer_when_shown(overlay.wants_repaint());
+            shown = true;
+            window_screenshots(s, &gl, [w, h]);
+            if let Err(e) = window.swap() {
+                super::log::line(format_args!("warning: swap failed: {e}"));
             }
         }
-        s.answer_when_shown(overlay.wants_repaint());
-        window_screenshots(s, &gl, [w, h]);
-        if let Err(e) = window.swap() {
-            super::log::line(format_args!("warning: swap failed: {e}"));
+        if let Some(o) = output {
+            present_output(s, window, o);
         }
     }
-    if w == 0 || h == 0 {
+    if !shown {
         // Minimised: no panel to wait for.
         s.answer_when_shown(false);
     }
     let presented = Instant::now();
     let ms = (presented - start).as_secs_f64() * 1e3;
     record_frame(s, drew, presented, ms);
-    finish_screenshots(s, shot_params, [w, h]);
+    finish_screenshots(s, shot_params, [rw, rh]);
     s.after_present(presented, ms, drew);
     s.check_converged(presented);
     s.check_resize((w, h), presented);
@@ -68,8 +86,43 @@ pub fn redraw(window: &mut GlWindow, overlay: &mut super::overlay::Overlay, s: &
     s.check_midi(presented);
     s.check_audio(presented);
     s.check_sound(presented);
-    s.record_step((w, h));
+    s.record_step((rw, rh));
     s.numerics_after_reload();
+}
+
+/// The output window shows the frame; `screenshot-output` reads it as shown.
+fn present_output(s: &mut Session, window: &GlWindow, o: &OutputWindow) {
+    let Some(image) = s.frames.output() else {
+        return;
+    };
+    let shots = std::mem::take(&mut s.console.output_shots);
+    let [w, h] = o.size();
+    if w == 0 || h == 0 {
+        for path in shots {
+            s.screenshot_done(&path, true, Err(ScreenshotError::Minimised));
+        }
+        return;
+    }
+    match o.present(window, image, !shots.is_empty()) {
+        Ok(rows) => {
+            for path in shots {
+                let result = match &rows {
+                    Some(rows) => {
+                        write_still(&path, (w, h), rows, &[]).map_err(ScreenshotError::Write)
+                    }
+                    None => Err(ScreenshotError::Minimised),
+                };
+                s.screenshot_done(&path, true, result);
+            }
+        }
+        Err(e) => {
+            super::log::line(format_args!("warning: {e}"));
+            for path in shots {
+                let why = anyhow::anyhow!("{e}");
+                s.screenshot_done(&path, true, Err(ScreenshotError::Write(why)));
+            }
+        }
+    }
 }
 
 /// Advance the scene time (unless paused) and the fly camera; returns the frame's dt.
@@ -176,28 +229,7 @@ fn capture_params(
 /// `screenshot-window`: the back buffer, overlay included.
 fn window_screenshots(s: &mut Session, gl: &glow::Context, [w, h]: [u32; 2]) {
     for path in std::mem::take(&mut s.console.window_shots) {
-        let mut px = vec![0u8; (w * h * 4) as usize];
-        // SAFETY: reading the current context's default back buffer into a sized buffer.
-        unsafe {
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
-            gl.read_buffer(glow::BACK);
-            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
-            gl.read_pixels(
-                0,
-                0,
-                w as i32,
-                h as i32,
-                glow::RGBA,
-                glow::UNSIGNED_BYTE,
-                glow::PixelPackData::Slice(Some(&mut px)),
-            );
-        }
-        let rows: Vec<u8> = px
-            .chunks_exact((w * 4) as usize)
-            .rev()
-            .flatten()
-            .copied()
-            .collect();
+        let rows = super::output_window::read_back(gl, w, h);
         let result = write_still(&path, (w, h), &rows, &[]).map_err(ScreenshotError::Write);
         s.screenshot_done(&path, true, result);
     }

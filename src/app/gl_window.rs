@@ -28,6 +28,8 @@ pub struct GlWindow {
     pub context: PossiblyCurrentContext,
     /// GL functions of the render context.
     pub gl: Arc<glow::Context>,
+    /// The configuration the surface was made with (a second window's surface needs it).
+    pub config: glutin::config::Config,
 }
 
 /// A context sharing objects with the render context, not current: the worker makes it
@@ -125,6 +127,7 @@ impl GlWindow {
                 surface,
                 context,
                 gl,
+                config,
             },
             SharedContext {
                 context: shared,
@@ -139,6 +142,13 @@ impl GlWindow {
         if let (Some(w), Some(h)) = (NonZeroU32::new(width), NonZeroU32::new(height)) {
             self.surface.resize(&self.context, w, h);
         }
+    }
+
+    /// Draw on this window again (after another window's surface was current).
+    pub fn make_current(&self) -> Result<(), WindowError> {
+        self.context
+            .make_current(&self.surface)
+            .map_err(|e| WindowError::new("cannot make the context current", e))
     }
 
     /// Present.

@@ -1,5 +1,5 @@
 //! Keys and the mouse as the session takes them: flying, Shadertoy's keyboard and
-//! `iMouse`, and the window's shortcuts (Esc, Tab, F12, R, P, T, I: inspect mode).
+//! `iMouse`, and the window's shortcuts (Esc, Tab, F11, F12, R, P, T, B, I: inspect mode).
 
 use winit::keyboard::KeyCode;
 
@@ -27,6 +27,7 @@ impl Session {
             }
             KeyCode::Tab => self.ui.hidden = !self.ui.hidden,
             KeyCode::F12 => self.request_screenshot(None),
+            KeyCode::F11 => self.ui.toggle_fullscreen = true,
             KeyCode::KeyR => self.reset_camera(),
             KeyCode::KeyP => self.clock.paused = !self.clock.paused,
             KeyCode::KeyB => self.tap(std::time::Instant::now()),

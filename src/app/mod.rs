@@ -17,6 +17,7 @@ mod keyboard;
 mod log;
 mod motion;
 mod motion_state;
+mod output_window;
 mod overlay;
 mod session;
 mod sound;
@@ -110,7 +111,37 @@ pub fn run(opts: RunOptions) -> anyhow::Result<()> {
 struct Gfx {
     session: Session,
     overlay: overlay::Overlay,
+    /// The audience's window, whose surface goes before the context.
+    output: Option<output_window::OutputWindow>,
     window: gl_window::GlWindow,
+}
+
+impl Gfx {
+    /// Ask for the next frame from the window that drives frames: the output window when
+    /// there is one (it keeps its rate while the control window is covered or minimised).
+    fn request_redraw(&self) {
+        match &self.output {
+            Some(o) => o.window.request_redraw(),
+            None => self.window.window.request_redraw(),
+        }
+    }
+
+    /// F11: fullscreen or back, for the window that shows the image to the audience.
+    fn toggle_fullscreen(&mut self) {
+        if !std::mem::take(&mut self.session.ui.toggle_fullscreen) {
+            return;
+        }
+        match &self.output {
+            Some(o) => o.toggle_fullscreen(),
+            None => {
+                let w = &self.window.window;
+                let full = w.fullscreen().is_some();
+                w.set_fullscreen(
+                    (!full).then(|| winit::window::Fullscreen::Borderless(w.current_monitor())),
+                );
+            }
+        }
+    }
 }
 
 struct App {
@@ -174,14 +205,60 @@ impl App {
             "marchlab: {} — Esc: scenes, F12: screenshot, WASD/QE + right mouse: fly",
             session.engine.info
         ));
-        window.window.request_redraw();
-        self.gfx = Some(Gfx {
+        let output = match &opts.stage.output_window {
+            Some(asked) => {
+                let o = output_window::OutputWindow::open(event_loop, &window, asked.as_deref())?;
+                session.ui.output_window = true;
+                Some(o)
+            }
+            None => None,
+        };
+        let gfx = Gfx {
             window,
             overlay,
+            output,
             session,
-        });
+        };
+        gfx.request_redraw();
+        self.gfx = Some(gfx);
         Ok(())
     }
+}
+
+/// What the output window's events do: draw frames, follow its size, take the same keys
+/// (F11, Tab, B…); closing it leaves the control window running.
+fn output_event(event_loop: &ActiveEventLoop, gfx: &mut Gfx, event: &WindowEvent) {
+    let s = &mut gfx.session;
+    match event {
+        WindowEvent::CloseRequested => {
+            gfx.output = None;
+            s.ui.output_window = false;
+            log::line(format_args!(
+                "output window closed; the control window shows the image"
+            ));
+        }
+        WindowEvent::Resized(size) => {
+            if let Some(o) = &gfx.output {
+                o.resize(&gfx.window, size.width, size.height);
+            }
+        }
+        WindowEvent::RedrawRequested => {
+            frame::redraw(&mut gfx.window, &mut gfx.overlay, gfx.output.as_ref(), s);
+            after_redraw(event_loop, gfx);
+            return;
+        }
+        WindowEvent::KeyboardInput { event: key, .. } => {
+            if let PhysicalKey::Code(code) = key.physical_key {
+                s.key_event(code, key.state == ElementState::Pressed, key.repeat);
+            }
+        }
+        _ => {}
+    }
+    if s.console.quit {
+        event_loop.exit();
+    }
+    gfx.toggle_fullscreen();
+    gfx.request_redraw();
 }
 
 /// Keep drawing while the image changes; when idle, sleep until an event or the next console
@@ -192,7 +269,7 @@ fn after_redraw(event_loop: &ActiveEventLoop, gfx: &mut Gfx) {
         event_loop.exit();
     } else if !s.frames.idle() || s.wants_frame() || gfx.overlay.wants_repaint() {
         event_loop.set_control_flow(ControlFlow::Poll);
-        gfx.window.window.request_redraw();
+        gfx.request_redraw();
     } else {
         event_loop.set_control_flow(match s.next_deadline() {
             Some(t) => ControlFlow::WaitUntil(t),
@@ -204,7 +281,7 @@ fn after_redraw(event_loop: &ActiveEventLoop, gfx: &mut Gfx) {
 impl ApplicationHandler<UserEvent> for App {
     fn new_events(&mut self, _event_loop: &ActiveEventLoop, cause: StartCause) {
         if let (StartCause::ResumeTimeReached { .. }, Some(gfx)) = (cause, self.gfx.as_ref()) {
-            gfx.window.window.request_redraw();
+            gfx.request_redraw();
         }
     }
 
@@ -215,8 +292,12 @@ impl ApplicationHandler<UserEvent> for App {
         }
     }
 
-    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, id: WindowId, event: WindowEvent) {
         let Some(gfx) = self.gfx.as_mut() else { return };
+        if gfx.output.as_ref().is_some_and(|o| o.window.id() == id) {
+            output_event(event_loop, gfx, &event);
+            return;
+        }
         let response = gfx.overlay.egui.on_window_event(&gfx.window.window, &event);
         let s = &mut gfx.session;
         match &event {
@@ -228,8 +309,13 @@ impl ApplicationHandler<UserEvent> for App {
                 gfx.window.resize(size.width, size.height);
                 s.check_resize((size.width, size.height), Instant::now());
             }
+            WindowEvent::RedrawRequested if gfx.output.is_some() => {
+                // The output window's redraws draw both.
+                gfx.request_redraw();
+                return;
+            }
             WindowEvent::RedrawRequested => {
-                frame::redraw(&mut gfx.window, &mut gfx.overlay, s);
+                frame::redraw(&mut gfx.window, &mut gfx.overlay, None, s);
                 after_redraw(event_loop, gfx);
                 return;
             }
@@ -265,7 +351,8 @@ impl ApplicationHandler<UserEvent> for App {
         if s.console.quit {
             event_loop.exit();
         }
-        gfx.window.window.request_redraw();
+        gfx.toggle_fullscreen();
+        gfx.request_redraw();
     }
 
     fn user_event(&mut self, event_loop: &ActiveEventLoop, event: UserEvent) {
@@ -295,7 +382,7 @@ impl ApplicationHandler<UserEvent> for App {
         if s.console.quit {
             event_loop.exit();
         }
-        gfx.window.window.request_redraw();
+        gfx.request_redraw();
     }
 
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {

@@ -185,8 +185,27 @@ impl Overlay {
     }
 }
 
-// The overlay is premultiplied: over = o + (1 - o.a) * image.
-const COMPOSE_FRAGMENT: &str = "#version 330 core\nuniform sampler2D uImage;\nuniform sampler2D uOverlay;\nout vec4 oColor;\nvoid main() { ivec2 p = ivec2(gl_FragCoord.xy); vec4 o = texelFetch(uOverlay, p, 0); oColor = vec4(o.rgb + (1.0 - o.a) * texelFetch(uImage, p, 0).rgb, 1.0); }\n";
+// The overlay is premultiplied: over = o + (1 - o.a) * image. The image fills `uRect`
+// (window pixels: x, y, width, height), scaled by nearest texel; black around it. At the
+// window's own size the rect is the window and each pixel reads its own texel.
+const COMPOSE_FRAGMENT: &str = "#version 330 core\nuniform sampler2D uImage;\nuniform sampler2D uOverlay;\nuniform vec4 uRect;\nout vec4 oColor;\nvoid main() { ivec2 p = ivec2(gl_FragCoord.xy); vec4 o = texelFetch(uOverlay, p, 0); vec2 size = vec2(textureSize(uImage, 0)); vec2 at = (gl_FragCoord.xy - uRect.xy) * size / uRect.zw; vec3 image = (any(lessThan(at, vec2(0.0))) || any(greaterThanEqual(at, size))) ? vec3(0.0) : texelFetch(uImage, ivec2(at), 0).rgb; oColor = vec4(o.rgb + (1.0 - o.a) * image, 1.0); }\n";
+
+/// Where an image of `image` pixels shows in a window of `window` pixels: as large as fits,
+/// its aspect kept, centred (x, y, width, height from the bottom-left).
+pub fn fit_rect(image: [u32; 2], window: [u32; 2]) -> [f32; 4] {
+    if image == window {
+        return [0.0, 0.0, window[0] as f32, window[1] as f32];
+    }
+    let scale =
+        (window[0] as f32 / image[0].max(1) as f32).min(window[1] as f32 / image[1].max(1) as f32);
+    let (w, h) = (image[0] as f32 * scale, image[1] as f32 * scale);
+    [
+        ((window[0] as f32 - w) / 2.0).round(),
+        ((window[1] as f32 - h) / 2.0).round(),
+        w.round(),
+        h.round(),
+    ]
+}
 
 /// The pass that puts the frame and the overlay on the window.
 struct Compose {
@@ -221,6 +240,9 @@ impl Compose {
                 let loc = gl.get_uniform_location(self.program, name);
                 gl.uniform_1_i32(loc.as_ref(), unit as i32);
             }
+            let [x, y, w, h] = fit_rect([image.width, image.height], size);
+            let loc = gl.get_uniform_location(self.program, "uRect");
+            gl.uniform_4_f32(loc.as_ref(), x, y, w, h);
             gl.bind_vertex_array(Some(self.vao));
             gl.draw_arrays(glow::TRIANGLES, 0, 3);
             gl.bind_vertex_array(None);
@@ -236,6 +258,24 @@ impl Compose {
         unsafe {
             gl.delete_program(self.program);
             gl.delete_vertex_array(self.vao);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fit_rect;
+
+    #[test]
+    fn an_image_fits_the_window_with_its_aspect() {
+        let cases = [
+            ([64, 48], [64, 48], [0.0, 0.0, 64.0, 48.0]),
+            ([1920, 1080], [320, 240], [0.0, 30.0, 320.0, 180.0]),
+            ([1920, 1080], [200, 400], [0.0, 144.0, 200.0, 113.0]),
+            ([100, 100], [300, 100], [100.0, 0.0, 100.0, 100.0]),
+        ];
+        for (image, window, want) in cases {
+            assert_eq!(fit_rect(image, window), want, "{image:?} in {window:?}");
         }
     }
 }

@@ -20,6 +20,10 @@ pub struct UiState {
     pub menu_open: bool,
     /// Overlay hidden (Tab).
     pub hidden: bool,
+    /// An output window is open (`--output-window`).
+    pub output_window: bool,
+    /// F11 was pressed: the window that shows the image goes fullscreen or back.
+    pub toggle_fullscreen: bool,
     /// Presets listed by the open scene menu (read when it opens, not every frame).
     pub menu_presets: Option<Vec<(String, PathBuf, marchlab_scene::preset::Preset)>>,
     /// "Save as" name field.
@@ -285,6 +289,7 @@ impl Session {
     pub fn wants_frame(&self) -> bool {
         !self.console.screenshots.is_empty()
             || !self.console.window_shots.is_empty()
+            || !self.console.output_shots.is_empty()
             || self.live.presenting()
             || self.motion.input.controls.active()
             || self.motion.recording.is_some()

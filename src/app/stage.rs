@@ -23,6 +23,8 @@ pub struct StageOptions {
     pub audio_in: Option<String>,
     /// `--midi [PORT]`: `Some(None)` every MIDI source, `Some(Some(name))` those named like it.
     pub midi: Option<Option<String>>,
+    /// `--output-window [MONITOR]`: `Some(None)` the second monitor (or a window).
+    pub output_window: Option<Option<String>>,
 }
 
 impl Default for StageOptions {
@@ -32,6 +34,7 @@ impl Default for StageOptions {
             osc: None,
             audio_in: None,
             midi: None,
+            output_window: None,
         }
     }
 }

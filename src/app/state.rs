@@ -58,6 +58,8 @@ pub struct ConsoleIo {
     pub screenshots: Vec<(PathBuf, bool)>,
     /// `screenshot-window` requests (overlay included).
     pub window_shots: Vec<PathBuf>,
+    /// `screenshot-output` paths the output window's next frame answers.
+    pub output_shots: Vec<PathBuf>,
     /// A `resize` the window should apply.
     pub resize: Option<(u32, u32)>,
     /// A `resize` whose answer waits until the window has that size (or the deadline).

@@ -305,6 +305,11 @@ fn run_window(project: &Project, args: &crate::cli::RunArgs) -> Result<ExitCode>
                 .midi
                 .clone()
                 .map(|p| Some(p).filter(|p| !p.is_empty())),
+            output_window: args
+                .stage
+                .output_window
+                .clone()
+                .map(|m| Some(m).filter(|m| !m.is_empty())),
         },
     })?;
     Ok(ExitCode::SUCCESS)

@@ -107,6 +107,13 @@ impl App {
         answer
     }
 
+    /// The next answer of a command that answers more than once.
+    pub fn read_answer(&mut self) -> String {
+        let answer = self.client.read_answer().expect("console answer");
+        eprintln!("< {answer}");
+        answer
+    }
+
     /// A screenshot once progressive refinement is done (images compared across states
     /// must have the same number of samples).
     pub fn converged_screenshot(&mut self, path: &Path) -> Vec<u8> {

@@ -17,14 +17,20 @@ pub struct Xvfb {
 
 impl Xvfb {
     /// Start on a free display.
+    #[allow(dead_code)] // Not every test that includes this file opens the default screen.
     pub fn start() -> Self {
+        Self::start_with_screen("1280x800x24")
+    }
+
+    /// Start on a free display whose screen is `screen` (`WxHxDEPTH`).
+    pub fn start_with_screen(screen: &str) -> Self {
         let mut child = Command::new("Xvfb")
             .args([
                 "-displayfd",
                 "1",
                 "-screen",
                 "0",
-                "1280x800x24",
+                screen,
                 "-nolisten",
                 "tcp",
                 "-noreset",

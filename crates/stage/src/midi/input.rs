@@ -107,12 +107,7 @@ impl Drop for Input {
     }
 }
 
-fn supervise(
-    shared: &Arc<Shared>,
-    server: Option<&str>,
-    wanted: Option<&str>,
-    on_event: &Forward,
-) {
+fn supervise(shared: &Arc<Shared>, server: Option<&str>, wanted: Option<&str>, on_event: &Forward) {
     let log = |line: String| {
         if let Ok(mut l) = shared.log.lock() {
             l.push(line);
