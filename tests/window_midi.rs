@@ -15,8 +15,8 @@ use std::time::{Duration, Instant};
 
 use app::App;
 use marchlab::app::client::field;
-use marchlab_stage::midi::jack::Client;
-use marchlab_stage::midi::server::DummyServer;
+use marchlab_stage::jack::Client;
+use marchlab_stage::jack::DummyServer;
 
 /// Red from `uBlend`, green from `uGlow` (range 0..2, so the knob's middle is 1), blue
 /// while `uFlash` is held.

@@ -608,7 +608,7 @@ mod tests {
                 "usage: screenshot-output PATH [CONTROL_PATH]",
             ),
             (
-                "screenshot-output a.png b.png c.png",
+                "screenshot-output a.png \"b.png\" c.png",
                 "`c.png` after the second path",
             ),
             ("overlay maybe", "use on or off"),

@@ -18,7 +18,7 @@ pub fn print() {
         Err(e) => println!("no sound devices: {e}; marchlab runs without sound in or out"),
     }
     println!();
-    match marchlab_stage::midi::jack::midi_sources(None) {
+    match marchlab_stage::jack::midi_sources(None) {
         Ok(list) if list.is_empty() => println!("midi: no MIDI sources on the JACK server"),
         Ok(list) => {
             println!("midi source (for --midi PORT)");

@@ -10,6 +10,10 @@ const FORMAT_S16_LE: c_int = 2;
 const ACCESS_RW_INTERLEAVED: c_int = 3;
 const STREAM_PLAYBACK: c_int = 0;
 const STREAM_CAPTURE: c_int = 1;
+/// Open mode: reads return -EAGAIN instead of blocking (a capture device whose source went
+/// away would otherwise block its reader for ever: ALSA's JACK plugin does).
+const NONBLOCK: c_int = 1;
+const EAGAIN: c_long = 11;
 
 type Open = unsafe extern "C" fn(*mut *mut c_void, *const c_char, c_int, c_int) -> c_int;
 type SetParams =
@@ -19,6 +23,7 @@ type ReadI = unsafe extern "C" fn(*mut c_void, *mut c_void, c_ulong) -> c_long;
 type Recover = unsafe extern "C" fn(*mut c_void, c_int, c_int) -> c_int;
 type Handle = unsafe extern "C" fn(*mut c_void) -> c_int;
 type StrError = unsafe extern "C" fn(c_int) -> *const c_char;
+type Wait = unsafe extern "C" fn(*mut c_void, c_int) -> c_int;
 
 /// An open device: 16-bit stereo at the rate it was opened with, for playback or capture.
 pub struct Pcm {
@@ -30,6 +35,7 @@ pub struct Pcm {
     prepare: Handle,
     close: Handle,
     strerror: StrError,
+    wait: Wait,
     // Last: the functions above live in it.
     _lib: libloading::Library,
 }
@@ -54,7 +60,7 @@ impl Pcm {
         let lib = unsafe { libloading::Library::new("libasound.so.2") }
             .map_err(|e| format!("no ALSA library ({e})"))?;
         // SAFETY: each symbol is declared with its C signature from alsa/pcm.h.
-        let (open, set_params, writei, readi, recover, drop, prepare, close, strerror) = unsafe {
+        let (open, set_params, writei, readi, recover, drop, prepare, close, strerror, wait) = unsafe {
             let sym = |name: &[u8]| -> Result<*mut c_void, String> {
                 lib.get::<*mut c_void>(name)
                     .map(|s| *s)
@@ -70,13 +76,19 @@ impl Pcm {
                 std::mem::transmute::<*mut c_void, Handle>(sym(b"snd_pcm_prepare\0")?),
                 std::mem::transmute::<*mut c_void, Handle>(sym(b"snd_pcm_close\0")?),
                 std::mem::transmute::<*mut c_void, StrError>(sym(b"snd_strerror\0")?),
+                std::mem::transmute::<*mut c_void, Wait>(sym(b"snd_pcm_wait\0")?),
             )
         };
         let cname = CString::new(name).map_err(|e| e.to_string())?;
         let mut pcm = std::ptr::null_mut();
         let why = |code: c_int| error_text(strerror, code);
         // SAFETY: `pcm` receives the handle; the name outlives the call.
-        let code = unsafe { open(&mut pcm, cname.as_ptr(), stream, 0) };
+        let mode = if stream == STREAM_CAPTURE {
+            NONBLOCK
+        } else {
+            0
+        };
+        let code = unsafe { open(&mut pcm, cname.as_ptr(), stream, mode) };
         if code < 0 || pcm.is_null() {
             return Err(format!("cannot open ALSA {name}: {}", why(code)));
         }
@@ -109,6 +121,7 @@ impl Pcm {
             prepare,
             close,
             strerror,
+            wait,
             _lib: lib,
         })
     }
@@ -133,9 +146,10 @@ impl Pcm {
         Ok(())
     }
 
-    /// Read up to `frames.len()` interleaved stereo frames (blocks until some arrive); an
-    /// overrun is recovered from. Returns how many were read.
+    /// Read up to `frames.len()` interleaved stereo frames, waiting up to 100 ms for some to
+    /// arrive (0: none came); an overrun is recovered from. Returns how many were read.
     pub fn read(&mut self, frames: &mut [[i16; 2]]) -> Result<usize, String> {
+        let mut waited = false;
         loop {
             // SAFETY: `frames` has room for frames.len() interleaved stereo frames.
             let n = unsafe {
@@ -147,6 +161,15 @@ impl Pcm {
             };
             if n >= 0 {
                 return Ok((n as usize).min(frames.len()));
+            }
+            if n == -EAGAIN {
+                if waited {
+                    return Ok(0);
+                }
+                // SAFETY: the handle is open; waits at most 100 ms.
+                unsafe { (self.wait)(self.pcm, 100) };
+                waited = true;
+                continue;
             }
             // SAFETY: the handle is open; recover prepares it again after an overrun.
             let code = unsafe { (self.recover)(self.pcm, n as c_int, 1) };

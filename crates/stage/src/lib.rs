@@ -9,6 +9,7 @@ pub mod alsa;
 pub mod audio;
 pub mod control;
 pub mod devices;
+pub mod jack;
 pub mod midi;
 pub mod osc;
 pub mod tempo;

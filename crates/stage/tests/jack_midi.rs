@@ -6,9 +6,9 @@
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
+use marchlab_stage::jack::Client;
+use marchlab_stage::jack::DummyServer;
 use marchlab_stage::midi::input::Input;
-use marchlab_stage::midi::jack::Client;
-use marchlab_stage::midi::server::DummyServer;
 
 /// libjack does not take two servers in one process at once: the tests take turns.
 static ONE_SERVER: std::sync::Mutex<()> = std::sync::Mutex::new(());

@@ -131,19 +131,27 @@ fn run(device: &str, shared: &Mutex<Shared>, stop: &AtomicBool) {
     }
 }
 
-/// Read blocks until stopped (`None`) or the device fails (why). A device that hands
-/// samples out faster than real time (ALSA's file plugin) is paced to real time, as a
-/// microphone is.
+/// A device that hands out nothing for this long has gone (a live input never pauses).
+const SILENT_FOR: Duration = Duration::from_secs(1);
+
+/// Read blocks until stopped (`None`) or the device fails or goes quiet for a second (why).
+/// A device that hands samples out faster than real time (ALSA's file plugin) is paced to
+/// real time, as a microphone is.
 fn read_until_stopped(pcm: &mut Pcm, shared: &Mutex<Shared>, stop: &AtomicBool) -> Option<String> {
     let mut block = vec![[0i16; 2]; BLOCK];
     let started = Instant::now();
     let mut read: u64 = 0;
+    let mut last_data = Instant::now();
     while !stop.load(Ordering::Relaxed) {
         let n = match pcm.read(&mut block) {
-            Ok(0) => return Some("no more samples".into()),
+            Ok(0) if last_data.elapsed() >= SILENT_FOR => {
+                return Some(format!("no samples for {} s", SILENT_FOR.as_secs()))
+            }
+            Ok(0) => continue,
             Ok(n) => n,
             Err(e) => return Some(e),
         };
+        last_data = Instant::now();
         read += n as u64;
         let due = Duration::from_secs_f64(read as f64 / f64::from(RATE));
         if let Some(wait) = due.checked_sub(started.elapsed()) {

@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use super::jack::Client;
+use crate::jack::Client;
 
 /// What the console's `midi` answer shows of the input.
 #[derive(Clone, Debug, Default, PartialEq)]

@@ -4,7 +4,7 @@
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use super::jack::Client;
+use crate::jack::Client;
 
 /// A running `jackd -d dummy`.
 pub struct DummyServer {

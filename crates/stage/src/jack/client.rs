@@ -1,147 +1,38 @@
-//! JACK's MIDI, loaded at run time (`libjack.so.0` through libloading): the build needs no
-//! JACK headers and a machine without JACK runs without MIDI. A [`Client`] has one MIDI
-//! port: an input handing each event to a callback on JACK's process thread, or an output
-//! that writes queued messages and, for tests and benchmarks, a MIDI clock at exact frames.
+//! A JACK client with one port: a MIDI input handing each event to a callback on JACK's
+//! process thread; a MIDI output writing queued messages and, for tests and benchmarks, a
+//! MIDI clock at exact frames; or an audio output playing queued samples or a tone (what
+//! a microphone would hear, for tests and benchmarks).
 
 use std::collections::VecDeque;
-use std::ffi::{c_char, c_int, c_ulong, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-const NO_START_SERVER: c_int = 0x01;
-const SERVER_NAME: c_int = 0x04;
-const PORT_IS_INPUT: c_ulong = 0x1;
-const PORT_IS_OUTPUT: c_ulong = 0x2;
-const MIDI_TYPE: &CStr = c"8 bit raw midi";
-
-type ClientOpen = unsafe extern "C" fn(*const c_char, c_int, *mut c_int, ...) -> *mut c_void;
-type ClientFn = unsafe extern "C" fn(*mut c_void) -> c_int;
-type Process = unsafe extern "C" fn(u32, *mut c_void) -> c_int;
-type Shutdown = unsafe extern "C" fn(*mut c_void);
-type SetProcess = unsafe extern "C" fn(*mut c_void, Process, *mut c_void) -> c_int;
-type OnShutdown = unsafe extern "C" fn(*mut c_void, Shutdown, *mut c_void);
-type PortRegister = unsafe extern "C" fn(
-    *mut c_void,
-    *const c_char,
-    *const c_char,
-    c_ulong,
-    c_ulong,
-) -> *mut c_void;
-type PortGetBuffer = unsafe extern "C" fn(*mut c_void, u32) -> *mut c_void;
-type GetPorts =
-    unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char, c_ulong) -> *mut *const c_char;
-type Free = unsafe extern "C" fn(*mut c_void);
-type Connect = unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char) -> c_int;
-type PortName = unsafe extern "C" fn(*mut c_void) -> *const c_char;
-type EventCount = unsafe extern "C" fn(*mut c_void) -> u32;
-type EventGet = unsafe extern "C" fn(*mut MidiEvent, *mut c_void, u32) -> c_int;
-type ClearBuffer = unsafe extern "C" fn(*mut c_void);
-type EventWrite = unsafe extern "C" fn(*mut c_void, u32, *const u8, usize) -> c_int;
-type SampleRate = unsafe extern "C" fn(*mut c_void) -> u32;
-type ErrorFunction = unsafe extern "C" fn(*const c_char);
-type SetErrorFunction = unsafe extern "C" fn(ErrorFunction);
-
-/// `jack_midi_event_t`.
-#[repr(C)]
-struct MidiEvent {
-    time: u32,
-    size: usize,
-    buffer: *mut u8,
-}
-
-/// The functions of libjack marchlab calls.
-struct Api {
-    client_open: ClientOpen,
-    client_close: ClientFn,
-    activate: ClientFn,
-    set_process: SetProcess,
-    on_shutdown: OnShutdown,
-    port_register: PortRegister,
-    port_get_buffer: PortGetBuffer,
-    get_ports: GetPorts,
-    free: Free,
-    connect: Connect,
-    port_name: PortName,
-    event_count: EventCount,
-    event_get: EventGet,
-    clear_buffer: ClearBuffer,
-    event_write: EventWrite,
-    sample_rate: SampleRate,
-    // Last: the functions above live in it.
-    _lib: libloading::Library,
-}
-
-/// libjack's own messages ("cannot connect to server socket") would go to stderr on every
-/// retry; the errors marchlab reports are its own.
-unsafe extern "C" fn quiet(_: *const c_char) {}
-
-/// libjack, loaded once and never unloaded: it keeps threads and global state of its own
-/// that outlive any one client (unloading it under them crashes).
-fn api() -> Result<Arc<Api>, String> {
-    static API: std::sync::OnceLock<Result<Arc<Api>, String>> = std::sync::OnceLock::new();
-    API.get_or_init(|| Api::load().map(Arc::new)).clone()
-}
-
-impl Api {
-    fn load() -> Result<Self, String> {
-        // SAFETY: loading libjack runs its initialisers, which have no preconditions.
-        let lib = unsafe { libloading::Library::new("libjack.so.0") }.map_err(|e| {
-            format!("no JACK library ({e}); install JACK (Debian: jackd2) for MIDI")
-        })?;
-        // SAFETY: each symbol is declared with its C signature from jack/jack.h and
-        // jack/midiport.h.
-        unsafe {
-            let set_error: SetErrorFunction = sym(&lib, b"jack_set_error_function\0")?;
-            set_error(quiet);
-            let set_info: SetErrorFunction = sym(&lib, b"jack_set_info_function\0")?;
-            set_info(quiet);
-            Ok(Self {
-                client_open: sym(&lib, b"jack_client_open\0")?,
-                client_close: sym(&lib, b"jack_client_close\0")?,
-                activate: sym(&lib, b"jack_activate\0")?,
-                set_process: sym(&lib, b"jack_set_process_callback\0")?,
-                on_shutdown: sym(&lib, b"jack_on_shutdown\0")?,
-                port_register: sym(&lib, b"jack_port_register\0")?,
-                port_get_buffer: sym(&lib, b"jack_port_get_buffer\0")?,
-                get_ports: sym(&lib, b"jack_get_ports\0")?,
-                free: sym(&lib, b"jack_free\0")?,
-                connect: sym(&lib, b"jack_connect\0")?,
-                port_name: sym(&lib, b"jack_port_name\0")?,
-                event_count: sym(&lib, b"jack_midi_get_event_count\0")?,
-                event_get: sym(&lib, b"jack_midi_event_get\0")?,
-                clear_buffer: sym(&lib, b"jack_midi_clear_buffer\0")?,
-                event_write: sym(&lib, b"jack_midi_event_write\0")?,
-                sample_rate: sym(&lib, b"jack_get_sample_rate\0")?,
-                _lib: lib,
-            })
-        }
-    }
-}
-
-/// # Safety
-/// `T` is the C signature of the symbol `name`.
-unsafe fn sym<T: Copy>(lib: &libloading::Library, name: &[u8]) -> Result<T, String> {
-    // SAFETY: the caller's promise.
-    unsafe { lib.get::<T>(name) }
-        .map(|s| *s)
-        .map_err(|e| format!("JACK lacks {}: {e}", String::from_utf8_lossy(name)))
-}
+use super::api::{
+    api, Api, MidiEvent, AUDIO_TYPE, MIDI_TYPE, NO_START_SERVER, PORT_IS_INPUT, PORT_IS_OUTPUT,
+    SERVER_NAME,
+};
 
 /// What an input hands on: the bytes of one event and when it came.
 pub type OnEvent = Box<dyn FnMut(&[u8], Instant) + Send>;
 
-/// Messages an output writes at its next cycle, and a clock it generates.
+/// What an output writes from its next cycle on: MIDI messages and a clock it generates,
+/// or audio samples and a tone under them.
 #[derive(Default)]
 struct OutQueue {
     pending: VecDeque<Vec<u8>>,
     /// Frames between clock ticks, the frame of the next tick, and the ticks left.
     clock: Option<(f64, f64, u64)>,
+    samples: VecDeque<f32>,
+    /// Hz, amplitude and phase (cycles) of a tone played where no samples are queued.
+    tone: Option<(f64, f32, f64)>,
 }
 
 enum Role {
     In(OnEvent),
     Out(Arc<Mutex<OutQueue>>),
+    AudioOut(Arc<Mutex<OutQueue>>),
 }
 
 /// What the process callback reads: shared with JACK's thread for the client's life.
@@ -153,7 +44,7 @@ struct Callback {
     dead: Arc<AtomicBool>,
 }
 
-/// An open JACK client with one MIDI port.
+/// An open JACK client with one port.
 pub struct Client {
     api: Arc<Api>,
     client: *mut c_void,
@@ -178,6 +69,11 @@ impl Client {
     /// A client with a MIDI output (for tests and benchmarks: what a controller sends).
     pub fn output(name: &str, server: Option<&str>) -> Result<Self, String> {
         Self::open(name, server, Role::Out(Arc::default()))
+    }
+
+    /// A client with an audio output (for tests and benchmarks: what a microphone hears).
+    pub fn audio_output(name: &str, server: Option<&str>) -> Result<Self, String> {
+        Self::open(name, server, Role::AudioOut(Arc::default()))
     }
 
     fn open(name: &str, server: Option<&str>, role: Role) -> Result<Self, String> {
@@ -206,9 +102,10 @@ impl Client {
                 server.map(|s| format!(" named `{s}`")).unwrap_or_default()
             ));
         }
-        let (flags, port) = match role {
-            Role::In(_) => (PORT_IS_INPUT, c"midi_in"),
-            Role::Out(_) => (PORT_IS_OUTPUT, c"midi_out"),
+        let (flags, port, kind) = match role {
+            Role::In(_) => (PORT_IS_INPUT, c"midi_in", MIDI_TYPE),
+            Role::Out(_) => (PORT_IS_OUTPUT, c"midi_out", MIDI_TYPE),
+            Role::AudioOut(_) => (PORT_IS_OUTPUT, c"audio_out", AUDIO_TYPE),
         };
         let close = |why: String| {
             // SAFETY: the client was opened above and is not used after this.
@@ -216,15 +113,14 @@ impl Client {
             Err(why)
         };
         // SAFETY: the client is open; the names are NUL-terminated.
-        let port =
-            unsafe { (api.port_register)(client, port.as_ptr(), MIDI_TYPE.as_ptr(), flags, 0) };
+        let port = unsafe { (api.port_register)(client, port.as_ptr(), kind.as_ptr(), flags, 0) };
         if port.is_null() {
-            return close("JACK refused a MIDI port".into());
+            return close("JACK refused the port".into());
         }
         // SAFETY: the port belongs to the open client.
         let port_name = unsafe { text((api.port_name)(port)) };
         let queue = match &role {
-            Role::Out(q) => Some(q.clone()),
+            Role::Out(q) | Role::AudioOut(q) => Some(q.clone()),
             Role::In(_) => None,
         };
         let dead = Arc::new(AtomicBool::new(false));
@@ -326,11 +222,33 @@ impl Client {
         }
     }
 
+    /// An audio output plays `samples` (at the server's rate) from its next cycle, before
+    /// its tone.
+    pub fn play(&self, samples: &[f32]) {
+        if let Some(Ok(mut q)) = self.queue.as_ref().map(|q| q.lock()) {
+            q.samples.extend(samples);
+        }
+    }
+
+    /// An audio output plays a sine of `hz` at `amplitude` where nothing is queued
+    /// (`None`: silence).
+    pub fn tone(&self, tone: Option<(f64, f32)>) {
+        if let Some(Ok(mut q)) = self.queue.as_ref().map(|q| q.lock()) {
+            q.tone = tone.map(|(hz, amp)| (hz, amp, 0.0));
+        }
+    }
+
+    /// The server's sample rate.
+    pub fn rate(&self) -> f64 {
+        // SAFETY: the callback lives as long as the client.
+        unsafe { (*self.callback).rate }
+    }
+
     /// Whether an output has written everything it was given.
     pub fn sent(&self) -> bool {
         self.queue.as_ref().is_none_or(|q| {
             q.lock()
-                .map(|q| q.pending.is_empty() && q.clock.is_none())
+                .map(|q| q.pending.is_empty() && q.clock.is_none() && q.samples.is_empty())
                 .unwrap_or(true)
         })
     }
@@ -384,9 +302,8 @@ unsafe extern "C" fn on_shutdown(arg: *mut c_void) {
 
 unsafe extern "C" fn process(nframes: u32, arg: *mut c_void) -> c_int {
     // SAFETY: `arg` is the client's Callback, alive until the client is closed; the
-    // buffer and events are JACK's for this cycle.
+    // buffer is JACK's for this cycle, of the port's type.
     unsafe {
-        // SAFETY: `arg` is the client's Callback, alive until the client is closed.
         let cb = &*(arg as *const Callback);
         let buffer = (cb.api.port_get_buffer)(cb.port, nframes);
         if buffer.is_null() {
@@ -396,43 +313,78 @@ unsafe extern "C" fn process(nframes: u32, arg: *mut c_void) -> c_int {
             return 0;
         };
         match &mut *role {
-            Role::In(on_event) => {
-                let now = Instant::now();
-                for i in 0..(cb.api.event_count)(buffer) {
-                    let mut ev = MidiEvent {
-                        time: 0,
-                        size: 0,
-                        buffer: std::ptr::null_mut(),
-                    };
-                    if (cb.api.event_get)(&mut ev, buffer, i) != 0 || ev.buffer.is_null() {
-                        continue;
-                    }
-                    let bytes = std::slice::from_raw_parts(ev.buffer, ev.size);
-                    // The event's frame in this cycle, from the cycle's end (about now).
-                    let ago = f64::from(nframes.saturating_sub(ev.time)) / cb.rate;
-                    let at = now.checked_sub(Duration::from_secs_f64(ago)).unwrap_or(now);
-                    on_event(bytes, at);
-                }
-            }
-            Role::Out(queue) => {
-                (cb.api.clear_buffer)(buffer);
-                let Ok(mut q) = queue.lock() else { return 0 };
-                while let Some(bytes) = q.pending.pop_front() {
-                    (cb.api.event_write)(buffer, 0, bytes.as_ptr(), bytes.len());
-                }
-                if let Some((every, mut next, mut left)) = q.clock.take() {
-                    let end = f64::from(nframes);
-                    while left > 0 && next < end {
-                        (cb.api.event_write)(buffer, next as u32, [0xF8u8].as_ptr(), 1);
-                        next += every;
-                        left -= 1;
-                    }
-                    if left > 0 {
-                        q.clock = Some((every, next - end, left));
-                    }
-                }
+            Role::In(on_event) => midi_in(cb, buffer, nframes, on_event),
+            Role::Out(queue) => midi_out(cb, buffer, nframes, queue),
+            Role::AudioOut(queue) => {
+                let out = std::slice::from_raw_parts_mut(buffer.cast::<f32>(), nframes as usize);
+                audio_out(cb.rate, out, queue);
             }
         }
-        0
+    }
+    0
+}
+
+/// # Safety
+/// `buffer` is this cycle's MIDI input buffer.
+unsafe fn midi_in(cb: &Callback, buffer: *mut c_void, nframes: u32, on_event: &mut OnEvent) {
+    let now = Instant::now();
+    // SAFETY: the caller's promise; each event's bytes are JACK's for this cycle.
+    unsafe {
+        for i in 0..(cb.api.event_count)(buffer) {
+            let mut ev = MidiEvent {
+                time: 0,
+                size: 0,
+                buffer: std::ptr::null_mut(),
+            };
+            if (cb.api.event_get)(&mut ev, buffer, i) != 0 || ev.buffer.is_null() {
+                continue;
+            }
+            let bytes = std::slice::from_raw_parts(ev.buffer, ev.size);
+            // The event's frame in this cycle, from the cycle's end (about now).
+            let ago = f64::from(nframes.saturating_sub(ev.time)) / cb.rate;
+            let at = now.checked_sub(Duration::from_secs_f64(ago)).unwrap_or(now);
+            on_event(bytes, at);
+        }
+    }
+}
+
+/// # Safety
+/// `buffer` is this cycle's MIDI output buffer.
+unsafe fn midi_out(cb: &Callback, buffer: *mut c_void, nframes: u32, queue: &Mutex<OutQueue>) {
+    // SAFETY: the caller's promise; the bytes written are ours, copied by JACK.
+    unsafe {
+        (cb.api.clear_buffer)(buffer);
+        let Ok(mut q) = queue.lock() else { return };
+        while let Some(bytes) = q.pending.pop_front() {
+            (cb.api.event_write)(buffer, 0, bytes.as_ptr(), bytes.len());
+        }
+        if let Some((every, mut next, mut left)) = q.clock.take() {
+            let end = f64::from(nframes);
+            while left > 0 && next < end {
+                (cb.api.event_write)(buffer, next as u32, [0xF8u8].as_ptr(), 1);
+                next += every;
+                left -= 1;
+            }
+            if left > 0 {
+                q.clock = Some((every, next - end, left));
+            }
+        }
+    }
+}
+
+/// Queued samples first, then the tone, else silence.
+fn audio_out(rate: f64, out: &mut [f32], queue: &Mutex<OutQueue>) {
+    let Ok(mut q) = queue.lock() else { return };
+    for x in out.iter_mut() {
+        *x = match q.samples.pop_front() {
+            Some(v) => v,
+            None => match &mut q.tone {
+                Some((hz, amp, phase)) => {
+                    *phase = (*phase + *hz / rate).fract();
+                    *amp * (std::f64::consts::TAU * *phase).sin() as f32
+                }
+                None => 0.0,
+            },
+        };
     }
 }
