@@ -89,6 +89,9 @@ pub enum Command {
     /// The window driven along a camera path: frame times while moving, scale, frames during
     /// a compile, time to converge, idle CPU (needs a display; xvfb-run works).
     BenchInteractive(BenchInteractiveArgs),
+    /// Gesture to screen on stage: OSC message, MIDI CC and sound onset → the first frame
+    /// that shows each (a private JACK server; needs a display: xvfb-run works).
+    BenchLatency(BenchLatencyArgs),
     /// The uncached cost of a program: assemble, compile + link, first draw (headless).
     BenchCompile(marchlab_lab::commands::bench_compile::BenchCompileArgs),
     /// What `marchlab lsp` costs: keystroke to diagnostics against the uncached compile of the
@@ -432,6 +435,36 @@ pub struct BenchExportArgs {
     /// Rounds (each runs every format once, in turn).
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100))]
     pub rounds: u32,
+}
+
+/// `marchlab bench-latency`.
+#[derive(Args, Debug, Clone)]
+pub struct BenchLatencyArgs {
+    /// Events of each kind (OSC, MIDI, sound onset).
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub events: u32,
+    /// The preset the window plays.
+    #[arg(long, default_value = "demo1")]
+    pub preset: String,
+    /// The slider OSC and MIDI move.
+    #[arg(long, default_value = "uAmbient")]
+    pub control: String,
+    /// Window size WxH.
+    #[arg(long, value_parser = parse_size, default_value = "640x360")]
+    pub size: (u32, u32),
+    /// The window's frame budget in ms (its `--budget-ms`).
+    #[arg(long, default_value_t = 33.0, value_parser = parse_budget)]
+    pub budget_ms: f64,
+    /// Events are sent after a random pause of up to this many ms (so they land anywhere
+    /// in a frame).
+    #[arg(long, default_value_t = 40.0)]
+    pub frame_ms_max: f64,
+    /// Frames per cycle of the private JACK server (48 kHz).
+    #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(16..=8192))]
+    pub jack_period: u32,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "md")]
+    pub format: marchlab_lab::report::Format,
 }
 
 /// `marchlab bench-interactive`.

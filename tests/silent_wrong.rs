@@ -435,9 +435,10 @@ fn an_input_of_a_pass_the_json_lacks_reads_black_with_a_warning_and_so_does_an_u
 
 /// A file from another home used to compile as marchlab's own and draw a NaN image with
 /// exit 0. A glslCanvas file (The Book of Shaders) now runs as glslCanvas runs it (its
-/// picture: tests/glslcanvas.rs) and says so in one line; GLSL Sandbox, ISF and VS Code
-/// Shader Toy files are refused by `render` and `check` at the line that shows their
-/// dialect, saying how to port them, and nothing is written.
+/// picture: tests/glslcanvas.rs) and says so in one line, as does a single-pass ISF file
+/// (tests/isf.rs); what is not run yet (GLSL Sandbox's backbuffer, an ISF image input, VS
+/// Code Shader Toy directives) is refused by `render` and `check` at the line that shows it,
+/// saying how to port it, and nothing is written.
 #[test]
 fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
     let tmp = tempfile::tempdir().expect("tmp");
@@ -473,6 +474,23 @@ fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
     );
     assert!((i32::from(bl[2]) - 122).abs() <= 2, "{bl:?}");
     assert!(ok(d, &["check", "book.frag"]).contains("ok book.frag"));
+    // A single-pass ISF generator runs, its input a control set from the command line.
+    write(d, &[("gen.fs", "/*{\n  \"ISFVSN\": \"2\",\n  \"INPUTS\": [ { \"NAME\": \"level\", \"TYPE\": \"float\", \"DEFAULT\": 0.5, \"MIN\": 0, \"MAX\": 1 } ]\n}*/\nvoid main() { gl_FragColor = vec4(isf_FragNormCoord * level, level, 1.0); }\n")]);
+    let out = ok(
+        d,
+        &[
+            "render", "--shader", "gen.fs", "--size", "32x24", "--set", "level=1", "--out",
+            "gen.png",
+        ],
+    );
+    assert!(
+        out.contains("gen.fs:1: note: read as ISF (Interactive Shader Format)"),
+        "{out}"
+    );
+    assert!(!out.contains("also looks like"), "{out}");
+    let tr = pixel(&d.join("gen.png"), 31, 0);
+    assert!(tr[0] > 245 && tr[1] > 245 && tr[2] == 255, "{tr:?}");
+    assert!(ok(d, &["check", "gen.fs"]).contains("ok gen.fs"));
     let cases: [(&str, &str, &str, &str); 3] = [
         (
             "feedback.frag",
@@ -482,9 +500,9 @@ fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
         ),
         (
             "filter.fs",
-            "/*{\n  \"ISFVSN\": \"2\",\n  \"INPUTS\": [ { \"NAME\": \"level\", \"TYPE\": \"float\", \"DEFAULT\": 0.5 } ]\n}*/\nvoid main() { gl_FragColor = vec4(level); }\n",
-            "filter.fs:1: error: `/*{ … } (an ISF JSON header)`: a shader for ISF (Interactive Shader Format)",
-            "RENDERSIZE",
+            "/*{\n  \"ISFVSN\": \"2\",\n  \"INPUTS\": [ { \"NAME\": \"inputImage\", \"TYPE\": \"image\" } ]\n}*/\nvoid main() { gl_FragColor = IMG_THIS_PIXEL(inputImage); }\n",
+            "filter.fs:1: error: input `inputImage` is of TYPE image, not run here yet",
+            "Shadertoy project",
         ),
         (
             "vscode.glsl",

@@ -31,6 +31,7 @@ impl Session {
             || self.console.wait_osc.is_some()
             || self.console.wait_audio.is_some()
             || self.console.wait_midi.is_some()
+            || self.console.wait_level.is_some()
             || self.console.wait_sound.is_some()
             // A recording answers when its file is written; the console keeps answering
             // meanwhile. Only its start (the next frame) holds the queue.
@@ -271,6 +272,11 @@ impl Session {
                 self.check_midi(Instant::now());
             }
             Command::Midi(m) => self.midi_command(m),
+            Command::WaitLevel(level, secs) => {
+                let deadline = Instant::now() + std::time::Duration::from_secs_f64(secs);
+                self.console.wait_level = Some((level, deadline));
+                self.check_level(Instant::now());
+            }
             Command::Osc => {
                 let answer = self.stage.osc_answer();
                 self.reply(&answer);

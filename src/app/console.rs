@@ -99,6 +99,9 @@ pub enum Command {
     Midi(MidiCommand),
     /// `wait-midi N [SECONDS]`: answers once N MIDI messages in all are handled and shown.
     WaitMidi(u64, f64),
+    /// `wait-level LEVEL [SECONDS]`: answers once a presented frame's sound-in level reaches
+    /// LEVEL (0..1).
+    WaitLevel(f64, f64),
     /// `quit`
     Quit,
 }
@@ -298,6 +301,20 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             Some(["learn", name]) => Ok(Command::Midi(MidiCommand::Learn(name.to_string()))),
             _ => Err("usage: midi [learn NAME|learn off]".into()),
         },
+        Some("wait-level") => {
+            let usage = "wait-level LEVEL [SECONDS]";
+            let level = words
+                .get(1)
+                .and_then(|s| s.parse::<f64>().ok())
+                .filter(|l| (0.0..=1.0).contains(l))
+                .ok_or_else(|| format!("usage: {usage} (LEVEL: an RMS from 0 to 1)"))?;
+            let secs = match &words[2..] {
+                [] => 30.0,
+                [t] => args::seconds(words[0], t)?,
+                _ => return Err(format!("usage: {usage}").into()),
+            };
+            Ok(Command::WaitLevel(level, secs))
+        }
         Some("wait-midi") => {
             let usage = "wait-midi N [SECONDS]";
             let n = words
@@ -374,7 +391,7 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             }
         }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window screenshot-output overlay set preset effect marcher camera time key resize save-preset pause play wait-reload wait-converged wait-frames sound wait-sound budget scale fps frame-log diagnostics path-key path-clear path-play record record-cancel inspect numerics taa osc wait-osc midi wait-midi tempo audio-in wait-audio export-shadertoy quit").into()),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window screenshot-output overlay set preset effect marcher camera time key resize save-preset pause play wait-reload wait-converged wait-frames sound wait-sound budget scale fps frame-log diagnostics path-key path-clear path-play record record-cancel inspect numerics taa osc wait-osc midi wait-midi tempo audio-in wait-audio wait-level export-shadertoy quit").into()),
     }
 }
 
@@ -493,6 +510,7 @@ mod tests {
             ),
             ("overlay off", Command::Overlay(false)),
             ("wait-midi 4", Command::WaitMidi(4, 30.0)),
+            ("wait-level 0.1 2", Command::WaitLevel(0.1, 2.0)),
             ("wait-midi 4 2.5", Command::WaitMidi(4, 2.5)),
             ("tempo tap", Command::Tempo(TempoCommand::Tap)),
             ("tempo 128.5", Command::Tempo(TempoCommand::Set(128.5))),
@@ -603,6 +621,7 @@ mod tests {
             ("midi learn", "usage: midi [learn NAME|learn off]"),
             ("midi forget uBlend", "usage: midi [learn NAME|learn off]"),
             ("wait-midi 0", "N: messages handled in all"),
+            ("wait-level 2", "LEVEL: an RMS from 0 to 1"),
             (
                 "screenshot-output",
                 "usage: screenshot-output PATH [CONTROL_PATH]",

@@ -85,6 +85,7 @@ pub fn redraw(
     s.check_osc(presented);
     s.check_midi(presented);
     s.check_audio(presented);
+    s.check_level(presented);
     s.check_sound(presented);
     s.record_step((rw, rh));
     s.numerics_after_reload();

@@ -310,6 +310,7 @@ impl Session {
             self.console.wait_osc.map(|(_, t)| t),
             self.console.wait_audio.map(|(_, t)| t),
             self.console.wait_midi.map(|(_, t)| t),
+            self.console.wait_level.map(|(_, t)| t),
             self.console.wait_sound.map(|(_, t)| t),
             self.stage_deadline(),
             // Playing sound: wake to draw the next block in time.

@@ -123,4 +123,29 @@ impl Session {
         }
         self.pump();
     }
+
+    /// Answer a pending `wait-level` once a presented frame's sound-in level (the RMS that
+    /// `@audio(level)` follows) reaches it, or when its time is up.
+    pub fn check_level(&mut self, now: Instant) {
+        let Some((level, deadline)) = self.console.wait_level else {
+            return;
+        };
+        let heard = self.audio.last.as_ref().map_or(0.0, |a| a.level);
+        if self.audio.capture.is_none() && !self.wants_audio() {
+            self.console.wait_level = None;
+            self.reply("error: no sound in: the scene has no @audio uniform or mic channel (or start with --audio-in NAME)");
+        } else if heard >= level {
+            self.console.wait_level = None;
+            let answer = self.audio.answer();
+            self.reply(&answer);
+        } else if now >= deadline {
+            self.console.wait_level = None;
+            self.reply(&format!(
+                "error: timeout (level={heard:.4}, waiting for {level})"
+            ));
+        } else {
+            return;
+        }
+        self.pump();
+    }
 }

@@ -72,6 +72,8 @@ pub struct ConsoleIo {
     pub wait_osc: Option<(u64, Instant)>,
     /// `wait-midi`: MIDI messages handled in all to wait for, and until when.
     pub wait_midi: Option<(u64, Instant)>,
+    /// `wait-level`: the sound-in level to wait for, and until when.
+    pub wait_level: Option<(f64, Instant)>,
     /// `wait-audio`: seconds of sound in to wait for, and until when.
     pub wait_audio: Option<(f64, Instant)>,
     /// A `wait-sound`: the seconds of sound to reach, and its deadline.

@@ -2,6 +2,7 @@
 
 mod bench_export;
 mod bench_interactive;
+mod bench_latency;
 mod bench_moving;
 mod bench_reload;
 mod check;
@@ -133,6 +134,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Library { format }) => library_table(format),
         Some(Command::ExportShadertoy(args)) => export_shadertoy::run(&project, &args),
         Some(Command::Lsp) => marchlab_lsp::serve().map(|()| ExitCode::SUCCESS),
+        Some(Command::BenchLatency(args)) => bench_latency::run(&args),
         Some(Command::Devices) => {
             devices::print();
             Ok(ExitCode::SUCCESS)

@@ -71,6 +71,28 @@ pub fn run_glslcanvas(dir: &Path, shaders: &[Value]) -> Value {
     run_html(dir, &page)
 }
 
+/// ISF's reference renderer (interactive-shader-format 2.9.0, bundled into the checkout's
+/// node_modules by `.ci/run`) drawing each of `shaders` (`{name, code, width, height, time,
+/// values}`) in headless Chromium: its `#result`.
+pub fn run_isf(dir: &Path, shaders: &[Value]) -> Value {
+    let root = super::common::root();
+    let lib = root.join("node_modules/.marchlab/isf.global.js");
+    let lib = std::fs::read_to_string(&lib).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e}; bundle ISF's reference renderer as .ci/run does (npm install interactive-shader-format@2.9.0 esbuild, then esbuild its global.js)",
+            lib.display()
+        )
+    });
+    let page = std::fs::read_to_string(root.join("tests/browser/isf.html"))
+        .expect("isf.html")
+        .replace("/*ISF*/", &lib.replace("</script>", "<\\/script>"))
+        .replace(
+            "/*SHADERS*/[]",
+            &serde_json::to_string(shaders).expect("json"),
+        );
+    run_html(dir, &page)
+}
+
 /// GLSL Sandbox's conventions (tests/browser/glslsandbox.html, written from its documented
 /// host: it has no package) drawing each of `shaders` in headless Chromium: its `#result`.
 pub fn run_glslsandbox(dir: &Path, shaders: &[Value]) -> Value {

@@ -75,7 +75,8 @@ void main() {
 /// The vertex stage of a GLSL ES 1.00 program (a glslCanvas or GLSL Sandbox shader: both
 /// stages must be in one language, and ES 1.00 has no `gl_VertexID`): the full-screen
 /// triangle from attribute [`POSITION_ATTRIBUTE`] ([`crate::Renderer`]'s buffer),
-/// glslCanvas's `v_texcoord` (0..1 across the image) and GLSL Sandbox's `surfacePosition`
+/// glslCanvas's `v_texcoord` and ISF's `isf_FragNormCoord` (0..1 across the image, the
+/// latter written as ISF's reference renderer writes it) and GLSL Sandbox's `surfacePosition`
 /// (its surface: -aspect/2..aspect/2 by -1/2..1/2; `marchlab_Aspect`, a uniform of this
 /// stage only, is width / height).
 const ES1_VERTEX: &str = "#version 100
@@ -83,12 +84,33 @@ attribute vec2 a_position;
 uniform float marchlab_Aspect;
 varying vec2 v_texcoord;
 varying vec2 surfacePosition;
+varying vec2 isf_FragNormCoord;
 void main() {
     gl_Position = vec4(a_position, 0.0, 1.0);
     v_texcoord = a_position * 0.5 + 0.5;
+    isf_FragNormCoord = vec2((gl_Position.x + 1.0) / 2.0, (gl_Position.y + 1.0) / 2.0);
     surfacePosition = a_position * 0.5 * vec2(marchlab_Aspect, 1.0);
 }
 ";
+
+/// GLSL ES 1.00 has no uniform initializers; marchlab reads them as the controls' defaults
+/// (ISF inputs are declared so) and sets the values itself, so the driver is given the
+/// declarations without them (each line kept, so errors keep their lines).
+pub fn without_uniform_initializers(source: &str) -> String {
+    let mut out = String::with_capacity(source.len());
+    for line in source.split_inclusive('\n') {
+        let t = line.trim_start();
+        let decl = t.starts_with("uniform ") && t.contains('=') && t.contains(';');
+        match (decl, line.find('='), line.find(';')) {
+            (true, Some(eq), Some(semi)) if eq < semi => {
+                out.push_str(line[..eq].trim_end());
+                out.push_str(&line[semi..]);
+            }
+            _ => out.push_str(line),
+        }
+    }
+    out
+}
 
 /// The attribute location of [`ES1_VERTEX`]'s `a_position`.
 pub const POSITION_ATTRIBUTE: u32 = 0;
@@ -144,6 +166,11 @@ impl Program {
             let (source, fallback) = crate::semantics::for_driver(gl, &assembled.source);
             // Both stages in one language: an ES 3.00 pass gets the same vertex stage in ES.
             let es1 = source.starts_with("#version 100");
+            let source = if es1 {
+                without_uniform_initializers(&source)
+            } else {
+                source
+            };
             let vertex = if source.starts_with("#version 300 es") {
                 VERTEX.replacen("#version 330 core", "#version 300 es", 1)
             } else if es1 {

@@ -239,6 +239,21 @@ fn set_es1_uniforms(gl: &glow::Context, program: &mut Program, f: &FrameInputs) 
     set_f(gl, program, "mouse", &mouse);
     set_f(gl, program, "surfaceSize", &[aspect, 1.0]);
     set_f(gl, program, "marchlab_Aspect", &[aspect]);
+    // ISF's, as its reference renderer sets them (one pass: PASSINDEX 0).
+    set_f(gl, program, "RENDERSIZE", &[w, h]);
+    set_f(gl, program, "TIME", &[f.time]);
+    set_f(gl, program, "TIMEDELTA", &[f.time_delta]);
+    set_f(gl, program, "DATE", &f.date);
+    set_i(gl, program, "FRAMEINDEX", f.frame);
+    set_i(gl, program, "PASSINDEX", 0);
+}
+
+/// Set an int uniform, when the program has it.
+fn set_i(gl: &glow::Context, p: &mut Program, name: &str, v: i32) {
+    if let Some(loc) = p.location(gl, name) {
+        // SAFETY: the program is in use on the current context.
+        unsafe { gl.uniform_1_i32(Some(&loc), v) };
+    }
 }
 
 fn set_shadertoy_uniforms(gl: &glow::Context, program: &mut Program, f: &FrameInputs) {

@@ -34,6 +34,8 @@ pub struct AssembleOptions {
     pub shared_defines: Vec<(String, String)>,
     /// A file walked before the entry (a Shadertoy project's `common.glsl`).
     pub prelude: Option<PathBuf>,
+    /// Declarations a dialect's home puts before the file (ISF's), after the defines.
+    pub preamble: Option<String>,
     /// Texts an editor has not saved, read in place of those files.
     pub unsaved: super::Unsaved,
     /// A Shadertoy pass's `iChannel0..3` sampler types (from its bindings).
@@ -181,6 +183,9 @@ fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool) -> String {
     }
     if shadertoy {
         header.push_str(&shadertoy_wrap::preamble(&w.body, &opts.channel_samplers));
+    }
+    if let Some(p) = &opts.preamble {
+        header.push_str(p);
     }
     header
 }

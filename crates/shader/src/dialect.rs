@@ -79,22 +79,24 @@ impl Dialect {
     pub fn runs(self) -> bool {
         matches!(
             self,
-            Self::Marchlab | Self::Shadertoy | Self::GlslCanvas | Self::GlslSandbox
+            Self::Marchlab | Self::Shadertoy | Self::GlslCanvas | Self::GlslSandbox | Self::Isf
         )
     }
 
     /// The `#version` a file of it without one is compiled with, where that is not marchlab's
-    /// or Shadertoy's: GLSL ES 1.00 for glslCanvas and GLSL Sandbox, as WebGL 1 compiles it.
+    /// or Shadertoy's: GLSL ES 1.00 for glslCanvas, GLSL Sandbox and ISF, as WebGL 1 compiles
+    /// it.
     pub fn version(self) -> Option<&'static str> {
-        matches!(self, Self::GlslCanvas | Self::GlslSandbox).then_some("#version 100")
+        matches!(self, Self::GlslCanvas | Self::GlslSandbox | Self::Isf).then_some("#version 100")
     }
 
     /// How to port a file of this dialect to one marchlab runs.
     pub fn port_hint(self) -> &'static str {
         match self {
-            Self::Isf => "port it to a Shadertoy pass: `void mainImage(out vec4 fragColor, in vec2 fragCoord)` with fragCoord / iResolution.xy for isf_FragNormCoord, iResolution.xy for RENDERSIZE and TIME as iTime, each INPUT a uniform with a `// @slider(MIN, MAX)` annotation",
             Self::VsCodeShaderToy => "delete the directive: bind channels with a Shadertoy project folder's shadertoy.toml (docs/shadertoy.md), and write an #iUniform as `uniform float NAME = DEFAULT; // @slider(MIN, MAX)`",
-            Self::Marchlab | Self::Shadertoy | Self::GlslCanvas | Self::GlslSandbox => "",
+            Self::Marchlab | Self::Shadertoy | Self::GlslCanvas | Self::GlslSandbox | Self::Isf => {
+                ""
+            }
         }
     }
 }
@@ -124,6 +126,8 @@ pub fn choose(text: &str, forced: Option<Dialect>) -> Result<Recognised, String>
         return Ok(Recognised {
             also: found
                 .iter()
+                // ISF writes gl_FragColor: that alone is no sign of glslCanvas there.
+                .filter(|c| !(rule.dialect == Dialect::Isf && c.marker.contains("gl_FragColor")))
                 .find(|c| c.dialect != rule.dialect && c.dialect != Dialect::Marchlab)
                 .map(|c| (c.dialect, c.line, c.marker.clone())),
             ..rule

@@ -12,6 +12,7 @@ mod diagnostics;
 pub mod dialect;
 pub mod es1_names;
 pub mod glsl_scan;
+pub mod isf;
 mod located;
 pub mod macros;
 pub mod preprocess;

@@ -220,6 +220,9 @@ pub struct AudioBinding {
     pub attack_s: f64,
     /// Seconds to fall most of the way to a quieter value (`release=`).
     pub release_s: f64,
+    /// `integrate`: the running sum of the smoothed value over seconds (Bonzomatic's
+    /// integrated spectrum, for a band): grows with loudness, never falls back.
+    pub integrate: bool,
 }
 
 /// A feature of the sound in.
@@ -435,9 +438,10 @@ fn parse_annotation(
     }
 }
 
-const AUDIO_USAGE: &str = "write @audio(level), @audio(beat) or @audio(band, LOW_HZ, HIGH_HZ), optionally with attack=SECONDS, release=SECONDS";
+const AUDIO_USAGE: &str = "write @audio(level), @audio(beat) or @audio(band, LOW_HZ, HIGH_HZ), optionally with attack=SECONDS, release=SECONDS and integrate";
 
-/// `(level)`, `(beat)`, `(band, 40, 120)`, each optionally with `attack=…, release=…`.
+/// `(level)`, `(beat)`, `(band, 40, 120)`, each optionally with `attack=…, release=…` and
+/// `integrate`.
 fn parse_audio(args: &str) -> Result<AudioBinding, AnnotationError> {
     let inner = args
         .strip_prefix('(')
@@ -446,7 +450,12 @@ fn parse_audio(args: &str) -> Result<AudioBinding, AnnotationError> {
     let parts: Vec<&str> = inner.split(',').map(str::trim).collect();
     let (mut attack_s, mut release_s) = (AUDIO_ATTACK_S, AUDIO_RELEASE_S);
     let mut plain = Vec::new();
+    let mut integrate = false;
     for p in &parts {
+        if *p == "integrate" {
+            integrate = true;
+            continue;
+        }
         match p.split_once('=') {
             Some((key, v)) => {
                 let v = parse_num(v.trim())
@@ -492,6 +501,7 @@ fn parse_audio(args: &str) -> Result<AudioBinding, AnnotationError> {
         feature,
         attack_s,
         release_s,
+        integrate,
     })
 }
 

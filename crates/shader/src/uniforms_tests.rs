@@ -157,6 +157,7 @@ fn audio_annotations_parse_with_their_times_and_need_no_initializer() {
     let src = "uniform float uKick; // @audio(band, 40, 120)
 uniform float uLevel = 0.0; // @audio(level, attack=0.05, release=1)
 uniform float uBeat2; // @audio(beat, release=0.3)
+uniform float uSpin; // @audio(band, 40, 120, integrate, release=0.2)
 ";
     let (specs, diags) = parse(src);
     assert!(diags.is_empty(), "{diags:?}");
@@ -171,16 +172,28 @@ uniform float uBeat2; // @audio(beat, release=0.3)
                 },
                 attack_s: AUDIO_ATTACK_S,
                 release_s: AUDIO_RELEASE_S,
+                integrate: false,
             }),
             Widget::Audio(AudioBinding {
                 feature: AudioFeature::Level,
                 attack_s: 0.05,
                 release_s: 1.0,
+                integrate: false,
             }),
             Widget::Audio(AudioBinding {
                 feature: AudioFeature::Beat,
                 attack_s: AUDIO_ATTACK_S,
                 release_s: 0.3,
+                integrate: false,
+            }),
+            Widget::Audio(AudioBinding {
+                feature: AudioFeature::Band {
+                    low_hz: 40.0,
+                    high_hz: 120.0
+                },
+                attack_s: AUDIO_ATTACK_S,
+                release_s: 0.2,
+                integrate: true,
             }),
         ]
     );

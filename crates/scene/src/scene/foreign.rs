@@ -41,13 +41,34 @@ pub(super) fn shader_dialect(
         file: entry.to_path_buf(),
         line: found.line,
         message: format!(
-            "`{}`: a shader for {}, a dialect not run here yet (only marchlab's own scenes, Shadertoy passes, glslCanvas and GLSL Sandbox shaders are): {}",
+            "`{}`: a shader for {}, a dialect not run here yet (only marchlab's own scenes, Shadertoy passes, glslCanvas, GLSL Sandbox and single-pass ISF shaders are): {}",
             found.marker,
             found.dialect.title(),
             found.dialect.port_hint()
         ),
     }
     .into())
+}
+
+/// ISF's declarations before `entry` (its header read), or the header's error at its line.
+pub(super) fn isf_preamble(
+    entry: &Path,
+    unsaved: &marchlab_shader::Unsaved,
+) -> Result<String, SceneError> {
+    let text = unsaved
+        .read(entry)
+        .map(|b| String::from_utf8_lossy(&b).into_owned())
+        .unwrap_or_default();
+    marchlab_shader::isf::parse(&text)
+        .map(|isf| isf.preamble)
+        .map_err(|e| {
+            crate::shadertoy::ProjectError::Syntax {
+                file: entry.to_path_buf(),
+                line: e.line,
+                message: e.message,
+            }
+            .into()
+        })
 }
 
 /// A part of a dialect marchlab runs that it does not run yet: its line and what to do
@@ -75,6 +96,7 @@ pub(super) fn dialect_note(entry: &Path, found: &Recognised) -> Option<String> {
     let what = match found.dialect {
         Dialect::GlslCanvas => "GLSL ES 1.00 as WebGL 1 compiles it, u_resolution, u_time, u_delta, u_mouse (pixels) and u_date set as glslCanvas sets them, v_texcoord across the image",
         Dialect::GlslSandbox => "GLSL ES 1.00 as WebGL 1 compiles it, resolution (pixels), time, mouse (0..1) and surfaceSize set as the sandbox sets them, surfacePosition across the surface",
+        Dialect::Isf => "GLSL ES 1.00 as ISF's reference renderer compiles it, RENDERSIZE, TIME, TIMEDELTA, FRAMEINDEX, DATE and PASSINDEX set as it sets them, isf_FragNormCoord across the image, each input a control",
         // marchlab's own and Shadertoy's say so themselves unless there is a choice to name.
         _ if found.also.is_none() && !found.forced => return None,
         Dialect::Shadertoy => "GLSL ES 3.00 with Shadertoy's uniforms",

@@ -295,6 +295,12 @@ impl SceneConfig {
             shared_defines: crate::codes::shared_defines(),
             channel_samplers: Default::default(),
             prelude: None,
+            preamble: match &dialect {
+                Some(d) if d.dialect == marchlab_shader::dialect::Dialect::Isf => {
+                    Some(foreign::isf_preamble(&entry, &self.unsaved)?)
+                }
+                _ => None,
+            },
             unsaved: self.unsaved.clone(),
             version: dialect
                 .as_ref()

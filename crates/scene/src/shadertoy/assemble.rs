@@ -143,6 +143,7 @@ fn assemble_pass(
             _ => ChannelSampler::Flat,
         }),
         prelude: spec.common.clone(),
+        preamble: None,
         unsaved: unsaved.clone(),
         version: None,
     };

@@ -141,6 +141,8 @@ impl BeatDetector {
 #[derive(Clone, Debug, Default)]
 pub struct Followers {
     envelopes: std::collections::BTreeMap<String, Envelope>,
+    /// Running sums of the `integrate` ones.
+    sums: std::collections::BTreeMap<String, f64>,
     beat: BeatDetector,
 }
 
@@ -163,10 +165,18 @@ impl Followers {
             } else {
                 b.attack_s
             };
-            out.push((s.name.clone(), e.step(raw, dt, attack, b.release_s)));
+            let value = e.step(raw, dt, attack, b.release_s);
+            if b.integrate {
+                let sum = self.sums.entry(s.name.clone()).or_default();
+                *sum += value * dt.max(0.0);
+                out.push((s.name.clone(), *sum));
+            } else {
+                out.push((s.name.clone(), value));
+            }
         }
-        self.envelopes
-            .retain(|name, _| specs.iter().any(|s| &s.name == name));
+        let kept = |name: &String| specs.iter().any(|s| &s.name == name);
+        self.envelopes.retain(|name, _| kept(name));
+        self.sums.retain(|name, _| kept(name));
         out
     }
 }

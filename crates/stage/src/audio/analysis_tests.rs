@@ -121,3 +121,21 @@ fn followers_smooth_each_audio_uniform_with_its_own_times() {
     let after = f.step(&specs, &quiet, 0.5)[0].1;
     assert!(close(after, kick * (-1.0f64).exp(), 1e-9), "{after}");
 }
+
+#[test]
+fn an_integrated_band_sums_its_value_over_seconds_and_never_falls() {
+    let src = "uniform float uSpin; // @audio(band, 40, 120, attack=0, release=0, integrate)\n";
+    let specs = marchlab_shader::parse_uniforms(src, &marchlab_shader::SourceMap::new()).0;
+    let mut f = Followers::default();
+    let loud = Analysis::of(&sines(&[(80.0, 0.5)], 1024), RATE);
+    let band = loud.band(40.0, 120.0);
+    let mut last = 0.0;
+    for _ in 0..30 {
+        last = f.step(&specs, &loud, 1.0 / 60.0)[0].1;
+    }
+    // Half a second of the band's value.
+    assert!(close(last, band * 0.5, 1e-9), "{last} vs {}", band * 0.5);
+    let quiet = Analysis::silence(RATE);
+    let held = f.step(&specs, &quiet, 1.0)[0].1;
+    assert!(close(held, last, 1e-12), "silence adds nothing: {held}");
+}

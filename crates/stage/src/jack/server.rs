@@ -14,19 +14,34 @@ pub struct DummyServer {
 }
 
 impl DummyServer {
-    /// Start one named `name` and wait until a client can open on it (at most 20 s).
+    /// Start one named `name` (48 kHz, 256-frame cycles) and wait until a client can open
+    /// on it (at most 20 s).
     pub fn start(name: &str) -> Result<Self, String> {
+        Self::start_with_period(name, 256)
+    }
+
+    /// [`Self::start`] with cycles of `period` frames.
+    pub fn start_with_period(name: &str, period: u32) -> Result<Self, String> {
+        let period = period.to_string();
         let child = Command::new("jackd")
             .args([
                 "-n",
                 name,
+                // Without realtime scheduling a client's cycle can be late on a loaded
+                // machine (llvmpipe takes every core): jackd then runs the cycle without it,
+                // and what it sent in that cycle is lost (bench-latency counts such events).
+                // A longer timeout keeps a starved client from being dropped for good.
+                // (`--sync` waits for a late client instead; in a run here a client's
+                // jack_client_close then hung after another client was killed.)
                 "--no-realtime",
+                "-t",
+                "10000",
                 "-d",
                 "dummy",
                 "-r",
                 "48000",
                 "-p",
-                "256",
+                &period,
             ])
             .stdin(Stdio::null())
             .stdout(Stdio::null())

@@ -1,0 +1,295 @@
+//! ISF (Interactive Shader Format, what VJ hosts read): the JSON header at the top of the
+//! file, v1 files upgraded as the spec says, and the declarations ISF's reference renderer
+//! puts before the code (GLSL ES 1.00: precision, `RENDERSIZE`, `TIME`, `TIMEDELTA`,
+//! `FRAMEINDEX`, `DATE`, `PASSINDEX`, `isf_FragNormCoord`, a uniform per input). Each input
+//! is declared with a marchlab annotation, so it becomes a control: a float a slider from
+//! MIN to MAX, a bool or event a checkbox, a long a slider over its VALUES, a color a colour
+//! picker, a point2D two sliders. The file itself is compiled unchanged (its lines are its
+//! own in every error). Not yet: image, audio and audioFFT inputs, IMPORTED images and more
+//! than one pass, refused at the header's line with what to do.
+
+use std::fmt::Write as _;
+
+use serde_json::Value;
+
+/// What the header declares.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Isf {
+    /// The inputs, in order.
+    pub inputs: Vec<Input>,
+    /// 1 or 2 (a v1 file is read as the spec upgrades it).
+    pub version: u8,
+    /// The GLSL ES 1.00 put before the file (after `#version 100`).
+    pub preamble: String,
+}
+
+/// One input and the control it becomes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Input {
+    /// `NAME`.
+    pub name: String,
+    /// `TYPE` with what the control needs.
+    pub kind: Kind,
+}
+
+/// An input's type.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Kind {
+    /// A slider (or a field without MIN/MAX).
+    Float {
+        /// `DEFAULT` (0 without one).
+        default: f64,
+        /// `MIN`, `MAX`.
+        range: Option<(f64, f64)>,
+    },
+    /// A checkbox (`bool`; `event` is one too, false until set).
+    Bool {
+        /// `DEFAULT`.
+        default: bool,
+    },
+    /// An int from `VALUES` (or `MIN`..`MAX`).
+    Long {
+        /// `DEFAULT` (the first value without one).
+        default: i64,
+        /// The lowest and highest value.
+        range: (i64, i64),
+    },
+    /// A colour picker (vec4).
+    Color {
+        /// `DEFAULT` (transparent black without one).
+        default: [f64; 4],
+    },
+    /// Two sliders (vec2).
+    Point2D {
+        /// `DEFAULT`.
+        default: [f64; 2],
+        /// The lowest `MIN` and highest `MAX` component.
+        range: Option<(f64, f64)>,
+    },
+}
+
+/// Why a file's header cannot be run: its line (1-based) and what to do.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IsfError {
+    /// The line.
+    pub line: usize,
+    /// What is wrong and what to do.
+    pub message: String,
+}
+
+/// The JSON of the header (`/*{ … }*/` at the top) and the line it starts on.
+fn header(text: &str) -> Option<(&str, usize)> {
+    let start = text.find("/*")?;
+    if !text[..start].trim().is_empty() {
+        return None;
+    }
+    let end = start + text[start..].find("*/")?;
+    let line = text[..start].matches('\n').count() + 1;
+    Some((&text[start + 2..end], line))
+}
+
+/// Read `text`'s header; the error names the header's line.
+pub fn parse(text: &str) -> Result<Isf, IsfError> {
+    let (json, line) = header(text).ok_or(IsfError {
+        line: 1,
+        message: "an ISF file opens with its JSON header, /*{ … }*/".into(),
+    })?;
+    let err = |message: String| IsfError { line, message };
+    let meta: Value = serde_json::from_str(json).map_err(|e| {
+        err(format!(
+            "the ISF header is not JSON: {e} (line {} of the header)",
+            e.line()
+        ))
+    })?;
+    let version = if meta.get("PERSISTENT_BUFFERS").is_some()
+        || text.contains("vv_FragNormCoord")
+        || text.contains("vv_vertShaderInit")
+    {
+        1
+    } else {
+        2
+    };
+    refuse_unbuilt(&meta).map_err(err)?;
+    let inputs = match meta.get("INPUTS") {
+        None => Vec::new(),
+        Some(Value::Array(list)) => list
+            .iter()
+            .map(input)
+            .collect::<Result<_, _>>()
+            .map_err(err)?,
+        Some(_) => return Err(err("INPUTS must be a list of inputs".into())),
+    };
+    let preamble = preamble(&inputs, version);
+    Ok(Isf {
+        inputs,
+        version,
+        preamble,
+    })
+}
+
+/// What this ISF host does not do yet, refused rather than drawn wrong.
+fn refuse_unbuilt(meta: &Value) -> Result<(), String> {
+    if let Some(Value::Array(passes)) = meta.get("PASSES") {
+        if passes.len() > 1 || passes.iter().any(|p| p.get("TARGET").is_some()) {
+            return Err("PASSES with a TARGET (multi-pass ISF) is not run here yet; keep the effect to one pass, or port its passes to a Shadertoy project's buffers (docs/shadertoy.md)".into());
+        }
+    }
+    if meta
+        .get("IMPORTED")
+        .is_some_and(|v| v.as_object().is_some_and(|o| !o.is_empty()))
+    {
+        return Err("IMPORTED images are not run here yet; draw the image in the shader, or port it to a Shadertoy project with the image on a channel".into());
+    }
+    Ok(())
+}
+
+fn num(v: Option<&Value>) -> Option<f64> {
+    v.and_then(Value::as_f64).filter(|x| x.is_finite())
+}
+
+fn nums<const N: usize>(v: Option<&Value>) -> Option<[f64; N]> {
+    let list = v?.as_array()?;
+    let mut out = [0.0; N];
+    for (o, x) in out.iter_mut().zip(list) {
+        *o = x.as_f64().filter(|x| x.is_finite())?;
+    }
+    (list.len() >= N).then_some(out)
+}
+
+fn input(v: &Value) -> Result<Input, String> {
+    let name = v
+        .get("NAME")
+        .and_then(Value::as_str)
+        .filter(|n| !n.is_empty() && n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
+        .ok_or("every input needs a NAME that is a GLSL name")?
+        .to_string();
+    let ty = v.get("TYPE").and_then(Value::as_str).unwrap_or("");
+    let range = match (num(v.get("MIN")), num(v.get("MAX"))) {
+        (Some(a), Some(b)) if a < b => Some((a, b)),
+        _ => None,
+    };
+    let kind = match ty {
+        "float" => Kind::Float {
+            default: num(v.get("DEFAULT")).unwrap_or(0.0),
+            range,
+        },
+        "bool" | "event" => Kind::Bool {
+            default: v.get("DEFAULT").is_some_and(|d| d.as_bool().unwrap_or(d.as_f64().unwrap_or(0.0) != 0.0)),
+        },
+        "long" => long(v, range).ok_or_else(|| format!("input `{name}`: a long needs VALUES (or MIN and MAX)"))?,
+        "color" => Kind::Color {
+            default: nums::<4>(v.get("DEFAULT")).unwrap_or([0.0; 4]),
+        },
+        "point2D" => {
+            let (lo, hi) = (nums::<2>(v.get("MIN")), nums::<2>(v.get("MAX")));
+            Kind::Point2D {
+                default: nums::<2>(v.get("DEFAULT")).unwrap_or([0.0; 2]),
+                range: lo.zip(hi).map(|(lo, hi)| (lo[0].min(lo[1]), hi[0].max(hi[1]))).filter(|(a, b)| a < b),
+            }
+        }
+        "image" | "audio" | "audioFFT" => {
+            return Err(format!(
+                "input `{name}` is of TYPE {ty}, not run here yet (only float, bool, event, long, color and point2D are); port the effect to a Shadertoy project with the {} on a channel",
+                if ty == "image" { "image" } else { "sound (a mic or music channel)" }
+            ))
+        }
+        other => return Err(format!("input `{name}`: unknown TYPE `{other}`; ISF's are float, bool, event, long, color, point2D, image, audio, audioFFT")),
+    };
+    Ok(Input { name, kind })
+}
+
+fn long(v: &Value, range: Option<(f64, f64)>) -> Option<Kind> {
+    let values: Vec<i64> = v
+        .get("VALUES")
+        .and_then(Value::as_array)
+        .map(|l| {
+            l.iter()
+                .filter_map(Value::as_f64)
+                .map(|x| x as i64)
+                .collect()
+        })
+        .unwrap_or_default();
+    let (lo, hi) = match (values.iter().min(), values.iter().max()) {
+        (Some(lo), Some(hi)) => (*lo, *hi),
+        _ => range.map(|(a, b)| (a as i64, b as i64))?,
+    };
+    let default = num(v.get("DEFAULT")).map_or(values.first().copied().unwrap_or(lo), |d| d as i64);
+    Some(Kind::Long {
+        default,
+        range: (lo, hi.max(lo + 1)),
+    })
+}
+
+/// A float as GLSL writes it (always with a point).
+fn f(x: f64) -> String {
+    let s = format!("{x}");
+    if s.contains(['.', 'e', 'E', 'n', 'i']) {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+/// The declarations before the file, as the reference renderer writes them, each input
+/// with its marchlab annotation (its initializer is the control's default; GLSL ES 1.00
+/// has none, so marchlab takes it out and sets the value).
+fn preamble(inputs: &[Input], version: u8) -> String {
+    let mut p = String::from(
+        "precision highp float;\nprecision highp int;\nuniform int PASSINDEX;\nuniform vec2 RENDERSIZE;\nvarying vec2 isf_FragNormCoord;\nuniform float TIME;\nuniform float TIMEDELTA;\nuniform int FRAMEINDEX;\nuniform vec4 DATE;\n",
+    );
+    for i in inputs {
+        let n = &i.name;
+        let _ = match &i.kind {
+            Kind::Float { default, range } => match range {
+                Some((lo, hi)) => writeln!(
+                    p,
+                    "uniform float {n} = {}; // @slider({}, {})",
+                    f(*default),
+                    f(*lo),
+                    f(*hi)
+                ),
+                None => writeln!(p, "uniform float {n} = {};", f(*default)),
+            },
+            Kind::Bool { default } => writeln!(p, "uniform bool {n} = {default};"),
+            Kind::Long { default, range } => {
+                writeln!(
+                    p,
+                    "uniform int {n} = {default}; // @slider({}, {})",
+                    range.0, range.1
+                )
+            }
+            Kind::Color {
+                default: [r, g, b, a],
+            } => writeln!(
+                p,
+                "uniform vec4 {n} = vec4({}, {}, {}, {}); // @color",
+                f(*r),
+                f(*g),
+                f(*b),
+                f(*a)
+            ),
+            Kind::Point2D {
+                default: [x, y],
+                range,
+            } => match range {
+                Some((lo, hi)) => writeln!(
+                    p,
+                    "uniform vec2 {n} = vec2({}, {}); // @slider({}, {})",
+                    f(*x),
+                    f(*y),
+                    f(*lo),
+                    f(*hi)
+                ),
+                None => writeln!(p, "uniform vec2 {n} = vec2({}, {});", f(*x), f(*y)),
+            },
+        };
+    }
+    if version == 1 {
+        p.push_str("#define vv_FragNormCoord isf_FragNormCoord\n");
+    }
+    p
+}
+
+#[cfg(test)]
+#[path = "isf_tests.rs"]
+mod tests;

@@ -1,0 +1,103 @@
+use super::*;
+
+#[test]
+fn inputs_become_annotated_uniforms() {
+    let text = r#"/*{
+  "ISFVSN": "2",
+  "INPUTS": [
+    { "NAME": "level", "TYPE": "float", "DEFAULT": 0.5, "MIN": 0, "MAX": 2 },
+    { "NAME": "free", "TYPE": "float" },
+    { "NAME": "on", "TYPE": "bool", "DEFAULT": true },
+    { "NAME": "flash", "TYPE": "event" },
+    { "NAME": "mode", "TYPE": "long", "VALUES": [0, 1, 2], "LABELS": ["a", "b", "c"], "DEFAULT": 1 },
+    { "NAME": "tint", "TYPE": "color", "DEFAULT": [1, 0.5, 0, 1] },
+    { "NAME": "at", "TYPE": "point2D", "DEFAULT": [0.25, 0.75], "MIN": [0, 0], "MAX": [1, 1] }
+  ]
+}*/
+void main() { gl_FragColor = tint * level; }
+"#;
+    let isf = parse(text).expect("an ISF header");
+    assert_eq!(isf.version, 2);
+    assert_eq!(isf.inputs.len(), 7);
+    for line in [
+        "uniform float level = 0.5; // @slider(0.0, 2.0)",
+        "uniform float free = 0.0;",
+        "uniform bool on = true;",
+        "uniform bool flash = false;",
+        "uniform int mode = 1; // @slider(0, 2)",
+        "uniform vec4 tint = vec4(1.0, 0.5, 0.0, 1.0); // @color",
+        "uniform vec2 at = vec2(0.25, 0.75); // @slider(0.0, 1.0)",
+        "uniform vec2 RENDERSIZE;",
+        "uniform int FRAMEINDEX;",
+        "varying vec2 isf_FragNormCoord;",
+    ] {
+        assert!(
+            isf.preamble.lines().any(|l| l == line),
+            "{line} in\n{}",
+            isf.preamble
+        );
+    }
+    // The preamble's uniforms parse as marchlab controls.
+    let (specs, diags) = crate::parse_uniforms(&isf.preamble, &crate::SourceMap::new());
+    assert!(diags.is_empty(), "{diags:?}");
+    assert_eq!(specs.len(), 7, "{specs:?}");
+}
+
+#[test]
+fn a_v1_file_is_upgraded() {
+    let text =
+        "/*{ \"INPUTS\": [] }*/\nvoid main() { gl_FragColor = vec4(vv_FragNormCoord, 0.0, 1.0); }";
+    let isf = parse(text).expect("an ISF header");
+    assert_eq!(isf.version, 1);
+    assert!(isf
+        .preamble
+        .contains("#define vv_FragNormCoord isf_FragNormCoord"));
+}
+
+#[test]
+fn what_is_not_run_yet_is_refused_at_the_headers_line_saying_what_to_do() {
+    let cases = [
+        (
+            "\n\n/*{ \"INPUTS\": [ { \"NAME\": \"inputImage\", \"TYPE\": \"image\" } ] }*/",
+            3,
+            "TYPE image, not run here yet",
+        ),
+        (
+            "/*{ \"INPUTS\": [ { \"NAME\": \"a\", \"TYPE\": \"audioFFT\" } ] }*/",
+            1,
+            "sound (a mic or music channel)",
+        ),
+        (
+            "/*{ \"PASSES\": [ { \"TARGET\": \"buf\" }, {} ] }*/",
+            1,
+            "multi-pass ISF",
+        ),
+        (
+            "/*{ \"IMPORTED\": { \"pic\": { \"PATH\": \"a.png\" } } }*/",
+            1,
+            "IMPORTED images",
+        ),
+        (
+            "/*{ \"INPUTS\": [ { \"NAME\": \"x\", \"TYPE\": \"vec3\" } ] }*/",
+            1,
+            "unknown TYPE `vec3`",
+        ),
+        (
+            "/*{ \"INPUTS\": [ { \"NAME\": \"x y\", \"TYPE\": \"float\" } ] }*/",
+            1,
+            "NAME that is a GLSL name",
+        ),
+        (
+            "/*{ \"INPUTS\": [ { \"NAME\": \"m\", \"TYPE\": \"long\" } ] }*/",
+            1,
+            "VALUES",
+        ),
+        ("/*{ \"INPUTS\": [ , ] }*/", 1, "not JSON"),
+        ("void main() {}", 1, "opens with its JSON header"),
+    ];
+    for (text, line, want) in cases {
+        let e = parse(text).expect_err("refused");
+        assert_eq!(e.line, line, "{text}");
+        assert!(e.message.contains(want), "{text}: {}", e.message);
+    }
+}

@@ -1,0 +1,106 @@
+//! ISF's own picture: our own ISF files (tests/browser/isf/: every input type marchlab runs
+//! at its DEFAULT and set to other values, `isf_FragNormCoord`, `RENDERSIZE`, `TIME`, a v1
+//! file's `vv_FragNormCoord`, a hash and a loop) rendered by marchlab from the file as it is
+//! and by ISF's reference renderer (interactive-shader-format 2.9.0 from npm) in headless
+//! Chromium on the same driver, at two times.
+
+#[path = "common/browser.rs"]
+mod browser;
+mod common;
+
+use marchlab_scene::scene::SceneConfig;
+use marchlab_shader::UniformValue;
+use serde_json::json;
+
+/// Inputs set away from their defaults, in both hosts' terms.
+fn set_values() -> Vec<(&'static str, UniformValue, serde_json::Value)> {
+    vec![
+        ("level", UniformValue::Float(1.0), json!(1.0)),
+        (
+            "tint",
+            UniformValue::Vec(vec![0.9, 0.3, 1.0, 1.0]),
+            json!([0.9, 0.3, 1.0, 1.0]),
+        ),
+        ("rings", UniformValue::Bool(false), json!(false)),
+        ("cells", UniformValue::Int(8), json!(8)),
+        (
+            "center",
+            UniformValue::Vec(vec![0.8, 0.1]),
+            json!([0.8, 0.1]),
+        ),
+    ]
+}
+
+#[test]
+fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
+    let dir = tempfile::tempdir().expect("dir");
+    let mut files: Vec<_> = std::fs::read_dir(common::root().join("tests/browser/isf"))
+        .expect("isf files")
+        .map(|e| e.expect("entry").path())
+        .collect();
+    files.sort();
+    assert!(files.len() >= 2, "{files:?}");
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let (mut shaders, mut wants) = (Vec::new(), Vec::new());
+    for file in &files {
+        let stem = file
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .into_owned();
+        let code = std::fs::read_to_string(file).expect("read");
+        let generator = stem == "generator";
+        for (time, set) in [(0.6, false), (2.3, false), (1.1, false), (1.1, true)] {
+            if (set || time == 1.1) && !generator {
+                continue;
+            }
+            let name = format!(
+                "{stem} at {time} s{}",
+                if set { ", inputs set" } else { "" }
+            );
+            let mut config = SceneConfig::from_shader(file);
+            config.time = time;
+            let mut values = serde_json::Map::new();
+            if set {
+                for (n, ours, theirs) in set_values() {
+                    config.values.insert(n.to_string(), ours);
+                    values.insert(n.to_string(), theirs);
+                }
+            }
+            let assembly = config.assemble(&project).expect("assemble");
+            assert!(
+                assembly
+                    .warnings
+                    .iter()
+                    .any(|w| w.contains("note: read as ISF")),
+                "{name}: {:?}",
+                assembly.warnings
+            );
+            engine.load(&project, &config).expect("load");
+            let image = common::render(&mut engine, &config, common::W, common::H);
+            assert!(
+                common::luminance_spread(&image) > 5.0,
+                "{name}: a flat image"
+            );
+            wants.push((name.clone(), image.color));
+            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "values": values}));
+        }
+    }
+    let result = browser::run_isf(dir.path(), &shaders);
+    let psnrs = browser::psnrs(&result, &wants);
+    eprintln!("{}", browser::report(&psnrs));
+    for (name, db) in &psnrs {
+        assert!(
+            *db >= 40.0,
+            "{name}: {db:.1} dB\n{}",
+            browser::report(&psnrs)
+        );
+    }
+    // The inputs change the picture: a test whose values did nothing could not fail.
+    let at = |n: &str| &wants.iter().find(|(w, _)| w.starts_with(n)).expect(n).1;
+    assert_ne!(
+        at("generator at 1.1 s"),
+        at("generator at 1.1 s, inputs set")
+    );
+}
