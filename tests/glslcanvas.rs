@@ -21,7 +21,7 @@ fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
     assert!(files.len() >= 4, "{files:?}");
     let (shaders, wants) = rendered(&files, "note: read as glslCanvas");
     let result = browser::run_glslcanvas(dir.path(), &shaders);
-    check(&result, &wants);
+    browser::assert_same_pictures(&result, &wants);
 }
 
 #[test]
@@ -31,7 +31,7 @@ fn glsl_sandbox_shaders_give_the_sandboxs_picture_at_two_times() {
     assert!(files.len() >= 2, "{files:?}");
     let (shaders, wants) = rendered(&files, "note: read as GLSL Sandbox");
     let result = browser::run_glslsandbox(dir.path(), &shaders);
-    check(&result, &wants);
+    browser::assert_same_pictures(&result, &wants);
 }
 
 fn shader_files(folder: &str) -> Vec<std::path::PathBuf> {
@@ -81,17 +81,4 @@ fn rendered(
         }
     }
     (shaders, wants)
-}
-
-/// Every page image at least 40 dB from marchlab's of the same name.
-fn check(result: &serde_json::Value, wants: &[(String, Vec<u8>)]) {
-    let psnrs = browser::psnrs(result, wants);
-    eprintln!("{}", browser::report(&psnrs));
-    for (name, db) in &psnrs {
-        assert!(
-            *db >= 40.0,
-            "{name}: {db:.1} dB\n{}",
-            browser::report(&psnrs)
-        );
-    }
 }

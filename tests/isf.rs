@@ -88,15 +88,7 @@ fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
         }
     }
     let result = browser::run_isf(dir.path(), &shaders);
-    let psnrs = browser::psnrs(&result, &wants);
-    eprintln!("{}", browser::report(&psnrs));
-    for (name, db) in &psnrs {
-        assert!(
-            *db >= 40.0,
-            "{name}: {db:.1} dB\n{}",
-            browser::report(&psnrs)
-        );
-    }
+    browser::assert_same_pictures(&result, &wants);
     // The inputs change the picture: a test whose values did nothing could not fail.
     let at = |n: &str| &wants.iter().find(|(w, _)| w.starts_with(n)).expect(n).1;
     assert_ne!(

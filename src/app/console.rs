@@ -265,34 +265,15 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
         }
         Some("wait-converged") => Ok(Command::WaitConverged(wait("wait-converged [SECONDS]", 30.0)?)),
         Some("wait-frames") => {
-            let usage = "wait-frames N [SECONDS]";
-            let n = words
-                .get(1)
-                .and_then(|n| n.parse::<u32>().ok())
-                .filter(|n| (1..=100_000).contains(n))
-                .ok_or_else(|| format!("usage: {usage} (N from 1 to 100000)"))?;
-            let secs = match &words[2..] {
-                [] => 30.0,
-                [s] => args::seconds(words[0], s)?,
-                _ => return Err(format!("usage: {usage}").into()),
-            };
+            let (n, secs) = args::value_then_wait(&words, "wait-frames N [SECONDS]", "N from 1 to 100000", |n: &u32| (1..=100_000).contains(n))?;
             Ok(Command::WaitFrames(n, secs))
         }
         Some("sound") => arity(0, "sound").map(|_| Command::Sound),
         Some("osc") => arity(0, "osc").map(|_| Command::Osc),
         Some("audio-in") => arity(0, "audio-in").map(|_| Command::AudioIn),
         Some("wait-audio") => {
-            let usage = "wait-audio S [SECONDS]";
-            let s = words
-                .get(1)
-                .and_then(|s| s.parse::<f64>().ok())
-                .filter(|s| s.is_finite() && *s >= 0.0 && *s <= MAX_WAIT_S)
-                .ok_or_else(|| format!("usage: {usage} (S: seconds of sound in, 0 to {MAX_WAIT_S})"))?;
-            let secs = match &words[2..] {
-                [] => 30.0,
-                [t] => args::seconds(words[0], t)?,
-                _ => return Err(format!("usage: {usage}").into()),
-            };
+            let what = format!("S: seconds of sound in, 0 to {MAX_WAIT_S}");
+            let (s, secs) = args::value_then_wait(&words, "wait-audio S [SECONDS]", &what, |s: &f64| s.is_finite() && *s >= 0.0 && *s <= MAX_WAIT_S)?;
             Ok(Command::WaitAudio(s, secs))
         }
         Some("midi") => match words.get(1..) {
@@ -302,45 +283,15 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             _ => Err("usage: midi [learn NAME|learn off]".into()),
         },
         Some("wait-level") => {
-            let usage = "wait-level LEVEL [SECONDS]";
-            let level = words
-                .get(1)
-                .and_then(|s| s.parse::<f64>().ok())
-                .filter(|l| (0.0..=1.0).contains(l))
-                .ok_or_else(|| format!("usage: {usage} (LEVEL: an RMS from 0 to 1)"))?;
-            let secs = match &words[2..] {
-                [] => 30.0,
-                [t] => args::seconds(words[0], t)?,
-                _ => return Err(format!("usage: {usage}").into()),
-            };
+            let (level, secs) = args::value_then_wait(&words, "wait-level LEVEL [SECONDS]", "LEVEL: an RMS from 0 to 1", |l: &f64| (0.0..=1.0).contains(l))?;
             Ok(Command::WaitLevel(level, secs))
         }
         Some("wait-midi") => {
-            let usage = "wait-midi N [SECONDS]";
-            let n = words
-                .get(1)
-                .and_then(|n| n.parse::<u64>().ok())
-                .filter(|n| *n >= 1)
-                .ok_or_else(|| format!("usage: {usage} (N: messages handled in all, from 1)"))?;
-            let secs = match &words[2..] {
-                [] => 30.0,
-                [s] => args::seconds(words[0], s)?,
-                _ => return Err(format!("usage: {usage}").into()),
-            };
+            let (n, secs) = args::value_then_wait(&words, "wait-midi N [SECONDS]", "N: messages handled in all, from 1", |n: &u64| *n >= 1)?;
             Ok(Command::WaitMidi(n, secs))
         }
         Some("wait-osc") => {
-            let usage = "wait-osc N [SECONDS]";
-            let n = words
-                .get(1)
-                .and_then(|n| n.parse::<u64>().ok())
-                .filter(|n| *n >= 1)
-                .ok_or_else(|| format!("usage: {usage} (N: messages handled in all, from 1)"))?;
-            let secs = match &words[2..] {
-                [] => 30.0,
-                [s] => args::seconds(words[0], s)?,
-                _ => return Err(format!("usage: {usage}").into()),
-            };
+            let (n, secs) = args::value_then_wait(&words, "wait-osc N [SECONDS]", "N: messages handled in all, from 1", |n: &u64| *n >= 1)?;
             Ok(Command::WaitOsc(n, secs))
         }
         Some("tempo") => match words.get(1..) {

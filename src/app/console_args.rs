@@ -143,6 +143,28 @@ fn checked_file(p: &str, usage: &str) -> Result<PathBuf, ConsoleError> {
     Ok(PathBuf::from(p))
 }
 
+/// `COMMAND VALUE [SECONDS]` of a wait for a value (`wait-frames N`, `wait-osc N`,
+/// `wait-level LEVEL`…): the value where `fits` takes it (else `usage: USAGE (WHAT)`), and the
+/// seconds (default 30).
+pub fn value_then_wait<T: std::str::FromStr>(
+    words: &[&str],
+    usage: &str,
+    what: &str,
+    fits: impl Fn(&T) -> bool,
+) -> Result<(T, f64), ConsoleError> {
+    let value = words
+        .get(1)
+        .and_then(|v| v.parse::<T>().ok())
+        .filter(|v| fits(v))
+        .ok_or_else(|| format!("usage: {usage} ({what})"))?;
+    let secs = match words.get(2..).unwrap_or_default() {
+        [] => 30.0,
+        [s] => seconds(words[0], s)?,
+        _ => return Err(format!("usage: {usage}").into()),
+    };
+    Ok((value, secs))
+}
+
 /// `[SECONDS]` of a wait: `default` when absent, else 0..[`MAX_WAIT_S`], so a typo cannot
 /// block the queue (and `quit`) for ever.
 pub fn wait(words: &[&str], usage: &str, default: f64) -> Result<f64, ConsoleError> {

@@ -165,6 +165,15 @@ pub fn psnrs(result: &Value, wants: &[(String, Vec<u8>)]) -> Vec<(String, f64)> 
         .collect()
 }
 
+/// Every page image at least 40 dB from marchlab's of the same name (the report printed).
+pub fn assert_same_pictures(result: &Value, wants: &[(String, Vec<u8>)]) {
+    let psnrs = psnrs(result, wants);
+    eprintln!("{}", report(&psnrs));
+    for (name, db) in &psnrs {
+        assert!(*db >= 40.0, "{name}: {db:.1} dB\n{}", report(&psnrs));
+    }
+}
+
 /// `name: N dB` lines.
 pub fn report(psnrs: &[(String, f64)]) -> String {
     psnrs

@@ -12,6 +12,17 @@ use std::fmt::Write as _;
 
 use serde_json::Value;
 
+/// The names ISF declares itself.
+const BUILT_INS: [&str; 7] = [
+    "PASSINDEX",
+    "RENDERSIZE",
+    "isf_FragNormCoord",
+    "TIME",
+    "TIMEDELTA",
+    "FRAMEINDEX",
+    "DATE",
+];
+
 /// What the header declares.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Isf {
@@ -110,7 +121,7 @@ pub fn parse(text: &str) -> Result<Isf, IsfError> {
         2
     };
     refuse_unbuilt(&meta).map_err(err)?;
-    let inputs = match meta.get("INPUTS") {
+    let inputs: Vec<Input> = match meta.get("INPUTS") {
         None => Vec::new(),
         Some(Value::Array(list)) => list
             .iter()
@@ -119,6 +130,21 @@ pub fn parse(text: &str) -> Result<Isf, IsfError> {
             .map_err(err)?,
         Some(_) => return Err(err("INPUTS must be a list of inputs".into())),
     };
+    for (k, i) in inputs.iter().enumerate() {
+        if BUILT_INS.contains(&i.name.as_str()) {
+            return Err(err(format!(
+                "input `{}` has the name of one of ISF's own uniforms ({}); rename it",
+                i.name,
+                BUILT_INS.join(", ")
+            )));
+        }
+        if inputs[..k].iter().any(|o| o.name == i.name) {
+            return Err(err(format!(
+                "two inputs are named `{}`; rename one",
+                i.name
+            )));
+        }
+    }
     let preamble = preamble(&inputs, version);
     Ok(Isf {
         inputs,

@@ -94,6 +94,9 @@ fn what_is_not_run_yet_is_refused_at_the_headers_line_saying_what_to_do() {
         ),
         ("/*{ \"INPUTS\": [ , ] }*/", 1, "not JSON"),
         ("void main() {}", 1, "opens with its JSON header"),
+        ("/*{ \"INPUTS\": [ { \"NAME\": \"TIME\", \"TYPE\": \"float\" } ] }*/", 1, "one of ISF's own uniforms"),
+        ("/*{ \"INPUTS\": [ { \"NAME\": \"a\", \"TYPE\": \"float\" }, { \"NAME\": \"a\", \"TYPE\": \"bool\" } ] }*/", 1, "two inputs are named `a`"),
+        ("/*{ \"INPUTS\": { \"NAME\": \"a\" } }*/", 1, "INPUTS must be a list"),
     ];
     for (text, line, want) in cases {
         let e = parse(text).expect_err("refused");

@@ -86,16 +86,8 @@ impl Mapper {
             controller,
             channel: Some(channel),
         };
-        let mut out = Vec::new();
-        if !fine {
-            out.extend(self.learnt(source));
-        }
-        out.extend(
-            self.matching(source)
-                .into_iter()
-                .map(|n| Action::Set(n, unit)),
-        );
-        out
+        // A 14-bit pair's fine part is no knob of its own to learn.
+        self.heard(source, unit, !fine)
     }
 
     fn note(&mut self, channel: u8, note: u8, unit: f64) -> Vec<Action> {
@@ -103,8 +95,14 @@ impl Mapper {
             note,
             channel: Some(channel),
         };
+        // A key learns when pressed, not when released.
+        self.heard(source, unit, unit > 0.0)
+    }
+
+    /// `source` moved to `unit`: what it is bound to follows, after learning it if `learns`.
+    fn heard(&mut self, source: Source, unit: f64, learns: bool) -> Vec<Action> {
         let mut out = Vec::new();
-        if unit > 0.0 {
+        if learns {
             out.extend(self.learnt(source));
         }
         out.extend(
