@@ -170,6 +170,10 @@ pub struct SceneArgs {
     /// Override a uniform: NAME=VALUE (vectors as 1,2,3); repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// Bind a picture (PNG, JPEG) to a sampler by name: an ISF image input, or a preset's
+    /// texture in its place (repeatable).
+    #[arg(long = "image", value_name = "NAME=FILE", value_parser = parse_image)]
+    pub image: Vec<(String, PathBuf)>,
     /// Scene time in seconds (negative times too).
     #[arg(long, value_parser = parse_time, allow_hyphen_values = true)]
     pub time: Option<f64>,
@@ -222,6 +226,23 @@ pub struct StageArgs {
     /// window). F11 toggles fullscreen, Tab hides the control window's panels.
     #[arg(long, value_name = "MONITOR", num_args = 0..=1, default_missing_value = "")]
     pub output_window: Option<String>,
+}
+
+fn parse_image(s: &str) -> Result<(String, PathBuf), String> {
+    match s.split_once('=') {
+        Some((name, file)) if !name.is_empty() && !file.is_empty() => {
+            let path = PathBuf::from(file);
+            if !path.is_file() {
+                return Err(format!(
+                    "{file}: no such picture; give NAME=FILE with a PNG or JPEG that exists"
+                ));
+            }
+            Ok((name.to_string(), path))
+        }
+        _ => Err(format!(
+            "`{s}`: write NAME=FILE, e.g. --image inputImage=photo.png"
+        )),
+    }
 }
 
 fn parse_bpm(s: &str) -> Result<f64, String> {

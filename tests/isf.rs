@@ -1,6 +1,7 @@
 //! ISF's own picture: our own ISF files (tests/browser/isf/: every input type marchlab runs
 //! at its DEFAULT and set to other values, `isf_FragNormCoord`, `RENDERSIZE`, `TIME`, a v1
-//! file's `vv_FragNormCoord`, a hash and a loop) rendered by marchlab from the file as it is
+//! file's `vv_FragNormCoord`, a hash and a loop, a filter reading an image input with each
+//! image function past its edges) rendered by marchlab from the file as it is
 //! and by ISF's reference renderer (interactive-shader-format 2.9.0 from npm) in headless
 //! Chromium on the same driver, at two times.
 
@@ -29,6 +30,24 @@ fn set_values() -> Vec<(&'static str, UniformValue, serde_json::Value)> {
             json!([0.8, 0.1]),
         ),
     ]
+}
+
+/// A picture the size of the output with detail at every texel and at its edges: written as
+/// a PNG for marchlab, and its bytes (top row first) for the page.
+fn test_picture(dir: &std::path::Path) -> (std::path::PathBuf, String) {
+    let (w, h) = (common::W, common::H);
+    let img = image::RgbaImage::from_fn(w, h, |x, y| {
+        let checker = if (x / 3 + y / 2) % 2 == 0 { 200 } else { 40 };
+        image::Rgba([
+            (x * 255 / (w - 1)) as u8,
+            checker,
+            (y * 255 / (h - 1)) as u8,
+            255,
+        ])
+    });
+    let path = dir.join("picture.png");
+    img.save(&path).expect("png");
+    (path, browser::hex(img.as_raw()))
 }
 
 #[test]
@@ -61,6 +80,15 @@ fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
             );
             let mut config = SceneConfig::from_shader(file);
             config.time = time;
+            let mut images = serde_json::Map::new();
+            if stem == "filter" {
+                let (png, hex) = test_picture(dir.path());
+                config.images.push(("inputImage".into(), png));
+                images.insert(
+                    "inputImage".into(),
+                    json!({"width": common::W, "height": common::H, "pixels": hex}),
+                );
+            }
             let mut values = serde_json::Map::new();
             if set {
                 for (n, ours, theirs) in set_values() {
@@ -84,7 +112,7 @@ fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
                 "{name}: a flat image"
             );
             wants.push((name.clone(), image.color));
-            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "values": values}));
+            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "values": values, "images": images}));
         }
     }
     let result = browser::run_isf(dir.path(), &shaders);

@@ -501,8 +501,8 @@ fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
         (
             "filter.fs",
             "/*{\n  \"ISFVSN\": \"2\",\n  \"INPUTS\": [ { \"NAME\": \"inputImage\", \"TYPE\": \"image\" } ]\n}*/\nvoid main() { gl_FragColor = IMG_THIS_PIXEL(inputImage); }\n",
-            "filter.fs:1: error: input `inputImage` is of TYPE image, not run here yet",
-            "Shadertoy project",
+            "filter.fs:1: error: input `inputImage` is an image and none is given",
+            "--image inputImage=FILE",
         ),
         (
             "vscode.glsl",

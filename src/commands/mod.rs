@@ -53,6 +53,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     shader: None,
                     project: None,
                     set: vec![],
+                    image: vec![],
                     time: None,
                     dialect: None,
                 },
@@ -100,6 +101,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     shader,
                     project: None,
                     set: vec![],
+                    image: vec![],
                     time: None,
                     dialect: None,
                 },
@@ -187,6 +189,7 @@ pub fn scene_config(project: &Project, args: &SceneArgs) -> Result<SceneConfig> 
         bail!("--dialect: reads a --shader file as that dialect; a preset or project has its own");
     }
     config.dialect = args.dialect;
+    config.images = args.image.clone();
     Ok(config)
 }
 

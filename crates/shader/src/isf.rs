@@ -32,6 +32,8 @@ pub struct Isf {
     pub version: u8,
     /// The GLSL ES 1.00 put before the file (after `#version 100`).
     pub preamble: String,
+    /// The header's first line.
+    pub line: usize,
 }
 
 /// One input and the control it becomes.
@@ -70,6 +72,8 @@ pub enum Kind {
         /// `DEFAULT` (transparent black without one).
         default: [f64; 4],
     },
+    /// A picture (`--image NAME=FILE`), read with `IMG_THIS_PIXEL`, `IMG_NORM_PIXEL`…
+    Image,
     /// Two sliders (vec2).
     Point2D {
         /// `DEFAULT`.
@@ -145,11 +149,21 @@ pub fn parse(text: &str) -> Result<Isf, IsfError> {
             )));
         }
     }
+    let code = crate::strip_comments(text);
+    if let Some(at) = code.find("IMG_SIZE") {
+        return Err(IsfError {
+            line: code[..at].matches('\n').count() + 1,
+            message:
+                "IMG_SIZE is not run here yet; use RENDERSIZE for an image the size of the output"
+                    .into(),
+        });
+    }
     let preamble = preamble(&inputs, version);
     Ok(Isf {
         inputs,
         version,
         preamble,
+        line,
     })
 }
 
@@ -213,10 +227,10 @@ fn input(v: &Value) -> Result<Input, String> {
                 range: lo.zip(hi).map(|(lo, hi)| (lo[0].min(lo[1]), hi[0].max(hi[1]))).filter(|(a, b)| a < b),
             }
         }
-        "image" | "audio" | "audioFFT" => {
+        "image" => Kind::Image,
+        "audio" | "audioFFT" => {
             return Err(format!(
-                "input `{name}` is of TYPE {ty}, not run here yet (only float, bool, event, long, color and point2D are); port the effect to a Shadertoy project with the {} on a channel",
-                if ty == "image" { "image" } else { "sound (a mic or music channel)" }
+                "input `{name}` is of TYPE {ty}, not run here yet (only float, bool, event, long, color, point2D and image are); port the effect to a Shadertoy project with the sound on a mic or music channel"
             ))
         }
         other => return Err(format!("input `{name}`: unknown TYPE `{other}`; ISF's are float, bool, event, long, color, point2D, image, audio, audioFFT")),
@@ -277,6 +291,7 @@ fn preamble(inputs: &[Input], version: u8) -> String {
                 None => writeln!(p, "uniform float {n} = {};", f(*default)),
             },
             Kind::Bool { default } => writeln!(p, "uniform bool {n} = {default};"),
+            Kind::Image => writeln!(p, "uniform sampler2D {n};"),
             Kind::Long { default, range } => {
                 writeln!(
                     p,
@@ -313,6 +328,9 @@ fn preamble(inputs: &[Input], version: u8) -> String {
     if version == 1 {
         p.push_str("#define vv_FragNormCoord isf_FragNormCoord\n");
     }
+    // The image functions as the reference renderer expands them, for images uploaded whole
+    // (their rect 0,0,1,1, not flipped): IMG_PIXEL divides by RENDERSIZE, as it does.
+    p.push_str("#define IMG_THIS_PIXEL(s) texture2D(s, isf_FragNormCoord)\n#define IMG_THIS_NORM_PIXEL(s) texture2D(s, isf_FragNormCoord)\n#define IMG_NORM_PIXEL(s, c) texture2D(s, c)\n#define IMG_PIXEL(s, c) texture2D(s, (c) / RENDERSIZE)\n");
     p
 }
 

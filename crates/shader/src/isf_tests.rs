@@ -58,14 +58,19 @@ fn a_v1_file_is_upgraded() {
 fn what_is_not_run_yet_is_refused_at_the_headers_line_saying_what_to_do() {
     let cases = [
         (
-            "\n\n/*{ \"INPUTS\": [ { \"NAME\": \"inputImage\", \"TYPE\": \"image\" } ] }*/",
+            "\n\n/*{ \"INPUTS\": [ { \"NAME\": \"a\", \"TYPE\": \"audio\" } ] }*/",
             3,
-            "TYPE image, not run here yet",
+            "TYPE audio, not run here yet",
+        ),
+        (
+            "/*{ \"INPUTS\": [ { \"NAME\": \"i\", \"TYPE\": \"image\" } ] }*/\nvoid main() {\n gl_FragColor = vec4(IMG_SIZE(i), 0.0, 1.0); }",
+            3,
+            "IMG_SIZE is not run here yet",
         ),
         (
             "/*{ \"INPUTS\": [ { \"NAME\": \"a\", \"TYPE\": \"audioFFT\" } ] }*/",
             1,
-            "sound (a mic or music channel)",
+            "the sound on a mic or music channel",
         ),
         (
             "/*{ \"PASSES\": [ { \"TARGET\": \"buf\" }, {} ] }*/",

@@ -134,6 +134,27 @@ pub fn load_with(
     Ok((tex, [w, h]))
 }
 
+/// An ISF image input's picture as its reference renderer uploads it: the top row up
+/// (`UNPACK_FLIP_Y_WEBGL`), clamped at the edges, linear, no mipmaps.
+pub fn load_isf(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
+    let (tex, _) = load_with(gl, path, true)?;
+    // SAFETY: our texture on the current context.
+    unsafe {
+        use glow::HasContext;
+        gl.bind_texture(glow::TEXTURE_2D, Some(tex));
+        for (p, v) in [
+            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_MIN_FILTER, glow::LINEAR),
+            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+        ] {
+            gl.tex_parameter_i32(glow::TEXTURE_2D, p, v as i32);
+        }
+        gl.bind_texture(glow::TEXTURE_2D, None);
+    }
+    Ok(tex)
+}
+
 /// A cubemap channel's faces as a texture, and the side of a face.
 pub fn load_cube(
     gl: &glow::Context,

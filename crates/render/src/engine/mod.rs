@@ -286,7 +286,12 @@ impl Engine {
     ) -> Result<&Loaded, BuildError> {
         let mut textures = Vec::new();
         for (name, path) in &assembly.textures {
-            match image_file::load(&self.gl, path) {
+            let loaded = if assembly.isf_textures {
+                image_file::load_isf(&self.gl, path)
+            } else {
+                image_file::load(&self.gl, path)
+            };
+            match loaded {
                 Ok(t) => textures.push((name.clone(), t)),
                 Err(e) => {
                     program.delete(&self.gl);

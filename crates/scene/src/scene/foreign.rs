@@ -71,6 +71,38 @@ pub(super) fn isf_preamble(
         })
 }
 
+/// Every image input of an ISF `entry` has a picture (`--image NAME=FILE`): unbound, its
+/// sampler would read whatever texture unit 0 holds.
+pub(super) fn isf_images_bound(
+    entry: &Path,
+    unsaved: &marchlab_shader::Unsaved,
+    textures: &[(String, std::path::PathBuf)],
+) -> Result<(), SceneError> {
+    let text = unsaved
+        .read(entry)
+        .map(|b| String::from_utf8_lossy(&b).into_owned())
+        .unwrap_or_default();
+    let Ok(isf) = marchlab_shader::isf::parse(&text) else {
+        return Ok(());
+    };
+    let missing = isf.inputs.iter().find(|i| {
+        matches!(i.kind, marchlab_shader::isf::Kind::Image)
+            && !textures.iter().any(|(n, _)| *n == i.name)
+    });
+    match missing {
+        Some(i) => Err(crate::shadertoy::ProjectError::Syntax {
+            file: entry.to_path_buf(),
+            line: isf.line,
+            message: format!(
+                "input `{0}` is an image and none is given; give one with --image {0}=FILE (PNG or JPEG)",
+                i.name
+            ),
+        }
+        .into()),
+        None => Ok(()),
+    }
+}
+
 /// A part of a dialect marchlab runs that it does not run yet: its line and what to do
 /// (compiled, its sampler would read whatever texture unit 0 holds).
 fn unsupported_part(text: &str, dialect: Dialect) -> Option<(usize, String)> {

@@ -77,6 +77,8 @@ pub struct SceneConfig {
     pub unsaved: marchlab_shader::Unsaved,
     /// A `--shader` file's dialect as `--dialect` gives it (None: recognised from the source).
     pub dialect: Option<marchlab_shader::dialect::Dialect>,
+    /// `--image NAME=FILE`: samplers bound by name (an ISF image input, a preset's texture).
+    pub images: Vec<(String, PathBuf)>,
 }
 
 /// An assembled scene, ready to compile.
@@ -92,6 +94,9 @@ pub struct Assembly {
     pub textures: Vec<(String, PathBuf)>,
     /// Annotated uniforms that the enabled effects and features compile out.
     pub compiled_out: Vec<String>,
+    /// The textures are ISF's: uploaded top row up and clamped at the edges, as its
+    /// reference renderer uploads them.
+    pub isf_textures: bool,
     /// What builds but is probably a mistake (a texture for a sampler the shader lacks).
     pub warnings: Vec<String>,
     /// A Shadertoy project's buffer passes, in run order (empty otherwise).
@@ -146,6 +151,7 @@ impl SceneConfig {
             path: preset.camera_path(),
             follow_path: true,
             dialect: None,
+            images: Vec::new(),
             unsaved: unsaved.clone(),
             source: Source::Preset {
                 file: file.to_path_buf(),
@@ -182,6 +188,7 @@ impl SceneConfig {
             path: None,
             follow_path: true,
             dialect: None,
+            images: Vec::new(),
             unsaved: Default::default(),
         }
     }
@@ -277,6 +284,12 @@ impl SceneConfig {
             }
             Source::Shader { file } | Source::Project { dir: file } => (file.clone(), Vec::new()),
         };
+        // `--image NAME=FILE` binds (or rebinds) a sampler by name.
+        let mut textures: Vec<(String, PathBuf)> = textures
+            .into_iter()
+            .filter(|(n, _)| !self.images.iter().any(|(m, _)| m == n))
+            .collect();
+        textures.extend(self.images.iter().cloned());
         let cone = self.marcher.contains(&Marcher::ConePrepass);
         let defines = self.program_defines();
         // A `--shader` file is read for its home; one marchlab does not run is refused here.
@@ -288,6 +301,12 @@ impl SceneConfig {
             )?),
             _ => None,
         };
+        let is_isf = dialect
+            .as_ref()
+            .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::Isf);
+        if is_isf {
+            foreign::isf_images_bound(&entry, &self.unsaved, &textures)?;
+        }
         let opts = AssembleOptions {
             roots: self.roots(project),
             effects: self.effects.iter().map(|e| e.name().to_string()).collect(),
@@ -364,6 +383,7 @@ impl SceneConfig {
             specs,
             textures,
             compiled_out,
+            isf_textures: is_isf,
             warnings,
             passes: Vec::new(),
             image_channels: Default::default(),
@@ -453,6 +473,7 @@ impl SceneConfig {
             specs,
             textures: Vec::new(),
             compiled_out,
+            isf_textures: false,
             warnings,
             passes,
             image_channels,
