@@ -228,3 +228,45 @@ fn a_mic_channel_shows_the_tone_in_its_bin() {
     );
     assert_eq!(app.cmd("quit"), "ok");
 }
+
+/// ISF's sound inputs read the sound in: an `audioFFT` input's brightest column is the
+/// tone's, an `audio` input holds its waveform around the middle grey.
+#[test]
+fn isf_sound_inputs_show_the_tone() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let dir = tmp.path();
+    let shader = dir.join("sound.fs");
+    std::fs::write(
+        &shader,
+        "/*{ \"ISFVSN\": \"2\", \"INPUTS\": [ { \"NAME\": \"fft\", \"TYPE\": \"audioFFT\", \"MAX\": 64 }, { \"NAME\": \"wave\", \"TYPE\": \"audio\", \"MAX\": 64 } ] }*/\nvoid main() {\n    vec2 at = vec2(isf_FragNormCoord.x, 0.5);\n    gl_FragColor = vec4(IMG_NORM_PIXEL(fft, at).r, IMG_NORM_PIXEL(wave, at).g, 0.0, 1.0);\n}\n",
+    )
+    .expect("shader");
+    let tone = dir.join("tone.raw");
+    raw(&tone, 20.0, |t| {
+        0.5 * (std::f64::consts::TAU * 1000.0 * t).sin()
+    });
+    let conf = alsa_conf(dir, &tone);
+    let s = shader.to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--shader", &s, "--size", "64x4"],
+        &[("ALSA_CONFIG_PATH", &conf.to_string_lossy())],
+    );
+    let a = app.cmd("wait-audio 1 30");
+    assert!(a.contains("open=true"), "{a}");
+    let px = app.screenshot(&dir.join("isf.png"));
+    let row: Vec<&[u8]> = px.chunks_exact(4).take(64).collect();
+    let red: Vec<u8> = row.iter().map(|p| p[0]).collect();
+    // 64 columns across 0..22 050 Hz average the 512 bins 8 to a column: column 2 (bins
+    // 16–23, 689–1 033 Hz) holds the tone's bin 23.
+    let peak = (0..64).max_by_key(|i| red[*i]).expect("a row");
+    assert_eq!(peak, 2, "{red:?}");
+    assert!(red[2] > red[40].saturating_add(100), "{red:?}");
+    // The waveform: 64 samples of a 1 kHz tone at 0.5 swing around 0.5 by up to 0.25.
+    let (lo, hi) = row
+        .iter()
+        .fold((255, 0), |(lo, hi), p| (lo.min(p[1]), hi.max(p[1])));
+    assert!(lo < 110 && hi > 150, "green {lo}..{hi}");
+    assert_eq!(app.cmd("quit"), "ok");
+}

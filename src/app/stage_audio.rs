@@ -82,6 +82,10 @@ impl Session {
         }
         self.audio.values = values;
         self.engine.set_mic(&a.texture);
+        for (name, fft, width) in self.engine.isf_audio() {
+            let texels = marchlab_stage::audio::isf::texels(&samples, &a, fft, width);
+            self.engine.set_isf_audio(&name, &texels);
+        }
         self.audio.last = Some(a);
         self.audio.captured_s = total as f64 / f64::from(RATE);
     }
@@ -91,6 +95,7 @@ impl Session {
     fn wants_audio(&self) -> bool {
         self.audio.device.is_some()
             || self.engine.wants_mic()
+            || !self.engine.isf_audio().is_empty()
             || self
                 .builds
                 .specs

@@ -74,6 +74,14 @@ pub enum Kind {
     },
     /// A picture (`--image NAME=FILE`), read with `IMG_THIS_PIXEL`, `IMG_NORM_PIXEL`…
     Image,
+    /// The sound in as an image one row high: the waveform (`audio`, 0.5 is silence) or the
+    /// spectrum (`audioFFT`, 0 is silence), `width` columns (`MAX`, else 256).
+    Audio {
+        /// `audioFFT`.
+        fft: bool,
+        /// Samples or bins.
+        width: usize,
+    },
     /// Two sliders (vec2).
     Point2D {
         /// `DEFAULT`.
@@ -81,6 +89,19 @@ pub enum Kind {
         /// The lowest `MIN` and highest `MAX` component.
         range: Option<(f64, f64)>,
     },
+}
+
+impl Isf {
+    /// The sound-in inputs: name, whether a spectrum, columns.
+    pub fn audio_inputs(&self) -> Vec<(String, bool, usize)> {
+        self.inputs
+            .iter()
+            .filter_map(|i| match i.kind {
+                Kind::Audio { fft, width } => Some((i.name.clone(), fft, width)),
+                _ => None,
+            })
+            .collect()
+    }
 }
 
 /// Why a file's header cannot be run: its line (1-based) and what to do.
@@ -228,11 +249,12 @@ fn input(v: &Value) -> Result<Input, String> {
             }
         }
         "image" => Kind::Image,
-        "audio" | "audioFFT" => {
-            return Err(format!(
-                "input `{name}` is of TYPE {ty}, not run here yet (only float, bool, event, long, color, point2D and image are); port the effect to a Shadertoy project with the sound on a mic or music channel"
-            ))
-        }
+        "audio" | "audioFFT" => Kind::Audio {
+            fft: ty == "audioFFT",
+            width: num(v.get("MAX"))
+                .map_or(256, |m| m as usize)
+                .clamp(1, 512),
+        },
         other => return Err(format!("input `{name}`: unknown TYPE `{other}`; ISF's are float, bool, event, long, color, point2D, image, audio, audioFFT")),
     };
     Ok(Input { name, kind })
@@ -291,7 +313,7 @@ fn preamble(inputs: &[Input], version: u8) -> String {
                 None => writeln!(p, "uniform float {n} = {};", f(*default)),
             },
             Kind::Bool { default } => writeln!(p, "uniform bool {n} = {default};"),
-            Kind::Image => writeln!(p, "uniform sampler2D {n};"),
+            Kind::Image | Kind::Audio { .. } => writeln!(p, "uniform sampler2D {n};"),
             Kind::Long { default, range } => {
                 writeln!(
                     p,

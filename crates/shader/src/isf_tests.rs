@@ -58,19 +58,9 @@ fn a_v1_file_is_upgraded() {
 fn what_is_not_run_yet_is_refused_at_the_headers_line_saying_what_to_do() {
     let cases = [
         (
-            "\n\n/*{ \"INPUTS\": [ { \"NAME\": \"a\", \"TYPE\": \"audio\" } ] }*/",
-            3,
-            "TYPE audio, not run here yet",
-        ),
-        (
             "/*{ \"INPUTS\": [ { \"NAME\": \"i\", \"TYPE\": \"image\" } ] }*/\nvoid main() {\n gl_FragColor = vec4(IMG_SIZE(i), 0.0, 1.0); }",
             3,
             "IMG_SIZE is not run here yet",
-        ),
-        (
-            "/*{ \"INPUTS\": [ { \"NAME\": \"a\", \"TYPE\": \"audioFFT\" } ] }*/",
-            1,
-            "the sound on a mic or music channel",
         ),
         (
             "/*{ \"PASSES\": [ { \"TARGET\": \"buf\" }, {} ] }*/",
@@ -108,4 +98,15 @@ fn what_is_not_run_yet_is_refused_at_the_headers_line_saying_what_to_do() {
         assert_eq!(e.line, line, "{text}");
         assert!(e.message.contains(want), "{text}: {}", e.message);
     }
+}
+
+#[test]
+fn sound_inputs_are_samplers_with_their_widths() {
+    let text = "/*{ \"INPUTS\": [ { \"NAME\": \"wave\", \"TYPE\": \"audio\" }, { \"NAME\": \"fft\", \"TYPE\": \"audioFFT\", \"MAX\": 512 } ] }*/\nvoid main() {}";
+    let isf = parse(text).expect("an ISF header");
+    assert_eq!(
+        isf.audio_inputs(),
+        vec![("wave".into(), false, 256), ("fft".into(), true, 512)]
+    );
+    assert!(isf.preamble.contains("uniform sampler2D fft;"));
 }

@@ -138,6 +138,30 @@ pub fn load_with(
 /// (`UNPACK_FLIP_Y_WEBGL`), clamped at the edges, linear, no mipmaps.
 pub fn load_isf(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
     let (tex, _) = load_with(gl, path, true)?;
+    isf_sampling(gl, tex);
+    Ok(tex)
+}
+
+/// An ISF sound input's texture: one row of `width` RGBA8 texels, silent (the waveform's
+/// middle, the spectrum's floor), sampled as ISF's images are.
+pub fn isf_audio(
+    gl: &glow::Context,
+    width: usize,
+    fft: bool,
+) -> Result<glow::Texture, TextureError> {
+    let silent = if fft { 0 } else { 128 };
+    let texels: Vec<u8> = (0..width)
+        .flat_map(|_| [silent, silent, silent, 255])
+        .collect();
+    let what = "an ISF sound input";
+    let tex = rgba8_mipmapped(gl, what, [width as u32, 1], &texels)
+        .map_err(|e| TextureError::gl(what, e))?;
+    isf_sampling(gl, tex);
+    Ok(tex)
+}
+
+/// Clamped at the edges, linear, no mipmaps: ISF's reference renderer's textures.
+fn isf_sampling(gl: &glow::Context, tex: glow::Texture) {
     // SAFETY: our texture on the current context.
     unsafe {
         use glow::HasContext;
@@ -152,7 +176,6 @@ pub fn load_isf(gl: &glow::Context, path: &Path) -> Result<glow::Texture, Textur
         }
         gl.bind_texture(glow::TEXTURE_2D, None);
     }
-    Ok(tex)
 }
 
 /// A cubemap channel's faces as a texture, and the side of a face.

@@ -300,6 +300,16 @@ impl Engine {
                 }
             }
         }
+        for (name, fft, width) in &assembly.isf_audio {
+            match image_file::isf_audio(&self.gl, *width, *fft) {
+                Ok(t) => textures.push((name.clone(), t)),
+                Err(e) => {
+                    program.delete(&self.gl);
+                    self.free_textures(textures);
+                    return Err(e.into());
+                }
+            }
+        }
         let multipass = if assembly.is_multipass() {
             let mut needed = [false; 5];
             for p in &assembly.passes {
@@ -527,6 +537,54 @@ impl Engine {
     /// Whether the program in use is a Shadertoy project with buffers or channels.
     pub fn is_multipass(&self) -> bool {
         self.loaded.as_ref().is_some_and(|l| l.multipass.is_some())
+    }
+
+    /// The program's ISF sound inputs (name, spectrum rather than waveform, columns).
+    pub fn isf_audio(&self) -> Vec<(String, bool, usize)> {
+        self.loaded
+            .as_ref()
+            .map(|l| l.assembly.isf_audio.clone())
+            .unwrap_or_default()
+    }
+
+    /// One row of RGBA8 texels for the ISF sound input `name` (as many as its columns).
+    pub fn set_isf_audio(&mut self, name: &str, rgba: &[u8]) {
+        use glow::HasContext;
+        let Some(l) = self.loaded.as_ref() else {
+            return;
+        };
+        let Some((_, width)) = l
+            .assembly
+            .isf_audio
+            .iter()
+            .find(|(n, _, _)| n == name)
+            .map(|(_, f, w)| (f, *w))
+        else {
+            return;
+        };
+        let Some((_, t)) = l.textures.iter().find(|(n, _)| n == name) else {
+            return;
+        };
+        if rgba.len() != width * 4 {
+            return;
+        }
+        // SAFETY: our texture, `width` x 1 RGBA8.
+        unsafe {
+            self.gl.bind_texture(glow::TEXTURE_2D, Some(*t));
+            self.gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+            self.gl.tex_sub_image_2d(
+                glow::TEXTURE_2D,
+                0,
+                0,
+                0,
+                width as i32,
+                1,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelUnpackData::Slice(Some(rgba)),
+            );
+            self.gl.bind_texture(glow::TEXTURE_2D, None);
+        }
     }
 
     /// Whether a channel of the program in use reads the sound in (`mic = true`).

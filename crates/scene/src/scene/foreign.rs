@@ -50,25 +50,23 @@ pub(super) fn shader_dialect(
     .into())
 }
 
-/// ISF's declarations before `entry` (its header read), or the header's error at its line.
-pub(super) fn isf_preamble(
+/// `entry`'s ISF header read, or its error at its line.
+pub(super) fn isf_header(
     entry: &Path,
     unsaved: &marchlab_shader::Unsaved,
-) -> Result<String, SceneError> {
+) -> Result<marchlab_shader::isf::Isf, SceneError> {
     let text = unsaved
         .read(entry)
         .map(|b| String::from_utf8_lossy(&b).into_owned())
         .unwrap_or_default();
-    marchlab_shader::isf::parse(&text)
-        .map(|isf| isf.preamble)
-        .map_err(|e| {
-            crate::shadertoy::ProjectError::Syntax {
-                file: entry.to_path_buf(),
-                line: e.line,
-                message: e.message,
-            }
-            .into()
-        })
+    marchlab_shader::isf::parse(&text).map_err(|e| {
+        crate::shadertoy::ProjectError::Syntax {
+            file: entry.to_path_buf(),
+            line: e.line,
+            message: e.message,
+        }
+        .into()
+    })
 }
 
 /// Every image input of an ISF `entry` has a picture (`--image NAME=FILE`): unbound, its

@@ -97,6 +97,8 @@ pub struct Assembly {
     /// The textures are ISF's: uploaded top row up and clamped at the edges, as its
     /// reference renderer uploads them.
     pub isf_textures: bool,
+    /// ISF's sound inputs (name, a spectrum rather than the waveform, columns).
+    pub isf_audio: Vec<(String, bool, usize)>,
     /// What builds but is probably a mistake (a texture for a sampler the shader lacks).
     pub warnings: Vec<String>,
     /// A Shadertoy project's buffer passes, in run order (empty otherwise).
@@ -304,9 +306,12 @@ impl SceneConfig {
         let is_isf = dialect
             .as_ref()
             .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::Isf);
-        if is_isf {
+        let isf = if is_isf {
             foreign::isf_images_bound(&entry, &self.unsaved, &textures)?;
-        }
+            Some(foreign::isf_header(&entry, &self.unsaved)?)
+        } else {
+            None
+        };
         let opts = AssembleOptions {
             roots: self.roots(project),
             effects: self.effects.iter().map(|e| e.name().to_string()).collect(),
@@ -314,12 +319,7 @@ impl SceneConfig {
             shared_defines: crate::codes::shared_defines(),
             channel_samplers: Default::default(),
             prelude: None,
-            preamble: match &dialect {
-                Some(d) if d.dialect == marchlab_shader::dialect::Dialect::Isf => {
-                    Some(foreign::isf_preamble(&entry, &self.unsaved)?)
-                }
-                _ => None,
-            },
+            preamble: isf.as_ref().map(|i| i.preamble.clone()),
             unsaved: self.unsaved.clone(),
             version: dialect
                 .as_ref()
@@ -384,6 +384,7 @@ impl SceneConfig {
             textures,
             compiled_out,
             isf_textures: is_isf,
+            isf_audio: isf.map(|i| i.audio_inputs()).unwrap_or_default(),
             warnings,
             passes: Vec::new(),
             image_channels: Default::default(),
@@ -474,6 +475,7 @@ impl SceneConfig {
             textures: Vec::new(),
             compiled_out,
             isf_textures: false,
+            isf_audio: Vec::new(),
             warnings,
             passes,
             image_channels,

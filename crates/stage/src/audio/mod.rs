@@ -1,5 +1,6 @@
 //! Sound in: a capture device read on its own thread ([`capture`]) and analysed once a
-//! frame ([`analysis`]).
+//! frame ([`analysis`]), and as ISF's sound inputs see it ([`isf`]).
 
 pub mod analysis;
 pub mod capture;
+pub mod isf;
