@@ -34,6 +34,9 @@ pub enum Command {
         /// Shadertoy project folders to check (every pass); repeatable.
         #[arg(long, value_name = "DIR")]
         project: Vec<PathBuf>,
+        /// A picture for a shader's sampler by name (an ISF image input), as `render` takes it.
+        #[arg(long = "image", value_name = "NAME=FILE", value_parser = parse_image)]
+        image: Vec<(String, PathBuf)>,
         /// Also check the field's numerics along every primary and shadow ray: the largest
         /// secant slope (above 1 it is no distance), proven overshoots; exit 1 on an overshoot.
         #[arg(long)]

@@ -491,6 +491,9 @@ fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
     let tr = pixel(&d.join("gen.png"), 31, 0);
     assert!(tr[0] > 245 && tr[1] > 245 && tr[2] == 255, "{tr:?}");
     assert!(ok(d, &["check", "gen.fs"]).contains("ok gen.fs"));
+    // A filter checks with its picture given as render takes it.
+    write(d, &[("pass.fs", "/*{ \"INPUTS\": [ { \"NAME\": \"inputImage\", \"TYPE\": \"image\" } ] }*/\nvoid main() { gl_FragColor = IMG_THIS_PIXEL(inputImage); }\n")]);
+    assert!(ok(d, &["check", "pass.fs", "--image", "inputImage=gen.png"]).contains("ok pass.fs"));
     let cases: [(&str, &str, &str, &str); 3] = [
         (
             "feedback.frag",

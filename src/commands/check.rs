@@ -41,7 +41,12 @@ fn check_sound(gl: &glow::Context, dir: &Path, project: &Project) -> Result<(), 
     Ok(())
 }
 
-pub fn run(project: &Project, items: &[String], dirs: &[PathBuf]) -> Result<ExitCode> {
+pub fn run(
+    project: &Project,
+    items: &[String],
+    dirs: &[PathBuf],
+    images: &[(String, PathBuf)],
+) -> Result<ExitCode> {
     let mut targets = if items.is_empty() && !dirs.is_empty() {
         Vec::new()
     } else {
@@ -67,7 +72,9 @@ pub fn run(project: &Project, items: &[String], dirs: &[PathBuf]) -> Result<Exit
             .is_some_and(|x| SHADER_EXTENSIONS.contains(&x))
         {
             if path.is_file() {
-                Ok(SceneConfig::from_shader(path))
+                let mut c = SceneConfig::from_shader(path);
+                c.images = images.to_vec();
+                Ok(c)
             } else {
                 Err(format!(
                     "{}: error: shader file not found; check the path",

@@ -71,12 +71,14 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             numerics: true,
             size,
             format,
+            ..
         }) => numerics::run(&project, &items, &dirs, size, format),
         Some(Command::Check {
             items,
             project: dirs,
+            image,
             ..
-        }) => check::run(&project, &items, &dirs),
+        }) => check::run(&project, &items, &dirs, &image),
         Some(Command::ImportShadertoy { file, out, noise }) => {
             let done = marchlab_scene::shadertoy::import::import(&file, &out, noise)?;
             for s in &done.substituted {
