@@ -250,7 +250,8 @@ fn isf_sound_inputs_show_the_tone() {
     let s = shader.to_string_lossy().into_owned();
     let mut app = App::spawn(
         &x.display,
-        &["run", "--shader", &s, "--size", "64x4"],
+        // Full resolution: each pixel reads its own texel (a moving scene is drawn smaller).
+        &["run", "--shader", &s, "--size", "64x4", "--budget-ms", "0"],
         &[("ALSA_CONFIG_PATH", &conf.to_string_lossy())],
     );
     let a = app.cmd("wait-audio 1 30");

@@ -49,14 +49,30 @@ fn scene(dir: &Path) {
 
 struct Knobs {
     out: Client,
-    sent: u64,
+}
+
+fn handled(answer: &str) -> u64 {
+    field(answer, "handled")
+        .and_then(|h| h.parse().ok())
+        .expect("handled=")
 }
 
 impl Knobs {
-    /// Send one message (it counts towards `wait-midi`).
-    fn send(&mut self, bytes: &[u8]) {
-        self.out.send(bytes);
-        self.sent += 1;
+    /// Send one message and answer the window's `wait-midi` once it is handled and shown.
+    /// JACK without realtime scheduling drops a cycle a starved client was late for (a
+    /// loaded machine: bench-latency lost about 1 message in 270 at 64-frame cycles), so a message
+    /// that does not arrive is sent again, at most four times.
+    fn deliver(&mut self, app: &mut App, bytes: &[u8]) -> String {
+        let mut last = String::new();
+        for _ in 0..4 {
+            let before = handled(&app.cmd("midi"));
+            self.out.send(bytes);
+            last = app.cmd(&format!("wait-midi {} 5", before + 1));
+            if last.starts_with("ok") {
+                return last;
+            }
+        }
+        panic!("{bytes:02x?} never arrived: {last}");
     }
 }
 
@@ -110,7 +126,6 @@ fn midi_moves_controls_learns_switches_presets_and_drives_the_tempo() {
     );
     let mut knobs = Knobs {
         out: Client::output("knobs", Some(&jack.name)).expect("knobs"),
-        sent: 0,
     };
     let first = connected(&mut app);
     assert!(
@@ -120,25 +135,21 @@ fn midi_moves_controls_learns_switches_presets_and_drives_the_tempo() {
     assert_eq!(app.cmd("pause"), "ok");
 
     // CC 1 = 64: the middle of uBlend's range, on the next frame.
-    knobs.send(&[0xB0, 1, 64]);
-    let a = app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    let a = knobs.deliver(&mut app, &[0xB0, 1, 64]);
     assert!(a.contains("last=cc1=64@ch1:ok"), "{a}");
     let px = pixel(&mut app, tmp.path(), "cc.png");
     assert!(near(px[0], 64.0 / 127.0), "{px:?}");
 
     // A key held presses uFlash; released, it lets go.
-    knobs.send(&[0x90, 60, 100]);
-    app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    knobs.deliver(&mut app, &[0x90, 60, 100]);
     assert!(near(pixel(&mut app, tmp.path(), "on.png")[2], 1.0));
-    knobs.send(&[0x80, 60, 0]);
-    app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    knobs.deliver(&mut app, &[0x80, 60, 0]);
     assert!(near(pixel(&mut app, tmp.path(), "off.png")[2], 0.0));
 
     // Learn: arm uGlow, move CC 7 on channel 2.
     let a = app.cmd("midi learn uGlow");
     assert!(a.contains("learn=uGlow"), "{a}");
-    knobs.send(&[0xB1, 7, 127]);
-    let a = app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    let a = knobs.deliver(&mut app, &[0xB1, 7, 127]);
     assert!(
         a.contains("uGlow=cc7@ch2") && a.contains("learn=none"),
         "{a}"
@@ -159,30 +170,36 @@ fn midi_moves_controls_learns_switches_presets_and_drives_the_tempo() {
 
     // Program 1 opens the second preset of the folder; program 0 the first again, read
     // from the file: the learnt binding came back from it.
-    knobs.send(&[0xC0, 1]);
-    app.cmd(&format!("wait-midi {} 30", knobs.sent));
+    knobs.deliver(&mut app, &[0xC0, 1]);
     assert_eq!(pixel(&mut app, tmp.path(), "white.png"), [255, 255, 255]);
-    knobs.send(&[0xC0, 0]);
-    app.cmd(&format!("wait-midi {} 30", knobs.sent));
-    knobs.send(&[0xB1, 7, 0]);
-    let a = app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    knobs.deliver(&mut app, &[0xC0, 0]);
+    let a = knobs.deliver(&mut app, &[0xB1, 7, 0]);
     assert!(a.contains("uGlow=cc7@ch2"), "{a}");
     assert!(near(pixel(&mut app, tmp.path(), "reloaded.png")[1], 0.0));
     // A program with no preset is refused, nothing changes.
-    knobs.send(&[0xC0, 9]);
-    let a = app.cmd(&format!("wait-midi {} 20", knobs.sent));
+    let a = knobs.deliver(&mut app, &[0xC0, 9]);
     assert!(a.contains("last=program:9@ch1:refused"), "{a}");
 
     // MIDI clock: start, then 4 s of ticks at 120 BPM (193 ticks: beat 8 on the last).
     // Scene time stands still, so the beat is what the ticks count.
-    knobs.send(&[0xFA]);
+    knobs.deliver(&mut app, &[0xFA]);
+    let before = handled(&app.cmd("midi"));
     knobs.out.send_clock(120.0, 193);
-    knobs.sent += 193;
     assert!(
         knobs.out.flush(Duration::from_secs(20)),
         "the clock was not sent"
     );
-    app.cmd(&format!("wait-midi {} 30", knobs.sent));
+    // Ticks JACK dropped (see `deliver`) cannot be sent again: wait until they stop coming.
+    let until = Instant::now() + Duration::from_secs(30);
+    let (mut got, mut still) = (0, 0);
+    while got < 193 && still < 10 && Instant::now() < until {
+        let now = handled(&app.cmd("midi")) - before;
+        still = if now == got { still + 1 } else { 0 };
+        got = now;
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    assert!(got >= 192, "{got} of 193 ticks arrived");
+    app.cmd(&format!("wait-midi {} 10", before + got));
     let t = app.cmd("tempo");
     let bpm: f64 = field(&t, "bpm").and_then(|b| b.parse().ok()).expect("bpm");
     let beat: f64 = field(&t, "beat")

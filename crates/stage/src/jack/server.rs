@@ -14,10 +14,11 @@ pub struct DummyServer {
 }
 
 impl DummyServer {
-    /// Start one named `name` (48 kHz, 256-frame cycles) and wait until a client can open
-    /// on it (at most 20 s).
+    /// Start one named `name` for a test (48 kHz, 2048-frame cycles: a cycle of 43 ms gives a
+    /// client starved by a loaded machine room to finish it, so what it sends is not dropped)
+    /// and wait until a client can open on it (at most 20 s).
     pub fn start(name: &str) -> Result<Self, String> {
-        Self::start_with_period(name, 256)
+        Self::start_with_period(name, 2048)
     }
 
     /// [`Self::start`] with cycles of `period` frames.
