@@ -24,6 +24,10 @@ impl DummyServer {
     /// [`Self::start`] with cycles of `period` frames.
     pub fn start_with_period(name: &str, period: u32) -> Result<Self, String> {
         let period = period.to_string();
+        // Its words, for the error when it does not start ("Too many servers already active":
+        // jackd keeps a registry in /dev/shm that servers killed with SIGKILL stay in).
+        let log = std::env::temp_dir().join(format!("marchlab-jackd-{name}.log"));
+        let stderr = std::fs::File::create(&log).map_or(Stdio::null(), Stdio::from);
         let child = Command::new("jackd")
             .args([
                 "-n",
@@ -46,7 +50,7 @@ impl DummyServer {
             ])
             .stdin(Stdio::null())
             .stdout(Stdio::null())
-            .stderr(Stdio::null())
+            .stderr(stderr)
             .spawn()
             .map_err(|e| {
                 format!("cannot start jackd ({e}); install JACK's server (Debian: jackd2)")
@@ -58,10 +62,26 @@ impl DummyServer {
         let until = Instant::now() + Duration::from_secs(20);
         loop {
             if Client::output("marchlab-probe", Some(name)).is_ok() {
+                let _ = std::fs::remove_file(&log);
                 return Ok(server);
             }
             if let Ok(Some(status)) = server.child.try_wait() {
-                return Err(format!("jackd -n {name} exited at start ({status})"));
+                let said = std::fs::read_to_string(&log).unwrap_or_default();
+                let _ = std::fs::remove_file(&log);
+                let said: Vec<&str> = said
+                    .lines()
+                    .filter(|l| {
+                        !l.is_empty()
+                            && !l.starts_with("Copyright")
+                            && !l.contains("WARRANTY")
+                            && !l.contains("free software")
+                            && !l.contains("COPYING")
+                    })
+                    .collect();
+                return Err(format!(
+                    "jackd -n {name} exited at start ({status}): {}",
+                    said.join("; ")
+                ));
             }
             if Instant::now() > until {
                 return Err(format!("jackd -n {name} did not take clients within 20 s"));
