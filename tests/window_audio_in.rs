@@ -264,10 +264,12 @@ fn isf_sound_inputs_show_the_tone() {
     let peak = (0..64).max_by_key(|i| red[*i]).expect("a row");
     assert_eq!(peak, 2, "{red:?}");
     assert!(red[2] > red[40].saturating_add(100), "{red:?}");
-    // The waveform: 64 samples of a 1 kHz tone at 0.5 swing around 0.5 by up to 0.25.
+    // The waveform: 64 samples (1.45 periods) of a 1 kHz tone at 0.5 reach both peaks, 0.25
+    // and 0.75 (64 and 191). A frame refined from earlier frames' samples (the sound moves
+    // every frame; it must not count as a still image) would average them flatter.
     let (lo, hi) = row
         .iter()
         .fold((255, 0), |(lo, hi), p| (lo.min(p[1]), hi.max(p[1])));
-    assert!(lo < 110 && hi > 150, "green {lo}..{hi}");
+    assert!(lo <= 72 && hi >= 183, "green {lo}..{hi}");
     assert_eq!(app.cmd("quit"), "ok");
 }

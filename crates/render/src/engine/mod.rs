@@ -396,6 +396,11 @@ impl Engine {
             .is_some_and(|l| l.program.location(&gl, name).is_some())
     }
 
+    /// Whether the loaded program is GLSL ES 1.00 (a glslCanvas, GLSL Sandbox or ISF file).
+    pub fn is_es1(&self) -> bool {
+        self.loaded.as_ref().is_some_and(|l| l.program.es1)
+    }
+
     /// The uniform values in force for `config` with the loaded program.
     pub fn values(&self, config: &SceneConfig) -> Vec<(String, UniformType, UniformValue)> {
         self.loaded

@@ -67,6 +67,19 @@ const ANIMATED_BY: [&str; 9] = [
     "uSinceGoodBuild",
 ];
 
+/// The same for a GLSL ES 1.00 program, whose homes name their clocks so (set only there:
+/// `time` may be a marchlab slider's name).
+const ES1_ANIMATED_BY: [&str; 8] = [
+    "u_time",
+    "u_delta",
+    "u_date",
+    "time",
+    "TIME",
+    "TIMEDELTA",
+    "FRAMEINDEX",
+    "DATE",
+];
+
 impl Default for LastFrame {
     fn default() -> Self {
         Self {
@@ -224,8 +237,11 @@ impl Progressive {
         let Some(program) = engine.loaded().map(|l| l.key) else {
             return FramePlan::Changing;
         };
-        let animated =
-            engine.is_multipass() || ANIMATED_BY.iter().any(|u| engine.uniform_active(u));
+        // ISF's sound inputs change every frame without the config changing.
+        let animated = engine.is_multipass()
+            || !engine.isf_audio().is_empty()
+            || ANIMATED_BY.iter().any(|u| engine.uniform_active(u))
+            || (engine.is_es1() && ES1_ANIMATED_BY.iter().any(|u| engine.uniform_active(u)));
         let time = time_key(animated, frame.paused, frame.time, frame.frame);
         self.blocked = (animated && !frame.paused)
             .then_some("time is playing and the scene reads it: pause (P) to refine");
