@@ -82,7 +82,9 @@ impl Session {
         }
         self.audio.values = values;
         self.engine.set_mic(&a.texture);
-        for (name, fft, width) in self.engine.isf_audio() {
+        // Most scenes have none: nothing is copied then.
+        let inputs = self.engine.isf_audio().to_vec();
+        for (name, fft, width) in inputs {
             let texels = marchlab_stage::audio::isf::texels(&samples, &a, fft, width);
             self.engine.set_isf_audio(&name, &texels);
         }

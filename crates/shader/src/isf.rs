@@ -278,7 +278,7 @@ fn long(v: &Value, range: Option<(f64, f64)>) -> Option<Kind> {
     let default = num(v.get("DEFAULT")).map_or(values.first().copied().unwrap_or(lo), |d| d as i64);
     Some(Kind::Long {
         default,
-        range: (lo, hi.max(lo + 1)),
+        range: (lo, hi.max(lo.saturating_add(1))),
     })
 }
 

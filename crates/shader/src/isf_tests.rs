@@ -92,6 +92,10 @@ fn what_is_not_run_yet_is_refused_at_the_headers_line_saying_what_to_do() {
         ("/*{ \"INPUTS\": [ { \"NAME\": \"TIME\", \"TYPE\": \"float\" } ] }*/", 1, "one of ISF's own uniforms"),
         ("/*{ \"INPUTS\": [ { \"NAME\": \"a\", \"TYPE\": \"float\" }, { \"NAME\": \"a\", \"TYPE\": \"bool\" } ] }*/", 1, "two inputs are named `a`"),
         ("/*{ \"INPUTS\": { \"NAME\": \"a\" } }*/", 1, "INPUTS must be a list"),
+        ("/*{ \"INPUTS\": [ { \"NAME\": \"é\", \"TYPE\": \"float\" } ] }*/", 1, "NAME that is a GLSL name"),
+        ("/*{ \"INPUTS\": [ { \"NAME\": \"a\", \"TYPE\": 7 } ] }*/", 1, "unknown TYPE"),
+        ("/*{ \"INPUTS\": [", 1, "opens with its JSON header"),
+        ("", 1, "opens with its JSON header"),
     ];
     for (text, line, want) in cases {
         let e = parse(text).expect_err("refused");
@@ -109,4 +113,16 @@ fn sound_inputs_are_samplers_with_their_widths() {
         vec![("wave".into(), false, 256), ("fft".into(), true, 512)]
     );
     assert!(isf.preamble.contains("uniform sampler2D fft;"));
+}
+
+#[test]
+fn huge_and_wrong_typed_fields_read_as_the_nearest_sense() {
+    let text = "/*{ \"INPUTS\": [ { \"NAME\": \"m\", \"TYPE\": \"long\", \"VALUES\": [1e300] }, { \"NAME\": \"f\", \"TYPE\": \"audio\", \"MAX\": -5 }, { \"NAME\": \"x\", \"TYPE\": \"float\", \"DEFAULT\": \"big\" } ] }*/";
+    let isf = parse(text).expect("an ISF header");
+    assert_eq!(isf.audio_inputs(), vec![("f".into(), false, 1)]);
+    assert!(
+        isf.preamble.contains("uniform float x = 0.0;"),
+        "{}",
+        isf.preamble
+    );
 }

@@ -545,11 +545,10 @@ impl Engine {
     }
 
     /// The program's ISF sound inputs (name, spectrum rather than waveform, columns).
-    pub fn isf_audio(&self) -> Vec<(String, bool, usize)> {
+    pub fn isf_audio(&self) -> &[(String, bool, usize)] {
         self.loaded
             .as_ref()
-            .map(|l| l.assembly.isf_audio.clone())
-            .unwrap_or_default()
+            .map_or(&[], |l| l.assembly.isf_audio.as_slice())
     }
 
     /// One row of RGBA8 texels for the ISF sound input `name` (as many as its columns).

@@ -73,16 +73,9 @@ pub(super) fn isf_header(
 /// sampler would read whatever texture unit 0 holds.
 pub(super) fn isf_images_bound(
     entry: &Path,
-    unsaved: &marchlab_shader::Unsaved,
+    isf: &marchlab_shader::isf::Isf,
     textures: &[(String, std::path::PathBuf)],
 ) -> Result<(), SceneError> {
-    let text = unsaved
-        .read(entry)
-        .map(|b| String::from_utf8_lossy(&b).into_owned())
-        .unwrap_or_default();
-    let Ok(isf) = marchlab_shader::isf::parse(&text) else {
-        return Ok(());
-    };
     let missing = isf.inputs.iter().find(|i| {
         matches!(i.kind, marchlab_shader::isf::Kind::Image)
             && !textures.iter().any(|(n, _)| *n == i.name)

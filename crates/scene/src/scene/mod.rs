@@ -307,8 +307,9 @@ impl SceneConfig {
             .as_ref()
             .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::Isf);
         let isf = if is_isf {
-            foreign::isf_images_bound(&entry, &self.unsaved, &textures)?;
-            Some(foreign::isf_header(&entry, &self.unsaved)?)
+            let isf = foreign::isf_header(&entry, &self.unsaved)?;
+            foreign::isf_images_bound(&entry, &isf, &textures)?;
+            Some(isf)
         } else {
             None
         };
