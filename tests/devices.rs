@@ -34,8 +34,7 @@ fn devices_lists_alsas_pcms_with_default_first() {
 
 #[test]
 fn devices_lists_the_midi_sources_on_the_jack_server_or_says_there_is_none() {
-    let name = format!("marchlab-devices-{}", std::process::id());
-    let jack = marchlab_stage::jack::DummyServer::start(&name)
+    let jack = marchlab_stage::jack::DummyServer::start("marchlab-test-devices")
         .unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
     let _knobs = marchlab_stage::jack::Client::output("knobs", Some(&jack.name)).expect("knobs");
     let run = |server: &str| {

@@ -60,9 +60,8 @@ fn level(answer: &str) -> f64 {
 
 #[test]
 fn a_device_that_goes_away_is_a_log_line_silence_and_comes_back() {
-    let name = format!("marchlab-gone-{}", std::process::id());
-    let mut jack =
-        DummyServer::start(&name).unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
+    let mut jack = DummyServer::start("marchlab-test-gone")
+        .unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
     let tone = room(&jack);
     let x = xvfb::Xvfb::start();
     let tmp = tempfile::tempdir().expect("tmp");

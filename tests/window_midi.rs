@@ -100,9 +100,8 @@ fn connected(app: &mut App) -> String {
 
 #[test]
 fn midi_moves_controls_learns_switches_presets_and_drives_the_tempo() {
-    let jack_name = format!("marchlab-window-{}", std::process::id());
-    let jack =
-        DummyServer::start(&jack_name).unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
+    let jack = DummyServer::start("marchlab-test-window")
+        .unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
     let x = xvfb::Xvfb::start();
     let tmp = tempfile::tempdir().expect("tmp");
     scene(tmp.path());

@@ -121,9 +121,8 @@ fn row(kind: &str, path: &str, events: &[Latency], goal: f64) -> Map<String, Val
 }
 
 fn start(args: &BenchLatencyArgs) -> Result<Rig> {
-    let name = format!("marchlab-bench-{}", std::process::id());
-    let jack =
-        DummyServer::start_with_period(&name, args.jack_period).map_err(anyhow::Error::msg)?;
+    let jack = DummyServer::start_with_period("marchlab-bench", args.jack_period)
+        .map_err(anyhow::Error::msg)?;
     let tmp = tempfile::tempdir()?;
     let conf = tmp.path().join("asound.conf");
     std::fs::write(

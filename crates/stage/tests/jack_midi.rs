@@ -14,7 +14,7 @@ use marchlab_stage::midi::input::Input;
 static ONE_SERVER: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 fn server(test: &str) -> DummyServer {
-    let name = format!("marchlab-{test}-{}", std::process::id());
+    let name = format!("marchlab-test-{test}");
     DummyServer::start(&name).unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"))
 }
 
@@ -120,4 +120,21 @@ fn the_input_follows_sources_and_servers_that_come_and_go() {
         vec![0x90, 60, 90]
     );
     assert!(input.events() >= 3);
+}
+
+#[test]
+fn servers_killed_hard_do_not_fill_jacks_registry() {
+    // jackd's registry holds 8 servers; one killed with SIGKILL stays registered until a
+    // server of the same name starts. Ten in turn would fill it if each needed a new slot.
+    let _turn = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
+    for _ in 0..10 {
+        let jack = server("killed");
+        let status = std::process::Command::new("kill")
+            .args(["-KILL", &jack.pid().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+    }
+    // A clean stop takes the last registration away again.
+    drop(server("killed"));
 }

@@ -1,5 +1,11 @@
 //! A JACK server of its own for tests and benchmarks: `jackd` with the dummy backend (no
-//! sound hardware, no realtime), under a name no other run uses, stopped when dropped.
+//! sound hardware, no realtime), stopped when dropped.
+//!
+//! Its name is the caller's, the same in every run: jackd's registry in /dev/shm has room for
+//! 8 servers, and a server that had to be killed (one that did not stop on SIGTERM) stays in it
+//! until a server of the same name starts and reclaims its slot. Names made unique per run
+//! (a process id) filled the registry over repeated test runs. A name held by a live server
+//! (another run at the same moment) is retried as `NAME-2`, `NAME-3`, `NAME-4`.
 
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -23,6 +29,33 @@ impl DummyServer {
 
     /// [`Self::start`] with cycles of `period` frames.
     pub fn start_with_period(name: &str, period: u32) -> Result<Self, String> {
+        let mut taken = Vec::new();
+        for candidate in
+            std::iter::once(name.to_string()).chain((2..=4).map(|n| format!("{name}-{n}")))
+        {
+            match Self::start_named(&candidate, period) {
+                Err(Start::Taken) => taken.push(candidate),
+                Err(Start::Failed(why)) => return Err(why),
+                Ok(server) => return Ok(server),
+            }
+        }
+        Err(format!(
+            "every JACK server name tried is held by a running server: {}",
+            taken.join(", ")
+        ))
+    }
+
+    /// The process id of its `jackd`.
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+
+    fn start_named(name: &str, period: u32) -> Result<Self, Start> {
+        // A client that opens on the name before ours runs would take another run's server
+        // for ours.
+        if Client::output("marchlab-probe", Some(name)).is_ok() {
+            return Err(Start::Taken);
+        }
         let period = period.to_string();
         // Its words, for the error when it does not start ("Too many servers already active":
         // jackd keeps a registry in /dev/shm that servers killed with SIGKILL stay in).
@@ -53,7 +86,9 @@ impl DummyServer {
             .stderr(stderr)
             .spawn()
             .map_err(|e| {
-                format!("cannot start jackd ({e}); install JACK's server (Debian: jackd2)")
+                Start::Failed(format!(
+                    "cannot start jackd ({e}); install JACK's server (Debian: jackd2)"
+                ))
             })?;
         let mut server = Self {
             name: name.to_string(),
@@ -78,13 +113,18 @@ impl DummyServer {
                             && !l.contains("COPYING")
                     })
                     .collect();
-                return Err(format!(
+                if said.iter().any(|l| l.contains("server already active")) {
+                    return Err(Start::Taken);
+                }
+                return Err(Start::Failed(format!(
                     "jackd -n {name} exited at start ({status}): {}",
                     said.join("; ")
-                ));
+                )));
             }
             if Instant::now() > until {
-                return Err(format!("jackd -n {name} did not take clients within 20 s"));
+                return Err(Start::Failed(format!(
+                    "jackd -n {name} did not take clients within 20 s"
+                )));
             }
             std::thread::sleep(Duration::from_millis(50));
         }
@@ -92,6 +132,9 @@ impl DummyServer {
 
     /// Stop it (as a server that goes away), waiting until it has exited.
     pub fn stop(&mut self) {
+        if let Ok(Some(_)) = self.child.try_wait() {
+            return;
+        }
         // SIGTERM lets jackd tell its clients and clean up its files.
         let _ = Command::new("kill")
             .args(["-TERM", &self.child.id().to_string()])
@@ -106,6 +149,14 @@ impl DummyServer {
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
+}
+
+/// Why one name did not start.
+enum Start {
+    /// A live server holds the name.
+    Taken,
+    /// Anything else, in jackd's words.
+    Failed(String),
 }
 
 impl Drop for DummyServer {
