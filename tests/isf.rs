@@ -1,14 +1,16 @@
 //! ISF's own picture: our own ISF files (tests/browser/isf/: every input type marchlab runs
 //! at its DEFAULT and set to other values, `isf_FragNormCoord`, `RENDERSIZE`, `TIME`, a v1
 //! file's `vv_FragNormCoord`, a hash and a loop, a filter reading an image input with each
-//! image function past its edges) rendered by marchlab from the file as it is
-//! and by ISF's reference renderer (interactive-shader-format 2.9.0 from npm) in headless
+//! image function past its edges; passes into a target sized by expressions, a PERSISTENT
+//! feedback target, an IMPORTED image with IMG_SIZE) rendered by marchlab from the file as it
+//! is and by ISF's reference renderer (interactive-shader-format 2.9.0 from npm) in headless
 //! Chromium on the same driver, at two times.
 
 #[path = "common/browser.rs"]
 mod browser;
 mod common;
 
+use marchlab_render::engine::{FrameClock, RenderRequest};
 use marchlab_scene::scene::SceneConfig;
 use marchlab_shader::UniformValue;
 use serde_json::json;
@@ -56,9 +58,10 @@ fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
     let mut files: Vec<_> = std::fs::read_dir(common::root().join("tests/browser/isf"))
         .expect("isf files")
         .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "fs"))
         .collect();
     files.sort();
-    assert!(files.len() >= 2, "{files:?}");
+    assert!(files.len() >= 6, "{files:?}");
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
     let (mut shaders, mut wants) = (Vec::new(), Vec::new());
@@ -89,6 +92,25 @@ fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
                     json!({"width": common::W, "height": common::H, "pixels": hex}),
                 );
             }
+            if stem == "imported" {
+                // marchlab finds it beside the file; the page is handed its bytes.
+                let png = file.with_file_name("imported_picture.png");
+                let img = image::open(&png).expect("imported picture").to_rgba8();
+                images.insert(
+                    "picture".into(),
+                    json!({"width": img.width(), "height": img.height(), "pixels": browser::hex(img.as_raw())}),
+                );
+            }
+            // Frames marchlab draws (the reference renderer one more: see isf.html).
+            let frames = match stem.as_str() {
+                "passes_feedback" => 3,
+                _ => 1,
+            };
+            let draws = if stem.starts_with("passes_") {
+                frames + 1
+            } else {
+                1
+            };
             let mut values = serde_json::Map::new();
             if set {
                 for (n, ours, theirs) in set_values() {
@@ -106,13 +128,19 @@ fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
                 assembly.warnings
             );
             engine.load(&project, &config).expect("load");
-            let image = common::render(&mut engine, &config, common::W, common::H);
+            let mut image = None;
+            for frame in 0..frames {
+                let request = RenderRequest::new(common::W, common::H)
+                    .clock(FrameClock::of_sequence(frame, 60.0));
+                image = Some(engine.render(&config, &request).expect("render"));
+            }
+            let image = image.expect("a frame");
             assert!(
                 common::luminance_spread(&image) > 5.0,
                 "{name}: a flat image"
             );
             wants.push((name.clone(), image.color));
-            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "values": values, "images": images}));
+            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "values": values, "images": images, "draws": draws}));
         }
     }
     let result = browser::run_isf(dir.path(), &shaders);

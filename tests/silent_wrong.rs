@@ -435,7 +435,7 @@ fn an_input_of_a_pass_the_json_lacks_reads_black_with_a_warning_and_so_does_an_u
 
 /// A file from another home used to compile as marchlab's own and draw a NaN image with
 /// exit 0. A glslCanvas file (The Book of Shaders) now runs as glslCanvas runs it (its
-/// picture: tests/glslcanvas.rs) and says so in one line, as does a single-pass ISF file
+/// picture: tests/glslcanvas.rs) and says so in one line, as does an ISF file
 /// (tests/isf.rs); what is not run yet (GLSL Sandbox's backbuffer, an ISF image input, VS
 /// Code Shader Toy directives) is refused by `render` and `check` at the line that shows it,
 /// saying how to port it, and nothing is written.

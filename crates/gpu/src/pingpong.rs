@@ -5,6 +5,17 @@ use glow::HasContext;
 
 use super::renderer::DrawTarget;
 
+/// What a [`PingPong`]'s texels hold.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Texels {
+    /// 32-bit floats (Shadertoy's buffers), repeating unless a sampler says otherwise.
+    Rgba32F,
+    /// 32-bit floats, clamped at the edges (ISF's `FLOAT` targets).
+    Rgba32FClamped,
+    /// 8 bits a channel, clamped at the edges (ISF's targets).
+    Rgba8,
+}
+
 /// Two textures and framebuffers; `front` holds the latest finished frame.
 pub struct PingPong {
     textures: [glow::Texture; 2],
@@ -37,6 +48,21 @@ impl DrawTarget for Back<'_> {
 impl PingPong {
     /// Two cleared RGBA32F textures of `width` x `height`.
     pub fn new(gl: &glow::Context, width: u32, height: u32) -> Result<Self, super::GlError> {
+        Self::with_texels(gl, width, height, Texels::Rgba32F)
+    }
+
+    /// Two cleared textures of `texels`; [`Texels::Rgba8`] ones are also clamped at the edges
+    /// and linear both ways (ISF's targets).
+    pub fn with_texels(
+        gl: &glow::Context,
+        width: u32,
+        height: u32,
+        texels: Texels,
+    ) -> Result<Self, super::GlError> {
+        let (internal, ty, name) = match texels {
+            Texels::Rgba32F | Texels::Rgba32FClamped => (glow::RGBA32F, glow::FLOAT, "RGBA32F"),
+            Texels::Rgba8 => (glow::RGBA8, glow::UNSIGNED_BYTE, "RGBA8"),
+        };
         // SAFETY: new objects on the current context; storage sized by GL.
         unsafe {
             let mut textures = Vec::new();
@@ -49,12 +75,12 @@ impl PingPong {
                 gl.tex_image_2d(
                     glow::TEXTURE_2D,
                     0,
-                    glow::RGBA32F as i32,
+                    internal as i32,
                     width as i32,
                     height as i32,
                     0,
                     glow::RGBA,
-                    glow::FLOAT,
+                    ty,
                     glow::PixelUnpackData::Slice(None),
                 );
                 // Complete without mipmaps even where no sampler object overrides.
@@ -63,6 +89,16 @@ impl PingPong {
                     glow::TEXTURE_MIN_FILTER,
                     glow::LINEAR as i32,
                 );
+                if texels != Texels::Rgba32F {
+                    for p in [glow::TEXTURE_WRAP_S, glow::TEXTURE_WRAP_T] {
+                        gl.tex_parameter_i32(glow::TEXTURE_2D, p, glow::CLAMP_TO_EDGE as i32);
+                    }
+                    gl.tex_parameter_i32(
+                        glow::TEXTURE_2D,
+                        glow::TEXTURE_MAG_FILTER,
+                        glow::LINEAR as i32,
+                    );
+                }
                 let f = gl
                     .create_framebuffer()
                     .map_err(|e| super::GlError::new("a ping-pong framebuffer", e))?;
@@ -76,7 +112,7 @@ impl PingPong {
                 );
                 if gl.check_framebuffer_status(glow::FRAMEBUFFER) != glow::FRAMEBUFFER_COMPLETE {
                     return Err(super::GlError::new(
-                        format!("a {width}x{height} RGBA32F buffer"),
+                        format!("a {width}x{height} {name} buffer"),
                         "the framebuffer is incomplete",
                     ));
                 }

@@ -34,7 +34,8 @@ pub struct AssembleOptions {
     pub shared_defines: Vec<(String, String)>,
     /// A file walked before the entry (a Shadertoy project's `common.glsl`).
     pub prelude: Option<PathBuf>,
-    /// Declarations a dialect's home puts before the file (ISF's), after the defines.
+    /// Declarations a dialect's home puts before the file (ISF's), after the defines. With
+    /// one, the file's `IMG_SIZE(NAME)` reads `_NAME_imgSize` ([`crate::isf::expand_img_size`]).
     pub preamble: Option<String>,
     /// Texts an editor has not saved, read in place of those files.
     pub unsaved: super::Unsaved,
@@ -141,6 +142,9 @@ fn assemble_into(
         w.body = super::es1_names::rename_shadowing(&w.body);
         let prelude = opts.prelude.as_deref().and_then(|p| canonical(p).ok());
         w.body = shadertoy_line_numbers(&w.body, &w.map, prelude.as_deref(), &entry);
+    }
+    if opts.preamble.is_some() {
+        w.body = crate::isf::expand_img_size(&w.body);
     }
     let header = header(&w, opts, shadertoy);
     let mut lines: Vec<Loc> = (1..=header.lines().count() as u32)

@@ -5,12 +5,14 @@
 //! is declared with a marchlab annotation, so it becomes a control: a float a slider from
 //! MIN to MAX, a bool or event a checkbox, a long a slider over its VALUES, a color a colour
 //! picker, a point2D two sliders. The file itself is compiled unchanged (its lines are its
-//! own in every error). Not yet: image, audio and audioFFT inputs, IMPORTED images and more
-//! than one pass, refused at the header's line with what to do.
+//! own in every error). `PASSES` and `IMPORTED` are read in [`crate::isf_passes`]; each
+//! target and imported image is a sampler too, and every sampler has its `_NAME_imgSize`.
 
 use std::fmt::Write as _;
 
 use serde_json::Value;
+
+pub use crate::isf_passes::Pass;
 
 /// The names ISF declares itself.
 const BUILT_INS: [&str; 7] = [
@@ -34,6 +36,10 @@ pub struct Isf {
     pub preamble: String,
     /// The header's first line.
     pub line: usize,
+    /// `PASSES` in order (one into the output without it); the last draws the output.
+    pub passes: Vec<Pass>,
+    /// `IMPORTED`: name → path as written (beside the file).
+    pub imported: Vec<(String, String)>,
 }
 
 /// One input and the control it becomes.
@@ -145,7 +151,6 @@ pub fn parse(text: &str) -> Result<Isf, IsfError> {
     } else {
         2
     };
-    refuse_unbuilt(&meta).map_err(err)?;
     let inputs: Vec<Input> = match meta.get("INPUTS") {
         None => Vec::new(),
         Some(Value::Array(list)) => list
@@ -156,6 +161,9 @@ pub fn parse(text: &str) -> Result<Isf, IsfError> {
         Some(_) => return Err(err("INPUTS must be a list of inputs".into())),
     };
     for (k, i) in inputs.iter().enumerate() {
+        if let Some(e) = crate::isf_passes::reserved(&i.name) {
+            return Err(err(format!("input {e}")));
+        }
         if BUILT_INS.contains(&i.name.as_str()) {
             return Err(err(format!(
                 "input `{}` has the name of one of ISF's own uniforms ({}); rename it",
@@ -170,38 +178,121 @@ pub fn parse(text: &str) -> Result<Isf, IsfError> {
             )));
         }
     }
-    let code = crate::strip_comments(text);
-    if let Some(at) = code.find("IMG_SIZE") {
-        return Err(IsfError {
-            line: code[..at].matches('\n').count() + 1,
-            message:
-                "IMG_SIZE is not run here yet; use RENDERSIZE for an image the size of the output"
-                    .into(),
-        });
+    let mut passes = crate::isf_passes::passes(&meta).map_err(err)?;
+    if version == 1 {
+        crate::isf_passes::upgrade_v1_persistent(&meta, &mut passes);
     }
-    let preamble = preamble(&inputs, version);
+    let imported = crate::isf_passes::imported(&meta).map_err(err)?;
+    let code = crate::strip_comments(text);
+    let body = &code[code.find("*/").map_or(0, |e| e + 2)..];
+    let targets: Vec<&str> = passes.iter().filter_map(|p| p.target.as_deref()).collect();
+    let mut samplers: Vec<&str> = Vec::new();
+    for name in targets
+        .iter()
+        .copied()
+        .chain(imported.iter().map(|(n, _)| n.as_str()))
+    {
+        if let Some(e) = crate::isf_passes::reserved(name) {
+            return Err(err(format!("TARGET or IMPORTED {e}")));
+        }
+        if BUILT_INS.contains(&name)
+            || inputs.iter().any(|i| i.name == name)
+            || samplers.contains(&name)
+        {
+            return Err(err(format!(
+                "`{name}` names two things (an input, a TARGET, an IMPORTED image or one of ISF's own uniforms); rename one"
+            )));
+        }
+        samplers.push(name);
+    }
+    let last = passes.len() - 1;
+    for (i, p) in passes.iter().enumerate() {
+        let Some(t) = &p.target else { continue };
+        if i < last && !mentions(body, t) {
+            return Err(err(format!(
+                "pass {}: TARGET `{t}` is never read; read it in the code (IMG_THIS_PIXEL({t}), IMG_NORM_PIXEL({t}, …)) or take the pass out",
+                i + 1
+            )));
+        }
+    }
+    // Each pass's size evaluates with the inputs' defaults (checked again every frame).
+    let defaults = |n: &str| inputs.iter().find(|i| i.name == n).and_then(Input::number);
+    for (i, p) in passes.iter().enumerate() {
+        p.size([640, 360], &defaults)
+            .map_err(|e| err(format!("pass {}: {e}", i + 1)))?;
+    }
+    let mut preamble = preamble(&inputs, version);
+    for name in &samplers {
+        let _ = writeln!(preamble, "uniform sampler2D {name};");
+    }
+    for name in inputs
+        .iter()
+        .filter(|i| matches!(i.kind, Kind::Image | Kind::Audio { .. }))
+        .map(|i| i.name.as_str())
+        .chain(samplers.iter().copied())
+    {
+        let _ = writeln!(preamble, "uniform vec2 _{name}_imgSize;");
+    }
     Ok(Isf {
         inputs,
         version,
         preamble,
         line,
+        passes,
+        imported,
     })
 }
 
-/// What this ISF host does not do yet, refused rather than drawn wrong.
-fn refuse_unbuilt(meta: &Value) -> Result<(), String> {
-    if let Some(Value::Array(passes)) = meta.get("PASSES") {
-        if passes.len() > 1 || passes.iter().any(|p| p.get("TARGET").is_some()) {
-            return Err("PASSES with a TARGET (multi-pass ISF) is not run here yet; keep the effect to one pass, or port its passes to a Shadertoy project's buffers (docs/shadertoy.md)".into());
+/// `IMG_SIZE(NAME)` written as the uniform it reads, `_NAME_imgSize`, in place (the line
+/// stays the line): the reference renderer expands it so, and GLSL ES has no `##` to let a
+/// macro do it.
+pub fn expand_img_size(code: &str) -> String {
+    const KEY: &str = "IMG_SIZE";
+    let mut out = String::with_capacity(code.len());
+    let mut rest = code;
+    while let Some(at) = rest.find(KEY) {
+        let before_ok = !rest[..at]
+            .chars()
+            .next_back()
+            .is_some_and(|c| c.is_ascii_alphanumeric() || c == '_');
+        let after = &rest[at + KEY.len()..];
+        let call = after.trim_start().strip_prefix('(').and_then(|a| {
+            let close = a.find(')')?;
+            let name = a[..close].trim();
+            crate::isf_passes::is_name(name).then(|| (name, after.len() - a.len() + close + 1))
+        });
+        match call {
+            Some((name, len)) if before_ok => {
+                out.push_str(&rest[..at]);
+                out.push_str(&format!("_{name}_imgSize"));
+                rest = &after[len..];
+            }
+            _ => {
+                out.push_str(&rest[..at + KEY.len()]);
+                rest = after;
+            }
         }
     }
-    if meta
-        .get("IMPORTED")
-        .is_some_and(|v| v.as_object().is_some_and(|o| !o.is_empty()))
-    {
-        return Err("IMPORTED images are not run here yet; draw the image in the shader, or port it to a Shadertoy project with the image on a channel".into());
+    out.push_str(rest);
+    out
+}
+
+/// Whether `code` uses `name` as a word.
+fn mentions(code: &str, name: &str) -> bool {
+    code.split(|c: char| !c.is_ascii_alphanumeric() && c != '_')
+        .any(|w| w == name)
+}
+
+impl Input {
+    /// Its value as a number for a size expression (its default).
+    pub fn number(&self) -> Option<f64> {
+        match self.kind {
+            Kind::Float { default, .. } => Some(default),
+            Kind::Long { default, .. } => Some(default as f64),
+            Kind::Bool { default } => Some(f64::from(u8::from(default))),
+            _ => None,
+        }
     }
-    Ok(())
 }
 
 fn num(v: Option<&Value>) -> Option<f64> {

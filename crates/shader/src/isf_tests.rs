@@ -55,22 +55,27 @@ fn a_v1_file_is_upgraded() {
 }
 
 #[test]
-fn what_is_not_run_yet_is_refused_at_the_headers_line_saying_what_to_do() {
+fn broken_headers_are_refused_at_the_headers_line_saying_what_to_do() {
     let cases = [
         (
-            "/*{ \"INPUTS\": [ { \"NAME\": \"i\", \"TYPE\": \"image\" } ] }*/\nvoid main() {\n gl_FragColor = vec4(IMG_SIZE(i), 0.0, 1.0); }",
-            3,
-            "IMG_SIZE is not run here yet",
+            "/*{ \"PASSES\": [ { \"TARGET\": \"buf\" }, {} ] }*/\nvoid main() { gl_FragColor = vec4(1.0); }",
+            1,
+            "pass 1: TARGET `buf` is never read",
         ),
         (
-            "/*{ \"PASSES\": [ { \"TARGET\": \"buf\" }, {} ] }*/",
+            "/*{ \"INPUTS\": [ { \"NAME\": \"buf\", \"TYPE\": \"float\" } ], \"PASSES\": [ { \"TARGET\": \"buf\" }, {} ] }*/",
             1,
-            "multi-pass ISF",
+            "`buf` names two things",
         ),
         (
-            "/*{ \"IMPORTED\": { \"pic\": { \"PATH\": \"a.png\" } } }*/",
+            "/*{ \"PASSES\": [ { \"TARGET\": \"b\", \"WIDTH\": \"$WIDTH/$size\" }, {} ] }*/ void main() { gl_FragColor = IMG_THIS_PIXEL(b); }",
             1,
-            "IMPORTED images",
+            "pass 1: size `$WIDTH/$size` does not evaluate: `$size` is not an input",
+        ),
+        (
+            "/*{ \"IMPORTED\": { \"pic\": { \"FILE\": \"a.png\" } } }*/",
+            1,
+            "IMPORTED `pic` needs a PATH",
         ),
         (
             "/*{ \"INPUTS\": [ { \"NAME\": \"x\", \"TYPE\": \"vec3\" } ] }*/",
@@ -95,6 +100,8 @@ fn what_is_not_run_yet_is_refused_at_the_headers_line_saying_what_to_do() {
         ("/*{ \"INPUTS\": [ { \"NAME\": \"é\", \"TYPE\": \"float\" } ] }*/", 1, "NAME that is a GLSL name"),
         ("/*{ \"INPUTS\": [ { \"NAME\": \"a\", \"TYPE\": 7 } ] }*/", 1, "unknown TYPE"),
         ("/*{ \"INPUTS\": [", 1, "opens with its JSON header"),
+        ("/*{ \"PASSES\": [ { \"TARGET\": \"half\" }, {} ] }*/ half", 1, "`half` is a word GLSL ES keeps"),
+        ("/*{ \"INPUTS\": [ { \"NAME\": \"gl_x\", \"TYPE\": \"float\" } ] }*/", 1, "input `gl_x` is a word GLSL ES keeps"),
         ("", 1, "opens with its JSON header"),
     ];
     for (text, line, want) in cases {
@@ -125,4 +132,62 @@ fn huge_and_wrong_typed_fields_read_as_the_nearest_sense() {
         "{}",
         isf.preamble
     );
+}
+
+#[test]
+fn targets_and_imported_images_are_samplers_with_their_sizes() {
+    let text = r#"/*{
+  "INPUTS": [ { "NAME": "inputImage", "TYPE": "image" }, { "NAME": "blur", "TYPE": "float", "DEFAULT": 2 } ],
+  "IMPORTED": { "logo": { "PATH": "logo.png" } },
+  "PASSES": [ { "TARGET": "small", "WIDTH": "$WIDTH/$blur", "HEIGHT": "$HEIGHT/2", "PERSISTENT": true }, {} ]
+}*/
+void main() { gl_FragColor = IMG_THIS_PIXEL(small) + IMG_NORM_PIXEL(logo, vec2(0.5)) * IMG_SIZE(inputImage).x; }
+"#;
+    let isf = parse(text).expect("an ISF header");
+    assert_eq!(isf.passes.len(), 2);
+    assert_eq!(
+        isf.imported,
+        vec![("logo".to_string(), "logo.png".to_string())]
+    );
+    for line in [
+        "uniform sampler2D small;",
+        "uniform sampler2D logo;",
+        "uniform vec2 _small_imgSize;",
+        "uniform vec2 _logo_imgSize;",
+        "uniform vec2 _inputImage_imgSize;",
+    ] {
+        assert!(
+            isf.preamble.lines().any(|l| l == line),
+            "{line} in\n{}",
+            isf.preamble
+        );
+    }
+    let blur = |n: &str| {
+        isf.inputs
+            .iter()
+            .find(|i| i.name == n)
+            .and_then(Input::number)
+    };
+    assert_eq!(isf.passes[0].size([320, 240], &blur), Ok([160, 120]));
+}
+
+#[test]
+fn img_size_reads_its_uniform_in_place() {
+    for (code, want) in [
+        (
+            "vec2 s = IMG_SIZE(inputImage);",
+            "vec2 s = _inputImage_imgSize;",
+        ),
+        (
+            "IMG_SIZE( a ).x + IMG_SIZE (b).y",
+            "_a_imgSize.x + _b_imgSize.y",
+        ),
+        (
+            "MY_IMG_SIZE(a) IMG_SIZE(1a) IMG_SIZE",
+            "MY_IMG_SIZE(a) IMG_SIZE(1a) IMG_SIZE",
+        ),
+        ("IMG_SIZE(a\n)", "_a_imgSize"),
+    ] {
+        assert_eq!(expand_img_size(code), want, "{code}");
+    }
 }

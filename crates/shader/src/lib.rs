@@ -13,6 +13,7 @@ pub mod dialect;
 pub mod es1_names;
 pub mod glsl_scan;
 pub mod isf;
+pub mod isf_passes;
 mod located;
 pub mod macros;
 pub mod preprocess;

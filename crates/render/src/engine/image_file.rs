@@ -136,10 +136,14 @@ pub fn load_with(
 
 /// An ISF image input's picture as its reference renderer uploads it: the top row up
 /// (`UNPACK_FLIP_Y_WEBGL`), clamped at the edges, linear, no mipmaps.
-pub fn load_isf(gl: &glow::Context, path: &Path) -> Result<glow::Texture, TextureError> {
-    let (tex, _) = load_with(gl, path, true)?;
+/// Also returns the size.
+pub fn load_isf(
+    gl: &glow::Context,
+    path: &Path,
+) -> Result<(glow::Texture, [u32; 2]), TextureError> {
+    let (tex, size) = load_with(gl, path, true)?;
     isf_sampling(gl, tex);
-    Ok(tex)
+    Ok((tex, size))
 }
 
 /// An ISF sound input's texture: one row of `width` RGBA8 texels, silent (the waveform's

@@ -15,6 +15,7 @@ use marchlab_shader::{UniformType, UniformValue};
 mod error;
 mod frame;
 pub mod image_file;
+pub mod isf_passes;
 pub mod multipass;
 pub mod passes;
 mod raw;
@@ -44,6 +45,10 @@ pub struct Loaded {
     pub multipass: Option<crate::engine::multipass::Multipass>,
     /// The cone pre-pass's target (1/8 resolution start distances), made at first draw.
     pub cone: Option<marchlab_gpu::pingpong::PingPong>,
+    /// An ISF file's pass targets, when its passes have any.
+    pub isf: Option<isf_passes::IsfTargets>,
+    /// An ISF file's images and sound inputs: name → size (`_NAME_imgSize`).
+    pub isf_sizes: Vec<(String, [u32; 2])>,
 }
 
 /// Programs an engine keeps for reuse (see [`ProgramCache`]).
@@ -285,9 +290,13 @@ impl Engine {
         compile_ms: f64,
     ) -> Result<&Loaded, BuildError> {
         let mut textures = Vec::new();
+        let mut isf_sizes = Vec::new();
         for (name, path) in &assembly.textures {
             let loaded = if assembly.isf_textures {
-                image_file::load_isf(&self.gl, path)
+                image_file::load_isf(&self.gl, path).map(|(t, size)| {
+                    isf_sizes.push((name.clone(), size));
+                    t
+                })
             } else {
                 image_file::load(&self.gl, path)
             };
@@ -302,7 +311,10 @@ impl Engine {
         }
         for (name, fft, width) in &assembly.isf_audio {
             match image_file::isf_audio(&self.gl, *width, *fft) {
-                Ok(t) => textures.push((name.clone(), t)),
+                Ok(t) => {
+                    textures.push((name.clone(), t));
+                    isf_sizes.push((name.clone(), [*width as u32, 1]));
+                }
                 Err(e) => {
                     program.delete(&self.gl);
                     self.free_textures(textures);
@@ -343,8 +355,12 @@ impl Engine {
             if let Some(c) = old.cone {
                 c.delete(&self.gl);
             }
+            if let Some(i) = old.isf {
+                i.delete(&self.gl);
+            }
         }
         let key = assembly.program_key();
+        let isf = isf_passes::IsfTargets::new(&assembly.isf_passes);
         Ok(self.loaded.insert(Loaded {
             program,
             assembly,
@@ -353,6 +369,8 @@ impl Engine {
             key,
             multipass,
             cone: None,
+            isf,
+            isf_sizes,
         }))
     }
 
@@ -471,11 +489,20 @@ impl Engine {
         let Some(loaded) = self.loaded.as_mut() else {
             return false;
         };
+        values.extend(
+            loaded
+                .isf_sizes
+                .iter()
+                .map(|(n, s)| isf_passes::size_uniform(n, *s)),
+        );
         let base = frame_inputs(config, clock, resolution, [0, 0], &camera, &values, &[]);
         let mut warnings = Vec::new();
         if let Err(w) =
             crate::engine::multipass::run_buffer_passes(&self.gl, &self.renderer, loaded, &base)
         {
+            warnings.push(w);
+        }
+        if let Err(w) = isf_passes::run(&self.gl, &self.renderer, loaded, &base) {
             warnings.push(w);
         }
         let mut textures: Vec<(String, glow::Texture, u32)> = loaded
@@ -496,6 +523,9 @@ impl Engine {
         if let Some((t, _)) = kept {
             textures.push(("uReuseDepth".into(), t, glow::TEXTURE_2D));
         }
+        if let Some(isf) = &loaded.isf {
+            textures.extend(isf.textures());
+        }
         let mut samplers = Vec::new();
         let mut channel_resolution = [[0.0; 3]; 4];
         if let Some(mp) = loaded.multipass.as_mut() {
@@ -503,6 +533,12 @@ impl Engine {
             textures.extend(inputs.textures);
             samplers = inputs.samplers;
             channel_resolution = inputs.resolution;
+        }
+        if let Some(isf) = &loaded.isf {
+            values.extend(isf.sizes().map(|(n, s)| isf_passes::size_uniform(&n, s)));
+            values.push(isf_passes::pass_index(
+                loaded.assembly.isf_passes.len().saturating_sub(1),
+            ));
         }
         let inputs = FrameInputs {
             tile_offset,
@@ -539,9 +575,12 @@ impl Engine {
             .is_some_and(|l| l.assembly.prepass.is_some())
     }
 
-    /// Whether the program in use is a Shadertoy project with buffers or channels.
+    /// Whether the program in use keeps buffers from frame to frame: a Shadertoy project
+    /// with buffers or channels, or an ISF file with pass targets.
     pub fn is_multipass(&self) -> bool {
-        self.loaded.as_ref().is_some_and(|l| l.multipass.is_some())
+        self.loaded
+            .as_ref()
+            .is_some_and(|l| l.multipass.is_some() || l.isf.is_some())
     }
 
     /// The program's ISF sound inputs (name, spectrum rather than waveform, columns).

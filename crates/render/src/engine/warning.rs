@@ -36,6 +36,15 @@ pub enum RenderWarning {
         /// The driver's word.
         cause: String,
     },
+    /// An ISF file's passes before the last could not run: the output reads stale or empty
+    /// targets.
+    #[error("{}: warning: ISF passes skipped: {cause}; the image reads stale or empty targets", file.display())]
+    IsfPasses {
+        /// The ISF file.
+        file: PathBuf,
+        /// What failed (a size, the driver).
+        cause: String,
+    },
     /// The first refinement sample could not be kept for `depth_reuse`: later samples start
     /// at the camera (the image is the same, the samples slower).
     #[error("warning: depth_reuse off: cannot keep the first sample ({cause}); rays start at the camera")]

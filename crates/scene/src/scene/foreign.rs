@@ -41,7 +41,7 @@ pub(super) fn shader_dialect(
         file: entry.to_path_buf(),
         line: found.line,
         message: format!(
-            "`{}`: a shader for {}, a dialect not run here yet (only marchlab's own scenes, Shadertoy passes, glslCanvas, GLSL Sandbox and single-pass ISF shaders are): {}",
+            "`{}`: a shader for {}, a dialect not run here yet (only marchlab's own scenes, Shadertoy passes, glslCanvas, GLSL Sandbox and ISF shaders are): {}",
             found.marker,
             found.dialect.title(),
             found.dialect.port_hint()
@@ -67,6 +67,38 @@ pub(super) fn isf_header(
         }
         .into()
     })
+}
+
+/// An ISF `entry`'s `IMPORTED` images, beside it, bound by name (a `--image` of the same
+/// name takes their place); a missing file is an error at the header's line.
+pub(super) fn isf_imported(
+    entry: &Path,
+    isf: &marchlab_shader::isf::Isf,
+    textures: &mut Vec<(String, std::path::PathBuf)>,
+    reads: &mut marchlab_shader::Reads,
+) -> Result<(), SceneError> {
+    let dir = entry.parent().unwrap_or(Path::new("."));
+    for (name, path) in &isf.imported {
+        if textures.iter().any(|(n, _)| n == name) {
+            continue;
+        }
+        let file = dir.join(path);
+        if !file.is_file() {
+            // Watched: putting it there rebuilds.
+            reads.missing(&file);
+            return Err(crate::shadertoy::ProjectError::Syntax {
+                file: entry.to_path_buf(),
+                line: isf.line,
+                message: format!(
+                    "IMPORTED `{name}`: {} is not there; put the image beside the shader, or give one with --image {name}=FILE",
+                    marchlab_shader::display_path(&file)
+                ),
+            }
+            .into());
+        }
+        textures.push((name.clone(), file));
+    }
+    Ok(())
 }
 
 /// Every image input of an ISF `entry` has a picture (`--image NAME=FILE`): unbound, its

@@ -99,6 +99,8 @@ pub struct Assembly {
     pub isf_textures: bool,
     /// ISF's sound inputs (name, a spectrum rather than the waveform, columns).
     pub isf_audio: Vec<(String, bool, usize)>,
+    /// ISF's `PASSES` (empty unless the file is ISF; its last pass draws the output).
+    pub isf_passes: Vec<marchlab_shader::isf::Pass>,
     /// What builds but is probably a mistake (a texture for a sampler the shader lacks).
     pub warnings: Vec<String>,
     /// A Shadertoy project's buffer passes, in run order (empty otherwise).
@@ -308,11 +310,19 @@ impl SceneConfig {
             .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::Isf);
         let isf = if is_isf {
             let isf = foreign::isf_header(&entry, &self.unsaved)?;
+            foreign::isf_imported(&entry, &isf, &mut textures, reads)?;
             foreign::isf_images_bound(&entry, &isf, &textures)?;
             Some(isf)
         } else {
             None
         };
+        // A picture given with `--image` or beside an ISF file is watched as the shader is.
+        for (_, p) in &textures {
+            let p = p.canonicalize().unwrap_or_else(|_| p.clone());
+            reads
+                .files
+                .insert(p.clone(), marchlab_shader::Seen::now(&p));
+        }
         let opts = AssembleOptions {
             roots: self.roots(project),
             effects: self.effects.iter().map(|e| e.name().to_string()).collect(),
@@ -385,7 +395,8 @@ impl SceneConfig {
             textures,
             compiled_out,
             isf_textures: is_isf,
-            isf_audio: isf.map(|i| i.audio_inputs()).unwrap_or_default(),
+            isf_audio: isf.as_ref().map(|i| i.audio_inputs()).unwrap_or_default(),
+            isf_passes: isf.map(|i| i.passes).unwrap_or_default(),
             warnings,
             passes: Vec::new(),
             image_channels: Default::default(),
@@ -477,6 +488,7 @@ impl SceneConfig {
             compiled_out,
             isf_textures: false,
             isf_audio: Vec::new(),
+            isf_passes: Vec::new(),
             warnings,
             passes,
             image_channels,
