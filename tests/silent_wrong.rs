@@ -436,8 +436,9 @@ fn an_input_of_a_pass_the_json_lacks_reads_black_with_a_warning_and_so_does_an_u
 /// A file from another home used to compile as marchlab's own and draw a NaN image with
 /// exit 0. A glslCanvas file (The Book of Shaders) now runs as glslCanvas runs it (its
 /// picture: tests/glslcanvas.rs) and says so in one line, as does an ISF file
-/// (tests/isf.rs); what is not run yet (GLSL Sandbox's backbuffer, an ISF image input, VS
-/// Code Shader Toy directives) is refused by `render` and `check` at the line that shows it,
+/// (tests/isf.rs); what is not run yet or missing (GLSL Sandbox's backbuffer, an ISF image
+/// input without a picture, a VS Code Shader Toy channel's missing file) is refused by
+/// `render` and `check` at the line that shows it,
 /// saying how to port it, and nothing is written.
 #[test]
 fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
@@ -510,8 +511,8 @@ fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
         (
             "vscode.glsl",
             "// from the VS Code extension\n#iChannel0 \"file://tex.png\"\nvoid mainImage(out vec4 c, in vec2 p) { c = texture(iChannel0, p / iResolution.xy); }\n",
-            "vscode.glsl:2: error: `#iChannel0 \"file://tex.png\"`: a shader for VS Code Shader Toy",
-            "shadertoy.toml",
+            "vscode.glsl:2: error: `tex.png`:",
+            "put the file beside the shader",
         ),
     ];
     for (name, text, said, hint) in cases {

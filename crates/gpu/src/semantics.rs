@@ -40,7 +40,8 @@ fn without_uniform_initialisers(source: &str) -> String {
         match (
             code.trim_start().starts_with("uniform "),
             code.find('='),
-            code.rfind(';'),
+            // The uniform's own statement: another on the line keeps its initialiser.
+            code.find(';'),
         ) {
             (true, Some(eq), Some(semi)) if eq < semi => {
                 out.push_str(code[..eq].trim_end());
@@ -60,10 +61,10 @@ mod tests {
 
     #[test]
     fn uniform_initialisers_go_and_everything_else_stays_on_its_line() {
-        let src = "#version 300 es\nuniform float uK = 1.0; // @slider(0, 2)\nuniform vec3 c = vec3(1.0, 2.0, 3.0);\nfloat x = 1.0; // uniform y = 2;\nuniform int n;\n";
+        let src = "#version 300 es\nuniform float uK = 1.0; // @slider(0, 2)\nuniform vec3 c = vec3(1.0, 2.0, 3.0);\nfloat x = 1.0; // uniform y = 2;\nuniform int n;\nuniform float a; const float k = 8.0;\nuniform float b = 2.0; float j = 3.0;\n";
         assert_eq!(
             without_uniform_initialisers(src),
-            "#version 300 es\nuniform float uK; // @slider(0, 2)\nuniform vec3 c;\nfloat x = 1.0; // uniform y = 2;\nuniform int n;\n"
+            "#version 300 es\nuniform float uK; // @slider(0, 2)\nuniform vec3 c;\nfloat x = 1.0; // uniform y = 2;\nuniform int n;\nuniform float a; const float k = 8.0;\nuniform float b; float j = 3.0;\n"
         );
     }
 }

@@ -41,6 +41,10 @@ pub struct AssembleOptions {
     pub unsaved: super::Unsaved,
     /// A Shadertoy pass's `iChannel0..3` sampler types (from its bindings).
     pub channel_samplers: [super::ChannelSampler; 4],
+    /// The VS Code Shader Toy extension's directives (`#iChannelN`, `#iKeyboard`,
+    /// `#iUniform`) are read in every file: each line is replaced by what it declares
+    /// ([`crate::vscode::rewrite_line`]), on the same line.
+    pub vscode_directives: bool,
     /// The `#version` a program without one gets instead of marchlab's GLSL 3.30 (a
     /// glslCanvas shader: GLSL ES 1.00, as WebGL 1 compiles it). Not for Shadertoy passes.
     pub version: Option<String>,
@@ -130,6 +134,14 @@ fn assemble_into(
     .and_then(|()| w.walk(&entry));
     reads.merge(std::mem::take(&mut w.reads));
     walked?;
+    if opts.vscode_directives {
+        w.body = w
+            .body
+            .split('\n')
+            .map(|l| crate::vscode::rewrite_line(l).unwrap_or_else(|| l.to_string()))
+            .collect::<Vec<_>>()
+            .join("\n");
+    }
     // Shadertoy wraps every pass without `main`; golfed ones define `mainImage` as a macro.
     let shadertoy = !defines_fn(&w.body, "main")
         && ["mainImage", "mainCubemap", "mainSound"]

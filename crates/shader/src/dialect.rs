@@ -79,7 +79,12 @@ impl Dialect {
     pub fn runs(self) -> bool {
         matches!(
             self,
-            Self::Marchlab | Self::Shadertoy | Self::GlslCanvas | Self::GlslSandbox | Self::Isf
+            Self::Marchlab
+                | Self::Shadertoy
+                | Self::GlslCanvas
+                | Self::GlslSandbox
+                | Self::Isf
+                | Self::VsCodeShaderToy
         )
     }
 
@@ -93,10 +98,12 @@ impl Dialect {
     /// How to port a file of this dialect to one marchlab runs.
     pub fn port_hint(self) -> &'static str {
         match self {
-            Self::VsCodeShaderToy => "delete the directive: bind channels with a Shadertoy project folder's shadertoy.toml (docs/shadertoy.md), and write an #iUniform as `uniform float NAME = DEFAULT; // @slider(MIN, MAX)`",
-            Self::Marchlab | Self::Shadertoy | Self::GlslCanvas | Self::GlslSandbox | Self::Isf => {
-                ""
-            }
+            Self::Marchlab
+            | Self::Shadertoy
+            | Self::GlslCanvas
+            | Self::GlslSandbox
+            | Self::Isf
+            | Self::VsCodeShaderToy => "",
         }
     }
 }
@@ -128,6 +135,10 @@ pub fn choose(text: &str, forced: Option<Dialect>) -> Result<Recognised, String>
                 .iter()
                 // ISF writes gl_FragColor: that alone is no sign of glslCanvas there.
                 .filter(|c| !(rule.dialect == Dialect::Isf && c.marker.contains("gl_FragColor")))
+                // The extension's files are Shadertoy passes with directives.
+                .filter(|c| {
+                    !(rule.dialect == Dialect::VsCodeShaderToy && c.dialect == Dialect::Shadertoy)
+                })
                 .find(|c| c.dialect != rule.dialect && c.dialect != Dialect::Marchlab)
                 .map(|c| (c.dialect, c.line, c.marker.clone())),
             ..rule

@@ -22,6 +22,8 @@ mod shadertoy_wrap;
 mod source_map;
 mod uniforms;
 mod unsaved;
+pub mod vscode;
+mod vscode_keys;
 pub mod zero_init;
 
 pub use assemble::{assemble, assemble_traced, AssembleError, AssembleOptions, Assembled};

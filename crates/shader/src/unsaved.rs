@@ -15,6 +15,13 @@ impl Unsaved {
         Self(Arc::new(texts))
     }
 
+    /// These texts and `text` at `path` (a file marchlab writes itself, never on disk).
+    pub fn with(&self, path: &Path, text: &str) -> Self {
+        let mut texts = (*self.0).clone();
+        texts.insert(path.to_path_buf(), text.to_string());
+        Self::new(texts)
+    }
+
     /// The unsaved text of `path`, if an editor holds one.
     pub fn get(&self, path: &Path) -> Option<&str> {
         self.0.get(path).map(String::as_str)

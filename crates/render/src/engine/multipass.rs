@@ -40,6 +40,8 @@ pub struct Multipass {
     /// The sound in's 512x2 texture, when a channel reads `mic`.
     mic: Option<glow::Texture>,
     keyboard_texture: glow::Texture,
+    /// The VS Code Shader Toy extension's `iKeyboard` (256x4: Shadertoy's rows and released).
+    key_rows_texture: glow::Texture,
     /// 1x1 (0, 0, 0, 1): what an empty or unbound channel reads (WebGL's incomplete texture).
     black_texture: glow::Texture,
     /// Key state fed to the keyboard texture.
@@ -131,6 +133,7 @@ impl Multipass {
                 .map_err(|e| TextureError::gl(what, e))
         };
         let keyboard_texture = texture("keyboard", glow::RED, (256, 3), &[0u8; 768])?;
+        let key_rows_texture = texture("keyboard", glow::RED, (256, 4), &[0u8; 1024])?;
         let wants_mic = channels
             .iter()
             .flat_map(|c| c.iter().flatten())
@@ -161,6 +164,7 @@ impl Multipass {
             music_time: None,
             mic,
             keyboard_texture,
+            key_rows_texture,
             black_texture,
             keyboard: Keyboard::default(),
             samplers: HashMap::new(),
@@ -228,23 +232,25 @@ impl Multipass {
             return Ok(false);
         }
         self.last_frame = Some(frame);
-        let texels = self.keyboard.texels();
-        // SAFETY: our texture; data sized 256x3 R8.
-        unsafe {
-            gl.bind_texture(glow::TEXTURE_2D, Some(self.keyboard_texture));
-            gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
-            gl.tex_sub_image_2d(
-                glow::TEXTURE_2D,
-                0,
-                0,
-                0,
-                256,
-                3,
-                glow::RED,
-                glow::UNSIGNED_BYTE,
-                glow::PixelUnpackData::Slice(Some(&texels)),
-            );
-            gl.bind_texture(glow::TEXTURE_2D, None);
+        let texels = self.keyboard.texels_with_released();
+        for (t, rows) in [(self.keyboard_texture, 3), (self.key_rows_texture, 4)] {
+            // SAFETY: our texture; data sized 256 x rows R8 (the first rows of `texels`).
+            unsafe {
+                gl.bind_texture(glow::TEXTURE_2D, Some(t));
+                gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+                gl.tex_sub_image_2d(
+                    glow::TEXTURE_2D,
+                    0,
+                    0,
+                    0,
+                    256,
+                    rows,
+                    glow::RED,
+                    glow::UNSIGNED_BYTE,
+                    glow::PixelUnpackData::Slice(Some(&texels[..256 * rows as usize])),
+                );
+                gl.bind_texture(glow::TEXTURE_2D, None);
+            }
         }
         Ok(true)
     }
@@ -415,6 +421,9 @@ impl Multipass {
             }
             out.textures.push((name, tex, target));
         }
+        // What a VS Code Shader Toy file's `#iKeyboard` functions read (unused elsewhere).
+        out.textures
+            .push(("iKeyboard".into(), self.key_rows_texture, glow::TEXTURE_2D));
         out
     }
 
@@ -488,6 +497,7 @@ impl Multipass {
                 gl.delete_texture(*t);
             }
             gl.delete_texture(self.keyboard_texture);
+            gl.delete_texture(self.key_rows_texture);
             if let Some(t) = self.mic {
                 gl.delete_texture(t);
             }

@@ -152,6 +152,7 @@ pub(super) fn dialect_note(entry: &Path, found: &Recognised) -> Option<String> {
         Dialect::GlslCanvas => "GLSL ES 1.00 as WebGL 1 compiles it, u_resolution, u_time, u_delta, u_mouse (pixels) and u_date set as glslCanvas sets them, v_texcoord across the image",
         Dialect::GlslSandbox => "GLSL ES 1.00 as WebGL 1 compiles it, resolution (pixels), time, mouse (0..1) and surfaceSize set as the sandbox sets them, surfacePosition across the surface",
         Dialect::Isf => "GLSL ES 1.00 as ISF's reference renderer compiles it, RENDERSIZE, TIME, TIMEDELTA, FRAMEINDEX, DATE and PASSINDEX set as it sets them, isf_FragNormCoord across the image, each input a control",
+        Dialect::VsCodeShaderToy => "Shadertoy's passes with the extension's directives: each #iChannel a channel (a .glsl file a buffer pass, \"self\" the last frame), #iUniform a control, #iKeyboard its key functions",
         // marchlab's own and Shadertoy's say so themselves unless there is a choice to name.
         _ if found.also.is_none() && !found.forced => return None,
         Dialect::Shadertoy => "GLSL ES 3.00 with Shadertoy's uniforms",

@@ -126,7 +126,11 @@ impl Assembly {
 
     /// Whether this is a Shadertoy project with buffers or channel inputs.
     pub fn is_multipass(&self) -> bool {
-        !self.passes.is_empty() || self.image_channels.iter().any(Option::is_some)
+        !self.passes.is_empty()
+            || self.image_channels.iter().any(Option::is_some)
+            // A VS Code Shader Toy file's `#iKeyboard` reads the project's keyboard.
+            || (self.assembled.shadertoy
+                && marchlab_shader::glsl_scan::mentions_ident(&self.assembled.source, "iKeyboard"))
     }
 }
 
@@ -305,6 +309,13 @@ impl SceneConfig {
             )?),
             _ => None,
         };
+        if let Some(d) = dialect
+            .as_ref()
+            .filter(|d| d.dialect == marchlab_shader::dialect::Dialect::VsCodeShaderToy)
+        {
+            let note = foreign::dialect_note(&entry, d);
+            return self.assemble_vscode(&entry, project, reads, note);
+        }
         let is_isf = dialect
             .as_ref()
             .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::Isf);
@@ -332,6 +343,7 @@ impl SceneConfig {
             prelude: None,
             preamble: isf.as_ref().map(|i| i.preamble.clone()),
             unsaved: self.unsaved.clone(),
+            vscode_directives: false,
             version: dialect
                 .as_ref()
                 .and_then(|d| d.dialect.version())
@@ -464,6 +476,45 @@ impl SceneConfig {
             }
             Err(_) => reads.missing(&sound),
         }
+        Self::project_assembly(&spec, assembled, passes)
+    }
+
+    /// A VS Code Shader Toy file `entry` as the project its directives describe.
+    fn assemble_vscode(
+        &self,
+        entry: &Path,
+        project: &Project,
+        reads: &mut Reads,
+        note: Option<String>,
+    ) -> Result<Assembly, SceneError> {
+        let spec = crate::shadertoy::vscode::project(entry, &self.unsaved)?;
+        let (spec, assembled, passes) = crate::shadertoy::assemble::assemble_spec(
+            spec,
+            &self.roots(project),
+            &self.defines,
+            &self.unsaved,
+            reads,
+        )?;
+        let mut assembly = Self::project_assembly(&spec, assembled, passes)?;
+        assembly.entry = entry.canonicalize().unwrap_or_else(|_| entry.to_path_buf());
+        // An #iUniform of a buffer pass is a control too.
+        for p in &assembly.passes {
+            let (specs, _) = parse_uniforms(&p.assembled.source, &p.assembled.source_map);
+            for u in specs {
+                if !assembly.specs.iter().any(|s| s.name == u.name) {
+                    assembly.specs.push(u);
+                }
+            }
+        }
+        assembly.warnings.extend(note);
+        Ok(assembly)
+    }
+    /// What a project's passes assemble to (a folder's or a VS Code Shader Toy file's).
+    fn project_assembly(
+        spec: &crate::shadertoy::ProjectSpec,
+        assembled: Assembled,
+        passes: Vec<crate::shadertoy::PassAssembly>,
+    ) -> Result<Assembly, SceneError> {
         let (specs, diags) = parse_uniforms(&assembled.source, &assembled.source_map);
         if !diags.is_empty() {
             return Err(SceneError::Annotations(diags));
@@ -479,7 +530,7 @@ impl SceneConfig {
             .last()
             .map(|p| p.channels.clone())
             .unwrap_or_default();
-        let warnings = stand_in_warnings(&spec);
+        let warnings = stand_in_warnings(spec);
         Ok(Assembly {
             assembled,
             entry: image,

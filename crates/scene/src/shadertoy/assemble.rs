@@ -34,6 +34,22 @@ pub fn assemble_project(
 ) -> Result<(ProjectSpec, Assembled, Vec<PassAssembly>), SceneError> {
     let settings = read_settings(dir, unsaved, reads)?;
     let spec = ProjectSpec::parse(dir, settings.as_deref())?;
+    assemble_spec(spec, roots, defines, unsaved, reads)
+}
+
+/// The passes of `spec` assembled (a project folder's, or a VS Code Shader Toy file's).
+pub fn assemble_spec(
+    spec: ProjectSpec,
+    roots: &[PathBuf],
+    defines: &[(String, String)],
+    unsaved: &Unsaved,
+    reads: &mut Reads,
+) -> Result<(ProjectSpec, Assembled, Vec<PassAssembly>), SceneError> {
+    let mut unsaved = unsaved.clone();
+    for (path, text) in &spec.virtual_files {
+        unsaved = unsaved.with(path, text);
+    }
+    let unsaved = &unsaved;
     for t in spec.texture_files() {
         reads.files.insert(t.clone(), Seen::now(&t));
     }
@@ -146,6 +162,7 @@ fn assemble_pass(
         preamble: None,
         unsaved: unsaved.clone(),
         version: None,
+        vscode_directives: spec.vscode,
     };
     let (assembled, r) = assemble_traced(&pass.file, &opts);
     reads.merge(r);

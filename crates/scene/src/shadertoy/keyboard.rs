@@ -7,6 +7,7 @@ pub struct Keyboard {
     down: Vec<bool>,
     pressed: Vec<bool>,
     toggled: Vec<bool>,
+    released: Vec<bool>,
 }
 
 impl Keyboard {
@@ -18,6 +19,9 @@ impl Keyboard {
             self.pressed[i] = true;
             self.toggled[i] = !self.toggled[i];
         }
+        if !down && self.down[i] {
+            self.released[i] = true;
+        }
         self.down[i] = down;
     }
 
@@ -27,6 +31,7 @@ impl Keyboard {
                 down: vec![false; 256],
                 pressed: vec![false; 256],
                 toggled: vec![false; 256],
+                released: vec![false; 256],
             };
         }
     }
@@ -40,10 +45,19 @@ impl Keyboard {
             .collect()
     }
 
-    /// A frame has seen the presses.
+    /// [`Self::texels`] and a fourth row: released this frame (the VS Code Shader Toy
+    /// extension's `isKeyReleased`).
+    pub fn texels_with_released(&mut self) -> Vec<u8> {
+        let mut t = self.texels();
+        t.extend(self.released.iter().map(|b| if *b { 255 } else { 0 }));
+        t
+    }
+
+    /// A frame has seen the presses and releases.
     pub fn frame_done(&mut self) {
         self.ensure();
         self.pressed.iter_mut().for_each(|p| *p = false);
+        self.released.iter_mut().for_each(|p| *p = false);
     }
 }
 
@@ -61,6 +75,13 @@ mod tests {
         k.key(65, false);
         let t = k.texels();
         assert_eq!((t[65], t[256 + 65], t[512 + 65]), (0, 0, 255));
+        assert_eq!(
+            k.texels_with_released()[768 + 65],
+            255,
+            "released this frame"
+        );
+        k.frame_done();
+        assert_eq!(k.texels_with_released()[768 + 65], 0);
         k.key(65, true);
         assert_eq!(k.texels()[512 + 65], 0, "a second press toggles back");
     }

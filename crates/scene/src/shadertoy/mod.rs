@@ -19,6 +19,7 @@ mod settings;
 pub mod sound;
 pub mod video;
 pub mod volume;
+pub mod vscode;
 
 pub use assemble::PassAssembly;
 pub use project::{

@@ -43,6 +43,10 @@ pub struct ProjectSpec {
     pub common: Option<PathBuf>,
     /// Buffer passes in run order, then the image pass last.
     pub passes: Vec<PassSpec>,
+    /// Read from a VS Code Shader Toy file: its directives are compiled in place.
+    pub vscode: bool,
+    /// Passes marchlab writes itself (path, text), never on disk.
+    pub virtual_files: Vec<(PathBuf, String)>,
 }
 
 impl ProjectSpec {
@@ -72,6 +76,8 @@ impl ProjectSpec {
             dir,
             common,
             passes,
+            vscode: false,
+            virtual_files: Vec::new(),
         })
     }
 
