@@ -35,7 +35,7 @@ pub enum Command {
         #[arg(long, value_name = "DIR")]
         project: Vec<PathBuf>,
         /// A picture for a shader's sampler by name (an ISF image input), as `render` takes it.
-        #[arg(long = "image", value_name = "NAME=FILE", value_parser = parse_image)]
+        #[arg(long = "image", value_name = "NAME=FILE", value_parser = marchlab_lab::args::parse_image)]
         image: Vec<(String, PathBuf)>,
         /// Also check the field's numerics along every primary and shadow ray: the largest
         /// secant slope (above 1 it is no distance), proven overshoots; exit 1 on an overshoot.
@@ -175,7 +175,7 @@ pub struct SceneArgs {
     pub set: Vec<String>,
     /// Bind a picture (PNG, JPEG) to a sampler by name: an ISF image input, or a preset's
     /// texture in its place (repeatable).
-    #[arg(long = "image", value_name = "NAME=FILE", value_parser = parse_image)]
+    #[arg(long = "image", value_name = "NAME=FILE", value_parser = marchlab_lab::args::parse_image)]
     pub image: Vec<(String, PathBuf)>,
     /// Scene time in seconds (negative times too).
     #[arg(long, value_parser = parse_time, allow_hyphen_values = true)]
@@ -229,23 +229,6 @@ pub struct StageArgs {
     /// window). F11 toggles fullscreen, Tab hides the control window's panels.
     #[arg(long, value_name = "MONITOR", num_args = 0..=1, default_missing_value = "")]
     pub output_window: Option<String>,
-}
-
-fn parse_image(s: &str) -> Result<(String, PathBuf), String> {
-    match s.split_once('=') {
-        Some((name, file)) if !name.is_empty() && !file.is_empty() => {
-            let path = PathBuf::from(file);
-            if !path.is_file() {
-                return Err(format!(
-                    "{file}: no such picture; give NAME=FILE with a PNG or JPEG that exists"
-                ));
-            }
-            Ok((name.to_string(), path))
-        }
-        _ => Err(format!(
-            "`{s}`: write NAME=FILE, e.g. --image inputImage=photo.png"
-        )),
-    }
 }
 
 fn parse_bpm(s: &str) -> Result<f64, String> {

@@ -4,8 +4,8 @@
 //! varying, a hash, loops and `mod` — rendered by marchlab from the file as it is and by
 //! glslCanvas 0.2.6 (npm) in headless Chromium on the same driver, at two times. GLSL
 //! Sandbox has no package: its shaders (tests/browser/glslsandbox/: `mouse` in 0..1 and in
-//! the middle until it moves, `surfacePosition`, `surfaceSize`) are compared with a page
-//! written from its documented conventions.
+//! the middle until it moves, `surfacePosition`, `surfaceSize`, `backbuffer` over three
+//! frames) are compared with a page written from its documented conventions.
 
 #[path = "common/browser.rs"]
 mod browser;
@@ -28,7 +28,7 @@ fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
 fn glsl_sandbox_shaders_give_the_sandboxs_picture_at_two_times() {
     let dir = tempfile::tempdir().expect("dir");
     let files = shader_files("tests/browser/glslsandbox");
-    assert!(files.len() >= 2, "{files:?}");
+    assert!(files.len() >= 3, "{files:?}");
     let (shaders, wants) = rendered(&files, "note: read as GLSL Sandbox");
     let result = browser::run_glslsandbox(dir.path(), &shaders);
     browser::assert_same_pictures(&result, &wants);
@@ -70,14 +70,22 @@ fn rendered(
                 assembly.warnings
             );
             engine.load(&project, &config).expect("load");
-            let image = common::render(&mut engine, &config, common::W, common::H);
+            // The sandbox's backbuffer feedback over a few frames (both hosts count alike).
+            let frames = if stem == "feedback" { 3 } else { 1 };
+            let mut image = None;
+            for f in 0..frames {
+                let request = marchlab_render::engine::RenderRequest::new(common::W, common::H)
+                    .clock(marchlab_render::engine::FrameClock::of_sequence(f, 60.0));
+                image = Some(engine.render(&config, &request).expect("render"));
+            }
+            let image = image.expect("a frame");
             // A picture, not a blank both hosts could agree on.
             assert!(
                 common::luminance_spread(&image) > 5.0,
                 "{name}: a flat image"
             );
             wants.push((name.clone(), image.color));
-            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time}));
+            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "frames": frames}));
         }
     }
     (shaders, wants)

@@ -436,7 +436,7 @@ fn an_input_of_a_pass_the_json_lacks_reads_black_with_a_warning_and_so_does_an_u
 /// A file from another home used to compile as marchlab's own and draw a NaN image with
 /// exit 0. A glslCanvas file (The Book of Shaders) now runs as glslCanvas runs it (its
 /// picture: tests/glslcanvas.rs) and says so in one line, as does an ISF file
-/// (tests/isf.rs); what is not run yet or missing (GLSL Sandbox's backbuffer, an ISF image
+/// (tests/isf.rs), and a GLSL Sandbox file with its backbuffer; what is missing (an ISF image
 /// input without a picture, a VS Code Shader Toy channel's missing file) is refused by
 /// `render` and `check` at the line that shows it,
 /// saying how to port it, and nothing is written.
@@ -495,13 +495,28 @@ fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
     // A filter checks with its picture given as render takes it.
     write(d, &[("pass.fs", "/*{ \"INPUTS\": [ { \"NAME\": \"inputImage\", \"TYPE\": \"image\" } ] }*/\nvoid main() { gl_FragColor = IMG_THIS_PIXEL(inputImage); }\n")]);
     assert!(ok(d, &["check", "pass.fs", "--image", "inputImage=gen.png"]).contains("ok pass.fs"));
-    let cases: [(&str, &str, &str, &str); 3] = [
-        (
+    // GLSL Sandbox's backbuffer runs: two frames of a feedback that adds a quarter each.
+    write(d, &[("feedback.frag", "precision mediump float;\nuniform float time;\nuniform vec2 resolution;\nuniform sampler2D backbuffer;\nvoid main() { gl_FragColor = texture2D(backbuffer, gl_FragCoord.xy / resolution) + vec4(0.25, 0.0, 0.0, 1.0); }\n")]);
+    let out = ok(
+        d,
+        &[
+            "render",
+            "--shader",
             "feedback.frag",
-            "precision mediump float;\nuniform float time;\nuniform vec2 resolution;\nuniform sampler2D backbuffer;\nvoid main() { gl_FragColor = texture2D(backbuffer, gl_FragCoord.xy / resolution) * 0.9; }\n",
-            "feedback.frag:4: error: `backbuffer`: GLSL Sandbox's previous frame is not supported yet",
-            "Shadertoy buffer pass",
-        ),
+            "--size",
+            "8x6",
+            "--frames",
+            "2",
+            "--out",
+            "fb_%d.png",
+        ],
+    );
+    assert!(out.contains("note: read as GLSL Sandbox"), "{out}");
+    for (f, want) in [(0, 64), (1, 128)] {
+        let p = pixel(&d.join(format!("fb_{f}.png")), 4, 3);
+        assert!((i32::from(p[0]) - want).abs() <= 1, "frame {f}: {p:?}");
+    }
+    let cases: [(&str, &str, &str, &str); 2] = [
         (
             "filter.fs",
             "/*{\n  \"ISFVSN\": \"2\",\n  \"INPUTS\": [ { \"NAME\": \"inputImage\", \"TYPE\": \"image\" } ]\n}*/\nvoid main() { gl_FragColor = IMG_THIS_PIXEL(inputImage); }\n",

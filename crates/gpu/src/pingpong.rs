@@ -14,6 +14,8 @@ pub enum Texels {
     Rgba32FClamped,
     /// 8 bits a channel, clamped at the edges (ISF's targets).
     Rgba8,
+    /// 8 bits a channel, clamped, sampled nearest (GLSL Sandbox's backbuffer).
+    Rgba8Nearest,
 }
 
 /// Two textures and framebuffers; `front` holds the latest finished frame.
@@ -61,7 +63,7 @@ impl PingPong {
     ) -> Result<Self, super::GlError> {
         let (internal, ty, name) = match texels {
             Texels::Rgba32F | Texels::Rgba32FClamped => (glow::RGBA32F, glow::FLOAT, "RGBA32F"),
-            Texels::Rgba8 => (glow::RGBA8, glow::UNSIGNED_BYTE, "RGBA8"),
+            Texels::Rgba8 | Texels::Rgba8Nearest => (glow::RGBA8, glow::UNSIGNED_BYTE, "RGBA8"),
         };
         // SAFETY: new objects on the current context; storage sized by GL.
         unsafe {
@@ -84,20 +86,17 @@ impl PingPong {
                     glow::PixelUnpackData::Slice(None),
                 );
                 // Complete without mipmaps even where no sampler object overrides.
-                gl.tex_parameter_i32(
-                    glow::TEXTURE_2D,
-                    glow::TEXTURE_MIN_FILTER,
-                    glow::LINEAR as i32,
-                );
+                let filter = if texels == Texels::Rgba8Nearest {
+                    glow::NEAREST
+                } else {
+                    glow::LINEAR
+                };
+                gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MIN_FILTER, filter as i32);
                 if texels != Texels::Rgba32F {
                     for p in [glow::TEXTURE_WRAP_S, glow::TEXTURE_WRAP_T] {
                         gl.tex_parameter_i32(glow::TEXTURE_2D, p, glow::CLAMP_TO_EDGE as i32);
                     }
-                    gl.tex_parameter_i32(
-                        glow::TEXTURE_2D,
-                        glow::TEXTURE_MAG_FILTER,
-                        glow::LINEAR as i32,
-                    );
+                    gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAG_FILTER, filter as i32);
                 }
                 let f = gl
                     .create_framebuffer()

@@ -99,6 +99,24 @@ pub fn marcher_help() -> String {
     )
 }
 
+/// `--image NAME=FILE`: a sampler bound by name to a picture that exists.
+pub fn parse_image(s: &str) -> Result<(String, std::path::PathBuf), String> {
+    match s.split_once('=') {
+        Some((name, file)) if !name.is_empty() && !file.is_empty() => {
+            let path = std::path::PathBuf::from(file);
+            if !path.is_file() {
+                return Err(format!(
+                    "{file}: no such picture; give NAME=FILE with a PNG or JPEG that exists"
+                ));
+            }
+            Ok((name.to_string(), path))
+        }
+        _ => Err(format!(
+            "`{s}`: write NAME=FILE, e.g. --image inputImage=photo.png"
+        )),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -18,6 +18,8 @@ pub struct Pass {
     pub width: String,
     /// `HEIGHT` (`$HEIGHT` without one).
     pub height: String,
+    /// Sampled nearest rather than linear (not ISF's: GLSL Sandbox's `backbuffer`).
+    pub nearest: bool,
 }
 
 impl Pass {
@@ -86,6 +88,7 @@ pub fn passes(meta: &Value) -> Result<Vec<Pass>, String> {
             float: flag("FLOAT"),
             width: expr(p.get("WIDTH"), "$WIDTH").map_err(|e| format!("pass {}: {e}", i + 1))?,
             height: expr(p.get("HEIGHT"), "$HEIGHT").map_err(|e| format!("pass {}: {e}", i + 1))?,
+            nearest: false,
         };
         out.push(pass);
     }
@@ -119,6 +122,18 @@ fn output_pass() -> Pass {
         float: false,
         width: "$WIDTH".into(),
         height: "$HEIGHT".into(),
+        nearest: false,
+    }
+}
+
+/// GLSL Sandbox's `backbuffer` as a pass: the file draws into it (8 bits, clamped,
+/// nearest, the output's size) and the output shows what it drew, reading its last frame.
+pub fn sandbox_backbuffer() -> Pass {
+    Pass {
+        target: Some("backbuffer".into()),
+        persistent: true,
+        nearest: true,
+        ..output_pass()
     }
 }
 

@@ -47,6 +47,7 @@ fn a_pass_size_is_whole_pixels_at_least_one() {
         float: false,
         width: w.into(),
         height: h.into(),
+        nearest: false,
     };
     assert_eq!(
         pass("$WIDTH/3", "$HEIGHT/7").size([100, 100], &none),

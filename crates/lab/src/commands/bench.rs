@@ -10,11 +10,13 @@ use serde_json::{Map, Value};
 
 const WARMUP: usize = 3;
 
-/// What to measure: the given projects, else the given presets, else the thesis's three.
+/// What to measure: the given projects and shader files, else the given presets, else the
+/// thesis's three.
 fn scenes(args: &BenchArgs) -> Vec<String> {
-    if !args.project.is_empty() {
+    if !args.project.is_empty() || !args.shader.is_empty() {
         args.project
             .iter()
+            .chain(&args.shader)
             .map(|d| d.display().to_string())
             .collect()
     } else if args.presets.is_empty() {
@@ -76,11 +78,15 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
         "bench",
     );
     for name in &presets {
-        let config = if args.project.is_empty() {
-            SceneConfig::from_preset(&project.preset_path(name))?
+        let path = std::path::Path::new(name);
+        let mut config = if args.project.iter().any(|p| p == path) {
+            SceneConfig::from_project(path)
+        } else if args.shader.iter().any(|p| p == path) {
+            SceneConfig::from_shader(path)
         } else {
-            SceneConfig::from_project(std::path::Path::new(name))
+            SceneConfig::from_preset(&project.preset_path(name))?
         };
+        config.images.extend(args.image.iter().cloned());
         engine.load(project, &config)?;
         for &(w, h) in &args.sizes {
             bar.set_message(format!("{name} {w}x{h}"));
@@ -119,6 +125,12 @@ pub struct BenchArgs {
     /// Shadertoy project folders to bench (instead of presets); repeatable.
     #[arg(long, value_name = "DIR")]
     pub project: Vec<std::path::PathBuf>,
+    /// Shader files of any dialect to bench (instead of presets); repeatable.
+    #[arg(long, value_name = "FILE")]
+    pub shader: Vec<std::path::PathBuf>,
+    /// Bind a sampler by name to a picture (an ISF image input, a preset's texture); repeatable.
+    #[arg(long = "image", value_name = "NAME=FILE", value_parser = crate::args::parse_image)]
+    pub image: Vec<(String, std::path::PathBuf)>,
     /// Comma list of sizes WxH.
     #[arg(long, value_delimiter = ',', value_parser = crate::args::parse_size, default_value = "600x400,1680x1050")]
     pub sizes: Vec<(u32, u32)>,

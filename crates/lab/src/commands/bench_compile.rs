@@ -37,7 +37,13 @@ fn sample(
     nonce: &str,
     target: &Target,
 ) -> Result<Sample> {
-    let mut config = SceneConfig::from_preset(file)?;
+    // A preset, or a shader file of any dialect.
+    let is_preset = file.extension().is_some_and(|e| e == "toml");
+    let mut config = if is_preset {
+        SceneConfig::from_preset(file)?
+    } else {
+        SceneConfig::from_shader(file)
+    };
     config
         .defines
         .push(("MARCHLAB_BENCH_NONCE".into(), nonce.to_string()));
@@ -66,7 +72,13 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
     let cache_was_on = std::env::var_os("MESA_SHADER_CACHE_DISABLE").is_none();
     std::env::set_var("MESA_SHADER_CACHE_DISABLE", "true");
     std::env::set_var("__GL_SHADER_DISK_CACHE", "0");
-    let presets: Vec<String> = if args.presets.is_empty() {
+    let presets: Vec<String> = if !args.shader.is_empty() {
+        args.presets
+            .iter()
+            .cloned()
+            .chain(args.shader.iter().map(|s| s.display().to_string()))
+            .collect()
+    } else if args.presets.is_empty() {
         project.preset_files().into_iter().map(|(n, _)| n).collect()
     } else {
         args.presets.clone()
@@ -91,7 +103,7 @@ pub fn run(project: &Project, args: &BenchCompileArgs) -> Result<ExitCode> {
     let ctx = marchlab_gpu::HeadlessContext::new()?;
     let engine = Engine::new(ctx.gl.clone())?;
     let runs = args.repeat as usize;
-    let samples = measure(&engine, &libraries, &presets, runs)?;
+    let samples = measure(&engine, &libraries, &presets, &args.shader, runs)?;
     let mut table = Table {
         header: vec![
             gl_header(&engine.info),
@@ -116,6 +128,7 @@ fn measure(
     engine: &Engine,
     libraries: &[(String, Project)],
     presets: &[String],
+    shaders: &[PathBuf],
     runs: usize,
 ) -> Result<Vec<Vec<Vec<Sample>>>> {
     let target = Target::new(&engine.gl, 16, 16)?;
@@ -137,7 +150,11 @@ fn measure(
         for (p, name) in presets.iter().enumerate() {
             for (l, (lib_name, lib)) in libraries.iter().enumerate() {
                 bar.set_message(format!("{name} ({lib_name})"));
-                let file: PathBuf = lib.preset_path(name);
+                let file: PathBuf = if shaders.iter().any(|s| s.as_os_str() == name.as_str()) {
+                    PathBuf::from(name)
+                } else {
+                    lib.preset_path(name)
+                };
                 let nonce = format!("{stamp}_{r}_{p}_{l}");
                 let s = sample(engine, lib, &file, &nonce, &target)
                     .with_context(|| format!("preset {name} ({lib_name} library)"))?;
@@ -211,6 +228,9 @@ pub struct BenchCompileArgs {
     /// Comma list of presets (default: every shipped preset).
     #[arg(long, value_delimiter = ',')]
     pub presets: Vec<String>,
+    /// Shader files of any dialect to measure too (with --presets) or instead; repeatable.
+    #[arg(long, value_name = "FILE")]
+    pub shader: Vec<PathBuf>,
     /// Runs per preset (medians are reported); each compiles a source never seen before.
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=1000))]
     pub repeat: u32,

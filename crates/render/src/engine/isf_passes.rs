@@ -41,10 +41,10 @@ impl IsfTargets {
                 p.target.as_ref().map(|name| Target {
                     pass: i,
                     name: name.clone(),
-                    texels: if p.float {
-                        Texels::Rgba32FClamped
-                    } else {
-                        Texels::Rgba8
+                    texels: match (p.float, p.nearest) {
+                        (true, _) => Texels::Rgba32FClamped,
+                        (false, true) => Texels::Rgba8Nearest,
+                        (false, false) => Texels::Rgba8,
                     },
                     buffer: None,
                 })

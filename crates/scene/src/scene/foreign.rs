@@ -26,14 +26,6 @@ pub(super) fn shader_dialect(
             line: 1,
             message,
         })?;
-    if let Some((line, what)) = unsupported_part(&text, found.dialect) {
-        return Err(crate::shadertoy::ProjectError::Syntax {
-            file: entry.to_path_buf(),
-            line,
-            message: what,
-        }
-        .into());
-    }
     if found.dialect.runs() {
         return Ok(found);
     }
@@ -41,7 +33,7 @@ pub(super) fn shader_dialect(
         file: entry.to_path_buf(),
         line: found.line,
         message: format!(
-            "`{}`: a shader for {}, a dialect not run here yet (only marchlab's own scenes, Shadertoy passes, glslCanvas, GLSL Sandbox and ISF shaders are): {}",
+            "`{}`: a shader for {}, a dialect not run here yet (only marchlab's own scenes, Shadertoy passes, glslCanvas, GLSL Sandbox, ISF and VS Code Shader Toy shaders are): {}",
             found.marker,
             found.dialect.title(),
             found.dialect.port_hint()
@@ -126,23 +118,18 @@ pub(super) fn isf_images_bound(
     }
 }
 
-/// A part of a dialect marchlab runs that it does not run yet: its line and what to do
-/// (compiled, its sampler would read whatever texture unit 0 holds).
-fn unsupported_part(text: &str, dialect: Dialect) -> Option<(usize, String)> {
-    if dialect != Dialect::GlslSandbox {
-        return None;
-    }
-    let code = marchlab_shader::strip_comments(text);
-    let line = code.lines().position(|l| {
+/// Whether a GLSL Sandbox `entry` declares `uniform sampler2D backbuffer;` (the last frame).
+pub(super) fn declares_backbuffer(entry: &Path, unsaved: &marchlab_shader::Unsaved) -> bool {
+    let text = unsaved
+        .read(entry)
+        .map(|b| String::from_utf8_lossy(&b).into_owned())
+        .unwrap_or_default();
+    marchlab_shader::strip_comments(&text).lines().any(|l| {
         let words: Vec<&str> = l
             .split(|c: char| !c.is_alphanumeric() && c != '_')
             .collect();
         words.contains(&"uniform") && words.contains(&"sampler2D") && words.contains(&"backbuffer")
-    })?;
-    Some((
-        line + 1,
-        "`backbuffer`: GLSL Sandbox's previous frame is not supported yet; keep what the shader needs of the last frame in a Shadertoy buffer pass instead (a project folder: docs/shadertoy.md)".into(),
-    ))
+    })
 }
 
 /// The one line saying which home `entry` is read for, where that is not marchlab's own or

@@ -319,6 +319,10 @@ impl SceneConfig {
         let is_isf = dialect
             .as_ref()
             .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::Isf);
+        let sandbox_backbuffer = dialect
+            .as_ref()
+            .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::GlslSandbox)
+            && foreign::declares_backbuffer(&entry, &self.unsaved);
         let isf = if is_isf {
             let isf = foreign::isf_header(&entry, &self.unsaved)?;
             foreign::isf_imported(&entry, &isf, &mut textures, reads)?;
@@ -408,7 +412,13 @@ impl SceneConfig {
             compiled_out,
             isf_textures: is_isf,
             isf_audio: isf.as_ref().map(|i| i.audio_inputs()).unwrap_or_default(),
-            isf_passes: isf.map(|i| i.passes).unwrap_or_default(),
+            isf_passes: match isf {
+                Some(i) => i.passes,
+                None if sandbox_backbuffer => {
+                    vec![marchlab_shader::isf_passes::sandbox_backbuffer()]
+                }
+                None => Vec::new(),
+            },
             warnings,
             passes: Vec::new(),
             image_channels: Default::default(),
