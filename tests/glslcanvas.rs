@@ -1,7 +1,8 @@
 //! The homes' own pictures. The Book of Shaders: our own glslCanvas shaders
 //! (tests/browser/glslcanvas/) that lean on what differs from marchlab's own — GLSL ES 1.00
 //! and its `GL_ES` branch, `gl_FragColor`, `u_resolution` and `u_time`, the `v_texcoord`
-//! varying, a hash, loops and `mod` — rendered by marchlab from the file as it is and by
+//! varying, a hash, loops and `mod`, two textures named in their samplers' comments with
+//! their `u_texNResolution`, clamped and repeating by their sizes — rendered by marchlab from the file as it is and by
 //! glslCanvas 0.2.6 (npm) in headless Chromium on the same driver, at two times. GLSL
 //! Sandbox has no package: its shaders (tests/browser/glslsandbox/: `mouse` in 0..1 and in
 //! the middle until it moves, `surfacePosition`, `surfaceSize`, `backbuffer` over three
@@ -18,7 +19,7 @@ use serde_json::json;
 fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
     let dir = tempfile::tempdir().expect("dir");
     let files = shader_files("tests/browser/glslcanvas");
-    assert!(files.len() >= 4, "{files:?}");
+    assert!(files.len() >= 5, "{files:?}");
     let (shaders, wants) = rendered(&files, "note: read as glslCanvas");
     let result = browser::run_glslcanvas(dir.path(), &shaders);
     browser::assert_same_pictures(&result, &wants);
@@ -38,6 +39,7 @@ fn shader_files(folder: &str) -> Vec<std::path::PathBuf> {
     let mut files: Vec<_> = std::fs::read_dir(common::root().join(folder))
         .expect("shaders")
         .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "frag"))
         .collect();
     files.sort();
     files
@@ -85,7 +87,21 @@ fn rendered(
                 "{name}: a flat image"
             );
             wants.push((name.clone(), image.color));
-            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "frames": frames}));
+            // Pictures named in a sampler's comment (`// textures_odd.png`), for the page.
+            let mut textures = serde_json::Map::new();
+            for line in code.lines() {
+                let Some((sampler, picture)) = line
+                    .strip_prefix("uniform sampler2D ")
+                    .and_then(|l| l.split_once("; // "))
+                else {
+                    continue;
+                };
+                let img = image::open(file.with_file_name(picture))
+                    .expect("picture")
+                    .to_rgba8();
+                textures.insert(sampler.to_string(), json!({"width": img.width(), "height": img.height(), "pixels": browser::hex(img.as_raw())}));
+            }
+            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "frames": frames, "textures": textures}));
         }
     }
     (shaders, wants)

@@ -516,7 +516,13 @@ fn a_shader_of_another_home_runs_as_glslcanvas_or_is_refused_at_its_line() {
         let p = pixel(&d.join(format!("fb_{f}.png")), 4, 3);
         assert!((i32::from(p[0]) - want).abs() <= 1, "frame {f}: {p:?}");
     }
-    let cases: [(&str, &str, &str, &str); 2] = [
+    let cases: [(&str, &str, &str, &str); 3] = [
+        (
+            "tex.frag",
+            "precision mediump float;\nuniform vec2 u_resolution;\nuniform sampler2D u_tex0; // gone.png\nvoid main() { gl_FragColor = texture2D(u_tex0, gl_FragCoord.xy / u_resolution); }\n",
+            "tex.frag:3: error: `u_tex0` reads",
+            "--image u_tex0=FILE",
+        ),
         (
             "filter.fs",
             "/*{\n  \"ISFVSN\": \"2\",\n  \"INPUTS\": [ { \"NAME\": \"inputImage\", \"TYPE\": \"image\" } ]\n}*/\nvoid main() { gl_FragColor = IMG_THIS_PIXEL(inputImage); }\n",

@@ -383,3 +383,29 @@ fn a_book_of_shaders_file_runs_in_the_window_and_reloads() {
     );
     assert_eq!(app.cmd("quit"), "ok");
 }
+
+/// An ISF `event` is a button that is true for one frame: `set flash true` fires it, a
+/// persistent target latches that it fired (red), and the output's green shows it is false
+/// again a few frames later.
+#[test]
+fn an_event_fires_for_one_frame_in_the_window() {
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let file = tmp.path().join("flash.fs");
+    std::fs::write(&file, "/*{ \"INPUTS\": [ { \"NAME\": \"flash\", \"TYPE\": \"event\" } ], \"PASSES\": [ { \"TARGET\": \"seen\", \"PERSISTENT\": true }, {} ] }*/\nvoid main() {\n    vec4 last = IMG_THIS_PIXEL(seen);\n    float now = flash ? 1.0 : 0.0;\n    if (PASSINDEX == 0) gl_FragColor = vec4(max(last.r, now), 0.0, 0.0, 1.0);\n    else gl_FragColor = vec4(last.r, now, 0.0, 1.0);\n}\n").expect("write");
+    let path = file.to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &["run", "--shader", &path, "--size", "64x48"],
+        &[],
+    );
+    let before = app.screenshot(&tmp.path().join("before.png"));
+    assert!(before[0] < 8 && before[1] < 8, "{:?}", &before[..4]);
+    let set = app.cmd("set flash true");
+    assert!(set.starts_with("ok"), "{set}");
+    assert!(app.cmd("wait-frames 4 10").starts_with("ok frames="));
+    let after = app.screenshot(&tmp.path().join("after.png"));
+    assert!(after[0] > 245, "it fired: {:?}", &after[..4]);
+    assert!(after[1] < 8, "and is false again: {:?}", &after[..4]);
+    assert_eq!(app.cmd("quit"), "ok");
+}

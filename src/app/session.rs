@@ -201,6 +201,10 @@ impl Session {
     /// After a frame (drawn in `frame_ms`; `drew`: the scene was) was presented: finish
     /// reloads and waits.
     pub fn after_present(&mut self, presented: Instant, frame_ms: f64, drew: bool) {
+        // An event (a button, ISF's `event`) was true for the frame just drawn.
+        if drew {
+            marchlab_shader::settle_events(&self.builds.specs, &mut self.config.values);
+        }
         // What the frame skipped shows in the diagnostics window (and `diagnostics`), and
         // every 60th drawn frame a project's buffers are read back and checked for NaN/Inf.
         let mut warnings = self.engine.take_warnings();

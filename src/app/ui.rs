@@ -219,6 +219,11 @@ fn widget(
 ) -> Option<UniformValue> {
     let comps = v.as_f32s();
     match (ty, w) {
+        // True for the one frame after the press (the session sets it back).
+        (UniformType::Bool, Widget::Event) => ui
+            .button(name)
+            .clicked()
+            .then_some(UniformValue::Bool(true)),
         (UniformType::Bool, _) => {
             let mut b = comps[0] != 0.0;
             ui.checkbox(&mut b, name)

@@ -243,6 +243,7 @@ pub fn uniform_words(u: &UniformSpec) -> String {
         }
         Widget::Color => "colour picker".into(),
         Widget::Checkbox => "checkbox".into(),
+        Widget::Event => "button (true for one frame)".into(),
         Widget::Field => "number field".into(),
         Widget::Audio(a) => format!(
             "{}, attack {} s, release {} s",

@@ -3,7 +3,7 @@
 //! puts before the code (GLSL ES 1.00: precision, `RENDERSIZE`, `TIME`, `TIMEDELTA`,
 //! `FRAMEINDEX`, `DATE`, `PASSINDEX`, `isf_FragNormCoord`, a uniform per input). Each input
 //! is declared with a marchlab annotation, so it becomes a control: a float a slider from
-//! MIN to MAX, a bool or event a checkbox, a long a slider over its VALUES, a color a colour
+//! MIN to MAX, a bool a checkbox, an event a button (true for one frame), a long a slider over its VALUES, a color a colour
 //! picker, a point2D two sliders. The file itself is compiled unchanged (its lines are its
 //! own in every error). `PASSES` and `IMPORTED` are read in [`crate::isf_passes`]; each
 //! target and imported image is a sampler too, and every sampler has its `_NAME_imgSize`.
@@ -61,11 +61,13 @@ pub enum Kind {
         /// `MIN`, `MAX`.
         range: Option<(f64, f64)>,
     },
-    /// A checkbox (`bool`; `event` is one too, false until set).
+    /// A checkbox (`bool`).
     Bool {
         /// `DEFAULT`.
         default: bool,
     },
+    /// A button (`event`): true for the one frame after a press.
+    Event,
     /// An int from `VALUES` (or `MIN`..`MAX`).
     Long {
         /// `DEFAULT` (the first value without one).
@@ -325,7 +327,8 @@ fn input(v: &Value) -> Result<Input, String> {
             default: num(v.get("DEFAULT")).unwrap_or(0.0),
             range,
         },
-        "bool" | "event" => Kind::Bool {
+        "event" => Kind::Event,
+        "bool" => Kind::Bool {
             default: v.get("DEFAULT").is_some_and(|d| d.as_bool().unwrap_or(d.as_f64().unwrap_or(0.0) != 0.0)),
         },
         "long" => long(v, range).ok_or_else(|| format!("input `{name}`: a long needs VALUES (or MIN and MAX)"))?,
@@ -404,6 +407,7 @@ fn preamble(inputs: &[Input], version: u8) -> String {
                 None => writeln!(p, "uniform float {n} = {};", f(*default)),
             },
             Kind::Bool { default } => writeln!(p, "uniform bool {n} = {default};"),
+            Kind::Event => writeln!(p, "uniform bool {n} = false; // @event"),
             Kind::Image | Kind::Audio { .. } => writeln!(p, "uniform sampler2D {n};"),
             Kind::Long { default, range } => {
                 writeln!(

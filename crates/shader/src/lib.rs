@@ -33,7 +33,7 @@ pub use reads::{content_hash, Reads, Seen};
 pub use shadertoy_wrap::ChannelSampler;
 pub use source_map::{SourceMap, LINE_STRIDE, MAX_FILE_BYTES};
 pub use uniforms::{
-    compiled_out, parse_uniforms, strip_comments, AudioBinding, AudioFeature, UniformSpec,
-    UniformType, UniformValue, ValueError, Widget,
+    compiled_out, parse_uniforms, settle_events, strip_comments, AudioBinding, AudioFeature,
+    UniformSpec, UniformType, UniformValue, ValueError, Widget,
 };
 pub use unsaved::Unsaved;

@@ -1,6 +1,7 @@
 //! Slider annotations on uniforms, kept valid GLSL:
 //! `uniform float uHitEps = 0.001; // @slider(1e-6, 1e-1, log)`,
-//! `uniform vec3 uSky = vec3(0.5, 0.7, 1.0); // @color`, `uniform bool uFog = true;`.
+//! `uniform vec3 uSky = vec3(0.5, 0.7, 1.0); // @color`, `uniform bool uFog = true;`,
+//! `uniform bool uFlash = false; // @event` (a button: true for one frame).
 //!
 //! The initializer is the default. A malformed annotation is a [`Diagnostic`] at its
 //! file:line, never ignored.
@@ -207,6 +208,8 @@ pub enum Widget {
     Checkbox,
     /// A plain number field (initializer, no annotation).
     Field,
+    /// A button (`@event` on a bool, ISF's `event`): true for the one frame after a press.
+    Event,
     /// Follows the sound in (`@audio(level)`, `@audio(band, 40, 120)`, `@audio(beat)`).
     Audio(AudioBinding),
 }
@@ -262,6 +265,22 @@ pub struct UniformSpec {
     pub file: std::path::PathBuf,
     /// Declaring line.
     pub line: u32,
+}
+
+/// Events that fired (true) in `values`, set back to false: the frame that read them has
+/// been drawn. Returns their names.
+pub fn settle_events(
+    specs: &[UniformSpec],
+    values: &mut std::collections::BTreeMap<String, UniformValue>,
+) -> Vec<String> {
+    let mut settled = Vec::new();
+    for s in specs.iter().filter(|s| s.widget == Widget::Event) {
+        if values.get(&s.name) == Some(&UniformValue::Bool(true)) {
+            values.insert(s.name.clone(), UniformValue::Bool(false));
+            settled.push(s.name.clone());
+        }
+    }
+    settled
 }
 
 /// All uniforms with an initializer or annotation in an assembled source, plus the
@@ -428,13 +447,18 @@ fn parse_annotation(
             return Err(format!("@audio needs a float, not {}", ty.glsl()).into());
         }
         parse_audio(args.trim()).map(Widget::Audio)
+    } else if a == "event" {
+        match ty {
+            UniformType::Bool => Ok(Widget::Event),
+            _ => Err(format!("@event needs a bool, not {}", ty.glsl()).into()),
+        }
     } else if a == "color" {
         match ty {
             UniformType::Vec3 | UniformType::Vec4 => Ok(Widget::Color),
             _ => Err(format!("@color needs vec3 or vec4, not {}", ty.glsl()).into()),
         }
     } else {
-        Err(format!("unknown annotation `@{a}`; use @slider(min, max[, log]), @color or @audio(level|beat|band, LOW, HIGH)").into())
+        Err(format!("unknown annotation `@{a}`; use @slider(min, max[, log]), @color, @event or @audio(level|beat|band, LOW, HIGH)").into())
     }
 }
 

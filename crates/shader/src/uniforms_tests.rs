@@ -69,6 +69,10 @@ uniform sampler2D uTex;
 fn each_malformed_form_is_a_diagnostic() {
     let cases = [
         (
+            "uniform float a = 1.0; // @event",
+            "@event needs a bool, not float",
+        ),
+        (
             "uniform float a = 1.0; // @slider",
             "write @slider(min, max)",
         ),
@@ -234,4 +238,29 @@ fn malformed_audio_annotations_say_what_to_write() {
             "{src}: {diags:?}"
         );
     }
+}
+
+#[test]
+fn an_event_is_true_for_the_frame_that_reads_it() {
+    let (specs, diags) =
+        parse("uniform bool uFlash = false; // @event\nuniform bool uFog = true;\n");
+    assert!(diags.is_empty(), "{diags:?}");
+    assert_eq!(specs[0].widget, Widget::Event);
+    let mut values = std::collections::BTreeMap::new();
+    values.insert("uFog".to_string(), UniformValue::Bool(true));
+    assert!(
+        settle_events(&specs, &mut values).is_empty(),
+        "nothing fired"
+    );
+    values.insert("uFlash".to_string(), UniformValue::Bool(true));
+    assert_eq!(
+        settle_events(&specs, &mut values),
+        vec!["uFlash".to_string()]
+    );
+    assert_eq!(values["uFlash"], UniformValue::Bool(false));
+    assert_eq!(values["uFog"], UniformValue::Bool(true), "a checkbox stays");
+    assert!(
+        settle_events(&specs, &mut values).is_empty(),
+        "settled once"
+    );
 }

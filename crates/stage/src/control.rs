@@ -72,6 +72,9 @@ pub fn set_from_unit(
     let unit = unit.clamp(0.0, 1.0);
     let value = match spec.widget {
         Widget::Audio(_) => return Err(format!("{name} follows the sound in (@audio)")),
+        // An event fires on a press (note on, a knob past half); its release does nothing:
+        // it goes back by itself after the frame that read it.
+        Widget::Event if unit < 0.5 => return Ok(()),
         Widget::Slider { min, max, log } if log && min > 0.0 => min * (max / min).powf(unit),
         Widget::Slider { min, max, .. } => min + unit * (max - min),
         _ => unit,
@@ -94,7 +97,8 @@ mod tests {
         let src = "uniform float uBlend = 0.5; // @slider(0, 1)\n\
                    uniform vec3 uSky = vec3(0.5); // @color\n\
                    uniform int uSteps = 4; // @slider(1, 8)\n\
-                   uniform bool uFog = true;\n";
+                   uniform bool uFog = true;\n\
+                   uniform bool uFlash = false; // @event\n";
         marchlab_shader::parse_uniforms(src, &marchlab_shader::SourceMap::new()).0
     }
 
@@ -171,5 +175,20 @@ mod tests {
             .contains("takes 3 numbers, not 2"));
         assert!(set_from_numbers(&mut c, &specs, "uBlend", &[f64::NAN]).is_err());
         assert!(c.values.is_empty());
+    }
+
+    #[test]
+    fn an_event_fires_on_a_press_and_its_release_leaves_it() {
+        let (specs, mut c) = (specs(), config());
+        set_from_unit(&mut c, &specs, "uFlash", 0.0).unwrap();
+        assert_eq!(c.values.get("uFlash"), None, "a release does nothing");
+        set_from_unit(&mut c, &specs, "uFlash", 1.0).unwrap();
+        assert_eq!(c.values["uFlash"], UniformValue::Bool(true));
+        set_from_unit(&mut c, &specs, "uFlash", 0.0).unwrap();
+        assert_eq!(
+            c.values["uFlash"],
+            UniformValue::Bool(true),
+            "the frame settles it"
+        );
     }
 }

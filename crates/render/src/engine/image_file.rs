@@ -164,15 +164,41 @@ pub fn isf_audio(
     Ok(tex)
 }
 
+/// A glslCanvas texture as glslCanvas 0.2.6 uploads it: the top row up, linear, no
+/// mipmaps, repeating when both sides are powers of two and clamped otherwise (WebGL 1's
+/// rule). Also returns the size (`NAMEResolution`).
+pub fn load_glslcanvas(
+    gl: &glow::Context,
+    path: &Path,
+) -> Result<(glow::Texture, [u32; 2]), TextureError> {
+    let (tex, size) = load_with(gl, path, true)?;
+    let repeat = size.iter().all(|s| s.is_power_of_two());
+    sampling(
+        gl,
+        tex,
+        if repeat {
+            glow::REPEAT
+        } else {
+            glow::CLAMP_TO_EDGE
+        },
+    );
+    Ok((tex, size))
+}
+
 /// Clamped at the edges, linear, no mipmaps: ISF's reference renderer's textures.
 fn isf_sampling(gl: &glow::Context, tex: glow::Texture) {
+    sampling(gl, tex, glow::CLAMP_TO_EDGE);
+}
+
+/// Linear without mipmaps, wrapping `wrap`.
+fn sampling(gl: &glow::Context, tex: glow::Texture, wrap: u32) {
     // SAFETY: our texture on the current context.
     unsafe {
         use glow::HasContext;
         gl.bind_texture(glow::TEXTURE_2D, Some(tex));
         for (p, v) in [
-            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
-            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_WRAP_S, wrap),
+            (glow::TEXTURE_WRAP_T, wrap),
             (glow::TEXTURE_MIN_FILTER, glow::LINEAR),
             (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
         ] {

@@ -47,8 +47,9 @@ pub struct Loaded {
     pub cone: Option<marchlab_gpu::pingpong::PingPong>,
     /// An ISF file's pass targets, when its passes have any.
     pub isf: Option<isf_passes::IsfTargets>,
-    /// An ISF file's images and sound inputs: name → size (`_NAME_imgSize`).
-    pub isf_sizes: Vec<(String, [u32; 2])>,
+    /// The uniforms holding its pictures' sizes (ISF's `_NAME_imgSize`, glslCanvas's
+    /// `NAMEResolution`) and the sizes.
+    pub image_sizes: Vec<(String, [u32; 2])>,
 }
 
 /// Programs an engine keeps for reuse (see [`ProgramCache`]).
@@ -290,11 +291,16 @@ impl Engine {
         compile_ms: f64,
     ) -> Result<&Loaded, BuildError> {
         let mut textures = Vec::new();
-        let mut isf_sizes = Vec::new();
+        let mut image_sizes = Vec::new();
         for (name, path) in &assembly.textures {
             let loaded = if assembly.isf_textures {
                 image_file::load_isf(&self.gl, path).map(|(t, size)| {
-                    isf_sizes.push((name.clone(), size));
+                    image_sizes.push((format!("_{name}_imgSize"), size));
+                    t
+                })
+            } else if assembly.glslcanvas_textures {
+                image_file::load_glslcanvas(&self.gl, path).map(|(t, size)| {
+                    image_sizes.push((format!("{name}Resolution"), size));
                     t
                 })
             } else {
@@ -313,7 +319,7 @@ impl Engine {
             match image_file::isf_audio(&self.gl, *width, *fft) {
                 Ok(t) => {
                     textures.push((name.clone(), t));
-                    isf_sizes.push((name.clone(), [*width as u32, 1]));
+                    image_sizes.push((format!("_{name}_imgSize"), [*width as u32, 1]));
                 }
                 Err(e) => {
                     program.delete(&self.gl);
@@ -370,7 +376,7 @@ impl Engine {
             multipass,
             cone: None,
             isf,
-            isf_sizes,
+            image_sizes,
         }))
     }
 
@@ -489,12 +495,13 @@ impl Engine {
         let Some(loaded) = self.loaded.as_mut() else {
             return false;
         };
-        values.extend(
-            loaded
-                .isf_sizes
-                .iter()
-                .map(|(n, s)| isf_passes::size_uniform(n, *s)),
-        );
+        values.extend(loaded.image_sizes.iter().map(|(n, [w, h])| {
+            (
+                n.clone(),
+                UniformType::Vec2,
+                UniformValue::Vec(vec![f64::from(*w), f64::from(*h)]),
+            )
+        }));
         let base = frame_inputs(config, clock, resolution, [0, 0], &camera, &values, &[]);
         let mut warnings = Vec::new();
         if let Err(w) =

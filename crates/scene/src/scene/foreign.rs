@@ -118,6 +118,62 @@ pub(super) fn isf_images_bound(
     }
 }
 
+/// A glslCanvas `entry`'s own textures, named in the comment after the sampler as glslCanvas
+/// reads them (`uniform sampler2D u_tex0; // tex.png`, before `main`), beside the file; a
+/// `--image` of the same name takes their place, and a missing one is an error at its line.
+pub(super) fn glslcanvas_textures(
+    entry: &Path,
+    unsaved: &marchlab_shader::Unsaved,
+    textures: &mut Vec<(String, std::path::PathBuf)>,
+    reads: &mut marchlab_shader::Reads,
+) -> Result<(), SceneError> {
+    let text = unsaved
+        .read(entry)
+        .map(|b| String::from_utf8_lossy(&b).into_owned())
+        .unwrap_or_default();
+    let dir = entry.parent().unwrap_or(Path::new("."));
+    for (i, line) in text.lines().enumerate() {
+        if line.trim_start().starts_with("void main") {
+            break;
+        }
+        let Some((name, file)) = glslcanvas_texture_line(line) else {
+            continue;
+        };
+        if textures.iter().any(|(n, _)| *n == name) {
+            continue;
+        }
+        let path = dir.join(&file);
+        if !path.is_file() {
+            reads.missing(&path);
+            return Err(crate::shadertoy::ProjectError::Syntax {
+                file: entry.to_path_buf(),
+                line: i + 1,
+                message: format!(
+                    "`{name}` reads {}, which is not there; put the picture beside the shader, or give one with --image {name}=FILE",
+                    marchlab_shader::display_path(&path)
+                ),
+            }
+            .into());
+        }
+        textures.push((name, path));
+    }
+    Ok(())
+}
+
+/// `uniform sampler2D NAME; // FILE` with a picture's extension: (NAME, FILE).
+fn glslcanvas_texture_line(line: &str) -> Option<(String, String)> {
+    let rest = line.trim_start().strip_prefix("uniform")?;
+    let rest = rest.trim_start().strip_prefix("sampler2D")?;
+    let (name, comment) = rest.split_once(';')?;
+    let file = comment.trim_start().strip_prefix("//")?.trim();
+    let ext = file.rsplit('.').next()?.to_ascii_lowercase();
+    let name = name.trim();
+    (["png", "jpg", "jpeg"].contains(&ext.as_str())
+        && !name.is_empty()
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
+    .then(|| (name.to_string(), file.to_string()))
+}
+
 /// Whether a GLSL Sandbox `entry` declares `uniform sampler2D backbuffer;` (the last frame).
 pub(super) fn declares_backbuffer(entry: &Path, unsaved: &marchlab_shader::Unsaved) -> bool {
     let text = unsaved

@@ -97,6 +97,9 @@ pub struct Assembly {
     /// The textures are ISF's: uploaded top row up and clamped at the edges, as its
     /// reference renderer uploads them.
     pub isf_textures: bool,
+    /// The textures are glslCanvas's: top row up, linear, repeating only at power-of-two
+    /// sizes, each with its `NAMEResolution`.
+    pub glslcanvas_textures: bool,
     /// ISF's sound inputs (name, a spectrum rather than the waveform, columns).
     pub isf_audio: Vec<(String, bool, usize)>,
     /// ISF's `PASSES` (empty unless the file is ISF; its last pass draws the output).
@@ -319,6 +322,12 @@ impl SceneConfig {
         let is_isf = dialect
             .as_ref()
             .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::Isf);
+        let is_glslcanvas = dialect
+            .as_ref()
+            .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::GlslCanvas);
+        if is_glslcanvas {
+            foreign::glslcanvas_textures(&entry, &self.unsaved, &mut textures, reads)?;
+        }
         let sandbox_backbuffer = dialect
             .as_ref()
             .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::GlslSandbox)
@@ -411,6 +420,7 @@ impl SceneConfig {
             textures,
             compiled_out,
             isf_textures: is_isf,
+            glslcanvas_textures: is_glslcanvas,
             isf_audio: isf.as_ref().map(|i| i.audio_inputs()).unwrap_or_default(),
             isf_passes: match isf {
                 Some(i) => i.passes,
@@ -548,6 +558,7 @@ impl SceneConfig {
             textures: Vec::new(),
             compiled_out,
             isf_textures: false,
+            glslcanvas_textures: false,
             isf_audio: Vec::new(),
             isf_passes: Vec::new(),
             warnings,

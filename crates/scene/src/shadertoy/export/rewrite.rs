@@ -195,6 +195,7 @@ fn baked(spec: &UniformSpec, bake: &Bake) -> String {
             }
             Widget::Color => "colour".into(),
             Widget::Checkbox => "checkbox".into(),
+            Widget::Event => "event (false on Shadertoy: it has no button)".into(),
             Widget::Field => "number".into(),
             Widget::Audio(_) => "sound in (marchlab only; Shadertoy has none)".into(),
         };
