@@ -167,3 +167,38 @@ fn the_pictures_an_isf_file_reads_are_watched() {
         );
     }
 }
+
+#[test]
+fn a_preset_keeps_an_isf_filters_picture_and_settings_with_it() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let d = tmp.path();
+    write(d, "tint.fs", "/*{ \"INPUTS\": [ { \"NAME\": \"inputImage\", \"TYPE\": \"image\" }, { \"NAME\": \"gain\", \"TYPE\": \"float\", \"DEFAULT\": 1.0, \"MIN\": 0.0, \"MAX\": 1.0 } ] }*/\nvoid main() { gl_FragColor = vec4(IMG_THIS_PIXEL(inputImage).rgb * gain, 1.0); }\n");
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([200, 100, 50, 255]))
+        .save(d.join("photo.png"))
+        .expect("png");
+    write(d, "tinted.toml", "title = \"Tinted photo\"\nscene = \"tint.fs\"\n\n[uniforms]\ngain = 0.5\n\n[textures]\ninputImage = \"photo.png\"\n");
+    let (code, out) = run(
+        d,
+        &[
+            "render",
+            "--preset",
+            "tinted.toml",
+            "--size",
+            "8x6",
+            "--out",
+            "t.png",
+        ],
+    );
+    assert_eq!(code, Some(0), "{out}");
+    assert!(out.contains("note: read as ISF"), "{out}");
+    let p = pixel(&d.join("t.png"), 4, 3);
+    assert!(
+        (i32::from(p[0]) - 100).abs() <= 1 && (i32::from(p[1]) - 50).abs() <= 1,
+        "{p:?}"
+    );
+    // A setting the file does not have is the preset's error at its line.
+    write(d, "tinted.toml", "title = \"Tinted photo\"\nscene = \"tint.fs\"\n\n[uniforms]\ngian = 0.5\n\n[textures]\ninputImage = \"photo.png\"\n");
+    let (code, out) = run(d, &["check", "tinted.toml"]);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(out.contains("tinted.toml:5"), "{out}");
+}

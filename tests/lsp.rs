@@ -494,6 +494,28 @@ fn hover_definition_and_completion_know_the_library_the_uniforms_and_shadertoy()
         words.contains("uniform float iTime") && words.contains("seconds"),
         "{words}"
     );
+    // A file of another home: hover says what its home's uniform holds, and an ISF
+    // file's own input what control it is.
+    let book = ws.join("book.frag");
+    let book_text = "precision mediump float;\nuniform vec2 u_mouse;\nvoid main() { gl_FragColor = vec4(u_mouse, 0.0, 1.0); }\n";
+    std::fs::write(&book, book_text).expect("write");
+    let book_uri = open(&mut client, &book, book_text);
+    let shown = hover_text(&mut client, &book_uri, 1, 16);
+    assert!(
+        shown.contains("uniform vec2 u_mouse;") && shown.contains("pixels from the bottom-left"),
+        "{shown}"
+    );
+    let isf = ws.join("gen.fs");
+    let isf_text = "/*{ \"INPUTS\": [ { \"NAME\": \"level\", \"TYPE\": \"float\", \"DEFAULT\": 0.5, \"MIN\": 0, \"MAX\": 1 } ] }*/\nvoid main() { gl_FragColor = vec4(level * RENDERSIZE.x); }\n";
+    std::fs::write(&isf, isf_text).expect("write");
+    let isf_uri = open(&mut client, &isf, isf_text);
+    let shown = hover_text(&mut client, &isf_uri, 1, 36);
+    assert!(
+        shown.contains("ISF input `level`: float, a slider 0..1"),
+        "{shown}"
+    );
+    let shown = hover_text(&mut client, &isf_uri, 1, 46);
+    assert!(shown.contains("uniform vec2 RENDERSIZE;"), "{shown}");
     assert!(client.shutdown().0.success());
 }
 

@@ -90,8 +90,8 @@ impl At {
 
     fn hover(&self) -> Option<Hover> {
         let word = self.word.as_deref()?;
-        let text = self
-            .shadertoy_uniform(word)
+        let text = crate::dialect_words::hover(self.scope.dialect.0, &self.scope.dialect.1, word)
+            .or_else(|| self.shadertoy_uniform(word))
             .or_else(|| self.annotated_uniform(word))
             .or_else(|| library_words(word))
             .or_else(|| {

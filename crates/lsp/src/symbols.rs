@@ -91,6 +91,8 @@ pub struct Scope {
     pub uniforms: Vec<UniformSpec>,
     /// A Shadertoy pass (`mainImage`, or a file of a project folder).
     pub shadertoy: bool,
+    /// The home the file is written for (its source's markers), and its text.
+    pub dialect: (marchlab_shader::dialect::Dialect, String),
 }
 
 /// The scope of `file` with the shader `roots`, reading `unsaved` texts first.
@@ -132,10 +134,15 @@ pub fn scope(file: &Path, roots: &[PathBuf], unsaved: &Unsaved) -> Scope {
         ),
         Err(_) => (Vec::new(), project),
     };
+    let text = unsaved
+        .read(file)
+        .map(|b| String::from_utf8_lossy(&b).into_owned())
+        .unwrap_or_default();
     Scope {
         files,
         uniforms,
         shadertoy,
+        dialect: (marchlab_shader::dialect::recognise(&text).dialect, text),
     }
 }
 

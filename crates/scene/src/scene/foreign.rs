@@ -42,6 +42,25 @@ pub(super) fn shader_dialect(
     .into())
 }
 
+/// The home of a preset's scene file when it is not marchlab's own (an ISF filter, a
+/// glslCanvas or GLSL Sandbox file, a VS Code Shader Toy file): its `[textures]` and
+/// `[uniforms]` then bind its pictures and set its inputs.
+pub(super) fn preset_dialect(
+    entry: &Path,
+    unsaved: &marchlab_shader::Unsaved,
+) -> Option<Recognised> {
+    let text = unsaved
+        .read(entry)
+        .map(|b| String::from_utf8_lossy(&b).into_owned())
+        .unwrap_or_default();
+    let found = marchlab_shader::dialect::recognise(&text);
+    matches!(
+        found.dialect,
+        Dialect::Isf | Dialect::GlslCanvas | Dialect::GlslSandbox | Dialect::VsCodeShaderToy
+    )
+    .then_some(found)
+}
+
 /// `entry`'s ISF header read, or its error at its line.
 pub(super) fn isf_header(
     entry: &Path,

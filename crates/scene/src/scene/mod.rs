@@ -310,7 +310,9 @@ impl SceneConfig {
                 &self.unsaved,
                 self.dialect,
             )?),
-            _ => None,
+            // A preset keeps a foreign file's pictures and settings with it.
+            Source::Preset { .. } => foreign::preset_dialect(&entry, &self.unsaved),
+            Source::Project { .. } => None,
         };
         if let Some(d) = dialect
             .as_ref()
