@@ -2,7 +2,7 @@
 //! at its DEFAULT and set to other values, `isf_FragNormCoord`, `RENDERSIZE`, `TIME`, a v1
 //! file's `vv_FragNormCoord`, a hash and a loop, a filter reading an image input with each
 //! image function past its edges; passes into a target sized by expressions, a PERSISTENT
-//! feedback target, an IMPORTED image with IMG_SIZE) rendered by marchlab from the file as it
+//! feedback target, an IMPORTED image with IMG_SIZE, a `.vs` vertex stage) rendered by marchlab from the file as it
 //! is and by ISF's reference renderer (interactive-shader-format 2.9.0 from npm) in headless
 //! Chromium on the same driver, at two times.
 
@@ -72,6 +72,8 @@ fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
             .to_string_lossy()
             .into_owned();
         let code = std::fs::read_to_string(file).expect("read");
+        // A vertex stage of its own, beside it.
+        let vertex = std::fs::read_to_string(file.with_extension("vs")).ok();
         let generator = stem == "generator";
         for (time, set) in [(0.6, false), (2.3, false), (1.1, false), (1.1, true)] {
             if (set || time == 1.1) && !generator {
@@ -140,7 +142,7 @@ fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
                 "{name}: a flat image"
             );
             wants.push((name.clone(), image.color));
-            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "values": values, "images": images, "draws": draws}));
+            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "values": values, "images": images, "draws": draws, "vertex": vertex}));
         }
     }
     let result = browser::run_isf(dir.path(), &shaders);

@@ -202,3 +202,27 @@ fn a_preset_keeps_an_isf_filters_picture_and_settings_with_it() {
     assert_eq!(code, Some(1), "{out}");
     assert!(out.contains("tinted.toml:5"), "{out}");
 }
+
+#[test]
+fn a_vs_beside_the_file_is_its_vertex_stage_with_errors_at_its_own_lines() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let d = tmp.path();
+    write(d, "wave.fs", "/*{ \"INPUTS\": [ { \"NAME\": \"amount\", \"TYPE\": \"float\", \"DEFAULT\": 1.0, \"MIN\": 0.0, \"MAX\": 1.0 } ] }*/\nvarying vec2 shifted;\nvoid main() { gl_FragColor = vec4(shifted, 0.0, 1.0); }\n");
+    write(d, "wave.vs", "varying vec2 shifted;\nvoid main() {\n    isf_vertShaderInit();\n    shifted = vec2(amount * 0.5, 1.0 - isf_FragNormCoord.y * 0.0);\n}\n");
+    let (code, out) = run(
+        d,
+        &[
+            "render", "--shader", "wave.fs", "--size", "8x6", "--out", "w.png",
+        ],
+    );
+    assert_eq!(code, Some(0), "{out}");
+    let p = pixel(&d.join("w.png"), 4, 3);
+    assert!((i32::from(p[0]) - 128).abs() <= 1 && p[1] == 255, "{p:?}");
+    write(d, "wave.vs", "varying vec2 shifted;\nvoid main() {\n    isf_vertShaderInit();\n    shifted = nowhere;\n}\n");
+    let (code, out) = run(d, &["check", "wave.fs"]);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(
+        out.contains("wave.vs:4:") && out.contains("`nowhere' undeclared"),
+        "{out}"
+    );
+}

@@ -171,15 +171,32 @@ impl Program {
             } else {
                 source
             };
-            let vertex = if source.starts_with("#version 300 es") {
+            let vertex = if let Some((own, _)) = &assembled.vertex {
+                without_uniform_initializers(own)
+            } else if source.starts_with("#version 300 es") {
                 VERTEX.replacen("#version 330 core", "#version 300 es", 1)
             } else if es1 {
                 ES1_VERTEX.to_string()
             } else {
                 VERTEX.to_string()
             };
-            let vs = compile(gl, glow::VERTEX_SHADER, &vertex)
-                .map_err(|DriverLog(log)| fail(format!("internal vertex shader: {log}")))?;
+            let vs = match (compile(gl, glow::VERTEX_SHADER, &vertex), &assembled.vertex) {
+                (Ok(vs), _) => vs,
+                // The file's own vertex stage: its errors at its own lines.
+                (Err(DriverLog(log)), Some((_, map))) => {
+                    let mut diagnostics = parse_log(&log, map, entry);
+                    if diagnostics.is_empty() {
+                        diagnostics = fail(log.clone()).diagnostics;
+                    }
+                    return Err(CompileError {
+                        diagnostics,
+                        driver_log: log,
+                    });
+                }
+                (Err(DriverLog(log)), None) => {
+                    return Err(fail(format!("internal vertex shader: {log}")))
+                }
+            };
             let fs = match compile(gl, glow::FRAGMENT_SHADER, &source) {
                 Ok(fs) => fs,
                 Err(DriverLog(log)) => {

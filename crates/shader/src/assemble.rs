@@ -63,6 +63,8 @@ pub struct Assembled {
     pub shadertoy: bool,
     /// The bytes read (hashes) and the include candidates that did not exist.
     pub reads: Reads,
+    /// A vertex stage of the file's own (an ISF `.vs`) and its map; None: marchlab's.
+    pub vertex: Option<(String, SourceMap)>,
 }
 
 struct Walker {
@@ -175,6 +177,7 @@ fn assemble_into(
         deps: w.done,
         shadertoy,
         reads: reads.clone(),
+        vertex: None,
     })
 }
 

@@ -14,6 +14,7 @@ pub mod es1_names;
 pub mod glsl_scan;
 pub mod isf;
 pub mod isf_passes;
+pub mod isf_vertex;
 mod located;
 pub mod macros;
 pub mod preprocess;

@@ -112,6 +112,30 @@ pub(super) fn isf_imported(
     Ok(())
 }
 
+/// The vertex stage of an ISF `entry`: the `.vs` beside it (same name), wrapped as the
+/// reference renderer wraps it; looked for, found or not, so adding one rebuilds.
+pub(super) fn isf_vertex(
+    entry: &Path,
+    isf: &marchlab_shader::isf::Isf,
+    unsaved: &marchlab_shader::Unsaved,
+    reads: &mut marchlab_shader::Reads,
+) -> Option<(String, marchlab_shader::SourceMap)> {
+    let vs = entry.with_extension("vs");
+    let Ok(bytes) = unsaved.read(&vs) else {
+        reads.missing(&vs);
+        return None;
+    };
+    let vs = vs.canonicalize().unwrap_or(vs);
+    reads.read(&vs, &bytes);
+    let text = String::from_utf8_lossy(&bytes);
+    Some(marchlab_shader::isf_vertex::vertex_source(
+        &isf.preamble,
+        &text,
+        &vs,
+        isf.version == 1,
+    ))
+}
+
 /// Every image input of an ISF `entry` has a picture (`--image NAME=FILE`): unbound, its
 /// sampler would read whatever texture unit 0 holds.
 pub(super) fn isf_images_bound(

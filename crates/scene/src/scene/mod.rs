@@ -118,6 +118,9 @@ impl Assembly {
     /// Identity of the programs this assembly compiles to (cache key).
     pub fn program_key(&self) -> u64 {
         let mut key = marchlab_shader::content_hash(self.assembled.source.as_bytes());
+        if let Some((vertex, _)) = &self.assembled.vertex {
+            key = key.rotate_left(3) ^ marchlab_shader::content_hash(vertex.as_bytes());
+        }
         for p in &self.passes {
             key = key.rotate_left(7) ^ marchlab_shader::content_hash(p.assembled.source.as_bytes());
         }
@@ -366,7 +369,10 @@ impl SceneConfig {
         };
         let (assembled, shader_reads) = assemble_traced(&entry, &opts);
         reads.merge(shader_reads);
-        let assembled = assembled?;
+        let mut assembled = assembled?;
+        if let Some(isf) = &isf {
+            assembled.vertex = foreign::isf_vertex(&entry, isf, &self.unsaved, reads);
+        }
         let prepass = if cone {
             let mut pre = opts.clone();
             pre.defines.push(("CONE_PREPASS_PASS".into(), "1".into()));
