@@ -160,6 +160,9 @@ fn assemble_into(
     if opts.preamble.is_some() {
         w.body = crate::isf::expand_img_size(&w.body);
     }
+    if opts.version.as_deref() == Some("#version 100") {
+        w.body = crate::es1_globals::defer_global_initializers(&w.body);
+    }
     let header = header(&w, opts, shadertoy);
     let mut lines: Vec<Loc> = (1..=header.lines().count() as u32)
         .map(|line| Loc { file: 0, line })

@@ -10,6 +10,7 @@ mod assemble_error;
 pub mod callgraph;
 mod diagnostics;
 pub mod dialect;
+mod es1_globals;
 pub mod es1_names;
 pub mod glsl_scan;
 pub mod isf;
