@@ -140,3 +140,46 @@ fn broken_directives_say_what_to_write_at_their_line() {
         assert!(e.message.contains(says), "{text}: {}", e.message);
     }
 }
+
+#[test]
+fn hostile_lines_are_errors_or_nothing_never_a_panic() {
+    for line in [
+        "#iChannel",
+        "#iChannel0",
+        "#iChannel0::",
+        "#iChannel0::MinFilter",
+        "#iChannel0 \"",
+        "#iChannel0 \"é€\"",
+        "#iChannel99999999999999999999 \"self\"",
+        "#iUniform",
+        "#iUniform float é = 1",
+        "#iUniform float s = vec2(",
+        "#iUniform float s = 1 in {",
+        "#iUniform float s = 1 in { é, 2 }",
+        "#iUniform vec3 s = { 1, 2, 3 } in [ 0, 1 ] step",
+        "#iKeyboard // é",
+        "#iUniform float s = 1e999 in { -1e999, 1e999 }",
+    ] {
+        let _ = directives(line);
+        let _ = rewrite_line(line);
+    }
+    let _ = crate::es1_globals::defer_global_initializers(
+        "vec2 é = vec2(1.0);\nvoid main() { /* unclosed",
+    );
+    let _ = crate::isf::expand_img_size("IMG_SIZE(é) IMG_SIZE( IMG_SIZE");
+    let none = |_: &str| None;
+    for expr in [
+        "",
+        "(",
+        ")",
+        "$",
+        "$é",
+        "é",
+        "1/",
+        "--1",
+        "max()",
+        "floor(1,2)",
+    ] {
+        let _ = crate::isf_passes::eval(expr, [1, 1], &none);
+    }
+}

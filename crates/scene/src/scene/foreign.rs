@@ -13,19 +13,14 @@ use super::SceneError;
 /// NaN image.
 pub(super) fn shader_dialect(
     entry: &Path,
-    unsaved: &marchlab_shader::Unsaved,
+    text: &str,
     forced: Option<Dialect>,
 ) -> Result<Recognised, SceneError> {
-    let text = unsaved
-        .read(entry)
-        .map(|b| String::from_utf8_lossy(&b).into_owned())
-        .unwrap_or_default();
-    let found =
-        choose(&text, forced).map_err(|message| crate::shadertoy::ProjectError::Syntax {
-            file: entry.to_path_buf(),
-            line: 1,
-            message,
-        })?;
+    let found = choose(text, forced).map_err(|message| crate::shadertoy::ProjectError::Syntax {
+        file: entry.to_path_buf(),
+        line: 1,
+        message,
+    })?;
     if found.dialect.runs() {
         return Ok(found);
     }
@@ -45,15 +40,8 @@ pub(super) fn shader_dialect(
 /// The home of a preset's scene file when it is not marchlab's own (an ISF filter, a
 /// glslCanvas or GLSL Sandbox file, a VS Code Shader Toy file): its `[textures]` and
 /// `[uniforms]` then bind its pictures and set its inputs.
-pub(super) fn preset_dialect(
-    entry: &Path,
-    unsaved: &marchlab_shader::Unsaved,
-) -> Option<Recognised> {
-    let text = unsaved
-        .read(entry)
-        .map(|b| String::from_utf8_lossy(&b).into_owned())
-        .unwrap_or_default();
-    let found = marchlab_shader::dialect::recognise(&text);
+pub(super) fn preset_dialect(text: &str) -> Option<Recognised> {
+    let found = marchlab_shader::dialect::recognise(text);
     matches!(
         found.dialect,
         Dialect::Isf | Dialect::GlslCanvas | Dialect::GlslSandbox | Dialect::VsCodeShaderToy
@@ -64,13 +52,9 @@ pub(super) fn preset_dialect(
 /// `entry`'s ISF header read, or its error at its line.
 pub(super) fn isf_header(
     entry: &Path,
-    unsaved: &marchlab_shader::Unsaved,
+    text: &str,
 ) -> Result<marchlab_shader::isf::Isf, SceneError> {
-    let text = unsaved
-        .read(entry)
-        .map(|b| String::from_utf8_lossy(&b).into_owned())
-        .unwrap_or_default();
-    marchlab_shader::isf::parse(&text).map_err(|e| {
+    marchlab_shader::isf::parse(text).map_err(|e| {
         crate::shadertoy::ProjectError::Syntax {
             file: entry.to_path_buf(),
             line: e.line,
@@ -166,14 +150,10 @@ pub(super) fn isf_images_bound(
 /// `--image` of the same name takes their place, and a missing one is an error at its line.
 pub(super) fn glslcanvas_textures(
     entry: &Path,
-    unsaved: &marchlab_shader::Unsaved,
+    text: &str,
     textures: &mut Vec<(String, std::path::PathBuf)>,
     reads: &mut marchlab_shader::Reads,
 ) -> Result<(), SceneError> {
-    let text = unsaved
-        .read(entry)
-        .map(|b| String::from_utf8_lossy(&b).into_owned())
-        .unwrap_or_default();
     let dir = entry.parent().unwrap_or(Path::new("."));
     for (i, line) in text.lines().enumerate() {
         if line.trim_start().starts_with("void main") {
@@ -218,12 +198,8 @@ fn glslcanvas_texture_line(line: &str) -> Option<(String, String)> {
 }
 
 /// Whether a GLSL Sandbox `entry` declares `uniform sampler2D backbuffer;` (the last frame).
-pub(super) fn declares_backbuffer(entry: &Path, unsaved: &marchlab_shader::Unsaved) -> bool {
-    let text = unsaved
-        .read(entry)
-        .map(|b| String::from_utf8_lossy(&b).into_owned())
-        .unwrap_or_default();
-    marchlab_shader::strip_comments(&text).lines().any(|l| {
+pub(super) fn declares_backbuffer(text: &str) -> bool {
+    marchlab_shader::strip_comments(text).lines().any(|l| {
         let words: Vec<&str> = l
             .split(|c: char| !c.is_alphanumeric() && c != '_')
             .collect();

@@ -306,15 +306,21 @@ impl SceneConfig {
         textures.extend(self.images.iter().cloned());
         let cone = self.marcher.contains(&Marcher::ConePrepass);
         let defines = self.program_defines();
+        // The entry's text, read once for what its home asks (the assembler reads it again,
+        // recording what it read for the watcher).
+        let text = match self.source {
+            Source::Project { .. } => String::new(),
+            _ => self
+                .unsaved
+                .read(&entry)
+                .map(|b| String::from_utf8_lossy(&b).into_owned())
+                .unwrap_or_default(),
+        };
         // A `--shader` file is read for its home; one marchlab does not run is refused here.
         let dialect = match self.source {
-            Source::Shader { .. } => Some(foreign::shader_dialect(
-                &entry,
-                &self.unsaved,
-                self.dialect,
-            )?),
+            Source::Shader { .. } => Some(foreign::shader_dialect(&entry, &text, self.dialect)?),
             // A preset keeps a foreign file's pictures and settings with it.
-            Source::Preset { .. } => foreign::preset_dialect(&entry, &self.unsaved),
+            Source::Preset { .. } => foreign::preset_dialect(&text),
             Source::Project { .. } => None,
         };
         if let Some(d) = dialect
@@ -331,14 +337,14 @@ impl SceneConfig {
             .as_ref()
             .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::GlslCanvas);
         if is_glslcanvas {
-            foreign::glslcanvas_textures(&entry, &self.unsaved, &mut textures, reads)?;
+            foreign::glslcanvas_textures(&entry, &text, &mut textures, reads)?;
         }
         let sandbox_backbuffer = dialect
             .as_ref()
             .is_some_and(|d| d.dialect == marchlab_shader::dialect::Dialect::GlslSandbox)
-            && foreign::declares_backbuffer(&entry, &self.unsaved);
+            && foreign::declares_backbuffer(&text);
         let isf = if is_isf {
-            let isf = foreign::isf_header(&entry, &self.unsaved)?;
+            let isf = foreign::isf_header(&entry, &text)?;
             foreign::isf_imported(&entry, &isf, &mut textures, reads)?;
             foreign::isf_images_bound(&entry, &isf, &textures)?;
             Some(isf)
