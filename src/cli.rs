@@ -62,6 +62,9 @@ pub enum Command {
     /// A preset, shader or Shadertoy project as Shadertoy runs it: one GLSL ES 3.00 Image
     /// pass to paste (`.glsl`) or Shadertoy's JSON (`.json`, which import-shadertoy reads).
     ExportShadertoy(ExportShadertoyArgs),
+    /// A preset or shader file as an ISF generator (`.fs`) for VJ hosts: sliders as ISF
+    /// inputs, textures as IMPORTED pictures written beside it.
+    ExportIsf(ExportIsfArgs),
     /// Print the assembled source the driver sees.
     Assemble {
         /// Preset name or path.
@@ -359,6 +362,21 @@ pub struct ExportShadertoyArgs {
     #[arg(long)]
     pub keep_uniforms: bool,
     /// Replace an existing file.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// `marchlab export-isf`.
+#[derive(Args, Debug, Clone)]
+pub struct ExportIsfArgs {
+    /// The scene (`--set` values become the inputs' defaults; `--time` fixes the camera of a
+    /// camera path).
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// FILE.fs; imported pictures are written beside it.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Replace existing files.
     #[arg(long)]
     pub force: bool,
 }

@@ -7,6 +7,7 @@ mod bench_moving;
 mod bench_reload;
 mod check;
 mod devices;
+mod export_isf;
 pub mod export_shadertoy;
 mod golden;
 mod init;
@@ -137,6 +138,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Init { dir, name }) => init::run(&dir, &name),
         Some(Command::Library { format }) => library_table(format),
         Some(Command::ExportShadertoy(args)) => export_shadertoy::run(&project, &args),
+        Some(Command::ExportIsf(args)) => export_isf::run(&project, &args),
         Some(Command::Lsp) => marchlab_lsp::serve().map(|()| ExitCode::SUCCESS),
         Some(Command::BenchLatency(args)) => bench_latency::run(&args),
         Some(Command::Devices) => {

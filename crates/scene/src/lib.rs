@@ -10,6 +10,7 @@ pub mod camera_path;
 pub mod codes;
 pub mod embedded;
 pub(crate) mod error;
+pub mod isf_export;
 pub mod midi_source;
 pub(crate) mod names;
 pub mod preset;

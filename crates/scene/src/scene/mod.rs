@@ -412,9 +412,11 @@ impl SceneConfig {
             .iter()
             .filter_map(|d| foreign::dialect_note(&entry, d))
             .collect();
-        // A wrapped Shadertoy program's `main` is marchlab's own.
+        // A wrapped Shadertoy program's `main` is marchlab's own; a `main` that calls
+        // `mainImage` (an exported ISF file's) does not ignore it.
         if !assembled.shadertoy
             && marchlab_shader::glsl_scan::defines_fn(&assembled.source, "mainImage")
+            && !calls_main_image(&assembled.source)
         {
             warnings.push(format!(
                 "{}: warning: defines both `main` and `mainImage`; marchlab runs `main` and ignores `mainImage` (delete one)",
@@ -716,4 +718,14 @@ fn stand_in_warnings(spec: &crate::shadertoy::ProjectSpec) -> Vec<String> {
         }
     }
     out
+}
+
+/// Whether `source` calls `mainImage` (it names it more often than it defines it).
+fn calls_main_image(source: &str) -> bool {
+    let named = source
+        .lines()
+        .map(|l| l.split("//").next().unwrap_or(""))
+        .filter(|l| marchlab_shader::glsl_scan::replace_ident(l, "mainImage", "") != *l)
+        .count();
+    named > 1
 }

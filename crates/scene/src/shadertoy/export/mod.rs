@@ -10,7 +10,7 @@ mod prune;
 mod rewrite;
 mod webgl;
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 pub use out::{origins_of, Exported, Input, InputKind, Origin, Pass, PassRole};
@@ -56,6 +56,42 @@ pub fn export_scene(
     if let Source::Project { dir } = &config.source {
         return out::export_project(dir, project);
     }
+    Ok(image_pass(config, project, opts, Host::Shadertoy)?.exported)
+}
+
+/// Whose uniforms the pass is written for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Host {
+    /// Shadertoy's: annotated uniforms baked, samplers made channels.
+    Shadertoy,
+    /// An ISF host's: the annotated uniforms ISF can declare and every sampler are left to
+    /// its header (their declarations go), the rest baked.
+    Isf,
+}
+
+/// One Image pass and what the scene's assembly said about its inputs.
+pub(crate) struct ImagePass {
+    /// The pass.
+    pub exported: Exported,
+    /// The annotated uniforms.
+    pub specs: Vec<marchlab_shader::UniformSpec>,
+    /// Sampler name → the file bound to it.
+    pub textures: Vec<(String, PathBuf)>,
+    /// Values in force.
+    pub values: BTreeMap<String, marchlab_shader::UniformValue>,
+    /// The entry file.
+    pub entry: PathBuf,
+    /// Whether the entry was a Shadertoy pass already (its own uniforms, `mainImage`).
+    pub shadertoy: bool,
+}
+
+/// A preset or shader file made one Image pass for `host`.
+pub(crate) fn image_pass(
+    config: &SceneConfig,
+    project: &Project,
+    opts: ExportOptions,
+    host: Host,
+) -> Result<ImagePass, ExportError> {
     let mut notes = Vec::new();
     let mut config = config.clone();
     if config.marcher.contains(&Marcher::ConePrepass) {
@@ -64,7 +100,7 @@ pub fn export_scene(
     }
     if config.marcher.contains(&Marcher::DepthReuse) {
         config.marcher.retain(|m| *m != Marcher::DepthReuse);
-        notes.push("marcher feature depth_reuse left out: Shadertoy does not refine; every ray starts at the camera".to_string());
+        notes.push(format!("marcher feature depth_reuse left out: {} does not refine; every ray starts at the camera", if host == Host::Isf { "an ISF host" } else { "Shadertoy" }));
     }
     let assembly = config.assemble(project)?;
     let assembled = &assembly.assembled;
@@ -81,25 +117,39 @@ pub fn export_scene(
                 .map(|(f, l)| (f.to_path_buf(), l)),
         })
         .collect();
-    // Shadertoy's compiler defines GL_ES: scan the branches it compiles, not the desktop's.
+    // Shadertoy's compiler defines GL_ES (as does ISF's WebGL): scan the branches it
+    // compiles, not the desktop's.
     let lines = resolved(&lines);
     check::desktop(&lines)?;
+    let pass = |exported| ImagePass {
+        exported,
+        specs: assembly.specs.clone(),
+        textures: assembly.textures.clone(),
+        values: config.values.clone(),
+        entry: assembly.entry.clone(),
+        shadertoy: assembled.shadertoy,
+    };
     if assembled.shadertoy {
         // A Shadertoy pass already: its own lines, includes flattened.
         let own: Vec<Line> = lines.into_iter().filter(|l| l.at.is_some()).collect();
         check::struct_choice(&own)?;
-        return Ok(Exported::single(
+        return Ok(pass(Exported::single(
             title(&config),
             collapse(&own),
             Vec::new(),
             notes,
-        ));
+        )));
     }
     let mut lines = lines;
     check::struct_choice(&lines)?;
     let mut channels = BTreeMap::new();
     let mut inputs = Vec::new();
+    let mut declared = BTreeSet::new();
     for (i, (sampler, file)) in assembly.textures.iter().enumerate() {
+        if host == Host::Isf {
+            declared.insert(sampler.clone());
+            continue;
+        }
         if i > 3 {
             return Err(ExportError::Construct { file: assembly.entry.clone(), line: 0, what: format!("sampler `{sampler}`: Shadertoy has four channels and this scene binds {} textures", assembly.textures.len()) });
         }
@@ -115,6 +165,15 @@ pub fn export_scene(
             },
         });
     }
+    if host == Host::Isf {
+        declared.extend(
+            assembly
+                .specs
+                .iter()
+                .filter(|s| crate::isf_export::declares(s))
+                .map(|s| s.name.clone()),
+        );
+    }
     let camera = camera_block(&config, opts.mouse_orbit);
     let bake = Bake {
         specs: &assembly.specs,
@@ -122,6 +181,7 @@ pub fn export_scene(
         channels: &channels,
         keep_uniforms: opts.keep_uniforms,
         camera: &camera,
+        declared: &declared,
     };
     let colour = rewrite::rewrite(&mut lines, &bake)?;
     let coord =
@@ -143,12 +203,12 @@ pub fn export_scene(
     }));
     prune::prune(&mut lines, &["mainImage"]);
     prune::drop_unused_shared_defines(&mut lines);
-    Ok(Exported::single(
+    Ok(pass(Exported::single(
         title(&config),
         collapse(&lines),
         inputs,
         notes,
-    ))
+    )))
 }
 
 /// The lines with conditionals resolved as Shadertoy's compiler sees them (`GL_ES`
@@ -198,12 +258,17 @@ fn collapse(lines: &[Line]) -> (String, Vec<out::Origin>) {
     while kept.last().is_some_and(|l| l.text.trim().is_empty()) {
         kept.pop();
     }
+    // A line the rewrite made several (the camera block) gives each its origin.
     let mut code = String::new();
+    let mut origins = Vec::with_capacity(kept.len());
     for l in &kept {
-        code.push_str(l.text.trim_end());
-        code.push('\n');
+        for part in l.text.trim_end().split('\n') {
+            code.push_str(part.trim_end());
+            code.push('\n');
+            origins.push(l.at.clone());
+        }
     }
-    (code, kept.into_iter().map(|l| l.at.clone()).collect())
+    (code, origins)
 }
 
 /// The camera uniforms as the engine sends them (f32), as constants or an `iMouse` orbit.

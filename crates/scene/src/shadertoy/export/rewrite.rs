@@ -2,7 +2,7 @@
 //! Shadertoy's or constants, annotated uniforms are baked (or kept as `#define`s), texture
 //! samplers become channels, outputs become globals and `main` a function `mainImage` calls.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
@@ -63,6 +63,8 @@ pub struct Bake<'a> {
     pub keep_uniforms: bool,
     /// Camera declarations that replace `uCamPos`, `uCamRot`, `uCamTanHalfFov`.
     pub camera: &'a str,
+    /// Uniforms the host declares itself (an ISF header's inputs): their declarations go.
+    pub declared: &'a BTreeSet<String>,
 }
 
 fn patterns() -> &'static (Regex, Regex, Regex) {
@@ -124,6 +126,7 @@ pub fn rewrite(lines: &mut [Line], bake: &Bake) -> Result<String, ExportError> {
             );
             line.text = if SHADERTOY_OWN.contains(&name.as_str())
                 || HOST.iter().any(|(h, _)| *h == name)
+                || bake.declared.contains(&name)
             {
                 dropped = true;
                 String::new()
