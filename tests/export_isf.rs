@@ -98,11 +98,6 @@ fn the_reference_renderer_draws_exported_presets_as_marchlab_does() {
     browser::assert_same_pictures(&result, &wants);
 }
 
-/// A marchlab scene whose `sceneObjects` body is `body` (its first line is line 3).
-fn scene_with(body: &str) -> String {
-    format!("#include \"lib/prelude.glsl\"\nHit sceneObjects(vec3 p) {{\n{body}\n}}\nint sceneLightCount() {{ return 0; }}\nLight sceneLight(int i) {{ return pointLight(vec3(1.0), vec3(1.0), 1.0); }}\n#include \"lib/main.glsl\"\n")
-}
-
 #[test]
 fn what_isfs_glsl_es_1_cannot_say_is_refused_at_the_users_line_and_nothing_is_written() {
     let dir = tempfile::tempdir().expect("dir");
@@ -113,7 +108,7 @@ fn what_isfs_glsl_es_1_cannot_say_is_refused_at_the_users_line_and_nothing_is_wr
         ("desk.glsl", "    double d = double(length(p)) - 1.0;\n    return Hit(float(d), mat(vec3(1.0)));", "desk.glsl:3: error: `double` is desktop GLSL"),
     ];
     for (name, body, want) in cases {
-        let shader = common::write(dir.path(), name, &scene_with(body));
+        let shader = common::write(dir.path(), name, &common::scene_with(body));
         let out = dir.path().join(format!("{name}.fs"));
         let args = [
             "export-isf",

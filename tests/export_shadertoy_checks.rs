@@ -8,11 +8,6 @@ mod common;
 
 use cli::marchlab_ok;
 
-/// A marchlab scene whose `sceneObjects` body is `body` (its first line is line 3).
-fn scene_with(body: &str) -> String {
-    format!("#include \"lib/prelude.glsl\"\nHit sceneObjects(vec3 p) {{\n{body}\n}}\nint sceneLightCount() {{ return 0; }}\nLight sceneLight(int i) {{ return pointLight(vec3(1.0), vec3(1.0), 1.0); }}\n#include \"lib/main.glsl\"\n")
-}
-
 #[test]
 fn what_shadertoy_cannot_compile_is_refused_at_its_file_and_line() {
     let dir = tempfile::tempdir().expect("dir");
@@ -21,7 +16,7 @@ fn what_shadertoy_cannot_compile_is_refused_at_its_file_and_line() {
         ("pick.glsl", "    Hit a = Hit(sdSphere(p, 1.0), mat(vec3(1.0)));\n    Hit b = Hit(sdBox(p, vec3(0.8)), mat(vec3(0.5)));\n    return a.d < b.d ? a : b;", "pick.glsl:5: error: `?:` choosing between structs"),
     ];
     for (name, body, want) in cases {
-        let shader = common::write(dir.path(), name, &scene_with(body));
+        let shader = common::write(dir.path(), name, &common::scene_with(body));
         let out = dir.path().join(format!("{name}.json"));
         let args = [
             "export-shadertoy",

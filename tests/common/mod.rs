@@ -115,3 +115,9 @@ pub fn upscaled(
         .read(&engine.gl)
         .color
 }
+
+/// A marchlab scene whose `sceneObjects` body is `body` (its first line is line 3), one
+/// light-less scene for the exporters' refusals.
+pub fn scene_with(body: &str) -> String {
+    format!("#include \"lib/prelude.glsl\"\nHit sceneObjects(vec3 p) {{\n{body}\n}}\nint sceneLightCount() {{ return 0; }}\nLight sceneLight(int i) {{ return pointLight(vec3(1.0), vec3(1.0), 1.0); }}\n#include \"lib/main.glsl\"\n")
+}
