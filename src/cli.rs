@@ -514,8 +514,9 @@ pub struct BenchInteractiveArgs {
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: u32,
     /// Temporal reprojection while moving: a row per mode (on, off, nofill: on without the
-    /// fill of pixels new to the history).
-    #[arg(long, value_delimiter = ',', value_parser = ["on", "off", "nofill"], default_value = "on,off")]
+    /// fill of pixels new to the history, reuse: on with the marcher feature depth_reuse, each
+    /// moving frame's rays starting from last frame's depth).
+    #[arg(long, value_delimiter = ',', value_parser = ["on", "off", "nofill", "reuse"], default_value = "on,off")]
     pub taa: Vec<String>,
     /// Screenshots of moving frames compared with a 16-sample render (0: none).
     #[arg(long, default_value_t = 12, value_parser = clap::value_parser!(u32).range(0..=200))]

@@ -95,6 +95,8 @@ cases!(
     depth_reuse_thin_features,
     depth_reuse_appearing_surface,
     depth_reuse_step_budget,
+    depth_reuse_moving_thin_features,
+    depth_reuse_moving_appearing_surface,
 );
 
 /// Mutation testing: every mutant of the shipped list must make some case fail (the cases

@@ -57,6 +57,19 @@ uniform vec3 uReuseCamBack;
 uniform float uReuseTime;
 // The cone's half-angle in pixels (tan-space): the farthest later ray plus a margin.
 const float REUSE_CONE_PIXELS = 0.75;
+// uReuseOn 2: a moving frame. uReuseDepth is then the last moving frame's fragReuse (each
+// pixel's proven-empty cone, as a first sample writes it), drawn with this camera and time:
+uniform vec3 uReusePrevPos;
+uniform vec3 uReusePrevRotX;    // its world_from_view's columns
+uniform vec3 uReusePrevRotY;
+uniform vec3 uReusePrevRotZ;
+uniform float uReusePrevTan;
+uniform vec2 uReusePrevLow;     // its size
+uniform vec2 uReusePrevJitter;  // its samples' offset, pixels
+uniform float uReusePrevTime;
+// The widest window of last frame's cones read (pixels either side of where this ray was).
+const int REUSE_MOVE_PIXELS = 4;
+float movingStart(vec3 ro, vec3 rd);
 
 // Where this pixel's primary ray rd may start, 0 when nothing is known (the first sample,
 // a frame of its own). Checked: the field there must be positive (a start inside a surface,
@@ -73,6 +86,7 @@ ivec2 reuseCentre(vec2 at, int i);
 bool reuseHolds(vec2 at, ivec2 q);
 
 float reuseStart(vec3 ro, vec3 rd) {
+    if (uReuseOn == 2) return movingStart(ro, rd);
     // Only for a later sample of that very image: not after the camera moved or time ran on.
     bool same = uReuseCamPos == uCamPos && uReuseCamUp == uCamRot[1]
         && uReuseCamBack == uCamRot[2] && uReuseTime == iTime;
@@ -113,6 +127,55 @@ float reuseChecked(vec3 ro, vec3 rd, float free, int steps) {
 #endif
     if (!(start > 0.0) || map(ro + rd * start) < 0.0) return 0.0;
     gStartStep = steps;
+    gStartFrom = 1;
+    return start;
+}
+
+// A moving frame's start from the last moving frame's cones. Each of its pixels proved a cone
+// of half-angle a (REUSE_CONE_PIXELS) around its ray empty up to its free distance f; the
+// cones of neighbouring pixels overlap, so every point that frame's camera saw within its
+// image lies in some pixel's cone, nearer than whose f it cannot be. This ray's cone (the
+// same a, so the march can go on proving it) meets a surface point P at distance t from
+// here; from last frame's camera P's direction is within a + moved / (t - moved) radians of
+// rd's (rotation only), and t >= map(ro): so the pixels within that angle of where rd was
+// hold a cone containing P, whose f <= |P - prev| <= t + moved. The start, the least f of
+// that window less the move, is then before every surface the cone meets. It holds for a
+// field that is a bound and does not change (the same time and values: the engine keeps
+// the proofs per values, the time is checked here), and for points last frame saw (a
+// window reaching outside its image starts at the camera).
+float movingStart(vec3 ro, vec3 rd) {
+    if (uReusePrevTime != iTime) return 0.0;
+    float moved = length(ro - uReusePrevPos);
+    float near = map(ro);
+    if (!(near > moved)) return 0.0;
+    vec3 v = vec3(dot(uReusePrevRotX, rd), dot(uReusePrevRotY, rd), dot(uReusePrevRotZ, rd));
+    if (v.z > -1e-3) return 0.0;
+    vec2 uv = v.xy / (-v.z) / uReusePrevTan;
+    vec2 at = (uv * uReusePrevLow.y + uReusePrevLow) * 0.5 - 0.5 - uReusePrevJitter;
+    // Angles as tan-space pixels of last frame: at most (1 + r^2) / spacing per radian.
+    float perRadian = (1.0 + dot(uv, uv) * uReusePrevTan * uReusePrevTan)
+        * uReusePrevLow.y / (2.0 * uReusePrevTan);
+    float angle = 2.0 * atan(reuseConeTan()) + moved / (near - moved);
+    int reach = int(ceil(angle * perRadian));
+    if (reach > REUSE_MOVE_PIXELS) return 0.0;
+    ivec2 c = ivec2(floor(at + 0.5));
+    if (any(lessThan(c - reach, ivec2(0))) || any(greaterThanEqual(c + reach, ivec2(uReusePrevLow)))) return 0.0;
+    float least = 1e30;
+    for (int dy = -REUSE_MOVE_PIXELS; dy <= REUSE_MOVE_PIXELS; dy++) {
+        for (int dx = -REUSE_MOVE_PIXELS; dx <= REUSE_MOVE_PIXELS; dx++) {
+            if (max(abs(dx), abs(dy)) > reach) continue;
+            least = min(least, texelFetch(uReuseDepth, c + ivec2(dx, dy), 0).x);
+        }
+    }
+    // A proof, not a guess: no check of the field there (the march's first step is one). A
+    // fresh march: its own step budget (last frame's counts belong to other rays).
+    float start = min(least - moved, uMaxDist);
+#if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
+    float tp = (SCENE_PLANE_Y - ro.y) / rd.y;
+    if (tp > 0.0) start = min(start, tp * 0.999);
+#endif
+    if (!(start > 0.0)) return 0.0;
+    gStartStep = 0;
     gStartFrom = 1;
     return start;
 }

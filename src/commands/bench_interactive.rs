@@ -158,7 +158,10 @@ fn drive(
     let mut win = ConsoleClient::spawn(command)?;
     let pid = win.child().id();
     win.ask("pause")?;
-    win.ask(&format!("taa {taa}"))?;
+    win.ask(&format!("taa {}", taa_mode(taa)))?;
+    if taa == "reuse" {
+        win.ask("marcher depth_reuse on")?;
+    }
     win.ask("wait-converged 120")?;
     let (scales, top_ups, shots) = orbit(
         &mut win,
@@ -362,7 +365,7 @@ fn ghost_shots(
         ])
         .stderr(Stdio::null());
     let mut win = ConsoleClient::spawn(command)?;
-    win.ask(&format!("taa {taa}"))?;
+    win.ask(&format!("taa {}", taa_mode(taa)))?;
     if let Some(s) = scale {
         win.ask(&format!("scale {s}"))?;
     }
@@ -391,4 +394,13 @@ fn ghost_shots(
     let _ = win.ask("quit");
     let _ = win.child().wait();
     Ok((shots, settled))
+}
+
+/// The console's `taa` mode for a row (`reuse` is `on` with the marcher feature depth_reuse).
+fn taa_mode(row: &str) -> &str {
+    if row == "reuse" {
+        "on"
+    } else {
+        row
+    }
 }

@@ -190,7 +190,7 @@ pub fn later_sample_rays(
 }
 
 /// A ray map from a normals view's stats and float colour (top row first).
-fn ray_map(config: &SceneConfig, size: (u32, u32), stats: &[f32], color: &[f32]) -> RayMap {
+pub fn ray_map(config: &SceneConfig, size: (u32, u32), stats: &[f32], color: &[f32]) -> RayMap {
     RayMap {
         width: size.0,
         height: size.1,

@@ -28,7 +28,7 @@ fn jitters() -> Vec<[f32; 2]> {
 }
 
 /// `file` (under shaders/) seen from `position` at `pitch` degrees, plain, normals view.
-fn probe(ctx: &Ctx, file: &str, position: DVec3, pitch: f64) -> SceneConfig {
+pub(super) fn probe(ctx: &Ctx, file: &str, position: DVec3, pitch: f64) -> SceneConfig {
     let file = crate::selftest::mutants::library_root(ctx.project).join(file);
     let mut c = SceneConfig::from_shader(&file);
     c.camera.position = position;
@@ -37,7 +37,7 @@ fn probe(ctx: &Ctx, file: &str, position: DVec3, pitch: f64) -> SceneConfig {
     c
 }
 
-fn with_reuse(plain: &SceneConfig) -> SceneConfig {
+pub(super) fn with_reuse(plain: &SceneConfig) -> SceneConfig {
     let mut c = plain.clone();
     c.marcher.push(Marcher::DepthReuse);
     c
@@ -49,7 +49,12 @@ fn err(e: impl std::fmt::Display) -> CaseError {
 
 /// Rays the plain marcher sees hit (at `tight`'s half threshold too, there) that the later sample
 /// misses or ends beyond by over 2 pixel footprints; and the plain hits.
-fn skipped(plain: &[f32], tight: &[f32], later: &[f32], footprint_per_t: f64) -> (usize, usize) {
+pub(super) fn skipped(
+    plain: &[f32],
+    tight: &[f32],
+    later: &[f32],
+    footprint_per_t: f64,
+) -> (usize, usize) {
     let mut skipped = 0;
     let mut hits = 0;
     for ((t0, tt), t1) in plain.iter().zip(tight).zip(later) {

@@ -12,6 +12,7 @@ mod cases_planes;
 mod cases_relax;
 mod cases_render;
 mod cases_reuse;
+mod cases_reuse_moving;
 mod cases_shading;
 mod cases_shadow;
 mod cases_shapes;
@@ -137,6 +138,7 @@ pub fn catalogue() -> Vec<Case> {
     all.extend(cases_limits::cases());
     all.extend(cases_render::cases());
     all.extend(cases_reuse::cases());
+    all.extend(cases_reuse_moving::cases());
     all.extend(cases_library::cases());
     all
 }

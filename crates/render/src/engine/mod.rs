@@ -66,6 +66,8 @@ pub struct Engine {
     cache: ProgramCache,
     warnings: Vec<RenderWarning>,
     reuse: reuse::DepthReuse,
+    /// Moving frames' proofs for the next one's rays (`depth_reuse` while moving).
+    moving: reuse::MovingReuse,
 }
 
 /// One whole image to render headless: see [`Engine::render`].
@@ -153,6 +155,7 @@ impl Engine {
             renderer,
             warnings: Vec::new(),
             reuse: reuse::DepthReuse::default(),
+            moving: reuse::MovingReuse::default(),
             loaded: None,
             cache: ProgramCache::new(CACHE_PROGRAMS),
         })
@@ -351,6 +354,7 @@ impl Engine {
             None
         };
         self.reuse.clear(&self.gl);
+        self.moving.clear(&self.gl);
         if let Some(old) = self.loaded.take() {
             // Kept for an undo or a toggle back; the cache deletes what it evicts.
             self.cache.put(&self.gl, old.key, old.program);
@@ -485,11 +489,40 @@ impl Engine {
         } else {
             None
         };
+        // A moving frame's scene draw (the whole target) reads last frame's proofs and
+        // writes its own; its fill draws (regions) only read them.
+        let moving_on = reuses && role == reuse::SampleRole::Alone && self.moving.in_frame();
+        let moving = moving_on.then(|| self.moving.read()).flatten();
+        let moving_writes = if moving_on && quads.is_empty() && writes.is_none() {
+            self.moving
+                .write(&self.gl, [target.width, target.height])
+                .map_err(|e| {
+                    let w = RenderWarning::DepthReuse {
+                        cause: e.to_string(),
+                    };
+                    if !self.warnings.contains(&w) {
+                        self.warnings.push(w);
+                    }
+                })
+                .ok()
+        } else {
+            None
+        };
+        let writes = writes.or(moving_writes);
         if reuses {
-            let on = i64::from(kept.is_some());
+            let on = if kept.is_some() {
+                1
+            } else if moving.is_some() {
+                2
+            } else {
+                0
+            };
             values.push(("uReuseOn".into(), UniformType::Int, UniformValue::Int(on)));
             if let Some((_, drawn)) = kept {
                 values.extend(drawn.uniforms());
+            }
+            if let Some((_, view, size)) = &moving {
+                values.extend(view.uniforms(*size));
             }
         }
         let Some(loaded) = self.loaded.as_mut() else {
@@ -529,6 +562,9 @@ impl Engine {
         }
         if let Some((t, _)) = kept {
             textures.push(("uReuseDepth".into(), t, glow::TEXTURE_2D));
+        }
+        if let Some((t, _, _)) = &moving {
+            textures.push(("uReuseDepth".into(), *t, glow::TEXTURE_2D));
         }
         if let Some(isf) = &loaded.isf {
             textures.extend(isf.textures());
@@ -572,6 +608,28 @@ impl Engine {
             target.set_extra(&self.gl, None);
         }
         true
+    }
+
+    /// A moving frame begins (`depth_reuse` while moving): its scene draw reads the last
+    /// moving frame's proofs and writes its own; `jitter` is its samples' offset.
+    pub fn begin_moving_frame(&mut self, config: &SceneConfig, jitter: [f32; 2]) {
+        let view = reuse::MovingView {
+            camera: camera_uniforms(&config.render_camera()),
+            jitter,
+            time: config.time as f32,
+        };
+        let values = self
+            .values(config)
+            .into_iter()
+            .map(|(n, _, v)| (n, v))
+            .collect();
+        self.moving.begin(view, values);
+    }
+
+    /// The moving frame is drawn (`drew`: its scene draw wrote its proofs).
+    pub fn end_moving_frame(&mut self, drew: bool) {
+        let reuses = self.uniform_active("uReuseOn");
+        self.moving.end(drew && reuses);
     }
 
     /// Whether the program in use starts its rays from a cone-marching prepass (drawn again

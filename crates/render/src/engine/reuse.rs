@@ -128,6 +128,145 @@ impl ReuseKey {
     }
 }
 
+/// The camera and sample offset a moving frame was drawn with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MovingView {
+    /// The camera as the shader saw it.
+    pub camera: marchlab_gpu::CameraUniforms,
+    /// Its samples' offset, low-resolution pixels.
+    pub jitter: [f32; 2],
+    /// Scene time.
+    pub time: f32,
+}
+
+/// A frame's field: the values its uniforms had (last frame's proofs hold for the same).
+type FieldValues = Vec<(String, UniformValue)>;
+
+/// Moving frames' proofs (`uReuseOn` 2): each moving frame's scene draw writes, per pixel,
+/// how far its pixel's cone is proven empty (the same `fragReuse` a refinement's first
+/// sample writes), and the next moving frame's rays start from them (main.glsl,
+/// `movingStart`). Two textures in turn: one read (last frame's), one written.
+#[derive(Default)]
+pub struct MovingReuse {
+    kept: [Option<Target>; 2],
+    /// Which of `kept` holds last frame's proofs, and what it was drawn with.
+    last: Option<(usize, MovingView, FieldValues)>,
+    /// The frame being drawn: its view and the values its field reads.
+    frame: Option<(MovingView, FieldValues)>,
+}
+
+impl MovingReuse {
+    /// A moving frame begins: `view` and the scene's `values` (last frame's proofs hold only
+    /// for the same field).
+    pub fn begin(&mut self, view: MovingView, values: FieldValues) {
+        self.frame = Some((view, values));
+    }
+
+    /// Last frame's proofs for this frame, with the view they were drawn with and their size.
+    pub fn read(&self) -> Option<(glow::Texture, MovingView, [u32; 2])> {
+        let (frame_values, (i, view, values)) = (&self.frame.as_ref()?.1, self.last.as_ref()?);
+        let t = self.kept[*i].as_ref()?;
+        (values == frame_values).then(|| (t.color_texture(), *view, [t.width, t.height]))
+    }
+
+    /// The texture this frame's scene draw of `size` writes its proofs into.
+    pub fn write(
+        &mut self,
+        gl: &glow::Context,
+        size: [u32; 2],
+    ) -> Result<glow::Texture, TargetError> {
+        let i = self.last.as_ref().map_or(0, |(i, _, _)| 1 - i);
+        let fits = self.kept[i]
+            .as_ref()
+            .is_some_and(|t| [t.width, t.height] == size);
+        if !fits {
+            if let Some(t) = self.kept[i].take() {
+                t.delete(gl);
+            }
+            self.kept[i] = Some(Target::with(
+                gl,
+                size[0],
+                size[1],
+                ColorFormat::Rgba32F,
+                false,
+            )?);
+        }
+        self.kept[i]
+            .as_ref()
+            .map(Target::color_texture)
+            .ok_or_else(|| TargetError::Gl("depth_reuse".into(), "no texture".into()))
+    }
+
+    /// The frame is drawn: what it wrote is next frame's to read (`wrote`: it did).
+    pub fn end(&mut self, wrote: bool) {
+        let frame = self.frame.take();
+        self.last = match (frame, wrote) {
+            (Some((view, values)), true) => {
+                let i = self.last.as_ref().map_or(0, |(i, _, _)| 1 - i);
+                Some((i, view, values))
+            }
+            _ => None,
+        };
+    }
+
+    /// Whether a moving frame is being drawn.
+    pub fn in_frame(&self) -> bool {
+        self.frame.is_some()
+    }
+
+    /// Forget everything (a new program, or the engine's end).
+    pub fn clear(&mut self, gl: &glow::Context) {
+        for t in self.kept.iter_mut().filter_map(Option::take) {
+            t.delete(gl);
+        }
+        self.last = None;
+        self.frame = None;
+    }
+}
+
+impl MovingView {
+    /// The shader's `uReusePrev*` uniforms for proofs of `size`.
+    pub fn uniforms(&self, size: [u32; 2]) -> Vec<(String, UniformType, UniformValue)> {
+        let c = &self.camera;
+        let v = |x: &[f32]| UniformValue::Vec(x.iter().map(|v| f64::from(*v)).collect());
+        let f = |x: f32| UniformValue::Float(f64::from(x));
+        vec![
+            ("uReusePrevPos".into(), UniformType::Vec3, v(&c.position)),
+            (
+                "uReusePrevRotX".into(),
+                UniformType::Vec3,
+                v(&c.world_from_view[0..3]),
+            ),
+            (
+                "uReusePrevRotY".into(),
+                UniformType::Vec3,
+                v(&c.world_from_view[3..6]),
+            ),
+            (
+                "uReusePrevRotZ".into(),
+                UniformType::Vec3,
+                v(&c.world_from_view[6..9]),
+            ),
+            (
+                "uReusePrevTan".into(),
+                UniformType::Float,
+                f(c.tan_half_fov),
+            ),
+            (
+                "uReusePrevLow".into(),
+                UniformType::Vec2,
+                v(&[size[0] as f32, size[1] as f32]),
+            ),
+            (
+                "uReusePrevJitter".into(),
+                UniformType::Vec2,
+                v(&self.jitter),
+            ),
+            ("uReusePrevTime".into(), UniformType::Float, f(self.time)),
+        ]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -387,14 +387,28 @@ pub fn moving_frame(
     config: &marchlab_scene::scene::SceneConfig,
     clock: crate::engine::FrameClock,
 ) -> Result<bool, GlError> {
-    let (Some(scene), Some(output)) = (targets.get("scene"), targets.get("output")) else {
-        return Ok(false);
-    };
     let clock = crate::engine::FrameClock {
         jitter: temporal.jitter(),
         accumulate: None,
         band: None,
         ..clock
+    };
+    engine.begin_moving_frame(config, clock.jitter);
+    let drawn = moving_draws(engine, targets, temporal, config, clock);
+    engine.end_moving_frame(matches!(drawn, Ok(true)));
+    drawn
+}
+
+/// [`moving_frame`]'s draws, with the engine's moving start in force.
+fn moving_draws(
+    engine: &mut crate::engine::Engine,
+    targets: &crate::engine::passes::Targets,
+    temporal: &mut Temporal,
+    config: &marchlab_scene::scene::SceneConfig,
+    clock: crate::engine::FrameClock,
+) -> Result<bool, GlError> {
+    let (Some(scene), Some(output)) = (targets.get("scene"), targets.get("output")) else {
+        return Ok(false);
     };
     if !engine.draw(scene, config, clock, [scene.width, scene.height], [0, 0]) {
         return Ok(false);
