@@ -61,6 +61,14 @@ fn every_preset_round_trips_through_isf_to_the_same_picture() {
         let want = common::render(&mut engine, &preset, w, h);
         let mut exported = SceneConfig::from_shader(&fs);
         exported.time = preset.time;
+        let warnings = exported
+            .assemble(&common::project())
+            .expect("assembles")
+            .warnings;
+        assert!(
+            warnings.iter().all(|w| !w.contains("defines both")),
+            "{name}: its main calls mainImage: {warnings:?}"
+        );
         let got = common::render(&mut engine, &exported, w, h);
         let e = marchlab_lab::image_diff::compare_rgba(&got.color, &want.color);
         report.push(format!("{name}: {:.1} dB", e.psnr_db));
