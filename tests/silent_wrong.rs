@@ -612,3 +612,38 @@ fn two_dialects_markers_are_named_and_dialect_overrides_where_the_source_fits() 
     assert_eq!(code, Some(1), "{out}");
     assert!(out.contains("--dialect: reads a --shader file"), "{out}");
 }
+
+#[test]
+fn a_program_without_marchlabs_marcher_reports_no_counters_not_zeros() {
+    let dir = tempfile::tempdir().expect("dir");
+    write(
+        dir.path(),
+        &[
+            ("toy.glsl", "void mainImage(out vec4 c, in vec2 p) { c = vec4(p.x / iResolution.x, 0.0, 0.0, 1.0); }\n"),
+            ("gen.fs", "/*{ \"ISFVSN\": \"2\", \"INPUTS\": [] }*/\nvoid main() { gl_FragColor = vec4(isf_FragNormCoord, 0.0, 1.0); }\n"),
+        ],
+    );
+    for file in ["toy.glsl", "gen.fs"] {
+        let text = ok(
+            dir.path(),
+            &[
+                "render", "--shader", file, "--size", "32x24", "--out", "x.png",
+            ],
+        );
+        assert!(
+            text.contains("no SDF counters: the program has no marchlab marcher"),
+            "{file}: {text}"
+        );
+        assert!(!text.contains("SDF evaluations"), "{file}: {text}");
+    }
+    let text = ok(
+        dir.path(),
+        &[
+            "render", "--preset", "basic", "--size", "32x24", "--out", "y.png",
+        ],
+    );
+    assert!(
+        text.contains("SDF evaluations, ") && !text.contains("0.0 SDF evaluations"),
+        "a marchlab scene counts: {text}"
+    );
+}

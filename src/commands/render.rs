@@ -170,12 +170,11 @@ fn render_animation(
     encoding += finishing.elapsed();
     let n = f64::from(seq.frames);
     eprintln!(
-        "wrote {} ({} of {w}x{h} at {} fps; {:.1} SDF evaluations, {:.1} steps per pixel; render {:.2} s, encoding {:.2} s = {:.0} % of the render)",
+        "wrote {} ({} of {w}x{h} at {} fps; {}; render {:.2} s, encoding {:.2} s = {:.0} % of the render)",
         path.display(),
         frames_word(seq.frames),
         fps,
-        evals / n,
-        steps / n,
+        counters(engine, evals / n, steps / n),
         rendering.as_secs_f64(),
         encoding.as_secs_f64(),
         100.0 * encoding.as_secs_f64() / rendering.as_secs_f64().max(1e-9)
@@ -201,11 +200,20 @@ fn report_frame(engine: &mut Engine, out: &Path, image: &Readback, params: &Rend
         eprintln!("{w}");
     }
     eprintln!(
-        "wrote {} ({w}x{h}; {:.1} SDF evaluations, {:.1} steps per pixel)",
+        "wrote {} ({w}x{h}; {})",
         out.display(),
-        image.stat_mean(0),
-        image.stat_mean(1)
+        counters(engine, image.stat_mean(0), image.stat_mean(1))
     );
+}
+
+/// The frame's SDF evaluations and steps per pixel, or why there are none to count: a
+/// program without marchlab's marcher (a Shadertoy pass, a glslCanvas, Sandbox or ISF file, a
+/// `main` of its own) writes no counters, and its zeros are not a figure.
+fn counters(engine: &Engine, evals: f64, steps: f64) -> String {
+    if marchlab_render::inspect::require_marcher(engine).is_err() {
+        return "no SDF counters: the program has no marchlab marcher".into();
+    }
+    format!("{evals:.1} SDF evaluations, {steps:.1} steps per pixel")
 }
 
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {
