@@ -219,3 +219,28 @@ fn the_inputs_are_the_sliders_and_nothing_is_replaced_unasked() {
         again.1
     );
 }
+
+#[test]
+fn a_picture_that_is_not_one_is_named_by_its_own_path_and_nothing_is_written() {
+    let dir = tempfile::tempdir().expect("dir");
+    let fake = common::write(dir.path(), "phone.png", "not a picture");
+    let out = dir.path().join("demo2.fs");
+    let image = format!("uPhoneTexture={}", fake.display());
+    let args = [
+        "export-isf",
+        "--preset",
+        "demo2",
+        "--image",
+        &image,
+        "--out",
+        out.to_str().expect("utf-8"),
+    ];
+    let (code, text) = marchlab_in(&common::root(), &args, &[]);
+    assert_eq!(code, Some(1), "{text}");
+    assert!(
+        text.contains(&format!("{}: error: cannot load texture", fake.display())),
+        "the user's file, not the staged copy: {text}"
+    );
+    assert!(!text.contains("marchlab-isf-"), "{text}");
+    assert_eq!(common::names(dir.path()), ["phone.png"], "nothing written");
+}

@@ -89,6 +89,7 @@ fn compile_staged(
         .prefix("marchlab-isf-")
         .tempdir()
         .context("a folder to compile the export in")?;
+    // A private folder, removed after: not an output, so plain writes.
     let mut entry = None;
     for (path, bytes) in files {
         let staged = stage.path().join(path.file_name().unwrap_or_default());
@@ -99,7 +100,18 @@ fn compile_staged(
     let ctx = HeadlessContext::new()?;
     let mut engine = Engine::new(ctx.gl.clone())?;
     if let Err(e) = engine.load(project, &SceneConfig::from_shader(&entry)) {
-        bail!("{}", located(exported, &entry, &e.diagnostics()));
+        // A staged picture's error names the user's picture it was copied from.
+        let diagnostics: Vec<String> = e
+            .diagnostics()
+            .into_iter()
+            .map(|d| {
+                exported.images.iter().fold(d, |d, (name, source)| {
+                    let staged = stage.path().join(name).display().to_string();
+                    d.replace(&staged, &source.display().to_string())
+                })
+            })
+            .collect();
+        bail!("{}", located(exported, &entry, &diagnostics));
     }
     Ok(())
 }
@@ -126,8 +138,12 @@ fn located(exported: &IsfExport, entry: &Path, diagnostics: &[String]) -> String
             None => format!("<exported .fs>:{line}: error: {what} (a line the exporter wrote: please report it)"),
         };
     }
-    format!(
-        "error: the export does not compile as ISF ({}); nothing was written",
-        diagnostics.join("; ")
-    )
+    // Not a line: a file the export reads (an imported picture that is not one).
+    match diagnostics.iter().find_map(|d| d.split_once(": error: ")) {
+        Some((file, what)) => format!("{file}: error: {what}; nothing was written"),
+        None => format!(
+            "the export does not load as ISF ({}); nothing was written",
+            diagnostics.join("; ")
+        ),
+    }
 }

@@ -613,6 +613,10 @@ impl Engine {
     /// A moving frame begins (`depth_reuse` while moving): its scene draw reads the last
     /// moving frame's proofs and writes its own; `jitter` is its samples' offset.
     pub fn begin_moving_frame(&mut self, config: &SceneConfig, jitter: [f32; 2]) {
+        // Without depth_reuse there is nothing to keep: no per-frame copy of the values.
+        if !self.uniform_active("uReuseOn") {
+            return;
+        }
         let view = reuse::MovingView {
             camera: camera_uniforms(&config.render_camera()),
             jitter,
