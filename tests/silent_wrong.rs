@@ -635,6 +635,20 @@ fn a_program_without_marchlabs_marcher_reports_no_counters_not_zeros() {
             "{file}: {text}"
         );
         assert!(!text.contains("SDF evaluations"), "{file}: {text}");
+        // bench's table: `-` where a figure would be, as for a GPU time it cannot take.
+        let table = ok(
+            dir.path(),
+            &[
+                "bench", "--shader", file, "--sizes", "32x24", "--frames", "1",
+            ],
+        );
+        let row = table
+            .lines()
+            .find(|l| l.starts_with(&format!("| {file} |")))
+            .unwrap_or_else(|| panic!("no row for {file}: {table}"));
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        // | preset | width | height | frames | samples | min … fps_low | evals | steps | …
+        assert_eq!((cells[12], cells[13]), ("-", "-"), "{row}");
     }
     let text = ok(
         dir.path(),

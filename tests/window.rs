@@ -158,7 +158,8 @@ fn console_drives_hot_reload_through_every_save_pattern() {
     assert!(
         fps.starts_with("ok fps=")
             && fps.contains("median_ms=")
-            && fps.contains("evals_per_pixel="),
+            && fps.contains("evals_per_pixel=")
+            && fps.ends_with(" sdf_counters=yes"),
         "{fps}"
     );
     assert_eq!(app.cmd("quit"), "ok");

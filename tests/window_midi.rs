@@ -2,13 +2,17 @@
 //! the window: a bound knob moves its slider through its range on the next frame, a key
 //! presses a checkbox, learn binds a knob, the binding survives a save and a reload of the
 //! preset, program changes switch presets, and MIDI clock at 120 BPM gives the tempo and
-//! the beat within 1 % after 4 s.
+//! the beat within 1 % after 4 s. The panel's MIDI button, clicked through the X server,
+//! arms learning as the console's `midi learn` does.
 
 #[path = "common/xvfb.rs"]
 mod xvfb;
 
 #[path = "common/app.rs"]
 mod app;
+
+#[path = "common/wm.rs"]
+mod wm;
 
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -81,6 +85,15 @@ fn pixel(app: &mut App, dir: &Path, name: &str) -> [u8; 3] {
     [px[0], px[1], px[2]]
 }
 
+/// One JACK server at a time in this process: with two dummy servers running at once the
+/// window of one test could not reach its own (`status 0x21`, seen when these ran in
+/// parallel).
+static ONE_SERVER: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn one_server() -> std::sync::MutexGuard<'static, ()> {
+    ONE_SERVER.lock().unwrap_or_else(|p| p.into_inner())
+}
+
 fn near(got: u8, want: f64) -> bool {
     (f64::from(got) - want * 255.0).abs() <= 1.5
 }
@@ -100,6 +113,7 @@ fn connected(app: &mut App) -> String {
 
 #[test]
 fn midi_moves_controls_learns_switches_presets_and_drives_the_tempo() {
+    let _one = one_server();
     let jack = DummyServer::start("marchlab-test-window")
         .unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
     let x = xvfb::Xvfb::start();
@@ -207,6 +221,71 @@ fn midi_moves_controls_learns_switches_presets_and_drives_the_tempo() {
     assert_eq!(field(&t, "source"), Some("midi-clock"), "{t}");
     assert!((bpm - 120.0).abs() <= 1.2, "{t}");
     assert!((beat - 8.0).abs() <= 0.08, "{t}");
+    drop(knobs);
+    assert_eq!(app.cmd("quit"), "ok");
+}
+
+/// The pixel at the middle of a control the overlay drew (`ui-rect`'s answer).
+fn middle_of(app: &mut App, control: &str) -> (String, String) {
+    let a = app.cmd(&format!("ui-rect {control}"));
+    let n = |k: &str| -> f64 {
+        field(&a, k)
+            .and_then(|v| v.parse().ok())
+            .expect("ui-rect field")
+    };
+    let (x, y) = (n("x") + n("w") / 2.0, n("y") + n("h") / 2.0);
+    (format!("{x:.0}"), format!("{y:.0}"))
+}
+
+#[test]
+fn the_panels_midi_button_clicked_arms_learning_and_the_next_knob_binds() {
+    let _one = one_server();
+    let jack = DummyServer::start("marchlab-test-learn")
+        .unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
+    // No window manager: the window is not reparented, so its pixels are the pointer's.
+    let x = xvfb::Xvfb::start();
+    let tmp = tempfile::tempdir().expect("tmp");
+    scene(tmp.path());
+    let shader = tmp.path().join("toy.glsl").to_string_lossy().into_owned();
+    let mut app = App::spawn(
+        &x.display,
+        &[
+            "run", "--shader", &shader, "--size", "800x500", "--midi", "knobs",
+        ],
+        &[("JACK_DEFAULT_SERVER", jack.name.as_str())],
+    );
+    let mut knobs = Knobs {
+        out: Client::output("knobs", Some(&jack.name)).expect("knobs"),
+    };
+    connected(&mut app);
+    let hands = wm::Hands::new(&x.display);
+    let window = hands.window("marchlab");
+    let (px, py) = middle_of(&mut app, "midi:uGlow");
+    hands.xdotool(&["mousemove", "--window", &window, &px, &py]);
+    hands.xdotool(&["click", "1"]);
+    let mut a = String::new();
+    hands.until("the click arms uGlow", || {
+        a = app.cmd("midi");
+        a.contains("learn=uGlow")
+    });
+    // The knob moved next is bound to it, and the button shows the binding.
+    let a = knobs.deliver(&mut app, &[0xB2, 9, 127]);
+    assert!(
+        a.contains("uGlow=cc9@ch3") && a.contains("learn=none"),
+        "{a}"
+    );
+    assert!(near(pixel(&mut app, tmp.path(), "clicked.png")[1], 1.0));
+    // A second click on an armed button cancels: armed again, then clicked off.
+    let (px, py) = middle_of(&mut app, "midi:uBlend");
+    hands.xdotool(&["mousemove", "--window", &window, &px, &py]);
+    hands.xdotool(&["click", "1"]);
+    hands.until("the click arms uBlend", || {
+        app.cmd("midi").contains("learn=uBlend")
+    });
+    hands.xdotool(&["click", "1"]);
+    hands.until("a second click cancels", || {
+        app.cmd("midi").contains("learn=none")
+    });
     drop(knobs);
     assert_eq!(app.cmd("quit"), "ok");
 }

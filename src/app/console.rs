@@ -102,6 +102,9 @@ pub enum Command {
     /// `wait-level LEVEL [SECONDS]`: answers once a presented frame's sound-in level reaches
     /// LEVEL (0..1).
     WaitLevel(f64, f64),
+    /// `ui-rect NAME`: where the last overlay frame drew a control (`midi:NAME`: a
+    /// control's MIDI learn button), in the control window's pixels from its top left.
+    UiRect(String),
     /// `quit`
     Quit,
 }
@@ -242,6 +245,10 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
         Some("play") => arity(0, "play").map(|_| Command::Play),
         Some("wait-reload") => Ok(Command::WaitReload(wait("wait-reload [SECONDS]", 10.0)?)),
         Some("fps") => arity(0, "fps").map(|_| Command::Fps),
+        Some("ui-rect") => {
+            arity(1, "ui-rect NAME")?;
+            Ok(Command::UiRect(words[1].to_string()))
+        }
         Some("diagnostics") => arity(0, "diagnostics").map(|_| Command::Diagnostics),
         Some("frame-log") => arity(0, "frame-log").map(|_| Command::FrameLog),
         Some("budget") => {
@@ -342,7 +349,7 @@ pub fn parse(line: &str) -> Result<Command, ConsoleError> {
             }
         }
         Some("quit") => arity(0, "quit").map(|_| Command::Quit),
-        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window screenshot-output overlay set preset effect marcher camera time key resize save-preset pause play wait-reload wait-converged wait-frames sound wait-sound budget scale fps frame-log diagnostics path-key path-clear path-play record record-cancel inspect numerics taa osc wait-osc midi wait-midi tempo audio-in wait-audio wait-level export-shadertoy quit").into()),
+        Some(other) => Err(format!("unknown command `{other}`; commands: screenshot screenshot-window screenshot-output overlay set preset effect marcher camera time key resize save-preset pause play wait-reload wait-converged wait-frames sound wait-sound budget scale fps frame-log diagnostics path-key path-clear path-play record record-cancel inspect numerics taa osc wait-osc midi wait-midi tempo audio-in wait-audio wait-level export-shadertoy ui-rect quit").into()),
     }
 }
 
@@ -418,6 +425,7 @@ mod tests {
             ("wait-reload", Command::WaitReload(10.0)),
             ("wait-reload 3", Command::WaitReload(3.0)),
             ("fps", Command::Fps),
+            ("ui-rect midi:uGlow", Command::UiRect("midi:uGlow".into())),
             ("diagnostics", Command::Diagnostics),
             ("budget 20", Command::Budget(20.0)),
             ("frame-log", Command::FrameLog),
@@ -570,6 +578,7 @@ mod tests {
             ("tempo 1 2", "usage: tempo [BPM|tap]"),
             ("osc now", "usage: osc"),
             ("midi learn", "usage: midi [learn NAME|learn off]"),
+            ("ui-rect", "usage: ui-rect NAME"),
             ("midi forget uBlend", "usage: midi [learn NAME|learn off]"),
             ("wait-midi 0", "N: messages handled in all"),
             ("wait-level 2", "LEVEL: an RMS from 0 to 1"),

@@ -7,13 +7,16 @@ use super::keyboard;
 use super::session::Session;
 
 impl Session {
-    /// A key went down or up (not one egui took).
-    pub(super) fn key_event(&mut self, code: KeyCode, pressed: bool, repeat: bool) {
+    /// A key went down or up (not one egui took). `echo`: the key's auto-repeat, or one
+    /// winit reports for a key already held when a window gains focus (F11 itself makes the
+    /// window manager move focus to the output window while F11 is still down: that press
+    /// must not toggle it back).
+    pub(super) fn key_event(&mut self, code: KeyCode, pressed: bool, echo: bool) {
         self.motion.input.controls.key(code, pressed);
         if let Some(js) = keyboard::js_key_code(code) {
             self.engine.key(js, pressed);
         }
-        if pressed && !repeat {
+        if pressed && !echo {
             self.shortcut(code);
         }
     }

@@ -28,6 +28,7 @@ mod state;
 mod ui;
 mod ui_inspect;
 mod ui_path;
+mod ui_rects;
 mod ui_stage;
 mod ui_timing;
 mod worker;
@@ -247,9 +248,17 @@ fn output_event(event_loop: &ActiveEventLoop, gfx: &mut Gfx, event: &WindowEvent
             after_redraw(event_loop, gfx);
             return;
         }
-        WindowEvent::KeyboardInput { event: key, .. } => {
+        WindowEvent::KeyboardInput {
+            event: key,
+            is_synthetic,
+            ..
+        } => {
             if let PhysicalKey::Code(code) = key.physical_key {
-                s.key_event(code, key.state == ElementState::Pressed, key.repeat);
+                s.key_event(
+                    code,
+                    key.state == ElementState::Pressed,
+                    key.repeat || *is_synthetic,
+                );
             }
         }
         _ => {}
@@ -320,9 +329,17 @@ impl ApplicationHandler<UserEvent> for App {
                 return;
             }
             WindowEvent::Focused(false) => s.motion.input.controls.release_all(),
-            WindowEvent::KeyboardInput { event: key, .. } if !response.consumed => {
+            WindowEvent::KeyboardInput {
+                event: key,
+                is_synthetic,
+                ..
+            } if !response.consumed => {
                 if let PhysicalKey::Code(code) = key.physical_key {
-                    s.key_event(code, key.state == ElementState::Pressed, key.repeat);
+                    s.key_event(
+                        code,
+                        key.state == ElementState::Pressed,
+                        key.repeat || *is_synthetic,
+                    );
                 }
             }
             WindowEvent::MouseInput {

@@ -149,6 +149,14 @@ impl OutputWindow {
     /// Fullscreen on its monitor, or back to a window (F11).
     pub fn toggle_fullscreen(&self) {
         let full = self.window.fullscreen().is_some();
+        super::log::line(format_args!(
+            "output window: {}",
+            if full {
+                "leaves fullscreen"
+            } else {
+                "fullscreen"
+            }
+        ));
         self.window
             .set_fullscreen((!full).then(|| Fullscreen::Borderless(self.window.current_monitor())));
     }

@@ -34,6 +34,8 @@ pub struct UiState {
     pub notes: Vec<String>,
     /// Frame times and scene time as shown (refreshed a few times a second).
     pub live: super::state::LiveFigures,
+    /// Where the last overlay frame drew the controls `ui-rect` names.
+    pub rects: super::ui_rects::WidgetRects,
 }
 
 /// Everything between frames: the scene, the engine and the reload loop, and the parts

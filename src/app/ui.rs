@@ -13,6 +13,7 @@ pub fn overlay(ui: &mut egui::Ui, s: &mut Session) {
     let ctx = ui.ctx().clone();
     s.ui.live
         .refresh(std::time::Instant::now(), &s.stats, s.clock.time);
+    s.ui.rects.clear();
     if s.ui.hidden {
         if s.builds.stale {
             diagnostics_window(&ctx, s);

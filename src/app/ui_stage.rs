@@ -91,6 +91,12 @@ pub fn learn_button(ui: &mut egui::Ui, s: &mut Session, name: &str) {
     let button = ui
         .small_button(text)
         .on_hover_text("MIDI learn: click, then move a knob or press a key");
+    s.ui.rects.record(
+        format!("midi:{name}"),
+        button.rect,
+        ui.clip_rect(),
+        ui.ctx().pixels_per_point(),
+    );
     if button.clicked() {
         let target = (!learning).then(|| name.to_string());
         if let Err(e) = s.midi_learn(target) {

@@ -52,8 +52,8 @@ fn times(ui: &mut egui::Ui, s: &Session, recent: &[f64]) {
         s.builds.compile_ms, s.builds.first_frame_ms,
     ));
     if let Some((evals, steps)) = s.stats.evals_steps {
-        ui.label(format!(
-            "{evals:.1} SDF evaluations, {steps:.1} steps per pixel"
+        ui.label(marchlab_render::inspect::counters_line(
+            &s.engine, evals, steps,
         ));
     }
 }

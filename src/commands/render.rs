@@ -174,7 +174,7 @@ fn render_animation(
         path.display(),
         frames_word(seq.frames),
         fps,
-        counters(engine, evals / n, steps / n),
+        marchlab_render::inspect::counters_line(engine, evals / n, steps / n),
         rendering.as_secs_f64(),
         encoding.as_secs_f64(),
         100.0 * encoding.as_secs_f64() / rendering.as_secs_f64().max(1e-9)
@@ -202,18 +202,8 @@ fn report_frame(engine: &mut Engine, out: &Path, image: &Readback, params: &Rend
     eprintln!(
         "wrote {} ({w}x{h}; {})",
         out.display(),
-        counters(engine, image.stat_mean(0), image.stat_mean(1))
+        marchlab_render::inspect::counters_line(engine, image.stat_mean(0), image.stat_mean(1))
     );
-}
-
-/// The frame's SDF evaluations and steps per pixel, or why there are none to count: a
-/// program without marchlab's marcher (a Shadertoy pass, a glslCanvas, Sandbox or ISF file, a
-/// `main` of its own) writes no counters, and its zeros are not a figure.
-fn counters(engine: &Engine, evals: f64, steps: f64) -> String {
-    if marchlab_render::inspect::require_marcher(engine).is_err() {
-        return "no SDF counters: the program has no marchlab marcher".into();
-    }
-    format!("{evals:.1} SDF evaluations, {steps:.1} steps per pixel")
 }
 
 fn apply_overrides(config: &mut SceneConfig, args: &RenderArgs) -> Result<()> {

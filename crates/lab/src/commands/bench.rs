@@ -33,6 +33,7 @@ fn row(
     args: &BenchArgs,
     m: &Measurement,
     renderer: &str,
+    counted: bool,
 ) -> Map<String, Value> {
     let s = &m.summary;
     let mut row = Map::new();
@@ -47,8 +48,10 @@ fn row(
     row.insert("p95_ms".into(), num(s.p95_ms, 2));
     row.insert("fps_median".into(), num(s.fps_median(), 2));
     row.insert("fps_low".into(), num(s.fps_low(), 2));
-    row.insert("evals_per_pixel".into(), num(m.evals_per_pixel, 1));
-    row.insert("steps_per_pixel".into(), num(m.steps_per_pixel, 1));
+    // A program without marchlab's marcher counts nothing: its zeros are no figure.
+    let counter = |v: f64| if counted { num(v, 1) } else { Value::Null };
+    row.insert("evals_per_pixel".into(), counter(m.evals_per_pixel));
+    row.insert("steps_per_pixel".into(), counter(m.steps_per_pixel));
     row.insert(
         "gpu_median_ms".into(),
         m.gpu_median_ms.map(|g| num(g, 3)).unwrap_or(Value::Null),
@@ -67,6 +70,7 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
             gl_header(&engine.info),
             format!("sizes: {}; {} timed frames after {WARMUP} warm-up frames; CPU wall clock around glFinish", sizes.join(", "), args.frames),
             "fps_low: FPS at the 95th-percentile frame time, the thesis's lowest FPS excluding anomalies (slowest 5 % excluded)".into(),
+            "evals_per_pixel, steps_per_pixel: `-` for a program without marchlab's marcher (it counts nothing)".into(),
         ],
         rows: Vec::new(),
     };
@@ -100,7 +104,8 @@ pub fn run(project: &Project, args: &BenchArgs) -> Result<ExitCode> {
                 args.samples,
                 || bar.inc(1),
             )?;
-            let row = row(name, (w, h), args, &m, &engine.info.renderer);
+            let counted = marchlab_render::inspect::require_marcher(&engine).is_ok();
+            let row = row(name, (w, h), args, &m, &engine.info.renderer, counted);
             table.rows.push(row);
         }
     }

@@ -214,6 +214,16 @@ pub(crate) fn pass_config(config: &SceneConfig, pass: &str) -> Result<SceneConfi
     Ok(c)
 }
 
+/// A frame's SDF evaluations and steps per pixel as a line, or why there are none to count:
+/// a program without marchlab's marcher (a Shadertoy pass, a glslCanvas, Sandbox or ISF file,
+/// a `main` of its own) writes no counters, and its zeros are not a figure.
+pub fn counters_line(engine: &Engine, evals: f64, steps: f64) -> String {
+    if require_marcher(engine).is_err() {
+        return "no SDF counters: the program has no marchlab marcher".into();
+    }
+    format!("{evals:.1} SDF evaluations, {steps:.1} steps per pixel")
+}
+
 /// The loaded program runs marchlab's marcher (lib/main.glsl is its `main`), so a pass
 /// define makes it write the records and figures the host reads back.
 pub fn require_marcher(engine: &Engine) -> Result<(), InspectError> {
