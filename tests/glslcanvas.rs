@@ -2,7 +2,8 @@
 //! (tests/browser/glslcanvas/) that lean on what differs from marchlab's own — GLSL ES 1.00
 //! and its `GL_ES` branch, `gl_FragColor`, `u_resolution` and `u_time`, the `v_texcoord`
 //! varying, a hash, loops and `mod`, two textures named in their samplers' comments with
-//! their `u_texNResolution`, clamped and repeating by their sizes — rendered by marchlab from the file as it is and by
+//! their `u_texNResolution`, clamped and repeating by their sizes, `#ifdef BUFFER_N` buffers
+//! (float, nearest, clamped, every program reading them a frame late) — rendered by marchlab from the file as it is and by
 //! glslCanvas 0.2.6 (npm) in headless Chromium on the same driver, at two times. GLSL
 //! Sandbox has no package: its shaders (tests/browser/glslsandbox/: `mouse` in 0..1 and in
 //! the middle until it moves, `surfacePosition`, `surfaceSize`, `backbuffer` over three
@@ -20,7 +21,7 @@ fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
     let dir = tempfile::tempdir().expect("dir");
     let files = shader_files("tests/browser/glslcanvas");
     assert!(files.len() >= 5, "{files:?}");
-    let (shaders, wants) = rendered(&files, "note: read as glslCanvas");
+    let (shaders, wants) = rendered(&files, "note: read as glslCanvas", true);
     let result = browser::run_glslcanvas(dir.path(), &shaders);
     browser::assert_same_pictures(&result, &wants);
 }
@@ -30,7 +31,7 @@ fn glsl_sandbox_shaders_give_the_sandboxs_picture_at_two_times() {
     let dir = tempfile::tempdir().expect("dir");
     let files = shader_files("tests/browser/glslsandbox");
     assert!(files.len() >= 3, "{files:?}");
-    let (shaders, wants) = rendered(&files, "note: read as GLSL Sandbox");
+    let (shaders, wants) = rendered(&files, "note: read as GLSL Sandbox", false);
     let result = browser::run_glslsandbox(dir.path(), &shaders);
     browser::assert_same_pictures(&result, &wants);
 }
@@ -46,10 +47,12 @@ fn shader_files(folder: &str) -> Vec<std::path::PathBuf> {
 }
 
 /// Each file rendered by marchlab at two times (and the page's list of the same), each
-/// assembled with the dialect's note.
+/// assembled with the dialect's note. `load_frame`: the host draws a frame at time 0 when it
+/// loads the file (glslCanvas's `load` does), before the page's frames at the file's time.
 fn rendered(
     files: &[std::path::PathBuf],
     note: &str,
+    load_frame: bool,
 ) -> (Vec<serde_json::Value>, Vec<(String, Vec<u8>)>) {
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
@@ -72,13 +75,23 @@ fn rendered(
                 assembly.warnings
             );
             engine.load(&project, &config).expect("load");
-            // The sandbox's backbuffer feedback over a few frames (both hosts count alike).
-            let frames = if stem == "feedback" { 3 } else { 1 };
+            // The sandbox's backbuffer feedback over a few frames (both hosts count alike);
+            // glslCanvas's buffers, read a frame late, over four.
+            let frames = match stem.as_str() {
+                "feedback" => 3,
+                "buffers" => 4,
+                _ => 1,
+            };
             let mut image = None;
-            for f in 0..frames {
+            let first = u32::from(load_frame);
+            for f in 0..frames + first {
+                let mut at = config.clone();
+                if f < first {
+                    at.time = 0.0;
+                }
                 let request = marchlab_render::engine::RenderRequest::new(common::W, common::H)
                     .clock(marchlab_render::engine::FrameClock::of_sequence(f, 60.0));
-                image = Some(engine.render(&config, &request).expect("render"));
+                image = Some(engine.render(&at, &request).expect("render"));
             }
             let image = image.expect("a frame");
             // A picture, not a blank both hosts could agree on.

@@ -160,12 +160,25 @@ pub fn psnrs(result: &Value, wants: &[(String, Vec<u8>)]) -> Vec<(String, f64)> 
                 .as_str()
                 .unwrap_or_else(|| panic!("{name}: {}", got["error"]));
             let e = marchlab_lab::image_diff::compare_rgba(&unhex(pixels), want);
+            if let Ok(dir) = std::env::var("MARCHLAB_DUMP_PAGES") {
+                let stem = name.replace(' ', "_");
+                for (tag, px) in [("page", unhex(pixels)), ("marchlab", want.clone())] {
+                    let _ = image::save_buffer(
+                        format!("{dir}/{stem}_{tag}.png"),
+                        &px,
+                        160,
+                        120,
+                        image::ColorType::Rgba8,
+                    );
+                }
+            }
             (name.clone(), e.psnr_db)
         })
         .collect()
 }
 
 /// Every page image at least 40 dB from marchlab's of the same name (the report printed).
+/// With `MARCHLAB_DUMP_PAGES=DIR` both pictures of each (160x120) are written there as PNGs.
 pub fn assert_same_pictures(result: &Value, wants: &[(String, Vec<u8>)]) {
     let psnrs = psnrs(result, wants);
     eprintln!("{}", report(&psnrs));

@@ -8,6 +8,7 @@
 mod assemble;
 mod assemble_error;
 pub mod callgraph;
+pub mod canvas_buffers;
 mod diagnostics;
 pub mod dialect;
 mod es1_globals;

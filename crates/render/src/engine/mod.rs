@@ -343,7 +343,7 @@ impl Engine {
                 .chain(std::iter::once(&assembly.image_channels))
                 .collect();
             match crate::engine::multipass::Multipass::new(&self.gl, needed, &channels) {
-                Ok(m) => Some(m),
+                Ok(m) => Some(m.with_names(assembly.channel_names.clone(), assembly.late_buffers)),
                 Err(e) => {
                     program.delete(&self.gl);
                     self.free_textures(textures);

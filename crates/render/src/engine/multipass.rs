@@ -2,7 +2,10 @@
 //! size (cleared on resize and on restart), the channel inputs (buffers, images, the
 //! keyboard texture) with a sampler object each, and one step of the buffer passes per
 //! frame. A pass writes its back texture and the pair swaps at once, so a later pass reads
-//! this frame's result and the pass itself or an earlier one the previous frame's.
+//! this frame's result and the pass itself or an earlier one the previous frame's. A
+//! glslCanvas file's `BUFFER_N` swaps only when the next frame begins, so every program
+//! reads it as the last frame left it (glslCanvas's timing); its channels bind as
+//! `u_bufferN` / `u_doubleBufferN`.
 
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -47,6 +50,13 @@ pub struct Multipass {
     /// Key state fed to the keyboard texture.
     pub keyboard: Keyboard,
     samplers: HashMap<(Filter, Wrap, bool), glow::Sampler>,
+    /// The sampler each channel slot binds (empty: `iChannelN`).
+    names: [String; 4],
+    /// Buffers every reader sees as the last frame left them (glslCanvas's `BUFFER_N`):
+    /// drawn this frame, they swap when the next frame begins.
+    late: [bool; 4],
+    /// Late buffers drawn this frame, swapped when the next begins.
+    pending: Vec<usize>,
 }
 
 /// What one pass binds: sampler names → textures and sampler objects, and the resolutions.
@@ -168,7 +178,18 @@ impl Multipass {
             black_texture,
             keyboard: Keyboard::default(),
             samplers: HashMap::new(),
+            names: Default::default(),
+            late: [false; 4],
+            pending: Vec::new(),
         })
+    }
+
+    /// Bind channel slot k as `names[k]` (empty: `iChannelk`); `late[k]`: every program
+    /// reads buffer k as the last frame left it (glslCanvas's timing).
+    pub fn with_names(mut self, names: [String; 4], late: [bool; 4]) -> Self {
+        self.names = names;
+        self.late = late;
+        self
     }
 
     /// Buffers at `size`, cleared when it changed; `frame` 0 after a later frame (a
@@ -190,6 +211,7 @@ impl Multipass {
             if let Some(c) = self.cube.take() {
                 c.delete(gl);
             }
+            self.pending.clear();
             for i in 0..4 {
                 if self.needed[i] {
                     self.buffers[i] = Some(PingPong::new(gl, size[0].max(1), size[1].max(1))?);
@@ -232,6 +254,9 @@ impl Multipass {
             return Ok(false);
         }
         self.last_frame = Some(frame);
+        for i in std::mem::take(&mut self.pending) {
+            self.swap(i);
+        }
         let texels = self.keyboard.texels_with_released();
         for (t, rows) in [(self.keyboard_texture, 3), (self.key_rows_texture, 4)] {
             // SAFETY: our texture; data sized 256 x rows R8 (the first rows of `texels`).
@@ -295,7 +320,10 @@ impl Multipass {
             resolution: [[0.0; 3]; 4],
         };
         for (n, c) in channels.iter().enumerate() {
-            let name = format!("iChannel{n}");
+            let name = match self.names[n].as_str() {
+                "" => format!("iChannel{n}"),
+                named => named.to_string(),
+            };
             let (tex, size, filter, wrap, mips, target) = match c {
                 // Bound to black, so the sampler does not read whatever unit 0 holds.
                 None | Some(Channel::Empty { .. }) => {
@@ -534,7 +562,14 @@ pub fn run_buffer_passes(
         }
     }
     for (i, pass) in loaded.assembly.passes.iter().enumerate() {
-        let inputs = mp.inputs(gl, &pass.channels);
+        let mut inputs = mp.inputs(gl, &pass.channels);
+        // A glslCanvas file's own pictures (`u_tex0`) are bound in its buffer passes too.
+        inputs.textures.extend(
+            loaded
+                .textures
+                .iter()
+                .map(|(n, t)| (n.clone(), *t, glow::TEXTURE_2D)),
+        );
         let Some(program) = loaded.program.passes.get_mut(i) else {
             continue;
         };
@@ -558,7 +593,11 @@ pub fn run_buffer_passes(
             ..*base
         };
         renderer.draw(gl, program, &back, &f);
-        mp.swap(pass.buffer);
+        if mp.late.get(pass.buffer).copied().unwrap_or(false) {
+            mp.pending.push(pass.buffer);
+        } else {
+            mp.swap(pass.buffer);
+        }
     }
     mp.end();
     Ok(())

@@ -9,6 +9,7 @@ use crate::preset::Preset;
 use marchlab_shader::{assemble_traced, AssembleError, AssembleOptions, Assembled, Reads};
 use marchlab_shader::{parse_uniforms, UniformSpec, UniformType, UniformValue};
 
+mod canvas_passes;
 mod foreign;
 mod project;
 
@@ -108,8 +109,14 @@ pub struct Assembly {
     pub warnings: Vec<String>,
     /// A Shadertoy project's buffer passes, in run order (empty otherwise).
     pub passes: Vec<crate::shadertoy::PassAssembly>,
-    /// A Shadertoy project's image-pass channels.
+    /// A Shadertoy project's image-pass channels (or a glslCanvas file's buffers).
     pub image_channels: [Option<crate::shadertoy::Channel>; 4],
+    /// The sampler each channel slot binds: empty for Shadertoy's `iChannelN`; a glslCanvas
+    /// file's `u_bufferN` / `u_doubleBufferN`.
+    pub channel_names: [String; 4],
+    /// Buffer slots every program reads as the last frame left them (glslCanvas's
+    /// `BUFFER_N`), rather than Shadertoy's "this frame's once drawn".
+    pub late_buffers: [bool; 4],
     /// The cone pre-pass program's source (marcher feature `cone_prepass`).
     pub prepass: Option<Assembled>,
 }
@@ -379,6 +386,11 @@ impl SceneConfig {
         if let Some(isf) = &isf {
             assembled.vertex = foreign::isf_vertex(&entry, isf, &self.unsaved, reads);
         }
+        let canvas = if is_glslcanvas {
+            canvas_passes::canvas_passes(&entry, &text, &opts, reads)?.unwrap_or_default()
+        } else {
+            canvas_passes::CanvasPasses::default()
+        };
         let prepass = if cone {
             let mut pre = opts.clone();
             pre.defines.push(("CONE_PREPASS_PASS".into(), "1".into()));
@@ -446,8 +458,10 @@ impl SceneConfig {
                 None => Vec::new(),
             },
             warnings,
-            passes: Vec::new(),
-            image_channels: Default::default(),
+            passes: canvas.passes,
+            image_channels: canvas.channels,
+            channel_names: canvas.names,
+            late_buffers: canvas.late,
             prepass,
         })
     }
@@ -580,6 +594,8 @@ impl SceneConfig {
             warnings,
             passes,
             image_channels,
+            channel_names: Default::default(),
+            late_buffers: [false; 4],
             prepass: None,
         })
     }
