@@ -159,7 +159,7 @@ fn console_drives_hot_reload_through_every_save_pattern() {
         fps.starts_with("ok fps=")
             && fps.contains("median_ms=")
             && fps.contains("evals_per_pixel=")
-            && fps.ends_with(" sdf_counters=yes"),
+            && fps.contains(" sdf_counters=yes "),
         "{fps}"
     );
     assert_eq!(app.cmd("quit"), "ok");

@@ -95,7 +95,7 @@ fn f11_toggles_the_audience_window_and_it_keeps_drawing_while_the_controls_are_m
     // The control window minimised (the window manager iconifies it): the output window
     // keeps drawing frames, each at a later time.
     // A Shadertoy pass has no marchlab marcher: the fps line says its counters are none.
-    assert!(app.cmd("fps").ends_with(" sdf_counters=no"));
+    assert!(app.cmd("fps").contains(" sdf_counters=no "));
     let (before, fps_before) = frames(&mut app);
     wm.xdotool(&["windowminimize", "--sync", &control]);
     wm.until("the control window iconic", || wm.iconic(&control));

@@ -416,7 +416,7 @@ impl Session {
         let (evals, steps) = self.stats.evals_steps.unwrap_or((0.0, 0.0));
         let (evals, steps) = (z(evals), z(steps));
         format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={} top_up={:.2} taa={} sdf_counters={}",
+            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={} top_up={:.2} sdf_counters={} taa={}",
             if span.is_finite() && span > 0.0 { 1.0 / span } else { 0.0 },
             z(recent.last().copied().unwrap_or(0.0)),
             z(s.median_ms),
@@ -432,16 +432,16 @@ impl Session {
             f.bands,
             self.frames.idle(),
             f.top_up,
-            match f.taa {
-                TaaMode::Off => "off",
-                TaaMode::NoFill => "nofill",
-                TaaMode::On | TaaMode::Weight => "on",
-            },
             // Without marchlab's marcher the evaluations read 0 and are not a figure.
             if marchlab_render::inspect::require_marcher(&self.engine).is_ok() {
                 "yes"
             } else {
                 "no"
+            },
+            match f.taa {
+                TaaMode::Off => "off",
+                TaaMode::NoFill => "nofill",
+                TaaMode::On | TaaMode::Weight => "on",
             }
         )
     }

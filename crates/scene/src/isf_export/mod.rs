@@ -8,6 +8,7 @@
 mod es1;
 mod es1_loops;
 mod inputs;
+mod project;
 
 use std::path::{Path, PathBuf};
 
@@ -43,11 +44,7 @@ const SHADERTOY_FROM_ISF: &str = "#define iResolution vec3(RENDERSIZE, 1.0)
 /// Export what `config` renders as one ISF generator.
 pub fn export_isf(config: &SceneConfig, project: &Project) -> Result<IsfExport, ExportError> {
     if let Source::Project { dir } = &config.source {
-        return Err(ExportError::Construct {
-            file: dir.clone(),
-            line: 0,
-            what: "a Shadertoy project's passes do not export to ISF yet; export its image.glsl with --shader when it reads no buffer".into(),
-        });
+        return project::export_project(dir);
     }
     let pass = image_pass(config, project, ExportOptions::default(), Host::Isf)?;
     let mut notes = pass.exported.notes.clone();
