@@ -149,6 +149,11 @@ pub fn run(
         }
     }
     let last = passes.len().saturating_sub(1);
+    // A video an image input reads (the video channel, at this frame's time).
+    let channels = loaded
+        .multipass
+        .as_mut()
+        .map(|mp| mp.inputs(gl, &loaded.assembly.image_channels));
     let mut bound = Vec::new();
     for (i, _) in passes.iter().enumerate() {
         let Some(k) = isf.targets.iter().position(|t| t.pass == i) else {
@@ -159,6 +164,11 @@ pub fn run(
             .iter()
             .map(|(n, t)| (n.clone(), *t, glow::TEXTURE_2D))
             .collect();
+        let mut samplers = Vec::new();
+        if let Some(c) = &channels {
+            textures.extend(c.textures.iter().cloned());
+            samplers.clone_from(&c.samplers);
+        }
         let mut uniforms = base.uniforms.to_vec();
         for t in &isf.targets {
             if let Some(b) = &t.buffer {
@@ -179,7 +189,7 @@ pub fn run(
             band: None,
             quads: &[],
             textures: &textures,
-            samplers: &[],
+            samplers: &samplers,
             uniforms: &uniforms,
             ..*base
         };

@@ -331,7 +331,7 @@ impl Engine {
                 }
             }
         }
-        let multipass = if assembly.is_multipass() {
+        let mut multipass = if assembly.is_multipass() {
             let mut needed = [false; 5];
             for p in &assembly.passes {
                 needed[p.buffer.min(4)] = true;
@@ -353,6 +353,9 @@ impl Engine {
         } else {
             None
         };
+        if let Some(m) = multipass.as_mut() {
+            image_sizes.extend(video_sizes(&self.gl, m, &assembly));
+        }
         self.reuse.clear(&self.gl);
         self.moving.clear(&self.gl);
         if let Some(old) = self.loaded.take() {
@@ -835,4 +838,29 @@ fn add_work(sums: &mut Vec<[f64; 2]>, stats: &[f32]) {
         sum[0] += f64::from(px[0]);
         sum[1] += f64::from(px[1]);
     }
+}
+
+/// The size uniform of each video a glslCanvas or ISF sampler reads (`u_tex0Resolution`,
+/// `_NAME_imgSize`), as its pictures have one.
+fn video_sizes(
+    gl: &glow::Context,
+    m: &mut crate::engine::multipass::Multipass,
+    assembly: &Assembly,
+) -> Vec<(String, [u32; 2])> {
+    let inputs = m.inputs(gl, &assembly.image_channels);
+    let mut out = Vec::new();
+    for (k, c) in assembly.image_channels.iter().enumerate() {
+        let name = &assembly.channel_names[k];
+        if !matches!(c, Some(marchlab_scene::shadertoy::Channel::Video { .. })) || name.is_empty() {
+            continue;
+        }
+        let [w, h, _] = inputs.resolution[k];
+        let uniform = if assembly.isf_textures {
+            format!("_{name}_imgSize")
+        } else {
+            format!("{name}Resolution")
+        };
+        out.push((uniform, [w as u32, h as u32]));
+    }
+    out
 }

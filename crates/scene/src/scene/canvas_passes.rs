@@ -1,7 +1,9 @@
 //! A glslCanvas / glslViewer file's buffers as passes: the same file assembled once more
 //! per buffer with its define (`BUFFER_0`, `DOUBLE_BUFFER_0`) before it, drawing into buffer
 //! slots A..D at the output's size, every program reading every buffer through its sampler
-//! (`u_buffer0`, `u_doubleBuffer0`), nearest and clamped as glslCanvas makes them.
+//! (`u_buffer0`, `u_doubleBuffer0`), nearest and clamped as glslCanvas makes them. A video
+//! bound to a sampler of a glslCanvas or ISF file takes a slot too: the frame at scene time,
+//! linear, clamped, top row at v = 1 (as both hosts upload a picture).
 
 use std::path::Path;
 
@@ -9,6 +11,7 @@ use marchlab_shader::canvas_buffers::{canvas_buffers, BufferKind};
 use marchlab_shader::{assemble_traced, AssembleOptions, Reads};
 
 use crate::scene::SceneError;
+use crate::shadertoy::video::VideoSource;
 use crate::shadertoy::{Channel, Filter, PassAssembly, ProjectError, Wrap};
 
 /// Buffer slots the renderer has (Shadertoy's A..D).
@@ -77,4 +80,51 @@ pub(super) fn canvas_passes(
         });
     }
     Ok(Some(out))
+}
+
+/// Whether `path` is a video by its extension (what ffmpeg decodes for the video channel).
+pub(super) fn is_video(path: &Path) -> bool {
+    path.extension().and_then(|e| e.to_str()).is_some_and(|e| {
+        ["mp4", "webm", "mkv", "mov", "m4v", "ogv", "avi"]
+            .contains(&e.to_ascii_lowercase().as_str())
+    })
+}
+
+impl CanvasPasses {
+    /// Bind the videos among `textures` (sampler → file) to free slots, for the main program
+    /// and every buffer pass; the pictures are returned for the texture path.
+    pub(super) fn bind_videos(
+        &mut self,
+        entry: &Path,
+        textures: Vec<(String, std::path::PathBuf)>,
+    ) -> Result<Vec<(String, std::path::PathBuf)>, SceneError> {
+        let (videos, pictures): (Vec<_>, Vec<_>) =
+            textures.into_iter().partition(|(_, p)| is_video(p));
+        for (name, file) in videos {
+            let Some(slot) = self.channels.iter().position(Option::is_none) else {
+                return Err(ProjectError::Syntax {
+                    file: entry.to_path_buf(),
+                    line: 1,
+                    message: format!(
+                        "`{name}` reads the video {}: marchlab binds at most {SLOTS} buffers and videos to a file together; use a picture or fewer buffers",
+                        marchlab_shader::display_path(&file)
+                    ),
+                }
+                .into());
+            };
+            let channel = Channel::Video {
+                source: VideoSource::File(file),
+                filter: Filter::Linear,
+                wrap: Wrap::Clamp,
+                vflip: true,
+                stand_in_for: None,
+            };
+            for p in &mut self.passes {
+                p.channels[slot] = Some(channel.clone());
+            }
+            self.channels[slot] = Some(channel);
+            self.names[slot] = name;
+        }
+        Ok(pictures)
+    }
 }

@@ -183,7 +183,7 @@ pub(super) fn glslcanvas_textures(
     Ok(())
 }
 
-/// `uniform sampler2D NAME; // FILE` with a picture's extension: (NAME, FILE).
+/// `uniform sampler2D NAME; // FILE` with a picture's or video's extension: (NAME, FILE).
 fn glslcanvas_texture_line(line: &str) -> Option<(String, String)> {
     let rest = line.trim_start().strip_prefix("uniform")?;
     let rest = rest.trim_start().strip_prefix("sampler2D")?;
@@ -191,7 +191,8 @@ fn glslcanvas_texture_line(line: &str) -> Option<(String, String)> {
     let file = comment.trim_start().strip_prefix("//")?.trim();
     let ext = file.rsplit('.').next()?.to_ascii_lowercase();
     let name = name.trim();
-    (["png", "jpg", "jpeg"].contains(&ext.as_str())
+    // glslCanvas's own list: its pictures and its videos.
+    (["png", "jpg", "jpeg", "ogv", "webm", "mp4"].contains(&ext.as_str())
         && !name.is_empty()
         && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
     .then(|| (name.to_string(), file.to_string()))

@@ -386,7 +386,7 @@ impl SceneConfig {
         if let Some(isf) = &isf {
             assembled.vertex = foreign::isf_vertex(&entry, isf, &self.unsaved, reads);
         }
-        let canvas = if is_glslcanvas {
+        let mut canvas = if is_glslcanvas {
             canvas_passes::canvas_passes(&entry, &text, &opts, reads)?.unwrap_or_default()
         } else {
             canvas_passes::CanvasPasses::default()
@@ -441,6 +441,12 @@ impl SceneConfig {
             .into_iter()
             .partition(|(name, _)| declares_sampler(&active, name));
         warnings.extend(self.unused_textures(&unbound, &assembled.source));
+        // A video for a glslCanvas or ISF sampler plays through the video channel.
+        let textures = if is_glslcanvas || is_isf {
+            canvas.bind_videos(&entry, textures)?
+        } else {
+            textures
+        };
         Ok(Assembly {
             assembled,
             entry,
