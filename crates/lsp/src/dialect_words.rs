@@ -175,7 +175,24 @@ pub fn hover(dialect: Dialect, text: &str, word: &str) -> Option<String> {
     if dialect == Dialect::Isf {
         return isf_input(text, word);
     }
+    if dialect == Dialect::GlslCanvas {
+        return canvas_buffer(text, word);
+    }
     None
+}
+
+/// A glslCanvas / glslViewer buffer the file draws (`u_buffer0`, `u_doubleBuffer0`).
+fn canvas_buffer(text: &str, word: &str) -> Option<String> {
+    use marchlab_shader::canvas_buffers::{canvas_buffers, BufferKind};
+    let b = canvas_buffers(text).into_iter().find(|b| b.sampler() == word)?;
+    let what = match b.kind {
+        BufferKind::Buffer => format!("the file drawn with `#define {}` (line {}), as the last frame left it (glslCanvas's timing: every program reads it a frame late)", b.define(), b.line),
+        BufferKind::Double => format!("the file drawn with `#define {}` (line {}) into a ping-pong pair: its own pass reads its last frame, the main program this frame's (glslViewer)", b.define(), b.line),
+    };
+    Some(format!(
+        "```glsl\nuniform sampler2D {word};\n```\n{}: {what}",
+        Dialect::GlslCanvas.title()
+    ))
 }
 
 /// An ISF file's own input, target or imported image named `word`.
@@ -249,6 +266,18 @@ mod tests {
                 "0..1 from the bottom-left",
             ),
             (Dialect::Isf, isf, "RENDERSIZE", "the pass's size"),
+            (
+                Dialect::GlslCanvas,
+                "uniform sampler2D u_buffer0;\n#ifdef BUFFER_0\n#endif\n",
+                "u_buffer0",
+                "`#define BUFFER_0` (line 2), as the last frame left it",
+            ),
+            (
+                Dialect::GlslCanvas,
+                "uniform sampler2D u_doubleBuffer1;\n",
+                "u_doubleBuffer1",
+                "its own pass reads its last frame, the main program this frame's",
+            ),
             (Dialect::Isf, isf, "level", "a slider 0..1, default 0.5"),
             (
                 Dialect::Isf,
