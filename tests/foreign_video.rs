@@ -14,10 +14,11 @@ use marchlab_scene::scene::SceneConfig;
 const W: u32 = 32;
 const H: u32 = 24;
 
-/// `highp`: with the Book's usual `mediump` this driver computes the read at a lower
-/// precision and 30 of the 768 texels come back one step off the clip's (glslCanvas in
-/// Chromium on the same driver does the same: tests/glslcanvas.rs compares `mediump` files
-/// bit for bit); the clip's own texels are what this test compares.
+/// `highp`: with the Book's usual `mediump` this driver reads 30 of the 768 texels one step
+/// off the clip's (a coordinate carried at lower precision lands a hair off the texel's
+/// centre); the clip's own texels are what this test compares. (Whether glslCanvas in
+/// Chromium reads a video the same is not tested here: its pictures, `mediump` included,
+/// are compared bit for bit in tests/glslcanvas.rs.)
 const CANVAS: &str = "#ifdef GL_ES
 precision highp float;
 #endif

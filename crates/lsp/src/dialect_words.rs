@@ -184,7 +184,9 @@ pub fn hover(dialect: Dialect, text: &str, word: &str) -> Option<String> {
 /// A glslCanvas / glslViewer buffer the file draws (`u_buffer0`, `u_doubleBuffer0`).
 fn canvas_buffer(text: &str, word: &str) -> Option<String> {
     use marchlab_shader::canvas_buffers::{canvas_buffers, BufferKind};
-    let b = canvas_buffers(text).into_iter().find(|b| b.sampler() == word)?;
+    let b = canvas_buffers(text)
+        .into_iter()
+        .find(|b| b.sampler() == word)?;
     let what = match b.kind {
         BufferKind::Buffer => format!("the file drawn with `#define {}` (line {}), as the last frame left it (glslCanvas's timing: every program reads it a frame late)", b.define(), b.line),
         BufferKind::Double => format!("the file drawn with `#define {}` (line {}) into a ping-pong pair: its own pass reads its last frame, the main program this frame's (glslViewer)", b.define(), b.line),

@@ -196,6 +196,12 @@ fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool) -> String {
     };
     let mut header = w.version.clone().unwrap_or_else(|| default.into());
     header.push('\n');
+    if header.trim_end() == "#version 100" {
+        // ES 1.00 makes a fragment shader's ints mediump, which Mesa's ES 2 path carries at
+        // a cost (an int loop drew ~15 % slower); WebGL through ANGLE on desktop GL runs
+        // them as 32-bit ints anyway. A file's own `precision mediump int;` still wins.
+        header.push_str("precision highp int;\n");
+    }
     for fx in &opts.effects {
         let _ = writeln!(header, "#define FX_{}", fx.to_ascii_uppercase());
     }
