@@ -79,6 +79,23 @@ fn a_fifth_buffer_is_refused_at_its_line() {
 }
 
 #[test]
+fn a_buffer_branch_without_main_is_named_at_its_marker() {
+    let dir = tempfile::tempdir().expect("dir");
+    let file = dir.path().join("nomain.frag");
+    let text = "precision highp float;\nuniform vec2 u_resolution;\nuniform sampler2D u_buffer0;\n#ifdef BUFFER_0\nfloat f() { return 1.0; }\n#else\nvoid main() { gl_FragColor = texture2D(u_buffer0, gl_FragCoord.xy / u_resolution); }\n#endif\n";
+    std::fs::write(&file, text).expect("write");
+    let msg = SceneConfig::from_shader(&file)
+        .assemble(&common::project())
+        .expect_err("no main for the buffer")
+        .to_string();
+    assert!(
+        msg.contains("nomain.frag:4")
+            && msg.contains("with `#define BUFFER_0` the file has no `void main()`"),
+        "{msg}"
+    );
+}
+
+#[test]
 fn an_error_in_a_buffers_branch_is_named_at_its_line() {
     let dir = tempfile::tempdir().expect("dir");
     let file = dir.path().join("broken.frag");

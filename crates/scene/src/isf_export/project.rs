@@ -297,6 +297,9 @@ fn what(c: &Channel) -> &'static str {
         Channel::Music { .. } => "music",
         Channel::Video { .. } => "a video",
         Channel::Mic => "the microphone",
+        Channel::Empty { .. } => {
+            "nothing (an empty channel: the pass it named is not in the project)"
+        }
         _ => "an input ISF has no image for",
     }
 }

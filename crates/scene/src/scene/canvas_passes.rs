@@ -72,10 +72,24 @@ pub(super) fn canvas_passes(
         pass_opts.defines.push((b.define(), String::new()));
         let (assembled, pass_reads) = assemble_traced(entry, &pass_opts);
         reads.merge(pass_reads);
+        let assembled = assembled?;
+        let active = marchlab_shader::preprocess::active_lines(&assembled.source);
+        if !marchlab_shader::glsl_scan::defines_fn(&active, "main") {
+            return Err(ProjectError::Syntax {
+                file: entry.to_path_buf(),
+                line: b.line,
+                message: format!(
+                    "with `#define {}` the file has no `void main()`: the host draws it that way into `{}`; give that branch a main",
+                    b.define(),
+                    b.sampler()
+                ),
+            }
+            .into());
+        }
         out.passes.push(PassAssembly {
             buffer: slot,
             file: entry.to_path_buf(),
-            assembled: assembled?,
+            assembled,
             channels: out.channels.clone(),
         });
     }
