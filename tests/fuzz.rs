@@ -143,6 +143,23 @@ proptest! {
     }
 
     #[test]
+    fn canvas_buffer_markers_never_panic_and_name_real_lines(
+        lines in prop::collection::vec(prop_oneof![
+            glsl_line(),
+            "#(ifdef|if defined\\(|elif defined\\() ?(DOUBLE_)?BUFFER_[0-9]{0,25}\\)?",
+            "uniform sampler2D u_(double)?[bB]uffer[0-9é]{0,4};",
+            "\\PC{0,30}",
+        ], 0..30),
+    ) {
+        let text = lines.join("\n");
+        let n_lines = text.lines().count().max(1);
+        for b in marchlab_shader::canvas_buffers::canvas_buffers(&text) {
+            prop_assert!(b.line >= 1 && b.line <= n_lines, "{:?} of {} lines", b, n_lines);
+            prop_assert!(text.lines().nth(b.line - 1).is_some_and(|l| l.contains(&b.number.to_string())));
+        }
+    }
+
+    #[test]
     fn annotation_parser_never_panics(lines in prop::collection::vec(glsl_line(), 0..40), noise in "\\PC{0,200}") {
         let mut text = lines.join("\n");
         text.push_str(&noise);

@@ -210,6 +210,36 @@ mod tests {
     }
 
     #[test]
+    fn hostile_code_gives_names_or_nothing_never_a_panic() {
+        for code in [
+            "",
+            "}}}{{{",
+            "float é(vec2 p) { return 1.0; }",
+            "const float = ;",
+            "#define\n#define é 1\nvec3 g[",
+            "struct { float a; } s;",
+            "float f(vec2 p",
+            "void mainImage(out vec4 c, in vec2 p) {",
+            ",,,;;;==",
+            "uniform;in;out;precision;",
+            "float a = b(c, d), e[3], 9x;",
+        ] {
+            let _ = top_level(code);
+            let _ = macros(code);
+            let _ = rename(code, "g", "g_x");
+            let mut fetches = BTreeSet::new();
+            let _ = channel_reads(code, 0, "r", "s", &mut fetches);
+            let _ = channel_reads(code, 7, "r", "s", &mut fetches);
+        }
+        assert_eq!(
+            top_level("float a = b(c, d), e[3], 9x;")
+                .into_iter()
+                .collect::<Vec<_>>(),
+            ["a", "e"]
+        );
+    }
+
+    #[test]
     fn a_rename_leaves_members_alone() {
         assert_eq!(
             rename("vec3 g = c.g + g; s. g; gg;", "g", "g_bufferA"),
