@@ -6,7 +6,6 @@
 mod common;
 
 use std::path::Path;
-use std::process::Command;
 
 use marchlab_render::engine::{FrameClock, RenderRequest};
 use marchlab_scene::scene::SceneConfig;
@@ -47,19 +46,6 @@ void main() {
 }
 ";
 
-fn ffmpeg(args: &[&str]) -> Vec<u8> {
-    let out = Command::new("ffmpeg")
-        .args(args)
-        .output()
-        .expect("ffmpeg (.ci/run installs it)");
-    assert!(
-        out.status.success(),
-        "ffmpeg {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
-}
-
 /// A one-second 10 fps clip at `path`, coded losslessly in RGB (no colour conversion for the
 /// two decodes to round apart); its frames as ffmpeg decodes them, RGBA, top first.
 fn clip(path: &Path, codec: &[&str]) -> Vec<Vec<u8>> {
@@ -77,8 +63,8 @@ fn clip(path: &Path, codec: &[&str]) -> Vec<Vec<u8>> {
     ];
     args.extend(codec);
     args.push(&p);
-    ffmpeg(&args);
-    let all = ffmpeg(&[
+    common::ffmpeg(&args);
+    let all = common::ffmpeg(&[
         "-v", "error", "-i", &p, "-f", "rawvideo", "-pix_fmt", "rgba", "-",
     ]);
     let frame = (W * H * 4) as usize;

@@ -9,7 +9,6 @@ mod common;
 mod cli;
 
 use std::path::Path;
-use std::process::Command;
 
 use marchlab_render::engine::{FrameClock, RenderRequest};
 use marchlab_scene::scene::SceneConfig;
@@ -22,19 +21,6 @@ fn project(dir: &Path, video: &str) {
     std::fs::write(dir.join("image.glsl"), SHOW).expect("write");
     let toml = format!("[image]\niChannel0 = {{ video = \"{video}\", filter = \"nearest\" }}\n");
     std::fs::write(dir.join("shadertoy.toml"), toml).expect("write");
-}
-
-fn ffmpeg(args: &[&str]) -> Vec<u8> {
-    let out = Command::new("ffmpeg")
-        .args(args)
-        .output()
-        .expect("ffmpeg (.ci/run installs it)");
-    assert!(
-        out.status.success(),
-        "ffmpeg {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
 }
 
 /// Frame `frame` at `time`, RGBA, top row first.
@@ -65,7 +51,7 @@ fn frame_k_of_a_clip_shows_the_clips_own_texels_at_k_over_its_rate() {
     project(&dir, "clip.mkv");
     let clip = dir.join("clip.mkv");
     let c = clip.to_string_lossy();
-    ffmpeg(&[
+    common::ffmpeg(&[
         "-v",
         "error",
         "-f",
@@ -78,7 +64,7 @@ fn frame_k_of_a_clip_shows_the_clips_own_texels_at_k_over_its_rate() {
         "ffv1",
         &c,
     ]);
-    let frames = ffmpeg(&[
+    let frames = common::ffmpeg(&[
         "-v", "error", "-i", &c, "-f", "rawvideo", "-pix_fmt", "rgba", "-",
     ]);
     let frame = 32 * 24 * 4;

@@ -121,3 +121,17 @@ pub fn upscaled(
 pub fn scene_with(body: &str) -> String {
     format!("#include \"lib/prelude.glsl\"\nHit sceneObjects(vec3 p) {{\n{body}\n}}\nint sceneLightCount() {{ return 0; }}\nLight sceneLight(int i) {{ return pointLight(vec3(1.0), vec3(1.0), 1.0); }}\n#include \"lib/main.glsl\"\n")
 }
+
+/// Run `ffmpeg ARGS`, which must succeed (Debian's ffmpeg; .ci/run installs it); its stdout.
+pub fn ffmpeg(args: &[&str]) -> Vec<u8> {
+    let out = std::process::Command::new("ffmpeg")
+        .args(args)
+        .output()
+        .expect("ffmpeg (.ci/run installs it)");
+    assert!(
+        out.status.success(),
+        "ffmpeg {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}

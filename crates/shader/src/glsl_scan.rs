@@ -16,6 +16,16 @@ pub fn mentions_ident(src: &str, name: &str) -> bool {
 
 /// `text` with every whole-word `from` (not part of a longer identifier) replaced by `to`.
 pub fn replace_ident(text: &str, from: &str, to: &str) -> String {
+    replace_whole(text, from, to, false)
+}
+
+/// [`replace_ident`] leaving members alone: `from` right after a `.` (a swizzle such as
+/// `c.g`, a struct field) is not the name.
+pub fn rename_ident(text: &str, from: &str, to: &str) -> String {
+    replace_whole(text, from, to, true)
+}
+
+fn replace_whole(text: &str, from: &str, to: &str, skip_members: bool) -> String {
     let b = text.as_bytes();
     let mut out = String::with_capacity(text.len());
     let mut last = 0;
@@ -23,6 +33,9 @@ pub fn replace_ident(text: &str, from: &str, to: &str) -> String {
         let before = at.checked_sub(1).map(|i| b[i]);
         let after = b.get(at + from.len()).copied();
         if before.is_some_and(is_ident) || after.is_some_and(is_ident) {
+            continue;
+        }
+        if skip_members && text[..at].trim_end().ends_with('.') {
             continue;
         }
         out.push_str(&text[last..at]);

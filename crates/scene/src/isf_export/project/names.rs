@@ -21,25 +21,7 @@ fn is_ident(b: u8) -> bool {
 
 /// `code` with every whole identifier `from` that is not a member (after a `.`) renamed `to`.
 pub fn rename(code: &str, from: &str, to: &str) -> String {
-    let b = code.as_bytes();
-    let mut out = String::with_capacity(code.len());
-    let mut last = 0;
-    for (at, _) in code.match_indices(from) {
-        let before = at.checked_sub(1).map(|i| b[i]);
-        let after = b.get(at + from.len()).copied();
-        if before.is_some_and(is_ident) || after.is_some_and(is_ident) {
-            continue;
-        }
-        let member = code[..at].trim_end().ends_with('.');
-        if member {
-            continue;
-        }
-        out.push_str(&code[last..at]);
-        out.push_str(to);
-        last = at + from.len();
-    }
-    out.push_str(&code[last..]);
-    out
+    marchlab_shader::glsl_scan::rename_ident(code, from, to)
 }
 
 /// The macros `code` defines (`#define NAME`).
