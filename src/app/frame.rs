@@ -25,6 +25,11 @@ pub fn redraw(
     s: &mut Session,
 ) {
     let start = Instant::now();
+    s.stage_step(start);
+    s.midi_step();
+    let dt = advance_clock(s, start);
+    s.audio_step(dt);
+    s.sound_step();
     let size = window.window.inner_size();
     let gl = window.gl.clone();
     let (w, h) = (size.width, size.height);
@@ -32,19 +37,6 @@ pub fn redraw(
         .map(OutputWindow::size)
         .filter(|[a, b]| *a > 0 && *b > 0)
         .unwrap_or([w, h]);
-    // The panels are laid out first (they show the last frame's figures): a slider moved in
-    // them, and any OSC, MIDI or sound that arrived meanwhile, reach this frame's draw
-    // rather than waiting for the next one.
-    let panels = rw > 0 && rh > 0 && w > 0 && h > 0;
-    if panels {
-        s.inspector.window_size = (rw, rh);
-        overlay.run(&window.window, |ui| super::ui::overlay(ui, s));
-    }
-    s.stage_step(Instant::now());
-    s.midi_step();
-    let dt = advance_clock(s, start);
-    s.audio_step(dt);
-    s.sound_step();
     let mut shot_params = None;
     let mut drew = false;
     let mut shown = false;
@@ -60,7 +52,8 @@ pub fn redraw(
         s.frames.finish_frame(Instant::now());
         s.inspector.window_size = (rw, rh);
         s.inspector_update();
-        if panels {
+        if w > 0 && h > 0 {
+            overlay.run(&window.window, |ui| super::ui::overlay(ui, s));
             if let Some(image) = s.frames.output() {
                 if let Err(e) = overlay.paint(&gl, image, [w, h]) {
                     super::log::line(format_args!("warning: the overlay: {e}"));
