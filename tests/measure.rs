@@ -170,7 +170,8 @@ fn cost_json_lists_effects_then_variants_plain_first() {
             "ao_exit",
             "auto_relax",
             "cone_prepass",
-            "depth_reuse"
+            "depth_reuse",
+            "forward_normals"
         ]
     );
     for r in rows {

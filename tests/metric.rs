@@ -223,3 +223,105 @@ fn depth_reuse_keeps_every_preset_within_the_aliasing_floor_and_costs_less() {
     let (plain, reused) = fractal_steps.expect("the fractal preset");
     assert!(reused < 0.85 * plain, "{}", report.join("; "));
 }
+
+/// The Fractal with the cost table's marcher up to `depth_reuse` (the cone pre-pass on).
+fn fractal_reusing() -> SceneConfig {
+    use marchlab_scene::scene::Marcher;
+    let mut config = common::preset("fractal");
+    config.marcher = vec![
+        Marcher::RelativeEps,
+        Marcher::AutoRelax,
+        Marcher::Bounding,
+        Marcher::ConePrepass,
+        Marcher::DepthReuse,
+    ];
+    config
+}
+
+/// A refinement's samples 0..n into `target`, with `between` drawn after the first one.
+fn refine_with(
+    engine: &mut marchlab_render::engine::Engine,
+    target: &marchlab_gpu::Target,
+    config: &SceneConfig,
+    samples: u32,
+    between: impl Fn(&mut marchlab_render::engine::Engine),
+) -> Vec<u8> {
+    use marchlab_render::engine::passes::sample_clock;
+    let (w, h) = (target.width, target.height);
+    for n in 0..samples {
+        let clock = sample_clock(Default::default(), n, samples);
+        engine.draw(target, config, clock, [w, h], [0, 0]);
+        if n == 0 {
+            between(engine);
+        }
+    }
+    target.read(&engine.gl).color
+}
+
+/// A later refinement sample reads the first sample's cone pre-pass again (the same
+/// camera, time and field give the same starts) rather than drawing it: the pre-pass is
+/// drawn once per refinement. A pre-pass drawn in between for another camera is not taken
+/// for the first's: the next sample draws it again and the image is the same bit for bit.
+#[test]
+fn later_samples_read_the_first_samples_cone_prepass_unless_another_was_drawn() {
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let config = fractal_reusing();
+    engine.load(&project, &config).expect("load");
+    let target =
+        marchlab_gpu::Target::with(&engine.gl, 80, 60, marchlab_gpu::ColorFormat::Rgba32F, true)
+            .expect("target");
+    let draws = |e: &marchlab_render::engine::Engine| e.loaded().expect("loaded").cone_draws;
+    let before = draws(&engine);
+    let alone = refine_with(&mut engine, &target, &config, 6, |_| {});
+    assert_eq!(draws(&engine) - before, 1, "one pre-pass for six samples");
+    let mut moved = config.clone();
+    moved.camera.position.x += 1.3;
+    moved.camera.yaw += 20.0;
+    let other =
+        marchlab_gpu::Target::with(&engine.gl, 80, 60, marchlab_gpu::ColorFormat::Rgba8, true)
+            .expect("other target");
+    let before = draws(&engine);
+    let interrupted = refine_with(&mut engine, &target, &config, 6, |e| {
+        e.draw(&other, &moved, Default::default(), [80, 60], [0, 0]);
+    });
+    assert!(
+        alone == interrupted,
+        "the same image with a draw in between"
+    );
+    assert_eq!(
+        draws(&engine) - before,
+        3,
+        "the first sample's, the other camera's, then this camera's again"
+    );
+}
+
+/// `forward_normals` changes the estimator, not the surface: every preset's refined image
+/// stays within the aliasing floor of the tetrahedron's, for fewer evaluations.
+#[test]
+fn forward_normals_keep_every_preset_within_the_aliasing_floor_for_fewer_evaluations() {
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let (size, samples) = ((80, 60), 8);
+    let mut report = Vec::new();
+    for name in common::preset_names() {
+        let without = common::preset(&name);
+        let mut with = without.clone();
+        with.marcher
+            .push(marchlab_scene::scene::Marcher::ForwardNormals);
+        engine.load(&project, &without).expect("load");
+        let floor = aliasing_floor(&mut engine, &without, size, samples).expect("floor");
+        let a = resolved(&mut engine, &without, size, samples, 0).expect("without");
+        engine.load(&project, &with).expect("load with");
+        let b = resolved(&mut engine, &with, size, samples, 0).expect("with");
+        let psnr = compare_rgba(&b.color, &a.color).psnr_db;
+        let evals = (a.stat_mean(0), b.stat_mean(0));
+        report.push(format!(
+            "{name}: {psnr:.1} dB (floor {floor:.1}), evaluations per pixel {:.2} -> {:.2}",
+            evals.0, evals.1
+        ));
+        assert!(psnr >= floor - 0.5, "{}", report.join("; "));
+        assert!(evals.1 <= evals.0 + 1e-3, "{}", report.join("; "));
+    }
+    eprintln!("{}", report.join("\n"));
+}

@@ -54,6 +54,8 @@ cases!(
     camera_inside,
     far_distance,
     eps_below_resolution,
+    forward_normals_f64,
+    forward_normals_fallbacks,
     normals,
     bend_twist_lipschitz,
     cone_prepass_skips_nothing,

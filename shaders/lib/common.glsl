@@ -71,14 +71,25 @@ int gSteps = 0;
 // pre-pass's evaluations for its tile shared out per pixel.
 float gConeStart = 0.0;
 float gEvalsShared = 0.0;
-// depth_reuse: while gFreeTrack, the primary march extends gFreeTo, the distance up to which
-// the cone of half-angle atan(gFreeTan) around its ray is proven empty (marcher.glsl).
+// depth_reuse: while gFreeTrack, the primary march extends gFreeTo, the distances up to which
+// four cones of half-angles atan(gFreeTan) around its ray are proven empty (marcher.glsl):
+// x the widest (every later ray of the pixel), then narrower ones (those nearer its centre).
 bool gFreeTrack = false;
-float gFreeTan = 0.0;
-float gFreeTo = 0.0;
-int gFreeSteps = 0;      // the march's steps taken when gFreeTo was last extended
+vec4 gFreeTan = vec4(0.0);
+vec4 gFreeTo = vec4(0.0);
+ivec4 gFreeSteps = ivec4(0);   // the march's steps taken when gFreeTo was last extended
 int gStartStep = 0;      // the primary march resumes one: its step count starts here
 int gStartFrom = 0;      // 1: the primary march starts where depth_reuse proved it may
+// The marched field already evaluated at t = gKnownAt (depth_reuse's check of its start):
+// the march's first step there takes it instead of evaluating again. -1: none.
+float gKnownAt = -1.0;
+float gKnownField = 0.0;
+#ifdef MARCH_FORWARD_NORMALS
+// The marched field's last evaluation (t along the march, the value): a hit's normal takes
+// it as its centre tap (lighting.glsl hitNormal).
+float gLastAt = -1.0;
+float gLastField = 0.0;
+#endif
 
 #if defined(VIEW_MODE) && !defined(NUMERICS_PASS)
 #if VIEW_MODE == VIEW_LIPSCHITZ || VIEW_MODE == VIEW_OVERSHOOT

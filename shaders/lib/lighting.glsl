@@ -74,6 +74,51 @@ vec3 calcNormal(vec3 p, float t) {
     return normalTaps(p, t, uNormalTetra);
 }
 
+#ifdef MARCH_FORWARD_NORMALS
+// forward_normals: one-sided differences (f(p + e axis) - f(p)) / e whose centre f(p) is the
+// march's last evaluation, so a normal costs 3 evaluations, not 4. First-order in e where
+// the tetrahedron is second-order: on a curved surface the error grows with e times the
+// curvature (selftest forward_normals_f64 holds it against the exact normals).
+vec3 forwardTaps(vec3 p, float t, float centre) {
+    float e = normalEps(t);
+    vec3 n = vec3(0.0);
+#ifdef INSPECT_PASS
+    traceBegin(TRACE_NORMAL, 3, p, vec3(0.0), 0.0);
+#endif
+    for (int i = uZero; i < 3; i++) {
+        vec3 k = vec3(equal(ivec3(i), ivec3(0, 1, 2)));
+#ifdef INSPECT_PASS
+        float d = map(p + k * e);
+        n += k * (d - centre);
+        traceStep(float(i), d, e, 0.0);
+#else
+        n += k * (map(p + k * e) - centre);
+#endif
+    }
+#ifdef INSPECT_PASS
+    traceEnd(STOP_DONE, 0.0, 0.0);
+    traceDirection(safeNormalize(n));
+#endif
+    return safeNormalize(n);
+}
+#endif
+
+// The normal where march r ended at p (t: the epsilon's distance). With forward_normals a
+// hit the march evaluated (not the analytic plane's, not one the march did not end on)
+// reuses that evaluation; map() there is the marched field and the plane, the lower.
+vec3 hitNormal(March r, vec3 p, float t) {
+#ifdef MARCH_FORWARD_NORMALS
+    if (r.hit && !r.plane && gLastAt == r.t) {
+        float centre = gLastField;
+#if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
+        centre = min(centre, p.y - SCENE_PLANE_Y);
+#endif
+        return forwardTaps(p, t, centre);
+    }
+#endif
+    return calcNormal(p, t);
+}
+
 #if defined(FX_SHADOWS) || defined(FX_SOFT_SHADOWS)
 // The field shadow rays march: without the ground plane when the ray rises, since a plane
 // cannot occlude a point on or above it from a light above it (and its own grazing

@@ -37,6 +37,9 @@ void pixelRay(vec2 fragCoord, vec2 res, out vec3 rd, out ShadeOptions o) {
 #if defined(MARCH_CONE_PREPASS) && !defined(SCENE_GRID)
 #define CONE_ON
 uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations
+// 0: uConeStart was drawn for this image's first sample and is read again by a later one
+// (depth_reuse): its evaluations were that sample's, not this one's.
+uniform int uConeDrawn = 1;
 #endif
 
 // depth_reuse: the first sample of a refinement writes, per pixel, how far its pixel's cone
@@ -55,8 +58,11 @@ uniform vec3 uReuseCamPos;      // that sample's camera (position, up and back) 
 uniform vec3 uReuseCamUp;
 uniform vec3 uReuseCamBack;
 uniform float uReuseTime;
-// The cone's half-angle in pixels (tan-space): the farthest later ray plus a margin.
+// The cones' half-angles in pixels (tan-space): the wide one holds the farthest later ray
+// plus a margin; the narrow one the later rays that near the pixel's centre, which go on
+// farther (a cone stops at the first edge within it: the narrower, the later).
 const float REUSE_CONE_PIXELS = 0.75;
+const vec4 REUSE_CONES = vec4(REUSE_CONE_PIXELS, 0.56, 0.45, 0.29);
 // uReuseOn 2: a moving frame. uReuseDepth is then the last moving frame's fragReuse (each
 // pixel's proven-empty cone, as a first sample writes it), drawn with this camera and time:
 uniform vec3 uReusePrevPos;
@@ -78,12 +84,32 @@ float movingStart(vec3 ro, vec3 rd);
 // a grazing ray runs out of steps where it would have, and the image does not change.
 float reuseChecked(vec3 ro, vec3 rd, float free, int steps);
 
-// tan of the first sample's cone's half-angle: REUSE_CONE_PIXELS at the image's centre.
-float reuseConeTan() {
-    return REUSE_CONE_PIXELS * 2.0 * uCamTanHalfFov / iResolution.y;
+// tan of the first sample's cones' half-angles (REUSE_CONES) at the image's centre.
+vec4 reuseConeTan() {
+    return REUSE_CONES * 2.0 * uCamTanHalfFov / iResolution.y;
+}
+
+// A cone's proof in one float of fragReuse: the distance rounded down to 11 bits of mantissa
+// (never farther than proven), the steps taken to it in the 12 bits below; 0 for none.
+float reusePack(float to, int steps) {
+    if (!(to > 0.0) || steps < 0 || steps > 4095) return 0.0;
+    return uintBitsToFloat((floatBitsToUint(to) & ~0xFFFu) | uint(steps));
+}
+
+// The cones this march proved, packed for fragReuse.
+vec4 reuseKept() {
+    return vec4(reusePack(gFreeTo.x, gFreeSteps.x), reusePack(gFreeTo.y, gFreeSteps.y),
+        reusePack(gFreeTo.z, gFreeSteps.z), reusePack(gFreeTo.w, gFreeSteps.w));
+}
+
+// (distance, steps) of a packed proof.
+vec2 reuseUnpack(float kept) {
+    uint bits = floatBitsToUint(kept);
+    return vec2(uintBitsToFloat(bits & ~0xFFFu), float(bits & 0xFFFu));
 }
 ivec2 reuseCentre(vec2 at, int i);
-bool reuseHolds(vec2 at, ivec2 q);
+bool reuseHolds(vec2 at, ivec2 q, float pixels);
+vec2 reuseBest(vec2 best, vec2 at, ivec2 q, vec4 kept);
 
 float reuseStart(vec3 ro, vec3 rd) {
     if (uReuseOn == 2) return movingStart(ro, rd);
@@ -92,18 +118,27 @@ float reuseStart(vec3 ro, vec3 rd) {
         && uReuseCamBack == uCamRot[2] && uReuseTime == iTime;
     if (uReuseOn != 1 || !same) return 0.0;
     // Any first-sample cone that holds this ray proves its stretch empty: of the 2x2 pixel
-    // centres around it, those within the cone's half-angle (tan-space distances in pixels
+    // centres around it, those within a cone's half-angle (tan-space distances in pixels
     // overstate the angle off the image's centre), the one that proved the most.
     ivec2 size = textureSize(uReuseDepth, 0);
     vec2 at = gl_FragCoord.xy - 0.5 + uJitter;
-    vec4 best = vec4(0.0);
+    vec2 best = vec2(0.0);
     for (int i = 0; i < 4; i++) {
         ivec2 q = reuseCentre(at, i);
-        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size)) || !reuseHolds(at, q)) continue;
-        vec4 kept = texelFetch(uReuseDepth, q, 0);
-        if (kept.x > best.x) best = kept;
+        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+        best = reuseBest(best, at, q, texelFetch(uReuseDepth, q, 0));
     }
     return reuseChecked(ro, rd, best.x, int(best.y));
+}
+
+// best (distance, steps) or what pixel q's cones (kept: packed, as REUSE_CONES) prove for
+// the ray through `at`, whichever goes farther.
+vec2 reuseBest(vec2 best, vec2 at, ivec2 q, vec4 kept) {
+    for (int c = 0; c < 4; c++) {
+        vec2 proof = reuseUnpack(kept[c]);
+        if (reuseHolds(at, q, REUSE_CONES[c]) && proof.x > best.x) best = proof;
+    }
+    return best;
 }
 
 // Centre i (0..3) of the 2x2 pixel centres around `at` (pixel units, centres at integers).
@@ -111,9 +146,9 @@ ivec2 reuseCentre(vec2 at, int i) {
     return ivec2(floor(at)) + ivec2(i & 1, i >> 1);
 }
 
-// Whether the first-sample cone of pixel q holds the ray through `at`.
-bool reuseHolds(vec2 at, ivec2 q) {
-    return length(at - vec2(q)) <= REUSE_CONE_PIXELS;
+// Whether the first-sample cone of pixel q of that half-angle holds the ray through `at`.
+bool reuseHolds(vec2 at, ivec2 q, float pixels) {
+    return length(at - vec2(q)) <= pixels;
 }
 
 // Start the primary ray rd at `free` (a proven free distance, `steps` marched to it):
@@ -125,7 +160,17 @@ float reuseChecked(vec3 ro, vec3 rd, float free, int steps) {
     float tp = (SCENE_PLANE_Y - ro.y) / rd.y;
     if (tp > 0.0) start = min(start, tp * 0.999);
 #endif
-    if (!(start > 0.0) || map(ro + rd * start) < 0.0) return 0.0;
+    if (!(start > 0.0)) return 0.0;
+    // map() there, as the field the march samples and the plane (min of the two): the
+    // march's first step is at this very point and takes the value (gKnownAt).
+    vec3 p = ro + rd * start;
+    float field = mapMarch(p);
+#if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
+    if (p.y - SCENE_PLANE_Y < 0.0) return 0.0;
+#endif
+    if (field < 0.0) return 0.0;
+    gKnownAt = start;
+    gKnownField = field;
     gStartStep = steps;
     gStartFrom = 1;
     return start;
@@ -155,7 +200,7 @@ float movingStart(vec3 ro, vec3 rd) {
     // Angles as tan-space pixels of last frame: at most (1 + r^2) / spacing per radian.
     float perRadian = (1.0 + dot(uv, uv) * uReusePrevTan * uReusePrevTan)
         * uReusePrevLow.y / (2.0 * uReusePrevTan);
-    float angle = 2.0 * atan(reuseConeTan()) + moved / (near - moved);
+    float angle = 2.0 * atan(reuseConeTan().x) + moved / (near - moved);
     int reach = int(ceil(angle * perRadian));
     if (reach > REUSE_MOVE_PIXELS) return 0.0;
     ivec2 c = ivec2(floor(at + 0.5));
@@ -164,7 +209,7 @@ float movingStart(vec3 ro, vec3 rd) {
     for (int dy = -REUSE_MOVE_PIXELS; dy <= REUSE_MOVE_PIXELS; dy++) {
         for (int dx = -REUSE_MOVE_PIXELS; dx <= REUSE_MOVE_PIXELS; dx++) {
             if (max(abs(dx), abs(dy)) > reach) continue;
-            least = min(least, texelFetch(uReuseDepth, c + ivec2(dx, dy), 0).x);
+            least = min(least, reuseUnpack(texelFetch(uReuseDepth, c + ivec2(dx, dy), 0).x).x);
         }
     }
     // A proof, not a guess: no check of the field there (the march's first step is one). A
@@ -195,14 +240,14 @@ void inspectReuse(vec2 centre, vec3 rd) {
     vec2 best = vec2(0.0);
     for (int i = 0; i < 4; i++) {
         ivec2 q = reuseCentre(at, i);
-        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, ivec2(iResolution.xy))) || !reuseHolds(at, q)) continue;
+        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, ivec2(iResolution.xy)))) continue;
         vec3 rd0;
         ShadeOptions o0;
         pixelRay(vec2(q) + 0.5, iResolution.xy, rd0, o0);
         gFreeTrack = true;
         march(uCamPos, rd0, 0.0, uMaxDist, 1.0);
         gFreeTrack = false;
-        if (gFreeTo > best.x) best = vec2(gFreeTo, float(gFreeSteps));
+        best = reuseBest(best, at, q, reuseKept());
     }
     gWantRay = want;
     gTraceRay = traced;
@@ -297,7 +342,7 @@ void main() {
     ivec2 coneSize = textureSize(uConeStart, 0);
     vec4 cone = texelFetch(uConeStart, clamp(ivec2(floor(fragCoord / float(CONE_TILE))), ivec2(0), coneSize - 1), 0);
     gConeStart = cone.x;
-    gEvalsShared = cone.y / float(CONE_TILE * CONE_TILE);
+    gEvalsShared = uConeDrawn == 1 ? cone.y / float(CONE_TILE * CONE_TILE) : 0.0;
 #endif
     vec3 rd;
     ShadeOptions o;
@@ -306,7 +351,8 @@ void main() {
 #ifdef REUSE_ON
     gConeStart = max(gConeStart, reuseStart(ro, rd));
     gFreeTan = reuseConeTan();
-    gFreeTrack = true;
+    // A later sample of a refinement writes no proofs (nothing is attached for it).
+    gFreeTrack = uReuseOn != 1;
 #endif
     March first;
     vec3 n;
@@ -343,7 +389,7 @@ void main() {
     float reached = -1.0 - min(first.t, 2.0 * uMaxDist);
     fragStats = vec4(float(gEvals) + gEvalsShared, float(gSteps), first.hit ? first.t : reached, bad ? 1.0 : 0.0);
 #ifdef REUSE_ON
-    fragReuse = vec4(gFreeTo, float(gFreeSteps), 0.0, 1.0);
+    fragReuse = reuseKept();
 #endif
 }
 #endif

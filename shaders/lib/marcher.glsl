@@ -96,8 +96,8 @@ MarchState marchBegin(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
 #ifdef MARCH_DEPTH_REUSE
     // The march's start is free for the cone: the camera, or a start proven for it.
     if (gFreeTrack) {
-        gFreeTo = tmin;
-        gFreeSteps = gStartStep;
+        gFreeTo = vec4(tmin);
+        gFreeSteps = ivec4(gStartStep);
     }
 #endif
 #if defined(MARCH_ANALYTIC_PLANES) && defined(SCENE_PLANE_Y)
@@ -117,8 +117,10 @@ MarchState marchBegin(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
         // cone's radius at the far end (the bound grown by it; missed: up to tmax).
         if (gFreeTrack) {
             float far = span.y < tmin ? s.tmax : min(span.y, s.tmax);
-            vec2 grown = sphereSpan(ro, rd, vec4(SCENE_BOUND.xyz, SCENE_BOUND.w + far * gFreeTan));
-            gFreeTo = max(gFreeTo, grown.y < tmin ? s.tmax : min(grown.x, s.tmax));
+            for (int c = 0; c < 4; c++) {
+                vec2 grown = sphereSpan(ro, rd, vec4(SCENE_BOUND.xyz, SCENE_BOUND.w + far * gFreeTan[c]));
+                gFreeTo[c] = max(gFreeTo[c], grown.y < tmin ? s.tmax : min(grown.x, s.tmax));
+            }
         }
 #endif
         if (span.y < tmin || span.x > s.tmax) {
@@ -148,25 +150,27 @@ vec3 marchPoint(MarchState s) {
 }
 
 #ifdef MARCH_DEPTH_REUSE
-// The primary ray's free sphere of radius d at t, for depth_reuse. The cone of half-angle
-// atan(gFreeTan) around this ray has at t' the cross-section of radius r = t' gFreeTan; the
-// sphere holds it while (t' - t)^2 + r^2 <= d^2 (the field is 1-Lipschitz, so nothing is
+// The primary ray's free sphere of radius d at t, for depth_reuse. A cone of half-angle
+// atan(gFreeTan[c]) around this ray has at t' the cross-section of radius r = t' gFreeTan[c];
+// the sphere holds it while (t' - t)^2 + r^2 <= d^2 (the field is 1-Lipschitz, so nothing is
 // nearer p(t) than d), a quadratic in t' whose roots give the span. Spans that reach back
-// to the proven part [start, gFreeTo] extend it; one that does not (a relaxed step past
+// to the proven part [start, gFreeTo[c]] extend it; one that does not (a relaxed step past
 // the last span, a sphere near a surface) is skipped, so what is proven stays one piece
-// from the march's start. No evaluation is added: the march's own are used.
+// from the march's start. No evaluation is added: the march's own are used. A narrower
+// cone lies inside a wider one, so it is proven at least as far.
 void freeCone(float t, float d, int i) {
     if (!gFreeTrack || d <= 0.0) return;
-    float k = gFreeTan * gFreeTan;
-    float h = d * d * (1.0 + k) - t * t * k;
-    if (h <= 0.0) return;
-    h = sqrt(h);
-    float back = (t * k + h) / (1.0 + k);
-    float ahead = (h - t * k) / (1.0 + k);
-    if (ahead > 0.0 && t - back <= gFreeTo && t + ahead > gFreeTo) {
-        gFreeTo = t + ahead;
-        gFreeSteps = i + 1;
-    }
+    // The four cones at once (0/1 masks select exactly).
+    vec4 k = gFreeTan * gFreeTan;
+    vec4 h = d * d * (1.0 + k) - t * t * k;
+    vec4 held = vec4(greaterThan(h, vec4(0.0)));
+    h = sqrt(max(h, 0.0));
+    vec4 back = (t * k + h) / (1.0 + k);
+    vec4 ahead = (h - t * k) / (1.0 + k);
+    vec4 grows = held * vec4(greaterThan(ahead, vec4(0.0)))
+        * vec4(lessThanEqual(t - back, gFreeTo)) * vec4(greaterThan(t + ahead, gFreeTo));
+    gFreeTo = mix(gFreeTo, t + ahead, grows);
+    gFreeSteps = ivec4(mix(vec4(gFreeSteps), vec4(float(i + 1)), grows));
 }
 #endif
 
@@ -247,6 +251,23 @@ void marchStep(inout MarchState s, float field) {
     marchCheck(s);
 }
 
+// The marched field at the march's point: evaluated, or the value a check there already
+// took (gKnownAt; a start from depth_reuse), used once.
+float marchField(MarchState s) {
+    float field;
+    if (s.sgn > 0.0 && s.t == gKnownAt) {
+        gKnownAt = -1.0;
+        field = gKnownField;
+    } else {
+        field = mapMarch(marchPoint(s));
+    }
+#ifdef MARCH_FORWARD_NORMALS
+    gLastAt = s.t;
+    gLastField = field;
+#endif
+    return field;
+}
+
 March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
     MarchState s = marchBegin(ro, rd, tmin, tmax, sgn);
 #ifdef INSPECT_PASS
@@ -255,11 +276,11 @@ March march(vec3 ro, vec3 rd, float tmin, float tmax, float sgn) {
     for (int i = 0; i < uMaxSteps && !s.done; i++) {
 #ifdef INSPECT_PASS
         float t = s.t;
-        float d = mapMarch(marchPoint(s));
+        float d = marchField(s);
         marchStep(s, d);
         traceStep(t, s.sgn * d, s.omega, s.t - t);
 #else
-        marchStep(s, mapMarch(marchPoint(s)));
+        marchStep(s, marchField(s));
 #endif
     }
 #ifdef INSPECT_PASS

@@ -45,12 +45,13 @@ Trace traceShade(vec3 ro, vec3 rd, float sgn, bool normalOnly, float tBase, Shad
     gFreeTrack = false;
     gStartStep = 0;
     gStartFrom = 0;
+    gKnownAt = -1.0;
     tr.n = vec3(0.0, 1.0, 0.0);
     tr.m = mat(vec3(1.0));
     tr.local = vec3(0.0);
     if (!normalOnly && !tr.r.hit) return tr;
     vec3 p = ro + rd * tr.r.t;
-    tr.n = calcNormal(p, tBase + tr.r.t);
+    tr.n = hitNormal(tr.r, p, tBase + tr.r.t);
     if (normalOnly) return tr;
     tr.m = surfaceMaterial(fieldHit(p, true).m, p, tr.n);
 #ifdef INSPECT_PASS

@@ -16,7 +16,8 @@ void main() {
     March r = march(ro, rd, 0.0, tmax, 1.0);
     int evals = gEvals;
     vec3 p = ro + rd * r.t;
-    vec3 n = calcNormal(p, r.t);
+    vec3 n = hitNormal(r, p, r.t);
+    int normalEvals = gEvals - evals;
     float tref = -1.0;
     if (uRefStep > 0.0) {
         for (float t = 0.0; t <= tmax; t += uRefStep) {
@@ -35,5 +36,5 @@ void main() {
     probeWrite(vec4(r.t, flag(r.hit), flag(r.exhausted), float(r.steps)),
                vec4(flag(r.stalled), flag(r.plane), float(evals), flag(bad)),
                vec4(n, length(n)),
-               vec4(tref, 0.0, 0.0, 0.0));
+               vec4(tref, float(normalEvals), 0.0, 0.0));
 }

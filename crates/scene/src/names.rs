@@ -130,9 +130,12 @@ named_enum!(
         AoExit = "ao_exit",
         /// A low-resolution cone pass gives each primary ray its start.
         ConePrepass = "cone_prepass",
-        /// Refinement samples after the first start where the first sample's rays around
-        /// the pixel ended, less a margin.
+        /// Refinement samples after the first start where the first sample proved cones
+        /// around the pixel's ray empty (moving frames: where last frame's did).
         DepthReuse = "depth_reuse",
+        /// A hit's normal by one-sided differences from the march's last evaluation: 3
+        /// evaluations instead of the tetrahedron's 4.
+        ForwardNormals = "forward_normals",
     }
 );
 

@@ -97,6 +97,20 @@ pub const VARIANTS: &[(&str, &[Marcher])] = &[
             Marcher::DepthReuse,
         ],
     ),
+    (
+        "forward_normals",
+        &[
+            Marcher::RelativeEps,
+            Marcher::AutoRelax,
+            Marcher::Bounding,
+            Marcher::AnalyticPlanes,
+            Marcher::ShadowExit,
+            Marcher::AoExit,
+            Marcher::ConePrepass,
+            Marcher::DepthReuse,
+            Marcher::ForwardNormals,
+        ],
+    ),
 ];
 
 /// The reference's rays at pixel centres and at [`later_jitter`].

@@ -8,6 +8,7 @@ mod cases_geometry;
 mod cases_library;
 mod cases_limits;
 mod cases_march;
+mod cases_normals;
 mod cases_planes;
 mod cases_relax;
 mod cases_render;
@@ -129,6 +130,7 @@ pub fn catalogue() -> Vec<Case> {
     all.extend(cases_geometry::cases());
     all.extend(cases_shapes::cases());
     all.extend(cases_march::cases());
+    all.extend(cases_normals::cases());
     all.extend(cases_relax::cases());
     all.extend(cases_surface::cases());
     all.extend(cases_planes::cases());

@@ -16,9 +16,15 @@ pub(super) fn cone_prepass(
     renderer: &Renderer,
     loaded: &mut Loaded,
     base: &FrameInputs,
+    kept: bool,
 ) -> Result<Option<glow::Texture>, super::RenderWarning> {
     if loaded.assembly.prepass.is_none() {
         return Ok(None);
+    }
+    if kept {
+        if let Some(cone) = &loaded.cone {
+            return Ok(Some(cone.front_texture()));
+        }
     }
     let size = [
         base.resolution[0].div_ceil(marchlab_scene::scene::CONE_TILE),
@@ -54,6 +60,7 @@ pub(super) fn cone_prepass(
     };
     renderer.draw(gl, program, &cone.back(), &f);
     cone.swap();
+    loaded.cone_draws += 1;
     Ok(Some(cone.front_texture()))
 }
 

@@ -45,6 +45,9 @@ pub struct Loaded {
     pub multipass: Option<crate::engine::multipass::Multipass>,
     /// The cone pre-pass's target (1/8 resolution start distances), made at first draw.
     pub cone: Option<marchlab_gpu::pingpong::PingPong>,
+    /// How many times the cone pre-pass was drawn (a later refinement sample reads the
+    /// first sample's again when none was drawn since).
+    pub cone_draws: u64,
     /// An ISF file's pass targets, when its passes have any.
     pub isf: Option<isf_passes::IsfTargets>,
     /// The uniforms holding its pictures' sizes (ISF's `_NAME_imgSize`, glslCanvas's
@@ -382,6 +385,7 @@ impl Engine {
             key,
             multipass,
             cone: None,
+            cone_draws: 0,
             isf,
             image_sizes,
         }))
@@ -531,6 +535,17 @@ impl Engine {
         let Some(loaded) = self.loaded.as_mut() else {
             return false;
         };
+        // A later sample of the image whose first sample drew the pre-pass last: the same
+        // camera, time and field, so the same starts; read them again, not drawn or counted.
+        let same_view = kept.is_some_and(|(_, k)| (k.camera, k.time) == (key.camera, key.time));
+        let cone_kept = same_view && self.reuse.cone_draws() == Some(loaded.cone_draws);
+        if loaded.assembly.prepass.is_some() {
+            values.push((
+                "uConeDrawn".into(),
+                UniformType::Int,
+                UniformValue::Int(i64::from(!cone_kept)),
+            ));
+        }
         values.extend(loaded.image_sizes.iter().map(|(n, [w, h])| {
             (
                 n.clone(),
@@ -553,10 +568,14 @@ impl Engine {
             .iter()
             .map(|(n, t)| (n.clone(), *t, glow::TEXTURE_2D))
             .collect();
-        match cone_prepass(&self.gl, &self.renderer, loaded, &base) {
+        match cone_prepass(&self.gl, &self.renderer, loaded, &base, cone_kept) {
             Ok(Some(cone)) => textures.push(("uConeStart".into(), cone, glow::TEXTURE_2D)),
             Ok(None) => {}
             Err(w) => warnings.push(w),
+        }
+        // The pre-pass now in its target is this image's (drawn or kept) for what follows.
+        if reuses && (role == reuse::SampleRole::First || same_view) {
+            self.reuse.set_cone_draws(loaded.cone_draws);
         }
         for w in warnings {
             if !self.warnings.contains(&w) {

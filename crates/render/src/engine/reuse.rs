@@ -35,6 +35,8 @@ pub struct ReuseKey {
 #[derive(Default)]
 pub struct DepthReuse {
     kept: Option<(ReuseKey, Target)>,
+    /// The pre-pass draw count (`Loaded::cone_draws`) once the first sample's was drawn.
+    cone_draws: Option<u64>,
 }
 
 /// What a draw is within a refinement.
@@ -94,8 +96,19 @@ impl DepthReuse {
         }
     }
 
+    /// The first sample's cone pre-pass is the `draws`-th drawn.
+    pub fn set_cone_draws(&mut self, draws: u64) {
+        self.cone_draws = Some(draws);
+    }
+
+    /// The pre-pass draw count when the kept distances' first sample was drawn.
+    pub fn cone_draws(&self) -> Option<u64> {
+        self.cone_draws.filter(|_| self.kept.is_some())
+    }
+
     /// Forget the kept distances (a new program, or the engine's end).
     pub fn clear(&mut self, gl: &glow::Context) {
+        self.cone_draws = None;
         if let Some((_, t)) = self.kept.take() {
             t.delete(gl);
         }
