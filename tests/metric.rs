@@ -185,43 +185,62 @@ fn the_cone_prepass_keeps_every_preset_within_the_aliasing_floor() {
     eprintln!("{}", report.join("\n"));
 }
 
-#[test]
-fn depth_reuse_keeps_every_preset_within_the_aliasing_floor_and_costs_less() {
+/// Every preset refined (80x60, 8 samples) without and with `feature`: the PSNR between
+/// them, the floor, and (evaluations, steps) per pixel without and with, by preset name.
+type Compared = Vec<(String, f64, f64, [(f64, f64); 2])>;
+
+fn with_and_without(feature: marchlab_scene::scene::Marcher) -> Compared {
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
-    let size = (80, 60);
-    let samples = 8;
-    let mut report = Vec::new();
-    let mut fractal_steps = None;
+    let (size, samples) = ((80, 60), 8);
+    let mut out = Vec::new();
     for name in common::preset_names() {
         let without = common::preset(&name);
         let mut with = without.clone();
-        with.marcher
-            .push(marchlab_scene::scene::Marcher::DepthReuse);
+        with.marcher.push(feature);
         engine.load(&project, &without).expect("load");
         let floor = aliasing_floor(&mut engine, &without, size, samples).expect("floor");
         let a = resolved(&mut engine, &without, size, samples, 0).expect("without");
         engine.load(&project, &with).expect("load with");
         let b = resolved(&mut engine, &with, size, samples, 0).expect("with");
         let psnr = compare_rgba(&b.color, &a.color).psnr_db;
-        let steps = (a.stat_mean(1), b.stat_mean(1));
-        report.push(format!(
-            "{name}: {psnr:.1} dB (floor {floor:.1}), steps per pixel {:.2} -> {:.2}",
-            steps.0, steps.1
-        ));
-        assert!(psnr >= floor - 0.5, "{}", report.join("; "));
-        // The first sample marches from the camera, the later ones start near their hits:
-        // never more steps (the start's check is an evaluation, not a step).
-        assert!(steps.1 <= steps.0 + 1e-3, "{}", report.join("; "));
-        if name == "fractal" {
-            fractal_steps = Some(steps);
-        }
+        let work = |r: &marchlab_gpu::Readback| (r.stat_mean(0), r.stat_mean(1));
+        out.push((name, psnr, floor, [work(&a), work(&b)]));
     }
-    eprintln!("{}", report.join("\n"));
+    out
+}
+
+fn report(rows: &Compared) -> String {
+    rows.iter()
+        .map(|(name, psnr, floor, [a, b])| {
+            format!(
+                "{name}: {psnr:.1} dB (floor {floor:.1}), evaluations {:.2} -> {:.2}, steps {:.2} -> {:.2} per pixel",
+                a.0, b.0, a.1, b.1
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn depth_reuse_keeps_every_preset_within_the_aliasing_floor_and_costs_less() {
+    let rows = with_and_without(marchlab_scene::scene::Marcher::DepthReuse);
+    let report = report(&rows);
+    eprintln!("{report}");
+    for (_, psnr, floor, [a, b]) in &rows {
+        assert!(*psnr >= floor - 0.5, "{report}");
+        // The first sample marches from the camera, the later ones start near their hits:
+        // never more steps.
+        assert!(b.1 <= a.1 + 1e-3, "{report}");
+    }
     // Primary rays that march far save most: the thesis's Fractal (80x60, 8 samples: the
     // later seven save about a third of their steps).
-    let (plain, reused) = fractal_steps.expect("the fractal preset");
-    assert!(reused < 0.85 * plain, "{}", report.join("; "));
+    let fractal = rows
+        .iter()
+        .find(|r| r.0 == "fractal")
+        .expect("the fractal preset");
+    let [(_, plain), (_, reused)] = fractal.3;
+    assert!(reused < 0.85 * plain, "{report}");
 }
 
 /// The Fractal with the cost table's marcher up to `depth_reuse` (the cone pre-pass on).
@@ -300,28 +319,11 @@ fn later_samples_read_the_first_samples_cone_prepass_unless_another_was_drawn() 
 /// stays within the aliasing floor of the tetrahedron's, for fewer evaluations.
 #[test]
 fn forward_normals_keep_every_preset_within_the_aliasing_floor_for_fewer_evaluations() {
-    let (_ctx, mut engine) = common::engine();
-    let project = common::project();
-    let (size, samples) = ((80, 60), 8);
-    let mut report = Vec::new();
-    for name in common::preset_names() {
-        let without = common::preset(&name);
-        let mut with = without.clone();
-        with.marcher
-            .push(marchlab_scene::scene::Marcher::ForwardNormals);
-        engine.load(&project, &without).expect("load");
-        let floor = aliasing_floor(&mut engine, &without, size, samples).expect("floor");
-        let a = resolved(&mut engine, &without, size, samples, 0).expect("without");
-        engine.load(&project, &with).expect("load with");
-        let b = resolved(&mut engine, &with, size, samples, 0).expect("with");
-        let psnr = compare_rgba(&b.color, &a.color).psnr_db;
-        let evals = (a.stat_mean(0), b.stat_mean(0));
-        report.push(format!(
-            "{name}: {psnr:.1} dB (floor {floor:.1}), evaluations per pixel {:.2} -> {:.2}",
-            evals.0, evals.1
-        ));
-        assert!(psnr >= floor - 0.5, "{}", report.join("; "));
-        assert!(evals.1 <= evals.0 + 1e-3, "{}", report.join("; "));
+    let rows = with_and_without(marchlab_scene::scene::Marcher::ForwardNormals);
+    let report = report(&rows);
+    eprintln!("{report}");
+    for (_, psnr, floor, [a, b]) in &rows {
+        assert!(*psnr >= floor - 0.5, "{report}");
+        assert!(b.0 <= a.0 + 1e-3, "{report}");
     }
-    eprintln!("{}", report.join("\n"));
 }

@@ -238,7 +238,7 @@ mod tests {
         assert_eq!(Marcher::ConePrepass.define(), "MARCH_CONE_PREPASS");
         assert_eq!(View::Color.mode(), None);
         assert_eq!(View::Nan.mode(), Some(5));
-        assert_eq!(Marcher::ALL.len(), 9);
+        assert_eq!(Marcher::ALL.len(), 10);
     }
 
     #[test]
