@@ -42,25 +42,27 @@ uniform sampler2D uConeStart;   // x: start distance, y: the cone's evaluations
 uniform int uConeDrawn = 1;
 #endif
 
-// depth_reuse: the first sample of a refinement writes, per pixel, how far its pixel's cone
-// is proven empty (fragReuse, marcher.glsl freeCone); the later samples of the same image
-// read it (uReuseDepth) and start there. The cone's half-angle covers every later ray of
-// the pixel (jitter within half a pixel: at most 0.7072 of a pixel from the centre) with
-// a margin: REUSE_CONE_PIXELS. So a surface no later ray may meet before its start is
-// there to meet: thin sheets, sub-pixel poles and edges any later ray could see stop the
-// proof before them (selftest depth_reuse_*). It holds for a 1-Lipschitz field: a scene
-// whose field over-estimates breaks this proof as it breaks sphere tracing itself.
+// depth_reuse: the first sample of a refinement writes, per pixel, how far four cones around
+// its ray are proven empty (fragReuse, marcher.glsl freeCone); the later samples of the same
+// image read them (uReuseDepth) and start at the farthest proof of a cone that holds them.
+// The widest covers every later ray of the pixel (jitter within half a pixel: at most 0.7072
+// of a pixel from the centre) with a margin: REUSE_CONE_PIXELS. So a surface no later ray
+// may meet before its start is there to meet: thin sheets, sub-pixel poles and edges any
+// later ray could see stop the proof before them (selftest depth_reuse_*). It holds for a
+// 1-Lipschitz field: a scene whose field over-estimates breaks this proof as it breaks
+// sphere tracing itself.
 #if defined(MARCH_DEPTH_REUSE) && !defined(SCENE_GRID)
 #define REUSE_ON
-uniform sampler2D uReuseDepth;  // the first sample's fragReuse: x = the cone's free distance
+uniform sampler2D uReuseDepth;  // the first sample's fragReuse: each cone's proof (reusePack)
 uniform int uReuseOn;           // 1: uReuseDepth is the first sample drawn into this target
 uniform vec3 uReuseCamPos;      // that sample's camera (position, up and back) and time
 uniform vec3 uReuseCamUp;
 uniform vec3 uReuseCamBack;
 uniform float uReuseTime;
-// The cones' half-angles in pixels (tan-space): the wide one holds the farthest later ray
-// plus a margin; the narrow one the later rays that near the pixel's centre, which go on
-// farther (a cone stops at the first edge within it: the narrower, the later).
+// The cones' half-angles in pixels (tan-space): the widest holds the farthest later ray
+// plus a margin; the narrower ones the later rays nearer the pixel's centre, whose proofs go
+// on farther (a cone stops at the first edge within it: the narrower, the later). The
+// window's first 16 samples (R2 offsets 0.17 to 0.63 pixel) each fall just inside one.
 const float REUSE_CONE_PIXELS = 0.75;
 const vec4 REUSE_CONES = vec4(REUSE_CONE_PIXELS, 0.56, 0.45, 0.29);
 // uReuseOn 2: a moving frame. uReuseDepth is then the last moving frame's fragReuse (each

@@ -1,7 +1,8 @@
 //! Marcher feature `depth_reuse`: the first sample of a refinement writes, per pixel, how
-//! far its pixel's cone is proven empty (a third colour output, attached for that draw
-//! only), and the later samples drawn into the same target read it and start their rays
-//! there (the proof is in shaders/lib/marcher.glsl, `freeCone`; the start in main.glsl).
+//! far four cones around its ray are proven empty (a third colour output, attached for that
+//! draw only), and the later samples drawn into the same target read them and start their
+//! rays there (the proof is in shaders/lib/marcher.glsl, `freeCone`; the start in
+//! main.glsl). They read the first sample's cone pre-pass again too (`cone_draws`).
 //!
 //! A later sample is known by its weight: refinement blends sample n into the running mean
 //! with weight 1 / (n + 1), so a weight below 1 is a sample of the image whose first sample
