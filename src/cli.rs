@@ -185,8 +185,8 @@ pub struct SceneArgs {
     pub time: Option<f64>,
     /// Read the --shader file as this dialect instead of the one its source shows: marchlab,
     /// shadertoy, glslcanvas, glslsandbox, isf, vscode.
-    #[arg(long, value_name = "NAME", value_parser = marchlab_shader::dialect::Dialect::parse)]
-    pub dialect: Option<marchlab_shader::dialect::Dialect>,
+    #[arg(long, value_name = "NAME", value_parser = marchlab_shader::dialects::Dialect::parse)]
+    pub dialect: Option<marchlab_shader::dialects::Dialect>,
 }
 
 /// `marchlab run`.

@@ -24,8 +24,8 @@ fn as_located<'a>(c: &'a (dyn std::error::Error + 'static)) -> Option<&'a dyn Lo
         marchlab_shader::AssembleError,
         marchlab_scene::preset::PresetError,
         marchlab_render::engine::image_file::TextureError,
-        marchlab_scene::shadertoy::ProjectError,
-        marchlab_scene::shadertoy::import::ImportError,
+        marchlab_scene::scene::ProjectError,
+        marchlab_scene::dialects::shadertoy::import::ImportError,
     );
     None
 }

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Result};
-use marchlab_scene::shadertoy::export::Exported;
+use marchlab_scene::dialects::shadertoy::export::Exported;
 
 /// How a refusal to replace a file says to replace it.
 #[derive(Clone, Copy)]

@@ -180,7 +180,7 @@ fn a_projects_passes_and_bindings_survive_the_round_trip() {
     }
     let spec = |d: &Path| {
         let s = std::fs::read_to_string(d.join("shadertoy.toml")).ok();
-        marchlab_scene::shadertoy::ProjectSpec::parse(d, s.as_deref()).expect("parses")
+        marchlab_scene::dialects::shadertoy::ProjectSpec::parse(d, s.as_deref()).expect("parses")
     };
     let (a, b) = (spec(&project), spec(&back));
     for (pa, pb) in a.passes.iter().zip(&b.passes) {

@@ -153,7 +153,7 @@ proptest! {
     ) {
         let text = lines.join("\n");
         let n_lines = text.lines().count().max(1);
-        for b in marchlab_shader::canvas_buffers::canvas_buffers(&text) {
+        for b in marchlab_shader::dialects::canvas_buffers::canvas_buffers(&text) {
             prop_assert!(b.line >= 1 && b.line <= n_lines, "{:?} of {} lines", b, n_lines);
             prop_assert!(text.lines().nth(b.line - 1).is_some_and(|l| l.contains(&b.number.to_string())));
         }

@@ -10,8 +10,8 @@ mod cli;
 
 use std::path::Path;
 
+use marchlab_scene::channels::cubemap::{sky_faces, SKY_SIDE};
 use marchlab_scene::scene::SceneConfig;
-use marchlab_scene::shadertoy::cubemap::{sky_faces, SKY_SIDE};
 
 /// N texels a face: pixel (x, y) of a (6N)xN image samples face x / N at texel
 /// (x mod N, y) along the direction GL maps to it.
@@ -190,7 +190,7 @@ fn a_panorama_gives_each_direction_the_pixel_at_its_longitude_and_latitude() {
     for face in 0..6u32 {
         for j in 0..N {
             for i in 0..N {
-                let d = marchlab_scene::shadertoy::cubemap::face_direction(face as usize, i, j, N)
+                let d = marchlab_scene::channels::cubemap::face_direction(face as usize, i, j, N)
                     .normalize();
                 // The documented convention, written out: the centre column looks along -Z,
                 // a quarter to the right is +X, the top row is straight up.

@@ -11,8 +11,8 @@ mod cli;
 
 use std::path::Path;
 
+use marchlab_scene::channels::audio::{wave_byte, Audio, FFT_SIZE, WIDTH};
 use marchlab_scene::scene::SceneConfig;
-use marchlab_scene::shadertoy::audio::{wave_byte, Audio, FFT_SIZE, WIDTH};
 
 const SHOW: &str = "void mainImage(out vec4 o, in vec2 f) {\n    o = vec4(texelFetch(iChannel0, ivec2(f), 0).r, 0.0, 0.0, 1.0);\n}\n";
 

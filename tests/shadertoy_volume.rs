@@ -10,8 +10,8 @@ mod cli;
 
 use std::path::Path;
 
+use marchlab_scene::channels::volume::Volume;
 use marchlab_scene::scene::SceneConfig;
-use marchlab_scene::shadertoy::volume::Volume;
 
 /// Pixel (x, y) of a 32x32 image shows texel (x, y, z) of the slice that `iTime` picks
 /// (z = iTime mod 32); `iTime` ≥ 32 shows the channel resolutions instead.

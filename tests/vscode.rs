@@ -27,7 +27,7 @@ fn without_directives(path: &std::path::Path) -> String {
         .expect("read")
         .lines()
         .map(|l| {
-            if marchlab_shader::vscode::is_directive(l) {
+            if marchlab_shader::dialects::vscode::is_directive(l) {
                 ""
             } else {
                 l
@@ -59,7 +59,7 @@ fn vscode_files_give_shadertoys_picture_of_the_project_they_describe() {
             mirror.join("main.glsl"),
             json!([
                 {"type": "buffer", "name": "Buffer A", "code": without_directives(&mirror.join("main.glsl")), "inputs": [buffer_input(0, "linear")], "outputs": [{"id": "4dXGR8"}]},
-                {"type": "image", "name": "Image", "code": marchlab_scene::shadertoy::vscode::SELF_COPY, "inputs": [buffer_input(0, "nearest")], "outputs": []}
+                {"type": "image", "name": "Image", "code": marchlab_scene::dialects::vscode::SELF_COPY, "inputs": [buffer_input(0, "nearest")], "outputs": []}
             ]),
         ),
     ];

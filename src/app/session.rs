@@ -373,9 +373,8 @@ impl Session {
     pub fn export_shadertoy(&self, file: &Path, force: bool) -> anyhow::Result<String> {
         let mut config = self.config.clone();
         config.time = self.clock.time;
-        let opts = marchlab_scene::shadertoy::export::ExportOptions::default();
-        let exported =
-            marchlab_scene::shadertoy::export::export_scene(&config, &self.project, opts)?;
+        let opts = marchlab_scene::dialects::shadertoy::export::ExportOptions::default();
+        let exported = marchlab_scene::export::shadertoy(&config, &self.project, opts)?;
         let written = crate::export_write::write(
             &self.engine.gl,
             &exported,

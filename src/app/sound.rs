@@ -7,9 +7,9 @@ use std::sync::{Arc, Condvar, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 use marchlab_render::engine::sound::{SoundPass, BLOCK_SAMPLES};
+use marchlab_scene::channels::playhead::{Feed, Playhead};
+use marchlab_scene::dialects::shadertoy::sound::{assemble_sound, pcm16, SAMPLE_RATE, SOUND};
 use marchlab_scene::scene::Source;
-use marchlab_scene::shadertoy::playhead::{Feed, Playhead};
-use marchlab_scene::shadertoy::sound::{assemble_sound, pcm16, SAMPLE_RATE, SOUND};
 
 use super::session::Session;
 use marchlab_stage::alsa::Pcm;

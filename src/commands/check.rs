@@ -29,7 +29,7 @@ pub fn targets(project: &Project, items: &[String]) -> Vec<(String, PathBuf)> {
 
 /// A project's sound pass compiled, as the window and `render --sound` build it (none: ok).
 fn check_sound(gl: &glow::Context, dir: &Path, project: &Project) -> Result<(), String> {
-    use marchlab_scene::shadertoy::sound::{assemble_sound, SOUND};
+    use marchlab_scene::dialects::shadertoy::sound::{assemble_sound, SOUND};
     let assembled = match assemble_sound(dir, &project.shader_roots) {
         Ok(Some(a)) => a,
         Ok(None) => return Ok(()),

@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 use anyhow::{bail, Context, Result};
 use marchlab_gpu::HeadlessContext;
 use marchlab_render::engine::Engine;
-use marchlab_scene::isf_export::{export_isf, IsfExport};
+use marchlab_scene::dialects::isf::export::IsfExport;
 use marchlab_scene::scene::{Project, SceneConfig};
 
 use crate::cli::ExportIsfArgs;
@@ -28,7 +28,7 @@ pub fn run(project: &Project, args: &ExportIsfArgs) -> Result<ExitCode> {
             out.display()
         );
     }
-    let exported = export_isf(&config, project)?;
+    let exported = marchlab_scene::export::isf(&config, project)?;
     let files = files(&exported, out)?;
     if !args.force {
         // The .fs is never replaced unasked; a picture beside it only when its bytes differ.

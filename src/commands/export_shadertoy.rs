@@ -7,8 +7,8 @@ use std::process::ExitCode;
 use anyhow::Result;
 use marchlab::export_write::{write, Asked};
 use marchlab_gpu::HeadlessContext;
+use marchlab_scene::dialects::shadertoy::export::ExportOptions;
 use marchlab_scene::scene::Project;
-use marchlab_scene::shadertoy::export::{export_scene, ExportOptions};
 
 use crate::cli::ExportShadertoyArgs;
 
@@ -22,7 +22,7 @@ pub fn run(project: &Project, args: &ExportShadertoyArgs) -> Result<ExitCode> {
         mouse_orbit: args.mouse_orbit,
         keep_uniforms: args.keep_uniforms,
     };
-    let exported = export_scene(&config, project, opts)?;
+    let exported = marchlab_scene::export::shadertoy(&config, project, opts)?;
     let ctx = HeadlessContext::new()?;
     let written = write(&ctx.gl, &exported, &args.out, args.force, Asked::Cli)?;
     for note in &exported.notes {

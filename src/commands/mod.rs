@@ -81,7 +81,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             ..
         }) => check::run(&project, &items, &dirs, &image),
         Some(Command::ImportShadertoy { file, out, noise }) => {
-            let done = marchlab_scene::shadertoy::import::import(&file, &out, noise)?;
+            let done = marchlab_scene::dialects::shadertoy::import::import(&file, &out, noise)?;
             for s in &done.substituted {
                 eprintln!("note: substituted {s}");
             }

@@ -5,8 +5,8 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use marchlab_gpu::HeadlessContext;
+use marchlab_scene::dialects::shadertoy::sound::{assemble_sound, SAMPLE_RATE, SOUND};
 use marchlab_scene::scene::Project;
-use marchlab_scene::shadertoy::sound::{assemble_sound, SAMPLE_RATE, SOUND};
 
 /// Render `seconds` of `dir`'s sound pass into `wav`.
 pub fn run(project: &Project, dir: &Path, wav: &Path, seconds: f64) -> Result<()> {

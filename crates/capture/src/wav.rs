@@ -18,7 +18,7 @@ pub fn write_wav(path: &Path, rate: u32, samples: &[[f32; 2]]) -> Result<()> {
     {
         let mut w = hound::WavWriter::new(&mut bytes, spec).with_context(what)?;
         for v in samples.iter().flatten() {
-            w.write_sample(marchlab_scene::shadertoy::sound::pcm16(*v))
+            w.write_sample(marchlab_scene::dialects::shadertoy::sound::pcm16(*v))
                 .with_context(what)?;
         }
         w.finalize().with_context(what)?;

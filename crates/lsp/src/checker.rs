@@ -281,7 +281,7 @@ impl Worker {
         let mut key = program_identity(&assembly);
         if let Target::Project(dir) = target {
             // The sound pass is built beside the image: its text is part of the outcome.
-            let sound = dir.join(marchlab_scene::shadertoy::sound::SOUND);
+            let sound = dir.join(marchlab_scene::dialects::shadertoy::sound::SOUND);
             let text = snapshot.unsaved.read(&sound).unwrap_or_default();
             key = key.rotate_left(7) ^ marchlab_shader::content_hash(&text);
         }
@@ -393,7 +393,7 @@ fn sound_found(
     project: &marchlab_scene::scene::Project,
     unsaved: &Unsaved,
 ) -> Vec<Found> {
-    use marchlab_scene::shadertoy::sound::{assemble_sound_unsaved, SOUND};
+    use marchlab_scene::dialects::shadertoy::sound::{assemble_sound_unsaved, SOUND};
     let file = dir.join(SOUND);
     match assemble_sound_unsaved(dir, &project.shader_roots, unsaved) {
         Ok(None) => Vec::new(),

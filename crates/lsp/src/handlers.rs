@@ -90,19 +90,20 @@ impl At {
 
     fn hover(&self) -> Option<Hover> {
         let word = self.word.as_deref()?;
-        let text = crate::dialect_words::hover(self.scope.dialect.0, &self.scope.dialect.1, word)
-            .or_else(|| self.shadertoy_uniform(word))
-            .or_else(|| self.annotated_uniform(word))
-            .or_else(|| library_words(word))
-            .or_else(|| {
-                let (file, def) = self.defs().find(|(_, d)| d.name == word)?;
-                Some(format!(
-                    "```glsl\n{}\n```\n{}:{}",
-                    def.detail,
-                    file.display(),
-                    def.line
-                ))
-            })?;
+        let text =
+            marchlab_scene::dialects::hover(self.scope.dialect.0, &self.scope.dialect.1, word)
+                .or_else(|| self.shadertoy_uniform(word))
+                .or_else(|| self.annotated_uniform(word))
+                .or_else(|| library_words(word))
+                .or_else(|| {
+                    let (file, def) = self.defs().find(|(_, d)| d.name == word)?;
+                    Some(format!(
+                        "```glsl\n{}\n```\n{}:{}",
+                        def.detail,
+                        file.display(),
+                        def.line
+                    ))
+                })?;
         Some(Hover {
             contents: HoverContents::Markup(MarkupContent {
                 kind: MarkupKind::Markdown,

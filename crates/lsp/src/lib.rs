@@ -6,7 +6,6 @@
 
 pub mod bench;
 mod checker;
-mod dialect_words;
 mod documents;
 mod handlers;
 mod messages;

@@ -92,7 +92,7 @@ pub struct Scope {
     /// A Shadertoy pass (`mainImage`, or a file of a project folder).
     pub shadertoy: bool,
     /// The home the file is written for (its source's markers), and its text.
-    pub dialect: (marchlab_shader::dialect::Dialect, String),
+    pub dialect: (marchlab_shader::dialects::Dialect, String),
 }
 
 /// The scope of `file` with the shader `roots`, reading `unsaved` texts first.
@@ -142,7 +142,7 @@ pub fn scope(file: &Path, roots: &[PathBuf], unsaved: &Unsaved) -> Scope {
         files,
         uniforms,
         shadertoy,
-        dialect: (marchlab_shader::dialect::recognise(&text).dialect, text),
+        dialect: (marchlab_shader::dialects::recognise(&text).dialect, text),
     }
 }
 
@@ -198,7 +198,10 @@ pub fn word_at(text: &str, line: u32, utf16_col: u32) -> Option<String> {
 /// The sampler type each `iChannelN` of `file` is declared with, from its project's
 /// `shadertoy.toml` (a cubemap is a `samplerCube`, a volume a `sampler3D`).
 pub fn channel_samplers(file: &Path, unsaved: &Unsaved) -> [&'static str; 4] {
-    use marchlab_scene::shadertoy::{Channel, ProjectSpec, SETTINGS};
+    use marchlab_scene::{
+        channels::Channel,
+        dialects::shadertoy::{ProjectSpec, SETTINGS},
+    };
     let mut out = ["sampler2D"; 4];
     let Some(dir) = file.parent().filter(|d| d.join("image.glsl").is_file()) else {
         return out;

@@ -5,8 +5,8 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
+use marchlab_scene::dialects::shadertoy::SETTINGS;
 use marchlab_scene::scene::{LibraryCopy, Project, SceneConfig};
-use marchlab_scene::shadertoy::SETTINGS;
 use marchlab_shader::content_hash;
 use marchlab_shader::glsl_scan::{defines_fn, mentions_ident};
 use marchlab_shader::{Reads, Seen, Unsaved};

@@ -6,7 +6,9 @@
 
 use std::sync::OnceLock;
 
-use marchlab_scene::shadertoy::export::{webgl_lint, webgl_source, ExportError, Exported};
+use marchlab_scene::dialects::shadertoy::export::{
+    webgl_lint, webgl_source, ExportError, Exported,
+};
 
 /// Compile every pass of `exported` on the current context; the first refusal, located.
 pub fn compile_export(gl: &glow::Context, exported: &Exported) -> Result<(), ExportError> {
@@ -22,7 +24,7 @@ pub fn compile_export(gl: &glow::Context, exported: &Exported) -> Result<(), Exp
 
 /// The driver's first error in `log`, at the line it names.
 fn located(
-    source: &marchlab_scene::shadertoy::export::WebglSource,
+    source: &marchlab_scene::dialects::shadertoy::export::WebglSource,
     pass: &str,
     log: &str,
 ) -> ExportError {

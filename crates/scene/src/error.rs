@@ -19,7 +19,7 @@ pub enum SceneError {
     Annotations(Vec<Diagnostic>),
     /// A Shadertoy project folder or its settings.
     #[error(transparent)]
-    Project(#[from] crate::shadertoy::ProjectError),
+    Project(#[from] ProjectError),
     /// A setting a Shadertoy project cannot take (its passes are the whole program).
     #[error("{}: error: {what}", dir.display())]
     ProjectOption {
@@ -43,8 +43,44 @@ impl marchlab_shader::Located for SceneError {
 }
 
 impl marchlab_shader::Located for PresetError {}
-impl marchlab_shader::Located for crate::shadertoy::ProjectError {}
-impl marchlab_shader::Located for crate::shadertoy::import::ImportError {}
+impl marchlab_shader::Located for ProjectError {}
+
+/// Why a project folder is unusable; each names the file (and line where there is one).
+#[derive(Debug, thiserror::Error)]
+pub enum ProjectError {
+    /// Not a folder, or no `image.glsl`.
+    #[error("{}: error: {what}", dir.display())]
+    Folder {
+        /// The folder.
+        dir: std::path::PathBuf,
+        /// What is missing and what to do.
+        what: String,
+    },
+    /// `shadertoy.toml` does not parse.
+    #[error("{}:{line}: error: {message}", file.display())]
+    Syntax {
+        /// The settings file.
+        file: std::path::PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// toml's message.
+        message: String,
+    },
+    /// A pass or channel that cannot be set up.
+    #[error("{}:{line}: error: [{pass}] {channel}: {message}", file.display())]
+    Channel {
+        /// The settings file.
+        file: std::path::PathBuf,
+        /// Line of the key (0 when unknown).
+        line: usize,
+        /// The section.
+        pass: String,
+        /// The key.
+        channel: String,
+        /// What is wrong and what to do.
+        message: String,
+    },
+}
 
 impl SceneError {
     /// The diagnostics, one per message, for panels and `reload failed:` lines.

@@ -110,15 +110,4 @@ mod tests {
             assert!(bad.parse::<Source>().is_err(), "{bad}");
         }
     }
-
-    #[test]
-    fn a_presets_bad_midi_source_is_an_error_at_its_line() {
-        let text = "scene = \"s.glsl\"\n[midi]\nuBlend = \"cc 1\"\nuGlow = \"knob 3\"\n";
-        let file = std::path::Path::new("p.toml");
-        let e = crate::preset::Preset::parse(text, file)
-            .expect_err("a bad source")
-            .to_string();
-        assert!(e.contains("p.toml:4:"), "{e}");
-        assert!(e.contains("`knob 3` is not a MIDI source"), "{e}");
-    }
 }

@@ -12,8 +12,8 @@ use std::path::{Path, PathBuf};
 pub use super::assemble_error::AssembleError;
 use super::glsl_scan::{defines_fn, mentions_ident};
 use super::reads::Reads;
-use super::shadertoy_wrap;
 use super::source_map::{Loc, SourceMap, LINE_STRIDE, MAX_FILES, MAX_FILE_BYTES, MAX_FILE_LINES};
+use crate::dialects::shadertoy_wrap;
 
 /// The first lines of a Shadertoy pass without a `#version` of its own: GLSL ES 3.00 with
 /// Shadertoy's precisions.
@@ -35,7 +35,7 @@ pub struct AssembleOptions {
     /// A file walked before the entry (a Shadertoy project's `common.glsl`).
     pub prelude: Option<PathBuf>,
     /// Declarations a dialect's home puts before the file (ISF's), after the defines. With
-    /// one, the file's `IMG_SIZE(NAME)` reads `_NAME_imgSize` ([`crate::isf::expand_img_size`]).
+    /// one, the file's `IMG_SIZE(NAME)` reads `_NAME_imgSize` ([`crate::dialects::isf::expand_img_size`]).
     pub preamble: Option<String>,
     /// Texts an editor has not saved, read in place of those files.
     pub unsaved: super::Unsaved,
@@ -43,7 +43,7 @@ pub struct AssembleOptions {
     pub channel_samplers: [super::ChannelSampler; 4],
     /// The VS Code Shader Toy extension's directives (`#iChannelN`, `#iKeyboard`,
     /// `#iUniform`) are read in every file: each line is replaced by what it declares
-    /// ([`crate::vscode::rewrite_line`]), on the same line.
+    /// ([`crate::dialects::vscode::rewrite_line`]), on the same line.
     pub vscode_directives: bool,
     /// The `#version` a program without one gets instead of marchlab's GLSL 3.30 (a
     /// glslCanvas shader: GLSL ES 1.00, as WebGL 1 compiles it). Not for Shadertoy passes.
@@ -140,7 +140,7 @@ fn assemble_into(
         w.body = w
             .body
             .split('\n')
-            .map(|l| crate::vscode::rewrite_line(l).unwrap_or_else(|| l.to_string()))
+            .map(|l| crate::dialects::vscode::rewrite_line(l).unwrap_or_else(|| l.to_string()))
             .collect::<Vec<_>>()
             .join("\n");
     }
@@ -152,16 +152,16 @@ fn assemble_into(
     if shadertoy {
         // WebGL's semantics: what GLSL leaves undefined starts at zero; ES 1.00's built-in
         // names are free in ES 3.00.
-        w.body = super::zero_init::zero_undefined(&w.body);
-        w.body = super::es1_names::rename_shadowing(&w.body);
+        w.body = crate::dialects::zero_init::zero_undefined(&w.body);
+        w.body = crate::dialects::es1_names::rename_shadowing(&w.body);
         let prelude = opts.prelude.as_deref().and_then(|p| canonical(p).ok());
         w.body = shadertoy_line_numbers(&w.body, &w.map, prelude.as_deref(), &entry);
     }
     if opts.preamble.is_some() {
-        w.body = crate::isf::expand_img_size(&w.body);
+        w.body = crate::dialects::isf::expand_img_size(&w.body);
     }
     if opts.version.as_deref() == Some("#version 100") {
-        w.body = crate::es1_globals::defer_global_initializers(&w.body);
+        w.body = crate::dialects::es1_globals::defer_global_initializers(&w.body);
     }
     let header = header(&w, opts, shadertoy);
     let mut lines: Vec<Loc> = (1..=header.lines().count() as u32)

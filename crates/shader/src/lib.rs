@@ -8,32 +8,22 @@
 mod assemble;
 mod assemble_error;
 pub mod callgraph;
-pub mod canvas_buffers;
 mod diagnostics;
-pub mod dialect;
-mod es1_globals;
-pub mod es1_names;
+pub mod dialects;
 pub mod glsl_scan;
-pub mod isf;
-pub mod isf_passes;
-pub mod isf_vertex;
 mod located;
 pub mod macros;
 pub mod preprocess;
 mod reads;
-mod shadertoy_wrap;
 mod source_map;
 mod uniforms;
 mod unsaved;
-pub mod vscode;
-mod vscode_keys;
-pub mod zero_init;
 
 pub use assemble::{assemble, assemble_traced, AssembleError, AssembleOptions, Assembled};
 pub use diagnostics::{display_path, map_location, parse_log, Diagnostic, Severity};
+pub use dialects::shadertoy_wrap::ChannelSampler;
 pub use located::Located;
 pub use reads::{content_hash, Reads, Seen};
-pub use shadertoy_wrap::ChannelSampler;
 pub use source_map::{SourceMap, LINE_STRIDE, MAX_FILE_BYTES};
 pub use uniforms::{
     compiled_out, parse_uniforms, settle_events, strip_comments, AudioBinding, AudioFeature,

@@ -30,8 +30,8 @@ impl From<AssembleError> for BuildError {
     }
 }
 
-impl From<marchlab_scene::shadertoy::ProjectError> for BuildError {
-    fn from(e: marchlab_scene::shadertoy::ProjectError) -> Self {
+impl From<marchlab_scene::scene::ProjectError> for BuildError {
+    fn from(e: marchlab_scene::scene::ProjectError) -> Self {
         Self::Scene(e.into())
     }
 }

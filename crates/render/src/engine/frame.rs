@@ -126,7 +126,7 @@ pub(super) fn frame_inputs<'a>(
         textures,
         samplers: &[],
         channel_resolution: [[0.0; 3]; 4],
-        date: marchlab_scene::shadertoy::date::date_now(),
+        date: marchlab_scene::channels::date::date_now(),
         stage: clock
             .stage
             .unwrap_or_else(|| marchlab_gpu::stage::StageUniforms::at_time(config.time)),

@@ -47,13 +47,13 @@ pub enum TextureError {
     },
     /// A video that cannot be decoded.
     #[error(transparent)]
-    Video(#[from] marchlab_scene::shadertoy::video::VideoError),
+    Video(#[from] marchlab_scene::channels::video::VideoError),
     /// A music file that cannot be read.
     #[error(transparent)]
-    Audio(#[from] marchlab_scene::shadertoy::audio::AudioError),
+    Audio(#[from] marchlab_scene::channels::audio::AudioError),
     /// A volume file that cannot be read.
     #[error(transparent)]
-    Volume(#[from] marchlab_scene::shadertoy::volume::VolumeError),
+    Volume(#[from] marchlab_scene::channels::volume::VolumeError),
     /// The driver refused.
     #[error("{}: error: cannot upload texture: {cause}", file.display())]
     Gl {
@@ -211,9 +211,9 @@ fn sampling(gl: &glow::Context, tex: glow::Texture, wrap: u32) {
 /// A cubemap channel's faces as a texture, and the side of a face.
 pub fn load_cube(
     gl: &glow::Context,
-    source: &marchlab_scene::shadertoy::cubemap::CubeSource,
+    source: &marchlab_scene::channels::cubemap::CubeSource,
 ) -> Result<(glow::Texture, u32), TextureError> {
-    use marchlab_scene::shadertoy::cubemap::{sky_faces, CubeSource, FACES, SKY_SIDE};
+    use marchlab_scene::channels::cubemap::{sky_faces, CubeSource, FACES, SKY_SIDE};
     let (side, faces, what) = match source {
         // Drawn by the project's own pass (Multipass keeps its faces), never loaded.
         CubeSource::Pass => {
@@ -256,7 +256,7 @@ pub fn load_cube(
         CubeSource::Image(file) => {
             let img = decode(gl, file)?;
             let (w, h) = img.dimensions();
-            let (side, faces) = marchlab_scene::shadertoy::cube_image::faces(img.as_raw(), w, h)
+            let (side, faces) = marchlab_scene::channels::cube_image::faces(img.as_raw(), w, h)
                 .map_err(|what| TextureError::CubeImage {
                     file: file.clone(),
                     what,

@@ -10,7 +10,7 @@
 
 use marchlab_gpu::pingpong::{PingPong, Texels};
 use marchlab_gpu::{FrameInputs, Renderer};
-use marchlab_shader::isf::Pass;
+use marchlab_shader::dialects::isf::Pass;
 use marchlab_shader::{UniformType, UniformValue};
 
 use super::{Loaded, RenderWarning};

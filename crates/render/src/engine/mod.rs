@@ -339,7 +339,7 @@ impl Engine {
             for p in &assembly.passes {
                 needed[p.buffer.min(4)] = true;
             }
-            let channels: Vec<&[Option<marchlab_scene::shadertoy::Channel>; 4]> = assembly
+            let channels: Vec<&[Option<marchlab_scene::channels::Channel>; 4]> = assembly
                 .passes
                 .iter()
                 .map(|p| &p.channels)
@@ -870,7 +870,7 @@ fn video_sizes(
     let mut out = Vec::new();
     for (k, c) in assembly.image_channels.iter().enumerate() {
         let name = &assembly.channel_names[k];
-        if !matches!(c, Some(marchlab_scene::shadertoy::Channel::Video { .. })) || name.is_empty() {
+        if !matches!(c, Some(marchlab_scene::channels::Channel::Video { .. })) || name.is_empty() {
             continue;
         }
         let [w, h, _] = inputs.resolution[k];

@@ -15,12 +15,12 @@ use glow::HasContext;
 use crate::engine::image_file::TextureError;
 use marchlab_gpu::cube_pingpong::CubePingPong;
 use marchlab_gpu::pingpong::PingPong;
-use marchlab_scene::shadertoy::audio::{Audio, WIDTH};
-use marchlab_scene::shadertoy::cubemap::CubeSource;
-use marchlab_scene::shadertoy::keyboard::Keyboard;
-use marchlab_scene::shadertoy::video::{Video, VideoSource};
-use marchlab_scene::shadertoy::volume::{Volume, VolumeSource};
-use marchlab_scene::shadertoy::{Channel, Filter, Wrap, CUBE_A};
+use marchlab_scene::channels::audio::{Audio, WIDTH};
+use marchlab_scene::channels::cubemap::CubeSource;
+use marchlab_scene::channels::keyboard::Keyboard;
+use marchlab_scene::channels::video::{Video, VideoSource};
+use marchlab_scene::channels::volume::{Volume, VolumeSource};
+use marchlab_scene::channels::{Channel, Filter, Wrap, CUBE_A};
 
 /// Everything a project's passes read and write besides their programs.
 pub struct Multipass {
@@ -153,7 +153,7 @@ impl Multipass {
                 "mic",
                 glow::RED,
                 (WIDTH as u32, 2),
-                &marchlab_scene::shadertoy::audio::texture_of(&[]),
+                &marchlab_scene::channels::audio::texture_of(&[]),
             )?)
         } else {
             None

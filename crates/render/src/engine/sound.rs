@@ -61,7 +61,7 @@ impl SoundPass {
             textures: &[],
             samplers: &[],
             channel_resolution: [[0.0; 3]; 4],
-            date: marchlab_scene::shadertoy::date::date_now(),
+            date: marchlab_scene::channels::date::date_now(),
             stage: marchlab_gpu::stage::StageUniforms::default(),
         };
         self.renderer.draw(gl, &mut self.program, &self.target, &f);
@@ -91,7 +91,7 @@ pub fn render_sound(
     entry: &std::path::Path,
     seconds: f64,
 ) -> Result<Vec<[f32; 2]>, BuildError> {
-    let rate = marchlab_scene::shadertoy::sound::SAMPLE_RATE;
+    let rate = marchlab_scene::dialects::shadertoy::sound::SAMPLE_RATE;
     let mut pass = SoundPass::new(gl, assembled, entry)?;
     let total = (seconds * f64::from(rate)).round() as usize;
     let mut out = Vec::with_capacity(total);

@@ -331,3 +331,14 @@ fn camera_keys_make_a_path_and_bad_keys_name_their_line() {
         assert!(msg.contains(want), "{what}: {msg}");
     }
 }
+
+#[test]
+fn a_presets_bad_midi_source_is_an_error_at_its_line() {
+    let text = "scene = \"s.glsl\"\n[midi]\nuBlend = \"cc 1\"\nuGlow = \"knob 3\"\n";
+    let file = std::path::Path::new("p.toml");
+    let e = Preset::parse(text, file)
+        .expect_err("a bad source")
+        .to_string();
+    assert!(e.contains("p.toml:4:"), "{e}");
+    assert!(e.contains("`knob 3` is not a MIDI source"), "{e}");
+}

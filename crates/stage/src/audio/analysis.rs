@@ -2,7 +2,7 @@
 //! texture (the `mic` channel's layout, as a music channel fills it), the level, band
 //! energies and a beat, and the smoothing `@audio(…, attack=, release=)` asks for.
 
-use marchlab_scene::shadertoy::audio::{spectrum, texture_from, FFT_SIZE, WIDTH};
+use marchlab_scene::channels::audio::{spectrum, texture_from, FFT_SIZE, WIDTH};
 use marchlab_shader::{AudioFeature, UniformSpec, Widget};
 
 /// One frame's view of the sound.

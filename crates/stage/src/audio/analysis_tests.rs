@@ -46,7 +46,7 @@ fn a_1khz_tone_peaks_in_its_bin_of_the_mic_texture() {
     let last = *sines(&[(1000.0, 0.5)], 2048).last().unwrap();
     assert_eq!(
         a.texture[2 * WIDTH - 1],
-        marchlab_scene::shadertoy::audio::wave_byte(last)
+        marchlab_scene::channels::audio::wave_byte(last)
     );
 }
 
