@@ -26,6 +26,39 @@ fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
     browser::assert_same_pictures(&result, &wants);
 }
 
+/// A public file, not ours: the ping-pong ripples over the moon that glslCanvas's own package
+/// ships as its buffers demo (`buffers.html`, by its author), taken from the page as it is,
+/// with its `data/moon.jpg` beside it.
+#[test]
+fn glslcanvass_own_buffers_demo_gives_its_picture() {
+    let package = common::root().join("node_modules/glslCanvas");
+    let html = std::fs::read_to_string(package.join("buffers.html")).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e}; install glslCanvas@0.2.6 as .ci/run does",
+            package.display()
+        )
+    });
+    let start =
+        html.find("data-fragment=\"").expect("the demo's shader") + "data-fragment=\"".len();
+    let code = &html[start..start + html[start..].find('"').expect("its end")];
+    assert!(
+        code.contains("BUFFER_1") && code.contains("// data/moon.jpg"),
+        "{code}"
+    );
+    let dir = tempfile::tempdir().expect("dir");
+    std::fs::create_dir(dir.path().join("data")).expect("data/");
+    std::fs::copy(
+        package.join("data/moon.jpg"),
+        dir.path().join("data/moon.jpg"),
+    )
+    .expect("moon");
+    let file = dir.path().join("buffers_demo.frag");
+    std::fs::write(&file, code).expect("write");
+    let (shaders, wants) = rendered(&[file], "note: read as glslCanvas", true);
+    let result = browser::run_glslcanvas(dir.path(), &shaders);
+    browser::assert_same_pictures(&result, &wants);
+}
+
 #[test]
 fn glsl_sandbox_shaders_give_the_sandboxs_picture_at_two_times() {
     let dir = tempfile::tempdir().expect("dir");
@@ -79,7 +112,7 @@ fn rendered(
             // glslCanvas's buffers, read a frame late, over four.
             let frames = match stem.as_str() {
                 "feedback" => 3,
-                "buffers" => 4,
+                "buffers" | "buffers_demo" => 4,
                 _ => 1,
             };
             let mut image = None;
@@ -94,9 +127,10 @@ fn rendered(
                 image = Some(engine.render(&at, &request).expect("render"));
             }
             let image = image.expect("a frame");
-            // A picture, not a blank both hosts could agree on.
+            // A picture, not a blank both hosts could agree on (the demo's ripples, with no
+            // mouse to start them, settle to one colour by 2.3 s: its 0.6 s frame is the picture).
             assert!(
-                common::luminance_spread(&image) > 5.0,
+                common::luminance_spread(&image) > 5.0 || (stem == "buffers_demo" && time > 2.0),
                 "{name}: a flat image"
             );
             wants.push((name.clone(), image.color));

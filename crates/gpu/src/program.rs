@@ -140,6 +140,9 @@ pub struct Program {
     /// GLSL ES 1.00 (a glslCanvas shader): one output, `gl_FragColor`, so it is drawn into
     /// the colour attachment only (the stats stay 0: no evaluations are counted).
     pub es1: bool,
+    /// The two triangles its home draws the image with, in its vertex order (set by
+    /// [`Program::set_corners`]); `None`: the full-screen triangle.
+    pub corners: Option<(glow::VertexArray, glow::Buffer)>,
     locations: HashMap<String, Option<glow::UniformLocation>>,
 }
 
@@ -246,6 +249,7 @@ impl Program {
                 notes: Vec::new(),
             }));
             Ok(Self {
+                corners: None,
                 raw: program,
                 warnings,
                 passes: Vec::new(),
@@ -271,8 +275,32 @@ impl Program {
         for p in self.passes {
             p.delete(gl);
         }
+        if let Some((vao, buffer)) = self.corners {
+            // SAFETY: ours and unbound.
+            unsafe {
+                gl.delete_vertex_array(vao);
+                gl.delete_buffer(buffer);
+            }
+        }
         // SAFETY: the program is ours and no longer used.
         unsafe { gl.delete_program(self.raw) };
+    }
+}
+
+impl Program {
+    /// Draw this program (and its passes) over `corners`, two triangles of clip-space
+    /// (x, y) pairs, where its home's picture depends on them: a value a vertex stage computes
+    /// per vertex, or one a hash amplifies from the last bit of an interpolated coordinate.
+    pub fn set_corners(
+        &mut self,
+        gl: &glow::Context,
+        corners: &[f32; 12],
+    ) -> Result<(), super::GlError> {
+        for p in &mut self.passes {
+            p.set_corners(gl, corners)?;
+        }
+        self.corners = Some(super::renderer::corner_array(gl, corners)?);
+        Ok(())
     }
 }
 

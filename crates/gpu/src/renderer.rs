@@ -88,26 +88,34 @@ pub struct Renderer {
     triangle: glow::Buffer,
 }
 
+/// A vertex array whose one buffer holds `corners` at [`super::program::POSITION_ATTRIBUTE`].
+pub(crate) fn corner_array(
+    gl: &glow::Context,
+    corners: &[f32],
+) -> Result<(glow::VertexArray, glow::Buffer), super::GlError> {
+    let err = |e| super::GlError::new("the vertex array", e);
+    // SAFETY: a vertex array and its buffer on the current context, unbound after.
+    unsafe {
+        let vao = gl.create_vertex_array().map_err(err)?;
+        let buffer = gl.create_buffer().map_err(err)?;
+        gl.bind_vertex_array(Some(vao));
+        gl.bind_buffer(glow::ARRAY_BUFFER, Some(buffer));
+        let bytes: Vec<u8> = corners.iter().flat_map(|v| v.to_ne_bytes()).collect();
+        gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
+        let at = super::program::POSITION_ATTRIBUTE;
+        gl.vertex_attrib_pointer_f32(at, 2, glow::FLOAT, false, 0, 0);
+        gl.enable_vertex_attrib_array(at);
+        gl.bind_vertex_array(None);
+        gl.bind_buffer(glow::ARRAY_BUFFER, None);
+        Ok((vao, buffer))
+    }
+}
+
 impl Renderer {
     /// Create on the current context.
     pub fn new(gl: &glow::Context) -> Result<Self, super::GlError> {
-        let err = |e| super::GlError::new("the vertex array", e);
-        // SAFETY: a vertex array and its buffer on the current context.
-        unsafe {
-            let vao = gl.create_vertex_array().map_err(err)?;
-            let triangle = gl.create_buffer().map_err(err)?;
-            gl.bind_vertex_array(Some(vao));
-            gl.bind_buffer(glow::ARRAY_BUFFER, Some(triangle));
-            let corners: [f32; 6] = [-1.0, -1.0, 3.0, -1.0, -1.0, 3.0];
-            let bytes: Vec<u8> = corners.iter().flat_map(|v| v.to_ne_bytes()).collect();
-            gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
-            let at = super::program::POSITION_ATTRIBUTE;
-            gl.vertex_attrib_pointer_f32(at, 2, glow::FLOAT, false, 0, 0);
-            gl.enable_vertex_attrib_array(at);
-            gl.bind_vertex_array(None);
-            gl.bind_buffer(glow::ARRAY_BUFFER, None);
-            Ok(Self { vao, triangle })
-        }
+        let (vao, triangle) = corner_array(gl, &[-1.0, -1.0, 3.0, -1.0, -1.0, 3.0])?;
+        Ok(Self { vao, triangle })
     }
 
     /// Draw one frame into `target` (does not wait for the GPU).
@@ -141,12 +149,17 @@ impl Renderer {
             if colour_only {
                 gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::NONE]);
             }
-            gl.bind_vertex_array(Some(self.vao));
-            let locations = [
-                program.location(gl, "uQuads"),
-                program.location(gl, "uQuadRects"),
-            ];
-            super::program::draw_covering(gl, locations, f.quads);
+            if let Some((corners, _)) = program.corners.filter(|_| whole) {
+                gl.bind_vertex_array(Some(corners));
+                gl.draw_arrays(glow::TRIANGLES, 0, 6);
+            } else {
+                gl.bind_vertex_array(Some(self.vao));
+                let locations = [
+                    program.location(gl, "uQuads"),
+                    program.location(gl, "uQuadRects"),
+                ];
+                super::program::draw_covering(gl, locations, f.quads);
+            }
             if colour_only {
                 gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::COLOR_ATTACHMENT1]);
             }

@@ -97,6 +97,12 @@ pub fn build_programs(gl: &glow::Context, assembly: &Assembly) -> Result<Program
         .next()
         .ok_or_else(|| marchlab_gpu::GlError::new("the programs", "none was built"))?;
     program.passes.extend(built);
+    if let Some(corners) = &assembly.corners {
+        if let Err(e) = program.set_corners(gl, corners) {
+            program.delete(gl);
+            return Err(e.into());
+        }
+    }
     Ok(program)
 }
 

@@ -48,6 +48,8 @@ pub(crate) struct Inputs {
     pub audio: Vec<(String, bool, usize)>,
     /// Render targets drawn in order, the last the output (ISF's `PASSES`).
     pub targets: Vec<marchlab_shader::dialects::isf::Pass>,
+    /// The two triangles the home draws with (see [`Assembly::corners`]).
+    pub corners: Option<[f32; 12]>,
 }
 
 /// What a home draws besides its file's program.
@@ -312,6 +314,7 @@ fn finish(
         channel_names: slots.names,
         late_buffers: slots.late,
         prepass,
+        corners: inputs.corners,
     })
 }
 

@@ -115,6 +115,9 @@ pub struct Assembly {
     pub late_buffers: [bool; 4],
     /// The cone pre-pass program's source (marcher feature `cone_prepass`).
     pub prepass: Option<Assembled>,
+    /// The two triangles the home draws its image with, in its vertex order (clip-space x, y
+    /// pairs); `None`: marchlab's full-screen triangle.
+    pub corners: Option<[f32; 12]>,
 }
 
 impl Assembly {

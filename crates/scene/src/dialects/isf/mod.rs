@@ -14,6 +14,12 @@ use super::{Drawn, HomeFile, Inputs};
 use crate::error::SceneError;
 use crate::scene::SceneConfig;
 
+/// The reference renderer's two triangles, in its order (ISFGLProgram's `bindVertices`):
+/// a `.vs` computing per vertex, or a hash of `isf_FragNormCoord`'s last bit, sees them.
+const QUAD: [f32; 12] = [
+    -1.0, -1.0, 1.0, -1.0, -1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0, 1.0,
+];
+
 /// ISF's home.
 pub(crate) struct Isf;
 
@@ -39,6 +45,7 @@ impl super::Home for Isf {
         inputs.audio = isf.audio_inputs();
         inputs.preamble = Some(isf.preamble.clone());
         inputs.targets = isf.passes;
+        inputs.corners = Some(QUAD);
         Ok(())
     }
 

@@ -80,6 +80,7 @@ pub(crate) fn project_assembly(
         channel_names: Default::default(),
         late_buffers: [false; 4],
         prepass: None,
+        corners: None,
     })
 }
 

@@ -1,0 +1,165 @@
+//! Public ISF files, not ours: every `.fs` that ISF's reference renderer ships
+//! (interactive-shader-format 2.9.0 from npm: its examples, VIDVOX's, and its test assets),
+//! run by marchlab as the file is, with its DEFAULTs and a given test image for every image
+//! input (the package's own `tycho.png`, scaled down), against the reference renderer in
+//! headless Chromium on the same driver at two times. The one file the package ships broken
+//! (`bad-metadata.fs`, a missing comma) is refused by both, marchlab at its line.
+
+#[path = "common/browser.rs"]
+mod browser;
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use marchlab_render::engine::{FrameClock, RenderRequest};
+use marchlab_scene::scene::SceneConfig;
+use marchlab_shader::dialects::isf::{parse, Kind};
+use serde_json::json;
+
+/// The package's folder in the checkout (installed by `.ci/run`).
+fn package() -> PathBuf {
+    let dir = common::root().join("node_modules/interactive-shader-format");
+    assert!(
+        dir.join("package.json").is_file(),
+        "{}: install ISF's reference renderer as .ci/run does (npm install interactive-shader-format@2.9.0)",
+        dir.display()
+    );
+    dir
+}
+
+/// Every `.fs` the package ships, sorted.
+fn corpus(package: &Path) -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    for sub in ["examples", "tests/assets"] {
+        for e in std::fs::read_dir(package.join(sub)).expect("a package folder") {
+            let p = e.expect("entry").path();
+            if p.extension().is_some_and(|x| x == "fs") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    files
+}
+
+/// The package's picture scaled to 160 x 102 (its aspect) and laid over a gradient, opaque:
+/// a PNG for marchlab, its bytes (top row first) for the page. Opaque because the page hands
+/// a picture over through a 2D canvas, which keeps colour premultiplied: where the picture is
+/// transparent its colour would be lost there (and only there; an ISF host loading the PNG
+/// keeps it), and a filter reading `rgb` alone would see another picture.
+fn test_image(package: &Path, dir: &Path) -> (PathBuf, serde_json::Value) {
+    let mut img = image::open(package.join("examples/tycho.png"))
+        .expect("tycho.png")
+        .resize_exact(160, 102, image::imageops::FilterType::Triangle)
+        .to_rgba8();
+    for (x, y, p) in img.enumerate_pixels_mut() {
+        let a = u32::from(p[3]);
+        let under = [x * 255 / 159, 90, y * 255 / 101];
+        for c in 0..3 {
+            p[c] = ((u32::from(p[c]) * a + under[c] * (255 - a)) / 255) as u8;
+        }
+        p[3] = 255;
+    }
+    let path = dir.join("tycho_small.png");
+    img.save(&path).expect("png");
+    let page =
+        json!({"width": img.width(), "height": img.height(), "pixels": browser::hex(img.as_raw())});
+    (path, page)
+}
+
+#[test]
+fn the_reference_renderers_own_files_give_its_picture() {
+    let package = package();
+    let files = corpus(&package);
+    assert!(files.len() >= 15, "{files:?}");
+    let dir = tempfile::tempdir().expect("dir");
+    let (picture, picture_page) = test_image(&package, dir.path());
+    let (_ctx, mut engine) = common::engine();
+    let project = common::project();
+    let (mut shaders, mut wants) = (Vec::new(), Vec::new());
+    let mut refused = Vec::new();
+    for file in &files {
+        let stem = file
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .into_owned();
+        let code = std::fs::read_to_string(file).expect("read");
+        let vertex = std::fs::read_to_string(file.with_extension("vs")).ok();
+        let mut config = SceneConfig::from_shader(file);
+        let header = match parse(&code) {
+            Ok(h) => h,
+            Err(e) => {
+                // Refused before anything is drawn, at its line: the page must refuse it too.
+                let said = config
+                    .assemble(&project)
+                    .expect_err("a broken header")
+                    .to_string();
+                assert!(said.contains(&format!("{stem}.fs:{}:", e.line)), "{said}");
+                refused.push((stem.clone(), code.clone(), said));
+                continue;
+            }
+        };
+        let mut images = serde_json::Map::new();
+        for input in &header.inputs {
+            if matches!(input.kind, Kind::Image) {
+                config.images.push((input.name.clone(), picture.clone()));
+                images.insert(input.name.clone(), picture_page.clone());
+            }
+        }
+        // A file with passes: the reference renderer shows marchlab's frame N at its N+1.
+        let draws = if header.passes.len() > 1 { 2 } else { 1 };
+        for time in [0.6, 2.3] {
+            let name = format!("{stem} at {time} s");
+            config.time = time;
+            engine.load(&project, &config).expect(&name);
+            let request =
+                RenderRequest::new(common::W, common::H).clock(FrameClock::of_sequence(0, 60.0));
+            let image = engine.render(&config, &request).expect(&name);
+            wants.push((name.clone(), image.color));
+            shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "images": images, "draws": draws, "vertex": vertex}));
+        }
+    }
+    assert_eq!(
+        refused.iter().map(|r| r.0.as_str()).collect::<Vec<_>>(),
+        ["bad-metadata"],
+        "the package ships one broken file"
+    );
+    for (stem, code, _) in &refused {
+        shaders.push(json!({"name": stem, "code": code, "width": 8, "height": 8, "time": 0.0}));
+    }
+    let result = browser::run_isf(dir.path(), &shaders);
+    let theirs = result["results"].as_array().expect("results");
+    for (stem, _, said) in &refused {
+        let r = theirs
+            .iter()
+            .find(|r| r["name"] == stem.as_str())
+            .expect(stem);
+        assert!(
+            r["error"].is_string(),
+            "{stem}: the reference renderer drew it; marchlab said {said}"
+        );
+    }
+    let drawn: Vec<serde_json::Value> = theirs
+        .iter()
+        .filter(|r| !refused.iter().any(|(s, _, _)| r["name"] == s.as_str()))
+        .cloned()
+        .collect();
+    if std::env::var_os("MARCHLAB_DUMP").is_some() {
+        for (name, ours) in &wants {
+            let r = drawn
+                .iter()
+                .find(|r| r["name"] == name.as_str())
+                .expect("drawn");
+            let theirs = browser::unhex(r["pixels"].as_str().unwrap_or(""));
+            for (what, px) in [("ours", ours.clone()), ("theirs", theirs)] {
+                if let Some(img) = image::RgbaImage::from_raw(common::W, common::H, px) {
+                    img.save(format!("/tmp/dump_{}_{what}.png", name.replace(' ', "_")))
+                        .expect("dump");
+                }
+            }
+        }
+    }
+    let result = json!({"webgl2": result["webgl2"], "results": drawn});
+    browser::assert_same_pictures(&result, &wants);
+}
