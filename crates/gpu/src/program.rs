@@ -140,9 +140,11 @@ pub struct Program {
     /// GLSL ES 1.00 (a glslCanvas shader): one output, `gl_FragColor`, so it is drawn into
     /// the colour attachment only (the stats stay 0: no evaluations are counted).
     pub es1: bool,
-    /// The two triangles its home draws the image with, in its vertex order (set by
-    /// [`Program::set_corners`]); `None`: the full-screen triangle.
-    pub corners: Option<(glow::VertexArray, glow::Buffer)>,
+    /// A buffer of the two triangles its home draws the image with, in its vertex order (set
+    /// by [`Program::set_corners`]; a buffer, not a vertex array, since a buffer is shared
+    /// with the context that draws and a vertex array is not); `None`: the full-screen
+    /// triangle.
+    pub corners: Option<glow::Buffer>,
     locations: HashMap<String, Option<glow::UniformLocation>>,
 }
 
@@ -275,12 +277,9 @@ impl Program {
         for p in self.passes {
             p.delete(gl);
         }
-        if let Some((vao, buffer)) = self.corners {
+        if let Some(buffer) = self.corners {
             // SAFETY: ours and unbound.
-            unsafe {
-                gl.delete_vertex_array(vao);
-                gl.delete_buffer(buffer);
-            }
+            unsafe { gl.delete_buffer(buffer) };
         }
         // SAFETY: the program is ours and no longer used.
         unsafe { gl.delete_program(self.raw) };
@@ -299,7 +298,16 @@ impl Program {
         for p in &mut self.passes {
             p.set_corners(gl, corners)?;
         }
-        self.corners = Some(super::renderer::corner_array(gl, corners)?);
+        let err = |e| super::GlError::new("the corners' buffer", e);
+        // SAFETY: a buffer on the current context, unbound after.
+        unsafe {
+            let buffer = gl.create_buffer().map_err(err)?;
+            gl.bind_buffer(glow::ARRAY_BUFFER, Some(buffer));
+            let bytes: Vec<u8> = corners.iter().flat_map(|v| v.to_ne_bytes()).collect();
+            gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
+            gl.bind_buffer(glow::ARRAY_BUFFER, None);
+            self.corners = Some(buffer);
+        }
         Ok(())
     }
 }

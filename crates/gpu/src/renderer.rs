@@ -88,34 +88,25 @@ pub struct Renderer {
     triangle: glow::Buffer,
 }
 
-/// A vertex array whose one buffer holds `corners` at [`super::program::POSITION_ATTRIBUTE`].
-pub(crate) fn corner_array(
-    gl: &glow::Context,
-    corners: &[f32],
-) -> Result<(glow::VertexArray, glow::Buffer), super::GlError> {
-    let err = |e| super::GlError::new("the vertex array", e);
-    // SAFETY: a vertex array and its buffer on the current context, unbound after.
-    unsafe {
-        let vao = gl.create_vertex_array().map_err(err)?;
-        let buffer = gl.create_buffer().map_err(err)?;
-        gl.bind_vertex_array(Some(vao));
-        gl.bind_buffer(glow::ARRAY_BUFFER, Some(buffer));
-        let bytes: Vec<u8> = corners.iter().flat_map(|v| v.to_ne_bytes()).collect();
-        gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
-        let at = super::program::POSITION_ATTRIBUTE;
-        gl.vertex_attrib_pointer_f32(at, 2, glow::FLOAT, false, 0, 0);
-        gl.enable_vertex_attrib_array(at);
-        gl.bind_vertex_array(None);
-        gl.bind_buffer(glow::ARRAY_BUFFER, None);
-        Ok((vao, buffer))
-    }
-}
-
 impl Renderer {
     /// Create on the current context.
     pub fn new(gl: &glow::Context) -> Result<Self, super::GlError> {
-        let (vao, triangle) = corner_array(gl, &[-1.0, -1.0, 3.0, -1.0, -1.0, 3.0])?;
-        Ok(Self { vao, triangle })
+        let err = |e| super::GlError::new("the vertex array", e);
+        // SAFETY: a vertex array and its buffer on the current context.
+        unsafe {
+            let vao = gl.create_vertex_array().map_err(err)?;
+            let triangle = gl.create_buffer().map_err(err)?;
+            gl.bind_vertex_array(Some(vao));
+            gl.bind_buffer(glow::ARRAY_BUFFER, Some(triangle));
+            let corners: [f32; 6] = [-1.0, -1.0, 3.0, -1.0, -1.0, 3.0];
+            let bytes: Vec<u8> = corners.iter().flat_map(|v| v.to_ne_bytes()).collect();
+            gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
+            point_at(gl, triangle);
+            gl.enable_vertex_attrib_array(super::program::POSITION_ATTRIBUTE);
+            gl.bind_vertex_array(None);
+            gl.bind_buffer(glow::ARRAY_BUFFER, None);
+            Ok(Self { vao, triangle })
+        }
     }
 
     /// Draw one frame into `target` (does not wait for the GPU).
@@ -149,11 +140,12 @@ impl Renderer {
             if colour_only {
                 gl.draw_buffers(&[glow::COLOR_ATTACHMENT0, glow::NONE]);
             }
-            if let Some((corners, _)) = program.corners.filter(|_| whole) {
-                gl.bind_vertex_array(Some(corners));
+            gl.bind_vertex_array(Some(self.vao));
+            if let Some(corners) = program.corners.filter(|_| whole) {
+                point_at(gl, corners);
                 gl.draw_arrays(glow::TRIANGLES, 0, 6);
+                point_at(gl, self.triangle);
             } else {
-                gl.bind_vertex_array(Some(self.vao));
                 let locations = [
                     program.location(gl, "uQuads"),
                     program.location(gl, "uQuadRects"),
@@ -180,6 +172,20 @@ impl Renderer {
             gl.delete_vertex_array(self.vao);
             gl.delete_buffer(self.triangle);
         }
+    }
+}
+
+/// The bound vertex array's position attribute reads (x, y) pairs from `buffer`.
+///
+/// # Safety
+/// A vertex array is bound on the current context, and `buffer` is of it (or shared with it).
+unsafe fn point_at(gl: &glow::Context, buffer: glow::Buffer) {
+    // SAFETY: as the caller promised.
+    unsafe {
+        gl.bind_buffer(glow::ARRAY_BUFFER, Some(buffer));
+        let at = super::program::POSITION_ATTRIBUTE;
+        gl.vertex_attrib_pointer_f32(at, 2, glow::FLOAT, false, 0, 0);
+        gl.bind_buffer(glow::ARRAY_BUFFER, None);
     }
 }
 
