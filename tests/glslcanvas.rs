@@ -70,7 +70,7 @@ fn a_corpus_folder_gives_glslcanvass_picture() {
     let files = shader_files(&folder);
     assert!(!files.is_empty(), "no .frag files in {folder}");
     let dir = tempfile::tempdir().expect("dir");
-    let (shaders, wants) = rendered(&files, "note: read as glslCanvas", true);
+    let (shaders, wants) = rendered_with(&files, "note: read as glslCanvas", true, true);
     let result = browser::run_glslcanvas(dir.path(), &shaders);
     let psnrs = browser::psnrs(&result, &wants);
     let good = psnrs.iter().filter(|(_, db)| *db >= 40.0).count();
@@ -109,6 +109,16 @@ fn rendered(
     files: &[std::path::PathBuf],
     note: &str,
     load_frame: bool,
+) -> (Vec<serde_json::Value>, Vec<(String, Vec<u8>)>) {
+    rendered_with(files, note, load_frame, false)
+}
+
+/// [`rendered`], where `flat_ok` lets a picture be one colour (a public file may be).
+fn rendered_with(
+    files: &[std::path::PathBuf],
+    note: &str,
+    load_frame: bool,
+    flat_ok: bool,
 ) -> (Vec<serde_json::Value>, Vec<(String, Vec<u8>)>) {
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
@@ -153,7 +163,9 @@ fn rendered(
             // A picture, not a blank both hosts could agree on (the demo's ripples, with no
             // mouse to start them, settle to one colour by 2.3 s: its 0.6 s frame is the picture).
             assert!(
-                common::luminance_spread(&image) > 5.0 || (stem == "buffers_demo" && time > 2.0),
+                flat_ok
+                    || common::luminance_spread(&image) > 5.0
+                    || (stem == "buffers_demo" && time > 2.0),
                 "{name}: a flat image"
             );
             wants.push((name.clone(), image.color));

@@ -225,8 +225,12 @@ fn midi_moves_controls_learns_switches_presets_and_drives_the_tempo() {
     assert_eq!(app.cmd("quit"), "ok");
 }
 
-/// The pixel at the middle of a control the overlay drew (`ui-rect`'s answer).
+/// The pixel at the middle of a control the overlay drew (`ui-rect`'s answer), asked after
+/// two more frames, so the layout is the one the last change made (a binding's label
+/// widens its button and can move the rows after it).
 fn middle_of(app: &mut App, control: &str) -> (String, String) {
+    let waited = app.cmd("wait-frames 2 10");
+    assert!(waited.starts_with("ok frames="), "{waited}");
     let a = app.cmd(&format!("ui-rect {control}"));
     let n = |k: &str| -> f64 {
         field(&a, k)
@@ -235,6 +239,15 @@ fn middle_of(app: &mut App, control: &str) -> (String, String) {
     };
     let (x, y) = (n("x") + n("w") / 2.0, n("y") + n("h") / 2.0);
     (format!("{x:.0}"), format!("{y:.0}"))
+}
+
+/// Move the pointer onto (`x`, `y`) of `window`, let a frame see it there (as a hand
+/// arrives before it presses), then click.
+fn point_then_click(app: &mut App, hands: &wm::Hands, window: &str, x: &str, y: &str) {
+    hands.xdotool(&["mousemove", "--window", window, x, y]);
+    let waited = app.cmd("wait-frames 1 10");
+    assert!(waited.starts_with("ok frames="), "{waited}");
+    hands.xdotool(&["click", "1"]);
 }
 
 #[test]
@@ -261,8 +274,7 @@ fn the_panels_midi_button_clicked_arms_learning_and_the_next_knob_binds() {
     let hands = wm::Hands::new(&x.display);
     let window = hands.window("marchlab");
     let (px, py) = middle_of(&mut app, "midi:uGlow");
-    hands.xdotool(&["mousemove", "--window", &window, &px, &py]);
-    hands.xdotool(&["click", "1"]);
+    point_then_click(&mut app, &hands, &window, &px, &py);
     let mut a = String::new();
     hands.until("the click arms uGlow", || {
         a = app.cmd("midi");
@@ -277,8 +289,7 @@ fn the_panels_midi_button_clicked_arms_learning_and_the_next_knob_binds() {
     assert!(near(pixel(&mut app, tmp.path(), "clicked.png")[1], 1.0));
     // A second click on an armed button cancels: armed again, then clicked off.
     let (px, py) = middle_of(&mut app, "midi:uBlend");
-    hands.xdotool(&["mousemove", "--window", &window, &px, &py]);
-    hands.xdotool(&["click", "1"]);
+    point_then_click(&mut app, &hands, &window, &px, &py);
     hands.until("the click arms uBlend", || {
         app.cmd("midi").contains("learn=uBlend")
     });
