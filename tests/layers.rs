@@ -1,6 +1,6 @@
 //! The module graph (issue 44's "one place for dialects"): inside each crate, no two
 //! top-level modules depend on each other, whether directly or round a longer loop, and the
-//! window and the CLI never branch on a dialect's name. Read from the sources: a
+//! window, the CLI, the renderer and the language server never branch on a dialect's name. Read from the sources: a
 //! `crate::NAME` path in any file of module `M` is an edge from `M` to `NAME`.
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -218,15 +218,14 @@ fn no_crate_has_a_loop_between_its_top_level_modules() {
 }
 
 #[test]
-fn only_the_dialects_and_the_lsp_name_a_dialect() {
-    // The window, the CLI and the renderer ask a dialect's home; they never match on one.
+fn only_the_dialects_name_a_dialect() {
+    // The window, the CLI, the renderer and the LSP ask a dialect's home; they never match on one.
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut named = Vec::new();
     for src in crate_sources() {
         for f in rust_files(&src) {
             let rel = f.strip_prefix(root).expect("under the root");
-            let home = rel.components().any(|c| c.as_os_str() == "dialects")
-                || rel.starts_with("crates/lsp");
+            let home = rel.components().any(|c| c.as_os_str() == "dialects");
             let text = std::fs::read_to_string(&f).expect("read a source file");
             let variant = text
                 .match_indices("Dialect::")
