@@ -21,8 +21,20 @@ fn glslcanvas_shaders_give_glslcanvass_picture_at_two_times() {
     let dir = tempfile::tempdir().expect("dir");
     let files = shader_files("tests/browser/glslcanvas");
     assert!(files.len() >= 5, "{files:?}");
-    let (shaders, wants) = rendered(&files, "note: read as glslCanvas", true);
+    let (mut shaders, mut wants) = rendered(&files, "note: read as glslCanvas", true);
+    // `MARCHLAB_CORPUS=DIR`: every `.frag` there too (The Book of Shaders' examples, as a user
+    // has them; not in any package CI can fetch), one-colour pictures allowed, and a count.
+    if let Ok(folder) = std::env::var("MARCHLAB_CORPUS") {
+        let corpus = shader_files(&folder);
+        assert!(!corpus.is_empty(), "no .frag files in {folder}");
+        let (more, more_wants) = rendered_with(&corpus, "note: read as glslCanvas", true, true);
+        shaders.extend(more);
+        wants.extend(more_wants);
+    }
     let result = browser::run_glslcanvas(dir.path(), &shaders);
+    let psnrs = browser::psnrs(&result, &wants);
+    let good = psnrs.iter().filter(|(_, db)| *db >= 40.0).count();
+    eprintln!("{good} of {} pictures at >= 40 dB", psnrs.len());
     browser::assert_same_pictures(&result, &wants);
 }
 
@@ -57,29 +69,6 @@ fn glslcanvass_own_buffers_demo_gives_its_picture() {
     let (shaders, wants) = rendered(&[file], "note: read as glslCanvas", true);
     let result = browser::run_glslcanvas(dir.path(), &shaders);
     browser::assert_same_pictures(&result, &wants);
-}
-
-/// A measurement, not a check CI can run: every `.frag` in the folder `MARCHLAB_CORPUS` names
-/// (The Book of Shaders' examples, as a user has them) against glslCanvas, with the count
-/// that give its picture. `MARCHLAB_CORPUS=DIR cargo test --release --test glslcanvas --
-/// --ignored --nocapture`.
-#[test]
-#[ignore = "needs a folder of public glslCanvas files in MARCHLAB_CORPUS"]
-fn a_corpus_folder_gives_glslcanvass_picture() {
-    let folder = std::env::var("MARCHLAB_CORPUS").expect("MARCHLAB_CORPUS=DIR");
-    let files = shader_files(&folder);
-    assert!(!files.is_empty(), "no .frag files in {folder}");
-    let dir = tempfile::tempdir().expect("dir");
-    let (shaders, wants) = rendered_with(&files, "note: read as glslCanvas", true, true);
-    let result = browser::run_glslcanvas(dir.path(), &shaders);
-    let psnrs = browser::psnrs(&result, &wants);
-    let good = psnrs.iter().filter(|(_, db)| *db >= 40.0).count();
-    eprintln!(
-        "{}\n{good} of {} pictures at >= 40 dB",
-        browser::report(&psnrs),
-        psnrs.len()
-    );
-    assert_eq!(good, psnrs.len(), "{}", browser::report(&psnrs));
 }
 
 #[test]

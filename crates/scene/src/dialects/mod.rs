@@ -31,6 +31,8 @@ pub(crate) struct HomeFile<'a> {
     pub entry: &'a Path,
     /// Its text.
     pub text: &'a str,
+    /// The editor's unsaved texts, for the other files the home reads.
+    pub unsaved: &'a marchlab_shader::Unsaved,
 }
 
 /// What a home's file binds and how its program is wrapped, gathered before it is assembled.
@@ -50,13 +52,6 @@ pub(crate) struct Inputs {
     pub targets: Vec<marchlab_shader::dialects::isf::Pass>,
     /// The two triangles the home draws with (see [`Assembly::corners`]).
     pub corners: Option<[f32; 12]>,
-}
-
-/// What a home draws besides its file's program.
-#[derive(Default)]
-pub(crate) struct Drawn {
-    /// Buffer passes and the channels every program reads.
-    pub slots: Slots,
     /// A vertex stage of the home's own (ISF's `.vs`).
     pub vertex: Option<(String, SourceMap)>,
 }
@@ -82,16 +77,14 @@ pub(crate) trait Home: Sync {
         Ok(())
     }
 
-    /// Passes: what else `file` draws once its program is assembled with `opts`.
+    /// Passes: the buffers `file` draws besides its program, assembled with `opts`.
     fn passes(
         &self,
         _file: &HomeFile,
-        _inputs: &Inputs,
         _opts: &AssembleOptions,
-        _config: &SceneConfig,
         _reads: &mut Reads,
-    ) -> Result<Drawn, SceneError> {
-        Ok(Drawn::default())
+    ) -> Result<Slots, SceneError> {
+        Ok(Slots::default())
     }
 
     /// What `word` is in a file of this home whose text is `text` (the language server's
@@ -187,6 +180,7 @@ pub(crate) fn assemble_file(
     let file = HomeFile {
         entry: &entry,
         text: &text,
+        unsaved: &config.unsaved,
     };
     home.inputs(&file, &mut inputs, reads)?;
     // A picture given with `--image` or beside the file is watched as the shader is.
@@ -215,9 +209,9 @@ pub(crate) fn assemble_file(
     let (assembled, shader_reads) = assemble_traced(&entry, &opts);
     reads.merge(shader_reads);
     let mut assembled = assembled?;
-    let drawn = home.passes(&file, &inputs, &opts, config, reads)?;
-    if drawn.vertex.is_some() {
-        assembled.vertex = drawn.vertex;
+    let slots = home.passes(&file, &opts, reads)?;
+    if let Some(vertex) = inputs.vertex.take() {
+        assembled.vertex = Some(vertex);
     }
     let prepass = if config.marcher.contains(&Marcher::ConePrepass) {
         let mut pre = opts.clone();
@@ -227,7 +221,7 @@ pub(crate) fn assemble_file(
         None
     };
     check_entry(&entry, &assembled, &opts)?;
-    finish(config, entry, assembled, inputs, drawn.slots, prepass, note)
+    finish(config, entry, assembled, inputs, slots, prepass, note)
 }
 
 /// A program without `main` is an error at its file (`mainImag`: asked about the name).

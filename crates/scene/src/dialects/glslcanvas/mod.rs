@@ -11,9 +11,8 @@ use std::path::Path;
 use marchlab_shader::dialects::Dialect;
 use marchlab_shader::{AssembleOptions, Reads};
 
-use super::{Drawn, HomeFile, Inputs};
+use super::{HomeFile, Inputs, Slots};
 use crate::error::SceneError;
-use crate::scene::SceneConfig;
 
 /// glslCanvas's home.
 pub(crate) struct GlslCanvas;
@@ -40,16 +39,10 @@ impl super::Home for GlslCanvas {
     fn passes(
         &self,
         file: &HomeFile,
-        _inputs: &Inputs,
         opts: &AssembleOptions,
-        _config: &SceneConfig,
         reads: &mut Reads,
-    ) -> Result<Drawn, SceneError> {
-        let slots = passes::canvas_passes(file.entry, file.text, opts, reads)?.unwrap_or_default();
-        Ok(Drawn {
-            slots,
-            vertex: None,
-        })
+    ) -> Result<Slots, SceneError> {
+        Ok(passes::canvas_passes(file.entry, file.text, opts, reads)?.unwrap_or_default())
     }
 
     fn hover(&self, text: &str, word: &str) -> Option<String> {

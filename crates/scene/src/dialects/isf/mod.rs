@@ -8,11 +8,10 @@ mod words;
 use std::path::Path;
 
 use marchlab_shader::dialects::Dialect;
-use marchlab_shader::{AssembleOptions, Reads};
+use marchlab_shader::Reads;
 
-use super::{Drawn, HomeFile, Inputs};
+use super::{HomeFile, Inputs};
 use crate::error::SceneError;
-use crate::scene::SceneConfig;
 
 /// The reference renderer's two triangles, in its order (ISFGLProgram's `bindVertices`):
 /// a `.vs` computing per vertex, or a hash of `isf_FragNormCoord`'s last bit, sees them.
@@ -44,25 +43,10 @@ impl super::Home for Isf {
         inputs.isf_textures = true;
         inputs.audio = isf.audio_inputs();
         inputs.preamble = Some(isf.preamble.clone());
+        inputs.vertex = isf_vertex(file.entry, &isf, file.unsaved, reads);
         inputs.targets = isf.passes;
         inputs.corners = Some(QUAD);
         Ok(())
-    }
-
-    fn passes(
-        &self,
-        file: &HomeFile,
-        _inputs: &Inputs,
-        _opts: &AssembleOptions,
-        config: &SceneConfig,
-        reads: &mut Reads,
-    ) -> Result<Drawn, SceneError> {
-        // The header parsed again (it did before the file was assembled): its vertex wrap.
-        let isf = isf_header(file.entry, file.text)?;
-        Ok(Drawn {
-            slots: Default::default(),
-            vertex: isf_vertex(file.entry, &isf, &config.unsaved, reads),
-        })
     }
 
     fn hover(&self, text: &str, word: &str) -> Option<String> {
