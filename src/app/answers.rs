@@ -416,10 +416,11 @@ impl Session {
         let (evals, steps) = self.stats.evals_steps.unwrap_or((0.0, 0.0));
         let (evals, steps) = (z(evals), z(steps));
         format!(
-            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={} top_up={:.2} sdf_counters={} taa={}",
+            "ok fps={:.1} frame_ms={:.2} median_ms={:.2} p95_ms={:.2} max_ms={:.2} max_compile_frame_ms={:.2} gpu_ms={gpu} compile_ms={:.0} evals_per_pixel={evals:.1} steps_per_pixel={steps:.1} frames={} reloads={} cached_programs={} prefetch_pending={} scale={:.3} samples={} bands={} idle={} top_up={:.2} sdf_counters={} taa={}",
             if span.is_finite() && span > 0.0 { 1.0 / span } else { 0.0 },
             z(recent.last().copied().unwrap_or(0.0)),
             z(s.median_ms),
+            z(s.p95_ms),
             z(s.max_ms),
             self.stats.max_compile_frame_ms,
             self.builds.compile_ms,

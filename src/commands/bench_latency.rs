@@ -66,13 +66,16 @@ pub fn run(args: &BenchLatencyArgs) -> Result<ExitCode> {
     let fps = rig.win.ask("fps")?;
     let _ = rig.win.ask("quit");
     let _ = rig.win.child().wait();
-    let frame_ms = field(&fps, "median_ms")
-        .and_then(|v| v.parse::<f64>().ok())
-        .unwrap_or(f64::NAN);
+    let figure = |name: &str| {
+        field(&fps, name)
+            .and_then(|v| v.parse::<f64>().ok())
+            .unwrap_or(f64::NAN)
+    };
+    let (frame_ms, p95_frame_ms) = (figure("median_ms"), figure("p95_ms"));
     let goal = frame_ms + args.budget_ms;
     let mut table = Table {
         header: vec![format!(
-            "{} events of each kind, sent at random moments, interleaved; preset {} at {}x{}, budget {} ms, median frame {frame_ms:.1} ms; JACK cycles of {} frames at 48 kHz; goal: p95 at most one frame plus the budget ({goal:.1} ms)",
+            "{} events of each kind, sent at random moments, interleaved; preset {} at {}x{}, budget {} ms, median frame {frame_ms:.1} ms (p95 {p95_frame_ms:.1} ms, the last 5 s); JACK cycles of {} frames at 48 kHz; goal: p95 at most one frame plus the budget ({goal:.1} ms)",
             args.events, args.preset, args.size.0, args.size.1, args.budget_ms, args.jack_period
         )],
         rows: Vec::new(),

@@ -9,4 +9,5 @@ pub mod export_check;
 pub mod inspect;
 pub mod progressive;
 pub mod refine;
+pub mod scale;
 pub mod temporal;

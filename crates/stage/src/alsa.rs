@@ -43,19 +43,56 @@ pub struct Pcm {
 // The handle is used by one thread at a time (the feeder owns it).
 unsafe impl Send for Pcm {}
 
+/// Why a stream did not open: the library or device is not there, or the device refused
+/// the parameters (another buffer time may do).
+enum OpenError {
+    Open(String),
+    Params(String),
+}
+
+impl From<String> for OpenError {
+    fn from(e: String) -> Self {
+        Self::Open(e)
+    }
+}
+
+impl OpenError {
+    fn text(self) -> String {
+        match self {
+            Self::Open(e) | Self::Params(e) => e,
+        }
+    }
+}
+
 impl Pcm {
     /// ALSA's `name` PCM for playback at `rate` Hz stereo, with about `latency_us` of
     /// buffering; the error says why there is none.
     pub fn open(name: &str, rate: u32, latency_us: u32) -> Result<Self, String> {
-        Self::open_stream(name, STREAM_PLAYBACK, rate, latency_us)
+        Self::open_stream(name, STREAM_PLAYBACK, rate, latency_us).map_err(OpenError::text)
     }
 
-    /// ALSA's `name` PCM for capture at `rate` Hz stereo.
-    pub fn open_capture(name: &str, rate: u32, latency_us: u32) -> Result<Self, String> {
-        Self::open_stream(name, STREAM_CAPTURE, rate, latency_us)
+    /// ALSA's `name` PCM for capture at `rate` Hz stereo, with the first of `latencies_us`
+    /// the device accepts (ALSA's JACK plugin refuses some buffer times, depending on
+    /// JACK's cycle: at 64 frames it takes 15 ms and 30 ms, not 20 ms); the error is the
+    /// last refusal's.
+    pub fn open_capture(name: &str, rate: u32, latencies_us: &[u32]) -> Result<Self, String> {
+        let mut why = format!("no buffer time to try for ALSA {name}");
+        for latency_us in latencies_us {
+            match Self::open_stream(name, STREAM_CAPTURE, rate, *latency_us) {
+                Ok(pcm) => return Ok(pcm),
+                Err(OpenError::Params(e)) => why = e,
+                Err(OpenError::Open(e)) => return Err(e),
+            }
+        }
+        Err(why)
     }
 
-    fn open_stream(name: &str, stream: c_int, rate: u32, latency_us: u32) -> Result<Self, String> {
+    fn open_stream(
+        name: &str,
+        stream: c_int,
+        rate: u32,
+        latency_us: u32,
+    ) -> Result<Self, OpenError> {
         // SAFETY: loading libasound runs its initialisers, which have no preconditions.
         let lib = unsafe { libloading::Library::new("libasound.so.2") }
             .map_err(|e| format!("no ALSA library ({e})"))?;
@@ -90,7 +127,10 @@ impl Pcm {
         };
         let code = unsafe { open(&mut pcm, cname.as_ptr(), stream, mode) };
         if code < 0 || pcm.is_null() {
-            return Err(format!("cannot open ALSA {name}: {}", why(code)));
+            return Err(OpenError::Open(format!(
+                "cannot open ALSA {name}: {}",
+                why(code)
+            )));
         }
         // SAFETY: `pcm` is the open handle.
         let code = unsafe {
@@ -107,10 +147,11 @@ impl Pcm {
         if code < 0 {
             // SAFETY: closing the handle just opened.
             unsafe { close(pcm) };
-            return Err(format!(
-                "ALSA {name} refuses {rate} Hz stereo: {}",
+            return Err(OpenError::Params(format!(
+                "ALSA {name} refuses {rate} Hz stereo with {} ms of buffering: {}",
+                latency_us / 1000,
                 why(code)
-            ));
+            )));
         }
         Ok(Self {
             pcm,

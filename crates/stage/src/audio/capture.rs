@@ -18,6 +18,18 @@ const KEPT: usize = 4096;
 /// Frames read at a time (about 6 ms).
 const BLOCK: usize = 256;
 
+/// How much buffering the device is opened with, the first it accepts. ALSA hands a
+/// capture over a period (a quarter of the buffer) at a time, and through a rate converter
+/// (ALSA's `plug`) whole periods only: 5 ms periods reach the analysis each 5 ms, where
+/// 50 ms of buffering held an onset up to 12 ms longer on its way to the screen; a reading
+/// thread that only copies keeps up with them.
+const LATENCIES_US: [u32; 4] = [20_000, 15_000, 30_000, 50_000];
+
+/// How far ahead of real time reading may run before it is paced: a device faster than real
+/// time (ALSA's file plugin) is held back, while a live device whose clock runs a little
+/// fast is read as it delivers (pacing it would keep a backlog of old samples).
+const AHEAD: Duration = Duration::from_millis(50);
+
 /// What the capture thread shares with the window.
 #[derive(Debug, Default)]
 pub struct Shared {
@@ -96,7 +108,7 @@ fn say(shared: &Mutex<Shared>, line: String) {
 fn run(device: &str, shared: &Mutex<Shared>, stop: &AtomicBool) {
     let mut said_missing = false;
     while !stop.load(Ordering::Relaxed) {
-        match Pcm::open_capture(device, RATE, 50_000) {
+        match Pcm::open_capture(device, RATE, &LATENCIES_US) {
             Ok(mut pcm) => {
                 say(
                     shared,
@@ -136,7 +148,7 @@ const SILENT_FOR: Duration = Duration::from_secs(1);
 
 /// Read blocks until stopped (`None`) or the device fails or goes quiet for a second (why).
 /// A device that hands samples out faster than real time (ALSA's file plugin) is paced to
-/// real time, as a microphone is.
+/// real time, as a microphone is, once it is more than [`AHEAD`] in front.
 fn read_until_stopped(pcm: &mut Pcm, shared: &Mutex<Shared>, stop: &AtomicBool) -> Option<String> {
     let mut block = vec![[0i16; 2]; BLOCK];
     let started = Instant::now();
@@ -154,7 +166,7 @@ fn read_until_stopped(pcm: &mut Pcm, shared: &Mutex<Shared>, stop: &AtomicBool) 
         last_data = Instant::now();
         read += n as u64;
         let due = Duration::from_secs_f64(read as f64 / f64::from(RATE));
-        if let Some(wait) = due.checked_sub(started.elapsed()) {
+        if let Some(wait) = due.checked_sub(started.elapsed() + AHEAD) {
             std::thread::sleep(wait);
         }
         let Ok(mut s) = shared.lock() else {
