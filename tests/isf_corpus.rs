@@ -4,6 +4,10 @@
 //! input (the package's own `tycho.png`, scaled down), against the reference renderer in
 //! headless Chromium on the same driver at two times. The one file the package ships broken
 //! (`bad-metadata.fs`, a missing comma) is refused by both, marchlab at its line.
+//!
+//! `MARCHLAB_CORPUS=DIR` adds every `.fs` there (with its `.vs`), as a user has them (VIDVOX's
+//! library is not in any package CI can fetch), and a count; files that need sound or the
+//! `IMPORTED` pictures they name (when those are not beside them) are set aside and named.
 
 #[path = "common/browser.rs"]
 mod browser;
@@ -31,15 +35,40 @@ fn package() -> PathBuf {
 fn corpus(package: &Path) -> Vec<PathBuf> {
     let mut files = Vec::new();
     for sub in ["examples", "tests/assets"] {
-        for e in std::fs::read_dir(package.join(sub)).expect("a package folder") {
-            let p = e.expect("entry").path();
-            if p.extension().is_some_and(|x| x == "fs") {
-                files.push(p);
-            }
-        }
+        files.extend(fs_files(&package.join(sub)));
     }
     files.sort();
     files
+}
+
+/// The `.fs` files in `dir`, sorted.
+fn fs_files(dir: &Path) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("a folder")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "fs"))
+        .collect();
+    files.sort();
+    files
+}
+
+/// Why a file of `MARCHLAB_CORPUS` is not drawn here, if it is not.
+fn set_aside(file: &Path, header: &marchlab_shader::dialects::isf::Isf) -> Option<String> {
+    if header
+        .inputs
+        .iter()
+        .any(|i| matches!(i.kind, Kind::Audio { .. }))
+    {
+        return Some("needs sound".into());
+    }
+    let dir = file.parent()?;
+    let missing: Vec<&str> = header
+        .imported
+        .iter()
+        .filter(|(_, path)| !dir.join(path).is_file())
+        .map(|(name, _)| name.as_str())
+        .collect();
+    (!missing.is_empty()).then(|| format!("its IMPORTED pictures are not beside it: {missing:?}"))
 }
 
 /// The package's picture scaled to 160 x 102 (its aspect) and laid over a gradient, opaque:
@@ -72,13 +101,24 @@ fn the_reference_renderers_own_files_give_its_picture() {
     let package = package();
     let files = corpus(&package);
     assert!(files.len() >= 15, "{files:?}");
+    let ours = files.len();
+    let mut files = files;
+    if let Ok(folder) = std::env::var("MARCHLAB_CORPUS") {
+        let more = fs_files(Path::new(&folder));
+        assert!(!more.is_empty(), "no .fs files in {folder}");
+        files.extend(more);
+    }
     let dir = tempfile::tempdir().expect("dir");
     let (picture, picture_page) = test_image(&package, dir.path());
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
     let (mut shaders, mut wants) = (Vec::new(), Vec::new());
     let mut refused = Vec::new();
-    for file in &files {
+    let mut ours_pictures = usize::MAX;
+    for (index, file) in files.iter().enumerate() {
+        if index == ours {
+            ours_pictures = wants.len();
+        }
         let stem = file
             .file_stem()
             .expect("stem")
@@ -100,6 +140,12 @@ fn the_reference_renderers_own_files_give_its_picture() {
                 continue;
             }
         };
+        if index >= ours {
+            if let Some(why) = set_aside(file, &header) {
+                eprintln!("{stem}: set aside: {why}");
+                continue;
+            }
+        }
         let mut images = serde_json::Map::new();
         for input in &header.inputs {
             if matches!(input.kind, Kind::Image) {
@@ -120,8 +166,17 @@ fn the_reference_renderers_own_files_give_its_picture() {
             shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "images": images, "draws": draws, "vertex": vertex}));
         }
     }
+    let package_refused: Vec<&str> = refused
+        .iter()
+        .filter(|r| {
+            files[..ours]
+                .iter()
+                .any(|f| f.file_stem().is_some_and(|s| s.to_string_lossy() == r.0))
+        })
+        .map(|r| r.0.as_str())
+        .collect();
     assert_eq!(
-        refused.iter().map(|r| r.0.as_str()).collect::<Vec<_>>(),
+        package_refused,
         ["bad-metadata"],
         "the package ships one broken file"
     );
@@ -140,11 +195,38 @@ fn the_reference_renderers_own_files_give_its_picture() {
             "{stem}: the reference renderer drew it; marchlab said {said}"
         );
     }
-    let drawn: Vec<serde_json::Value> = theirs
+    let mut drawn: Vec<serde_json::Value> = theirs
         .iter()
         .filter(|r| !refused.iter().any(|(s, _, _)| r["name"] == s.as_str()))
         .cloned()
         .collect();
+    // A file of the corpus the reference renderer refuses (WebGL 1 holds GLSL ES 1.00 to its
+    // appendix A's limits, which desktop ISF hosts do not) while marchlab draws it is named,
+    // not compared; every file the package ships must be drawn by both.
+    let corpus_names: Vec<String> = wants
+        .get(ours_pictures..)
+        .unwrap_or(&[])
+        .iter()
+        .map(|w| w.0.clone())
+        .collect();
+    let mut only_ours = Vec::new();
+    drawn.retain(|r| {
+        let name = r["name"].as_str().unwrap_or("");
+        match r["error"].as_str() {
+            Some(e) if corpus_names.iter().any(|n| n == name) => {
+                only_ours.push(format!(
+                    "{name}: drawn by marchlab, refused by the reference renderer: {}",
+                    e.lines().next().unwrap_or("")
+                ));
+                false
+            }
+            _ => true,
+        }
+    });
+    for line in &only_ours {
+        eprintln!("{line}");
+    }
+    wants.retain(|w| drawn.iter().any(|r| r["name"] == w.0.as_str()));
     if std::env::var_os("MARCHLAB_DUMP").is_some() {
         for (name, ours) in &wants {
             let r = drawn
@@ -161,5 +243,13 @@ fn the_reference_renderers_own_files_give_its_picture() {
         }
     }
     let result = json!({"webgl2": result["webgl2"], "results": drawn});
+    let psnrs = browser::psnrs(&result, &wants);
+    let good = psnrs.iter().filter(|(_, db)| *db >= 40.0).count();
+    eprintln!(
+        "{good} of {} pictures at >= 40 dB; {} files refused by both; {} pictures drawn by marchlab only",
+        psnrs.len(),
+        refused.len(),
+        only_ours.len()
+    );
     browser::assert_same_pictures(&result, &wants);
 }
