@@ -157,8 +157,19 @@ fn start(args: &BenchLatencyArgs) -> Result<Rig> {
     if a.starts_with("error") {
         bail!("{a} (give --control, a slider of the preset)");
     }
-    knobs.send(&[0xB0, 1, 64]);
-    ensure_ok(win.ask("wait-midi 1 20")?)?;
+    // jackd without realtime scheduling may drop a cycle's message (the bench counts those as
+    // lost); the one that proves the binding is sent again until one arrives.
+    let mut bound = false;
+    for _ in 0..5 {
+        knobs.send(&[0xB0, 1, 64]);
+        if win.ask("wait-midi 1 4")?.starts_with("ok") {
+            bound = true;
+            break;
+        }
+    }
+    if !bound {
+        bail!("the window never received the MIDI source's control change (5 tries); see `midi`");
+    }
     ensure_ok(win.ask("wait-audio 0.5 20")?)?;
     Ok(Rig {
         win,
