@@ -155,6 +155,16 @@ fn the_reference_renderers_own_files_give_its_picture() {
         }
         // A file with passes: the reference renderer shows marchlab's frame N at its N+1.
         let draws = if header.passes.len() > 1 { 2 } else { 1 };
+        if index >= ours {
+            // A corpus file marchlab will not compile is refused at its line, as a header that
+            // is not JSON is: the reference renderer must refuse it too.
+            if let Err(e) = engine.load(&project, &config) {
+                let said = e.to_string();
+                assert!(said.contains(&format!("{stem}.fs:")), "{said}");
+                refused.push((stem.clone(), code.clone(), said));
+                continue;
+            }
+        }
         for time in [0.6, 2.3] {
             let name = format!("{stem} at {time} s");
             config.time = time;
