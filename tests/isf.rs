@@ -2,7 +2,8 @@
 //! at its DEFAULT and set to other values, `isf_FragNormCoord`, `RENDERSIZE`, `TIME`, a v1
 //! file's `vv_FragNormCoord`, a hash and a loop, a filter reading an image input with each
 //! image function past its edges; passes into a target sized by expressions, a PERSISTENT
-//! feedback target, an IMPORTED image with IMG_SIZE, a `.vs` vertex stage) rendered by marchlab from the file as it
+//! feedback target, an IMPORTED image with IMG_SIZE, a `.vs` vertex stage, a version 2 file whose
+//! `.vs` uses version 1's names) rendered by marchlab from the file as it
 //! is and by ISF's reference renderer (interactive-shader-format 2.9.0 from npm) in headless
 //! Chromium on the same driver, at two times.
 

@@ -160,7 +160,10 @@ fn the_reference_renderers_own_files_give_its_picture() {
             // is not JSON is: the reference renderer must refuse it too.
             if let Err(e) = engine.load(&project, &config) {
                 let said = e.to_string();
-                assert!(said.contains(&format!("{stem}.fs:")), "{said}");
+                assert!(
+                    said.contains(&format!("{stem}.fs:")) || said.contains(&format!("{stem}.vs:")),
+                    "{said}"
+                );
                 refused.push((stem.clone(), code.clone(), said));
                 continue;
             }
