@@ -113,12 +113,11 @@ fn the_reference_renderers_own_files_give_its_picture() {
     let (_ctx, mut engine) = common::engine();
     let project = common::project();
     let (mut shaders, mut wants) = (Vec::new(), Vec::new());
-    let mut refused = Vec::new();
-    let mut ours_pictures = usize::MAX;
-    for (index, file) in files.iter().enumerate() {
-        if index == ours {
-            ours_pictures = wants.len();
-        }
+    // (stem, code, what marchlab said, from MARCHLAB_CORPUS)
+    let mut refused: Vec<(String, String, String, bool)> = Vec::new();
+    let mut corpus_pictures = Vec::new();
+    'files: for (index, file) in files.iter().enumerate() {
+        let from_corpus = index >= ours;
         let stem = file
             .file_stem()
             .expect("stem")
@@ -136,11 +135,11 @@ fn the_reference_renderers_own_files_give_its_picture() {
                     .expect_err("a broken header")
                     .to_string();
                 assert!(said.contains(&format!("{stem}.fs:{}:", e.line)), "{said}");
-                refused.push((stem.clone(), code.clone(), said));
+                refused.push((stem.clone(), code.clone(), said, from_corpus));
                 continue;
             }
         };
-        if index >= ours {
+        if from_corpus {
             if let Some(why) = set_aside(file, &header) {
                 eprintln!("{stem}: set aside: {why}");
                 continue;
@@ -155,37 +154,39 @@ fn the_reference_renderers_own_files_give_its_picture() {
         }
         // A file with passes: the reference renderer shows marchlab's frame N at its N+1.
         let draws = if header.passes.len() > 1 { 2 } else { 1 };
-        if index >= ours {
-            // A corpus file marchlab will not compile is refused at its line, as a header that
-            // is not JSON is: the reference renderer must refuse it too.
-            if let Err(e) = engine.load(&project, &config) {
-                let said = e.to_string();
-                assert!(
-                    said.contains(&format!("{stem}.fs:")) || said.contains(&format!("{stem}.vs:")),
-                    "{said}"
-                );
-                refused.push((stem.clone(), code.clone(), said));
-                continue;
-            }
-        }
         for time in [0.6, 2.3] {
             let name = format!("{stem} at {time} s");
             config.time = time;
-            engine.load(&project, &config).expect(&name);
+            match engine.load(&project, &config) {
+                // A corpus file marchlab will not compile is refused at its line, as a header
+                // that is not JSON is: the reference renderer must refuse it too.
+                Err(e) if from_corpus => {
+                    let said = e.to_string();
+                    assert!(
+                        said.contains(&format!("{stem}.fs:"))
+                            || said.contains(&format!("{stem}.vs:")),
+                        "{said}"
+                    );
+                    refused.push((stem.clone(), code.clone(), said, true));
+                    continue 'files;
+                }
+                loaded => {
+                    loaded.expect(&name);
+                }
+            }
             let request =
                 RenderRequest::new(common::W, common::H).clock(FrameClock::of_sequence(0, 60.0));
             let image = engine.render(&config, &request).expect(&name);
             wants.push((name.clone(), image.color));
+            if from_corpus {
+                corpus_pictures.push(name.clone());
+            }
             shaders.push(json!({"name": name, "code": code, "width": common::W, "height": common::H, "time": time, "images": images, "draws": draws, "vertex": vertex}));
         }
     }
     let package_refused: Vec<&str> = refused
         .iter()
-        .filter(|r| {
-            files[..ours]
-                .iter()
-                .any(|f| f.file_stem().is_some_and(|s| s.to_string_lossy() == r.0))
-        })
+        .filter(|r| !r.3)
         .map(|r| r.0.as_str())
         .collect();
     assert_eq!(
@@ -193,12 +194,12 @@ fn the_reference_renderers_own_files_give_its_picture() {
         ["bad-metadata"],
         "the package ships one broken file"
     );
-    for (stem, code, _) in &refused {
+    for (stem, code, _, _) in &refused {
         shaders.push(json!({"name": stem, "code": code, "width": 8, "height": 8, "time": 0.0}));
     }
     let result = browser::run_isf(dir.path(), &shaders);
     let theirs = result["results"].as_array().expect("results");
-    for (stem, _, said) in &refused {
+    for (stem, _, said, _) in &refused {
         let r = theirs
             .iter()
             .find(|r| r["name"] == stem.as_str())
@@ -210,23 +211,17 @@ fn the_reference_renderers_own_files_give_its_picture() {
     }
     let mut drawn: Vec<serde_json::Value> = theirs
         .iter()
-        .filter(|r| !refused.iter().any(|(s, _, _)| r["name"] == s.as_str()))
+        .filter(|r| !refused.iter().any(|(s, ..)| r["name"] == s.as_str()))
         .cloned()
         .collect();
     // A file of the corpus the reference renderer refuses (WebGL 1 holds GLSL ES 1.00 to its
     // appendix A's limits, which desktop ISF hosts do not) while marchlab draws it is named,
     // not compared; every file the package ships must be drawn by both.
-    let corpus_names: Vec<String> = wants
-        .get(ours_pictures..)
-        .unwrap_or(&[])
-        .iter()
-        .map(|w| w.0.clone())
-        .collect();
     let mut only_ours = Vec::new();
     drawn.retain(|r| {
         let name = r["name"].as_str().unwrap_or("");
         match r["error"].as_str() {
-            Some(e) if corpus_names.iter().any(|n| n == name) => {
+            Some(e) if corpus_pictures.iter().any(|n| n == name) => {
                 only_ours.push(format!(
                     "{name}: drawn by marchlab, refused by the reference renderer: {}",
                     e.lines().next().unwrap_or("")

@@ -23,12 +23,33 @@ pub struct ScaleController {
     pub budget_ms: f64,
     scale: f64,
     full_ms: Option<f64>,
-    last_full_ms: f64,
-    spread: f64,
+    /// The scene's full-resolution cost, frame to frame, relative to its average.
+    scene_spread: Spread,
     overhead_ms: f64,
-    last_overhead_ms: f64,
-    overhead_spread_ms: f64,
+    /// The overhead, frame to frame, in ms.
+    overhead_spread: Spread,
     pinned: Option<f64>,
+}
+
+/// How much a figure moves from one frame to the next: the mean of its steps (over a `per`
+/// that makes them comparable, capped at `cap` so one hitch widens the margin for a while
+/// without taking the scale to the floor), as mean deviations. Steps, not deviations from an
+/// average, so a new level (a change of scene, which the average follows) counts once, not
+/// until the average has caught up; two independent frames differ by √2 mean deviations.
+#[derive(Clone, Debug, Default)]
+struct Spread {
+    last: Option<f64>,
+    mean: f64,
+}
+
+impl Spread {
+    fn record(&mut self, value: f64, per: f64, cap: f64) {
+        if let Some(last) = self.last {
+            let step = ((value - last) / per).abs().min(cap);
+            self.mean += 0.1 * (step / std::f64::consts::SQRT_2 - self.mean);
+        }
+        self.last = Some(value);
+    }
 }
 
 impl ScaleController {
@@ -43,11 +64,9 @@ impl ScaleController {
             },
             scale: 0.25,
             full_ms: None,
-            last_full_ms: 0.0,
-            spread: 0.0,
+            scene_spread: Spread::default(),
             overhead_ms: 0.0,
-            last_overhead_ms: 0.0,
-            overhead_spread_ms: 0.0,
+            overhead_spread: Spread::default(),
             pinned: None,
         }
     }
@@ -87,7 +106,7 @@ impl ScaleController {
     /// What the scene passes may take: the budget less the frame's overhead and its spread,
     /// at least a quarter of the budget.
     fn room_ms(&self) -> f64 {
-        let overhead = self.overhead_ms + HEADROOM * self.overhead_spread_ms;
+        let overhead = self.overhead_ms + HEADROOM * self.overhead_spread.mean;
         (self.budget_ms - overhead).max(self.budget_ms * 0.25)
     }
 
@@ -99,13 +118,14 @@ impl ScaleController {
     /// The full-resolution cost a frame is planned at: the average and the spread above it
     /// that most frames stay within.
     pub fn planned_ms(&self) -> Option<f64> {
-        self.full_ms.map(|f| f * (1.0 + HEADROOM * self.spread))
+        self.full_ms
+            .map(|f| f * (1.0 + HEADROOM * self.scene_spread.mean))
     }
 
     /// The mean relative deviation of a frame's scene cost from the average (0.1: frames
     /// are 10 % off it on average).
     pub fn spread(&self) -> f64 {
-        self.spread
+        self.scene_spread.mean
     }
 
     /// How many horizontal bands a full-resolution sample costing `sample_ms` is split
@@ -125,32 +145,15 @@ impl ScaleController {
             return;
         }
         let full = scene_ms / (scale * scale);
-        let timed = self.full_ms.is_some();
-        let avg = match self.full_ms {
-            Some(prev) => {
-                // From one frame to the next, so a change of scene (a new level, which the
-                // average follows) counts once, not until the average has caught up; the
-                // mean difference of two independent frames is √2 mean deviations. A
-                // hitch of many times the average counts as 100 %: it widens the margin
-                // for a while without taking the scale to the floor.
-                let step = ((full - self.last_full_ms) / prev).abs().min(1.0);
-                self.spread += 0.1 * (step / std::f64::consts::SQRT_2 - self.spread);
-                prev + 0.3 * (full - prev)
-            }
-            None => full,
-        };
+        let prev = self.full_ms.unwrap_or(full);
+        self.scene_spread.record(full, prev, 1.0);
+        let avg = prev + 0.3 * (full - prev);
         self.full_ms = Some(avg);
-        self.last_full_ms = full;
-        // The overhead (upscale, overlay, present) varies on its own: its spread, the same way.
+        // The overhead (upscale, overlay, present) varies on its own.
         let overhead = (frame_ms - scene_ms).max(0.0);
-        if timed {
-            let step = (overhead - self.last_overhead_ms).abs().min(self.budget_ms);
-            self.overhead_spread_ms +=
-                0.1 * (step / std::f64::consts::SQRT_2 - self.overhead_spread_ms);
-        }
-        self.last_overhead_ms = overhead;
+        self.overhead_spread.record(overhead, 1.0, self.budget_ms);
         self.overhead_ms += 0.3 * (overhead - self.overhead_ms);
-        let planned = avg * (1.0 + HEADROOM * self.spread);
+        let planned = self.planned_ms().unwrap_or(avg);
         let room = self.room_ms();
         let at_current = planned * self.scale * self.scale;
         let ideal = (room / planned).sqrt().clamp(MIN_SCALE, 1.0);

@@ -132,6 +132,12 @@ fn header(text: &str) -> Option<(&str, usize)> {
     Some((&text[start + 2..end], line))
 }
 
+/// Whether a file's `.fs` or `.vs` text uses version 1's names (`vv_FragNormCoord`,
+/// `vv_vertShaderInit`): either makes the file version 1, as the reference renderer infers it.
+pub fn uses_v1_names(text: &str) -> bool {
+    text.contains("vv_FragNormCoord") || text.contains("vv_vertShaderInit")
+}
+
 /// Read `text`'s header; the error names the header's line.
 pub fn parse(text: &str) -> Result<Isf, IsfError> {
     let (json, line) = header(text).ok_or(IsfError {
@@ -145,10 +151,7 @@ pub fn parse(text: &str) -> Result<Isf, IsfError> {
             e.line()
         ))
     })?;
-    let version = if meta.get("PERSISTENT_BUFFERS").is_some()
-        || text.contains("vv_FragNormCoord")
-        || text.contains("vv_vertShaderInit")
-    {
+    let version = if meta.get("PERSISTENT_BUFFERS").is_some() || uses_v1_names(text) {
         1
     } else {
         2

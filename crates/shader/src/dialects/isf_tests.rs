@@ -191,3 +191,24 @@ fn img_size_reads_its_uniform_in_place() {
         assert_eq!(expand_img_size(code), want, "{code}");
     }
 }
+
+#[test]
+fn version_1_names_in_a_vs_are_seen() {
+    for (vs, v1) in [
+        ("void main() { vv_vertShaderInit(); }", true),
+        (
+            "void main() { isf_vertShaderInit(); x = vv_FragNormCoord; }",
+            true,
+        ),
+        (
+            "void main() { isf_vertShaderInit(); x = isf_FragNormCoord; }",
+            false,
+        ),
+        (
+            "void main() { isf_vertShaderInit(); x = vv_FragCoord; }",
+            false,
+        ),
+    ] {
+        assert_eq!(uses_v1_names(vs), v1, "{vs}");
+    }
+}

@@ -8,12 +8,6 @@ use std::path::Path;
 
 use crate::source_map::{Loc, SourceMap};
 
-/// Whether a `.vs` uses version 1's names (`vv_vertShaderInit`, `vv_FragNormCoord`): with
-/// them the file is version 1, whatever its `.fs` says, as the reference renderer infers it.
-pub fn names_v1(vs_text: &str) -> bool {
-    vs_text.contains("vv_vertShaderInit") || vs_text.contains("vv_FragNormCoord")
-}
-
 /// The vertex source for `vs_text` (the file at `vs_path`) of an ISF file whose fragment
 /// preamble is `preamble` (its uniform lines are the inputs), v1 names upgraded when `v1`.
 pub fn vertex_source(
@@ -111,26 +105,5 @@ mod tests {
             true,
         );
         assert!(v1.contains("#define vv_vertShaderInit isf_vertShaderInit"));
-    }
-
-    #[test]
-    fn version_1_names_in_a_vs_are_seen() {
-        for (vs, v1) in [
-            ("void main() { vv_vertShaderInit(); }", true),
-            (
-                "void main() { isf_vertShaderInit(); x = vv_FragNormCoord; }",
-                true,
-            ),
-            (
-                "void main() { isf_vertShaderInit(); x = isf_FragNormCoord; }",
-                false,
-            ),
-            (
-                "void main() { isf_vertShaderInit(); x = vv_FragCoord; }",
-                false,
-            ),
-        ] {
-            assert_eq!(names_v1(vs), v1, "{vs}");
-        }
     }
 }

@@ -117,7 +117,7 @@ fn isf_vertex(
     let text = String::from_utf8_lossy(&bytes);
     // A `.vs` with version 1's names makes the file version 1, as the reference renderer
     // infers it (VIDVOX's own Rotate pairs a version 2 `.fs` with such a `.vs`).
-    let v1 = isf.version == 1 || marchlab_shader::dialects::isf_vertex::names_v1(&text);
+    let v1 = isf.version == 1 || marchlab_shader::dialects::isf::uses_v1_names(&text);
     Some(marchlab_shader::dialects::isf_vertex::vertex_source(
         &isf.preamble,
         &text,
