@@ -219,8 +219,8 @@ pub struct StageArgs {
     /// Listen for OSC on this UDP port (127.0.0.1), or ADDRESS:PORT for the network.
     #[arg(long, value_name = "PORT", value_parser = marchlab_stage::osc::server::parse_addr)]
     pub osc: Option<std::net::SocketAddr>,
-    /// The capture device for sound in (`marchlab devices` lists them; default: the
-    /// system's default device).
+    /// The capture device for sound in: an ALSA device, or `jack:PORT` to read a JACK
+    /// port directly (`marchlab devices` lists both; default: ALSA's default device).
     #[arg(long, value_name = "NAME")]
     pub audio_in: Option<String>,
     /// MIDI in through JACK: connect every MIDI source, or those whose name contains PORT
@@ -487,9 +487,22 @@ pub struct BenchLatencyArgs {
     /// Frames per cycle of the private JACK server (48 kHz).
     #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(16..=8192))]
     pub jack_period: u32,
+    /// How the window hears the sound source: `jack` (`--audio-in jack:PORT`) or `alsa`
+    /// (ALSA's JACK plugin, as a sound card is read).
+    #[arg(long, value_enum, default_value = "jack")]
+    pub audio_path: AudioPath,
     /// Output format.
     #[arg(long, value_enum, default_value = "md")]
     pub format: marchlab_lab::report::Format,
+}
+
+/// How `bench-latency`'s window hears its sound source.
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AudioPath {
+    /// A JACK input port of the window's own.
+    Jack,
+    /// An ALSA device (ALSA's JACK plugin) through `plug`.
+    Alsa,
 }
 
 /// `marchlab bench-interactive`.

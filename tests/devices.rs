@@ -33,10 +33,12 @@ fn devices_lists_alsas_pcms_with_default_first() {
 }
 
 #[test]
-fn devices_lists_the_midi_sources_on_the_jack_server_or_says_there_is_none() {
+fn devices_lists_the_jack_sources_on_the_server_or_says_there_is_none() {
     let jack = marchlab_stage::jack::DummyServer::start("marchlab-test-devices")
         .unwrap_or_else(|e| panic!("{e} (.ci/run installs jackd2)"));
     let _knobs = marchlab_stage::jack::Client::output("knobs", Some(&jack.name)).expect("knobs");
+    let _mic =
+        marchlab_stage::jack::Client::audio_output("stagemic", Some(&jack.name)).expect("mic");
     let run = |server: &str| {
         let out = Command::new(env!("CARGO_BIN_EXE_marchlab"))
             .arg("devices")
@@ -48,7 +50,14 @@ fn devices_lists_the_midi_sources_on_the_jack_server_or_says_there_is_none() {
     };
     let text = run(&jack.name);
     assert!(text.lines().any(|l| l == "knobs:midi_out"), "{text}");
+    // The audio source by the name `--audio-in` takes; not among the MIDI sources.
+    assert!(
+        text.lines().any(|l| l == "jack:stagemic:audio_out"),
+        "{text}"
+    );
+    assert!(!text.lines().any(|l| l == "stagemic:audio_out"), "{text}");
     let text = run("marchlab-no-such-server");
+    assert!(text.contains("jack: no JACK server running"), "{text}");
     assert!(text.contains("midi: no JACK server running"), "{text}");
     assert!(text.contains("marchlab runs without MIDI"), "{text}");
 }

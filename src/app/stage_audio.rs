@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use marchlab_shader::{UniformValue, Widget};
 use marchlab_stage::audio::analysis::{Analysis, Followers};
-use marchlab_stage::audio::capture::{Capture, RATE};
+use marchlab_stage::audio::capture::Capture;
 
 use super::session::Session;
 
@@ -73,7 +73,8 @@ impl Session {
             super::log::line(format_args!("{line}"));
         }
         let (samples, total, _) = c.latest();
-        let a = Analysis::of(&samples, f64::from(RATE));
+        let rate = c.rate();
+        let a = Analysis::of(&samples, rate);
         let values = self.audio.followers.step(&self.builds.specs, &a, dt);
         for (name, v) in &values {
             self.config
@@ -89,7 +90,7 @@ impl Session {
             self.engine.set_isf_audio(&name, &texels);
         }
         self.audio.last = Some(a);
-        self.audio.captured_s = total as f64 / f64::from(RATE);
+        self.audio.captured_s = total as f64 / rate;
     }
 
     /// Whether the scene (an `@audio` uniform, a `mic` channel) or `--audio-in` asks for the

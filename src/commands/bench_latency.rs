@@ -1,7 +1,7 @@
 //! `marchlab bench-latency`: how long a performer's gesture takes to reach the screen. It
 //! starts a private JACK server (jackd's dummy backend), a MIDI source and an audio source
-//! on it, and `marchlab run` with `--osc`, `--midi` and `--audio-in` (ALSA's JACK plugin
-//! reading the audio source); then, interleaved and at random moments, it sends an OSC
+//! on it, and `marchlab run` with `--osc`, `--midi` and `--audio-in` (the audio source's
+//! JACK port, or with `--audio-path alsa` ALSA's JACK plugin reading it); then, interleaved and at random moments, it sends an OSC
 //! message, a MIDI control change and a sound onset, and times each from the moment it was
 //! sent to the console's answer that the frame applying it was presented (`wait-osc`,
 //! `wait-midi`, `wait-level`). Medians and p95 against the goal: one frame plus the budget.
@@ -18,7 +18,7 @@ use marchlab_stage::jack::{Client, DummyServer};
 use marchlab_stage::osc::codec::{encode, Arg, Message, Packet};
 use serde_json::{Map, Value};
 
-use crate::cli::BenchLatencyArgs;
+use crate::cli::{AudioPath, BenchLatencyArgs};
 
 /// Level a sound onset must reach in the analysis (its burst reaches about 0.2).
 const ONSET_LEVEL: f64 = 0.05;
@@ -85,7 +85,10 @@ pub fn run(args: &BenchLatencyArgs) -> Result<ExitCode> {
         ("MIDI CC", "JACK (dummy) → frame presented", midi),
         (
             "sound onset",
-            "JACK → ALSA jack plugin → capture → level → frame presented",
+            match args.audio_path {
+                AudioPath::Jack => "JACK → input port → level → frame presented",
+                AudioPath::Alsa => "JACK → ALSA jack plugin → capture → level → frame presented",
+            },
             sound,
         ),
     ] {
@@ -139,7 +142,11 @@ fn start(args: &BenchLatencyArgs) -> Result<Rig> {
         .args(["run", "--preset", &args.preset])
         .args(["--size", &format!("{}x{}", args.size.0, args.size.1)])
         .args(["--budget-ms", &args.budget_ms.to_string()])
-        .args(["--osc", "0", "--midi", "bench", "--audio-in", "roommic"])
+        .args(["--osc", "0", "--midi", "bench", "--audio-in"])
+        .arg(match args.audio_path {
+            AudioPath::Jack => "jack:room:audio_out",
+            AudioPath::Alsa => "roommic",
+        })
         .env("JACK_DEFAULT_SERVER", &jack.name)
         .env("ALSA_CONFIG_PATH", &conf)
         .stderr(match std::env::var_os("MARCHLAB_BENCH_LOG") {

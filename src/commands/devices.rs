@@ -1,5 +1,6 @@
-//! `marchlab devices`: the sound devices ALSA knows (for `--audio-in`) and the MIDI sources
-//! on the JACK server (for `--midi`). A machine with neither lists none and says why.
+//! `marchlab devices`: the sound devices ALSA knows and the audio sources on the JACK server
+//! (for `--audio-in`), and the MIDI sources on it (for `--midi`). A machine with neither
+//! lists none and says why.
 
 /// Print both lists.
 pub fn print() {
@@ -18,14 +19,49 @@ pub fn print() {
         Err(e) => println!("no sound devices: {e}; marchlab runs without sound in or out"),
     }
     println!();
-    match marchlab_stage::jack::midi_sources(None) {
-        Ok(list) if list.is_empty() => println!("midi: no MIDI sources on the JACK server"),
-        Ok(list) => {
-            println!("midi source (for --midi PORT)");
-            for port in list {
-                println!("{port}");
+    print_ports(
+        marchlab_stage::jack::audio_sources(None),
+        PortList {
+            kind: "jack",
+            what: "audio sources",
+            header: "jack audio source (for --audio-in jack:PORT)",
+            prefix: "jack:",
+            without: "sound in through ALSA only",
+        },
+    );
+    println!();
+    print_ports(
+        marchlab_stage::jack::midi_sources(None),
+        PortList {
+            kind: "midi",
+            what: "MIDI sources",
+            header: "midi source (for --midi PORT)",
+            prefix: "",
+            without: "marchlab runs without MIDI",
+        },
+    );
+}
+
+/// How one list of JACK ports is printed.
+struct PortList {
+    kind: &'static str,
+    what: &'static str,
+    header: &'static str,
+    prefix: &'static str,
+    without: &'static str,
+}
+
+fn print_ports(ports: Result<Vec<String>, String>, list: PortList) {
+    match ports {
+        Ok(ports) if ports.is_empty() => {
+            println!("{}: no {} on the JACK server", list.kind, list.what)
+        }
+        Ok(ports) => {
+            println!("{}", list.header);
+            for port in ports {
+                println!("{}{port}", list.prefix);
             }
         }
-        Err(e) => println!("midi: {e}; marchlab runs without MIDI"),
+        Err(e) => println!("{}: {e}; {}", list.kind, list.without),
     }
 }

@@ -58,6 +58,20 @@ impl App {
         }
     }
 
+    /// Ask `cmd` until `done` accepts the answer (at most 30 s), for state one of the
+    /// window's threads changes on its own time (a device that goes or comes back).
+    pub fn ask_until(&mut self, cmd: &str, what: &str, done: impl Fn(&str) -> bool) -> String {
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+        loop {
+            let a = self.cmd(cmd);
+            if done(&a) {
+                return a;
+            }
+            assert!(std::time::Instant::now() < deadline, "never {what}: {a}");
+            std::thread::sleep(std::time::Duration::from_millis(100));
+        }
+    }
+
     /// Wait for the build of the bytes a test just wrote: `wait-reload` until an answer
     /// `is_it` accepts. One `std::fs::write` can reach the watcher as two event batches (a
     /// 5 ms debounce), so the first answer may be the half-written file's build; the loop

@@ -1,7 +1,8 @@
 //! A capture device read on its own thread into a ring of its latest samples (mixed to
-//! mono). A device that cannot be opened, or stops answering, is one log line and the ring
-//! reads silence; the thread tries to open it again every second, so a device that comes
-//! back is heard again.
+//! mono): an ALSA device, or a JACK port (`jack:PORT`, read by [`super::jack_in`]). A
+//! device that cannot be opened, or stops answering, is one log line and the ring reads
+//! silence; the thread tries to open it again every second, so a device that comes back is
+//! heard again.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -9,11 +10,11 @@ use std::time::{Duration, Instant};
 
 use crate::alsa::Pcm;
 
-/// Samples per second the device is opened at.
+/// Samples per second an ALSA device is opened at (a JACK port comes at the server's).
 pub const RATE: u32 = 44_100;
 
 /// Samples kept (more than one FFT window).
-const KEPT: usize = 4096;
+pub(super) const KEPT: usize = 4096;
 
 /// Frames read at a time (about 6 ms).
 const BLOCK: usize = 256;
@@ -39,6 +40,8 @@ pub struct Shared {
     pub total: u64,
     /// Whether the device is open now.
     pub open: bool,
+    /// Samples per second of `samples` (0 until a device opens).
+    pub rate: f64,
     /// Lines for the log (opened, lost, why), taken by the window.
     pub log: Vec<String>,
 }
@@ -54,7 +57,8 @@ pub struct Capture {
 }
 
 impl Capture {
-    /// Capture from ALSA's `device` (`default`: the system's).
+    /// Capture from ALSA's `device` (`default`: the system's), or from the JACK port
+    /// `jack:PORT` (`jack`: an input nothing is connected to, for connecting by hand).
     pub fn start(device: &str) -> Self {
         let shared = Arc::new(Mutex::new(Shared::default()));
         let stop = Arc::new(AtomicBool::new(false));
@@ -62,7 +66,10 @@ impl Capture {
             let (shared, stop, device) = (shared.clone(), stop.clone(), device.to_string());
             std::thread::Builder::new()
                 .name("audio-in".into())
-                .spawn(move || run(&device, &shared, &stop))
+                .spawn(move || match jack_port(&device) {
+                    Some(port) => super::jack_in::run(port, &shared, &stop),
+                    None => run(&device, &shared, &stop),
+                })
                 .ok()
         };
         Self {
@@ -78,6 +85,14 @@ impl Capture {
         match self.shared.lock() {
             Ok(s) => (s.samples.clone(), s.total, s.open),
             Err(_) => (Vec::new(), 0, false),
+        }
+    }
+
+    /// Samples per second of what [`Self::latest`] returns.
+    pub fn rate(&self) -> f64 {
+        match self.shared.lock() {
+            Ok(s) if s.rate > 0.0 => s.rate,
+            _ => f64::from(RATE),
         }
     }
 
@@ -99,9 +114,29 @@ impl Drop for Capture {
     }
 }
 
-fn say(shared: &Mutex<Shared>, line: String) {
+/// The JACK port a device name asks for: `jack:PORT`, or `jack` alone (`""`: none).
+pub fn jack_port(device: &str) -> Option<&str> {
+    if device == "jack" {
+        Some("")
+    } else {
+        device.strip_prefix("jack:")
+    }
+}
+
+pub(super) fn say(shared: &Mutex<Shared>, line: String) {
     if let Ok(mut s) = shared.lock() {
         s.log.push(line);
+    }
+}
+
+impl Shared {
+    /// Keep `mono` as the newest samples (the oldest beyond [`KEPT`] dropped).
+    pub(super) fn push(&mut self, mono: impl Iterator<Item = f32>) {
+        let before = self.samples.len();
+        self.samples.extend(mono);
+        self.total += (self.samples.len() - before) as u64;
+        let excess = self.samples.len().saturating_sub(KEPT);
+        self.samples.drain(..excess);
     }
 }
 
@@ -117,6 +152,7 @@ fn run(device: &str, shared: &Mutex<Shared>, stop: &AtomicBool) {
                 said_missing = false;
                 if let Ok(mut s) = shared.lock() {
                     s.open = true;
+                    s.rate = f64::from(RATE);
                 }
                 let why = read_until_stopped(&mut pcm, shared, stop);
                 if let Ok(mut s) = shared.lock() {
@@ -172,14 +208,42 @@ fn read_until_stopped(pcm: &mut Pcm, shared: &Mutex<Shared>, stop: &AtomicBool) 
         let Ok(mut s) = shared.lock() else {
             return None;
         };
-        s.samples.extend(
+        s.push(
             block[..n]
                 .iter()
                 .map(|[l, r]| (f32::from(*l) + f32::from(*r)) / 65_536.0),
         );
-        let excess = s.samples.len().saturating_sub(KEPT);
-        s.samples.drain(..excess);
-        s.total += n as u64;
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_device_name_names_a_jack_port_only_with_its_prefix() {
+        for (name, port) in [
+            ("jack:room:audio_out", Some("room:audio_out")),
+            ("jack:system:capture_1", Some("system:capture_1")),
+            ("jack", Some("")),
+            ("jack:", Some("")),
+            ("default", None),
+            ("jackin", None),
+            ("plughw:0,0", None),
+        ] {
+            assert_eq!(jack_port(name), port, "{name}");
+        }
+    }
+
+    #[test]
+    fn the_ring_keeps_the_newest_samples_and_counts_them_all() {
+        let mut s = Shared::default();
+        s.push((0..3000).map(|i| i as f32));
+        s.push((3000..5000).map(|i| i as f32));
+        assert_eq!(s.total, 5000);
+        assert_eq!(s.samples.len(), KEPT);
+        assert_eq!(s.samples[0], (5000 - KEPT) as f32);
+        assert_eq!(s.samples.last(), Some(&4999.0));
+    }
 }

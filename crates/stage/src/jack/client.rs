@@ -1,7 +1,8 @@
 //! A JACK client with one port: a MIDI input handing each event to a callback on JACK's
-//! process thread; a MIDI output writing queued messages and, for tests and benchmarks, a
-//! MIDI clock at exact frames; or an audio output playing queued samples or a tone (what
-//! a microphone would hear, for tests and benchmarks).
+//! process thread; an audio input handing each cycle's samples on the same way; a MIDI
+//! output writing queued messages and, for tests and benchmarks, a MIDI clock at exact
+//! frames; or an audio output playing queued samples or a tone (what a microphone would
+//! hear, for tests and benchmarks).
 
 use std::collections::VecDeque;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
@@ -17,6 +18,9 @@ use super::api::{
 /// What an input hands on: the bytes of one event and when it came.
 pub type OnEvent = Box<dyn FnMut(&[u8], Instant) + Send>;
 
+/// What an audio input hands on: one cycle's samples, at the server's rate.
+pub type OnSamples = Box<dyn FnMut(&[f32]) + Send>;
+
 /// What an output writes from its next cycle on: MIDI messages and a clock it generates,
 /// or audio samples and a tone under them.
 #[derive(Default)]
@@ -31,6 +35,7 @@ struct OutQueue {
 
 enum Role {
     In(OnEvent),
+    AudioIn(OnSamples),
     Out(Arc<Mutex<OutQueue>>),
     AudioOut(Arc<Mutex<OutQueue>>),
 }
@@ -64,6 +69,16 @@ impl Client {
     /// `$JACK_DEFAULT_SERVER`) with a MIDI input; each event goes to `on_event`.
     pub fn input(name: &str, server: Option<&str>, on_event: OnEvent) -> Result<Self, String> {
         Self::open(name, server, Role::In(on_event))
+    }
+
+    /// A client named `name` with an audio input; each cycle's samples go to `on_samples`
+    /// on JACK's process thread (keep it short: the whole server waits for it).
+    pub fn audio_input(
+        name: &str,
+        server: Option<&str>,
+        on_samples: OnSamples,
+    ) -> Result<Self, String> {
+        Self::open(name, server, Role::AudioIn(on_samples))
     }
 
     /// A client with a MIDI output (for tests and benchmarks: what a controller sends).
@@ -104,6 +119,7 @@ impl Client {
         }
         let (flags, port, kind) = match role {
             Role::In(_) => (PORT_IS_INPUT, c"midi_in", MIDI_TYPE),
+            Role::AudioIn(_) => (PORT_IS_INPUT, c"audio_in", AUDIO_TYPE),
             Role::Out(_) => (PORT_IS_OUTPUT, c"midi_out", MIDI_TYPE),
             Role::AudioOut(_) => (PORT_IS_OUTPUT, c"audio_out", AUDIO_TYPE),
         };
@@ -121,7 +137,7 @@ impl Client {
         let port_name = unsafe { text((api.port_name)(port)) };
         let queue = match &role {
             Role::Out(q) | Role::AudioOut(q) => Some(q.clone()),
-            Role::In(_) => None,
+            Role::In(_) | Role::AudioIn(_) => None,
         };
         let dead = Arc::new(AtomicBool::new(false));
         let callback = Box::into_raw(Box::new(Callback {
@@ -163,6 +179,16 @@ impl Client {
 
     /// The server's MIDI ports that send (`outputs`) or receive, by full name.
     pub fn ports(&self, outputs: bool) -> Vec<String> {
+        self.ports_of(MIDI_TYPE, outputs)
+    }
+
+    /// The server's audio ports that send (`outputs`: what an input can listen to) or
+    /// receive, by full name.
+    pub fn audio_ports(&self, outputs: bool) -> Vec<String> {
+        self.ports_of(AUDIO_TYPE, outputs)
+    }
+
+    fn ports_of(&self, kind: &CStr, outputs: bool) -> Vec<String> {
         let flags = if outputs {
             PORT_IS_OUTPUT
         } else {
@@ -170,8 +196,7 @@ impl Client {
         };
         // SAFETY: the client is open; the list is freed with jack_free as documented.
         unsafe {
-            let list =
-                (self.api.get_ports)(self.client, std::ptr::null(), MIDI_TYPE.as_ptr(), flags);
+            let list = (self.api.get_ports)(self.client, std::ptr::null(), kind.as_ptr(), flags);
             if list.is_null() {
                 return Vec::new();
             }
@@ -273,6 +298,13 @@ pub fn midi_sources(server: Option<&str>) -> Result<Vec<String>, String> {
     Ok(probe.ports(true))
 }
 
+/// The audio sources (ports that send: capture ports, other programs' outputs) on the
+/// server, for `marchlab devices`; the error says why there are none.
+pub fn audio_sources(server: Option<&str>) -> Result<Vec<String>, String> {
+    let probe = Client::input("marchlab-devices", server, Box::new(|_, _| {}))?;
+    Ok(probe.audio_ports(true))
+}
+
 impl Drop for Client {
     fn drop(&mut self) {
         // SAFETY: closing stops JACK's thread; only then is the callback's state freed.
@@ -314,6 +346,12 @@ unsafe extern "C" fn process(nframes: u32, arg: *mut c_void) -> c_int {
         };
         match &mut *role {
             Role::In(on_event) => midi_in(cb, buffer, nframes, on_event),
+            Role::AudioIn(on_samples) => {
+                on_samples(std::slice::from_raw_parts(
+                    buffer.cast::<f32>(),
+                    nframes as usize,
+                ));
+            }
             Role::Out(queue) => midi_out(cb, buffer, nframes, queue),
             Role::AudioOut(queue) => {
                 let out = std::slice::from_raw_parts_mut(buffer.cast::<f32>(), nframes as usize);

@@ -6,5 +6,5 @@ mod api;
 pub mod client;
 pub mod server;
 
-pub use client::{midi_sources, Client};
+pub use client::{audio_sources, midi_sources, Client};
 pub use server::DummyServer;
