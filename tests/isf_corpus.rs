@@ -208,6 +208,8 @@ fn the_reference_renderers_own_files_give_its_picture() {
             r["error"].is_string(),
             "{stem}: the reference renderer drew it; marchlab said {said}"
         );
+        let first = said.lines().next().unwrap_or("");
+        eprintln!("{stem}: refused by both; marchlab: {first}");
     }
     let mut drawn: Vec<serde_json::Value> = theirs
         .iter()

@@ -225,4 +225,20 @@ fn a_vs_beside_the_file_is_its_vertex_stage_with_errors_at_its_own_lines() {
         out.contains("wave.vs:4:") && out.contains("`nowhere' undeclared"),
         "{out}"
     );
+    // A `.vs` cut off inside its `main` is its own error at its last line, not at the lines
+    // marchlab adds after it.
+    write(d, "wave.vs", "varying vec2 shifted;\nvoid main() {\n    isf_vertShaderInit();\n    shifted = vec2(amount,\n");
+    let (code, out) = run(d, &["check", "wave.fs"]);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(out.contains("wave.vs:4:"), "{out}");
+    assert!(!out.contains("generated"), "{out}");
+    // An empty `.vs` has no `main`: the linker names no line, the error names the `.vs`.
+    write(d, "wave.vs", "");
+    let (code, out) = run(d, &["check", "wave.fs"]);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(
+        out.contains("wave.vs:1: error:") && out.contains("lacks `main'"),
+        "{out}"
+    );
+    assert!(out.contains("isf_vertShaderInit()"), "{out}");
 }

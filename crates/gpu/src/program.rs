@@ -233,6 +233,17 @@ impl Program {
                 if diagnostics.is_empty() {
                     diagnostics = fail(format!("link failed: {log}")).diagnostics;
                 }
+                if let Some(own) = own_vertex_at_fault(&log, assembled) {
+                    // The linker names no line: the vertex stage's fault is the `.vs` file's.
+                    for d in diagnostics.iter_mut().filter(|d| d.line == 0) {
+                        d.file = own.to_path_buf();
+                        d.line = 1;
+                        d.notes.push(
+                            "the .vs must define `void main()` that calls `isf_vertShaderInit()`"
+                                .into(),
+                        );
+                    }
+                }
                 return Err(CompileError {
                     diagnostics,
                     driver_log: log,
@@ -310,6 +321,19 @@ impl Program {
         }
         Ok(())
     }
+}
+
+/// The file's own vertex stage (ISF's `.vs`), when a link log without a location blames the
+/// vertex stage (Mesa: "vertex shader lacks `main'").
+fn own_vertex_at_fault<'a>(log: &str, assembled: &'a Assembled) -> Option<&'a Path> {
+    let (_, map) = assembled.vertex.as_ref()?;
+    if !log.to_ascii_lowercase().contains("vertex shader") {
+        return None;
+    }
+    map.files
+        .iter()
+        .map(PathBuf::as_path)
+        .find(|f| f.extension().is_some_and(|x| x == "vs"))
 }
 
 unsafe fn compile(gl: &glow::Context, kind: u32, source: &str) -> Result<glow::Shader, DriverLog> {

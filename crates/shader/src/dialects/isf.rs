@@ -326,11 +326,22 @@ fn input(v: &Value) -> Result<Input, String> {
         (Some(a), Some(b)) if a < b => Some((a, b)),
         _ => None,
     };
+    // A DEFAULT outside MIN..MAX is used as given, as the reference renderer does (VIDVOX's
+    // Twirl: 5 in 0..1); the control's range widens to reach it.
+    let widen = |range: Option<(f64, f64)>, at: &[f64]| {
+        range.map(|(lo, hi)| {
+            at.iter()
+                .fold((lo, hi), |(lo, hi), x| (lo.min(*x), hi.max(*x)))
+        })
+    };
     let kind = match ty {
-        "float" => Kind::Float {
-            default: num(v.get("DEFAULT")).unwrap_or(0.0),
-            range,
-        },
+        "float" => {
+            let default = num(v.get("DEFAULT")).unwrap_or(0.0);
+            Kind::Float {
+                default,
+                range: widen(range, &[default]),
+            }
+        }
         "event" => Kind::Event,
         "bool" => Kind::Bool {
             default: v.get("DEFAULT").is_some_and(|d| d.as_bool().unwrap_or(d.as_f64().unwrap_or(0.0) != 0.0)),
@@ -341,9 +352,11 @@ fn input(v: &Value) -> Result<Input, String> {
         },
         "point2D" => {
             let (lo, hi) = (nums::<2>(v.get("MIN")), nums::<2>(v.get("MAX")));
+            let default = nums::<2>(v.get("DEFAULT")).unwrap_or([0.0; 2]);
+            let range = lo.zip(hi).map(|(lo, hi)| (lo[0].min(lo[1]), hi[0].max(hi[1]))).filter(|(a, b)| a < b);
             Kind::Point2D {
-                default: nums::<2>(v.get("DEFAULT")).unwrap_or([0.0; 2]),
-                range: lo.zip(hi).map(|(lo, hi)| (lo[0].min(lo[1]), hi[0].max(hi[1]))).filter(|(a, b)| a < b),
+                default,
+                range: widen(range, &default),
             }
         }
         "image" => Kind::Image,
@@ -374,6 +387,7 @@ fn long(v: &Value, range: Option<(f64, f64)>) -> Option<Kind> {
         _ => range.map(|(a, b)| (a as i64, b as i64))?,
     };
     let default = num(v.get("DEFAULT")).map_or(values.first().copied().unwrap_or(lo), |d| d as i64);
+    let (lo, hi) = (lo.min(default), hi.max(default));
     Some(Kind::Long {
         default,
         range: (lo, hi.max(lo.saturating_add(1))),

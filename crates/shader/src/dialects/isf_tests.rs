@@ -212,3 +212,23 @@ fn version_1_names_in_a_vs_are_seen() {
         assert_eq!(uses_v1_names(vs), v1, "{vs}");
     }
 }
+
+#[test]
+fn a_default_outside_its_range_is_kept_and_the_range_widens_to_it() {
+    // VIDVOX's Twirl: radius DEFAULT 5, MAX 1; drawn with 5 by the reference renderer.
+    let src = r#"/*{ "INPUTS": [
+        { "NAME": "radius", "TYPE": "float", "DEFAULT": 5, "MIN": 0, "MAX": 1 },
+        { "NAME": "mode", "TYPE": "long", "VALUES": [0, 1], "DEFAULT": 3 },
+        { "NAME": "at", "TYPE": "point2D", "DEFAULT": [-0.5, 2], "MIN": [0, 0], "MAX": [1, 1] }
+    ] }*/
+void main() { gl_FragColor = vec4(radius); }
+"#;
+    let isf = parse(src).expect("parses");
+    for line in [
+        "uniform float radius = 5.0; // @slider(0.0, 5.0)",
+        "uniform int mode = 3; // @slider(0, 3)",
+        "uniform vec2 at = vec2(-0.5, 2.0); // @slider(-0.5, 2.0)",
+    ] {
+        assert!(isf.preamble.contains(line), "{line}\n{}", isf.preamble);
+    }
+}

@@ -66,6 +66,9 @@ pub fn vertex_source(
             line: i as u32 + 1,
         });
     }
+    // The definition after the file: what goes wrong there is the file's unfinished end (a
+    // missing brace or parenthesis), so it is reported at the file's last line.
+    let last = vs_text.lines().count().max(1) as u32;
     for line in [
         "void isf_vertShaderInit(void) {",
         "    gl_Position = vec4(a_position, 0.0, 1.0);",
@@ -73,7 +76,9 @@ pub fn vertex_source(
         "    isf_fragCoord = floor(isf_FragNormCoord * RENDERSIZE);",
         "}",
     ] {
-        generated(&mut out, &mut map, line);
+        out.push_str(line);
+        out.push('\n');
+        map.lines.push(Loc { file, line: last });
     }
     (out, map)
 }
