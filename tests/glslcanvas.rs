@@ -3,7 +3,8 @@
 //! and its `GL_ES` branch, `gl_FragColor`, `u_resolution` and `u_time`, the `v_texcoord`
 //! varying, a hash, loops and `mod`, two textures named in their samplers' comments with
 //! their `u_texNResolution`, clamped and repeating by their sizes, `#ifdef BUFFER_N` buffers
-//! (float, nearest, clamped, every program reading them a frame late) — rendered by marchlab from the file as it is and by
+//! (float, nearest, clamped, every program reading them a frame late), an `#extension` line
+//! inside an `#ifdef` with `dFdx` — rendered by marchlab from the file as it is and by
 //! glslCanvas 0.2.6 (npm) in headless Chromium on the same driver, at two times. GLSL
 //! Sandbox has no package: its shaders (tests/browser/glslsandbox/: `mouse` in 0..1 and in
 //! the middle until it moves, `surfacePosition`, `surfaceSize`, `backbuffer` over three

@@ -163,7 +163,9 @@ fn assemble_into(
     if opts.version.as_deref() == Some("#version 100") {
         w.body = crate::dialects::es1_globals::defer_global_initializers(&w.body);
     }
-    let header = header(&w, opts, shadertoy);
+    let (body, extensions) = crate::extensions::hoist(&w.body);
+    w.body = body;
+    let header = header(&w, opts, shadertoy, &extensions);
     let mut lines: Vec<Loc> = (1..=header.lines().count() as u32)
         .map(|line| Loc { file: 0, line })
         .collect();
@@ -184,9 +186,9 @@ fn assemble_into(
     })
 }
 
-/// The lines before the first file: `#version`, the effects' and options' defines and, for a
-/// Shadertoy pass, the uniforms it does not declare itself.
-fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool) -> String {
+/// The lines before the first file: `#version`, the file's `#extension`s, the effects' and
+/// options' defines and, for a Shadertoy pass, the uniforms it does not declare itself.
+fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool, extensions: &[String]) -> String {
     // A Shadertoy pass is GLSL ES 3.00, as WebGL compiles it (`marchlab_gpu` falls back to
     // 3.30 core on a driver without GL_ARB_ES3_compatibility).
     let default = match &opts.version {
@@ -196,7 +198,12 @@ fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool) -> String {
     };
     let mut header = w.version.clone().unwrap_or_else(|| default.into());
     header.push('\n');
-    if header.trim_end() == "#version 100" {
+    let es1 = header.trim_end() == "#version 100";
+    for line in extensions {
+        header.push_str(line);
+        header.push('\n');
+    }
+    if es1 {
         // ES 1.00 makes a fragment shader's ints mediump, which Mesa's ES 2 path carries at
         // a cost (an int loop drew ~15 % slower); WebGL through ANGLE on desktop GL runs
         // them as 32-bit ints anyway. A file's own `precision mediump int;` still wins.

@@ -10,6 +10,7 @@ mod assemble_error;
 pub mod callgraph;
 mod diagnostics;
 pub mod dialects;
+pub(crate) mod extensions;
 pub mod glsl_scan;
 mod located;
 pub mod macros;
