@@ -3,7 +3,8 @@
 //! file's `vv_FragNormCoord`, a hash and a loop, a filter reading an image input with each
 //! image function past its edges; passes into a target sized by expressions, a PERSISTENT
 //! feedback target, an IMPORTED image with IMG_SIZE, a `.vs` vertex stage, a version 2 file whose
-//! `.vs` uses version 1's names) rendered by marchlab from the file as it
+//! `.vs` uses version 1's names, `DATE` with its months from 1 and whole seconds, both hosts
+//! holding the same moment) rendered by marchlab from the file as it
 //! is and by ISF's reference renderer (interactive-shader-format 2.9.0 from npm) in headless
 //! Chromium on the same driver, at two times.
 
@@ -133,8 +134,10 @@ fn isf_files_give_the_reference_renderers_picture_with_their_inputs() {
             engine.load(&project, &config).expect("load");
             let mut image = None;
             for frame in 0..frames {
-                let request = RenderRequest::new(common::W, common::H)
-                    .clock(FrameClock::of_sequence(frame, 60.0));
+                let request = RenderRequest::new(common::W, common::H).clock(FrameClock {
+                    date: Some(common::HELD_DATE_S),
+                    ..FrameClock::of_sequence(frame, 60.0)
+                });
                 image = Some(engine.render(&config, &request).expect("render"));
             }
             let image = image.expect("a frame");

@@ -174,8 +174,10 @@ fn the_reference_renderers_own_files_give_its_picture() {
                     loaded.expect(&name);
                 }
             }
-            let request =
-                RenderRequest::new(common::W, common::H).clock(FrameClock::of_sequence(0, 60.0));
+            let request = RenderRequest::new(common::W, common::H).clock(FrameClock {
+                date: Some(common::HELD_DATE_S),
+                ..FrameClock::of_sequence(0, 60.0)
+            });
             let image = engine.render(&config, &request).expect(&name);
             wants.push((name.clone(), image.color));
             if from_corpus {

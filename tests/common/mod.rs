@@ -11,6 +11,10 @@ use marchlab_scene::scene::{Project, SceneConfig};
 #[allow(unused_imports)] // not every test binary draws at the test size
 pub use marchlab_testgl::{H, W};
 
+/// The moment the date uniforms show in tests that compare with a home's page, which holds
+/// its `new Date()` there too: 2026-12-24 13:14:15.750 UTC.
+pub const HELD_DATE_S: f64 = 1_798_118_055.75;
+
 pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }

@@ -114,7 +114,7 @@ pub(super) fn frame_inputs<'a>(
     tile_offset: [u32; 2],
     camera: &'a marchlab_scene::camera::Camera,
     uniforms: &'a [(String, UniformType, UniformValue)],
-    textures: &'a [(String, glow::Texture, u32)],
+    date_style: marchlab_scene::channels::date::DateStyle,
 ) -> FrameInputs<'a> {
     FrameInputs {
         resolution,
@@ -129,10 +129,15 @@ pub(super) fn frame_inputs<'a>(
         mouse: clock.mouse,
         camera: camera_uniforms(camera),
         uniforms,
-        textures,
+        textures: &[],
         samplers: &[],
         channel_resolution: [[0.0; 3]; 4],
-        date: marchlab_scene::channels::date::date_now(),
+        date: marchlab_scene::channels::date::date_at(
+            clock
+                .date
+                .unwrap_or_else(marchlab_scene::channels::date::now_s),
+            date_style,
+        ),
         stage: clock
             .stage
             .unwrap_or_else(|| marchlab_gpu::stage::StageUniforms::at_time(config.time)),

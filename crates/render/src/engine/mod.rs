@@ -133,6 +133,8 @@ pub struct FrameClock {
     pub sequence: u32,
     /// The beat and the builds' state (`None`: the default tempo at the scene time).
     pub stage: Option<marchlab_gpu::stage::StageUniforms>,
+    /// The moment the date uniform shows, in seconds since the Unix epoch (`None`: now).
+    pub date: Option<f64>,
 }
 
 impl FrameClock {
@@ -283,7 +285,7 @@ impl Engine {
             [0, 0],
             &camera,
             &values,
-            &[],
+            Default::default(),
         );
         self.renderer.draw(&self.gl, program, target, &inputs);
         self.finish();
@@ -553,7 +555,8 @@ impl Engine {
                 UniformValue::Vec(vec![f64::from(*w), f64::from(*h)]),
             )
         }));
-        let base = frame_inputs(config, clock, resolution, [0, 0], &camera, &values, &[]);
+        let style = loaded.assembly.date_style;
+        let base = frame_inputs(config, clock, resolution, [0, 0], &camera, &values, style);
         let mut warnings = Vec::new();
         if let Err(w) =
             crate::engine::multipass::run_buffer_passes(&self.gl, &self.renderer, loaded, &base)
@@ -618,7 +621,7 @@ impl Engine {
                 tile_offset,
                 &camera,
                 &values,
-                &[],
+                loaded.assembly.date_style,
             )
         };
         if let Some(t) = writes {

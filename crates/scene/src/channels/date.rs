@@ -1,19 +1,43 @@
-//! Shadertoy's `iDate`, from the system clock (UTC; no time-zone database here).
+//! Today's date as a home writes it into a `vec4`, from the system clock (UTC; no time-zone
+//! database here): Shadertoy's `iDate` and glslCanvas's `u_date` count months from 0 and keep
+//! the seconds' fraction; ISF's `DATE` (its reference renderer) counts months from 1 and
+//! whole seconds, so a file blinking on `fract(DATE.w)` holds still there.
+
+/// How a home writes the date.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum DateStyle {
+    /// Year, month from 0, day, seconds since midnight with their fraction (Shadertoy,
+    /// glslCanvas).
+    #[default]
+    MonthFromZero,
+    /// Year, month from 1, day, whole seconds since midnight (ISF).
+    MonthFromOneWholeSeconds,
+}
 
 /// Shadertoy's `iDate` now (UTC): year, month (0-based), day, seconds since midnight.
 pub fn date_now() -> [f32; 4] {
-    let secs = std::time::SystemTime::now()
+    date_at(now_s(), DateStyle::MonthFromZero)
+}
+
+/// Seconds since the Unix epoch, now.
+pub fn now_s() -> f64 {
+    std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map(|d| d.as_secs_f64())
-        .unwrap_or(0.0);
-    let days = (secs / 86_400.0).floor() as i64;
+        .unwrap_or(0.0)
+}
+
+/// The date `unix_s` seconds after the epoch (UTC), as `style` writes it.
+pub fn date_at(unix_s: f64, style: DateStyle) -> [f32; 4] {
+    let days = (unix_s / 86_400.0).floor() as i64;
     let (y, m, d) = civil_from_days(days);
-    [
-        y as f32,
-        (m - 1) as f32,
-        d as f32,
-        (secs - days as f64 * 86_400.0) as f32,
-    ]
+    let seconds = unix_s - days as f64 * 86_400.0;
+    match style {
+        DateStyle::MonthFromZero => [y as f32, (m - 1) as f32, d as f32, seconds as f32],
+        DateStyle::MonthFromOneWholeSeconds => {
+            [y as f32, m as f32, d as f32, seconds.floor() as f32]
+        }
+    }
 }
 
 /// Days since 1970-01-01 → (year, month 1..12, day 1..31) (Howard Hinnant's algorithm).
@@ -32,6 +56,20 @@ fn civil_from_days(z: i64) -> (i64, i64, i64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_home_writes_the_same_moment_its_own_way() {
+        // 2026-12-24 13:14:15.75 UTC.
+        let t = 1_798_118_055.75;
+        assert_eq!(
+            date_at(t, DateStyle::MonthFromZero),
+            [2026.0, 11.0, 24.0, 47_655.75]
+        );
+        assert_eq!(
+            date_at(t, DateStyle::MonthFromOneWholeSeconds),
+            [2026.0, 12.0, 24.0, 47_655.0]
+        );
+    }
 
     #[test]
     fn civil_dates() {

@@ -46,6 +46,8 @@ pub(crate) struct Inputs {
     pub isf_textures: bool,
     /// Pictures uploaded as glslCanvas does (top row up, repeating at power-of-two sizes).
     pub glslcanvas_textures: bool,
+    /// How the home writes the date uniform.
+    pub date_style: crate::channels::date::DateStyle,
     /// Sound inputs: name, a spectrum rather than the waveform, columns.
     pub audio: Vec<(String, bool, usize)>,
     /// Render targets drawn in order, the last the output (ISF's `PASSES`).
@@ -299,6 +301,7 @@ fn finish(
         textures,
         compiled_out,
         isf_textures: inputs.isf_textures,
+        date_style: inputs.date_style,
         glslcanvas_textures: inputs.glslcanvas_textures,
         isf_audio: inputs.audio,
         isf_passes: inputs.targets,

@@ -97,6 +97,8 @@ pub struct Assembly {
     /// The textures are glslCanvas's: top row up, linear, repeating only at power-of-two
     /// sizes, each with its `NAMEResolution`.
     pub glslcanvas_textures: bool,
+    /// How the date uniform is written (ISF's months from 1, whole seconds).
+    pub date_style: crate::channels::date::DateStyle,
     /// ISF's sound inputs (name, a spectrum rather than the waveform, columns).
     pub isf_audio: Vec<(String, bool, usize)>,
     /// ISF's `PASSES` (empty unless the file is ISF; its last pass draws the output).

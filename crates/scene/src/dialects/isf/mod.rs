@@ -41,6 +41,7 @@ impl super::Home for Isf {
         isf_imported(file.entry, &isf, &mut inputs.textures, reads)?;
         isf_images_bound(file.entry, &isf, &inputs.textures)?;
         inputs.isf_textures = true;
+        inputs.date_style = crate::channels::date::DateStyle::MonthFromOneWholeSeconds;
         inputs.audio = isf.audio_inputs();
         inputs.preamble = Some(isf.preamble.clone());
         inputs.vertex = isf_vertex(file.entry, &isf, file.unsaved, reads);

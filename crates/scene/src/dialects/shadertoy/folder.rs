@@ -71,6 +71,7 @@ pub(crate) fn project_assembly(
         textures: Vec::new(),
         compiled_out,
         isf_textures: false,
+        date_style: Default::default(),
         glslcanvas_textures: false,
         isf_audio: Vec::new(),
         isf_passes: Vec::new(),

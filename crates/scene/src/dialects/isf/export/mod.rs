@@ -32,12 +32,13 @@ pub struct IsfExport {
     pub notes: Vec<String>,
 }
 
-/// Shadertoy's uniforms, which the exported pass reads, from ISF's.
+/// Shadertoy's uniforms, which the exported pass reads, from ISF's (ISF counts months from 1
+/// where `iDate` counts them from 0; its seconds are whole, so their fraction is lost).
 const SHADERTOY_FROM_ISF: &str = "#define iResolution vec3(RENDERSIZE, 1.0)
 #define iTime TIME
 #define iTimeDelta TIMEDELTA
 #define iFrame FRAMEINDEX
-#define iDate DATE
+#define iDate vec4(DATE.x, DATE.y - 1.0, DATE.zw)
 #define iMouse vec4(0.0)
 ";
 
