@@ -123,8 +123,6 @@ fn run_html(dir: &Path, page: &str) -> Value {
         ])
         .arg(format!("--user-data-dir={}", dir.join("profile").display()))
         .arg(format!("file://{}", file.display()))
-        // The pages' dates are read in local time, marchlab's in UTC.
-        .env("TZ", "UTC")
         .output()
         .expect("run chromium: install Debian's chromium package (.ci/run does)");
     let dom = String::from_utf8_lossy(&out.stdout);

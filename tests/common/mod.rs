@@ -12,7 +12,7 @@ use marchlab_scene::scene::{Project, SceneConfig};
 pub use marchlab_testgl::{H, W};
 
 /// The moment the date uniforms show in tests that compare with a home's page, which holds
-/// its `new Date()` there too: 2026-12-24 13:14:15.750 UTC.
+/// its `new Date()` there too: 2026-12-24 13:14:15.750 UTC (both read it in the local zone).
 pub const HELD_DATE_S: f64 = 1_798_118_055.75;
 
 pub fn root() -> PathBuf {

@@ -1,5 +1,5 @@
-//! Today's date as a home writes it into a `vec4`, from the system clock (UTC; no time-zone
-//! database here): Shadertoy's `iDate` and glslCanvas's `u_date` count months from 0 and keep
+//! Today's date as a home writes it into a `vec4`, from the system clock in the local time
+//! zone (as the homes' browsers read `new Date()`): Shadertoy's `iDate` and glslCanvas's `u_date` count months from 0 and keep
 //! the seconds' fraction; ISF's `DATE` (its reference renderer) counts months from 1 and
 //! whole seconds, so a file blinking on `fract(DATE.w)` holds still there.
 
@@ -14,9 +14,24 @@ pub enum DateStyle {
     MonthFromOneWholeSeconds,
 }
 
-/// Shadertoy's `iDate` now (UTC): year, month (0-based), day, seconds since midnight.
+/// Shadertoy's `iDate` now (local time): year, month (0-based), day, seconds since midnight.
 pub fn date_now() -> [f32; 4] {
     date_at(now_s(), DateStyle::MonthFromZero)
+}
+
+/// Seconds the local clock is ahead of UTC at `unix_s` (the system's time zone; 0 where
+/// the C library cannot say).
+pub fn local_offset_s(unix_s: f64) -> f64 {
+    let t = unix_s.floor() as libc::time_t;
+    // SAFETY: `tm` is plain data, zero is a valid value of it; `localtime_r` writes only
+    // into it and is thread-safe.
+    let mut tm: libc::tm = unsafe { std::mem::zeroed() };
+    let ok = unsafe { !libc::localtime_r(&t, &mut tm).is_null() };
+    if ok {
+        tm.tm_gmtoff as f64
+    } else {
+        0.0
+    }
 }
 
 /// Seconds since the Unix epoch, now.
@@ -27,8 +42,9 @@ pub fn now_s() -> f64 {
         .unwrap_or(0.0)
 }
 
-/// The date `unix_s` seconds after the epoch (UTC), as `style` writes it.
+/// The date `unix_s` seconds after the epoch, in local time, as `style` writes it.
 pub fn date_at(unix_s: f64, style: DateStyle) -> [f32; 4] {
+    let unix_s = unix_s + local_offset_s(unix_s);
     let days = (unix_s / 86_400.0).floor() as i64;
     let (y, m, d) = civil_from_days(days);
     let seconds = unix_s - days as f64 * 86_400.0;
@@ -59,8 +75,8 @@ mod tests {
 
     #[test]
     fn each_home_writes_the_same_moment_its_own_way() {
-        // 2026-12-24 13:14:15.75 UTC.
-        let t = 1_798_118_055.75;
+        // 2026-12-24 13:14:15.75 UTC, read in this machine's zone.
+        let t = 1_798_118_055.75 - local_offset_s(1_798_118_055.75);
         assert_eq!(
             date_at(t, DateStyle::MonthFromZero),
             [2026.0, 11.0, 24.0, 47_655.75]
