@@ -4,6 +4,7 @@
 
 mod api;
 pub mod client;
+mod process;
 pub mod server;
 
 pub use client::{audio_sources, midi_sources, Client};
