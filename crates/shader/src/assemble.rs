@@ -169,6 +169,12 @@ fn assemble_into(
     let mut lines: Vec<Loc> = (1..=header.lines().count() as u32)
         .map(|line| Loc { file: 0, line })
         .collect();
+    // A moved `#extension` (just after `#version`) keeps the line it came from.
+    for (k, h) in extensions.iter().enumerate() {
+        if let (Some(to), Some(from)) = (lines.get_mut(1 + k), w.map.lines.get(h.from)) {
+            *to = *from;
+        }
+    }
     lines.append(&mut w.map.lines);
     let mut source = header;
     source.push_str(&w.body);
@@ -188,7 +194,12 @@ fn assemble_into(
 
 /// The lines before the first file: `#version`, the file's `#extension`s, the effects' and
 /// options' defines and, for a Shadertoy pass, the uniforms it does not declare itself.
-fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool, extensions: &[String]) -> String {
+fn header(
+    w: &Walker,
+    opts: &AssembleOptions,
+    shadertoy: bool,
+    extensions: &[crate::extensions::Hoisted],
+) -> String {
     // A Shadertoy pass is GLSL ES 3.00, as WebGL compiles it (`marchlab_gpu` falls back to
     // 3.30 core on a driver without GL_ARB_ES3_compatibility).
     let default = match &opts.version {
@@ -199,8 +210,8 @@ fn header(w: &Walker, opts: &AssembleOptions, shadertoy: bool, extensions: &[Str
     let mut header = w.version.clone().unwrap_or_else(|| default.into());
     header.push('\n');
     let es1 = header.trim_end() == "#version 100";
-    for line in extensions {
-        header.push_str(line);
+    for h in extensions {
+        header.push_str(&h.line);
         header.push('\n');
     }
     if es1 {

@@ -5,15 +5,31 @@
 //! The Book of Shaders writes it — would follow them. Each is moved up to just after
 //! `#version`, and its own line left blank, so every other line keeps its number.
 
+/// An `#extension` line moved up, and the body line (from 0) it came from, so its errors
+/// still name that line.
+#[derive(Debug, PartialEq, Eq)]
+pub(crate) struct Hoisted {
+    pub line: String,
+    pub from: usize,
+}
+
 /// The body with its `enable`/`require` `#extension` lines blanked, and those lines as they
 /// go after `#version`. One inside `#if…`/`#endif` becomes `enable` (a `require` there only
-/// holds where its condition does; `enable` of an extension the driver lacks is a warning).
-pub(crate) fn hoist(body: &str) -> (String, Vec<String>) {
+/// holds where its condition does; `enable` of an extension the driver lacks is a warning);
+/// one inside a `/* … */` comment is text, left where it is.
+pub(crate) fn hoist(body: &str) -> (String, Vec<Hoisted>) {
     let mut depth = 0usize;
+    let mut in_comment = false;
     let mut hoisted = Vec::new();
     let mut out = Vec::new();
-    for line in body.split('\n') {
-        let words: Vec<&str> = directive_words(line);
+    for (i, line) in body.split('\n').enumerate() {
+        let commented = in_comment;
+        in_comment = ends_in_comment(line, in_comment);
+        let words: Vec<&str> = if commented {
+            Vec::new()
+        } else {
+            directive_words(line)
+        };
         match words.first().copied() {
             Some("if" | "ifdef" | "ifndef") => depth += 1,
             Some("endif") => depth = depth.saturating_sub(1),
@@ -21,7 +37,10 @@ pub(crate) fn hoist(body: &str) -> (String, Vec<String>) {
                 if let Some((name, behaviour)) = extension(&words[1..]) {
                     if behaviour == "enable" || behaviour == "require" {
                         let behaviour = if depth > 0 { "enable" } else { behaviour };
-                        hoisted.push(format!("#extension {name} : {behaviour}"));
+                        hoisted.push(Hoisted {
+                            line: format!("#extension {name} : {behaviour}"),
+                            from: i,
+                        });
                         out.push("");
                         continue;
                     }
@@ -32,6 +51,34 @@ pub(crate) fn hoist(body: &str) -> (String, Vec<String>) {
         out.push(line);
     }
     (out.join("\n"), hoisted)
+}
+
+/// Whether a `/* … */` comment is still open after `line` (open before it: `open`); a `//`
+/// outside a block comment ends the line's code.
+fn ends_in_comment(line: &str, mut open: bool) -> bool {
+    let mut rest = line;
+    loop {
+        if open {
+            match rest.find("*/") {
+                Some(at) => {
+                    rest = &rest[at + 2..];
+                    open = false;
+                }
+                None => return true,
+            }
+        } else {
+            let block = rest.find("/*");
+            let line_comment = rest.find("//");
+            match (block, line_comment) {
+                (Some(b), Some(l)) if l < b => return false,
+                (Some(b), _) => {
+                    rest = &rest[b + 2..];
+                    open = true;
+                }
+                _ => return false,
+            }
+        }
+    }
 }
 
 /// The words of a preprocessor line after `#` (`#  extension X:enable` → extension, X, :, enable).
@@ -63,18 +110,18 @@ mod tests {
             (
                 "#extension GL_OES_standard_derivatives : enable\nvoid main() {}",
                 "\nvoid main() {}",
-                vec!["#extension GL_OES_standard_derivatives : enable"],
+                vec![("#extension GL_OES_standard_derivatives : enable", 0)],
             ),
             // Inside a condition: `require` there becomes `enable`.
             (
                 "#ifdef GL_OES_standard_derivatives\n#extension GL_OES_standard_derivatives : require\n#endif\nx",
                 "#ifdef GL_OES_standard_derivatives\n\n#endif\nx",
-                vec!["#extension GL_OES_standard_derivatives : enable"],
+                vec![("#extension GL_OES_standard_derivatives : enable", 1)],
             ),
             (
                 "  #  extension GL_EXT_frag_depth:require // depth\ny",
                 "\ny",
-                vec!["#extension GL_EXT_frag_depth : require"],
+                vec![("#extension GL_EXT_frag_depth : require", 0)],
             ),
             // `disable`/`warn` stay where they are; so does anything that is not one.
             (
@@ -82,10 +129,24 @@ mod tests {
                 "#extension all : warn\n#define extension 1\nfloat extension_x;",
                 vec![],
             ),
+            // Inside a block comment it is text; after the comment closes it is a line again.
+            (
+                "/* notes\n#extension GL_EXT_a : require\n*/ float a; /* x */\n#extension GL_EXT_b : enable",
+                "/* notes\n#extension GL_EXT_a : require\n*/ float a; /* x */\n",
+                vec![("#extension GL_EXT_b : enable", 3)],
+            ),
+            // A `/*` after `//` opens nothing.
+            (
+                "float b; // see /* here\n#extension GL_EXT_c : enable",
+                "float b; // see /* here\n",
+                vec![("#extension GL_EXT_c : enable", 1)],
+            ),
         ] {
             let (body_out, hoisted) = hoist(body);
             assert_eq!(body_out, want_body, "{body}");
-            assert_eq!(hoisted, want, "{body}");
+            let got: Vec<(&str, usize)> =
+                hoisted.iter().map(|h| (h.line.as_str(), h.from)).collect();
+            assert_eq!(got, want, "{body}");
             assert_eq!(body_out.split('\n').count(), body.split('\n').count());
         }
     }

@@ -301,15 +301,19 @@ impl Input {
     }
 }
 
+/// A number of the header as GLSL can hold it: past a `float`'s range, its largest.
 fn num(v: Option<&Value>) -> Option<f64> {
-    v.and_then(Value::as_f64).filter(|x| x.is_finite())
+    let big = f64::from(f32::MAX);
+    v.and_then(Value::as_f64)
+        .filter(|x| x.is_finite())
+        .map(|x| x.clamp(-big, big))
 }
 
 fn nums<const N: usize>(v: Option<&Value>) -> Option<[f64; N]> {
     let list = v?.as_array()?;
     let mut out = [0.0; N];
     for (o, x) in out.iter_mut().zip(list) {
-        *o = x.as_f64().filter(|x| x.is_finite())?;
+        *o = num(Some(x))?;
     }
     (list.len() >= N).then_some(out)
 }
@@ -375,23 +379,23 @@ fn long(v: &Value, range: Option<(f64, f64)>) -> Option<Kind> {
     let values: Vec<i64> = v
         .get("VALUES")
         .and_then(Value::as_array)
-        .map(|l| {
-            l.iter()
-                .filter_map(Value::as_f64)
-                .map(|x| x as i64)
-                .collect()
-        })
+        .map(|l| l.iter().filter_map(|x| num(Some(x))).map(int).collect())
         .unwrap_or_default();
     let (lo, hi) = match (values.iter().min(), values.iter().max()) {
         (Some(lo), Some(hi)) => (*lo, *hi),
-        _ => range.map(|(a, b)| (a as i64, b as i64))?,
+        _ => range.map(|(a, b)| (int(a), int(b)))?,
     };
-    let default = num(v.get("DEFAULT")).map_or(values.first().copied().unwrap_or(lo), |d| d as i64);
+    let default = num(v.get("DEFAULT")).map_or(values.first().copied().unwrap_or(lo), int);
     let (lo, hi) = (lo.min(default), hi.max(default));
     Some(Kind::Long {
         default,
         range: (lo, hi.max(lo.saturating_add(1))),
     })
+}
+
+/// A `long`'s number as GLSL's `int` holds it (past its range, its largest).
+fn int(x: f64) -> i64 {
+    x.clamp(f64::from(i32::MIN), f64::from(i32::MAX)) as i64
 }
 
 /// A float as GLSL writes it (always with a point).

@@ -232,3 +232,21 @@ void main() { gl_FragColor = vec4(radius); }
         assert!(isf.preamble.contains(line), "{line}\n{}", isf.preamble);
     }
 }
+
+#[test]
+fn numbers_past_glsls_range_are_its_largest() {
+    let src = r#"/*{ "INPUTS": [
+        { "NAME": "r", "TYPE": "float", "DEFAULT": 1e300, "MIN": 0, "MAX": 1 },
+        { "NAME": "m", "TYPE": "long", "VALUES": [0, 1], "DEFAULT": 1e300 },
+        { "NAME": "p", "TYPE": "point2D", "DEFAULT": [1e39, -1e39], "MIN": [0, 0], "MAX": [1, 1] }
+    ] }*/
+void main() { gl_FragColor = vec4(r); }
+"#;
+    let isf = parse(src).expect("parses");
+    for line in [
+        "uniform float r = 340282346638528860000000000000000000000.0; // @slider(0.0, 340282346638528860000000000000000000000.0)",
+        "uniform int m = 2147483647; // @slider(0, 2147483647)",
+    ] {
+        assert!(isf.preamble.contains(line), "{line}\n{}", isf.preamble);
+    }
+}
