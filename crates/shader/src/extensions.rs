@@ -18,18 +18,13 @@ pub(crate) struct Hoisted {
 /// holds where its condition does; `enable` of an extension the driver lacks is a warning);
 /// one inside a `/* … */` comment is text, left where it is.
 pub(crate) fn hoist(body: &str) -> (String, Vec<Hoisted>) {
+    // Read with its comments taken out (their newlines kept, so the lines pair up).
+    let code = crate::uniforms::strip_comments(body);
     let mut depth = 0usize;
-    let mut in_comment = false;
     let mut hoisted = Vec::new();
     let mut out = Vec::new();
-    for (i, line) in body.split('\n').enumerate() {
-        let commented = in_comment;
-        in_comment = ends_in_comment(line, in_comment);
-        let words: Vec<&str> = if commented {
-            Vec::new()
-        } else {
-            directive_words(line)
-        };
+    for (i, (line, code)) in body.split('\n').zip(code.split('\n')).enumerate() {
+        let words = directive_words(code);
         match words.first().copied() {
             Some("if" | "ifdef" | "ifndef") => depth += 1,
             Some("endif") => depth = depth.saturating_sub(1),
@@ -53,40 +48,11 @@ pub(crate) fn hoist(body: &str) -> (String, Vec<Hoisted>) {
     (out.join("\n"), hoisted)
 }
 
-/// Whether a `/* … */` comment is still open after `line` (open before it: `open`); a `//`
-/// outside a block comment ends the line's code.
-fn ends_in_comment(line: &str, mut open: bool) -> bool {
-    let mut rest = line;
-    loop {
-        if open {
-            match rest.find("*/") {
-                Some(at) => {
-                    rest = &rest[at + 2..];
-                    open = false;
-                }
-                None => return true,
-            }
-        } else {
-            let block = rest.find("/*");
-            let line_comment = rest.find("//");
-            match (block, line_comment) {
-                (Some(b), Some(l)) if l < b => return false,
-                (Some(b), _) => {
-                    rest = &rest[b + 2..];
-                    open = true;
-                }
-                _ => return false,
-            }
-        }
-    }
-}
-
 /// The words of a preprocessor line after `#` (`#  extension X:enable` → extension, X, :, enable).
 fn directive_words(line: &str) -> Vec<&str> {
     let Some(rest) = line.trim_start().strip_prefix('#') else {
         return Vec::new();
     };
-    let rest = rest.split("//").next().unwrap_or("");
     rest.split(|c: char| c.is_whitespace() || c == ':')
         .filter(|w| !w.is_empty())
         .collect()
